@@ -1,0 +1,104 @@
+cmake_minimum_required(VERSION 3.16)
+project(sea_target_geolocation VERSION 0.1.0 LANGUAGES CXX)
+
+# Builds standalone (cmake -S . -B build; cmake --build build --target tests; ctest)
+# and inside a catkin workspace. Debian's ROS is under /usr, not /opt/ros.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GeographicLib REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  DEPENDS GeographicLib OpenCV
+)
+
+# Warnings are errors on our own targets only.
+set(SEAGEO_WARNINGS -Wall -Wextra -Werror)
+
+# --- ROS-free core -------------------------------------------------------------
+add_library(${PROJECT_NAME}_core
+  src/core/camera.cpp
+  src/core/config.cpp
+  src/core/csv.cpp
+  src/core/geolocator.cpp
+  src/core/observations.cpp
+  src/core/rotations.cpp
+  src/core/surface.cpp
+  src/core/uncertainty.cpp
+)
+target_include_directories(${PROJECT_NAME}_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_core
+  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
+  PRIVATE yaml-cpp PkgConfig::PROJ)
+target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- command line --------------------------------------------------------------
+add_executable(seageo
+  src/cli/seageo.cpp
+  src/cli/locate_command.cpp
+)
+target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core CLI11::CLI11)
+target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
+# Also at the top of the build tree, where the README and the scripts look for it.
+set_target_properties(seageo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# --- benchmarks (not part of the tests) ----------------------------------------
+add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
+target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_core)
+target_compile_options(bench_core PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# --- tests ---------------------------------------------------------------------
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  if(NOT TARGET tests)
+    add_custom_target(tests)
+  endif()
+  set(SEAGEO_TESTS
+    test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv)
+  foreach(name ${SEAGEO_TESTS})
+    add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
+    target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
+    target_compile_options(${name} PRIVATE ${SEAGEO_WARNINGS})
+    target_compile_definitions(${name} PRIVATE
+      SEAGEO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+      SEAGEO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+    add_dependencies(tests ${name})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  endforeach()
+  add_dependencies(tests seageo)
+  # The command line, end to end: exit codes, accounting, formats.
+  add_test(NAME cli_locate
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+endif()
+
+install(TARGETS ${PROJECT_NAME}_core seageo
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,115 @@
+/**
+ * @file config.h
+ * @brief The configuration schema of SPEC §4, its defaults and its YAML loader.
+ */
+#pragma once
+
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/rotations.h"
+
+namespace sea_target_geolocation {
+
+/// A configuration that cannot be used: the message names the file and the key.
+class ConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CameraConfig {
+  int width_px = 640;
+  int height_px = 512;
+  std::array<double, 2> pixel_pitch_mm{0.015, 0.015};
+  /// Unset means (width/2, height/2) exactly (SPEC §2).
+  std::optional<std::array<double, 2>> principal_point_px;
+  /// OpenCV plumb-bob coefficients k1, k2, p1, p2, k3 (normalised image coordinates).
+  std::array<double, 5> distortion{0, 0, 0, 0, 0};
+
+  double principalU() const { return principal_point_px ? (*principal_point_px)[0] : width_px / 2.0; }
+  double principalV() const { return principal_point_px ? (*principal_point_px)[1] : height_px / 2.0; }
+  bool hasDistortion() const;
+};
+
+struct InstallConfig {
+  double heading_deg = 180.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+  /// 1σ of heading, pitch, roll from a calibration; unset → sigmas.install_deg.
+  std::optional<std::array<double, 3>> sigma_deg;
+};
+
+struct SurfaceConfig {
+  /// `ellipsoid`, `egm96`, or a GeographicLib geoid dataset name such as `egm2008-1`.
+  std::string model = "ellipsoid";
+  double offset_m = 0.0;
+};
+
+enum class HeightReference { Ellipsoid, Msl };
+
+struct TimeMatchingConfig {
+  std::string mode = "interpolate";  ///< `interpolate` or `nearest`
+  double max_gap_s = 0.1;
+  double ins_offset_s = 0.0;
+  double pod_offset_s = 0.0;
+};
+
+struct FilterConfig {
+  bool enabled = false;
+};
+
+/// Input standard deviations for the first-order propagation (SPEC §3.1); the
+/// defaults are the seed's Table 2.1.
+struct SigmaConfig {
+  double ins_horizontal_m = 0.02;    ///< per axis, plus ppm × rtk_baseline_m
+  double ins_horizontal_ppm = 1.0;
+  double ins_height_m = 0.10;
+  double ins_height_ppm = 1.0;
+  double rtk_baseline_m = 10000.0;   ///< RTK base-to-rover distance the ppm terms apply to
+  double heading_deg = 0.04;
+  double pitch_deg = 0.02;
+  double roll_deg = 0.02;
+  double pan_deg = 0.02;
+  double tilt_deg = 0.02;
+  double pixel_px = 1.0;
+  double focal_mm = 0.0;
+  double surface_m = 0.5;            ///< geoid model + tide
+  double install_deg = 0.1;          ///< used when install.sigma_deg is not given
+
+  double insHorizontal() const { return ins_horizontal_m + 1e-6 * ins_horizontal_ppm * rtk_baseline_m; }
+  double insHeight() const { return ins_height_m + 1e-6 * ins_height_ppm * rtk_baseline_m; }
+};
+
+/// The whole configuration (SPEC §4). Default-constructed, it is the reference
+/// hardware with every default of SPEC.
+struct Config {
+  CameraConfig camera;
+  GimbalSigns pod;
+  InstallConfig install;
+  SurfaceConfig surface;
+  HeightReference ins_height_reference = HeightReference::Ellipsoid;
+  TimeMatchingConfig time_matching;
+  FilterConfig filter;
+  SigmaConfig sigmas;
+
+  /// Installation 1σ (heading, pitch, roll) in degrees as it will be used.
+  std::array<double, 3> installSigmaDeg() const;
+};
+
+/**
+ * @brief Applies one YAML file on top of @p config: keys present override, keys
+ * absent keep their value. Throws ConfigError naming file, line and key for an unknown
+ * key, a value of the wrong type, or a value out of range.
+ */
+void applyConfigFile(Config& config, const std::string& path);
+
+/// Same as applyConfigFile for YAML text; @p origin names it in messages.
+void applyConfigText(Config& config, const std::string& yaml_text, const std::string& origin);
+
+/// Defaults, then each file in order (later files override earlier keys).
+Config loadConfig(const std::vector<std::string>& paths);
+
+}  // namespace sea_target_geolocation

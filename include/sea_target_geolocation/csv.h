@@ -1,0 +1,84 @@
+/**
+ * @file csv.h
+ * @brief The strict CSV dialect of SPEC §4: one header row, columns by name in any
+ * order, unknown columns ignored, blank and `#` lines ignored, `.` decimal point.
+ */
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sea_target_geolocation {
+
+/// A file that cannot be read as CSV at all; the message starts with "file:line:".
+class CsvError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One data row. Fields are views into the reader's buffer, valid while it lives.
+struct CsvRow {
+  std::size_t line = 0;                 ///< 1-based line number in the file
+  std::vector<std::string_view> fields; ///< trimmed of surrounding blanks
+};
+
+/**
+ * @brief Reads a CSV file row by row. The whole file is held in memory once; rows
+ * are split on demand into a caller-owned CsvRow, so memory does not grow with the
+ * number of rows beyond the file itself.
+ */
+class CsvReader {
+ public:
+  /// Reads a whole file. Throws CsvError when it cannot be opened or has no header.
+  static CsvReader open(const std::string& path);
+  /// Parses text; @p origin names it in messages.
+  static CsvReader fromText(std::string text, const std::string& origin);
+
+  const std::string& origin() const { return origin_; }
+  const std::vector<std::string>& header() const { return header_; }
+
+  /// Index of a column, if the header has it.
+  std::optional<std::size_t> column(std::string_view name) const;
+  /// Index of a column; throws CsvError "file:line: missing column 'name'" otherwise.
+  std::size_t requireColumn(std::string_view name) const;
+
+  /// The next data row (blank and comment lines skipped); false at the end.
+  bool next(CsvRow& row);
+  /// True when a row has exactly as many fields as the header.
+  bool complete(const CsvRow& row) const { return row.fields.size() == header_.size(); }
+  /// "file:line" for messages about a row.
+  std::string where(const CsvRow& row) const;
+  /// Fraction of the file consumed, for progress bars.
+  double progress() const { return buffer_.empty() ? 1.0 : static_cast<double>(position_) / buffer_.size(); }
+
+ private:
+  bool nextLine(std::string_view& line);
+
+  std::string origin_;
+  std::string buffer_;
+  std::size_t position_ = 0;
+  std::size_t line_number_ = 0;
+  std::size_t header_line_ = 0;
+  std::vector<std::string> header_;
+};
+
+/// Strict decimal number: optional sign, digits, `.`, exponent; also `nan` and
+/// `inf` (which the validation later rejects with a status). No trailing text.
+std::optional<double> parseNumber(std::string_view text);
+
+/**
+ * @brief A time stamp as seconds since the Unix epoch (UTC): either a decimal number
+ * or `YYYY-MM-DD HH:MM:SS[.fff…]` with `T` allowed for the space and an optional `Z`.
+ * Nothing for malformed text or impossible dates.
+ */
+std::optional<double> parseStamp(std::string_view text);
+
+/// Appends @p value with @p decimals fixed decimals (no exponent, no NaN: callers
+/// only pass finite numbers).
+void appendFixed(std::string& out, double value, int decimals);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,167 @@
+/**
+ * @file geolocator.h
+ * @brief Pixel → latitude, longitude, height with uncertainty (SPEC §2, §3.1).
+ */
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/surface.h"
+
+namespace sea_target_geolocation {
+
+/// Result status of one detection (SPEC §4).
+enum class Status { Ok, NoIntersection, NoPose, InvalidInput };
+
+/// `OK`, `NO_INTERSECTION`, `NO_POSE`, `INVALID_INPUT`.
+const char* statusName(Status status);
+
+/// `iesi`: exact intersection with the curved surface. `aop`: the seed's flat-earth
+/// comparison method (intersection with a horizontal plane of the platform's ENU).
+enum class Model { Iesi, Aop };
+
+/// The INS solution: WGS-84 position (height per `ins.height_reference`) and the
+/// heading/pitch/roll of the body frame (right, forward, up).
+struct InsPose {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;
+  double heading_deg = 0.0;
+  double pitch_deg = 0.0;
+  double roll_deg = 0.0;
+};
+
+/// Pod turret angles and the zoom lens focal length at the image time.
+struct PodState {
+  double pan_deg = 0.0;
+  double tilt_deg = 0.0;
+  double focal_mm = 0.0;
+};
+
+/// One detection with everything needed to locate it.
+struct Observation {
+  InsPose ins;
+  PodState pod;
+  Pixel pixel;
+  /// Overrides the surface model (targets on land, surveyed points).
+  std::optional<double> surface_height_m;
+};
+
+struct Geolocation {
+  Status status = Status::InvalidInput;
+  /// Why a result is not OK (static text, never null).
+  const char* detail = "";
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  double height_m = 0.0;          ///< geodetic (ellipsoidal) height of the target
+  double slant_range_m = 0.0;     ///< straight-line distance platform → target
+  double ground_range_m = 0.0;    ///< geodesic distance platform → target
+  double sigma_east_m = 0.0;
+  double sigma_north_m = 0.0;
+  double corr_east_north = 0.0;
+  double cep95_m = 0.0;           ///< radius of the circle holding 95 % of the error
+  double ray_heading_deg = 0.0;   ///< pixel ray in the platform's ENU, clockwise from north
+  double ray_elevation_deg = 0.0; ///< pixel ray above the platform's horizontal
+  Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
+  bool ok() const { return status == Status::Ok; }
+};
+
+/// The indices of the inputs of the uncertainty propagation.
+enum UncertaintyInput : int {
+  kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
+  kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt,
+  kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
+};
+
+/**
+ * @brief Everything about one INS pose + pod state that all the detections of an
+ * image share: platform position, the rotation chain and its derivatives.
+ */
+struct PoseGeometry {
+  Status status = Status::InvalidInput;
+  const char* detail = "";
+  double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;  ///< ellipsoidal height
+  double focal_mm = 0.0;
+  Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ecef_from_enu = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d enu_from_camera = Eigen::Matrix3d::Identity();
+  /// d(enu_from_camera)/d(angle) for the eight angles of the chain, in the order
+  /// heading, pitch, roll, install heading, pitch, roll, pan, tilt (radians).
+  std::array<Eigen::Matrix3d, 8> enu_from_camera_derivative;
+  /// Surface height under the platform, the first guess of the intersection.
+  double surface_height_nadir_m = 0.0;
+  bool ok() const { return status == Status::Ok; }
+};
+
+/// Ray/surface intersection, exposed for tests and the calibration.
+struct Intersection {
+  bool hit = false;
+  double range_m = 0.0;           ///< along the unit direction
+  Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
+  double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
+  const char* detail = "";
+};
+
+class Geolocator {
+ public:
+  /// @p geoid, when given, replaces the model named in config.surface (sharing one
+  /// loaded grid between locators).
+  explicit Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid = nullptr);
+
+  /// Validates the pose and builds the per-image geometry.
+  PoseGeometry prepare(const InsPose& ins, const PodState& pod) const;
+
+  /// Locates one pixel of a prepared pose.
+  Geolocation locate(const PoseGeometry& pose, const Pixel& pixel,
+                     std::optional<double> surface_height_m = std::nullopt,
+                     Model model = Model::Iesi, bool with_uncertainty = true) const;
+
+  /// prepare() + locate() for one observation.
+  Geolocation locate(const Observation& observation, Model model = Model::Iesi,
+                     bool with_uncertainty = true) const;
+
+  /**
+   * @brief First point in front of the platform at @p ecef on the unit direction
+   * @p direction_ecef whose geodetic height equals the surface height (the surface
+   * model at that point, or @p fixed_height_m). Exact to 10 µm in height.
+   */
+  Intersection intersect(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
+                         std::optional<double> fixed_height_m) const;
+
+  /// Unit line of sight of a pixel in the platform's ENU frame.
+  Eigen::Vector3d lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const;
+
+  /// Standard deviations of the uncertainty inputs, in metres and radians.
+  const std::array<double, kUncertaintyInputCount>& inputSigmas() const { return sigmas_; }
+
+  const Config& config() const { return config_; }
+  const CameraModel& camera() const { return camera_; }
+  const SurfaceModel& surface() const { return surface_; }
+
+ private:
+  void propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                 const Intersection& hit, Geolocation& out) const;
+
+  Config config_;
+  CameraModel camera_;
+  SurfaceModel surface_;
+  std::array<double, kUncertaintyInputCount> sigmas_{};
+};
+
+/**
+ * @brief Radius of the circle centred on the estimate that holds 95 % of a 2-D
+ * Gaussian error with this east/north covariance (exact to 1e-6 relative).
+ */
+double cep95FromCovariance(double var_east, double var_north, double cov_east_north);
+
+/// Geodesic distance on WGS-84 (GeographicLib Geodesic).
+double geodesicDistance(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,76 @@
+/**
+ * @file rotations.h
+ * @brief The frames and Euler forms of SPEC §2, defined once.
+ *
+ * Ax, Ay, Az are active right-handed rotations: they turn a vector counter-clockwise
+ * as seen from the tip of the axis. Angles are radians here; degrees live only at the
+ * interfaces (CSV, YAML, CLI).
+ */
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace sea_target_geolocation {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+inline double deg2rad(double deg) { return deg * kDegToRad; }
+inline double rad2deg(double rad) { return rad * kRadToDeg; }
+
+/// The three coordinate axes, used to name an elementary rotation.
+enum class Axis { X = 0, Y = 1, Z = 2 };
+
+/// @brief Active rotation by @p angle_rad about @p axis.
+inline Eigen::Matrix3d elementaryRotation(Axis axis, double angle_rad) {
+  const Eigen::Vector3d unit = Eigen::Vector3d::Unit(static_cast<int>(axis));
+  return Eigen::AngleAxisd(angle_rad, unit).toRotationMatrix();
+}
+inline Eigen::Matrix3d Ax(double a) { return elementaryRotation(Axis::X, a); }
+inline Eigen::Matrix3d Ay(double a) { return elementaryRotation(Axis::Y, a); }
+inline Eigen::Matrix3d Az(double a) { return elementaryRotation(Axis::Z, a); }
+
+/**
+ * @brief The seed's heading/pitch/roll Euler form, shared by the INS attitude and the
+ * installation rotation (SPEC §2): `Az(−ψ) · Ax(θ) · Ay(φ)`.
+ *
+ * Heading ψ is clockwise from north (hence the minus: Az is counter-clockwise), pitch
+ * θ is nose-up about the right axis x, roll φ is right-wing-down about the forward
+ * axis y. For the INS this is C_enu←body with body = (right, forward, up).
+ */
+inline Eigen::Matrix3d rotationFromHeadingPitchRoll(double heading_rad, double pitch_rad,
+                                                    double roll_rad) {
+  return Az(-heading_rad) * Ax(pitch_rad) * Ay(roll_rad);
+}
+
+/// Heading (clockwise from y, [0, 2π)), pitch and roll recovered from a rotation
+/// built by rotationFromHeadingPitchRoll. Pitch is in [−π/2, π/2].
+struct HeadingPitchRoll {
+  double heading_rad = 0.0;
+  double pitch_rad = 0.0;
+  double roll_rad = 0.0;
+};
+HeadingPitchRoll headingPitchRollFromRotation(const Eigen::Matrix3d& rotation);
+
+/// Sign of the pan and tilt angles as reported by a pod (`pod.pan_positive`,
+/// `pod.tilt_positive`). +1 is the reference pod: pan counter-clockwise seen from
+/// above, tilt up.
+struct GimbalSigns {
+  double pan = +1.0;
+  double tilt = +1.0;
+};
+
+/// @brief C_pod_base←camera = Az(s_pan·pan) · Ax(s_tilt·tilt) (SPEC §2).
+inline Eigen::Matrix3d podBaseFromCamera(double pan_rad, double tilt_rad,
+                                         const GimbalSigns& signs) {
+  return Az(signs.pan * pan_rad) * Ax(signs.tilt * tilt_rad);
+}
+
+/// Wraps an angle in degrees to (−180, 180].
+double wrapDeg180(double deg);
+/// Wraps an angle in degrees to [0, 360).
+double wrapDeg360(double deg);
+
+}  // namespace sea_target_geolocation

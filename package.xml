@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>sea_target_geolocation</name>
+  <version>0.1.0</version>
+  <description>
+    Geolocation of sea-surface targets seen by an electro-optical/infrared gimbal pod
+    and an INS: pixel → latitude, longitude and height with uncertainty, by exact
+    intersection of the line of sight with the sea surface (WGS-84 + geoid + tide).
+    A ROS-free core library, the seageo command-line log pipeline, and ROS 1 nodelets.
+  </description>
+  <maintainer email="sea-target-geolocation@example.org">sea_target_geolocation developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <depend>eigen</depend>
+  <depend>geographiclib</depend>
+  <depend>proj</depend>
+  <depend>libopencv-dev</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>libcli11-dev</build_depend>
+  <exec_depend>proj-data</exec_depend>
+
+  <test_depend>gtest</test_depend>
+</package>

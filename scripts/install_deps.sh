@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages sea_target_geolocation needs to build, test and
+# run (SPEC §9). Idempotent: packages already present are not reinstalled and apt is
+# not touched at all when nothing is missing. Uses sudo only when not root.
+set -euo pipefail
+
+PACKAGES=(
+  # toolchain
+  build-essential cmake pkg-config git libgtest-dev libgmock-dev libbenchmark-dev
+  # core libraries
+  libeigen3-dev libgeographiclib-dev geographiclib-tools libopencv-dev
+  libyaml-cpp-dev libproj-dev proj-data proj-bin libcli11-dev
+  # LCM (its pkg-config file needs glib's)
+  liblcm-dev liblcm-bin libglib2.0-dev
+  # ROS 1 from Debian (not /opt/ros)
+  catkin catkin-lint libroscpp-dev libnodeletlib-dev libnodeletlib-tools
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
+  librostest-dev python3-rostest python3-roslaunch python3-rosmaster rosout
+  ros-message-generation ros-message-runtime ros-std-msgs ros-geometry-msgs
+  ros-sensor-msgs ros-visualization-msgs ros-diagnostic-msgs
+  libdiagnostic-updater-dev libimage-transport-dev libcv-bridge-dev rviz
+  # tests, plots, headless rendering
+  xvfb xauth python3-matplotlib python3-numpy iproute2
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q '^install ok installed$'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+if [ "$(id -u)" -eq 0 ]; then
+  SUDO=()
+elif command -v sudo >/dev/null 2>&1; then
+  SUDO=(sudo)
+else
+  echo "install_deps: not root and no sudo; install these packages: ${missing[*]}" >&2
+  exit 1
+fi
+
+echo "install_deps: installing ${#missing[@]} packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -q
+"${SUDO[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

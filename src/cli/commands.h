@@ -1,0 +1,19 @@
+// Subcommands of the seageo executable. Each registers its options on the app and
+// returns the function that runs it; the function returns the process exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace sea_target_geolocation::cli {
+
+/// Exit codes of SPEC §5.
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;
+constexpr int kExitUsage = 2;
+
+using Runner = std::function<int()>;
+
+Runner addLocateCommand(CLI::App& app);
+
+}  // namespace sea_target_geolocation::cli

@@ -1,0 +1,216 @@
+// seageo locate: one observation from options, or a batch from an observations CSV.
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/observations.h"
+
+namespace sea_target_geolocation::cli {
+
+namespace {
+
+struct LocateOptions {
+  std::vector<std::string> configs;
+  std::string input;
+  std::string out;
+  std::string model = "iesi";
+  std::string on_error = "skip";
+  bool json = false;
+  bool quiet = false;
+  // One observation given as options, named like the observations CSV columns.
+  std::string id = "1";
+  std::map<std::string, double> values;
+};
+
+/// The observation columns, as options --ins-lat-deg etc.
+const std::array<const char*, 11> kRequiredFields{"ins_lat_deg", "ins_lon_deg", "ins_height_m", "heading_deg",
+                                                  "pitch_deg",   "roll_deg",    "pan_deg",      "tilt_deg",
+                                                  "focal_mm",    "u_px",        "v_px"};
+const std::array<const char*, 4> kOptionalFields{"surface_height_m", "truth_lat_deg", "truth_lon_deg",
+                                                 "truth_height_m"};
+
+std::string optionName(const std::string& column) {
+  std::string name = "--" + column;
+  for (char& c : name) {
+    if (c == '_') c = '-';
+  }
+  return name;
+}
+
+/// Counts per status and prints the first messages about failed rows.
+class Accounting {
+ public:
+  explicit Accounting(bool quiet) : quiet_(quiet) {}
+  void add(const Geolocation& result, const std::string& where, const std::string& id) {
+    ++counts_[static_cast<int>(result.status)];
+    if (!result.ok() && !quiet_) {
+      if (messages_ < kMaxMessages) {
+        std::cerr << where << ": id '" << id << "': " << statusName(result.status) << ": " << result.detail << "\n";
+      }
+      ++messages_;
+    }
+  }
+  void summary(std::ostream& err) const {
+    if (messages_ > kMaxMessages) err << "... and " << messages_ - kMaxMessages << " more rows not located\n";
+    std::uint64_t total = 0;
+    for (auto c : counts_) total += c;
+    err << "locate: " << total << " rows: ";
+    const Status order[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
+    for (std::size_t i = 0; i < 4; ++i) {
+      err << (i ? ", " : "") << statusName(order[i]) << " " << counts_[static_cast<int>(order[i])];
+    }
+    err << "\n";
+  }
+
+ private:
+  static constexpr std::uint64_t kMaxMessages = 20;
+  bool quiet_;
+  std::array<std::uint64_t, 4> counts_{};
+  std::uint64_t messages_ = 0;
+};
+
+int runLocate(const LocateOptions& options) {
+  Config config;
+  std::unique_ptr<Geolocator> locator;
+  try {
+    config = loadConfig(options.configs);
+    locator = std::make_unique<Geolocator>(config);
+  } catch (const ConfigError& e) {
+    std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  const Model model = options.model == "aop" ? Model::Aop : Model::Iesi;
+
+  std::ofstream file;
+  if (!options.out.empty()) {
+    file.open(options.out, std::ios::binary);
+    if (!file) {
+      std::cerr << "seageo locate: cannot write " << options.out << "\n";
+      return kExitFailure;
+    }
+  }
+  std::ostream& out = options.out.empty() ? std::cout : file;
+  const OutputFormat format = options.json ? OutputFormat::Json : OutputFormat::Csv;
+  Accounting accounting(options.quiet);
+
+  if (options.input.empty()) {
+    // One observation from the command line.
+    std::string missing;
+    for (const char* field : kRequiredFields) {
+      if (!options.values.count(field)) missing += (missing.empty() ? "" : " ") + optionName(field);
+    }
+    if (!missing.empty()) {
+      std::cerr << "seageo locate: give --input FILE, or one observation with all of: " << missing << "\n";
+      return kExitUsage;
+    }
+    auto value = [&](const char* key) { return options.values.at(key); };
+    Observation obs;
+    obs.ins = {value("ins_lat_deg"), value("ins_lon_deg"), value("ins_height_m"),
+               value("heading_deg"), value("pitch_deg"),   value("roll_deg")};
+    obs.pod = {value("pan_deg"), value("tilt_deg"), value("focal_mm")};
+    obs.pixel = {value("u_px"), value("v_px")};
+    if (options.values.count("surface_height_m")) obs.surface_height_m = value("surface_height_m");
+    const int truth_fields = static_cast<int>(options.values.count("truth_lat_deg") +
+                                              options.values.count("truth_lon_deg") +
+                                              options.values.count("truth_height_m"));
+    if (truth_fields != 0 && truth_fields != 3) {
+      std::cerr << "seageo locate: truth needs all of --truth-lat-deg --truth-lon-deg --truth-height-m\n";
+      return kExitUsage;
+    }
+    ResultWriter writer(out, format, {"id"}, truth_fields == 3);
+    const Geolocation result = locator->locate(obs, model);
+    std::optional<TruthError> error;
+    if (truth_fields == 3 && result.ok()) {
+      error = compareWithTruth(result, obs.ins,
+                               {value("truth_lat_deg"), value("truth_lon_deg"), value("truth_height_m")});
+    }
+    writer.write({options.id}, obs.pixel, result, error);
+    writer.flush();
+    accounting.add(result, "command line", options.id);
+    return out ? kExitOk : kExitFailure;
+  }
+
+  try {
+    CsvReader reader = CsvReader::open(options.input);
+    const ObservationColumns columns = observationColumns(reader, false);
+    ResultWriter writer(out, format, {"id"}, columns.hasTruth());
+    const bool progress = isatty(STDERR_FILENO) && !options.quiet;
+    CsvRow row;
+    std::uint64_t count = 0;
+    while (reader.next(row)) {
+      const ObservationRecord record = parseObservation(reader, columns, row);
+      Geolocation result;
+      std::optional<TruthError> error;
+      Pixel pixel{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
+      if (!record.parsed()) {
+        if (options.on_error == "fail") {
+          writer.flush();
+          std::cerr << reader.where(row) << ": " << record.parse_error << " (--on-error fail)\n";
+          return kExitFailure;
+        }
+        result.status = Status::InvalidInput;
+        result.detail = record.parse_error.c_str();
+      } else {
+        pixel = record.observation.pixel;
+        result = locator->locate(record.observation, model);
+        if (record.truth && result.ok()) error = compareWithTruth(result, record.observation.ins, *record.truth);
+      }
+      writer.write({record.id}, pixel, result, error);
+      accounting.add(result, reader.where(row), record.id);
+      if (progress && (++count & 0xFFFF) == 0) {
+        std::fprintf(stderr, "\rlocate: %3.0f %%", 100.0 * reader.progress());
+      }
+    }
+    if (progress && count > 0xFFFF) std::fprintf(stderr, "\rlocate: 100 %%\n");
+    writer.flush();
+  } catch (const CsvError& e) {
+    std::cerr << "seageo locate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (!options.quiet) accounting.summary(std::cerr);
+  return out ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+Runner addLocateCommand(CLI::App& app) {
+  auto options = std::make_shared<LocateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "locate", "Locate detections given as full observations (pose, pod angles, pixel) and print results CSV");
+  cmd->add_option("--config", options->configs, "Configuration YAML; repeat to layer files (later keys win)")
+      ->check(CLI::ExistingFile);
+  auto* input = cmd->add_option("--input", options->input,
+                                "Observations CSV: id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,"
+                                "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,truth_*]");
+  cmd->add_option("--model", options->model, "iesi: exact curved surface (default); aop: flat-earth baseline")
+      ->check(CLI::IsMember({"iesi", "aop"}));
+  cmd->add_flag("--json", options->json, "One JSON object per result instead of CSV");
+  cmd->add_option("--out", options->out, "Write results here instead of stdout");
+  cmd->add_option("--on-error", options->on_error, "Malformed rows: skip (reported, INVALID_INPUT) or fail")
+      ->check(CLI::IsMember({"skip", "fail"}));
+  cmd->add_flag("--quiet", options->quiet, "No per-row messages or summary on stderr");
+  cmd->add_option("--id", options->id, "Id of the single observation")->excludes(input);
+  auto add_value = [&](const char* column, bool required) {
+    cmd->add_option_function<double>(
+           optionName(column), [options, column](double v) { options->values[column] = v; },
+           std::string(required ? "Single observation: " : "Single observation, optional: ") + column)
+        ->excludes(input);
+  };
+  for (const char* column : kRequiredFields) add_value(column, true);
+  for (const char* column : kOptionalFields) add_value(column, false);
+  return [options] { return runLocate(*options); };
+}
+
+}  // namespace sea_target_geolocation::cli

@@ -1,0 +1,34 @@
+// seageo: the command-line front end of sea_target_geolocation (SPEC §5).
+#include <iostream>
+#include <map>
+#include <string>
+
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  using namespace sea_target_geolocation::cli;
+  CLI::App app{"seageo — locate sea-surface targets seen by an EO/IR gimbal pod and an INS"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("seageo 0.1.0"));
+
+  std::map<const CLI::App*, Runner> runners;
+  const Runner locate = addLocateCommand(app);
+  runners[app.get_subcommand("locate")] = locate;
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "seageo: " << e.what() << "\n(run 'seageo --help' or 'seageo <command> --help')\n";
+    return kExitUsage;
+  }
+  for (const auto& [command, runner] : runners) {
+    if (command->parsed()) return runner();
+  }
+  return kExitUsage;
+}

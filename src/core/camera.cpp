@@ -1,0 +1,71 @@
+#include "sea_target_geolocation/camera.h"
+
+#include <opencv2/calib3d.hpp>
+
+#include <vector>
+
+namespace sea_target_geolocation {
+
+CameraModel::CameraModel(const CameraConfig& config)
+    : config_(config),
+      cu_(config.principalU()),
+      cv_(config.principalV()),
+      distorted_(config.hasDistortion()) {}
+
+bool CameraModel::contains(const Pixel& p) const {
+  return p.u >= 0.0 && p.u <= config_.width_px && p.v >= 0.0 && p.v <= config_.height_px;
+}
+
+namespace {
+cv::Matx33d intrinsics(double fx_px, double fy_px, double cu, double cv) {
+  return cv::Matx33d(fx_px, 0, cu, 0, fy_px, cv, 0, 0, 1);
+}
+}  // namespace
+
+Eigen::Vector3d CameraModel::rayFromPixel(const Pixel& p, double focal_mm) const {
+  const double dx = config_.pixel_pitch_mm[0];
+  const double dy = config_.pixel_pitch_mm[1];
+  if (!distorted_) {
+    return Eigen::Vector3d((p.u - cu_) * dx, focal_mm, -(p.v - cv_) * dy);
+  }
+  // OpenCV works in (x right, y down) normalised coordinates X/Z, Y/Z.
+  const std::vector<cv::Point2d> in{cv::Point2d(p.u, p.v)};
+  std::vector<cv::Point2d> out;
+  const cv::Matx<double, 1, 5> k(config_.distortion.data());
+  cv::undistortPoints(in, out, intrinsics(focal_mm / dx, focal_mm / dy, cu_, cv_), k);
+  return Eigen::Vector3d(out[0].x * focal_mm, focal_mm, -out[0].y * focal_mm);
+}
+
+Eigen::Matrix3d CameraModel::rayJacobian(const Pixel& p, double focal_mm) const {
+  Eigen::Matrix3d j;
+  if (!distorted_) {
+    j << config_.pixel_pitch_mm[0], 0, 0,
+         0, 0, 1,
+         0, -config_.pixel_pitch_mm[1], 0;
+    return j;
+  }
+  // Central differences through undistortPoints: 0.01 px and 1 µm of focal length are
+  // far inside the region where the distortion polynomial is linear.
+  const double du = 0.01, df = 1e-3;
+  j.col(0) = (rayFromPixel({p.u + du, p.v}, focal_mm) - rayFromPixel({p.u - du, p.v}, focal_mm)) / (2 * du);
+  j.col(1) = (rayFromPixel({p.u, p.v + du}, focal_mm) - rayFromPixel({p.u, p.v - du}, focal_mm)) / (2 * du);
+  j.col(2) = (rayFromPixel(p, focal_mm + df) - rayFromPixel(p, focal_mm - df)) / (2 * df);
+  return j;
+}
+
+std::optional<Pixel> CameraModel::pixelFromRay(const Eigen::Vector3d& ray, double focal_mm) const {
+  if (!(ray.y() > 0.0)) return std::nullopt;
+  const double dx = config_.pixel_pitch_mm[0];
+  const double dy = config_.pixel_pitch_mm[1];
+  const double xn = ray.x() / ray.y();   // normalised, x right
+  const double yn = -ray.z() / ray.y();  // normalised, y down
+  if (!distorted_) return Pixel{cu_ + xn * focal_mm / dx, cv_ + yn * focal_mm / dy};
+  const std::vector<cv::Point3d> object{cv::Point3d(xn, yn, 1.0)};
+  std::vector<cv::Point2d> image;
+  const cv::Matx<double, 1, 5> k(config_.distortion.data());
+  cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
+                    intrinsics(focal_mm / dx, focal_mm / dy, cu_, cv_), k, image);
+  return Pixel{image[0].x, image[0].y};
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,193 @@
+#include "sea_target_geolocation/csv.h"
+
+#include <charconv>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+namespace sea_target_geolocation {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  return s;
+}
+
+void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      fields.push_back(trim(line.substr(start)));
+      return;
+    }
+    fields.push_back(trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
+}
+
+bool ignorable(std::string_view line) {
+  const std::string_view t = trim(line);
+  return t.empty() || t.front() == '#';
+}
+
+}  // namespace
+
+CsvReader CsvReader::open(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw CsvError(path + ": cannot open file");
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > 0) {
+    text.resize(static_cast<std::size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+    if (!in) throw CsvError(path + ": read error");
+  }
+  return fromText(std::move(text), path);
+}
+
+bool CsvReader::nextLine(std::string_view& line) {
+  while (position_ < buffer_.size()) {
+    std::size_t end = buffer_.find('\n', position_);
+    if (end == std::string::npos) end = buffer_.size();
+    line = std::string_view(buffer_).substr(position_, end - position_);
+    position_ = end + 1;
+    ++line_number_;
+    if (ignorable(line)) continue;
+    if (line.find('"') != std::string_view::npos) {
+      throw CsvError(origin_ + ":" + std::to_string(line_number_) + ": quoted fields are not supported");
+    }
+    return true;
+  }
+  position_ = buffer_.size();
+  return false;
+}
+
+CsvReader CsvReader::fromText(std::string text, const std::string& origin) {
+  CsvReader reader;
+  reader.origin_ = origin;
+  reader.buffer_ = std::move(text);
+  std::string_view line;
+  if (!reader.nextLine(line)) throw CsvError(origin + ":1: empty file (no header row)");
+  std::vector<std::string_view> fields;
+  splitFields(line, fields);
+  reader.header_line_ = reader.line_number_;
+  const std::string here = origin + ":" + std::to_string(reader.header_line_);
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].empty()) throw CsvError(here + ": header column " + std::to_string(i + 1) + " has no name");
+    for (const auto& previous : reader.header_) {
+      if (previous == fields[i]) {
+        throw CsvError(here + ": column '" + std::string(fields[i]) + "' appears twice in the header");
+      }
+    }
+    reader.header_.emplace_back(fields[i]);
+  }
+  return reader;
+}
+
+bool CsvReader::next(CsvRow& row) {
+  std::string_view line;
+  if (!nextLine(line)) return false;
+  row.line = line_number_;
+  splitFields(line, row.fields);
+  return true;
+}
+
+std::optional<std::size_t> CsvReader::column(std::string_view name) const {
+  for (std::size_t i = 0; i < header_.size(); ++i) {
+    if (header_[i] == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::size_t CsvReader::requireColumn(std::string_view name) const {
+  if (auto index = column(name)) return *index;
+  throw CsvError(origin_ + ":" + std::to_string(header_line_) + ": missing column '" + std::string(name) + "'");
+}
+
+std::string CsvReader::where(const CsvRow& row) const { return origin_ + ":" + std::to_string(row.line); }
+
+std::optional<double> parseNumber(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  if (text.empty() || text.front() == '+') return std::nullopt;
+  double value = 0.0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (result.ec != std::errc() || result.ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+namespace {
+
+/// Reads exactly @p digits decimal digits at @p pos.
+std::optional<int> fixedDigits(std::string_view s, std::size_t pos, int digits) {
+  if (pos + digits > s.size()) return std::nullopt;
+  int value = 0;
+  for (int i = 0; i < digits; ++i) {
+    const char c = s[pos + i];
+    if (c < '0' || c > '9') return std::nullopt;
+    value = value * 10 + (c - '0');
+  }
+  return value;
+}
+
+}  // namespace
+
+std::optional<double> parseStamp(std::string_view text) {
+  if (text.size() < 19 || text[4] != '-') {
+    const auto seconds = parseNumber(text);
+    if (!seconds || !std::isfinite(*seconds)) return std::nullopt;
+    return seconds;
+  }
+  // YYYY-MM-DD HH:MM:SS[.fff][Z]
+  if (text.back() == 'Z') text.remove_suffix(1);
+  const auto year = fixedDigits(text, 0, 4), month = fixedDigits(text, 5, 2), day = fixedDigits(text, 8, 2);
+  const auto hour = fixedDigits(text, 11, 2), minute = fixedDigits(text, 14, 2), second = fixedDigits(text, 17, 2);
+  if (!year || !month || !day || !hour || !minute || !second) return std::nullopt;
+  if (text[7] != '-' || (text[10] != ' ' && text[10] != 'T') || text[13] != ':' || text[16] != ':') {
+    return std::nullopt;
+  }
+  double fraction = 0.0;
+  if (text.size() > 19) {
+    if (text[19] != '.' || text.size() == 20) return std::nullopt;
+    double scale = 0.1;
+    for (std::size_t i = 20; i < text.size(); ++i) {
+      if (text[i] < '0' || text[i] > '9') return std::nullopt;
+      fraction += (text[i] - '0') * scale;
+      scale *= 0.1;
+    }
+  }
+  if (*month < 1 || *month > 12 || *day < 1 || *hour > 23 || *minute > 59 || *second > 59) return std::nullopt;
+  std::tm tm{};
+  tm.tm_year = *year - 1900;
+  tm.tm_mon = *month - 1;
+  tm.tm_mday = *day;
+  tm.tm_hour = *hour;
+  tm.tm_min = *minute;
+  tm.tm_sec = *second;
+  const std::time_t t = timegm(&tm);
+  // timegm normalises 31 April into 1 May: a changed day means the date was impossible.
+  if (tm.tm_mday != *day || tm.tm_mon != *month - 1) return std::nullopt;
+  return static_cast<double>(t) + fraction;
+}
+
+void appendFixed(std::string& out, double value, int decimals) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) {  // |value| too large for fixed notation in 64 chars
+    const auto fallback = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, fallback.ptr);
+    return;
+  }
+  // "-0.000" is zero.
+  std::string_view text(buffer, result.ptr - buffer);
+  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string_view::npos) text.remove_prefix(1);
+  out.append(text);
+}
+
+}  // namespace sea_target_geolocation

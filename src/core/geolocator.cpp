@@ -1,0 +1,337 @@
+#include "sea_target_geolocation/geolocator.h"
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace sea_target_geolocation {
+
+const char* statusName(Status status) {
+  switch (status) {
+    case Status::Ok: return "OK";
+    case Status::NoIntersection: return "NO_INTERSECTION";
+    case Status::NoPose: return "NO_POSE";
+    case Status::InvalidInput: return "INVALID_INPUT";
+  }
+  return "INVALID_INPUT";
+}
+
+namespace {
+
+const GeographicLib::Geocentric& earth() { return GeographicLib::Geocentric::WGS84(); }
+
+/// ECEF → geodetic, with the ENU basis at that point as the columns of ecef_from_enu.
+void geodeticFromEcef(const Eigen::Vector3d& p, double& lat, double& lon, double& h,
+                      Eigen::Matrix3d& ecef_from_enu) {
+  thread_local std::vector<double> rotation(9);
+  earth().Reverse(p.x(), p.y(), p.z(), lat, lon, h, rotation);
+  // GeographicLib stores M row-major: ecef = M · enu.
+  ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+}
+
+bool within(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
+// Newton on f(t) = h(Q + t·d) − h_s stops when the height residual is below this.
+constexpr double kHeightTolerance_m = 1e-5;
+
+}  // namespace
+
+Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid)
+    : config_(config),
+      camera_(config.camera),
+      surface_(geoid ? SurfaceModel(std::move(geoid), config.surface.offset_m) : SurfaceModel(config.surface)) {
+  const SigmaConfig& s = config.sigmas;
+  const auto install = config.installSigmaDeg();
+  sigmas_[kInsEast] = s.insHorizontal();
+  sigmas_[kInsNorth] = s.insHorizontal();
+  sigmas_[kInsUp] = s.insHeight();
+  sigmas_[kInsHeading] = deg2rad(s.heading_deg);
+  sigmas_[kInsPitch] = deg2rad(s.pitch_deg);
+  sigmas_[kInsRoll] = deg2rad(s.roll_deg);
+  sigmas_[kInstallHeading] = deg2rad(install[0]);
+  sigmas_[kInstallPitch] = deg2rad(install[1]);
+  sigmas_[kInstallRoll] = deg2rad(install[2]);
+  sigmas_[kPodPan] = deg2rad(s.pan_deg);
+  sigmas_[kPodTilt] = deg2rad(s.tilt_deg);
+  sigmas_[kPixelU] = s.pixel_px;
+  sigmas_[kPixelV] = s.pixel_px;
+  sigmas_[kFocal] = s.focal_mm;
+  sigmas_[kSurfaceHeight] = s.surface_m;
+}
+
+PoseGeometry Geolocator::prepare(const InsPose& ins, const PodState& pod) const {
+  PoseGeometry g;
+  auto invalid = [&g](const char* why) {
+    g.status = Status::InvalidInput;
+    g.detail = why;
+    return g;
+  };
+  if (!within(ins.lat_deg, -90.0, 90.0)) return invalid("INS latitude not a number in [-90, 90]");
+  if (!within(ins.lon_deg, -180.0, 360.0)) return invalid("INS longitude not a number in [-180, 360]");
+  if (!within(ins.height_m, -1000.0, 100000.0)) return invalid("INS height not a number in [-1000, 100000] m");
+  if (!within(ins.heading_deg, -360.0, 360.0)) return invalid("INS heading not a number in [-360, 360]");
+  if (!within(ins.pitch_deg, -90.0, 90.0)) return invalid("INS pitch not a number in [-90, 90]");
+  if (!within(ins.roll_deg, -180.0, 180.0)) return invalid("INS roll not a number in [-180, 180]");
+  if (!within(pod.pan_deg, -360.0, 360.0)) return invalid("pod pan not a number in [-360, 360]");
+  if (!within(pod.tilt_deg, -180.0, 180.0)) return invalid("pod tilt not a number in [-180, 180]");
+  if (!within(pod.focal_mm, 1e-3, 1e4) ) return invalid("focal length not a number in (0, 10000] mm");
+
+  g.lat_deg = ins.lat_deg;
+  g.lon_deg = ins.lon_deg;
+  g.focal_mm = pod.focal_mm;
+  const double undulation = surface_.undulation(ins.lat_deg, ins.lon_deg);
+  if (!std::isfinite(undulation)) return invalid("geoid undefined at the platform position");
+  g.height_m = ins.height_m + (config_.ins_height_reference == HeightReference::Msl ? undulation : 0.0);
+  g.surface_height_nadir_m = undulation + surface_.offset();
+
+  thread_local std::vector<double> rotation(9);
+  earth().Forward(g.lat_deg, g.lon_deg, g.height_m, g.ecef.x(), g.ecef.y(), g.ecef.z(), rotation);
+  g.ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+
+  // The chain of SPEC §2: C_enu←B · C_B←P · C_P←C, eight elementary rotations.
+  const GimbalSigns& sign = config_.pod;
+  const std::array<Axis, 8> axis{Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X};
+  const std::array<double, 8> sense{-1, +1, +1, -1, +1, +1, sign.pan, sign.tilt};
+  const std::array<double, 8> angle{
+      deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg),
+      deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg),
+      deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg)};
+  std::array<Eigen::Matrix3d, 8> factor;
+  for (int k = 0; k < 8; ++k) factor[k] = elementaryRotation(axis[k], sense[k] * angle[k]);
+  // right[k] = factor[k] · … · factor[7]; left = factor[0] · … · factor[k−1].
+  std::array<Eigen::Matrix3d, 9> right;
+  right[8].setIdentity();
+  for (int k = 7; k >= 0; --k) right[k] = factor[k] * right[k + 1];
+  Eigen::Matrix3d left = Eigen::Matrix3d::Identity();
+  for (int k = 0; k < 8; ++k) {
+    // d/da A_e(s·a) = s·[e]× · A_e(s·a)
+    const Eigen::Vector3d unit = Eigen::Vector3d::Unit(static_cast<int>(axis[k]));
+    g.enu_from_camera_derivative[k] = left * (sense[k] * skew(unit)) * right[k];
+    left = left * factor[k];
+  }
+  g.enu_from_camera = right[0];
+  g.status = Status::Ok;
+  return g;
+}
+
+Eigen::Vector3d Geolocator::lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const {
+  return (pose.enu_from_camera * camera_.rayFromPixel(pixel, pose.focal_mm)).normalized();
+}
+
+Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
+                                   std::optional<double> fixed_height_m) const {
+  Intersection out;
+  struct Sample {
+    double t, f, slope, lat, lon, h;
+    Eigen::Vector3d p;
+  };
+  auto sample = [&](double t) {
+    Sample s;
+    s.t = t;
+    s.p = q + t * d;
+    Eigen::Matrix3d ecef_from_enu;
+    geodeticFromEcef(s.p, s.lat, s.lon, s.h, ecef_from_enu);
+    const double surface = fixed_height_m ? *fixed_height_m : surface_.height(s.lat, s.lon);
+    s.f = s.h - surface;
+    // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
+    s.slope = ecef_from_enu.col(2).dot(d);
+    return s;
+  };
+  auto accept = [&](const Sample& s) {
+    out.hit = true;
+    out.range_m = s.t;
+    out.ecef = s.p;
+    out.lat_deg = s.lat;
+    out.lon_deg = s.lon;
+    out.height_m = s.h;
+    return out;
+  };
+  auto newton = [&](Sample s, int max_iterations, bool monotone) -> std::optional<Sample> {
+    for (int i = 0; i < max_iterations; ++i) {
+      if (std::abs(s.f) < kHeightTolerance_m) return s;
+      if (!std::isfinite(s.f)) return std::nullopt;
+      // Along a line, geodetic height is convex (distance to a convex body), so from
+      // above the surface a Newton step never passes the first crossing, and a
+      // non-negative slope there means the ray has stopped descending: no crossing.
+      if (monotone && s.slope >= 0.0) return std::nullopt;
+      if (s.slope == 0.0) return std::nullopt;
+      s = sample(s.t - s.f / s.slope);
+    }
+    if (std::abs(s.f) < kHeightTolerance_m) return s;
+    return std::nullopt;
+  };
+
+  const Sample start = sample(0.0);
+  if (!std::isfinite(start.f)) {
+    out.detail = "surface height undefined at the platform";
+    return out;
+  }
+  if (std::abs(start.f) < 1e-3) {
+    out.detail = "platform is on the surface";
+    return out;
+  }
+  const bool above = start.f > 0.0;
+  if (above && start.slope >= 0.0) {
+    out.detail = "line of sight does not descend to the surface";
+    return out;
+  }
+
+  // First guess: the ellipsoid inflated by the surface height under the platform; it
+  // is exact for surface.model = ellipsoid with no offset.
+  const double c = start.h - start.f;
+  const double a = earth().EquatorialRadius() + c;
+  const double b = earth().EquatorialRadius() * (1.0 - earth().Flattening()) + c;
+  const double qa = (d.x() * d.x() + d.y() * d.y()) / (a * a) + d.z() * d.z() / (b * b);
+  const double qb = (q.x() * d.x() + q.y() * d.y()) / (a * a) + q.z() * d.z() / (b * b);
+  const double qc = (q.x() * q.x() + q.y() * q.y()) / (a * a) + q.z() * q.z() / (b * b) - 1.0;
+  const double disc = qb * qb - qa * qc;
+  if (disc >= 0.0) {
+    const double root = std::sqrt(disc);
+    // Near root from outside (stable form), the only forward root from inside.
+    const double t0 = qc > 0.0 ? qc / (-qb + root) : (-qb + root) / qa;
+    if (std::isfinite(t0) && t0 > 0.0) {
+      const auto solved = newton(sample(t0), 12, false);
+      // From above the first crossing descends, from below it ascends.
+      if (solved && solved->t > 0.0 && (above ? solved->slope < 0.0 : solved->slope > 0.0)) {
+        return accept(*solved);
+      }
+    }
+  }
+  if (above) {
+    // Grazing ray, or a guess that landed on the far crossing: walk from the
+    // platform, which never skips the first crossing.
+    const auto solved = newton(start, 200, true);
+    if (solved && solved->t > 0.0) return accept(*solved);
+    out.detail = "line of sight does not reach the surface";
+    return out;
+  }
+  out.detail = "no forward crossing of the surface from below";
+  return out;
+}
+
+Geolocation Geolocator::locate(const Observation& obs, Model model, bool with_uncertainty) const {
+  return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, model, with_uncertainty);
+}
+
+Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std::optional<double> surface_height_m,
+                               Model model, bool with_uncertainty) const {
+  Geolocation out;
+  if (!pose.ok()) {
+    out.status = pose.status;
+    out.detail = pose.detail;
+    return out;
+  }
+  if (!std::isfinite(pixel.u) || !std::isfinite(pixel.v) || !camera_.contains(pixel)) {
+    out.status = Status::InvalidInput;
+    out.detail = "pixel not a number inside the image";
+    return out;
+  }
+  if (surface_height_m && !within(*surface_height_m, -1000.0, 10000.0)) {
+    out.status = Status::InvalidInput;
+    out.detail = "surface height not a number in [-1000, 10000] m";
+    return out;
+  }
+  const Eigen::Vector3d ray_camera = camera_.rayFromPixel(pixel, pose.focal_mm);
+  if (!ray_camera.allFinite()) {
+    out.status = Status::InvalidInput;
+    out.detail = "lens distortion could not be removed at this pixel";
+    return out;
+  }
+  const Eigen::Vector3d ray_enu = (pose.enu_from_camera * ray_camera).normalized();
+  out.ray_heading_deg = wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y())));
+  out.ray_elevation_deg = rad2deg(std::asin(std::clamp(ray_enu.z(), -1.0, 1.0)));
+  const Eigen::Vector3d direction = pose.ecef_from_enu * ray_enu;
+
+  Intersection hit;
+  if (model == Model::Aop) {
+    const double surface = surface_height_m ? *surface_height_m : pose.surface_height_nadir_m;
+    const double depth = surface - pose.height_m;  // plane z = h_s − h_platform
+    if (!(ray_enu.z() * depth > 0.0)) {
+      out.status = Status::NoIntersection;
+      out.detail = "line of sight does not reach the flat-earth plane";
+      return out;
+    }
+    const double t = depth / ray_enu.z();
+    const GeographicLib::LocalCartesian local(pose.lat_deg, pose.lon_deg, pose.height_m, earth());
+    const Eigen::Vector3d p = t * ray_enu;
+    local.Reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
+    hit.hit = true;
+    hit.range_m = t;
+    hit.ecef = pose.ecef + t * direction;
+  } else {
+    hit = intersect(pose.ecef, direction, surface_height_m);
+    if (!hit.hit) {
+      out.status = Status::NoIntersection;
+      out.detail = hit.detail;
+      return out;
+    }
+  }
+  out.status = Status::Ok;
+  out.lat_deg = hit.lat_deg;
+  out.lon_deg = hit.lon_deg;
+  out.height_m = hit.height_m;
+  out.ecef = hit.ecef;
+  out.slant_range_m = hit.range_m;
+  out.ground_range_m = geodesicDistance(pose.lat_deg, pose.lon_deg, hit.lat_deg, hit.lon_deg);
+  if (with_uncertainty) propagate(pose, pixel, ray_camera, hit, out);
+  return out;
+}
+
+void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                           const Intersection& hit, Geolocation& out) const {
+  // p = Q + s·D with D the unnormalised ECEF ray and h(p) = h_s. To first order
+  // n·δp = δh_s with n the surface normal at p, so
+  //   δp = P·(δQ + s·δD) + D·δh_s/(n·D),   P = I − D·nᵀ/(n·D).
+  const Eigen::Vector3d ray_enu = pose.enu_from_camera * ray_camera;
+  const Eigen::Vector3d big_d = pose.ecef_from_enu * ray_enu;
+  const double s = hit.range_m / ray_enu.norm();
+  double lat, lon, h;
+  Eigen::Matrix3d target_ecef_from_enu;
+  geodeticFromEcef(hit.ecef, lat, lon, h, target_ecef_from_enu);
+  const Eigen::Vector3d normal = target_ecef_from_enu.col(2);
+  const double nd = normal.dot(big_d);
+  const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - big_d * normal.transpose() / nd;
+  // Rows east and north of the target's ENU, applied after the projector.
+  const Eigen::Matrix<double, 2, 3> to_en = target_ecef_from_enu.leftCols<2>().transpose() * projector;
+
+  Eigen::Matrix<double, 2, kUncertaintyInputCount> jacobian;
+  for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
+  const Eigen::Matrix3d scaled = s * pose.ecef_from_enu;
+  for (int k = 0; k < 8; ++k) {
+    jacobian.col(kInsHeading + k) = to_en * (scaled * (pose.enu_from_camera_derivative[k] * ray_camera));
+  }
+  const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);
+  for (int k = 0; k < 3; ++k) {
+    jacobian.col(kPixelU + k) = to_en * (scaled * (pose.enu_from_camera * ray_jacobian.col(k)));
+  }
+  jacobian.col(kSurfaceHeight) = target_ecef_from_enu.leftCols<2>().transpose() * big_d / nd;
+
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  for (int k = 0; k < kUncertaintyInputCount; ++k) {
+    covariance += sigmas_[k] * sigmas_[k] * jacobian.col(k) * jacobian.col(k).transpose();
+  }
+  out.sigma_east_m = std::sqrt(covariance(0, 0));
+  out.sigma_north_m = std::sqrt(covariance(1, 1));
+  const double product = out.sigma_east_m * out.sigma_north_m;
+  out.corr_east_north = product > 0.0 ? covariance(0, 1) / product : 0.0;
+  out.cep95_m = cep95FromCovariance(covariance(0, 0), covariance(1, 1), covariance(0, 1));
+}
+
+double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
+  double distance = 0.0;
+  GeographicLib::Geodesic::WGS84().Inverse(lat1, lon1, lat2, lon2, distance);
+  return distance;
+}
+
+}  // namespace sea_target_geolocation

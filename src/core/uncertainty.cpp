@@ -1,0 +1,77 @@
+// Radius of the 95 % circle of a 2-D Gaussian (SPEC §3.1).
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "sea_target_geolocation/geolocator.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+constexpr double kProbability = 0.95;
+constexpr int kTableSize = 257;
+
+/// P(|X| ≤ r) for X with independent components of sd 1 and k (0 < k ≤ 1):
+/// ∫ φ(x)·erf(√(r²−x²)/(k√2)) dx over [−r, r], with x = r·sin θ so the integrand has
+/// no square-root singularity; composite Simpson over θ ∈ [0, π/2], doubled.
+double probabilityInside(double r, double k) {
+  constexpr int intervals = 512;
+  const double h = (kPi / 2) / intervals;
+  double sum = 0.0;
+  for (int i = 0; i <= intervals; ++i) {
+    const double theta = i * h;
+    const double x = r * std::sin(theta);
+    const double half_chord = r * std::cos(theta);
+    const double value = std::exp(-0.5 * x * x) / std::sqrt(2 * kPi) *
+                         std::erf(half_chord / (k * std::sqrt(2.0))) * half_chord;
+    const double weight = (i == 0 || i == intervals) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+    sum += weight * value;
+  }
+  return 2.0 * sum * h / 3.0;
+}
+
+/// radius[i] is the 95 % radius for sd ratio k = i/(kTableSize−1) and major sd 1.
+struct RadiusTable {
+  std::array<double, kTableSize> radius{};
+  RadiusTable() {
+    radius[0] = 1.959963984540054;  // one-dimensional: the 97.5 % normal quantile
+    for (int i = 1; i < kTableSize; ++i) {
+      const double k = static_cast<double>(i) / (kTableSize - 1);
+      // Secant iteration from a guess between the 1-D (k → 0) and circular (k = 1)
+      // radii; P(r) is smooth and monotone, so a few steps reach 1e-12.
+      double r0 = 1.96 + 0.4877 * k * k, r1 = r0 + 0.01;
+      double p0 = probabilityInside(r0, k) - kProbability;
+      for (int it = 0; it < 20; ++it) {
+        const double p1 = probabilityInside(r1, k) - kProbability;
+        if (std::abs(p1) < 1e-13 || p1 == p0) break;
+        const double next = r1 - p1 * (r1 - r0) / (p1 - p0);
+        r0 = r1;
+        p0 = p1;
+        r1 = next;
+      }
+      radius[i] = r1;
+    }
+  }
+};
+
+}  // namespace
+
+double cep95FromCovariance(double var_east, double var_north, double cov_en) {
+  // Eigenvalues of the 2×2 covariance.
+  const double mean = 0.5 * (var_east + var_north);
+  const double half_diff = 0.5 * (var_east - var_north);
+  const double spread = std::sqrt(half_diff * half_diff + cov_en * cov_en);
+  const double major = mean + spread;
+  const double minor = std::max(0.0, mean - spread);
+  if (!(major > 0.0)) return 0.0;
+  static const RadiusTable table;  // built once, on first use (a few ms)
+  const double k = std::sqrt(minor / major);
+  const double position = k * (kTableSize - 1);
+  const int index = std::min(static_cast<int>(position), kTableSize - 2);
+  const double fraction = position - index;
+  const double unit_radius = table.radius[index] + fraction * (table.radius[index + 1] - table.radius[index]);
+  return std::sqrt(major) * unit_radius;
+}
+
+}  // namespace sea_target_geolocation
