@@ -1,1 +1,49 @@
+#include "test_support.h"
 
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <cmath>
+
+namespace sea_target_geolocation::test {
+
+Observation workedExample() {
+  Observation o;
+  o.ins = {38.864295959, 121.640563965, 86.9, 246.54, -0.22, 2.09};
+  o.pod = {36.88, 1.82, 50.0};
+  o.pixel = {240.0, 336.0};
+  return o;
+}
+
+Eigen::Vector3d ecefFromGeodetic(double lat, double lon, double h) {
+  Eigen::Vector3d p;
+  GeographicLib::Geocentric::WGS84().Forward(lat, lon, h, p.x(), p.y(), p.z());
+  return p;
+}
+
+Eigen::Vector3d directionEnu(const InsPose& ins, const Eigen::Vector3d& point) {
+  const GeographicLib::LocalCartesian local(ins.lat_deg, ins.lon_deg, ins.height_m);
+  Eigen::Vector3d enu;
+  double lat, lon, h;
+  GeographicLib::Geocentric::WGS84().Reverse(point.x(), point.y(), point.z(), lat, lon, h);
+  local.Forward(lat, lon, h, enu.x(), enu.y(), enu.z());
+  return enu.normalized();
+}
+
+PodState pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm) {
+  const Eigen::Matrix3d enu_from_pod =
+      rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
+      rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
+                                   deg2rad(config.install.roll_deg));
+  const Eigen::Vector3d d = (enu_from_pod.transpose() * direction_enu).normalized();
+  // Optical axis = Az(a)·Ax(b)·ŷ = (−sin a·cos b, cos a·cos b, sin b).
+  const double b = std::asin(std::clamp(d.z(), -1.0, 1.0));
+  const double a = std::atan2(-d.x(), d.y());
+  PodState pod;
+  pod.pan_deg = rad2deg(a) * config.pod.pan;
+  pod.tilt_deg = rad2deg(b) * config.pod.tilt;
+  pod.focal_mm = focal_mm;
+  return pod;
+}
+
+}  // namespace sea_target_geolocation::test

@@ -135,6 +135,13 @@ class Geolocator {
   Intersection intersect(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                          std::optional<double> fixed_height_m) const;
 
+  /**
+   * @brief The inverse of locate(): the pixel at which a point (ECEF) appears for this
+   * pose, or nothing when it is behind the camera. Used by the simulator, the
+   * calibration and the round-trip tests.
+   */
+  std::optional<Pixel> project(const PoseGeometry& pose, const Eigen::Vector3d& point_ecef) const;
+
   /// Unit line of sight of a pixel in the platform's ENU frame.
   Eigen::Vector3d lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const;
 

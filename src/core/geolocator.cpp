@@ -44,6 +44,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 // Newton on f(t) = h(Q + t·d) − h_s stops when the height residual is below this.
 constexpr double kHeightTolerance_m = 1e-5;
+// ... and when the next Newton step along the ray is below this.
+constexpr double kRangeTolerance_m = 1e-4;
 
 }  // namespace
 
@@ -129,6 +131,12 @@ Eigen::Vector3d Geolocator::lineOfSightEnu(const PoseGeometry& pose, const Pixel
   return (pose.enu_from_camera * camera_.rayFromPixel(pixel, pose.focal_mm)).normalized();
 }
 
+std::optional<Pixel> Geolocator::project(const PoseGeometry& pose, const Eigen::Vector3d& point_ecef) const {
+  if (!pose.ok()) return std::nullopt;
+  const Eigen::Vector3d enu = pose.ecef_from_enu.transpose() * (point_ecef - pose.ecef);
+  return camera_.pixelFromRay(pose.enu_from_camera.transpose() * enu, pose.focal_mm);
+}
+
 Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
                                    std::optional<double> fixed_height_m) const {
   Intersection out;
@@ -159,16 +167,18 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   };
   auto newton = [&](Sample s, int max_iterations, bool monotone) -> std::optional<Sample> {
     for (int i = 0; i < max_iterations; ++i) {
-      if (std::abs(s.f) < kHeightTolerance_m) return s;
       if (!std::isfinite(s.f)) return std::nullopt;
       // Along a line, geodetic height is convex (distance to a convex body), so from
       // above the surface a Newton step never passes the first crossing, and a
       // non-negative slope there means the ray has stopped descending: no crossing.
       if (monotone && s.slope >= 0.0) return std::nullopt;
       if (s.slope == 0.0) return std::nullopt;
-      s = sample(s.t - s.f / s.slope);
+      const double step = -s.f / s.slope;
+      // Converged in height and along the ray (at grazing incidence a tiny height
+      // residual is a long way along the ray).
+      if (std::abs(s.f) < kHeightTolerance_m && std::abs(step) < kRangeTolerance_m) return s;
+      s = sample(s.t + step);
     }
-    if (std::abs(s.f) < kHeightTolerance_m) return s;
     return std::nullopt;
   };
 
@@ -184,6 +194,12 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   const bool above = start.f > 0.0;
   if (above && start.slope >= 0.0) {
     out.detail = "line of sight does not descend to the surface";
+    return out;
+  }
+  // From below (a surveyed point above the platform) height is convex along the ray
+  // too: a ray that starts downwards goes through the ground before it rises again.
+  if (!above && start.slope <= 0.0) {
+    out.detail = "line of sight does not rise to the surface above the platform";
     return out;
   }
 

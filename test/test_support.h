@@ -1,0 +1,27 @@
+// Helpers shared by the core tests: geometry set-ups and the SPEC §2 worked example.
+#pragma once
+
+#include <Eigen/Core>
+#include <random>
+
+#include "sea_target_geolocation/geolocator.h"
+
+namespace sea_target_geolocation::test {
+
+/// The worked example of SPEC §2 (seed §2.3).
+Observation workedExample();
+
+/// ECEF of a geodetic point.
+Eigen::Vector3d ecefFromGeodetic(double lat_deg, double lon_deg, double height_m);
+
+/// Distance in metres between two ECEF points.
+inline double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm(); }
+
+/// Pan and tilt (degrees, in the configured sign convention) that put the optical
+/// axis along @p direction_enu for this INS attitude and installation.
+PodState pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm);
+
+/// Unit vector from the platform to a point, in the platform's ENU frame.
+Eigen::Vector3d directionEnu(const InsPose& ins, const Eigen::Vector3d& point_ecef);
+
+}  // namespace sea_target_geolocation::test
