@@ -1,1 +1,111 @@
+// Configuration: defaults, layering, and errors that name file, line and key.
 #include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "sea_target_geolocation/config.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  Config c;
+  try {
+    applyConfigText(c, yaml, "test.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, DefaultsAreTheReferenceHardware) {
+  const Config c;
+  EXPECT_EQ(c.camera.width_px, 640);
+  EXPECT_EQ(c.camera.height_px, 512);
+  EXPECT_DOUBLE_EQ(c.camera.principalU(), 320.0);
+  EXPECT_DOUBLE_EQ(c.camera.principalV(), 256.0);
+  EXPECT_DOUBLE_EQ(c.install.heading_deg, 180.0);
+  EXPECT_EQ(c.surface.model, "ellipsoid");
+  EXPECT_DOUBLE_EQ(c.sigmas.heading_deg, 0.04);
+  EXPECT_DOUBLE_EQ(c.sigmas.surface_m, 0.5);
+  EXPECT_DOUBLE_EQ(c.pod.pan, 1.0);
+  EXPECT_FALSE(c.filter.enabled);
+}
+
+TEST(Config, ShippedDefaultFileEqualsTheBuiltInDefaults) {
+  const Config c = loadConfig({std::string(SEAGEO_CONFIG_DIR) + "/default.yaml"});
+  const Config d;
+  EXPECT_EQ(c.camera.pixel_pitch_mm, d.camera.pixel_pitch_mm);
+  EXPECT_EQ(c.install.heading_deg, d.install.heading_deg);
+  EXPECT_EQ(c.sigmas.tilt_deg, d.sigmas.tilt_deg);
+  EXPECT_EQ(c.time_matching.max_gap_s, d.time_matching.max_gap_s);
+}
+
+TEST(Config, MissingKeysKeepDefaultsAndLaterFilesOverride) {
+  Config c;
+  applyConfigText(c, "camera: {width: 1280}\nsurface: {model: egm96}\n", "a.yaml");
+  applyConfigText(c, "surface: {offset_m: 0.4}\npod: {pan_positive: cw, tilt_positive: down}\n", "b.yaml");
+  EXPECT_EQ(c.camera.width_px, 1280);
+  EXPECT_EQ(c.camera.height_px, 512);
+  EXPECT_DOUBLE_EQ(c.camera.principalU(), 640.0);  // follows the width when not given
+  EXPECT_EQ(c.surface.model, "egm96");              // kept from a.yaml
+  EXPECT_DOUBLE_EQ(c.surface.offset_m, 0.4);
+  EXPECT_DOUBLE_EQ(c.pod.pan, -1.0);
+  EXPECT_DOUBLE_EQ(c.pod.tilt, -1.0);
+}
+
+TEST(Config, CalibrationOutputApplies) {
+  Config c;
+  applyConfigText(c,
+                  "install:\n  heading_deg: 173.1\n  pitch_deg: -0.97\n  roll_deg: -0.42\n"
+                  "  sigma_deg: [0.01, 0.02, 0.03]\n"
+                  "calibration:\n  points: 12\n  rms_deg: 0.004\n  warnings: []\n",
+                  "install.yaml");
+  EXPECT_DOUBLE_EQ(c.install.heading_deg, 173.1);
+  EXPECT_DOUBLE_EQ(c.installSigmaDeg()[2], 0.03);
+}
+
+TEST(Config, UnknownKeyIsAnErrorNamingItAndItsLine) {
+  const std::string e = errorOf("camera:\n  width: 640\n  widht: 640\n");
+  EXPECT_NE(e.find("test.yaml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("camera.widht"), std::string::npos) << e;
+  EXPECT_NE(errorOf("cameras: {}\n").find("'cameras'"), std::string::npos);
+  EXPECT_NE(errorOf("sigmas: {heading: 0.1}\n").find("sigmas.heading"), std::string::npos);
+}
+
+TEST(Config, BadValuesAreErrorsNamingTheKey) {
+  EXPECT_NE(errorOf("camera: {width: abc}\n").find("camera.width"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [0.015]}\n").find("list of 2"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [0, 0.015]}\n").find("> 0"), std::string::npos);
+  EXPECT_NE(errorOf("pod: {pan_positive: left}\n").find("ccw|cw"), std::string::npos);
+  EXPECT_NE(errorOf("ins: {height_reference: geoid}\n").find("ellipsoid|msl"), std::string::npos);
+  EXPECT_NE(errorOf("sigmas: {pixel_px: -1}\n").find(">= 0"), std::string::npos);
+  EXPECT_NE(errorOf("install: {heading_deg: .nan}\n").find("finite"), std::string::npos);
+  EXPECT_NE(errorOf("filter: {enabled: maybe}\n").find("true or false"), std::string::npos);
+  EXPECT_NE(errorOf("time_matching: {max_gap_s: 0}\n").find("> 0"), std::string::npos);
+  EXPECT_NE(errorOf("- a\n- b\n").find("mapping"), std::string::npos);
+  EXPECT_NE(errorOf("camera: [1, 2]\n").find("camera"), std::string::npos);
+}
+
+TEST(Config, InvalidYamlNamesTheLine) {
+  const std::string e = errorOf("camera:\n  width: 640\n  height: [1, 2\n");
+  EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("invalid YAML"), std::string::npos) << e;
+}
+
+TEST(Config, FailingFileLeavesConfigUntouched) {
+  Config c;
+  EXPECT_THROW(applyConfigText(c, "camera: {width: 100}\nbogus: 1\n", "x.yaml"), ConfigError);
+  EXPECT_EQ(c.camera.width_px, 640);
+}
+
+TEST(Config, EmptyFileChangesNothingAndMissingFileIsAnError) {
+  Config c;
+  applyConfigText(c, "", "empty.yaml");
+  applyConfigText(c, "# only a comment\n", "comment.yaml");
+  EXPECT_EQ(c.camera.width_px, 640);
+  EXPECT_THROW(loadConfig({"/nonexistent/seageo.yaml"}), ConfigError);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation

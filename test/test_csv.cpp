@@ -1,1 +1,171 @@
+// The strict CSV dialect and the observations reader: every row accounted for.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/observations.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+TEST(Csv, ColumnsByNameCommentsBlankLinesAndCrlf) {
+  CsvReader r = CsvReader::fromText("# a comment\n\nb, a ,extra\r\n1,2,x\r\n  \n# another\n3,4,y", "t.csv");
+  EXPECT_EQ(*r.column("a"), 1u);
+  EXPECT_EQ(*r.column("b"), 0u);
+  EXPECT_FALSE(r.column("c").has_value());
+  CsvRow row;
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(row.line, 4u);
+  EXPECT_EQ(row.fields[1], "2");
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(row.line, 7u);
+  EXPECT_EQ(row.fields[2], "y");  // last line without newline still read
+  EXPECT_FALSE(r.next(row));
+}
+
+TEST(Csv, ErrorsNameFileAndLine) {
+  try {
+    CsvReader::fromText("a,b\n1,2\n", "obs.csv").requireColumn("pan_deg");
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_STREQ(e.what(), "obs.csv:1: missing column 'pan_deg'");
+  }
+  EXPECT_THROW(CsvReader::fromText("", "empty.csv"), CsvError);
+  EXPECT_THROW(CsvReader::fromText("# only comments\n\n", "c.csv"), CsvError);
+  EXPECT_THROW(CsvReader::fromText("a,,b\n", "h.csv"), CsvError);
+  EXPECT_THROW(CsvReader::fromText("a,a\n", "d.csv"), CsvError);
+  CsvReader q = CsvReader::fromText("a\n\"x\"\n", "q.csv");
+  CsvRow row;
+  try {
+    q.next(row);
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("q.csv:2"), std::string::npos);
+  }
+  EXPECT_THROW(CsvReader::open("/nonexistent/x.csv"), CsvError);
+}
+
+TEST(Csv, TruncatedLastLineIsAnIncompleteRow) {
+  CsvReader r = CsvReader::fromText("a,b,c\n1,2,3\n4,5", "t.csv");
+  CsvRow row;
+  ASSERT_TRUE(r.next(row));
+  EXPECT_TRUE(r.complete(row));
+  ASSERT_TRUE(r.next(row));
+  EXPECT_FALSE(r.complete(row));
+  EXPECT_EQ(r.where(row), "t.csv:3");
+}
+
+TEST(Numbers, StrictDecimalParsing) {
+  EXPECT_DOUBLE_EQ(*parseNumber("1.5"), 1.5);
+  EXPECT_DOUBLE_EQ(*parseNumber("-0.25"), -0.25);
+  EXPECT_DOUBLE_EQ(*parseNumber("+3"), 3.0);
+  EXPECT_DOUBLE_EQ(*parseNumber("1e3"), 1000.0);
+  EXPECT_FALSE(parseNumber(""));
+  EXPECT_FALSE(parseNumber("1,5"));
+  EXPECT_FALSE(parseNumber("1.5m"));
+  EXPECT_FALSE(parseNumber("abc"));
+  EXPECT_FALSE(parseNumber("++1"));
+  EXPECT_FALSE(parseNumber("0x10"));
+  // nan and inf parse, so that validation can say what is wrong with them.
+  EXPECT_TRUE(std::isnan(*parseNumber("nan")));
+  EXPECT_TRUE(std::isinf(*parseNumber("-inf")));
+}
+
+TEST(Stamps, BothFormsUtc) {
+  // 2023-05-01T12:00:00Z is 1682942400 s after the epoch.
+  EXPECT_DOUBLE_EQ(*parseStamp("1682942400.25"), 1682942400.25);
+  EXPECT_NEAR(*parseStamp("2023-05-01 12:00:00.250"), 1682942400.25, 1e-6);
+  EXPECT_NEAR(*parseStamp("2023-05-01T12:00:00.250"), 1682942400.25, 1e-6);
+  EXPECT_NEAR(*parseStamp("2023-05-01T12:00:00Z"), 1682942400.0, 1e-6);
+  EXPECT_NEAR(*parseStamp("2024-02-29 00:00:00"), 1709164800.0, 1e-6);  // leap day
+  EXPECT_NEAR(*parseStamp("1970-01-01 00:00:00.000001"), 1e-6, 1e-9);
+}
+
+TEST(Stamps, MalformedOrImpossibleAreRejected) {
+  for (const char* bad : {"", "yesterday", "2023-02-30 00:00:00", "2023-13-01 00:00:00", "2023-05-01 24:00:00",
+                          "2023-05-01 12:00", "2023/05/01 12:00:00", "2023-05-01 12:00:00.", "2023-05-01 12:00:00.5x",
+                          "2023-05-01_12:00:00", "nan", "inf"}) {
+    EXPECT_FALSE(parseStamp(bad).has_value()) << bad;
+  }
+}
+
+TEST(Format, FixedDecimalsWithoutNegativeZero) {
+  std::string s;
+  appendFixed(s, 38.925867637, 9);
+  s += ' ';
+  appendFixed(s, -0.00001, 4);
+  s += ' ';
+  appendFixed(s, 1.25, 1);
+  EXPECT_EQ(s, "38.925867637 0.0000 1.2");
+}
+
+const char* kHeader =
+    "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px";
+
+TEST(Observations, EveryRowComesBackWithItsLineAndAnyErrorNamed) {
+  std::string text = std::string(kHeader) + ",surface_height_m\n";
+  text += "ok,38.8,121.6,86.9,246.5,-0.2,2.1,36.9,1.8,50,240,336,\n";   // empty surface = model
+  text += "surveyed,38.8,121.6,86.9,246.5,-0.2,2.1,36.9,1.8,50,240,336,12.5\n";
+  text += "bad,38.8,121.6,86.9,north,-0.2,2.1,36.9,1.8,50,240,336,\n";
+  text += "short,38.8,121.6\n";
+  text += "nan,38.8,121.6,nan,246.5,-0.2,2.1,36.9,1.8,50,240,336,\n";
+  CsvReader reader = CsvReader::fromText(text, "obs.csv");
+  const auto records = readObservations(reader, false);
+  ASSERT_EQ(records.size(), 5u);
+  EXPECT_TRUE(records[0].parsed());
+  EXPECT_FALSE(records[0].observation.surface_height_m.has_value());
+  EXPECT_DOUBLE_EQ(*records[1].observation.surface_height_m, 12.5);
+  EXPECT_FALSE(records[2].parsed());
+  EXPECT_NE(records[2].parse_error.find("heading_deg"), std::string::npos);
+  EXPECT_EQ(records[2].line, 4u);
+  EXPECT_FALSE(records[3].parsed());
+  EXPECT_EQ(records[3].id, "short");
+  // NaN parses; the locator turns it into INVALID_INPUT.
+  EXPECT_TRUE(records[4].parsed());
+}
+
+TEST(Observations, TruthColumnsRequiredForCalibration) {
+  CsvReader reader = CsvReader::fromText(std::string(kHeader) + "\n", "obs.csv");
+  EXPECT_THROW(readObservations(reader, true), CsvError);
+  CsvReader partial = CsvReader::fromText(std::string(kHeader) + ",truth_lat_deg\n", "obs.csv");
+  EXPECT_THROW(readObservations(partial, false), CsvError);
+}
+
+TEST(ResultWriter, NoNaNEverAndEmptyFieldsForFailedRows) {
+  std::ostringstream out;
+  {
+    ResultWriter writer(out, OutputFormat::Csv, {"id"}, true);
+    Geolocation failed;
+    failed.status = Status::InvalidInput;
+    failed.lat_deg = std::nan("");
+    writer.write({"x"}, {std::nan(""), 3.0}, failed, std::nullopt);
+    Geolocation ok;
+    ok.status = Status::Ok;
+    ok.lat_deg = 38.5;
+    writer.write({"y"}, {1.0, 2.0}, ok, TruthError{1.5, 0.001});
+  }
+  const std::string s = out.str();
+  EXPECT_EQ(s.find("nan"), std::string::npos) << s;
+  EXPECT_NE(s.find("x,,3.000,INVALID_INPUT,,,,,,,,,,\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("y,1.000,2.000,OK,38.500000000,"), std::string::npos) << s;
+  EXPECT_NE(s.find(",1.5000,0.00100000\n"), std::string::npos) << s;
+}
+
+TEST(ResultWriter, JsonEscapesAndCarriesTheReason) {
+  std::ostringstream out;
+  {
+    ResultWriter writer(out, OutputFormat::Json, {"id"}, false);
+    Geolocation failed;
+    failed.status = Status::NoIntersection;
+    failed.detail = "line of sight does not descend";
+    writer.write({"a\"b"}, {1.0, 2.0}, failed, std::nullopt);
+  }
+  EXPECT_EQ(out.str(),
+            "{\"id\":\"a\\\"b\",\"status\":\"NO_INTERSECTION\",\"detail\":\"line of sight does not descend\","
+            "\"u_px\":1.000,\"v_px\":2.000}\n");
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation

@@ -1,1 +1,105 @@
+// Surface height models: EGM96 through PROJ, msl INS heights, missing datasets.
 #include <gtest/gtest.h>
+
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/surface.h"
+#include "test_support.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+Config egm96() {
+  Config c;
+  c.surface.model = "egm96";
+  return c;
+}
+
+TEST(Geoid, Egm96AtDalian) {
+  const auto geoid = makeGeoidModel("egm96");
+  // SPEC §2: N ≈ +9.04 m at Dalian. The 15′ grid interpolated bilinearly is good to a
+  // few centimetres here; 2 cm is the check.
+  EXPECT_NEAR(geoid->undulation(38.8786, 121.6032), 9.04, 0.02);
+}
+
+TEST(Geoid, Egm96KnownExtremes) {
+  // Published EGM96 features: the Indian Ocean low (≈ −106 m near 5 N 78 E) and the
+  // New Guinea high (≈ +85 m near 5 S 145 E). Loose bounds: they prove the grid is
+  // read with the right sign and orientation, not its exact values.
+  const auto geoid = makeGeoidModel("egm96");
+  EXPECT_LT(geoid->undulation(5.0, 78.0), -95.0);
+  EXPECT_GT(geoid->undulation(-5.0, 145.0), 70.0);
+  // Longitudes east of 180 and negative ones agree.
+  EXPECT_NEAR(geoid->undulation(38.0, -70.0), geoid->undulation(38.0, 290.0), 1e-9);
+}
+
+TEST(Geoid, UnknownDatasetIsAConfigErrorNamingIt) {
+  try {
+    makeGeoidModel("egm2008-1-not-installed");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("egm2008-1-not-installed"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("surface.model"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Surface, TargetsLieExactlyOnTheGeoidPlusOffset) {
+  Config config = egm96();
+  config.surface.offset_m = 0.7;  // tide
+  const Geolocator locator{config};
+  const auto geoid = makeGeoidModel("egm96");
+  Observation o = test::workedExample();
+  for (double u : {10.0, 320.0, 600.0}) {
+    for (double v : {400.0, 450.0, 500.0}) {  // v = 300 is above the horizon here
+      o.pixel = {u, v};
+      const Geolocation r = locator.locate(o);
+      ASSERT_TRUE(r.ok()) << r.detail;
+      // N is evaluated at the intersection itself (SPEC §2): the height there equals
+      // N(lat, lon) + offset to 1 mm.
+      EXPECT_NEAR(r.height_m, geoid->undulation(r.lat_deg, r.lon_deg) + 0.7, 0.001);
+    }
+  }
+}
+
+TEST(Surface, GeoidMattersAtLowDepression) {
+  // A 150 m platform over a sea 9 m above the ellipsoid: ignoring N puts it 6 % too
+  // high, and a ray 3° down lands ~6 % too far.
+  Observation o;
+  o.ins = {38.8786, 121.6032, 150.0 + 9.04, 90.0, 0.0, 0.0};
+  o.pod = {180.0, -3.0, 50.0};
+  o.pixel = {320, 256};
+  const Geolocation with = Geolocator{egm96()}.locate(o);
+  const Geolocation without = Geolocator{Config{}}.locate(o);
+  ASSERT_TRUE(with.ok() && without.ok());
+  EXPECT_NEAR(without.ground_range_m / with.ground_range_m, 159.04 / 150.0, 0.01);
+}
+
+TEST(Surface, MslHeightReferenceIsConvertedWithTheSameGeoid) {
+  Config msl = egm96();
+  msl.ins_height_reference = HeightReference::Msl;
+  const Geolocator locator_msl{msl}, locator_ellipsoid{egm96()};
+  const auto geoid = makeGeoidModel("egm96");
+  Observation o = test::workedExample();
+  const double n = geoid->undulation(o.ins.lat_deg, o.ins.lon_deg);
+  const Geolocation from_msl = locator_msl.locate(o);
+  Observation shifted = o;
+  shifted.ins.height_m += n;  // the same platform given as ellipsoidal height
+  const Geolocation from_ellipsoid = locator_ellipsoid.locate(shifted);
+  ASSERT_TRUE(from_msl.ok() && from_ellipsoid.ok());
+  EXPECT_LT(test::distance(from_msl.ecef, from_ellipsoid.ecef), 0.001);
+  // And the conversion is not a no-op: read as ellipsoidal the platform is 9 m lower.
+  const Geolocation unshifted = locator_ellipsoid.locate(o);
+  ASSERT_TRUE(unshifted.ok());
+  EXPECT_GT(test::distance(unshifted.ecef, from_msl.ecef), 100.0);
+}
+
+TEST(Surface, PerObservationHeightOverridesTheModel) {
+  const Geolocator locator{egm96()};
+  Observation o = test::workedExample();
+  o.surface_height_m = 25.0;
+  const Geolocation r = locator.locate(o);
+  ASSERT_TRUE(r.ok());
+  EXPECT_NEAR(r.height_m, 25.0, 0.001);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation

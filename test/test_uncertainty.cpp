@@ -1,1 +1,145 @@
+// First-order uncertainty: the 95 % circle holds 95 % of Monte Carlo draws of the
+// configured input errors, and the per-axis sigmas match the sample spread.
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "sea_target_geolocation/geolocator.h"
+#include "test_support.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+TEST(Cep95, ClosedFormLimits) {
+  // Circular: r = σ·√(−2 ln 0.05). Degenerate (one axis): the 97.5 % normal quantile.
+  EXPECT_NEAR(cep95FromCovariance(1.0, 1.0, 0.0), std::sqrt(-2.0 * std::log(0.05)), 1e-6);
+  EXPECT_NEAR(cep95FromCovariance(4.0, 4.0, 0.0), 2.0 * std::sqrt(-2.0 * std::log(0.05)), 1e-6);
+  EXPECT_NEAR(cep95FromCovariance(9.0, 0.0, 0.0), 3.0 * 1.959963985, 1e-6);
+  EXPECT_EQ(cep95FromCovariance(0.0, 0.0, 0.0), 0.0);
+  // Rotation invariance: the same ellipse at 45°.
+  EXPECT_NEAR(cep95FromCovariance(2.5, 2.5, 1.5), cep95FromCovariance(4.0, 1.0, 0.0), 1e-9);
+}
+
+TEST(Cep95, MatchesSampledGaussians) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> normal;
+  for (double ratio : {0.05, 0.3, 0.7}) {
+    const double cep = cep95FromCovariance(1.0, ratio * ratio, 0.0);
+    int inside = 0;
+    const int n = 400000;
+    for (int i = 0; i < n; ++i) {
+      const double x = normal(rng), y = ratio * normal(rng);
+      inside += x * x + y * y <= cep * cep;
+    }
+    // 400 000 draws: the fraction's sd is 0.034 %, so 0.2 % is six sigma.
+    EXPECT_NEAR(inside / static_cast<double>(n), 0.95, 0.002) << "ratio " << ratio;
+  }
+}
+
+struct Geometry {
+  const char* name;
+  double height_m;
+  double ground_range_m;
+  double heading_deg, pitch_deg, roll_deg;
+  double azimuth_deg;   ///< of the target from the platform
+  double focal_mm;
+  double sigma_focal_mm;
+};
+
+class MonteCarlo : public ::testing::TestWithParam<Geometry> {};
+
+TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
+  const Geometry g = GetParam();
+  Config config;
+  config.sigmas.focal_mm = g.sigma_focal_mm;
+  const Geolocator nominal_locator{config};
+  const SigmaConfig& s = config.sigmas;
+
+  Observation o;
+  o.ins = {38.86, 121.64, g.height_m, g.heading_deg, g.pitch_deg, g.roll_deg};
+  const double depression = std::atan2(g.height_m, g.ground_range_m);
+  const Eigen::Vector3d aim(std::sin(deg2rad(g.azimuth_deg)) * std::cos(depression),
+                            std::cos(deg2rad(g.azimuth_deg)) * std::cos(depression), -std::sin(depression));
+  // Point the pod a little off the target so the pixel is off-centre.
+  o.pod = test::pointAt(config, o.ins, aim, g.focal_mm);
+  o.pixel = {400.0, 200.0};
+  o.surface_height_m = 0.0;
+  const Geolocation nominal = nominal_locator.locate(o);
+  ASSERT_TRUE(nominal.ok()) << nominal.detail;
+
+  double lat, lon, h;
+  GeographicLib::Geocentric::WGS84().Reverse(nominal.ecef.x(), nominal.ecef.y(), nominal.ecef.z(), lat, lon, h);
+  const GeographicLib::LocalCartesian at_target(lat, lon, h);
+  const GeographicLib::LocalCartesian at_platform(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m);
+
+  std::mt19937_64 rng(42);
+  std::normal_distribution<double> normal;
+  const int n = 4000;
+  int inside = 0;
+  double sum_ee = 0, sum_nn = 0;
+  for (int i = 0; i < n; ++i) {
+    Config perturbed = config;
+    perturbed.install.heading_deg += s.install_deg * normal(rng);
+    perturbed.install.pitch_deg += s.install_deg * normal(rng);
+    perturbed.install.roll_deg += s.install_deg * normal(rng);
+    const Geolocator locator{perturbed};
+    Observation p = o;
+    at_platform.Reverse(s.insHorizontal() * normal(rng), s.insHorizontal() * normal(rng),
+                        s.insHeight() * normal(rng), p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
+    p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + s.heading_deg * normal(rng));
+    p.ins.pitch_deg += s.pitch_deg * normal(rng);
+    p.ins.roll_deg += s.roll_deg * normal(rng);
+    p.pod.pan_deg += s.pan_deg * normal(rng);
+    p.pod.tilt_deg += s.tilt_deg * normal(rng);
+    p.pod.focal_mm += s.focal_mm * normal(rng);
+    p.pixel.u += s.pixel_px * normal(rng);
+    p.pixel.v += s.pixel_px * normal(rng);
+    p.surface_height_m = s.surface_m * normal(rng);
+    const Geolocation r = locator.locate(p, Model::Iesi, false);
+    ASSERT_TRUE(r.ok()) << r.detail;
+    double e, nn, u, lat2, lon2, h2;
+    GeographicLib::Geocentric::WGS84().Reverse(r.ecef.x(), r.ecef.y(), r.ecef.z(), lat2, lon2, h2);
+    at_target.Forward(lat2, lon2, h2, e, nn, u);
+    inside += std::hypot(e, nn) <= nominal.cep95_m;
+    sum_ee += e * e;
+    sum_nn += nn * nn;
+  }
+  const double fraction = inside / static_cast<double>(n);
+  // 4000 draws: sd of the fraction is 0.34 %; the band 93–97 % is ±6 sd.
+  EXPECT_GE(fraction, 0.93) << g.name << ": CEP95 " << nominal.cep95_m << " m";
+  EXPECT_LE(fraction, 0.97) << g.name << ": CEP95 " << nominal.cep95_m << " m";
+  // Per-axis sigma within 10 % of the sample (sd of a 4000-sample sd is 1.1 %).
+  EXPECT_NEAR(std::sqrt(sum_ee / n) / nominal.sigma_east_m, 1.0, 0.10) << g.name;
+  EXPECT_NEAR(std::sqrt(sum_nn / n) / nominal.sigma_north_m, 1.0, 0.10) << g.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SeveralGeometries, MonteCarlo,
+    ::testing::Values(Geometry{"helicopter_150m_1km", 150, 1000, 30, 1, -2, 75, 50, 0.0},
+                      Geometry{"helicopter_300m_3km", 300, 3000, 200, -3, 4, 170, 100, 0.0},
+                      Geometry{"uav_1000m_5km_rolled", 1000, 5000, 359.99, 5, 15, 300, 150, 0.2},
+                      Geometry{"ship_40m_500m", 40, 500, 0.01, 2, -6, 10, 25, 0.0}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(Propagation, SigmaGrowsWithRangeAndShrinksWithBetterSensors) {
+  Observation o = test::workedExample();
+  o.pixel = {320, 500};
+  const Geolocation coarse = Geolocator{Config{}}.locate(o);
+  Config better;
+  better.sigmas.install_deg = 0.01;
+  better.sigmas.heading_deg = 0.004;
+  const Geolocation fine = Geolocator{better}.locate(o);
+  ASSERT_TRUE(coarse.ok() && fine.ok());
+  EXPECT_LT(fine.cep95_m, 0.5 * coarse.cep95_m);
+  o.pixel = {320, 400};  // farther
+  const Geolocation farther = Geolocator{Config{}}.locate(o);
+  ASSERT_TRUE(farther.ok());
+  EXPECT_GT(farther.slant_range_m, coarse.slant_range_m);
+  EXPECT_GT(farther.cep95_m, coarse.cep95_m);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation

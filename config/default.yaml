@@ -1,0 +1,43 @@
+# Reference hardware of the seed work (SPEC §4): 640×512 IR camera with 15 µm
+# pixels, pod zero azimuth pointing aft of the INS, sea surface = WGS-84 ellipsoid.
+# Every key is optional; missing keys take these values.
+camera:
+  width: 640
+  height: 512
+  pixel_pitch_mm: [0.015, 0.015]
+  principal_point_px: [320, 256]
+  distortion: [0, 0, 0, 0, 0]      # OpenCV k1, k2, p1, p2, k3
+pod:
+  pan_positive: ccw                 # ccw | cw, seen from above
+  tilt_positive: up                 # up | down
+install:                            # pod base → INS body (seageo calibrate writes this)
+  heading_deg: 180.0
+  pitch_deg: 0.0
+  roll_deg: 0.0
+surface:
+  model: ellipsoid                  # ellipsoid | egm96 | a GeographicLib geoid name
+  offset_m: 0.0                     # tide / local datum above the geoid
+ins:
+  height_reference: ellipsoid       # ellipsoid | msl
+time_matching:
+  mode: interpolate                 # interpolate | nearest
+  max_gap_s: 0.1
+  ins_offset_s: 0.0
+  pod_offset_s: 0.0
+filter:
+  enabled: false
+sigmas:                             # 1σ input errors (seed Table 2.1)
+  ins_horizontal_m: 0.02
+  ins_horizontal_ppm: 1.0
+  ins_height_m: 0.10
+  ins_height_ppm: 1.0
+  rtk_baseline_m: 10000.0           # distance to the RTK base the ppm terms apply to
+  heading_deg: 0.04
+  pitch_deg: 0.02
+  roll_deg: 0.02
+  pan_deg: 0.02
+  tilt_deg: 0.02
+  pixel_px: 1.0
+  focal_mm: 0.0
+  surface_m: 0.5                    # geoid model + tide
+  install_deg: 0.1                  # used until a calibration gives install.sigma_deg
