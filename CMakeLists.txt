@@ -91,6 +91,9 @@ if(BUILD_TESTING)
   endforeach()
   add_dependencies(tests seageo)
   # The command line, end to end: exit codes, accounting, formats.
+  add_test(NAME catkin_workspace_build
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
   add_test(NAME cli_locate
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})

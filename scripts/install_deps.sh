@@ -20,7 +20,7 @@ PACKAGES=(
   ros-sensor-msgs ros-visualization-msgs ros-diagnostic-msgs
   libdiagnostic-updater-dev libimage-transport-dev libcv-bridge-dev rviz
   # tests, plots, headless rendering
-  xvfb xauth python3-matplotlib python3-numpy iproute2
+  xvfb xauth python3-matplotlib python3-numpy iproute2 time bc bsdextrautils
 )
 
 missing=()

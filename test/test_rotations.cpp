@@ -17,6 +17,15 @@ TEST(Euler, ElementaryRotationsAreActiveAndCounterClockwise) {
   EXPECT_TRUE((Ay(deg2rad(90)) * kUp).isApprox(kRight, 1e-12));       // z → x seen from +y
 }
 
+TEST(Euler, ElementaryRotationsEqualEigenAngleAxis) {
+  for (double a : {-3.0, -0.5, 0.0, 0.3, 2.9}) {
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Matrix3d expected = Eigen::AngleAxisd(a, Eigen::Vector3d::Unit(k)).toRotationMatrix();
+      EXPECT_TRUE(elementaryRotation(static_cast<Axis>(k), a).isApprox(expected, 1e-14));
+    }
+  }
+}
+
 TEST(Euler, HeadingClockwisePitchNoseUpRollRightWingDown) {
   // ENU: x east, y north, z up; body: x right, y forward, z up.
   EXPECT_TRUE((rotationFromHeadingPitchRoll(deg2rad(90), 0, 0) * kForward).isApprox(kRight, 1e-12));  // nose east

@@ -80,6 +80,8 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
   const int n = 4000;
   int inside = 0;
   double sum_ee = 0, sum_nn = 0;
+  LocateOptions positionOnly;
+  positionOnly.uncertainty = false;
   for (int i = 0; i < n; ++i) {
     Config perturbed = config;
     perturbed.install.heading_deg += s.install_deg * normal(rng);
@@ -98,7 +100,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     p.pixel.u += s.pixel_px * normal(rng);
     p.pixel.v += s.pixel_px * normal(rng);
     p.surface_height_m = s.surface_m * normal(rng);
-    const Geolocation r = locator.locate(p, Model::Iesi, false);
+    const Geolocation r = locator.locate(p, positionOnly);
     ASSERT_TRUE(r.ok()) << r.detail;
     double e, nn, u, lat2, lon2, h2;
     GeographicLib::Geocentric::WGS84().Reverse(r.ecef.x(), r.ecef.y(), r.ecef.z(), lat2, lon2, h2);

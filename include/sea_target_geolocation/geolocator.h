@@ -27,6 +27,14 @@ const char* statusName(Status status);
 /// comparison method (intersection with a horizontal plane of the platform's ENU).
 enum class Model { Iesi, Aop };
 
+/// What locate() computes besides the position.
+struct LocateOptions {
+  LocateOptions(Model m = Model::Iesi) : model(m) {}  // NOLINT: a Model is a full set of options
+  Model model;
+  bool uncertainty = true;   ///< sigmas, correlation, CEP95
+  bool ground_range = true;  ///< geodesic platform → target (the costliest part)
+};
+
 /// The INS solution: WGS-84 position (height per `ins.height_reference`) and the
 /// heading/pitch/roll of the body frame (right, forward, up).
 struct InsPose {
@@ -105,6 +113,7 @@ struct Intersection {
   bool hit = false;
   double range_m = 0.0;           ///< along the unit direction
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d ecef_from_enu = Eigen::Matrix3d::Identity();  ///< ENU basis at the point
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
   const char* detail = "";
 };
@@ -121,11 +130,10 @@ class Geolocator {
   /// Locates one pixel of a prepared pose.
   Geolocation locate(const PoseGeometry& pose, const Pixel& pixel,
                      std::optional<double> surface_height_m = std::nullopt,
-                     Model model = Model::Iesi, bool with_uncertainty = true) const;
+                     const LocateOptions& options = LocateOptions()) const;
 
   /// prepare() + locate() for one observation.
-  Geolocation locate(const Observation& observation, Model model = Model::Iesi,
-                     bool with_uncertainty = true) const;
+  Geolocation locate(const Observation& observation, const LocateOptions& options = LocateOptions()) const;
 
   /**
    * @brief First point in front of the platform at @p ecef on the unit direction
@@ -133,6 +141,9 @@ class Geolocator {
    * model at that point, or @p fixed_height_m). Exact to 10 µm in height.
    */
   Intersection intersect(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
+                         std::optional<double> fixed_height_m) const;
+  /// The same from a prepared pose, reusing its geodetic position (one Reverse less).
+  Intersection intersect(const PoseGeometry& pose, const Eigen::Vector3d& direction_ecef,
                          std::optional<double> fixed_height_m) const;
 
   /**
@@ -153,6 +164,14 @@ class Geolocator {
   const SurfaceModel& surface() const { return surface_; }
 
  private:
+  /// Height above the surface and its rate along the ray at the start of the ray.
+  struct RayStart {
+    double height_above_surface_m;
+    double slope;
+    double surface_height_m;
+  };
+  Intersection intersectFrom(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
+                             std::optional<double> fixed_height_m, const RayStart& start) const;
   void propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                  const Intersection& hit, Geolocation& out) const;
 

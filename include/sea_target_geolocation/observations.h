@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -79,7 +80,7 @@ class ResultWriter {
   ResultWriter& operator=(const ResultWriter&) = delete;
 
   /// @p keys are written verbatim (CSV) or as strings (JSON).
-  void write(const std::vector<std::string_view>& keys, const Pixel& pixel, const Geolocation& result,
+  void write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& result,
              const std::optional<TruthError>& truth_error);
   void flush();
   std::uint64_t rowsWritten() const { return rows_; }

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace sea_target_geolocation {
 
@@ -25,8 +26,16 @@ enum class Axis { X = 0, Y = 1, Z = 2 };
 
 /// @brief Active rotation by @p angle_rad about @p axis.
 inline Eigen::Matrix3d elementaryRotation(Axis axis, double angle_rad) {
-  const Eigen::Vector3d unit = Eigen::Vector3d::Unit(static_cast<int>(axis));
-  return Eigen::AngleAxisd(angle_rad, unit).toRotationMatrix();
+  // Same as Eigen::AngleAxisd(angle, unit axis).toRotationMatrix(), without the
+  // general Rodrigues arithmetic (this is on the per-observation path).
+  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
+  Eigen::Matrix3d r;
+  switch (axis) {
+    case Axis::X: r << 1, 0, 0, 0, c, -s, 0, s, c; break;
+    case Axis::Y: r << c, 0, s, 0, 1, 0, -s, 0, c; break;
+    case Axis::Z: r << c, -s, 0, s, c, 0, 0, 0, 1; break;
+  }
+  return r;
 }
 inline Eigen::Matrix3d Ax(double a) { return elementaryRotation(Axis::X, a); }
 inline Eigen::Matrix3d Ay(double a) { return elementaryRotation(Axis::Y, a); }

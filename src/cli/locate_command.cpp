@@ -53,11 +53,13 @@ std::string optionName(const std::string& column) {
 class Accounting {
  public:
   explicit Accounting(bool quiet) : quiet_(quiet) {}
-  void add(const Geolocation& result, const std::string& where, const std::string& id) {
+  /// @p where is called only for rows that are reported.
+  template <typename Where>
+  void add(const Geolocation& result, const Where& where, const std::string& id) {
     ++counts_[static_cast<int>(result.status)];
     if (!result.ok() && !quiet_) {
       if (messages_ < kMaxMessages) {
-        std::cerr << where << ": id '" << id << "': " << statusName(result.status) << ": " << result.detail << "\n";
+        std::cerr << where() << ": id '" << id << "': " << statusName(result.status) << ": " << result.detail << "\n";
       }
       ++messages_;
     }
@@ -138,7 +140,7 @@ int runLocate(const LocateOptions& options) {
     }
     writer.write({options.id}, obs.pixel, result, error);
     writer.flush();
-    accounting.add(result, "command line", options.id);
+    accounting.add(result, [] { return "command line"; }, options.id);
     return out ? kExitOk : kExitFailure;
   }
 
@@ -168,7 +170,7 @@ int runLocate(const LocateOptions& options) {
         if (record.truth && result.ok()) error = compareWithTruth(result, record.observation.ins, *record.truth);
       }
       writer.write({record.id}, pixel, result, error);
-      accounting.add(result, reader.where(row), record.id);
+      accounting.add(result, [&] { return reader.where(row); }, record.id);
       if (progress && (++count & 0xFFFF) == 0) {
         std::fprintf(stderr, "\rlocate: %3.0f %%", 100.0 * reader.progress());
       }

@@ -43,11 +43,16 @@ CsvReader CsvReader::open(const std::string& path) {
   std::string text;
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
-  if (size > 0) {
+  if (size >= 0) {  // a regular file: one read
     text.resize(static_cast<std::size_t>(size));
     in.seekg(0);
     in.read(text.data(), size);
     if (!in) throw CsvError(path + ": read error");
+  } else {  // a pipe: read until the end
+    in.clear();
+    std::ostringstream all;
+    all << in.rdbuf();
+    text = all.str();
   }
   return fromText(std::move(text), path);
 }

@@ -139,21 +139,37 @@ std::optional<Pixel> Geolocator::project(const PoseGeometry& pose, const Eigen::
 
 Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
                                    std::optional<double> fixed_height_m) const {
+  double lat, lon, h;
+  Eigen::Matrix3d ecef_from_enu;
+  geodeticFromEcef(q, lat, lon, h, ecef_from_enu);
+  const double surface = fixed_height_m ? *fixed_height_m : surface_.height(lat, lon);
+  return intersectFrom(q, d, fixed_height_m, {h - surface, ecef_from_enu.col(2).dot(d), surface});
+}
+
+Intersection Geolocator::intersect(const PoseGeometry& pose, const Eigen::Vector3d& d,
+                                   std::optional<double> fixed_height_m) const {
+  const double surface = fixed_height_m ? *fixed_height_m : pose.surface_height_nadir_m;
+  return intersectFrom(pose.ecef, d, fixed_height_m,
+                       {pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface});
+}
+
+Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
+                                       std::optional<double> fixed_height_m, const RayStart& ray_start) const {
   Intersection out;
   struct Sample {
     double t, f, slope, lat, lon, h;
     Eigen::Vector3d p;
+    Eigen::Matrix3d ecef_from_enu;
   };
   auto sample = [&](double t) {
     Sample s;
     s.t = t;
     s.p = q + t * d;
-    Eigen::Matrix3d ecef_from_enu;
-    geodeticFromEcef(s.p, s.lat, s.lon, s.h, ecef_from_enu);
+    geodeticFromEcef(s.p, s.lat, s.lon, s.h, s.ecef_from_enu);
     const double surface = fixed_height_m ? *fixed_height_m : surface_.height(s.lat, s.lon);
     s.f = s.h - surface;
     // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
-    s.slope = ecef_from_enu.col(2).dot(d);
+    s.slope = s.ecef_from_enu.col(2).dot(d);
     return s;
   };
   auto accept = [&](const Sample& s) {
@@ -163,6 +179,7 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
     out.lat_deg = s.lat;
     out.lon_deg = s.lon;
     out.height_m = s.h;
+    out.ecef_from_enu = s.ecef_from_enu;
     return out;
   };
   auto newton = [&](Sample s, int max_iterations, bool monotone) -> std::optional<Sample> {
@@ -182,7 +199,12 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
     return std::nullopt;
   };
 
-  const Sample start = sample(0.0);
+  Sample start;
+  start.t = 0.0;
+  start.p = q;
+  start.f = ray_start.height_above_surface_m;
+  start.slope = ray_start.slope;
+  start.h = ray_start.height_above_surface_m + ray_start.surface_height_m;
   if (!std::isfinite(start.f)) {
     out.detail = "surface height undefined at the platform";
     return out;
@@ -205,7 +227,7 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
 
   // First guess: the ellipsoid inflated by the surface height under the platform; it
   // is exact for surface.model = ellipsoid with no offset.
-  const double c = start.h - start.f;
+  const double c = ray_start.surface_height_m;
   const double a = earth().EquatorialRadius() + c;
   const double b = earth().EquatorialRadius() * (1.0 - earth().Flattening()) + c;
   const double qa = (d.x() * d.x() + d.y() * d.y()) / (a * a) + d.z() * d.z() / (b * b);
@@ -227,7 +249,7 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   if (above) {
     // Grazing ray, or a guess that landed on the far crossing: walk from the
     // platform, which never skips the first crossing.
-    const auto solved = newton(start, 200, true);
+    const auto solved = newton(sample(0.0), 200, true);
     if (solved && solved->t > 0.0) return accept(*solved);
     out.detail = "line of sight does not reach the surface";
     return out;
@@ -236,12 +258,12 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   return out;
 }
 
-Geolocation Geolocator::locate(const Observation& obs, Model model, bool with_uncertainty) const {
-  return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, model, with_uncertainty);
+Geolocation Geolocator::locate(const Observation& obs, const LocateOptions& options) const {
+  return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, options);
 }
 
 Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std::optional<double> surface_height_m,
-                               Model model, bool with_uncertainty) const {
+                               const LocateOptions& options) const {
   Geolocation out;
   if (!pose.ok()) {
     out.status = pose.status;
@@ -270,7 +292,7 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   const Eigen::Vector3d direction = pose.ecef_from_enu * ray_enu;
 
   Intersection hit;
-  if (model == Model::Aop) {
+  if (options.model == Model::Aop) {
     const double surface = surface_height_m ? *surface_height_m : pose.surface_height_nadir_m;
     const double depth = surface - pose.height_m;  // plane z = h_s − h_platform
     if (!(ray_enu.z() * depth > 0.0)) {
@@ -285,8 +307,10 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
     hit.hit = true;
     hit.range_m = t;
     hit.ecef = pose.ecef + t * direction;
+    double lat, lon, h;
+    geodeticFromEcef(hit.ecef, lat, lon, h, hit.ecef_from_enu);
   } else {
-    hit = intersect(pose.ecef, direction, surface_height_m);
+    hit = intersect(pose, direction, surface_height_m);
     if (!hit.hit) {
       out.status = Status::NoIntersection;
       out.detail = hit.detail;
@@ -299,8 +323,10 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   out.height_m = hit.height_m;
   out.ecef = hit.ecef;
   out.slant_range_m = hit.range_m;
-  out.ground_range_m = geodesicDistance(pose.lat_deg, pose.lon_deg, hit.lat_deg, hit.lon_deg);
-  if (with_uncertainty) propagate(pose, pixel, ray_camera, hit, out);
+  if (options.ground_range) {
+    out.ground_range_m = geodesicDistance(pose.lat_deg, pose.lon_deg, hit.lat_deg, hit.lon_deg);
+  }
+  if (options.uncertainty) propagate(pose, pixel, ray_camera, hit, out);
   return out;
 }
 
@@ -312,9 +338,7 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   const Eigen::Vector3d ray_enu = pose.enu_from_camera * ray_camera;
   const Eigen::Vector3d big_d = pose.ecef_from_enu * ray_enu;
   const double s = hit.range_m / ray_enu.norm();
-  double lat, lon, h;
-  Eigen::Matrix3d target_ecef_from_enu;
-  geodeticFromEcef(hit.ecef, lat, lon, h, target_ecef_from_enu);
+  const Eigen::Matrix3d& target_ecef_from_enu = hit.ecef_from_enu;
   const Eigen::Vector3d normal = target_ecef_from_enu.col(2);
   const double nd = normal.dot(big_d);
   const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - big_d * normal.transpose() / nd;

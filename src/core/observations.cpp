@@ -71,7 +71,9 @@ ObservationRecord parseObservation(const CsvReader& table, const ObservationColu
     number(*c.surface, surface);
     o.surface_height_m = surface;
   }
-  if (c.hasTruth()) {
+  const bool truth_blank = c.hasTruth() && row.fields[*c.truth_lat].empty() && row.fields[*c.truth_lon].empty() &&
+                           row.fields[*c.truth_height].empty();
+  if (c.hasTruth() && !truth_blank) {  // all three blank: no truth for this row
     GeodeticPoint truth;
     number(*c.truth_lat, truth.lat_deg);
     number(*c.truth_lon, truth.lon_deg);
@@ -152,7 +154,7 @@ struct Field {
 
 }  // namespace
 
-void ResultWriter::write(const std::vector<std::string_view>& keys, const Pixel& pixel, const Geolocation& r,
+void ResultWriter::write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& r,
                          const std::optional<TruthError>& truth_error) {
   const bool ok = r.ok();
   const bool with_error = ok && truth_error.has_value();
@@ -186,10 +188,12 @@ void ResultWriter::write(const std::vector<std::string_view>& keys, const Pixel&
     buffer_.push_back('\n');
   } else {
     buffer_.push_back('{');
-    for (std::size_t i = 0; i < key_columns_.size() && i < keys.size(); ++i) {
-      appendJsonString(buffer_, key_columns_[i]);
+    std::size_t i = 0;
+    for (const auto& key : keys) {
+      if (i >= key_columns_.size()) break;
+      appendJsonString(buffer_, key_columns_[i++]);
       buffer_.push_back(':');
-      appendJsonString(buffer_, keys[i]);
+      appendJsonString(buffer_, key);
       buffer_.push_back(',');
     }
     auto number = [this](const char* name, double value, int decimals) {
