@@ -60,8 +60,11 @@ add_executable(seageo
 )
 target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core CLI11::CLI11)
 target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
-# Also at the top of the build tree, where the README and the scripts look for it.
-set_target_properties(seageo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Standalone builds put it at build/bin, where the README and the scripts look for it;
+# in a catkin workspace it stays in devel/lib/<package> for rosrun.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set_target_properties(seageo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
 
 # --- benchmarks (not part of the tests) ----------------------------------------
 add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
