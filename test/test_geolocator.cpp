@@ -141,7 +141,7 @@ TEST(Signs, CentrePixelOfLevelSceneLooksAlongTheAxis) {
   // 0.63/tan(10°) ≈ 3.6 m later. Half a metre covers R varying with direction.
   const double flat = 500.0 / std::tan(deg2rad(10.0));
   EXPECT_NEAR(r.ground_range_m, flat + flat * flat / (2 * 6.37e6) / std::tan(deg2rad(10.0)), 0.5);
-  EXPECT_NEAR(r.ray_elevation_deg, -10.0, 1e-9);
+  EXPECT_NEAR(r.rayElevationDeg(), -10.0, 1e-9);
 }
 
 TEST(Signs, PixelBelowCentreLandsNearer) {
@@ -189,7 +189,7 @@ TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
   o.ins.roll_deg = 10.0;  // right wing down tips a right-looking level pod 10° down
   const Geolocation r = locator.locate(o);
   ASSERT_TRUE(r.ok()) << r.detail;
-  EXPECT_NEAR(r.ray_elevation_deg, -10.0, 1e-9);
+  EXPECT_NEAR(r.rayElevationDeg(), -10.0, 1e-9);
   EXPECT_NEAR(bearing(o.ins, r), 90.0, 1e-6);
 }
 

@@ -75,10 +75,14 @@ struct Geolocation {
   double sigma_north_m = 0.0;
   double corr_east_north = 0.0;
   double cep95_m = 0.0;           ///< radius of the circle holding 95 % of the error
-  double ray_heading_deg = 0.0;   ///< pixel ray in the platform's ENU, clockwise from north
-  double ray_elevation_deg = 0.0; ///< pixel ray above the platform's horizontal
+  /// Unit pixel ray in the platform's ENU frame (set whenever the pose and pixel are valid).
+  Eigen::Vector3d ray_enu = Eigen::Vector3d::Zero();
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
   bool ok() const { return status == Status::Ok; }
+  /// Direction of the pixel ray, clockwise from north, [0, 360).
+  double rayHeadingDeg() const;
+  /// Angle of the pixel ray above the platform's horizontal.
+  double rayElevationDeg() const;
 };
 
 /// The indices of the inputs of the uncertainty propagation.
@@ -100,9 +104,11 @@ struct PoseGeometry {
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
   Eigen::Matrix3d ecef_from_enu = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d enu_from_camera = Eigen::Matrix3d::Identity();
-  /// d(enu_from_camera)/d(angle) for the eight angles of the chain, in the order
-  /// heading, pitch, roll, install heading, pitch, roll, pan, tilt (radians).
-  std::array<Eigen::Matrix3d, 8> enu_from_camera_derivative;
+  Eigen::Matrix3d ecef_from_camera = Eigen::Matrix3d::Identity();
+  /// For the eight angles of the chain (heading, pitch, roll, install heading, pitch,
+  /// roll, pan, tilt), the signed rotation axis of that angle in ECEF: a change δa
+  /// turns every ray d of the image by δd = δa · (axis × d).
+  std::array<Eigen::Vector3d, 8> rotation_axis_ecef;
   /// Surface height under the platform, the first guess of the intersection.
   double surface_height_nadir_m = 0.0;
   bool ok() const { return status == Status::Ok; }

@@ -21,6 +21,10 @@ const char* statusName(Status status) {
   return "INVALID_INPUT";
 }
 
+double Geolocation::rayHeadingDeg() const { return wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y()))); }
+
+double Geolocation::rayElevationDeg() const { return rad2deg(std::asin(std::clamp(ray_enu.z(), -1.0, 1.0))); }
+
 namespace {
 
 const GeographicLib::Geocentric& earth() { return GeographicLib::Geocentric::WGS84(); }
@@ -35,12 +39,6 @@ void geodeticFromEcef(const Eigen::Vector3d& p, double& lat, double& lon, double
 }
 
 bool within(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
-
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
 
 // Newton on f(t) = h(Q + t·d) − h_s stops when the height residual is below this.
 constexpr double kHeightTolerance_m = 1e-5;
@@ -109,20 +107,17 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodState& pod) const 
       deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg),
       deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg),
       deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg)};
-  std::array<Eigen::Matrix3d, 8> factor;
-  for (int k = 0; k < 8; ++k) factor[k] = elementaryRotation(axis[k], sense[k] * angle[k]);
-  // right[k] = factor[k] · … · factor[7]; left = factor[0] · … · factor[k−1].
-  std::array<Eigen::Matrix3d, 9> right;
-  right[8].setIdentity();
-  for (int k = 7; k >= 0; --k) right[k] = factor[k] * right[k + 1];
+  // d = L_k · A_k(s_k·a_k) · R_k · r with L_k the product left of factor k, so
+  // ∂d/∂a_k = L_k·s_k[e_k]×·A_k·R_k·r = (s_k·L_k·e_k) × d: each angle turns the ray
+  // about its own axis carried into ENU by the rotations left of it.
   Eigen::Matrix3d left = Eigen::Matrix3d::Identity();
   for (int k = 0; k < 8; ++k) {
-    // d/da A_e(s·a) = s·[e]× · A_e(s·a)
-    const Eigen::Vector3d unit = Eigen::Vector3d::Unit(static_cast<int>(axis[k]));
-    g.enu_from_camera_derivative[k] = left * (sense[k] * skew(unit)) * right[k];
-    left = left * factor[k];
+    const int column = static_cast<int>(axis[k]);
+    g.rotation_axis_ecef[k] = g.ecef_from_enu * (sense[k] * left.col(column));
+    left = left * elementaryRotation(axis[k], sense[k] * angle[k]);
   }
-  g.enu_from_camera = right[0];
+  g.enu_from_camera = left;
+  g.ecef_from_camera = g.ecef_from_enu * left;
   g.status = Status::Ok;
   return g;
 }
@@ -287,8 +282,7 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
     return out;
   }
   const Eigen::Vector3d ray_enu = (pose.enu_from_camera * ray_camera).normalized();
-  out.ray_heading_deg = wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y())));
-  out.ray_elevation_deg = rad2deg(std::asin(std::clamp(ray_enu.z(), -1.0, 1.0)));
+  out.ray_enu = ray_enu;
   const Eigen::Vector3d direction = pose.ecef_from_enu * ray_enu;
 
   Intersection hit;
@@ -335,9 +329,8 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   // p = Q + s·D with D the unnormalised ECEF ray and h(p) = h_s. To first order
   // n·δp = δh_s with n the surface normal at p, so
   //   δp = P·(δQ + s·δD) + D·δh_s/(n·D),   P = I − D·nᵀ/(n·D).
-  const Eigen::Vector3d ray_enu = pose.enu_from_camera * ray_camera;
-  const Eigen::Vector3d big_d = pose.ecef_from_enu * ray_enu;
-  const double s = hit.range_m / ray_enu.norm();
+  const Eigen::Vector3d big_d = pose.ecef_from_camera * ray_camera;
+  const double s = hit.range_m / big_d.norm();
   const Eigen::Matrix3d& target_ecef_from_enu = hit.ecef_from_enu;
   const Eigen::Vector3d normal = target_ecef_from_enu.col(2);
   const double nd = normal.dot(big_d);
@@ -347,13 +340,12 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
 
   Eigen::Matrix<double, 2, kUncertaintyInputCount> jacobian;
   for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
-  const Eigen::Matrix3d scaled = s * pose.ecef_from_enu;
   for (int k = 0; k < 8; ++k) {
-    jacobian.col(kInsHeading + k) = to_en * (scaled * (pose.enu_from_camera_derivative[k] * ray_camera));
+    jacobian.col(kInsHeading + k) = to_en * (s * pose.rotation_axis_ecef[k].cross(big_d));
   }
   const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);
   for (int k = 0; k < 3; ++k) {
-    jacobian.col(kPixelU + k) = to_en * (scaled * (pose.enu_from_camera * ray_jacobian.col(k)));
+    jacobian.col(kPixelU + k) = to_en * (s * (pose.ecef_from_camera * ray_jacobian.col(k)));
   }
   jacobian.col(kSurfaceHeight) = target_ecef_from_enu.leftCols<2>().transpose() * big_d / nd;
 

@@ -214,8 +214,8 @@ void ResultWriter::write(std::initializer_list<std::string_view> keys, const Pix
     if (ok) {
       for (const Field& f : fields) number(f.name, f.value, f.decimals);
       number("corr_east_north", r.corr_east_north, 6);
-      number("ray_heading_deg", r.ray_heading_deg, 6);
-      number("ray_elevation_deg", r.ray_elevation_deg, 6);
+      number("ray_heading_deg", r.rayHeadingDeg(), 6);
+      number("ray_elevation_deg", r.rayElevationDeg(), 6);
     }
     if (with_error) {
       number("error_m", truth_error->error_m, 4);
