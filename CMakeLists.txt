@@ -39,8 +39,12 @@ add_library(${PROJECT_NAME}_core
   src/core/csv.cpp
   src/core/geolocator.cpp
   src/core/observations.cpp
+  src/core/pipeline.cpp
   src/core/rotations.cpp
+  src/core/simulator.cpp
+  src/core/streams.cpp
   src/core/surface.cpp
+  src/core/time_matching.cpp
   src/core/uncertainty.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
@@ -57,8 +61,11 @@ set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE 
 add_executable(seageo
   src/cli/seageo.cpp
   src/cli/locate_command.cpp
+  src/cli/process_command.cpp
+  src/cli/simulate_command.cpp
 )
 target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core CLI11::CLI11)
+target_compile_definitions(seageo PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
 # Standalone builds put it at build/bin, where the README and the scripts look for it;
 # in a catkin workspace it stays in devel/lib/<package> for rosrun.

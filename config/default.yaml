@@ -21,8 +21,9 @@ ins:
   height_reference: ellipsoid       # ellipsoid | msl
 time_matching:
   mode: interpolate                 # interpolate | nearest
-  max_gap_s: 0.1
-  ins_offset_s: 0.0
+  max_gap_s: 0.1                    # longest gap interpolated across (and extrapolated)
+  nearest_window_s: 0.017           # mode nearest: the seed's half image period
+  ins_offset_s: 0.0                 # added to INS stamps to put them on the image clock
   pod_offset_s: 0.0
 filter:
   enabled: false

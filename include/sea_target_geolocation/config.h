@@ -52,7 +52,8 @@ enum class HeightReference { Ellipsoid, Msl };
 
 struct TimeMatchingConfig {
   std::string mode = "interpolate";  ///< `interpolate` or `nearest`
-  double max_gap_s = 0.1;
+  double max_gap_s = 0.1;          ///< longest bracket / extrapolation interpolated across
+  double nearest_window_s = 0.017;  ///< `nearest`: farthest sample accepted (seed: 17 ms)
   double ins_offset_s = 0.0;
   double pod_offset_s = 0.0;
 };
@@ -108,6 +109,9 @@ void applyConfigFile(Config& config, const std::string& path);
 
 /// Same as applyConfigFile for YAML text; @p origin names it in messages.
 void applyConfigText(Config& config, const std::string& yaml_text, const std::string& origin);
+
+/// The whole configuration as YAML that applyConfigText reads back unchanged.
+std::string configToYaml(const Config& config);
 
 /// Defaults, then each file in order (later files override earlier keys).
 Config loadConfig(const std::vector<std::string>& paths);

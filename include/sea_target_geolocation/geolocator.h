@@ -188,6 +188,14 @@ class Geolocator {
 };
 
 /**
+ * @brief Pan and tilt (in the configured sign convention, pan in (−180, 180]) that
+ * put the optical axis along @p direction_enu for this INS attitude and the
+ * configured installation. The inverse of the gimbal part of SPEC §2.
+ */
+PodState podStateToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
+                        double focal_mm);
+
+/**
  * @brief Radius of the circle centred on the estimate that holds 95 % of a 2-D
  * Gaussian error with this east/north covariance (exact to 1e-6 relative).
  */

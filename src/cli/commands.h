@@ -15,5 +15,7 @@ constexpr int kExitUsage = 2;
 using Runner = std::function<int()>;
 
 Runner addLocateCommand(CLI::App& app);
+Runner addProcessCommand(CLI::App& app);
+Runner addSimulateCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

@@ -12,8 +12,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("seageo 0.1.0"));
 
   std::map<const CLI::App*, Runner> runners;
-  const Runner locate = addLocateCommand(app);
-  runners[app.get_subcommand("locate")] = locate;
+  for (const auto& [name, add] : {std::pair{"locate", &addLocateCommand}, std::pair{"process", &addProcessCommand},
+                                  std::pair{"simulate", &addSimulateCommand}}) {
+    const Runner runner = add(app);
+    runners[app.get_subcommand(name)] = runner;
+  }
 
   try {
     app.parse(argc, argv);

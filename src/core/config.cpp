@@ -176,6 +176,7 @@ void applyRoot(Config& c, const YAML::Node& root, const std::string& origin) {
   top["time_matching"] = section("time_matching", {
       {"mode", [&](auto& n, auto& w) { c.time_matching.mode = readChoice(n, w, {"interpolate", "nearest"}); }},
       {"max_gap_s", [&](auto& n, auto& w) { c.time_matching.max_gap_s = readPositive(n, w); }},
+      {"nearest_window_s", [&](auto& n, auto& w) { c.time_matching.nearest_window_s = readPositive(n, w); }},
       {"ins_offset_s", [&](auto& n, auto& w) { c.time_matching.ins_offset_s = readDouble(n, w); }},
       {"pod_offset_s", [&](auto& n, auto& w) { c.time_matching.pod_offset_s = readDouble(n, w); }},
   });
@@ -227,6 +228,71 @@ void applyConfigFile(Config& config, const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   applyConfigText(config, text.str(), path);
+}
+
+std::string configToYaml(const Config& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  auto pair = [&out](const char* key, const auto& value) { out << YAML::Key << key << YAML::Value << value; };
+  auto list = [&out](const char* key, const auto& values) {
+    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double v : values) out << v;
+    out << YAML::EndSeq;
+  };
+  out << YAML::BeginMap;
+  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+  pair("width", c.camera.width_px);
+  pair("height", c.camera.height_px);
+  list("pixel_pitch_mm", c.camera.pixel_pitch_mm);
+  list("principal_point_px", std::array<double, 2>{c.camera.principalU(), c.camera.principalV()});
+  list("distortion", c.camera.distortion);
+  out << YAML::EndMap;
+  out << YAML::Key << "pod" << YAML::Value << YAML::BeginMap;
+  pair("pan_positive", c.pod.pan > 0 ? "ccw" : "cw");
+  pair("tilt_positive", c.pod.tilt > 0 ? "up" : "down");
+  out << YAML::EndMap;
+  out << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
+  pair("heading_deg", c.install.heading_deg);
+  pair("pitch_deg", c.install.pitch_deg);
+  pair("roll_deg", c.install.roll_deg);
+  if (c.install.sigma_deg) list("sigma_deg", *c.install.sigma_deg);
+  out << YAML::EndMap;
+  out << YAML::Key << "surface" << YAML::Value << YAML::BeginMap;
+  pair("model", c.surface.model);
+  pair("offset_m", c.surface.offset_m);
+  out << YAML::EndMap;
+  out << YAML::Key << "ins" << YAML::Value << YAML::BeginMap;
+  pair("height_reference", c.ins_height_reference == HeightReference::Msl ? "msl" : "ellipsoid");
+  out << YAML::EndMap;
+  out << YAML::Key << "time_matching" << YAML::Value << YAML::BeginMap;
+  pair("mode", c.time_matching.mode);
+  pair("max_gap_s", c.time_matching.max_gap_s);
+  pair("nearest_window_s", c.time_matching.nearest_window_s);
+  pair("ins_offset_s", c.time_matching.ins_offset_s);
+  pair("pod_offset_s", c.time_matching.pod_offset_s);
+  out << YAML::EndMap;
+  out << YAML::Key << "filter" << YAML::Value << YAML::BeginMap;
+  pair("enabled", c.filter.enabled);
+  out << YAML::EndMap;
+  const SigmaConfig& s = c.sigmas;
+  out << YAML::Key << "sigmas" << YAML::Value << YAML::BeginMap;
+  pair("ins_horizontal_m", s.ins_horizontal_m);
+  pair("ins_horizontal_ppm", s.ins_horizontal_ppm);
+  pair("ins_height_m", s.ins_height_m);
+  pair("ins_height_ppm", s.ins_height_ppm);
+  pair("rtk_baseline_m", s.rtk_baseline_m);
+  pair("heading_deg", s.heading_deg);
+  pair("pitch_deg", s.pitch_deg);
+  pair("roll_deg", s.roll_deg);
+  pair("pan_deg", s.pan_deg);
+  pair("tilt_deg", s.tilt_deg);
+  pair("pixel_px", s.pixel_px);
+  pair("focal_mm", s.focal_mm);
+  pair("surface_m", s.surface_m);
+  pair("install_deg", s.install_deg);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 Config loadConfig(const std::vector<std::string>& paths) {

@@ -1,0 +1,112 @@
+/**
+ * @file pipeline.h
+ * @brief The offline pipeline of `seageo process`: time matching, geolocation and the
+ * comparison with truth for every recorded detection, then the report and maps.
+ */
+#pragma once
+
+#include <array>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/time_matching.h"
+
+namespace sea_target_geolocation {
+
+/// What happened to one detection.
+struct DetectionOutcome {
+  const DetectionRecord* record = nullptr;
+  Geolocation result;
+  InsPose platform;                      ///< matched INS pose (valid when status ≠ NO_POSE)
+  bool has_platform = false;
+  std::optional<GeodeticPoint> truth;    ///< the target's truth at the image time
+  std::optional<TruthError> error;       ///< when located and truth is known
+};
+
+/// Runs every detection through time matching and the locator, in input order, and
+/// hands each outcome to @p sink. Every detection produces exactly one outcome.
+class Pipeline {
+ public:
+  Pipeline(const Config& config, Model model);
+  struct Repairs {
+    StreamRepairs ins, pod;
+  };
+  /// @return what sorting the pose streams repaired.
+  Repairs run(const RecordedStreams& streams, const TruthTable* truth,
+              const std::function<void(const DetectionOutcome&)>& sink,
+              const std::function<void(double)>& progress = nullptr) const;
+  const Geolocator& locator() const { return locator_; }
+
+ private:
+  Config config_;
+  Model model_;
+  Geolocator locator_;
+};
+
+/// Statistics for the report: counts per status, error percentiles, error vs range.
+class ProcessReport {
+ public:
+  void add(const DetectionOutcome& outcome);
+  /// Lists these targets even if they were never detected.
+  void addTargets(const std::vector<std::int64_t>& ids);
+  void setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod);
+  std::string markdown(const std::string& title, const std::string& inputs) const;
+  std::string json(const std::string& inputs) const;
+  std::uint64_t total() const;
+  std::uint64_t count(Status status) const { return overall_.counts[static_cast<int>(status)]; }
+
+  struct Group {
+    std::array<std::uint64_t, 4> counts{};
+    std::vector<double> errors_m;
+    std::vector<double> rel_errors;
+    std::vector<double> ranges_m;   ///< ground range to truth of each error
+    std::vector<double> cep95_m;
+    std::uint64_t inside_cep95 = 0; ///< errors within the reported 95 % circle
+  };
+  const Group& overall() const { return overall_; }
+  const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
+
+ private:
+  Group overall_;
+  std::map<std::int64_t, Group> targets_;
+  std::map<std::string, std::uint64_t> reasons_;
+  std::size_t ins_samples_ = 0, pod_samples_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
+  StreamRepairs ins_repairs_, pod_repairs_;
+};
+
+/// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
+double percentile(std::vector<double> values, double p);
+
+/**
+ * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,
+ * its estimates (all of them as one multi-point / track, plus individual points with
+ * their uncertainty when there are few enough to open in a viewer), and the 95 %
+ * circle of each target's mean estimate.
+ */
+class MapWriter {
+ public:
+  explicit MapWriter(std::size_t max_individual_points = 5000) : max_points_(max_individual_points) {}
+  void add(const DetectionOutcome& outcome);
+  void addPlatformTrack(const std::vector<InsSample>& ins);
+  void addTruth(const TruthTable& truth);
+  std::string geojson() const;
+  std::string kml() const;
+
+ private:
+  struct Estimate {
+    double stamp, lat, lon, cep95;
+    std::optional<double> error;
+  };
+  std::size_t max_points_;
+  std::map<std::int64_t, std::vector<Estimate>> estimates_;
+  std::vector<std::array<double, 3>> track_;  // lat, lon, height
+  std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
+  std::size_t located_ = 0;
+};
+
+}  // namespace sea_target_geolocation

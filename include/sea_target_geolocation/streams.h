@@ -1,0 +1,94 @@
+/**
+ * @file streams.h
+ * @brief The recorded streams of SPEC §4 (ins.csv, pod.csv, detections.csv,
+ * truth.csv) as core types, and their CSV readers.
+ */
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/time_matching.h"
+
+namespace sea_target_geolocation {
+
+/// One detection: a target's pixel in one image.
+struct Detection {
+  double stamp = 0.0;          ///< image time, seconds since the epoch
+  std::int64_t frame = 0;
+  std::int64_t target_id = 0;
+  Pixel pixel;
+};
+
+/// A detection row as read, with where it came from and whether it parsed.
+struct DetectionRecord {
+  Detection detection;
+  std::string origin;           ///< "file:line" (or "log event N")
+  std::string parse_error;      ///< empty when it parsed
+  /// For a row that did not parse: its stamp, frame and target_id fields as written,
+  /// so that the results row still says which detection it was.
+  std::array<std::string, 3> raw_keys;
+  bool parsed() const { return parse_error.empty(); }
+};
+
+/// A malformed row of a pose stream: reported, then skipped or fatal (--on-error).
+struct RejectedRow {
+  std::string where;
+  std::string why;
+};
+
+/// Surveyed or simulated truth per target: one static position, or a track.
+class TruthTable {
+ public:
+  void add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point);
+  /// Sorts the tracks; call once after the last add().
+  void finish();
+  /// The truth of a target at a time: static, or interpolated on its track (nothing
+  /// outside the track's time span or for unknown targets).
+  std::optional<GeodeticPoint> at(std::int64_t target_id, double stamp) const;
+  bool empty() const { return tracks_.empty(); }
+  std::vector<std::int64_t> targets() const;
+  struct Entry {
+    double stamp;
+    GeodeticPoint point;
+  };
+  const std::vector<Entry>& track(std::int64_t target_id) const { return tracks_.at(target_id); }
+  bool isStatic(std::int64_t target_id) const { return static_.count(target_id) != 0; }
+
+ private:
+  std::map<std::int64_t, std::vector<Entry>> tracks_;
+  std::map<std::int64_t, bool> static_;
+};
+
+/// Everything `seageo process` consumes, whatever the log format.
+struct RecordedStreams {
+  std::vector<InsSample> ins;
+  std::vector<PodSample> pod;
+  std::vector<DetectionRecord> detections;
+  std::vector<RejectedRow> rejected_ins;
+  std::vector<RejectedRow> rejected_pod;
+};
+
+/// Readers; malformed rows come back in @p rejected (pose streams) or as
+/// DetectionRecords with parse_error set (detections), never silently dropped.
+std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected);
+std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedRow>& rejected);
+std::vector<DetectionRecord> readDetectionsCsv(const std::string& path);
+TruthTable readTruthCsv(const std::string& path);
+
+/// Writers of the same formats (used by the simulator and `convert`).
+void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples);
+void writePodCsv(const std::string& path, const std::vector<PodSample>& samples);
+void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& detections);
+void writeTruthCsv(const std::string& path, const TruthTable& truth);
+
+/// Stamps as written by every writer: decimal seconds, microseconds (LCM's unit).
+void appendStamp(std::string& out, double stamp);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Plots of a `seageo process` run: error histogram, map of estimates vs truth,
+error vs range. Reads DIR/results.csv (+ truth and INS CSVs when given), writes PNGs
+into DIR. Uses only the standard library and Debian's python3-matplotlib."""
+import argparse
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+EARTH_RADIUS_M = 6371008.8  # for plotting offsets only; the numbers come from seageo
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        lines = (line for line in f if line.strip() and not line.lstrip().startswith("#"))
+        return list(csv.DictReader(lines))
+
+
+def local_xy(lat, lon, lat0, lon0):
+    """East/north metres from (lat0, lon0), equirectangular: fine for a plot."""
+    x = math.radians(lon - lon0) * EARTH_RADIUS_M * math.cos(math.radians(lat0))
+    y = math.radians(lat - lat0) * EARTH_RADIUS_M
+    return x, y
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("dir")
+    parser.add_argument("--truth")
+    parser.add_argument("--ins")
+    args = parser.parse_args()
+    rows = [r for r in read_rows(os.path.join(args.dir, "results.csv")) if r["status"] == "OK"]
+    if not rows:
+        print("plot_results: no located detections, no plots", file=sys.stderr)
+        return 0
+    made = []
+    errors = [float(r["error_m"]) for r in rows if r.get("error_m")]
+    ranges = [float(r["ground_range_m"]) for r in rows if r.get("error_m")]
+    if errors:
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        ax.hist(errors, bins=60, color="#3070b0")
+        ax.set_xlabel("horizontal error vs truth (m)")
+        ax.set_ylabel("detections")
+        errors_sorted = sorted(errors)
+        p95 = errors_sorted[int(0.95 * (len(errors_sorted) - 1))]
+        ax.axvline(p95, color="k", linestyle="--", label=f"p95 {p95:.2f} m")
+        ax.set_title(f"Error histogram ({len(errors)} detections)")
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.dir, "error_histogram.png"), dpi=110)
+        made.append("error_histogram.png")
+
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        ax.scatter([r / 1000 for r in ranges], errors, s=3, alpha=0.4)
+        ax.set_xlabel("ground range to target (km)")
+        ax.set_ylabel("horizontal error (m)")
+        ax.set_title("Error vs range")
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.dir, "error_vs_range.png"), dpi=110)
+        made.append("error_vs_range.png")
+
+    lat0, lon0 = float(rows[0]["lat_deg"]), float(rows[0]["lon_deg"])
+    fig, ax = plt.subplots(figsize=(7, 7))
+    if args.ins and os.path.exists(args.ins):
+        track = read_rows(args.ins)[::25]
+        xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in track]
+        ax.plot([p[0] for p in xy], [p[1] for p in xy], color="0.6", lw=1, label="platform track")
+    targets = sorted({r["target_id"] for r in rows})
+    for target in targets:
+        xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in rows if r["target_id"] == target]
+        ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=2, alpha=0.5, label=f"target {target} estimates")
+    if args.truth and os.path.exists(args.truth):
+        truth = read_rows(args.truth)
+        xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in truth]
+        ax.scatter([p[0] for p in xy], [p[1] for p in xy], marker="x", color="k", s=25, label="truth")
+    ax.set_aspect("equal")
+    ax.set_xlabel("east (m)")
+    ax.set_ylabel("north (m)")
+    ax.set_title("Estimates vs truth")
+    ax.legend(fontsize=7, markerscale=4)
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.dir, "map.png"), dpi=110)
+    made.append("map.png")
+    print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

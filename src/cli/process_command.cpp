@@ -1,0 +1,175 @@
+// seageo process: recorded INS, pod and detection streams → located targets, report,
+// maps and plots.
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/streams.h"
+
+#ifndef SEAGEO_SCRIPTS_DIR
+#define SEAGEO_SCRIPTS_DIR ""
+#endif
+
+namespace sea_target_geolocation::cli {
+
+namespace {
+
+struct ProcessOptions {
+  std::vector<std::string> configs;
+  std::string ins, pod, detections, truth, out;
+  std::string model = "iesi";
+  std::string on_error = "skip";
+  bool no_plots = false;
+  bool quiet = false;
+};
+
+void writeText(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+/// The plotting script: $SEAGEO_SCRIPTS_DIR, else the source tree's scripts/.
+std::string plotScript() {
+  const char* env = std::getenv("SEAGEO_SCRIPTS_DIR");
+  return std::string(env && *env ? env : SEAGEO_SCRIPTS_DIR) + "/plot_results.py";
+}
+
+int runProcess(const ProcessOptions& o) {
+  Config config;
+  try {
+    config = loadConfig(o.configs);
+  } catch (const ConfigError& e) {
+    std::cerr << "seageo process: configuration error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  RecordedStreams streams;
+  TruthTable truth;
+  try {
+    streams.ins = readInsCsv(o.ins, streams.rejected_ins);
+    streams.pod = readPodCsv(o.pod, streams.rejected_pod);
+    streams.detections = readDetectionsCsv(o.detections);
+    if (!o.truth.empty()) truth = readTruthCsv(o.truth);
+  } catch (const std::exception& e) {
+    std::cerr << "seageo process: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  int reported = 0;
+  auto report_row = [&](const std::string& where, const std::string& why) {
+    if (!o.quiet && reported++ < 20) std::cerr << where << ": " << why << "\n";
+  };
+  for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
+    for (const auto& r : *rejected) {
+      if (o.on_error == "fail") {
+        std::cerr << r.where << ": " << r.why << " (--on-error fail)\n";
+        return kExitFailure;
+      }
+      report_row(r.where, r.why + " (row skipped)");
+    }
+  }
+  for (const auto& d : streams.detections) {
+    if (d.parsed()) continue;
+    if (o.on_error == "fail") {
+      std::cerr << d.origin << ": " << d.parse_error << " (--on-error fail)\n";
+      return kExitFailure;
+    }
+    report_row(d.origin, d.parse_error + " (INVALID_INPUT)");
+  }
+
+  try {
+    std::filesystem::create_directories(o.out);
+    const Pipeline pipeline(config, o.model == "aop" ? Model::Aop : Model::Iesi);
+    std::ofstream results_file(o.out + "/results.csv", std::ios::binary);
+    if (!results_file) throw std::runtime_error(o.out + "/results.csv: cannot write");
+    ResultWriter writer(results_file, OutputFormat::Csv, {"stamp", "frame", "target_id"}, !o.truth.empty());
+    ProcessReport report;
+    if (!o.truth.empty()) report.addTargets(truth.targets());
+    MapWriter map;
+    std::string stamp, frame, target;
+    const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
+    const auto repairs = pipeline.run(
+        streams, o.truth.empty() ? nullptr : &truth,
+        [&](const DetectionOutcome& outcome) {
+          const DetectionRecord& r = *outcome.record;
+          if (r.parsed()) {
+            stamp.clear();
+            appendStamp(stamp, r.detection.stamp);
+            frame = std::to_string(r.detection.frame);
+            target = std::to_string(r.detection.target_id);
+          } else {
+            stamp = r.raw_keys[0];
+            frame = r.raw_keys[1];
+            target = r.raw_keys[2];
+          }
+          writer.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
+          report.add(outcome);
+          map.add(outcome);
+        },
+        [&](double fraction) {
+          if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
+        });
+    if (progress_bar) std::fprintf(stderr, "\n");
+    writer.flush();
+    report.setStreams(streams, repairs.ins, repairs.pod);
+    map.addPlatformTrack(streams.ins);
+    if (!o.truth.empty()) map.addTruth(truth);
+    const std::string inputs = "Inputs: INS `" + o.ins + "`, pod `" + o.pod + "`, detections `" + o.detections + "`" +
+                               (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
+                               "; surface " + config.surface.model + "; time matching " + config.time_matching.mode + ".";
+    writeText(o.out + "/report.md", report.markdown("seageo process report", inputs));
+    writeText(o.out + "/report.json", report.json(inputs));
+    writeText(o.out + "/results.geojson", map.geojson());
+    writeText(o.out + "/results.kml", map.kml());
+
+    const auto& g = report.overall();
+    if (!o.quiet) {
+      std::cerr << "process: " << report.total() << " detections: OK " << report.count(Status::Ok)
+                << ", NO_INTERSECTION " << report.count(Status::NoIntersection) << ", NO_POSE "
+                << report.count(Status::NoPose) << ", INVALID_INPUT " << report.count(Status::InvalidInput) << "\n";
+      if (!g.errors_m.empty()) {
+        std::cerr << "process: error vs truth median " << percentile(g.errors_m, 50) << " m, p95 "
+                  << percentile(g.errors_m, 95) << " m; relative p95 " << 100 * percentile(g.rel_errors, 95) << " %\n";
+      }
+    }
+    if (!o.no_plots) {
+      const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
+                                  (o.truth.empty() ? "" : " --truth '" + o.truth + "'") + " --ins '" + o.ins + "'";
+      if (std::system(command.c_str()) != 0) {
+        std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
+      }
+    }
+    if (!o.quiet) std::cerr << "process: wrote " << o.out << "/{results.csv,results.geojson,results.kml,report.md,report.json}\n";
+  } catch (const std::exception& e) {
+    std::cerr << "seageo process: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addProcessCommand(CLI::App& app) {
+  auto o = std::make_shared<ProcessOptions>();
+  CLI::App* cmd = app.add_subcommand("process", "Time-match, locate and evaluate recorded INS, pod and detection logs");
+  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
+  cmd->add_option("--ins", o->ins, "ins.csv: stamp,lat_deg,lon_deg,height_m,heading_deg,pitch_deg,roll_deg")->required();
+  cmd->add_option("--pod", o->pod, "pod.csv: stamp,pan_deg,tilt_deg,focal_mm")->required();
+  cmd->add_option("--detections", o->detections, "detections.csv: stamp,frame,target_id,u_px,v_px")->required();
+  cmd->add_option("--truth", o->truth, "truth.csv: target_id,lat_deg,lon_deg,height_m [+ stamp for moving targets]");
+  cmd->add_option("--out", o->out, "Output directory (created)")->required();
+  cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));
+  cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
+  cmd->add_flag("--no-plots", o->no_plots, "Do not run the matplotlib plots");
+  cmd->add_flag("--quiet", o->quiet, "No messages on stderr");
+  return [o] { return runProcess(*o); };
+}
+
+}  // namespace sea_target_geolocation::cli

@@ -1,0 +1,424 @@
+#include "sea_target_geolocation/pipeline.h"
+
+#include <GeographicLib/Geodesic.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace sea_target_geolocation {
+
+Pipeline::Pipeline(const Config& config, Model model) : config_(config), model_(model), locator_(config) {}
+
+Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable* truth,
+                                const std::function<void(const DetectionOutcome&)>& sink,
+                                const std::function<void(double)>& progress) const {
+  const TimeMatchingConfig& tm = config_.time_matching;
+  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
+  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
+
+  // Detections of one image share a stamp: match and prepare the pose once.
+  double cached_stamp = NAN;
+  PoseGeometry pose;
+  InsPose platform;
+  bool has_platform = false;
+  const char* no_pose = "";
+
+  const std::size_t n = streams.detections.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const DetectionRecord& record = streams.detections[i];
+    DetectionOutcome outcome;
+    outcome.record = &record;
+    if (!record.parsed()) {
+      outcome.result.status = Status::InvalidInput;
+      outcome.result.detail = record.parse_error.c_str();
+      sink(outcome);
+      continue;
+    }
+    const Detection& d = record.detection;
+    if (!(d.stamp == cached_stamp)) {
+      cached_stamp = d.stamp;
+      const auto ins_at = ins.at(d.stamp);
+      const auto pod_at = pod.at(d.stamp);
+      has_platform = ins_at.ok;
+      platform = ins_at.value;
+      if (!ins_at.ok || !pod_at.ok) {
+        pose = PoseGeometry();
+        pose.status = Status::NoPose;
+        no_pose = !ins_at.ok ? ins_at.why : pod_at.why;
+        pose.detail = no_pose;
+      } else {
+        pose = locator_.prepare(ins_at.value, pod_at.value);
+      }
+    }
+    outcome.platform = platform;
+    outcome.has_platform = has_platform;
+    outcome.result = locator_.locate(pose, d.pixel, std::nullopt, model_);
+    if (truth) {
+      outcome.truth = truth->at(d.target_id, d.stamp);
+      if (outcome.truth && outcome.result.ok()) {
+        outcome.error = compareWithTruth(outcome.result, platform, *outcome.truth);
+      }
+    }
+    sink(outcome);
+    if (progress && (i & 0xFFFF) == 0) progress(static_cast<double>(i) / n);
+  }
+  if (progress) progress(1.0);
+  return {ins.repairs(), pod.repairs()};
+}
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double position = p / 100.0 * (values.size() - 1);
+  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (position - below) * (values[above] - values[below]);
+}
+
+void ProcessReport::add(const DetectionOutcome& o) {
+  const std::int64_t id = o.record->parsed() ? o.record->detection.target_id : -1;
+  for (Group* g : {&overall_, &targets_[id]}) {
+    ++g->counts[static_cast<int>(o.result.status)];
+    if (o.error) {
+      g->errors_m.push_back(o.error->error_m);
+      g->rel_errors.push_back(o.error->rel_error);
+      g->ranges_m.push_back(o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0);
+      g->cep95_m.push_back(o.result.cep95_m);
+      g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
+    }
+  }
+  if (!o.result.ok()) ++reasons_[std::string(statusName(o.result.status)) + ": " + o.result.detail];
+}
+
+void ProcessReport::addTargets(const std::vector<std::int64_t>& ids) {
+  for (auto id : ids) targets_[id];
+}
+
+void ProcessReport::setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod) {
+  ins_samples_ = streams.ins.size();
+  pod_samples_ = streams.pod.size();
+  rejected_ins_ = streams.rejected_ins.size();
+  rejected_pod_ = streams.rejected_pod.size();
+  ins_repairs_ = ins;
+  pod_repairs_ = pod;
+}
+
+std::uint64_t ProcessReport::total() const {
+  std::uint64_t t = 0;
+  for (auto c : overall_.counts) t += c;
+  return t;
+}
+
+namespace {
+
+const Status kStatuses[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
+
+std::string fixed(double v, int decimals) {
+  std::string s;
+  appendFixed(s, v, decimals);
+  return s;
+}
+
+struct RangeBin {
+  double lo, hi;
+  const char* label;
+};
+const RangeBin kRangeBins[] = {{0, 1000, "0–1 km"},    {1000, 2000, "1–2 km"},  {2000, 3000, "2–3 km"},
+                               {3000, 5000, "3–5 km"}, {5000, 10000, "5–10 km"}, {10000, 1e12, "> 10 km"}};
+
+}  // namespace
+
+std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) const {
+  std::ostringstream md;
+  const auto& g = overall_;
+  md << "# " << title << "\n\n" << inputs << "\n\n";
+  md << "## Overall\n\n";
+  md << "| detections | located | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT |\n|---:|---:|---:|---:|---:|---:|\n";
+  md << "| " << total() << " | " << fixed(total() ? 100.0 * count(Status::Ok) / total() : 0.0, 1) << " %";
+  for (Status s : kStatuses) md << " | " << count(s);
+  md << " |\n\n";
+  if (!g.errors_m.empty()) {
+    md << "Against truth (" << g.errors_m.size() << " located detections with truth): error median "
+       << fixed(percentile(g.errors_m, 50), 2) << " m, p95 " << fixed(percentile(g.errors_m, 95), 2)
+       << " m; relative error median " << fixed(100 * percentile(g.rel_errors, 50), 3) << " %, p95 "
+       << fixed(100 * percentile(g.rel_errors, 95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
+       << " % of errors inside their reported 95 % circle.\n\n";
+  }
+  md << "## Per target\n\n| target | detections | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT | median error m | p95 error m | median rel. | p95 rel. |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [id, t] : targets_) {
+    std::uint64_t n = 0;
+    for (auto c : t.counts) n += c;
+    md << "| " << (id < 0 ? std::string("(unparsed)") : std::to_string(id)) << " | " << n;
+    for (Status s : kStatuses) md << " | " << t.counts[static_cast<int>(s)];
+    if (t.errors_m.empty()) {
+      md << " | – | – | – | – |\n";
+    } else {
+      md << " | " << fixed(percentile(t.errors_m, 50), 2) << " | " << fixed(percentile(t.errors_m, 95), 2) << " | "
+         << fixed(100 * percentile(t.rel_errors, 50), 3) << " % | " << fixed(100 * percentile(t.rel_errors, 95), 3)
+         << " % |\n";
+    }
+  }
+  if (!g.errors_m.empty()) {
+    md << "\n## Error vs range\n\n| ground range | n | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|---:|\n";
+    for (const auto& bin : kRangeBins) {
+      std::vector<double> e, r;
+      for (std::size_t i = 0; i < g.errors_m.size(); ++i) {
+        if (g.ranges_m[i] >= bin.lo && g.ranges_m[i] < bin.hi) {
+          e.push_back(g.errors_m[i]);
+          r.push_back(g.rel_errors[i]);
+        }
+      }
+      if (e.empty()) continue;
+      md << "| " << bin.label << " | " << e.size() << " | " << fixed(percentile(e, 50), 2) << " | "
+         << fixed(percentile(e, 95), 2) << " | " << fixed(100 * percentile(r, 50), 3) << " % | "
+         << fixed(100 * percentile(r, 95), 3) << " % |\n";
+    }
+  }
+  md << "\n## Streams\n\n";
+  md << "- INS: " << ins_samples_ << " samples used, " << rejected_ins_ << " malformed rows skipped, "
+     << ins_repairs_.out_of_order << " out of order (sorted), " << ins_repairs_.duplicates
+     << " duplicate stamps dropped, " << ins_repairs_.invalid << " non-finite dropped\n";
+  md << "- pod: " << pod_samples_ << " samples used, " << rejected_pod_ << " malformed rows skipped, "
+     << pod_repairs_.out_of_order << " out of order (sorted), " << pod_repairs_.duplicates
+     << " duplicate stamps dropped, " << pod_repairs_.invalid << " non-finite dropped\n";
+  if (!reasons_.empty()) {
+    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
+    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
+  }
+  return md.str();
+}
+
+std::string ProcessReport::json(const std::string& inputs) const {
+  std::string j = "{\n  \"inputs\": ";
+  appendJsonString(j, inputs);
+  auto group = [](std::string& out, const Group& g) {
+    out += "{\"counts\": {";
+    for (std::size_t i = 0; i < 4; ++i) {
+      out += i ? ", " : "";
+      appendJsonString(out, statusName(kStatuses[i]));
+      out += ": " + std::to_string(g.counts[static_cast<int>(kStatuses[i])]);
+    }
+    out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
+    if (!g.errors_m.empty()) {
+      out += ", \"error_m\": {\"median\": " + fixed(percentile(g.errors_m, 50), 4) +
+             ", \"p95\": " + fixed(percentile(g.errors_m, 95), 4) + ", \"max\": " + fixed(percentile(g.errors_m, 100), 4) +
+             "}, \"rel_error\": {\"median\": " + fixed(percentile(g.rel_errors, 50), 8) +
+             ", \"p95\": " + fixed(percentile(g.rel_errors, 95), 8) + "}, \"inside_cep95\": " +
+             fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
+    }
+    out += "}";
+  };
+  j += ",\n  \"overall\": ";
+  group(j, overall_);
+  j += ",\n  \"targets\": {";
+  bool first = true;
+  for (const auto& [id, t] : targets_) {
+    j += first ? "\n    " : ",\n    ";
+    first = false;
+    appendJsonString(j, id < 0 ? "unparsed" : std::to_string(id));
+    j += ": ";
+    group(j, t);
+  }
+  j += "\n  },\n  \"error_vs_range\": [";
+  first = true;
+  for (const auto& bin : kRangeBins) {
+    std::vector<double> e, r;
+    for (std::size_t i = 0; i < overall_.errors_m.size(); ++i) {
+      if (overall_.ranges_m[i] >= bin.lo && overall_.ranges_m[i] < bin.hi) {
+        e.push_back(overall_.errors_m[i]);
+        r.push_back(overall_.rel_errors[i]);
+      }
+    }
+    if (e.empty()) continue;
+    j += first ? "\n    " : ",\n    ";
+    first = false;
+    j += "{\"from_m\": " + fixed(bin.lo, 0) + ", \"to_m\": " + (bin.hi > 1e11 ? std::string("null") : fixed(bin.hi, 0)) +
+         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(percentile(e, 50), 4) +
+         ", \"p95_error_m\": " + fixed(percentile(e, 95), 4) + ", \"median_rel_error\": " + fixed(percentile(r, 50), 8) +
+         ", \"p95_rel_error\": " + fixed(percentile(r, 95), 8) + "}";
+  }
+  j += "\n  ],\n  \"streams\": {\"ins_samples\": " + std::to_string(ins_samples_) +
+       ", \"ins_rejected_rows\": " + std::to_string(rejected_ins_) +
+       ", \"ins_out_of_order\": " + std::to_string(ins_repairs_.out_of_order) +
+       ", \"ins_duplicates\": " + std::to_string(ins_repairs_.duplicates) +
+       ", \"pod_samples\": " + std::to_string(pod_samples_) + ", \"pod_rejected_rows\": " + std::to_string(rejected_pod_) +
+       ", \"pod_out_of_order\": " + std::to_string(pod_repairs_.out_of_order) +
+       ", \"pod_duplicates\": " + std::to_string(pod_repairs_.duplicates) + "},\n  \"not_located\": {";
+  first = true;
+  for (const auto& [reason, n] : reasons_) {
+    j += first ? "" : ", ";
+    first = false;
+    appendJsonString(j, reason);
+    j += ": " + std::to_string(n);
+  }
+  j += "}\n}\n";
+  return j;
+}
+
+void MapWriter::add(const DetectionOutcome& o) {
+  if (!o.result.ok()) return;
+  ++located_;
+  estimates_[o.record->detection.target_id].push_back(
+      {o.record->detection.stamp, o.result.lat_deg, o.result.lon_deg, o.result.cep95_m,
+       o.error ? std::optional<double>(o.error->error_m) : std::nullopt});
+}
+
+void MapWriter::addPlatformTrack(const std::vector<InsSample>& ins) {
+  double last = -INFINITY;
+  for (const auto& s : ins) {
+    if (s.stamp - last < 1.0) continue;
+    last = s.stamp;
+    track_.push_back({s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m});
+  }
+}
+
+void MapWriter::addTruth(const TruthTable& truth) {
+  for (auto id : truth.targets()) {
+    double last = -INFINITY;
+    for (const auto& e : truth.track(id)) {
+      if (e.stamp - last < 1.0 && !truth.isStatic(id)) continue;
+      last = e.stamp;
+      truth_[id].push_back(e.point);
+    }
+  }
+}
+
+namespace {
+
+std::string coordinate(double lon, double lat) { return "[" + fixed(lon, 9) + "," + fixed(lat, 9) + "]"; }
+
+/// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
+std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
+  std::vector<std::pair<double, double>> ring;
+  for (int k = 0; k <= 36; ++k) {
+    double lat2, lon2;
+    GeographicLib::Geodesic::WGS84().Direct(lat, lon, k * 10.0, radius_m, lat2, lon2);
+    ring.emplace_back(lat2, lon2);
+  }
+  return ring;
+}
+
+struct Mean {
+  double lat = 0, lon = 0, cep95 = 0;
+};
+template <typename Estimates>
+Mean meanOf(const Estimates& list) {
+  Mean m;
+  for (const auto& e : list) {
+    m.lat += e.lat;
+    m.lon += wrapDeg180(e.lon - list.front().lon);
+    m.cep95 += e.cep95;
+  }
+  m.lat /= list.size();
+  m.lon = wrapDeg180(list.front().lon + m.lon / list.size());
+  m.cep95 /= list.size();
+  return m;
+}
+
+}  // namespace
+
+std::string MapWriter::geojson() const {
+  std::string j = "{\"type\":\"FeatureCollection\",\"features\":[\n";
+  bool first = true;
+  auto feature = [&](const std::string& geometry, const std::string& properties) {
+    j += first ? "" : ",\n";
+    first = false;
+    j += "{\"type\":\"Feature\",\"geometry\":" + geometry + ",\"properties\":{" + properties + "}}";
+  };
+  if (!track_.empty()) {
+    std::string coords;
+    for (const auto& p : track_) coords += (coords.empty() ? "" : ",") + coordinate(p[1], p[0]);
+    feature("{\"type\":\"LineString\",\"coordinates\":[" + coords + "]}", "\"kind\":\"platform_track\"");
+  }
+  for (const auto& [id, points] : truth_) {
+    if (points.size() == 1) {
+      feature("{\"type\":\"Point\",\"coordinates\":" + coordinate(points[0].lon_deg, points[0].lat_deg) + "}",
+              "\"kind\":\"truth\",\"target_id\":" + std::to_string(id));
+    } else {
+      std::string coords;
+      for (const auto& p : points) coords += (coords.empty() ? "" : ",") + coordinate(p.lon_deg, p.lat_deg);
+      feature("{\"type\":\"LineString\",\"coordinates\":[" + coords + "]}",
+              "\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
+    }
+  }
+  const bool individual = located_ <= max_points_;
+  for (const auto& [id, list] : estimates_) {
+    std::string coords;
+    for (const auto& e : list) coords += (coords.empty() ? "" : ",") + coordinate(e.lon, e.lat);
+    feature("{\"type\":\"MultiPoint\",\"coordinates\":[" + coords + "]}",
+            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(list.size()));
+    const Mean m = meanOf(list);
+    std::string ring;
+    for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) ring += (ring.empty() ? "" : ",") + coordinate(lon, lat);
+    feature("{\"type\":\"Polygon\",\"coordinates\":[[" + ring + "]]}",
+            "\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
+    if (!individual) continue;
+    for (const auto& e : list) {
+      std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"stamp\":";
+      appendStamp(props, e.stamp);
+      props += ",\"cep95_m\":" + fixed(e.cep95, 3);
+      if (e.error) props += ",\"error_m\":" + fixed(*e.error, 3);
+      feature("{\"type\":\"Point\",\"coordinates\":" + coordinate(e.lon, e.lat) + "}", props);
+    }
+  }
+  j += "\n]}\n";
+  return j;
+}
+
+std::string MapWriter::kml() const {
+  std::string k =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document>\n"
+      "<name>sea_target_geolocation results</name>\n"
+      "<Style id=\"track\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle></Style>\n"
+      "<Style id=\"truth\"><IconStyle><color>ff00ff00</color></IconStyle></Style>\n"
+      "<Style id=\"estimate\"><IconStyle><color>ff0000ff</color><scale>0.5</scale></IconStyle></Style>\n"
+      "<Style id=\"cep\"><LineStyle><color>ff0000ff</color></LineStyle><PolyStyle><color>400000ff</color></PolyStyle></Style>\n";
+  auto kmlCoordinate = [](double lon, double lat, double h) { return fixed(lon, 9) + "," + fixed(lat, 9) + "," + fixed(h, 2); };
+  if (!track_.empty()) {
+    k += "<Placemark><name>platform track</name><styleUrl>#track</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>";
+    for (const auto& p : track_) k += kmlCoordinate(p[1], p[0], p[2]) + " ";
+    k += "</coordinates></LineString></Placemark>\n";
+  }
+  const bool individual = located_ <= max_points_;
+  for (const auto& [id, list] : estimates_) {
+    k += "<Folder><name>target " + std::to_string(id) + "</name>\n";
+    const auto truth = truth_.find(id);
+    if (truth != truth_.end()) {
+      if (truth->second.size() == 1) {
+        k += "<Placemark><name>truth " + std::to_string(id) + "</name><styleUrl>#truth</styleUrl><Point><coordinates>" +
+             kmlCoordinate(truth->second[0].lon_deg, truth->second[0].lat_deg, 0) + "</coordinates></Point></Placemark>\n";
+      } else {
+        k += "<Placemark><name>truth track " + std::to_string(id) + "</name><LineString><coordinates>";
+        for (const auto& p : truth->second) k += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+        k += "</coordinates></LineString></Placemark>\n";
+      }
+    }
+    const Mean m = meanOf(list);
+    k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
+         " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>";
+    for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) k += kmlCoordinate(lon, lat, 0) + " ";
+    k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+    if (individual) {
+      for (const auto& e : list) {
+        k += "<Placemark><styleUrl>#estimate</styleUrl><description>stamp ";
+        appendStamp(k, e.stamp);
+        k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
+             "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat, 0) + "</coordinates></Point></Placemark>\n";
+      }
+    } else {
+      k += "<Placemark><name>estimates (" + std::to_string(list.size()) + ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
+      const std::size_t step = std::max<std::size_t>(1, list.size() / 2000);
+      for (std::size_t i = 0; i < list.size(); i += step) {
+        k += "<Point><coordinates>" + kmlCoordinate(list[i].lon, list[i].lat, 0) + "</coordinates></Point>";
+      }
+      k += "</MultiGeometry></Placemark>\n";
+    }
+    k += "</Folder>\n";
+  }
+  k += "</Document></kml>\n";
+  return k;
+}
+
+}  // namespace sea_target_geolocation

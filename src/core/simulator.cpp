@@ -1,0 +1,380 @@
+#include "sea_target_geolocation/simulator.h"
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <random>
+
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/surface.h"
+
+namespace sea_target_geolocation {
+
+void setTable21Noise(Scenario& s) {
+  s.heading.white_deg = 0.04;
+  s.pitch.white_deg = 0.02;
+  s.roll.white_deg = 0.02;
+  s.pan.white_deg = 0.02;
+  s.tilt.white_deg = 0.02;
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const YAML::Node& node, const std::string& key, const std::string& what) {
+  throw ConfigError(path + ":" + std::to_string(node.Mark().line + 1) + ": key '" + key + "': " + what);
+}
+
+double number(const std::string& path, const YAML::Node& node, const std::string& key) {
+  try {
+    const double v = node.as<double>();
+    if (!std::isfinite(v)) fail(path, node, key, "must be finite");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail(path, node, key, "expected a number");
+  }
+}
+
+using Handlers = std::map<std::string, std::function<void(const YAML::Node&, const std::string&)>>;
+
+void walk(const std::string& path, const YAML::Node& map, const std::string& prefix, const Handlers& handlers) {
+  if (!map.IsMap()) fail(path, map, prefix, "expected a mapping");
+  for (const auto& item : map) {
+    const std::string key = item.first.as<std::string>();
+    const std::string full = prefix.empty() ? key : prefix + "." + key;
+    const auto h = handlers.find(key);
+    if (h == handlers.end()) fail(path, item.first, full, "unknown key");
+    h->second(item.second, full);
+  }
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw ConfigError(path + ": cannot open scenario file");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
+  }
+  Scenario s;
+  setTable21Noise(s);
+  if (root.IsNull()) return s;
+  auto num = [&path](double& field) {
+    return [&field, &path](const YAML::Node& n, const std::string& key) { field = number(path, n, key); };
+  };
+  auto positive = [&path](double& field) {
+    return [&field, &path](const YAML::Node& n, const std::string& key) {
+      field = number(path, n, key);
+      if (field <= 0) fail(path, n, key, "must be > 0");
+    };
+  };
+  auto probability = [&path](double& field) {
+    return [&field, &path](const YAML::Node& n, const std::string& key) {
+      field = number(path, n, key);
+      if (field < 0 || field > 1) fail(path, n, key, "must be in [0, 1]");
+    };
+  };
+  auto choice = [&path](std::string& field, std::vector<std::string> options) {
+    return [&field, &path, options](const YAML::Node& n, const std::string& key) {
+      field = n.as<std::string>();
+      if (std::find(options.begin(), options.end(), field) == options.end()) fail(path, n, key, "unknown value '" + field + "'");
+    };
+  };
+  auto angle_noise = [&](AngleNoise& a) {
+    return [&](const YAML::Node& n, const std::string& key) {
+      walk(path, n, key,
+           {{"white_deg", num(a.white_deg)},
+            {"bias_deg", num(a.bias_deg)},
+            {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
+    };
+  };
+  Handlers top{
+      {"seed", [&](const YAML::Node& n, const std::string& k) { s.seed = static_cast<std::uint64_t>(number(path, n, k)); }},
+      {"start_stamp", [&](const YAML::Node& n, const std::string& k) {
+         const auto stamp = parseStamp(n.as<std::string>());
+         if (!stamp) fail(path, n, k, "not a time stamp");
+         s.start_stamp = *stamp;
+       }},
+      {"duration_s", positive(s.duration_s)},
+      {"origin", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k, {{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}});
+       }},
+      {"platform", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k,
+              {{"path", choice(s.path, {"hover", "orbit", "line"})},
+               {"height_m", positive(s.height_m)},
+               {"speed_mps", num(s.speed_mps)},
+               {"radius_m", positive(s.radius_m)},
+               {"course_deg", num(s.course_deg)},
+               {"wobble", [&](const YAML::Node& w, const std::string& wk) {
+                  walk(path, w, wk,
+                       {{"heading_deg", num(s.wobble_heading_deg)},
+                        {"pitch_deg", num(s.wobble_pitch_deg)},
+                        {"roll_deg", num(s.wobble_roll_deg)},
+                        {"period_s", positive(s.wobble_period_s)}});
+                }}});
+       }},
+      {"pod", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k,
+              {{"mode", choice(s.pod_mode, {"track", "scan"})},
+               {"track_target", [&](const YAML::Node& v, const std::string& vk) {
+                  s.track_target = static_cast<std::int64_t>(number(path, v, vk));
+                }},
+               {"scan_rate_dps", positive(s.scan_rate_dps)},
+               {"scan_half_width_deg", positive(s.scan_half_width_deg)},
+               {"focal_mm", positive(s.focal_mm)}});
+       }},
+      {"targets", [&](const YAML::Node& n, const std::string& k) {
+         if (!n.IsSequence() || n.size() == 0) fail(path, n, k, "expected a non-empty list");
+         s.targets.clear();
+         for (std::size_t i = 0; i < n.size(); ++i) {
+           SimTarget t;
+           t.id = static_cast<std::int64_t>(i + 1);
+           const std::string tk = k + "[" + std::to_string(i) + "]";
+           walk(path, n[i], tk,
+                {{"id", [&](const YAML::Node& v, const std::string& vk) { t.id = static_cast<std::int64_t>(number(path, v, vk)); }},
+                 {"north_m", num(t.north_m)},
+                 {"east_m", num(t.east_m)},
+                 {"velocity_north_mps", num(t.velocity_north_mps)},
+                 {"velocity_east_mps", num(t.velocity_east_mps)}});
+           s.targets.push_back(t);
+         }
+       }},
+      {"rates", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k,
+              {{"ins_hz", positive(s.ins_hz)}, {"pod_hz", positive(s.pod_hz)}, {"image_hz", positive(s.image_hz)},
+               {"jitter_s", num(s.jitter_s)}});
+       }},
+      {"noise", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k,
+              {{"heading", angle_noise(s.heading)},
+               {"pitch", angle_noise(s.pitch)},
+               {"roll", angle_noise(s.roll)},
+               {"pan", angle_noise(s.pan)},
+               {"tilt", angle_noise(s.tilt)},
+               {"position_m", num(s.position_sigma_m)},
+               {"height_m", num(s.height_sigma_m)},
+               {"pixel_px", num(s.pixel_sigma_px)},
+               {"none", [&](const YAML::Node& v, const std::string&) {
+                  if (v.as<bool>()) {
+                    s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
+                    s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
+                  }
+                }}});
+       }},
+      {"install_misalignment_deg", [&](const YAML::Node& n, const std::string& k) {
+         if (!n.IsSequence() || n.size() != 3) fail(path, n, k, "expected [heading, pitch, roll]");
+         for (std::size_t i = 0; i < 3; ++i) s.install_misalignment_deg[i] = number(path, n[i], k);
+       }},
+      {"latency_s", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k, {{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}});
+       }},
+      {"dropouts", [&](const YAML::Node& n, const std::string& k) {
+         walk(path, n, k,
+              {{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
+               {"detection", probability(s.detection_dropout)}});
+       }},
+      {"config", [&](const YAML::Node& n, const std::string& k) {
+         YAML::Emitter e;
+         e << n;
+         applyConfigText(s.config, e.c_str(), path + " (" + k + " block)");
+       }},
+  };
+  walk(path, root, "", top);
+  return s;
+}
+
+namespace {
+
+/// Platform truth at time t since the start.
+InsPose platformAt(const Scenario& s, const GeographicLib::LocalCartesian& origin, double t) {
+  double east = 0, north = 0, heading = s.course_deg;
+  if (s.path == "orbit") {
+    // Clockwise seen from above, starting due south of the origin... heading east→
+    const double omega = s.speed_mps / s.radius_m;
+    const double bearing = kPi + omega * t;  // from the origin to the platform
+    east = s.radius_m * std::sin(bearing);
+    north = s.radius_m * std::cos(bearing);
+    heading = rad2deg(bearing) + 90.0;
+  } else if (s.path == "line") {
+    const double along = (t - s.duration_s / 2) * s.speed_mps;
+    east = along * std::sin(deg2rad(s.course_deg));
+    north = along * std::cos(deg2rad(s.course_deg));
+  }
+  const double phase = 2 * kPi * t / s.wobble_period_s;
+  InsPose p;
+  double h;
+  origin.Reverse(east, north, 0.0, p.lat_deg, p.lon_deg, h);
+  p.height_m = s.height_m;
+  p.heading_deg = wrapDeg360(heading + s.wobble_heading_deg * std::sin(phase));
+  p.pitch_deg = s.wobble_pitch_deg * std::sin(phase + 1.0);
+  p.roll_deg = s.wobble_roll_deg * std::sin(phase + 2.0);
+  return p;
+}
+
+/// Sample times k/rate + jitter over the run, sorted.
+std::vector<double> sampleTimes(double rate, double duration, double jitter, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-jitter, jitter);
+  std::vector<double> times;
+  const auto n = static_cast<std::size_t>(std::floor(duration * rate));
+  for (std::size_t k = 0; k <= n; ++k) times.push_back(k / rate + (jitter > 0 ? u(rng) : 0.0));
+  std::sort(times.begin(), times.end());
+  return times;
+}
+
+/// Bias + random walk + white noise on one angle, sampled at increasing times.
+class AngleError {
+ public:
+  AngleError(const AngleNoise& noise, std::uint64_t seed) : noise_(noise), rng_(seed) {}
+  double at(double t) {
+    std::normal_distribution<double> n;
+    if (noise_.random_walk_deg_per_sqrt_s > 0 && t > last_) walk_ += noise_.random_walk_deg_per_sqrt_s * std::sqrt(t - last_) * n(rng_);
+    last_ = t;
+    return noise_.bias_deg + walk_ + (noise_.white_deg > 0 ? noise_.white_deg * n(rng_) : 0.0);
+  }
+
+ private:
+  AngleNoise noise_;
+  std::mt19937_64 rng_;
+  double walk_ = 0.0, last_ = 0.0;
+};
+
+}  // namespace
+
+Simulation simulate(const Scenario& s) {
+  Simulation out;
+  const GeographicLib::LocalCartesian origin(s.origin_lat_deg, s.origin_lon_deg, 0.0);
+  const SurfaceModel surface(s.config.surface);
+  // The truth: the installation as built differs from the nominal one by the
+  // misalignment; the processing is told only the nominal one.
+  Config truth_config = s.config;
+  truth_config.install.heading_deg += s.install_misalignment_deg[0];
+  truth_config.install.pitch_deg += s.install_misalignment_deg[1];
+  truth_config.install.roll_deg += s.install_misalignment_deg[2];
+  const Geolocator truth_locator(truth_config);
+
+  // Independent, seeded random streams per purpose so that changing one rate does not
+  // reshuffle the noise of another stream.
+  std::mt19937_64 seeder(s.seed);
+  auto next_seed = [&seeder] { return seeder(); };
+  std::mt19937_64 time_rng(next_seed()), drop_rng(next_seed()), position_rng(next_seed()), pixel_rng(next_seed());
+  AngleError e_heading(s.heading, next_seed()), e_pitch(s.pitch, next_seed()), e_roll(s.roll, next_seed());
+  AngleError e_pan(s.pan, next_seed()), e_tilt(s.tilt, next_seed());
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::normal_distribution<double> normal;
+
+  auto target_at = [&](const SimTarget& target, double t) {
+    GeodeticPoint p;
+    double h;
+    origin.Reverse(target.east_m + target.velocity_east_mps * t, target.north_m + target.velocity_north_mps * t, 0.0,
+                   p.lat_deg, p.lon_deg, h);
+    p.height_m = surface.height(p.lat_deg, p.lon_deg);
+    return p;
+  };
+  const SimTarget* tracked = &s.targets.front();
+  for (const auto& t : s.targets) {
+    if (t.id == s.track_target) tracked = &t;
+  }
+  auto direction_to = [](const InsPose& from, const GeodeticPoint& to) {
+    const GeographicLib::LocalCartesian local(from.lat_deg, from.lon_deg, from.height_m);
+    Eigen::Vector3d enu;
+    local.Forward(to.lat_deg, to.lon_deg, to.height_m, enu.x(), enu.y(), enu.z());
+    return enu.normalized();
+  };
+  // The pod's true angles at time t.
+  const double scan_centre_pan = [&] {
+    const InsPose p0 = platformAt(s, origin, 0.0);
+    return podStateToward(truth_config, p0, direction_to(p0, target_at(*tracked, 0.0)), s.focal_mm).pan_deg;
+  }();
+  auto pod_at = [&](const InsPose& platform, double t) {
+    if (s.pod_mode == "track") {
+      return podStateToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
+    }
+    // Scan: a triangle wave in pan at the scan rate, tilt toward the tracked target.
+    PodState pod = podStateToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
+    const double period = 4.0 * s.scan_half_width_deg / s.scan_rate_dps;
+    const double phase = std::fmod(t, period) / period;
+    const double triangle = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
+    pod.pan_deg = wrapDeg180(scan_centre_pan + s.scan_half_width_deg * triangle);
+    return pod;
+  };
+
+  for (double t : sampleTimes(s.ins_hz, s.duration_s, s.jitter_s, time_rng)) {
+    InsPose p = platformAt(s, origin, t);
+    const double de = s.position_sigma_m * normal(position_rng), dn = s.position_sigma_m * normal(position_rng);
+    const double dh = s.height_sigma_m * normal(position_rng);
+    const double noise_heading = e_heading.at(t), noise_pitch = e_pitch.at(t), noise_roll = e_roll.at(t);
+    if (u01(drop_rng) < s.ins_dropout) continue;
+    const GeographicLib::LocalCartesian here(p.lat_deg, p.lon_deg, p.height_m);
+    here.Reverse(de, dn, dh, p.lat_deg, p.lon_deg, p.height_m);
+    p.heading_deg = wrapDeg360(p.heading_deg + noise_heading);
+    p.pitch_deg += noise_pitch;
+    p.roll_deg += noise_roll;
+    out.ins.push_back({s.start_stamp + t + s.ins_latency_s, p});
+  }
+  for (double t : sampleTimes(s.pod_hz, s.duration_s, s.jitter_s, time_rng)) {
+    PodState pod = pod_at(platformAt(s, origin, t), t);
+    const double noise_pan = e_pan.at(t), noise_tilt = e_tilt.at(t);
+    if (u01(drop_rng) < s.pod_dropout) continue;
+    pod.pan_deg = wrapDeg180(pod.pan_deg + noise_pan);
+    pod.tilt_deg += noise_tilt;
+    out.pod.push_back({s.start_stamp + t + s.pod_latency_s, pod});
+  }
+  std::int64_t frame = 0;
+  for (double t : sampleTimes(s.image_hz, s.duration_s, s.jitter_s, time_rng)) {
+    const InsPose platform = platformAt(s, origin, t);
+    const PoseGeometry pose = truth_locator.prepare(platform, pod_at(platform, t));
+    ++frame;
+    for (const auto& target : s.targets) {
+      const GeodeticPoint where = target_at(target, t);
+      Eigen::Vector3d ecef;
+      GeographicLib::Geocentric::WGS84().Forward(where.lat_deg, where.lon_deg, where.height_m, ecef.x(), ecef.y(), ecef.z());
+      const auto pixel = truth_locator.project(pose, ecef);
+      const double du = s.pixel_sigma_px * normal(pixel_rng), dv = s.pixel_sigma_px * normal(pixel_rng);
+      const bool dropped = u01(drop_rng) < s.detection_dropout;
+      if (!pixel || !truth_locator.camera().contains(*pixel)) continue;
+      // Seen only if the line of sight reaches this target first (not beyond the horizon).
+      const Geolocation seen = truth_locator.locate(pose, *pixel, where.height_m, LocateOptions());
+      if (!seen.ok() || (seen.ecef - ecef).norm() > 1.0) continue;
+      const Pixel noisy{pixel->u + du, pixel->v + dv};
+      if (dropped || !truth_locator.camera().contains(noisy)) continue;
+      out.detections.push_back({s.start_stamp + t, frame, target.id, noisy});
+    }
+  }
+  for (const auto& target : s.targets) {
+    const bool moving = target.velocity_east_mps != 0.0 || target.velocity_north_mps != 0.0;
+    if (!moving) {
+      out.truth.add(target.id, std::nullopt, target_at(target, 0.0));
+      continue;
+    }
+    // Past the end by a second so the last images (with jitter) have truth too.
+    for (double t = 0.0; t <= s.duration_s + 1.0; t += 0.5) out.truth.add(target.id, s.start_stamp + t, target_at(target, t));
+  }
+  out.truth.finish();
+  out.config = s.config;
+  // Latency is known to whoever processes the flight: compensate it.
+  out.config.time_matching.ins_offset_s = 0.0 - s.ins_latency_s + 0.0;
+  out.config.time_matching.pod_offset_s = 0.0 - s.pod_latency_s + 0.0;
+  return out;
+}
+
+void writeSimulationCsv(const Simulation& sim, const std::string& dir) {
+  writeInsCsv(dir + "/ins.csv", sim.ins);
+  writePodCsv(dir + "/pod.csv", sim.pod);
+  writeDetectionsCsv(dir + "/detections.csv", sim.detections);
+  writeTruthCsv(dir + "/truth.csv", sim.truth);
+  std::ofstream config(dir + "/config.yaml");
+  config << "# Written by seageo simulate: the nominal configuration to process this flight with.\n"
+         << configToYaml(sim.config);
+  if (!config) throw ConfigError(dir + "/config.yaml: cannot write");
+}
+
+}  // namespace sea_target_geolocation

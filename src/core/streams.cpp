@@ -1,0 +1,279 @@
+#include "sea_target_geolocation/streams.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+
+namespace sea_target_geolocation {
+
+namespace {
+
+std::optional<std::int64_t> parseInteger(std::string_view text) {
+  std::int64_t value = 0;
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+/// Parses the named numeric fields of a row; the first failure is returned as text.
+class RowParser {
+ public:
+  RowParser(const CsvReader& reader, const CsvRow& row) : reader_(reader), row_(row) {
+    if (!reader.complete(row)) {
+      error_ = "expected " + std::to_string(reader.header().size()) + " fields, found " +
+               std::to_string(row.fields.size());
+    }
+  }
+  void number(std::size_t column, double& into) {
+    if (!error_.empty()) return;
+    if (auto v = parseNumber(row_.fields[column])) {
+      into = *v;
+    } else {
+      error_ = "column '" + reader_.header()[column] + "': not a number: '" + std::string(row_.fields[column]) + "'";
+    }
+  }
+  void stamp(std::size_t column, double& into) {
+    if (!error_.empty()) return;
+    if (auto v = parseStamp(row_.fields[column])) {
+      into = *v;
+    } else {
+      error_ = "column '" + reader_.header()[column] + "': not a time stamp: '" + std::string(row_.fields[column]) + "'";
+    }
+  }
+  void integer(std::size_t column, std::int64_t& into) {
+    if (!error_.empty()) return;
+    if (auto v = parseInteger(row_.fields[column])) {
+      into = *v;
+    } else {
+      error_ = "column '" + reader_.header()[column] + "': not an integer: '" + std::string(row_.fields[column]) + "'";
+    }
+  }
+  const std::string& error() const { return error_; }
+
+ private:
+  const CsvReader& reader_;
+  const CsvRow& row_;
+  std::string error_;
+};
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out) throw CsvError(path + ": cannot write");
+}
+
+}  // namespace
+
+void appendStamp(std::string& out, double stamp) { appendFixed(out, stamp, 6); }
+
+std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected) {
+  CsvReader reader = CsvReader::open(path);
+  const std::size_t c_stamp = reader.requireColumn("stamp"), c_lat = reader.requireColumn("lat_deg"),
+                    c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m"),
+                    c_heading = reader.requireColumn("heading_deg"), c_pitch = reader.requireColumn("pitch_deg"),
+                    c_roll = reader.requireColumn("roll_deg");
+  std::vector<InsSample> out;
+  CsvRow row;
+  while (reader.next(row)) {
+    InsSample s;
+    RowParser p(reader, row);
+    p.stamp(c_stamp, s.stamp);
+    p.number(c_lat, s.pose.lat_deg);
+    p.number(c_lon, s.pose.lon_deg);
+    p.number(c_h, s.pose.height_m);
+    p.number(c_heading, s.pose.heading_deg);
+    p.number(c_pitch, s.pose.pitch_deg);
+    p.number(c_roll, s.pose.roll_deg);
+    if (p.error().empty()) {
+      out.push_back(s);
+    } else {
+      rejected.push_back({reader.where(row), p.error()});
+    }
+  }
+  return out;
+}
+
+std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedRow>& rejected) {
+  CsvReader reader = CsvReader::open(path);
+  const std::size_t c_stamp = reader.requireColumn("stamp"), c_pan = reader.requireColumn("pan_deg"),
+                    c_tilt = reader.requireColumn("tilt_deg"), c_focal = reader.requireColumn("focal_mm");
+  std::vector<PodSample> out;
+  CsvRow row;
+  while (reader.next(row)) {
+    PodSample s;
+    RowParser p(reader, row);
+    p.stamp(c_stamp, s.stamp);
+    p.number(c_pan, s.pod.pan_deg);
+    p.number(c_tilt, s.pod.tilt_deg);
+    p.number(c_focal, s.pod.focal_mm);
+    if (p.error().empty()) {
+      out.push_back(s);
+    } else {
+      rejected.push_back({reader.where(row), p.error()});
+    }
+  }
+  return out;
+}
+
+std::vector<DetectionRecord> readDetectionsCsv(const std::string& path) {
+  CsvReader reader = CsvReader::open(path);
+  const std::size_t c_stamp = reader.requireColumn("stamp"), c_frame = reader.requireColumn("frame"),
+                    c_id = reader.requireColumn("target_id"), c_u = reader.requireColumn("u_px"),
+                    c_v = reader.requireColumn("v_px");
+  std::vector<DetectionRecord> out;
+  CsvRow row;
+  while (reader.next(row)) {
+    DetectionRecord r;
+    r.detection.pixel = {NAN, NAN};
+    r.origin = reader.where(row);
+    RowParser p(reader, row);
+    p.stamp(c_stamp, r.detection.stamp);
+    p.integer(c_frame, r.detection.frame);
+    p.integer(c_id, r.detection.target_id);
+    p.number(c_u, r.detection.pixel.u);
+    p.number(c_v, r.detection.pixel.v);
+    r.parse_error = p.error();
+    if (!r.parsed()) {
+      const std::size_t columns[] = {c_stamp, c_frame, c_id};
+      for (int k = 0; k < 3; ++k) {
+        if (columns[k] < row.fields.size()) r.raw_keys[k] = std::string(row.fields[columns[k]]);
+      }
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+void TruthTable::add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point) {
+  tracks_[target_id].push_back({stamp.value_or(0.0), point});
+  if (!stamp) static_[target_id] = true;
+}
+
+void TruthTable::finish() {
+  for (auto& [id, track] : tracks_) {
+    std::stable_sort(track.begin(), track.end(), [](const Entry& a, const Entry& b) { return a.stamp < b.stamp; });
+  }
+}
+
+std::vector<std::int64_t> TruthTable::targets() const {
+  std::vector<std::int64_t> ids;
+  for (const auto& [id, track] : tracks_) ids.push_back(id);
+  return ids;
+}
+
+std::optional<GeodeticPoint> TruthTable::at(std::int64_t target_id, double stamp) const {
+  const auto it = tracks_.find(target_id);
+  if (it == tracks_.end() || it->second.empty()) return std::nullopt;
+  const auto& track = it->second;
+  if (static_.count(target_id) || track.size() == 1) return track.front().point;
+  if (stamp < track.front().stamp || stamp > track.back().stamp) return std::nullopt;
+  const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
+                                      [](double t, const Entry& e) { return t < e.stamp; });
+  if (upper == track.end()) return track.back().point;
+  const Entry& b = *upper;
+  const Entry& a = *(upper - 1);
+  const double w = b.stamp > a.stamp ? (stamp - a.stamp) / (b.stamp - a.stamp) : 0.0;
+  GeodeticPoint p;
+  p.lat_deg = a.point.lat_deg + w * (b.point.lat_deg - a.point.lat_deg);
+  p.lon_deg = a.point.lon_deg + w * wrapDeg180(b.point.lon_deg - a.point.lon_deg);
+  p.height_m = a.point.height_m + w * (b.point.height_m - a.point.height_m);
+  return p;
+}
+
+TruthTable readTruthCsv(const std::string& path) {
+  CsvReader reader = CsvReader::open(path);
+  const std::size_t c_id = reader.requireColumn("target_id"), c_lat = reader.requireColumn("lat_deg"),
+                    c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m");
+  const auto c_stamp = reader.column("stamp");
+  TruthTable truth;
+  CsvRow row;
+  while (reader.next(row)) {
+    RowParser p(reader, row);
+    std::int64_t id = 0;
+    GeodeticPoint point;
+    double stamp = 0.0;
+    p.integer(c_id, id);
+    p.number(c_lat, point.lat_deg);
+    p.number(c_lon, point.lon_deg);
+    p.number(c_h, point.height_m);
+    if (c_stamp) p.stamp(*c_stamp, stamp);
+    // Truth is the yardstick: a bad truth row is an error, not something to skip.
+    if (!p.error().empty()) throw CsvError(reader.where(row) + ": " + p.error());
+    if (!(std::abs(point.lat_deg) <= 90.0) || !std::isfinite(point.lon_deg) || !std::isfinite(point.height_m)) {
+      throw CsvError(reader.where(row) + ": truth position is not a valid latitude/longitude/height");
+    }
+    truth.add(id, c_stamp ? std::optional<double>(stamp) : std::nullopt, point);
+  }
+  truth.finish();
+  return truth;
+}
+
+void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples) {
+  std::string text = "stamp,lat_deg,lon_deg,height_m,heading_deg,pitch_deg,roll_deg\n";
+  for (const auto& s : samples) {
+    appendStamp(text, s.stamp);
+    const double v[] = {s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m, s.pose.heading_deg, s.pose.pitch_deg,
+                        s.pose.roll_deg};
+    const int d[] = {10, 10, 4, 6, 6, 6};
+    for (int k = 0; k < 6; ++k) {
+      text += ',';
+      appendFixed(text, v[k], d[k]);
+    }
+    text += '\n';
+  }
+  writeFile(path, text);
+}
+
+void writePodCsv(const std::string& path, const std::vector<PodSample>& samples) {
+  std::string text = "stamp,pan_deg,tilt_deg,focal_mm\n";
+  for (const auto& s : samples) {
+    appendStamp(text, s.stamp);
+    text += ',';
+    appendFixed(text, s.pod.pan_deg, 6);
+    text += ',';
+    appendFixed(text, s.pod.tilt_deg, 6);
+    text += ',';
+    appendFixed(text, s.pod.focal_mm, 4);
+    text += '\n';
+  }
+  writeFile(path, text);
+}
+
+void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& detections) {
+  std::string text = "stamp,frame,target_id,u_px,v_px\n";
+  for (const auto& d : detections) {
+    appendStamp(text, d.stamp);
+    text += ',' + std::to_string(d.frame) + ',' + std::to_string(d.target_id) + ',';
+    appendFixed(text, d.pixel.u, 4);
+    text += ',';
+    appendFixed(text, d.pixel.v, 4);
+    text += '\n';
+  }
+  writeFile(path, text);
+}
+
+void writeTruthCsv(const std::string& path, const TruthTable& truth) {
+  bool moving = false;
+  for (auto id : truth.targets()) moving |= !truth.isStatic(id);
+  std::string text = moving ? "stamp,target_id,lat_deg,lon_deg,height_m\n" : "target_id,lat_deg,lon_deg,height_m\n";
+  for (auto id : truth.targets()) {
+    for (const auto& e : truth.track(id)) {
+      if (moving) {
+        appendStamp(text, e.stamp);
+        text += ',';
+      }
+      text += std::to_string(id) + ',';
+      appendFixed(text, e.point.lat_deg, 10);
+      text += ',';
+      appendFixed(text, e.point.lon_deg, 10);
+      text += ',';
+      appendFixed(text, e.point.height_m, 4);
+      text += '\n';
+    }
+  }
+  writeFile(path, text);
+}
+
+}  // namespace sea_target_geolocation

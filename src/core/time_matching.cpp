@@ -1,0 +1,153 @@
+#include "sea_target_geolocation/time_matching.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sea_target_geolocation {
+
+namespace {
+
+bool finite(const InsPose& p) {
+  return std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && std::isfinite(p.height_m) &&
+         std::isfinite(p.heading_deg) && std::isfinite(p.pitch_deg) && std::isfinite(p.roll_deg);
+}
+bool finite(const PodState& p) {
+  return std::isfinite(p.pan_deg) && std::isfinite(p.tilt_deg) && std::isfinite(p.focal_mm);
+}
+bool finite(const InsSample& s) { return std::isfinite(s.stamp) && finite(s.pose); }
+bool finite(const PodSample& s) { return std::isfinite(s.stamp) && finite(s.pod); }
+
+const InsPose& valueOf(const InsSample& s) { return s.pose; }
+const PodState& valueOf(const PodSample& s) { return s.pod; }
+InsPose interpolate(const InsPose& a, const InsPose& b, double w) { return interpolateIns(a, b, w); }
+PodState interpolate(const PodState& a, const PodState& b, double w) { return interpolatePod(a, b, w); }
+
+/// a + w·(b − a) along the shorter way round, in degrees.
+double lerpAngle(double a, double b, double w) { return a + w * wrapDeg180(b - a); }
+
+}  // namespace
+
+InsPose interpolateIns(const InsPose& a, const InsPose& b, double w) {
+  InsPose out;
+  out.lat_deg = a.lat_deg + w * (b.lat_deg - a.lat_deg);
+  out.lon_deg = wrapDeg180(lerpAngle(a.lon_deg, b.lon_deg, w));
+  out.height_m = a.height_m + w * (b.height_m - a.height_m);
+  // Attitude by slerp: interpolating the three Euler angles separately is wrong when
+  // the platform is rolled and pitched at once, and breaks near north.
+  const Eigen::Quaterniond qa(
+      rotationFromHeadingPitchRoll(deg2rad(a.heading_deg), deg2rad(a.pitch_deg), deg2rad(a.roll_deg)));
+  const Eigen::Quaterniond qb(
+      rotationFromHeadingPitchRoll(deg2rad(b.heading_deg), deg2rad(b.pitch_deg), deg2rad(b.roll_deg)));
+  const auto hpr = headingPitchRollFromRotation(qa.slerp(w, qb).toRotationMatrix());
+  out.heading_deg = rad2deg(hpr.heading_rad);
+  out.pitch_deg = rad2deg(hpr.pitch_rad);
+  out.roll_deg = rad2deg(hpr.roll_rad);
+  return out;
+}
+
+PodState interpolatePod(const PodState& a, const PodState& b, double w) {
+  PodState out;
+  // Pan wrap-safe; the result stays near the first sample's branch so a pod that
+  // reports pan in [0, 360) keeps doing so.
+  out.pan_deg = lerpAngle(a.pan_deg, b.pan_deg, w);
+  if (out.pan_deg > 360.0) out.pan_deg -= 360.0;
+  if (out.pan_deg < -360.0) out.pan_deg += 360.0;
+  out.tilt_deg = a.tilt_deg + w * (b.tilt_deg - a.tilt_deg);
+  out.focal_mm = a.focal_mm + w * (b.focal_mm - a.focal_mm);
+  return out;
+}
+
+template <typename Sample>
+Track<Sample>::Track(std::vector<Sample> samples, double offset_s) {
+  samples_.reserve(samples.size());
+  double previous = -INFINITY;
+  for (auto& s : samples) {
+    if (!finite(s)) {
+      ++repairs_.invalid;
+      continue;
+    }
+    if (s.stamp < previous) ++repairs_.out_of_order;
+    previous = s.stamp;
+    s.stamp += offset_s;
+    samples_.push_back(s);
+  }
+  std::stable_sort(samples_.begin(), samples_.end(),
+                   [](const Sample& a, const Sample& b) { return a.stamp < b.stamp; });
+  const auto end = std::unique(samples_.begin(), samples_.end(),
+                               [](const Sample& a, const Sample& b) { return a.stamp == b.stamp; });
+  repairs_.duplicates = static_cast<std::size_t>(samples_.end() - end);
+  samples_.erase(end, samples_.end());
+}
+
+template <typename Sample>
+std::size_t Track<Sample>::bracket(double t) const {
+  const auto upper = std::upper_bound(samples_.begin(), samples_.end(), t,
+                                      [](double value, const Sample& s) { return value < s.stamp; });
+  const std::size_t i = static_cast<std::size_t>(upper - samples_.begin());
+  if (i == 0) return 0;
+  return std::min(i - 1, samples_.size() - 2);
+}
+
+template <typename Sample, typename Value>
+Matcher<Sample, Value>::Matcher(std::vector<Sample> samples, double offset_s, const TimeMatchingConfig& config)
+    : Track<Sample>(std::move(samples), offset_s), config_(config) {}
+
+template <typename Sample, typename Value>
+Matched<Value> Matcher<Sample, Value>::at(double t) const {
+  Matched<Value> out;
+  const auto& s = this->samples_;
+  if (!std::isfinite(t)) {
+    out.why = "image stamp is not a number";
+    return out;
+  }
+  if (s.empty()) {
+    out.why = "stream has no samples";
+    return out;
+  }
+  if (s.size() == 1) {
+    if (std::abs(t - s[0].stamp) <= (config_.mode == "nearest" ? config_.nearest_window_s : 0.0)) {
+      out.ok = true;
+      out.value = valueOf(s[0]);
+    } else {
+      out.why = "stream has a single sample, not at this time";
+    }
+    return out;
+  }
+  const std::size_t i = this->bracket(t);
+  const Sample& a = s[i];
+  const Sample& b = s[i + 1];
+  if (config_.mode == "nearest") {
+    // The seed's rule: the closest sample, if within the window (half the image
+    // period by default, 17 ms at 30 Hz).
+    const Sample& near = (std::abs(t - a.stamp) <= std::abs(b.stamp - t)) ? a : b;
+    if (std::abs(t - near.stamp) > config_.nearest_window_s) {
+      out.why = "no sample within the nearest-match window";
+      return out;
+    }
+    out.ok = true;
+    out.value = valueOf(near);
+    return out;
+  }
+  if (t < a.stamp - config_.max_gap_s || t > b.stamp + config_.max_gap_s) {
+    out.why = t < a.stamp ? "image before the stream starts (beyond max_gap_s)"
+                          : "image after the stream ends (beyond max_gap_s)";
+    return out;
+  }
+  if (t >= a.stamp && t <= b.stamp && b.stamp - a.stamp > config_.max_gap_s) {
+    out.why = "gap in the stream longer than max_gap_s";
+    return out;
+  }
+  const double w = (t - a.stamp) / (b.stamp - a.stamp);
+  out.ok = true;
+  out.value = interpolate(valueOf(a), valueOf(b), w);
+  return out;
+}
+
+template class Track<InsSample>;
+template class Track<PodSample>;
+template class Matcher<InsSample, InsPose>;
+template class Matcher<PodSample, PodState>;
+
+}  // namespace sea_target_geolocation
