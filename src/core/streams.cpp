@@ -216,7 +216,8 @@ void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples)
     appendStamp(text, s.stamp);
     const double v[] = {s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m, s.pose.heading_deg, s.pose.pitch_deg,
                         s.pose.roll_deg};
-    const int d[] = {10, 10, 4, 6, 6, 6};
+    // 1e-10° ≈ 10 µm, angles to 1e-8° (≈ 0.1 mm at 1 km even at grazing incidence).
+    const int d[] = {10, 10, 4, 8, 8, 8};
     for (int k = 0; k < 6; ++k) {
       text += ',';
       appendFixed(text, v[k], d[k]);
@@ -231,9 +232,9 @@ void writePodCsv(const std::string& path, const std::vector<PodSample>& samples)
   for (const auto& s : samples) {
     appendStamp(text, s.stamp);
     text += ',';
-    appendFixed(text, s.pod.pan_deg, 6);
+    appendFixed(text, s.pod.pan_deg, 8);
     text += ',';
-    appendFixed(text, s.pod.tilt_deg, 6);
+    appendFixed(text, s.pod.tilt_deg, 8);
     text += ',';
     appendFixed(text, s.pod.focal_mm, 4);
     text += '\n';
@@ -246,9 +247,9 @@ void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& d
   for (const auto& d : detections) {
     appendStamp(text, d.stamp);
     text += ',' + std::to_string(d.frame) + ',' + std::to_string(d.target_id) + ',';
-    appendFixed(text, d.pixel.u, 4);
+    appendFixed(text, d.pixel.u, 6);
     text += ',';
-    appendFixed(text, d.pixel.v, 4);
+    appendFixed(text, d.pixel.v, 6);
     text += '\n';
   }
   writeFile(path, text);

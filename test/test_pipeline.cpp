@@ -1,0 +1,187 @@
+// End to end on simulated flights: noise-free accuracy, honest uncertainty under
+// noise, every detection accounted for, faults in the streams.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/simulator.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+/// A straight pass at 300 m with targets from 0.5 to 5 km ahead, wide lens.
+Scenario longRangePass() {
+  Scenario s;
+  s.seed = 11;
+  s.duration_s = 20.0;
+  s.path = "line";
+  s.height_m = 300.0;
+  s.speed_mps = 40.0;
+  s.course_deg = 0.0;
+  s.focal_mm = 25.0;
+  s.pod_mode = "track";
+  s.track_target = 3;
+  s.targets = {{1, 1500, -150, 0, 0}, {2, 3000, 100, 0, 0}, {3, 4000, 0, 0.5, 0.3}, {4, 5000, 200, 0, 0},
+               {5, 2200, -300, -0.4, 0}};
+  s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
+  s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
+  s.config.surface.model = "egm96";
+  return s;
+}
+
+struct Processed {
+  std::vector<DetectionOutcome> outcomes;
+  ProcessReport report;
+};
+
+Processed process(const Simulation& sim, Model model = Model::Iesi) {
+  RecordedStreams streams;
+  streams.ins = sim.ins;
+  streams.pod = sim.pod;
+  for (const auto& d : sim.detections) streams.detections.push_back({d, "sim", "", {}});
+  Processed run;
+  const Pipeline pipeline(sim.config, model);
+  pipeline.run(streams, &sim.truth, [&](const DetectionOutcome& o) {
+    run.outcomes.push_back(o);
+    run.outcomes.back().record = nullptr;  // the streams go out of scope
+    run.report.add(o);
+  });
+  return run;
+}
+
+TEST(EndToEnd, NoiseFreeFlightWithinFiveCentimetresToFiveKilometres) {
+  const Simulation sim = simulate(longRangePass());
+  ASSERT_GT(sim.detections.size(), 1000u);
+  const Processed run = process(sim);
+  ASSERT_EQ(run.outcomes.size(), sim.detections.size());
+  double worst = 0.0, farthest = 0.0;
+  for (const auto& o : run.outcomes) {
+    ASSERT_TRUE(o.result.ok()) << o.result.detail;
+    ASSERT_TRUE(o.error.has_value());
+    worst = std::max(worst, o.error->error_m);
+    farthest = std::max(farthest, o.result.ground_range_m);
+  }
+  // Interpolating 50 Hz samples of a smooth flight is exact to well under a
+  // centimetre here; 5 cm is the bound.
+  EXPECT_LT(worst, 0.05);
+  EXPECT_GT(farthest, 4900.0);
+}
+
+TEST(EndToEnd, NoisyFlightErrorsMatchTheReportedUncertainty) {
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  s.position_sigma_m = 0.02;
+  s.height_sigma_m = 0.10;
+  s.pixel_sigma_px = 1.0;
+  // The processing's sigmas describe this flight: no installation error, surface
+  // known exactly (it is the same geoid).
+  s.config.sigmas.install_deg = 0.0;
+  s.config.sigmas.surface_m = 0.0;
+  s.config.sigmas.rtk_baseline_m = 0.0;
+  const Processed run = process(simulate(s));
+  const auto& g = run.report.overall();
+  ASSERT_GT(g.errors_m.size(), 1000u);
+  const double inside = static_cast<double>(g.inside_cep95) / g.errors_m.size();
+  // Interpolation averages two noisy samples, so errors run a little below the
+  // per-sample sigma: the circle may hold more than 95 %, never much less.
+  EXPECT_GE(inside, 0.93);
+  EXPECT_LE(inside, 0.995);
+  EXPECT_GT(percentile(g.errors_m, 50), 0.2);  // the noise is really there
+}
+
+TEST(EndToEnd, EveryDetectionAccountedForThroughDropoutsAndGaps) {
+  Scenario s = longRangePass();
+  s.ins_dropout = 0.2;
+  s.pod_dropout = 0.1;
+  Simulation sim = simulate(s);
+  // A 2 s INS outage and an INS log that ends 3 s early.
+  std::vector<InsSample> ins;
+  for (const auto& x : sim.ins) {
+    const double t = x.stamp - s.start_stamp;
+    if ((t > 8.0 && t < 10.0) || t > 17.0) continue;
+    ins.push_back(x);
+  }
+  sim.ins = ins;
+  const Processed run = process(sim);
+  EXPECT_EQ(run.outcomes.size(), sim.detections.size());
+  const auto& g = run.report.overall();
+  std::uint64_t total = 0;
+  for (auto c : g.counts) total += c;
+  EXPECT_EQ(total, sim.detections.size());
+  EXPECT_GT(run.report.count(Status::NoPose), 200u);
+  EXPECT_GT(run.report.count(Status::Ok), 1000u);
+  for (const auto& o : run.outcomes) {
+    if (o.result.ok()) {
+      EXPECT_TRUE(std::isfinite(o.result.lat_deg) && std::isfinite(o.result.cep95_m));
+    } else {
+      EXPECT_STRNE(o.result.detail, "");
+    }
+  }
+}
+
+TEST(EndToEnd, LatencyIsCompensatedByTheOffsets) {
+  Scenario s = longRangePass();
+  s.ins_latency_s = 0.040;
+  s.pod_latency_s = 0.015;
+  const Simulation sim = simulate(s);
+  EXPECT_DOUBLE_EQ(sim.config.time_matching.ins_offset_s, -0.040);
+  const Processed with = process(sim);
+  Simulation uncompensated = sim;
+  uncompensated.config.time_matching.ins_offset_s = 0.0;
+  uncompensated.config.time_matching.pod_offset_s = 0.0;
+  const Processed without = process(uncompensated);
+  EXPECT_LT(percentile(with.report.overall().errors_m, 95), 0.05);
+  EXPECT_GT(percentile(without.report.overall().errors_m, 95), 0.5);
+}
+
+TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
+  const Simulation sim = simulate(longRangePass());
+  const auto dir = std::filesystem::temp_directory_path() / ("seageo_pipeline_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  writeSimulationCsv(sim, dir.string());
+  RecordedStreams streams;
+  streams.ins = readInsCsv((dir / "ins.csv").string(), streams.rejected_ins);
+  streams.pod = readPodCsv((dir / "pod.csv").string(), streams.rejected_pod);
+  streams.detections = readDetectionsCsv((dir / "detections.csv").string());
+  const TruthTable truth = readTruthCsv((dir / "truth.csv").string());
+  const Config config = loadConfig({(dir / "config.yaml").string()});
+  std::filesystem::remove_all(dir);
+  EXPECT_TRUE(streams.rejected_ins.empty() && streams.rejected_pod.empty());
+  ASSERT_EQ(streams.detections.size(), sim.detections.size());
+  const Processed direct = process(sim);
+  std::vector<DetectionOutcome> from_csv;
+  Pipeline(config, Model::Iesi).run(streams, &truth, [&](const DetectionOutcome& o) { from_csv.push_back(o); });
+  ASSERT_EQ(from_csv.size(), direct.outcomes.size());
+  for (std::size_t i = 0; i < from_csv.size(); ++i) {
+    // CSV keeps 1e-10° and 1e-6°: the same answer to a millimetre.
+    EXPECT_LT((from_csv[i].result.ecef - direct.outcomes[i].result.ecef).norm(), 0.001) << i;
+  }
+}
+
+TEST(Simulator, SameSeedSameFlightOtherSeedOtherNoise) {
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  const Simulation a = simulate(s), b = simulate(s);
+  s.seed = 12;
+  const Simulation c = simulate(s);
+  ASSERT_EQ(a.ins.size(), b.ins.size());
+  for (std::size_t i = 0; i < a.ins.size(); ++i) ASSERT_EQ(a.ins[i].pose.heading_deg, b.ins[i].pose.heading_deg);
+  EXPECT_NE(a.ins[5].pose.heading_deg, c.ins[5].pose.heading_deg);
+}
+
+TEST(Simulator, OnlyTargetsInViewAreDetected) {
+  Scenario s = longRangePass();
+  s.targets.push_back({9, -3000, 0, 0, 0});  // behind the camera
+  s.targets.push_back({10, 80000, 0, 0, 0});  // beyond the horizon of a 300 m platform (62 km)
+  const Simulation sim = simulate(s);
+  for (const auto& d : sim.detections) {
+    EXPECT_NE(d.target_id, 9);
+    EXPECT_NE(d.target_id, 10);
+  }
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
