@@ -14,7 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS message_generation std_msgs roscpp rosbag)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d)
@@ -22,15 +22,44 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+find_program(LCM_GEN lcm-gen REQUIRED)
+
+# --- ROS messages (msg/) -----------------------------------------------------------
+add_message_files(FILES
+  InsSolution.msg PodState.msg TargetDetection.msg DetectionArray.msg
+  TargetGeolocation.msg TargetGeolocationArray.msg)
+generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS message_runtime std_msgs roscpp rosbag
   DEPENDS GeographicLib OpenCV
 )
 
 # Warnings are errors on our own targets only.
 set(SEAGEO_WARNINGS -Wall -Wextra -Werror)
+
+# --- LCM types (lcm/*.lcm → C++ headers at build time) --------------------------
+set(SEAGEO_LCM_TYPES ins_t pod_t detections_t)
+set(SEAGEO_LCM_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmtypes)
+set(SEAGEO_LCM_HEADERS)
+foreach(type ${SEAGEO_LCM_TYPES})
+  list(APPEND SEAGEO_LCM_HEADERS ${SEAGEO_LCM_DIR}/seageo_lcm/${type}.hpp)
+  list(APPEND SEAGEO_LCM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/lcm/${type}.lcm)
+endforeach()
+add_custom_command(
+  OUTPUT ${SEAGEO_LCM_HEADERS}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${SEAGEO_LCM_DIR}
+  COMMAND ${LCM_GEN} --cpp --cpp-hpath ${SEAGEO_LCM_DIR} ${SEAGEO_LCM_SOURCES}
+  DEPENDS ${SEAGEO_LCM_SOURCES}
+  COMMENT "lcm-gen: C++ headers for the LCM types")
+add_custom_target(${PROJECT_NAME}_lcmtypes DEPENDS ${SEAGEO_LCM_HEADERS})
+# LCM 1.3's lcm_coretypes.h decodes doubles through an int64_t* cast. Under strict
+# aliasing GCC -O2 may read the double before the decode writes it (seen: every
+# decoded double was 0). Every file that includes generated LCM types needs this.
+set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 
 # --- ROS-free core -------------------------------------------------------------
 add_library(${PROJECT_NAME}_core
@@ -38,6 +67,7 @@ add_library(${PROJECT_NAME}_core
   src/core/config.cpp
   src/core/csv.cpp
   src/core/geolocator.cpp
+  src/core/lcm_log.cpp
   src/core/observations.cpp
   src/core/pipeline.cpp
   src/core/rotations.cpp
@@ -53,9 +83,19 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
-  PRIVATE yaml-cpp PkgConfig::PROJ)
+  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM)
+target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
+add_dependencies(${PROJECT_NAME}_core ${PROJECT_NAME}_lcmtypes)
+set_source_files_properties(src/core/lcm_log.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# --- ROS layer: messages ↔ core types, bags ----------------------------------------
+add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
+add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- command line --------------------------------------------------------------
 add_executable(seageo
@@ -64,7 +104,7 @@ add_executable(seageo
   src/cli/process_command.cpp
   src/cli/simulate_command.cpp
 )
-target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core CLI11::CLI11)
+target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core ${PROJECT_NAME}_ros CLI11::CLI11)
 target_compile_definitions(seageo PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
 # Standalone builds put it at build/bin, where the README and the scripts look for it;
@@ -110,7 +150,7 @@ if(BUILD_TESTING)
             ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core seageo
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros seageo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -13,11 +13,17 @@
 
   <buildtool_depend>catkin</buildtool_depend>
 
+  <build_depend>message_generation</build_depend>
+  <exec_depend>message_runtime</exec_depend>
+  <depend>std_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>geographiclib</depend>
   <depend>proj</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
+  <depend>lcm</depend>
   <build_depend>libcli11-dev</build_depend>
   <exec_depend>proj-data</exec_depend>
 

@@ -34,7 +34,7 @@ volatile double g_sink = 0.0;  // keeps the optimiser from deleting the work
 
 struct Frame {
   InsPose ins;
-  PodState pod;
+  PodAngles pod;
   std::vector<Pixel> pixels;
 };
 

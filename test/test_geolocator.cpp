@@ -88,7 +88,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
     const double half_field = std::atan(0.5 * 512 * 0.015 / focal) * 0.8;
     Eigen::Vector3d aim = test::directionEnu(ins, target);
     aim = (Az(s.uniform(-half_field, half_field)) * Ax(s.uniform(-half_field, half_field)) * aim).normalized();
-    const PodState pod = test::pointAt(config, ins, aim, focal);
+    const PodAngles pod = test::pointAt(config, ins, aim, focal);
     const PoseGeometry pose = locator.prepare(ins, pod);
     ASSERT_TRUE(pose.ok()) << pose.detail;
     const auto pixel = locator.project(pose, target);

@@ -141,7 +141,7 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
   const Simulation sim = simulate(longRangePass());
   const auto dir = std::filesystem::temp_directory_path() / ("seageo_pipeline_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  writeSimulationCsv(sim, dir.string());
+  writeSimulationFiles(sim, dir.string());
   RecordedStreams streams;
   streams.ins = readInsCsv((dir / "ins.csv").string(), streams.rejected_ins);
   streams.pod = readPodCsv((dir / "pod.csv").string(), streams.rejected_pod);

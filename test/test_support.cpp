@@ -30,8 +30,8 @@ Eigen::Vector3d directionEnu(const InsPose& ins, const Eigen::Vector3d& point) {
   return enu.normalized();
 }
 
-PodState pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm) {
-  return podStateToward(config, ins, direction_enu, focal_mm);
+PodAngles pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm) {
+  return podAnglesToward(config, ins, direction_enu, focal_mm);
 }
 
 }  // namespace sea_target_geolocation::test

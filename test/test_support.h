@@ -19,7 +19,7 @@ inline double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { ret
 
 /// Pan and tilt (degrees, in the configured sign convention) that put the optical
 /// axis along @p direction_enu for this INS attitude and installation.
-PodState pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm);
+PodAngles pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm);
 
 /// Unit vector from the platform to a point, in the platform's ENU frame.
 Eigen::Vector3d directionEnu(const InsPose& ins, const Eigen::Vector3d& point_ecef);

@@ -47,7 +47,7 @@ struct InsPose {
 };
 
 /// Pod turret angles and the zoom lens focal length at the image time.
-struct PodState {
+struct PodAngles {
   double pan_deg = 0.0;
   double tilt_deg = 0.0;
   double focal_mm = 0.0;
@@ -56,7 +56,7 @@ struct PodState {
 /// One detection with everything needed to locate it.
 struct Observation {
   InsPose ins;
-  PodState pod;
+  PodAngles pod;
   Pixel pixel;
   /// Overrides the surface model (targets on land, surveyed points).
   std::optional<double> surface_height_m;
@@ -131,7 +131,7 @@ class Geolocator {
   explicit Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid = nullptr);
 
   /// Validates the pose and builds the per-image geometry.
-  PoseGeometry prepare(const InsPose& ins, const PodState& pod) const;
+  PoseGeometry prepare(const InsPose& ins, const PodAngles& pod) const;
 
   /// Locates one pixel of a prepared pose.
   Geolocation locate(const PoseGeometry& pose, const Pixel& pixel,
@@ -192,7 +192,7 @@ class Geolocator {
  * put the optical axis along @p direction_enu for this INS attitude and the
  * configured installation. The inverse of the gimbal part of SPEC §2.
  */
-PodState podStateToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
+PodAngles podAnglesToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
                         double focal_mm);
 
 /**

@@ -89,7 +89,8 @@ struct Simulation {
 /// Runs a scenario. The same scenario (and seed) gives the same output, bit for bit.
 Simulation simulate(const Scenario& scenario);
 
-/// Writes ins.csv, pod.csv, detections.csv, truth.csv and config.yaml into @p dir.
-void writeSimulationCsv(const Simulation& simulation, const std::string& dir);
+/// Writes ins.csv, pod.csv, detections.csv, truth.csv, flight.lcmlog and config.yaml
+/// into @p dir (the rosbag is written by the ROS layer: see bag_io.h).
+void writeSimulationFiles(const Simulation& simulation, const std::string& dir);
 
 }  // namespace sea_target_geolocation

@@ -91,4 +91,13 @@ void writeTruthCsv(const std::string& path, const TruthTable& truth);
 /// Stamps as written by every writer: decimal seconds, microseconds (LCM's unit).
 void appendStamp(std::string& out, double stamp);
 
+/// Decimals each writer keeps: stamps 6 (1 µs), lat/lon 10, heights 4, angles 8,
+/// focal 4, pixels 6. The simulator rounds its output to these, so a flight written
+/// as CSV, LCM log or bag carries bit-identical numbers.
+namespace precision {
+constexpr int kStamp = 6, kLatLon = 10, kHeight = 4, kAngle = 8, kFocal = 4, kPixel = 6;
+}
+/// @p value rounded to @p decimals exactly as the CSV writers and readers round it.
+double quantize(double value, int decimals);
+
 }  // namespace sea_target_geolocation

@@ -22,7 +22,7 @@ struct InsSample {
 
 struct PodSample {
   double stamp = 0.0;
-  PodState pod;
+  PodAngles pod;
 };
 
 /// What sorting a stream found and did, for the report.
@@ -66,7 +66,7 @@ class Track {
 /// Interpolation of one sample pair at fraction w ∈ [0, 1] (or slightly outside for
 /// extrapolation up to max_gap_s).
 InsPose interpolateIns(const InsPose& a, const InsPose& b, double w);
-PodState interpolatePod(const PodState& a, const PodState& b, double w);
+PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w);
 
 /// Time matcher for one stream kind.
 template <typename Sample, typename Value>
@@ -81,6 +81,6 @@ class Matcher : public Track<Sample> {
 };
 
 using InsMatcher = Matcher<InsSample, InsPose>;
-using PodMatcher = Matcher<PodSample, PodState>;
+using PodMatcher = Matcher<PodSample, PodAngles>;
 
 }  // namespace sea_target_geolocation

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "sea_target_geolocation/ros/bag_io.h"
 #include "sea_target_geolocation/simulator.h"
 
 namespace sea_target_geolocation::cli {
@@ -28,10 +29,11 @@ int runSimulate(const SimulateOptions& options) {
   try {
     std::filesystem::create_directories(options.out);
     const Simulation sim = simulate(scenario);
-    writeSimulationCsv(sim, options.out);
+    writeSimulationFiles(sim, options.out);
+    writeBag(options.out + "/flight.bag", sim.ins, sim.pod, sim.detections);
     std::cerr << "simulate: " << sim.ins.size() << " INS, " << sim.pod.size() << " pod samples, "
               << sim.detections.size() << " detections of " << scenario.targets.size() << " targets over "
-              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, config.yaml\n";
+              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, flight.lcmlog, flight.bag, config.yaml\n";
   } catch (const std::exception& e) {
     std::cerr << "seageo simulate: " << e.what() << "\n";
     return kExitFailure;

@@ -70,7 +70,7 @@ Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> g
   sigmas_[kSurfaceHeight] = s.surface_m;
 }
 
-PoseGeometry Geolocator::prepare(const InsPose& ins, const PodState& pod) const {
+PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const {
   PoseGeometry g;
   auto invalid = [&g](const char* why) {
     g.status = Status::InvalidInput;
@@ -360,7 +360,7 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   out.cep95_m = cep95FromCovariance(covariance(0, 0), covariance(1, 1), covariance(0, 1));
 }
 
-PodState podStateToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
+PodAngles podAnglesToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
                         double focal_mm) {
   const Eigen::Matrix3d enu_from_pod =
       rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
@@ -370,7 +370,7 @@ PodState podStateToward(const Config& config, const InsPose& ins, const Eigen::V
   // Optical axis = Az(a)·Ax(b)·ŷ = (−sin a·cos b, cos a·cos b, sin b).
   const double tilt = std::asin(std::clamp(d.z(), -1.0, 1.0));
   const double pan = std::atan2(-d.x(), d.y());
-  PodState pod;
+  PodAngles pod;
   pod.pan_deg = rad2deg(pan) * config.pod.pan;
   pod.tilt_deg = rad2deg(tilt) * config.pod.tilt;
   pod.focal_mm = focal_mm;

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
@@ -292,14 +293,14 @@ Simulation simulate(const Scenario& s) {
   // The pod's true angles at time t.
   const double scan_centre_pan = [&] {
     const InsPose p0 = platformAt(s, origin, 0.0);
-    return podStateToward(truth_config, p0, direction_to(p0, target_at(*tracked, 0.0)), s.focal_mm).pan_deg;
+    return podAnglesToward(truth_config, p0, direction_to(p0, target_at(*tracked, 0.0)), s.focal_mm).pan_deg;
   }();
   auto pod_at = [&](const InsPose& platform, double t) {
     if (s.pod_mode == "track") {
-      return podStateToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
+      return podAnglesToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
     }
     // Scan: a triangle wave in pan at the scan rate, tilt toward the tracked target.
-    PodState pod = podStateToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
+    PodAngles pod = podAnglesToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
     const double period = 4.0 * s.scan_half_width_deg / s.scan_rate_dps;
     const double phase = std::fmod(t, period) / period;
     const double triangle = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
@@ -321,7 +322,7 @@ Simulation simulate(const Scenario& s) {
     out.ins.push_back({s.start_stamp + t + s.ins_latency_s, p});
   }
   for (double t : sampleTimes(s.pod_hz, s.duration_s, s.jitter_s, time_rng)) {
-    PodState pod = pod_at(platformAt(s, origin, t), t);
+    PodAngles pod = pod_at(platformAt(s, origin, t), t);
     const double noise_pan = e_pan.at(t), noise_tilt = e_tilt.at(t);
     if (u01(drop_rng) < s.pod_dropout) continue;
     pod.pan_deg = wrapDeg180(pod.pan_deg + noise_pan);
@@ -359,6 +360,29 @@ Simulation simulate(const Scenario& s) {
     for (double t = 0.0; t <= s.duration_s + 1.0; t += 0.5) out.truth.add(target.id, s.start_stamp + t, target_at(target, t));
   }
   out.truth.finish();
+  // Round to what the files keep, so every output format carries the same numbers.
+  namespace q = precision;
+  for (auto& x : out.ins) {
+    x.stamp = quantize(x.stamp, q::kStamp);
+    InsPose& p = x.pose;
+    p.lat_deg = quantize(p.lat_deg, q::kLatLon);
+    p.lon_deg = quantize(p.lon_deg, q::kLatLon);
+    p.height_m = quantize(p.height_m, q::kHeight);
+    p.heading_deg = quantize(p.heading_deg, q::kAngle);
+    p.pitch_deg = quantize(p.pitch_deg, q::kAngle);
+    p.roll_deg = quantize(p.roll_deg, q::kAngle);
+  }
+  for (auto& x : out.pod) {
+    x.stamp = quantize(x.stamp, q::kStamp);
+    x.pod.pan_deg = quantize(x.pod.pan_deg, q::kAngle);
+    x.pod.tilt_deg = quantize(x.pod.tilt_deg, q::kAngle);
+    x.pod.focal_mm = quantize(x.pod.focal_mm, q::kFocal);
+  }
+  for (auto& d : out.detections) {
+    d.stamp = quantize(d.stamp, q::kStamp);
+    d.pixel.u = quantize(d.pixel.u, q::kPixel);
+    d.pixel.v = quantize(d.pixel.v, q::kPixel);
+  }
   out.config = s.config;
   // Latency is known to whoever processes the flight: compensate it.
   out.config.time_matching.ins_offset_s = 0.0 - s.ins_latency_s + 0.0;
@@ -366,11 +390,12 @@ Simulation simulate(const Scenario& s) {
   return out;
 }
 
-void writeSimulationCsv(const Simulation& sim, const std::string& dir) {
+void writeSimulationFiles(const Simulation& sim, const std::string& dir) {
   writeInsCsv(dir + "/ins.csv", sim.ins);
   writePodCsv(dir + "/pod.csv", sim.pod);
   writeDetectionsCsv(dir + "/detections.csv", sim.detections);
   writeTruthCsv(dir + "/truth.csv", sim.truth);
+  writeLcmLog(dir + "/flight.lcmlog", sim.ins, sim.pod, sim.detections);
   std::ofstream config(dir + "/config.yaml");
   config << "# Written by seageo simulate: the nominal configuration to process this flight with.\n"
          << configToYaml(sim.config);

@@ -66,7 +66,13 @@ void writeFile(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void appendStamp(std::string& out, double stamp) { appendFixed(out, stamp, 6); }
+void appendStamp(std::string& out, double stamp) { appendFixed(out, stamp, precision::kStamp); }
+
+double quantize(double value, int decimals) {
+  std::string text;
+  appendFixed(text, value, decimals);
+  return *parseNumber(text);
+}
 
 std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected) {
   CsvReader reader = CsvReader::open(path);
@@ -217,7 +223,8 @@ void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples)
     const double v[] = {s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m, s.pose.heading_deg, s.pose.pitch_deg,
                         s.pose.roll_deg};
     // 1e-10° ≈ 10 µm, angles to 1e-8° (≈ 0.1 mm at 1 km even at grazing incidence).
-    const int d[] = {10, 10, 4, 8, 8, 8};
+    const int d[] = {precision::kLatLon, precision::kLatLon, precision::kHeight,
+                     precision::kAngle,  precision::kAngle,  precision::kAngle};
     for (int k = 0; k < 6; ++k) {
       text += ',';
       appendFixed(text, v[k], d[k]);
@@ -232,11 +239,11 @@ void writePodCsv(const std::string& path, const std::vector<PodSample>& samples)
   for (const auto& s : samples) {
     appendStamp(text, s.stamp);
     text += ',';
-    appendFixed(text, s.pod.pan_deg, 8);
+    appendFixed(text, s.pod.pan_deg, precision::kAngle);
     text += ',';
-    appendFixed(text, s.pod.tilt_deg, 8);
+    appendFixed(text, s.pod.tilt_deg, precision::kAngle);
     text += ',';
-    appendFixed(text, s.pod.focal_mm, 4);
+    appendFixed(text, s.pod.focal_mm, precision::kFocal);
     text += '\n';
   }
   writeFile(path, text);
@@ -247,9 +254,9 @@ void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& d
   for (const auto& d : detections) {
     appendStamp(text, d.stamp);
     text += ',' + std::to_string(d.frame) + ',' + std::to_string(d.target_id) + ',';
-    appendFixed(text, d.pixel.u, 6);
+    appendFixed(text, d.pixel.u, precision::kPixel);
     text += ',';
-    appendFixed(text, d.pixel.v, 6);
+    appendFixed(text, d.pixel.v, precision::kPixel);
     text += '\n';
   }
   writeFile(path, text);
@@ -266,11 +273,11 @@ void writeTruthCsv(const std::string& path, const TruthTable& truth) {
         text += ',';
       }
       text += std::to_string(id) + ',';
-      appendFixed(text, e.point.lat_deg, 10);
+      appendFixed(text, e.point.lat_deg, precision::kLatLon);
       text += ',';
-      appendFixed(text, e.point.lon_deg, 10);
+      appendFixed(text, e.point.lon_deg, precision::kLatLon);
       text += ',';
-      appendFixed(text, e.point.height_m, 4);
+      appendFixed(text, e.point.height_m, precision::kHeight);
       text += '\n';
     }
   }

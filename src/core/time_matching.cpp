@@ -13,16 +13,16 @@ bool finite(const InsPose& p) {
   return std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && std::isfinite(p.height_m) &&
          std::isfinite(p.heading_deg) && std::isfinite(p.pitch_deg) && std::isfinite(p.roll_deg);
 }
-bool finite(const PodState& p) {
+bool finite(const PodAngles& p) {
   return std::isfinite(p.pan_deg) && std::isfinite(p.tilt_deg) && std::isfinite(p.focal_mm);
 }
 bool finite(const InsSample& s) { return std::isfinite(s.stamp) && finite(s.pose); }
 bool finite(const PodSample& s) { return std::isfinite(s.stamp) && finite(s.pod); }
 
 const InsPose& valueOf(const InsSample& s) { return s.pose; }
-const PodState& valueOf(const PodSample& s) { return s.pod; }
+const PodAngles& valueOf(const PodSample& s) { return s.pod; }
 InsPose interpolate(const InsPose& a, const InsPose& b, double w) { return interpolateIns(a, b, w); }
-PodState interpolate(const PodState& a, const PodState& b, double w) { return interpolatePod(a, b, w); }
+PodAngles interpolate(const PodAngles& a, const PodAngles& b, double w) { return interpolatePod(a, b, w); }
 
 /// a + w·(b − a) along the shorter way round, in degrees.
 double lerpAngle(double a, double b, double w) { return a + w * wrapDeg180(b - a); }
@@ -47,8 +47,8 @@ InsPose interpolateIns(const InsPose& a, const InsPose& b, double w) {
   return out;
 }
 
-PodState interpolatePod(const PodState& a, const PodState& b, double w) {
-  PodState out;
+PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w) {
+  PodAngles out;
   // Pan wrap-safe; the result stays near the first sample's branch so a pod that
   // reports pan in [0, 360) keeps doing so.
   out.pan_deg = lerpAngle(a.pan_deg, b.pan_deg, w);
@@ -148,6 +148,6 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
 template class Track<InsSample>;
 template class Track<PodSample>;
 template class Matcher<InsSample, InsPose>;
-template class Matcher<PodSample, PodState>;
+template class Matcher<PodSample, PodAngles>;
 
 }  // namespace sea_target_geolocation

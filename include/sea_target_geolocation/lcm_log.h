@@ -1,0 +1,39 @@
+/**
+ * @file lcm_log.h
+ * @brief LCM log files (as written by lcm-logger) as pipeline input and simulator
+ * output: channels INS, POD, DETECTIONS carrying the types of lcm/ (SPEC §4).
+ */
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/streams.h"
+
+namespace sea_target_geolocation {
+
+struct LcmChannels {
+  std::string ins = "INS";
+  std::string pod = "POD";
+  std::string detections = "DETECTIONS";
+};
+
+/// Microseconds ↔ seconds. The division is correctly rounded, so a stamp read from a
+/// log equals the same stamp parsed from its CSV text with six decimals.
+inline double secondsFromUtime(std::int64_t utime) { return static_cast<double>(utime) / 1e6; }
+std::int64_t utimeFromSeconds(double seconds);
+
+/**
+ * @brief Reads a log. Events that do not decode, or decode to a detections_t whose
+ * arrays disagree with its count, are reported in the rejected lists ("log event N:
+ * …"), never dropped silently; other channels are ignored. Throws std::runtime_error
+ * when the file cannot be opened.
+ */
+RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels = LcmChannels());
+
+/// Writes the streams of a flight as an LCM log, events in time order.
+void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, const std::vector<PodSample>& pod,
+                 const std::vector<Detection>& detections, const LcmChannels& channels = LcmChannels());
+
+}  // namespace sea_target_geolocation

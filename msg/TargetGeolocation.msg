@@ -1,0 +1,19 @@
+# A located detection (SPEC §4 results). status is one of the constants.
+uint8 OK=0
+uint8 NO_INTERSECTION=1
+uint8 NO_POSE=2
+uint8 INVALID_INPUT=3
+int64 target_id
+uint8 status
+string detail            # why, when status is not OK
+float64 u_px
+float64 v_px
+float64 lat_deg
+float64 lon_deg
+float64 height_m         # ellipsoidal
+float64 slant_range_m
+float64 ground_range_m
+float64 sigma_east_m
+float64 sigma_north_m
+float64 corr_east_north
+float64 cep95_m

@@ -1,0 +1,152 @@
+#include "sea_target_geolocation/lcm_log.h"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "seageo_lcm/detections_t.hpp"
+#include "seageo_lcm/ins_t.hpp"
+#include "seageo_lcm/pod_t.hpp"
+
+namespace sea_target_geolocation {
+
+std::int64_t utimeFromSeconds(double seconds) { return static_cast<std::int64_t>(std::llround(seconds * 1e6)); }
+
+namespace {
+
+template <typename Message>
+bool decode(const lcm::LogEvent& event, Message& message) {
+  return message.decode(event.data, 0, event.datalen) == event.datalen;
+}
+
+/// detections_t is fingerprint(8) utime(8) frame(8) count(4) then three arrays of
+/// count × 8 bytes. The generated decoder sizes its arrays from count before it checks
+/// the buffer, so a corrupt count is rejected here first.
+bool plausibleDetections(const lcm::LogEvent& event) {
+  if (event.datalen < 28) return false;
+  const auto* b = static_cast<const std::uint8_t*>(event.data) + 24;
+  const std::int32_t count = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
+                                                       (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
+  return count >= 0 && static_cast<std::int64_t>(count) * 24 <= static_cast<std::int64_t>(event.datalen) - 28;
+}
+
+std::string eventWhere(const std::string& path, const lcm::LogEvent& event) {
+  return path + ": log event " + std::to_string(event.eventnum) + " (" + event.channel + ")";
+}
+
+}  // namespace
+
+RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels) {
+  lcm::LogFile log(path, "r");
+  if (!log.good()) throw std::runtime_error(path + ": cannot open LCM log");
+  RecordedStreams streams;
+  while (const lcm::LogEvent* event = log.readNextEvent()) {
+    if (event->channel == channels.ins) {
+      seageo_lcm::ins_t m{};
+      if (!decode(*event, m)) {
+        streams.rejected_ins.push_back({eventWhere(path, *event), "does not decode as seageo_lcm.ins_t"});
+        continue;
+      }
+      streams.ins.push_back({secondsFromUtime(m.utime),
+                             {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}});
+    } else if (event->channel == channels.pod) {
+      seageo_lcm::pod_t m{};
+      if (!decode(*event, m)) {
+        streams.rejected_pod.push_back({eventWhere(path, *event), "does not decode as seageo_lcm.pod_t"});
+        continue;
+      }
+      streams.pod.push_back({secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}});
+    } else if (event->channel == channels.detections) {
+      seageo_lcm::detections_t m{};
+      const std::string where = eventWhere(path, *event);
+      if (!plausibleDetections(*event) || !decode(*event, m) || m.target_id.size() != static_cast<std::size_t>(m.count)) {
+        // One record stands for the whole message: its detections cannot be counted.
+        DetectionRecord r;
+        r.origin = where;
+        r.detection.pixel = {NAN, NAN};
+        r.parse_error = "does not decode as seageo_lcm.detections_t";
+        streams.detections.push_back(std::move(r));
+        continue;
+      }
+      for (int i = 0; i < m.count; ++i) {
+        DetectionRecord r;
+        r.origin = where;
+        r.detection = {secondsFromUtime(m.utime), m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}};
+        streams.detections.push_back(std::move(r));
+      }
+    }
+  }
+  return streams;
+}
+
+void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, const std::vector<PodSample>& pod,
+                 const std::vector<Detection>& detections, const LcmChannels& channels) {
+  lcm::LogFile log(path, "w");
+  if (!log.good()) throw std::runtime_error(path + ": cannot write LCM log");
+  // Every message encoded, then written in time order (stable: INS before POD before
+  // DETECTIONS at equal times), as a logger would have received them.
+  struct Pending {
+    std::int64_t utime;
+    int order;
+    const std::string* channel;
+    std::vector<std::uint8_t> bytes;
+  };
+  std::vector<Pending> pending;
+  auto add = [&pending](std::int64_t utime, int order, const std::string& channel, const auto& message) {
+    Pending p{utime, order, &channel, std::vector<std::uint8_t>(message.getEncodedSize())};
+    message.encode(p.bytes.data(), 0, static_cast<int>(p.bytes.size()));
+    pending.push_back(std::move(p));
+  };
+  for (const auto& s : ins) {
+    seageo_lcm::ins_t m;
+    m.utime = utimeFromSeconds(s.stamp);
+    m.lat_deg = s.pose.lat_deg;
+    m.lon_deg = s.pose.lon_deg;
+    m.height_m = s.pose.height_m;
+    m.heading_deg = s.pose.heading_deg;
+    m.pitch_deg = s.pose.pitch_deg;
+    m.roll_deg = s.pose.roll_deg;
+    add(m.utime, 0, channels.ins, m);
+  }
+  for (const auto& s : pod) {
+    seageo_lcm::pod_t m;
+    m.utime = utimeFromSeconds(s.stamp);
+    m.pan_deg = s.pod.pan_deg;
+    m.tilt_deg = s.pod.tilt_deg;
+    m.focal_mm = s.pod.focal_mm;
+    add(m.utime, 1, channels.pod, m);
+  }
+  // Detections of one image (same stamp and frame) travel as one message.
+  for (std::size_t i = 0; i < detections.size();) {
+    seageo_lcm::detections_t m;
+    m.utime = utimeFromSeconds(detections[i].stamp);
+    m.frame = detections[i].frame;
+    std::size_t j = i;
+    for (; j < detections.size() && detections[j].stamp == detections[i].stamp && detections[j].frame == m.frame; ++j) {
+      m.target_id.push_back(detections[j].target_id);
+      m.u_px.push_back(detections[j].pixel.u);
+      m.v_px.push_back(detections[j].pixel.v);
+    }
+    m.count = static_cast<std::int32_t>(j - i);
+    add(m.utime, 2, channels.detections, m);
+    i = j;
+  }
+  std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
+    return a.utime != b.utime ? a.utime < b.utime : a.order < b.order;
+  });
+  std::int64_t number = 0;
+  for (auto& p : pending) {
+    lcm::LogEvent event;
+    event.eventnum = number++;
+    event.timestamp = p.utime;
+    event.channel = *p.channel;
+    event.datalen = static_cast<std::int32_t>(p.bytes.size());
+    event.data = p.bytes.data();
+    if (log.writeEvent(&event) != 0) throw std::runtime_error(path + ": write error");
+  }
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,130 @@
+#include "sea_target_geolocation/ros/bag_io.h"
+
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sea_target_geolocation/DetectionArray.h"
+#include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/lcm_log.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+/// Stamps travel as whole microseconds, like LCM's utime, so that a bag and a log of
+/// the same flight give bit-identical seconds.
+ros::Time rosTime(double seconds) {
+  const std::int64_t utime = utimeFromSeconds(seconds);
+  return ros::Time(static_cast<std::uint32_t>(utime / 1000000), static_cast<std::uint32_t>(utime % 1000000) * 1000);
+}
+double seconds(const ros::Time& t) {
+  return secondsFromUtime(static_cast<std::int64_t>(t.sec) * 1000000 + static_cast<std::int64_t>(t.nsec / 1000));
+}
+
+}  // namespace
+
+RecordedStreams readBag(const std::string& path, const BagTopics& topics) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot open bag: " + e.what());
+  }
+  RecordedStreams streams;
+  rosbag::View view(bag, rosbag::TopicQuery({topics.ins, topics.pod, topics.detections}));
+  std::size_t index = 0;
+  for (const rosbag::MessageInstance& m : view) {
+    const std::string where = path + ": message " + std::to_string(index++) + " (" + m.getTopic() + ")";
+    try {
+      if (m.getTopic() == topics.ins) {
+        const auto msg = m.instantiate<InsSolution>();
+        if (!msg) {
+          streams.rejected_ins.push_back({where, "not a sea_target_geolocation/InsSolution"});
+          continue;
+        }
+        streams.ins.push_back({seconds(msg->header.stamp),
+                               {msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
+      } else if (m.getTopic() == topics.pod) {
+        const auto msg = m.instantiate<PodState>();
+        if (!msg) {
+          streams.rejected_pod.push_back({where, "not a sea_target_geolocation/PodState"});
+          continue;
+        }
+        streams.pod.push_back({seconds(msg->header.stamp), {msg->pan_deg, msg->tilt_deg, msg->focal_mm}});
+      } else {
+        const auto msg = m.instantiate<DetectionArray>();
+        if (!msg) {
+          DetectionRecord r;
+          r.origin = where;
+          r.detection.pixel = {NAN, NAN};
+          r.parse_error = "not a sea_target_geolocation/DetectionArray";
+          streams.detections.push_back(std::move(r));
+          continue;
+        }
+        for (const auto& d : msg->detections) {
+          DetectionRecord r;
+          r.origin = where;
+          r.detection = {seconds(msg->header.stamp), msg->frame, d.target_id, {d.u_px, d.v_px}};
+          streams.detections.push_back(std::move(r));
+        }
+      }
+    } catch (const ros::Exception& e) {  // a truncated or corrupt message
+      streams.rejected_ins.push_back({where, std::string("does not deserialize: ") + e.what()});
+    }
+  }
+  return streams;
+}
+
+void writeBag(const std::string& path, const std::vector<InsSample>& ins, const std::vector<PodSample>& pod,
+              const std::vector<Detection>& detections, const BagTopics& topics) {
+  rosbag::Bag bag;
+  try {
+    bag.open(path, rosbag::bagmode::Write);
+  } catch (const rosbag::BagException& e) {
+    throw std::runtime_error(path + ": cannot write bag: " + e.what());
+  }
+  for (const auto& s : ins) {
+    InsSolution m;
+    m.header.stamp = rosTime(s.stamp);
+    m.header.frame_id = "base_link";
+    m.lat_deg = s.pose.lat_deg;
+    m.lon_deg = s.pose.lon_deg;
+    m.height_m = s.pose.height_m;
+    m.heading_deg = s.pose.heading_deg;
+    m.pitch_deg = s.pose.pitch_deg;
+    m.roll_deg = s.pose.roll_deg;
+    bag.write(topics.ins, m.header.stamp, m);
+  }
+  for (const auto& s : pod) {
+    PodState m;
+    m.header.stamp = rosTime(s.stamp);
+    m.header.frame_id = "pod_base";
+    m.pan_deg = s.pod.pan_deg;
+    m.tilt_deg = s.pod.tilt_deg;
+    m.focal_mm = s.pod.focal_mm;
+    bag.write(topics.pod, m.header.stamp, m);
+  }
+  for (std::size_t i = 0; i < detections.size();) {
+    DetectionArray m;
+    m.header.stamp = rosTime(detections[i].stamp);
+    m.header.frame_id = "pod_camera_optical";
+    m.frame = detections[i].frame;
+    std::size_t j = i;
+    for (; j < detections.size() && detections[j].stamp == detections[i].stamp && detections[j].frame == m.frame; ++j) {
+      TargetDetection d;
+      d.target_id = detections[j].target_id;
+      d.u_px = detections[j].pixel.u;
+      d.v_px = detections[j].pixel.v;
+      m.detections.push_back(d);
+    }
+    bag.write(topics.detections, m.header.stamp, m);
+    i = j;
+  }
+  bag.close();
+}
+
+}  // namespace sea_target_geolocation
