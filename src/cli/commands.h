@@ -17,5 +17,6 @@ using Runner = std::function<int()>;
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
+Runner addConvertCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

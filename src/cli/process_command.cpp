@@ -10,9 +10,8 @@
 #include <memory>
 
 #include "commands.h"
-#include "sea_target_geolocation/lcm_log.h"
+#include "inputs.h"
 #include "sea_target_geolocation/observations.h"
-#include "sea_target_geolocation/ros/bag_io.h"
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/streams.h"
 
@@ -26,7 +25,8 @@ namespace {
 
 struct ProcessOptions {
   std::vector<std::string> configs;
-  std::string ins, pod, detections, lcm_log, bag, truth, out;
+  StreamInputs inputs;
+  std::string truth, out;
   std::string model = "iesi";
   std::string on_error = "skip";
   bool no_plots = false;
@@ -53,28 +53,14 @@ int runProcess(const ProcessOptions& o) {
     std::cerr << "seageo process: configuration error: " << e.what() << "\n";
     return kExitUsage;
   }
-  const int sources = !o.ins.empty() + !o.lcm_log.empty() + !o.bag.empty();
-  if (sources != 1 || (!o.ins.empty() && (o.pod.empty() || o.detections.empty())) ||
-      (o.ins.empty() && (!o.pod.empty() || !o.detections.empty()))) {
-    std::cerr << "seageo process: give either --ins, --pod and --detections (CSV), or --lcm-log FILE, or --bag FILE\n";
+  if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
+    std::cerr << "seageo process: " << usage << "\n";
     return kExitUsage;
   }
   RecordedStreams streams;
   TruthTable truth;
-  std::string inputs;
   try {
-    if (!o.lcm_log.empty()) {
-      streams = readLcmLog(o.lcm_log);
-      inputs = "LCM log `" + o.lcm_log + "`";
-    } else if (!o.bag.empty()) {
-      streams = readBag(o.bag);
-      inputs = "rosbag `" + o.bag + "`";
-    } else {
-      streams.ins = readInsCsv(o.ins, streams.rejected_ins);
-      streams.pod = readPodCsv(o.pod, streams.rejected_pod);
-      streams.detections = readDetectionsCsv(o.detections);
-      inputs = "INS `" + o.ins + "`, pod `" + o.pod + "`, detections `" + o.detections + "`";
-    }
+    streams = o.inputs.read();
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
@@ -139,7 +125,7 @@ int runProcess(const ProcessOptions& o) {
     report.setStreams(streams, repairs.ins, repairs.pod);
     map.addPlatformTrack(streams.ins);
     if (!o.truth.empty()) map.addTruth(truth);
-    inputs = "Inputs: " + inputs + (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " +
+    const std::string inputs = "Inputs: " + o.inputs.describe() + (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " +
              o.model + "; surface " + config.surface.model + "; time matching " + config.time_matching.mode + ".";
     writeText(o.out + "/report.md", report.markdown("seageo process report", inputs));
     writeText(o.out + "/report.json", report.json(inputs));
@@ -159,7 +145,7 @@ int runProcess(const ProcessOptions& o) {
     if (!o.no_plots) {
       const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
                                   (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
-                                  (o.ins.empty() ? "" : " --ins '" + o.ins + "'");
+                                  (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'");
       if (std::system(command.c_str()) != 0) {
         std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
       }
@@ -178,11 +164,7 @@ Runner addProcessCommand(CLI::App& app) {
   auto o = std::make_shared<ProcessOptions>();
   CLI::App* cmd = app.add_subcommand("process", "Time-match, locate and evaluate recorded INS, pod and detection logs");
   cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
-  cmd->add_option("--ins", o->ins, "ins.csv: stamp,lat_deg,lon_deg,height_m,heading_deg,pitch_deg,roll_deg");
-  cmd->add_option("--pod", o->pod, "pod.csv: stamp,pan_deg,tilt_deg,focal_mm");
-  cmd->add_option("--detections", o->detections, "detections.csv: stamp,frame,target_id,u_px,v_px");
-  cmd->add_option("--lcm-log", o->lcm_log, "LCM log (channels INS, POD, DETECTIONS) instead of the CSVs");
-  cmd->add_option("--bag", o->bag, "rosbag (topics /ins, /pod, /detections) instead of the CSVs");
+  o->inputs.addOptions(cmd);
   cmd->add_option("--truth", o->truth, "truth.csv: target_id,lat_deg,lon_deg,height_m [+ stamp for moving targets]");
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));

@@ -1,0 +1,84 @@
+// seageo convert: recorded streams between CSV, LCM log and rosbag.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "inputs.h"
+#include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/ros/bag_io.h"
+#include "sea_target_geolocation/streams.h"
+
+namespace sea_target_geolocation::cli {
+
+namespace {
+
+struct ConvertOptions {
+  StreamInputs inputs;
+  std::string to_csv, to_lcm_log, to_bag;
+  std::string on_error = "skip";
+};
+
+int runConvert(const ConvertOptions& o) {
+  if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
+    std::cerr << "seageo convert: " << usage << "\n";
+    return kExitUsage;
+  }
+  if (o.to_csv.empty() + o.to_lcm_log.empty() + o.to_bag.empty() != 2) {
+    std::cerr << "seageo convert: give exactly one of --to-csv DIR, --to-lcm-log FILE, --to-bag FILE\n";
+    return kExitUsage;
+  }
+  try {
+    const RecordedStreams streams = o.inputs.read();
+    // What cannot be converted is said, never dropped without a word.
+    std::size_t skipped = streams.rejected_ins.size() + streams.rejected_pod.size();
+    for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
+      for (const auto& r : *rejected) std::cerr << r.where << ": " << r.why << " (not converted)\n";
+    }
+    std::vector<Detection> detections;
+    for (const auto& d : streams.detections) {
+      if (d.parsed()) {
+        detections.push_back(d.detection);
+      } else {
+        ++skipped;
+        std::cerr << d.origin << ": " << d.parse_error << " (not converted)\n";
+      }
+    }
+    if (skipped > 0 && o.on_error == "fail") {
+      std::cerr << "seageo convert: " << skipped << " records could not be read (--on-error fail)\n";
+      return kExitFailure;
+    }
+    if (!o.to_csv.empty()) {
+      std::filesystem::create_directories(o.to_csv);
+      writeInsCsv(o.to_csv + "/ins.csv", streams.ins);
+      writePodCsv(o.to_csv + "/pod.csv", streams.pod);
+      writeDetectionsCsv(o.to_csv + "/detections.csv", detections);
+    } else if (!o.to_lcm_log.empty()) {
+      writeLcmLog(o.to_lcm_log, streams.ins, streams.pod, detections);
+    } else {
+      writeBag(o.to_bag, streams.ins, streams.pod, detections);
+    }
+    std::cerr << "convert: " << streams.ins.size() << " INS, " << streams.pod.size() << " pod samples, "
+              << detections.size() << " detections" << (skipped ? ", " + std::to_string(skipped) + " records not converted" : "")
+              << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "seageo convert: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addConvertCommand(CLI::App& app) {
+  auto o = std::make_shared<ConvertOptions>();
+  CLI::App* cmd = app.add_subcommand("convert", "Convert recorded INS, pod and detection streams between CSV, LCM log and rosbag");
+  o->inputs.addOptions(cmd);
+  cmd->add_option("--to-csv", o->to_csv, "Write DIR/ins.csv, DIR/pod.csv, DIR/detections.csv");
+  cmd->add_option("--to-lcm-log", o->to_lcm_log, "Write an LCM log (channels INS, POD, DETECTIONS)");
+  cmd->add_option("--to-bag", o->to_bag, "Write a rosbag (topics /ins, /pod, /detections)");
+  cmd->add_option("--on-error", o->on_error, "Unreadable records: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
+  return [o] { return runConvert(*o); };
+}
+
+}  // namespace sea_target_geolocation::cli

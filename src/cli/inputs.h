@@ -1,0 +1,25 @@
+// The recorded-stream inputs shared by `process`, `convert` (and later `calibrate`):
+// three CSVs, or an LCM log, or a bag.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "sea_target_geolocation/streams.h"
+
+namespace sea_target_geolocation::cli {
+
+struct StreamInputs {
+  std::string ins, pod, detections, lcm_log, bag;
+
+  /// Registers --ins --pod --detections --lcm-log --bag on @p command.
+  void addOptions(CLI::App* command);
+  /// Empty when exactly one source is given completely, else what is wrong.
+  std::string usageError() const;
+  /// Reads the streams (throws std::runtime_error / CsvError on unreadable input).
+  RecordedStreams read() const;
+  /// "INS `a`, pod `b`, detections `c`" / "LCM log `x`" / "rosbag `y`", for reports.
+  std::string describe() const;
+};
+
+}  // namespace sea_target_geolocation::cli
