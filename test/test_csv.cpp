@@ -1,7 +1,9 @@
 // The strict CSV dialect and the observations reader: every row accounted for.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <random>
 #include <sstream>
 
 #include "sea_target_geolocation/csv.h"
@@ -99,6 +101,35 @@ TEST(Format, FixedDecimalsWithoutNegativeZero) {
   s += ' ';
   appendFixed(s, 1.25, 1);
   EXPECT_EQ(s, "38.925867637 0.0000 1.2");
+  // Ties and carries: 0.125 is exact in binary, so it is a true tie (to even).
+  s.clear();
+  for (double v : {0.125, 0.375, 9.9999996, -0.0000004, 1682906399.9994555}) {
+    appendFixed(s, v, v == 1682906399.9994555 ? 6 : (v > 1 ? 6 : 2));
+    s += ' ';
+  }
+  EXPECT_EQ(s, "0.12 0.38 10.000000 0.00 1682906399.999455 ");  // as printf %.Nf gives
+}
+
+TEST(Format, FastPathAgreesWithCorrectlyRoundedToChars) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> magnitude(-9, 9), mantissa(-1, 1);
+  int mismatches = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double v = mantissa(rng) * std::pow(10.0, magnitude(rng));
+    const int decimals = i % 11;
+    std::string fast;
+    appendFixed(fast, v, decimals);
+    char buffer[128];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals).ptr;
+    std::string exact(buffer, end);
+    if (exact.find_first_not_of("-0.") == std::string::npos && exact[0] == '-') exact.erase(0, 1);
+    if (fast != exact) {
+      ++mismatches;
+      ADD_FAILURE() << v << " with " << decimals << " decimals: " << fast << " vs " << exact;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
 }
 
 const char* kHeader =

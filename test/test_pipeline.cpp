@@ -41,7 +41,7 @@ Processed process(const Simulation& sim, Model model = Model::Iesi) {
   RecordedStreams streams;
   streams.ins = sim.ins;
   streams.pod = sim.pod;
-  for (const auto& d : sim.detections) streams.detections.push_back({d, "sim", "", {}});
+  for (const auto& d : sim.detections) streams.detections.push_back({d, streams.detections.size(), nullptr});
   Processed run;
   const Pipeline pipeline(sim.config, model);
   pipeline.run(streams, &sim.truth, [&](const DetectionOutcome& o) {

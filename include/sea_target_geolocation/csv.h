@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -52,14 +53,17 @@ class CsvReader {
   bool complete(const CsvRow& row) const { return row.fields.size() == header_.size(); }
   /// "file:line" for messages about a row.
   std::string where(const CsvRow& row) const;
+  std::size_t sizeBytes() const { return buffer_.size(); }
   /// Fraction of the file consumed, for progress bars.
   double progress() const { return buffer_.empty() ? 1.0 : static_cast<double>(position_) / buffer_.size(); }
 
  private:
   bool nextLine(std::string_view& line);
+  static CsvReader fromStorage(std::shared_ptr<const void> storage, std::string_view text, const std::string& origin);
 
   std::string origin_;
-  std::string buffer_;
+  std::shared_ptr<const void> storage_;  ///< a memory-mapped file, or a string
+  std::string_view buffer_;
   std::size_t position_ = 0;
   std::size_t line_number_ = 0;
   std::size_t header_line_ = 0;

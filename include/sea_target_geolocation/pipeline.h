@@ -84,9 +84,9 @@ double percentile(std::vector<double> values, double p);
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,
- * its estimates (all of them as one multi-point / track, plus individual points with
- * their uncertainty when there are few enough to open in a viewer), and the 95 %
- * circle of each target's mean estimate.
+ * its estimates (one multi-point per target, thinned to 20 000 points in GeoJSON and
+ * 2 000 in KML; individual points with their uncertainty when the whole run has few
+ * enough to open in a viewer), and the 95 % circle of each target's mean estimate.
  */
 class MapWriter {
  public:

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,15 +27,21 @@ struct Detection {
   Pixel pixel;
 };
 
-/// A detection row as read, with where it came from and whether it parsed.
+/// Why a detection record could not be read, and its key fields as written (so that
+/// its results row still says which detection it was).
+struct RecordFailure {
+  std::string why;
+  std::array<std::string, 3> raw_keys;  ///< stamp, frame, target_id
+};
+
+/// A detection as read: compact (a million of them is an hour of flight), with
+/// where it came from and, when it did not parse, why.
 struct DetectionRecord {
   Detection detection;
-  std::string origin;           ///< "file:line" (or "log event N")
-  std::string parse_error;      ///< empty when it parsed
-  /// For a row that did not parse: its stamp, frame and target_id fields as written,
-  /// so that the results row still says which detection it was.
-  std::array<std::string, 3> raw_keys;
-  bool parsed() const { return parse_error.empty(); }
+  std::uint64_t position = 0;  ///< line in the CSV, event in the LCM log, message in the bag
+  std::shared_ptr<const RecordFailure> failure;  ///< null when it parsed
+  bool parsed() const { return !failure; }
+  const std::string& parseError() const;
 };
 
 /// A malformed row of a pose stream: reported, then skipped or fatal (--on-error).
@@ -73,13 +80,19 @@ struct RecordedStreams {
   std::vector<DetectionRecord> detections;
   std::vector<RejectedRow> rejected_ins;
   std::vector<RejectedRow> rejected_pod;
+  std::string detections_source;         ///< the file the detections came from
+  std::string position_name = "line";    ///< what DetectionRecord::position counts
+  /// "file:line" for CSV, "file: log event N" for logs, for messages.
+  std::string where(const DetectionRecord& record) const;
 };
 
 /// Readers; malformed rows come back in @p rejected (pose streams) or as
-/// DetectionRecords with parse_error set (detections), never silently dropped.
+/// DetectionRecords with a failure (detections), never silently dropped.
 std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected);
 std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedRow>& rejected);
 std::vector<DetectionRecord> readDetectionsCsv(const std::string& path);
+/// A record that could not be read.
+DetectionRecord failedDetection(std::uint64_t position, std::string why, std::array<std::string, 3> raw_keys = {});
 TruthTable readTruthCsv(const std::string& path);
 
 /// Writers of the same formats (used by the simulator and `convert`).

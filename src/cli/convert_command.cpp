@@ -41,7 +41,7 @@ int runConvert(const ConvertOptions& o) {
         detections.push_back(d.detection);
       } else {
         ++skipped;
-        std::cerr << d.origin << ": " << d.parse_error << " (not converted)\n";
+        std::cerr << streams.where(d) << ": " << d.parseError() << " (not converted)\n";
       }
     }
     if (skipped > 0 && o.on_error == "fail") {

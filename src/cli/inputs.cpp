@@ -29,6 +29,7 @@ RecordedStreams StreamInputs::read() const {
   streams.ins = readInsCsv(ins, streams.rejected_ins);
   streams.pod = readPodCsv(pod, streams.rejected_pod);
   streams.detections = readDetectionsCsv(detections);
+  streams.detections_source = detections;
   return streams;
 }
 

@@ -82,10 +82,10 @@ int runProcess(const ProcessOptions& o) {
   for (const auto& d : streams.detections) {
     if (d.parsed()) continue;
     if (o.on_error == "fail") {
-      std::cerr << d.origin << ": " << d.parse_error << " (--on-error fail)\n";
+      std::cerr << streams.where(d) << ": " << d.parseError() << " (--on-error fail)\n";
       return kExitFailure;
     }
-    report_row(d.origin, d.parse_error + " (INVALID_INPUT)");
+    report_row(streams.where(d), d.parseError() + " (INVALID_INPUT)");
   }
 
   try {
@@ -109,9 +109,9 @@ int runProcess(const ProcessOptions& o) {
             frame = std::to_string(r.detection.frame);
             target = std::to_string(r.detection.target_id);
           } else {
-            stamp = r.raw_keys[0];
-            frame = r.raw_keys[1];
-            target = r.raw_keys[2];
+            stamp = r.failure->raw_keys[0];
+            frame = r.failure->raw_keys[1];
+            target = r.failure->raw_keys[2];
           }
           writer.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
           report.add(outcome);

@@ -1,6 +1,12 @@
 #include "sea_target_geolocation/csv.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -38,30 +44,33 @@ bool ignorable(std::string_view line) {
 }  // namespace
 
 CsvReader CsvReader::open(const std::string& path) {
+  // A regular file is mapped, not copied: an hour of flight is ~80 MB of CSV.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw CsvError(path + ": cannot open file");
+  struct stat info {};
+  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+    const auto size = static_cast<std::size_t>(info.st_size);
+    void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    ::close(fd);
+    if (map == MAP_FAILED) throw CsvError(path + ": cannot map file");
+    ::madvise(map, size, MADV_SEQUENTIAL);
+    std::shared_ptr<const void> storage(map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+    return fromStorage(std::move(storage), std::string_view(static_cast<const char*>(map), size), path);
+  }
+  ::close(fd);
+  // A pipe, or an empty file: read until the end.
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvError(path + ": cannot open file");
-  std::string text;
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size >= 0) {  // a regular file: one read
-    text.resize(static_cast<std::size_t>(size));
-    in.seekg(0);
-    in.read(text.data(), size);
-    if (!in) throw CsvError(path + ": read error");
-  } else {  // a pipe: read until the end
-    in.clear();
-    std::ostringstream all;
-    all << in.rdbuf();
-    text = all.str();
-  }
-  return fromText(std::move(text), path);
+  std::ostringstream all;
+  all << in.rdbuf();
+  return fromText(all.str(), path);
 }
 
 bool CsvReader::nextLine(std::string_view& line) {
   while (position_ < buffer_.size()) {
     std::size_t end = buffer_.find('\n', position_);
-    if (end == std::string::npos) end = buffer_.size();
-    line = std::string_view(buffer_).substr(position_, end - position_);
+    if (end == std::string_view::npos) end = buffer_.size();
+    line = buffer_.substr(position_, end - position_);
     position_ = end + 1;
     ++line_number_;
     if (ignorable(line)) continue;
@@ -75,9 +84,16 @@ bool CsvReader::nextLine(std::string_view& line) {
 }
 
 CsvReader CsvReader::fromText(std::string text, const std::string& origin) {
+  auto owned = std::make_shared<const std::string>(std::move(text));
+  const std::string_view view(*owned);
+  return fromStorage(std::move(owned), view, origin);
+}
+
+CsvReader CsvReader::fromStorage(std::shared_ptr<const void> storage, std::string_view text, const std::string& origin) {
   CsvReader reader;
   reader.origin_ = origin;
-  reader.buffer_ = std::move(text);
+  reader.storage_ = std::move(storage);
+  reader.buffer_ = text;
   std::string_view line;
   if (!reader.nextLine(line)) throw CsvError(origin + ":1: empty file (no header row)");
   std::vector<std::string_view> fields;
@@ -182,6 +198,36 @@ std::optional<double> parseStamp(std::string_view text) {
 }
 
 void appendFixed(std::string& out, double value, int decimals) {
+  // Fast path, correctly rounded like std::to_chars: the integer and fractional parts
+  // of |value| are exact in double; the fraction scaled by 10^d (< 10^12) is within
+  // half an ulp of the exact product, so its rounding is decided unless it sits
+  // within an ulp of a tie, which goes to the slow path.
+  static constexpr std::int64_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
+                                             1000000000, 10000000000, 100000000000, 1000000000000};
+  const double magnitude = std::abs(value);
+  if (decimals >= 0 && decimals <= 12 && magnitude < 9e15) {
+    const double whole = std::trunc(magnitude);
+    const double scaled = (magnitude - whole) * static_cast<double>(kPowers[decimals]);
+    const double fraction = scaled - std::floor(scaled);
+    if (std::abs(fraction - 0.5) > 4.5e-16 * (scaled + 1.0)) {
+      auto integer = static_cast<std::int64_t>(whole);
+      auto units = static_cast<std::int64_t>(std::floor(scaled)) + (fraction > 0.5 ? 1 : 0);
+      if (units == kPowers[decimals]) {
+        ++integer;
+        units = 0;
+      }
+      if (value < 0 && (integer != 0 || units != 0)) out.push_back('-');  // never "-0.000"
+      char digits[24];
+      out.append(digits, static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, integer).ptr - digits));
+      if (decimals > 0) {
+        out.push_back('.');
+        const char* end = std::to_chars(digits, digits + sizeof digits, units).ptr;
+        out.append(static_cast<std::size_t>(decimals - (end - digits)), '0');
+        out.append(digits, static_cast<std::size_t>(end - digits));
+      }
+      return;
+    }
+  }
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) {  // |value| too large for fixed notation in 64 chars

@@ -43,6 +43,8 @@ RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels)
   lcm::LogFile log(path, "r");
   if (!log.good()) throw std::runtime_error(path + ": cannot open LCM log");
   RecordedStreams streams;
+  streams.detections_source = path;
+  streams.position_name = "log event";
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     if (event->channel == channels.ins) {
       seageo_lcm::ins_t m{};
@@ -61,19 +63,15 @@ RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels)
       streams.pod.push_back({secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}});
     } else if (event->channel == channels.detections) {
       seageo_lcm::detections_t m{};
-      const std::string where = eventWhere(path, *event);
       if (!plausibleDetections(*event) || !decode(*event, m) || m.target_id.size() != static_cast<std::size_t>(m.count)) {
         // One record stands for the whole message: its detections cannot be counted.
-        DetectionRecord r;
-        r.origin = where;
-        r.detection.pixel = {NAN, NAN};
-        r.parse_error = "does not decode as seageo_lcm.detections_t";
-        streams.detections.push_back(std::move(r));
+        streams.detections.push_back(
+            failedDetection(static_cast<std::uint64_t>(event->eventnum), "does not decode as seageo_lcm.detections_t"));
         continue;
       }
       for (int i = 0; i < m.count; ++i) {
         DetectionRecord r;
-        r.origin = where;
+        r.position = static_cast<std::uint64_t>(event->eventnum);
         r.detection = {secondsFromUtime(m.utime), m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}};
         streams.detections.push_back(std::move(r));
       }

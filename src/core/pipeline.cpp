@@ -31,7 +31,7 @@ Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable
     outcome.record = &record;
     if (!record.parsed()) {
       outcome.result.status = Status::InvalidInput;
-      outcome.result.detail = record.parse_error.c_str();
+      outcome.result.detail = record.parseError().c_str();
       sink(outcome);
       continue;
     }
@@ -287,7 +287,24 @@ void MapWriter::addTruth(const TruthTable& truth) {
 
 namespace {
 
-std::string coordinate(double lon, double lat) { return "[" + fixed(lon, 9) + "," + fixed(lat, 9) + "]"; }
+void appendCoordinate(std::string& out, double lon, double lat) {
+  out += '[';
+  appendFixed(out, lon, 9);
+  out += ',';
+  appendFixed(out, lat, 9);
+  out += ']';
+}
+
+std::string coordinate(double lon, double lat) {
+  std::string s;
+  appendCoordinate(s, lon, lat);
+  return s;
+}
+
+/// Every k-th element so that at most @p limit remain (maps are for looking at; the
+/// results CSV has every estimate).
+std::size_t decimation(std::size_t n, std::size_t limit) { return n <= limit ? 1 : (n + limit - 1) / limit; }
+constexpr std::size_t kMaxMapPointsPerTarget = 20000;
 
 /// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
 std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
@@ -346,9 +363,14 @@ std::string MapWriter::geojson() const {
   const bool individual = located_ <= max_points_;
   for (const auto& [id, list] : estimates_) {
     std::string coords;
-    for (const auto& e : list) coords += (coords.empty() ? "" : ",") + coordinate(e.lon, e.lat);
+    const std::size_t step = decimation(list.size(), kMaxMapPointsPerTarget);
+    for (std::size_t i = 0; i < list.size(); i += step) {
+      if (i) coords += ',';
+      appendCoordinate(coords, list[i].lon, list[i].lat);
+    }
     feature("{\"type\":\"MultiPoint\",\"coordinates\":[" + coords + "]}",
-            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(list.size()));
+            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(list.size()) +
+                ",\"every\":" + std::to_string(step));
     const Mean m = meanOf(list);
     std::string ring;
     for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) ring += (ring.empty() ? "" : ",") + coordinate(lon, lat);

@@ -123,29 +123,48 @@ std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedR
   return out;
 }
 
+const std::string& DetectionRecord::parseError() const {
+  static const std::string none;
+  return failure ? failure->why : none;
+}
+
+std::string RecordedStreams::where(const DetectionRecord& record) const {
+  if (position_name == "line") return detections_source + ":" + std::to_string(record.position);
+  return detections_source + ": " + position_name + " " + std::to_string(record.position);
+}
+
+DetectionRecord failedDetection(std::uint64_t position, std::string why, std::array<std::string, 3> raw_keys) {
+  DetectionRecord r;
+  r.detection.pixel = {NAN, NAN};
+  r.position = position;
+  r.failure = std::make_shared<const RecordFailure>(RecordFailure{std::move(why), std::move(raw_keys)});
+  return r;
+}
+
 std::vector<DetectionRecord> readDetectionsCsv(const std::string& path) {
   CsvReader reader = CsvReader::open(path);
   const std::size_t c_stamp = reader.requireColumn("stamp"), c_frame = reader.requireColumn("frame"),
                     c_id = reader.requireColumn("target_id"), c_u = reader.requireColumn("u_px"),
                     c_v = reader.requireColumn("v_px");
   std::vector<DetectionRecord> out;
+  out.reserve(reader.sizeBytes() / 40);  // rows are ~50 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     DetectionRecord r;
-    r.detection.pixel = {NAN, NAN};
-    r.origin = reader.where(row);
+    r.position = row.line;
     RowParser p(reader, row);
     p.stamp(c_stamp, r.detection.stamp);
     p.integer(c_frame, r.detection.frame);
     p.integer(c_id, r.detection.target_id);
     p.number(c_u, r.detection.pixel.u);
     p.number(c_v, r.detection.pixel.v);
-    r.parse_error = p.error();
-    if (!r.parsed()) {
+    if (!p.error().empty()) {
+      std::array<std::string, 3> raw;
       const std::size_t columns[] = {c_stamp, c_frame, c_id};
       for (int k = 0; k < 3; ++k) {
-        if (columns[k] < row.fields.size()) r.raw_keys[k] = std::string(row.fields[columns[k]]);
+        if (columns[k] < row.fields.size()) raw[k] = std::string(row.fields[columns[k]]);
       }
+      r = failedDetection(row.line, p.error(), std::move(raw));
     }
     out.push_back(std::move(r));
   }

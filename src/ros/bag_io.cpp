@@ -35,10 +35,13 @@ RecordedStreams readBag(const std::string& path, const BagTopics& topics) {
     throw std::runtime_error(path + ": cannot open bag: " + e.what());
   }
   RecordedStreams streams;
+  streams.detections_source = path;
+  streams.position_name = "message";
   rosbag::View view(bag, rosbag::TopicQuery({topics.ins, topics.pod, topics.detections}));
-  std::size_t index = 0;
+  std::uint64_t index = 0;
   for (const rosbag::MessageInstance& m : view) {
-    const std::string where = path + ": message " + std::to_string(index++) + " (" + m.getTopic() + ")";
+    const std::uint64_t position = index++;
+    const std::string where = path + ": message " + std::to_string(position) + " (" + m.getTopic() + ")";
     try {
       if (m.getTopic() == topics.ins) {
         const auto msg = m.instantiate<InsSolution>();
@@ -58,16 +61,12 @@ RecordedStreams readBag(const std::string& path, const BagTopics& topics) {
       } else {
         const auto msg = m.instantiate<DetectionArray>();
         if (!msg) {
-          DetectionRecord r;
-          r.origin = where;
-          r.detection.pixel = {NAN, NAN};
-          r.parse_error = "not a sea_target_geolocation/DetectionArray";
-          streams.detections.push_back(std::move(r));
+          streams.detections.push_back(failedDetection(position, "not a sea_target_geolocation/DetectionArray"));
           continue;
         }
         for (const auto& d : msg->detections) {
           DetectionRecord r;
-          r.origin = where;
+          r.position = position;
           r.detection = {seconds(msg->header.stamp), msg->frame, d.target_id, {d.u_px, d.v_px}};
           streams.detections.push_back(std::move(r));
         }
