@@ -2,7 +2,10 @@
 # Runs the benchmarks and prints the figures quoted in the README:
 #  1. bench_core: ns per target for frames of 100, as ratios to Geocentric Forward+Reverse;
 #  2. seageo locate --input on 1,000,000 rows end to end (parse, locate, write),
-#     next to `cat` of the same file as the I/O baseline, with peak memory.
+#     next to `cat` of the same file as the I/O baseline, with peak memory;
+#  3. seageo process on a simulated one-hour flight (30 Hz × 10 targets ≈ 1.08 M
+#     detections, 180 k INS + 180 k pod rows) from CSV and from the LCM log, with
+#     and without truth, next to `cat` of the inputs.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 export PATH=/usr/bin:$PATH
@@ -21,6 +24,16 @@ echo "== seageo locate --input, $rows rows ($(du -m "$work/obs.csv" | cut -f1) M
 measure() {  # prints "seconds max_rss_kB"
   /usr/bin/time -f '%e %M' "$@" 2>&1 >/dev/null | tail -n 1
 }
+median_of_3() {  # median_of_3 COMMAND... → "seconds max_rss_kB"
+  local results=()
+  for _ in 1 2 3; do results+=("$(measure "$@")"); done
+  printf '%s\n' "${results[@]}" | sort -n | sed -n 2p
+}
+report() {  # report NAME ROWS "seconds rss"
+  local seconds=${3% *} rss=${3#* }
+  printf '%-34s %6.2f s  %9.0f rows/s  peak RSS %5.0f MB\n' "$1" "$seconds" \
+    "$(echo "$2 / $seconds" | bc -l)" "$(echo "$rss / 1024" | bc -l)"
+}
 for what in cat locate; do
   results=()
   for _ in 1 2 3; do
@@ -36,3 +49,17 @@ for what in cat locate; do
   printf '%-8s %6.2f s  %8.0f rows/s  peak RSS %5.0f MB\n' $what "$seconds" \
     "$(echo "$rows / $seconds" | bc -l)" "$(echo "$rss / 1024" | bc -l)"
 done
+
+echo "== seageo process, simulated one-hour flight"
+"$build/bin/seageo" simulate --scenario "$here/bench/one_hour_flight.yaml" --out "$work/hour" 2>/dev/null
+f=$work/hour
+detections=$(($(wc -l <"$f/detections.csv") - 1))
+csv=(--ins "$f/ins.csv" --pod "$f/pod.csv" --detections "$f/detections.csv")
+echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc -l <"$f/pod.csv") - 1)) pod rows"
+report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
+report "process CSV" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --out "$work/o1" --no-plots --quiet)"
+report "process CSV + truth" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots --quiet)"
+report "process LCM log" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots --quiet)"

@@ -1,17 +1,28 @@
 #!/usr/bin/env bash
-# README command 1: set up, build, and locate the bundled observations (the SPEC §2
-# worked example among them), printing the results table and the status summary.
+# README command 1: set up, build, simulate the bundled seed-like flight (helicopter
+# at 200 m off Dalian, 640×512 IR camera, four targets within 3 km, the seed's
+# Table 2.1 sensor accuracies), process it against truth, and print the report.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/build.sh"
+seageo=$root/build/bin/seageo
 out=$root/out/demo
+rm -rf "$out"
 mkdir -p "$out"
-"$root/build/bin/seageo" locate --config "$root/config/default.yaml" \
-  --input "$root/data/demo_observations.csv" --out "$out/results.csv" 2>"$out/messages.txt" || {
-  cat "$out/messages.txt"; exit 1; }
+"$seageo" simulate --scenario "$root/config/scenarios/seed_helicopter.yaml" --out "$out/flight"
+"$seageo" process --config "$out/flight/config.yaml" \
+  --ins "$out/flight/ins.csv" --pod "$out/flight/pod.csv" --detections "$out/flight/detections.csv" \
+  --truth "$out/flight/truth.csv" --out "$out/results"
 echo
-column -s, -t <"$out/results.csv" | cut -c1-200
-echo
-cat "$out/messages.txt"
-echo
-echo "results: $out/results.csv (JSON: add --json; flat-earth baseline: --model aop)"
+sed -n '/^## Overall/,/^## Streams/p' "$out/results/report.md" | sed '$d'
+cat <<TXT
+
+Outputs in $out/results:
+  results.csv                 every detection, with status, position, uncertainty and error
+  report.md, report.json      this report, per target and overall
+  results.geojson, results.kml  open in QGIS or Google Earth (track, truth, estimates, 95 % circles)
+  map.png, error_histogram.png, error_vs_range.png
+The same flight as an LCM log and a rosbag: $out/flight/flight.lcmlog, flight.bag
+(seageo process --lcm-log ... or --bag ... gives the same results.csv).
+Single observations, e.g. the SPEC §2 worked example: build/bin/seageo locate --input data/demo_observations.csv
+TXT

@@ -14,12 +14,12 @@ platform:
 pod:
   mode: track
   track_target: 1
-  focal_mm: 50
-targets:
-  - {id: 1, north_m: 300, east_m: 200}                        # life raft, static
-  - {id: 2, north_m: 450, east_m: -150, velocity_north_mps: 0.6, velocity_east_mps: 0.3}  # drifting
-  - {id: 3, north_m: 150, east_m: 420}
-  - {id: 4, north_m: 600, east_m: 350, velocity_east_mps: -0.5}
+  focal_mm: 35
+targets:                                 # offsets from the origin at t = 0, metres
+  - {id: 1, north_m: 300, east_m: 200}                                     # life raft
+  - {id: 2, north_m: 360, east_m: 130, velocity_north_mps: 0.6, velocity_east_mps: 0.3}  # drifting person
+  - {id: 3, north_m: 230, east_m: 280}
+  - {id: 4, north_m: 420, east_m: 260, velocity_east_mps: -0.5}            # drifting boat
 rates: {ins_hz: 50, pod_hz: 50, image_hz: 30, jitter_s: 0.001}
 noise:                                   # seed Table 2.1 (1σ, white)
   heading: {white_deg: 0.04}

@@ -55,8 +55,9 @@ class ProcessReport {
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
   void setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod);
-  std::string markdown(const std::string& title, const std::string& inputs) const;
-  std::string json(const std::string& inputs) const;
+  /// The report texts (they sort the collected errors once, on first call).
+  std::string markdown(const std::string& title, const std::string& inputs);
+  std::string json(const std::string& inputs);
   std::uint64_t total() const;
   std::uint64_t count(Status status) const { return overall_.counts[static_cast<int>(status)]; }
 
@@ -64,16 +65,25 @@ class ProcessReport {
     std::array<std::uint64_t, 4> counts{};
     std::vector<double> errors_m;
     std::vector<double> rel_errors;
-    std::vector<double> ranges_m;   ///< ground range to truth of each error
-    std::vector<double> cep95_m;
     std::uint64_t inside_cep95 = 0; ///< errors within the reported 95 % circle
+  };
+  /// Errors of the overall group by ground range to the truth, in six bins to > 10 km.
+  struct RangeBin {
+    double from_m, to_m;
+    const char* label;
+    std::vector<double> errors_m, rel_errors;
   };
   const Group& overall() const { return overall_; }
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
 
  private:
+  void sortOnce();
   Group overall_;
   std::map<std::int64_t, Group> targets_;
+  std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
+                              {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
+                              {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
+  bool sorted_ = false;
   std::map<std::string, std::uint64_t> reasons_;
   std::size_t ins_samples_ = 0, pod_samples_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
   StreamRepairs ins_repairs_, pod_repairs_;
@@ -81,6 +91,8 @@ class ProcessReport {
 
 /// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
 double percentile(std::vector<double> values, double p);
+/// The same for values already sorted ascending.
+double sortedPercentile(const std::vector<double>& sorted, double p);
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,

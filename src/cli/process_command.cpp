@@ -138,8 +138,8 @@ int runProcess(const ProcessOptions& o) {
                 << ", NO_INTERSECTION " << report.count(Status::NoIntersection) << ", NO_POSE "
                 << report.count(Status::NoPose) << ", INVALID_INPUT " << report.count(Status::InvalidInput) << "\n";
       if (!g.errors_m.empty()) {
-        std::cerr << "process: error vs truth median " << percentile(g.errors_m, 50) << " m, p95 "
-                  << percentile(g.errors_m, 95) << " m; relative p95 " << 100 * percentile(g.rel_errors, 95) << " %\n";
+        std::cerr << "process: error vs truth median " << sortedPercentile(g.errors_m, 50) << " m, p95 "
+                  << sortedPercentile(g.errors_m, 95) << " m; relative p95 " << 100 * sortedPercentile(g.rel_errors, 95) << " %\n";
       }
     }
     if (!o.no_plots) {

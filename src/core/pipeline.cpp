@@ -68,8 +68,12 @@ Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable
 }
 
 double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
+  return sortedPercentile(values, p);
+}
+
+double sortedPercentile(const std::vector<double>& values, double p) {
+  if (values.empty()) return 0.0;
   const double position = p / 100.0 * (values.size() - 1);
   const std::size_t below = static_cast<std::size_t>(std::floor(position));
   const std::size_t above = std::min(below + 1, values.size() - 1);
@@ -83,11 +87,19 @@ void ProcessReport::add(const DetectionOutcome& o) {
     if (o.error) {
       g->errors_m.push_back(o.error->error_m);
       g->rel_errors.push_back(o.error->rel_error);
-      g->ranges_m.push_back(o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0);
-      g->cep95_m.push_back(o.result.cep95_m);
       g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
     }
   }
+  if (o.error) {
+    const double range = o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0;
+    for (auto& bin : bins_) {
+      if (range >= bin.from_m && range < bin.to_m) {
+        bin.errors_m.push_back(o.error->error_m);
+        bin.rel_errors.push_back(o.error->rel_error);
+      }
+    }
+  }
+  sorted_ = false;
   if (!o.result.ok()) ++reasons_[std::string(statusName(o.result.status)) + ": " + o.result.detail];
 }
 
@@ -120,16 +132,23 @@ std::string fixed(double v, int decimals) {
   return s;
 }
 
-struct RangeBin {
-  double lo, hi;
-  const char* label;
-};
-const RangeBin kRangeBins[] = {{0, 1000, "0–1 km"},    {1000, 2000, "1–2 km"},  {2000, 3000, "2–3 km"},
-                               {3000, 5000, "3–5 km"}, {5000, 10000, "5–10 km"}, {10000, 1e12, "> 10 km"}};
+void sortAll(std::vector<double>& a, std::vector<double>& b) {
+  std::sort(a.begin(), a.end());
+  std::sort(b.begin(), b.end());
+}
 
 }  // namespace
 
-std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) const {
+void ProcessReport::sortOnce() {
+  if (sorted_) return;
+  sortAll(overall_.errors_m, overall_.rel_errors);
+  for (auto& [id, g] : targets_) sortAll(g.errors_m, g.rel_errors);
+  for (auto& bin : bins_) sortAll(bin.errors_m, bin.rel_errors);
+  sorted_ = true;
+}
+
+std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
+  sortOnce();
   std::ostringstream md;
   const auto& g = overall_;
   md << "# " << title << "\n\n" << inputs << "\n\n";
@@ -140,9 +159,9 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   md << " |\n\n";
   if (!g.errors_m.empty()) {
     md << "Against truth (" << g.errors_m.size() << " located detections with truth): error median "
-       << fixed(percentile(g.errors_m, 50), 2) << " m, p95 " << fixed(percentile(g.errors_m, 95), 2)
-       << " m; relative error median " << fixed(100 * percentile(g.rel_errors, 50), 3) << " %, p95 "
-       << fixed(100 * percentile(g.rel_errors, 95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
+       << fixed(sortedPercentile(g.errors_m, 50), 2) << " m, p95 " << fixed(sortedPercentile(g.errors_m, 95), 2)
+       << " m; relative error median " << fixed(100 * sortedPercentile(g.rel_errors, 50), 3) << " %, p95 "
+       << fixed(100 * sortedPercentile(g.rel_errors, 95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
        << " % of errors inside their reported 95 % circle.\n\n";
   }
   md << "## Per target\n\n| target | detections | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT | median error m | p95 error m | median rel. | p95 rel. |\n"
@@ -155,25 +174,19 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     if (t.errors_m.empty()) {
       md << " | – | – | – | – |\n";
     } else {
-      md << " | " << fixed(percentile(t.errors_m, 50), 2) << " | " << fixed(percentile(t.errors_m, 95), 2) << " | "
-         << fixed(100 * percentile(t.rel_errors, 50), 3) << " % | " << fixed(100 * percentile(t.rel_errors, 95), 3)
+      md << " | " << fixed(sortedPercentile(t.errors_m, 50), 2) << " | " << fixed(sortedPercentile(t.errors_m, 95), 2) << " | "
+         << fixed(100 * sortedPercentile(t.rel_errors, 50), 3) << " % | " << fixed(100 * sortedPercentile(t.rel_errors, 95), 3)
          << " % |\n";
     }
   }
   if (!g.errors_m.empty()) {
     md << "\n## Error vs range\n\n| ground range | n | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|---:|\n";
-    for (const auto& bin : kRangeBins) {
-      std::vector<double> e, r;
-      for (std::size_t i = 0; i < g.errors_m.size(); ++i) {
-        if (g.ranges_m[i] >= bin.lo && g.ranges_m[i] < bin.hi) {
-          e.push_back(g.errors_m[i]);
-          r.push_back(g.rel_errors[i]);
-        }
-      }
-      if (e.empty()) continue;
-      md << "| " << bin.label << " | " << e.size() << " | " << fixed(percentile(e, 50), 2) << " | "
-         << fixed(percentile(e, 95), 2) << " | " << fixed(100 * percentile(r, 50), 3) << " % | "
-         << fixed(100 * percentile(r, 95), 3) << " % |\n";
+    for (const auto& bin : bins_) {
+      if (bin.errors_m.empty()) continue;
+      md << "| " << bin.label << " | " << bin.errors_m.size() << " | " << fixed(sortedPercentile(bin.errors_m, 50), 2)
+         << " | " << fixed(sortedPercentile(bin.errors_m, 95), 2) << " | "
+         << fixed(100 * sortedPercentile(bin.rel_errors, 50), 3) << " % | "
+         << fixed(100 * sortedPercentile(bin.rel_errors, 95), 3) << " % |\n";
     }
   }
   md << "\n## Streams\n\n";
@@ -190,7 +203,8 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   return md.str();
 }
 
-std::string ProcessReport::json(const std::string& inputs) const {
+std::string ProcessReport::json(const std::string& inputs) {
+  sortOnce();
   std::string j = "{\n  \"inputs\": ";
   appendJsonString(j, inputs);
   auto group = [](std::string& out, const Group& g) {
@@ -202,10 +216,10 @@ std::string ProcessReport::json(const std::string& inputs) const {
     }
     out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
     if (!g.errors_m.empty()) {
-      out += ", \"error_m\": {\"median\": " + fixed(percentile(g.errors_m, 50), 4) +
-             ", \"p95\": " + fixed(percentile(g.errors_m, 95), 4) + ", \"max\": " + fixed(percentile(g.errors_m, 100), 4) +
-             "}, \"rel_error\": {\"median\": " + fixed(percentile(g.rel_errors, 50), 8) +
-             ", \"p95\": " + fixed(percentile(g.rel_errors, 95), 8) + "}, \"inside_cep95\": " +
+      out += ", \"error_m\": {\"median\": " + fixed(sortedPercentile(g.errors_m, 50), 4) +
+             ", \"p95\": " + fixed(sortedPercentile(g.errors_m, 95), 4) + ", \"max\": " + fixed(sortedPercentile(g.errors_m, 100), 4) +
+             "}, \"rel_error\": {\"median\": " + fixed(sortedPercentile(g.rel_errors, 50), 8) +
+             ", \"p95\": " + fixed(sortedPercentile(g.rel_errors, 95), 8) + "}, \"inside_cep95\": " +
              fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
     }
     out += "}";
@@ -223,21 +237,16 @@ std::string ProcessReport::json(const std::string& inputs) const {
   }
   j += "\n  },\n  \"error_vs_range\": [";
   first = true;
-  for (const auto& bin : kRangeBins) {
-    std::vector<double> e, r;
-    for (std::size_t i = 0; i < overall_.errors_m.size(); ++i) {
-      if (overall_.ranges_m[i] >= bin.lo && overall_.ranges_m[i] < bin.hi) {
-        e.push_back(overall_.errors_m[i]);
-        r.push_back(overall_.rel_errors[i]);
-      }
-    }
-    if (e.empty()) continue;
+  for (const auto& bin : bins_) {
+    if (bin.errors_m.empty()) continue;
+    const auto& e = bin.errors_m;
+    const auto& r = bin.rel_errors;
     j += first ? "\n    " : ",\n    ";
     first = false;
-    j += "{\"from_m\": " + fixed(bin.lo, 0) + ", \"to_m\": " + (bin.hi > 1e11 ? std::string("null") : fixed(bin.hi, 0)) +
-         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(percentile(e, 50), 4) +
-         ", \"p95_error_m\": " + fixed(percentile(e, 95), 4) + ", \"median_rel_error\": " + fixed(percentile(r, 50), 8) +
-         ", \"p95_rel_error\": " + fixed(percentile(r, 95), 8) + "}";
+    j += "{\"from_m\": " + fixed(bin.from_m, 0) + ", \"to_m\": " + (bin.to_m > 1e11 ? std::string("null") : fixed(bin.to_m, 0)) +
+         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(sortedPercentile(e, 50), 4) +
+         ", \"p95_error_m\": " + fixed(sortedPercentile(e, 95), 4) + ", \"median_rel_error\": " + fixed(sortedPercentile(r, 50), 8) +
+         ", \"p95_rel_error\": " + fixed(sortedPercentile(r, 95), 8) + "}";
   }
   j += "\n  ],\n  \"streams\": {\"ins_samples\": " + std::to_string(ins_samples_) +
        ", \"ins_rejected_rows\": " + std::to_string(rejected_ins_) +
