@@ -118,5 +118,15 @@ PY
 "$seageo" process --config "$w/sim/config.yaml" --lcm-log "$w/bad.lcmlog" --out "$w/badlcm" --no-plots --quiet; rc=$?
 check "undecodable LCM event: exit 0 and one INVALID_INPUT row" bash -c "test $rc -eq 0 && test \$(cut -d, -f6 '$w/badlcm/results.csv' | grep -c INVALID_INPUT) -eq 1"
 
+# Every bundled scenario simulates and processes with every detection accounted for.
+for scenario in "$src"/config/scenarios/*.yaml; do
+  name=$(basename "$scenario" .yaml)
+  "$seageo" simulate --scenario "$scenario" --out "$w/sc_$name" 2>/dev/null
+  "$seageo" process --config "$w/sc_$name/config.yaml" --lcm-log "$w/sc_$name/flight.lcmlog" \
+    --truth "$w/sc_$name/truth.csv" --out "$w/sc_$name/r" --no-plots --quiet
+  check "scenario $name: detections made and all accounted for" bash -c \
+    "test $(rows "$w/sc_$name/detections.csv" 2>/dev/null || echo 0) -gt 500 && test \$(grep -vc '^stamp' '$w/sc_$name/r/results.csv') -eq $(rows "$w/sc_$name/detections.csv" 2>/dev/null || echo -1)"
+done
+
 echo "cli_process: $failures failed"
 test $failures -eq 0
