@@ -63,6 +63,7 @@ set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 
 # --- ROS-free core -------------------------------------------------------------
 add_library(${PROJECT_NAME}_core
+  src/core/calibration.cpp
   src/core/camera.cpp
   src/core/config.cpp
   src/core/csv.cpp
@@ -131,7 +132,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline)
+    test_time_matching test_pipeline test_calibration)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)

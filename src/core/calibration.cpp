@@ -1,0 +1,371 @@
+#include "sea_target_geolocation/calibration.h"
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/surface.h"
+
+namespace sea_target_geolocation {
+
+CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point) {
+  const Observation& o = point.observation;
+  double height = o.ins.height_m;
+  if (config.ins_height_reference == HeightReference::Msl) {
+    height += makeGeoidModel(config.surface.model)->undulation(o.ins.lat_deg, o.ins.lon_deg);
+  }
+  const GeographicLib::LocalCartesian platform(o.ins.lat_deg, o.ins.lon_deg, height);
+  Eigen::Vector3d enu;
+  platform.Forward(point.truth.lat_deg, point.truth.lon_deg, point.truth.height_m, enu.x(), enu.y(), enu.z());
+  CalibrationVectors v;
+  v.range_m = enu.norm();
+  const Eigen::Matrix3d enu_from_body =
+      rotationFromHeadingPitchRoll(deg2rad(o.ins.heading_deg), deg2rad(o.ins.pitch_deg), deg2rad(o.ins.roll_deg));
+  v.body = (enu_from_body.transpose() * enu).normalized();
+  v.up = enu_from_body.transpose() * Eigen::Vector3d::UnitZ();
+  const CameraModel camera(config.camera);
+  v.pod = (podBaseFromCamera(deg2rad(o.pod.pan_deg), deg2rad(o.pod.tilt_deg), config.pod) *
+           camera.rayFromPixel(o.pixel, o.pod.focal_mm))
+              .normalized();
+  return v;
+}
+
+namespace {
+
+Eigen::Matrix3d installation(const Eigen::Vector3d& angles_rad) {
+  return rotationFromHeadingPitchRoll(angles_rad[0], angles_rad[1], angles_rad[2]);
+}
+
+/// Closed-form Wahba: the rotation R minimising Σ |b_i − R·p_i|² (SVD of Σ b pᵀ).
+Eigen::Matrix3d wahba(const std::vector<CalibrationVectors>& v, const std::vector<std::size_t>& use) {
+  Eigen::Matrix3d b = Eigen::Matrix3d::Zero();
+  for (std::size_t i : use) b += v[i].body * v[i].pod.transpose();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(b, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1.0 : 1.0;
+  return svd.matrixU() * d * svd.matrixV().transpose();
+}
+
+/// Two small-angle residuals (radians) of one point, R·p − b: across the line of
+/// sight (horizontal) and along the vertical plane through it.
+Eigen::Vector2d residual(const Eigen::Matrix3d& r, const CalibrationVectors& v) {
+  const Eigen::Vector3d predicted = r * v.pod;
+  Eigen::Vector3d across = v.up.cross(v.body);
+  if (across.norm() < 1e-9) across = v.body.unitOrthogonal();  // looking straight down
+  across.normalize();
+  const Eigen::Vector3d vertical = v.body.cross(across);
+  return Eigen::Vector2d(predicted.dot(across), predicted.dot(vertical));
+}
+
+/// Weights of the two residual components (1/σ²).
+struct Weights {
+  double across = 1.0, vertical = 1.0;
+};
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
+
+struct Fit {
+  Eigen::Vector3d angles;           ///< heading, pitch, roll (rad)
+  Eigen::Matrix3d normal;           ///< JᵀJ at the solution
+  double sum_squares = 0.0;
+};
+
+/// Gauss-Newton on the Euler angles of the installation from the Wahba start,
+/// weighted least squares on the residual components.
+Fit refine(const std::vector<CalibrationVectors>& v, const std::vector<std::size_t>& use, const Weights& w = Weights()) {
+  const Eigen::Vector2d scale(std::sqrt(w.across), std::sqrt(w.vertical));
+  const auto start = headingPitchRollFromRotation(wahba(v, use));
+  Fit fit;
+  fit.angles = Eigen::Vector3d(start.heading_rad, start.pitch_rad, start.roll_rad);
+  const std::size_t m = 2 * use.size();
+  Eigen::VectorXd r(m);
+  Eigen::MatrixXd j(m, 3);
+  for (int iteration = 0; iteration < 20; ++iteration) {
+    const Eigen::Matrix3d rot = installation(fit.angles);
+    for (std::size_t k = 0; k < use.size(); ++k) r.segment<2>(2 * k) = residual(rot, v[use[k]]).cwiseProduct(scale);
+    for (int a = 0; a < 3; ++a) {
+      Eigen::Vector3d step = Eigen::Vector3d::Zero();
+      step[a] = 1e-7;
+      const Eigen::Matrix3d plus = installation(fit.angles + step), minus = installation(fit.angles - step);
+      for (std::size_t k = 0; k < use.size(); ++k) {
+        j.block<2, 1>(2 * k, a) = (residual(plus, v[use[k]]) - residual(minus, v[use[k]])).cwiseProduct(scale) / 2e-7;
+      }
+    }
+    fit.normal = j.transpose() * j;
+    fit.sum_squares = r.squaredNorm();
+    const Eigen::Vector3d delta = fit.normal.ldlt().solve(-j.transpose() * r);
+    if (!delta.allFinite()) break;
+    fit.angles += delta;
+    if (delta.norm() < 1e-12) break;
+  }
+  const Eigen::Matrix3d rot = installation(fit.angles);
+  fit.sum_squares = 0.0;
+  for (std::size_t k : use) fit.sum_squares += residual(rot, v[k]).cwiseProduct(scale).squaredNorm();
+  return fit;
+}
+
+double median(std::vector<double> x) {
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n == 0 ? 0.0 : (n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]));
+}
+
+const char* kAngleNames[] = {"heading", "pitch", "roll"};
+
+}  // namespace
+
+CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
+                                        const CalibrationOptions& options) {
+  if (points.size() < 2) throw std::invalid_argument("calibration needs at least 2 surveyed points");
+  std::vector<CalibrationVectors> v;
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p));
+  std::vector<bool> outlier(points.size(), false);
+  // Floor of the robust sigma: noise-free points must not all look like outliers.
+  constexpr double kSigmaFloor = 2e-5;  // rad, 0.001°
+  Fit fit;
+  Weights weights;
+  double sigma_across = kSigmaFloor, sigma_vertical = kSigmaFloor;
+  auto inliers = [&] {
+    std::vector<std::size_t> use;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (!outlier[i]) use.push_back(i);
+    }
+    return use;
+  };
+  for (int round = 0; round < 8; ++round) {
+    const std::vector<std::size_t> use = inliers();
+    // Unweighted first, then weighted by the scatter of each residual component.
+    fit = refine(v, use);
+    for (int pass = 0; pass < 2; ++pass) {
+      const Eigen::Matrix3d rot = installation(fit.angles);
+      std::vector<double> across, vertical;
+      for (std::size_t i : use) {
+        const Eigen::Vector2d r = residual(rot, v[i]);
+        across.push_back(std::abs(r.x()));
+        vertical.push_back(std::abs(r.y()));
+      }
+      sigma_across = std::max(kSigmaFloor, 1.4826 * median(across));
+      sigma_vertical = std::max(kSigmaFloor, 1.4826 * median(vertical));
+      weights = {1.0 / (sigma_across * sigma_across), 1.0 / (sigma_vertical * sigma_vertical)};
+      fit = refine(v, use, weights);
+    }
+    // Judge outliers only with redundancy left: at least three points after removal,
+    // one at a time, worst first, then refit.
+    if (use.size() < 4) break;
+    const Eigen::Matrix3d rot = installation(fit.angles);
+    std::size_t worst = points.size();
+    double worst_norm = 0.0;
+    for (std::size_t i : use) {
+      const Eigen::Vector2d r = residual(rot, v[i]);
+      const double n = std::hypot(r.x() / sigma_across, r.y() / sigma_vertical);
+      if (n > options.outlier_threshold && n > worst_norm) {
+        worst = i;
+        worst_norm = n;
+      }
+    }
+    if (worst == points.size()) break;
+    outlier[worst] = true;
+  }
+
+  CalibrationResult out;
+  out.heading_deg = wrapDeg360(rad2deg(fit.angles[0]));
+  out.pitch_deg = rad2deg(fit.angles[1]);
+  out.roll_deg = rad2deg(fit.angles[2]);
+  out.body_from_pod = Eigen::Quaterniond(installation(fit.angles));
+  {
+    std::vector<std::size_t> all(points.size());
+    std::iota(all.begin(), all.end(), 0);
+    const auto start = headingPitchRollFromRotation(wahba(v, all));
+    out.wahba_heading_deg = rad2deg(start.heading_rad);
+    out.wahba_pitch_deg = rad2deg(start.pitch_rad);
+    out.wahba_roll_deg = rad2deg(start.roll_rad);
+  }
+  const std::vector<std::size_t> use = inliers();
+  out.used = use.size();
+  // 1σ: the per-component variances re-estimated from the final residuals (2N
+  // residuals, 3 parameters: the weighted sum of squares over its degrees of freedom
+  // rescales them), times (Jᵀ W J)⁻¹.
+  const double dof = 2.0 * use.size() - 3.0;
+  const double scale = dof > 0 ? fit.sum_squares / dof : 0.0;
+  const Eigen::Matrix3d covariance = scale * fit.normal.inverse();
+  out.sigma_horizontal_deg = rad2deg(sigma_across * std::sqrt(scale));
+  out.sigma_vertical_deg = rad2deg(sigma_vertical * std::sqrt(scale));
+  for (int a = 0; a < 3; ++a) out.sigma_deg[a] = rad2deg(std::sqrt(std::max(0.0, covariance(a, a))));
+
+  const Eigen::Matrix3d rot = installation(fit.angles);
+  double sum_deg = 0, sum_m = 0, loo_deg = 0, loo_m = 0;
+  std::size_t loo_count = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    PointResidual p;
+    p.id = points[i].id;
+    p.range_m = v[i].range_m;
+    p.outlier = outlier[i];
+    const double angle = angleBetween(rot * v[i].pod, v[i].body);
+    p.residual_deg = rad2deg(angle);
+    p.residual_m = angle * v[i].range_m;
+    if (!outlier[i]) {
+      sum_deg += p.residual_deg * p.residual_deg;
+      sum_m += p.residual_m * p.residual_m;
+      // Leave-one-out needs a refit per point: for long logs, an even sample of 200.
+      const std::size_t stride = std::max<std::size_t>(1, use.size() / 200);
+      const std::size_t rank = static_cast<std::size_t>(std::find(use.begin(), use.end(), i) - use.begin());
+      if (use.size() >= 3 && rank % stride == 0) {
+        std::vector<std::size_t> others;
+        for (std::size_t k : use) {
+          if (k != i) others.push_back(k);
+        }
+        const Fit without = refine(v, others, weights);
+        const double predicted = angleBetween(installation(without.angles) * v[i].pod, v[i].body);
+        p.leave_one_out_deg = rad2deg(predicted);
+        p.leave_one_out_m = predicted * v[i].range_m;
+        loo_deg += p.leave_one_out_deg * p.leave_one_out_deg;
+        loo_m += p.leave_one_out_m * p.leave_one_out_m;
+        ++loo_count;
+      }
+    }
+    out.points.push_back(p);
+  }
+  out.rms_deg = std::sqrt(sum_deg / use.size());
+  out.rms_m = std::sqrt(sum_m / use.size());
+  if (loo_count) {
+    out.leave_one_out_rms_deg = std::sqrt(loo_deg / loo_count);
+    out.leave_one_out_rms_m = std::sqrt(loo_m / loo_count);
+  }
+
+  // Warnings a person must read.
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (outlier[i]) {
+      out.warnings.push_back("point '" + points[i].id + "' rejected as an outlier: residual " +
+                             std::to_string(out.points[i].residual_deg) + " deg, more than " +
+                             std::to_string(options.outlier_threshold) + " x the robust sigma (" +
+                             std::to_string(rad2deg(sigma_across)) + " deg across, " +
+                             std::to_string(rad2deg(sigma_vertical)) + " deg vertical)");
+    }
+  }
+  if (use.size() == 2) {
+    out.warnings.push_back("only 2 points: one degree of freedom left, the sigmas are barely estimated and "
+                           "outliers cannot be detected; use 5 or more points spread over the image and azimuth");
+  }
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (std::size_t i : use) mean += v[i].body;
+  mean.normalize();
+  double spread = 0.0;
+  for (std::size_t i : use) spread = std::max(spread, rad2deg(angleBetween(v[i].body, mean)));
+  if (spread < options.narrow_cone_deg) {
+    // Rotation about the mean line of sight moves none of the points much.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(fit.normal);
+    const Eigen::Vector3d weak = eigen.eigenvectors().col(0);
+    int dominant = 0;
+    for (int a = 1; a < 3; ++a) {
+      if (std::abs(weak[a]) > std::abs(weak[dominant])) dominant = a;
+    }
+    std::ostringstream w;
+    w.precision(3);
+    w << "all lines of sight lie within " << spread << " deg of their mean (azimuth "
+      << wrapDeg360(rad2deg(std::atan2(mean.x(), mean.y()))) << " deg, elevation " << rad2deg(std::asin(mean.z()))
+      << " deg in the INS frame): rotation about that direction is poorly determined, mostly the installation "
+      << kAngleNames[dominant] << " (1 sigma " << out.sigma_deg[dominant]
+      << " deg); add points at other azimuths and image positions";
+    out.warnings.push_back(w.str());
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (out.sigma_deg[a] > 0.1) {
+      out.warnings.push_back(std::string("installation ") + kAngleNames[a] + " is poorly determined: 1 sigma " +
+                             std::to_string(out.sigma_deg[a]) + " deg");
+    }
+  }
+  return out;
+}
+
+std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
+                                             const std::vector<std::size_t>& sizes, int repeats, std::uint64_t seed) {
+  std::vector<CalibrationVectors> v;
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p));
+  std::mt19937_64 rng(seed);
+  std::vector<CurvePoint> curve;
+  for (std::size_t n : sizes) {
+    if (n < 2 || n >= points.size()) continue;
+    std::vector<double> fit_rms, held_rms, held_m;
+    for (int r = 0; r < repeats; ++r) {
+      std::vector<std::size_t> order(points.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::shuffle(order.begin(), order.end(), rng);
+      const std::vector<std::size_t> subset(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
+      const Fit fit = refine(v, subset);
+      const Eigen::Matrix3d rot = installation(fit.angles);
+      double in = 0, out_deg = 0, out_m = 0;
+      for (std::size_t k = 0; k < order.size(); ++k) {
+        const double a = angleBetween(rot * v[order[k]].pod, v[order[k]].body);
+        if (k < n) {
+          in += a * a;
+        } else {
+          out_deg += a * a;
+          out_m += std::pow(a * v[order[k]].range_m, 2);
+        }
+      }
+      const double held = static_cast<double>(order.size() - n);
+      fit_rms.push_back(rad2deg(std::sqrt(in / n)));
+      held_rms.push_back(rad2deg(std::sqrt(out_deg / held)));
+      held_m.push_back(std::sqrt(out_m / held));
+    }
+    curve.push_back({n, median(fit_rms), median(held_rms), median(held_m)});
+  }
+  return curve;
+}
+
+std::string calibrationYaml(const CalibrationResult& r, std::size_t points_given) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment("Written by seageo calibrate. Apply with --config base.yaml --config this.yaml.");
+  y << YAML::BeginMap;
+  y << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "heading_deg" << YAML::Value << r.heading_deg;
+  y << YAML::Key << "pitch_deg" << YAML::Value << r.pitch_deg;
+  y << YAML::Key << "roll_deg" << YAML::Value << r.roll_deg;
+  y << YAML::Key << "sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_deg[0] << r.sigma_deg[1]
+    << r.sigma_deg[2] << YAML::EndSeq;
+  y << YAML::EndMap;
+  y << YAML::Key << "calibration" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "points" << YAML::Value << points_given;
+  y << YAML::Key << "used" << YAML::Value << r.used;
+  y << YAML::Key << "quaternion_body_from_pod_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << r.body_from_pod.w() << r.body_from_pod.x() << r.body_from_pod.y() << r.body_from_pod.z() << YAML::EndSeq;
+  y << YAML::Key << "closed_form_start_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.wahba_heading_deg
+    << r.wahba_pitch_deg << r.wahba_roll_deg << YAML::EndSeq;
+  y << YAML::Key << "rms_deg" << YAML::Value << r.rms_deg;
+  y << YAML::Key << "rms_m" << YAML::Value << r.rms_m;
+  y << YAML::Key << "leave_one_out_rms_deg" << YAML::Value << r.leave_one_out_rms_deg;
+  y << YAML::Key << "leave_one_out_rms_m" << YAML::Value << r.leave_one_out_rms_m;
+  y << YAML::Key << "residual_sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_horizontal_deg
+    << r.sigma_vertical_deg << YAML::EndSeq;
+  y << YAML::Key << "rejected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : r.points) {
+    if (p.outlier) y << p.id;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : r.warnings) y << w;
+  y << YAML::EndSeq;
+  y << YAML::Key << "residuals" << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : r.points) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id << YAML::Key << "deg" << YAML::Value
+      << p.residual_deg << YAML::Key << "m" << YAML::Value << p.residual_m << YAML::Key << "range_m" << YAML::Value
+      << p.range_m << YAML::Key << "leave_one_out_deg" << YAML::Value << p.leave_one_out_deg << YAML::Key << "outlier"
+      << YAML::Value << p.outlier << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+}  // namespace sea_target_geolocation
