@@ -101,6 +101,7 @@ add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 # --- command line --------------------------------------------------------------
 add_executable(seageo
   src/cli/seageo.cpp
+  src/cli/calibrate_command.cpp
   src/cli/convert_command.cpp
   src/cli/inputs.cpp
   src/cli/locate_command.cpp
@@ -150,6 +151,9 @@ if(BUILD_TESTING)
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
   add_test(NAME cli_process
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_process.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_calibrate
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_calibrate.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_locate
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>

@@ -14,6 +14,7 @@
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation {
 
@@ -25,7 +26,9 @@ struct CalibrationPoint {
 };
 
 struct CalibrationOptions {
-  double outlier_threshold = 3.0;  ///< residual > this × robust sigma is an outlier
+  /// A point whose residual (normalised by the scatter of each component) exceeds this
+  /// many robust sigmas (1.4826 × median) of all such residuals is an outlier.
+  double outlier_threshold = 3.0;
   double narrow_cone_deg = 5.0;    ///< warn when every line of sight is within this of their mean
 };
 
@@ -74,6 +77,19 @@ CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoi
  */
 CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
                                         const CalibrationOptions& options = CalibrationOptions());
+
+/**
+ * @brief Every detection of a surveyed target in recorded streams, time-matched as
+ * `process` does, is a calibration point (id "t<target>f<frame>"); the surveyed
+ * height is the surface height of that point. @p skipped counts detections without a
+ * pose or without truth.
+ */
+std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
+                                                const TruthTable& truth, std::size_t& skipped);
+
+/// Error of locating each point (at its surveyed height) with the installation of
+/// @p config: geodesic distance to the truth, metres.
+std::vector<double> locationErrors(const Config& config, const std::vector<CalibrationPoint>& points);
 
 /// Prediction error on held-out points when calibrating from n of them: for each n,
 /// @p repeats random subsets (seeded) are calibrated and the RMS angle between the

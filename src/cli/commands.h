@@ -18,5 +18,6 @@ Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
 Runner addConvertCommand(CLI::App& app);
+Runner addCalibrateCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

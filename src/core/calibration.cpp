@@ -14,6 +14,7 @@
 
 #include "sea_target_geolocation/camera.h"
 #include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/time_matching.h"
 
 namespace sea_target_geolocation {
 
@@ -141,7 +142,7 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
     }
     return use;
   };
-  for (int round = 0; round < 8; ++round) {
+  for (int round = 0; round < 5; ++round) {
     const std::vector<std::size_t> use = inliers();
     // Unweighted first, then weighted by the scatter of each residual component.
     fit = refine(v, use);
@@ -158,22 +159,27 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
       weights = {1.0 / (sigma_across * sigma_across), 1.0 / (sigma_vertical * sigma_vertical)};
       fit = refine(v, use, weights);
     }
-    // Judge outliers only with redundancy left: at least three points after removal,
-    // one at a time, worst first, then refit.
+    // Outliers: the residual, normalised by the scatter of each component, against
+    // `threshold` robust sigmas of all such residuals (1.4826 × median). Judged only
+    // with redundancy left (at least three points after removal); the fit is repeated
+    // until no point is rejected.
     if (use.size() < 4) break;
     const Eigen::Matrix3d rot = installation(fit.angles);
-    std::size_t worst = points.size();
-    double worst_norm = 0.0;
+    std::vector<double> normalised;
     for (std::size_t i : use) {
       const Eigen::Vector2d r = residual(rot, v[i]);
-      const double n = std::hypot(r.x() / sigma_across, r.y() / sigma_vertical);
-      if (n > options.outlier_threshold && n > worst_norm) {
-        worst = i;
-        worst_norm = n;
+      normalised.push_back(std::hypot(r.x() / sigma_across, r.y() / sigma_vertical));
+    }
+    const double limit = options.outlier_threshold * 1.4826 * median(normalised);
+    std::vector<std::size_t> above;
+    for (std::size_t k = 0; k < use.size(); ++k) {
+      // ... and above a floor, so that near-perfect data has no "outliers".
+      if (normalised[k] > limit && residual(rot, v[use[k]]).norm() > options.outlier_threshold * kSigmaFloor) {
+        above.push_back(k);
       }
     }
-    if (worst == points.size()) break;
-    outlier[worst] = true;
+    if (above.empty() || use.size() - above.size() < 3) break;
+    for (std::size_t k : above) outlier[use[k]] = true;
   }
 
   CalibrationResult out;
@@ -245,10 +251,10 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (outlier[i]) {
       out.warnings.push_back("point '" + points[i].id + "' rejected as an outlier: residual " +
-                             std::to_string(out.points[i].residual_deg) + " deg, more than " +
-                             std::to_string(options.outlier_threshold) + " x the robust sigma (" +
-                             std::to_string(rad2deg(sigma_across)) + " deg across, " +
-                             std::to_string(rad2deg(sigma_vertical)) + " deg vertical)");
+                             std::to_string(out.points[i].residual_deg) + " deg against a scatter of " +
+                             std::to_string(rad2deg(sigma_across)) + " deg across and " +
+                             std::to_string(rad2deg(sigma_vertical)) + " deg vertical (more than " +
+                             std::to_string(options.outlier_threshold) + " robust sigmas)");
     }
   }
   if (use.size() == 2) {
@@ -284,6 +290,53 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
     }
   }
   return out;
+}
+
+std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
+                                                const TruthTable& truth, std::size_t& skipped) {
+  const TimeMatchingConfig& tm = config.time_matching;
+  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
+  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
+  std::vector<CalibrationPoint> points;
+  skipped = 0;
+  for (const auto& record : streams.detections) {
+    if (!record.parsed()) {
+      ++skipped;
+      continue;
+    }
+    const Detection& d = record.detection;
+    const auto at_ins = ins.at(d.stamp);
+    const auto at_pod = pod.at(d.stamp);
+    const auto where = truth.at(d.target_id, d.stamp);
+    if (!at_ins.ok || !at_pod.ok || !where) {
+      ++skipped;
+      continue;
+    }
+    CalibrationPoint p;
+    p.id = "t" + std::to_string(d.target_id) + "f" + std::to_string(d.frame);
+    p.observation.ins = at_ins.value;
+    p.observation.pod = at_pod.value;
+    p.observation.pixel = d.pixel;
+    p.observation.surface_height_m = where->height_m;
+    p.truth = *where;
+    points.push_back(std::move(p));
+  }
+  return points;
+}
+
+std::vector<double> locationErrors(const Config& config, const std::vector<CalibrationPoint>& points) {
+  const Geolocator locator(config);
+  std::vector<double> errors;
+  LocateOptions options;
+  options.uncertainty = false;
+  options.ground_range = false;
+  for (const auto& p : points) {
+    Observation o = p.observation;
+    if (!o.surface_height_m) o.surface_height_m = p.truth.height_m;
+    const Geolocation r = locator.locate(o, options);
+    errors.push_back(r.ok() ? geodesicDistance(r.lat_deg, r.lon_deg, p.truth.lat_deg, p.truth.lon_deg) : NAN);
+  }
+  return errors;
 }
 
 std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
@@ -355,8 +408,11 @@ std::string calibrationYaml(const CalibrationResult& r, std::size_t points_given
   y << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
   for (const auto& w : r.warnings) y << w;
   y << YAML::EndSeq;
-  y << YAML::Key << "residuals" << YAML::Value << YAML::BeginSeq;
+  // Every point's residual for a survey-sized set; for long logs only the outliers.
+  const bool all = r.points.size() <= 1000;
+  y << YAML::Key << (all ? "residuals" : "outlier_residuals") << YAML::Value << YAML::BeginSeq;
   for (const auto& p : r.points) {
+    if (!all && !p.outlier) continue;
     y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id << YAML::Key << "deg" << YAML::Value
       << p.residual_deg << YAML::Key << "m" << YAML::Value << p.residual_m << YAML::Key << "range_m" << YAML::Value
       << p.range_m << YAML::Key << "leave_one_out_deg" << YAML::Value << p.leave_one_out_deg << YAML::Key << "outlier"

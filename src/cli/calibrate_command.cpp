@@ -1,0 +1,201 @@
+// seageo calibrate: installation angles from surveyed points.
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "inputs.h"
+#include "sea_target_geolocation/calibration.h"
+#include "sea_target_geolocation/pipeline.h"
+
+namespace sea_target_geolocation::cli {
+
+namespace {
+
+struct CalibrateOptions {
+  std::vector<std::string> configs;
+  std::string points;
+  StreamInputs inputs;
+  std::string truth;
+  std::string out;
+  std::string write_points;
+  std::string on_error = "skip";
+  double outlier_threshold = 3.0;
+  bool curve = false;
+};
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << v;
+  return s.str();
+}
+
+std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config& config, std::size_t& skipped) {
+  if (!o.points.empty()) {
+    CsvReader reader = CsvReader::open(o.points);
+    std::vector<CalibrationPoint> points;
+    skipped = 0;
+    for (const ObservationRecord& r : readObservations(reader, true)) {
+      if (!r.parsed()) {
+        if (o.on_error == "fail") throw std::runtime_error(o.points + ":" + std::to_string(r.line) + ": " + r.parse_error);
+        std::cerr << o.points << ":" << r.line << ": " << r.parse_error << " (point skipped)\n";
+        ++skipped;
+        continue;
+      }
+      Observation obs = r.observation;
+      // A surveyed point's height is known: it is where the ray must end.
+      if (!obs.surface_height_m) obs.surface_height_m = r.truth->height_m;
+      points.push_back({r.id, obs, *r.truth});
+    }
+    return points;
+  }
+  const RecordedStreams streams = o.inputs.read();
+  return pointsFromStreams(config, streams, readTruthCsv(o.truth), skipped);
+}
+
+int runCalibrate(const CalibrateOptions& o) {
+  Config config;
+  try {
+    config = loadConfig(o.configs);
+  } catch (const ConfigError& e) {
+    std::cerr << "seageo calibrate: configuration error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  if (o.points.empty() == o.truth.empty() || (!o.points.empty() && o.inputs.usageError().empty()) ||
+      (o.points.empty() && !o.inputs.usageError().empty())) {
+    std::cerr << "seageo calibrate: give --points obs.csv, or logs (--ins/--pod/--detections, --lcm-log or --bag) "
+                 "with --truth truth.csv\n";
+    return kExitUsage;
+  }
+  std::vector<CalibrationPoint> points;
+  std::size_t skipped = 0;
+  try {
+    points = readPoints(o, config, skipped);
+  } catch (const std::exception& e) {
+    std::cerr << "seageo calibrate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (points.size() < 2) {
+    std::cerr << "seageo calibrate: " << points.size() << " usable points (" << skipped
+              << " skipped); at least 2 surveyed points are needed\n";
+    return kExitFailure;
+  }
+  if (!o.write_points.empty()) {
+    std::ofstream csv(o.write_points);
+    csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
+           "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m\n";
+    for (const auto& p : points) {
+      const Observation& ob = p.observation;
+      std::string line = p.id;
+      const std::pair<double, int> fields[] = {
+          {ob.ins.lat_deg, 10}, {ob.ins.lon_deg, 10},   {ob.ins.height_m, 4},     {ob.ins.heading_deg, 8},
+          {ob.ins.pitch_deg, 8}, {ob.ins.roll_deg, 8},  {ob.pod.pan_deg, 8},      {ob.pod.tilt_deg, 8},
+          {ob.pod.focal_mm, 4},  {ob.pixel.u, 6},       {ob.pixel.v, 6},          {ob.surface_height_m.value_or(p.truth.height_m), 4},
+          {p.truth.lat_deg, 10}, {p.truth.lon_deg, 10}, {p.truth.height_m, 4}};
+      for (const auto& [value, decimals] : fields) {
+        line += ',';
+        appendFixed(line, value, decimals);
+      }
+      csv << line << "\n";
+    }
+    if (!csv) {
+      std::cerr << "seageo calibrate: cannot write " << o.write_points << "\n";
+      return kExitFailure;
+    }
+  }
+  CalibrationOptions options;
+  options.outlier_threshold = o.outlier_threshold;
+  const CalibrationResult r = calibrateInstallation(config, points, options);
+
+  std::ostringstream report;
+  report << "# Installation calibration\n\n"
+         << points.size() << " points (" << skipped << " skipped), " << r.used << " used\n\n"
+         << "| | heading ° | pitch ° | roll ° |\n|---|---:|---:|---:|\n"
+         << "| configured | " << fixed(config.install.heading_deg, 4) << " | " << fixed(config.install.pitch_deg, 4)
+         << " | " << fixed(config.install.roll_deg, 4) << " |\n"
+         << "| closed form (Wahba) | " << fixed(r.wahba_heading_deg, 4) << " | " << fixed(r.wahba_pitch_deg, 4) << " | "
+         << fixed(r.wahba_roll_deg, 4) << " |\n"
+         << "| **calibrated** | " << fixed(r.heading_deg, 4) << " | " << fixed(r.pitch_deg, 4) << " | "
+         << fixed(r.roll_deg, 4) << " |\n"
+         << "| 1σ | " << fixed(r.sigma_deg[0], 4) << " | " << fixed(r.sigma_deg[1], 4) << " | "
+         << fixed(r.sigma_deg[2], 4) << " |\n\n"
+         << "Quaternion C_B←P (w, x, y, z): " << fixed(r.body_from_pod.w(), 9) << ", " << fixed(r.body_from_pod.x(), 9)
+         << ", " << fixed(r.body_from_pod.y(), 9) << ", " << fixed(r.body_from_pod.z(), 9) << "\n\n"
+         << "Residual RMS " << fixed(r.rms_deg, 4) << "° (" << fixed(r.rms_m, 2) << " m at the points' ranges); "
+         << "leave-one-out RMS " << fixed(r.leave_one_out_rms_deg, 4) << "° (" << fixed(r.leave_one_out_rms_m, 2)
+         << " m); residual scatter " << fixed(r.sigma_horizontal_deg, 4) << "° across, "
+         << fixed(r.sigma_vertical_deg, 4) << "° vertical.\n\n";
+  Config calibrated = config;
+  calibrated.install = {r.heading_deg, r.pitch_deg, r.roll_deg, r.sigma_deg};
+  const auto before = locationErrors(config, points);
+  const auto after = locationErrors(calibrated, points);
+  auto finite = [](const std::vector<double>& x) {
+    std::vector<double> y;
+    for (double v : x) {
+      if (std::isfinite(v)) y.push_back(v);
+    }
+    return y;
+  };
+  report << "Accuracy on the calibration points (located at their surveyed heights):\n\n"
+         << "| | located | median error m | p95 error m | max error m |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& [name, errors] : {std::pair{"before", finite(before)}, std::pair{"after", finite(after)}}) {
+    report << "| " << name << " | " << errors.size() << " | " << fixed(percentile(errors, 50), 2) << " | "
+           << fixed(percentile(errors, 95), 2) << " | " << fixed(percentile(errors, 100), 2) << " |\n";
+  }
+  if (points.size() <= 60) {
+    report << "\n| point | range m | residual ° | residual m | leave-one-out ° | error before m | error after m | |\n"
+              "|---|---:|---:|---:|---:|---:|---:|---|\n";
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+      const auto& p = r.points[i];
+      report << "| " << p.id << " | " << fixed(p.range_m, 0) << " | " << fixed(p.residual_deg, 4) << " | "
+             << fixed(p.residual_m, 2) << " | " << fixed(p.leave_one_out_deg, 4) << " | " << fixed(before[i], 2)
+             << " | " << fixed(after[i], 2) << " | " << (p.outlier ? "**outlier**" : "") << " |\n";
+    }
+  }
+  if (o.curve) {
+    std::vector<std::size_t> sizes{2, 3, 4, 5, 7, 10, 15, 20, 30, 50, 100};
+    report << "\nMore points calibrate better: prediction error on the points left out, median of 50 random "
+              "subsets per size:\n\n| points used | fit RMS ° | held-out RMS ° | held-out RMS m |\n|---:|---:|---:|---:|\n";
+    for (const auto& c : residualVersusPoints(config, points, sizes, 50, 1)) {
+      report << "| " << c.n << " | " << fixed(c.fit_rms_deg, 4) << " | " << fixed(c.held_out_rms_deg, 4) << " | "
+             << fixed(c.held_out_rms_m, 2) << " |\n";
+    }
+  }
+  if (!r.warnings.empty()) {
+    report << "\nWarnings:\n\n";
+    for (const auto& w : r.warnings) report << "- " << w << "\n";
+  }
+  std::cout << report.str();
+  std::ofstream file(o.out);
+  file << calibrationYaml(r, points.size());
+  if (!file) {
+    std::cerr << "seageo calibrate: cannot write " << o.out << "\n";
+    return kExitFailure;
+  }
+  std::cerr << "calibrate: wrote " << o.out << " (apply with --config <base> --config " << o.out << ")\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner addCalibrateCommand(CLI::App& app) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "Estimate the pod/INS installation angles from surveyed points");
+  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
+  cmd->add_option("--points", o->points, "Observations CSV with truth_lat_deg,truth_lon_deg,truth_height_m");
+  o->inputs.addOptions(cmd);
+  cmd->add_option("--truth", o->truth, "truth.csv of the surveyed targets, with logs: every detection is a point");
+  cmd->add_option("--out", o->out, "install.yaml to write (install: + calibration: blocks)")->required();
+  cmd->add_option("--outlier-threshold", o->outlier_threshold, "Reject residuals above this many robust sigmas")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--write-points", o->write_points,
+                  "Also write the points used as an observations CSV (inspect, edit, re-run with --points)");
+  cmd->add_flag("--curve", o->curve, "Also show the prediction error vs the number of points");
+  cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
+  return [o] { return runCalibrate(*o); };
+}
+
+}  // namespace sea_target_geolocation::cli
