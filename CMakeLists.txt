@@ -63,6 +63,7 @@ set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 
 # --- ROS-free core -------------------------------------------------------------
 add_library(${PROJECT_NAME}_core
+  src/core/analysis.cpp
   src/core/calibration.cpp
   src/core/camera.cpp
   src/core/config.cpp
@@ -101,6 +102,7 @@ add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 # --- command line --------------------------------------------------------------
 add_executable(seageo
   src/cli/seageo.cpp
+  src/cli/analyze_command.cpp
   src/cli/calibrate_command.cpp
   src/cli/convert_command.cpp
   src/cli/inputs.cpp
@@ -133,7 +135,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration)
+    test_time_matching test_pipeline test_calibration test_analysis)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
@@ -154,6 +156,9 @@ if(BUILD_TESTING)
             ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_calibrate
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_calibrate.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_analyze
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_analyze.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_locate
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>

@@ -92,6 +92,12 @@ enum UncertaintyInput : int {
   kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
 };
 
+/// d(east, north of the target)/d(input): metres per metre, radian, pixel or mm.
+using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
+
+/// Names of the uncertainty inputs, in index order (for budgets and reports).
+const char* uncertaintyInputName(int input);
+
 /**
  * @brief Everything about one INS pose + pod state that all the detections of an
  * image share: platform position, the rotation chain and its derivatives.
@@ -162,6 +168,10 @@ class Geolocator {
   /// Unit line of sight of a pixel in the platform's ENU frame.
   Eigen::Vector3d lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const;
 
+  /// The first-order sensitivity of the located position to every input (SPEC §3.1),
+  /// or nothing when the observation is not located.
+  std::optional<PositionJacobian> positionJacobian(const Observation& observation) const;
+
   /// Standard deviations of the uncertainty inputs, in metres and radians.
   const std::array<double, kUncertaintyInputCount>& inputSigmas() const { return sigmas_; }
 
@@ -178,6 +188,8 @@ class Geolocator {
   };
   Intersection intersectFrom(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                              std::optional<double> fixed_height_m, const RayStart& start) const;
+  PositionJacobian jacobianAt(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                              const Intersection& hit) const;
   void propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                  const Intersection& hit, Geolocation& out) const;
 

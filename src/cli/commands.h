@@ -19,5 +19,6 @@ Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
 Runner addConvertCommand(CLI::App& app);
 Runner addCalibrateCommand(CLI::App& app);
+Runner addAnalyzeCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

@@ -21,6 +21,13 @@ const char* statusName(Status status) {
   return "INVALID_INPUT";
 }
 
+const char* uncertaintyInputName(int input) {
+  static const char* names[kUncertaintyInputCount] = {
+      "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
+      "install pitch", "install roll", "pod pan", "pod tilt", "pixel u", "pixel v", "focal length", "surface height"};
+  return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
+}
+
 double Geolocation::rayHeadingDeg() const { return wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y()))); }
 
 double Geolocation::rayElevationDeg() const { return rad2deg(std::asin(std::clamp(ray_enu.z(), -1.0, 1.0))); }
@@ -324,8 +331,8 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   return out;
 }
 
-void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
-                           const Intersection& hit, Geolocation& out) const {
+PositionJacobian Geolocator::jacobianAt(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                                        const Intersection& hit) const {
   // p = Q + s·D with D the unnormalised ECEF ray and h(p) = h_s. To first order
   // n·δp = δh_s with n the surface normal at p, so
   //   δp = P·(δQ + s·δD) + D·δh_s/(n·D),   P = I − D·nᵀ/(n·D).
@@ -338,7 +345,7 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   // Rows east and north of the target's ENU, applied after the projector.
   const Eigen::Matrix<double, 2, 3> to_en = target_ecef_from_enu.leftCols<2>().transpose() * projector;
 
-  Eigen::Matrix<double, 2, kUncertaintyInputCount> jacobian;
+  PositionJacobian jacobian;
   for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
   for (int k = 0; k < 8; ++k) {
     jacobian.col(kInsHeading + k) = to_en * (s * pose.rotation_axis_ecef[k].cross(big_d));
@@ -348,7 +355,28 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
     jacobian.col(kPixelU + k) = to_en * (s * (pose.ecef_from_camera * ray_jacobian.col(k)));
   }
   jacobian.col(kSurfaceHeight) = target_ecef_from_enu.leftCols<2>().transpose() * big_d / nd;
+  return jacobian;
+}
 
+std::optional<PositionJacobian> Geolocator::positionJacobian(const Observation& obs) const {
+  const PoseGeometry pose = prepare(obs.ins, obs.pod);
+  LocateOptions options;
+  options.uncertainty = false;
+  options.ground_range = false;
+  const Geolocation located = locate(pose, obs.pixel, obs.surface_height_m, options);
+  if (!located.ok()) return std::nullopt;
+  const Eigen::Vector3d ray_camera = camera_.rayFromPixel(obs.pixel, pose.focal_mm);
+  Intersection hit;
+  hit.range_m = located.slant_range_m;
+  hit.ecef = located.ecef;
+  double lat, lon, h;
+  geodeticFromEcef(located.ecef, lat, lon, h, hit.ecef_from_enu);
+  return jacobianAt(pose, obs.pixel, ray_camera, hit);
+}
+
+void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                           const Intersection& hit, Geolocation& out) const {
+  const PositionJacobian jacobian = jacobianAt(pose, pixel, ray_camera, hit);
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   for (int k = 0; k < kUncertaintyInputCount; ++k) {
     covariance += sigmas_[k] * sigmas_[k] * jacobian.col(k) * jacobian.col(k).transpose();

@@ -1,0 +1,146 @@
+#include "sea_target_geolocation/analysis.h"
+
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include "sea_target_geolocation/pipeline.h"
+
+namespace sea_target_geolocation {
+
+const std::vector<std::pair<std::string, std::vector<double>>>& defaultSensitivitySteps() {
+  static const std::vector<std::pair<std::string, std::vector<double>>> steps{
+      {"height", {0.1, 0.5, 1.0}},     {"heading", {0.02, 0.2, 2.0}}, {"pitch", {0.02, 0.2, 2.0}},
+      {"roll", {0.02, 0.2, 2.0}},      {"pan", {0.02, 0.2, 2.0}},     {"tilt", {0.02, 0.2, 2.0}},
+      {"pixel_u", {1.0, 3.0, 5.0}},    {"pixel_v", {1.0, 3.0, 5.0}},  {"focal", {0.1, 0.5, 1.0}}};
+  return steps;
+}
+
+namespace {
+
+void perturb(Observation& o, const std::string& input, double step) {
+  if (input == "height") o.ins.height_m += step;
+  else if (input == "heading") o.ins.heading_deg = wrapDeg360(o.ins.heading_deg + step);
+  else if (input == "pitch") o.ins.pitch_deg += step;
+  else if (input == "roll") o.ins.roll_deg += step;
+  else if (input == "pan") o.pod.pan_deg += step;
+  else if (input == "tilt") o.pod.tilt_deg += step;
+  else if (input == "pixel_u") o.pixel.u += step;
+  else if (input == "pixel_v") o.pixel.v += step;
+  else if (input == "focal") o.pod.focal_mm += step;
+  else throw std::invalid_argument("unknown sensitivity input '" + input +
+                                   "' (height, heading, pitch, roll, pan, tilt, pixel_u, pixel_v, focal)");
+}
+
+}  // namespace
+
+std::vector<SensitivityRow> sensitivity(const Config& config, const Observation& observation,
+                                        const std::vector<std::pair<std::string, std::vector<double>>>& steps) {
+  const Geolocator locator(config);
+  const Geolocation nominal = locator.locate(observation);
+  if (!nominal.ok()) throw std::invalid_argument(std::string("the geometry is not located: ") + nominal.detail);
+  std::vector<SensitivityRow> rows;
+  for (const auto& [input, values] : steps) {
+    for (double step : values) {
+      Observation o = observation;
+      perturb(o, input, step);
+      const Geolocation r = locator.locate(o);
+      SensitivityRow row{input, step, 0.0, 0.0, r.ok()};
+      if (r.ok()) {
+        row.error_m = geodesicDistance(r.lat_deg, r.lon_deg, nominal.lat_deg, nominal.lon_deg);
+        row.rel_error = row.error_m / nominal.ground_range_m;
+      }
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOptions& options) {
+  const Geolocator nominal_locator(config);
+  const auto& sigma = nominal_locator.inputSigmas();
+  std::vector<MonteCarloCell> cells;
+  std::mt19937_64 rng(options.seed);
+  std::normal_distribution<double> normal;
+  for (double height : options.heights_m) {
+    for (double slant : options.slant_ranges_m) {
+      if (slant <= height * 1.05) continue;
+      MonteCarloCell cell;
+      cell.slant_range_m = slant;
+      cell.height_m = height;
+      // A level platform heading north looking 30° right of the nose; the target on
+      // the ellipsoid at this slant range (found on the curved surface by bisection on
+      // the ground distance).
+      Observation o;
+      o.ins = {options.latitude_deg, options.longitude_deg, height, 0.0, 0.0, 0.0};
+      const GeographicLib::LocalCartesian local(o.ins.lat_deg, o.ins.lon_deg, height);
+      double lo = 0.0, hi = slant;
+      GeodeticPoint target;
+      for (int it = 0; it < 60; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        GeographicLib::Geodesic::WGS84().Direct(o.ins.lat_deg, o.ins.lon_deg, 30.0, mid, target.lat_deg, target.lon_deg);
+        double x, y, z;
+        local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+        (std::sqrt(x * x + y * y + z * z) < slant ? lo : hi) = mid;
+      }
+      target.height_m = 0.0;
+      double x, y, z;
+      local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+      const Eigen::Vector3d aim = Eigen::Vector3d(x, y, z).normalized();
+      o.pod = podAnglesToward(config, o.ins, aim, options.focal_mm);
+      o.pixel = {config.camera.principalU(), config.camera.principalV()};
+      o.surface_height_m = 0.0;
+      const Geolocation nominal = nominal_locator.locate(o);
+      if (!nominal.ok()) continue;  // beyond the horizon at this height
+      cell.ground_range_m = nominal.ground_range_m;
+      if (const auto j = nominal_locator.positionJacobian(o)) {
+        for (int k = 0; k < kUncertaintyInputCount; ++k) cell.budget_m[k] = j->col(k).norm() * sigma[k];
+      }
+      std::vector<double> errors, rel;
+      LocateOptions position_only;
+      position_only.uncertainty = false;
+      position_only.ground_range = false;
+      const auto install_sigma = config.installSigmaDeg();
+      for (std::size_t i = 0; i < options.samples; ++i) {
+        Config drawn = config;
+        drawn.install.heading_deg += install_sigma[0] * normal(rng);
+        drawn.install.pitch_deg += install_sigma[1] * normal(rng);
+        drawn.install.roll_deg += install_sigma[2] * normal(rng);
+        const Geolocator locator(drawn);
+        Observation p = o;
+        local.Reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
+                      p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
+        p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + rad2deg(sigma[kInsHeading]) * normal(rng));
+        p.ins.pitch_deg += rad2deg(sigma[kInsPitch]) * normal(rng);
+        p.ins.roll_deg += rad2deg(sigma[kInsRoll]) * normal(rng);
+        p.pod.pan_deg += rad2deg(sigma[kPodPan]) * normal(rng);
+        p.pod.tilt_deg += rad2deg(sigma[kPodTilt]) * normal(rng);
+        p.pixel.u += sigma[kPixelU] * normal(rng);
+        p.pixel.v += sigma[kPixelV] * normal(rng);
+        p.pod.focal_mm += sigma[kFocal] * normal(rng);
+        p.surface_height_m = sigma[kSurfaceHeight] * normal(rng);
+        const Geolocation r = locator.locate(p, position_only);
+        if (!r.ok()) {  // a draw that lifts the ray above the horizon
+          ++cell.missed;
+          continue;
+        }
+        const double e = geodesicDistance(r.lat_deg, r.lon_deg, nominal.lat_deg, nominal.lon_deg);
+        errors.push_back(e);
+        rel.push_back(e / nominal.ground_range_m);
+      }
+      cell.samples = errors.size();
+      cell.median_error_m = percentile(errors, 50);
+      cell.p95_error_m = percentile(errors, 95);
+      cell.median_rel_error = percentile(rel, 50);
+      cell.p95_rel_error = percentile(rel, 95);
+      cells.push_back(cell);
+    }
+  }
+  return cells;
+}
+
+}  // namespace sea_target_geolocation
