@@ -14,7 +14,11 @@ build=${1:-$here/build}
 cmake --build "$build" --target bench_core seageo -j2 >/dev/null
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "== core (one thread)"
-"$build/bin/bench_core"
+core=$("$build/bin/bench_core")
+echo "$core"
+# The end-to-end figures below are also given as a ratio to this: the core's cost of
+# the same number of full results (position, uncertainty, geodesic ground range).
+core_ns=$(echo "$core" | awk '/^full result: \+ geodesic/ {print $(NF-1)}')
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -31,24 +35,13 @@ median_of_3() {  # median_of_3 COMMAND... → "seconds max_rss_kB"
 }
 report() {  # report NAME ROWS "seconds rss"
   local seconds=${3% *} rss=${3#* }
-  printf '%-34s %6.2f s  %9.0f rows/s  peak RSS %5.0f MB\n' "$1" "$seconds" \
-    "$(echo "$2 / $seconds" | bc -l)" "$(echo "$rss / 1024" | bc -l)"
+  printf '%-34s %6.2f s  %9.0f rows/s  %5.2f x core  peak RSS %5.0f MB\n' "$1" "$seconds" \
+    "$(echo "$2 / $seconds" | bc -l)" "$(echo "$seconds / ($2 * $core_ns / 1000000000)" | bc -l)" \
+    "$(echo "$rss / 1024" | bc -l)"
 }
-for what in cat locate; do
-  results=()
-  for _ in 1 2 3; do
-    if [ $what = cat ]; then
-      results+=("$(measure cat "$work/obs.csv")")
-    else
-      results+=("$(measure "$build/bin/seageo" locate --quiet --input "$work/obs.csv" --out /dev/stdout)")
-    fi
-  done
-  median=$(printf '%s\n' "${results[@]}" | sort -n | sed -n 2p)
-  seconds=${median% *}
-  rss=${median#* }
-  printf '%-8s %6.2f s  %8.0f rows/s  peak RSS %5.0f MB\n' $what "$seconds" \
-    "$(echo "$rows / $seconds" | bc -l)" "$(echo "$rss / 1024" | bc -l)"
-done
+report "cat" $rows "$(median_of_3 cat "$work/obs.csv")"
+report "locate --input" $rows \
+  "$(median_of_3 "$build/bin/seageo" locate --quiet --input "$work/obs.csv" --out /dev/stdout)"
 
 echo "== seageo process, simulated one-hour flight"
 "$build/bin/seageo" simulate --scenario "$here/bench/one_hour_flight.yaml" --out "$work/hour" 2>/dev/null
