@@ -104,6 +104,7 @@ add_executable(seageo
   src/cli/seageo.cpp
   src/cli/analyze_command.cpp
   src/cli/calibrate_command.cpp
+  src/cli/common.cpp
   src/cli/convert_command.cpp
   src/cli/inputs.cpp
   src/cli/locate_command.cpp

@@ -95,6 +95,20 @@ std::vector<DetectionRecord> readDetectionsCsv(const std::string& path);
 DetectionRecord failedDetection(std::uint64_t position, std::string why, std::array<std::string, 3> raw_keys = {});
 TruthTable readTruthCsv(const std::string& path);
 
+/// Calls @p image(first, last) for each run of detections that share stamp and frame
+/// (one image: one LCM or ROS message).
+template <typename Function>
+void forEachImage(const std::vector<Detection>& detections, Function image) {
+  for (std::size_t i = 0; i < detections.size();) {
+    std::size_t j = i + 1;
+    while (j < detections.size() && detections[j].stamp == detections[i].stamp && detections[j].frame == detections[i].frame) {
+      ++j;
+    }
+    image(i, j);
+    i = j;
+  }
+}
+
 /// Writers of the same formats (used by the simulator and `convert`).
 void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples);
 void writePodCsv(const std::string& path, const std::vector<PodSample>& samples);

@@ -20,23 +20,6 @@ namespace sea_target_geolocation::cli {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(decimals) << v;
-  return s.str();
-}
-
-Config readConfig(const std::vector<std::string>& paths, const char* command, bool& ok) {
-  try {
-    ok = true;
-    return loadConfig(paths);
-  } catch (const ConfigError& e) {
-    std::cerr << "seageo analyze " << command << ": configuration error: " << e.what() << "\n";
-    ok = false;
-    return Config();
-  }
-}
-
 struct SensitivityOptions {
   std::vector<std::string> configs;
   std::string input, id;
@@ -45,9 +28,9 @@ struct SensitivityOptions {
 };
 
 int runSensitivity(const SensitivityOptions& o) {
-  bool ok = false;
-  const Config config = readConfig(o.configs, "sensitivity", ok);
-  if (!ok) return kExitUsage;
+  const auto loaded = loadCommandConfig(o.configs, "analyze sensitivity");
+  if (!loaded) return kExitUsage;
+  const Config& config = *loaded;
   // The geometry: a row of an observations file, else the SPEC §2 worked example.
   Observation observation;
   observation.ins = {38.864295959, 121.640563965, 86.9, 246.54, -0.22, 2.09};
@@ -138,9 +121,9 @@ struct MonteCarloCliOptions {
 };
 
 int runMonteCarlo(const MonteCarloCliOptions& o) {
-  bool ok = false;
-  const Config config = readConfig(o.configs, "montecarlo", ok);
-  if (!ok) return kExitUsage;
+  const auto loaded = loadCommandConfig(o.configs, "analyze montecarlo");
+  if (!loaded) return kExitUsage;
+  const Config& config = *loaded;
   MonteCarloOptions options;
   if (!o.ranges.empty()) options.slant_ranges_m = o.ranges;
   if (!o.heights.empty()) options.heights_m = o.heights;

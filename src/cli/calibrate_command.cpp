@@ -27,12 +27,6 @@ struct CalibrateOptions {
   bool curve = false;
 };
 
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(decimals) << v;
-  return s.str();
-}
-
 std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config& config, std::size_t& skipped) {
   if (!o.points.empty()) {
     CsvReader reader = CsvReader::open(o.points);
@@ -57,13 +51,9 @@ std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config
 }
 
 int runCalibrate(const CalibrateOptions& o) {
-  Config config;
-  try {
-    config = loadConfig(o.configs);
-  } catch (const ConfigError& e) {
-    std::cerr << "seageo calibrate: configuration error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  const auto loaded = loadCommandConfig(o.configs, "calibrate");
+  if (!loaded) return kExitUsage;
+  const Config& config = *loaded;
   if (o.points.empty() == o.truth.empty() || (!o.points.empty() && o.inputs.usageError().empty()) ||
       (o.points.empty() && !o.inputs.usageError().empty())) {
     std::cerr << "seageo calibrate: give --points obs.csv, or logs (--ins/--pod/--detections, --lcm-log or --bag) "

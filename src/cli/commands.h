@@ -4,6 +4,11 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/config.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -13,6 +18,13 @@ constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
 
 using Runner = std::function<int()>;
+
+/// Loads the --config files; on a ConfigError prints "seageo COMMAND: configuration
+/// error: …" and returns nothing (the caller exits with kExitUsage).
+std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command);
+
+/// @p value with @p decimals fixed decimals, for report tables.
+std::string fixed(double value, int decimals);
 
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);

@@ -84,11 +84,11 @@ class Accounting {
 };
 
 int runLocate(const LocateOptions& options) {
-  Config config;
+  const auto config = loadCommandConfig(options.configs, "locate");
+  if (!config) return kExitUsage;
   std::unique_ptr<Geolocator> locator;
   try {
-    config = loadConfig(options.configs);
-    locator = std::make_unique<Geolocator>(config);
+    locator = std::make_unique<Geolocator>(*config);  // may open a geoid dataset
   } catch (const ConfigError& e) {
     std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
     return kExitUsage;

@@ -46,13 +46,9 @@ std::string plotScript() {
 }
 
 int runProcess(const ProcessOptions& o) {
-  Config config;
-  try {
-    config = loadConfig(o.configs);
-  } catch (const ConfigError& e) {
-    std::cerr << "seageo process: configuration error: " << e.what() << "\n";
-    return kExitUsage;
-  }
+  const auto loaded = loadCommandConfig(o.configs, "process");
+  if (!loaded) return kExitUsage;
+  const Config& config = *loaded;
   if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
     std::cerr << "seageo process: " << usage << "\n";
     return kExitUsage;

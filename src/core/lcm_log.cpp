@@ -118,20 +118,18 @@ void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, con
     add(m.utime, 1, channels.pod, m);
   }
   // Detections of one image (same stamp and frame) travel as one message.
-  for (std::size_t i = 0; i < detections.size();) {
+  forEachImage(detections, [&](std::size_t first, std::size_t last) {
     seageo_lcm::detections_t m;
-    m.utime = utimeFromSeconds(detections[i].stamp);
-    m.frame = detections[i].frame;
-    std::size_t j = i;
-    for (; j < detections.size() && detections[j].stamp == detections[i].stamp && detections[j].frame == m.frame; ++j) {
-      m.target_id.push_back(detections[j].target_id);
-      m.u_px.push_back(detections[j].pixel.u);
-      m.v_px.push_back(detections[j].pixel.v);
+    m.utime = utimeFromSeconds(detections[first].stamp);
+    m.frame = detections[first].frame;
+    for (std::size_t k = first; k < last; ++k) {
+      m.target_id.push_back(detections[k].target_id);
+      m.u_px.push_back(detections[k].pixel.u);
+      m.v_px.push_back(detections[k].pixel.v);
     }
-    m.count = static_cast<std::int32_t>(j - i);
+    m.count = static_cast<std::int32_t>(last - first);
     add(m.utime, 2, channels.detections, m);
-    i = j;
-  }
+  });
   std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
     return a.utime != b.utime ? a.utime < b.utime : a.order < b.order;
   });

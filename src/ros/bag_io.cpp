@@ -107,22 +107,20 @@ void writeBag(const std::string& path, const std::vector<InsSample>& ins, const 
     m.focal_mm = s.pod.focal_mm;
     bag.write(topics.pod, m.header.stamp, m);
   }
-  for (std::size_t i = 0; i < detections.size();) {
+  forEachImage(detections, [&](std::size_t first, std::size_t last) {
     DetectionArray m;
-    m.header.stamp = rosTime(detections[i].stamp);
+    m.header.stamp = rosTime(detections[first].stamp);
     m.header.frame_id = "pod_camera_optical";
-    m.frame = detections[i].frame;
-    std::size_t j = i;
-    for (; j < detections.size() && detections[j].stamp == detections[i].stamp && detections[j].frame == m.frame; ++j) {
+    m.frame = detections[first].frame;
+    for (std::size_t k = first; k < last; ++k) {
       TargetDetection d;
-      d.target_id = detections[j].target_id;
-      d.u_px = detections[j].pixel.u;
-      d.v_px = detections[j].pixel.v;
+      d.target_id = detections[k].target_id;
+      d.u_px = detections[k].pixel.u;
+      d.v_px = detections[k].pixel.v;
       m.detections.push_back(d);
     }
     bag.write(topics.detections, m.header.stamp, m);
-    i = j;
-  }
+  });
   bag.close();
 }
 

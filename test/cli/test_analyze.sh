@@ -5,14 +5,7 @@
 set -u
 seageo=$1
 src=$2
-export PATH=/usr/bin:/bin:$PATH
-w=$(mktemp -d)
-trap 'rm -rf "$w"' EXIT
-failures=0
-check() {
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/common.sh"
 "$seageo" analyze sensitivity >"$w/s.md" 2>&1; rc=$?
 check "sensitivity of the worked example exits 0" test $rc -eq 0
 check "27 rows like the seed's tables" test "$(grep -c '^| [a-z_]* | [0-9.]* ' "$w/s.md")" -eq 27

@@ -7,14 +7,7 @@
 set -u
 seageo=$1
 src=$2
-export PATH=/usr/bin:/bin:$PATH
-w=$(mktemp -d)
-trap 'rm -rf "$w"' EXIT
-failures=0
-check() {
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/common.sh"
 yaml_install() {  # yaml_install FILE → "h p r"
   python3 -c "import re,sys; t=open('$1').read(); print(*[re.search(k+r': *([-0-9.e]+)', t).group(1) for k in ('heading_deg','pitch_deg','roll_deg')])"
 }

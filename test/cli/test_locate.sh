@@ -5,13 +5,8 @@
 set -u
 seageo=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME CONDITION...
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/common.sh"
+work=$w
 demo=$src/data/demo_observations.csv
 data_rows=$(grep -vcE '^\s*(#|$)' "$demo"); data_rows=$((data_rows - 1))
 

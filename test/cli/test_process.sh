@@ -7,14 +7,7 @@
 set -u
 seageo=$1
 src=$2
-export PATH=/usr/bin:/bin:$PATH
-w=$(mktemp -d)
-trap 'rm -rf "$w"' EXIT
-failures=0
-check() {
-  local name=$1; shift
-  if "$@"; then echo "ok   $name"; else echo "FAIL $name"; failures=$((failures + 1)); fi
-}
+source "$(dirname "$0")/common.sh"
 rows() { grep -vcE '^\s*(#|$)' "$1" | awk '{print $1 - 1}'; }
 status_count() { cut -d, -f6 "$1" | grep -c "^$2$"; }
 process() {  # process OUT_DIR ARGS...
