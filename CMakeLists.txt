@@ -64,6 +64,7 @@ set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 # --- ROS-free core -------------------------------------------------------------
 add_library(${PROJECT_NAME}_core
   src/core/analysis.cpp
+  src/core/attitude_filter.cpp
   src/core/calibration.cpp
   src/core/camera.cpp
   src/core/config.cpp

@@ -25,8 +25,17 @@ time_matching:
   nearest_window_s: 0.017           # mode nearest: the seed's half image period
   ins_offset_s: 0.0                 # added to INS stamps to put them on the image clock
   pod_offset_s: 0.0
-filter:
+filter:                             # adaptive Kalman filter on the line of sight
   enabled: false
+  model: constant_rate              # constant_rate | random_walk (the seed's)
+  adaptive: true                    # Sage-Husa estimates of R and Q from innovations
+  window: 50                        # innovations per estimate (the seed used 5)
+  initial_sigma_deg: 1.0
+  measurement_sigma_deg: 0.05       # initial √R (fixed when not adaptive)
+  process_sigma_deg: 0.5            # initial √Q: °/√s (random walk), °/s/√s (constant rate)
+  min_sigma_deg: 0.001              # bounds of the adaptive √R and √Q
+  max_sigma_deg: 5.0
+  reset_gap_s: 1.0                  # restart after a gap in the measurements
 sigmas:                             # 1σ input errors (seed Table 2.1)
   ins_horizontal_m: 0.02
   ins_horizontal_ppm: 1.0

@@ -89,6 +89,29 @@ def main():
     fig.tight_layout()
     fig.savefig(os.path.join(args.dir, "map.png"), dpi=110)
     made.append("map.png")
+    filter_csv = os.path.join(args.dir, "filter.csv")
+    if os.path.exists(filter_csv):
+        f = read_rows(filter_csv)
+        t0 = float(f[0]["stamp"])
+        t = [float(r["stamp"]) - t0 for r in f]
+        fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True)
+        for ax, name in zip(axes, ("heading", "pitch", "roll")):
+            raw = [float(r[name + "_deg"]) for r in f]
+            filt = [float(r["filtered_" + name + "_deg"]) for r in f]
+            if name == "heading":  # unwrap around the first value for display
+                ref = raw[0]
+                raw = [ref + ((v - ref + 180) % 360 - 180) for v in raw]
+                filt = [ref + ((v - ref + 180) % 360 - 180) for v in filt]
+            ax.plot(t, raw, lw=0.5, color="0.6", label="measured")
+            ax.plot(t, filt, lw=1.0, color="C3", label="filtered")
+            ax.set_ylabel(f"LOS {name} (°)")
+            ax.grid(True, alpha=0.3)
+        axes[0].legend(fontsize=8)
+        axes[-1].set_xlabel("time (s)")
+        fig.suptitle("Line-of-sight attitude: measured vs adaptive Kalman filter")
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.dir, "filter_angles.png"), dpi=110)
+        made.append("filter_angles.png")
     print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)
     return 0
 

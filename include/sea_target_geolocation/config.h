@@ -58,8 +58,21 @@ struct TimeMatchingConfig {
   double pod_offset_s = 0.0;
 };
 
+/// The adaptive line-of-sight filter (SPEC §3.3).
 struct FilterConfig {
   bool enabled = false;
+  std::string model = "constant_rate";  ///< `random_walk` (the seed's) or `constant_rate`
+  bool adaptive = true;                  ///< Sage-Husa estimates of R and Q
+  /// Innovations in the adaptive estimate. The seed used 5; with the adaptive Q of the
+  /// constant-rate model that is too few (the estimate is noisy enough to diverge):
+  /// 50 (1 s at 50 Hz) is the default.
+  int window = 50;
+  double initial_sigma_deg = 1.0;        ///< 1σ of the first state
+  double measurement_sigma_deg = 0.05;   ///< initial R (√), and the value when not adaptive
+  double process_sigma_deg = 0.5;        ///< initial Q: random walk °/√s, constant rate °/s/√s
+  double min_sigma_deg = 0.001;          ///< bounds of the adaptive √R and √Q
+  double max_sigma_deg = 5.0;
+  double reset_gap_s = 1.0;              ///< restart after a gap this long
 };
 
 /// Input standard deviations for the first-order propagation (SPEC §3.1); the

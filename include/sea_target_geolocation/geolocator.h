@@ -138,6 +138,10 @@ class Geolocator {
 
   /// Validates the pose and builds the per-image geometry.
   PoseGeometry prepare(const InsPose& ins, const PodAngles& pod) const;
+  /// The same with the camera attitude given (the filtered line of sight) instead of
+  /// the one the INS, installation and gimbal angles compose; the uncertainty keeps
+  /// the raw chain's sensitivities.
+  PoseGeometry prepare(const InsPose& ins, const PodAngles& pod, const Eigen::Matrix3d& enu_from_camera) const;
 
   /// Locates one pixel of a prepared pose.
   Geolocation locate(const PoseGeometry& pose, const Pixel& pixel,

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/time_matching.h"
@@ -33,11 +34,14 @@ struct DetectionOutcome {
 class Pipeline {
  public:
   Pipeline(const Config& config, Model model);
-  struct Repairs {
-    StreamRepairs ins, pod;
+  struct RunSummary {
+    StreamRepairs ins, pod;  ///< what sorting the pose streams repaired
+    bool filtered = false;   ///< the line-of-sight filter was applied
+    NisStatistics nis;       ///< its consistency
+    std::vector<double> filter_stamps;             ///< measurement times
+    std::vector<LosAttitude> measured, filtered_attitudes;  ///< raw and filtered line of sight
   };
-  /// @return what sorting the pose streams repaired.
-  Repairs run(const RecordedStreams& streams, const TruthTable* truth,
+  RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,
               const std::function<void(double)>& progress = nullptr) const;
   const Geolocator& locator() const { return locator_; }
@@ -74,6 +78,8 @@ class ProcessReport {
     std::vector<double> errors_m, rel_errors;
   };
   const Group& overall() const { return overall_; }
+  /// The filter's consistency and, when known, the errors without it (side by side).
+  void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
 
  private:
@@ -84,6 +90,10 @@ class ProcessReport {
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
   bool sorted_ = false;
+  bool filtered_ = false;
+  FilterConfig filter_;
+  NisStatistics nis_;
+  std::optional<Group> unfiltered_;
   std::map<std::string, std::uint64_t> reasons_;
   std::size_t ins_samples_ = 0, pod_samples_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
   StreamRepairs ins_repairs_, pod_repairs_;

@@ -182,6 +182,19 @@ void applyRoot(Config& c, const YAML::Node& root, const std::string& origin) {
   });
   top["filter"] = section("filter", {
       {"enabled", [&](auto& n, auto& w) { c.filter.enabled = readBool(n, w); }},
+      {"model", [&](auto& n, auto& w) { c.filter.model = readChoice(n, w, {"random_walk", "constant_rate"}); }},
+      {"adaptive", [&](auto& n, auto& w) { c.filter.adaptive = readBool(n, w); }},
+      {"window", [&](auto& n, auto& w) {
+         const double v = readPositive(n, w);
+         if (v != std::floor(v) || v < 2 || v > 1000) fail(w, "must be a whole number in [2, 1000]");
+         c.filter.window = static_cast<int>(v);
+       }},
+      {"initial_sigma_deg", [&](auto& n, auto& w) { c.filter.initial_sigma_deg = readPositive(n, w); }},
+      {"measurement_sigma_deg", [&](auto& n, auto& w) { c.filter.measurement_sigma_deg = readPositive(n, w); }},
+      {"process_sigma_deg", [&](auto& n, auto& w) { c.filter.process_sigma_deg = readPositive(n, w); }},
+      {"min_sigma_deg", [&](auto& n, auto& w) { c.filter.min_sigma_deg = readPositive(n, w); }},
+      {"max_sigma_deg", [&](auto& n, auto& w) { c.filter.max_sigma_deg = readPositive(n, w); }},
+      {"reset_gap_s", [&](auto& n, auto& w) { c.filter.reset_gap_s = readPositive(n, w); }},
   });
   auto sigma = [&](double& field) {
     return [&field](const YAML::Node& n, const Where& w) { field = readNonNegative(n, w); };
@@ -273,6 +286,15 @@ std::string configToYaml(const Config& c) {
   out << YAML::EndMap;
   out << YAML::Key << "filter" << YAML::Value << YAML::BeginMap;
   pair("enabled", c.filter.enabled);
+  pair("model", c.filter.model);
+  pair("adaptive", c.filter.adaptive);
+  pair("window", c.filter.window);
+  pair("initial_sigma_deg", c.filter.initial_sigma_deg);
+  pair("measurement_sigma_deg", c.filter.measurement_sigma_deg);
+  pair("process_sigma_deg", c.filter.process_sigma_deg);
+  pair("min_sigma_deg", c.filter.min_sigma_deg);
+  pair("max_sigma_deg", c.filter.max_sigma_deg);
+  pair("reset_gap_s", c.filter.reset_gap_s);
   out << YAML::EndMap;
   const SigmaConfig& s = c.sigmas;
   out << YAML::Key << "sigmas" << YAML::Value << YAML::BeginMap;

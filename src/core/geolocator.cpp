@@ -129,6 +129,15 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
   return g;
 }
 
+PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod, const Eigen::Matrix3d& enu_from_camera) const {
+  PoseGeometry g = prepare(ins, pod);
+  if (g.ok()) {
+    g.enu_from_camera = enu_from_camera;
+    g.ecef_from_camera = g.ecef_from_enu * enu_from_camera;
+  }
+  return g;
+}
+
 Eigen::Vector3d Geolocator::lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const {
   return (pose.enu_from_camera * camera_.rayFromPixel(pixel, pose.focal_mm)).normalized();
 }

@@ -10,12 +10,40 @@ namespace sea_target_geolocation {
 
 Pipeline::Pipeline(const Config& config, Model model) : config_(config), model_(model), locator_(config) {}
 
-Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable* truth,
-                                const std::function<void(const DetectionOutcome&)>& sink,
-                                const std::function<void(double)>& progress) const {
+Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTable* truth,
+                                   const std::function<void(const DetectionOutcome&)>& sink,
+                                   const std::function<void(double)>& progress) const {
   const TimeMatchingConfig& tm = config_.time_matching;
   const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
   const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
+  RunSummary summary;
+  summary.ins = ins.repairs();
+  summary.pod = pod.repairs();
+
+  // The line-of-sight filter runs at the pod's rate: each pod sample with the INS
+  // interpolated at its time is one measurement of the camera attitude.
+  FilteredAttitudes filtered;
+  if (config_.filter.enabled) {
+    AttitudeFilter filter(config_.filter);
+    const Eigen::Matrix3d pod_from_base = rotationFromHeadingPitchRoll(
+        deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg));
+    for (const PodSample& p : pod.samples()) {
+      const auto at = ins.at(p.stamp);
+      if (!at.ok) continue;
+      const Eigen::Matrix3d enu_from_camera =
+          rotationFromHeadingPitchRoll(deg2rad(at.value.heading_deg), deg2rad(at.value.pitch_deg),
+                                       deg2rad(at.value.roll_deg)) *
+          pod_from_base * podBaseFromCamera(deg2rad(p.pod.pan_deg), deg2rad(p.pod.tilt_deg), config_.pod);
+      const LosAttitude measured = losAttitudeFromRotation(enu_from_camera);
+      filtered.stamps.push_back(p.stamp);
+      filtered.attitudes.push_back(filter.update(p.stamp, measured));
+      summary.measured.push_back(measured);
+    }
+    summary.filtered = true;
+    summary.nis = filter.nis();
+    summary.filter_stamps = filtered.stamps;
+    summary.filtered_attitudes = filtered.attitudes;
+  }
 
   // Detections of one image share a stamp: match and prepare the pose once.
   double cached_stamp = NAN;
@@ -42,11 +70,15 @@ Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable
       const auto pod_at = pod.at(d.stamp);
       has_platform = ins_at.ok;
       platform = ins_at.value;
-      if (!ins_at.ok || !pod_at.ok) {
+      LosAttitude attitude;
+      const bool attitude_ok = !summary.filtered || filtered.at(d.stamp, tm.max_gap_s, attitude);
+      if (!ins_at.ok || !pod_at.ok || !attitude_ok) {
         pose = PoseGeometry();
         pose.status = Status::NoPose;
-        no_pose = !ins_at.ok ? ins_at.why : pod_at.why;
+        no_pose = !ins_at.ok ? ins_at.why : !pod_at.ok ? pod_at.why : "no filtered line of sight at this time";
         pose.detail = no_pose;
+      } else if (summary.filtered) {
+        pose = locator_.prepare(ins_at.value, pod_at.value, rotationFromLosAttitude(attitude));
       } else {
         pose = locator_.prepare(ins_at.value, pod_at.value);
       }
@@ -64,7 +96,7 @@ Pipeline::Repairs Pipeline::run(const RecordedStreams& streams, const TruthTable
     if (progress && (i & 0xFFFF) == 0) progress(static_cast<double>(i) / n);
   }
   if (progress) progress(1.0);
-  return {ins.repairs(), pod.repairs()};
+  return summary;
 }
 
 double percentile(std::vector<double> values, double p) {
@@ -105,6 +137,17 @@ void ProcessReport::add(const DetectionOutcome& o) {
 
 void ProcessReport::addTargets(const std::vector<std::int64_t>& ids) {
   for (auto id : ids) targets_[id];
+}
+
+void ProcessReport::setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered) {
+  filtered_ = true;
+  filter_ = config;
+  nis_ = nis;
+  if (unfiltered) {
+    unfiltered_ = *unfiltered;
+    std::sort(unfiltered_->errors_m.begin(), unfiltered_->errors_m.end());
+    std::sort(unfiltered_->rel_errors.begin(), unfiltered_->rel_errors.end());
+  }
 }
 
 void ProcessReport::setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod) {
@@ -189,6 +232,21 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
          << fixed(100 * sortedPercentile(bin.rel_errors, 95), 3) << " % |\n";
     }
   }
+  if (filtered_) {
+    md << "\n## Line-of-sight filter\n\nModel " << filter_.model << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
+       << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
+       << fixed(100 * nis_.inside_95, 1) << " % inside the 95 % bound, over " << nis_.count << " axis updates.\n";
+    if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
+      const auto& u = *unfiltered_;
+      md << "\n| | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|\n"
+         << "| without filter | " << fixed(sortedPercentile(u.errors_m, 50), 2) << " | "
+         << fixed(sortedPercentile(u.errors_m, 95), 2) << " | " << fixed(100 * sortedPercentile(u.rel_errors, 50), 3)
+         << " % | " << fixed(100 * sortedPercentile(u.rel_errors, 95), 3) << " % |\n"
+         << "| with filter | " << fixed(sortedPercentile(g.errors_m, 50), 2) << " | "
+         << fixed(sortedPercentile(g.errors_m, 95), 2) << " | " << fixed(100 * sortedPercentile(g.rel_errors, 50), 3)
+         << " % | " << fixed(100 * sortedPercentile(g.rel_errors, 95), 3) << " % |\n";
+    }
+  }
   md << "\n## Streams\n\n";
   md << "- INS: " << ins_samples_ << " samples used, " << rejected_ins_ << " malformed rows skipped, "
      << ins_repairs_.out_of_order << " out of order (sorted), " << ins_repairs_.duplicates
@@ -248,7 +306,19 @@ std::string ProcessReport::json(const std::string& inputs) {
          ", \"p95_error_m\": " + fixed(sortedPercentile(e, 95), 4) + ", \"median_rel_error\": " + fixed(sortedPercentile(r, 50), 8) +
          ", \"p95_rel_error\": " + fixed(sortedPercentile(r, 95), 8) + "}";
   }
-  j += "\n  ],\n  \"streams\": {\"ins_samples\": " + std::to_string(ins_samples_) +
+  j += "\n  ],";
+  if (filtered_) {
+    j += "\n  \"filter\": {\"model\": ";
+    appendJsonString(j, filter_.model);
+    j += ", \"window\": " + std::to_string(filter_.window) + ", \"nis_mean\": " + fixed(nis_.mean, 4) +
+         ", \"nis_inside_95\": " + fixed(nis_.inside_95, 4);
+    if (unfiltered_ && !unfiltered_->errors_m.empty()) {
+      j += ", \"without_filter\": ";
+      group(j, *unfiltered_);
+    }
+    j += "},";
+  }
+  j += "\n  \"streams\": {\"ins_samples\": " + std::to_string(ins_samples_) +
        ", \"ins_rejected_rows\": " + std::to_string(rejected_ins_) +
        ", \"ins_out_of_order\": " + std::to_string(ins_repairs_.out_of_order) +
        ", \"ins_duplicates\": " + std::to_string(ins_repairs_.duplicates) +
