@@ -137,7 +137,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis)
+    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)

@@ -28,7 +28,8 @@ time_matching:
 filter:                             # adaptive Kalman filter on the line of sight
   enabled: false
   model: constant_rate              # constant_rate | random_walk (the seed's)
-  adaptive: true                    # Sage-Husa estimates of R and Q from innovations
+  adaptive: true                    # Sage-Husa estimate of R from innovations
+  adapt_process: true               # ... and of Q (R then runs low; see the README)
   window: 50                        # innovations per estimate (the seed used 5)
   initial_sigma_deg: 1.0
   measurement_sigma_deg: 0.05       # initial √R (fixed when not adaptive)

@@ -83,6 +83,10 @@ TEST(Config, BadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(errorOf("install: {heading_deg: .nan}\n").find("finite"), std::string::npos);
   EXPECT_NE(errorOf("filter: {enabled: maybe}\n").find("true or false"), std::string::npos);
   EXPECT_NE(errorOf("time_matching: {max_gap_s: 0}\n").find("> 0"), std::string::npos);
+  EXPECT_NE(errorOf("filter: {model: kalman}\n").find("random_walk|constant_rate"), std::string::npos);
+  EXPECT_NE(errorOf("filter: {window: 1}\n").find("filter.window"), std::string::npos);
+  EXPECT_NE(errorOf("filter: {window: 2.5}\n").find("whole number"), std::string::npos);
+  EXPECT_NE(errorOf("filter: {gain: 2}\n").find("filter.gain"), std::string::npos);
   EXPECT_NE(errorOf("- a\n- b\n").find("mapping"), std::string::npos);
   EXPECT_NE(errorOf("camera: [1, 2]\n").find("camera"), std::string::npos);
 }

@@ -62,7 +62,11 @@ struct TimeMatchingConfig {
 struct FilterConfig {
   bool enabled = false;
   std::string model = "constant_rate";  ///< `random_walk` (the seed's) or `constant_rate`
-  bool adaptive = true;                  ///< Sage-Husa estimates of R and Q
+  bool adaptive = true;                  ///< Sage-Husa estimate of R (and of Q, below)
+  /// Also adapt Q. R and Q from the same innovations are not both identifiable: with
+  /// both adapted R̂ runs low (−36 % on a constant attitude) while the filter stays
+  /// consistent (NIS ≈ 1); with Q fixed at a right value R̂ is unbiased.
+  bool adapt_process = true;
   /// Innovations in the adaptive estimate. The seed used 5; with the adaptive Q of the
   /// constant-rate model that is too few (the estimate is noisy enough to diverge):
   /// 50 (1 s at 50 Hz) is the default.

@@ -79,8 +79,10 @@ void AttitudeFilter::step(Axis& a, double z, double dt, bool wrap_to_360) {
       const double hph = std::accumulate(a.predicted_variances.begin(), a.predicted_variances.end(), 0.0) / config_.window;
       const double lo = config_.min_sigma_deg * config_.min_sigma_deg, hi = config_.max_sigma_deg * config_.max_sigma_deg;
       a.r = std::clamp(c - hph, lo, hi);
-      const double gain = constant_rate ? k1 : k0;
-      a.q = std::clamp(gain * gain * c / dt, lo, hi);
+      if (config_.adapt_process) {
+        const double gain = constant_rate ? k1 : k0;
+        a.q = std::clamp(gain * gain * c / dt, lo, hi);
+      }
     }
   }
 }

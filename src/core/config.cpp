@@ -184,6 +184,7 @@ void applyRoot(Config& c, const YAML::Node& root, const std::string& origin) {
       {"enabled", [&](auto& n, auto& w) { c.filter.enabled = readBool(n, w); }},
       {"model", [&](auto& n, auto& w) { c.filter.model = readChoice(n, w, {"random_walk", "constant_rate"}); }},
       {"adaptive", [&](auto& n, auto& w) { c.filter.adaptive = readBool(n, w); }},
+      {"adapt_process", [&](auto& n, auto& w) { c.filter.adapt_process = readBool(n, w); }},
       {"window", [&](auto& n, auto& w) {
          const double v = readPositive(n, w);
          if (v != std::floor(v) || v < 2 || v > 1000) fail(w, "must be a whole number in [2, 1000]");
@@ -288,6 +289,7 @@ std::string configToYaml(const Config& c) {
   pair("enabled", c.filter.enabled);
   pair("model", c.filter.model);
   pair("adaptive", c.filter.adaptive);
+  pair("adapt_process", c.filter.adapt_process);
   pair("window", c.filter.window);
   pair("initial_sigma_deg", c.filter.initial_sigma_deg);
   pair("measurement_sigma_deg", c.filter.measurement_sigma_deg);

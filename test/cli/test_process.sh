@@ -111,6 +111,16 @@ PY
 "$seageo" process --config "$w/sim/config.yaml" --lcm-log "$w/bad.lcmlog" --out "$w/badlcm" --no-plots --quiet; rc=$?
 check "undecodable LCM event: exit 0 and one INVALID_INPUT row" bash -c "test $rc -eq 0 && test \$(cut -d, -f6 '$w/badlcm/results.csv' | grep -c INVALID_INPUT) -eq 1"
 
+# The line-of-sight filter: applied when enabled, reported side by side, plotted.
+printf 'filter:\n  enabled: true\n' >"$w/filter.yaml"
+"$seageo" process --config "$w/sim/config.yaml" --config "$w/filter.yaml" $(csv_in "$w/sim") \
+  --truth "$w/sim/truth.csv" --out "$w/filtered" --quiet
+check "filter: report compares with and without, NIS given" bash -c "grep -q '| without filter |' '$w/filtered/report.md' && grep -q 'mean NIS' '$w/filtered/report.md'"
+check "filter: report.json has the filter block" python3 -c "import json,sys; d=json.load(open('$w/filtered/report.json'))['filter']; sys.exit(0 if d['nis_mean']>0 and 'without_filter' in d else 1)"
+check "filter: raw and filtered angles written and plotted" test -s "$w/filtered/filter.csv" -a -s "$w/filtered/filter_angles.png"
+check "filter: still every detection once" test "$(rows "$w/filtered/results.csv")" -eq "$(rows "$w/sim/detections.csv")"
+check "filter: results differ from unfiltered" bash -c "! cmp -s '$w/filtered/results.csv' '$w/csv/results.csv'"
+
 # Every bundled scenario simulates and processes with every detection accounted for.
 for scenario in "$src"/config/scenarios/*.yaml; do
   name=$(basename "$scenario" .yaml)
