@@ -15,6 +15,7 @@
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
 
@@ -65,7 +66,9 @@ struct CalibrationVectors {
   Eigen::Vector3d up;     ///< local vertical in the body frame (residuals split on it)
   double range_m = 0.0;
 };
-CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point);
+/// @p geoid converts `msl` INS heights (built from the configuration when null).
+CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point,
+                                      const GeoidModel* geoid = nullptr);
 
 /**
  * @brief Estimates the installation from N ≥ 2 points: closed-form Wahba (SVD), then

@@ -61,7 +61,8 @@ std::vector<SensitivityRow> sensitivity(const Config& config, const Observation&
 }
 
 std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOptions& options) {
-  const Geolocator nominal_locator(config);
+  const auto geoid = makeGeoidModel(config.surface.model);  // one grid for every draw
+  const Geolocator nominal_locator(config, geoid);
   const auto& sigma = nominal_locator.inputSigmas();
   std::vector<MonteCarloCell> cells;
   std::mt19937_64 rng(options.seed);
@@ -110,7 +111,7 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
         drawn.install.heading_deg += install_sigma[0] * normal(rng);
         drawn.install.pitch_deg += install_sigma[1] * normal(rng);
         drawn.install.roll_deg += install_sigma[2] * normal(rng);
-        const Geolocator locator(drawn);
+        const Geolocator locator(drawn, geoid);
         Observation p = o;
         local.Reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
                       p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);

@@ -18,11 +18,12 @@
 
 namespace sea_target_geolocation {
 
-CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point) {
+CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point, const GeoidModel* geoid) {
   const Observation& o = point.observation;
   double height = o.ins.height_m;
   if (config.ins_height_reference == HeightReference::Msl) {
-    height += makeGeoidModel(config.surface.model)->undulation(o.ins.lat_deg, o.ins.lon_deg);
+    const auto own = geoid ? nullptr : makeGeoidModel(config.surface.model);
+    height += (geoid ? geoid : own.get())->undulation(o.ins.lat_deg, o.ins.lon_deg);
   }
   const GeographicLib::LocalCartesian platform(o.ins.lat_deg, o.ins.lon_deg, height);
   Eigen::Vector3d enu;
@@ -127,8 +128,9 @@ const char* kAngleNames[] = {"heading", "pitch", "roll"};
 CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
                                         const CalibrationOptions& options) {
   if (points.size() < 2) throw std::invalid_argument("calibration needs at least 2 surveyed points");
+  const auto geoid = makeGeoidModel(config.surface.model);  // opened once, not per point
   std::vector<CalibrationVectors> v;
-  for (const auto& p : points) v.push_back(calibrationVectors(config, p));
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p, geoid.get()));
   std::vector<bool> outlier(points.size(), false);
   // Floor of the robust sigma: noise-free points must not all look like outliers.
   constexpr double kSigmaFloor = 2e-5;  // rad, 0.001°
@@ -341,8 +343,9 @@ std::vector<double> locationErrors(const Config& config, const std::vector<Calib
 
 std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
                                              const std::vector<std::size_t>& sizes, int repeats, std::uint64_t seed) {
+  const auto geoid = makeGeoidModel(config.surface.model);  // opened once, not per point
   std::vector<CalibrationVectors> v;
-  for (const auto& p : points) v.push_back(calibrationVectors(config, p));
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p, geoid.get()));
   std::mt19937_64 rng(seed);
   std::vector<CurvePoint> curve;
   for (std::size_t n : sizes) {

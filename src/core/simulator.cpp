@@ -330,6 +330,9 @@ Simulation simulate(const Scenario& s) {
     out.pod.push_back({s.start_stamp + t + s.pod_latency_s, pod});
   }
   std::int64_t frame = 0;
+  LocateOptions position_only;
+  position_only.uncertainty = false;
+  position_only.ground_range = false;
   for (double t : sampleTimes(s.image_hz, s.duration_s, s.jitter_s, time_rng)) {
     const InsPose platform = platformAt(s, origin, t);
     const PoseGeometry pose = truth_locator.prepare(platform, pod_at(platform, t));
@@ -343,7 +346,7 @@ Simulation simulate(const Scenario& s) {
       const bool dropped = u01(drop_rng) < s.detection_dropout;
       if (!pixel || !truth_locator.camera().contains(*pixel)) continue;
       // Seen only if the line of sight reaches this target first (not beyond the horizon).
-      const Geolocation seen = truth_locator.locate(pose, *pixel, where.height_m, LocateOptions());
+      const Geolocation seen = truth_locator.locate(pose, *pixel, where.height_m, position_only);
       if (!seen.ok() || (seen.ecef - ecef).norm() > 1.0) continue;
       const Pixel noisy{pixel->u + du, pixel->v + dv};
       if (dropped || !truth_locator.camera().contains(noisy)) continue;
