@@ -14,7 +14,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
-find_package(catkin REQUIRED COMPONENTS message_generation std_msgs roscpp rosbag)
+find_package(catkin REQUIRED COMPONENTS
+  message_generation std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d)
@@ -34,7 +35,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS message_runtime std_msgs roscpp rosbag
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen
   DEPENDS GeographicLib OpenCV
 )
 
@@ -94,7 +95,7 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- ROS layer: messages ↔ core types, bags ----------------------------------------
-add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp)
+add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp src/ros/frame_chain.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
@@ -149,6 +150,12 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
   endforeach()
   add_dependencies(tests seageo)
+  # ROS layer tests (no roscore needed).
+  add_executable(test_frame_chain EXCLUDE_FROM_ALL test/test_frame_chain.cpp)
+  target_link_libraries(test_frame_chain PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
+  target_compile_options(test_frame_chain PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests test_frame_chain)
+  gtest_discover_tests(test_frame_chain DISCOVERY_MODE PRE_TEST)
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})

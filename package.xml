@@ -17,6 +17,9 @@
   <exec_depend>message_runtime</exec_depend>
   <depend>std_msgs</depend>
   <depend>roscpp</depend>
+  <depend>geometry_msgs</depend>
+  <depend>tf2</depend>
+  <depend>tf2_eigen</depend>
   <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>geographiclib</depend>
