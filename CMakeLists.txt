@@ -150,6 +150,12 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
   endforeach()
   add_dependencies(tests seageo)
+  # LCM through its own memq:// and file:// providers.
+  add_executable(test_lcm EXCLUDE_FROM_ALL test/test_lcm.cpp)
+  target_link_libraries(test_lcm PRIVATE ${PROJECT_NAME}_core PkgConfig::LCM GTest::gtest GTest::gtest_main)
+  target_compile_options(test_lcm PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
+  add_dependencies(tests test_lcm)
+  gtest_discover_tests(test_lcm DISCOVERY_MODE PRE_TEST)
   # ROS layer tests (no roscore needed).
   add_executable(test_frame_chain EXCLUDE_FROM_ALL test/test_frame_chain.cpp)
   target_link_libraries(test_frame_chain PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)

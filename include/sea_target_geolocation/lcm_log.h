@@ -25,6 +25,16 @@ inline double secondsFromUtime(std::int64_t utime) { return static_cast<double>(
 std::int64_t utimeFromSeconds(double seconds);
 
 /**
+ * @brief Decoding of one message of each type, shared by the log reader and the live
+ * LCM bridge. Empty when it decoded, else why not: wrong size or fingerprint, a
+ * detections count that does not fit the message (checked before the generated
+ * decoder sizes its arrays from it).
+ */
+std::string decodeIns(const void* data, std::size_t size, InsSample& out);
+std::string decodePod(const void* data, std::size_t size, PodSample& out);
+std::string decodeDetections(const void* data, std::size_t size, std::vector<Detection>& out);
+
+/**
  * @brief Reads a log. Events that do not decode, or decode to a detections_t whose
  * arrays disagree with its count, are reported in the rejected lists ("log event N:
  * …"), never dropped silently; other channels are ignored. Throws std::runtime_error

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -18,26 +19,50 @@ std::int64_t utimeFromSeconds(double seconds) { return static_cast<std::int64_t>
 namespace {
 
 template <typename Message>
-bool decode(const lcm::LogEvent& event, Message& message) {
-  return message.decode(event.data, 0, event.datalen) == event.datalen;
+bool decode(const void* data, std::size_t size, Message& message) {
+  if (size > static_cast<std::size_t>(std::numeric_limits<int>::max())) return false;
+  return message.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
 }
 
 /// detections_t is fingerprint(8) utime(8) frame(8) count(4) then three arrays of
 /// count × 8 bytes. The generated decoder sizes its arrays from count before it checks
 /// the buffer, so a corrupt count is rejected here first.
-bool plausibleDetections(const lcm::LogEvent& event) {
-  if (event.datalen < 28) return false;
-  const auto* b = static_cast<const std::uint8_t*>(event.data) + 24;
+bool plausibleDetections(const void* data, std::size_t size) {
+  if (size < 28) return false;
+  const auto* b = static_cast<const std::uint8_t*>(data) + 24;
   const std::int32_t count = static_cast<std::int32_t>((std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) |
                                                        (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]));
-  return count >= 0 && static_cast<std::int64_t>(count) * 24 <= static_cast<std::int64_t>(event.datalen) - 28;
-}
-
-std::string eventWhere(const std::string& path, const lcm::LogEvent& event) {
-  return path + ": log event " + std::to_string(event.eventnum) + " (" + event.channel + ")";
+  return count >= 0 && static_cast<std::int64_t>(count) * 24 <= static_cast<std::int64_t>(size) - 28;
 }
 
 }  // namespace
+
+std::string decodeIns(const void* data, std::size_t size, InsSample& out) {
+  seageo_lcm::ins_t m{};
+  if (!decode(data, size, m)) return "does not decode as seageo_lcm.ins_t";
+  out = {secondsFromUtime(m.utime), {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}};
+  return "";
+}
+
+std::string decodePod(const void* data, std::size_t size, PodSample& out) {
+  seageo_lcm::pod_t m{};
+  if (!decode(data, size, m)) return "does not decode as seageo_lcm.pod_t";
+  out = {secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
+  return "";
+}
+
+std::string decodeDetections(const void* data, std::size_t size, std::vector<Detection>& out) {
+  seageo_lcm::detections_t m{};
+  if (!plausibleDetections(data, size) || !decode(data, size, m) ||
+      m.target_id.size() != static_cast<std::size_t>(m.count)) {
+    return "does not decode as seageo_lcm.detections_t";
+  }
+  out.clear();
+  for (int i = 0; i < m.count; ++i) {
+    out.push_back({secondsFromUtime(m.utime), m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
+  }
+  return "";
+}
 
 RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels) {
   lcm::LogFile log(path, "r");
@@ -45,34 +70,39 @@ RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels)
   RecordedStreams streams;
   streams.detections_source = path;
   streams.position_name = "log event";
+  std::vector<Detection> image;
   while (const lcm::LogEvent* event = log.readNextEvent()) {
+    const std::size_t size = event->datalen > 0 ? static_cast<std::size_t>(event->datalen) : 0;
+    const std::string where =
+        path + ": log event " + std::to_string(event->eventnum) + " (" + event->channel + ")";
     if (event->channel == channels.ins) {
-      seageo_lcm::ins_t m{};
-      if (!decode(*event, m)) {
-        streams.rejected_ins.push_back({eventWhere(path, *event), "does not decode as seageo_lcm.ins_t"});
-        continue;
+      InsSample s;
+      const std::string why = decodeIns(event->data, size, s);
+      if (why.empty()) {
+        streams.ins.push_back(s);
+      } else {
+        streams.rejected_ins.push_back({where, why});
       }
-      streams.ins.push_back({secondsFromUtime(m.utime),
-                             {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}});
     } else if (event->channel == channels.pod) {
-      seageo_lcm::pod_t m{};
-      if (!decode(*event, m)) {
-        streams.rejected_pod.push_back({eventWhere(path, *event), "does not decode as seageo_lcm.pod_t"});
-        continue;
+      PodSample s;
+      const std::string why = decodePod(event->data, size, s);
+      if (why.empty()) {
+        streams.pod.push_back(s);
+      } else {
+        streams.rejected_pod.push_back({where, why});
       }
-      streams.pod.push_back({secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}});
     } else if (event->channel == channels.detections) {
-      seageo_lcm::detections_t m{};
-      if (!plausibleDetections(*event) || !decode(*event, m) || m.target_id.size() != static_cast<std::size_t>(m.count)) {
+      const auto position = static_cast<std::uint64_t>(event->eventnum);
+      const std::string why = decodeDetections(event->data, size, image);
+      if (!why.empty()) {
         // One record stands for the whole message: its detections cannot be counted.
-        streams.detections.push_back(
-            failedDetection(static_cast<std::uint64_t>(event->eventnum), "does not decode as seageo_lcm.detections_t"));
+        streams.detections.push_back(failedDetection(position, why));
         continue;
       }
-      for (int i = 0; i < m.count; ++i) {
+      for (const Detection& d : image) {
         DetectionRecord r;
-        r.position = static_cast<std::uint64_t>(event->eventnum);
-        r.detection = {secondsFromUtime(m.utime), m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}};
+        r.position = position;
+        r.detection = d;
         streams.detections.push_back(std::move(r));
       }
     }
