@@ -38,8 +38,8 @@ class Pipeline {
     StreamRepairs ins, pod;  ///< what sorting the pose streams repaired
     bool filtered = false;   ///< the line-of-sight filter was applied
     NisStatistics nis;       ///< its consistency
-    std::vector<double> filter_stamps;             ///< measurement times
-    std::vector<LosAttitude> measured, filtered_attitudes;  ///< raw and filtered line of sight
+    FilteredAttitudes filter_output;   ///< filtered line of sight at each measurement time
+    std::vector<LosAttitude> measured; ///< the raw line of sight at the same times
   };
   RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,

@@ -95,7 +95,7 @@ int runProcess(const ProcessOptions& o) {
     MapWriter map;
     std::string stamp, frame, target;
     const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
-    const auto repairs = pipeline.run(
+    const auto summary = pipeline.run(
         streams, o.truth.empty() ? nullptr : &truth,
         [&](const DetectionOutcome& outcome) {
           const DetectionRecord& r = *outcome.record;
@@ -118,20 +118,21 @@ int runProcess(const ProcessOptions& o) {
         });
     if (progress_bar) std::fprintf(stderr, "\n");
     writer.flush();
-    report.setStreams(streams, repairs.ins, repairs.pod);
-    if (repairs.filtered) {
+    report.setStreams(streams, summary.ins, summary.pod);
+    if (summary.filtered) {
       // Side by side: the same run without the filter, for the report only.
       ProcessReport unfiltered;
       Config raw = config;
       raw.filter.enabled = false;
       Pipeline(raw, o.model == "aop" ? Model::Aop : Model::Iesi)
           .run(streams, o.truth.empty() ? nullptr : &truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
-      report.setFilter(config.filter, repairs.nis, &unfiltered.overall());
+      report.setFilter(config.filter, summary.nis, &unfiltered.overall());
       // Raw and filtered line of sight, for the plots (like the seed's Figs. 4.9–4.11).
       std::string csv = "stamp,heading_deg,pitch_deg,roll_deg,filtered_heading_deg,filtered_pitch_deg,filtered_roll_deg\n";
-      for (std::size_t i = 0; i < repairs.filter_stamps.size(); ++i) {
-        appendStamp(csv, repairs.filter_stamps[i]);
-        for (const LosAttitude* a : {&repairs.measured[i], &repairs.filtered_attitudes[i]}) {
+      const FilteredAttitudes& out = summary.filter_output;
+      for (std::size_t i = 0; i < out.stamps.size(); ++i) {
+        appendStamp(csv, out.stamps[i]);
+        for (const LosAttitude* a : {&summary.measured[i], &out.attitudes[i]}) {
           for (double v : {a->heading_deg, a->pitch_deg, a->roll_deg}) {
             csv += ',';
             appendFixed(csv, v, 6);

@@ -22,10 +22,10 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
 
   // The line-of-sight filter runs at the pod's rate: each pod sample with the INS
   // interpolated at its time is one measurement of the camera attitude.
-  FilteredAttitudes filtered;
+  FilteredAttitudes& filtered = summary.filter_output;
   if (config_.filter.enabled) {
     AttitudeFilter filter(config_.filter);
-    const Eigen::Matrix3d pod_from_base = rotationFromHeadingPitchRoll(
+    const Eigen::Matrix3d body_from_pod = rotationFromHeadingPitchRoll(
         deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg));
     for (const PodSample& p : pod.samples()) {
       const auto at = ins.at(p.stamp);
@@ -33,7 +33,7 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
       const Eigen::Matrix3d enu_from_camera =
           rotationFromHeadingPitchRoll(deg2rad(at.value.heading_deg), deg2rad(at.value.pitch_deg),
                                        deg2rad(at.value.roll_deg)) *
-          pod_from_base * podBaseFromCamera(deg2rad(p.pod.pan_deg), deg2rad(p.pod.tilt_deg), config_.pod);
+          body_from_pod * podBaseFromCamera(deg2rad(p.pod.pan_deg), deg2rad(p.pod.tilt_deg), config_.pod);
       const LosAttitude measured = losAttitudeFromRotation(enu_from_camera);
       filtered.stamps.push_back(p.stamp);
       filtered.attitudes.push_back(filter.update(p.stamp, measured));
@@ -41,8 +41,6 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
     }
     summary.filtered = true;
     summary.nis = filter.nis();
-    summary.filter_stamps = filtered.stamps;
-    summary.filtered_attitudes = filtered.attitudes;
   }
 
   // Detections of one image share a stamp: match and prepare the pose once.
@@ -50,7 +48,6 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
   PoseGeometry pose;
   InsPose platform;
   bool has_platform = false;
-  const char* no_pose = "";
 
   const std::size_t n = streams.detections.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -75,8 +72,7 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
       if (!ins_at.ok || !pod_at.ok || !attitude_ok) {
         pose = PoseGeometry();
         pose.status = Status::NoPose;
-        no_pose = !ins_at.ok ? ins_at.why : !pod_at.ok ? pod_at.why : "no filtered line of sight at this time";
-        pose.detail = no_pose;
+        pose.detail = !ins_at.ok ? ins_at.why : !pod_at.ok ? pod_at.why : "no filtered line of sight at this time";
       } else if (summary.filtered) {
         pose = locator_.prepare(ins_at.value, pod_at.value, rotationFromLosAttitude(attitude));
       } else {
