@@ -34,6 +34,7 @@ def main():
     parser.add_argument("dir")
     parser.add_argument("--truth")
     parser.add_argument("--ins")
+    parser.add_argument("--quiet", action="store_true", help="no message on stderr")
     args = parser.parse_args()
     rows = [r for r in read_rows(os.path.join(args.dir, "results.csv")) if r["status"] == "OK"]
     if not rows:
@@ -112,7 +113,8 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(args.dir, "filter_angles.png"), dpi=110)
         made.append("filter_angles.png")
-    print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)
+    if not args.quiet:
+        print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)
     return 0
 
 

@@ -164,7 +164,8 @@ int runProcess(const ProcessOptions& o) {
     if (!o.no_plots) {
       const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
                                   (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
-                                  (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'");
+                                  (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'") +
+                                  (o.quiet ? " --quiet" : "");
       if (std::system(command.c_str()) != 0) {
         std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
       }
