@@ -15,7 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen)
+  message_generation std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d)
@@ -35,7 +35,7 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib
   DEPENDS GeographicLib OpenCV
 )
 
@@ -95,11 +95,16 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- ROS layer: messages ↔ core types, bags ----------------------------------------
-add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp src/ros/frame_chain.cpp)
+add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp src/ros/frame_chain.cpp src/ros/frame_chain_publisher.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# --- nodelets (each only constructs its wrapper) -----------------------------------
+add_library(${PROJECT_NAME}_nodelets src/nodelets/frame_chain_nodelet.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
+target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
 
 # --- command line --------------------------------------------------------------
 add_executable(seageo
@@ -162,6 +167,16 @@ if(BUILD_TESTING)
   target_compile_options(test_frame_chain PRIVATE ${SEAGEO_WARNINGS})
   add_dependencies(tests test_frame_chain)
   gtest_discover_tests(test_frame_chain DISCOVERY_MODE PRE_TEST)
+  # rostest: the FrameChain nodelet in a manager publishes the TF tree the core agrees with.
+  add_executable(test_frame_chain_node EXCLUDE_FROM_ALL test/rostest/test_frame_chain_node.cpp)
+  target_link_libraries(test_frame_chain_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
+  target_compile_options(test_frame_chain_node PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests test_frame_chain_node ${PROJECT_NAME}_nodelets)
+  # (Not --text: with it rostest exits 0 even when the test fails.)
+  add_test(NAME rostest_frame_chain
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
+  set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
@@ -180,7 +195,7 @@ if(BUILD_TESTING)
             ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros seageo
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

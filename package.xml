@@ -20,6 +20,9 @@
   <depend>geometry_msgs</depend>
   <depend>tf2</depend>
   <depend>tf2_eigen</depend>
+  <depend>tf2_ros</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>rosbag</depend>
   <depend>eigen</depend>
   <depend>geographiclib</depend>
@@ -31,4 +34,9 @@
   <exec_depend>proj-data</exec_depend>
 
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -13,7 +13,7 @@ PACKAGES=(
   # LCM (its pkg-config file needs glib's)
   liblcm-dev liblcm-bin libglib2.0-dev
   # ROS 1 from Debian (not /opt/ros)
-  catkin catkin-lint libroscpp-dev libnodeletlib-dev libnodeletlib-tools
+  catkin catkin-lint libroscpp-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster rosout
   ros-message-generation ros-message-runtime ros-std-msgs ros-geometry-msgs

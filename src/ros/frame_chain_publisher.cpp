@@ -1,0 +1,61 @@
+#include "sea_target_geolocation/ros/frame_chain_publisher.h"
+
+#include <vector>
+
+#include "sea_target_geolocation/surface.h"
+
+namespace sea_target_geolocation {
+
+FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : name_(name) {
+  std::vector<std::string> files;
+  pnh.getParam("config_files", files);
+  config_ = loadConfig(files);
+  geoid_ = makeGeoidModel(config_.surface.model);
+  double lat = 0, lon = 0, h = 0;
+  if (pnh.getParam("datum_lat_deg", lat) && pnh.getParam("datum_lon_deg", lon)) {
+    pnh.param("datum_height_m", h, 0.0);
+    datum_ = GeodeticPoint{lat, lon, h};
+  }
+  ROS_INFO_NAMED(name_, "%s: %zu configuration file(s), installation %.4f/%.4f/%.4f deg, datum %s", name_.c_str(),
+                 files.size(), config_.install.heading_deg, config_.install.pitch_deg, config_.install.roll_deg,
+                 datum_ ? "configured" : "first fix");
+  ins_sub_ = nh.subscribe("ins", 50, &FrameChainPublisher::onIns, this);
+  pod_sub_ = nh.subscribe("pod", 50, &FrameChainPublisher::onPod, this);
+}
+
+void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
+  last_pod_ = PodAngles{msg->pan_deg, msg->tilt_deg, msg->focal_mm};
+  // The gimbal transforms need no INS: publish them at the pod's own stamp.
+  if (!datum_) return;
+  InsPose level{datum_->lat_deg, datum_->lon_deg, datum_->height_m, 0, 0, 0};
+  try {
+    const FrameChain chain = frameChain(config_, *datum_, level, *last_pod_);
+    const auto moving = movingTransforms(chain, msg->header.stamp);
+    broadcaster_.sendTransform({moving[1], moving[2]});  // pod_base→pod_pan, pod_pan→pod_camera
+  } catch (const std::invalid_argument& e) {
+    ++rejected_;
+    ROS_WARN_THROTTLE_NAMED(5, name_, "%s: pod state rejected: %s", name_.c_str(), e.what());
+  }
+}
+
+void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
+  InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
+  if (config_.ins_height_reference == HeightReference::Msl) {
+    ins.height_m += geoid_->undulation(ins.lat_deg, ins.lon_deg);
+  }
+  try {
+    if (!datum_) datum_ = GeodeticPoint{ins.lat_deg, ins.lon_deg, 0.0};
+    const FrameChain chain = frameChain(config_, *datum_, ins, last_pod_.value_or(PodAngles{0, 0, 50}));
+    if (!static_sent_) {
+      static_broadcaster_.sendTransform(staticTransforms(chain));
+      static_sent_ = true;
+    }
+    broadcaster_.sendTransform(movingTransforms(chain, msg->header.stamp)[0]);  // map→base_link
+  } catch (const std::invalid_argument& e) {
+    ++rejected_;
+    ROS_WARN_THROTTLE_NAMED(5, name_, "%s: INS solution rejected: %s", name_.c_str(), e.what());
+  }
+}
+
+}  // namespace sea_target_geolocation
