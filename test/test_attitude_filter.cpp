@@ -9,6 +9,7 @@
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/simulator.h"
+#include "test_support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -208,10 +209,7 @@ TEST(FilteredFlight, MemsGradeNoiseP95AtLeastThirtyPercentLower) {
   s.tilt = {0.1, 0.02, 0.0};
   s.config.surface.model = "egm96";
   const Simulation sim = simulate(s);
-  RecordedStreams streams;
-  streams.ins = sim.ins;
-  streams.pod = sim.pod;
-  for (const auto& d : sim.detections) streams.detections.push_back({d, 0, nullptr});
+  const RecordedStreams streams = test::streamsOf(sim);
   auto p95 = [&](bool filtered) {
     Config config = sim.config;
     config.filter.enabled = filtered;

@@ -8,6 +8,7 @@
 
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/simulator.h"
+#include "test_support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -38,10 +39,7 @@ struct Processed {
 };
 
 Processed process(const Simulation& sim, Model model = Model::Iesi) {
-  RecordedStreams streams;
-  streams.ins = sim.ins;
-  streams.pod = sim.pod;
-  for (const auto& d : sim.detections) streams.detections.push_back({d, streams.detections.size(), nullptr});
+  const RecordedStreams streams = test::streamsOf(sim);
   Processed run;
   const Pipeline pipeline(sim.config, model);
   pipeline.run(streams, &sim.truth, [&](const DetectionOutcome& o) {

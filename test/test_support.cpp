@@ -15,6 +15,14 @@ Observation workedExample() {
   return o;
 }
 
+RecordedStreams streamsOf(const Simulation& sim) {
+  RecordedStreams streams;
+  streams.ins = sim.ins;
+  streams.pod = sim.pod;
+  for (const auto& d : sim.detections) streams.detections.push_back({d, streams.detections.size(), nullptr});
+  return streams;
+}
+
 Eigen::Vector3d ecefFromGeodetic(double lat, double lon, double h) {
   Eigen::Vector3d p;
   GeographicLib::Geocentric::WGS84().Forward(lat, lon, h, p.x(), p.y(), p.z());

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/simulator.h"
 
 namespace sea_target_geolocation::test {
 
@@ -20,6 +21,9 @@ inline double distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { ret
 /// Pan and tilt (degrees, in the configured sign convention) that put the optical
 /// axis along @p direction_enu for this INS attitude and installation.
 PodAngles pointAt(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu, double focal_mm);
+
+/// A simulated flight as the streams `process` reads (every detection parsed).
+RecordedStreams streamsOf(const Simulation& simulation);
 
 /// Unit vector from the platform to a point, in the platform's ENU frame.
 Eigen::Vector3d directionEnu(const InsPose& ins, const Eigen::Vector3d& point_ecef);

@@ -32,16 +32,16 @@ Eigen::Isometry3d pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& t
   return t;
 }
 
-geometry_msgs::TransformStamped message(const Eigen::Isometry3d& t, const char* parent, const char* child,
-                                        const ros::Time& stamp) {
+}  // namespace
+
+geometry_msgs::TransformStamped transformMessage(const Eigen::Isometry3d& t, const char* parent, const char* child,
+                                                 const ros::Time& stamp) {
   geometry_msgs::TransformStamped m = tf2::eigenToTransform(t);
   m.header.frame_id = parent;
   m.header.stamp = stamp;
   m.child_frame_id = child;
   return m;
 }
-
-}  // namespace
 
 FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const InsPose& ins, const PodAngles& pod) {
   const Geolocator locator(config, makeGeoidModel("ellipsoid"));
@@ -63,8 +63,7 @@ FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const In
   const Eigen::Matrix3d installation = rotationFromHeadingPitchRoll(
       deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg), deg2rad(config.install.roll_deg));
   c.base_link_from_pod_base = pose(flu.transpose() * installation * flu);
-  c.pod_base_from_pod_pan = pose(flu.transpose() * Az(config.pod.pan * deg2rad(pod.pan_deg)) * flu);
-  c.pod_pan_from_pod_camera = pose(flu.transpose() * Ax(config.pod.tilt * deg2rad(pod.tilt_deg)) * flu);
+  gimbalTransforms(config, pod, c.pod_base_from_pod_pan, c.pod_pan_from_pod_camera);
   // Optical: x right = −y_flu, y down = −z_flu, z forward = x_flu.
   Eigen::Matrix3d optical;
   optical << 0, 0, 1,
@@ -74,17 +73,24 @@ FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const In
   return c;
 }
 
+void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometry3d& pod_base_from_pod_pan,
+                      Eigen::Isometry3d& pod_pan_from_pod_camera) {
+  const Eigen::Matrix3d flu = rfuFromFlu();
+  pod_base_from_pod_pan = pose(flu.transpose() * Az(config.pod.pan * deg2rad(pod.pan_deg)) * flu);
+  pod_pan_from_pod_camera = pose(flu.transpose() * Ax(config.pod.tilt * deg2rad(pod.tilt_deg)) * flu);
+}
+
 std::vector<geometry_msgs::TransformStamped> staticTransforms(const FrameChain& c) {
   const ros::Time zero(0, 0);
-  return {message(c.earth_from_map, frames::kEarth, frames::kMap, zero),
-          message(c.base_link_from_pod_base, frames::kBaseLink, frames::kPodBase, zero),
-          message(c.pod_camera_from_optical, frames::kPodCamera, frames::kPodCameraOptical, zero)};
+  return {transformMessage(c.earth_from_map, frames::kEarth, frames::kMap, zero),
+          transformMessage(c.base_link_from_pod_base, frames::kBaseLink, frames::kPodBase, zero),
+          transformMessage(c.pod_camera_from_optical, frames::kPodCamera, frames::kPodCameraOptical, zero)};
 }
 
 std::vector<geometry_msgs::TransformStamped> movingTransforms(const FrameChain& c, const ros::Time& stamp) {
-  return {message(c.map_from_base_link, frames::kMap, frames::kBaseLink, stamp),
-          message(c.pod_base_from_pod_pan, frames::kPodBase, frames::kPodPan, stamp),
-          message(c.pod_pan_from_pod_camera, frames::kPodPan, frames::kPodCamera, stamp)};
+  return {transformMessage(c.map_from_base_link, frames::kMap, frames::kBaseLink, stamp),
+          transformMessage(c.pod_base_from_pod_pan, frames::kPodBase, frames::kPodPan, stamp),
+          transformMessage(c.pod_pan_from_pod_camera, frames::kPodPan, frames::kPodCamera, stamp)};
 }
 
 Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm) {

@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 
+#include <cmath>
 #include <vector>
 
 #include "sea_target_geolocation/surface.h"
@@ -25,18 +26,18 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
 }
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
-  last_pod_ = PodAngles{msg->pan_deg, msg->tilt_deg, msg->focal_mm};
-  // The gimbal transforms need no INS: publish them at the pod's own stamp.
-  if (!datum_) return;
-  InsPose level{datum_->lat_deg, datum_->lon_deg, datum_->height_m, 0, 0, 0};
-  try {
-    const FrameChain chain = frameChain(config_, *datum_, level, *last_pod_);
-    const auto moving = movingTransforms(chain, msg->header.stamp);
-    broadcaster_.sendTransform({moving[1], moving[2]});  // pod_base→pod_pan, pod_pan→pod_camera
-  } catch (const std::invalid_argument& e) {
+  const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm};
+  if (!std::isfinite(pod.pan_deg) || !std::isfinite(pod.tilt_deg) || !(pod.focal_mm > 0)) {
     ++rejected_;
-    ROS_WARN_THROTTLE_NAMED(5, name_, "%s: pod state rejected: %s", name_.c_str(), e.what());
+    ROS_WARN_THROTTLE_NAMED(5, name_, "%s: pod state rejected: non-finite angle or focal <= 0", name_.c_str());
+    return;
   }
+  last_pod_ = pod;
+  // The gimbal transforms need no INS: published at the pod's own stamp.
+  Eigen::Isometry3d pan, tilt;
+  gimbalTransforms(config_, pod, pan, tilt);
+  broadcaster_.sendTransform({transformMessage(pan, frames::kPodBase, frames::kPodPan, msg->header.stamp),
+                              transformMessage(tilt, frames::kPodPan, frames::kPodCamera, msg->header.stamp)});
 }
 
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {

@@ -52,10 +52,19 @@ struct FrameChain {
  */
 FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const InsPose& ins, const PodAngles& pod);
 
+/// pod_base ← pod_pan (pan about z) and pod_pan ← pod_camera (tilt about the lateral
+/// axis): the gimbal alone, no INS needed.
+void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometry3d& pod_base_from_pod_pan,
+                      Eigen::Isometry3d& pod_pan_from_pod_camera);
+
 /// The static transforms (earth→map, base_link→pod_base, pod_camera→optical) and the
 /// moving ones (map→base_link, pod_base→pod_pan, pod_pan→pod_camera) as messages.
 std::vector<geometry_msgs::TransformStamped> staticTransforms(const FrameChain& chain);
 std::vector<geometry_msgs::TransformStamped> movingTransforms(const FrameChain& chain, const ros::Time& stamp);
+
+/// One parent ← child transform as a message.
+geometry_msgs::TransformStamped transformMessage(const Eigen::Isometry3d& transform, const char* parent,
+                                                 const char* child, const ros::Time& stamp);
 
 /// The unit ray of a pixel in pod_camera_optical (after distortion removal).
 Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm);
