@@ -15,7 +15,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(catkin REQUIRED COMPONENTS
-  message_generation std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib)
+  message_generation std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs diagnostic_updater
+  roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d)
@@ -29,13 +30,14 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 # --- ROS messages (msg/) -----------------------------------------------------------
 add_message_files(FILES
   InsSolution.msg PodState.msg TargetDetection.msg DetectionArray.msg
-  TargetGeolocation.msg TargetGeolocationArray.msg)
+  TargetGeolocation.msg TargetGeolocationArray.msg LineOfSight.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs
+    diagnostic_updater roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib
   DEPENDS GeographicLib OpenCV
 )
 
@@ -72,6 +74,7 @@ add_library(${PROJECT_NAME}_core
   src/core/csv.cpp
   src/core/geolocator.cpp
   src/core/lcm_log.cpp
+  src/core/lcm_receiver.cpp
   src/core/observations.cpp
   src/core/pipeline.cpp
   src/core/rotations.cpp
@@ -95,16 +98,31 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # --- ROS layer: messages ↔ core types, bags ----------------------------------------
-add_library(${PROJECT_NAME}_ros src/ros/bag_io.cpp src/ros/frame_chain.cpp src/ros/frame_chain_publisher.cpp)
+add_library(${PROJECT_NAME}_ros
+  src/ros/bag_io.cpp
+  src/ros/conversions.cpp
+  src/ros/frame_chain.cpp
+  src/ros/frame_chain_publisher.cpp
+  src/ros/lcm_bridge.cpp
+  src/ros/live_attitude_filter.cpp
+  src/ros/live_geolocator.cpp
+  src/ros/stream_monitor.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 
-# --- nodelets (each only constructs its wrapper) -----------------------------------
-add_library(${PROJECT_NAME}_nodelets src/nodelets/frame_chain_nodelet.cpp)
+# --- nodelets and nodes (each only constructs its job class) ------------------------
+add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
+set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node)
+foreach(node ${SEAGEO_NODES})
+  add_executable(${node} src/nodes/${node}.cpp)
+  target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)
+  target_compile_options(${node} PRIVATE ${SEAGEO_WARNINGS})
+  # rosrun and roslaunch find nodes in devel/lib/<package> (catkin's default).
+endforeach()
 
 # --- command line --------------------------------------------------------------
 add_executable(seageo
@@ -177,6 +195,18 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
   set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+  # rostest: a simulated bag replayed through launch/replay.launch equals seageo process.
+  add_executable(test_replay_node EXCLUDE_FROM_ALL test/rostest/test_replay_node.cpp)
+  target_link_libraries(test_replay_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
+  target_compile_options(test_replay_node PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES})
+  foreach(variant nodelet node filter)
+    add_test(NAME rostest_replay_${variant}
+      COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
+              $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})
+    set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+  endforeach()
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
@@ -195,7 +225,7 @@ if(BUILD_TESTING)
             ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo ${SEAGEO_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,7 +1,21 @@
 <library path="lib/libsea_target_geolocation_nodelets">
+  <class name="sea_target_geolocation/LcmBridge" type="sea_target_geolocation::LcmBridgeNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>LCM channels INS, POD, DETECTIONS to the ROS messages ins, pod, detections; the LCM loop
+      in its own thread; every message decoded and validated.</description>
+  </class>
   <class name="sea_target_geolocation/FrameChain" type="sea_target_geolocation::FrameChainNodelet"
          base_class_type="nodelet::Nodelet">
     <description>INS and pod messages to the TF tree earth → map → base_link → pod_base → pod_pan →
       pod_camera → pod_camera_optical (installation static, from the same YAML as seageo).</description>
+  </class>
+  <class name="sea_target_geolocation/AttitudeFilter" type="sea_target_geolocation::AttitudeFilterNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>The adaptive line-of-sight filter of seageo process, live: ins + pod to line_of_sight.</description>
+  </class>
+  <class name="sea_target_geolocation/Geolocator" type="sea_target_geolocation::GeolocatorNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Detections located at the image stamp: geolocations (TargetGeolocationArray),
+      targets/ID/fix (NavSatFix), markers (MarkerArray in map).</description>
   </class>
 </library>

@@ -15,12 +15,13 @@ PACKAGES=(
   # ROS 1 from Debian (not /opt/ros)
   catkin catkin-lint libroscpp-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
   libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
-  librostest-dev python3-rostest python3-roslaunch python3-rosmaster rosout
+  librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosbag rosout
   ros-message-generation ros-message-runtime ros-std-msgs ros-geometry-msgs
   ros-sensor-msgs ros-visualization-msgs ros-diagnostic-msgs
+  libsensor-msgs-dev libvisualization-msgs-dev libdiagnostic-msgs-dev
   libdiagnostic-updater-dev libimage-transport-dev libcv-bridge-dev rviz
   # tests, plots, headless rendering
-  xvfb xauth python3-matplotlib python3-numpy iproute2 time bc bsdextrautils
+  xvfb xauth python3-matplotlib python3-numpy python3-pil iproute2 time bc bsdextrautils
 )
 
 missing=()

@@ -50,9 +50,9 @@ void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Recei
     const std::string why = decodeIns(rbuf->data, rbuf->data_size, s);
     if (why.empty()) out->ins.push_back(s); else out->errors.push_back(why);
   } else {
-    std::vector<Detection> d;
+    DetectionImage d;
     const std::string why = decodeDetections(rbuf->data, rbuf->data_size, d);
-    if (why.empty()) out->images.push_back(d); else out->errors.push_back(why);
+    if (why.empty()) out->images.push_back(d.detections); else out->errors.push_back(why);
   }
 }
 
@@ -84,7 +84,7 @@ TEST(Lcm, CorruptCountIsRejectedBeforeDecoding) {
   std::vector<std::uint8_t> bytes(det.getEncodedSize());
   det.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   bytes[24] = 0x7f;  // count ≈ 2^31: the generated decoder would try to allocate 48 GB
-  std::vector<Detection> out;
+  DetectionImage out;
   EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size(), out).empty());
   EXPECT_FALSE(decodeDetections(bytes.data(), 10, out).empty());  // truncated
 }

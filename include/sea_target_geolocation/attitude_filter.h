@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
@@ -26,7 +27,16 @@ struct LosAttitude {
   double roll_deg = 0.0;
 };
 
+/// A line-of-sight attitude at a time (seconds, image clock): the live filter's output.
+struct LosSample {
+  double stamp = 0.0;
+  LosAttitude attitude;
+};
+
 LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& enu_from_camera);
+/// The camera attitude the INS, the installation and the gimbal compose (SPEC §2):
+/// what the filter measures.
+Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod);
 Eigen::Matrix3d rotationFromLosAttitude(const LosAttitude& attitude);
 
 /// Consistency of the filter: normalised innovation squared per axis (χ² with 1

@@ -53,6 +53,11 @@ struct PodAngles {
   double focal_mm = 0.0;
 };
 
+/// Why an INS pose or pod state is outside the ranges locate() accepts (static text),
+/// or null when it is valid. The live bridge checks every message with these.
+const char* invalidIns(const InsPose& ins);
+const char* invalidPod(const PodAngles& pod);
+
 /// One detection with everything needed to locate it.
 struct Observation {
   InsPose ins;

@@ -13,6 +13,14 @@
 
 namespace sea_target_geolocation {
 
+/// One detections_t message: the image's stamp and frame (also when it saw nothing)
+/// and its detections.
+struct DetectionImage {
+  double stamp = 0.0;
+  std::int64_t frame = 0;
+  std::vector<Detection> detections;
+};
+
 struct LcmChannels {
   std::string ins = "INS";
   std::string pod = "POD";
@@ -32,7 +40,7 @@ std::int64_t utimeFromSeconds(double seconds);
  */
 std::string decodeIns(const void* data, std::size_t size, InsSample& out);
 std::string decodePod(const void* data, std::size_t size, PodSample& out);
-std::string decodeDetections(const void* data, std::size_t size, std::vector<Detection>& out);
+std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out);
 
 /**
  * @brief Reads a log. Events that do not decode, or decode to a detections_t whose

@@ -7,6 +7,9 @@
  */
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -82,5 +85,47 @@ class Matcher : public Track<Sample> {
 
 using InsMatcher = Matcher<InsSample, InsPose>;
 using PodMatcher = Matcher<PodSample, PodAngles>;
+
+/**
+ * @brief The recent samples of a live stream, kept in stamp order, for the same
+ * matchers as the offline pipeline: a matcher built on window() around an image time
+ * gives exactly what it gives on the whole recorded stream, as long as the window
+ * holds the bracketing samples.
+ */
+template <typename Sample>
+class SampleHistory {
+ public:
+  /// Keeps samples up to @p keep_s older than the newest.
+  explicit SampleHistory(double keep_s = 10.0) : keep_s_(keep_s) {}
+
+  /// Adds a sample (late ones are inserted in order) and forgets the old ones.
+  void add(const Sample& s) {
+    if (samples_.empty() || s.stamp >= samples_.back().stamp) {
+      samples_.push_back(s);
+    } else {
+      auto at = std::upper_bound(samples_.begin(), samples_.end(), s.stamp,
+                                 [](double t, const Sample& x) { return t < x.stamp; });
+      samples_.insert(at, s);
+    }
+    while (!samples_.empty() && samples_.front().stamp < samples_.back().stamp - keep_s_) samples_.pop_front();
+  }
+  bool empty() const { return samples_.empty(); }
+  std::size_t size() const { return samples_.size(); }
+  double newest() const { return samples_.empty() ? -INFINITY : samples_.back().stamp; }
+  void clear() { samples_.clear(); }
+
+  /// The samples with stamps in [t − span, t + span].
+  std::vector<Sample> window(double t, double span) const {
+    auto first = std::lower_bound(samples_.begin(), samples_.end(), t - span,
+                                  [](const Sample& x, double v) { return x.stamp < v; });
+    auto last = std::upper_bound(first, samples_.end(), t + span,
+                                 [](double v, const Sample& x) { return v < x.stamp; });
+    return std::vector<Sample>(first, last);
+  }
+
+ private:
+  double keep_s_;
+  std::deque<Sample> samples_;
+};
 
 }  // namespace sea_target_geolocation

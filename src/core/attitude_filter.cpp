@@ -8,6 +8,13 @@
 
 namespace sea_target_geolocation {
 
+Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod) {
+  return rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
+         rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
+                                      deg2rad(config.install.roll_deg)) *
+         podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), config.pod);
+}
+
 LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& r) {
   const auto hpr = headingPitchRollFromRotation(r);
   return {rad2deg(hpr.heading_rad), rad2deg(hpr.pitch_rad), rad2deg(hpr.roll_rad)};

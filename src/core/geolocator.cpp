@@ -54,6 +54,23 @@ constexpr double kRangeTolerance_m = 1e-4;
 
 }  // namespace
 
+const char* invalidIns(const InsPose& ins) {
+  if (!within(ins.lat_deg, -90.0, 90.0)) return "INS latitude not a number in [-90, 90]";
+  if (!within(ins.lon_deg, -180.0, 360.0)) return "INS longitude not a number in [-180, 360]";
+  if (!within(ins.height_m, -1000.0, 100000.0)) return "INS height not a number in [-1000, 100000] m";
+  if (!within(ins.heading_deg, -360.0, 360.0)) return "INS heading not a number in [-360, 360]";
+  if (!within(ins.pitch_deg, -90.0, 90.0)) return "INS pitch not a number in [-90, 90]";
+  if (!within(ins.roll_deg, -180.0, 180.0)) return "INS roll not a number in [-180, 180]";
+  return nullptr;
+}
+
+const char* invalidPod(const PodAngles& pod) {
+  if (!within(pod.pan_deg, -360.0, 360.0)) return "pod pan not a number in [-360, 360]";
+  if (!within(pod.tilt_deg, -180.0, 180.0)) return "pod tilt not a number in [-180, 180]";
+  if (!within(pod.focal_mm, 1e-3, 1e4)) return "focal length not a number in (0, 10000] mm";
+  return nullptr;
+}
+
 Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid)
     : config_(config),
       camera_(config.camera),
@@ -84,15 +101,8 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
     g.detail = why;
     return g;
   };
-  if (!within(ins.lat_deg, -90.0, 90.0)) return invalid("INS latitude not a number in [-90, 90]");
-  if (!within(ins.lon_deg, -180.0, 360.0)) return invalid("INS longitude not a number in [-180, 360]");
-  if (!within(ins.height_m, -1000.0, 100000.0)) return invalid("INS height not a number in [-1000, 100000] m");
-  if (!within(ins.heading_deg, -360.0, 360.0)) return invalid("INS heading not a number in [-360, 360]");
-  if (!within(ins.pitch_deg, -90.0, 90.0)) return invalid("INS pitch not a number in [-90, 90]");
-  if (!within(ins.roll_deg, -180.0, 180.0)) return invalid("INS roll not a number in [-180, 180]");
-  if (!within(pod.pan_deg, -360.0, 360.0)) return invalid("pod pan not a number in [-360, 360]");
-  if (!within(pod.tilt_deg, -180.0, 180.0)) return invalid("pod tilt not a number in [-180, 180]");
-  if (!within(pod.focal_mm, 1e-3, 1e4) ) return invalid("focal length not a number in (0, 10000] mm");
+  if (const char* why = invalidIns(ins)) return invalid(why);
+  if (const char* why = invalidPod(pod)) return invalid(why);
 
   g.lat_deg = ins.lat_deg;
   g.lon_deg = ins.lon_deg;

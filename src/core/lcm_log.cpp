@@ -51,15 +51,17 @@ std::string decodePod(const void* data, std::size_t size, PodSample& out) {
   return "";
 }
 
-std::string decodeDetections(const void* data, std::size_t size, std::vector<Detection>& out) {
+std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out) {
   seageo_lcm::detections_t m{};
   if (!plausibleDetections(data, size) || !decode(data, size, m) ||
       m.target_id.size() != static_cast<std::size_t>(m.count)) {
     return "does not decode as seageo_lcm.detections_t";
   }
-  out.clear();
+  out.stamp = secondsFromUtime(m.utime);
+  out.frame = m.frame;
+  out.detections.clear();
   for (int i = 0; i < m.count; ++i) {
-    out.push_back({secondsFromUtime(m.utime), m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
+    out.detections.push_back({out.stamp, m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
   }
   return "";
 }
@@ -70,7 +72,7 @@ RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels)
   RecordedStreams streams;
   streams.detections_source = path;
   streams.position_name = "log event";
-  std::vector<Detection> image;
+  DetectionImage image;
   while (const lcm::LogEvent* event = log.readNextEvent()) {
     const std::size_t size = event->datalen > 0 ? static_cast<std::size_t>(event->datalen) : 0;
     const std::string where =
@@ -99,7 +101,7 @@ RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels)
         streams.detections.push_back(failedDetection(position, why));
         continue;
       }
-      for (const Detection& d : image) {
+      for (const Detection& d : image.detections) {
         DetectionRecord r;
         r.position = position;
         r.detection = d;

@@ -25,15 +25,10 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
   FilteredAttitudes& filtered = summary.filter_output;
   if (config_.filter.enabled) {
     AttitudeFilter filter(config_.filter);
-    const Eigen::Matrix3d body_from_pod = rotationFromHeadingPitchRoll(
-        deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg));
     for (const PodSample& p : pod.samples()) {
       const auto at = ins.at(p.stamp);
       if (!at.ok) continue;
-      const Eigen::Matrix3d enu_from_camera =
-          rotationFromHeadingPitchRoll(deg2rad(at.value.heading_deg), deg2rad(at.value.pitch_deg),
-                                       deg2rad(at.value.roll_deg)) *
-          body_from_pod * podBaseFromCamera(deg2rad(p.pod.pan_deg), deg2rad(p.pod.tilt_deg), config_.pod);
+      const Eigen::Matrix3d enu_from_camera = enuFromCamera(config_, at.value, p.pod);
       const LosAttitude measured = losAttitudeFromRotation(enu_from_camera);
       filtered.stamps.push_back(p.stamp);
       filtered.attitudes.push_back(filter.update(p.stamp, measured));

@@ -10,22 +10,10 @@
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/ros/conversions.h"
 
 namespace sea_target_geolocation {
 
-namespace {
-
-/// Stamps travel as whole microseconds, like LCM's utime, so that a bag and a log of
-/// the same flight give bit-identical seconds.
-ros::Time rosTime(double seconds) {
-  const std::int64_t utime = utimeFromSeconds(seconds);
-  return ros::Time(static_cast<std::uint32_t>(utime / 1000000), static_cast<std::uint32_t>(utime % 1000000) * 1000);
-}
-double seconds(const ros::Time& t) {
-  return secondsFromUtime(static_cast<std::int64_t>(t.sec) * 1000000 + static_cast<std::int64_t>(t.nsec / 1000));
-}
-
-}  // namespace
 
 RecordedStreams readBag(const std::string& path, const BagTopics& topics) {
   rosbag::Bag bag;
@@ -49,15 +37,14 @@ RecordedStreams readBag(const std::string& path, const BagTopics& topics) {
           streams.rejected_ins.push_back({where, "not a sea_target_geolocation/InsSolution"});
           continue;
         }
-        streams.ins.push_back({seconds(msg->header.stamp),
-                               {msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
+        streams.ins.push_back(insSample(*msg));
       } else if (m.getTopic() == topics.pod) {
         const auto msg = m.instantiate<PodState>();
         if (!msg) {
           streams.rejected_pod.push_back({where, "not a sea_target_geolocation/PodState"});
           continue;
         }
-        streams.pod.push_back({seconds(msg->header.stamp), {msg->pan_deg, msg->tilt_deg, msg->focal_mm}});
+        streams.pod.push_back(podSample(*msg));
       } else {
         const auto msg = m.instantiate<DetectionArray>();
         if (!msg) {
@@ -87,30 +74,17 @@ void writeBag(const std::string& path, const std::vector<InsSample>& ins, const 
     throw std::runtime_error(path + ": cannot write bag: " + e.what());
   }
   for (const auto& s : ins) {
-    InsSolution m;
-    m.header.stamp = rosTime(s.stamp);
-    m.header.frame_id = "base_link";
-    m.lat_deg = s.pose.lat_deg;
-    m.lon_deg = s.pose.lon_deg;
-    m.height_m = s.pose.height_m;
-    m.heading_deg = s.pose.heading_deg;
-    m.pitch_deg = s.pose.pitch_deg;
-    m.roll_deg = s.pose.roll_deg;
+    const InsSolution m = insMessage(s);
     bag.write(topics.ins, m.header.stamp, m);
   }
   for (const auto& s : pod) {
-    PodState m;
-    m.header.stamp = rosTime(s.stamp);
-    m.header.frame_id = "pod_base";
-    m.pan_deg = s.pod.pan_deg;
-    m.tilt_deg = s.pod.tilt_deg;
-    m.focal_mm = s.pod.focal_mm;
+    const PodState m = podMessage(s);
     bag.write(topics.pod, m.header.stamp, m);
   }
   forEachImage(detections, [&](std::size_t first, std::size_t last) {
     DetectionArray m;
     m.header.stamp = rosTime(detections[first].stamp);
-    m.header.frame_id = "pod_camera_optical";
+    m.header.frame_id = kDetectionsFrameId;
     m.frame = detections[first].frame;
     for (std::size_t k = first; k < last; ++k) {
       TargetDetection d;

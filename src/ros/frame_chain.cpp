@@ -17,13 +17,21 @@ Eigen::Matrix3d rfuFromFlu() {
   return m;
 }
 
-namespace {
+Eigen::Matrix3d opticalFromCamera() {
+  Eigen::Matrix3d m;
+  m << 1, 0, 0,
+       0, 0, -1,
+       0, 1, 0;
+  return m;
+}
 
 Eigen::Matrix3d ecefFromEnu(double lat, double lon, double h, Eigen::Vector3d& origin) {
   std::vector<double> rotation(9);
   GeographicLib::Geocentric::WGS84().Forward(lat, lon, h, origin.x(), origin.y(), origin.z(), rotation);
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
 }
+
+namespace {
 
 Eigen::Isometry3d pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation = Eigen::Vector3d::Zero()) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <vector>
 
+#include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
@@ -32,18 +33,29 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
     ROS_WARN_THROTTLE_NAMED(5, name_, "%s: pod state rejected: non-finite angle or focal <= 0", name_.c_str());
     return;
   }
+  ros::Time stamp;
+  if (!rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s, stamp)) {
+    ++rejected_;
+    return;
+  }
   last_pod_ = pod;
-  // The gimbal transforms need no INS: published at the pod's own stamp.
+  // The gimbal transforms need no INS: published at the pod's own stamp, on the
+  // image clock (stamp + pod offset).
   Eigen::Isometry3d pan, tilt;
   gimbalTransforms(config_, pod, pan, tilt);
-  broadcaster_.sendTransform({transformMessage(pan, frames::kPodBase, frames::kPodPan, msg->header.stamp),
-                              transformMessage(tilt, frames::kPodPan, frames::kPodCamera, msg->header.stamp)});
+  broadcaster_.sendTransform({transformMessage(pan, frames::kPodBase, frames::kPodPan, stamp),
+                              transformMessage(tilt, frames::kPodPan, frames::kPodCamera, stamp)});
 }
 
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
   if (config_.ins_height_reference == HeightReference::Msl) {
     ins.height_m += geoid_->undulation(ins.lat_deg, ins.lon_deg);
+  }
+  ros::Time stamp;
+  if (!rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.ins_offset_s, stamp)) {
+    ++rejected_;
+    return;
   }
   try {
     if (!datum_) datum_ = GeodeticPoint{ins.lat_deg, ins.lon_deg, 0.0};
@@ -52,7 +64,7 @@ void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
       static_broadcaster_.sendTransform(staticTransforms(chain));
       static_sent_ = true;
     }
-    broadcaster_.sendTransform(movingTransforms(chain, msg->header.stamp)[0]);  // map→base_link
+    broadcaster_.sendTransform(movingTransforms(chain, stamp)[0]);  // map→base_link, image clock
   } catch (const std::invalid_argument& e) {
     ++rejected_;
     ROS_WARN_THROTTLE_NAMED(5, name_, "%s: INS solution rejected: %s", name_.c_str(), e.what());

@@ -35,6 +35,13 @@ constexpr const char* kPodCameraOptical = "pod_camera_optical";
 /// right-forward-up one (and so every FLU frame here to its RFU twin in the core).
 Eigen::Matrix3d rfuFromFlu();
 
+/// optical ← core camera: x right stays, the optical axis (core y) is optical z, the
+/// image-up axis (core z) is optical −y.
+Eigen::Matrix3d opticalFromCamera();
+
+/// ECEF ← ENU at a geodetic point (ellipsoidal height), and the point in ECEF.
+Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double h_m, Eigen::Vector3d& origin);
+
 /// The transforms of the chain as parent ← child poses.
 struct FrameChain {
   Eigen::Isometry3d earth_from_map;               ///< static: the datum

@@ -1,0 +1,63 @@
+/**
+ * @file live_attitude_filter.h
+ * @brief The AttitudeFilter job (SPEC §3.3, §6): the adaptive line-of-sight filter of
+ * `seageo process`, live. Each pod message, with the INS matched at its time, is one
+ * measurement of the camera attitude; the filtered attitude is published on
+ * `line_of_sight` (LineOfSight) for the Geolocator (use_filter: true). The measurement,
+ * the filter and the time matching are the offline pipeline's own classes, so the live
+ * and offline filters see the same inputs and give the same output.
+ */
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+
+#include <deque>
+#include <string>
+
+#include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/LineOfSight.h"
+#include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/attitude_filter.h"
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/ros/stream_monitor.h"
+#include "sea_target_geolocation/time_matching.h"
+
+namespace sea_target_geolocation {
+
+class LiveAttitudeFilter {
+ public:
+  /// Subscribes `ins`, `pod`; publishes `line_of_sight`. Private parameters:
+  /// `config_files` (its `filter:` section configures the filter), `wait_s` (how long a
+  /// pod message waits for the INS to pass its time), `stale_s`.
+  LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+
+  const AttitudeFilter& filter() const { return filter_; }
+
+ private:
+  struct Pending {
+    PodSample pod;  ///< stamp already on the image clock
+    ros::WallTime arrived;
+  };
+  void onIns(const InsSolution::ConstPtr& msg);
+  void onPod(const PodState::ConstPtr& msg);
+  void onTimer(const ros::WallTimerEvent&);
+  void drain();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  std::string name_;
+  Config config_;
+  AttitudeFilter filter_;
+  double wait_s_ = 0.5;
+  SampleHistory<InsSample> ins_;
+  std::deque<Pending> pending_;
+  double last_stamp_ = -INFINITY;
+  ros::Subscriber ins_sub_, pod_sub_;
+  ros::Publisher los_pub_;
+  ros::WallTimer timer_;
+  diagnostic_updater::Updater updater_;
+  StreamMonitor ins_in_, pod_in_, los_out_;
+  std::uint64_t without_ins_ = 0, out_of_order_ = 0, rejected_ = 0;
+};
+
+}  // namespace sea_target_geolocation

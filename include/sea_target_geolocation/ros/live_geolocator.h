@@ -1,0 +1,116 @@
+/**
+ * @file live_geolocator.h
+ * @brief The Geolocator job (SPEC §6): each DetectionArray is located at its image
+ * stamp and published as a TargetGeolocationArray, a sensor_msgs/NavSatFix per
+ * located target (`targets/<id>/fix`) and rviz markers in `map`.
+ *
+ * The camera attitude at the image stamp is a TF lookup earth ← pod_camera_optical
+ * (tf2's interpolation is the time matching of the rotation chain). The position, the
+ * focal length and the uncertainty need the INS and pod values at that time as well:
+ * the job keeps the recent INS and pod messages and matches them with the offline
+ * pipeline's matchers, so the same data give the same numbers as `seageo process`
+ * (and the same NO_POSE for gaps longer than time_matching.max_gap_s). With the line-
+ * of-sight filter on, the attitude is the AttitudeFilter's instead of TF's.
+ *
+ * A detection waits (at most `wait_s`, wall clock) until the INS, pod (and filter)
+ * streams have passed its stamp; then it is located with what there is. When TF
+ * cannot give the attitude (FrameChain silent, extrapolation at the end of a stream)
+ * the INS/pod chain is used and the diagnostics count it. Every detection that
+ * arrives is published once, in arrival order, with a status.
+ */
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <array>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sea_target_geolocation/DetectionArray.h"
+#include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/LineOfSight.h"
+#include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/attitude_filter.h"
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/ros/stream_monitor.h"
+#include "sea_target_geolocation/time_matching.h"
+
+namespace sea_target_geolocation {
+
+/// Loads the configuration from the private parameter `config_files` (a list of YAML
+/// paths applied in order, like repeated --config) and names it in a log line.
+Config loadNodeConfig(const ros::NodeHandle& pnh, const std::string& name);
+
+class LiveGeolocator {
+ public:
+  /// Subscribes `detections`, `ins`, `pod` (and `line_of_sight` with the filter) on
+  /// @p nh; publishes `geolocations`, `markers`, `targets/<id>/fix`. Throws ConfigError
+  /// on a bad configuration.
+  LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+
+  /// Addresses of the last DetectionArray received and the last result published:
+  /// the zero-copy test compares them with what the other side saw.
+  const void* lastDetectionsAddress() const { return last_detections_; }
+  const void* lastResultAddress() const { return last_result_; }
+  const std::array<std::uint64_t, 4>& statusCounts() const { return status_counts_; }
+
+ private:
+  struct Pending {
+    DetectionArray::ConstPtr msg;
+    ros::WallTime arrived;
+  };
+  void onDetections(const DetectionArray::ConstPtr& msg);
+  void onIns(const InsSolution::ConstPtr& msg);
+  void onPod(const PodState::ConstPtr& msg);
+  void onLineOfSight(const LineOfSight::ConstPtr& msg);
+  void onTimer(const ros::WallTimerEvent&);
+  /// Locates the waiting images that are ready (or waited long enough), in order.
+  void drain();
+  bool ready(double stamp) const;
+  void locateImage(const DetectionArray& msg);
+  PoseGeometry poseAt(const ros::Time& stamp, InsPose& platform, bool& has_platform);
+  void publishMarkers(const DetectionArray& msg, const PoseGeometry& pose, const TargetGeolocationArray& out);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  std::string name_;
+  Config config_;
+  Geolocator locator_;
+  std::string camera_frame_;
+  bool use_filter_ = false;
+  bool markers_ = true;
+  double wait_s_ = 0.5;
+  std::size_t max_fix_topics_ = 256;
+  std::size_t track_length_ = 2000;
+
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener listener_;
+  SampleHistory<InsSample> ins_;
+  SampleHistory<PodSample> pod_;
+  SampleHistory<LosSample> los_;
+  std::deque<Pending> pending_;
+  std::deque<Eigen::Vector3d> track_ecef_;
+
+  ros::NodeHandle nh_;
+  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_;
+  ros::Publisher results_pub_, markers_pub_;
+  std::map<std::int64_t, ros::Publisher> fix_pubs_;
+  ros::WallTimer timer_;
+
+  diagnostic_updater::Updater updater_;
+  StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
+  std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
+  std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
+  std::string last_tf_error_;
+  const void* last_detections_ = nullptr;
+  const void* last_result_ = nullptr;
+};
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,9 @@
+# The filtered line-of-sight attitude (AttitudeFilter, SPEC §3.3): the camera frame
+# (x right, y optical axis, z image-up) in ENU at the platform, in the Euler form of
+# SPEC §2; header.stamp on the image clock (pod stamp + pod offset).
+std_msgs/Header header
+float64 heading_deg
+float64 pitch_deg
+float64 roll_deg
+float64[3] sigma_deg       # filter 1σ per axis
+float64[3] measured_deg    # the unfiltered attitude this update measured

@@ -1,0 +1,386 @@
+#include "sea_target_geolocation/ros/live_geolocator.h"
+
+#include <sensor_msgs/NavSatFix.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/surface.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+/// Matchers are built on the samples this far either side of the image time (or
+/// farther when max_gap_s asks): more than any bracket time matching accepts.
+constexpr double kMatchWindow_s = 2.0;
+
+geometry_msgs::Point point(const Eigen::Vector3d& p) {
+  geometry_msgs::Point q;
+  q.x = p.x();
+  q.y = p.y();
+  q.z = p.z();
+  return q;
+}
+
+std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
+  std_msgs::ColorRGBA c;
+  c.r = r;
+  c.g = g;
+  c.b = b;
+  c.a = a;
+  return c;
+}
+
+}  // namespace
+
+Config loadNodeConfig(const ros::NodeHandle& pnh, const std::string& name) {
+  std::vector<std::string> files;
+  pnh.getParam("config_files", files);
+  Config config = loadConfig(files);
+  ROS_INFO_NAMED(name, "%s: configuration from %zu file(s)%s", name.c_str(), files.size(),
+                 files.empty() ? " (the reference hardware's defaults)" : "");
+  return config;
+}
+
+LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : name_(name),
+      config_(loadNodeConfig(pnh, name)),
+      locator_(config_),
+      listener_(tf_),
+      ins_(30.0),
+      pod_(30.0),
+      los_(30.0),
+      nh_(nh),
+      updater_(nh, pnh),
+      detections_in_("detections", 1.0),
+      ins_in_("ins", 1.0),
+      pod_in_("pod", 1.0),
+      los_in_("line_of_sight", 1.0),
+      results_out_("geolocations", 1.0) {
+  pnh.param<std::string>("camera_frame", camera_frame_, frames::kPodCameraOptical);
+  pnh.param("use_filter", use_filter_, config_.filter.enabled);
+  pnh.param("markers", markers_, true);
+  pnh.param("wait_s", wait_s_, 0.5);
+  int max_fix = 256, track = 2000;
+  pnh.param("max_fix_topics", max_fix, max_fix);
+  pnh.param("track_length", track, track);
+  max_fix_topics_ = static_cast<std::size_t>(std::max(0, max_fix));
+  track_length_ = static_cast<std::size_t>(std::max(2, track));
+  double stale_s = 1.0;
+  pnh.param("stale_s", stale_s, stale_s);
+  for (StreamMonitor* m : {&detections_in_, &ins_in_, &pod_in_, &los_in_, &results_out_}) m->setStaleAfter(stale_s);
+
+  // Large queues: a replay at full speed must not drop what a live feed never would.
+  results_pub_ = nh.advertise<TargetGeolocationArray>("geolocations", 100);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
+  detections_sub_ = nh.subscribe("detections", 1000, &LiveGeolocator::onDetections, this);
+  ins_sub_ = nh.subscribe("ins", 1000, &LiveGeolocator::onIns, this);
+  pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
+  if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
+  timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveGeolocator::onTimer, this);
+
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " geolocator", this, &LiveGeolocator::diagnose);
+  ROS_INFO_NAMED(name_, "%s: attitude from %s, waits up to %.2f s for the streams", name_.c_str(),
+                 use_filter_ ? "the line-of-sight filter" : ("TF earth <- " + camera_frame_).c_str(), wait_s_);
+}
+
+void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
+  ins_in_.tick();
+  const InsSample s = insSample(*msg);
+  if (invalidIns(s.pose)) {
+    ++rejected_ins_;  // locate() would refuse it; keep it out of the interpolation
+  } else {
+    ins_.add(s);
+  }
+  drain();
+}
+
+void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
+  pod_in_.tick();
+  const PodSample s = podSample(*msg);
+  if (invalidPod(s.pod)) {
+    ++rejected_pod_;
+  } else {
+    pod_.add(s);
+  }
+  drain();
+}
+
+void LiveGeolocator::onLineOfSight(const LineOfSight::ConstPtr& msg) {
+  los_in_.tick();
+  los_.add({seconds(msg->header.stamp), {msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
+  drain();
+}
+
+void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
+  last_detections_ = msg.get();
+  detections_in_.tick();
+  pending_.push_back({msg, ros::WallTime::now()});
+  drain();
+}
+
+void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
+  drain();
+  updater_.update();
+}
+
+bool LiveGeolocator::ready(double t) const {
+  const TimeMatchingConfig& tm = config_.time_matching;
+  if (ins_.newest() + tm.ins_offset_s < t || pod_.newest() + tm.pod_offset_s < t) return false;
+  if (use_filter_) return los_.newest() >= t;
+  // The FrameChain's transforms for the newest INS/pod may still be on their way.
+  ros::Time stamp;
+  if (!rosTimeFromSeconds(t, stamp)) return true;  // located as INVALID_INPUT
+  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp)) return true;
+  try {
+    // TF far behind the streams (FrameChain stopped): waiting would not help.
+    const ros::Time latest = tf_.lookupTransform(frames::kEarth, camera_frame_, ros::Time(0)).header.stamp;
+    return latest + ros::Duration(1.0) < stamp;
+  } catch (const tf2::TransformException&) {
+    return true;  // no chain at all: the INS/pod chain will be used
+  }
+}
+
+void LiveGeolocator::drain() {
+  const ros::WallTime now = ros::WallTime::now();
+  while (!pending_.empty()) {
+    const Pending& p = pending_.front();
+    const bool waited = (now - p.arrived).toSec() >= wait_s_;
+    const double t = seconds(p.msg->header.stamp);
+    if (t > 0 && !ready(t) && !waited) break;  // keep arrival order
+    if (waited) ++timed_out_;
+    const DetectionArray::ConstPtr msg = p.msg;
+    pending_.pop_front();
+    locateImage(*msg);
+  }
+}
+
+PoseGeometry LiveGeolocator::poseAt(const ros::Time& stamp, InsPose& platform, bool& has_platform) {
+  const double t = seconds(stamp);
+  const TimeMatchingConfig& tm = config_.time_matching;
+  PoseGeometry pose;
+  has_platform = false;
+  if (!(t > 0)) {
+    pose.status = Status::InvalidInput;
+    pose.detail = "image stamp not positive";
+    return pose;
+  }
+  const double span = std::max(kMatchWindow_s, 2.0 * tm.max_gap_s + 1.0);
+  const InsMatcher ins(ins_.window(t - tm.ins_offset_s, span), tm.ins_offset_s, tm);
+  const PodMatcher pod(pod_.window(t - tm.pod_offset_s, span), tm.pod_offset_s, tm);
+  const auto ins_at = ins.at(t);
+  const auto pod_at = pod.at(t);
+  has_platform = ins_at.ok;
+  platform = ins_at.value;
+  if (!ins_at.ok || !pod_at.ok) {
+    pose.status = Status::NoPose;
+    pose.detail = !ins_at.ok ? ins_at.why : pod_at.why;
+    return pose;
+  }
+  if (use_filter_) {
+    FilteredAttitudes filtered;
+    for (const LosSample& s : los_.window(t, span)) {
+      filtered.stamps.push_back(s.stamp);
+      filtered.attitudes.push_back(s.attitude);
+    }
+    LosAttitude attitude;
+    if (!filtered.at(t, tm.max_gap_s, attitude)) {
+      pose.status = Status::NoPose;
+      pose.detail = "no filtered line of sight at this time";
+      return pose;
+    }
+    return locator_.prepare(ins_at.value, pod_at.value, rotationFromLosAttitude(attitude));
+  }
+  pose = locator_.prepare(ins_at.value, pod_at.value);
+  if (!pose.ok()) return pose;
+  try {
+    const Eigen::Isometry3d earth_from_optical =
+        tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, camera_frame_, stamp));
+    const Eigen::Matrix3d enu_from_camera =
+        pose.ecef_from_enu.transpose() * earth_from_optical.linear() * opticalFromCamera();
+    return locator_.prepare(ins_at.value, pod_at.value, enu_from_camera);
+  } catch (const tf2::TransformException& e) {
+    // The same chain from the matched messages: what FrameChain would have published.
+    ++tf_fallbacks_;
+    last_tf_error_ = e.what();
+    return pose;
+  }
+}
+
+void LiveGeolocator::locateImage(const DetectionArray& msg) {
+  InsPose platform;
+  bool has_platform = false;
+  const PoseGeometry pose = poseAt(msg.header.stamp, platform, has_platform);
+  if (has_platform && pose.ok()) {
+    track_ecef_.push_back(pose.ecef);
+    while (track_ecef_.size() > track_length_) track_ecef_.pop_front();
+  }
+
+  auto out = boost::make_shared<TargetGeolocationArray>();
+  out->header.stamp = msg.header.stamp;
+  out->header.frame_id = frames::kEarth;
+  out->frame = msg.frame;
+  out->targets.reserve(msg.detections.size());
+  for (const TargetDetection& d : msg.detections) {
+    const Pixel pixel{d.u_px, d.v_px};
+    const Geolocation g = locator_.locate(pose, pixel);
+    out->targets.push_back(geolocationMessage(d.target_id, pixel, g));
+    ++status_counts_[static_cast<int>(g.status)];
+
+    if (!g.ok()) continue;
+    auto it = fix_pubs_.find(d.target_id);
+    if (it == fix_pubs_.end()) {
+      if (fix_pubs_.size() >= max_fix_topics_) continue;
+      it = fix_pubs_.emplace(d.target_id, nh_.advertise<sensor_msgs::NavSatFix>(
+                                              "targets/" + std::to_string(d.target_id) + "/fix", 10)).first;
+    }
+    auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
+    fix->header.stamp = msg.header.stamp;
+    fix->header.frame_id = "target_" + std::to_string(d.target_id);
+    fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+    fix->latitude = g.lat_deg;
+    fix->longitude = g.lon_deg;
+    fix->altitude = g.height_m;  // NavSatFix altitude is ellipsoidal, like ours
+    const double c = g.corr_east_north * g.sigma_east_m * g.sigma_north_m;
+    const double su = config_.sigmas.surface_m;
+    fix->position_covariance = {g.sigma_east_m * g.sigma_east_m, c, 0, c, g.sigma_north_m * g.sigma_north_m, 0, 0, 0,
+                                su * su};
+    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
+    it->second.publish(fix);
+  }
+  last_result_ = out.get();
+  results_pub_.publish(out);
+  results_out_.tick();
+  if (markers_ && markers_pub_.getNumSubscribers() > 0) publishMarkers(msg, pose, *out);
+}
+
+void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometry& pose,
+                                    const TargetGeolocationArray& out) {
+  Eigen::Isometry3d map_from_earth;
+  try {
+    map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
+  } catch (const tf2::TransformException& e) {
+    last_tf_error_ = e.what();
+    return;  // no datum yet: nothing to draw in
+  }
+  visualization_msgs::MarkerArray array;
+  auto marker = [&](const char* ns, int id, int type) {
+    visualization_msgs::Marker m;
+    m.header.stamp = msg.header.stamp;
+    m.header.frame_id = frames::kMap;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.lifetime = ros::Duration(2.0);
+    return m;
+  };
+  auto inMap = [&](double lat, double lon, double h) {
+    Eigen::Vector3d ecef;
+    ecefFromEnu(lat, lon, h, ecef);
+    return Eigen::Vector3d(map_from_earth * ecef);
+  };
+
+  if (track_ecef_.size() >= 2) {
+    auto m = marker("platform_track", 0, visualization_msgs::Marker::LINE_STRIP);
+    m.scale.x = 3.0;
+    m.color = color(0.2f, 0.6f, 1.0f);
+    m.lifetime = ros::Duration(0);
+    for (const auto& p : track_ecef_) m.points.push_back(point(map_from_earth * p));
+    array.markers.push_back(m);
+  }
+  if (pose.ok()) {
+    // Camera footprint: the image corners on the sea (those that reach it).
+    const double w = config_.camera.width_px, h = config_.camera.height_px;
+    auto m = marker("camera_footprint", 0, visualization_msgs::Marker::LINE_STRIP);
+    m.scale.x = 2.0;
+    m.color = color(1.0f, 1.0f, 0.2f);
+    LocateOptions quick;
+    quick.uncertainty = false;
+    quick.ground_range = false;
+    for (const Pixel& corner : {Pixel{0, 0}, Pixel{w, 0}, Pixel{w, h}, Pixel{0, h}, Pixel{0, 0}}) {
+      const Geolocation g = locator_.locate(pose, corner, std::nullopt, quick);
+      if (g.ok()) m.points.push_back(point(inMap(g.lat_deg, g.lon_deg, g.height_m)));
+    }
+    if (m.points.size() >= 2) array.markers.push_back(m);
+  }
+  const Eigen::Vector3d platform = map_from_earth * pose.ecef;
+  auto los = marker("line_of_sight", 0, visualization_msgs::Marker::LINE_LIST);
+  los.scale.x = 1.0;
+  los.color = color(0.0f, 1.0f, 0.4f, 0.8f);
+  for (const TargetGeolocation& t : out.targets) {
+    if (t.status != TargetGeolocation::OK) continue;
+    const int id = static_cast<int>(t.target_id);
+    const Eigen::Vector3d at = inMap(t.lat_deg, t.lon_deg, t.height_m);
+    los.points.push_back(point(platform));
+    los.points.push_back(point(at));
+
+    auto sphere = marker("targets", id, visualization_msgs::Marker::SPHERE);
+    sphere.pose.position = point(at);
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = 15.0;
+    sphere.color = color(1.0f, 0.1f, 0.1f);
+    array.markers.push_back(sphere);
+
+    auto label = marker("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    label.pose.position = point(at + Eigen::Vector3d(0, 0, 40.0));
+    label.scale.z = 25.0;
+    label.color = color(1.0f, 1.0f, 1.0f);
+    char text[96];
+    std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id),
+                  t.lat_deg, t.lon_deg, t.cep95_m);
+    label.text = text;
+    array.markers.push_back(label);
+
+    // The 95 % ellipse of the east/north error, drawn on the local horizontal.
+    auto ellipse = marker("uncertainty", id, visualization_msgs::Marker::LINE_STRIP);
+    ellipse.scale.x = 1.5;
+    ellipse.color = color(1.0f, 0.5f, 0.0f);
+    const double c = t.corr_east_north * t.sigma_east_m * t.sigma_north_m;
+    Eigen::Matrix2d cov;
+    cov << t.sigma_east_m * t.sigma_east_m, c, c, t.sigma_north_m * t.sigma_north_m;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+    const double k95 = std::sqrt(-2.0 * std::log(0.05));  // χ²₂ 95 % radius
+    Eigen::Vector3d target_ecef;
+    const Eigen::Matrix3d ecef_from_enu = ecefFromEnu(t.lat_deg, t.lon_deg, t.height_m, target_ecef);
+    const Eigen::Vector2d axes = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt() * k95;
+    for (int k = 0; k <= 36; ++k) {
+      const double a = k * M_PI / 18.0;
+      const Eigen::Vector2d en = eig.eigenvectors() * Eigen::Vector2d(axes(0) * std::cos(a), axes(1) * std::sin(a));
+      ellipse.points.push_back(point(map_from_earth * (target_ecef + ecef_from_enu * Eigen::Vector3d(en.x(), en.y(), 0.0))));
+    }
+    array.markers.push_back(ellipse);
+  }
+  if (!los.points.empty()) array.markers.push_back(los);
+  markers_pub_.publish(array);
+}
+
+void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "locating");
+  detections_in_.report(status);
+  ins_in_.report(status);
+  pod_in_.report(status);
+  if (use_filter_) los_in_.report(status);
+  results_out_.report(status);
+  for (int s = 0; s < 4; ++s) status.add(std::string("results ") + statusName(static_cast<Status>(s)), status_counts_[s]);
+  status.add("waiting images", pending_.size());
+  status.add("images located after waiting wait_s", timed_out_);
+  status.add("INS messages rejected", rejected_ins_);
+  status.add("pod messages rejected", rejected_pod_);
+  status.add("TF lookups failed (INS/pod chain used)", tf_fallbacks_);
+  if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
+  if (status_counts_[static_cast<int>(Status::NoPose)] > 0 && (ins_in_.stale() || pod_in_.stale())) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, "detections without a pose: INS or pod stream stale");
+  }
+}
+
+}  // namespace sea_target_geolocation

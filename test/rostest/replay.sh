@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Simulates a short flight (with latencies and dropouts), processes its bag with
+# seageo, then replays the bag through the ROS graph under rostest and compares.
+# Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter)
+set -euo pipefail
+seageo=$1 src=$2 work=$3 variant=$4
+rm -rf "$work" && mkdir -p "$work"
+sed -e 's/duration_s: 120/duration_s: 20/' \
+    -e 's/latency_s: {ins: 0.0, pod: 0.0}/latency_s: {ins: 0.012, pod: -0.008}/' \
+    -e 's/dropouts: {ins: 0.0, pod: 0.0, detection: 0.0}/dropouts: {ins: 0.02, pod: 0.02, detection: 0.0}/' \
+    "$src/config/scenarios/seed_helicopter.yaml" >"$work/scenario.yaml"
+"$seageo" simulate --scenario "$work/scenario.yaml" --out "$work/sim" >/dev/null
+configs="$work/sim/config.yaml"
+args=()
+case "$variant" in
+  nodelet) ;;
+  node) args+=(standalone:=true) ;;
+  filter)
+    printf 'filter:\n  enabled: true\n' >"$work/filter.yaml"
+    configs="$configs,$work/filter.yaml"
+    args+=(use_filter:=true) ;;
+  *) echo "unknown variant $variant" >&2; exit 2 ;;
+esac
+config_args=()
+IFS=, read -ra files <<<"$configs"
+for f in "${files[@]}"; do config_args+=(--config "$f"); done
+"$seageo" process --bag "$work/sim/flight.bag" "${config_args[@]}" --out "$work/process" --quiet
+# (Not --text: with it rostest exits 0 even when the test fails.)
+exec rostest "$src/test/rostest/replay.test" bag:="$work/sim/flight.bag" config_files:="$configs" \
+  results_csv:="$work/process/results.csv" "${args[@]}"

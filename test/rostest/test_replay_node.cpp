@@ -1,0 +1,153 @@
+// Under rostest: a simulated bag replayed through the geolocation graph gives the same
+// results as `seageo process` on the same bag (SPEC §6, issue 6): every detection once,
+// the same status, positions within 1 mm. Parameters (private): results_csv (process
+// output), tolerance_m, timeout_s.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include <diagnostic_msgs/DiagnosticArray.h>
+
+#include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/streams.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+struct Row {
+  std::string status;
+  double lat = 0, lon = 0, h = 0, cep95 = 0;
+};
+using Key = std::pair<std::string, std::int64_t>;  // stamp as written, target id
+
+std::map<Key, Row> readResults(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header: stamp,frame,target_id,u_px,v_px,status,lat_deg,lon_deg,height_m,...,cep95_m
+  std::map<Key, Row> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() < 14) continue;
+    Row r;
+    r.status = f[5];
+    if (r.status == "OK") {
+      r.lat = std::stod(f[6]);
+      r.lon = std::stod(f[7]);
+      r.h = std::stod(f[8]);
+      r.cep95 = std::stod(f[13]);
+    }
+    rows[{f[0], std::stoll(f[2])}] = r;
+  }
+  return rows;
+}
+
+const char* kStatus[] = {"OK", "NO_INTERSECTION", "NO_POSE", "INVALID_INPUT"};
+
+TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
+  ros::NodeHandle nh, pnh("~");
+  std::string path;
+  ASSERT_TRUE(pnh.getParam("results_csv", path));
+  const double tolerance_m = pnh.param("tolerance_m", 0.001);
+  const double timeout_s = pnh.param("timeout_s", 90.0);
+  const std::map<Key, Row> expected = readResults(path);
+  ASSERT_GT(expected.size(), 100u) << path;
+
+  std::mutex mutex;
+  std::map<Key, std::vector<TargetGeolocation>> got;
+  std::size_t received = 0;
+  ros::Subscriber sub = nh.subscribe<TargetGeolocationArray>(
+      "/seageo/geolocations", 1000, [&](const TargetGeolocationArray::ConstPtr& msg) {
+        std::string stamp;
+        appendStamp(stamp, seconds(msg->header.stamp));
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& t : msg->targets) {
+          got[{stamp, t.target_id}].push_back(t);
+          ++received;
+        }
+      });
+  // The geolocator's diagnostics: how often TF could not give the attitude.
+  std::map<std::string, std::string> diagnostics;
+  ros::Subscriber diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+        std::lock_guard<std::mutex> lock(mutex);
+        for (const auto& st : msg->status) {
+          if (st.name.find("geolocator") == std::string::npos) continue;
+          for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
+        }
+      });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::ok() && ros::WallTime::now() < deadline) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (received >= expected.size()) break;
+    }
+    ros::WallDuration(0.1).sleep();
+  }
+  ros::WallDuration(1.5).sleep();  // anything published twice (and the next diagnostics) arrive now
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_EQ(received, expected.size()) << "detections published by the graph vs rows of " << path;
+
+  std::size_t ok = 0, status_mismatch = 0, missing = 0, twice = 0;
+  double worst_m = 0, worst_h_m = 0, worst_cep_m = 0;
+  for (const auto& [key, row] : expected) {
+    auto it = got.find(key);
+    if (it == got.end()) {
+      ++missing;
+      continue;
+    }
+    if (it->second.size() != 1) ++twice;
+    const TargetGeolocation& t = it->second.front();
+    if (row.status != kStatus[t.status]) {
+      if (++status_mismatch < 5) ADD_FAILURE() << key.first << " id " << key.second << ": process " << row.status
+                                               << ", live " << kStatus[t.status] << " (" << t.detail << ")";
+      continue;
+    }
+    if (row.status != "OK") continue;
+    ++ok;
+    ASSERT_TRUE(std::isfinite(t.lat_deg) && std::isfinite(t.lon_deg) && std::isfinite(t.cep95_m));
+    const double north = (t.lat_deg - row.lat) * M_PI / 180.0 * 6.3567e6;
+    const double east = (t.lon_deg - row.lon) * M_PI / 180.0 * 6.3781e6 * std::cos(row.lat * M_PI / 180.0);
+    worst_m = std::max(worst_m, std::hypot(north, east));
+    worst_h_m = std::max(worst_h_m, std::abs(t.height_m - row.h));
+    worst_cep_m = std::max(worst_cep_m, std::abs(t.cep95_m - row.cep95));
+  }
+  // The attitude came from TF, not from the fallback (a few images at the end of the
+  // bag may be past the last transform).
+  ASSERT_TRUE(diagnostics.count("TF lookups failed (INS/pod chain used)")) << "no geolocator diagnostics";
+  const long fallbacks = std::stol(diagnostics["TF lookups failed (INS/pod chain used)"]);
+  const bool filtered = pnh.param("use_filter", false);
+  if (!filtered) {
+    EXPECT_LE(fallbacks, 3) << "TF lookups failed: " << diagnostics["last TF error"];
+  }
+  EXPECT_EQ(diagnostics["results OK"], std::to_string(ok));
+  EXPECT_EQ(missing, 0u);
+  EXPECT_EQ(twice, 0u);
+  EXPECT_EQ(status_mismatch, 0u);
+  EXPECT_GT(ok, expected.size() / 2);
+  // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
+  EXPECT_LT(worst_m, tolerance_m);
+  EXPECT_LT(worst_h_m, tolerance_m);
+  EXPECT_LT(worst_cep_m, tolerance_m);
+  std::printf("replay: %zu detections, %zu OK; largest difference from seageo process: %.3g m horizontal, "
+              "%.3g m height, %.3g m CEP95\n", expected.size(), ok, worst_m, worst_h_m, worst_cep_m);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_replay_node");
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
