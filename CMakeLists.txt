@@ -195,6 +195,16 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
   set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+  # rostest: the live jobs in one process (zero copy, LCM bridge, faults).
+  add_executable(test_live_node EXCLUDE_FROM_ALL test/rostest/test_live_node.cpp)
+  target_link_libraries(test_live_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
+  target_compile_options(test_live_node PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
+  target_compile_definitions(test_live_node PRIVATE SEAGEO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  add_dependencies(tests test_live_node)
+  add_test(NAME rostest_live
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/live.test)
+  set_tests_properties(rostest_live PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
   # rostest: a simulated bag replayed through launch/replay.launch equals seageo process.
   add_executable(test_replay_node EXCLUDE_FROM_ALL test/rostest/test_replay_node.cpp)
   target_link_libraries(test_replay_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)

@@ -378,9 +378,19 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("pod messages rejected", rejected_pod_);
   status.add("TF lookups failed (INS/pod chain used)", tf_fallbacks_);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
-  if (status_counts_[static_cast<int>(Status::NoPose)] > 0 && (ins_in_.stale() || pod_in_.stale())) {
-    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, "detections without a pose: INS or pod stream stale");
+  // What went wrong since the last report (the totals are in the values).
+  const std::uint64_t no_pose = status_counts_[static_cast<int>(Status::NoPose)];
+  if (no_pose > no_pose_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR,
+          std::to_string(no_pose - no_pose_reported_) + " detections without a pose (NO_POSE)");
   }
+  if (tf_fallbacks_ > fallbacks_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+          "TF earth <- " + camera_frame_ + " unavailable for " + std::to_string(tf_fallbacks_ - fallbacks_reported_) +
+              " images: attitude from the INS/pod messages");
+  }
+  no_pose_reported_ = no_pose;
+  fallbacks_reported_ = tf_fallbacks_;
 }
 
 }  // namespace sea_target_geolocation

@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/ros/stream_monitor.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sea_target_geolocation {
@@ -52,10 +53,10 @@ void StreamMonitor::report(diagnostic_updater::DiagnosticStatusWrapper& status) 
 }
 
 void raise(diagnostic_updater::DiagnosticStatusWrapper& status, unsigned char level, const std::string& message) {
-  if (level > status.level) {
+  if (status.level == diagnostic_msgs::DiagnosticStatus::OK) {
     status.summary(level, message);
-  } else if (level == status.level && level != diagnostic_msgs::DiagnosticStatus::OK) {
-    status.message += "; " + message;
+  } else {
+    status.summary(std::max<unsigned char>(status.level, level), status.message + "; " + message);
   }
 }
 

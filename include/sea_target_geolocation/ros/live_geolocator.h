@@ -108,6 +108,7 @@ class LiveGeolocator {
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
   std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
   std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
+  std::uint64_t no_pose_reported_ = 0, fallbacks_reported_ = 0;
   std::string last_tf_error_;
   const void* last_detections_ = nullptr;
   const void* last_result_ = nullptr;

@@ -49,8 +49,8 @@ class StreamMonitor {
   bool started_ = false;
 };
 
-/// Raises @p status to @p level with @p message unless it already is at least as bad
-/// (diagnostic_updater's mergeSummary keeps every message; this keeps the worst).
+/// Raises @p status to at least @p level and adds @p message to its summary (the
+/// first problem replaces the "OK" text; later ones are appended).
 void raise(diagnostic_updater::DiagnosticStatusWrapper& status, unsigned char level, const std::string& message);
 
 }  // namespace sea_target_geolocation

@@ -1,0 +1,426 @@
+// Under rostest, the live jobs in this one process (as in one nodelet manager: roscpp
+// hands a message to a subscriber in the same process as the publisher's shared
+// pointer, which is what nodelets rely on). Zero copy, the LCM bridge over memq:// and
+// file://, and the faults of issue 6: streams that stop, TF missing, LCM garbage.
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include <cmath>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+#include <mutex>
+#include <unistd.h>
+
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/frame_chain_publisher.h"
+#include "sea_target_geolocation/ros/lcm_bridge.h"
+#include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/simulator.h"
+#include "seageo_lcm/detections_t.hpp"
+#include "seageo_lcm/ins_t.hpp"
+#include "seageo_lcm/pod_t.hpp"
+
+namespace sea_target_geolocation {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A short simulated flight and its configuration written where the jobs read it.
+struct Flight {
+  Simulation sim;
+  std::string config_path;
+  explicit Flight(double duration_s = 6.0) {
+    Scenario scenario = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/seed_helicopter.yaml");
+    scenario.duration_s = duration_s;
+    sim = simulate(scenario);
+    config_path = (fs::temp_directory_path() / ("seageo_live_" + std::to_string(::getpid()) + ".yaml")).string();
+    std::ofstream(config_path) << configToYaml(sim.config);
+  }
+};
+
+/// Private parameters of a job: the flight's configuration and @p extra.
+void configure(const std::string& job, const Flight& flight, const std::map<std::string, double>& extra = {}) {
+  ros::param::set(job + "/config_files", std::vector<std::string>{flight.config_path});
+  for (const auto& [key, value] : extra) ros::param::set(job + "/" + key, value);
+}
+
+template <typename Predicate>
+bool waitFor(Predicate done, double timeout_s) {
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::WallTime::now() < deadline) {
+    if (done()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return done();
+}
+
+/// Everything published on a namespace's outputs, kept alive (so that no address is
+/// reused while the test compares them).
+struct Outputs {
+  std::mutex mutex;
+  std::vector<DetectionArray::ConstPtr> detections;
+  std::vector<TargetGeolocationArray::ConstPtr> results;
+  std::map<std::string, diagnostic_msgs::DiagnosticStatus> diagnostics;  ///< latest per name
+  std::vector<InsSolution::ConstPtr> ins;
+  ros::Subscriber s1, s2, s3, s4;
+  Outputs(ros::NodeHandle& nh) {
+    s1 = nh.subscribe<DetectionArray>("detections", 10000, [this](const DetectionArray::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      detections.push_back(m);
+    });
+    s2 = nh.subscribe<TargetGeolocationArray>("geolocations", 10000, [this](const TargetGeolocationArray::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      results.push_back(m);
+    });
+    s3 = nh.subscribe<diagnostic_msgs::DiagnosticArray>("/diagnostics", 100,
+                                                        [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+                                                          std::lock_guard<std::mutex> lock(mutex);
+                                                          for (const auto& s : m->status) diagnostics[s.name] = s;
+                                                        });
+    s4 = nh.subscribe<InsSolution>("ins", 10000, [this](const InsSolution::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      ins.push_back(m);
+    });
+  }
+  std::size_t located() {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::size_t n = 0;
+    for (const auto& r : results) n += r->targets.size();
+    return n;
+  }
+  /// The newest diagnostics whose name contains @p part.
+  std::optional<diagnostic_msgs::DiagnosticStatus> diagnostic(const std::string& part) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [name, s] : diagnostics) {
+      if (name.find(part) != std::string::npos) return s;
+    }
+    return std::nullopt;
+  }
+  void clearDiagnostics() {
+    std::lock_guard<std::mutex> lock(mutex);
+    diagnostics.clear();
+  }
+};
+
+std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+  for (const auto& kv : s.values) {
+    if (kv.key == key) return kv.value;
+  }
+  return "";
+}
+
+template <typename Message>
+std::vector<std::uint8_t> encode(const Message& m) {
+  std::vector<std::uint8_t> bytes(m.getEncodedSize());
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+
+seageo_lcm::ins_t lcmIns(const InsSample& s) {
+  seageo_lcm::ins_t m{};
+  m.utime = utimeFromSeconds(s.stamp);
+  m.lat_deg = s.pose.lat_deg;
+  m.lon_deg = s.pose.lon_deg;
+  m.height_m = s.pose.height_m;
+  m.heading_deg = s.pose.heading_deg;
+  m.pitch_deg = s.pose.pitch_deg;
+  m.roll_deg = s.pose.roll_deg;
+  return m;
+}
+
+seageo_lcm::pod_t lcmPod(const PodSample& s) {
+  seageo_lcm::pod_t m{};
+  m.utime = utimeFromSeconds(s.stamp);
+  m.pan_deg = s.pod.pan_deg;
+  m.tilt_deg = s.pod.tilt_deg;
+  m.focal_mm = s.pod.focal_mm;
+  return m;
+}
+
+/// The flight's messages in time order, each handed to one of the three functions.
+template <typename OnIns, typename OnPod, typename OnImage>
+void replay(const Simulation& sim, OnIns on_ins, OnPod on_pod, OnImage on_image) {
+  std::size_t i = 0, p = 0, d = 0;
+  while (i < sim.ins.size() || p < sim.pod.size() || d < sim.detections.size()) {
+    const double ti = i < sim.ins.size() ? sim.ins[i].stamp : INFINITY;
+    const double tp = p < sim.pod.size() ? sim.pod[p].stamp : INFINITY;
+    const double td = d < sim.detections.size() ? sim.detections[d].stamp : INFINITY;
+    if (ti <= tp && ti <= td) {
+      on_ins(sim.ins[i++]);
+    } else if (tp <= td) {
+      on_pod(sim.pod[p++]);
+    } else {
+      std::size_t last = d;
+      while (last < sim.detections.size() && sim.detections[last].stamp == td) ++last;
+      on_image(std::vector<Detection>(sim.detections.begin() + d, sim.detections.begin() + last));
+      d = last;
+    }
+  }
+}
+
+DetectionArray::Ptr rosImage(const std::vector<Detection>& image) {
+  auto m = boost::make_shared<DetectionArray>();
+  m->header.stamp = rosTime(image.front().stamp);
+  m->header.frame_id = kDetectionsFrameId;
+  m->frame = image.front().frame;
+  for (const Detection& d : image) {
+    TargetDetection t;
+    t.target_id = d.target_id;
+    t.u_px = d.pixel.u;
+    t.v_px = d.pixel.v;
+    m->detections.push_back(t);
+  }
+  return m;
+}
+
+seageo_lcm::detections_t lcmImage(const std::vector<Detection>& image) {
+  seageo_lcm::detections_t m{};
+  m.utime = utimeFromSeconds(image.front().stamp);
+  m.frame = image.front().frame;
+  m.count = static_cast<std::int32_t>(image.size());
+  for (const Detection& d : image) {
+    m.target_id.push_back(d.target_id);
+    m.u_px.push_back(d.pixel.u);
+    m.v_px.push_back(d.pixel.v);
+  }
+  return m;
+}
+
+TEST(ZeroCopy, OneObjectFromTheBridgeThroughTheGeolocatorToItsSubscriber) {
+  const Flight flight(2.0);
+  ros::NodeHandle nh("zero_copy");
+  configure("/zero_copy/frame_chain", flight);
+  configure("/zero_copy/geolocator", flight);
+  ros::param::set("/zero_copy/bridge/lcm_url", std::string("memq://"));
+  Outputs out(nh);
+  FrameChainPublisher chain(nh, ros::NodeHandle("/zero_copy/frame_chain"), "frame_chain");
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/zero_copy/geolocator"), "geolocator");
+  LcmBridge bridge(nh, ros::NodeHandle("/zero_copy/bridge"), "bridge");
+  ASSERT_TRUE(waitFor([&] { return out.s1.getNumPublishers() > 0 && geolocator.statusCounts()[0] == 0; }, 5.0));
+
+  std::size_t images = 0, detections = 0;
+  replay(flight.sim,
+         [&](const InsSample& s) { const auto b = encode(lcmIns(s)); bridge.receiver().publish("INS", b.data(), b.size()); },
+         [&](const PodSample& s) { const auto b = encode(lcmPod(s)); bridge.receiver().publish("POD", b.data(), b.size()); },
+         [&](const std::vector<Detection>& image) {
+           const auto b = encode(lcmImage(image));
+           bridge.receiver().publish("DETECTIONS", b.data(), b.size());
+           ++images;
+           detections += image.size();
+           ros::WallDuration(0.002).sleep();
+         });
+  ASSERT_TRUE(waitFor([&] { return out.located() == detections; }, 20.0))
+      << out.located() << " of " << detections << " located";
+  std::lock_guard<std::mutex> lock(out.mutex);
+  ASSERT_EQ(out.detections.size(), images);
+  // The bridge's message is the one this subscriber got and the one the geolocator got.
+  EXPECT_EQ(bridge.lastDetectionsAddress(), static_cast<const void*>(out.detections.back().get()));
+  EXPECT_EQ(geolocator.lastDetectionsAddress(), static_cast<const void*>(out.detections.back().get()));
+  // The geolocator's result is the object its subscriber got.
+  EXPECT_EQ(geolocator.lastResultAddress(), static_cast<const void*>(out.results.back().get()));
+  EXPECT_EQ(geolocator.statusCounts()[0], detections);  // all OK
+}
+
+TEST(LcmBridge, GarbageAndOutOfRangeValuesAreRejectedCountedAndReported) {
+  ros::NodeHandle nh("garbage");
+  ros::param::set("/garbage/bridge/lcm_url", std::string("memq://"));
+  Outputs out(nh);
+  LcmBridge bridge(nh, ros::NodeHandle("/garbage/bridge"), "garbage_bridge");
+  const std::vector<std::uint8_t> junk{1, 2, 3, 4, 5, 6, 7, 8, 9};
+  for (const char* channel : {"INS", "POD", "DETECTIONS"}) {
+    for (int k = 0; k < 50; ++k) bridge.receiver().publish(channel, junk.data(), junk.size());
+  }
+  InsSample bad_ins{1682906400.0, {200.0, 121.6, 100, 0, 0, 0}};  // latitude 200°
+  PodSample bad_pod{1682906400.0, {NAN, 0.0, 50.0}};
+  auto b = encode(lcmIns(bad_ins));
+  bridge.receiver().publish("INS", b.data(), b.size());
+  b = encode(lcmPod(bad_pod));
+  bridge.receiver().publish("POD", b.data(), b.size());
+  auto count = encode(lcmImage({Detection{1682906400.0, 1, 7, {100, 100}}}));
+  count[24] = 0x7f;  // a count that does not fit the message
+  bridge.receiver().publish("DETECTIONS", count.data(), count.size());
+  // Still bridging afterwards.
+  InsSample good{1682906400.5, {38.86, 121.64, 200, 10, 0, 0}};
+  b = encode(lcmIns(good));
+  bridge.receiver().publish("INS", b.data(), b.size());
+
+  ASSERT_TRUE(waitFor([&] { return bridge.receiver().counts().ins == 1; }, 5.0));
+  const LcmCounts c = bridge.receiver().counts();
+  EXPECT_EQ(c.rejected_ins, 51u);
+  EXPECT_EQ(c.rejected_pod, 51u);
+  EXPECT_EQ(c.rejected_images, 51u);
+  ASSERT_TRUE(waitFor([&] { return !out.ins.empty(); }, 5.0));
+  EXPECT_DOUBLE_EQ(out.ins.front()->lat_deg, 38.86);
+  ASSERT_TRUE(waitFor([&] { return out.diagnostic("garbage_bridge") && out.diagnostic("garbage_bridge")->level > 0; }, 5.0));
+  const auto d = *out.diagnostic("garbage_bridge");
+  EXPECT_GE(d.level, diagnostic_msgs::DiagnosticStatus::WARN) << d.message;
+  EXPECT_NE(d.message.find("rejected"), std::string::npos) << d.message;
+  EXPECT_EQ(value(d, "INS rejected"), "51");
+}
+
+TEST(LcmBridge, ALogPlayedByLcmsFileProviderArrivesWhole) {
+  const Flight flight(3.0);
+  const std::string log = (fs::temp_directory_path() / ("seageo_live_" + std::to_string(::getpid()) + ".lcmlog")).string();
+  writeLcmLog(log, flight.sim.ins, flight.sim.pod, flight.sim.detections);
+  ros::NodeHandle nh("file_log");
+  ros::param::set("/file_log/bridge/lcm_url", "file://" + log + "?speed=4");
+  Outputs out(nh);
+  LcmBridge bridge(nh, ros::NodeHandle("/file_log/bridge"), "bridge");
+  std::size_t images = 0;
+  forEachImage(flight.sim.detections, [&](std::size_t, std::size_t) { ++images; });
+  ASSERT_TRUE(waitFor([&] { return bridge.receiver().counts().images == images; }, 20.0));
+  ASSERT_TRUE(waitFor([&] { return out.detections.size() == images; }, 5.0));
+  const LcmCounts c = bridge.receiver().counts();
+  EXPECT_EQ(c.ins, flight.sim.ins.size());
+  EXPECT_EQ(c.pod, flight.sim.pod.size());
+  EXPECT_EQ(c.detections, flight.sim.detections.size());
+  EXPECT_EQ(c.rejected_ins + c.rejected_pod + c.rejected_images, 0u);
+  std::lock_guard<std::mutex> lock(out.mutex);
+  EXPECT_EQ(out.ins.size(), flight.sim.ins.size());
+  EXPECT_EQ(seconds(out.detections.front()->header.stamp), flight.sim.detections.front().stamp);
+  fs::remove(log);
+}
+
+/// Feeds a flight over ROS at wall speed, withholding INS in [ins_gap) and pod in
+/// [pod_gap) (flight seconds from the start); returns the detections published.
+struct Feeder {
+  ros::Publisher ins, pod, detections;
+  explicit Feeder(ros::NodeHandle& nh)
+      : ins(nh.advertise<InsSolution>("ins", 1000)),
+        pod(nh.advertise<PodState>("pod", 1000)),
+        detections(nh.advertise<DetectionArray>("detections", 1000)) {}
+  std::size_t run(const Simulation& sim, std::pair<double, double> ins_gap, std::pair<double, double> pod_gap) {
+    const double t0 = sim.ins.front().stamp;
+    const ros::WallTime start = ros::WallTime::now();
+    std::size_t n = 0;
+    auto pace = [&](double t) {
+      const ros::WallTime due = start + ros::WallDuration(t - t0);
+      if (due > ros::WallTime::now()) (due - ros::WallTime::now()).sleep();
+    };
+    auto in = [](double t, std::pair<double, double> gap) { return t >= gap.first && t < gap.second; };
+    replay(sim,
+           [&](const InsSample& s) {
+             pace(s.stamp);
+             if (!in(s.stamp - t0, ins_gap)) ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
+           },
+           [&](const PodSample& s) {
+             pace(s.stamp);
+             if (!in(s.stamp - t0, pod_gap)) pod.publish(boost::make_shared<PodState>(podMessage(s)));
+           },
+           [&](const std::vector<Detection>& image) {
+             pace(image.front().stamp);
+             detections.publish(rosImage(image));
+             n += image.size();
+           });
+    return n;
+  }
+};
+
+TEST(Faults, InsThenPodStopAndResume) {
+  const Flight flight(7.0);
+  ros::NodeHandle nh("faults");
+  configure("/faults/frame_chain", flight);
+  configure("/faults/geolocator", flight, {{"wait_s", 0.15}, {"stale_s", 0.4}});
+  Outputs out(nh);
+  FrameChainPublisher chain(nh, ros::NodeHandle("/faults/frame_chain"), "frame_chain");
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/faults/geolocator"), "faults_geolocator");
+  Feeder feed(nh);
+  // (Subscribers in one process share one subscription: one link per topic.)
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
+
+  // Watch the diagnostics while the flight runs: an error naming the stale stream.
+  std::vector<std::string> messages;
+  std::atomic<bool> running{true};
+  std::thread watcher([&] {
+    while (running) {
+      if (auto d = out.diagnostic("faults_geolocator")) {
+        if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN &&
+            (messages.empty() || messages.back() != d->message)) {
+          messages.push_back(d->message);
+        }
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+  });
+  const std::size_t published = feed.run(flight.sim, {2.0, 3.5}, {4.5, 5.5});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0)) << out.located() << " of " << published;
+  running = false;
+  watcher.join();
+
+  // Per image: OK before, NO_POSE in each gap (beyond max_gap_s of its edges), OK after.
+  const double t0 = flight.sim.ins.front().stamp;
+  const double margin = flight.sim.config.time_matching.max_gap_s + 0.05;
+  std::size_t ok_before = 0, ok_after = 0, no_pose_ins = 0, no_pose_pod = 0, other = 0;
+  std::lock_guard<std::mutex> lock(out.mutex);
+  for (const auto& r : out.results) {
+    const double t = seconds(r->header.stamp) - t0;
+    for (const auto& g : r->targets) {
+      ASSERT_TRUE(std::isfinite(g.lat_deg) && std::isfinite(g.lon_deg) && std::isfinite(g.cep95_m));
+      const bool in_ins_gap = t > 2.0 + margin && t < 3.5 - margin;
+      const bool in_pod_gap = t > 4.5 + margin && t < 5.5 - margin;
+      if (in_ins_gap) {
+        no_pose_ins += g.status == TargetGeolocation::NO_POSE;
+      } else if (in_pod_gap) {
+        no_pose_pod += g.status == TargetGeolocation::NO_POSE;
+      } else if (t < 2.0 - 0.01 && g.status == TargetGeolocation::OK) {
+        ++ok_before;
+      } else if (t > 5.5 + margin && g.status == TargetGeolocation::OK) {
+        ++ok_after;
+      } else if (!(t >= 1.99 && t <= 5.5 + margin)) {
+        ++other;
+      }
+    }
+  }
+  EXPECT_GT(ok_before, 100u);
+  EXPECT_GT(no_pose_ins, 100u);
+  EXPECT_GT(no_pose_pod, 40u);
+  EXPECT_GT(ok_after, 100u) << "results resume after the streams do";
+  EXPECT_EQ(other, 0u);
+  // No detection inside a gap was located: every one in it is NO_POSE.
+  std::size_t gap_images = 0;
+  for (const auto& r : out.results) {
+    const double t = seconds(r->header.stamp) - t0;
+    if ((t > 2.0 + margin && t < 3.5 - margin) || (t > 4.5 + margin && t < 5.5 - margin)) gap_images += r->targets.size();
+  }
+  EXPECT_EQ(no_pose_ins + no_pose_pod, gap_images);
+  bool said_stale = false;
+  for (const auto& m : messages) said_stale |= m.find("stale") != std::string::npos;
+  EXPECT_TRUE(said_stale) << "diagnostics never reported a stale stream";
+}
+
+TEST(Faults, WithoutTfTheMessagesChainIsUsedAndCounted) {
+  const Flight flight(2.0);
+  ros::NodeHandle nh("no_tf");
+  configure("/no_tf/geolocator", flight, {{"wait_s", 0.1}});
+  ros::param::set("/no_tf/geolocator/camera_frame", std::string("camera_nobody_publishes"));
+  Outputs out(nh);
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/no_tf/geolocator"), "no_tf_geolocator");
+  Feeder feed(nh);
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1; }, 5.0));
+  const std::size_t published = feed.run(flight.sim, {-1, -1}, {-1, -1});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
+  EXPECT_EQ(geolocator.statusCounts()[0], published);
+  out.clearDiagnostics();
+  ASSERT_TRUE(waitFor([&] { return out.diagnostic("no_tf_geolocator").has_value(); }, 5.0));
+  const auto d = *out.diagnostic("no_tf_geolocator");
+  std::size_t images = 0;
+  forEachImage(flight.sim.detections, [&](std::size_t, std::size_t) { ++images; });
+  EXPECT_EQ(value(d, "TF lookups failed (INS/pod chain used)"), std::to_string(images));
+  EXPECT_NE(value(d, "last TF error").find("does not exist"), std::string::npos) << value(d, "last TF error");
+  EXPECT_GE(d.level, diagnostic_msgs::DiagnosticStatus::WARN);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_live_node");
+  ros::NodeHandle keep_alive;
+  ros::AsyncSpinner spinner(1);  // one thread, like a nodelet's queue
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
