@@ -217,6 +217,17 @@ if(BUILD_TESTING)
     set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
       ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
   endforeach()
+  # Every launch file and argument combination passes roslaunch's check.
+  add_test(NAME roslaunch_check
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/launch)
+  set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+  # rviz under xvfb with the shipped config draws the replayed scene (screenshot kept).
+  add_test(NAME rviz_screenshot
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rviz/screenshot.sh
+            $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/rviz_screenshot)
+  set_tests_properties(rviz_screenshot PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})

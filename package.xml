@@ -36,6 +36,7 @@
   <depend>lcm</depend>
   <build_depend>libcli11-dev</build_depend>
   <exec_depend>proj-data</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>

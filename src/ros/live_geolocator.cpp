@@ -68,6 +68,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param<std::string>("camera_frame", camera_frame_, frames::kPodCameraOptical);
   pnh.param("use_filter", use_filter_, config_.filter.enabled);
   pnh.param("markers", markers_, true);
+  pnh.param("marker_scale", marker_scale_, 1.0);
   pnh.param("wait_s", wait_s_, 0.5);
   int max_fix = 256, track = 2000;
   pnh.param("max_fix_topics", max_fix, max_fix);
@@ -293,7 +294,7 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
 
   if (track_ecef_.size() >= 2) {
     auto m = marker("platform_track", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 3.0;
+    m.scale.x = 8.0 * marker_scale_;
     m.color = color(0.2f, 0.6f, 1.0f);
     m.lifetime = ros::Duration(0);
     for (const auto& p : track_ecef_) m.points.push_back(point(map_from_earth * p));
@@ -303,7 +304,7 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
     // Camera footprint: the image corners on the sea (those that reach it).
     const double w = config_.camera.width_px, h = config_.camera.height_px;
     auto m = marker("camera_footprint", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 2.0;
+    m.scale.x = 5.0 * marker_scale_;
     m.color = color(1.0f, 1.0f, 0.2f);
     LocateOptions quick;
     quick.uncertainty = false;
@@ -316,7 +317,7 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
   }
   const Eigen::Vector3d platform = map_from_earth * pose.ecef;
   auto los = marker("line_of_sight", 0, visualization_msgs::Marker::LINE_LIST);
-  los.scale.x = 1.0;
+  los.scale.x = 3.0 * marker_scale_;
   los.color = color(0.0f, 1.0f, 0.4f, 0.8f);
   for (const TargetGeolocation& t : out.targets) {
     if (t.status != TargetGeolocation::OK) continue;
@@ -327,13 +328,13 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
 
     auto sphere = marker("targets", id, visualization_msgs::Marker::SPHERE);
     sphere.pose.position = point(at);
-    sphere.scale.x = sphere.scale.y = sphere.scale.z = 15.0;
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = 30.0 * marker_scale_;
     sphere.color = color(1.0f, 0.1f, 0.1f);
     array.markers.push_back(sphere);
 
     auto label = marker("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    label.pose.position = point(at + Eigen::Vector3d(0, 0, 40.0));
-    label.scale.z = 25.0;
+    label.pose.position = point(at + Eigen::Vector3d(0, 0, 60.0 * marker_scale_));
+    label.scale.z = 40.0 * marker_scale_;
     label.color = color(1.0f, 1.0f, 1.0f);
     char text[96];
     std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id),
@@ -343,7 +344,7 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
 
     // The 95 % ellipse of the east/north error, drawn on the local horizontal.
     auto ellipse = marker("uncertainty", id, visualization_msgs::Marker::LINE_STRIP);
-    ellipse.scale.x = 1.5;
+    ellipse.scale.x = 4.0 * marker_scale_;
     ellipse.color = color(1.0f, 0.5f, 0.0f);
     const double c = t.corr_east_north * t.sigma_east_m * t.sigma_north_m;
     Eigen::Matrix2d cov;

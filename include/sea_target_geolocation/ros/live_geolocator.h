@@ -86,6 +86,7 @@ class LiveGeolocator {
   std::string camera_frame_;
   bool use_filter_ = false;
   bool markers_ = true;
+  double marker_scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
   double wait_s_ = 0.5;
   std::size_t max_fix_topics_ = 256;
   std::size_t track_length_ = 2000;
