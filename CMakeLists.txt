@@ -179,6 +179,14 @@ if(BUILD_TESTING)
   target_compile_options(test_lcm PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
   add_dependencies(tests test_lcm)
   gtest_discover_tests(test_lcm DISCOVERY_MODE PRE_TEST)
+  # LCM multicast, only inside a network namespace of its own.
+  add_executable(test_lcm_udpm EXCLUDE_FROM_ALL test/test_lcm_udpm.cpp)
+  target_link_libraries(test_lcm_udpm PRIVATE ${PROJECT_NAME}_core PkgConfig::LCM GTest::gtest GTest::gtest_main)
+  target_compile_options(test_lcm_udpm PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
+  add_dependencies(tests test_lcm_udpm)
+  add_test(NAME lcm_udpm_in_netns
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
+  set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60)
   # ROS layer tests (no roscore needed).
   add_executable(test_frame_chain EXCLUDE_FROM_ALL test/test_frame_chain.cpp)
   target_link_libraries(test_frame_chain PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
