@@ -64,6 +64,9 @@ add_custom_target(${PROJECT_NAME}_lcmtypes DEPENDS ${SEAGEO_LCM_HEADERS})
 # decoded double was 0). Every file that includes generated LCM types needs this.
 set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 
+# ROS headers for the ROS layer, its nodes and tests (the core does not include any).
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+
 # --- ROS-free core -------------------------------------------------------------
 add_library(${PROJECT_NAME}_core
   src/core/analysis.cpp
@@ -87,10 +90,12 @@ add_library(${PROJECT_NAME}_core
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS} ${OpenCV_INCLUDE_DIRS})
+# (GeographicLib's headers are in /usr/include; OpenCV's come with its imported targets.)
 target_link_libraries(${PROJECT_NAME}_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
   PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM)
+# The generated LCM headers: used inside this package only (the bridge, the tests).
+#catkin_lint: ignore_once missing_directory external_interface_path
 target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
 add_dependencies(${PROJECT_NAME}_core ${PROJECT_NAME}_lcmtypes)
 set_source_files_properties(src/core/lcm_log.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
@@ -107,7 +112,6 @@ add_library(${PROJECT_NAME}_ros
   src/ros/live_attitude_filter.cpp
   src/ros/live_geolocator.cpp
   src/ros/stream_monitor.cpp)
-target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -145,7 +149,8 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set_target_properties(seageo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
-# --- benchmarks (not part of the tests) ----------------------------------------
+# --- benchmarks (not part of the tests, not installed) ---------------------------
+#catkin_lint: ignore uninstalled_target
 add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_core)
 target_compile_options(bench_core PRIVATE ${SEAGEO_WARNINGS})
@@ -154,6 +159,8 @@ set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 # --- tests ---------------------------------------------------------------------
 include(CTest)
 if(BUILD_TESTING)
+  # Tests run with Debian's tools first (another python3 earlier on PATH breaks ROS).
+  set(SEAGEO_TEST_PATH "PATH=/usr/bin:/bin:/usr/sbin:/sbin")
   find_package(GTest REQUIRED)
   include(GoogleTest)
   if(NOT TARGET tests)
@@ -202,7 +209,7 @@ if(BUILD_TESTING)
   add_test(NAME rostest_frame_chain
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
   set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
-    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # rostest: the live jobs in one process (zero copy, LCM bridge, faults).
   add_executable(test_live_node EXCLUDE_FROM_ALL test/rostest/test_live_node.cpp)
   target_link_libraries(test_live_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
@@ -212,7 +219,7 @@ if(BUILD_TESTING)
   add_test(NAME rostest_live
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/live.test)
   set_tests_properties(rostest_live PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
-    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # rostest: a simulated bag replayed through launch/replay.launch equals seageo process.
   add_executable(test_replay_node EXCLUDE_FROM_ALL test/rostest/test_replay_node.cpp)
   target_link_libraries(test_replay_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
@@ -223,19 +230,22 @@ if(BUILD_TESTING)
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
               $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})
     set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
-      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+      ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   endforeach()
+  # catkin_lint, warnings as errors (the ignores above say why each is ignored).
+  add_test(NAME catkin_lint COMMAND catkin_lint --strict ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(catkin_lint PROPERTIES ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # Every launch file and argument combination passes roslaunch's check.
   add_test(NAME roslaunch_check
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
             ${CMAKE_CURRENT_SOURCE_DIR}/launch)
-  set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+  set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # rviz under xvfb with the shipped config draws the replayed scene (screenshot kept).
   add_test(NAME rviz_screenshot
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rviz/screenshot.sh
             $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/rviz_screenshot)
   set_tests_properties(rviz_screenshot PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
-    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;PATH=/usr/bin:/bin:$ENV{PATH}")
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
@@ -259,4 +269,9 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelet
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The plotting scripts seageo process runs; the other scripts/ are repository tools
+# (set up, build, demo, sanitizers, benchmarks) and are not installed.
+#catkin_lint: ignore uninstalled_script
+install(PROGRAMS scripts/plot_results.py scripts/plot_heatmap.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
