@@ -16,10 +16,10 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs diagnostic_updater
-  roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib)
+  cv_bridge image_transport roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core calib3d)
+find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -37,7 +37,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs
-    diagnostic_updater roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib
+    diagnostic_updater cv_bridge image_transport roscpp rosbag tf2 tf2_eigen tf2_ros nodelet pluginlib
   DEPENDS GeographicLib OpenCV
 )
 
@@ -108,6 +108,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/conversions.cpp
   src/ros/frame_chain.cpp
   src/ros/frame_chain_publisher.cpp
+  src/ros/image_overlay.cpp
   src/ros/lcm_bridge.cpp
   src/ros/live_attitude_filter.cpp
   src/ros/live_geolocator.cpp
@@ -120,7 +121,7 @@ add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
-set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node)
+set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node)
 foreach(node ${SEAGEO_NODES})
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)

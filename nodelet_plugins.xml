@@ -18,4 +18,9 @@
     <description>Detections located at the image stamp: geolocations (TargetGeolocationArray),
       targets/ID/fix (NavSatFix), markers (MarkerArray in map).</description>
   </class>
+  <class name="sea_target_geolocation/ImageOverlay" type="sea_target_geolocation::ImageOverlayNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>The camera image with its located detections drawn (boxes, ids, lat/lon), published
+      through image_transport as image_overlay.</description>
+  </class>
 </library>

@@ -15,6 +15,7 @@
   <arg name="markers" default="true" doc="publish rviz markers"/>
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
   <arg name="datum" default="" doc="'lat lon height' of the map frame; empty: the first INS fix"/>
+  <arg name="image_topic" default="" doc="camera images (sensor_msgs/Image); given, the overlay draws the results on them"/>
 
   <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
@@ -60,6 +61,13 @@
       <param name="stale_s" value="$(arg stale_s)"/>
       <param name="markers" value="$(arg markers)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>
+    </node>
+
+    <node if="$(eval arg('image_topic') != '')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
+          type="$(eval 'nodelet' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
+          args="$(eval 'load sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')"
+          output="screen">
+      <remap from="image" to="$(arg image_topic)"/>
     </node>
   </group>
 </launch>

@@ -12,6 +12,7 @@
   <arg name="datum" default="" doc="'lat lon height' of map; empty: first fix"/>
   <arg name="wait_s" default="0.5" doc="longest wait of a detection for its INS/pod (s)"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
+  <arg name="image_topic" default="" doc="camera images to draw the results on (image_overlay)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/seageo.rviz"/>
 
   <include file="$(dirname)/geolocation.launch">
@@ -21,6 +22,7 @@
     <arg name="datum" value="$(arg datum)"/>
     <arg name="wait_s" value="$(arg wait_s)"/>
     <arg name="stale_s" value="$(arg stale_s)"/>
+    <arg name="image_topic" value="$(arg image_topic)"/>
   </include>
   <group ns="seageo">
     <node pkg="$(eval 'sea_target_geolocation' if arg('standalone') else 'nodelet')"

@@ -11,6 +11,7 @@
   <arg name="datum" default="" doc="'lat lon height' of map; empty: first fix"/>
   <arg name="wait_s" default="0.5" doc="longest wait of a detection for its INS/pod (s)"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
+  <arg name="image_topic" default="" doc="camera images to draw the results on (image_overlay)"/>
   <arg name="rviz" default="true" doc="start rviz with rviz/seageo.rviz"/>
   <arg name="player_required" default="false" doc="end the launch when the bag ends"/>
 
@@ -21,6 +22,7 @@
     <arg name="datum" value="$(arg datum)"/>
     <arg name="wait_s" value="$(arg wait_s)"/>
     <arg name="stale_s" value="$(arg stale_s)"/>
+    <arg name="image_topic" value="$(arg image_topic)"/>
   </include>
   <node pkg="rosbag" type="play" name="player" required="$(arg player_required)" output="screen"
         args="--quiet --rate=$(arg rate) --delay=$(arg delay) $(arg bag)">

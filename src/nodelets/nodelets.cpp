@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
+#include "sea_target_geolocation/ros/image_overlay.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_attitude_filter.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
@@ -32,6 +33,7 @@ class LcmBridgeNodelet : public JobNodelet<LcmBridge> {};
 class FrameChainNodelet : public JobNodelet<FrameChainPublisher> {};
 class AttitudeFilterNodelet : public JobNodelet<LiveAttitudeFilter> {};
 class GeolocatorNodelet : public JobNodelet<LiveGeolocator> {};
+class ImageOverlayNodelet : public JobNodelet<ImageOverlay> {};
 
 }  // namespace sea_target_geolocation
 
@@ -39,3 +41,4 @@ PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::LcmBridgeNodelet, nodelet::Nodele
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::FrameChainNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::AttitudeFilterNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::GeolocatorNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::ImageOverlayNodelet, nodelet::Nodelet)

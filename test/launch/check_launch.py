@@ -9,14 +9,15 @@ import sys
 import roslaunch.rlutil
 
 launch_dir = sys.argv[1]
-switches = ["standalone", "use_filter", "rviz"]
+switches = {"standalone": ["true", "false"], "use_filter": ["true", "false"], "rviz": ["true", "false"],
+            "image_topic": ["", "/camera/image"]}
 failures = 0
 checked = 0
 for name in sorted(os.listdir(launch_dir)):
     if not name.endswith(".launch"):
         continue
     path = os.path.join(launch_dir, name)
-    for values in itertools.product(["true", "false"], repeat=len(switches)):
+    for values in itertools.product(*switches.values()):
         args = [f"{k}:={v}" for k, v in zip(switches, values)]
         args += ["bag:=/nonexistent/flight.bag", "datum:=38.86 121.64 0"]
         # roslaunch reads name:=value arguments from sys.argv.

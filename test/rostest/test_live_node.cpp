@@ -1,7 +1,8 @@
 // Under rostest, the live jobs in this one process (as in one nodelet manager: roscpp
 // hands a message to a subscriber in the same process as the publisher's shared
 // pointer, which is what nodelets rely on). Zero copy, the LCM bridge over memq:// and
-// file://, and the faults of issue 6: streams that stop, TF missing, LCM garbage.
+// file://, the faults of issue 6 (streams that stop, TF missing, LCM garbage) and the
+// image overlay.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -16,6 +17,7 @@
 
 #include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
+#include "sea_target_geolocation/ros/image_overlay.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/simulator.h"
@@ -411,6 +413,72 @@ TEST(Faults, WithoutTfTheMessagesChainIsUsedAndCounted) {
   EXPECT_EQ(value(d, "TF lookups failed (INS/pod chain used)"), std::to_string(images));
   EXPECT_NE(value(d, "last TF error").find("does not exist"), std::string::npos) << value(d, "last TF error");
   EXPECT_GE(d.level, diagnostic_msgs::DiagnosticStatus::WARN);
+}
+
+
+TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
+  ros::NodeHandle nh("overlay");
+  ros::param::set("/overlay/image_overlay/wait_s", 0.2);
+  ImageOverlay overlay(nh, ros::NodeHandle("/overlay/image_overlay"), "image_overlay");
+  std::mutex mutex;
+  std::vector<sensor_msgs::ImageConstPtr> drawn;
+  ros::Subscriber sub = nh.subscribe<sensor_msgs::Image>("image_overlay", 10, [&](const sensor_msgs::ImageConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    drawn.push_back(m);
+  });
+  ros::Publisher images = nh.advertise<sensor_msgs::Image>("image", 10);
+  ros::Publisher results = nh.advertise<TargetGeolocationArray>("geolocations", 10);
+  ASSERT_TRUE(waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
+                                   sub.getNumPublishers() > 0; }, 5.0));
+
+  // A black mono IR image; its results come after it, as they do live.
+  auto image = boost::make_shared<sensor_msgs::Image>();
+  image->header.stamp = ros::Time(1682906400, 500000000);
+  image->encoding = "mono8";
+  image->width = 640;
+  image->height = 512;
+  image->step = 640;
+  image->data.assign(640 * 512, 0);
+  images.publish(image);
+  auto located = boost::make_shared<TargetGeolocationArray>();
+  located->header.stamp = image->header.stamp;
+  TargetGeolocation ok;
+  ok.target_id = 3;
+  ok.status = TargetGeolocation::OK;
+  ok.u_px = 200;
+  ok.v_px = 150;
+  ok.lat_deg = 38.86;
+  ok.lon_deg = 121.64;
+  TargetGeolocation lost;
+  lost.target_id = 4;
+  lost.status = TargetGeolocation::NO_POSE;
+  lost.u_px = 400;
+  lost.v_px = 300;
+  located->targets = {ok, lost};
+  ros::WallDuration(0.05).sleep();
+  results.publish(located);
+  // A second image nobody located.
+  auto orphan = boost::make_shared<sensor_msgs::Image>(*image);
+  orphan->header.stamp = ros::Time(1682906401, 0);
+  images.publish(orphan);
+
+  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return drawn.size() == 2; }, 5.0));
+  std::lock_guard<std::mutex> lock(mutex);
+  const sensor_msgs::Image& a = *drawn[0];
+  ASSERT_EQ(a.encoding, "bgr8");
+  ASSERT_EQ(a.header.stamp, image->header.stamp);
+  auto at = [&](const sensor_msgs::Image& m, int u, int v) { return &m.data[v * m.step + 3 * u]; };
+  const int half = 12;  // box_px 24
+  const std::uint8_t* green_edge = at(a, 200, 150 - half);
+  EXPECT_EQ(green_edge[1], 255) << "OK target boxed in green";
+  EXPECT_EQ(green_edge[2], 0);
+  const std::uint8_t* red_edge = at(a, 400 - half, 300);
+  EXPECT_EQ(red_edge[2], 255) << "NO_POSE target boxed in red";
+  const std::uint8_t* centre = at(a, 200, 150);
+  EXPECT_EQ(centre[0] + centre[1] + centre[2], 0) << "the box leaves the target itself visible";
+  EXPECT_EQ(drawn[1]->header.stamp, orphan->header.stamp);
+  EXPECT_EQ(overlay.drawn(), 1u);
+  EXPECT_EQ(overlay.unmatched(), 1u);
 }
 
 }  // namespace
