@@ -156,6 +156,10 @@ add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_core)
 target_compile_options(bench_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(bench_live EXCLUDE_FROM_ALL bench/bench_live.cpp)
+target_link_libraries(bench_live PRIVATE ${PROJECT_NAME}_ros)
+target_compile_options(bench_live PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(bench_live PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # --- tests ---------------------------------------------------------------------
 include(CTest)

@@ -13,6 +13,7 @@
   <arg name="wait_s" default="0.5" doc="longest wait (wall s) of a detection for the INS/pod streams to pass its stamp"/>
   <arg name="stale_s" default="1.0" doc="silence (wall s) after which diagnostics call a stream stale"/>
   <arg name="markers" default="true" doc="publish rviz markers"/>
+  <arg name="marker_rate_hz" default="10" doc="how often the markers are redrawn (from the newest image)"/>
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
   <arg name="datum" default="" doc="'lat lon height' of the map frame; empty: the first INS fix"/>
   <arg name="image_topic" default="" doc="camera images (sensor_msgs/Image); given, the overlay draws the results on them"/>
@@ -60,6 +61,7 @@
       <param name="wait_s" value="$(arg wait_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
       <param name="markers" value="$(arg markers)"/>
+      <param name="marker_rate_hz" value="$(arg marker_rate_hz)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>
     </node>
 

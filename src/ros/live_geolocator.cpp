@@ -69,6 +69,8 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param("use_filter", use_filter_, config_.filter.enabled);
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
+  double marker_rate_hz = 10.0;
+  pnh.param("marker_rate_hz", marker_rate_hz, marker_rate_hz);
   pnh.param("wait_s", wait_s_, 0.5);
   int max_fix = 256, track = 2000;
   pnh.param("max_fix_topics", max_fix, max_fix);
@@ -87,6 +89,15 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveGeolocator::onTimer, this);
+  if (markers_ && marker_rate_hz > 0) {
+    marker_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / marker_rate_hz), &LiveGeolocator::onMarkerTimer, this);
+  }
+  retry_ = nh.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { drain(); }, true, false);
+
+  // The geoid grid loads on first use: here, not on the first detection (≈0.5 s).
+  const ros::WallTime warm = ros::WallTime::now();
+  locator_.surface().undulation(0.0, 0.0);
+  ROS_DEBUG_NAMED(name_, "%s: surface model ready in %.3f s", name_.c_str(), (ros::WallTime::now() - warm).toSec());
 
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " geolocator", this, &LiveGeolocator::diagnose);
@@ -134,20 +145,23 @@ void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
   updater_.update();
 }
 
-bool LiveGeolocator::ready(double t) const {
+LiveGeolocator::Readiness LiveGeolocator::ready(double t) const {
   const TimeMatchingConfig& tm = config_.time_matching;
-  if (ins_.newest() + tm.ins_offset_s < t || pod_.newest() + tm.pod_offset_s < t) return false;
-  if (use_filter_) return los_.newest() >= t;
+  if (ins_.newest() + tm.ins_offset_s < t || pod_.newest() + tm.pod_offset_s < t) return kWaitStreams;
+  if (use_filter_) return los_.newest() >= t ? kReady : kWaitStreams;
   // The FrameChain's transforms for the newest INS/pod may still be on their way.
   ros::Time stamp;
-  if (!rosTimeFromSeconds(t, stamp)) return true;  // located as INVALID_INPUT
-  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp)) return true;
+  if (!rosTimeFromSeconds(t, stamp)) return kReady;  // located as INVALID_INPUT
+  std::string why;
+  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp, &why)) return kReady;
+  // Older than anything TF holds (it started after this image): waiting won't help.
+  if (why.find("into the past") != std::string::npos) return kReady;
   try {
-    // TF far behind the streams (FrameChain stopped): waiting would not help.
+    // TF far behind the streams (FrameChain stopped): waiting would not help either.
     const ros::Time latest = tf_.lookupTransform(frames::kEarth, camera_frame_, ros::Time(0)).header.stamp;
-    return latest + ros::Duration(1.0) < stamp;
+    return latest + ros::Duration(1.0) < stamp ? kReady : kWaitTf;
   } catch (const tf2::TransformException&) {
-    return true;  // no chain at all: the INS/pod chain will be used
+    return kReady;  // no chain at all: the INS/pod chain will be used
   }
 }
 
@@ -157,7 +171,16 @@ void LiveGeolocator::drain() {
     const Pending& p = pending_.front();
     const bool waited = (now - p.arrived).toSec() >= wait_s_;
     const double t = seconds(p.msg->header.stamp);
-    if (t > 0 && !ready(t) && !waited) break;  // keep arrival order
+    const Readiness r = t > 0 ? ready(t) : kReady;
+    if (r != kReady && !waited) {
+      // The streams are in and TF is a moment behind them (its own thread): look again
+      // in a millisecond rather than at the next message or tick.
+      if (r == kWaitTf) {
+        retry_.stop();
+        retry_.start();
+      }
+      break;  // keep arrival order
+    }
     if (waited) ++timed_out_;
     const DetectionArray::ConstPtr msg = p.msg;
     pending_.pop_front();
@@ -261,10 +284,18 @@ void LiveGeolocator::locateImage(const DetectionArray& msg) {
   last_result_ = out.get();
   results_pub_.publish(out);
   results_out_.tick();
-  if (markers_ && markers_pub_.getNumSubscribers() > 0) publishMarkers(msg, pose, *out);
+  // Markers are drawn by their own timer from the newest image, so that building
+  // them (≈7 µs a target) never delays a result.
+  latest_ = Latest{out, pose, latest_.sequence + 1};
 }
 
-void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometry& pose,
+void LiveGeolocator::onMarkerTimer(const ros::WallTimerEvent&) {
+  if (!latest_.results || latest_.sequence == drawn_sequence_) return;
+  drawn_sequence_ = latest_.sequence;
+  if (markers_pub_.getNumSubscribers() > 0) publishMarkers(latest_.results->header.stamp, latest_.pose, *latest_.results);
+}
+
+void LiveGeolocator::publishMarkers(const ros::Time& stamp, const PoseGeometry& pose,
                                     const TargetGeolocationArray& out) {
   Eigen::Isometry3d map_from_earth;
   try {
@@ -276,7 +307,7 @@ void LiveGeolocator::publishMarkers(const DetectionArray& msg, const PoseGeometr
   visualization_msgs::MarkerArray array;
   auto marker = [&](const char* ns, int id, int type) {
     visualization_msgs::Marker m;
-    m.header.stamp = msg.header.stamp;
+    m.header.stamp = stamp;
     m.header.frame_id = frames::kMap;
     m.ns = ns;
     m.id = id;

@@ -300,7 +300,8 @@ struct Feeder {
     std::size_t n = 0;
     auto pace = [&](double t) {
       const ros::WallTime due = start + ros::WallDuration(t - t0);
-      if (due > ros::WallTime::now()) (due - ros::WallTime::now()).sleep();
+      const ros::WallDuration left = due - ros::WallTime::now();  // one reading: never negative
+      if (left > ros::WallDuration(0)) left.sleep();
     };
     auto in = [](double t, std::pair<double, double> gap) { return t >= gap.first && t < gap.second; };
     replay(sim,

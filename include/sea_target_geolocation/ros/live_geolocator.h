@@ -74,10 +74,12 @@ class LiveGeolocator {
   void onTimer(const ros::WallTimerEvent&);
   /// Locates the waiting images that are ready (or waited long enough), in order.
   void drain();
-  bool ready(double stamp) const;
+  enum Readiness { kReady, kWaitStreams, kWaitTf };
+  Readiness ready(double stamp) const;
   void locateImage(const DetectionArray& msg);
   PoseGeometry poseAt(const ros::Time& stamp, InsPose& platform, bool& has_platform);
-  void publishMarkers(const DetectionArray& msg, const PoseGeometry& pose, const TargetGeolocationArray& out);
+  void onMarkerTimer(const ros::WallTimerEvent&);
+  void publishMarkers(const ros::Time& stamp, const PoseGeometry& pose, const TargetGeolocationArray& out);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
@@ -103,7 +105,13 @@ class LiveGeolocator {
   ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_;
   ros::Publisher results_pub_, markers_pub_;
   std::map<std::int64_t, ros::Publisher> fix_pubs_;
-  ros::WallTimer timer_;
+  ros::WallTimer timer_, retry_, marker_timer_;
+  struct Latest {
+    TargetGeolocationArray::ConstPtr results;
+    PoseGeometry pose;
+    std::uint64_t sequence = 0;
+  } latest_;  ///< the newest image, for the markers
+  std::uint64_t drawn_sequence_ = 0;
 
   diagnostic_updater::Updater updater_;
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;

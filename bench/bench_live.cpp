@@ -1,0 +1,198 @@
+// Latency of the live graph (issue 6): FrameChain + Geolocator in this one process, as
+// in one nodelet manager, fed in real time by INS and pod at 50 Hz and detections of
+// N targets at 30 Hz. Latency = detection message published → its results received.
+// The baseline in the same run is an echo job on the same transport that republishes
+// each DetectionArray as an empty result at once: the floor the geolocator adds to.
+// CPU = process CPU less this feeder's thread, as % of one core.
+//
+// Usage (with a ROS master running): bench_live SCENARIO.yaml [seconds] [targets]
+//        [detector_delay_ms] [markers 0|1]
+#include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/frame_chain_publisher.h"
+#include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/simulator.h"
+
+using namespace sea_target_geolocation;
+
+namespace {
+
+double cpuSeconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+struct Latencies {
+  std::mutex mutex;
+  std::map<ros::Time, ros::WallTime> sent;
+  std::vector<double> ms;
+  ros::WallTime warm_until;  ///< connections settle during the first second: not counted
+  std::size_t warmup = 0;
+  void received(const ros::Time& stamp) {
+    const ros::WallTime now = ros::WallTime::now();
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = sent.find(stamp);
+    if (it == sent.end()) return;
+    if (it->second < warm_until) {
+      ++warmup;
+      sent.erase(it);
+      return;
+    }
+    ms.push_back((now - it->second).toSec() * 1e3);
+    if (getenv("BENCH_DEBUG") && ms.back() > 10) std::fprintf(stderr, "slow #%zu %.1f ms\n", ms.size(), ms.back());
+    sent.erase(it);
+  }
+  void summary(const char* what, double baseline_p50 = 0) {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::sort(ms.begin(), ms.end());
+    auto pct = [&](double p) { return ms.empty() ? 0.0 : ms[std::min(ms.size() - 1, std::size_t(p / 100 * ms.size()))]; };
+    std::printf("%-44s %6zu images  p50 %7.3f ms  p99 %7.3f ms  max %7.3f ms", what, ms.size(), pct(50), pct(99),
+                ms.empty() ? 0.0 : ms.back());
+    if (baseline_p50 > 0) std::printf("  (p50 %.1f x echo)", pct(50) / baseline_p50);
+    std::printf("  lost %zu (first second not counted: %zu)\n", sent.size(), warmup);
+  }
+};
+
+/// A marker subscriber makes the geolocator build its markers (rviz would).
+void ignoreMarkers(const visualization_msgs::MarkerArray::ConstPtr&) {}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bench_live", ros::init_options::AnonymousName);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_live SCENARIO.yaml [seconds] [targets] [detector_delay_ms] [markers 0|1]\n");
+    return 2;
+  }
+  const double seconds_run = argc > 2 ? std::atof(argv[2]) : 20.0;
+  const int targets = argc > 3 ? std::atoi(argv[3]) : 100;
+  const double delay_s = (argc > 4 ? std::atof(argv[4]) : 50.0) / 1e3;
+  const bool markers = argc > 5 && std::atoi(argv[5]) != 0;
+
+  Scenario scenario = loadScenario(argv[1]);
+  scenario.duration_s = seconds_run + 1.0;
+  const Simulation sim = simulate(scenario);
+  const std::string config = "/tmp/bench_live_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(config) << configToYaml(sim.config);
+  ros::NodeHandle nh("bench");
+  for (const char* job : {"/bench/frame_chain", "/bench/geolocator"}) {
+    ros::param::set(std::string(job) + "/config_files", std::vector<std::string>{config});
+  }
+  ros::AsyncSpinner spinner(1);  // one thread: a nodelet's single-threaded queue
+  spinner.start();
+  FrameChainPublisher chain(nh, ros::NodeHandle("/bench/frame_chain"), "frame_chain");
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/bench/geolocator"), "geolocator");
+
+  // The echo baseline: same transport and queue, no work.
+  ros::Publisher echo_out = nh.advertise<TargetGeolocationArray>("echo_results", 100);
+  ros::Subscriber echo_in = nh.subscribe<DetectionArray>("echo_detections", 100, [&](const DetectionArray::ConstPtr& m) {
+    auto r = boost::make_shared<TargetGeolocationArray>();
+    r->header = m->header;
+    echo_out.publish(r);
+  });
+  Latencies located, echoed;
+  ros::Subscriber results = nh.subscribe<TargetGeolocationArray>(
+      "geolocations", 100, [&](const TargetGeolocationArray::ConstPtr& m) { located.received(m->header.stamp); });
+  ros::Subscriber echo_results = nh.subscribe<TargetGeolocationArray>(
+      "echo_results", 100, [&](const TargetGeolocationArray::ConstPtr& m) { echoed.received(m->header.stamp); });
+  ros::Subscriber marker_sub;
+  if (markers) {
+    marker_sub = nh.subscribe("markers", 10, &ignoreMarkers);
+  }
+  ros::Publisher ins = nh.advertise<InsSolution>("ins", 1000);
+  ros::Publisher pod = nh.advertise<PodState>("pod", 1000);
+  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 100);
+  ros::Publisher echo = nh.advertise<DetectionArray>("echo_detections", 100);
+  ros::WallDuration(1.0).sleep();
+
+  // Images at the simulated image times; N targets spread over the lower half of the
+  // image (below the horizon), pixels moving a little from frame to frame.
+  std::vector<double> image_stamps;
+  for (const Detection& d : sim.detections) {
+    if (image_stamps.empty() || d.stamp != image_stamps.back()) image_stamps.push_back(d.stamp);
+  }
+  struct Event {
+    double t;
+    int kind;
+    std::size_t index;
+  };
+  std::vector<Event> events;
+  for (std::size_t i = 0; i < sim.ins.size(); ++i) events.push_back({sim.ins[i].stamp, 0, i});
+  for (std::size_t i = 0; i < sim.pod.size(); ++i) events.push_back({sim.pod[i].stamp, 1, i});
+  for (std::size_t i = 0; i < image_stamps.size(); ++i) events.push_back({image_stamps[i] + delay_s, 2, i});
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+
+  const double t0 = events.front().t;
+  const ros::WallTime start = ros::WallTime::now();
+  // Stamps are shifted onto the wall clock so that the streams are live.
+  const double shift = start.toSec() - t0;
+  located.warm_until = echoed.warm_until = start + ros::WallDuration(1.0);
+  const double cpu0 = cpuSeconds(RUSAGE_SELF), feeder0 = cpuSeconds(RUSAGE_THREAD);
+  for (const Event& e : events) {
+    if (e.t - t0 > seconds_run) break;
+    const ros::WallTime due = start + ros::WallDuration(e.t - t0);
+    // One reading of the clock: a duration that turned negative would sleep ~136 years.
+    const ros::WallDuration left = due - ros::WallTime::now();
+    if (left > ros::WallDuration(0)) left.sleep();
+    if (e.kind == 0) {
+      InsSample s = sim.ins[e.index];
+      s.stamp += shift;
+      ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
+    } else if (e.kind == 1) {
+      PodSample s = sim.pod[e.index];
+      s.stamp += shift;
+      pod.publish(boost::make_shared<PodState>(podMessage(s)));
+    } else {
+      auto m = boost::make_shared<DetectionArray>();
+      m->header.stamp = rosTime(image_stamps[e.index] + shift);
+      m->frame = static_cast<std::int64_t>(e.index);
+      for (int k = 0; k < targets; ++k) {
+        TargetDetection d;
+        d.target_id = k + 1;
+        d.u_px = 20 + (k % 10) * 60 + 0.1 * (e.index % 10);
+        d.v_px = 280 + (k / 10 % 10) * 22;
+        m->detections.push_back(d);
+      }
+      auto copy = boost::make_shared<DetectionArray>(*m);
+      {
+        std::lock_guard<std::mutex> a(located.mutex), b(echoed.mutex);
+        located.sent[m->header.stamp] = ros::WallTime::now();
+        echoed.sent[m->header.stamp] = ros::WallTime::now();
+      }
+      // The echo first: it then measures the queue and transport alone.
+      echo.publish(copy);
+      detections.publish(m);
+    }
+  }
+  ros::WallDuration(1.0).sleep();
+  const double wall = (ros::WallTime::now() - start).toSec();
+  const double cpu = (cpuSeconds(RUSAGE_SELF) - cpu0) - (cpuSeconds(RUSAGE_THREAD) - feeder0);
+  char what[128];
+  std::snprintf(what, sizeof what, "echo (transport floor)");
+  echoed.summary(what);
+  double echo_p50;
+  {
+    std::lock_guard<std::mutex> lock(echoed.mutex);
+    echo_p50 = echoed.ms.empty() ? 0 : echoed.ms[echoed.ms.size() / 2];
+  }
+  std::snprintf(what, sizeof what, "geolocator %d targets, detector +%.0f ms%s", targets, delay_s * 1e3,
+                markers ? ", markers" : "");
+  located.summary(what, echo_p50);
+  const auto& counts = geolocator.statusCounts();
+  std::printf("%-44s CPU %.1f %% of one core (FrameChain + Geolocator + TF + echo); results OK %llu, NO_POSE %llu\n",
+              "", 100.0 * cpu / wall, static_cast<unsigned long long>(counts[0]),
+              static_cast<unsigned long long>(counts[2]));
+  std::remove(config.c_str());
+  return 0;
+}
