@@ -9,7 +9,7 @@
 namespace sea_target_geolocation {
 
 FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : name_(name) {
+    : name_(name), updater_(nh, pnh) {
   std::vector<std::string> files;
   pnh.getParam("config_files", files);
   config_ = loadConfig(files);
@@ -22,11 +22,19 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   ROS_INFO_NAMED(name_, "%s: %zu configuration file(s), installation %.4f/%.4f/%.4f deg, datum %s", name_.c_str(),
                  files.size(), config_.install.heading_deg, config_.install.pitch_deg, config_.install.roll_deg,
                  datum_ ? "configured" : "first fix");
-  ins_sub_ = nh.subscribe("ins", 50, &FrameChainPublisher::onIns, this);
-  pod_sub_ = nh.subscribe("pod", 50, &FrameChainPublisher::onPod, this);
+  double stale_s = 1.0;
+  pnh.param("stale_s", stale_s, stale_s);
+  ins_in_.setStaleAfter(stale_s);
+  pod_in_.setStaleAfter(stale_s);
+  ins_sub_ = nh.subscribe("ins", 1000, &FrameChainPublisher::onIns, this);
+  pod_sub_ = nh.subscribe("pod", 1000, &FrameChainPublisher::onPod, this);
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " frame chain", this, &FrameChainPublisher::diagnose);
+  timer_ = nh.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { updater_.update(); });
 }
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
+  pod_in_.tick();
   const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm};
   if (!std::isfinite(pod.pan_deg) || !std::isfinite(pod.tilt_deg) || !(pod.focal_mm > 0)) {
     ++rejected_;
@@ -48,6 +56,7 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
 }
 
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
+  ins_in_.tick();
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
   if (config_.ins_height_reference == HeightReference::Msl) {
     ins.height_m += geoid_->undulation(ins.lat_deg, ins.lon_deg);
@@ -69,6 +78,25 @@ void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
     ++rejected_;
     ROS_WARN_THROTTLE_NAMED(5, name_, "%s: INS solution rejected: %s", name_.c_str(), e.what());
   }
+}
+
+}  // namespace sea_target_geolocation
+
+namespace sea_target_geolocation {
+
+void FrameChainPublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "publishing TF");
+  ins_in_.report(status);
+  pod_in_.report(status);
+  status.add("messages rejected", rejected_);
+  status.add("datum", datum_ ? std::to_string(datum_->lat_deg) + " " + std::to_string(datum_->lon_deg) + " " +
+                                   std::to_string(datum_->height_m)
+                             : std::string("waiting for the first INS fix"));
+  if (rejected_ > rejected_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+          std::to_string(rejected_ - rejected_reported_) + " INS/pod messages rejected");
+  }
+  rejected_reported_ = rejected_;
 }
 
 }  // namespace sea_target_geolocation

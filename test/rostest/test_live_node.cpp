@@ -325,17 +325,17 @@ struct Feeder {
 TEST(Faults, InsThenPodStopAndResume) {
   const Flight flight(7.0);
   ros::NodeHandle nh("faults");
-  configure("/faults/frame_chain", flight);
+  configure("/faults/frame_chain", flight, {{"stale_s", 0.4}});
   configure("/faults/geolocator", flight, {{"wait_s", 0.15}, {"stale_s", 0.4}});
   Outputs out(nh);
-  FrameChainPublisher chain(nh, ros::NodeHandle("/faults/frame_chain"), "frame_chain");
+  FrameChainPublisher chain(nh, ros::NodeHandle("/faults/frame_chain"), "faults_frame_chain");
   LiveGeolocator geolocator(nh, ros::NodeHandle("/faults/geolocator"), "faults_geolocator");
   Feeder feed(nh);
   // (Subscribers in one process share one subscription: one link per topic.)
   ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
 
   // Watch the diagnostics while the flight runs: an error naming the stale stream.
-  std::vector<std::string> messages;
+  std::vector<std::string> messages, chain_messages;
   std::atomic<bool> running{true};
   std::thread watcher([&] {
     while (running) {
@@ -344,6 +344,9 @@ TEST(Faults, InsThenPodStopAndResume) {
             (messages.empty() || messages.back() != d->message)) {
           messages.push_back(d->message);
         }
+      }
+      if (auto d = out.diagnostic("faults_frame_chain")) {
+        if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN) chain_messages.push_back(d->message);
       }
       ros::WallDuration(0.05).sleep();
     }
@@ -392,6 +395,11 @@ TEST(Faults, InsThenPodStopAndResume) {
   bool said_stale = false;
   for (const auto& m : messages) said_stale |= m.find("stale") != std::string::npos;
   EXPECT_TRUE(said_stale) << "diagnostics never reported a stale stream";
+  bool chain_said = false, said_no_pose = false;
+  for (const auto& m : chain_messages) chain_said |= m.find("ins stale") != std::string::npos;
+  for (const auto& m : messages) said_no_pose |= m.find("NO_POSE") != std::string::npos;
+  EXPECT_TRUE(chain_said) << "the FrameChain's diagnostics never said the INS stopped";
+  EXPECT_TRUE(said_no_pose) << "the geolocator's diagnostics never reported detections without a pose";
 }
 
 TEST(Faults, WithoutTfTheMessagesChainIsUsedAndCounted) {

@@ -6,6 +6,7 @@
  */
 #pragma once
 
+#include <diagnostic_updater/diagnostic_updater.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -17,6 +18,7 @@
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
@@ -24,7 +26,7 @@ namespace sea_target_geolocation {
 class FrameChainPublisher {
  public:
   /// Parameters (private handle): `config_files` (list of YAML paths, the CLI's
-  /// --config), `datum_lat_deg`/`datum_lon_deg`/`datum_height_m` (optional).
+  /// --config), `datum_lat_deg`/`datum_lon_deg`/`datum_height_m` (optional), `stale_s`.
   /// Subscribes `ins`, `pod` on @p nh. Throws ConfigError on a bad configuration.
   FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
 
@@ -34,6 +36,7 @@ class FrameChainPublisher {
   void onIns(const InsSolution::ConstPtr& msg);
   void onPod(const PodState::ConstPtr& msg);
   void publishStatic();
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   Config config_;
@@ -45,6 +48,10 @@ class FrameChainPublisher {
   tf2_ros::TransformBroadcaster broadcaster_;
   tf2_ros::StaticTransformBroadcaster static_broadcaster_;
   ros::Subscriber ins_sub_, pod_sub_;
+  diagnostic_updater::Updater updater_;
+  ros::WallTimer timer_;
+  StreamMonitor ins_in_{"ins", 1.0}, pod_in_{"pod", 1.0};
+  std::uint64_t rejected_reported_ = 0;
 };
 
 }  // namespace sea_target_geolocation
