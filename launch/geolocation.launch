@@ -15,8 +15,8 @@
   <arg name="markers" default="true" doc="publish rviz markers"/>
   <arg name="marker_rate_hz" default="10" doc="how often the markers are redrawn (from the newest image)"/>
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
-  <arg name="datum" default="" doc="'lat lon height' of the map frame; empty: the first INS fix"/>
-  <arg name="image_topic" default="" doc="camera images (sensor_msgs/Image); given, the overlay draws the results on them"/>
+  <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix)"/>
+  <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
 
   <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
@@ -37,9 +37,9 @@
           args="$(eval 'load sea_target_geolocation/FrameChain ' + arg('manager') if arg('_nodelet') else '')"
           output="screen">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
-      <param if="$(eval arg('datum') != '')" name="datum_lat_deg" value="$(eval float(arg('datum').split()[0]))"/>
-      <param if="$(eval arg('datum') != '')" name="datum_lon_deg" value="$(eval float(arg('datum').split()[1]))"/>
-      <param if="$(eval arg('datum') != '')" name="datum_height_m" value="$(eval float(arg('datum').split()[2]))"/>
+      <param if="$(eval arg('datum') != 'first_fix')" name="datum_lat_deg" value="$(eval float(arg('datum').split()[0]))"/>
+      <param if="$(eval arg('datum') != 'first_fix')" name="datum_lon_deg" value="$(eval float(arg('datum').split()[1]))"/>
+      <param if="$(eval arg('datum') != 'first_fix')" name="datum_height_m" value="$(eval float(arg('datum').split()[2]))"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
@@ -65,7 +65,7 @@
       <param name="camera_frame" value="$(arg camera_frame)"/>
     </node>
 
-    <node if="$(eval arg('image_topic') != '')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
+    <node if="$(eval arg('image_topic') != 'none')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
           type="$(eval 'nodelet' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
           args="$(eval 'load sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')"
           output="screen">

@@ -8,10 +8,10 @@
        doc="comma-separated YAML files; for a simulated flight, its config.yaml"/>
   <arg name="use_filter" default="false" doc="adaptive line-of-sight filter"/>
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
-  <arg name="datum" default="" doc="'lat lon height' of map; empty: first fix"/>
+  <arg name="datum" default="first_fix" doc="'lat lon height' of map, or first_fix"/>
   <arg name="wait_s" default="0.5" doc="longest wait of a detection for its INS/pod (s)"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
-  <arg name="image_topic" default="" doc="camera images to draw the results on (image_overlay)"/>
+  <arg name="image_topic" default="none" doc="camera images to draw the results on (image_overlay), or none"/>
   <arg name="rviz" default="true" doc="start rviz with rviz/seageo.rviz"/>
   <arg name="player_required" default="false" doc="end the launch when the bag ends"/>
 

@@ -10,7 +10,7 @@ import roslaunch.rlutil
 
 launch_dir = sys.argv[1]
 switches = {"standalone": ["true", "false"], "use_filter": ["true", "false"], "rviz": ["true", "false"],
-            "image_topic": ["", "/camera/image"]}
+            "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"]}
 failures = 0
 checked = 0
 for name in sorted(os.listdir(launch_dir)):
@@ -19,7 +19,7 @@ for name in sorted(os.listdir(launch_dir)):
     path = os.path.join(launch_dir, name)
     for values in itertools.product(*switches.values()):
         args = [f"{k}:={v}" for k, v in zip(switches, values)]
-        args += ["bag:=/nonexistent/flight.bag", "datum:=38.86 121.64 0"]
+        args += ["bag:=/nonexistent/flight.bag"]
         # roslaunch reads name:=value arguments from sys.argv.
         sys.argv = ["check_launch"] + args
         error = roslaunch.rlutil.check_roslaunch(path, ignore_unset_args=False)
