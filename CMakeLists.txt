@@ -161,6 +161,34 @@ target_link_libraries(bench_live PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(bench_live PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_live PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# --- fuzzers (clang, libFuzzer; configure with -DSEAGEO_FUZZERS=ON: fuzz/run_fuzzers.sh) ---
+option(SEAGEO_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
+if(SEAGEO_FUZZERS)
+  set(SEAGEO_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all)
+  target_compile_options(${PROJECT_NAME}_core PRIVATE -fsanitize=fuzzer-no-link ${SEAGEO_SANITIZE} -g)
+  target_link_options(${PROJECT_NAME}_core PUBLIC ${SEAGEO_SANITIZE})
+  add_custom_target(fuzzers)
+  set(SEAGEO_FUZZ_KINDS ins pod detections truth)
+  foreach(kind_index RANGE 1 4)
+    math(EXPR i "${kind_index} - 1")
+    list(GET SEAGEO_FUZZ_KINDS ${i} kind)
+    add_executable(fuzz_${kind}_csv EXCLUDE_FROM_ALL fuzz/fuzz_stream_csv.cpp)
+    target_compile_definitions(fuzz_${kind}_csv PRIVATE SEAGEO_FUZZ_KIND=${kind_index})
+    list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${kind}_csv)
+  endforeach()
+  foreach(name observations stamp config lcm)
+    add_executable(fuzz_${name} EXCLUDE_FROM_ALL fuzz/fuzz_${name}.cpp)
+    list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${name})
+  endforeach()
+  foreach(target ${SEAGEO_FUZZ_TARGETS})
+    target_link_libraries(${target} PRIVATE ${PROJECT_NAME}_core)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${SEAGEO_SANITIZE} -g)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer ${SEAGEO_SANITIZE})
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
+    add_dependencies(fuzzers ${target})
+  endforeach()
+endif()
+
 # --- tests ---------------------------------------------------------------------
 include(CTest)
 if(BUILD_TESTING)
@@ -251,6 +279,11 @@ if(BUILD_TESTING)
             $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/rviz_screenshot)
   set_tests_properties(rviz_screenshot PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
+  # Every libFuzzer target for a short time (a clang build of its own in build/fuzz-build;
+  # fuzz/run_fuzzers.sh SECONDS runs them for longer).
+  add_test(NAME fuzz_smoke
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 40 ${CMAKE_BINARY_DIR}/fuzz-build)
+  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})

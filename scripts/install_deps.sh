@@ -7,6 +7,8 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake pkg-config git libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing: clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # core libraries
   libeigen3-dev libgeographiclib-dev geographiclib-tools libopencv-dev
   libyaml-cpp-dev libproj-dev proj-data proj-bin libcli11-dev

@@ -91,6 +91,19 @@ TEST(Config, BadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(errorOf("camera: [1, 2]\n").find("camera"), std::string::npos);
 }
 
+// Found by fuzz_config: a width past INT_MAX was converted to int (undefined
+// behaviour). Image sizes are whole numbers in [1, 100000].
+TEST(Config, ImageSizeIsAWholeNumberInRange) {
+  EXPECT_NE(errorOf("camera: {width: 64444444444444444444444444444444}\n").find("whole number in [1, 100000]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("camera: {height: 512.5}\n").find("camera.height"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {height: 0}\n").find("whole number"), std::string::npos);
+  Config c;
+  applyConfigText(c, "camera: {width: 1280, height: 1024}\n", "ok");
+  EXPECT_EQ(c.camera.width_px, 1280);
+  EXPECT_EQ(c.camera.height_px, 1024);
+}
+
 TEST(Config, InvalidYamlNamesTheLine) {
   const std::string e = errorOf("camera:\n  width: 640\n  height: [1, 2\n");
   EXPECT_NE(e.find("test.yaml:"), std::string::npos) << e;

@@ -60,9 +60,12 @@ class LcmReceiver {
 
   LcmCounts counts() const;
 
+  /// What the LCM thread does with each message: decode, validate, count, hand on.
+  /// Public for the fuzzer, which feeds it bytes directly.
+  void onMessage(const void* data, std::size_t size, const std::string& channel);
+
  private:
   void run();
-  void onMessage(const void* data, std::size_t size, const std::string& channel);
 
   LcmChannels channels_;
   Handlers handlers_;

@@ -66,6 +66,15 @@ double readPositive(const YAML::Node& node, const Where& where) {
   return value;
 }
 
+/// A whole number in [lo, hi] (checked before any conversion to int).
+int readWhole(const YAML::Node& node, const Where& where, int lo, int hi) {
+  const double value = readDouble(node, where);
+  if (value != std::floor(value) || value < lo || value > hi) {
+    fail(where, "must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return static_cast<int>(value);
+}
+
 std::string readString(const YAML::Node& node, const Where& where) {
   if (!node.IsScalar()) fail(where, "expected a string");
   return node.Scalar();
@@ -136,8 +145,8 @@ void applyRoot(Config& c, const YAML::Node& root, const std::string& origin) {
 
   std::map<std::string, KeyHandler> top;
   top["camera"] = section("camera", {
-      {"width", [&](auto& n, auto& w) { c.camera.width_px = static_cast<int>(readPositive(n, w)); }},
-      {"height", [&](auto& n, auto& w) { c.camera.height_px = static_cast<int>(readPositive(n, w)); }},
+      {"width", [&](auto& n, auto& w) { c.camera.width_px = readWhole(n, w, 1, 100000); }},
+      {"height", [&](auto& n, auto& w) { c.camera.height_px = readWhole(n, w, 1, 100000); }},
       {"pixel_pitch_mm", [&](auto& n, auto& w) {
          auto v = readArray<2>(n, w);
          if (v[0] <= 0 || v[1] <= 0) fail(w, "pixel pitch must be > 0");
@@ -185,11 +194,7 @@ void applyRoot(Config& c, const YAML::Node& root, const std::string& origin) {
       {"model", [&](auto& n, auto& w) { c.filter.model = readChoice(n, w, {"random_walk", "constant_rate"}); }},
       {"adaptive", [&](auto& n, auto& w) { c.filter.adaptive = readBool(n, w); }},
       {"adapt_process", [&](auto& n, auto& w) { c.filter.adapt_process = readBool(n, w); }},
-      {"window", [&](auto& n, auto& w) {
-         const double v = readPositive(n, w);
-         if (v != std::floor(v) || v < 2 || v > 1000) fail(w, "must be a whole number in [2, 1000]");
-         c.filter.window = static_cast<int>(v);
-       }},
+      {"window", [&](auto& n, auto& w) { c.filter.window = readWhole(n, w, 2, 1000); }},
       {"initial_sigma_deg", [&](auto& n, auto& w) { c.filter.initial_sigma_deg = readPositive(n, w); }},
       {"measurement_sigma_deg", [&](auto& n, auto& w) { c.filter.measurement_sigma_deg = readPositive(n, w); }},
       {"process_sigma_deg", [&](auto& n, auto& w) { c.filter.process_sigma_deg = readPositive(n, w); }},

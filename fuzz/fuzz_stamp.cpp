@@ -1,0 +1,26 @@
+// libFuzzer: number and stamp parsing (both stamp forms of SPEC §4). A parse either
+// fails or gives a finite value; a stamp that parses prints back to one that parses to
+// the same microsecond.
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/streams.h"
+
+using namespace sea_target_geolocation;
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (const auto v = parseNumber(text); v && !std::isfinite(*v)) __builtin_trap();
+  if (const auto t = parseStamp(text)) {
+    if (!std::isfinite(*t)) __builtin_trap();
+    if (*t >= 0 && *t < 1e11) {
+      std::string printed;
+      appendStamp(printed, *t);
+      const auto again = parseStamp(printed);
+      if (!again || std::abs(*again - *t) > 1e-6 + 1e-15 * std::abs(*t)) __builtin_trap();
+    }
+  }
+  return 0;
+}
