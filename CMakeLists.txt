@@ -297,6 +297,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_analyze
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_analyze.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_faults
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_faults.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_locate
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})

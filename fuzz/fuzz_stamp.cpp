@@ -1,8 +1,10 @@
-// libFuzzer: number and stamp parsing (both stamp forms of SPEC §4). A parse either
-// fails or gives a finite value; a stamp that parses prints back to one that parses to
-// the same microsecond.
+// libFuzzer: number and stamp parsing (both stamp forms of SPEC §4). Numbers parse
+// strictly (non-finite values only from the spellings nan/inf, which parse so that
+// validation can say what is wrong with them); a stamp that parses is finite and
+// prints back to one that parses to the same microsecond.
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "sea_target_geolocation/csv.h"
@@ -12,7 +14,11 @@ using namespace sea_target_geolocation;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
-  if (const auto v = parseNumber(text); v && !std::isfinite(*v)) __builtin_trap();
+  if (const auto v = parseNumber(text); v && !std::isfinite(*v)) {
+    std::string lower;
+    for (char c : text) lower += static_cast<char>(c >= 'A' && c <= 'Z' ? c + 32 : c);
+    if (lower.find("nan") == std::string::npos && lower.find("inf") == std::string::npos) __builtin_trap();
+  }
   if (const auto t = parseStamp(text)) {
     if (!std::isfinite(*t)) __builtin_trap();
     if (*t >= 0 && *t < 1e11) {

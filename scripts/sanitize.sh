@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Builds the package with AddressSanitizer + UndefinedBehaviorSanitizer into
-# build-sanitize/ and runs the test suite there (all but the catkin workspace build,
-# which is a build check, not code). Any sanitizer report fails the run.
+# build-sanitize/ and runs the test suite there. Any sanitizer report fails the run.
+# Left out: the build and lint checks (no code of ours runs), the fuzzers (their own
+# ASan build, fuzz/run_fuzzers.sh), and the tests that load our nodelets into Debian's
+# uninstrumented nodelet manager (ASan must be the first library of a process); the
+# same job classes run instrumented in rostest_live and the node variant of the replay.
 set -euo pipefail
 export PATH=/usr/bin:/bin:$PATH
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -14,4 +17,5 @@ cmake --build "$build" --target tests seageo -j2 >/dev/null
 # detect_leaks=0: LCM and GLib keep process-lifetime allocations that LeakSanitizer
 # reports as leaks; ASan's memory errors and UBSan stay fatal.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$build" -j2 --output-on-failure -E catkin_workspace_build
+ctest --test-dir "$build" -j2 --output-on-failure \
+  -E 'catkin_workspace_build|catkin_lint|roslaunch_check|fuzz_smoke|rostest_frame_chain|rostest_replay_nodelet|rostest_replay_filter|rviz_screenshot' 

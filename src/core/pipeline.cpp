@@ -313,9 +313,11 @@ std::string ProcessReport::json(const std::string& inputs) {
        ", \"ins_rejected_rows\": " + std::to_string(rejected_ins_) +
        ", \"ins_out_of_order\": " + std::to_string(ins_repairs_.out_of_order) +
        ", \"ins_duplicates\": " + std::to_string(ins_repairs_.duplicates) +
+       ", \"ins_non_finite\": " + std::to_string(ins_repairs_.invalid) +
        ", \"pod_samples\": " + std::to_string(pod_samples_) + ", \"pod_rejected_rows\": " + std::to_string(rejected_pod_) +
        ", \"pod_out_of_order\": " + std::to_string(pod_repairs_.out_of_order) +
-       ", \"pod_duplicates\": " + std::to_string(pod_repairs_.duplicates) + "},\n  \"not_located\": {";
+       ", \"pod_duplicates\": " + std::to_string(pod_repairs_.duplicates) +
+       ", \"pod_non_finite\": " + std::to_string(pod_repairs_.invalid) + "},\n  \"not_located\": {";
   first = true;
   for (const auto& [reason, n] : reasons_) {
     j += first ? "" : ", ";
