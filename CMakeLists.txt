@@ -160,6 +160,10 @@ add_executable(bench_live EXCLUDE_FROM_ALL bench/bench_live.cpp)
 target_link_libraries(bench_live PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(bench_live PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_live PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(bench_soak EXCLUDE_FROM_ALL bench/bench_soak.cpp)
+target_link_libraries(bench_soak PRIVATE ${PROJECT_NAME}_ros)
+target_compile_options(bench_soak PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(bench_soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # --- fuzzers (clang, libFuzzer; configure with -DSEAGEO_FUZZERS=ON: fuzz/run_fuzzers.sh) ---
 option(SEAGEO_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)

@@ -1,0 +1,138 @@
+// Soak run (issue 7): FrameChain + Geolocator in this one process (as in one nodelet
+// manager) replayed at the highest rate they sustain — the feeder keeps at most 30
+// images in flight — with N targets per image, for a long simulated flight. Records
+// resident memory every 30 simulated seconds and counts drops (detections published
+// without a result) and statuses. Memory must stay flat and drops must be zero.
+//
+// Usage (with a ROS master running): bench_soak SCENARIO.yaml [simulated_s] [targets]
+#include <ros/ros.h>
+
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <unistd.h>
+
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/frame_chain_publisher.h"
+#include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/simulator.h"
+
+using namespace sea_target_geolocation;
+
+namespace {
+
+double residentMb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bench_soak", ros::init_options::AnonymousName);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_soak SCENARIO.yaml [simulated_s] [targets]\n");
+    return 2;
+  }
+  const double duration = argc > 2 ? std::atof(argv[2]) : 600.0;
+  const int targets = argc > 3 ? std::atoi(argv[3]) : 100;
+  Scenario scenario = loadScenario(argv[1]);
+  scenario.duration_s = duration + 1.0;
+  const Simulation sim = simulate(scenario);
+  const std::string config = "/tmp/bench_soak_" + std::to_string(::getpid()) + ".yaml";
+  std::ofstream(config) << configToYaml(sim.config);
+  ros::NodeHandle nh("soak");
+  for (const char* job : {"/soak/frame_chain", "/soak/geolocator"}) {
+    ros::param::set(std::string(job) + "/config_files", std::vector<std::string>{config});
+  }
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  FrameChainPublisher chain(nh, ros::NodeHandle("/soak/frame_chain"), "frame_chain");
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/soak/geolocator"), "geolocator");
+  std::atomic<std::uint64_t> images_back{0}, detections_back{0}, nan_seen{0};
+  ros::Subscriber results = nh.subscribe<TargetGeolocationArray>(
+      "geolocations", 1000, [&](const TargetGeolocationArray::ConstPtr& m) {
+        for (const auto& t : m->targets) {
+          if (!std::isfinite(t.lat_deg) || !std::isfinite(t.lon_deg) || !std::isfinite(t.cep95_m)) ++nan_seen;
+        }
+        detections_back += m->targets.size();
+        ++images_back;
+      });
+  ros::Publisher ins = nh.advertise<InsSolution>("ins", 1000);
+  ros::Publisher pod = nh.advertise<PodState>("pod", 1000);
+  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 1000);
+  ros::WallDuration(1.0).sleep();
+
+  // The flight's streams in time order; an image is published 50 ms (simulated) after
+  // its stamp, as a detector would.
+  std::vector<double> image_stamps;
+  for (const Detection& d : sim.detections) {
+    if (image_stamps.empty() || d.stamp != image_stamps.back()) image_stamps.push_back(d.stamp);
+  }
+  struct Event {
+    double t;
+    int kind;
+    std::size_t index;
+  };
+  std::vector<Event> events;
+  for (std::size_t i = 0; i < sim.ins.size(); ++i) events.push_back({sim.ins[i].stamp, 0, i});
+  for (std::size_t i = 0; i < sim.pod.size(); ++i) events.push_back({sim.pod[i].stamp, 1, i});
+  for (std::size_t i = 0; i < image_stamps.size(); ++i) events.push_back({image_stamps[i] + 0.05, 2, i});
+  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+
+  std::printf("soak: %.0f s simulated, %d targets per image, %zu images\n", duration, targets, image_stamps.size());
+  std::printf("%12s %10s %12s %12s %8s\n", "simulated_s", "wall_s", "detections", "results", "RSS_MB");
+  const ros::WallTime start = ros::WallTime::now();
+  const double t0 = events.front().t;
+  double next_report = 0.0;
+  std::uint64_t images_out = 0, detections_out = 0;
+  for (const Event& e : events) {
+    if (e.t - t0 > duration) break;
+    if (e.kind == 0) {
+      ins.publish(boost::make_shared<InsSolution>(insMessage(sim.ins[e.index])));
+    } else if (e.kind == 1) {
+      pod.publish(boost::make_shared<PodState>(podMessage(sim.pod[e.index])));
+    } else {
+      // Flow control: never more than 30 images ahead of the results (no queue drops).
+      while (images_out - images_back > 30) ros::WallDuration(0.0002).sleep();
+      auto m = boost::make_shared<DetectionArray>();
+      m->header.stamp = rosTime(image_stamps[e.index]);
+      m->frame = static_cast<std::int64_t>(e.index);
+      for (int k = 0; k < targets; ++k) {
+        TargetDetection d;
+        d.target_id = k + 1;
+        d.u_px = 20 + (k % 10) * 60 + 0.1 * (e.index % 10);
+        d.v_px = 280 + (k / 10 % 10) * 22;
+        m->detections.push_back(d);
+      }
+      detections.publish(m);
+      ++images_out;
+      detections_out += targets;
+    }
+    if (e.t - t0 >= next_report) {
+      std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", e.t - t0, (ros::WallTime::now() - start).toSec(),
+                  static_cast<unsigned long long>(detections_out),
+                  static_cast<unsigned long long>(detections_back.load()), residentMb());
+      std::fflush(stdout);
+      next_report += 30.0;
+    }
+  }
+  // The last images wait for INS after their stamp: at the end of the flight that is
+  // the wait_s timeout.
+  for (int i = 0; i < 100 && images_back < images_out; ++i) ros::WallDuration(0.05).sleep();
+  const double wall = (ros::WallTime::now() - start).toSec();
+  const auto& c = geolocator.statusCounts();
+  std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", duration, wall, static_cast<unsigned long long>(detections_out),
+              static_cast<unsigned long long>(detections_back.load()), residentMb());
+  std::printf("soak: %.0f simulated s in %.1f wall s (%.1f x real time, %.0f detections/s); drops %lld; "
+              "OK %llu, NO_INTERSECTION %llu, NO_POSE %llu, INVALID_INPUT %llu; NaN in results %llu\n",
+              duration, wall, duration / wall, detections_out / wall,
+              static_cast<long long>(detections_out) - static_cast<long long>(detections_back.load()),
+              static_cast<unsigned long long>(c[0]), static_cast<unsigned long long>(c[1]),
+              static_cast<unsigned long long>(c[2]), static_cast<unsigned long long>(c[3]),
+              static_cast<unsigned long long>(nan_seen.load()));
+  std::remove(config.c_str());
+  return detections_out == detections_back && nan_seen == 0 ? 0 : 1;
+}
