@@ -425,6 +425,48 @@ TEST(Faults, WithoutTfTheMessagesChainIsUsedAndCounted) {
 }
 
 
+/// The part of a flight in [from_s, to_s) of its first INS stamp.
+Simulation slice(const Simulation& sim, double from_s, double to_s) {
+  const double t0 = sim.ins.front().stamp;
+  Simulation part;
+  part.config = sim.config;
+  auto in = [&](double t) { return t - t0 >= from_s && t - t0 < to_s; };
+  for (const auto& s : sim.ins) if (in(s.stamp)) part.ins.push_back(s);
+  for (const auto& s : sim.pod) if (in(s.stamp)) part.pod.push_back(s);
+  for (const auto& d : sim.detections) if (in(d.stamp)) part.detections.push_back(d);
+  return part;
+}
+
+TEST(Faults, TfGoingStaleMidFlightFallsBackAndSaysSo) {
+  const Flight flight(4.0);
+  ros::NodeHandle nh("stale_tf");
+  configure("/stale_tf/frame_chain", flight);
+  configure("/stale_tf/geolocator", flight, {{"wait_s", 0.15}});
+  Outputs out(nh);
+  auto chain = std::make_unique<FrameChainPublisher>(nh, ros::NodeHandle("/stale_tf/frame_chain"), "stale_frame_chain");
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/stale_tf/geolocator"), "stale_tf_geolocator");
+  Feeder feed(nh);
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
+  std::size_t published = feed.run(slice(flight.sim, 0.0, 2.0), {-1, -1}, {-1, -1});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
+  out.clearDiagnostics();
+  ASSERT_TRUE(waitFor([&] { return out.diagnostic("stale_tf_geolocator").has_value(); }, 5.0));
+  const std::string before = value(*out.diagnostic("stale_tf_geolocator"), "TF lookups failed (INS/pod chain used)");
+  chain.reset();  // the FrameChain stops: TF goes stale while the streams go on
+  published += feed.run(slice(flight.sim, 2.0, 4.0), {-1, -1}, {-1, -1});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0)) << out.located() << " of " << published;
+  EXPECT_EQ(geolocator.statusCounts()[0], published) << "every detection still located";
+  out.clearDiagnostics();
+  ASSERT_TRUE(waitFor([&] { return out.diagnostic("stale_tf_geolocator").has_value(); }, 5.0));
+  const auto d = *out.diagnostic("stale_tf_geolocator");
+  EXPECT_LE(std::stol(before), 2) << "TF was used while the FrameChain ran";
+  EXPECT_GT(std::stol(value(d, "TF lookups failed (INS/pod chain used)")), 40) << "after it stopped, the fallback";
+  std::lock_guard<std::mutex> lock(out.mutex);
+  for (const auto& r : out.results) {
+    for (const auto& g : r->targets) ASSERT_TRUE(std::isfinite(g.lat_deg) && std::isfinite(g.cep95_m));
+  }
+}
+
 TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   ros::NodeHandle nh("overlay");
   ros::param::set("/overlay/image_overlay/wait_s", 0.2);
