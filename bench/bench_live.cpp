@@ -22,6 +22,7 @@
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/simulator.h"
+#include "live_feed.h"
 
 using namespace sea_target_geolocation;
 
@@ -116,54 +117,31 @@ int main(int argc, char** argv) {
   ros::Publisher echo = nh.advertise<DetectionArray>("echo_detections", 100);
   ros::WallDuration(1.0).sleep();
 
-  // Images at the simulated image times; N targets spread over the lower half of the
-  // image (below the horizon), pixels moving a little from frame to frame.
-  std::vector<double> image_stamps;
-  for (const Detection& d : sim.detections) {
-    if (image_stamps.empty() || d.stamp != image_stamps.back()) image_stamps.push_back(d.stamp);
-  }
-  struct Event {
-    double t;
-    int kind;
-    std::size_t index;
-  };
-  std::vector<Event> events;
-  for (std::size_t i = 0; i < sim.ins.size(); ++i) events.push_back({sim.ins[i].stamp, 0, i});
-  for (std::size_t i = 0; i < sim.pod.size(); ++i) events.push_back({sim.pod[i].stamp, 1, i});
-  for (std::size_t i = 0; i < image_stamps.size(); ++i) events.push_back({image_stamps[i] + delay_s, 2, i});
-  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
-
+  const bench::Feed feed = bench::feedOf(sim, delay_s);
+  const auto& image_stamps = feed.image_stamps;
+  const auto& events = feed.events;
   const double t0 = events.front().t;
   const ros::WallTime start = ros::WallTime::now();
   // Stamps are shifted onto the wall clock so that the streams are live.
   const double shift = start.toSec() - t0;
   located.warm_until = echoed.warm_until = start + ros::WallDuration(1.0);
   const double cpu0 = cpuSeconds(RUSAGE_SELF), feeder0 = cpuSeconds(RUSAGE_THREAD);
-  for (const Event& e : events) {
+  for (const bench::Event& e : events) {
     if (e.t - t0 > seconds_run) break;
     const ros::WallTime due = start + ros::WallDuration(e.t - t0);
     // One reading of the clock: a duration that turned negative would sleep ~136 years.
     const ros::WallDuration left = due - ros::WallTime::now();
     if (left > ros::WallDuration(0)) left.sleep();
-    if (e.kind == 0) {
+    if (e.kind == bench::Event::kIns) {
       InsSample s = sim.ins[e.index];
       s.stamp += shift;
       ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
-    } else if (e.kind == 1) {
+    } else if (e.kind == bench::Event::kPod) {
       PodSample s = sim.pod[e.index];
       s.stamp += shift;
       pod.publish(boost::make_shared<PodState>(podMessage(s)));
     } else {
-      auto m = boost::make_shared<DetectionArray>();
-      m->header.stamp = rosTime(image_stamps[e.index] + shift);
-      m->frame = static_cast<std::int64_t>(e.index);
-      for (int k = 0; k < targets; ++k) {
-        TargetDetection d;
-        d.target_id = k + 1;
-        d.u_px = 20 + (k % 10) * 60 + 0.1 * (e.index % 10);
-        d.v_px = 280 + (k / 10 % 10) * 22;
-        m->detections.push_back(d);
-      }
+      auto m = bench::syntheticImage(image_stamps[e.index] + shift, e.index, targets);
       auto copy = boost::make_shared<DetectionArray>(*m);
       {
         std::lock_guard<std::mutex> a(located.mutex), b(echoed.mutex);

@@ -16,6 +16,7 @@
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/simulator.h"
+#include "live_feed.h"
 
 using namespace sea_target_geolocation;
 
@@ -67,20 +68,9 @@ int main(int argc, char** argv) {
 
   // The flight's streams in time order; an image is published 50 ms (simulated) after
   // its stamp, as a detector would.
-  std::vector<double> image_stamps;
-  for (const Detection& d : sim.detections) {
-    if (image_stamps.empty() || d.stamp != image_stamps.back()) image_stamps.push_back(d.stamp);
-  }
-  struct Event {
-    double t;
-    int kind;
-    std::size_t index;
-  };
-  std::vector<Event> events;
-  for (std::size_t i = 0; i < sim.ins.size(); ++i) events.push_back({sim.ins[i].stamp, 0, i});
-  for (std::size_t i = 0; i < sim.pod.size(); ++i) events.push_back({sim.pod[i].stamp, 1, i});
-  for (std::size_t i = 0; i < image_stamps.size(); ++i) events.push_back({image_stamps[i] + 0.05, 2, i});
-  std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.t < b.t; });
+  const bench::Feed feed = bench::feedOf(sim, 0.05);
+  const auto& image_stamps = feed.image_stamps;
+  const auto& events = feed.events;
 
   std::printf("soak: %.0f s simulated, %d targets per image, %zu images\n", duration, targets, image_stamps.size());
   std::printf("%12s %10s %12s %12s %8s\n", "simulated_s", "wall_s", "detections", "results", "RSS_MB");
@@ -88,25 +78,16 @@ int main(int argc, char** argv) {
   const double t0 = events.front().t;
   double next_report = 0.0;
   std::uint64_t images_out = 0, detections_out = 0;
-  for (const Event& e : events) {
+  for (const bench::Event& e : events) {
     if (e.t - t0 > duration) break;
-    if (e.kind == 0) {
+    if (e.kind == bench::Event::kIns) {
       ins.publish(boost::make_shared<InsSolution>(insMessage(sim.ins[e.index])));
-    } else if (e.kind == 1) {
+    } else if (e.kind == bench::Event::kPod) {
       pod.publish(boost::make_shared<PodState>(podMessage(sim.pod[e.index])));
     } else {
       // Flow control: never more than 30 images ahead of the results (no queue drops).
       while (images_out - images_back > 30) ros::WallDuration(0.0002).sleep();
-      auto m = boost::make_shared<DetectionArray>();
-      m->header.stamp = rosTime(image_stamps[e.index]);
-      m->frame = static_cast<std::int64_t>(e.index);
-      for (int k = 0; k < targets; ++k) {
-        TargetDetection d;
-        d.target_id = k + 1;
-        d.u_px = 20 + (k % 10) * 60 + 0.1 * (e.index % 10);
-        d.v_px = 280 + (k / 10 % 10) * 22;
-        m->detections.push_back(d);
-      }
+      auto m = bench::syntheticImage(image_stamps[e.index], e.index, targets);
       detections.publish(m);
       ++images_out;
       detections_out += targets;

@@ -5,10 +5,11 @@
 
 #include <cstdio>
 
+#include "sea_target_geolocation/geolocator.h"
+
 namespace sea_target_geolocation {
 
 namespace {
-const char* kStatus[] = {"OK", "NO_INTERSECTION", "NO_POSE", "INVALID_INPUT"};
 constexpr std::size_t kMaxWaiting = 30;       // images (1 s at 30 Hz)
 constexpr double kResultsKept_s = 5.0;
 }  // namespace
@@ -85,7 +86,9 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
       if (ok) {
         std::snprintf(line2, sizeof line2, "%.5f %.5f +-%.0f m", t.lat_deg, t.lon_deg, t.cep95_m);
       } else {
-        std::snprintf(line2, sizeof line2, "%s", t.status < 4 ? kStatus[t.status] : "?");
+        std::snprintf(line2, sizeof line2, "%s", t.status <= TargetGeolocation::INVALID_INPUT
+                                                      ? statusName(static_cast<Status>(t.status))
+                                                      : "?");
       }
       cv::putText(m, line1, centre + cv::Point(box_px_ / 2 + 3, -4), cv::FONT_HERSHEY_SIMPLEX, font, colour, 1,
                   cv::LINE_AA);

@@ -50,7 +50,7 @@ std::map<Key, Row> readResults(const std::string& path) {
   return rows;
 }
 
-const char* kStatus[] = {"OK", "NO_INTERSECTION", "NO_POSE", "INVALID_INPUT"};
+const char* statusOf(const TargetGeolocation& t) { return statusName(static_cast<Status>(t.status)); }
 
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
@@ -106,9 +106,9 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
     }
     if (it->second.size() != 1) ++twice;
     const TargetGeolocation& t = it->second.front();
-    if (row.status != kStatus[t.status]) {
+    if (row.status != statusOf(t)) {
       if (++status_mismatch < 5) ADD_FAILURE() << key.first << " id " << key.second << ": process " << row.status
-                                               << ", live " << kStatus[t.status] << " (" << t.detail << ")";
+                                               << ", live " << statusOf(t) << " (" << t.detail << ")";
       continue;
     }
     if (row.status != "OK") continue;
