@@ -292,21 +292,11 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  add_test(NAME cli_process
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_process.sh $<TARGET_FILE:seageo>
-            ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_calibrate
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_calibrate.sh $<TARGET_FILE:seageo>
-            ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_analyze
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_analyze.sh $<TARGET_FILE:seageo>
-            ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_faults
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_faults.sh $<TARGET_FILE:seageo>
-            ${CMAKE_CURRENT_SOURCE_DIR})
-  add_test(NAME cli_locate
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_locate.sh $<TARGET_FILE:seageo>
-            ${CMAKE_CURRENT_SOURCE_DIR})
+  foreach(script process calibrate analyze faults locate)
+    add_test(NAME cli_${script}
+      COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
+              ${CMAKE_CURRENT_SOURCE_DIR})
+  endforeach()
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo ${SEAGEO_NODES}

@@ -42,6 +42,15 @@ std::string decodeIns(const void* data, std::size_t size, InsSample& out);
 std::string decodePod(const void* data, std::size_t size, PodSample& out);
 std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out);
 
+/// The inverse of the decoders: one message's bytes (the simulator's log writer and
+/// the tests that publish over LCM use these).
+std::vector<std::uint8_t> encodeIns(const InsSample& sample);
+std::vector<std::uint8_t> encodePod(const PodSample& sample);
+/// One image: @p detections all share its stamp and frame (they must not be empty
+/// unless @p stamp and @p frame say which image saw nothing).
+std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
+                                           std::size_t count);
+
 /**
  * @brief Reads a log. Events that do not decode, or decode to a detections_t whose
  * arrays disagree with its count, are reported in the rejected lists ("log event N:

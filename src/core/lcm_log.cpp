@@ -66,6 +66,50 @@ std::string decodeDetections(const void* data, std::size_t size, DetectionImage&
   return "";
 }
 
+namespace {
+template <typename Message>
+std::vector<std::uint8_t> bytesOf(const Message& m) {
+  std::vector<std::uint8_t> bytes(m.getEncodedSize());
+  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+  return bytes;
+}
+}  // namespace
+
+std::vector<std::uint8_t> encodeIns(const InsSample& s) {
+  seageo_lcm::ins_t m{};
+  m.utime = utimeFromSeconds(s.stamp);
+  m.lat_deg = s.pose.lat_deg;
+  m.lon_deg = s.pose.lon_deg;
+  m.height_m = s.pose.height_m;
+  m.heading_deg = s.pose.heading_deg;
+  m.pitch_deg = s.pose.pitch_deg;
+  m.roll_deg = s.pose.roll_deg;
+  return bytesOf(m);
+}
+
+std::vector<std::uint8_t> encodePod(const PodSample& s) {
+  seageo_lcm::pod_t m{};
+  m.utime = utimeFromSeconds(s.stamp);
+  m.pan_deg = s.pod.pan_deg;
+  m.tilt_deg = s.pod.tilt_deg;
+  m.focal_mm = s.pod.focal_mm;
+  return bytesOf(m);
+}
+
+std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
+                                           std::size_t count) {
+  seageo_lcm::detections_t m{};
+  m.utime = utimeFromSeconds(stamp);
+  m.frame = frame;
+  for (std::size_t k = 0; k < count; ++k) {
+    m.target_id.push_back(detections[k].target_id);
+    m.u_px.push_back(detections[k].pixel.u);
+    m.v_px.push_back(detections[k].pixel.v);
+  }
+  m.count = static_cast<std::int32_t>(count);
+  return bytesOf(m);
+}
+
 RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels) {
   lcm::LogFile log(path, "r");
   if (!log.good()) throw std::runtime_error(path + ": cannot open LCM log");
@@ -125,42 +169,13 @@ void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, con
     std::vector<std::uint8_t> bytes;
   };
   std::vector<Pending> pending;
-  auto add = [&pending](std::int64_t utime, int order, const std::string& channel, const auto& message) {
-    Pending p{utime, order, &channel, std::vector<std::uint8_t>(message.getEncodedSize())};
-    message.encode(p.bytes.data(), 0, static_cast<int>(p.bytes.size()));
-    pending.push_back(std::move(p));
-  };
-  for (const auto& s : ins) {
-    seageo_lcm::ins_t m;
-    m.utime = utimeFromSeconds(s.stamp);
-    m.lat_deg = s.pose.lat_deg;
-    m.lon_deg = s.pose.lon_deg;
-    m.height_m = s.pose.height_m;
-    m.heading_deg = s.pose.heading_deg;
-    m.pitch_deg = s.pose.pitch_deg;
-    m.roll_deg = s.pose.roll_deg;
-    add(m.utime, 0, channels.ins, m);
-  }
-  for (const auto& s : pod) {
-    seageo_lcm::pod_t m;
-    m.utime = utimeFromSeconds(s.stamp);
-    m.pan_deg = s.pod.pan_deg;
-    m.tilt_deg = s.pod.tilt_deg;
-    m.focal_mm = s.pod.focal_mm;
-    add(m.utime, 1, channels.pod, m);
-  }
+  for (const auto& s : ins) pending.push_back({utimeFromSeconds(s.stamp), 0, &channels.ins, encodeIns(s)});
+  for (const auto& s : pod) pending.push_back({utimeFromSeconds(s.stamp), 1, &channels.pod, encodePod(s)});
   // Detections of one image (same stamp and frame) travel as one message.
   forEachImage(detections, [&](std::size_t first, std::size_t last) {
-    seageo_lcm::detections_t m;
-    m.utime = utimeFromSeconds(detections[first].stamp);
-    m.frame = detections[first].frame;
-    for (std::size_t k = first; k < last; ++k) {
-      m.target_id.push_back(detections[k].target_id);
-      m.u_px.push_back(detections[k].pixel.u);
-      m.v_px.push_back(detections[k].pixel.v);
-    }
-    m.count = static_cast<std::int32_t>(last - first);
-    add(m.utime, 2, channels.detections, m);
+    const Detection& d = detections[first];
+    pending.push_back(
+        {utimeFromSeconds(d.stamp), 2, &channels.detections, encodeDetections(d.stamp, d.frame, &d, last - first)});
   });
   std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
     return a.utime != b.utime ? a.utime < b.utime : a.order < b.order;

@@ -21,9 +21,6 @@
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/simulator.h"
-#include "seageo_lcm/detections_t.hpp"
-#include "seageo_lcm/ins_t.hpp"
-#include "seageo_lcm/pod_t.hpp"
 
 namespace sea_target_geolocation {
 namespace {
@@ -114,34 +111,6 @@ std::string value(const diagnostic_msgs::DiagnosticStatus& s, const std::string&
   return "";
 }
 
-template <typename Message>
-std::vector<std::uint8_t> encode(const Message& m) {
-  std::vector<std::uint8_t> bytes(m.getEncodedSize());
-  m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
-  return bytes;
-}
-
-seageo_lcm::ins_t lcmIns(const InsSample& s) {
-  seageo_lcm::ins_t m{};
-  m.utime = utimeFromSeconds(s.stamp);
-  m.lat_deg = s.pose.lat_deg;
-  m.lon_deg = s.pose.lon_deg;
-  m.height_m = s.pose.height_m;
-  m.heading_deg = s.pose.heading_deg;
-  m.pitch_deg = s.pose.pitch_deg;
-  m.roll_deg = s.pose.roll_deg;
-  return m;
-}
-
-seageo_lcm::pod_t lcmPod(const PodSample& s) {
-  seageo_lcm::pod_t m{};
-  m.utime = utimeFromSeconds(s.stamp);
-  m.pan_deg = s.pod.pan_deg;
-  m.tilt_deg = s.pod.tilt_deg;
-  m.focal_mm = s.pod.focal_mm;
-  return m;
-}
-
 /// The flight's messages in time order, each handed to one of the three functions.
 template <typename OnIns, typename OnPod, typename OnImage>
 void replay(const Simulation& sim, OnIns on_ins, OnPod on_pod, OnImage on_image) {
@@ -178,17 +147,8 @@ DetectionArray::Ptr rosImage(const std::vector<Detection>& image) {
   return m;
 }
 
-seageo_lcm::detections_t lcmImage(const std::vector<Detection>& image) {
-  seageo_lcm::detections_t m{};
-  m.utime = utimeFromSeconds(image.front().stamp);
-  m.frame = image.front().frame;
-  m.count = static_cast<std::int32_t>(image.size());
-  for (const Detection& d : image) {
-    m.target_id.push_back(d.target_id);
-    m.u_px.push_back(d.pixel.u);
-    m.v_px.push_back(d.pixel.v);
-  }
-  return m;
+std::vector<std::uint8_t> lcmImage(const std::vector<Detection>& image) {
+  return encodeDetections(image.front().stamp, image.front().frame, image.data(), image.size());
 }
 
 TEST(ZeroCopy, OneObjectFromTheBridgeThroughTheGeolocatorToItsSubscriber) {
@@ -205,10 +165,10 @@ TEST(ZeroCopy, OneObjectFromTheBridgeThroughTheGeolocatorToItsSubscriber) {
 
   std::size_t images = 0, detections = 0;
   replay(flight.sim,
-         [&](const InsSample& s) { const auto b = encode(lcmIns(s)); bridge.receiver().publish("INS", b.data(), b.size()); },
-         [&](const PodSample& s) { const auto b = encode(lcmPod(s)); bridge.receiver().publish("POD", b.data(), b.size()); },
+         [&](const InsSample& s) { const auto b = encodeIns(s); bridge.receiver().publish("INS", b.data(), b.size()); },
+         [&](const PodSample& s) { const auto b = encodePod(s); bridge.receiver().publish("POD", b.data(), b.size()); },
          [&](const std::vector<Detection>& image) {
-           const auto b = encode(lcmImage(image));
+           const auto b = lcmImage(image);
            bridge.receiver().publish("DETECTIONS", b.data(), b.size());
            ++images;
            detections += image.size();
@@ -237,16 +197,16 @@ TEST(LcmBridge, GarbageAndOutOfRangeValuesAreRejectedCountedAndReported) {
   }
   InsSample bad_ins{1682906400.0, {200.0, 121.6, 100, 0, 0, 0}};  // latitude 200°
   PodSample bad_pod{1682906400.0, {NAN, 0.0, 50.0}};
-  auto b = encode(lcmIns(bad_ins));
+  auto b = encodeIns(bad_ins);
   bridge.receiver().publish("INS", b.data(), b.size());
-  b = encode(lcmPod(bad_pod));
+  b = encodePod(bad_pod);
   bridge.receiver().publish("POD", b.data(), b.size());
-  auto count = encode(lcmImage({Detection{1682906400.0, 1, 7, {100, 100}}}));
+  auto count = lcmImage({Detection{1682906400.0, 1, 7, {100, 100}}});
   count[24] = 0x7f;  // a count that does not fit the message
   bridge.receiver().publish("DETECTIONS", count.data(), count.size());
   // Still bridging afterwards.
   InsSample good{1682906400.5, {38.86, 121.64, 200, 10, 0, 0}};
-  b = encode(lcmIns(good));
+  b = encodeIns(good);
   bridge.receiver().publish("INS", b.data(), b.size());
 
   ASSERT_TRUE(waitFor([&] { return bridge.receiver().counts().ins == 1; }, 5.0));
