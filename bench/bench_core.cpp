@@ -17,6 +17,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sea_target_geolocation/geolocator.h"
@@ -105,11 +106,21 @@ int main(int argc, char** argv) {
   egm96_config.surface.model = "egm96";
   const Geolocator ellipsoid{ellipsoid_config}, egm96{egm96_config};
 
-  // Targets for the floor: the located points themselves.
+  // Targets for the floor: the located points themselves; for the ground-range cases
+  // the platform and each target as the locator has them.
   std::vector<Eigen::Vector3d> points;
+  std::vector<std::pair<GeodeticEcefPoint, GeodeticEcefPoint>> ends;
   for (const auto& f : frames) {
     const PoseGeometry pose = ellipsoid.prepare(f.ins, f.pod);
-    for (const auto& p : f.pixels) points.push_back(ellipsoid.locate(pose, p).ecef);
+    const GeodeticEcefPoint platform{pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef, pose.ecef_from_enu.col(2)};
+    for (const auto& p : f.pixels) {
+      const Geolocation r = ellipsoid.locate(pose, p);
+      points.push_back(r.ecef);
+      std::vector<double> rotation(9);
+      Eigen::Vector3d ecef;
+      GeographicLib::Geocentric::WGS84().Forward(r.lat_deg, r.lon_deg, r.height_m, ecef.x(), ecef.y(), ecef.z(), rotation);
+      ends.push_back({platform, {r.lat_deg, r.lon_deg, r.height_m, ecef, Eigen::Vector3d(rotation[2], rotation[5], rotation[8])}});
+    }
   }
 
   auto options = [](Model model, bool uncertainty, bool ground_range) {
@@ -140,17 +151,16 @@ int main(int argc, char** argv) {
                      g_sink = sum;
                    }};
   const std::vector<Case> cases{
-      {"geodesic distance alone (Geodesic::Inverse)",
-       [&frames, &points] {
+      {"ground range: GeographicLib Geodesic::Inverse",
+       [&ends] {
          double sum = 0.0;
-         std::size_t i = 0;
-         for (const auto& f : frames) {
-           for (int k = 0; k < kTargetsPerFrame; ++k, ++i) {
-             double lat, lon, h;
-             GeographicLib::Geocentric::WGS84().Reverse(points[i].x(), points[i].y(), points[i].z(), lat, lon, h);
-             sum += geodesicDistance(f.ins.lat_deg, f.ins.lon_deg, lat, lon);
-           }
-         }
+         for (const auto& [from, to] : ends) sum += geodesicDistance(from.lat_deg, from.lon_deg, to.lat_deg, to.lon_deg);
+         g_sink = sum;
+       }},
+      {"ground range: short-line geodesic (ours)",
+       [&ends] {
+         double sum = 0.0;
+         for (const auto& [from, to] : ends) sum += geodesicDistance(from, to);
          g_sink = sum;
        }},
       {"position only (ellipsoid)", locate_all(ellipsoid, options(Model::Iesi, false, false))},

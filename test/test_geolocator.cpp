@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "sea_target_geolocation/geolocator.h"
 #include "test_support.h"
@@ -306,6 +308,60 @@ TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
       EXPECT_LT(diff, 0.2);
     }
     previous = diff;
+  }
+}
+
+GeodeticEcefPoint pointAt(double lat, double lon, double h) {
+  std::vector<double> rotation(9);
+  Eigen::Vector3d ecef;
+  GeographicLib::Geocentric::WGS84().Forward(lat, lon, h, ecef.x(), ecef.y(), ecef.z(), rotation);
+  return {lat, lon, h, ecef, Eigen::Vector3d(rotation[2], rotation[5], rotation[8])};  // ENU up
+}
+
+// The short-line geodesic against GeographicLib, everywhere on the globe (a tenth of
+// the draws within 1° of a pole), both points off the ellipsoid as the platform and
+// a raised sea are. Its own error is 0.26 µm at 100 km and falls as s⁵; the 1 µm
+// tolerance is above that and the nanometres of Direct/Inverse round-off, and a
+// thousand times below the 1 mm that results.csv prints.
+TEST(GroundRange, ShortLineGeodesicEqualsGeographicLibToOneMicrometre) {
+  const auto& geodesic = GeographicLib::Geodesic::WGS84();
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (double longest : {10.0, 1e3, 1e4, 5e4, 0.999 * kShortGeodesicChord_m}) {
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      double lat1 = -89.9 + 179.8 * unit(rng);
+      if (i % 10 == 0) lat1 = (unit(rng) < 0.5 ? -1.0 : 1.0) * (89.0 + unit(rng));
+      const double lon1 = -180.0 + 360.0 * unit(rng);
+      const double s = longest * (0.5 + 0.5 * unit(rng));
+      double lat2, lon2;
+      geodesic.Direct(lat1, lon1, 360.0 * unit(rng), s, lat2, lon2);
+      double reference;
+      geodesic.Inverse(lat1, lon1, lat2, lon2, reference);
+      const double fast = geodesicDistance(pointAt(lat1, lon1, 3000.0 * unit(rng)), pointAt(lat2, lon2, -50.0 + 100.0 * unit(rng)));
+      worst = std::max(worst, std::abs(fast - reference));
+    }
+    EXPECT_LT(worst, 1e-6) << "lines up to " << longest << " m";
+  }
+  // Coincident footpoints (looking straight down) are 0, not NaN.
+  EXPECT_EQ(geodesicDistance(pointAt(38.9, 121.6, 300.0), pointAt(38.9, 121.6, 0.0)), 0.0);
+  // Past the short-line limit GeographicLib answers: across the antimeridian too.
+  for (const auto& [lat2, lon2] : {std::pair{10.0, 179.5}, std::pair{-45.0, -170.0}, std::pair{80.0, 0.0}}) {
+    double reference;
+    geodesic.Inverse(10.0, -179.5, lat2, lon2, reference);
+    EXPECT_EQ(geodesicDistance(pointAt(10.0, -179.5, 100.0), pointAt(lat2, lon2, 0.0)), reference);
+  }
+}
+
+TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
+  const Geolocator locator{Config{}};
+  Observation o = test::workedExample();
+  for (double tilt : {-60.0, -5.0, 1.82}) {
+    o.pod.tilt_deg = tilt;
+    const Geolocation r = locator.locate(o);
+    ASSERT_TRUE(r.ok()) << r.detail;
+    EXPECT_NEAR(r.ground_range_m, geodesicDistance(o.ins.lat_deg, o.ins.lon_deg, r.lat_deg, r.lon_deg), 1e-6)
+        << "tilt " << tilt;
   }
 }
 

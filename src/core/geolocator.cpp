@@ -344,7 +344,8 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   out.ecef = hit.ecef;
   out.slant_range_m = hit.range_m;
   if (options.ground_range) {
-    out.ground_range_m = geodesicDistance(pose.lat_deg, pose.lon_deg, hit.lat_deg, hit.lon_deg);
+    out.ground_range_m = geodesicDistance({pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef, pose.ecef_from_enu.col(2)},
+                                          {hit.lat_deg, hit.lon_deg, hit.height_m, hit.ecef, hit.ecef_from_enu.col(2)});
   }
   if (options.uncertainty) propagate(pose, pixel, ray_camera, hit, out);
   return out;
@@ -428,6 +429,30 @@ double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
   double distance = 0.0;
   GeographicLib::Geodesic::WGS84().Inverse(lat1, lon1, lat2, lon2, distance);
   return distance;
+}
+
+double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b) {
+  const Eigen::Vector3d chord = (b.ecef - b.height_m * b.up) - (a.ecef - a.height_m * a.up);
+  const double c2 = chord.squaredNorm();
+  if (!(c2 <= kShortGeodesicChord_m * kShortGeodesicChord_m)) {
+    return geodesicDistance(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
+  }
+  // Normal-section curvature in the chord's direction at the midpoint: Euler's
+  // formula κ = cos²α/M + sin²α/N with the meridian and prime-vertical radii M, N.
+  const Eigen::Vector3d mid = (a.up + b.up).normalized();
+  const Eigen::Vector3d east(-mid.y(), mid.x(), 0.0);  // length cos φ; north likewise
+  const Eigen::Vector3d north = mid.cross(east);
+  const double ce = chord.dot(east), cn = chord.dot(north);
+  const double horizontal2 = ce * ce + cn * cn;
+  const double cos2_azimuth = horizontal2 > 0.0 ? cn * cn / horizontal2 : 1.0;  // at a pole M = N
+  const double f = earth().Flattening();
+  const double e2 = f * (2.0 - f);
+  const double w2 = 1.0 - e2 * mid.z() * mid.z();
+  const double n_radius = earth().EquatorialRadius() / std::sqrt(w2);
+  const double m_radius = n_radius * (1.0 - e2) / w2;
+  const double curvature = cos2_azimuth / m_radius + (1.0 - cos2_azimuth) / n_radius;
+  const double k2c2 = curvature * curvature * c2;
+  return std::sqrt(c2) * (1.0 + k2c2 / 24.0 + 3.0 * k2c2 * k2c2 / 640.0);
 }
 
 }  // namespace sea_target_geolocation
