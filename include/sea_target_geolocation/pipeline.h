@@ -5,7 +5,9 @@
  */
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <optional>
@@ -106,26 +108,44 @@ double sortedPercentile(const std::vector<double>& sorted, double p);
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,
- * its estimates (one multi-point per target, thinned to 20 000 points in GeoJSON and
- * 2 000 in KML; individual points with their uncertainty when the whole run has few
- * enough to open in a viewer), and the 95 % circle of each target's mean estimate.
+ * its estimates (one multi-point per target, thinned to at most
+ * @p max_points_per_target in GeoJSON and a tenth of that in KML; individual points
+ * with their uncertainty when the whole run has at most @p max_individual_points),
+ * and the 95 % circle of each target's mean estimate.
+ *
+ * It keeps what the maps show, not every estimate (results.csv has those): memory
+ * stays bounded however long the flight.
  */
 class MapWriter {
  public:
-  explicit MapWriter(std::size_t max_individual_points = 5000) : max_points_(max_individual_points) {}
+  explicit MapWriter(std::size_t max_individual_points = 5000, std::size_t max_points_per_target = 20000)
+      : max_individual_(max_individual_points), max_thinned_(std::max<std::size_t>(2, max_points_per_target)) {}
   void add(const DetectionOutcome& outcome);
   void addPlatformTrack(const std::vector<InsSample>& ins);
   void addTruth(const TruthTable& truth);
   std::string geojson() const;
   std::string kml() const;
 
- private:
   struct Estimate {
     double stamp, lat, lon, cep95;
     std::optional<double> error;
   };
-  std::size_t max_points_;
-  std::map<std::int64_t, std::vector<Estimate>> estimates_;
+  /// One target's estimates as the maps see them.
+  struct Target {
+    std::uint64_t count = 0;
+    double first_lon = 0.0;  ///< longitudes are averaged as offsets from this (antimeridian)
+    double lat_sum = 0.0, lon_offset_sum = 0.0, cep95_sum = 0.0;
+    std::uint64_t every = 1;  ///< thinned keeps the estimates whose index is a multiple of this
+    std::vector<std::array<double, 2>> thinned;  ///< lat, lon
+    std::vector<Estimate> individual;  ///< all of them, while the run has few enough
+  };
+  const std::map<std::int64_t, Target>& targets() const { return targets_; }
+  /// Whether the maps carry individual points (the run has few enough).
+  bool individual() const { return located_ <= max_individual_; }
+
+ private:
+  std::size_t max_individual_, max_thinned_;
+  std::map<std::int64_t, Target> targets_;
   std::vector<std::array<double, 3>> track_;  // lat, lon, height
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
   std::size_t located_ = 0;

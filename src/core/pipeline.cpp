@@ -331,10 +331,28 @@ std::string ProcessReport::json(const std::string& inputs) {
 
 void MapWriter::add(const DetectionOutcome& o) {
   if (!o.result.ok()) return;
-  ++located_;
-  estimates_[o.record->detection.target_id].push_back(
-      {o.record->detection.stamp, o.result.lat_deg, o.result.lon_deg, o.result.cep95_m,
-       o.error ? std::optional<double>(o.error->error_m) : std::nullopt});
+  const Geolocation& r = o.result;
+  Target& t = targets_[o.record->detection.target_id];
+  if (t.count == 0) t.first_lon = r.lon_deg;
+  t.lat_sum += r.lat_deg;
+  t.lon_offset_sum += wrapDeg180(r.lon_deg - t.first_lon);
+  t.cep95_sum += r.cep95_m;
+  if (t.count % t.every == 0) {
+    t.thinned.push_back({r.lat_deg, r.lon_deg});
+    if (t.thinned.size() > max_thinned_) {  // keep every other one, twice the stride
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < t.thinned.size(); i += 2) t.thinned[kept++] = t.thinned[i];
+      t.thinned.resize(kept);
+      t.every *= 2;
+    }
+  }
+  ++t.count;
+  if (++located_ <= max_individual_) {
+    t.individual.push_back({o.record->detection.stamp, r.lat_deg, r.lon_deg, r.cep95_m,
+                            o.error ? std::optional<double>(o.error->error_m) : std::nullopt});
+  } else if (located_ == max_individual_ + 1) {
+    for (auto& [id, target] : targets_) std::vector<Estimate>().swap(target.individual);
+  }
 }
 
 void MapWriter::addPlatformTrack(const std::vector<InsSample>& ins) {
@@ -373,10 +391,6 @@ std::string coordinate(double lon, double lat) {
   return s;
 }
 
-/// Every k-th element so that at most @p limit remain (maps are for looking at; the
-/// results CSV has every estimate).
-std::size_t decimation(std::size_t n, std::size_t limit) { return n <= limit ? 1 : (n + limit - 1) / limit; }
-constexpr std::size_t kMaxMapPointsPerTarget = 20000;
 
 /// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
 std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
@@ -390,20 +404,11 @@ std::vector<std::pair<double, double>> circle(double lat, double lon, double rad
 }
 
 struct Mean {
-  double lat = 0, lon = 0, cep95 = 0;
+  double lat, lon, cep95;
 };
-template <typename Estimates>
-Mean meanOf(const Estimates& list) {
-  Mean m;
-  for (const auto& e : list) {
-    m.lat += e.lat;
-    m.lon += wrapDeg180(e.lon - list.front().lon);
-    m.cep95 += e.cep95;
-  }
-  m.lat /= list.size();
-  m.lon = wrapDeg180(list.front().lon + m.lon / list.size());
-  m.cep95 /= list.size();
-  return m;
+Mean meanOf(const MapWriter::Target& t) {
+  const auto n = static_cast<double>(t.count);
+  return {t.lat_sum / n, wrapDeg180(t.first_lon + t.lon_offset_sum / n), t.cep95_sum / n};
 }
 
 }  // namespace
@@ -432,24 +437,22 @@ std::string MapWriter::geojson() const {
               "\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
     }
   }
-  const bool individual = located_ <= max_points_;
-  for (const auto& [id, list] : estimates_) {
+  for (const auto& [id, target] : targets_) {
     std::string coords;
-    const std::size_t step = decimation(list.size(), kMaxMapPointsPerTarget);
-    for (std::size_t i = 0; i < list.size(); i += step) {
-      if (i) coords += ',';
-      appendCoordinate(coords, list[i].lon, list[i].lat);
+    for (const auto& [lat, lon] : target.thinned) {
+      if (!coords.empty()) coords += ',';
+      appendCoordinate(coords, lon, lat);
     }
     feature("{\"type\":\"MultiPoint\",\"coordinates\":[" + coords + "]}",
-            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(list.size()) +
-                ",\"every\":" + std::to_string(step));
-    const Mean m = meanOf(list);
+            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
+                ",\"every\":" + std::to_string(target.every));
+    const Mean m = meanOf(target);
     std::string ring;
     for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) ring += (ring.empty() ? "" : ",") + coordinate(lon, lat);
     feature("{\"type\":\"Polygon\",\"coordinates\":[[" + ring + "]]}",
             "\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
-    if (!individual) continue;
-    for (const auto& e : list) {
+    if (!individual()) continue;
+    for (const auto& e : target.individual) {
       std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"stamp\":";
       appendStamp(props, e.stamp);
       props += ",\"cep95_m\":" + fixed(e.cep95, 3);
@@ -475,8 +478,7 @@ std::string MapWriter::kml() const {
     for (const auto& p : track_) k += kmlCoordinate(p[1], p[0], p[2]) + " ";
     k += "</coordinates></LineString></Placemark>\n";
   }
-  const bool individual = located_ <= max_points_;
-  for (const auto& [id, list] : estimates_) {
+  for (const auto& [id, target] : targets_) {
     k += "<Folder><name>target " + std::to_string(id) + "</name>\n";
     const auto truth = truth_.find(id);
     if (truth != truth_.end()) {
@@ -489,23 +491,25 @@ std::string MapWriter::kml() const {
         k += "</coordinates></LineString></Placemark>\n";
       }
     }
-    const Mean m = meanOf(list);
+    const Mean m = meanOf(target);
     k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
          " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>";
     for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) k += kmlCoordinate(lon, lat, 0) + " ";
     k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
-    if (individual) {
-      for (const auto& e : list) {
+    if (individual()) {
+      for (const auto& e : target.individual) {
         k += "<Placemark><styleUrl>#estimate</styleUrl><description>stamp ";
         appendStamp(k, e.stamp);
         k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
              "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat, 0) + "</coordinates></Point></Placemark>\n";
       }
     } else {
-      k += "<Placemark><name>estimates (" + std::to_string(list.size()) + ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
-      const std::size_t step = std::max<std::size_t>(1, list.size() / 2000);
-      for (std::size_t i = 0; i < list.size(); i += step) {
-        k += "<Point><coordinates>" + kmlCoordinate(list[i].lon, list[i].lat, 0) + "</coordinates></Point>";
+      // A tenth of the GeoJSON's points: Google Earth is slow with many placemarks.
+      k += "<Placemark><name>estimates (" + std::to_string(target.count) + ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
+      const std::size_t step = std::max<std::size_t>(1, (target.thinned.size() * 10 + max_thinned_ - 1) / max_thinned_);
+      for (std::size_t i = 0; i < target.thinned.size(); i += step) {
+        const auto& [lat, lon] = target.thinned[i];
+        k += "<Point><coordinates>" + kmlCoordinate(lon, lat, 0) + "</coordinates></Point>";
       }
       k += "</MultiGeometry></Placemark>\n";
     }
