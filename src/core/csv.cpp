@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <fstream>
 #include <sstream>
@@ -197,7 +198,20 @@ std::optional<double> parseStamp(std::string_view text) {
   return static_cast<double>(t) + fraction;
 }
 
-void appendFixed(std::string& out, double value, int decimals) {
+namespace {
+
+/// The @p width lowest decimal digits of @p value, zero-padded, written backwards
+/// from @p end.
+void writeDigits(char* end, std::uint64_t value, int width) {
+  for (int i = 0; i < width; ++i) {
+    *--end = static_cast<char>('0' + value % 10);
+    value /= 10;
+  }
+}
+
+}  // namespace
+
+char* writeFixed(char* out, double value, int decimals) {
   // Fast path, correctly rounded like std::to_chars: the integer and fractional parts
   // of |value| are exact in double; the fraction scaled by 10^d (< 10^12) is within
   // half an ulp of the exact product, so its rounding is decided unless it sits
@@ -216,29 +230,32 @@ void appendFixed(std::string& out, double value, int decimals) {
         ++integer;
         units = 0;
       }
-      if (value < 0 && (integer != 0 || units != 0)) out.push_back('-');  // never "-0.000"
-      char digits[24];
-      out.append(digits, static_cast<std::size_t>(std::to_chars(digits, digits + sizeof digits, integer).ptr - digits));
+      if (value < 0 && (integer != 0 || units != 0)) *out++ = '-';  // never "-0.000"
+      out = std::to_chars(out, out + 17, integer).ptr;
       if (decimals > 0) {
-        out.push_back('.');
-        const char* end = std::to_chars(digits, digits + sizeof digits, units).ptr;
-        out.append(static_cast<std::size_t>(decimals - (end - digits)), '0');
-        out.append(digits, static_cast<std::size_t>(end - digits));
+        *out++ = '.';
+        writeDigits(out + decimals, static_cast<std::uint64_t>(units), decimals);
+        out += decimals;
       }
-      return;
+      return out;
     }
   }
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  const auto result = std::to_chars(out, out + kFixedChars, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) {  // |value| too large for fixed notation in 64 chars
-    const auto fallback = std::to_chars(buffer, buffer + sizeof buffer, value);
-    out.append(buffer, fallback.ptr);
-    return;
+    return std::to_chars(out, out + kFixedChars, value).ptr;
   }
   // "-0.000" is zero.
-  std::string_view text(buffer, result.ptr - buffer);
-  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string_view::npos) text.remove_prefix(1);
-  out.append(text);
+  const std::string_view text(out, static_cast<std::size_t>(result.ptr - out));
+  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string_view::npos) {
+    std::memmove(out, out + 1, text.size() - 1);
+    return result.ptr - 1;
+  }
+  return result.ptr;
+}
+
+void appendFixed(std::string& out, double value, int decimals) {
+  char buffer[kFixedChars];
+  out.append(buffer, static_cast<std::size_t>(writeFixed(buffer, value, decimals) - buffer));
 }
 
 }  // namespace sea_target_geolocation

@@ -1,6 +1,9 @@
 #include "sea_target_geolocation/observations.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <string_view>
 
 namespace sea_target_geolocation {
 
@@ -170,22 +173,28 @@ void ResultWriter::write(std::initializer_list<std::string_view> keys, const Pix
       buffer_.append(key);
       buffer_.push_back(',');
     }
-    if (std::isfinite(pixel.u)) appendFixed(buffer_, pixel.u, 3);
-    buffer_.push_back(',');
-    if (std::isfinite(pixel.v)) appendFixed(buffer_, pixel.v, 3);
-    buffer_.push_back(',');
-    buffer_ += statusName(r.status);
+    // The numbers go into one row on the stack, appended at once: room for each field
+    // at its widest, the status and the separators.
+    char row[(2 + std::size(fields) + 2) * (kFixedChars + 1) + 32];
+    char* p = row;
+    if (std::isfinite(pixel.u)) p = writeFixed(p, pixel.u, 3);
+    *p++ = ',';
+    if (std::isfinite(pixel.v)) p = writeFixed(p, pixel.v, 3);
+    *p++ = ',';
+    const std::string_view status = statusName(r.status);
+    p = std::copy(status.begin(), status.end(), p);
     for (const Field& f : fields) {
-      buffer_.push_back(',');
-      if (ok && std::isfinite(f.value)) appendFixed(buffer_, f.value, f.decimals);
+      *p++ = ',';
+      if (ok && std::isfinite(f.value)) p = writeFixed(p, f.value, f.decimals);
     }
     if (with_truth_) {
-      buffer_.push_back(',');
-      if (with_error) appendFixed(buffer_, truth_error->error_m, 4);
-      buffer_.push_back(',');
-      if (with_error) appendFixed(buffer_, truth_error->rel_error, 8);
+      *p++ = ',';
+      if (with_error) p = writeFixed(p, truth_error->error_m, 4);
+      *p++ = ',';
+      if (with_error) p = writeFixed(p, truth_error->rel_error, 8);
     }
-    buffer_.push_back('\n');
+    *p++ = '\n';
+    buffer_.append(row, static_cast<std::size_t>(p - row));
   } else {
     buffer_.push_back('{');
     std::size_t i = 0;
