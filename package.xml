@@ -30,6 +30,8 @@
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
+  <depend>rosbag_storage</depend>
+  <depend>roscpp_serialization</depend>
   <depend>eigen</depend>
   <depend>geographiclib</depend>
   <depend>proj</depend>
