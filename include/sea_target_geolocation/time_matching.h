@@ -52,7 +52,7 @@ struct Matched {
 template <typename Sample>
 class Track {
  public:
-  Track(std::vector<Sample> samples, double offset_s);
+  Track(const std::vector<Sample>& samples, double offset_s);
   std::size_t size() const { return samples_.size(); }
   const std::vector<Sample>& samples() const { return samples_; }
   const StreamRepairs& repairs() const { return repairs_; }
@@ -75,7 +75,7 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w);
 template <typename Sample, typename Value>
 class Matcher : public Track<Sample> {
  public:
-  Matcher(std::vector<Sample> samples, double offset_s, const TimeMatchingConfig& config);
+  Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config);
   /// The stream's value at image time @p t.
   Matched<Value> at(double t) const;
 

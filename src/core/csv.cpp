@@ -44,6 +44,15 @@ bool ignorable(std::string_view line) {
 
 }  // namespace
 
+void adviseHugePages(const void* data, std::size_t bytes) {
+  constexpr std::uintptr_t kHugePage = 2u << 20;
+  if (bytes < 2 * kHugePage) return;
+  // Only the whole 2 MB pages inside the block can be huge.
+  const auto begin = (reinterpret_cast<std::uintptr_t>(data) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(kHugePage - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);  // advice: failure is harmless
+}
+
 CsvReader CsvReader::open(const std::string& path) {
   // A regular file is mapped, not copied: an hour of flight is ~80 MB of CSV.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -51,7 +60,8 @@ CsvReader CsvReader::open(const std::string& path) {
   struct stat info {};
   if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
     const auto size = static_cast<std::size_t>(info.st_size);
-    void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    // Populated at once: one call instead of a page fault every 64 kB.
+    void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
     ::close(fd);
     if (map == MAP_FAILED) throw CsvError(path + ": cannot map file");
     ::madvise(map, size, MADV_SEQUENTIAL);

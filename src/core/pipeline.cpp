@@ -385,12 +385,6 @@ void appendCoordinate(std::string& out, double lon, double lat) {
   out += ']';
 }
 
-std::string coordinate(double lon, double lat) {
-  std::string s;
-  appendCoordinate(s, lon, lat);
-  return s;
-}
-
 
 /// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
 std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
@@ -414,50 +408,75 @@ Mean meanOf(const MapWriter::Target& t) {
 }  // namespace
 
 std::string MapWriter::geojson() const {
-  std::string j = "{\"type\":\"FeatureCollection\",\"features\":[\n";
+  // Written in place, reserved up front: the estimates are most of its megabytes.
+  std::size_t points = track_.size();
+  for (const auto& [id, list] : truth_) points += list.size();
+  for (const auto& [id, target] : targets_) points += target.thinned.size() + 4 * target.individual.size();
+  std::string j;
+  j.reserve(32 * points + 4096 * (targets_.size() + truth_.size() + 1));
+  j += "{\"type\":\"FeatureCollection\",\"features\":[\n";
   bool first = true;
-  auto feature = [&](const std::string& geometry, const std::string& properties) {
+  auto begin_feature = [&](const char* geometry_type) {
     j += first ? "" : ",\n";
     first = false;
-    j += "{\"type\":\"Feature\",\"geometry\":" + geometry + ",\"properties\":{" + properties + "}}";
+    j += "{\"type\":\"Feature\",\"geometry\":{\"type\":\"";
+    j += geometry_type;
+    j += "\",\"coordinates\":";
+  };
+  auto end_feature = [&](const std::string& properties) {
+    j += "},\"properties\":{";
+    j += properties;
+    j += "}}";
+  };
+  // A list of [lon,lat] from elements that get(element) turns into (lat, lon).
+  auto coordinates = [&](const auto& list, auto get) {
+    j += '[';
+    bool first_point = true;
+    for (const auto& element : list) {
+      if (!first_point) j += ',';
+      first_point = false;
+      const auto [lat, lon] = get(element);
+      appendCoordinate(j, lon, lat);
+    }
+    j += ']';
   };
   if (!track_.empty()) {
-    std::string coords;
-    for (const auto& p : track_) coords += (coords.empty() ? "" : ",") + coordinate(p[1], p[0]);
-    feature("{\"type\":\"LineString\",\"coordinates\":[" + coords + "]}", "\"kind\":\"platform_track\"");
+    begin_feature("LineString");
+    coordinates(track_, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
+    end_feature("\"kind\":\"platform_track\"");
   }
+  const auto geodetic = [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); };
   for (const auto& [id, points] : truth_) {
     if (points.size() == 1) {
-      feature("{\"type\":\"Point\",\"coordinates\":" + coordinate(points[0].lon_deg, points[0].lat_deg) + "}",
-              "\"kind\":\"truth\",\"target_id\":" + std::to_string(id));
+      begin_feature("Point");
+      appendCoordinate(j, points[0].lon_deg, points[0].lat_deg);
+      end_feature("\"kind\":\"truth\",\"target_id\":" + std::to_string(id));
     } else {
-      std::string coords;
-      for (const auto& p : points) coords += (coords.empty() ? "" : ",") + coordinate(p.lon_deg, p.lat_deg);
-      feature("{\"type\":\"LineString\",\"coordinates\":[" + coords + "]}",
-              "\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
+      begin_feature("LineString");
+      coordinates(points, geodetic);
+      end_feature("\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
     }
   }
   for (const auto& [id, target] : targets_) {
-    std::string coords;
-    for (const auto& [lat, lon] : target.thinned) {
-      if (!coords.empty()) coords += ',';
-      appendCoordinate(coords, lon, lat);
-    }
-    feature("{\"type\":\"MultiPoint\",\"coordinates\":[" + coords + "]}",
-            "\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
+    begin_feature("MultiPoint");
+    coordinates(target.thinned, [](const std::array<double, 2>& p) { return std::pair(p[0], p[1]); });
+    end_feature("\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
                 ",\"every\":" + std::to_string(target.every));
     const Mean m = meanOf(target);
-    std::string ring;
-    for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) ring += (ring.empty() ? "" : ",") + coordinate(lon, lat);
-    feature("{\"type\":\"Polygon\",\"coordinates\":[[" + ring + "]]}",
-            "\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
+    begin_feature("Polygon");
+    j += '[';
+    coordinates(circle(m.lat, m.lon, m.cep95), [](const std::pair<double, double>& p) { return p; });
+    j += ']';
+    end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
     if (!individual()) continue;
     for (const auto& e : target.individual) {
       std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"stamp\":";
       appendStamp(props, e.stamp);
       props += ",\"cep95_m\":" + fixed(e.cep95, 3);
       if (e.error) props += ",\"error_m\":" + fixed(*e.error, 3);
-      feature("{\"type\":\"Point\",\"coordinates\":" + coordinate(e.lon, e.lat) + "}", props);
+      begin_feature("Point");
+      appendCoordinate(j, e.lon, e.lat);
+      end_feature(props);
     }
   }
   j += "\n]}\n";

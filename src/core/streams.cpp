@@ -81,6 +81,7 @@ std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedR
                     c_heading = reader.requireColumn("heading_deg"), c_pitch = reader.requireColumn("pitch_deg"),
                     c_roll = reader.requireColumn("roll_deg");
   std::vector<InsSample> out;
+  reserveLarge(out, reader.sizeBytes() / 64);  // rows are ~90 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     InsSample s;
@@ -106,6 +107,7 @@ std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedR
   const std::size_t c_stamp = reader.requireColumn("stamp"), c_pan = reader.requireColumn("pan_deg"),
                     c_tilt = reader.requireColumn("tilt_deg"), c_focal = reader.requireColumn("focal_mm");
   std::vector<PodSample> out;
+  reserveLarge(out, reader.sizeBytes() / 32);  // rows are ~50 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     PodSample s;
@@ -147,7 +149,7 @@ std::vector<DetectionRecord> readDetectionsCsv(const std::string& path) {
                     c_id = reader.requireColumn("target_id"), c_u = reader.requireColumn("u_px"),
                     c_v = reader.requireColumn("v_px");
   std::vector<DetectionRecord> out;
-  out.reserve(reader.sizeBytes() / 40);  // rows are ~50 bytes: one allocation
+  reserveLarge(out, reader.sizeBytes() / 40);  // rows are ~50 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     DetectionRecord r;

@@ -1,5 +1,7 @@
 #include "sea_target_geolocation/time_matching.h"
 
+#include "sea_target_geolocation/csv.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -60,10 +62,10 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w) {
 }
 
 template <typename Sample>
-Track<Sample>::Track(std::vector<Sample> samples, double offset_s) {
-  samples_.reserve(samples.size());
+Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s) {
+  reserveLarge(samples_, samples.size());
   double previous = -INFINITY;
-  for (auto& s : samples) {
+  for (Sample s : samples) {
     if (!finite(s)) {
       ++repairs_.invalid;
       continue;
@@ -73,8 +75,10 @@ Track<Sample>::Track(std::vector<Sample> samples, double offset_s) {
     s.stamp += offset_s;
     samples_.push_back(s);
   }
-  std::stable_sort(samples_.begin(), samples_.end(),
-                   [](const Sample& a, const Sample& b) { return a.stamp < b.stamp; });
+  if (repairs_.out_of_order > 0) {  // (stable_sort takes a buffer as big as the stream)
+    std::stable_sort(samples_.begin(), samples_.end(),
+                     [](const Sample& a, const Sample& b) { return a.stamp < b.stamp; });
+  }
   const auto end = std::unique(samples_.begin(), samples_.end(),
                                [](const Sample& a, const Sample& b) { return a.stamp == b.stamp; });
   repairs_.duplicates = static_cast<std::size_t>(samples_.end() - end);
@@ -91,8 +95,8 @@ std::size_t Track<Sample>::bracket(double t) const {
 }
 
 template <typename Sample, typename Value>
-Matcher<Sample, Value>::Matcher(std::vector<Sample> samples, double offset_s, const TimeMatchingConfig& config)
-    : Track<Sample>(std::move(samples), offset_s), config_(config) {}
+Matcher<Sample, Value>::Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config)
+    : Track<Sample>(samples, offset_s), config_(config) {}
 
 template <typename Sample, typename Value>
 Matched<Value> Matcher<Sample, Value>::at(double t) const {
