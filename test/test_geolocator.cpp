@@ -284,6 +284,46 @@ TEST(Intersection, FromBelowASurveyedHeightLooksUp) {
   EXPECT_EQ(locator.locate(o).status, Status::NoIntersection);
 }
 
+// On the ellipsoid itself the intersection takes a closed form instead of the
+// iterative ECEF → geodetic conversion. Its point must be what GeographicLib makes of
+// it (lat/lon to 1e-11° ≈ 1 µm, height 0 to 10 nm), and raising the surface by
+// 0.1 µm sends the same rays down the general path, which must agree to its own
+// Newton tolerance (0.1 mm along the ray) and give the same uncertainty to 1 µm (or 1e-8 of it).
+TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
+  Config raised;
+  raised.surface.offset_m = 1e-7;
+  const Geolocator closed{Config{}}, general{raised};
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int located = 0;
+  for (int i = 0; i < 2000; ++i) {
+    Observation o = levelScene();
+    o.ins.lat_deg = -88.0 + 176.0 * unit(rng);
+    o.ins.lon_deg = -180.0 + 360.0 * unit(rng);
+    o.ins.height_m = 50.0 + 3000.0 * unit(rng);
+    o.ins.heading_deg = 360.0 * unit(rng);
+    o.pod.pan_deg = -180.0 + 360.0 * unit(rng);
+    o.pod.tilt_deg = -89.0 + 88.0 * unit(rng);
+    o.pixel = {640.0 * unit(rng), 512.0 * unit(rng)};
+    const Geolocation a = closed.locate(o), b = general.locate(o);
+    ASSERT_EQ(a.status, b.status) << i;
+    if (!a.ok()) continue;
+    ++located;
+    double lat, lon, h;
+    GeographicLib::Geocentric::WGS84().Reverse(a.ecef.x(), a.ecef.y(), a.ecef.z(), lat, lon, h);
+    EXPECT_NEAR(a.lat_deg, lat, 1e-11) << i;
+    EXPECT_NEAR(a.lon_deg, lon, 1e-11) << i;
+    EXPECT_NEAR(h, 0.0, 1e-8) << i;
+    EXPECT_LT(distance(a.ecef, b.ecef), 1e-4) << i;
+    EXPECT_NEAR(a.ground_range_m, b.ground_range_m, 1e-4);
+    // (near the horizon the circle is kilometres wide: 1 µm or 1e-8 of it)
+    EXPECT_NEAR(a.sigma_east_m, b.sigma_east_m, 1e-6 + 1e-8 * b.sigma_east_m);
+    EXPECT_NEAR(a.sigma_north_m, b.sigma_north_m, 1e-6 + 1e-8 * b.sigma_north_m);
+    EXPECT_NEAR(a.cep95_m, b.cep95_m, 1e-6 + 1e-8 * b.cep95_m);
+  }
+  EXPECT_GT(located, 1500);
+}
+
 TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
   const Geolocator locator{Config{}};
   Observation o = levelScene();

@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <array>
 #include <charconv>
 #include <cstdint>
 #include <cmath>
@@ -210,13 +211,25 @@ std::optional<double> parseStamp(std::string_view text) {
 
 namespace {
 
+/// "00" … "99": two digits per division.
+constexpr auto kDigitPairs = [] {
+  std::array<char, 200> pairs{};
+  for (int i = 0; i < 100; ++i) {
+    pairs[2 * i] = static_cast<char>('0' + i / 10);
+    pairs[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return pairs;
+}();
+
 /// The @p width lowest decimal digits of @p value, zero-padded, written backwards
 /// from @p end.
 void writeDigits(char* end, std::uint64_t value, int width) {
-  for (int i = 0; i < width; ++i) {
-    *--end = static_cast<char>('0' + value % 10);
-    value /= 10;
+  for (; width >= 2; width -= 2) {
+    end -= 2;
+    std::memcpy(end, &kDigitPairs[2 * (value % 100)], 2);
+    value /= 100;
   }
+  if (width) *--end = static_cast<char>('0' + value % 10);
 }
 
 }  // namespace

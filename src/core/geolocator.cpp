@@ -260,6 +260,30 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
     // Near root from outside (stable form), the only forward root from inside.
     const double t0 = qc > 0.0 ? qc / (-qb + root) : (-qb + root) / qa;
     if (std::isfinite(t0) && t0 > 0.0) {
+      const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
+      if (ellipsoid_itself) {
+        // The surface is the ellipsoid itself (h_s = 0 everywhere): the near root is
+        // the answer, and a point of the ellipsoid has a closed-form latitude,
+        // tan φ = z / ((1 − e²)·ρ), and normal ∝ (x, y, z / (1 − e²)). This skips the
+        // ECEF → geodetic conversion, the costliest step of a result.
+        Sample s;
+        s.t = t0;
+        s.p = q + t0 * d;
+        const double rho = std::hypot(s.p.x(), s.p.y());
+        if (rho > 1.0) {  // (at the poles east is undefined: the general path below)
+          const double f = earth().Flattening();
+          const double one_minus_e2 = (1.0 - f) * (1.0 - f);
+          s.lat = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
+          s.lon = rad2deg(std::atan2(s.p.y(), s.p.x()));
+          s.h = 0.0;
+          s.f = 0.0;
+          const Eigen::Vector3d up = Eigen::Vector3d(s.p.x(), s.p.y(), s.p.z() / one_minus_e2).normalized();
+          const Eigen::Vector3d east(-s.p.y() / rho, s.p.x() / rho, 0.0);
+          s.ecef_from_enu << east, up.cross(east), up;
+          s.slope = up.dot(d);
+          if (above ? s.slope < 0.0 : s.slope > 0.0) return accept(s);
+        }
+      }
       const auto solved = newton(sample(t0), 12, false);
       // From above the first crossing descends, from below it ascends.
       if (solved && solved->t > 0.0 && (above ? solved->slope < 0.0 : solved->slope > 0.0)) {
