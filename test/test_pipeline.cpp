@@ -146,6 +146,14 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
   streams.detections = readDetectionsCsv((dir / "detections.csv").string());
   const TruthTable truth = readTruthCsv((dir / "truth.csv").string());
   const Config config = loadConfig({(dir / "config.yaml").string()});
+  // The same detections streamed from the file (as `process` reads them) give the
+  // same outcomes, bit for bit, in the same order, with the same progress to 100 %.
+  DetectionCsvReader streamed((dir / "detections.csv").string());
+  std::vector<DetectionOutcome> from_stream;
+  double last_progress = 0.0;
+  Pipeline(config, Model::Iesi)
+      .run(streams, streamed, &truth, [&](const DetectionOutcome& o) { from_stream.push_back(o); },
+           [&](double fraction) { last_progress = fraction; });
   std::filesystem::remove_all(dir);
   EXPECT_TRUE(streams.rejected_ins.empty() && streams.rejected_pod.empty());
   ASSERT_EQ(streams.detections.size(), sim.detections.size());
@@ -153,6 +161,12 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
   std::vector<DetectionOutcome> from_csv;
   Pipeline(config, Model::Iesi).run(streams, &truth, [&](const DetectionOutcome& o) { from_csv.push_back(o); });
   ASSERT_EQ(from_csv.size(), direct.outcomes.size());
+  ASSERT_EQ(from_stream.size(), from_csv.size());
+  EXPECT_EQ(last_progress, 1.0);
+  for (std::size_t i = 0; i < from_csv.size(); ++i) {
+    EXPECT_EQ(from_stream[i].result.ecef, from_csv[i].result.ecef) << i;
+    EXPECT_EQ(from_stream[i].result.cep95_m, from_csv[i].result.cep95_m) << i;
+  }
   for (std::size_t i = 0; i < from_csv.size(); ++i) {
     // CSV keeps 1e-10° and 1e-6°: the same answer to a millimetre.
     EXPECT_LT((from_csv[i].result.ecef - direct.outcomes[i].result.ecef).norm(), 0.001) << i;

@@ -46,6 +46,11 @@ class Pipeline {
   RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,
               const std::function<void(double)>& progress = nullptr) const;
+  /// The same with the detections from @p detections (streamed) instead of
+  /// streams.detections; the INS and pod streams still come from @p streams.
+  RunSummary run(const RecordedStreams& streams, DetectionSource& detections, const TruthTable* truth,
+              const std::function<void(const DetectionOutcome&)>& sink,
+              const std::function<void(double)>& progress = nullptr) const;
   const Geolocator& locator() const { return locator_; }
 
  private:

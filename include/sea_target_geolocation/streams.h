@@ -86,6 +86,46 @@ struct RecordedStreams {
   std::string where(const DetectionRecord& record) const;
 };
 
+/// Detections one at a time, wherever they are held.
+class DetectionSource {
+ public:
+  virtual ~DetectionSource() = default;
+  /// The next record, valid until the next call; null at the end.
+  virtual const DetectionRecord* next() = 0;
+  /// Fraction consumed, for progress bars.
+  virtual double progress() const = 0;
+};
+
+/// Over records in memory (LCM logs, bags, tests).
+class DetectionList : public DetectionSource {
+ public:
+  explicit DetectionList(const std::vector<DetectionRecord>& records) : records_(records) {}
+  const DetectionRecord* next() override { return i_ < records_.size() ? &records_[i_++] : nullptr; }
+  double progress() const override { return records_.empty() ? 1.0 : static_cast<double>(i_) / records_.size(); }
+
+ private:
+  const std::vector<DetectionRecord>& records_;
+  std::size_t i_ = 0;
+};
+
+/// detections.csv a row at a time, so that memory does not grow with the log
+/// (`process` streams it; an hour of flight is a million rows). Throws CsvError when
+/// the file cannot be read or lacks a column; a malformed row is a record with a
+/// failure.
+class DetectionCsvReader : public DetectionSource {
+ public:
+  explicit DetectionCsvReader(const std::string& path);
+  const DetectionRecord* next() override;
+  double progress() const override { return reader_.progress(); }
+  std::size_t sizeBytes() const { return reader_.sizeBytes(); }
+
+ private:
+  CsvReader reader_;
+  std::size_t c_stamp_, c_frame_, c_id_, c_u_, c_v_;
+  CsvRow row_;
+  DetectionRecord record_;
+};
+
 /// Readers; malformed rows come back in @p rejected (pose streams) or as
 /// DetectionRecords with a failure (detections), never silently dropped.
 std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected);

@@ -22,15 +22,20 @@ std::string StreamInputs::usageError() const {
   return "";
 }
 
-RecordedStreams StreamInputs::read() const {
+RecordedStreams StreamInputs::read(bool with_detections) const {
   if (!lcm_log.empty()) return readLcmLog(lcm_log);
   if (!bag.empty()) return readBag(bag);
   RecordedStreams streams;
   streams.ins = readInsCsv(ins, streams.rejected_ins);
   streams.pod = readPodCsv(pod, streams.rejected_pod);
-  streams.detections = readDetectionsCsv(detections);
+  if (with_detections) streams.detections = readDetectionsCsv(detections);
   streams.detections_source = detections;
   return streams;
+}
+
+std::unique_ptr<DetectionSource> StreamInputs::openDetections(const RecordedStreams& streams) const {
+  if (streamsDetections()) return std::make_unique<DetectionCsvReader>(detections);
+  return std::make_unique<DetectionList>(streams.detections);
 }
 
 std::string StreamInputs::describe() const {

@@ -53,10 +53,14 @@ int runProcess(const ProcessOptions& o) {
     std::cerr << "seageo process: " << usage << "\n";
     return kExitUsage;
   }
+  // CSV detections are streamed past the locator, so memory is that of the pose
+  // streams however long the flight; logs and bags are read whole.
   RecordedStreams streams;
   TruthTable truth;
+  std::unique_ptr<DetectionSource> detections;
   try {
-    streams = o.inputs.read();
+    streams = o.inputs.read(/*detections=*/!o.inputs.streamsDetections());
+    detections = o.inputs.openDetections(streams);
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
@@ -75,13 +79,13 @@ int runProcess(const ProcessOptions& o) {
       report_row(r.where, r.why + " (row skipped)");
     }
   }
-  for (const auto& d : streams.detections) {
-    if (d.parsed()) continue;
-    if (o.on_error == "fail") {
-      std::cerr << streams.where(d) << ": " << d.parseError() << " (--on-error fail)\n";
+  if (o.on_error == "fail") {  // a first pass, so that a malformed detection fails before anything is written
+    const auto first_pass = o.inputs.openDetections(streams);
+    while (const DetectionRecord* d = first_pass->next()) {
+      if (d->parsed()) continue;
+      std::cerr << streams.where(*d) << ": " << d->parseError() << " (--on-error fail)\n";
       return kExitFailure;
     }
-    report_row(streams.where(d), d.parseError() + " (INVALID_INPUT)");
   }
 
   try {
@@ -96,7 +100,7 @@ int runProcess(const ProcessOptions& o) {
     std::string stamp, frame, target;
     const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
     const auto summary = pipeline.run(
-        streams, o.truth.empty() ? nullptr : &truth,
+        streams, *detections, o.truth.empty() ? nullptr : &truth,
         [&](const DetectionOutcome& outcome) {
           const DetectionRecord& r = *outcome.record;
           if (r.parsed()) {
@@ -105,6 +109,7 @@ int runProcess(const ProcessOptions& o) {
             frame = std::to_string(r.detection.frame);
             target = std::to_string(r.detection.target_id);
           } else {
+            report_row(streams.where(r), r.parseError() + " (INVALID_INPUT)");
             stamp = r.failure->raw_keys[0];
             frame = r.failure->raw_keys[1];
             target = r.failure->raw_keys[2];
@@ -124,8 +129,9 @@ int runProcess(const ProcessOptions& o) {
       ProcessReport unfiltered;
       Config raw = config;
       raw.filter.enabled = false;
+      const auto again = o.inputs.openDetections(streams);
       Pipeline(raw, o.model == "aop" ? Model::Aop : Model::Iesi)
-          .run(streams, o.truth.empty() ? nullptr : &truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
+          .run(streams, *again, o.truth.empty() ? nullptr : &truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
       report.setFilter(config.filter, summary.nis, &unfiltered.overall());
       // Raw and filtered line of sight, for the plots (like the seed's Figs. 4.9–4.11).
       std::string csv = "stamp,heading_deg,pitch_deg,roll_deg,filtered_heading_deg,filtered_pitch_deg,filtered_roll_deg\n";

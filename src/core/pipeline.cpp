@@ -13,6 +13,13 @@ Pipeline::Pipeline(const Config& config, Model model) : config_(config), model_(
 Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTable* truth,
                                    const std::function<void(const DetectionOutcome&)>& sink,
                                    const std::function<void(double)>& progress) const {
+  DetectionList detections(streams.detections);
+  return run(streams, detections, truth, sink, progress);
+}
+
+Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSource& detections, const TruthTable* truth,
+                                   const std::function<void(const DetectionOutcome&)>& sink,
+                                   const std::function<void(double)>& progress) const {
   const TimeMatchingConfig& tm = config_.time_matching;
   const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
   const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
@@ -44,9 +51,10 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
   InsPose platform;
   bool has_platform = false;
 
-  const std::size_t n = streams.detections.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const DetectionRecord& record = streams.detections[i];
+  std::size_t i = 0;
+  for (const DetectionRecord* next; (next = detections.next()) != nullptr; ++i) {
+    const DetectionRecord& record = *next;
+    if (progress && (i & 0xFFFF) == 0) progress(detections.progress());
     DetectionOutcome outcome;
     outcome.record = &record;
     if (!record.parsed()) {
@@ -84,7 +92,6 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
       }
     }
     sink(outcome);
-    if (progress && (i & 0xFFFF) == 0) progress(static_cast<double>(i) / n);
   }
   if (progress) progress(1.0);
   return summary;

@@ -143,33 +143,40 @@ DetectionRecord failedDetection(std::uint64_t position, std::string why, std::ar
   return r;
 }
 
+DetectionCsvReader::DetectionCsvReader(const std::string& path)
+    : reader_(CsvReader::open(path)),
+      c_stamp_(reader_.requireColumn("stamp")),
+      c_frame_(reader_.requireColumn("frame")),
+      c_id_(reader_.requireColumn("target_id")),
+      c_u_(reader_.requireColumn("u_px")),
+      c_v_(reader_.requireColumn("v_px")) {}
+
+const DetectionRecord* DetectionCsvReader::next() {
+  if (!reader_.next(row_)) return nullptr;
+  record_ = DetectionRecord();
+  record_.position = row_.line;
+  RowParser p(reader_, row_);
+  p.stamp(c_stamp_, record_.detection.stamp);
+  p.integer(c_frame_, record_.detection.frame);
+  p.integer(c_id_, record_.detection.target_id);
+  p.number(c_u_, record_.detection.pixel.u);
+  p.number(c_v_, record_.detection.pixel.v);
+  if (!p.error().empty()) {
+    std::array<std::string, 3> raw;
+    const std::size_t columns[] = {c_stamp_, c_frame_, c_id_};
+    for (int k = 0; k < 3; ++k) {
+      if (columns[k] < row_.fields.size()) raw[k] = std::string(row_.fields[columns[k]]);
+    }
+    record_ = failedDetection(row_.line, p.error(), std::move(raw));
+  }
+  return &record_;
+}
+
 std::vector<DetectionRecord> readDetectionsCsv(const std::string& path) {
-  CsvReader reader = CsvReader::open(path);
-  const std::size_t c_stamp = reader.requireColumn("stamp"), c_frame = reader.requireColumn("frame"),
-                    c_id = reader.requireColumn("target_id"), c_u = reader.requireColumn("u_px"),
-                    c_v = reader.requireColumn("v_px");
+  DetectionCsvReader reader(path);
   std::vector<DetectionRecord> out;
   reserveLarge(out, reader.sizeBytes() / 40);  // rows are ~50 bytes: one allocation
-  CsvRow row;
-  while (reader.next(row)) {
-    DetectionRecord r;
-    r.position = row.line;
-    RowParser p(reader, row);
-    p.stamp(c_stamp, r.detection.stamp);
-    p.integer(c_frame, r.detection.frame);
-    p.integer(c_id, r.detection.target_id);
-    p.number(c_u, r.detection.pixel.u);
-    p.number(c_v, r.detection.pixel.v);
-    if (!p.error().empty()) {
-      std::array<std::string, 3> raw;
-      const std::size_t columns[] = {c_stamp, c_frame, c_id};
-      for (int k = 0; k < 3; ++k) {
-        if (columns[k] < row.fields.size()) raw[k] = std::string(row.fields[columns[k]]);
-      }
-      r = failedDetection(row.line, p.error(), std::move(raw));
-    }
-    out.push_back(std::move(r));
-  }
+  while (const DetectionRecord* r = reader.next()) out.push_back(*r);
   return out;
 }
 

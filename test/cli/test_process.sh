@@ -64,12 +64,16 @@ check "malformed INS row skipped, run succeeds" test $rc -eq 0
 check "malformed INS row named file:line" grep -q "bad/ins.csv:50: column 'lon_deg'" "$w/err"
 "$seageo" process --config "$w/sim/config.yaml" $(csv_in "$w/bad") --out "$w/bad_out3" --no-plots --on-error fail 2>/dev/null; rc=$?
 check "--on-error fail exits 1" test $rc -eq 1
+check "--on-error fail writes no results" test ! -e "$w/bad_out3/results.csv"
 
 cp "$w/sim/ins.csv" "$w/sim/pod.csv" "$w/bad/"
 awk -F, 'NR==20{print $1",x,"$3","$4","$5; next} {print}' "$w/sim/detections.csv" >"$w/bad/detections.csv"
 process "$w/bad_det" $(csv_in "$w/bad")
 check "malformed detection is an INVALID_INPUT row keeping its stamp" bash -c "test \$(cut -d, -f6 '$w/bad_det/results.csv' | grep -c INVALID_INPUT) -eq 1 && grep -q '^[0-9.]*,x,.*,INVALID_INPUT' '$w/bad_det/results.csv'"
 check "still every detection once" test "$(rows "$w/bad_det/results.csv")" -eq "$(rows "$w/sim/detections.csv")"
+"$seageo" process --config "$w/sim/config.yaml" $(csv_in "$w/bad") --out "$w/bad_det2" --no-plots --on-error fail 2>"$w/err"; rc=$?
+check "malformed detection with --on-error fail: exit 1, file:line, nothing written" \
+  bash -c "test $rc -eq 1 && grep -q 'bad/detections.csv:20: ' '$w/err' && test ! -e '$w/bad_det2/results.csv'"
 
 # Unsorted and duplicated INS rows: sorted and de-duplicated, same results.
 cp "$w/sim/detections.csv" "$w/bad/"
