@@ -72,6 +72,7 @@ class CsvReader {
 
  private:
   bool nextLine(std::string_view& line);
+  [[noreturn]] void throwQuoted() const;
   static CsvReader fromStorage(std::shared_ptr<const void> storage, std::string_view text, const std::string& origin);
 
   std::string origin_;

@@ -24,18 +24,22 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-void splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+/// Splits at commas in one pass over the line; false if it holds a quote (quoted
+/// fields are not part of the dialect).
+bool splitFields(std::string_view line, std::vector<std::string_view>& fields) {
   fields.clear();
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    if (comma == std::string_view::npos) {
-      fields.push_back(trim(line.substr(start)));
-      return;
+  const char* start = line.data();
+  const char* const end = start + line.size();
+  for (const char* p = start; p != end; ++p) {
+    if (*p == ',') {
+      fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
+      start = p + 1;
+    } else if (*p == '"') {
+      return false;
     }
-    fields.push_back(trim(line.substr(start, comma - start)));
-    start = comma + 1;
   }
+  fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(end - start))));
+  return true;
 }
 
 bool ignorable(std::string_view line) {
@@ -86,9 +90,6 @@ bool CsvReader::nextLine(std::string_view& line) {
     position_ = end + 1;
     ++line_number_;
     if (ignorable(line)) continue;
-    if (line.find('"') != std::string_view::npos) {
-      throw CsvError(origin_ + ":" + std::to_string(line_number_) + ": quoted fields are not supported");
-    }
     return true;
   }
   position_ = buffer_.size();
@@ -109,7 +110,7 @@ CsvReader CsvReader::fromStorage(std::shared_ptr<const void> storage, std::strin
   std::string_view line;
   if (!reader.nextLine(line)) throw CsvError(origin + ":1: empty file (no header row)");
   std::vector<std::string_view> fields;
-  splitFields(line, fields);
+  if (!splitFields(line, fields)) reader.throwQuoted();
   reader.header_line_ = reader.line_number_;
   const std::string here = origin + ":" + std::to_string(reader.header_line_);
   for (std::size_t i = 0; i < fields.size(); ++i) {
@@ -128,8 +129,12 @@ bool CsvReader::next(CsvRow& row) {
   std::string_view line;
   if (!nextLine(line)) return false;
   row.line = line_number_;
-  splitFields(line, row.fields);
+  if (!splitFields(line, row.fields)) throwQuoted();
   return true;
+}
+
+void CsvReader::throwQuoted() const {
+  throw CsvError(origin_ + ":" + std::to_string(line_number_) + ": quoted fields are not supported");
 }
 
 std::optional<std::size_t> CsvReader::column(std::string_view name) const {
@@ -241,14 +246,16 @@ char* writeFixed(char* out, double value, int decimals) {
   // within an ulp of a tie, which goes to the slow path.
   static constexpr std::int64_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
                                              1000000000, 10000000000, 100000000000, 1000000000000};
+  // (Integer conversions truncate exactly below 2^63 and, unlike trunc/floor on
+  // baseline x86-64, are not library calls.)
   const double magnitude = std::abs(value);
   if (decimals >= 0 && decimals <= 12 && magnitude < 9e15) {
-    const double whole = std::trunc(magnitude);
-    const double scaled = (magnitude - whole) * static_cast<double>(kPowers[decimals]);
-    const double fraction = scaled - std::floor(scaled);
+    auto integer = static_cast<std::int64_t>(magnitude);
+    const double scaled = (magnitude - static_cast<double>(integer)) * static_cast<double>(kPowers[decimals]);
+    const auto below = static_cast<std::int64_t>(scaled);
+    const double fraction = scaled - static_cast<double>(below);
     if (std::abs(fraction - 0.5) > 4.5e-16 * (scaled + 1.0)) {
-      auto integer = static_cast<std::int64_t>(whole);
-      auto units = static_cast<std::int64_t>(std::floor(scaled)) + (fraction > 0.5 ? 1 : 0);
+      auto units = below + (fraction > 0.5 ? 1 : 0);
       if (units == kPowers[decimals]) {
         ++integer;
         units = 0;

@@ -1,6 +1,7 @@
 // Radius of the 95 % circle of a 2-D Gaussian (SPEC §3.1).
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 
 #include "sea_target_geolocation/geolocator.h"
@@ -31,28 +32,44 @@ double probabilityInside(double r, double k) {
   return 2.0 * sum * h / 3.0;
 }
 
-/// radius[i] is the 95 % radius for sd ratio k = i/(kTableSize−1) and major sd 1.
-struct RadiusTable {
-  std::array<double, kTableSize> radius{};
-  RadiusTable() {
-    radius[0] = 1.959963984540054;  // one-dimensional: the 97.5 % normal quantile
-    for (int i = 1; i < kTableSize; ++i) {
-      const double k = static_cast<double>(i) / (kTableSize - 1);
-      // Secant iteration from a guess between the 1-D (k → 0) and circular (k = 1)
-      // radii; P(r) is smooth and monotone, so a few steps reach 1e-12.
-      double r0 = 1.96 + 0.4877 * k * k, r1 = r0 + 0.01;
-      double p0 = probabilityInside(r0, k) - kProbability;
-      for (int it = 0; it < 20; ++it) {
-        const double p1 = probabilityInside(r1, k) - kProbability;
-        if (std::abs(p1) < 1e-13 || p1 == p0) break;
-        const double next = r1 - p1 * (r1 - r0) / (p1 - p0);
-        r0 = r1;
-        p0 = p1;
-        r1 = next;
-      }
-      radius[i] = r1;
-    }
+/// The 95 % radius for sd ratio k = i/(kTableSize−1) and major sd 1.
+double unitRadius(int i) {
+  if (i == 0) return 1.959963984540054;  // one-dimensional: the 97.5 % normal quantile
+  const double k = static_cast<double>(i) / (kTableSize - 1);
+  // Secant iteration from a guess between the 1-D (k → 0) and circular (k = 1)
+  // radii; P(r) is smooth and monotone, so a few steps reach 1e-12.
+  double r0 = 1.96 + 0.4877 * k * k, r1 = r0 + 0.01;
+  double p0 = probabilityInside(r0, k) - kProbability;
+  for (int it = 0; it < 20; ++it) {
+    const double p1 = probabilityInside(r1, k) - kProbability;
+    if (std::abs(p1) < 1e-13 || p1 == p0) break;
+    const double next = r1 - p1 * (r1 - r0) / (p1 - p0);
+    r0 = r1;
+    p0 = p1;
+    r1 = next;
   }
+  return r1;
+}
+
+/// unitRadius(i), each entry computed on first use (~0.1 ms each; a flight touches a
+/// few of the 257, building them all took 25 ms of every run). Entries are pure
+/// functions of i, so two threads racing on one both store the same value.
+class RadiusTable {
+ public:
+  RadiusTable() {
+    for (auto& r : radius_) r.store(NAN, std::memory_order_relaxed);
+  }
+  double operator[](int i) {
+    double r = radius_[i].load(std::memory_order_relaxed);
+    if (std::isnan(r)) {
+      r = unitRadius(i);
+      radius_[i].store(r, std::memory_order_relaxed);
+    }
+    return r;
+  }
+
+ private:
+  std::array<std::atomic<double>, kTableSize> radius_;
 };
 
 }  // namespace
@@ -65,12 +82,13 @@ double cep95FromCovariance(double var_east, double var_north, double cov_en) {
   const double major = mean + spread;
   const double minor = std::max(0.0, mean - spread);
   if (!(major > 0.0)) return 0.0;
-  static const RadiusTable table;  // built once, on first use (a few ms)
+  static RadiusTable table;
   const double k = std::sqrt(minor / major);
   const double position = k * (kTableSize - 1);
   const int index = std::min(static_cast<int>(position), kTableSize - 2);
   const double fraction = position - index;
-  const double unit_radius = table.radius[index] + fraction * (table.radius[index + 1] - table.radius[index]);
+  const double below = table[index], above = table[index + 1];
+  const double unit_radius = below + fraction * (above - below);
   return std::sqrt(major) * unit_radius;
 }
 
