@@ -62,6 +62,12 @@ class Pipeline {
 /// Statistics for the report: counts per status, error percentiles, error vs range.
 class ProcessReport {
  public:
+  ProcessReport() = default;
+  // Movable, not copyable: it keeps a pointer into its own map.
+  ProcessReport(ProcessReport&&) = default;
+  ProcessReport& operator=(ProcessReport&&) = default;
+  ProcessReport(const ProcessReport&) = delete;
+  ProcessReport& operator=(const ProcessReport&) = delete;
   void add(const DetectionOutcome& outcome);
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
@@ -93,6 +99,8 @@ class ProcessReport {
   void sortOnce();
   Group overall_;
   std::map<std::int64_t, Group> targets_;
+  Group* last_target_ = nullptr;  ///< targets_[last_id_]
+  std::int64_t last_id_ = 0;
   std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
@@ -125,6 +133,11 @@ class MapWriter {
  public:
   explicit MapWriter(std::size_t max_individual_points = 5000, std::size_t max_points_per_target = 20000)
       : max_individual_(max_individual_points), max_thinned_(std::max<std::size_t>(2, max_points_per_target)) {}
+  // Movable, not copyable: it keeps a pointer into its own map.
+  MapWriter(MapWriter&&) = default;
+  MapWriter& operator=(MapWriter&&) = default;
+  MapWriter(const MapWriter&) = delete;
+  MapWriter& operator=(const MapWriter&) = delete;
   void add(const DetectionOutcome& outcome);
   void addPlatformTrack(const std::vector<InsSample>& ins);
   void addTruth(const TruthTable& truth);
@@ -151,6 +164,8 @@ class MapWriter {
  private:
   std::size_t max_individual_, max_thinned_;
   std::map<std::int64_t, Target> targets_;
+  Target* last_target_ = nullptr;  ///< targets_[last_id_]
+  std::int64_t last_id_ = 0;
   std::vector<std::array<double, 3>> track_;  // lat, lon, height
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
   std::size_t located_ = 0;

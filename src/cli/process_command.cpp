@@ -2,6 +2,7 @@
 // maps and plots.
 #include <unistd.h>
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -97,17 +98,17 @@ int runProcess(const ProcessOptions& o) {
     ProcessReport report;
     if (!o.truth.empty()) report.addTargets(truth.targets());
     MapWriter map;
-    std::string stamp, frame, target;
+    char keys[3][kFixedChars];  // stamp, frame, target_id of a row, formatted in place
     const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
     const auto summary = pipeline.run(
         streams, *detections, o.truth.empty() ? nullptr : &truth,
         [&](const DetectionOutcome& outcome) {
           const DetectionRecord& r = *outcome.record;
+          std::string_view stamp, frame, target;
           if (r.parsed()) {
-            stamp.clear();
-            appendStamp(stamp, r.detection.stamp);
-            frame = std::to_string(r.detection.frame);
-            target = std::to_string(r.detection.target_id);
+            stamp = {keys[0], static_cast<std::size_t>(writeFixed(keys[0], r.detection.stamp, precision::kStamp) - keys[0])};
+            frame = {keys[1], static_cast<std::size_t>(std::to_chars(keys[1], keys[1] + 24, r.detection.frame).ptr - keys[1])};
+            target = {keys[2], static_cast<std::size_t>(std::to_chars(keys[2], keys[2] + 24, r.detection.target_id).ptr - keys[2])};
           } else {
             report_row(streams.where(r), r.parseError() + " (INVALID_INPUT)");
             stamp = r.failure->raw_keys[0];

@@ -462,19 +462,22 @@ double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b) 
     return geodesicDistance(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
   }
   // Normal-section curvature in the chord's direction at the midpoint: Euler's
-  // formula κ = cos²α/M + sin²α/N with the meridian and prime-vertical radii M, N.
-  const Eigen::Vector3d mid = (a.up + b.up).normalized();
-  const Eigen::Vector3d east(-mid.y(), mid.x(), 0.0);  // length cos φ; north likewise
-  const Eigen::Vector3d north = mid.cross(east);
-  const double ce = chord.dot(east), cn = chord.dot(north);
-  const double horizontal2 = ce * ce + cn * cn;
-  const double cos2_azimuth = horizontal2 > 0.0 ? cn * cn / horizontal2 : 1.0;  // at a pole M = N
+  // formula κ = cos²α/M + sin²α/N with the meridian and prime-vertical radii
+  // M = a(1−e²)/W³, N = a/W, W² = 1 − e²sin²φ, so κ = (W/a)·(cos²α·W²/(1−e²) + sin²α).
+  // m is the unnormalised mean normal: east = ẑ × m has length |m|·cos φ and
+  // north = m × east |m|²·cos φ, which the ratio for cos²α corrects (two divisions
+  // in all: this runs once per detection).
+  const Eigen::Vector3d m = a.up + b.up;
+  const double m2 = m.squaredNorm();
+  const Eigen::Vector3d east(-m.y(), m.x(), 0.0);
+  const double ce = chord.dot(east), cn = chord.dot(m.cross(east));
+  const double ce2m2 = ce * ce * m2, cn2 = cn * cn;
+  const double cos2_azimuth = ce2m2 + cn2 > 0.0 ? cn2 / (ce2m2 + cn2) : 1.0;  // at a pole M = N
   const double f = earth().Flattening();
   const double e2 = f * (2.0 - f);
-  const double w2 = 1.0 - e2 * mid.z() * mid.z();
-  const double n_radius = earth().EquatorialRadius() / std::sqrt(w2);
-  const double m_radius = n_radius * (1.0 - e2) / w2;
-  const double curvature = cos2_azimuth / m_radius + (1.0 - cos2_azimuth) / n_radius;
+  const double w2 = 1.0 - e2 * m.z() * m.z() / m2;
+  const double curvature =
+      std::sqrt(w2) / earth().EquatorialRadius() * (cos2_azimuth * w2 / (1.0 - e2) + 1.0 - cos2_azimuth);
   const double k2c2 = curvature * curvature * c2;
   return std::sqrt(c2) * (1.0 + k2c2 / 24.0 + 3.0 * k2c2 * k2c2 / 640.0);
 }

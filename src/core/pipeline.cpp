@@ -112,7 +112,13 @@ double sortedPercentile(const std::vector<double>& values, double p) {
 
 void ProcessReport::add(const DetectionOutcome& o) {
   const std::int64_t id = o.record->parsed() ? o.record->detection.target_id : -1;
-  for (Group* g : {&overall_, &targets_[id]}) {
+  // Detections come image by image with the same few targets: look each up once
+  // per change (map nodes do not move).
+  if (!last_target_ || last_id_ != id) {
+    last_target_ = &targets_[id];
+    last_id_ = id;
+  }
+  for (Group* g : {&overall_, last_target_}) {
     ++g->counts[static_cast<int>(o.result.status)];
     if (o.error) {
       g->errors_m.push_back(o.error->error_m);
@@ -339,7 +345,12 @@ std::string ProcessReport::json(const std::string& inputs) {
 void MapWriter::add(const DetectionOutcome& o) {
   if (!o.result.ok()) return;
   const Geolocation& r = o.result;
-  Target& t = targets_[o.record->detection.target_id];
+  const std::int64_t id = o.record->detection.target_id;
+  if (!last_target_ || last_id_ != id) {  // (as in ProcessReport::add)
+    last_target_ = &targets_[id];
+    last_id_ = id;
+  }
+  Target& t = *last_target_;
   if (t.count == 0) t.first_lon = r.lon_deg;
   t.lat_sum += r.lat_deg;
   t.lon_offset_sum += wrapDeg180(r.lon_deg - t.first_lon);
