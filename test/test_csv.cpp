@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <sstream>
 
@@ -73,6 +74,39 @@ TEST(Numbers, StrictDecimalParsing) {
   // nan and inf parse, so that validation can say what is wrong with them.
   EXPECT_TRUE(std::isnan(*parseNumber("nan")));
   EXPECT_TRUE(std::isinf(*parseNumber("-inf")));
+}
+
+// parseNumber's fast path for plain decimals must equal from_chars bit for bit:
+// random digit strings of every length (up to 17 digits, past the 2^53 limit),
+// signs, leading and trailing zeros, every position of the point.
+TEST(Numbers, FastPathEqualsFromCharsBitForBit) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> length(1, 18), digit(0, 9), coin(0, 3);
+  int checked = 0;
+  for (int i = 0; i < 300000; ++i) {
+    std::string text = coin(rng) == 0 ? "-" : "";
+    const int n = length(rng);
+    const int point = std::uniform_int_distribution<int>(-1, n)(rng);  // -1: no point
+    for (int k = 0; k < n; ++k) {
+      if (k == point) text += '.';
+      text += static_cast<char>('0' + (coin(rng) == 0 ? 0 : digit(rng)));
+    }
+    if (point == n) text += '.';
+    double reference = 0.0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), reference);
+    const bool valid = r.ec == std::errc() && r.ptr == text.data() + text.size();
+    const auto parsed = parseNumber(text);
+    ASSERT_EQ(parsed.has_value(), valid) << "'" << text << "'";
+    if (!valid) continue;
+    ++checked;
+    ASSERT_EQ(std::memcmp(&*parsed, &reference, sizeof reference), 0) << "'" << text << "': " << *parsed << " vs " << reference;
+  }
+  EXPECT_GT(checked, 250000);
+  EXPECT_EQ(*parseNumber("1682899200.000521"), 1682899200.000521);
+  EXPECT_TRUE(std::signbit(*parseNumber("-0.0")));
+  EXPECT_FALSE(parseNumber("-"));
+  EXPECT_FALSE(parseNumber("."));
+  EXPECT_FALSE(parseNumber("1.2.3"));
 }
 
 TEST(Stamps, BothFormsUtc) {
