@@ -5,7 +5,7 @@
 #     next to `cat` of the same file as the I/O baseline, with peak memory;
 #  3. seageo process on a simulated one-hour flight (30 Hz × 10 targets ≈ 1.08 M
 #     detections, 180 k INS + 180 k pod rows) from CSV and from the LCM log, with
-#     and without truth, next to `cat` of the inputs.
+#     and without truth, on the EGM96 surface, next to `cat` of the inputs.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 export PATH=/usr/bin:$PATH
@@ -54,5 +54,7 @@ report "process CSV" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --out "$work/o1" --no-plots --quiet)"
 report "process CSV + truth" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots --quiet)"
+report "process CSV, EGM96 surface" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --config "$here/bench/egm96.yaml" "${csv[@]}" --out "$work/o4" --no-plots --quiet)"
 report "process LCM log" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots --quiet)"
