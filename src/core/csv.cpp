@@ -257,7 +257,7 @@ constexpr auto kDigitPairs = [] {
 
 /// The @p width lowest decimal digits of @p value, zero-padded, written backwards
 /// from @p end.
-void writeDigits(char* end, std::uint64_t value, int width) {
+inline void writeDigits(char* end, std::uint64_t value, int width) {
   for (; width >= 2; width -= 2) {
     end -= 2;
     std::memcpy(end, &kDigitPairs[2 * (value % 100)], 2);
@@ -268,37 +268,63 @@ void writeDigits(char* end, std::uint64_t value, int width) {
 
 }  // namespace
 
-char* writeFixed(char* out, double value, int decimals) {
-  // Fast path, correctly rounded like std::to_chars: the integer and fractional parts
-  // of |value| are exact in double; the fraction scaled by 10^d (< 10^12) is within
-  // half an ulp of the exact product, so its rounding is decided unless it sits
-  // within an ulp of a tie, which goes to the slow path.
-  static constexpr std::int64_t kPowers[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
-                                             1000000000, 10000000000, 100000000000, 1000000000000};
-  // (Integer conversions truncate exactly below 2^63 and, unlike trunc/floor on
-  // baseline x86-64, are not library calls.)
+namespace {
+
+constexpr std::int64_t kPowersOfTen[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000,
+                                         1000000000, 10000000000, 100000000000, 1000000000000};
+
+/// writeFixed's fast path for D decimals (a template, so that the powers are
+/// constants and the digit loop unrolls); null when the slow path must decide.
+/// Correctly rounded like std::to_chars: the integer and fractional parts of |value|
+/// are exact in double; the fraction scaled by 10^D (< 10^12) is within half an ulp
+/// of the exact product, so its rounding is decided unless it sits within an ulp of
+/// a tie. (Integer conversions truncate exactly below 2^63 and, unlike trunc/floor on
+/// baseline x86-64, are not library calls.)
+template <int D>
+char* writeFixedFast(char* out, double value) {
   const double magnitude = std::abs(value);
-  if (decimals >= 0 && decimals <= 12 && magnitude < 9e15) {
-    auto integer = static_cast<std::int64_t>(magnitude);
-    const double scaled = (magnitude - static_cast<double>(integer)) * static_cast<double>(kPowers[decimals]);
-    const auto below = static_cast<std::int64_t>(scaled);
-    const double fraction = scaled - static_cast<double>(below);
-    if (std::abs(fraction - 0.5) > 4.5e-16 * (scaled + 1.0)) {
-      auto units = below + (fraction > 0.5 ? 1 : 0);
-      if (units == kPowers[decimals]) {
-        ++integer;
-        units = 0;
-      }
-      if (value < 0 && (integer != 0 || units != 0)) *out++ = '-';  // never "-0.000"
-      out = std::to_chars(out, out + 17, integer).ptr;
-      if (decimals > 0) {
-        *out++ = '.';
-        writeDigits(out + decimals, static_cast<std::uint64_t>(units), decimals);
-        out += decimals;
-      }
-      return out;
-    }
+  if (!(magnitude < 9e15)) return nullptr;
+  auto integer = static_cast<std::int64_t>(magnitude);
+  const double scaled = (magnitude - static_cast<double>(integer)) * static_cast<double>(kPowersOfTen[D]);
+  const auto below = static_cast<std::int64_t>(scaled);
+  const double fraction = scaled - static_cast<double>(below);
+  if (!(std::abs(fraction - 0.5) > 4.5e-16 * (scaled + 1.0))) return nullptr;
+  auto units = below + (fraction > 0.5 ? 1 : 0);
+  if (units == kPowersOfTen[D]) {
+    ++integer;
+    units = 0;
   }
+  if (value < 0 && (integer != 0 || units != 0)) *out++ = '-';  // never "-0.000"
+  out = std::to_chars(out, out + 17, integer).ptr;
+  if constexpr (D > 0) {
+    *out++ = '.';
+    writeDigits(out + D, static_cast<std::uint64_t>(units), D);
+    out += D;
+  }
+  return out;
+}
+
+}  // namespace
+
+char* writeFixed(char* out, double value, int decimals) {
+  char* fast = nullptr;
+  switch (decimals) {
+    case 0: fast = writeFixedFast<0>(out, value); break;
+    case 1: fast = writeFixedFast<1>(out, value); break;
+    case 2: fast = writeFixedFast<2>(out, value); break;
+    case 3: fast = writeFixedFast<3>(out, value); break;
+    case 4: fast = writeFixedFast<4>(out, value); break;
+    case 5: fast = writeFixedFast<5>(out, value); break;
+    case 6: fast = writeFixedFast<6>(out, value); break;
+    case 7: fast = writeFixedFast<7>(out, value); break;
+    case 8: fast = writeFixedFast<8>(out, value); break;
+    case 9: fast = writeFixedFast<9>(out, value); break;
+    case 10: fast = writeFixedFast<10>(out, value); break;
+    case 11: fast = writeFixedFast<11>(out, value); break;
+    case 12: fast = writeFixedFast<12>(out, value); break;
+    default: break;
+  }
+  if (fast) return fast;
   const auto result = std::to_chars(out, out + kFixedChars, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) {  // |value| too large for fixed notation in 64 chars
     return std::to_chars(out, out + kFixedChars, value).ptr;
