@@ -116,10 +116,7 @@ int main(int argc, char** argv) {
     for (const auto& p : f.pixels) {
       const Geolocation r = ellipsoid.locate(pose, p);
       points.push_back(r.ecef);
-      std::vector<double> rotation(9);
-      Eigen::Vector3d ecef;
-      GeographicLib::Geocentric::WGS84().Forward(r.lat_deg, r.lon_deg, r.height_m, ecef.x(), ecef.y(), ecef.z(), rotation);
-      ends.push_back({platform, {r.lat_deg, r.lon_deg, r.height_m, ecef, Eigen::Vector3d(rotation[2], rotation[5], rotation[8])}});
+      ends.push_back({platform, geodeticEcefPoint(r.lat_deg, r.lon_deg, r.height_m)});
     }
   }
 

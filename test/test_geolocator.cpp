@@ -351,12 +351,7 @@ TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
   }
 }
 
-GeodeticEcefPoint pointAt(double lat, double lon, double h) {
-  std::vector<double> rotation(9);
-  Eigen::Vector3d ecef;
-  GeographicLib::Geocentric::WGS84().Forward(lat, lon, h, ecef.x(), ecef.y(), ecef.z(), rotation);
-  return {lat, lon, h, ecef, Eigen::Vector3d(rotation[2], rotation[5], rotation[8])};  // ENU up
-}
+GeodeticEcefPoint pointAt(double lat, double lon, double h) { return geodeticEcefPoint(lat, lon, h); }
 
 // The short-line geodesic against GeographicLib, everywhere on the globe (a tenth of
 // the draws within 1° of a pole), both points off the ellipsoid as the platform and

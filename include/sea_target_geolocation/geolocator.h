@@ -242,5 +242,7 @@ struct GeodeticEcefPoint {
  */
 double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b);
 constexpr double kShortGeodesicChord_m = 100e3;
+/// A geodetic point with its ECEF position and normal (GeographicLib Geocentric).
+GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m);
 
 }  // namespace sea_target_geolocation

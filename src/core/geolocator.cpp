@@ -455,6 +455,14 @@ double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
   return distance;
 }
 
+GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m) {
+  thread_local std::vector<double> rotation(9);
+  GeodeticEcefPoint p{lat_deg, lon_deg, height_m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  earth().Forward(lat_deg, lon_deg, height_m, p.ecef.x(), p.ecef.y(), p.ecef.z(), rotation);
+  p.up = Eigen::Vector3d(rotation[2], rotation[5], rotation[8]);  // M is row-major: its third column is up
+  return p;
+}
+
 double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b) {
   const Eigen::Vector3d chord = (b.ecef - b.height_m * b.up) - (a.ecef - a.height_m * a.up);
   const double c2 = chord.squaredNorm();
