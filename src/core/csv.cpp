@@ -7,6 +7,8 @@
 
 #include <array>
 #include <charconv>
+#include <iterator>
+#include <utility>
 #include <cstdint>
 #include <cmath>
 #include <cstring>
@@ -304,26 +306,17 @@ char* writeFixedFast(char* out, double value) {
   return out;
 }
 
+/// writeFixedFast<0> … writeFixedFast<12>, by number of decimals.
+template <std::size_t... D>
+constexpr std::array<char* (*)(char*, double), sizeof...(D)> fastPaths(std::index_sequence<D...>) {
+  return {&writeFixedFast<static_cast<int>(D)>...};
+}
+constexpr auto kFastPaths = fastPaths(std::make_index_sequence<std::size(kPowersOfTen)>());
+
 }  // namespace
 
 char* writeFixed(char* out, double value, int decimals) {
-  char* fast = nullptr;
-  switch (decimals) {
-    case 0: fast = writeFixedFast<0>(out, value); break;
-    case 1: fast = writeFixedFast<1>(out, value); break;
-    case 2: fast = writeFixedFast<2>(out, value); break;
-    case 3: fast = writeFixedFast<3>(out, value); break;
-    case 4: fast = writeFixedFast<4>(out, value); break;
-    case 5: fast = writeFixedFast<5>(out, value); break;
-    case 6: fast = writeFixedFast<6>(out, value); break;
-    case 7: fast = writeFixedFast<7>(out, value); break;
-    case 8: fast = writeFixedFast<8>(out, value); break;
-    case 9: fast = writeFixedFast<9>(out, value); break;
-    case 10: fast = writeFixedFast<10>(out, value); break;
-    case 11: fast = writeFixedFast<11>(out, value); break;
-    case 12: fast = writeFixedFast<12>(out, value); break;
-    default: break;
-  }
+  char* fast = decimals >= 0 && decimals < static_cast<int>(kFastPaths.size()) ? kFastPaths[decimals](out, value) : nullptr;
   if (fast) return fast;
   const auto result = std::to_chars(out, out + kFixedChars, value, std::chars_format::fixed, decimals);
   if (result.ec != std::errc()) {  // |value| too large for fixed notation in 64 chars
