@@ -4,7 +4,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <random>
+#include <vector>
 
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/simulator.h"
@@ -270,6 +273,26 @@ TEST(MapWriter, ShortRunsGetIndividualPointsWithTheirUncertainty) {
   }
   EXPECT_EQ(points, 50u);
   EXPECT_NE(geojson.find("\"cep95_m\":4.250,\"error_m\":1.500"), std::string::npos);
+}
+
+// The report selects its percentiles instead of sorting a million errors: for any
+// values (ties, tiny sizes) the selected order statistics must be those of a sort.
+TEST(Percentiles, SelectionEqualsSortingExactly) {
+  std::mt19937_64 rng(12);
+  for (std::size_t n : {0, 1, 2, 3, 4, 5, 19, 20, 21, 100, 101, 1000, 4097}) {
+    for (int round = 0; round < 20; ++round) {
+      std::vector<double> values(n);
+      std::uniform_int_distribution<int> few(0, 6);  // many ties
+      std::exponential_distribution<double> spread(1.0);
+      for (auto& v : values) v = round % 2 ? few(rng) : spread(rng);
+      std::vector<double> sorted = values;
+      std::sort(sorted.begin(), sorted.end());
+      placePercentiles(values, {50, 95, 100});
+      for (double p : {50.0, 95.0, 100.0}) {
+        ASSERT_EQ(sortedPercentile(values, p), sortedPercentile(sorted, p)) << "n " << n << " p " << p;
+      }
+    }
+  }
 }
 
 }  // namespace

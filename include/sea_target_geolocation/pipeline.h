@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -72,7 +73,7 @@ class ProcessReport {
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
   void setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod);
-  /// The report texts (they sort the collected errors once, on first call).
+  /// The report texts (they order the collected errors once, on first call).
   std::string markdown(const std::string& title, const std::string& inputs);
   std::string json(const std::string& inputs);
   std::uint64_t total() const;
@@ -96,7 +97,7 @@ class ProcessReport {
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
 
  private:
-  void sortOnce();
+  void orderOnce();
   Group overall_;
   std::map<std::int64_t, Group> targets_;
   Group* last_target_ = nullptr;  ///< targets_[last_id_]
@@ -104,7 +105,7 @@ class ProcessReport {
   std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
-  bool sorted_ = false;
+  bool ordered_ = false;
   bool filtered_ = false;
   FilterConfig filter_;
   NisStatistics nis_;
@@ -116,8 +117,13 @@ class ProcessReport {
 
 /// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
 double percentile(std::vector<double> values, double p);
-/// The same for values already sorted ascending.
+/// The same for values already sorted ascending, or ordered by placePercentiles
+/// for this p.
 double sortedPercentile(const std::vector<double>& sorted, double p);
+/// Moves into place the order statistics that sortedPercentile reads for each of
+/// @p percentiles (ascending), exactly as a full sort would put them, in O(n)
+/// (selection, not sorting: the report of a million errors needs a few of them).
+void placePercentiles(std::vector<double>& values, std::initializer_list<double> percentiles);
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,

@@ -102,13 +102,46 @@ double percentile(std::vector<double> values, double p) {
   return sortedPercentile(values, p);
 }
 
+namespace {
+
+/// The order statistic below position p of n values (sortedPercentile's lower index).
+std::size_t indexBelow(std::size_t n, double p) { return static_cast<std::size_t>(std::floor(p / 100.0 * (n - 1))); }
+
+}  // namespace
+
 double sortedPercentile(const std::vector<double>& values, double p) {
   if (values.empty()) return 0.0;
   const double position = p / 100.0 * (values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
+  const std::size_t below = indexBelow(values.size(), p);
   const std::size_t above = std::min(below + 1, values.size() - 1);
   return values[below] + (position - below) * (values[above] - values[below]);
 }
+
+void placePercentiles(std::vector<double>& values, std::initializer_list<double> percentiles) {
+  // Invariant: indices below `first` hold values ≤ everything from `first` on, and
+  // those sortedPercentile reads for the percentiles done so far are final.
+  std::size_t first = 0;
+  for (const double p : percentiles) {
+    if (values.empty()) return;
+    const std::size_t below = indexBelow(values.size(), p);
+    if (below >= first) std::nth_element(values.begin() + first, values.begin() + below, values.end());
+    if (below + 1 >= first && below + 1 < values.size()) {  // its successor: the least of the rest
+      std::iter_swap(values.begin() + below + 1, std::min_element(values.begin() + below + 1, values.end()));
+    }
+    first = std::max(first, below + 2);
+  }
+}
+
+namespace {
+
+/// The percentiles the report prints: errors at 50, 95 and 100 %, relative errors
+/// at 50 and 95 %.
+void placeReported(std::vector<double>& errors, std::vector<double>& relative) {
+  placePercentiles(errors, {50, 95, 100});
+  placePercentiles(relative, {50, 95});
+}
+
+}  // namespace
 
 void ProcessReport::add(const DetectionOutcome& o) {
   const std::int64_t id = o.record->parsed() ? o.record->detection.target_id : -1;
@@ -135,7 +168,7 @@ void ProcessReport::add(const DetectionOutcome& o) {
       }
     }
   }
-  sorted_ = false;
+  ordered_ = false;
   if (!o.result.ok()) ++reasons_[std::string(statusName(o.result.status)) + ": " + o.result.detail];
 }
 
@@ -149,8 +182,7 @@ void ProcessReport::setFilter(const FilterConfig& config, const NisStatistics& n
   nis_ = nis;
   if (unfiltered) {
     unfiltered_ = *unfiltered;
-    std::sort(unfiltered_->errors_m.begin(), unfiltered_->errors_m.end());
-    std::sort(unfiltered_->rel_errors.begin(), unfiltered_->rel_errors.end());
+    placeReported(unfiltered_->errors_m, unfiltered_->rel_errors);
   }
 }
 
@@ -179,23 +211,18 @@ std::string fixed(double v, int decimals) {
   return s;
 }
 
-void sortAll(std::vector<double>& a, std::vector<double>& b) {
-  std::sort(a.begin(), a.end());
-  std::sort(b.begin(), b.end());
-}
-
 }  // namespace
 
-void ProcessReport::sortOnce() {
-  if (sorted_) return;
-  sortAll(overall_.errors_m, overall_.rel_errors);
-  for (auto& [id, g] : targets_) sortAll(g.errors_m, g.rel_errors);
-  for (auto& bin : bins_) sortAll(bin.errors_m, bin.rel_errors);
-  sorted_ = true;
+void ProcessReport::orderOnce() {
+  if (ordered_) return;
+  placeReported(overall_.errors_m, overall_.rel_errors);
+  for (auto& [id, g] : targets_) placeReported(g.errors_m, g.rel_errors);
+  for (auto& bin : bins_) placeReported(bin.errors_m, bin.rel_errors);
+  ordered_ = true;
 }
 
 std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
-  sortOnce();
+  orderOnce();
   std::ostringstream md;
   const auto& g = overall_;
   md << "# " << title << "\n\n" << inputs << "\n\n";
@@ -266,7 +293,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
 }
 
 std::string ProcessReport::json(const std::string& inputs) {
-  sortOnce();
+  orderOnce();
   std::string j = "{\n  \"inputs\": ";
   appendJsonString(j, inputs);
   auto group = [](std::string& out, const Group& g) {
