@@ -35,6 +35,8 @@ median_of_3() {  # median_of_3 COMMAND... → "seconds max_rss_kB"
 }
 report() {  # report NAME ROWS "seconds rss"
   local seconds=${3% *} rss=${3#* }
+  # /usr/bin/time has 10 ms resolution: a run that short is counted as 10 ms (rates are then lower bounds).
+  [ "$seconds" = "0.00" ] && seconds=0.01
   printf '%-34s %6.2f s  %9.0f rows/s  %5.2f x core  peak RSS %5.0f MB\n' "$1" "$seconds" \
     "$(echo "$2 / $seconds" | bc -l)" "$(echo "$seconds / ($2 * $core_ns / 1000000000)" | bc -l)" \
     "$(echo "$rss / 1024" | bc -l)"
