@@ -16,7 +16,8 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(catkin REQUIRED COMPONENTS
   message_generation std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs diagnostic_updater
-  cv_bridge image_transport roscpp roscpp_serialization rosbag rosbag_storage tf2 tf2_eigen tf2_ros nodelet pluginlib)
+  cv_bridge image_transport roscpp roscpp_serialization rosbag rosbag_storage roslz4 tf2 tf2_eigen tf2_ros nodelet pluginlib)
+find_package(BZip2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc)
@@ -37,8 +38,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs
-    diagnostic_updater cv_bridge image_transport roscpp roscpp_serialization rosbag rosbag_storage tf2 tf2_eigen tf2_ros nodelet pluginlib
-  DEPENDS GeographicLib OpenCV
+    diagnostic_updater cv_bridge image_transport roscpp roscpp_serialization rosbag rosbag_storage roslz4 tf2 tf2_eigen tf2_ros nodelet pluginlib
+  DEPENDS GeographicLib OpenCV BZip2
 )
 
 # Warnings are errors on our own targets only.
@@ -75,15 +76,19 @@ add_library(${PROJECT_NAME}_core
   src/core/camera.cpp
   src/core/config.cpp
   src/core/csv.cpp
+  src/core/distribution.cpp
   src/core/geolocator.cpp
   src/core/lcm_log.cpp
   src/core/lcm_receiver.cpp
   src/core/observations.cpp
+  src/core/output_file.cpp
   src/core/pipeline.cpp
   src/core/rotations.cpp
   src/core/simulator.cpp
   src/core/streams.cpp
+  src/core/strict_yaml.cpp
   src/core/surface.cpp
+  src/core/text.cpp
   src/core/time_matching.cpp
   src/core/uncertainty.cpp
 )
@@ -109,7 +114,9 @@ set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE 
 add_library(${PROJECT_NAME}_bag
   src/ros/bag_io.cpp
   src/ros/conversions.cpp)
-target_link_libraries(${PROJECT_NAME}_bag PUBLIC ${PROJECT_NAME}_core ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES})
+# (roslz4 and bzip2: the chunks of a bag read without its index, see bag_io.cpp)
+target_link_libraries(${PROJECT_NAME}_bag PUBLIC ${PROJECT_NAME}_core ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
+  PRIVATE ${roslz4_LIBRARIES} BZip2::BZip2)
 target_compile_options(${PROJECT_NAME}_bag PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_bag ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -189,7 +196,7 @@ if(SEAGEO_FUZZERS)
     target_compile_definitions(fuzz_${kind}_csv PRIVATE SEAGEO_FUZZ_KIND=${kind_index})
     list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${kind}_csv)
   endforeach()
-  foreach(name observations stamp config lcm)
+  foreach(name observations stamp config lcm lcm_log)
     add_executable(fuzz_${name} EXCLUDE_FROM_ALL fuzz/fuzz_${name}.cpp)
     list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${name})
   endforeach()
@@ -214,7 +221,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter)
+    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
@@ -295,7 +302,7 @@ if(BUILD_TESTING)
   # Every libFuzzer target for a short time (a clang build of its own in build/fuzz-build;
   # fuzz/run_fuzzers.sh SECONDS runs them for longer).
   add_test(NAME fuzz_smoke
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 40 ${CMAKE_BINARY_DIR}/fuzz-build)
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 35 ${CMAKE_BINARY_DIR}/fuzz-build)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
@@ -306,6 +313,11 @@ if(BUILD_TESTING)
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
+  add_test(NAME field_faults
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(field_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo ${SEAGEO_NODES}
@@ -319,3 +331,4 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 # (set up, build, demo, sanitizers, benchmarks) and are not installed.
 #catkin_lint: ignore uninstalled_script
 install(PROGRAMS scripts/plot_results.py scripts/plot_heatmap.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES scripts/plot_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -32,6 +32,8 @@
   <depend>rosbag</depend>
   <depend>rosbag_storage</depend>
   <depend>roscpp_serialization</depend>
+  <depend>roslz4</depend>
+  <depend>bzip2</depend>
   <depend>eigen</depend>
   <depend>geographiclib</depend>
   <depend>proj</depend>

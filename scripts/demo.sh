@@ -24,5 +24,6 @@ Outputs in $out/results:
   map.png, error_histogram.png, error_vs_range.png
 The same flight as an LCM log and a rosbag: $out/flight/flight.lcmlog, flight.bag
 (seageo process --lcm-log ... or --bag ... gives the same results.csv).
-Single observations, e.g. the SPEC §2 worked example: build/bin/seageo locate --input data/demo_observations.csv
+Single observations, e.g. the SPEC §2 worked example (on the ellipsoid, as SPEC states it):
+  build/bin/seageo locate --config config/ellipsoid.yaml --input data/demo_observations.csv
 TXT

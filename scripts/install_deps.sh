@@ -16,7 +16,7 @@ PACKAGES=(
   liblcm-dev liblcm-bin libglib2.0-dev
   # ROS 1 from Debian (not /opt/ros)
   catkin catkin-lint libroscpp-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev
-  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev librosbag-dev libroslz4-dev libbz2-dev
   librostest-dev python3-rostest python3-roslaunch python3-rosmaster python3-rosbag rosout
   ros-message-generation ros-message-runtime ros-std-msgs ros-geometry-msgs
   ros-sensor-msgs ros-visualization-msgs ros-diagnostic-msgs

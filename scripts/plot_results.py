@@ -13,6 +13,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+
+from plot_common import save  # noqa: E402
+
 EARTH_RADIUS_M = 6371008.8  # for plotting offsets only; the numbers come from seageo
 
 
@@ -54,7 +57,7 @@ def main():
         ax.set_title(f"Error histogram ({len(errors)} detections)")
         ax.legend()
         fig.tight_layout()
-        fig.savefig(os.path.join(args.dir, "error_histogram.png"), dpi=110)
+        save(fig, os.path.join(args.dir, "error_histogram.png"))
         made.append("error_histogram.png")
 
         fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -64,7 +67,7 @@ def main():
         ax.set_title("Error vs range")
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
-        fig.savefig(os.path.join(args.dir, "error_vs_range.png"), dpi=110)
+        save(fig, os.path.join(args.dir, "error_vs_range.png"))
         made.append("error_vs_range.png")
 
     lat0, lon0 = float(rows[0]["lat_deg"]), float(rows[0]["lon_deg"])
@@ -88,7 +91,7 @@ def main():
     ax.legend(fontsize=7, markerscale=4)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(args.dir, "map.png"), dpi=110)
+    save(fig, os.path.join(args.dir, "map.png"))
     made.append("map.png")
     filter_csv = os.path.join(args.dir, "filter.csv")
     if os.path.exists(filter_csv):
@@ -111,7 +114,7 @@ def main():
         axes[-1].set_xlabel("time (s)")
         fig.suptitle("Line-of-sight attitude: measured vs adaptive Kalman filter")
         fig.tight_layout()
-        fig.savefig(os.path.join(args.dir, "filter_angles.png"), dpi=110)
+        save(fig, os.path.join(args.dir, "filter_angles.png"))
         made.append("filter_angles.png")
     if not args.quiet:
         print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)

@@ -38,6 +38,9 @@ struct MonteCarloCell {
   double slant_range_m = 0.0;
   double height_m = 0.0;
   double ground_range_m = 0.0;
+  /// Why this geometry cannot be (no figures then): a slant range not above the
+  /// height, a target beyond the horizon. Null for a cell with figures.
+  const char* impossible = nullptr;
   std::size_t samples = 0;     ///< draws located
   std::size_t missed = 0;      ///< draws whose ray no longer met the surface
   double median_rel_error = 0.0;

@@ -41,6 +41,7 @@ struct PointResidual {
   double leave_one_out_deg = 0.0; ///< residual when the point is left out of the fit (0: not computed)
   double leave_one_out_m = 0.0;
   bool outlier = false;
+  bool duplicate = false;         ///< repeats an earlier observation exactly: not used
 };
 
 struct CalibrationResult {
@@ -66,9 +67,9 @@ struct CalibrationVectors {
   Eigen::Vector3d up;     ///< local vertical in the body frame (residuals split on it)
   double range_m = 0.0;
 };
-/// @p geoid converts `msl` INS heights (built from the configuration when null).
+/// @p heights converts `msl` INS heights (built from the configuration when null).
 CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point,
-                                      const GeoidModel* geoid = nullptr);
+                                      const InsHeightModel* heights = nullptr);
 
 /**
  * @brief Estimates the installation from N ≥ 2 points: closed-form Wahba (SVD), then

@@ -43,8 +43,9 @@ struct InstallConfig {
 };
 
 struct SurfaceConfig {
-  /// `ellipsoid`, `egm96`, or a GeographicLib geoid dataset name such as `egm2008-1`.
-  std::string model = "ellipsoid";
+  /// `egm96` (the default: the sea is the geoid, SPEC §10), `ellipsoid`, or a
+  /// GeographicLib geoid dataset name such as `egm2008-1`.
+  std::string model = "egm96";
   double offset_m = 0.0;
 };
 
@@ -109,6 +110,8 @@ struct Config {
   InstallConfig install;
   SurfaceConfig surface;
   HeightReference ins_height_reference = HeightReference::Ellipsoid;
+  /// The geoid that converts `msl` INS heights, whatever the surface model (SPEC §10).
+  std::string ins_geoid = "egm96";
   TimeMatchingConfig time_matching;
   FilterConfig filter;
   SigmaConfig sigmas;

@@ -38,12 +38,19 @@ class CsvError : public std::runtime_error {
 struct CsvRow {
   std::size_t line = 0;                 ///< 1-based line number in the file
   std::vector<std::string_view> fields; ///< trimmed of surrounding blanks
+  /// Why the line is not a row of the dialect (static text; fields then empty): a
+  /// quote, control or NUL bytes (binary data, a power-loss tail), a line too long.
+  const char* error = nullptr;
 };
 
+/// Longest line a reader accepts (our rows are ~100 bytes); a longer one is a row error.
+constexpr std::size_t kMaxCsvLineBytes = 4096;
+
 /**
- * @brief Reads a CSV file row by row. The whole file is held in memory once; rows
- * are split on demand into a caller-owned CsvRow, so memory does not grow with the
- * number of rows beyond the file itself.
+ * @brief Reads a CSV file row by row. The whole file is held in memory once (a
+ * regular file is mapped; a pipe is read once, to its end); rows are split on demand
+ * into a caller-owned CsvRow, so memory does not grow with the number of rows beyond
+ * the file itself. A UTF-8 byte-order mark is skipped; UTF-16 text is refused by name.
  */
 class CsvReader {
  public:
@@ -57,10 +64,13 @@ class CsvReader {
 
   /// Index of a column, if the header has it.
   std::optional<std::size_t> column(std::string_view name) const;
-  /// Index of a column; throws CsvError "file:line: missing column 'name'" otherwise.
+  /// Index of a column; throws CsvError "file:line: missing column 'name'" otherwise,
+  /// naming the columns the header has (and what it looks like: another separator,
+  /// upper case).
   std::size_t requireColumn(std::string_view name) const;
 
-  /// The next data row (blank and comment lines skipped); false at the end.
+  /// The next data row (blank and comment lines skipped); false at the end. A line
+  /// that is not a row of the dialect comes back with row.error set.
   bool next(CsvRow& row);
   /// True when a row has exactly as many fields as the header.
   bool complete(const CsvRow& row) const { return row.fields.size() == header_.size(); }
@@ -72,7 +82,6 @@ class CsvReader {
 
  private:
   bool nextLine(std::string_view& line);
-  [[noreturn]] void throwQuoted() const;
   static CsvReader fromStorage(std::shared_ptr<const void> storage, std::string_view text, const std::string& origin);
 
   std::string origin_;

@@ -187,6 +187,7 @@ class Geolocator {
   const Config& config() const { return config_; }
   const CameraModel& camera() const { return camera_; }
   const SurfaceModel& surface() const { return surface_; }
+  const InsHeightModel& insHeights() const { return ins_heights_; }
 
  private:
   /// Height above the surface and its rate along the ray at the start of the ray.
@@ -205,6 +206,7 @@ class Geolocator {
   Config config_;
   CameraModel camera_;
   SurfaceModel surface_;
+  InsHeightModel ins_heights_;
   std::array<double, kUncertaintyInputCount> sigmas_{};
 };
 

@@ -1,14 +1,17 @@
 /**
  * @file lcm_log.h
- * @brief LCM log files (as written by lcm-logger) as pipeline input and simulator
- * output: channels INS, POD, DETECTIONS carrying the types of lcm/ (SPEC §4).
+ * @brief The LCM types of lcm/ (SPEC §4) and LCM log files: decoding and encoding of
+ * one message, our own reader and writer of the lcm-logger file format, and the log
+ * as a pipeline input (streams found by message type on any channel).
  */
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
-#include "sea_target_geolocation/simulator.h"
 #include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation {
@@ -21,11 +24,25 @@ struct DetectionImage {
   std::vector<Detection> detections;
 };
 
+/// The channels the live bridge subscribes and the writers use.
 struct LcmChannels {
   std::string ins = "INS";
   std::string pod = "POD";
   std::string detections = "DETECTIONS";
 };
+
+/// LCM type names as lcm-gen knows them, and the 8-byte fingerprints every encoded
+/// message of that type starts with.
+namespace lcm_types {
+constexpr const char* kIns = "seageo_lcm.ins_t";
+constexpr const char* kPod = "seageo_lcm.pod_t";
+constexpr const char* kDetections = "seageo_lcm.detections_t";
+std::int64_t insFingerprint();
+std::int64_t podFingerprint();
+std::int64_t detectionsFingerprint();
+/// The type name for the fingerprint a message starts with, or "unknown type".
+std::string typeOf(std::string_view data);
+}  // namespace lcm_types
 
 /// Microseconds ↔ seconds. The division is correctly rounded, so a stamp read from a
 /// log equals the same stamp parsed from its CSV text with six decimals.
@@ -42,8 +59,8 @@ std::string decodeIns(const void* data, std::size_t size, InsSample& out);
 std::string decodePod(const void* data, std::size_t size, PodSample& out);
 std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out);
 
-/// The inverse of the decoders: one message's bytes (the simulator's log writer and
-/// the tests that publish over LCM use these).
+/// The inverse of the decoders: one message's bytes (the log writer and the tests
+/// that publish over LCM use these).
 std::vector<std::uint8_t> encodeIns(const InsSample& sample);
 std::vector<std::uint8_t> encodePod(const PodSample& sample);
 /// One image: @p detections all share its stamp and frame (they must not be empty
@@ -51,15 +68,96 @@ std::vector<std::uint8_t> encodePod(const PodSample& sample);
 std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
                                            std::size_t count);
 
-/**
- * @brief Reads a log. Events that do not decode, or decode to a detections_t whose
- * arrays disagree with its count, are reported in the rejected lists ("log event N:
- * …"), never dropped silently; other channels are ignored. Throws std::runtime_error
- * when the file cannot be opened.
- */
-RecordedStreams readLcmLog(const std::string& path, const LcmChannels& channels = LcmChannels());
+/// One event of an LCM log file.
+struct LcmLogEvent {
+  std::int64_t number = 0;     ///< the event number as written
+  std::int64_t timestamp = 0;  ///< µs, when the logger received it
+  std::string_view channel;    ///< valid until the next read
+  std::string_view data;
+  std::uint64_t offset = 0;    ///< of its header in the file
+  std::uint64_t index = 0;     ///< 0, 1, 2 … in the order read
+};
 
-/// Writes the streams of a flight as an LCM log, events in time order.
+/**
+ * @brief Reads an LCM log (lcm-logger's format) event by event in bounded memory.
+ *
+ * Each event is a 28-byte big-endian header — sync word 0xEDA1DA01, event number
+ * (int64), timestamp (int64), channel length (int32), data length (int32) — then the
+ * channel name and the data. Where the bytes are not an event (a flipped byte, a
+ * length past the end of the file) the reader searches for the next sync word that
+ * starts a plausible event and resumes there; the skipped bytes and the events lost
+ * (from the event numbers) are counted in damage(), and a last event cut short is
+ * reported. Throws InputError when the file cannot be read, is empty, or is not an
+ * LCM log (naming what it looks like: a rosbag, gzip, text).
+ */
+class LcmLogReader {
+ public:
+  explicit LcmLogReader(const std::string& path);
+  ~LcmLogReader();
+  LcmLogReader(const LcmLogReader&) = delete;
+  LcmLogReader& operator=(const LcmLogReader&) = delete;
+
+  /// The next event; false at the end of the file.
+  bool next(LcmLogEvent& event);
+  /// Back to the first event; false for a pipe (read once).
+  bool rewind();
+  bool rewindable() const { return seekable_; }
+  double progress() const;
+  const InputDamage& damage() const { return damage_; }
+  const std::string& path() const { return path_; }
+
+  /// Largest channel name and data an event may have (bigger is taken as damage).
+  static constexpr std::size_t kMaxChannel = 255;
+  static constexpr std::size_t kMaxData = 64u << 20;
+
+ private:
+  bool fill(std::size_t bytes);          ///< at least @p bytes buffered from pos_ (false at EOF)
+  enum class Header { kEvent, kDamaged, kTruncated, kEnd };
+  Header readHeader(LcmLogEvent& event, std::size_t& length);
+  /// What the bytes at begin_ are: a whole event (its length in @p length), damage,
+  /// or an event cut short by the end of the file.
+  Header check(std::size_t& length);
+  /// For resynchronising: a whole event followed by another event or by the end.
+  bool plausibleAt(std::size_t& length);
+  /// Moves begin_ to the next place after @p from_offset (at most @p limit bytes on)
+  /// where a plausible event starts; false if there is none.
+  bool resync(std::uint64_t from_offset, std::uint64_t limit);
+  std::string path_;
+  int fd_ = -1;
+  bool seekable_ = false;
+  std::uint64_t file_size_ = 0;
+  std::vector<char> buffer_;
+  std::size_t begin_ = 0, end_ = 0;    ///< buffered bytes [begin_, end_)
+  std::uint64_t buffer_offset_ = 0;    ///< file offset of buffer_[0]
+  bool eof_ = false;
+  std::uint64_t index_ = 0;
+  std::int64_t last_number_ = -1;
+  bool resynced_ = false;
+  std::uint64_t skipped_from_ = 0;
+  InputDamage damage_;
+};
+
+/**
+ * @brief An LCM log as the pipeline reads it. Without names, each stream is found by
+ * its type's fingerprint on whatever channel carries it (two channels with the same
+ * type are an error: choose with --ins-channel etc.). Events on the chosen channels
+ * that do not decode are refused and counted (a detections event becomes one
+ * INVALID_INPUT record); events on other channels are only counted. The INS and pod
+ * samples are read into memory; the detections are streamed by a second pass (a
+ * pipe is read once and its detections held). Throws InputError when the file is
+ * not an LCM log or yields no INS, no pod or no detections messages, naming the
+ * channels it holds with their types and counts.
+ */
+std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamNames& names = StreamNames());
+
+/// The same with every detection read into streams.detections (convert, calibrate).
+RecordedStreams readLcmLog(const std::string& path, const StreamNames& names = StreamNames());
+
+/**
+ * @brief Writes the streams of a flight as an LCM log, events in time order, through
+ * an OutputFile (the log appears under its name only when complete). Throws
+ * OutputError naming the file and the reason.
+ */
 void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, const std::vector<PodSample>& pod,
                  const std::vector<Detection>& detections, const LcmChannels& channels = LcmChannels());
 

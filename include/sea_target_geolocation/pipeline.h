@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/attitude_filter.h"
+#include "sea_target_geolocation/distribution.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/time_matching.h"
@@ -39,6 +40,7 @@ class Pipeline {
   Pipeline(const Config& config, Model model);
   struct RunSummary {
     StreamRepairs ins, pod;  ///< what sorting the pose streams repaired
+    std::size_t ins_used = 0, pod_used = 0;  ///< samples the matchers hold (after the repairs)
     bool filtered = false;   ///< the line-of-sight filter was applied
     NisStatistics nis;       ///< its consistency
     FilteredAttitudes filter_output;   ///< filtered line of sight at each measurement time
@@ -72,8 +74,8 @@ class ProcessReport {
   void add(const DetectionOutcome& outcome);
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
-  void setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod);
-  /// The report texts (they order the collected errors once, on first call).
+  void setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run);
+  /// The report texts.
   std::string markdown(const std::string& title, const std::string& inputs);
   std::string json(const std::string& inputs);
   std::uint64_t total() const;
@@ -81,15 +83,15 @@ class ProcessReport {
 
   struct Group {
     std::array<std::uint64_t, 4> counts{};
-    std::vector<double> errors_m;
-    std::vector<double> rel_errors;
+    Distribution errors_m;
+    Distribution rel_errors;
     std::uint64_t inside_cep95 = 0; ///< errors within the reported 95 % circle
   };
   /// Errors of the overall group by ground range to the truth, in six bins to > 10 km.
   struct RangeBin {
     double from_m, to_m;
     const char* label;
-    std::vector<double> errors_m, rel_errors;
+    Distribution errors_m, rel_errors;
   };
   const Group& overall() const { return overall_; }
   /// The filter's consistency and, when known, the errors without it (side by side).
@@ -97,7 +99,6 @@ class ProcessReport {
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
 
  private:
-  void orderOnce();
   Group overall_;
   std::map<std::int64_t, Group> targets_;
   Group* last_target_ = nullptr;  ///< targets_[last_id_]
@@ -105,25 +106,25 @@ class ProcessReport {
   std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
-  bool ordered_ = false;
   bool filtered_ = false;
   FilterConfig filter_;
   NisStatistics nis_;
   std::optional<Group> unfiltered_;
+  /// "STATUS: reason" → count; reasons without the values that caused them, so this
+  /// stays small (and at most kMaxReasons, the rest counted together).
   std::map<std::string, std::uint64_t> reasons_;
-  std::size_t ins_samples_ = 0, pod_samples_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
+  static constexpr std::size_t kMaxReasons = 64;
+  std::size_t ins_samples_ = 0, pod_samples_ = 0;
+  StreamRejections rejected_ins_, rejected_pod_;
+  std::string selection_;
+  InputDamage damage_;
   StreamRepairs ins_repairs_, pod_repairs_;
 };
 
 /// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
 double percentile(std::vector<double> values, double p);
-/// The same for values already sorted ascending, or ordered by placePercentiles
-/// for this p.
+/// The same for values already sorted ascending.
 double sortedPercentile(const std::vector<double>& sorted, double p);
-/// Moves into place the order statistics that sortedPercentile reads for each of
-/// @p percentiles (ascending), exactly as a full sort would put them, in O(n)
-/// (selection, not sorting: the report of a million errors needs a few of them).
-void placePercentiles(std::vector<double>& values, std::initializer_list<double> percentiles);
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,

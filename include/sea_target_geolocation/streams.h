@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,8 +31,9 @@ struct Detection {
 /// Why a detection record could not be read, and its key fields as written (so that
 /// its results row still says which detection it was).
 struct RecordFailure {
-  std::string why;
-  std::array<std::string, 3> raw_keys;  ///< stamp, frame, target_id
+  std::string why;                      ///< with the offending text, for messages
+  const char* category = "";            ///< the same without it (static or interned), for counts
+  std::array<std::string, 3> raw_keys;  ///< stamp, frame, target_id (printable, else empty)
 };
 
 /// A detection as read: compact (a million of them is an hour of flight), with
@@ -48,6 +50,23 @@ struct DetectionRecord {
 struct RejectedRow {
   std::string where;
   std::string why;
+};
+
+/**
+ * @brief What the readers of one pose stream refused, in bounded memory: the count
+ * per reason, the first examples with where they were, and the time of each refused
+ * sample whose stamp could be read (time matching keeps images away from them).
+ */
+struct StreamRejections {
+  static constexpr std::size_t kMaxExamples = 20;
+  static constexpr std::size_t kMaxReasons = 64;  ///< further reasons are counted as "other"
+  std::uint64_t count = 0;
+  std::map<std::string, std::uint64_t> reasons;
+  std::vector<RejectedRow> examples;
+  std::vector<RefusedSample> refused;
+  /// @p category is @p why without the offending value; @p stamp when it was read.
+  void add(const std::string& where, const std::string& why, const char* category, double stamp = NAN);
+  bool empty() const { return count == 0; }
 };
 
 /// Surveyed or simulated truth per target: one static position, or a track.
@@ -73,17 +92,86 @@ class TruthTable {
   std::map<std::int64_t, bool> static_;
 };
 
+/// A recorded input that cannot be used at all (not a log of its kind, no stream of a
+/// type in it, two that could be it): the message says which file and why.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Topics (bag) or channels (LCM log) to read the streams from; an empty name means
+/// the stream is found by its message type, on whatever topic or channel it is.
+struct StreamNames {
+  std::string ins, pod, detections;
+};
+
+/// What a log holds: for each topic or channel, how many messages of each type.
+class StreamCensus {
+ public:
+  void add(const std::string& name, const std::string& type, std::uint64_t n = 1) { counts_[name][type] += n; }
+  std::uint64_t count(const std::string& name, const std::string& type) const;
+  /// Message types and counts on one topic or channel (empty when it is not there).
+  const std::map<std::string, std::uint64_t>& types(const std::string& name) const;
+  /**
+   * @brief The topic or channel to read @p type from: @p requested when given (it
+   * must be in the log), else the only one that carries @p type. Throws InputError
+   * naming @p origin, what was found, and @p option to choose with.
+   */
+  std::string choose(const std::string& type, const std::string& requested, const std::string& what,
+                     const std::string& option, const std::string& origin) const;
+  /// "'INS' 9000 × seageo_lcm.ins_t, 'CAM' 12 × unknown, …" (the 30 largest).
+  std::string describe() const;
+  bool empty() const { return counts_.empty(); }
+
+ private:
+  std::map<std::string, std::map<std::string, std::uint64_t>> counts_;
+};
+
+/// Damage found while reading a log (LCM logs, bags): counted, with the first notes.
+struct InputDamage {
+  static constexpr std::size_t kMaxNotes = 20;
+  std::uint64_t skipped_bytes = 0;   ///< bytes that were no event (resynchronised past)
+  std::uint64_t resyncs = 0;         ///< places where reading resumed at a later event
+  std::uint64_t lost_events = 0;     ///< events known lost there (from the event numbers)
+  std::uint64_t truncated_bytes = 0; ///< bytes of a last event cut short
+  std::vector<std::string> notes;    ///< "file: …" for the first of each
+  void note(std::string text) {
+    if (notes.size() < kMaxNotes) notes.push_back(std::move(text));
+  }
+  bool any() const { return skipped_bytes || resyncs || truncated_bytes || !notes.empty(); }
+};
+
 /// Everything `seageo process` consumes, whatever the log format.
 struct RecordedStreams {
-  std::vector<InsSample> ins;
+  std::vector<InsSample> ins;  ///< valid samples only (sampleProblem() is null)
   std::vector<PodSample> pod;
   std::vector<DetectionRecord> detections;
-  std::vector<RejectedRow> rejected_ins;
-  std::vector<RejectedRow> rejected_pod;
+  StreamRejections rejected_ins;
+  StreamRejections rejected_pod;
   std::string detections_source;         ///< the file the detections came from
   std::string position_name = "line";    ///< what DetectionRecord::position counts
+  /// Which topics or channels were read (empty for CSV), for the report and stderr.
+  std::string selection;
+  InputDamage damage;
   /// "file:line" for CSV, "file: log event N" for logs, for messages.
   std::string where(const DetectionRecord& record) const;
+
+  /// Every reader adds its samples here: a valid one joins its stream, any other is
+  /// refused with its reason; @p where (called only then) says where it was.
+  template <typename Where>
+  void addIns(const InsSample& sample, const Where& where) { add(sample, ins, rejected_ins, where); }
+  template <typename Where>
+  void addPod(const PodSample& sample, const Where& where) { add(sample, pod, rejected_pod, where); }
+
+ private:
+  template <typename Sample, typename Where>
+  static void add(const Sample& sample, std::vector<Sample>& stream, StreamRejections& rejected, const Where& where) {
+    if (const char* problem = sampleProblem(sample)) {
+      rejected.add(where(), problem, problem, sample.stamp);
+    } else {
+      stream.push_back(sample);
+    }
+  }
 };
 
 /// Detections one at a time, wherever they are held.
@@ -96,7 +184,20 @@ class DetectionSource {
   virtual double progress() const = 0;
 };
 
-/// Over records in memory (LCM logs, bags, tests).
+/**
+ * @brief A recorded input, opened: the pose streams read into `streams`, the
+ * detections read by a pass over the input (streamed where the format allows, so
+ * memory does not grow with them; `process` makes a second pass with the filter on).
+ */
+class RecordedInput {
+ public:
+  virtual ~RecordedInput() = default;
+  RecordedStreams streams;
+  /// A new pass over the detections, in input order.
+  virtual std::unique_ptr<DetectionSource> detections() const = 0;
+};
+
+/// Over records in memory (bags, tests).
 class DetectionList : public DetectionSource {
  public:
   explicit DetectionList(const std::vector<DetectionRecord>& records) : records_(records) {}
@@ -126,13 +227,21 @@ class DetectionCsvReader : public DetectionSource {
   DetectionRecord record_;
 };
 
-/// Readers; malformed rows come back in @p rejected (pose streams) or as
-/// DetectionRecords with a failure (detections), never silently dropped.
-std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected);
-std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedRow>& rejected);
+/// The three CSVs of SPEC §4: INS and pod read, detections.csv streamed.
+std::unique_ptr<RecordedInput> openCsvInput(const std::string& ins, const std::string& pod,
+                                            const std::string& detections);
+/// Streams read whole (bags, tests): detections from streams.detections.
+std::unique_ptr<RecordedInput> inputInMemory(RecordedStreams streams);
+
+/// Readers; malformed rows and refused samples go to streams.rejected_* (pose
+/// streams) or become DetectionRecords with a failure (detections), never silently
+/// dropped.
+void readInsCsv(const std::string& path, RecordedStreams& streams);
+void readPodCsv(const std::string& path, RecordedStreams& streams);
 std::vector<DetectionRecord> readDetectionsCsv(const std::string& path);
-/// A record that could not be read.
-DetectionRecord failedDetection(std::uint64_t position, std::string why, std::array<std::string, 3> raw_keys = {});
+/// A record that could not be read (@p category: @p why without the offending text).
+DetectionRecord failedDetection(std::uint64_t position, std::string why, const char* category,
+                                std::array<std::string, 3> raw_keys = {});
 TruthTable readTruthCsv(const std::string& path);
 
 /// Calls @p image(first, last) for each run of detections that share stamp and frame

@@ -47,11 +47,32 @@ class SurfaceModel {
   double height(double lat_deg, double lon_deg) const { return undulation(lat_deg, lon_deg) + offset_m_; }
   double offset() const { return offset_m_; }
   const GeoidModel& geoid() const { return *geoid_; }
+  const std::shared_ptr<const GeoidModel>& geoidPointer() const { return geoid_; }
 
  private:
   std::shared_ptr<const GeoidModel> geoid_;
   double offset_m_;
   bool ellipsoid_;
+};
+
+/**
+ * @brief INS heights as the locator needs them, ellipsoidal: an `msl` height
+ * (ins.height_reference) plus the undulation of `ins.geoid` (SPEC §10: always a geoid,
+ * whatever surface.model), an ellipsoidal one as it is. The one place this is decided.
+ */
+class InsHeightModel {
+ public:
+  /// @p surface_geoid is shared when it is the geoid ins.geoid names.
+  InsHeightModel(const Config& config, const std::shared_ptr<const GeoidModel>& surface_geoid,
+                 const std::string& surface_model);
+  explicit InsHeightModel(const Config& config);
+  /// NaN where the geoid is undefined.
+  double ellipsoidal(double lat_deg, double lon_deg, double height_m) const {
+    return geoid_ ? height_m + geoid_->undulation(lat_deg, lon_deg) : height_m;
+  }
+
+ private:
+  std::shared_ptr<const GeoidModel> geoid_;  ///< null for ellipsoidal INS heights
 };
 
 }  // namespace sea_target_geolocation

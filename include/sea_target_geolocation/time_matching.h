@@ -28,11 +28,27 @@ struct PodSample {
   PodAngles pod;
 };
 
+/// Why a sample cannot be used (static text), or null: a stamp that is not a number,
+/// or a pose or pod state outside the ranges locate() accepts. The one rule that every
+/// reader, the live side and the matchers apply.
+const char* sampleProblem(const InsSample& sample);
+const char* sampleProblem(const PodSample& sample);
+
+/**
+ * @brief A sample that was refused (a value out of range, a field that did not parse)
+ * at a time that could still be read. No interpolation may use it or reach across it:
+ * an image whose bracket would need it has no pose, with this reason.
+ */
+struct RefusedSample {
+  double stamp = 0.0;    ///< on the stream's own clock
+  const char* why = "";  ///< static or interned text (internText)
+};
+
 /// What sorting a stream found and did, for the report.
 struct StreamRepairs {
   std::size_t out_of_order = 0;  ///< samples whose stamp was below the previous one
   std::size_t duplicates = 0;    ///< samples dropped because their stamp repeated
-  std::size_t invalid = 0;       ///< samples dropped because a field was not finite
+  std::size_t invalid = 0;       ///< samples refused by sampleProblem() here (readers refuse them first)
 };
 
 /// The result of a lookup: a value, or why there is none.
@@ -45,14 +61,14 @@ struct Matched {
 
 /**
  * @brief One time-stamped stream. Samples are sorted by stamp on construction
- * (stable), exact duplicates of a stamp keep the first, non-finite samples are
- * dropped; each repair is counted. Stamps are shifted by @p offset_s onto the image
- * clock (t_image = stamp + offset).
+ * (stable), exact duplicates of a stamp keep the first, samples that sampleProblem()
+ * refuses join @p refused; each repair is counted. Stamps are shifted by @p offset_s
+ * onto the image clock (t_image = stamp + offset).
  */
 template <typename Sample>
 class Track {
  public:
-  Track(const std::vector<Sample>& samples, double offset_s);
+  Track(const std::vector<Sample>& samples, double offset_s, const std::vector<RefusedSample>& refused = {});
   std::size_t size() const { return samples_.size(); }
   const std::vector<Sample>& samples() const { return samples_; }
   const StreamRepairs& repairs() const { return repairs_; }
@@ -62,8 +78,14 @@ class Track {
  protected:
   /// Index i with samples[i].stamp ≤ t < samples[i+1].stamp, clamped to [0, n−2].
   std::size_t bracket(double t) const;
+  /// The reason of a refused sample strictly between @p from and @p to (image clock),
+  /// or null.
+  const char* refusedBetween(double from, double to) const;
   std::vector<Sample> samples_;
   StreamRepairs repairs_;
+  /// Refused samples on the image clock, by stamp; why is "a sample needed here was
+  /// refused: …" (interned).
+  std::vector<RefusedSample> refused_;
 };
 
 /// Interpolation of one sample pair at fraction w ∈ [0, 1] (or slightly outside for
@@ -75,7 +97,8 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w);
 template <typename Sample, typename Value>
 class Matcher : public Track<Sample> {
  public:
-  Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config);
+  Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config,
+          const std::vector<RefusedSample>& refused = {});
   /// The stream's value at image time @p t.
   Matched<Value> at(double t) const;
 

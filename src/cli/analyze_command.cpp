@@ -1,4 +1,5 @@
 // seageo analyze sensitivity|montecarlo: error analysis of the locator (SPEC §3.5).
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/analysis.h"
 #include "sea_target_geolocation/observations.h"
 
@@ -124,6 +126,15 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
   const auto loaded = loadCommandConfig(o.configs, "analyze montecarlo");
   if (!loaded) return kExitUsage;
   const Config& config = *loaded;
+  for (const auto* list : {&o.ranges, &o.heights}) {
+    for (double v : *list) {
+      if (!(v > 0.0) || !std::isfinite(v)) {
+        std::cerr << "seageo analyze montecarlo: " << (list == &o.ranges ? "--ranges" : "--heights") << ": " << v
+                  << " is not a positive number of metres\n";
+        return kExitUsage;
+      }
+    }
+  }
   MonteCarloOptions options;
   if (!o.ranges.empty()) options.slant_ranges_m = o.ranges;
   if (!o.heights.empty()) options.heights_m = o.heights;
@@ -133,8 +144,10 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
   const auto cells = monteCarlo(config, options);
   try {
     std::filesystem::create_directories(o.out);
-    std::ofstream csv(o.out + "/montecarlo.csv");
-    csv << "slant_range_m,height_m,ground_range_m,samples,missed,median_error_m,p95_error_m,median_rel_error,p95_rel_error";
+    OutputFile csv_file(o.out + "/montecarlo.csv");
+    std::ostream& csv = csv_file.stream();
+    csv << "slant_range_m,height_m,impossible,ground_range_m,samples,missed,median_error_m,p95_error_m,median_rel_error,"
+           "p95_rel_error";
     for (int k = 0; k < kUncertaintyInputCount; ++k) {
       std::string name = uncertaintyInputName(k);
       std::replace(name.begin(), name.end(), ' ', '_');
@@ -155,21 +168,31 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
       for (double r : options.slant_ranges_m) {
         const auto it = std::find_if(cells.begin(), cells.end(),
                                      [&](const MonteCarloCell& c) { return c.height_m == h && c.slant_range_m == r; });
-        md << (it == cells.end() ? " – |" : " " + fixed(100 * it->median_rel_error, 2) + " / " +
-                                                fixed(100 * it->p95_rel_error, 2) + " % |");
+        if (it == cells.end() || it->impossible) {
+          md << " " << (it == cells.end() ? "–" : it->impossible) << " |";
+        } else {
+          md << " " << fixed(100 * it->median_rel_error, 2) << " / " << fixed(100 * it->p95_rel_error, 2) << " % |";
+        }
       }
       md << "\n";
     }
     for (const auto& c : cells) {
-      csv << c.slant_range_m << "," << c.height_m << "," << fixed(c.ground_range_m, 2) << "," << c.samples << ","
-          << c.missed << "," << fixed(c.median_error_m, 4) << "," << fixed(c.p95_error_m, 4) << ","
-          << fixed(c.median_rel_error, 8) << "," << fixed(c.p95_rel_error, 8);
+      csv << c.slant_range_m << "," << c.height_m << "," << (c.impossible ? c.impossible : "");
+      if (c.impossible) {  // no figures for a geometry that does not exist
+        for (int k = 0; k < 7 + kUncertaintyInputCount; ++k) csv << ",";
+        csv << "\n";
+        continue;
+      }
+      csv << "," << fixed(c.ground_range_m, 2) << "," << c.samples << "," << c.missed << ","
+          << fixed(c.median_error_m, 4) << "," << fixed(c.p95_error_m, 4) << "," << fixed(c.median_rel_error, 8)
+          << "," << fixed(c.p95_rel_error, 8);
       for (double b : c.budget_m) csv << "," << fixed(b, 4);
       csv << "\n";
     }
     // The error budget of the cell nearest 3 km from 150 m (the seed's regime).
     const MonteCarloCell* reference = nullptr;
     for (const auto& c : cells) {
+      if (c.impossible) continue;
       if (!reference || std::abs(c.slant_range_m - 3000) + std::abs(c.height_m - 150) <
                             std::abs(reference->slant_range_m - 3000) + std::abs(reference->height_m - 150)) {
         reference = &c;
@@ -190,10 +213,9 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
            << fixed(100 * reference->budget_m[k] * reference->budget_m[k] / total, 1) << " % |\n";
       }
     }
-    std::ofstream(o.out + "/montecarlo.md") << md.str();
+    writeFileAtomically(o.out + "/montecarlo.md", md.str());
+    csv_file.commit();  // the plotting script reads it next
     std::cout << md.str();
-    csv.close();  // the plotting script reads it next
-    if (!csv) throw std::runtime_error(o.out + "/montecarlo.csv: cannot write");
     if (!o.no_plots) {
       const char* env = std::getenv("SEAGEO_SCRIPTS_DIR");
       const std::string script = std::string(env && *env ? env : SEAGEO_SCRIPTS_DIR) + "/plot_heatmap.py";

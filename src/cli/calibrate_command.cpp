@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/calibration.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
 
 namespace sea_target_geolocation::cli {
@@ -46,7 +47,13 @@ std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config
     }
     return points;
   }
-  const RecordedStreams streams = o.inputs.read();
+  const auto input = o.inputs.open();
+  reportInputProblems(input->streams, false, "calibrate");
+  RecordedStreams& streams = input->streams;
+  if (streams.detections.empty()) {
+    const auto source = input->detections();
+    while (const DetectionRecord* d = source->next()) streams.detections.push_back(*d);
+  }
   return pointsFromStreams(config, streams, readTruthCsv(o.truth), skipped);
 }
 
@@ -73,8 +80,9 @@ int runCalibrate(const CalibrateOptions& o) {
               << " skipped); at least 2 surveyed points are needed\n";
     return kExitFailure;
   }
-  if (!o.write_points.empty()) {
-    std::ofstream csv(o.write_points);
+  if (!o.write_points.empty()) try {
+    OutputFile points_file(o.write_points);
+    std::ostream& csv = points_file.stream();
     csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
            "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m\n";
     for (const auto& p : points) {
@@ -91,10 +99,10 @@ int runCalibrate(const CalibrateOptions& o) {
       }
       csv << line << "\n";
     }
-    if (!csv) {
-      std::cerr << "seageo calibrate: cannot write " << o.write_points << "\n";
-      return kExitFailure;
-    }
+    points_file.commit();
+  } catch (const OutputError& e) {
+    std::cerr << "seageo calibrate: " << e.what() << "\n";
+    return kExitFailure;
   }
   CalibrationOptions options;
   options.outlier_threshold = o.outlier_threshold;
@@ -159,10 +167,10 @@ int runCalibrate(const CalibrateOptions& o) {
     for (const auto& w : r.warnings) report << "- " << w << "\n";
   }
   std::cout << report.str();
-  std::ofstream file(o.out);
-  file << calibrationYaml(r, points.size());
-  if (!file) {
-    std::cerr << "seageo calibrate: cannot write " << o.out << "\n";
+  try {
+    writeFileAtomically(o.out, calibrationYaml(r, points.size()));
+  } catch (const OutputError& e) {
+    std::cerr << "seageo calibrate: " << e.what() << "\n";
     return kExitFailure;
   }
   std::cerr << "calibrate: wrote " << o.out << " (apply with --config <base> --config " << o.out << ")\n";

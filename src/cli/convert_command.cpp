@@ -29,23 +29,24 @@ int runConvert(const ConvertOptions& o) {
     return kExitUsage;
   }
   try {
-    const RecordedStreams streams = o.inputs.read();
+    const auto input = o.inputs.open();
+    const RecordedStreams& streams = input->streams;
     // What cannot be converted is said, never dropped without a word.
-    std::size_t skipped = streams.rejected_ins.size() + streams.rejected_pod.size();
-    for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
-      for (const auto& r : *rejected) std::cerr << r.where << ": " << r.why << " (not converted)\n";
-    }
+    std::uint64_t skipped = reportInputProblems(streams, false, "convert");
     std::vector<Detection> detections;
-    for (const auto& d : streams.detections) {
-      if (d.parsed()) {
-        detections.push_back(d.detection);
-      } else {
-        ++skipped;
-        std::cerr << streams.where(d) << ": " << d.parseError() << " (not converted)\n";
+    std::uint64_t unreadable = 0;
+    const auto source = input->detections();
+    while (const DetectionRecord* d = source->next()) {
+      if (d->parsed()) {
+        detections.push_back(d->detection);
+      } else if (++unreadable <= 20) {
+        std::cerr << streams.where(*d) << ": " << d->parseError() << " (not converted)\n";
       }
     }
-    if (skipped > 0 && o.on_error == "fail") {
-      std::cerr << "seageo convert: " << skipped << " records could not be read (--on-error fail)\n";
+    skipped += unreadable;
+    if ((skipped > 0 || streams.damage.any()) && o.on_error == "fail") {
+      std::cerr << "seageo convert: " << skipped << " records could not be read"
+                << (streams.damage.any() ? ", the input is damaged" : "") << " (--on-error fail)\n";
       return kExitFailure;
     }
     if (!o.to_csv.empty()) {

@@ -1,5 +1,7 @@
 #include "inputs.h"
 
+#include <iostream>
+
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/bag_io.h"
 
@@ -9,8 +11,16 @@ void StreamInputs::addOptions(CLI::App* cmd) {
   cmd->add_option("--ins", ins, "ins.csv: stamp,lat_deg,lon_deg,height_m,heading_deg,pitch_deg,roll_deg");
   cmd->add_option("--pod", pod, "pod.csv: stamp,pan_deg,tilt_deg,focal_mm");
   cmd->add_option("--detections", detections, "detections.csv: stamp,frame,target_id,u_px,v_px");
-  cmd->add_option("--lcm-log", lcm_log, "LCM log (channels INS, POD, DETECTIONS) instead of the CSVs");
-  cmd->add_option("--bag", bag, "rosbag (topics /ins, /pod, /detections) instead of the CSVs");
+  cmd->add_option("--lcm-log", lcm_log, "LCM log instead of the CSVs (our types found on any channel)");
+  cmd->add_option("--bag", bag, "rosbag instead of the CSVs (our message types found on any topic)");
+  cmd->add_option("--ins-topic", topics.ins, "--bag: topic of the InsSolution messages (default: found by type)");
+  cmd->add_option("--pod-topic", topics.pod, "--bag: topic of the PodState messages (default: found by type)");
+  cmd->add_option("--detections-topic", topics.detections,
+                  "--bag: topic of the DetectionArray messages (default: found by type)");
+  cmd->add_option("--ins-channel", channels.ins, "--lcm-log: channel of ins_t (default: found by type)");
+  cmd->add_option("--pod-channel", channels.pod, "--lcm-log: channel of pod_t (default: found by type)");
+  cmd->add_option("--detections-channel", channels.detections,
+                  "--lcm-log: channel of detections_t (default: found by type)");
 }
 
 std::string StreamInputs::usageError() const {
@@ -19,29 +29,38 @@ std::string StreamInputs::usageError() const {
   if (sources != 1 || (csv && (ins.empty() || pod.empty() || detections.empty()))) {
     return "give either --ins, --pod and --detections (CSV), or --lcm-log FILE, or --bag FILE";
   }
+  const bool some_topic = !topics.ins.empty() || !topics.pod.empty() || !topics.detections.empty();
+  const bool some_channel = !channels.ins.empty() || !channels.pod.empty() || !channels.detections.empty();
+  if (some_topic && bag.empty()) return "--ins-topic, --pod-topic and --detections-topic go with --bag";
+  if (some_channel && lcm_log.empty()) return "--ins-channel, --pod-channel and --detections-channel go with --lcm-log";
   return "";
 }
 
-RecordedStreams StreamInputs::read(bool with_detections) const {
-  if (!lcm_log.empty()) return readLcmLog(lcm_log);
-  if (!bag.empty()) return readBag(bag);
-  RecordedStreams streams;
-  streams.ins = readInsCsv(ins, streams.rejected_ins);
-  streams.pod = readPodCsv(pod, streams.rejected_pod);
-  if (with_detections) streams.detections = readDetectionsCsv(detections);
-  streams.detections_source = detections;
-  return streams;
-}
-
-std::unique_ptr<DetectionSource> StreamInputs::openDetections(const RecordedStreams& streams) const {
-  if (streamsDetections()) return std::make_unique<DetectionCsvReader>(detections);
-  return std::make_unique<DetectionList>(streams.detections);
+std::unique_ptr<RecordedInput> StreamInputs::open() const {
+  if (!lcm_log.empty()) return openLcmLog(lcm_log, channels);
+  if (!bag.empty()) return inputInMemory(readBag(bag, topics));
+  return openCsvInput(ins, pod, detections);
 }
 
 std::string StreamInputs::describe() const {
   if (!lcm_log.empty()) return "LCM log `" + lcm_log + "`";
   if (!bag.empty()) return "rosbag `" + bag + "`";
   return "INS `" + ins + "`, pod `" + pod + "`, detections `" + detections + "`";
+}
+
+std::uint64_t reportInputProblems(const RecordedStreams& streams, bool quiet, const char* command) {
+  const std::uint64_t refused = streams.rejected_ins.count + streams.rejected_pod.count;
+  if (quiet) return refused;
+  if (!streams.selection.empty()) std::cerr << command << ": " << streams.selection << "\n";
+  for (const auto& note : streams.damage.notes) std::cerr << note << "\n";
+  for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
+    for (const auto& r : rejected->examples) std::cerr << r.where << ": " << r.why << " (sample refused)\n";
+    if (rejected->count > rejected->examples.size()) {
+      std::cerr << "... " << rejected->count - rejected->examples.size() << " more "
+                << (rejected == &streams.rejected_ins ? "INS" : "pod") << " samples refused (see the report)\n";
+    }
+  }
+  return refused;
 }
 
 }  // namespace sea_target_geolocation::cli

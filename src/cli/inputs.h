@@ -1,5 +1,5 @@
-// The recorded-stream inputs shared by `process`, `convert` (and later `calibrate`):
-// three CSVs, or an LCM log, or a bag.
+// The recorded-stream inputs shared by `process`, `convert` and `calibrate`: three
+// CSVs, or an LCM log, or a bag, with the topics or channels to read.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,20 +12,23 @@ namespace sea_target_geolocation::cli {
 
 struct StreamInputs {
   std::string ins, pod, detections, lcm_log, bag;
+  StreamNames topics, channels;  ///< for --bag, --lcm-log; empty names: found by type
 
-  /// Registers --ins --pod --detections --lcm-log --bag on @p command.
+  /// Registers --ins --pod --detections --lcm-log --bag and the topic and channel
+  /// options on @p command.
   void addOptions(CLI::App* command);
   /// Empty when exactly one source is given completely, else what is wrong.
   std::string usageError() const;
-  /// Reads the streams (throws std::runtime_error / CsvError on unreadable input);
-  /// without @p detections, the INS and pod streams only (see openDetections).
-  RecordedStreams read(bool detections = true) const;
-  /// Whether the detections can be streamed from a file rather than held in memory.
-  bool streamsDetections() const { return lcm_log.empty() && bag.empty(); }
-  /// The detections: streamed from detections.csv, else those in @p streams.
-  std::unique_ptr<DetectionSource> openDetections(const RecordedStreams& streams) const;
+  /// Opens the input: the pose streams read, the detections ready for passes.
+  /// Throws InputError, CsvError or std::runtime_error on an input that cannot be used.
+  std::unique_ptr<RecordedInput> open() const;
   /// "INS `a`, pod `b`, detections `c`" / "LCM log `x`" / "rosbag `y`", for reports.
   std::string describe() const;
 };
+
+/// Prints what reading found that a person should know (the streams chosen, damage,
+/// the first refused samples) to stderr unless @p quiet; returns the number of
+/// refused samples.
+std::uint64_t reportInputProblems(const RecordedStreams& streams, bool quiet, const char* command);
 
 }  // namespace sea_target_geolocation::cli

@@ -16,6 +16,7 @@
 #include "sea_target_geolocation/csv.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/output_file.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -95,15 +96,28 @@ int runLocate(const LocateOptions& options) {
   }
   const Model model = options.model == "aop" ? Model::Aop : Model::Iesi;
 
-  std::ofstream file;
+  std::unique_ptr<OutputFile> file;
   if (!options.out.empty()) {
-    file.open(options.out, std::ios::binary);
-    if (!file) {
-      std::cerr << "seageo locate: cannot write " << options.out << "\n";
+    try {
+      file = std::make_unique<OutputFile>(options.out);  // appears under its name only when complete
+    } catch (const OutputError& e) {
+      std::cerr << "seageo locate: " << e.what() << "\n";
       return kExitFailure;
     }
   }
-  std::ostream& out = options.out.empty() ? std::cout : file;
+  std::ostream& out = file ? file->stream() : std::cout;
+  auto finish = [&]() -> int {
+    if (file) {
+      try {
+        file->commit();
+      } catch (const OutputError& e) {
+        std::cerr << "seageo locate: " << e.what() << "\n";
+        return kExitFailure;
+      }
+      return kExitOk;
+    }
+    return out ? kExitOk : kExitFailure;
+  };
   const OutputFormat format = options.json ? OutputFormat::Json : OutputFormat::Csv;
   Accounting accounting(options.quiet);
 
@@ -141,15 +155,24 @@ int runLocate(const LocateOptions& options) {
     writer.write({options.id}, obs.pixel, result, error);
     writer.flush();
     accounting.add(result, [] { return "command line"; }, options.id);
-    return out ? kExitOk : kExitFailure;
+    return finish();
   }
 
   try {
     CsvReader reader = CsvReader::open(options.input);
     const ObservationColumns columns = observationColumns(reader, false);
+    CsvRow row;
+    if (options.on_error == "fail") {  // a first pass: a malformed row fails before anything is written
+      CsvReader check = reader;  // (a copy reads the same mapped file again from the first row)
+      while (check.next(row)) {
+        const ObservationRecord record = parseObservation(check, columns, row);
+        if (record.parsed()) continue;
+        std::cerr << check.where(row) << ": " << record.parse_error << " (--on-error fail)\n";
+        return kExitFailure;
+      }
+    }
     ResultWriter writer(out, format, {"id"}, columns.hasTruth());
     const bool progress = isatty(STDERR_FILENO) && !options.quiet;
-    CsvRow row;
     std::uint64_t count = 0;
     while (reader.next(row)) {
       const ObservationRecord record = parseObservation(reader, columns, row);
@@ -157,11 +180,6 @@ int runLocate(const LocateOptions& options) {
       std::optional<TruthError> error;
       Pixel pixel{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN()};
       if (!record.parsed()) {
-        if (options.on_error == "fail") {
-          writer.flush();
-          std::cerr << reader.where(row) << ": " << record.parse_error << " (--on-error fail)\n";
-          return kExitFailure;
-        }
         result.status = Status::InvalidInput;
         result.detail = record.parse_error.c_str();
       } else {
@@ -182,7 +200,7 @@ int runLocate(const LocateOptions& options) {
     return kExitFailure;
   }
   if (!options.quiet) accounting.summary(std::cerr);
-  return out ? kExitOk : kExitFailure;
+  return finish();
 }
 
 }  // namespace

@@ -2,17 +2,19 @@
 // maps and plots.
 #include <unistd.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/streams.h"
 
@@ -34,11 +36,11 @@ struct ProcessOptions {
   bool quiet = false;
 };
 
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": cannot write");
-}
+/// Every file `process` may write. Those a run does not write are removed when it
+/// commits, so that nothing of an earlier run stays beside the new results.
+const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
+                                "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
+                                "error_vs_range.png", "filter_angles.png"};
 
 /// The plotting script: $SEAGEO_SCRIPTS_DIR, else the source tree's scripts/.
 std::string plotScript() {
@@ -46,142 +48,209 @@ std::string plotScript() {
   return std::string(env && *env ? env : SEAGEO_SCRIPTS_DIR) + "/plot_results.py";
 }
 
+/// The outputs of one run, staged under temporary names until commit().
+class StagedOutputs {
+ public:
+  explicit StagedOutputs(std::string dir) : dir_(std::move(dir)) {}
+  OutputFile& file(const std::string& name) {
+    files_.push_back(std::make_unique<OutputFile>(dir_ + "/" + name));
+    return *files_.back();
+  }
+  void text(const std::string& name, const std::string& content) { file(name).write(content); }
+  /// Removes what an earlier run left that this one does not replace, then renames
+  /// every file into place, results.csv last.
+  void commit() {
+    for (const char* name : kOutputs) {
+      bool staged = false;
+      for (const auto& f : files_) staged |= f->path() == dir_ + "/" + name;
+      if (!staged && std::remove((dir_ + "/" + name).c_str()) != 0 && errno != ENOENT) {
+        throw OutputError(dir_ + "/" + name + ": cannot remove the file of an earlier run: " + std::strerror(errno));
+      }
+    }
+    for (int results_last = 0; results_last < 2; ++results_last) {
+      for (const auto& f : files_) {
+        if ((f->path() == dir_ + "/results.csv") == (results_last == 1)) f->commit();
+      }
+    }
+  }
+
+ private:
+  std::string dir_;
+  std::vector<std::unique_ptr<OutputFile>> files_;
+};
+
+/// Writes each detection's results row and feeds the report and the maps.
+class OutcomeSink {
+ public:
+  OutcomeSink(OutputFile& results, bool with_truth, const RecordedStreams& streams, bool quiet)
+      : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, with_truth),
+        results_(results), streams_(streams), quiet_(quiet) {}
+  ProcessReport report;
+  MapWriter map;
+
+  void operator()(const DetectionOutcome& outcome) {
+    const DetectionRecord& r = *outcome.record;
+    std::string_view stamp, frame, target;
+    if (r.parsed()) {
+      stamp = {keys_[0], static_cast<std::size_t>(writeFixed(keys_[0], r.detection.stamp, precision::kStamp) - keys_[0])};
+      frame = {keys_[1], static_cast<std::size_t>(std::to_chars(keys_[1], keys_[1] + 24, r.detection.frame).ptr - keys_[1])};
+      target = {keys_[2], static_cast<std::size_t>(std::to_chars(keys_[2], keys_[2] + 24, r.detection.target_id).ptr - keys_[2])};
+    } else {
+      if (!quiet_ && reported_++ < 20) std::cerr << streams_.where(r) << ": " << r.parseError() << " (INVALID_INPUT)\n";
+      stamp = r.failure->raw_keys[0];
+      frame = r.failure->raw_keys[1];
+      target = r.failure->raw_keys[2];
+    }
+    writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
+    report.add(outcome);
+    map.add(outcome);
+  }
+  void finish() {
+    writer_.flush();
+    if (!results_.stream()) results_.write("");  // surfaces a write error with the file's name
+  }
+
+ private:
+  ResultWriter writer_;
+  OutputFile& results_;
+  const RecordedStreams& streams_;
+  bool quiet_;
+  int reported_ = 0;
+  char keys_[3][kFixedChars];  // stamp, frame, target_id of a row, formatted in place
+};
+
+/// --on-error fail: any refused sample, damage or unreadable detection stops the run
+/// before anything is written. True when the run may go on.
+bool strictInputCheck(const RecordedInput& input) {
+  const RecordedStreams& s = input.streams;
+  for (const auto* rejected : {&s.rejected_ins, &s.rejected_pod}) {
+    if (!rejected->empty()) {
+      const RejectedRow& first = rejected->examples.front();
+      std::cerr << first.where << ": " << first.why << " (--on-error fail)\n";
+      return false;
+    }
+  }
+  if (s.damage.any()) {
+    std::cerr << (s.damage.notes.empty() ? s.detections_source + ": damaged" : s.damage.notes.front())
+              << " (--on-error fail)\n";
+    return false;
+  }
+  const auto pass = input.detections();
+  while (const DetectionRecord* d = pass->next()) {
+    if (d->parsed()) continue;
+    std::cerr << s.where(*d) << ": " << d->parseError() << " (--on-error fail)\n";
+    return false;
+  }
+  return true;
+}
+
+/// filter.csv: raw and filtered line of sight (like the seed's Figs. 4.9–4.11).
+std::string filterCsv(const Pipeline::RunSummary& summary) {
+  std::string csv = "stamp,heading_deg,pitch_deg,roll_deg,filtered_heading_deg,filtered_pitch_deg,filtered_roll_deg\n";
+  const FilteredAttitudes& out = summary.filter_output;
+  for (std::size_t i = 0; i < out.stamps.size(); ++i) {
+    appendStamp(csv, out.stamps[i]);
+    for (const LosAttitude* a : {&summary.measured[i], &out.attitudes[i]}) {
+      for (double v : {a->heading_deg, a->pitch_deg, a->roll_deg}) {
+        csv += ',';
+        appendFixed(csv, v, 6);
+      }
+    }
+    csv += '\n';
+  }
+  return csv;
+}
+
+void runPlots(const ProcessOptions& o) {
+  const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
+                              (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
+                              (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'") + (o.quiet ? " --quiet" : "");
+  if (std::system(command.c_str()) != 0) {
+    std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
+  }
+}
+
+void printSummary(ProcessReport& report, const std::string& out) {
+  const auto& g = report.overall();
+  std::cerr << "process: " << report.total() << " detections: OK " << report.count(Status::Ok) << ", NO_INTERSECTION "
+            << report.count(Status::NoIntersection) << ", NO_POSE " << report.count(Status::NoPose)
+            << ", INVALID_INPUT " << report.count(Status::InvalidInput) << "\n";
+  if (!g.errors_m.empty()) {
+    std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
+              << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
+  }
+  std::cerr << "process: wrote " << out << "/{results.csv,results.geojson,results.kml,report.md,report.json}\n";
+}
+
+/// Locates every detection into staged outputs and commits them.
+void locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
+                    const TruthTable& truth) {
+  const RecordedStreams& streams = input.streams;
+  const Model model = o.model == "aop" ? Model::Aop : Model::Iesi;
+  const TruthTable* with_truth = o.truth.empty() ? nullptr : &truth;
+  std::filesystem::create_directories(o.out);
+  removeAbandonedPartials(o.out);
+  StagedOutputs outputs(o.out);
+  OutcomeSink sink(outputs.file("results.csv"), with_truth != nullptr, streams, o.quiet);
+  if (with_truth) sink.report.addTargets(truth.targets());
+  const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
+  const auto detections = input.detections();
+  const auto summary = Pipeline(config, model).run(
+      streams, *detections, with_truth, [&](const DetectionOutcome& outcome) { sink(outcome); },
+      [&](double fraction) {
+        if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
+      });
+  if (progress_bar) std::fprintf(stderr, "\n");
+  sink.finish();
+  sink.report.setStreams(streams, summary);
+  if (summary.filtered) {
+    // Side by side: the same run without the filter, for the report only.
+    ProcessReport unfiltered;
+    Config raw = config;
+    raw.filter.enabled = false;
+    const auto again = input.detections();
+    Pipeline(raw, model).run(streams, *again, with_truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
+    sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
+    outputs.text("filter.csv", filterCsv(summary));
+  }
+  sink.map.addPlatformTrack(streams.ins);
+  if (with_truth) sink.map.addTruth(truth);
+  const std::string described = "Inputs: " + o.inputs.describe() +
+                                (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
+                                "; surface " + config.surface.model + "; time matching " + config.time_matching.mode + ".";
+  outputs.text("report.md", sink.report.markdown("seageo process report", described));
+  outputs.text("report.json", sink.report.json(described));
+  outputs.text("results.geojson", sink.map.geojson());
+  outputs.text("results.kml", sink.map.kml());
+  outputs.commit();
+  if (!o.quiet) printSummary(sink.report, o.out);
+}
+
 int runProcess(const ProcessOptions& o) {
-  const auto loaded = loadCommandConfig(o.configs, "process");
-  if (!loaded) return kExitUsage;
-  const Config& config = *loaded;
+  const auto config = loadCommandConfig(o.configs, "process");
+  if (!config) return kExitUsage;
   if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
     std::cerr << "seageo process: " << usage << "\n";
     return kExitUsage;
   }
-  // CSV detections are streamed past the locator, so memory is that of the pose
-  // streams however long the flight; logs and bags are read whole.
-  RecordedStreams streams;
+  std::unique_ptr<RecordedInput> input;
   TruthTable truth;
-  std::unique_ptr<DetectionSource> detections;
   try {
-    streams = o.inputs.read(/*detections=*/!o.inputs.streamsDetections());
-    detections = o.inputs.openDetections(streams);
+    input = o.inputs.open();
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
     return kExitFailure;
   }
-  int reported = 0;
-  auto report_row = [&](const std::string& where, const std::string& why) {
-    if (!o.quiet && reported++ < 20) std::cerr << where << ": " << why << "\n";
-  };
-  for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
-    for (const auto& r : *rejected) {
-      if (o.on_error == "fail") {
-        std::cerr << r.where << ": " << r.why << " (--on-error fail)\n";
-        return kExitFailure;
-      }
-      report_row(r.where, r.why + " (row skipped)");
-    }
-  }
-  if (o.on_error == "fail") {  // a first pass, so that a malformed detection fails before anything is written
-    const auto first_pass = o.inputs.openDetections(streams);
-    while (const DetectionRecord* d = first_pass->next()) {
-      if (d->parsed()) continue;
-      std::cerr << streams.where(*d) << ": " << d->parseError() << " (--on-error fail)\n";
-      return kExitFailure;
-    }
-  }
-
+  reportInputProblems(input->streams, o.quiet, "process");
+  if (o.on_error == "fail" && !strictInputCheck(*input)) return kExitFailure;
   try {
-    std::filesystem::create_directories(o.out);
-    const Pipeline pipeline(config, o.model == "aop" ? Model::Aop : Model::Iesi);
-    std::ofstream results_file(o.out + "/results.csv", std::ios::binary);
-    if (!results_file) throw std::runtime_error(o.out + "/results.csv: cannot write");
-    ResultWriter writer(results_file, OutputFormat::Csv, {"stamp", "frame", "target_id"}, !o.truth.empty());
-    ProcessReport report;
-    if (!o.truth.empty()) report.addTargets(truth.targets());
-    MapWriter map;
-    char keys[3][kFixedChars];  // stamp, frame, target_id of a row, formatted in place
-    const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
-    const auto summary = pipeline.run(
-        streams, *detections, o.truth.empty() ? nullptr : &truth,
-        [&](const DetectionOutcome& outcome) {
-          const DetectionRecord& r = *outcome.record;
-          std::string_view stamp, frame, target;
-          if (r.parsed()) {
-            stamp = {keys[0], static_cast<std::size_t>(writeFixed(keys[0], r.detection.stamp, precision::kStamp) - keys[0])};
-            frame = {keys[1], static_cast<std::size_t>(std::to_chars(keys[1], keys[1] + 24, r.detection.frame).ptr - keys[1])};
-            target = {keys[2], static_cast<std::size_t>(std::to_chars(keys[2], keys[2] + 24, r.detection.target_id).ptr - keys[2])};
-          } else {
-            report_row(streams.where(r), r.parseError() + " (INVALID_INPUT)");
-            stamp = r.failure->raw_keys[0];
-            frame = r.failure->raw_keys[1];
-            target = r.failure->raw_keys[2];
-          }
-          writer.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
-          report.add(outcome);
-          map.add(outcome);
-        },
-        [&](double fraction) {
-          if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
-        });
-    if (progress_bar) std::fprintf(stderr, "\n");
-    writer.flush();
-    report.setStreams(streams, summary.ins, summary.pod);
-    if (summary.filtered) {
-      // Side by side: the same run without the filter, for the report only.
-      ProcessReport unfiltered;
-      Config raw = config;
-      raw.filter.enabled = false;
-      const auto again = o.inputs.openDetections(streams);
-      Pipeline(raw, o.model == "aop" ? Model::Aop : Model::Iesi)
-          .run(streams, *again, o.truth.empty() ? nullptr : &truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
-      report.setFilter(config.filter, summary.nis, &unfiltered.overall());
-      // Raw and filtered line of sight, for the plots (like the seed's Figs. 4.9–4.11).
-      std::string csv = "stamp,heading_deg,pitch_deg,roll_deg,filtered_heading_deg,filtered_pitch_deg,filtered_roll_deg\n";
-      const FilteredAttitudes& out = summary.filter_output;
-      for (std::size_t i = 0; i < out.stamps.size(); ++i) {
-        appendStamp(csv, out.stamps[i]);
-        for (const LosAttitude* a : {&summary.measured[i], &out.attitudes[i]}) {
-          for (double v : {a->heading_deg, a->pitch_deg, a->roll_deg}) {
-            csv += ',';
-            appendFixed(csv, v, 6);
-          }
-        }
-        csv += '\n';
-      }
-      writeText(o.out + "/filter.csv", csv);
-    }
-    map.addPlatformTrack(streams.ins);
-    if (!o.truth.empty()) map.addTruth(truth);
-    const std::string inputs = "Inputs: " + o.inputs.describe() + (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " +
-             o.model + "; surface " + config.surface.model + "; time matching " + config.time_matching.mode + ".";
-    writeText(o.out + "/report.md", report.markdown("seageo process report", inputs));
-    writeText(o.out + "/report.json", report.json(inputs));
-    writeText(o.out + "/results.geojson", map.geojson());
-    writeText(o.out + "/results.kml", map.kml());
-
-    const auto& g = report.overall();
-    if (!o.quiet) {
-      std::cerr << "process: " << report.total() << " detections: OK " << report.count(Status::Ok)
-                << ", NO_INTERSECTION " << report.count(Status::NoIntersection) << ", NO_POSE "
-                << report.count(Status::NoPose) << ", INVALID_INPUT " << report.count(Status::InvalidInput) << "\n";
-      if (!g.errors_m.empty()) {
-        std::cerr << "process: error vs truth median " << sortedPercentile(g.errors_m, 50) << " m, p95 "
-                  << sortedPercentile(g.errors_m, 95) << " m; relative p95 " << 100 * sortedPercentile(g.rel_errors, 95) << " %\n";
-      }
-    }
-    if (!o.no_plots) {
-      const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
-                                  (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
-                                  (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'") +
-                                  (o.quiet ? " --quiet" : "");
-      if (std::system(command.c_str()) != 0) {
-        std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
-      }
-    }
-    if (!o.quiet) std::cerr << "process: wrote " << o.out << "/{results.csv,results.geojson,results.kml,report.md,report.json}\n";
+    locateAndWrite(o, *config, *input, truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
     return kExitFailure;
   }
+  if (!o.no_plots) runPlots(o);
   return kExitOk;
 }
 

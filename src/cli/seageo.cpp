@@ -4,6 +4,7 @@
 #include <string>
 
 #include "commands.h"
+#include "sea_target_geolocation/output_file.h"
 
 int main(int argc, char** argv) {
   using namespace sea_target_geolocation::cli;
@@ -31,8 +32,16 @@ int main(int argc, char** argv) {
     std::cerr << "seageo: " << e.what() << "\n(run 'seageo --help' or 'seageo <command> --help')\n";
     return kExitUsage;
   }
+  // An interrupted run leaves no partial output under a real name.
+  sea_target_geolocation::removePartialOutputsOnSignal();
   for (const auto& [command, runner] : runners) {
-    if (command->parsed()) return runner();
+    if (!command->parsed()) continue;
+    try {
+      return runner();
+    } catch (const std::exception& e) {  // never an abort: whatever escaped a command is reported
+      std::cerr << "seageo " << command->get_name() << ": " << e.what() << "\n";
+      return kExitFailure;
+    }
   }
   return kExitUsage;
 }

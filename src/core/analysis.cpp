@@ -69,10 +69,15 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
   std::normal_distribution<double> normal;
   for (double height : options.heights_m) {
     for (double slant : options.slant_ranges_m) {
-      if (slant <= height * 1.05) continue;
       MonteCarloCell cell;
       cell.slant_range_m = slant;
       cell.height_m = height;
+      if (!(height > 0.0) || !(slant > 0.0)) throw std::invalid_argument("heights and slant ranges must be > 0");
+      if (slant <= height * 1.05) {
+        cell.impossible = "slant range not above the height";
+        cells.push_back(cell);
+        continue;
+      }
       // A level platform heading north looking 30° right of the nose; the target on
       // the ellipsoid at this slant range (found on the curved surface by bisection on
       // the ground distance).
@@ -96,7 +101,13 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
       o.pixel = {config.camera.principalU(), config.camera.principalV()};
       o.surface_height_m = 0.0;
       const Geolocation nominal = nominal_locator.locate(o);
-      if (!nominal.ok()) continue;  // beyond the horizon at this height
+      // Past the horizon the aim point is below it: the ray meets the sea nearer (or
+      // not at all), and this cell's geometry does not exist.
+      if (!nominal.ok() || std::abs(nominal.slant_range_m - slant) > 1.0) {
+        cell.impossible = "beyond the horizon";
+        cells.push_back(cell);
+        continue;
+      }
       cell.ground_range_m = nominal.ground_range_m;
       if (const auto j = nominal_locator.positionJacobian(o)) {
         for (int k = 0; k < kUncertaintyInputCount; ++k) cell.budget_m[k] = j->col(k).norm() * sigma[k];

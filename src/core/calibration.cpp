@@ -6,7 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -18,13 +20,11 @@
 
 namespace sea_target_geolocation {
 
-CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point, const GeoidModel* geoid) {
+CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point,
+                                      const InsHeightModel* heights) {
   const Observation& o = point.observation;
-  double height = o.ins.height_m;
-  if (config.ins_height_reference == HeightReference::Msl) {
-    const auto own = geoid ? nullptr : makeGeoidModel(config.surface.model);
-    height += (geoid ? geoid : own.get())->undulation(o.ins.lat_deg, o.ins.lon_deg);
-  }
+  const double height = heights ? heights->ellipsoidal(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m)
+                                : InsHeightModel(config).ellipsoidal(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m);
   const GeographicLib::LocalCartesian platform(o.ins.lat_deg, o.ins.lon_deg, height);
   Eigen::Vector3d enu;
   platform.Forward(point.truth.lat_deg, point.truth.lon_deg, point.truth.height_m, enu.x(), enu.y(), enu.z());
@@ -125,116 +125,148 @@ const char* kAngleNames[] = {"heading", "pitch", "roll"};
 
 }  // namespace
 
-CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
-                                        const CalibrationOptions& options) {
-  if (points.size() < 2) throw std::invalid_argument("calibration needs at least 2 surveyed points");
-  const auto geoid = makeGeoidModel(config.surface.model);  // opened once, not per point
+namespace {
+
+// Floor of the robust sigma: noise-free points must not all look like outliers.
+constexpr double kSigmaFloor = 2e-5;  // rad, 0.001°
+
+/// The state of one calibration: the vectors of every point, which are used, the fit.
+struct Calibration {
   std::vector<CalibrationVectors> v;
-  for (const auto& p : points) v.push_back(calibrationVectors(config, p, geoid.get()));
-  std::vector<bool> outlier(points.size(), false);
-  // Floor of the robust sigma: noise-free points must not all look like outliers.
-  constexpr double kSigmaFloor = 2e-5;  // rad, 0.001°
+  std::vector<bool> outlier, duplicate;
   Fit fit;
   Weights weights;
   double sigma_across = kSigmaFloor, sigma_vertical = kSigmaFloor;
-  auto inliers = [&] {
+  double prior_across = 0.0, prior_vertical = 0.0;  ///< sensor noise of one observation (rad)
+  std::vector<std::size_t> inliers() const {
     std::vector<std::size_t> use;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (!outlier[i]) use.push_back(i);
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!outlier[i] && !duplicate[i]) use.push_back(i);
     }
     return use;
+  }
+};
+
+/// The sensor noise of one observation in the two residual components (rad): heading
+/// and pan across the line of sight, pitch, roll and tilt along the vertical, and a
+/// pixel either way. The scatter the fit assumes is never smaller than this.
+void priorNoise(const Config& config, const std::vector<CalibrationPoint>& points, Calibration& c) {
+  const SigmaConfig& s = config.sigmas;
+  double pixel = 0.0;
+  for (const auto& p : points) pixel += s.pixel_px * config.camera.pixel_pitch_mm[0] / p.observation.pod.focal_mm;
+  pixel /= static_cast<double>(points.size());
+  auto rss = [](std::initializer_list<double> x) {
+    double sum = 0.0;
+    for (double v : x) sum += v * v;
+    return std::sqrt(sum);
   };
-  for (int round = 0; round < 5; ++round) {
-    const std::vector<std::size_t> use = inliers();
-    // Unweighted first, then weighted by the scatter of each residual component.
-    fit = refine(v, use);
-    for (int pass = 0; pass < 2; ++pass) {
-      const Eigen::Matrix3d rot = installation(fit.angles);
-      std::vector<double> across, vertical;
-      for (std::size_t i : use) {
-        const Eigen::Vector2d r = residual(rot, v[i]);
-        across.push_back(std::abs(r.x()));
-        vertical.push_back(std::abs(r.y()));
-      }
-      sigma_across = std::max(kSigmaFloor, 1.4826 * median(across));
-      sigma_vertical = std::max(kSigmaFloor, 1.4826 * median(vertical));
-      weights = {1.0 / (sigma_across * sigma_across), 1.0 / (sigma_vertical * sigma_vertical)};
-      fit = refine(v, use, weights);
-    }
-    // Outliers: the residual, normalised by the scatter of each component, against
-    // `threshold` robust sigmas of all such residuals (1.4826 × median). Judged only
-    // with redundancy left (at least three points after removal); the fit is repeated
-    // until no point is rejected.
-    if (use.size() < 4) break;
-    const Eigen::Matrix3d rot = installation(fit.angles);
-    std::vector<double> normalised;
+  c.prior_across = rss({deg2rad(s.heading_deg), deg2rad(s.pan_deg), pixel});
+  c.prior_vertical = rss({deg2rad(s.pitch_deg), deg2rad(s.roll_deg), deg2rad(s.tilt_deg), pixel});
+}
+
+/// Observations repeated exactly (one frame given twice) carry no more information
+/// than one: only the first is used.
+void markDuplicates(Calibration& c) {
+  std::map<std::array<double, 6>, std::size_t> seen;
+  c.duplicate.assign(c.v.size(), false);
+  for (std::size_t i = 0; i < c.v.size(); ++i) {
+    const auto& x = c.v[i];
+    const std::array<double, 6> key{x.body.x(), x.body.y(), x.body.z(), x.pod.x(), x.pod.y(), x.pod.z()};
+    c.duplicate[i] = !seen.emplace(key, i).second;
+  }
+}
+
+/// Weighted fit on the inliers: unweighted first, then twice weighted by the scatter
+/// of each residual component (robust, and at least the sensor noise).
+void fitInliers(Calibration& c) {
+  const std::vector<std::size_t> use = c.inliers();
+  c.fit = refine(c.v, use);
+  for (int pass = 0; pass < 2; ++pass) {
+    const Eigen::Matrix3d rot = installation(c.fit.angles);
+    std::vector<double> across, vertical;
     for (std::size_t i : use) {
-      const Eigen::Vector2d r = residual(rot, v[i]);
-      normalised.push_back(std::hypot(r.x() / sigma_across, r.y() / sigma_vertical));
+      const Eigen::Vector2d r = residual(rot, c.v[i]);
+      across.push_back(std::abs(r.x()));
+      vertical.push_back(std::abs(r.y()));
     }
-    const double limit = options.outlier_threshold * 1.4826 * median(normalised);
-    std::vector<std::size_t> above;
-    for (std::size_t k = 0; k < use.size(); ++k) {
-      // ... and above a floor, so that near-perfect data has no "outliers".
-      if (normalised[k] > limit && residual(rot, v[use[k]]).norm() > options.outlier_threshold * kSigmaFloor) {
-        above.push_back(k);
-      }
-    }
-    if (above.empty() || use.size() - above.size() < 3) break;
-    for (std::size_t k : above) outlier[use[k]] = true;
+    c.sigma_across = std::max({kSigmaFloor, c.prior_across, 1.4826 * median(across)});
+    c.sigma_vertical = std::max({kSigmaFloor, c.prior_vertical, 1.4826 * median(vertical)});
+    c.weights = {1.0 / (c.sigma_across * c.sigma_across), 1.0 / (c.sigma_vertical * c.sigma_vertical)};
+    c.fit = refine(c.v, use, c.weights);
   }
+}
 
-  CalibrationResult out;
-  out.heading_deg = wrapDeg360(rad2deg(fit.angles[0]));
-  out.pitch_deg = rad2deg(fit.angles[1]);
-  out.roll_deg = rad2deg(fit.angles[2]);
-  out.body_from_pod = Eigen::Quaterniond(installation(fit.angles));
-  {
-    std::vector<std::size_t> all(points.size());
-    std::iota(all.begin(), all.end(), 0);
-    const auto start = headingPitchRollFromRotation(wahba(v, all));
-    out.wahba_heading_deg = rad2deg(start.heading_rad);
-    out.wahba_pitch_deg = rad2deg(start.pitch_rad);
-    out.wahba_roll_deg = rad2deg(start.roll_rad);
+/// Outliers: the residual, normalised by the scatter of each component, against
+/// `threshold` robust sigmas of all such residuals (1.4826 × median). Judged only
+/// with redundancy left (at least three points after removal). True if any was found.
+bool rejectOutliers(Calibration& c, double threshold) {
+  const std::vector<std::size_t> use = c.inliers();
+  if (use.size() < 4) return false;
+  const Eigen::Matrix3d rot = installation(c.fit.angles);
+  std::vector<double> normalised;
+  for (std::size_t i : use) {
+    const Eigen::Vector2d r = residual(rot, c.v[i]);
+    normalised.push_back(std::hypot(r.x() / c.sigma_across, r.y() / c.sigma_vertical));
   }
-  const std::vector<std::size_t> use = inliers();
-  out.used = use.size();
-  // 1σ: the per-component variances re-estimated from the final residuals (2N
-  // residuals, 3 parameters: the weighted sum of squares over its degrees of freedom
-  // rescales them), times (Jᵀ W J)⁻¹.
-  const double dof = 2.0 * use.size() - 3.0;
-  const double scale = dof > 0 ? fit.sum_squares / dof : 0.0;
-  const Eigen::Matrix3d covariance = scale * fit.normal.inverse();
-  out.sigma_horizontal_deg = rad2deg(sigma_across * std::sqrt(scale));
-  out.sigma_vertical_deg = rad2deg(sigma_vertical * std::sqrt(scale));
-  for (int a = 0; a < 3; ++a) out.sigma_deg[a] = rad2deg(std::sqrt(std::max(0.0, covariance(a, a))));
+  const double limit = threshold * 1.4826 * median(normalised);
+  std::vector<std::size_t> above;
+  for (std::size_t k = 0; k < use.size(); ++k) {
+    // ... and above a floor, so that near-perfect data has no "outliers".
+    if (normalised[k] > limit && residual(rot, c.v[use[k]]).norm() > threshold * kSigmaFloor) above.push_back(k);
+  }
+  if (above.empty() || use.size() - above.size() < 3) return false;
+  for (std::size_t k : above) c.outlier[use[k]] = true;
+  return true;
+}
 
-  const Eigen::Matrix3d rot = installation(fit.angles);
+/// Refuses a geometry that cannot determine the installation: fewer than two
+/// distinct observations, or lines of sight that leave a rotation unobserved.
+void checkDeterminable(const Calibration& c) {
+  const std::size_t distinct = c.inliers().size();
+  if (distinct < 2) {
+    throw std::invalid_argument("calibration needs at least 2 distinct surveyed observations (" +
+                                std::to_string(distinct) + " after removing exact repeats): one direction leaves "
+                                "the rotation about it unknown");
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(c.fit.normal);
+  const double weakest = eigen.eigenvalues()(0), strongest = eigen.eigenvalues()(2);
+  if (!(weakest > 1e-12 * strongest)) {
+    throw std::invalid_argument("the observations do not determine the installation: every line of sight is along "
+                                "one direction, so the rotation about it is unobserved; add points at other azimuths "
+                                "and image positions");
+  }
+}
+
+/// Residuals in degrees and metres, and leave-one-out prediction errors (of an even
+/// sample of 200 points for long logs).
+void residuals(const std::vector<CalibrationPoint>& points, const Calibration& c, CalibrationResult& out) {
+  const std::vector<std::size_t> use = c.inliers();
+  const Eigen::Matrix3d rot = installation(c.fit.angles);
   double sum_deg = 0, sum_m = 0, loo_deg = 0, loo_m = 0;
   std::size_t loo_count = 0;
+  const std::size_t stride = std::max<std::size_t>(1, use.size() / 200);
   for (std::size_t i = 0; i < points.size(); ++i) {
     PointResidual p;
     p.id = points[i].id;
-    p.range_m = v[i].range_m;
-    p.outlier = outlier[i];
-    const double angle = angleBetween(rot * v[i].pod, v[i].body);
+    p.range_m = c.v[i].range_m;
+    p.outlier = c.outlier[i];
+    p.duplicate = c.duplicate[i];
+    const double angle = angleBetween(rot * c.v[i].pod, c.v[i].body);
     p.residual_deg = rad2deg(angle);
-    p.residual_m = angle * v[i].range_m;
-    if (!outlier[i]) {
+    p.residual_m = angle * c.v[i].range_m;
+    const auto rank = static_cast<std::size_t>(std::find(use.begin(), use.end(), i) - use.begin());
+    if (rank < use.size()) {
       sum_deg += p.residual_deg * p.residual_deg;
       sum_m += p.residual_m * p.residual_m;
-      // Leave-one-out needs a refit per point: for long logs, an even sample of 200.
-      const std::size_t stride = std::max<std::size_t>(1, use.size() / 200);
-      const std::size_t rank = static_cast<std::size_t>(std::find(use.begin(), use.end(), i) - use.begin());
       if (use.size() >= 3 && rank % stride == 0) {
         std::vector<std::size_t> others;
         for (std::size_t k : use) {
           if (k != i) others.push_back(k);
         }
-        const Fit without = refine(v, others, weights);
-        const double predicted = angleBetween(installation(without.angles) * v[i].pod, v[i].body);
+        const Fit without = refine(c.v, others, c.weights);
+        const double predicted = angleBetween(installation(without.angles) * c.v[i].pod, c.v[i].body);
         p.leave_one_out_deg = rad2deg(predicted);
-        p.leave_one_out_m = predicted * v[i].range_m;
+        p.leave_one_out_m = predicted * c.v[i].range_m;
         loo_deg += p.leave_one_out_deg * p.leave_one_out_deg;
         loo_m += p.leave_one_out_m * p.leave_one_out_m;
         ++loo_count;
@@ -248,29 +280,37 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
     out.leave_one_out_rms_deg = std::sqrt(loo_deg / loo_count);
     out.leave_one_out_rms_m = std::sqrt(loo_m / loo_count);
   }
+}
 
-  // Warnings a person must read.
+/// The warnings a person must read.
+void warnings(const std::vector<CalibrationPoint>& points, const Calibration& c, const CalibrationOptions& options,
+              CalibrationResult& out) {
+  std::size_t duplicates = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    if (outlier[i]) {
-      out.warnings.push_back("point '" + points[i].id + "' rejected as an outlier: residual " +
-                             std::to_string(out.points[i].residual_deg) + " deg against a scatter of " +
-                             std::to_string(rad2deg(sigma_across)) + " deg across and " +
-                             std::to_string(rad2deg(sigma_vertical)) + " deg vertical (more than " +
-                             std::to_string(options.outlier_threshold) + " robust sigmas)");
-    }
+    duplicates += c.duplicate[i];
+    if (!c.outlier[i]) continue;
+    out.warnings.push_back("point '" + points[i].id + "' rejected as an outlier: residual " +
+                           std::to_string(out.points[i].residual_deg) + " deg against a scatter of " +
+                           std::to_string(rad2deg(c.sigma_across)) + " deg across and " +
+                           std::to_string(rad2deg(c.sigma_vertical)) + " deg vertical (more than " +
+                           std::to_string(options.outlier_threshold) + " robust sigmas)");
   }
+  if (duplicates) {
+    out.warnings.push_back(std::to_string(duplicates) + " observations repeat another exactly and were not used");
+  }
+  const std::vector<std::size_t> use = c.inliers();
   if (use.size() == 2) {
     out.warnings.push_back("only 2 points: one degree of freedom left, the sigmas are barely estimated and "
                            "outliers cannot be detected; use 5 or more points spread over the image and azimuth");
   }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (std::size_t i : use) mean += v[i].body;
+  for (std::size_t i : use) mean += c.v[i].body;
   mean.normalize();
   double spread = 0.0;
-  for (std::size_t i : use) spread = std::max(spread, rad2deg(angleBetween(v[i].body, mean)));
+  for (std::size_t i : use) spread = std::max(spread, rad2deg(angleBetween(c.v[i].body, mean)));
   if (spread < options.narrow_cone_deg) {
     // Rotation about the mean line of sight moves none of the points much.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(fit.normal);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(c.fit.normal);
     const Eigen::Vector3d weak = eigen.eigenvectors().col(0);
     int dominant = 0;
     for (int a = 1; a < 3; ++a) {
@@ -291,14 +331,57 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
                              std::to_string(out.sigma_deg[a]) + " deg");
     }
   }
+}
+
+}  // namespace
+
+CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
+                                        const CalibrationOptions& options) {
+  if (points.size() < 2) throw std::invalid_argument("calibration needs at least 2 surveyed points");
+  Calibration c;
+  const InsHeightModel heights(config);  // opened once, not per point
+  for (const auto& p : points) c.v.push_back(calibrationVectors(config, p, &heights));
+  c.outlier.assign(points.size(), false);
+  markDuplicates(c);
+  priorNoise(config, points, c);
+  for (int round = 0; round < 5; ++round) {
+    if (c.inliers().size() < 2) break;
+    fitInliers(c);
+    if (!rejectOutliers(c, options.outlier_threshold)) break;
+  }
+  checkDeterminable(c);
+
+  CalibrationResult out;
+  out.heading_deg = wrapDeg360(rad2deg(c.fit.angles[0]));
+  out.pitch_deg = rad2deg(c.fit.angles[1]);
+  out.roll_deg = rad2deg(c.fit.angles[2]);
+  out.body_from_pod = Eigen::Quaterniond(installation(c.fit.angles));
+  std::vector<std::size_t> all(points.size());
+  std::iota(all.begin(), all.end(), 0);
+  const auto start = headingPitchRollFromRotation(wahba(c.v, all));
+  out.wahba_heading_deg = rad2deg(start.heading_rad);
+  out.wahba_pitch_deg = rad2deg(start.pitch_rad);
+  out.wahba_roll_deg = rad2deg(start.roll_rad);
+  out.used = c.inliers().size();
+  // 1σ: the per-component variances re-estimated from the final residuals (2N
+  // residuals, 3 parameters: the weighted sum of squares over its degrees of freedom
+  // rescales them, never below the sensor noise), times (Jᵀ W J)⁻¹.
+  const double dof = 2.0 * out.used - 3.0;
+  const double scale = std::max(1.0, dof > 0 ? c.fit.sum_squares / dof : 1.0);
+  const Eigen::Matrix3d covariance = scale * c.fit.normal.inverse();
+  out.sigma_horizontal_deg = rad2deg(c.sigma_across * std::sqrt(scale));
+  out.sigma_vertical_deg = rad2deg(c.sigma_vertical * std::sqrt(scale));
+  for (int a = 0; a < 3; ++a) out.sigma_deg[a] = rad2deg(std::sqrt(std::max(0.0, covariance(a, a))));
+  residuals(points, c, out);
+  warnings(points, c, options, out);
   return out;
 }
 
 std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
                                                 const TruthTable& truth, std::size_t& skipped) {
   const TimeMatchingConfig& tm = config.time_matching;
-  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
-  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
+  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm, streams.rejected_ins.refused);
+  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm, streams.rejected_pod.refused);
   std::vector<CalibrationPoint> points;
   skipped = 0;
   for (const auto& record : streams.detections) {
@@ -343,9 +426,9 @@ std::vector<double> locationErrors(const Config& config, const std::vector<Calib
 
 std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
                                              const std::vector<std::size_t>& sizes, int repeats, std::uint64_t seed) {
-  const auto geoid = makeGeoidModel(config.surface.model);  // opened once, not per point
+  const InsHeightModel heights(config);  // opened once, not per point
   std::vector<CalibrationVectors> v;
-  for (const auto& p : points) v.push_back(calibrationVectors(config, p, geoid.get()));
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p, &heights));
   std::mt19937_64 rng(seed);
   std::vector<CurvePoint> curve;
   for (std::size_t n : sizes) {

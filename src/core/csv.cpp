@@ -1,11 +1,15 @@
 #include "sea_target_geolocation/csv.h"
 
+#include "sea_target_geolocation/text.h"
+
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <iterator>
 #include <utility>
@@ -26,22 +30,30 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-/// Splits at commas in one pass over the line; false if it holds a quote (quoted
-/// fields are not part of the dialect).
-bool splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+constexpr const char* kQuoted = "quoted fields are not supported";
+constexpr const char* kBinary = "control or NUL bytes in the line (binary data)";
+constexpr const char* kTooLong = "line longer than 4096 bytes";
+
+/// Splits at commas in one pass over the line; the reason when the line is not of the
+/// dialect (quoted fields, control bytes; a tab, or a carriage return ending the line,
+/// are blanks).
+const char* splitFields(std::string_view line, std::vector<std::string_view>& fields) {
   fields.clear();
+  if (line.size() > kMaxCsvLineBytes) return kTooLong;
   const char* start = line.data();
   const char* const end = start + line.size();
   for (const char* p = start; p != end; ++p) {
-    if (*p == ',') {
+    const auto c = static_cast<unsigned char>(*p);
+    if (c == ',') {
       fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
       start = p + 1;
-    } else if (*p == '"') {
-      return false;
+    } else if (c < 0x20 || c == '"' || c == 0x7F) {
+      if (c == '"') return kQuoted;
+      if (c != '\t' && !(c == '\r' && p + 1 == end)) return kBinary;
     }
   }
   fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(end - start))));
-  return true;
+  return nullptr;
 }
 
 bool ignorable(std::string_view line) {
@@ -63,9 +75,13 @@ void adviseHugePages(const void* data, std::size_t bytes) {
 CsvReader CsvReader::open(const std::string& path) {
   // A regular file is mapped, not copied: an hour of flight is ~80 MB of CSV.
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw CsvError(path + ": cannot open file");
+  if (fd < 0) throw CsvError(path + ": cannot open file: " + std::strerror(errno));
   struct stat info {};
-  if (::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && info.st_size > 0) {
+  if (::fstat(fd, &info) == 0 && S_ISDIR(info.st_mode)) {
+    ::close(fd);
+    throw CsvError(path + ": is a directory, not a CSV file");
+  }
+  if (S_ISREG(info.st_mode) && info.st_size > 0) {
     const auto size = static_cast<std::size_t>(info.st_size);
     // Populated at once: one call instead of a page fault every 64 kB.
     void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
@@ -75,13 +91,23 @@ CsvReader CsvReader::open(const std::string& path) {
     std::shared_ptr<const void> storage(map, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
     return fromStorage(std::move(storage), std::string_view(static_cast<const char*>(map), size), path);
   }
+  // A pipe, or an empty file: read to the end from the descriptor already open (a
+  // named pipe opened twice would wait for a second writer).
+  std::string text;
+  char chunk[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int error = errno;
+      ::close(fd);
+      throw CsvError(path + ": read error: " + std::strerror(error));
+    }
+    if (n == 0) break;
+    text.append(chunk, static_cast<std::size_t>(n));
+  }
   ::close(fd);
-  // A pipe, or an empty file: read until the end.
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CsvError(path + ": cannot open file");
-  std::ostringstream all;
-  all << in.rdbuf();
-  return fromText(all.str(), path);
+  return fromText(std::move(text), path);
 }
 
 bool CsvReader::nextLine(std::string_view& line) {
@@ -108,13 +134,18 @@ CsvReader CsvReader::fromStorage(std::shared_ptr<const void> storage, std::strin
   CsvReader reader;
   reader.origin_ = origin;
   reader.storage_ = std::move(storage);
+  // A byte-order mark (spreadsheets write one) is not part of the first column's name.
+  if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+  if (text.substr(0, 2) == "\xFF\xFE" || text.substr(0, 2) == "\xFE\xFF") {
+    throw CsvError(origin + ":1: UTF-16 text: save the file as UTF-8 (or ASCII) CSV");
+  }
   reader.buffer_ = text;
   std::string_view line;
   if (!reader.nextLine(line)) throw CsvError(origin + ":1: empty file (no header row)");
   std::vector<std::string_view> fields;
-  if (!splitFields(line, fields)) reader.throwQuoted();
   reader.header_line_ = reader.line_number_;
   const std::string here = origin + ":" + std::to_string(reader.header_line_);
+  if (const char* why = splitFields(line, fields)) throw CsvError(here + ": header: " + why);
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (fields[i].empty()) throw CsvError(here + ": header column " + std::to_string(i + 1) + " has no name");
     for (const auto& previous : reader.header_) {
@@ -131,12 +162,9 @@ bool CsvReader::next(CsvRow& row) {
   std::string_view line;
   if (!nextLine(line)) return false;
   row.line = line_number_;
-  if (!splitFields(line, row.fields)) throwQuoted();
+  row.error = splitFields(line, row.fields);
+  if (row.error) row.fields.clear();
   return true;
-}
-
-void CsvReader::throwQuoted() const {
-  throw CsvError(origin_ + ":" + std::to_string(line_number_) + ": quoted fields are not supported");
 }
 
 std::optional<std::size_t> CsvReader::column(std::string_view name) const {
@@ -148,7 +176,21 @@ std::optional<std::size_t> CsvReader::column(std::string_view name) const {
 
 std::size_t CsvReader::requireColumn(std::string_view name) const {
   if (auto index = column(name)) return *index;
-  throw CsvError(origin_ + ":" + std::to_string(header_line_) + ": missing column '" + std::string(name) + "'");
+  std::string found, hint;
+  for (std::size_t i = 0; i < header_.size() && i < 12; ++i) {
+    found += (i ? ", " : "") + quotedForMessage(header_[i], 60);
+  }
+  if (header_.size() > 12) found += ", …";
+  for (const auto& h : header_) {
+    if (h.find(';') != std::string::npos) hint = "; it looks separated by ';': columns are separated by ','";
+    if (h.find('\t') != std::string::npos) hint = "; it looks separated by tabs: columns are separated by ','";
+    std::string lower = h;
+    for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (hint.empty() && lower == name && h != name) hint = "; column names are lower case";
+  }
+  throw CsvError(origin_ + ":" + std::to_string(header_line_) + ": missing column '" + std::string(name) +
+                 "' (the header has " + std::to_string(header_.size()) + " column" +
+                 (header_.size() == 1 ? "" : "s") + ": " + found + hint + ")");
 }
 
 std::string CsvReader::where(const CsvRow& row) const { return origin_ + ":" + std::to_string(row.line); }

@@ -74,7 +74,8 @@ const char* invalidPod(const PodAngles& pod) {
 Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid)
     : config_(config),
       camera_(config.camera),
-      surface_(geoid ? SurfaceModel(std::move(geoid), config.surface.offset_m) : SurfaceModel(config.surface)) {
+      surface_(geoid ? SurfaceModel(std::move(geoid), config.surface.offset_m) : SurfaceModel(config.surface)),
+      ins_heights_(config, surface_.geoidPointer(), config.surface.model) {
   const SigmaConfig& s = config.sigmas;
   const auto install = config.installSigmaDeg();
   sigmas_[kInsEast] = s.insHorizontal();
@@ -109,7 +110,8 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
   g.focal_mm = pod.focal_mm;
   const double undulation = surface_.undulation(ins.lat_deg, ins.lon_deg);
   if (!std::isfinite(undulation)) return invalid("geoid undefined at the platform position");
-  g.height_m = ins.height_m + (config_.ins_height_reference == HeightReference::Msl ? undulation : 0.0);
+  g.height_m = ins_heights_.ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);
+  if (!std::isfinite(g.height_m)) return invalid("geoid of ins.geoid undefined at the platform position");
   g.surface_height_nadir_m = undulation + surface_.offset();
 
   thread_local std::vector<double> rotation(9);
@@ -345,6 +347,14 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
       return out;
     }
     const double t = depth / ray_enu.z();
+    // Flat earth has no horizon: past the real one (√(H·(2R + H)) for a height H above
+    // the surface) its answer is not a place on the sea at all.
+    const double above = -depth, radius = earth().EquatorialRadius();
+    if (t * std::hypot(ray_enu.x(), ray_enu.y()) > std::sqrt(std::max(0.0, above * (2.0 * radius + above)))) {
+      out.status = Status::NoIntersection;
+      out.detail = "flat-earth intersection beyond the horizon";
+      return out;
+    }
     const GeographicLib::LocalCartesian local(pose.lat_deg, pose.lon_deg, pose.height_m, earth());
     const Eigen::Vector3d p = t * ray_enu;
     local.Reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);

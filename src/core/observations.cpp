@@ -1,5 +1,7 @@
 #include "sea_target_geolocation/observations.h"
 
+#include "sea_target_geolocation/text.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -40,7 +42,17 @@ ObservationColumns observationColumns(const CsvReader& table, bool require_truth
 ObservationRecord parseObservation(const CsvReader& table, const ObservationColumns& c, const CsvRow& row) {
   ObservationRecord record;
   record.line = row.line;
-  if (c.id < row.fields.size()) record.id = std::string(row.fields[c.id]);
+  if (row.error) {
+    record.parse_error = row.error;
+    return record;
+  }
+  if (c.id < row.fields.size()) {
+    record.id = std::string(printableField(row.fields[c.id]));
+    if (record.id.empty() && !row.fields[c.id].empty()) {
+      record.parse_error = "column 'id': not printable text of at most 64 bytes";
+      return record;
+    }
+  }
   if (!table.complete(row)) {
     record.parse_error = "expected " + std::to_string(table.header().size()) + " fields, found " +
                          std::to_string(row.fields.size());
@@ -50,8 +62,8 @@ ObservationRecord parseObservation(const CsvReader& table, const ObservationColu
     if (!record.parse_error.empty()) return;
     const auto value = parseNumber(row.fields[column]);
     if (!value) {
-      record.parse_error = "column '" + table.header()[column] + "': not a number: '" +
-                           std::string(row.fields[column]) + "'";
+      record.parse_error = "column '" + table.header()[column] + "': not a number: " +
+                           quotedForMessage(row.fields[column]);
       return;
     }
     into = *value;

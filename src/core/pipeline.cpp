@@ -21,11 +21,13 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSour
                                    const std::function<void(const DetectionOutcome&)>& sink,
                                    const std::function<void(double)>& progress) const {
   const TimeMatchingConfig& tm = config_.time_matching;
-  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm);
-  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm);
+  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm, streams.rejected_ins.refused);
+  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm, streams.rejected_pod.refused);
   RunSummary summary;
   summary.ins = ins.repairs();
   summary.pod = pod.repairs();
+  summary.ins_used = ins.size();
+  summary.pod_used = pod.size();
 
   // The line-of-sight filter runs at the pod's rate: each pod sample with the INS
   // interpolated at its time is one measurement of the camera attitude.
@@ -117,31 +119,6 @@ double sortedPercentile(const std::vector<double>& values, double p) {
   return values[below] + (position - below) * (values[above] - values[below]);
 }
 
-void placePercentiles(std::vector<double>& values, std::initializer_list<double> percentiles) {
-  // Invariant: indices below `first` hold values ≤ everything from `first` on, and
-  // those sortedPercentile reads for the percentiles done so far are final.
-  std::size_t first = 0;
-  for (const double p : percentiles) {
-    if (values.empty()) return;
-    const std::size_t below = indexBelow(values.size(), p);
-    if (below >= first) std::nth_element(values.begin() + first, values.begin() + below, values.end());
-    if (below + 1 >= first && below + 1 < values.size()) {  // its successor: the least of the rest
-      std::iter_swap(values.begin() + below + 1, std::min_element(values.begin() + below + 1, values.end()));
-    }
-    first = std::max(first, below + 2);
-  }
-}
-
-namespace {
-
-/// The percentiles the report prints: errors at 50, 95 and 100 %, relative errors
-/// at 50 and 95 %.
-void placeReported(std::vector<double>& errors, std::vector<double>& relative) {
-  placePercentiles(errors, {50, 95, 100});
-  placePercentiles(relative, {50, 95});
-}
-
-}  // namespace
 
 void ProcessReport::add(const DetectionOutcome& o) {
   const std::int64_t id = o.record->parsed() ? o.record->detection.target_id : -1;
@@ -154,8 +131,8 @@ void ProcessReport::add(const DetectionOutcome& o) {
   for (Group* g : {&overall_, last_target_}) {
     ++g->counts[static_cast<int>(o.result.status)];
     if (o.error) {
-      g->errors_m.push_back(o.error->error_m);
-      g->rel_errors.push_back(o.error->rel_error);
+      g->errors_m.add(o.error->error_m);
+      g->rel_errors.add(o.error->rel_error);
       g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
     }
   }
@@ -163,13 +140,18 @@ void ProcessReport::add(const DetectionOutcome& o) {
     const double range = o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0;
     for (auto& bin : bins_) {
       if (range >= bin.from_m && range < bin.to_m) {
-        bin.errors_m.push_back(o.error->error_m);
-        bin.rel_errors.push_back(o.error->rel_error);
+        bin.errors_m.add(o.error->error_m);
+        bin.rel_errors.add(o.error->rel_error);
       }
     }
   }
-  ordered_ = false;
-  if (!o.result.ok()) ++reasons_[std::string(statusName(o.result.status)) + ": " + o.result.detail];
+  if (!o.result.ok()) {
+    // Unparsed records count by their category: the message itself holds the bad value.
+    const char* why = o.record->parsed() ? o.result.detail : o.record->failure->category;
+    std::string reason = std::string(statusName(o.result.status)) + ": " + why;
+    if (reasons_.size() >= kMaxReasons && !reasons_.count(reason)) reason = "other reasons";
+    ++reasons_[reason];
+  }
 }
 
 void ProcessReport::addTargets(const std::vector<std::int64_t>& ids) {
@@ -180,19 +162,20 @@ void ProcessReport::setFilter(const FilterConfig& config, const NisStatistics& n
   filtered_ = true;
   filter_ = config;
   nis_ = nis;
-  if (unfiltered) {
-    unfiltered_ = *unfiltered;
-    placeReported(unfiltered_->errors_m, unfiltered_->rel_errors);
-  }
+  if (unfiltered) unfiltered_ = *unfiltered;
 }
 
-void ProcessReport::setStreams(const RecordedStreams& streams, const StreamRepairs& ins, const StreamRepairs& pod) {
-  ins_samples_ = streams.ins.size();
-  pod_samples_ = streams.pod.size();
-  rejected_ins_ = streams.rejected_ins.size();
-  rejected_pod_ = streams.rejected_pod.size();
-  ins_repairs_ = ins;
-  pod_repairs_ = pod;
+void ProcessReport::setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run) {
+  ins_samples_ = run.ins_used;
+  pod_samples_ = run.pod_used;
+  rejected_ins_ = streams.rejected_ins;
+  rejected_pod_ = streams.rejected_pod;
+  rejected_ins_.refused.clear();  // (the report needs the counts, not the stamps)
+  rejected_pod_.refused.clear();
+  selection_ = streams.selection;
+  damage_ = streams.damage;
+  ins_repairs_ = run.ins;
+  pod_repairs_ = run.pod;
 }
 
 std::uint64_t ProcessReport::total() const {
@@ -213,16 +196,7 @@ std::string fixed(double v, int decimals) {
 
 }  // namespace
 
-void ProcessReport::orderOnce() {
-  if (ordered_) return;
-  placeReported(overall_.errors_m, overall_.rel_errors);
-  for (auto& [id, g] : targets_) placeReported(g.errors_m, g.rel_errors);
-  for (auto& bin : bins_) placeReported(bin.errors_m, bin.rel_errors);
-  ordered_ = true;
-}
-
 std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
-  orderOnce();
   std::ostringstream md;
   const auto& g = overall_;
   md << "# " << title << "\n\n" << inputs << "\n\n";
@@ -233,9 +207,9 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   md << " |\n\n";
   if (!g.errors_m.empty()) {
     md << "Against truth (" << g.errors_m.size() << " located detections with truth): error median "
-       << fixed(sortedPercentile(g.errors_m, 50), 2) << " m, p95 " << fixed(sortedPercentile(g.errors_m, 95), 2)
-       << " m; relative error median " << fixed(100 * sortedPercentile(g.rel_errors, 50), 3) << " %, p95 "
-       << fixed(100 * sortedPercentile(g.rel_errors, 95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
+       << fixed(g.errors_m.percentile(50), 2) << " m, p95 " << fixed(g.errors_m.percentile(95), 2)
+       << " m; relative error median " << fixed(100 * g.rel_errors.percentile(50), 3) << " %, p95 "
+       << fixed(100 * g.rel_errors.percentile(95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
        << " % of errors inside their reported 95 % circle.\n\n";
   }
   md << "## Per target\n\n| target | detections | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT | median error m | p95 error m | median rel. | p95 rel. |\n"
@@ -248,8 +222,8 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     if (t.errors_m.empty()) {
       md << " | – | – | – | – |\n";
     } else {
-      md << " | " << fixed(sortedPercentile(t.errors_m, 50), 2) << " | " << fixed(sortedPercentile(t.errors_m, 95), 2) << " | "
-         << fixed(100 * sortedPercentile(t.rel_errors, 50), 3) << " % | " << fixed(100 * sortedPercentile(t.rel_errors, 95), 3)
+      md << " | " << fixed(t.errors_m.percentile(50), 2) << " | " << fixed(t.errors_m.percentile(95), 2) << " | "
+         << fixed(100 * t.rel_errors.percentile(50), 3) << " % | " << fixed(100 * t.rel_errors.percentile(95), 3)
          << " % |\n";
     }
   }
@@ -257,10 +231,10 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     md << "\n## Error vs range\n\n| ground range | n | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|---:|\n";
     for (const auto& bin : bins_) {
       if (bin.errors_m.empty()) continue;
-      md << "| " << bin.label << " | " << bin.errors_m.size() << " | " << fixed(sortedPercentile(bin.errors_m, 50), 2)
-         << " | " << fixed(sortedPercentile(bin.errors_m, 95), 2) << " | "
-         << fixed(100 * sortedPercentile(bin.rel_errors, 50), 3) << " % | "
-         << fixed(100 * sortedPercentile(bin.rel_errors, 95), 3) << " % |\n";
+      md << "| " << bin.label << " | " << bin.errors_m.size() << " | " << fixed(bin.errors_m.percentile(50), 2)
+         << " | " << fixed(bin.errors_m.percentile(95), 2) << " | "
+         << fixed(100 * bin.rel_errors.percentile(50), 3) << " % | "
+         << fixed(100 * bin.rel_errors.percentile(95), 3) << " % |\n";
     }
   }
   if (filtered_) {
@@ -270,21 +244,29 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
       const auto& u = *unfiltered_;
       md << "\n| | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|\n"
-         << "| without filter | " << fixed(sortedPercentile(u.errors_m, 50), 2) << " | "
-         << fixed(sortedPercentile(u.errors_m, 95), 2) << " | " << fixed(100 * sortedPercentile(u.rel_errors, 50), 3)
-         << " % | " << fixed(100 * sortedPercentile(u.rel_errors, 95), 3) << " % |\n"
-         << "| with filter | " << fixed(sortedPercentile(g.errors_m, 50), 2) << " | "
-         << fixed(sortedPercentile(g.errors_m, 95), 2) << " | " << fixed(100 * sortedPercentile(g.rel_errors, 50), 3)
-         << " % | " << fixed(100 * sortedPercentile(g.rel_errors, 95), 3) << " % |\n";
+         << "| without filter | " << fixed(u.errors_m.percentile(50), 2) << " | "
+         << fixed(u.errors_m.percentile(95), 2) << " | " << fixed(100 * u.rel_errors.percentile(50), 3)
+         << " % | " << fixed(100 * u.rel_errors.percentile(95), 3) << " % |\n"
+         << "| with filter | " << fixed(g.errors_m.percentile(50), 2) << " | "
+         << fixed(g.errors_m.percentile(95), 2) << " | " << fixed(100 * g.rel_errors.percentile(50), 3)
+         << " % | " << fixed(100 * g.rel_errors.percentile(95), 3) << " % |\n";
     }
   }
   md << "\n## Streams\n\n";
-  md << "- INS: " << ins_samples_ << " samples used, " << rejected_ins_ << " malformed rows skipped, "
-     << ins_repairs_.out_of_order << " out of order (sorted), " << ins_repairs_.duplicates
-     << " duplicate stamps dropped, " << ins_repairs_.invalid << " non-finite dropped\n";
-  md << "- pod: " << pod_samples_ << " samples used, " << rejected_pod_ << " malformed rows skipped, "
-     << pod_repairs_.out_of_order << " out of order (sorted), " << pod_repairs_.duplicates
-     << " duplicate stamps dropped, " << pod_repairs_.invalid << " non-finite dropped\n";
+  auto stream = [&md](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
+    md << "- " << name << ": " << used << " samples used, " << refused.count + r.invalid << " refused, "
+       << r.out_of_order << " out of order (sorted), " << r.duplicates << " duplicate stamps dropped\n";
+    for (const auto& [why, n] : refused.reasons) md << "  - refused: " << why << ": " << n << "\n";
+  };
+  if (!selection_.empty()) md << "- " << selection_ << "\n";
+  stream("INS", ins_samples_, rejected_ins_, ins_repairs_);
+  stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  if (damage_.any()) {
+    md << "- **damaged input**: " << damage_.skipped_bytes << " bytes skipped at " << damage_.resyncs << " places, "
+       << damage_.lost_events << " events known lost (their detections are not in the results), "
+       << damage_.truncated_bytes << " bytes of a cut-short end\n";
+    for (const auto& note : damage_.notes) md << "  - " << note << "\n";
+  }
   if (!reasons_.empty()) {
     md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
     for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
@@ -293,7 +275,6 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
 }
 
 std::string ProcessReport::json(const std::string& inputs) {
-  orderOnce();
   std::string j = "{\n  \"inputs\": ";
   appendJsonString(j, inputs);
   auto group = [](std::string& out, const Group& g) {
@@ -305,10 +286,10 @@ std::string ProcessReport::json(const std::string& inputs) {
     }
     out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
     if (!g.errors_m.empty()) {
-      out += ", \"error_m\": {\"median\": " + fixed(sortedPercentile(g.errors_m, 50), 4) +
-             ", \"p95\": " + fixed(sortedPercentile(g.errors_m, 95), 4) + ", \"max\": " + fixed(sortedPercentile(g.errors_m, 100), 4) +
-             "}, \"rel_error\": {\"median\": " + fixed(sortedPercentile(g.rel_errors, 50), 8) +
-             ", \"p95\": " + fixed(sortedPercentile(g.rel_errors, 95), 8) + "}, \"inside_cep95\": " +
+      out += ", \"error_m\": {\"median\": " + fixed(g.errors_m.percentile(50), 4) +
+             ", \"p95\": " + fixed(g.errors_m.percentile(95), 4) + ", \"max\": " + fixed(g.errors_m.percentile(100), 4) +
+             "}, \"rel_error\": {\"median\": " + fixed(g.rel_errors.percentile(50), 8) +
+             ", \"p95\": " + fixed(g.rel_errors.percentile(95), 8) + "}, \"inside_cep95\": " +
              fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
     }
     out += "}";
@@ -333,9 +314,9 @@ std::string ProcessReport::json(const std::string& inputs) {
     j += first ? "\n    " : ",\n    ";
     first = false;
     j += "{\"from_m\": " + fixed(bin.from_m, 0) + ", \"to_m\": " + (bin.to_m > 1e11 ? std::string("null") : fixed(bin.to_m, 0)) +
-         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(sortedPercentile(e, 50), 4) +
-         ", \"p95_error_m\": " + fixed(sortedPercentile(e, 95), 4) + ", \"median_rel_error\": " + fixed(sortedPercentile(r, 50), 8) +
-         ", \"p95_rel_error\": " + fixed(sortedPercentile(r, 95), 8) + "}";
+         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(e.percentile(50), 4) +
+         ", \"p95_error_m\": " + fixed(e.percentile(95), 4) + ", \"median_rel_error\": " + fixed(r.percentile(50), 8) +
+         ", \"p95_rel_error\": " + fixed(r.percentile(95), 8) + "}";
   }
   j += "\n  ],";
   if (filtered_) {
@@ -349,15 +330,35 @@ std::string ProcessReport::json(const std::string& inputs) {
     }
     j += "},";
   }
-  j += "\n  \"streams\": {\"ins_samples\": " + std::to_string(ins_samples_) +
-       ", \"ins_rejected_rows\": " + std::to_string(rejected_ins_) +
-       ", \"ins_out_of_order\": " + std::to_string(ins_repairs_.out_of_order) +
-       ", \"ins_duplicates\": " + std::to_string(ins_repairs_.duplicates) +
-       ", \"ins_non_finite\": " + std::to_string(ins_repairs_.invalid) +
-       ", \"pod_samples\": " + std::to_string(pod_samples_) + ", \"pod_rejected_rows\": " + std::to_string(rejected_pod_) +
-       ", \"pod_out_of_order\": " + std::to_string(pod_repairs_.out_of_order) +
-       ", \"pod_duplicates\": " + std::to_string(pod_repairs_.duplicates) +
-       ", \"pod_non_finite\": " + std::to_string(pod_repairs_.invalid) + "},\n  \"not_located\": {";
+  auto stream = [&j](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
+    const std::string n = name;
+    j += "\"" + n + "_samples\": " + std::to_string(used) + ", \"" + n + "_refused\": " +
+         std::to_string(refused.count + r.invalid) + ", \"" + n + "_refused_reasons\": {";
+    bool first_reason = true;
+    for (const auto& [why, count] : refused.reasons) {
+      j += first_reason ? "" : ", ";
+      first_reason = false;
+      appendJsonString(j, why);
+      j += ": " + std::to_string(count);
+    }
+    j += "}, \"" + n + "_out_of_order\": " + std::to_string(r.out_of_order) + ", \"" + n +
+         "_duplicates\": " + std::to_string(r.duplicates);
+  };
+  j += "\n  \"streams\": {";
+  stream("ins", ins_samples_, rejected_ins_, ins_repairs_);
+  j += ", ";
+  stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  j += ", \"selection\": ";
+  appendJsonString(j, selection_);
+  j += ", \"damage\": {\"skipped_bytes\": " + std::to_string(damage_.skipped_bytes) +
+       ", \"resyncs\": " + std::to_string(damage_.resyncs) + ", \"lost_events\": " +
+       std::to_string(damage_.lost_events) + ", \"truncated_bytes\": " + std::to_string(damage_.truncated_bytes) +
+       ", \"notes\": [";
+  for (std::size_t i = 0; i < damage_.notes.size(); ++i) {
+    j += i ? ", " : "";
+    appendJsonString(j, damage_.notes[i]);
+  }
+  j += "]}},\n  \"not_located\": {";
   first = true;
   for (const auto& [reason, n] : reasons_) {
     j += first ? "" : ", ";

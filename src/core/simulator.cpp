@@ -13,7 +13,9 @@
 
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/surface.h"
+#include "strict_yaml.h"
 
 namespace sea_target_geolocation {
 
@@ -27,121 +29,109 @@ void setTable21Noise(Scenario& s) {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const YAML::Node& node, const std::string& key, const std::string& what) {
-  throw ConfigError(path + ":" + std::to_string(node.Mark().line + 1) + ": key '" + key + "': " + what);
-}
+using strict_yaml::Handlers;
+using strict_yaml::Where;
 
-double number(const std::string& path, const YAML::Node& node, const std::string& key) {
-  try {
-    const double v = node.as<double>();
-    if (!std::isfinite(v)) fail(path, node, key, "must be finite");
-    return v;
-  } catch (const YAML::Exception&) {
-    fail(path, node, key, "expected a number");
-  }
-}
+/// Largest streams a scenario may ask for (memory: ~60 bytes a sample).
+constexpr double kMaxSamples = 20e6;
 
-using Handlers = std::map<std::string, std::function<void(const YAML::Node&, const std::string&)>>;
-
-void walk(const std::string& path, const YAML::Node& map, const std::string& prefix, const Handlers& handlers) {
-  if (!map.IsMap()) fail(path, map, prefix, "expected a mapping");
-  for (const auto& item : map) {
-    const std::string key = item.first.as<std::string>();
-    const std::string full = prefix.empty() ? key : prefix + "." + key;
-    const auto h = handlers.find(key);
-    if (h == handlers.end()) fail(path, item.first, full, "unknown key");
-    h->second(item.second, full);
+/// What a scenario asks that the simulator cannot do in bounded memory.
+void checkLimits(const Scenario& s, const std::string& path) {
+  const double images = s.duration_s * s.image_hz;
+  const struct {
+    const char* what;
+    double count;
+  } streams[] = {{"INS samples", s.duration_s * s.ins_hz},
+                 {"pod samples", s.duration_s * s.pod_hz},
+                 {"detections (images × targets)", images * static_cast<double>(s.targets.size())}};
+  for (const auto& stream : streams) {
+    if (stream.count > kMaxSamples) {
+      throw ConfigError(path + ": the scenario asks for " + std::to_string(static_cast<long long>(stream.count)) + " " +
+                        stream.what + " (duration_s × rates): at most 20000000; simulate a shorter run or lower rates");
+    }
   }
 }
 
 }  // namespace
 
 Scenario loadScenario(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw ConfigError(path + ": cannot open scenario file");
-  } catch (const YAML::Exception& e) {
-    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ": invalid YAML: " + e.msg);
-  }
+  const YAML::Node root = strict_yaml::loadFile(path);
   Scenario s;
   setTable21Noise(s);
   if (root.IsNull()) return s;
-  auto num = [&path](double& field) {
-    return [&field, &path](const YAML::Node& n, const std::string& key) { field = number(path, n, key); };
+  using namespace strict_yaml;
+  auto num = [](double& field) { return [&field](const YAML::Node& n, const Where& w) { field = number(n, w); }; };
+  auto above_zero = [](double& field) {
+    return [&field](const YAML::Node& n, const Where& w) { field = positive(n, w); };
   };
-  auto positive = [&path](double& field) {
-    return [&field, &path](const YAML::Node& n, const std::string& key) {
-      field = number(path, n, key);
-      if (field <= 0) fail(path, n, key, "must be > 0");
+  auto rate = [](double& field) {
+    return [&field](const YAML::Node& n, const Where& w) {
+      field = positive(n, w);
+      if (field > 10000) fail(w, "must be at most 10000 Hz");
     };
   };
-  auto probability = [&path](double& field) {
-    return [&field, &path](const YAML::Node& n, const std::string& key) {
-      field = number(path, n, key);
-      if (field < 0 || field > 1) fail(path, n, key, "must be in [0, 1]");
+  auto probability = [](double& field) {
+    return [&field](const YAML::Node& n, const Where& w) {
+      field = number(n, w);
+      if (field < 0 || field > 1) fail(w, "must be in [0, 1]");
     };
   };
-  auto choice = [&path](std::string& field, std::vector<std::string> options) {
-    return [&field, &path, options](const YAML::Node& n, const std::string& key) {
-      field = n.as<std::string>();
-      if (std::find(options.begin(), options.end(), field) == options.end()) fail(path, n, key, "unknown value '" + field + "'");
+  auto one_of = [](std::string& field, std::initializer_list<const char*> options) {
+    const std::vector<const char*> list(options);
+    return [&field, list](const YAML::Node& n, const Where& w) {
+      const std::string value = text(n, w);
+      for (const char* option : list) {
+        if (value == option) {
+          field = value;
+          return;
+        }
+      }
+      fail(w, "unknown value '" + value + "'");
     };
+  };
+  auto section = [](Handlers handlers) {
+    return [handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
   };
   auto angle_noise = [&](AngleNoise& a) {
-    return [&](const YAML::Node& n, const std::string& key) {
-      walk(path, n, key,
-           {{"white_deg", num(a.white_deg)},
-            {"bias_deg", num(a.bias_deg)},
-            {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
-    };
+    return section({{"white_deg", num(a.white_deg)},
+                    {"bias_deg", num(a.bias_deg)},
+                    {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
+  };
+  auto identifier = [](std::int64_t& field) {
+    return [&field](const YAML::Node& n, const Where& w) { field = whole(n, w, -(1LL << 53), 1LL << 53); };
   };
   Handlers top{
-      {"seed", [&](const YAML::Node& n, const std::string& k) { s.seed = static_cast<std::uint64_t>(number(path, n, k)); }},
-      {"start_stamp", [&](const YAML::Node& n, const std::string& k) {
-         const auto stamp = parseStamp(n.as<std::string>());
-         if (!stamp) fail(path, n, k, "not a time stamp");
+      {"seed", [&](const YAML::Node& n, const Where& w) { s.seed = static_cast<std::uint64_t>(whole(n, w, 0, 1LL << 53)); }},
+      {"start_stamp", [&](const YAML::Node& n, const Where& w) {
+         const auto stamp = parseStamp(text(n, w));
+         if (!stamp) fail(w, "not a time stamp");
          s.start_stamp = *stamp;
        }},
-      {"duration_s", positive(s.duration_s)},
-      {"origin", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k, {{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}});
-       }},
-      {"platform", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k,
-              {{"path", choice(s.path, {"hover", "orbit", "line"})},
-               {"height_m", positive(s.height_m)},
-               {"speed_mps", num(s.speed_mps)},
-               {"radius_m", positive(s.radius_m)},
-               {"course_deg", num(s.course_deg)},
-               {"wobble", [&](const YAML::Node& w, const std::string& wk) {
-                  walk(path, w, wk,
-                       {{"heading_deg", num(s.wobble_heading_deg)},
-                        {"pitch_deg", num(s.wobble_pitch_deg)},
-                        {"roll_deg", num(s.wobble_roll_deg)},
-                        {"period_s", positive(s.wobble_period_s)}});
-                }}});
-       }},
-      {"pod", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k,
-              {{"mode", choice(s.pod_mode, {"track", "scan"})},
-               {"track_target", [&](const YAML::Node& v, const std::string& vk) {
-                  s.track_target = static_cast<std::int64_t>(number(path, v, vk));
-                }},
-               {"scan_rate_dps", positive(s.scan_rate_dps)},
-               {"scan_half_width_deg", positive(s.scan_half_width_deg)},
-               {"focal_mm", positive(s.focal_mm)}});
-       }},
-      {"targets", [&](const YAML::Node& n, const std::string& k) {
-         if (!n.IsSequence() || n.size() == 0) fail(path, n, k, "expected a non-empty list");
+      {"duration_s", above_zero(s.duration_s)},
+      {"origin", section({{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}})},
+      {"platform", section({{"path", one_of(s.path, {"hover", "orbit", "line"})},
+                            {"height_m", above_zero(s.height_m)},
+                            {"speed_mps", num(s.speed_mps)},
+                            {"radius_m", above_zero(s.radius_m)},
+                            {"course_deg", num(s.course_deg)},
+                            {"wobble", section({{"heading_deg", num(s.wobble_heading_deg)},
+                                                {"pitch_deg", num(s.wobble_pitch_deg)},
+                                                {"roll_deg", num(s.wobble_roll_deg)},
+                                                {"period_s", above_zero(s.wobble_period_s)}})}})},
+      {"pod", section({{"mode", one_of(s.pod_mode, {"track", "scan"})},
+                       {"track_target", identifier(s.track_target)},
+                       {"scan_rate_dps", above_zero(s.scan_rate_dps)},
+                       {"scan_half_width_deg", above_zero(s.scan_half_width_deg)},
+                       {"focal_mm", above_zero(s.focal_mm)}})},
+      {"targets", [&](const YAML::Node& n, const Where& w) {
+         if (!n.IsSequence() || n.size() == 0) fail(w, "expected a non-empty list");
+         if (n.size() > 10000) fail(w, "at most 10000 targets");
          s.targets.clear();
          for (std::size_t i = 0; i < n.size(); ++i) {
            SimTarget t;
            t.id = static_cast<std::int64_t>(i + 1);
-           const std::string tk = k + "[" + std::to_string(i) + "]";
-           walk(path, n[i], tk,
-                {{"id", [&](const YAML::Node& v, const std::string& vk) { t.id = static_cast<std::int64_t>(number(path, v, vk)); }},
+           walk(n[i], w.item(i, n[i]),
+                {{"id", identifier(t.id)},
                  {"north_m", num(t.north_m)},
                  {"east_m", num(t.east_m)},
                  {"velocity_north_mps", num(t.velocity_north_mps)},
@@ -149,47 +139,34 @@ Scenario loadScenario(const std::string& path) {
            s.targets.push_back(t);
          }
        }},
-      {"rates", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k,
-              {{"ins_hz", positive(s.ins_hz)}, {"pod_hz", positive(s.pod_hz)}, {"image_hz", positive(s.image_hz)},
-               {"jitter_s", num(s.jitter_s)}});
-       }},
-      {"noise", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k,
-              {{"heading", angle_noise(s.heading)},
-               {"pitch", angle_noise(s.pitch)},
-               {"roll", angle_noise(s.roll)},
-               {"pan", angle_noise(s.pan)},
-               {"tilt", angle_noise(s.tilt)},
-               {"position_m", num(s.position_sigma_m)},
-               {"height_m", num(s.height_sigma_m)},
-               {"pixel_px", num(s.pixel_sigma_px)},
-               {"none", [&](const YAML::Node& v, const std::string&) {
-                  if (v.as<bool>()) {
-                    s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
-                    s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
-                  }
-                }}});
-       }},
-      {"install_misalignment_deg", [&](const YAML::Node& n, const std::string& k) {
-         if (!n.IsSequence() || n.size() != 3) fail(path, n, k, "expected [heading, pitch, roll]");
-         for (std::size_t i = 0; i < 3; ++i) s.install_misalignment_deg[i] = number(path, n[i], k);
-       }},
-      {"latency_s", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k, {{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}});
-       }},
-      {"dropouts", [&](const YAML::Node& n, const std::string& k) {
-         walk(path, n, k,
-              {{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
-               {"detection", probability(s.detection_dropout)}});
-       }},
-      {"config", [&](const YAML::Node& n, const std::string& k) {
-         YAML::Emitter e;
-         e << n;
-         applyConfigText(s.config, e.c_str(), path + " (" + k + " block)");
+      {"rates", section({{"ins_hz", rate(s.ins_hz)}, {"pod_hz", rate(s.pod_hz)}, {"image_hz", rate(s.image_hz)},
+                         {"jitter_s", num(s.jitter_s)}})},
+      {"noise", section({{"heading", angle_noise(s.heading)},
+                         {"pitch", angle_noise(s.pitch)},
+                         {"roll", angle_noise(s.roll)},
+                         {"pan", angle_noise(s.pan)},
+                         {"tilt", angle_noise(s.tilt)},
+                         {"position_m", num(s.position_sigma_m)},
+                         {"height_m", num(s.height_sigma_m)},
+                         {"pixel_px", num(s.pixel_sigma_px)},
+                         {"none", [&](const YAML::Node& v, const Where& w) {
+                            if (boolean(v, w)) {
+                              s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
+                              s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
+                            }
+                          }}})},
+      {"install_misalignment_deg", [&](const YAML::Node& n, const Where& w) { s.install_misalignment_deg = numbers<3>(n, w); }},
+      {"latency_s", section({{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}})},
+      {"dropouts", section({{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
+                            {"detection", probability(s.detection_dropout)}})},
+      {"config", [&](const YAML::Node& n, const Where& w) {
+         if (!n.IsMap()) fail(w, "expected a mapping");
+         applyConfigNode(s.config, n, path);
        }},
   };
-  walk(path, root, "", top);
+  if (!root.IsMap()) throw ConfigError(path + ": expected a mapping at the top level");
+  walk(root, Where{path, "", root.Mark().line}, top);
+  checkLimits(s, path);
   return s;
 }
 
@@ -399,10 +376,9 @@ void writeSimulationFiles(const Simulation& sim, const std::string& dir) {
   writeDetectionsCsv(dir + "/detections.csv", sim.detections);
   writeTruthCsv(dir + "/truth.csv", sim.truth);
   writeLcmLog(dir + "/flight.lcmlog", sim.ins, sim.pod, sim.detections);
-  std::ofstream config(dir + "/config.yaml");
-  config << "# Written by seageo simulate: the nominal configuration to process this flight with.\n"
-         << configToYaml(sim.config);
-  if (!config) throw ConfigError(dir + "/config.yaml: cannot write");
+  writeFileAtomically(dir + "/config.yaml",
+                      "# Written by seageo simulate: the nominal configuration to process this flight with.\n" +
+                          configToYaml(sim.config));
 }
 
 }  // namespace sea_target_geolocation

@@ -5,6 +5,11 @@
 #include <cmath>
 #include <fstream>
 
+#include <sys/stat.h>
+
+#include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/text.h"
+
 namespace sea_target_geolocation {
 
 namespace {
@@ -17,52 +22,54 @@ std::optional<std::int64_t> parseInteger(std::string_view text) {
   return value;
 }
 
-/// Parses the named numeric fields of a row; the first failure is returned as text.
+/// Parses the named fields of a row; the first failure is kept as text (with the
+/// offending field, for messages) and as a category (without it, for counts).
 class RowParser {
  public:
   RowParser(const CsvReader& reader, const CsvRow& row) : reader_(reader), row_(row) {
-    if (!reader.complete(row)) {
-      error_ = "expected " + std::to_string(reader.header().size()) + " fields, found " +
-               std::to_string(row.fields.size());
+    if (row.error) {
+      fail(row.error, "");
+    } else if (!reader.complete(row)) {
+      fail("wrong number of fields", "expected " + std::to_string(reader.header().size()) + " fields, found " +
+                                         std::to_string(row.fields.size()));
     }
   }
-  void number(std::size_t column, double& into) {
-    if (!error_.empty()) return;
-    if (auto v = parseNumber(row_.fields[column])) {
-      into = *v;
-    } else {
-      error_ = "column '" + reader_.header()[column] + "': not a number: '" + std::string(row_.fields[column]) + "'";
-    }
-  }
-  void stamp(std::size_t column, double& into) {
-    if (!error_.empty()) return;
-    if (auto v = parseStamp(row_.fields[column])) {
-      into = *v;
-    } else {
-      error_ = "column '" + reader_.header()[column] + "': not a time stamp: '" + std::string(row_.fields[column]) + "'";
-    }
-  }
-  void integer(std::size_t column, std::int64_t& into) {
-    if (!error_.empty()) return;
-    if (auto v = parseInteger(row_.fields[column])) {
-      into = *v;
-    } else {
-      error_ = "column '" + reader_.header()[column] + "': not an integer: '" + std::string(row_.fields[column]) + "'";
-    }
-  }
+  void number(std::size_t column, double& into) { field(column, "not a number", into, parseNumber); }
+  void stamp(std::size_t column, double& into) { field(column, "not a time stamp", into, parseStamp); }
+  void integer(std::size_t column, std::int64_t& into) { field(column, "not an integer", into, parseInteger); }
+  bool ok() const { return category_ == nullptr; }
   const std::string& error() const { return error_; }
+  const char* category() const { return category_; }
 
  private:
+  template <typename T, typename Parse>
+  void field(std::size_t column, const char* what, T& into, Parse parse) {
+    if (!ok()) return;
+    if (auto v = parse(row_.fields[column])) {
+      into = *v;
+      return;
+    }
+    const std::string kind = "column '" + reader_.header()[column] + "': " + what;
+    fail(internText(kind), kind + ": " + quotedForMessage(row_.fields[column]));
+  }
+  void fail(const char* category, std::string error) {
+    category_ = category;
+    error_ = error.empty() ? category : std::move(error);
+  }
   const CsvReader& reader_;
   const CsvRow& row_;
   std::string error_;
+  const char* category_ = nullptr;
 };
 
-void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) throw CsvError(path + ": cannot write");
+/// The stamp of a row that did not parse, if that field did: the refused sample still
+/// closes its bracket.
+double stampOf(const CsvRow& row, std::size_t column) {
+  if (row.error || column >= row.fields.size()) return NAN;
+  return parseStamp(row.fields[column]).value_or(NAN);
 }
+
+void writeFile(const std::string& path, const std::string& text) { writeFileAtomically(path, text); }
 
 }  // namespace
 
@@ -74,14 +81,13 @@ double quantize(double value, int decimals) {
   return *parseNumber(text);
 }
 
-std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedRow>& rejected) {
+void readInsCsv(const std::string& path, RecordedStreams& streams) {
   CsvReader reader = CsvReader::open(path);
   const std::size_t c_stamp = reader.requireColumn("stamp"), c_lat = reader.requireColumn("lat_deg"),
                     c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m"),
                     c_heading = reader.requireColumn("heading_deg"), c_pitch = reader.requireColumn("pitch_deg"),
                     c_roll = reader.requireColumn("roll_deg");
-  std::vector<InsSample> out;
-  reserveLarge(out, reader.sizeBytes() / 64);  // rows are ~90 bytes: one allocation
+  reserveLarge(streams.ins, reader.sizeBytes() / 64);  // rows are ~90 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     InsSample s;
@@ -93,21 +99,19 @@ std::vector<InsSample> readInsCsv(const std::string& path, std::vector<RejectedR
     p.number(c_heading, s.pose.heading_deg);
     p.number(c_pitch, s.pose.pitch_deg);
     p.number(c_roll, s.pose.roll_deg);
-    if (p.error().empty()) {
-      out.push_back(s);
+    if (p.ok()) {
+      streams.addIns(s, [&] { return reader.where(row); });
     } else {
-      rejected.push_back({reader.where(row), p.error()});
+      streams.rejected_ins.add(reader.where(row), p.error(), p.category(), stampOf(row, c_stamp));
     }
   }
-  return out;
 }
 
-std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedRow>& rejected) {
+void readPodCsv(const std::string& path, RecordedStreams& streams) {
   CsvReader reader = CsvReader::open(path);
   const std::size_t c_stamp = reader.requireColumn("stamp"), c_pan = reader.requireColumn("pan_deg"),
                     c_tilt = reader.requireColumn("tilt_deg"), c_focal = reader.requireColumn("focal_mm");
-  std::vector<PodSample> out;
-  reserveLarge(out, reader.sizeBytes() / 32);  // rows are ~50 bytes: one allocation
+  reserveLarge(streams.pod, reader.sizeBytes() / 32);  // rows are ~50 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
     PodSample s;
@@ -116,13 +120,23 @@ std::vector<PodSample> readPodCsv(const std::string& path, std::vector<RejectedR
     p.number(c_pan, s.pod.pan_deg);
     p.number(c_tilt, s.pod.tilt_deg);
     p.number(c_focal, s.pod.focal_mm);
-    if (p.error().empty()) {
-      out.push_back(s);
+    if (p.ok()) {
+      streams.addPod(s, [&] { return reader.where(row); });
     } else {
-      rejected.push_back({reader.where(row), p.error()});
+      streams.rejected_pod.add(reader.where(row), p.error(), p.category(), stampOf(row, c_stamp));
     }
   }
-  return out;
+}
+
+void StreamRejections::add(const std::string& where, const std::string& why, const char* category, double stamp) {
+  ++count;
+  if (reasons.size() < kMaxReasons || reasons.count(category)) {
+    ++reasons[category];
+  } else {
+    ++reasons["other reasons"];
+  }
+  if (examples.size() < kMaxExamples) examples.push_back({where, why});
+  if (std::isfinite(stamp)) refused.push_back({stamp, category});
 }
 
 const std::string& DetectionRecord::parseError() const {
@@ -135,11 +149,13 @@ std::string RecordedStreams::where(const DetectionRecord& record) const {
   return detections_source + ": " + position_name + " " + std::to_string(record.position);
 }
 
-DetectionRecord failedDetection(std::uint64_t position, std::string why, std::array<std::string, 3> raw_keys) {
+DetectionRecord failedDetection(std::uint64_t position, std::string why, const char* category,
+                                std::array<std::string, 3> raw_keys) {
   DetectionRecord r;
   r.detection.pixel = {NAN, NAN};
   r.position = position;
-  r.failure = std::make_shared<const RecordFailure>(RecordFailure{std::move(why), std::move(raw_keys)});
+  for (auto& key : raw_keys) key = std::string(printableField(key));  // never binary into an output field
+  r.failure = std::make_shared<const RecordFailure>(RecordFailure{std::move(why), category, std::move(raw_keys)});
   return r;
 }
 
@@ -161,13 +177,13 @@ const DetectionRecord* DetectionCsvReader::next() {
   p.integer(c_id_, record_.detection.target_id);
   p.number(c_u_, record_.detection.pixel.u);
   p.number(c_v_, record_.detection.pixel.v);
-  if (!p.error().empty()) {
+  if (!p.ok()) {
     std::array<std::string, 3> raw;
     const std::size_t columns[] = {c_stamp_, c_frame_, c_id_};
     for (int k = 0; k < 3; ++k) {
       if (columns[k] < row_.fields.size()) raw[k] = std::string(row_.fields[columns[k]]);
     }
-    record_ = failedDetection(row_.line, p.error(), std::move(raw));
+    record_ = failedDetection(row_.line, p.error(), p.category(), std::move(raw));
   }
   return &record_;
 }
@@ -222,6 +238,7 @@ TruthTable readTruthCsv(const std::string& path) {
                     c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m");
   const auto c_stamp = reader.column("stamp");
   TruthTable truth;
+  std::map<std::int64_t, std::size_t> first_line;  // without stamps, one row per target
   CsvRow row;
   while (reader.next(row)) {
     RowParser p(reader, row);
@@ -237,6 +254,11 @@ TruthTable readTruthCsv(const std::string& path) {
     if (!p.error().empty()) throw CsvError(reader.where(row) + ": " + p.error());
     if (!(std::abs(point.lat_deg) <= 90.0) || !std::isfinite(point.lon_deg) || !std::isfinite(point.height_m)) {
       throw CsvError(reader.where(row) + ": truth position is not a valid latitude/longitude/height");
+    }
+    if (!c_stamp && !first_line.emplace(id, row.line).second) {
+      throw CsvError(reader.where(row) + ": a second row for target " + std::to_string(id) + " (first at line " +
+                     std::to_string(first_line[id]) + ") and no 'stamp' column: a moving target needs stamps, a " +
+                     "static one a single row");
     }
     truth.add(id, c_stamp ? std::optional<double>(stamp) : std::nullopt, point);
   }
@@ -310,6 +332,98 @@ void writeTruthCsv(const std::string& path, const TruthTable& truth) {
     }
   }
   writeFile(path, text);
+}
+
+std::uint64_t StreamCensus::count(const std::string& name, const std::string& type) const {
+  const auto n = counts_.find(name);
+  if (n == counts_.end()) return 0;
+  const auto t = n->second.find(type);
+  return t == n->second.end() ? 0 : t->second;
+}
+
+const std::map<std::string, std::uint64_t>& StreamCensus::types(const std::string& name) const {
+  static const std::map<std::string, std::uint64_t> none;
+  const auto n = counts_.find(name);
+  return n == counts_.end() ? none : n->second;
+}
+
+std::string StreamCensus::choose(const std::string& type, const std::string& requested, const std::string& what,
+                                 const std::string& option, const std::string& origin) const {
+  if (!requested.empty()) {
+    if (counts_.count(requested)) return requested;
+    throw InputError(origin + ": no " + what + " '" + requested + "' (" + option + ") in it; it holds " + describe());
+  }
+  std::vector<std::string> carriers;
+  for (const auto& [name, types] : counts_) {
+    if (types.count(type)) carriers.push_back(name);
+  }
+  if (carriers.size() == 1) return carriers.front();
+  if (carriers.empty()) {
+    throw InputError(origin + ": no " + type + " messages in it; it holds " +
+                     (counts_.empty() ? std::string("nothing") : describe()) + "; name the " + what + " with " +
+                     option);
+  }
+  std::string list;
+  for (const auto& name : carriers) list += (list.empty() ? "'" : ", '") + name + "' (" + std::to_string(count(name, type)) + ")";
+  throw InputError(origin + ": " + type + " messages on several " + what + "s: " + list + "; choose one with " + option);
+}
+
+std::string StreamCensus::describe() const {
+  std::vector<std::pair<std::uint64_t, std::string>> entries;
+  for (const auto& [name, types] : counts_) {
+    for (const auto& [type, n] : types) {
+      entries.push_back({n, quotedForMessage(name, 64) + " " + std::to_string(n) + " × " + type});
+    }
+  }
+  std::stable_sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::string out;
+  for (std::size_t i = 0; i < entries.size() && i < 30; ++i) out += (i ? ", " : "") + entries[i].second;
+  if (entries.size() > 30) out += ", … (" + std::to_string(entries.size() - 30) + " more)";
+  return out;
+}
+
+namespace {
+
+class CsvInput : public RecordedInput {
+ public:
+  explicit CsvInput(std::string detections) : path_(std::move(detections)) {}
+  std::unique_ptr<DetectionSource> detections() const override { return std::make_unique<DetectionCsvReader>(path_); }
+
+ private:
+  std::string path_;
+};
+
+class MemoryInput : public RecordedInput {
+ public:
+  std::unique_ptr<DetectionSource> detections() const override {
+    return std::make_unique<DetectionList>(streams.detections);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<RecordedInput> openCsvInput(const std::string& ins, const std::string& pod,
+                                            const std::string& detections) {
+  struct stat info {};
+  std::unique_ptr<RecordedInput> input;
+  if (::stat(detections.c_str(), &info) == 0 && S_ISREG(info.st_mode)) {
+    DetectionCsvReader check(detections);  // a missing column fails now, before any work
+    input = std::make_unique<CsvInput>(detections);
+  } else {
+    // A pipe is read once: its detections are held.
+    input = std::make_unique<MemoryInput>();
+    input->streams.detections = readDetectionsCsv(detections);
+  }
+  readInsCsv(ins, input->streams);
+  readPodCsv(pod, input->streams);
+  input->streams.detections_source = detections;
+  return input;
+}
+
+std::unique_ptr<RecordedInput> inputInMemory(RecordedStreams streams) {
+  auto input = std::make_unique<MemoryInput>();
+  input->streams = std::move(streams);
+  return input;
 }
 
 }  // namespace sea_target_geolocation

@@ -91,4 +91,12 @@ SurfaceModel::SurfaceModel(std::shared_ptr<const GeoidModel> geoid, double offse
       offset_m_(offset_m),
       ellipsoid_(dynamic_cast<const EllipsoidGeoid*>(geoid_.get()) != nullptr) {}
 
+InsHeightModel::InsHeightModel(const Config& config, const std::shared_ptr<const GeoidModel>& surface_geoid,
+                               const std::string& surface_model) {
+  if (config.ins_height_reference != HeightReference::Msl) return;
+  geoid_ = surface_geoid && surface_model == config.ins_geoid ? surface_geoid : makeGeoidModel(config.ins_geoid);
+}
+
+InsHeightModel::InsHeightModel(const Config& config) : InsHeightModel(config, nullptr, "") {}
+
 }  // namespace sea_target_geolocation

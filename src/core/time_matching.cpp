@@ -1,6 +1,7 @@
 #include "sea_target_geolocation/time_matching.h"
 
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/text.h"
 
 #include <Eigen/Geometry>
 
@@ -11,16 +12,6 @@ namespace sea_target_geolocation {
 
 namespace {
 
-bool finite(const InsPose& p) {
-  return std::isfinite(p.lat_deg) && std::isfinite(p.lon_deg) && std::isfinite(p.height_m) &&
-         std::isfinite(p.heading_deg) && std::isfinite(p.pitch_deg) && std::isfinite(p.roll_deg);
-}
-bool finite(const PodAngles& p) {
-  return std::isfinite(p.pan_deg) && std::isfinite(p.tilt_deg) && std::isfinite(p.focal_mm);
-}
-bool finite(const InsSample& s) { return std::isfinite(s.stamp) && finite(s.pose); }
-bool finite(const PodSample& s) { return std::isfinite(s.stamp) && finite(s.pod); }
-
 const InsPose& valueOf(const InsSample& s) { return s.pose; }
 const PodAngles& valueOf(const PodSample& s) { return s.pod; }
 InsPose interpolate(const InsPose& a, const InsPose& b, double w) { return interpolateIns(a, b, w); }
@@ -30,6 +21,16 @@ PodAngles interpolate(const PodAngles& a, const PodAngles& b, double w) { return
 double lerpAngle(double a, double b, double w) { return a + w * wrapDeg180(b - a); }
 
 }  // namespace
+
+const char* sampleProblem(const InsSample& s) {
+  if (!std::isfinite(s.stamp)) return "INS stamp not a number";
+  return invalidIns(s.pose);
+}
+
+const char* sampleProblem(const PodSample& s) {
+  if (!std::isfinite(s.stamp)) return "pod stamp not a number";
+  return invalidPod(s.pod);
+}
 
 InsPose interpolateIns(const InsPose& a, const InsPose& b, double w) {
   InsPose out;
@@ -62,12 +63,22 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w) {
 }
 
 template <typename Sample>
-Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s) {
+Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s, const std::vector<RefusedSample>& refused) {
   reserveLarge(samples_, samples.size());
+  // Each refusal reason once as the NO_POSE reason of the images that would need it.
+  auto refuse = [this, offset_s](double stamp, const char* why) {
+    if (!std::isfinite(stamp)) return;  // a sample without a time closes no bracket
+    static thread_local std::string message;
+    message = "a sample needed at this time was refused: ";
+    message += why;
+    refused_.push_back({stamp + offset_s, internText(message)});
+  };
+  for (const RefusedSample& r : refused) refuse(r.stamp, r.why);
   double previous = -INFINITY;
   for (Sample s : samples) {
-    if (!finite(s)) {
+    if (const char* problem = sampleProblem(s)) {
       ++repairs_.invalid;
+      refuse(s.stamp, problem);
       continue;
     }
     if (s.stamp < previous) ++repairs_.out_of_order;
@@ -83,6 +94,15 @@ Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s) {
                                [](const Sample& a, const Sample& b) { return a.stamp == b.stamp; });
   repairs_.duplicates = static_cast<std::size_t>(samples_.end() - end);
   samples_.erase(end, samples_.end());
+  std::stable_sort(refused_.begin(), refused_.end(),
+                   [](const RefusedSample& a, const RefusedSample& b) { return a.stamp < b.stamp; });
+}
+
+template <typename Sample>
+const char* Track<Sample>::refusedBetween(double from, double to) const {
+  const auto first = std::upper_bound(refused_.begin(), refused_.end(), from,
+                                      [](double t, const RefusedSample& r) { return t < r.stamp; });
+  return first != refused_.end() && first->stamp < to ? first->why : nullptr;
 }
 
 template <typename Sample>
@@ -95,8 +115,9 @@ std::size_t Track<Sample>::bracket(double t) const {
 }
 
 template <typename Sample, typename Value>
-Matcher<Sample, Value>::Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config)
-    : Track<Sample>(samples, offset_s), config_(config) {}
+Matcher<Sample, Value>::Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config,
+                                const std::vector<RefusedSample>& refused)
+    : Track<Sample>(samples, offset_s, refused), config_(config) {}
 
 template <typename Sample, typename Value>
 Matched<Value> Matcher<Sample, Value>::at(double t) const {
@@ -110,8 +131,17 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
     out.why = "stream has no samples";
     return out;
   }
+  // A refused sample nearer to t than the sample used would have been the one used.
+  auto refusedNearer = [this, t](double used) {
+    const double d = std::abs(t - used);
+    return this->refused_.empty() ? nullptr : this->refusedBetween(t - d - 1e-12, t + d);
+  };
   if (s.size() == 1) {
     if (std::abs(t - s[0].stamp) <= (config_.mode == "nearest" ? config_.nearest_window_s : 0.0)) {
+      if (const char* refused = refusedNearer(s[0].stamp)) {
+        out.why = refused;
+        return out;
+      }
       out.ok = true;
       out.value = valueOf(s[0]);
     } else {
@@ -130,6 +160,10 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
       out.why = "no sample within the nearest-match window";
       return out;
     }
+    if (const char* refused = refusedNearer(near.stamp)) {
+      out.why = refused;
+      return out;
+    }
     out.ok = true;
     out.value = valueOf(near);
     return out;
@@ -142,6 +176,16 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
   if (t >= a.stamp && t <= b.stamp && b.stamp - a.stamp > config_.max_gap_s) {
     out.why = "gap in the stream longer than max_gap_s";
     return out;
+  }
+  if (!this->refused_.empty()) {
+    // The bracket in the stream as recorded, refused samples included, must hold only
+    // valid ones; beyond an end it is the end pair, so any refused sample past it counts.
+    const double from = t < a.stamp ? -INFINITY : a.stamp;
+    const double to = t > b.stamp ? INFINITY : b.stamp;
+    if (const char* refused = this->refusedBetween(from, to)) {
+      out.why = refused;
+      return out;
+    }
   }
   const double w = (t - a.stamp) / (b.stamp - a.stamp);
   out.ok = true;

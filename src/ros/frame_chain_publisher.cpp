@@ -13,7 +13,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   std::vector<std::string> files;
   pnh.getParam("config_files", files);
   config_ = loadConfig(files);
-  geoid_ = makeGeoidModel(config_.surface.model);
+  ins_heights_ = std::make_unique<InsHeightModel>(config_);
   double lat = 0, lon = 0, h = 0;
   if (pnh.getParam("datum_lat_deg", lat) && pnh.getParam("datum_lon_deg", lon)) {
     pnh.param("datum_height_m", h, 0.0);
@@ -58,9 +58,7 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
-  if (config_.ins_height_reference == HeightReference::Msl) {
-    ins.height_m += geoid_->undulation(ins.lat_deg, ins.lon_deg);
-  }
+  ins.height_m = ins_heights_->ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);
   ros::Time stamp;
   if (!rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.ins_offset_s, stamp)) {
     ++rejected_;

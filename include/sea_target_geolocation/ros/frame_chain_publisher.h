@@ -40,7 +40,7 @@ class FrameChainPublisher {
 
   std::string name_;
   Config config_;
-  std::shared_ptr<const GeoidModel> geoid_;  ///< for msl INS heights, opened once
+  std::unique_ptr<InsHeightModel> ins_heights_;  ///< msl INS heights → ellipsoidal (ins.geoid), opened once
   std::optional<GeodeticPoint> datum_;
   std::optional<PodAngles> last_pod_;
   bool static_sent_ = false;

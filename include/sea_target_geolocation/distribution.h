@@ -1,0 +1,38 @@
+/**
+ * @file distribution.h
+ * @brief Values whose percentiles a report prints, in bounded memory: kept exactly
+ * up to kExact values, then as a histogram with bins 1/1024 of an octave wide, so a
+ * percentile of a long run is within 0.1 % of the exact one and memory does not grow
+ * with the number of detections.
+ */
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace sea_target_geolocation {
+
+class Distribution {
+ public:
+  static constexpr std::size_t kExact = 1u << 16;
+
+  void add(double value);
+  std::uint64_t size() const { return count_; }
+  bool empty() const { return count_ == 0; }
+  /// Whether percentile() is exact (else within 0.1 % relative, and exact at 0 and 100).
+  bool exact() const { return bins_.empty(); }
+  /// The p-th percentile (0–100), linearly between order statistics like
+  /// sortedPercentile(); 0 when empty.
+  double percentile(double p) const;
+
+ private:
+  double orderStatistic(std::uint64_t k) const;  ///< the k-th smallest (0-based)
+  void toHistogram();
+  std::uint64_t count_ = 0;
+  double min_ = 0.0, max_ = 0.0;
+  mutable std::vector<double> values_;  ///< while exact (sorted on demand)
+  mutable bool sorted_ = true;
+  std::vector<std::uint32_t> bins_;     ///< once past kExact
+};
+
+}  // namespace sea_target_geolocation

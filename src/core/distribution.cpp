@@ -1,0 +1,88 @@
+#include "sea_target_geolocation/distribution.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sea_target_geolocation {
+
+namespace {
+
+// Bins: 1024 per octave from 2^-20 (1e-6 m, 1e-6 relative) to 2^31; bin 0 holds what
+// is below, the last what is above.
+constexpr int kSteps = 1024, kMinExponent = -19, kMaxExponent = 31;
+constexpr std::size_t kBins = static_cast<std::size_t>((kMaxExponent - kMinExponent + 1) * kSteps + 2);
+
+std::size_t binOf(double v) {
+  if (!(v >= std::ldexp(0.5, kMinExponent))) return 0;
+  int e = 0;
+  const double m = std::frexp(v, &e);  // v = m·2^e, m in [0.5, 1)
+  if (e > kMaxExponent) return kBins - 1;
+  return 1 + static_cast<std::size_t>((e - kMinExponent) * kSteps) +
+         static_cast<std::size_t>((m - 0.5) * 2 * kSteps);
+}
+
+/// [lower, upper) of a bin.
+void boundsOf(std::size_t bin, double& lower, double& upper) {
+  const std::size_t k = bin - 1;
+  const int e = static_cast<int>(k / kSteps) + kMinExponent;
+  const double step = static_cast<double>(k % kSteps);
+  lower = std::ldexp(0.5 + step / (2 * kSteps), e);
+  upper = std::ldexp(0.5 + (step + 1) / (2 * kSteps), e);
+}
+
+}  // namespace
+
+void Distribution::add(double v) {
+  min_ = count_ == 0 ? v : std::min(min_, v);
+  max_ = count_ == 0 ? v : std::max(max_, v);
+  ++count_;
+  if (bins_.empty()) {
+    values_.push_back(v);
+    sorted_ = false;
+    if (values_.size() > kExact) toHistogram();
+    return;
+  }
+  ++bins_[binOf(v)];
+}
+
+void Distribution::toHistogram() {
+  bins_.assign(kBins, 0);
+  for (double v : values_) ++bins_[binOf(v)];
+  std::vector<double>().swap(values_);
+}
+
+double Distribution::orderStatistic(std::uint64_t k) const {
+  if (bins_.empty()) {
+    if (!sorted_) {
+      std::sort(values_.begin(), values_.end());
+      sorted_ = true;
+    }
+    return values_[k];
+  }
+  if (k == 0) return min_;
+  if (k + 1 == count_) return max_;
+  std::uint64_t before = 0;
+  for (std::size_t b = 0; b < kBins; ++b) {
+    if (before + bins_[b] <= k) {
+      before += bins_[b];
+      continue;
+    }
+    double lower = min_, upper = max_;
+    if (b > 0 && b + 1 < kBins) boundsOf(b, lower, upper);
+    // The values of a bin spread evenly over it, each at the middle of its share.
+    const double at = lower + (upper - lower) * (static_cast<double>(k - before) + 0.5) / bins_[b];
+    return std::clamp(at, min_, max_);
+  }
+  return max_;
+}
+
+double Distribution::percentile(double p) const {
+  if (count_ == 0) return 0.0;
+  const double position = p / 100.0 * static_cast<double>(count_ - 1);
+  const auto below = static_cast<std::uint64_t>(std::floor(position));
+  const std::uint64_t above = std::min(below + 1, count_ - 1);
+  const double a = orderStatistic(below);
+  return a + (position - static_cast<double>(below)) * (orderStatistic(above) - a);
+}
+
+}  // namespace sea_target_geolocation
