@@ -1,7 +1,8 @@
 // libFuzzer: the stream CSV readers (SPEC §4). Built once per file kind
 // (SEAGEO_FUZZ_KIND = ins, pod, detections, truth). Every data row comes back either as
-// a sample/record or as a rejection with a reason; accepted samples are finite; a
-// malformed file is a CsvError, nothing else.
+// a sample/record or as a refusal with a reason; accepted samples pass sampleProblem();
+// no field of a failed detection that reaches an output holds a byte that is not
+// printable; a malformed file is a CsvError, nothing else.
 #include <cstdint>
 
 #include "fuzz_support.h"
@@ -13,26 +14,31 @@ using namespace sea_target_geolocation;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = fuzz::writeInput(data, size, ".csv");
   try {
-    std::vector<RejectedRow> rejected;
+    RecordedStreams streams;
 #if SEAGEO_FUZZ_KIND == 1
-    for (const InsSample& s : readInsCsv(path, rejected)) {
-      for (double v : {s.stamp, s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m, s.pose.heading_deg, s.pose.pitch_deg,
-                       s.pose.roll_deg}) {
-        fuzz::requireFinite(v);
-      }
+    readInsCsv(path, streams);
+    for (const InsSample& s : streams.ins) {
+      if (sampleProblem(s)) __builtin_trap();
     }
-    for (const RejectedRow& r : rejected) if (r.why.empty()) __builtin_trap();
+    for (const RejectedRow& r : streams.rejected_ins.examples) if (r.why.empty()) __builtin_trap();
 #elif SEAGEO_FUZZ_KIND == 2
-    for (const PodSample& s : readPodCsv(path, rejected)) {
-      for (double v : {s.stamp, s.pod.pan_deg, s.pod.tilt_deg, s.pod.focal_mm}) fuzz::requireFinite(v);
+    readPodCsv(path, streams);
+    for (const PodSample& s : streams.pod) {
+      if (sampleProblem(s)) __builtin_trap();
     }
-    for (const RejectedRow& r : rejected) if (r.why.empty()) __builtin_trap();
+    for (const RejectedRow& r : streams.rejected_pod.examples) if (r.why.empty()) __builtin_trap();
 #elif SEAGEO_FUZZ_KIND == 3
     for (const DetectionRecord& r : readDetectionsCsv(path)) {
       if (r.parsed()) {
         fuzz::requireFinite(r.detection.stamp);
       } else if (r.parseError().empty()) {
         __builtin_trap();  // a failed row says why
+      } else {
+        for (const auto& key : r.failure->raw_keys) {
+          for (const char c : key) {
+            if (c >= 0 && c < 0x20) __builtin_trap();  // nothing binary into an output field
+          }
+        }
       }
     }
 #elif SEAGEO_FUZZ_KIND == 4

@@ -20,7 +20,7 @@ cmake --build "$build" --target fuzzers -j2 >"$build/fuzz/build.log" 2>&1 || { t
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=0
-for target in ins_csv pod_csv detections_csv truth_csv observations stamp config lcm; do
+for target in ins_csv pod_csv detections_csv truth_csv observations stamp config lcm lcm_log; do
   work=$build/fuzz/corpus_$target
   mkdir -p "$work"
   cp -n "$here/fuzz/corpus/$target/"* "$work/" 2>/dev/null || true
@@ -28,7 +28,7 @@ for target in ins_csv pod_csv detections_csv truth_csv observations stamp config
   cp -n "$here/fuzz/regressions/$target/"* "$work/" 2>/dev/null || true
   log=$build/fuzz/$target.log
   if (cd "$build/fuzz" && "./fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-        -max_len=4096 -print_final_stats=1 "$work" >"$log" 2>&1); then
+        -max_len=8192 -print_final_stats=1 "$work" >"$log" 2>&1); then
     printf 'fuzz %-15s ok    %s\n' "$target" "$(grep -m1 -o 'stat::number_of_executed_units: *[0-9]*' "$log" | awk '{print $2 " runs"}')"
   else
     failed=$((failed + 1))

@@ -1,5 +1,5 @@
 # Reference hardware of the seed work (SPEC §4): 640×512 IR camera with 15 µm
-# pixels, pod zero azimuth pointing aft of the INS, sea surface = WGS-84 ellipsoid.
+# pixels, pod zero azimuth pointing aft of the INS, sea surface = the EGM96 geoid.
 # Every key is optional; missing keys take these values.
 camera:
   width: 640
@@ -15,10 +15,11 @@ install:                            # pod base → INS body (seageo calibrate wr
   pitch_deg: 0.0
   roll_deg: 0.0
 surface:
-  model: ellipsoid                  # ellipsoid | egm96 | a GeographicLib geoid name
+  model: egm96                      # egm96 | ellipsoid | a GeographicLib geoid name
   offset_m: 0.0                     # tide / local datum above the geoid
 ins:
   height_reference: ellipsoid       # ellipsoid | msl
+  geoid: egm96                      # converts msl heights, whatever surface.model
 time_matching:
   mode: interpolate                 # interpolate | nearest
   max_gap_s: 0.1                    # longest gap interpolated across (and extrapolated)
