@@ -96,6 +96,23 @@ TEST(Budget, ContributionsAddUpToTheReportedSigma) {
   EXPECT_NEAR(total, r.sigma_east_m * r.sigma_east_m + r.sigma_north_m * r.sigma_north_m, 1e-9 * total);
 }
 
+// Issue 12: cells beyond the horizon were reported with percentages.
+TEST(MonteCarlo, ImpossibleCellsAreMarkedNotComputed) {
+  MonteCarloOptions options;
+  options.slant_ranges_m = {20, 2000, 40000};
+  options.heights_m = {30};
+  options.samples = 20;
+  const auto cells = monteCarlo(Config{}, options);
+  ASSERT_EQ(cells.size(), 3u);
+  EXPECT_STREQ(cells[0].impossible, "slant range not above the height");
+  EXPECT_EQ(cells[1].impossible, nullptr);
+  EXPECT_GT(cells[1].p95_rel_error, 0.0);
+  EXPECT_STREQ(cells[2].impossible, "beyond the horizon");  // 30 m sees 19.6 km
+  EXPECT_EQ(cells[2].samples, 0u);
+  options.heights_m = {-10};
+  EXPECT_THROW(monteCarlo(Config{}, options), std::invalid_argument);
+}
+
 TEST(MonteCarlo, InstallationDominatesUntilCalibrated) {
   MonteCarloOptions options;
   options.slant_ranges_m = {3000};

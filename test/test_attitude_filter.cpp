@@ -219,7 +219,7 @@ TEST(FilteredFlight, MemsGradeNoiseP95AtLeastThirtyPercentLower) {
       EXPECT_NEAR(summary.nis.mean, 1.0, 0.3);
     }
     EXPECT_EQ(report.count(Status::Ok), sim.detections.size());
-    return percentile(report.overall().rel_errors, 95);
+    return report.overall().rel_errors.percentile(95);
   };
   const double without = p95(false), with = p95(true);
   EXPECT_LT(with, 0.7 * without) << "p95 relative error without " << without << ", with " << with;

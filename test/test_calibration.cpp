@@ -12,6 +12,10 @@
 namespace sea_target_geolocation {
 namespace {
 
+// (A named default configuration: GCC 12 warns of uninitialised strings in some
+// inlined Config{} temporaries.)
+const Config kDefaults;
+
 struct Noise {
   double heading_deg = 0, pitch_deg = 0, roll_deg = 0, pan_deg = 0, tilt_deg = 0, pixel_px = 0, position_m = 0;
 };
@@ -75,7 +79,7 @@ TEST(Calibration, NoiseFreeRecoveryFromTwoAndThirtyPoints) {
   for (int n : {2, 30}) {
     const auto points = surveyedPoints(truth, n, 1);
     ASSERT_EQ(static_cast<int>(points.size()), n);
-    const CalibrationResult r = calibrateInstallation(Config{}, points);
+    const CalibrationResult r = calibrateInstallation(kDefaults, points);
     expectRecovered(r, truth, 0.01);
     EXPECT_LT(r.rms_deg, 1e-6) << n;
     EXPECT_EQ(r.used, static_cast<std::size_t>(n));
@@ -88,7 +92,7 @@ TEST(Calibration, NoiseFreeRecoveryOfRandomInstallations) {
   for (int trial = 0; trial < 20; ++trial) {
     const InstallConfig truth{heading(rng), tilt(rng), tilt(rng), std::nullopt};
     const auto points = surveyedPoints(truth, trial % 2 ? 2 : 30, 100 + trial);
-    const CalibrationResult r = calibrateInstallation(Config{}, points);
+    const CalibrationResult r = calibrateInstallation(kDefaults, points);
     expectRecovered(r, truth, 0.01);
   }
 }
@@ -99,7 +103,7 @@ TEST(Calibration, TableTwoOneNoiseTwentyPointsWithinFiveHundredthsAndHonestSigma
   const int trials = 200;
   int within = 0;
   for (int t = 0; t < trials; ++t) {
-    const CalibrationResult r = calibrateInstallation(Config{}, surveyedPoints(truth, 20, 1000 + t, table21()));
+    const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 20, 1000 + t, table21()));
     const double errors[] = {wrapDeg180(r.heading_deg - truth.heading_deg), r.pitch_deg - truth.pitch_deg,
                              r.roll_deg - truth.roll_deg};
     bool all = true;
@@ -126,7 +130,7 @@ TEST(Calibration, MorePointsCalibrateBetter) {
   auto rms_error = [&](int n) {
     double sum = 0;
     for (int t = 0; t < 40; ++t) {
-      const CalibrationResult r = calibrateInstallation(Config{}, surveyedPoints(truth, n, 5000 + t, table21()));
+      const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, n, 5000 + t, table21()));
       sum += std::pow(wrapDeg180(r.heading_deg - truth.heading_deg), 2) + std::pow(r.pitch_deg - truth.pitch_deg, 2) +
              std::pow(r.roll_deg - truth.roll_deg, 2);
     }
@@ -140,13 +144,13 @@ TEST(Calibration, MorePointsCalibrateBetter) {
 
 TEST(Calibration, NarrowConeWarnsAndNamesTheAxis) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
-  const CalibrationResult r = calibrateInstallation(Config{}, surveyedPoints(truth, 10, 9, table21(), 2.0));
+  const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 10, 9, table21(), 2.0));
   bool warned = false;
   for (const auto& w : r.warnings) warned |= w.find("poorly determined") != std::string::npos;
   EXPECT_TRUE(warned);
-  const CalibrationResult spread = calibrateInstallation(Config{}, surveyedPoints(truth, 10, 9, table21()));
+  const CalibrationResult spread = calibrateInstallation(kDefaults, surveyedPoints(truth, 10, 9, table21()));
   for (const auto& w : spread.warnings) EXPECT_EQ(w.find("lines of sight lie within"), std::string::npos) << w;
-  const CalibrationResult two = calibrateInstallation(Config{}, surveyedPoints(truth, 2, 9, table21()));
+  const CalibrationResult two = calibrateInstallation(kDefaults, surveyedPoints(truth, 2, 9, table21()));
   ASSERT_FALSE(two.warnings.empty());
   EXPECT_NE(two.warnings.front().find("only 2 points"), std::string::npos);
 }
@@ -155,7 +159,7 @@ TEST(Calibration, GrossOutlierIsRejectedAndNamed) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   auto points = surveyedPoints(truth, 10, 11, table21());
   points[6].observation.pixel.u += 40.0;  // a mis-clicked pixel: 0.7° off
-  const CalibrationResult r = calibrateInstallation(Config{}, points);
+  const CalibrationResult r = calibrateInstallation(kDefaults, points);
   EXPECT_TRUE(r.points[6].outlier);
   int rejected = 0;
   for (const auto& p : r.points) rejected += p.outlier;
@@ -169,16 +173,35 @@ TEST(Calibration, GrossOutlierIsRejectedAndNamed) {
 
 TEST(Calibration, LeaveOneOutPredictsWorseThanTheFitButClose) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
-  const CalibrationResult r = calibrateInstallation(Config{}, surveyedPoints(truth, 15, 12, table21()));
+  const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 15, 12, table21()));
   EXPECT_GT(r.leave_one_out_rms_deg, r.rms_deg);
   EXPECT_LT(r.leave_one_out_rms_deg, 2.0 * r.rms_deg);
   EXPECT_GT(r.rms_m, 0.0);
 }
 
+// Issue 12: one point given 50 times "calibrated" with a sigma of 2e-9 degrees.
+TEST(Calibration, RepeatedObservationsAreOneAndDegenerateGeometryIsRefused) {
+  const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
+  const auto points = surveyedPoints(truth, 3, 21, table21());
+  EXPECT_THROW(calibrateInstallation(kDefaults, std::vector<CalibrationPoint>(50, points[0])), std::invalid_argument);
+  // Two distinct observations, each 25 times: the sigmas of two, not of fifty.
+  std::vector<CalibrationPoint> repeated;
+  for (int i = 0; i < 25; ++i) repeated.insert(repeated.end(), {points[0], points[1]});
+  const CalibrationResult r = calibrateInstallation(kDefaults, repeated);
+  const CalibrationResult two = calibrateInstallation(kDefaults, {points[0], points[1]});
+  EXPECT_EQ(r.used, 2u);
+  for (int a = 0; a < 3; ++a) EXPECT_NEAR(r.sigma_deg[a], two.sigma_deg[a], 1e-12);
+  EXPECT_TRUE(r.points[2].duplicate);
+  // Never more confident than the sensors allow: noise-free points still get the
+  // configured noise of one observation (0.04° heading ...), so sigmas of ~0.01°, not 0.
+  const CalibrationResult clean = calibrateInstallation(kDefaults, surveyedPoints(truth, 20, 22));
+  for (int a = 0; a < 3; ++a) EXPECT_GT(clean.sigma_deg[a], 1e-3);
+}
+
 TEST(Calibration, YamlAppliesAsAConfigFile) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   const auto points = surveyedPoints(truth, 8, 13, table21());
-  const CalibrationResult r = calibrateInstallation(Config{}, points);
+  const CalibrationResult r = calibrateInstallation(kDefaults, points);
   Config c;
   applyConfigText(c, calibrationYaml(r, points.size()), "install.yaml");
   EXPECT_NEAR(c.install.heading_deg, r.heading_deg, 1e-8);
@@ -190,7 +213,7 @@ TEST(Calibration, YamlAppliesAsAConfigFile) {
 
 TEST(Calibration, FewerThanTwoPointsIsAnError) {
   const auto points = surveyedPoints(InstallConfig{}, 1, 14);
-  EXPECT_THROW(calibrateInstallation(Config{}, points), std::invalid_argument);
+  EXPECT_THROW(calibrateInstallation(kDefaults, points), std::invalid_argument);
 }
 
 }  // namespace

@@ -25,7 +25,8 @@ TEST(Config, DefaultsAreTheReferenceHardware) {
   EXPECT_DOUBLE_EQ(c.camera.principalU(), 320.0);
   EXPECT_DOUBLE_EQ(c.camera.principalV(), 256.0);
   EXPECT_DOUBLE_EQ(c.install.heading_deg, 180.0);
-  EXPECT_EQ(c.surface.model, "ellipsoid");
+  EXPECT_EQ(c.surface.model, "egm96");  // the sea is the geoid (SPEC §10)
+  EXPECT_EQ(c.ins_geoid, "egm96");
   EXPECT_DOUBLE_EQ(c.sigmas.heading_deg, 0.04);
   EXPECT_DOUBLE_EQ(c.sigmas.surface_m, 0.5);
   EXPECT_DOUBLE_EQ(c.pod.pan, 1.0);
@@ -93,6 +94,32 @@ TEST(Config, BadValuesAreErrorsNamingTheKey) {
 
 // Found by fuzz_config: a width past INT_MAX was converted to int (undefined
 // behaviour). Image sizes are whole numbers in [1, 100000].
+// Issue 12: what yaml-cpp accepts silently is an error here, naming file and line.
+TEST(Config, DuplicatesSecondDocumentsAndQuotedScalarsAreErrors) {
+  EXPECT_EQ(errorOf("surface:\n  model: egm96\n  model: ellipsoid\n"),
+            "test.yaml:3: key 'surface.model': given twice (first at line 2)");
+  EXPECT_EQ(errorOf("surface:\n  offset_m: 1\ncamera:\n  width: 640\nsurface:\n  model: egm96\n"),
+            "test.yaml:5: key 'surface': given twice (first at line 1)");
+  EXPECT_NE(errorOf("surface:\n  model: egm96\n---\nsurface:\n  model: ellipsoid\n").find("a second YAML document"),
+            std::string::npos);
+  EXPECT_EQ(errorOf("filter:\n  enabled: \"true\"\n"),
+            "test.yaml:2: key 'filter.enabled': expected true or false, got the quoted string 'true'");
+  EXPECT_NE(errorOf("filter:\n  enabled: yes\n").find("expected true or false, got 'yes'"), std::string::npos);
+  EXPECT_NE(errorOf("camera:\n  width: '640'\n").find("got the quoted string '640'"), std::string::npos);
+  EXPECT_EQ(errorOf("filter:\n  enabled: True\n"), "");
+}
+
+TEST(Config, MslHeightsHaveAGeoidWhateverTheSurface) {
+  EXPECT_EQ(errorOf("ins:\n  height_reference: msl\n  geoid: egm96\n"), "");
+  EXPECT_NE(errorOf("ins:\n  geoid: ellipsoid\n").find("an MSL height needs a geoid"), std::string::npos);
+  Config c;
+  applyConfigText(c, "ins: {height_reference: msl, geoid: egm96}\nsurface: {model: ellipsoid}\n", "t.yaml");
+  Config again;
+  applyConfigText(again, configToYaml(c), "round trip");
+  EXPECT_EQ(again.ins_geoid, "egm96");
+  EXPECT_EQ(again.surface.model, "ellipsoid");
+}
+
 TEST(Config, ImageSizeIsAWholeNumberInRange) {
   EXPECT_NE(errorOf("camera: {width: 64444444444444444444444444444444}\n").find("whole number in [1, 100000]"),
             std::string::npos);

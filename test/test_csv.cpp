@@ -1,7 +1,11 @@
 // The strict CSV dialect and the observations reader: every row accounted for.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <charconv>
+#include <filesystem>
+#include <fstream>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -9,6 +13,7 @@
 
 #include "sea_target_geolocation/csv.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -33,20 +38,23 @@ TEST(Csv, ErrorsNameFileAndLine) {
     CsvReader::fromText("a,b\n1,2\n", "obs.csv").requireColumn("pan_deg");
     FAIL();
   } catch (const CsvError& e) {
-    EXPECT_STREQ(e.what(), "obs.csv:1: missing column 'pan_deg'");
+    // The message names what the header does have.
+    EXPECT_STREQ(e.what(), "obs.csv:1: missing column 'pan_deg' (the header has 2 columns: 'a', 'b')");
   }
   EXPECT_THROW(CsvReader::fromText("", "empty.csv"), CsvError);
   EXPECT_THROW(CsvReader::fromText("# only comments\n\n", "c.csv"), CsvError);
   EXPECT_THROW(CsvReader::fromText("a,,b\n", "h.csv"), CsvError);
   EXPECT_THROW(CsvReader::fromText("a,a\n", "d.csv"), CsvError);
-  CsvReader q = CsvReader::fromText("a\n\"x\"\n", "q.csv");
+  // A quoted field is an error of its row, not of the file.
+  CsvReader q = CsvReader::fromText("a\n\"x\"\n1\n", "q.csv");
   CsvRow row;
-  try {
-    q.next(row);
-    FAIL();
-  } catch (const CsvError& e) {
-    EXPECT_NE(std::string(e.what()).find("q.csv:2"), std::string::npos);
-  }
+  ASSERT_TRUE(q.next(row));
+  EXPECT_EQ(row.line, 2u);
+  EXPECT_STREQ(row.error, "quoted fields are not supported");
+  EXPECT_TRUE(row.fields.empty());
+  ASSERT_TRUE(q.next(row));
+  EXPECT_EQ(row.error, nullptr);
+  EXPECT_EQ(row.fields[0], "1");
   EXPECT_THROW(CsvReader::open("/nonexistent/x.csv"), CsvError);
 }
 
@@ -58,6 +66,75 @@ TEST(Csv, TruncatedLastLineIsAnIncompleteRow) {
   ASSERT_TRUE(r.next(row));
   EXPECT_FALSE(r.complete(row));
   EXPECT_EQ(r.where(row), "t.csv:3");
+}
+
+// Issue 12: text that is not quite our CSV, as spreadsheets and power cuts make it.
+TEST(Csv, ByteOrderMarkIsSkippedAndUtf16IsRefusedByName) {
+  CsvReader bom = CsvReader::fromText("\xEF\xBB\xBFstamp,target_id\n1,2\n", "truth.csv");
+  EXPECT_EQ(bom.header()[0], "stamp");
+  EXPECT_TRUE(bom.column("stamp").has_value());
+  try {
+    CsvReader::fromText(std::string("\xFF\xFEs\0t\0", 6), "w.csv");
+    FAIL();
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find("UTF-16"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Csv, BinaryAndOverlongLinesAreRowErrors) {
+  std::string text = "a,b\n1,2\n";
+  text += std::string("3,\0\0\x01", 6) + "\n";   // NUL bytes: a power-loss tail
+  text += std::string(5000, '7') + ",1\n";          // longer than any row of ours
+  text += "4,5\r\n";                                 // a CRLF ending is fine
+  text += "6,\r7\n";                                 // a carriage return inside is not
+  CsvReader r = CsvReader::fromText(text, "d.csv");
+  CsvRow row;
+  const char* expected[] = {nullptr, "control or NUL bytes in the line (binary data)", "line longer than 4096 bytes",
+                            nullptr, "control or NUL bytes in the line (binary data)"};
+  for (const char* error : expected) {
+    ASSERT_TRUE(r.next(row));
+    if (error) {
+      EXPECT_STREQ(row.error, error) << "line " << row.line;
+      EXPECT_TRUE(row.fields.empty());
+    } else {
+      EXPECT_EQ(row.error, nullptr) << "line " << row.line;
+      EXPECT_EQ(row.fields.size(), 2u);
+    }
+  }
+  EXPECT_FALSE(r.next(row));
+  EXPECT_THROW(CsvReader::fromText(std::string("a,\0b\n", 5), "h.csv"), CsvError);  // in the header: the file
+}
+
+TEST(Csv, AMissingColumnNamesWhatTheHeaderHasAndWhatItLooksLike) {
+  auto message = [](const std::string& header) {
+    try {
+      CsvReader::fromText(header + "\n", "ins.csv").requireColumn("lat_deg");
+    } catch (const CsvError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message("stamp;lat_deg;lon_deg").find("the header has 1 column: 'stamp;lat_deg;lon_deg'; it looks separated by ';'"),
+            std::string::npos);
+  EXPECT_NE(message("stamp\tlat_deg").find("separated by tabs"), std::string::npos);
+  EXPECT_NE(message("STAMP,LAT_DEG").find("'STAMP', 'LAT_DEG'; column names are lower case"), std::string::npos);
+}
+
+TEST(Truth, SeveralRowsForATargetNeedStamps) {
+  const auto path = std::filesystem::temp_directory_path() / ("seageo_truth_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream(path) << "target_id,lat_deg,lon_deg,height_m\n1,38.8,121.6,0\n2,38.9,121.6,0\n1,38.81,121.6,0\n";
+  try {
+    readTruthCsv(path.string());
+    ADD_FAILURE() << "ambiguous truth accepted";
+  } catch (const CsvError& e) {
+    EXPECT_NE(std::string(e.what()).find(":4: a second row for target 1 (first at line 2)"), std::string::npos) << e.what();
+  }
+  // With a byte-order mark before `stamp`, a moving target is still a track.
+  std::ofstream(path) << "\xEF\xBB\xBFstamp,target_id,lat_deg,lon_deg,height_m\n10,1,38.8,121.6,0\n20,1,38.9,121.6,0\n";
+  const TruthTable truth = readTruthCsv(path.string());
+  EXPECT_FALSE(truth.isStatic(1));
+  EXPECT_NEAR(truth.at(1, 15.0)->lat_deg, 38.85, 1e-12);
+  std::filesystem::remove(path);
 }
 
 TEST(Numbers, StrictDecimalParsing) {

@@ -21,7 +21,7 @@ using test::ecefFromGeodetic;
 // The exact answer of SPEC §2, given to 1e-8° (≈ 1 mm): the tolerance below is 1 mm
 // plus that rounding.
 TEST(WorkedExample, ExactAnswerToOneMillimetre) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const Geolocation r = locator.locate(test::workedExample());
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_LT(geodesicDistance(r.lat_deg, r.lon_deg, 38.92586764, 121.68299896), 0.001 + 0.0011);
@@ -31,7 +31,7 @@ TEST(WorkedExample, ExactAnswerToOneMillimetre) {
 
 TEST(WorkedExample, SeedPrintedAnswerWithinTwelveMetres) {
   // The seed rounds the optical-axis angles to 0.01°, which moves it 11.7 m.
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const Geolocation r = locator.locate(test::workedExample());
   ASSERT_TRUE(r.ok());
   const double d = geodesicDistance(r.lat_deg, r.lon_deg, 38.92577726, 121.68292988);
@@ -40,7 +40,7 @@ TEST(WorkedExample, SeedPrintedAnswerWithinTwelveMetres) {
 }
 
 TEST(WorkedExample, OpticalAxisAttitude) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const auto o = test::workedExample();
   const PoseGeometry pose = locator.prepare(o.ins, o.pod);
   const Eigen::Vector3d axis = pose.enu_from_camera.col(1);
@@ -60,7 +60,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
   int tested = 0, nadir_like = 0, wrapped_heading = 0, far = 0, large_install = 0;
   const double special_headings[] = {359.99, 0.01, 0.0, 180.0};
   for (int trial = 0; tested < 1500 && trial < 20000; ++trial) {
-    Config config;
+    Config config = test::ellipsoidConfig();
     config.pod.pan = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.install = {s.uniform(-180, 180), s.uniform(-30, 30), s.uniform(-30, 30), std::nullopt};
@@ -133,7 +133,7 @@ double bearing(const InsPose& from, const Geolocation& to) {
 }
 
 TEST(Signs, CentrePixelOfLevelSceneLooksAlongTheAxis) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const Observation o = levelScene();
   const Geolocation r = locator.locate(o);
   ASSERT_TRUE(r.ok());
@@ -147,7 +147,7 @@ TEST(Signs, CentrePixelOfLevelSceneLooksAlongTheAxis) {
 }
 
 TEST(Signs, PixelBelowCentreLandsNearer) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   const double centre = locator.locate(o).ground_range_m;
   o.pixel.v = 400.0;
@@ -159,7 +159,7 @@ TEST(Signs, PixelBelowCentreLandsNearer) {
 }
 
 TEST(Signs, PixelRightOfCentreLandsRightOfTheLineOfSight) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   const double centre = bearing(o.ins, locator.locate(o));
   o.pixel.u = 500.0;
@@ -169,7 +169,7 @@ TEST(Signs, PixelRightOfCentreLandsRightOfTheLineOfSight) {
 }
 
 TEST(Signs, PositivePanTurnsCounterClockwiseAndPositiveTiltLooksUp) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   const Geolocation base = locator.locate(o);
   o.pod.pan_deg += 5.0;  // ccw seen from above: the bearing decreases
@@ -180,7 +180,7 @@ TEST(Signs, PositivePanTurnsCounterClockwiseAndPositiveTiltLooksUp) {
 }
 
 TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   o.ins.heading_deg = 90.0;  // nose east → the forward-looking pod looks east
   EXPECT_NEAR(bearing(o.ins, locator.locate(o)), 90.0, 1e-6);
@@ -198,10 +198,10 @@ TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
 TEST(Signs, ConfiguredConventionsAreHonoured) {
   // A pod that reports pan clockwise and tilt positive down, fed the negated angles,
   // must give the same answer as the reference pod.
-  Config flipped;
+  Config flipped = test::ellipsoidConfig();
   flipped.pod.pan = -1.0;
   flipped.pod.tilt = -1.0;
-  const Geolocator reference{Config{}}, other{flipped};
+  const Geolocator reference{test::ellipsoidConfig()}, other{flipped};
   Observation o = test::workedExample();
   const Geolocation a = reference.locate(o);
   o.pod.pan_deg = -o.pod.pan_deg;
@@ -215,7 +215,7 @@ TEST(Signs, ConfiguredConventionsAreHonoured) {
 }
 
 TEST(Intersection, RayAboveHorizonHasNoIntersection) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   o.pod.tilt_deg = 5.0;
   const Geolocation r = locator.locate(o);
@@ -229,7 +229,7 @@ TEST(Intersection, RayAboveHorizonHasNoIntersection) {
 // Along a grazing ray every point before the returned one must be above the surface:
 // the result is the first crossing, never the far one.
 TEST(Intersection, GrazingRaysReturnTheFirstCrossing) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const InsPose ins{10.0, 20.0, 1000.0, 33.0, 0.0, 0.0};
   const Eigen::Vector3d q = ecefFromGeodetic(ins.lat_deg, ins.lon_deg, ins.height_m);
   const PoseGeometry pose = locator.prepare(ins, {0.0, 0.0, 50.0});
@@ -258,7 +258,7 @@ TEST(Intersection, GrazingRaysReturnTheFirstCrossing) {
 }
 
 TEST(Intersection, NearRootOfEllipsoidNotTheFarOne) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   const Geolocation r = locator.locate(levelScene());
   ASSERT_TRUE(r.ok());
   EXPECT_LT(r.slant_range_m, 3000.0);  // the far crossing is on the other side of the Earth
@@ -268,7 +268,7 @@ TEST(Intersection, NearRootOfEllipsoidNotTheFarOne) {
 TEST(Intersection, FromBelowASurveyedHeightLooksUp) {
   // A surveyed point on a hill at 300 m seen from a boat: the only forward crossing
   // ascends.
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   o.ins.height_m = 10.0;
   o.pod.tilt_deg = 5.0;
@@ -290,9 +290,9 @@ TEST(Intersection, FromBelowASurveyedHeightLooksUp) {
 // 0.1 µm sends the same rays down the general path, which must agree to its own
 // Newton tolerance (0.1 mm along the ray) and give the same uncertainty to 1 µm (or 1e-8 of it).
 TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
-  Config raised;
+  Config raised = test::ellipsoidConfig();
   raised.surface.offset_m = 1e-7;
-  const Geolocator closed{Config{}}, general{raised};
+  const Geolocator closed{test::ellipsoidConfig()}, general{raised};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int located = 0;
@@ -324,8 +324,28 @@ TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
   EXPECT_GT(located, 1500);
 }
 
+// Issue 12: flat earth has no horizon. A ray just below the horizontal met its plane
+// thousands of km away with a height of 1e304 and CEP95 0, all "OK".
+TEST(Aop, PastTheHorizonThereIsNoFlatEarthAnswer) {
+  const Geolocator locator{test::ellipsoidConfig()};
+  Observation o = levelScene();
+  o.ins.height_m = 100.0;  // horizon at 35.7 km
+  for (double depression_deg : {0.001, 0.05, 0.1}) {
+    o.pod.tilt_deg = -depression_deg;
+    const Geolocation flat = locator.locate(o, Model::Aop);
+    EXPECT_EQ(flat.status, Status::NoIntersection) << depression_deg;
+    EXPECT_STREQ(flat.detail, "flat-earth intersection beyond the horizon");
+  }
+  o.pod.tilt_deg = -0.2;  // 28.6 km: inside the horizon
+  const Geolocation near = locator.locate(o, Model::Aop);
+  ASSERT_TRUE(near.ok());
+  // The tangent plane there is d²/2R = 64 m above the sea: wrong, as AOP is, but finite.
+  EXPECT_NEAR(near.height_m, 28.6e3 * 28.6e3 / (2 * 6.371e6), 2.0);
+  EXPECT_GT(near.cep95_m, 0.0);
+}
+
 TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   o.ins.height_m = 150.0;
   double previous = 0.0;
@@ -389,7 +409,7 @@ TEST(GroundRange, ShortLineGeodesicEqualsGeographicLibToOneMicrometre) {
 }
 
 TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = test::workedExample();
   for (double tilt : {-60.0, -5.0, 1.82}) {
     o.pod.tilt_deg = tilt;
@@ -401,7 +421,7 @@ TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
 }
 
 TEST(BadInput, InvalidPoseAndPixelGiveInvalidInputWithoutNaN) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   auto expect_invalid = [&](Observation o, const char* what) {
     const Geolocation r = locator.locate(o);
     EXPECT_EQ(r.status, Status::InvalidInput) << what;
@@ -445,7 +465,7 @@ TEST(BadInput, InvalidPoseAndPixelGiveInvalidInputWithoutNaN) {
 }
 
 TEST(BadInput, PixelOnTheImageBorderIsValid) {
-  const Geolocator locator{Config{}};
+  const Geolocator locator{test::ellipsoidConfig()};
   Observation o = levelScene();
   o.pixel = {0.0, 512.0};
   EXPECT_TRUE(locator.locate(o).ok());

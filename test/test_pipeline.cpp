@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <vector>
 
@@ -90,7 +91,7 @@ TEST(EndToEnd, NoisyFlightErrorsMatchTheReportedUncertainty) {
   // per-sample sigma: the circle may hold more than 95 %, never much less.
   EXPECT_GE(inside, 0.93);
   EXPECT_LE(inside, 0.995);
-  EXPECT_GT(percentile(g.errors_m, 50), 0.2);  // the noise is really there
+  EXPECT_GT(g.errors_m.percentile(50), 0.2);  // the noise is really there
 }
 
 TEST(EndToEnd, EveryDetectionAccountedForThroughDropoutsAndGaps) {
@@ -134,8 +135,8 @@ TEST(EndToEnd, LatencyIsCompensatedByTheOffsets) {
   uncompensated.config.time_matching.ins_offset_s = 0.0;
   uncompensated.config.time_matching.pod_offset_s = 0.0;
   const Processed without = process(uncompensated);
-  EXPECT_LT(percentile(with.report.overall().errors_m, 95), 0.05);
-  EXPECT_GT(percentile(without.report.overall().errors_m, 95), 0.5);
+  EXPECT_LT(with.report.overall().errors_m.percentile(95), 0.05);
+  EXPECT_GT(without.report.overall().errors_m.percentile(95), 0.5);
 }
 
 TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
@@ -144,8 +145,8 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
   std::filesystem::create_directories(dir);
   writeSimulationFiles(sim, dir.string());
   RecordedStreams streams;
-  streams.ins = readInsCsv((dir / "ins.csv").string(), streams.rejected_ins);
-  streams.pod = readPodCsv((dir / "pod.csv").string(), streams.rejected_pod);
+  readInsCsv((dir / "ins.csv").string(), streams);
+  readPodCsv((dir / "pod.csv").string(), streams);
   streams.detections = readDetectionsCsv((dir / "detections.csv").string());
   const TruthTable truth = readTruthCsv((dir / "truth.csv").string());
   const Config config = loadConfig({(dir / "config.yaml").string()});
@@ -200,6 +201,28 @@ TEST(Simulator, OnlyTargetsInViewAreDetected) {
 
 // The maps keep bounded memory: thinned multi-points, running means. A synthetic run
 // across the antimeridian checks the thinning, the counts and the mean exactly.
+// Issue 12: absurd rates ran out of memory; scenarios are as strict as configurations.
+TEST(Simulator, ScenariosWithinLimitsAndStrictYaml) {
+  const auto path = std::filesystem::temp_directory_path() / ("seageo_scenario_" + std::to_string(::getpid()) + ".yaml");
+  auto error = [&](const std::string& yaml) {
+    std::ofstream(path) << yaml;
+    try {
+      loadScenario(path.string());
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("duration_s: 3600\nrates: {ins_hz: 10000}\n").find("36000000 INS samples (duration_s × rates): at most"),
+            std::string::npos);
+  EXPECT_NE(error("rates: {pod_hz: 1e6}\n").find("must be at most 10000 Hz"), std::string::npos);
+  EXPECT_NE(error("seed: 1\nseed: 2\n").find(":2: key 'seed': given twice"), std::string::npos);
+  EXPECT_NE(error("noise: {none: \"true\"}\n").find("the quoted string"), std::string::npos);
+  EXPECT_NE(error("config:\n  surface: {modle: egm96}\n").find("key 'surface.modle': unknown key"), std::string::npos);
+  EXPECT_EQ(error("duration_s: 10\ntargets: [{id: 4, north_m: 100}]\n"), "");
+  std::filesystem::remove(path);
+}
+
 TEST(MapWriter, ThinsLongRunsAndKeepsTheExactMean) {
   DetectionRecord record;
   record.detection.target_id = 4;
@@ -275,21 +298,29 @@ TEST(MapWriter, ShortRunsGetIndividualPointsWithTheirUncertainty) {
   EXPECT_NE(geojson.find("\"cep95_m\":4.250,\"error_m\":1.500"), std::string::npos);
 }
 
-// The report selects its percentiles instead of sorting a million errors: for any
-// values (ties, tiny sizes) the selected order statistics must be those of a sort.
-TEST(Percentiles, SelectionEqualsSortingExactly) {
+// The report's percentiles: exact while a group holds up to Distribution::kExact
+// values (every bundled scenario and test), then from a histogram whose bins are
+// 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
+// grow with the number of detections (issue 12: --truth grew ~55 B a detection).
+TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
   std::mt19937_64 rng(12);
-  for (std::size_t n : {0, 1, 2, 3, 4, 5, 19, 20, 21, 100, 101, 1000, 4097}) {
-    for (int round = 0; round < 20; ++round) {
-      std::vector<double> values(n);
-      std::uniform_int_distribution<int> few(0, 6);  // many ties
-      std::exponential_distribution<double> spread(1.0);
-      for (auto& v : values) v = round % 2 ? few(rng) : spread(rng);
-      std::vector<double> sorted = values;
-      std::sort(sorted.begin(), sorted.end());
-      placePercentiles(values, {50, 95, 100});
-      for (double p : {50.0, 95.0, 100.0}) {
-        ASSERT_EQ(sortedPercentile(values, p), sortedPercentile(sorted, p)) << "n " << n << " p " << p;
+  std::lognormal_distribution<double> errors(2.0, 1.0);  // metres: median ~7 m, long tail
+  for (std::size_t n : {0, 1, 2, 3, 20, 101, 4097, static_cast<int>(Distribution::kExact),
+                        static_cast<int>(Distribution::kExact) + 1, 1000000}) {
+    Distribution d;
+    std::vector<double> values(n);
+    for (auto& v : values) {
+      v = errors(rng);
+      d.add(v);
+    }
+    std::sort(values.begin(), values.end());
+    EXPECT_EQ(d.exact(), n <= Distribution::kExact);
+    for (double p : {0.0, 50.0, 95.0, 100.0}) {
+      const double exact = sortedPercentile(values, p);
+      if (d.exact() || p == 0.0 || p == 100.0) {
+        ASSERT_EQ(d.percentile(p), exact) << "n " << n << " p " << p;
+      } else {
+        ASSERT_NEAR(d.percentile(p), exact, 1e-3 * exact) << "n " << n << " p " << p;
       }
     }
   }

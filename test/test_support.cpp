@@ -7,6 +7,12 @@
 
 namespace sea_target_geolocation::test {
 
+Config ellipsoidConfig() {
+  Config config;
+  config.surface.model = "ellipsoid";
+  return config;
+}
+
 Observation workedExample() {
   Observation o;
   o.ins = {38.864295959, 121.640563965, 86.9, 246.54, -0.22, 2.09};

@@ -12,6 +12,11 @@ namespace sea_target_geolocation::test {
 /// The worked example of SPEC §2 (seed §2.3).
 Observation workedExample();
 
+/// The reference hardware with the sea on the bare WGS-84 ellipsoid (surface.model
+/// ellipsoid, offset 0): the geometry of SPEC §2's worked example. The default
+/// surface is EGM96 (SPEC §10).
+Config ellipsoidConfig();
+
 /// ECEF of a geodetic point.
 Eigen::Vector3d ecefFromGeodetic(double lat_deg, double lon_deg, double height_m);
 

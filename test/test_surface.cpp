@@ -68,7 +68,7 @@ TEST(Surface, GeoidMattersAtLowDepression) {
   o.pod = {180.0, -3.0, 50.0};
   o.pixel = {320, 256};
   const Geolocation with = Geolocator{egm96()}.locate(o);
-  const Geolocation without = Geolocator{Config{}}.locate(o);
+  const Geolocation without = Geolocator{test::ellipsoidConfig()}.locate(o);
   ASSERT_TRUE(with.ok() && without.ok());
   EXPECT_NEAR(without.ground_range_m / with.ground_range_m, 159.04 / 150.0, 0.01);
 }
@@ -90,6 +90,24 @@ TEST(Surface, MslHeightReferenceIsConvertedWithTheSameGeoid) {
   const Geolocation unshifted = locator_ellipsoid.locate(o);
   ASSERT_TRUE(unshifted.ok());
   EXPECT_GT(test::distance(unshifted.ecef, from_msl.ecef), 100.0);
+}
+
+// Issue 12 (found on real MISB data): an MSL INS height with the ellipsoid as the
+// surface was taken as ellipsoidal, 9 m (at Dalian) too low. It is converted with
+// ins.geoid whatever the surface (SPEC §10).
+TEST(Surface, MslHeightsAreConvertedEvenOverTheEllipsoid) {
+  Config msl = test::ellipsoidConfig();
+  msl.ins_height_reference = HeightReference::Msl;
+  const Geolocator locator_msl{msl}, locator_ellipsoid{test::ellipsoidConfig()};
+  Observation o = test::workedExample();
+  const double n = makeGeoidModel("egm96")->undulation(o.ins.lat_deg, o.ins.lon_deg);
+  EXPECT_NEAR(n, 9.2, 0.1);  // EGM96 at the platform of the worked example
+  EXPECT_NEAR(locator_msl.prepare(o.ins, o.pod).height_m, o.ins.height_m + n, 1e-9);
+  Observation shifted = o;
+  shifted.ins.height_m += n;
+  const Geolocation a = locator_msl.locate(o), b = locator_ellipsoid.locate(shifted);
+  ASSERT_TRUE(a.ok() && b.ok());
+  EXPECT_LT(test::distance(a.ecef, b.ecef), 0.001);
 }
 
 TEST(Surface, PerObservationHeightOverridesTheModel) {

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
+#include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/time_matching.h"
 
 namespace sea_target_geolocation {
@@ -124,7 +125,7 @@ TEST(Nearest, MatchesTheSeedRule) {
   for (int k = 0; k < 500; ++k) {
     if (k % 37 == 5) continue;  // dropouts make some images miss the window
     const double t = k * 0.02 + jitter(rng);
-    samples.push_back({t, {double(k), 0, 50}});
+    samples.push_back({t, {0, 0, 1.0 + k}});  // the focal length says which sample it was
     stamps.push_back(t);
   }
   const PodMatcher m(samples, 0.0, nearest());
@@ -135,7 +136,7 @@ TEST(Nearest, MatchesTheSeedRule) {
     ASSERT_EQ(ours.ok, seed.has_value()) << "image " << image;
     if (seed) {
       const std::size_t k = std::find(stamps.begin(), stamps.end(), *seed) - stamps.begin();
-      EXPECT_EQ(ours.value.pan_deg, samples[k].pod.pan_deg);
+      EXPECT_EQ(ours.value.focal_mm, samples[k].pod.focal_mm);
       ++matched;
     } else {
       ++missed;
@@ -157,6 +158,76 @@ TEST(Repairs, UnsortedDuplicateAndNonFiniteSamples) {
   EXPECT_EQ(b.repairs().duplicates, 1u);
   EXPECT_EQ(b.repairs().invalid, 1u);
   for (double t = 0.0; t < 0.38; t += 0.007) EXPECT_EQ(a.at(t).value.height_m, b.at(t).value.height_m);
+}
+
+// Issue 12: one INS row at latitude 91 interpolated with its neighbours put targets
+// 2900 km off. A refused sample (out of range, or a row that did not parse but whose
+// stamp did) is never interpolated and no bracket reaches across it.
+TEST(Refused, ImagesWhoseBracketNeedsARefusedSampleHaveNoPose) {
+  auto s = linearIns(0.0, 0.02, 20);  // 0 … 0.38
+  s[10].pose.lat_deg = 91.0;          // at 0.20
+  const InsMatcher m(s, 0.0, interpolate());
+  EXPECT_EQ(m.size(), 19u);
+  EXPECT_EQ(m.repairs().invalid, 1u);
+  for (double t : {0.181, 0.19, 0.2, 0.21, 0.219}) {
+    const auto r = m.at(t);
+    EXPECT_FALSE(r.ok) << t;
+    EXPECT_STREQ(r.why, "a sample needed at this time was refused: INS latitude not a number in [-90, 90]");
+  }
+  // The brackets that do not need it are untouched.
+  for (double t : {0.0, 0.17, 0.179, 0.221, 0.3}) EXPECT_TRUE(m.at(t).ok) << t;
+  EXPECT_NEAR(m.at(0.17).value.lat_deg, 38.0 + 1e-5 * 8.5, 1e-12);
+}
+
+TEST(Refused, RefusedByTheReaderCloseTheirBracketsToo) {
+  // The reader keeps only the stamp and the reason of a row it could not use.
+  const std::vector<RefusedSample> refused{{0.30, "column 'lat_deg': not a number"}, {0.39, "INS pitch not a number in [-90, 90]"}};
+  const InsMatcher m(linearIns(0.0, 0.02, 19) /* 0 … 0.36 */, 0.0, interpolate(), refused);
+  auto s = linearIns(0.0, 0.02, 19);
+  s.erase(s.begin() + 15);  // the sample at 0.30 is the refused one
+  const InsMatcher gap(s, 0.0, interpolate(), refused);
+  EXPECT_FALSE(gap.at(0.29).ok);
+  EXPECT_STREQ(gap.at(0.31).why, "a sample needed at this time was refused: column 'lat_deg': not a number");
+  EXPECT_TRUE(gap.at(0.27).ok);
+  // Past the last valid sample (0.36) the end pair would extrapolate across 0.39.
+  EXPECT_FALSE(m.at(0.37).ok);
+  EXPECT_FALSE(m.at(0.45).ok);
+  // Before the first one nothing was refused: extrapolation as usual.
+  EXPECT_TRUE(m.at(-0.05).ok);
+}
+
+TEST(Refused, ExtrapolationBeforeTheStartAndTheNearestRule) {
+  const std::vector<RefusedSample> early{{-0.02, "INS height not a number in [-1000, 100000] m"}};
+  const InsMatcher m(linearIns(0.0, 0.02, 10), 0.0, interpolate(), early);
+  EXPECT_FALSE(m.at(-0.01).ok);
+  EXPECT_TRUE(m.at(0.01).ok);
+  // The seed's nearest rule: a refused sample nearer than the nearest valid one wins.
+  const std::vector<RefusedSample> mid{{0.10, "INS roll not a number in [-180, 180]"}};
+  auto s = linearIns(0.0, 0.02, 10);
+  s.erase(s.begin() + 5);
+  const InsMatcher near(s, 0.0, nearest(), mid);
+  EXPECT_FALSE(near.at(0.095).ok);
+  EXPECT_FALSE(near.at(0.105).ok);
+  EXPECT_TRUE(near.at(0.081).ok);  // nearer to 0.08 than to 0.10
+  EXPECT_TRUE(near.at(0.119).ok);
+}
+
+TEST(Refused, TheStreamsRefuseWhatTheMatchersWould) {
+  RecordedStreams streams;
+  streams.addIns({1.0, {38, 121, 100, 10, 0, 0}}, [] { return "a"; });
+  streams.addIns({1.02, {38, 400, 100, 10, 0, 0}}, [] { return "ins.csv:3"; });
+  streams.addIns({NAN, {38, 121, 100, 10, 0, 0}}, [] { return "ins.csv:4"; });
+  EXPECT_EQ(streams.ins.size(), 1u);
+  EXPECT_EQ(streams.rejected_ins.count, 2u);
+  EXPECT_EQ(streams.rejected_ins.reasons.at("INS longitude not a number in [-180, 360]"), 1u);
+  EXPECT_EQ(streams.rejected_ins.reasons.at("INS stamp not a number"), 1u);
+  ASSERT_EQ(streams.rejected_ins.refused.size(), 1u);  // a sample without a time closes no bracket
+  EXPECT_EQ(streams.rejected_ins.refused[0].stamp, 1.02);
+  EXPECT_EQ(streams.rejected_ins.examples[0].where, "ins.csv:3");
+  // Bounded: the first examples, each reason once.
+  for (int i = 0; i < 100000; ++i) streams.addIns({2.0 + i, {95, 121, 100, 10, 0, 0}}, [] { return "x"; });
+  EXPECT_EQ(streams.rejected_ins.examples.size(), StreamRejections::kMaxExamples);
+  EXPECT_EQ(streams.rejected_ins.reasons.size(), 3u);
 }
 
 }  // namespace

@@ -13,5 +13,5 @@ ln -s "$src" "$ws/src/sea_target_geolocation"
   tail -n 40 "$ws/log"; exit 1; }
 seageo=$(find "$ws/devel" -name seageo -type f | head -n 1)
 [ -x "$seageo" ] || { echo "catkin_make did not produce seageo"; exit 1; }
-"$seageo" locate --input "$src/data/demo_observations.csv" --quiet | grep -q '^worked_example,240.000,336.000,OK,38.925867637,121.682998956,'
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --input "$src/data/demo_observations.csv" --quiet | grep -q '^worked_example,240.000,336.000,OK,38.925867637,121.682998956,'
 echo "catkin workspace build: ok ($seageo)"

@@ -72,13 +72,13 @@ check "clock jump backwards: exit 0, every detection once, no NaN" bash -c "test
 check "clock jump backwards: the report counts out-of-order INS samples" python3 -c "import json,sys; d=json.load(open('$w/jump_back/report.json'))['streams']; sys.exit(0 if d['ins_out_of_order'] > 0 else 1)"
 
 # NaN burst: 40 INS rows (0.8 s) with NaN attitude. They parse (nan is a number) and
-# are dropped as non-finite, counted in both reports; the detections they would have
-# served have no pose.
+# are refused with their reason, counted in both reports; the detections they would
+# have served have no pose.
 fresh
 awk -F, -v OFS=, 'NR >= 300 && NR < 340 {$5 = "nan"; $6 = "NaN"} {print}' "$w/sim/ins.csv" >"$w/f/ins.csv"
 burst_from=$(sed -n 300p "$w/sim/ins.csv" | cut -d, -f1); burst_to=$(sed -n 340p "$w/sim/ins.csv" | cut -d, -f1)
 rc=$(run nan_burst $(csv_in "$w/f"))
-check "NaN burst: exit 0, the 40 samples counted as non-finite in both reports" bash -c "test $rc -eq 0 && grep -q '40 non-finite dropped' '$w/nan_burst/report.md' && python3 -c \"import json,sys; sys.exit(0 if json.load(open('$w/nan_burst/report.json'))['streams']['ins_non_finite'] == 40 else 1)\""
+check "NaN burst: exit 0, the 40 samples refused with their reason in both reports" bash -c "test $rc -eq 0 && grep -q '40 refused' '$w/nan_burst/report.md' && grep -q 'refused: INS heading not a number in \[-360, 360\]: 40' '$w/nan_burst/report.md' && python3 -c \"import json,sys; d=json.load(open('$w/nan_burst/report.json'))['streams']; sys.exit(0 if d['ins_refused'] == 40 and d['ins_refused_reasons'] == {'INS heading not a number in [-360, 360]': 40} else 1)\""
 check "NaN burst: NO_POSE where it was, OK around, no NaN out" bash -c "$(declare -f statuses); w='$w' t0='$t0' max_gap='$max_gap' statuses '$w/nan_burst/results.csv' $(echo "$burst_from - $t0" | bc) $(echo "$burst_to - $t0" | bc) NO_POSE && ! grep -rqiE ',(nan|inf),' '$w/nan_burst'"
 
 # A pod stream that never starts (header only): every detection NO_POSE, exit 0.
@@ -122,7 +122,7 @@ with open(sys.argv[2], "wb") as f:
 PY
 rc=$(run flood --lcm-log "$w/flood.lcmlog")
 check "LCM garbage flood: exit 0, 3000 INVALID_INPUT rows, every real detection OK" bash -c "test $rc -eq 0 && test \$(cut -d, -f6 '$w/flood/results.csv' | grep -c '^INVALID_INPUT$') -eq 3000 && test \$(cut -d, -f6 '$w/flood/results.csv' | grep -c '^OK$') -eq \$(grep -vc '^stamp' '$w/sim/detections.csv')"
-check "LCM garbage flood: rejected INS and pod events counted in the report" python3 -c "import json,sys; d=json.load(open('$w/flood/report.json'))['streams']; sys.exit(0 if d['ins_rejected_rows'] == 3000 and d['pod_rejected_rows'] == 3000 else 1)"
+check "LCM garbage flood: rejected INS and pod events counted in the report" python3 -c "import json,sys; d=json.load(open('$w/flood/report.json'))['streams']; sys.exit(0 if d['ins_refused'] == 3000 and d['pod_refused'] == 3000 else 1)"
 
 echo "test_faults: $failures failed"
 exit $((failures > 0))

@@ -10,7 +10,7 @@ work=$w
 demo=$src/data/demo_observations.csv
 data_rows=$(grep -vcE '^\s*(#|$)' "$demo"); data_rows=$((data_rows - 1))
 
-"$seageo" locate --input "$demo" --out "$work/r.csv" 2>"$work/err"; rc=$?
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --input "$demo" --out "$work/r.csv" 2>"$work/err"; rc=$?
 check "demo exits 0" test $rc -eq 0
 check "one output row per input row" test "$(($(wc -l <"$work/r.csv") - 1))" -eq "$data_rows"
 check "ids in input order" test "$(cut -d, -f1 "$work/r.csv" | tail -n +2 | tr '\n' ' ')" = \
@@ -25,7 +25,7 @@ check "json exits 0" test $rc -eq 0
 check "json one object per row" test "$(grep -c '^{.*}$' "$work/r.json")" -eq "$data_rows"
 check "json carries the reason" grep -q '"detail":"focal length' "$work/r.json"
 
-"$seageo" locate --input "$demo" --model aop --quiet >"$work/aop.csv"; rc=$?
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --input "$demo" --model aop --quiet >"$work/aop.csv"; rc=$?
 check "aop exits 0" test $rc -eq 0
 check "aop differs from iesi" bash -c "! cmp -s '$work/aop.csv' '$work/r.csv'"
 
@@ -45,7 +45,7 @@ check "layered configs apply both files" bash -c "grep '^worked_example,' '$work
 
 "$seageo" locate --input "$work/missing.csv" >/dev/null 2>"$work/err"; rc=$?
 check "missing input exits 1" test $rc -eq 1
-"$seageo" locate --input <(cat "$demo") --quiet >"$work/pipe.csv"; rc=$?
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --input <(cat "$demo") --quiet >"$work/pipe.csv"; rc=$?
 check "input from a pipe" bash -c "test $rc -eq 0 && cmp -s '$work/pipe.csv' '$work/r.csv'"
 : >"$work/empty.csv"
 "$seageo" locate --input "$work/empty.csv" >/dev/null 2>"$work/err"; rc=$?
@@ -69,14 +69,14 @@ check "truncated row reported INVALID_INPUT" grep -q '^cut,,,INVALID_INPUT' "$wo
   echo "seed_printed,38.864295959,121.640563965,86.9,246.54,-0.22,2.09,36.88,1.82,50,240,336,38.92577726,121.68292988,0"
   echo "no_truth,38.864295959,121.640563965,86.9,246.54,-0.22,2.09,36.88,1.82,50,240,336,,,"
 } >"$work/truth.csv"
-"$seageo" locate --input "$work/truth.csv" --quiet >"$work/tr.csv"; rc=$?
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --input "$work/truth.csv" --quiet >"$work/tr.csv"; rc=$?
 check "truth exits 0" test $rc -eq 0
 check "truth adds error columns" bash -c "head -1 '$work/tr.csv' | grep -q ',cep95_m,error_m,rel_error$'"
 check "error vs the seed's printed answer is 11.7 m" bash -c "grep '^seed_printed,' '$work/tr.csv' | cut -d, -f13 | grep -qE '^11\.[67]'"
 check "row without truth has empty error" grep -qE '^no_truth,.*,,$' "$work/tr.csv"
 
-# One observation from options.
-"$seageo" locate --ins-lat-deg 38.864295959 --ins-lon-deg 121.640563965 --ins-height-m 86.9 --heading-deg 246.54 \
+# One observation from options (on the ellipsoid, as SPEC §2 states it).
+"$seageo" locate --config "$src/config/ellipsoid.yaml" --ins-lat-deg 38.864295959 --ins-lon-deg 121.640563965 --ins-height-m 86.9 --heading-deg 246.54 \
   --pitch-deg -0.22 --roll-deg 2.09 --pan-deg 36.88 --tilt-deg 1.82 --focal-mm 50 --u-px 240 --v-px 336 \
   >"$work/one.csv" 2>/dev/null; rc=$?
 check "single observation exits 0" test $rc -eq 0
