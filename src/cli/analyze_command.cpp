@@ -1,5 +1,6 @@
 // seageo analyze sensitivity|montecarlo: error analysis of the locator (SPEC §3.5).
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -215,6 +216,8 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
     }
     writeFileAtomically(o.out + "/montecarlo.md", md.str());
     csv_file.commit();  // the plotting script reads it next
+    // The heat maps of an earlier run would not show these figures.
+    for (const char* name : {"/heatmap_median.png", "/heatmap_p95.png"}) std::remove((o.out + name).c_str());
     std::cout << md.str();
     if (!o.no_plots) {
       const char* env = std::getenv("SEAGEO_SCRIPTS_DIR");

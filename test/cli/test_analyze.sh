@@ -21,6 +21,9 @@ check "montecarlo exits 0 and writes its files" bash -c "test $rc -eq 0 && test 
 check "montecarlo table and budget" bash -c "grep -q '| 150 m |' '$w/mc.md' && grep -q 'Error budget at 3000 m' '$w/mc.md'"
 "$seageo" analyze montecarlo --ranges 1000,3000 --heights 150,300 --samples 100 --out "$w/mc2" --no-plots >/dev/null 2>&1
 check "montecarlo is deterministic for a seed" cmp -s "$w/mc/montecarlo.csv" "$w/mc2/montecarlo.csv"
+"$seageo" analyze montecarlo --ranges 2000 --heights 150 --samples 20 --out "$w/mc" --no-plots >/dev/null 2>&1
+check "a run without plots into an earlier run's directory leaves no heat map of that run" \
+  bash -c "test ! -e '$w/mc/heatmap_median.png' && test ! -e '$w/mc/heatmap_p95.png'"
 "$seageo" analyze >/dev/null 2>&1; rc=$?
 check "analyze without a subcommand exits 2" test $rc -eq 2
 echo "cli_analyze: $failures failed"
