@@ -313,6 +313,10 @@ if(BUILD_TESTING)
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # Every command on the bundled scenarios, byte-identical to test/golden/outputs.sha256.
+  add_test(NAME golden_outputs
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/golden/golden.sh $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(golden_outputs PROPERTIES TIMEOUT 300 ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
   add_test(NAME field_faults
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>

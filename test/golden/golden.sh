@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Every command on the bundled scenarios, its outputs checked against the digests in
+# outputs.sha256 beside this script: a refactoring must give byte-identical results
+# (issue 13). A change that is meant to alter results regenerates the digests with
+# --write and says why in its commit.
+# Usage: golden.sh SEAGEO SOURCE_DIR [--write]
+set -u
+seageo=$(readlink -f "$1")
+src=$(readlink -f "$2")
+write=${3:-}
+export PATH=/usr/bin:/bin:$PATH
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1  # relative paths: the reports name their inputs
+run() { "$seageo" "$@" >>log.txt 2>&1 || echo "exit $? from: seageo $*" >>failures.txt; }
+
+for scenario in "$src"/config/scenarios/*.yaml "$src"/test/data/short_flight.yaml; do
+  n=$(basename "$scenario" .yaml)
+  run simulate --scenario "$scenario" --out "$n"
+  c=$n/config.yaml
+  csv=(--ins "$n/ins.csv" --pod "$n/pod.csv" --detections "$n/detections.csv")
+  run process --config "$c" "${csv[@]}" --truth "$n/truth.csv" --out "$n.csv" --no-plots --quiet
+  run process --config "$c" --lcm-log "$n/flight.lcmlog" --truth "$n/truth.csv" --out "$n.lcm" --no-plots --quiet
+  run process --config "$c" --bag "$n/flight.bag" --truth "$n/truth.csv" --out "$n.bag" --no-plots --quiet
+  run convert --lcm-log "$n/flight.lcmlog" --to-csv "$n.from_lcm"
+  run convert --bag "$n/flight.bag" --to-lcm-log "$n.from_bag.lcmlog"
+  run convert "${csv[@]}" --to-bag "$n.from_csv.bag"
+done
+# The filter, the seed's nearest rule and the flat-earth model: the other compositions.
+printf 'filter: {enabled: true}\n' >filter.yaml
+run process --config mems_helicopter/config.yaml --config filter.yaml --ins mems_helicopter/ins.csv \
+  --pod mems_helicopter/pod.csv --detections mems_helicopter/detections.csv --truth mems_helicopter/truth.csv \
+  --out mems_filtered --no-plots --quiet
+printf 'time_matching: {mode: nearest}\n' >nearest.yaml
+run process --config ship_mast_hover/config.yaml --config nearest.yaml --lcm-log ship_mast_hover/flight.lcmlog \
+  --truth ship_mast_hover/truth.csv --out ship_nearest --no-plots --quiet
+run process --config short_flight/config.yaml --model aop --bag short_flight/flight.bag --truth short_flight/truth.csv \
+  --out short_aop --no-plots --quiet
+run locate --input "$src/data/demo_observations.csv" --out locate.csv --quiet
+run locate --config "$src/config/ellipsoid.yaml" --input "$src/data/demo_observations.csv" --json --out locate.json --quiet
+run locate --config "$src/config/ellipsoid.yaml" --model aop --input "$src/data/demo_observations.csv" --out aop.csv --quiet
+"$seageo" calibrate --config calibration_pass/config.yaml --ins calibration_pass/ins.csv --pod calibration_pass/pod.csv \
+  --detections calibration_pass/detections.csv --truth calibration_pass/truth.csv --out install.yaml \
+  --write-points points.csv --curve >calibrate.txt 2>&1 || echo "calibrate failed" >>failures.txt
+run calibrate --config calibration_pass/config.yaml --points points.csv --out install_from_points.yaml
+
+if [ -s failures.txt ]; then
+  head -5 failures.txt
+  echo "golden: commands failed"
+  exit 1
+fi
+find . -type f ! -name log.txt ! -name failures.txt ! -name digests.txt ! -name diff.txt -print0 | sort -z | xargs -0 sha256sum >digests.txt
+if [ "$write" = --write ]; then
+  cp digests.txt "$src/test/golden/outputs.sha256"
+  echo "golden: wrote $(wc -l <digests.txt) digests"
+  exit 0
+fi
+if diff "$src/test/golden/outputs.sha256" digests.txt >diff.txt; then
+  echo "golden: $(wc -l <digests.txt) outputs byte-identical"
+  exit 0
+fi
+echo "golden: outputs differ from test/golden/outputs.sha256:"
+grep '^[<>]' diff.txt | head -40
+exit 1
