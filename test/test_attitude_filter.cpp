@@ -17,7 +17,7 @@ namespace {
 FilterConfig fixedRandomWalk(double measurement_sigma, double process_sigma) {
   FilterConfig c;
   c.enabled = true;
-  c.model = "random_walk";
+  c.model = FilterModel::RandomWalk;
   c.adaptive = false;
   c.measurement_sigma_deg = measurement_sigma;
   c.process_sigma_deg = process_sigma;
@@ -56,7 +56,7 @@ TEST(AttitudeFilter, ConstantAttitudeVarianceFallsByTheExpectedFactor) {
 }
 
 TEST(AttitudeFilter, HeadingCrossingNorthHasNoSpike) {
-  for (const char* model : {"random_walk", "constant_rate"}) {
+  for (const FilterModel model : {FilterModel::RandomWalk, FilterModel::ConstantRate}) {
     FilterConfig c;
     c.model = model;
     AttitudeFilter filter(c);
@@ -72,14 +72,14 @@ TEST(AttitudeFilter, HeadingCrossingNorthHasNoSpike) {
       EXPECT_LT(out.heading_deg, 360.0);
       if (k > 100) worst = std::max(worst, std::abs(wrapDeg180(out.heading_deg - truth)));
     }
-    EXPECT_LT(worst, 0.1) << model;  // a naive filter jumps by ~360°
+    EXPECT_LT(worst, 0.1) << filterModelName(model);  // a naive filter jumps by ~360°
   }
 }
 
 TEST(AttitudeFilter, AdaptiveMeasurementNoiseConvergesToTheTrueNoise) {
   for (double sigma : {0.05, 0.2}) {
     FilterConfig c;
-    c.model = "random_walk";
+    c.model = FilterModel::RandomWalk;
     c.measurement_sigma_deg = 1.0;  // a bad first guess
     c.adapt_process = false;        // Q right (small): R alone is identifiable
     c.process_sigma_deg = 0.001;
@@ -148,7 +148,7 @@ TEST(AttitudeFilter, NoDivergenceOverALongRun) {
 
 TEST(AttitudeFilter, ConstantRateLagsLessThanOneImageFrameOnATenDegreePerSecondSlew) {
   const double rate = 10.0, frame = 1.0 / 30;
-  for (const char* model : {"constant_rate", "random_walk"}) {
+  for (const FilterModel model : {FilterModel::ConstantRate, FilterModel::RandomWalk}) {
     FilterConfig c;
     c.model = model;
     AttitudeFilter filter(c);
@@ -166,8 +166,8 @@ TEST(AttitudeFilter, ConstantRateLagsLessThanOneImageFrameOnATenDegreePerSecondS
       }
     }
     const double lag_s = sum / n / rate;
-    std::cout << model << ": lag on a 10°/s slew " << lag_s * 1000 << " ms\n";
-    if (std::string(model) == "constant_rate") {
+    std::cout << filterModelName(model) << ": lag on a 10°/s slew " << lag_s * 1000 << " ms\n";
+    if (model == FilterModel::ConstantRate) {
       EXPECT_LT(std::abs(lag_s), frame) << "lag " << lag_s << " s";
     } else {
       // The seed's random walk trails a slew: shown, not required.

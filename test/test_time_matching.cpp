@@ -14,7 +14,7 @@ namespace {
 TimeMatchingConfig interpolate() { return TimeMatchingConfig{}; }
 TimeMatchingConfig nearest() {
   TimeMatchingConfig c;
-  c.mode = "nearest";
+  c.mode = MatchMode::Nearest;
   return c;
 }
 

@@ -51,18 +51,26 @@ struct SurfaceConfig {
 
 enum class HeightReference { Ellipsoid, Msl };
 
+/// `interpolate` (SPEC §3.4) or `nearest` (the seed's rule).
+enum class MatchMode { Interpolate, Nearest };
+const char* matchModeName(MatchMode mode);
+
 struct TimeMatchingConfig {
-  std::string mode = "interpolate";  ///< `interpolate` or `nearest`
+  MatchMode mode = MatchMode::Interpolate;
   double max_gap_s = 0.1;          ///< longest bracket / extrapolation interpolated across
   double nearest_window_s = 0.017;  ///< `nearest`: farthest sample accepted (seed: 17 ms)
   double ins_offset_s = 0.0;
   double pod_offset_s = 0.0;
 };
 
+/// `random_walk` (the seed's) or `constant_rate` (angle and rate: no lag on a slew).
+enum class FilterModel { RandomWalk, ConstantRate };
+const char* filterModelName(FilterModel model);
+
 /// The adaptive line-of-sight filter (SPEC §3.3).
 struct FilterConfig {
   bool enabled = false;
-  std::string model = "constant_rate";  ///< `random_walk` (the seed's) or `constant_rate`
+  FilterModel model = FilterModel::ConstantRate;
   bool adaptive = true;                  ///< Sage-Husa estimate of R (and of Q, below)
   /// Also adapt Q. R and Q from the same innovations are not both identifiable: with
   /// both adapted R̂ runs low (−36 % on a constant attitude) while the filter stays

@@ -217,7 +217,7 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
   if (with_truth) sink.map.addTruth(truth);
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
-                                "; surface " + config.surface.model + "; time matching " + config.time_matching.mode + ".";
+                                "; surface " + config.surface.model + "; time matching " + matchModeName(config.time_matching.mode) + ".";
   outputs.text("report.md", sink.report.markdown("seageo process report", described));
   outputs.text("report.json", sink.report.json(described));
   outputs.text("results.geojson", sink.map.geojson());

@@ -34,7 +34,7 @@ void AttitudeFilter::start(double stamp, const LosAttitude& z) {
     a = Axis();
     a.angle = values[k];
     a.p00 = p0;
-    a.p11 = config_.model == "constant_rate" ? 100.0 * p0 : 0.0;  // rate unknown at start
+    a.p11 = config_.model == FilterModel::ConstantRate ? 100.0 * p0 : 0.0;  // rate unknown at start
     a.r = config_.measurement_sigma_deg * config_.measurement_sigma_deg;
     a.q = config_.process_sigma_deg * config_.process_sigma_deg;
   }
@@ -43,7 +43,7 @@ void AttitudeFilter::start(double stamp, const LosAttitude& z) {
 }
 
 void AttitudeFilter::step(Axis& a, double z, double dt, bool wrap_to_360) {
-  const bool constant_rate = config_.model == "constant_rate";
+  const bool constant_rate = config_.model == FilterModel::ConstantRate;
   // Prediction.
   double angle = a.angle + (constant_rate ? a.rate * dt : 0.0);
   double p00 = a.p00, p01 = a.p01, p11 = a.p11;
@@ -113,7 +113,7 @@ LosAttitude AttitudeFilter::update(double stamp, const LosAttitude& z) {
 }
 
 LosAttitude AttitudeFilter::predict(double stamp) const {
-  const double dt = config_.model == "constant_rate" ? std::max(0.0, stamp - last_stamp_) : 0.0;
+  const double dt = config_.model == FilterModel::ConstantRate ? std::max(0.0, stamp - last_stamp_) : 0.0;
   return {wrapDeg360(axes_[0].angle + axes_[0].rate * dt), axes_[1].angle + axes_[1].rate * dt,
           wrapDeg180(axes_[2].angle + axes_[2].rate * dt)};
 }

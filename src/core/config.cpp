@@ -2,13 +2,13 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "strict_yaml.h"
-
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <map>
-#include <sstream>
+#include <utility>
+#include <vector>
+
+#include "strict_yaml.h"
 
 namespace sea_target_geolocation {
 
@@ -24,93 +24,187 @@ std::array<double, 3> Config::installSigmaDeg() const {
   return {sigmas.install_deg, sigmas.install_deg, sigmas.install_deg};
 }
 
+const char* matchModeName(MatchMode mode) { return mode == MatchMode::Nearest ? "nearest" : "interpolate"; }
+const char* filterModelName(FilterModel model) {
+  return model == FilterModel::RandomWalk ? "random_walk" : "constant_rate";
+}
+
+namespace {
+
+using strict_yaml::Where;
+
+/// One key of the configuration: how it is read into a Config and written from one.
+/// The one table of keys below serves the loader and configToYaml alike.
+struct Key {
+  const char* section;
+  const char* name;
+  std::function<void(Config&, const YAML::Node&, const Where&)> read;
+  /// Emits "name: value" (or nothing, for an optional value that is unset).
+  std::function<void(const Config&, YAML::Emitter&)> write;
+};
+
+/// A key read by @p parse into the field @p at names (at(c) is a reference into c) and
+/// written as it is.
+template <typename At, typename Parse>
+Key field(const char* section, const char* name, At at, Parse parse) {
+  return {section, name, [at, parse](Config& c, const YAML::Node& n, const Where& w) { at(c) = parse(n, w); },
+          [at, name](const Config& c, YAML::Emitter& e) { e << YAML::Key << name << YAML::Value << at(c); }};
+}
+
+/// A key whose value is one of @p names (written by name).
+template <typename T, typename At>
+Key named(const char* section, const char* name, At at, std::vector<std::pair<const char*, T>> names) {
+  return {section, name,
+          [at, names](Config& c, const YAML::Node& n, const Where& w) {
+            std::string list;
+            const std::string value = strict_yaml::text(n, w);
+            for (const auto& [text, v] : names) {
+              if (value == text) {
+                at(c) = v;
+                return;
+              }
+              list += (list.empty() ? "" : "|") + std::string(text);
+            }
+            strict_yaml::fail(w, "must be one of " + list + ", got '" + value + "'");
+          },
+          [at, names, name](const Config& c, YAML::Emitter& e) {
+            for (const auto& [text, v] : names) {
+              if (at(c) == v) e << YAML::Key << name << YAML::Value << text;
+            }
+          }};
+}
+
+void writeList(YAML::Emitter& e, const char* name, const double* values, std::size_t n) {
+  e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (std::size_t i = 0; i < n; ++i) e << values[i];
+  e << YAML::EndSeq;
+}
+
+/// A list of N numbers, each checked by @p check (a message, or null).
+template <std::size_t N, typename At, typename Check>
+Key list(const char* section, const char* name, At at, Check check) {
+  return {section, name,
+          [at, check](Config& c, const YAML::Node& n, const Where& w) {
+            const auto v = strict_yaml::numbers<N>(n, w);
+            for (double x : v) {
+              if (const char* why = check(x)) strict_yaml::fail(w, why);
+            }
+            at(c) = v;
+          },
+          [at, name](const Config& c, YAML::Emitter& e) {
+            const auto& v = at(c);
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::array<double, N>>) {
+              writeList(e, name, v.data(), N);
+            } else if (v) {  // an optional list
+              writeList(e, name, v->data(), N);
+            }
+          }};
+}
+
+double anyNumber(const YAML::Node& n, const Where& w) { return strict_yaml::number(n, w); }
+double positive(const YAML::Node& n, const Where& w) { return strict_yaml::positive(n, w); }
+double nonNegative(const YAML::Node& n, const Where& w) { return strict_yaml::nonNegative(n, w); }
+bool boolean(const YAML::Node& n, const Where& w) { return strict_yaml::boolean(n, w); }
+std::string modelName(const YAML::Node& n, const Where& w) {
+  std::string model = strict_yaml::text(n, w);
+  if (model.empty()) strict_yaml::fail(w, "must not be empty");
+  return model;
+}
+auto wholeIn(long long lo, long long hi) {
+  return [lo, hi](const YAML::Node& n, const Where& w) { return static_cast<int>(strict_yaml::whole(n, w, lo, hi)); };
+}
+const char* noCheck(double) { return nullptr; }
+
+#define SEAGEO_AT(member) [](auto& c) -> auto& { return c.member; }
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = [] {
+    std::vector<Key> k;
+    k.push_back(field("camera", "width", SEAGEO_AT(camera.width_px), wholeIn(1, 100000)));
+    k.push_back(field("camera", "height", SEAGEO_AT(camera.height_px), wholeIn(1, 100000)));
+    k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm),
+                        [](double x) { return x > 0 ? nullptr : "pixel pitch must be > 0"; }));
+    // Written as the principal point in use: (W/2, H/2) unless configured.
+    k.push_back({"camera", "principal_point_px",
+                 [](Config& c, const YAML::Node& n, const Where& w) { c.camera.principal_point_px = strict_yaml::numbers<2>(n, w); },
+                 [](const Config& c, YAML::Emitter& e) {
+                   const double v[] = {c.camera.principalU(), c.camera.principalV()};
+                   writeList(e, "principal_point_px", v, 2);
+                 }});
+    k.push_back(list<5>("camera", "distortion", SEAGEO_AT(camera.distortion), noCheck));
+    k.push_back(named<double>("pod", "pan_positive", SEAGEO_AT(pod.pan), {{"ccw", 1.0}, {"cw", -1.0}}));
+    k.push_back(named<double>("pod", "tilt_positive", SEAGEO_AT(pod.tilt), {{"up", 1.0}, {"down", -1.0}}));
+    k.push_back(field("install", "heading_deg", SEAGEO_AT(install.heading_deg), anyNumber));
+    k.push_back(field("install", "pitch_deg", SEAGEO_AT(install.pitch_deg), anyNumber));
+    k.push_back(field("install", "roll_deg", SEAGEO_AT(install.roll_deg), anyNumber));
+    k.push_back(list<3>("install", "sigma_deg", SEAGEO_AT(install.sigma_deg),
+                        [](double x) { return x >= 0 ? nullptr : "sigmas must be >= 0"; }));
+    k.push_back(field("surface", "model", SEAGEO_AT(surface.model), modelName));
+    k.push_back(field("surface", "offset_m", SEAGEO_AT(surface.offset_m), anyNumber));
+    k.push_back(named<HeightReference>(
+        "ins", "height_reference", SEAGEO_AT(ins_height_reference),
+        {{"ellipsoid", HeightReference::Ellipsoid}, {"msl", HeightReference::Msl}}));
+    k.push_back(field("ins", "geoid", SEAGEO_AT(ins_geoid), [](const YAML::Node& n, const Where& w) {
+      std::string geoid = modelName(n, w);
+      if (geoid == "ellipsoid") strict_yaml::fail(w, "an MSL height needs a geoid (egm96 or a GeographicLib geoid name)");
+      return geoid;
+    }));
+    k.push_back(named<MatchMode>(
+        "time_matching", "mode", SEAGEO_AT(time_matching.mode),
+        {{"interpolate", MatchMode::Interpolate}, {"nearest", MatchMode::Nearest}}));
+    k.push_back(field("time_matching", "max_gap_s", SEAGEO_AT(time_matching.max_gap_s), positive));
+    k.push_back(field("time_matching", "nearest_window_s", SEAGEO_AT(time_matching.nearest_window_s), positive));
+    k.push_back(field("time_matching", "ins_offset_s", SEAGEO_AT(time_matching.ins_offset_s), anyNumber));
+    k.push_back(field("time_matching", "pod_offset_s", SEAGEO_AT(time_matching.pod_offset_s), anyNumber));
+    k.push_back(field("filter", "enabled", SEAGEO_AT(filter.enabled), boolean));
+    k.push_back(named<FilterModel>(
+        "filter", "model", SEAGEO_AT(filter.model),
+        {{"random_walk", FilterModel::RandomWalk}, {"constant_rate", FilterModel::ConstantRate}}));
+    k.push_back(field("filter", "adaptive", SEAGEO_AT(filter.adaptive), boolean));
+    k.push_back(field("filter", "adapt_process", SEAGEO_AT(filter.adapt_process), boolean));
+    k.push_back(field("filter", "window", SEAGEO_AT(filter.window), wholeIn(2, 1000)));
+    k.push_back(field("filter", "initial_sigma_deg", SEAGEO_AT(filter.initial_sigma_deg), positive));
+    k.push_back(field("filter", "measurement_sigma_deg", SEAGEO_AT(filter.measurement_sigma_deg), positive));
+    k.push_back(field("filter", "process_sigma_deg", SEAGEO_AT(filter.process_sigma_deg), positive));
+    k.push_back(field("filter", "min_sigma_deg", SEAGEO_AT(filter.min_sigma_deg), positive));
+    k.push_back(field("filter", "max_sigma_deg", SEAGEO_AT(filter.max_sigma_deg), positive));
+    k.push_back(field("filter", "reset_gap_s", SEAGEO_AT(filter.reset_gap_s), positive));
+    k.push_back(field("sigmas", "ins_horizontal_m", SEAGEO_AT(sigmas.ins_horizontal_m), nonNegative));
+    k.push_back(field("sigmas", "ins_horizontal_ppm", SEAGEO_AT(sigmas.ins_horizontal_ppm), nonNegative));
+    k.push_back(field("sigmas", "ins_height_m", SEAGEO_AT(sigmas.ins_height_m), nonNegative));
+    k.push_back(field("sigmas", "ins_height_ppm", SEAGEO_AT(sigmas.ins_height_ppm), nonNegative));
+    k.push_back(field("sigmas", "rtk_baseline_m", SEAGEO_AT(sigmas.rtk_baseline_m), nonNegative));
+    k.push_back(field("sigmas", "heading_deg", SEAGEO_AT(sigmas.heading_deg), nonNegative));
+    k.push_back(field("sigmas", "pitch_deg", SEAGEO_AT(sigmas.pitch_deg), nonNegative));
+    k.push_back(field("sigmas", "roll_deg", SEAGEO_AT(sigmas.roll_deg), nonNegative));
+    k.push_back(field("sigmas", "pan_deg", SEAGEO_AT(sigmas.pan_deg), nonNegative));
+    k.push_back(field("sigmas", "tilt_deg", SEAGEO_AT(sigmas.tilt_deg), nonNegative));
+    k.push_back(field("sigmas", "pixel_px", SEAGEO_AT(sigmas.pixel_px), nonNegative));
+    k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
+    k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
+    k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
+    return k;
+  }();
+  return table;
+}
+
+#undef SEAGEO_AT
+
+}  // namespace
+
 namespace strict_yaml {
 
 void applyConfigNode(Config& c, const YAML::Node& root, const std::string& origin) {
-  auto section = [](std::map<std::string, Handler> handlers) {
-    return [handlers](const YAML::Node& node, const Where& where) { walk(node, where, handlers); };
-  };
+  std::map<std::string, Handlers> sections;
+  for (const Key& key : keys()) {
+    sections[key.section][key.name] = [&c, &key](const YAML::Node& n, const Where& w) { key.read(c, n, w); };
+  }
   Handlers top;
-  top["camera"] = section({
-      {"width", [&](auto& n, auto& w) { c.camera.width_px = static_cast<int>(whole(n, w, 1, 100000)); }},
-      {"height", [&](auto& n, auto& w) { c.camera.height_px = static_cast<int>(whole(n, w, 1, 100000)); }},
-      {"pixel_pitch_mm", [&](auto& n, auto& w) {
-         auto v = numbers<2>(n, w);
-         if (v[0] <= 0 || v[1] <= 0) fail(w, "pixel pitch must be > 0");
-         c.camera.pixel_pitch_mm = v;
-       }},
-      {"principal_point_px", [&](auto& n, auto& w) { c.camera.principal_point_px = numbers<2>(n, w); }},
-      {"distortion", [&](auto& n, auto& w) { c.camera.distortion = numbers<5>(n, w); }},
-  });
-  top["pod"] = section({
-      {"pan_positive", [&](auto& n, auto& w) { c.pod.pan = choice(n, w, {"ccw", "cw"}) == "ccw" ? 1.0 : -1.0; }},
-      {"tilt_positive", [&](auto& n, auto& w) { c.pod.tilt = choice(n, w, {"up", "down"}) == "up" ? 1.0 : -1.0; }},
-  });
-  top["install"] = section({
-      {"heading_deg", [&](auto& n, auto& w) { c.install.heading_deg = number(n, w); }},
-      {"pitch_deg", [&](auto& n, auto& w) { c.install.pitch_deg = number(n, w); }},
-      {"roll_deg", [&](auto& n, auto& w) { c.install.roll_deg = number(n, w); }},
-      {"sigma_deg", [&](auto& n, auto& w) {
-         auto v = numbers<3>(n, w);
-         for (double s : v) if (s < 0) fail(w, "sigmas must be >= 0");
-         c.install.sigma_deg = v;
-       }},
-  });
-  auto model_name = [](const YAML::Node& n, const Where& w) {
-    std::string model = text(n, w);
-    if (model.empty()) fail(w, "must not be empty");
-    return model;
-  };
-  top["surface"] = section({
-      {"model", [&](auto& n, auto& w) { c.surface.model = model_name(n, w); }},
-      {"offset_m", [&](auto& n, auto& w) { c.surface.offset_m = number(n, w); }},
-  });
-  top["ins"] = section({
-      {"height_reference", [&](auto& n, auto& w) {
-         c.ins_height_reference = choice(n, w, {"ellipsoid", "msl"}) == "msl" ? HeightReference::Msl
-                                                                              : HeightReference::Ellipsoid;
-       }},
-      {"geoid", [&](auto& n, auto& w) {
-         c.ins_geoid = model_name(n, w);
-         if (c.ins_geoid == "ellipsoid") fail(w, "an MSL height needs a geoid (egm96 or a GeographicLib geoid name)");
-       }},
-  });
-  top["time_matching"] = section({
-      {"mode", [&](auto& n, auto& w) { c.time_matching.mode = choice(n, w, {"interpolate", "nearest"}); }},
-      {"max_gap_s", [&](auto& n, auto& w) { c.time_matching.max_gap_s = positive(n, w); }},
-      {"nearest_window_s", [&](auto& n, auto& w) { c.time_matching.nearest_window_s = positive(n, w); }},
-      {"ins_offset_s", [&](auto& n, auto& w) { c.time_matching.ins_offset_s = number(n, w); }},
-      {"pod_offset_s", [&](auto& n, auto& w) { c.time_matching.pod_offset_s = number(n, w); }},
-  });
-  top["filter"] = section({
-      {"enabled", [&](auto& n, auto& w) { c.filter.enabled = boolean(n, w); }},
-      {"model", [&](auto& n, auto& w) { c.filter.model = choice(n, w, {"random_walk", "constant_rate"}); }},
-      {"adaptive", [&](auto& n, auto& w) { c.filter.adaptive = boolean(n, w); }},
-      {"adapt_process", [&](auto& n, auto& w) { c.filter.adapt_process = boolean(n, w); }},
-      {"window", [&](auto& n, auto& w) { c.filter.window = static_cast<int>(whole(n, w, 2, 1000)); }},
-      {"initial_sigma_deg", [&](auto& n, auto& w) { c.filter.initial_sigma_deg = positive(n, w); }},
-      {"measurement_sigma_deg", [&](auto& n, auto& w) { c.filter.measurement_sigma_deg = positive(n, w); }},
-      {"process_sigma_deg", [&](auto& n, auto& w) { c.filter.process_sigma_deg = positive(n, w); }},
-      {"min_sigma_deg", [&](auto& n, auto& w) { c.filter.min_sigma_deg = positive(n, w); }},
-      {"max_sigma_deg", [&](auto& n, auto& w) { c.filter.max_sigma_deg = positive(n, w); }},
-      {"reset_gap_s", [&](auto& n, auto& w) { c.filter.reset_gap_s = positive(n, w); }},
-  });
-  auto sigma = [](double& field) {
-    return [&field](const YAML::Node& n, const Where& w) { field = nonNegative(n, w); };
-  };
-  SigmaConfig& s = c.sigmas;
-  top["sigmas"] = section({
-      {"ins_horizontal_m", sigma(s.ins_horizontal_m)}, {"ins_horizontal_ppm", sigma(s.ins_horizontal_ppm)},
-      {"ins_height_m", sigma(s.ins_height_m)},         {"ins_height_ppm", sigma(s.ins_height_ppm)},
-      {"rtk_baseline_m", sigma(s.rtk_baseline_m)},     {"heading_deg", sigma(s.heading_deg)},
-      {"pitch_deg", sigma(s.pitch_deg)},               {"roll_deg", sigma(s.roll_deg)},
-      {"pan_deg", sigma(s.pan_deg)},                   {"tilt_deg", sigma(s.tilt_deg)},
-      {"pixel_px", sigma(s.pixel_px)},                 {"focal_mm", sigma(s.focal_mm)},
-      {"surface_m", sigma(s.surface_m)},               {"install_deg", sigma(s.install_deg)},
-  });
+  for (const auto& [name, handlers] : sections) {
+    top[name] = [handlers = handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
+  }
   // Written by `seageo calibrate`; information for people, not read by the locator.
   top["calibration"] = [](const YAML::Node&, const Where&) {};
-
   if (!root.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
   walk(root, Where{origin, "", root.Mark().line}, top);
 }
@@ -138,76 +232,17 @@ void applyConfigFile(Config& config, const std::string& path) {
 std::string configToYaml(const Config& c) {
   YAML::Emitter out;
   out.SetDoublePrecision(12);
-  auto pair = [&out](const char* key, const auto& value) { out << YAML::Key << key << YAML::Value << value; };
-  auto list = [&out](const char* key, const auto& values) {
-    out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (double v : values) out << v;
-    out << YAML::EndSeq;
-  };
   out << YAML::BeginMap;
-  out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
-  pair("width", c.camera.width_px);
-  pair("height", c.camera.height_px);
-  list("pixel_pitch_mm", c.camera.pixel_pitch_mm);
-  list("principal_point_px", std::array<double, 2>{c.camera.principalU(), c.camera.principalV()});
-  list("distortion", c.camera.distortion);
-  out << YAML::EndMap;
-  out << YAML::Key << "pod" << YAML::Value << YAML::BeginMap;
-  pair("pan_positive", c.pod.pan > 0 ? "ccw" : "cw");
-  pair("tilt_positive", c.pod.tilt > 0 ? "up" : "down");
-  out << YAML::EndMap;
-  out << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
-  pair("heading_deg", c.install.heading_deg);
-  pair("pitch_deg", c.install.pitch_deg);
-  pair("roll_deg", c.install.roll_deg);
-  if (c.install.sigma_deg) list("sigma_deg", *c.install.sigma_deg);
-  out << YAML::EndMap;
-  out << YAML::Key << "surface" << YAML::Value << YAML::BeginMap;
-  pair("model", c.surface.model);
-  pair("offset_m", c.surface.offset_m);
-  out << YAML::EndMap;
-  out << YAML::Key << "ins" << YAML::Value << YAML::BeginMap;
-  pair("height_reference", c.ins_height_reference == HeightReference::Msl ? "msl" : "ellipsoid");
-  pair("geoid", c.ins_geoid);
-  out << YAML::EndMap;
-  out << YAML::Key << "time_matching" << YAML::Value << YAML::BeginMap;
-  pair("mode", c.time_matching.mode);
-  pair("max_gap_s", c.time_matching.max_gap_s);
-  pair("nearest_window_s", c.time_matching.nearest_window_s);
-  pair("ins_offset_s", c.time_matching.ins_offset_s);
-  pair("pod_offset_s", c.time_matching.pod_offset_s);
-  out << YAML::EndMap;
-  out << YAML::Key << "filter" << YAML::Value << YAML::BeginMap;
-  pair("enabled", c.filter.enabled);
-  pair("model", c.filter.model);
-  pair("adaptive", c.filter.adaptive);
-  pair("adapt_process", c.filter.adapt_process);
-  pair("window", c.filter.window);
-  pair("initial_sigma_deg", c.filter.initial_sigma_deg);
-  pair("measurement_sigma_deg", c.filter.measurement_sigma_deg);
-  pair("process_sigma_deg", c.filter.process_sigma_deg);
-  pair("min_sigma_deg", c.filter.min_sigma_deg);
-  pair("max_sigma_deg", c.filter.max_sigma_deg);
-  pair("reset_gap_s", c.filter.reset_gap_s);
-  out << YAML::EndMap;
-  const SigmaConfig& s = c.sigmas;
-  out << YAML::Key << "sigmas" << YAML::Value << YAML::BeginMap;
-  pair("ins_horizontal_m", s.ins_horizontal_m);
-  pair("ins_horizontal_ppm", s.ins_horizontal_ppm);
-  pair("ins_height_m", s.ins_height_m);
-  pair("ins_height_ppm", s.ins_height_ppm);
-  pair("rtk_baseline_m", s.rtk_baseline_m);
-  pair("heading_deg", s.heading_deg);
-  pair("pitch_deg", s.pitch_deg);
-  pair("roll_deg", s.roll_deg);
-  pair("pan_deg", s.pan_deg);
-  pair("tilt_deg", s.tilt_deg);
-  pair("pixel_px", s.pixel_px);
-  pair("focal_mm", s.focal_mm);
-  pair("surface_m", s.surface_m);
-  pair("install_deg", s.install_deg);
-  out << YAML::EndMap;
-  out << YAML::EndMap;
+  const char* open = nullptr;  // the section being written
+  for (const Key& key : keys()) {
+    if (!open || std::string(open) != key.section) {
+      if (open) out << YAML::EndMap;
+      out << YAML::Key << key.section << YAML::Value << YAML::BeginMap;
+      open = key.section;
+    }
+    key.write(c, out);
+  }
+  out << YAML::EndMap << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 

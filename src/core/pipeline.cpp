@@ -238,7 +238,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     }
   }
   if (filtered_) {
-    md << "\n## Line-of-sight filter\n\nModel " << filter_.model << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
+    md << "\n## Line-of-sight filter\n\nModel " << filterModelName(filter_.model) << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
        << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
        << fixed(100 * nis_.inside_95, 1) << " % inside the 95 % bound, over " << nis_.count << " axis updates.\n";
     if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
@@ -321,7 +321,7 @@ std::string ProcessReport::json(const std::string& inputs) {
   j += "\n  ],";
   if (filtered_) {
     j += "\n  \"filter\": {\"model\": ";
-    appendJsonString(j, filter_.model);
+    appendJsonString(j, filterModelName(filter_.model));
     j += ", \"window\": " + std::to_string(filter_.window) + ", \"nis_mean\": " + fixed(nis_.mean, 4) +
          ", \"nis_inside_95\": " + fixed(nis_.inside_95, 4);
     if (unfiltered_ && !unfiltered_->errors_m.empty()) {

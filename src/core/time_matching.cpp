@@ -137,7 +137,7 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
     return this->refused_.empty() ? nullptr : this->refusedBetween(t - d - 1e-12, t + d);
   };
   if (s.size() == 1) {
-    if (std::abs(t - s[0].stamp) <= (config_.mode == "nearest" ? config_.nearest_window_s : 0.0)) {
+    if (std::abs(t - s[0].stamp) <= (config_.mode == MatchMode::Nearest ? config_.nearest_window_s : 0.0)) {
       if (const char* refused = refusedNearer(s[0].stamp)) {
         out.why = refused;
         return out;
@@ -152,7 +152,7 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
   const std::size_t i = this->bracket(t);
   const Sample& a = s[i];
   const Sample& b = s[i + 1];
-  if (config_.mode == "nearest") {
+  if (config_.mode == MatchMode::Nearest) {
     // The seed's rule: the closest sample, if within the window (half the image
     // period by default, 17 ms at 30 Hz).
     const Sample& near = (std::abs(t - a.stamp) <= std::abs(b.stamp - t)) ? a : b;

@@ -26,7 +26,7 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveAttitudeFilter::onTimer, this);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " line-of-sight filter", this, &LiveAttitudeFilter::diagnose);
-  ROS_INFO_NAMED(name_, "%s: %s%s filter, window %d", name_.c_str(), config_.filter.model.c_str(),
+  ROS_INFO_NAMED(name_, "%s: %s%s filter, window %d", name_.c_str(), filterModelName(config_.filter.model),
                  config_.filter.adaptive ? " adaptive" : "", config_.filter.window);
 }
 

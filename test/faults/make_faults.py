@@ -70,20 +70,15 @@ def lcm_log(events):
     return bytes(out)
 
 
-# --- bags (Debian's python3-rosbag, messages as raw bytes) ------------------------------
+# --- bags ------------------------------------------------------------------------------
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tools"))
+from bag_edit import copy_bag as edit_bag, header_length  # noqa: E402
+
 
 def copy_bag(src, dst, change):
     """Copies a bag message by message; change(topic, raw bytes) → (topic, bytes)."""
-    import rosbag
-    with rosbag.Bag(src) as bag_in, rosbag.Bag(dst, "w") as bag_out:
-        for topic, (datatype, data, md5, pos, pytype), stamp in bag_in.read_messages(raw=True):
-            topic, data = change(topic, data)
-            bag_out.write(topic, (datatype, data, md5, pos, pytype), stamp, raw=True)
-
-
-def header_length(data):
-    """Bytes of a serialized std_msgs/Header: seq, stamp, frame_id (uint32 + text)."""
-    return 12 + 4 + struct.unpack("<I", data[12:16])[0]
+    edit_bag(src, dst, lambda topic, data, stamp: change(topic, data) + (stamp,))
 
 
 def main(clean, out):

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Simulates a short flight (with latencies and dropouts), processes its bag with
 # seageo, then replays the bag through the ROS graph under rostest and compares.
-# Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter)
+# Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter | outages |
+#        outages_filter): the outage variants replay a bag with INS and pod outages and a
+#        detector ahead of and behind the streams (make_outages.py).
 set -euo pipefail
 seageo=$1 src=$2 work=$3 variant=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -11,20 +13,26 @@ sed -e 's/duration_s: 120/duration_s: 20/' \
     "$src/config/scenarios/seed_helicopter.yaml" >"$work/scenario.yaml"
 "$seageo" simulate --scenario "$work/scenario.yaml" --out "$work/sim" >/dev/null
 configs="$work/sim/config.yaml"
+bag=$work/sim/flight.bag
 args=()
 case "$variant" in
   nodelet) ;;
   node) args+=(standalone:=true) ;;
-  filter)
+  filter|outages_filter)
     printf 'filter:\n  enabled: true\n' >"$work/filter.yaml"
     configs="$configs,$work/filter.yaml"
-    args+=(use_filter:=true) ;;
+    args+=(use_filter:=true) ;;&
+  outages|outages_filter)
+    /usr/bin/python3 "$src/test/rostest/make_outages.py" "$work/sim/flight.bag" "$work/outages.bag"
+    bag=$work/outages.bag
+    args+=(min_no_pose:=300) ;;
+  filter) ;;
   *) echo "unknown variant $variant" >&2; exit 2 ;;
 esac
 config_args=()
 IFS=, read -ra files <<<"$configs"
 for f in "${files[@]}"; do config_args+=(--config "$f"); done
-"$seageo" process --bag "$work/sim/flight.bag" "${config_args[@]}" --out "$work/process" --quiet
+"$seageo" process --bag "$bag" "${config_args[@]}" --out "$work/process" --quiet --no-plots
 # (Not --text: with it rostest exits 0 even when the test fails.)
-exec rostest "$src/test/rostest/replay.test" bag:="$work/sim/flight.bag" config_files:="$configs" \
+exec rostest "$src/test/rostest/replay.test" bag:="$bag" config_files:="$configs" \
   results_csv:="$work/process/results.csv" "${args[@]}"

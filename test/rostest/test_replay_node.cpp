@@ -33,9 +33,15 @@ std::map<Key, Row> readResults(const std::string& path) {
   std::getline(in, line);  // header: stamp,frame,target_id,u_px,v_px,status,lat_deg,lon_deg,height_m,...,cep95_m
   std::map<Key, Row> rows;
   while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    // Every field, the empty ones too (a row that is not OK ends in empty fields).
+    std::vector<std::string> f(1);
+    for (const char c : line) {
+      if (c == ',') {
+        f.emplace_back();
+      } else {
+        f.back() += c;
+      }
+    }
     if (f.size() < 14) continue;
     Row r;
     r.status = f[5];
@@ -133,12 +139,15 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   EXPECT_EQ(twice, 0u);
   EXPECT_EQ(status_mismatch, 0u);
   EXPECT_GT(ok, expected.size() / 2);
+  std::size_t no_pose = 0;
+  for (const auto& [key, row] : expected) no_pose += row.status == "NO_POSE";
+  EXPECT_GE(no_pose, static_cast<std::size_t>(pnh.param("min_no_pose", 0))) << "the outages should leave images without a pose";
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(worst_m, tolerance_m);
   EXPECT_LT(worst_h_m, tolerance_m);
   EXPECT_LT(worst_cep_m, tolerance_m);
-  std::printf("replay: %zu detections, %zu OK; largest difference from seageo process: %.3g m horizontal, "
-              "%.3g m height, %.3g m CEP95\n", expected.size(), ok, worst_m, worst_h_m, worst_cep_m);
+  std::printf("replay: %zu detections, %zu OK, %zu NO_POSE; largest difference from seageo process: %.3g m horizontal, "
+              "%.3g m height, %.3g m CEP95\n", expected.size(), ok, no_pose, worst_m, worst_h_m, worst_cep_m);
 }
 
 }  // namespace
