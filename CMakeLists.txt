@@ -79,10 +79,12 @@ add_library(${PROJECT_NAME}_core
   src/core/distribution.cpp
   src/core/geolocator.cpp
   src/core/lcm_log.cpp
+  src/core/line_of_sight.cpp
   src/core/lcm_receiver.cpp
   src/core/observations.cpp
   src/core/output_file.cpp
   src/core/pipeline.cpp
+  src/core/pose_timeline.cpp
   src/core/rotations.cpp
   src/core/simulator.cpp
   src/core/streams.cpp
@@ -221,7 +223,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file)
+    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)

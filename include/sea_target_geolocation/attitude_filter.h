@@ -14,30 +14,10 @@
 #include <vector>
 
 #include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/line_of_sight.h"
 #include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
-
-/// Camera (line-of-sight) attitude in ENU, degrees, in the Euler form of SPEC §2:
-/// C_enu←camera = Az(−heading)·Ax(pitch)·Ay(roll) with the camera's y the optical axis.
-struct LosAttitude {
-  double heading_deg = 0.0;
-  double pitch_deg = 0.0;
-  double roll_deg = 0.0;
-};
-
-/// A line-of-sight attitude at a time (seconds, image clock): the live filter's output.
-struct LosSample {
-  double stamp = 0.0;
-  LosAttitude attitude;
-};
-
-LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& enu_from_camera);
-/// The camera attitude the INS, the installation and the gimbal compose (SPEC §2):
-/// what the filter measures.
-Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod);
-Eigen::Matrix3d rotationFromLosAttitude(const LosAttitude& attitude);
 
 /// Consistency of the filter: normalised innovation squared per axis (χ² with 1
 /// degree of freedom when the filter is consistent).
@@ -85,13 +65,12 @@ class AttitudeFilter {
   std::size_t nis_inside_ = 0;
 };
 
-/// A filtered attitude series: time stamps and attitudes, looked up by interpolation
-/// (slerp) at image times.
+/// A filtered attitude series (for filter.csv): time stamps, attitudes and the raw
+/// attitudes measured at the same times.
 struct FilteredAttitudes {
   std::vector<double> stamps;
   std::vector<LosAttitude> attitudes;
-  /// The attitude at @p t, if t lies within the series (or within @p max_gap_s of it).
-  bool at(double t, double max_gap_s, LosAttitude& out) const;
+  std::vector<LosAttitude> measured;
 };
 
 }  // namespace sea_target_geolocation

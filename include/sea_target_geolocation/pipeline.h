@@ -27,8 +27,7 @@ namespace sea_target_geolocation {
 struct DetectionOutcome {
   const DetectionRecord* record = nullptr;
   Geolocation result;
-  InsPose platform;                      ///< matched INS pose (valid when status ≠ NO_POSE)
-  bool has_platform = false;
+  std::optional<InsPose> platform;       ///< the matched INS pose, when there was one
   std::optional<GeodeticPoint> truth;    ///< the target's truth at the image time
   std::optional<TruthError> error;       ///< when located and truth is known
 };
@@ -43,8 +42,7 @@ class Pipeline {
     std::size_t ins_used = 0, pod_used = 0;  ///< samples the matchers hold (after the repairs)
     bool filtered = false;   ///< the line-of-sight filter was applied
     NisStatistics nis;       ///< its consistency
-    FilteredAttitudes filter_output;   ///< filtered line of sight at each measurement time
-    std::vector<LosAttitude> measured; ///< the raw line of sight at the same times
+    FilteredAttitudes filter_output;   ///< filtered and raw line of sight at each measurement time
   };
   RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,

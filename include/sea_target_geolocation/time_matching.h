@@ -1,20 +1,21 @@
 /**
  * @file time_matching.h
- * @brief INS and pod samples at the image time (SPEC §3.4): interpolation between
- * the bracketing samples (positions linearly, pod angles wrap-safe, INS attitude by
- * slerp) or the seed's nearest-sample rule, per-stream latency offsets, and NO_POSE
- * rather than extrapolation across gaps.
+ * @brief A stream's value at the image time (SPEC §3.4): interpolation between the
+ * bracketing samples (positions linearly, pod angles wrap-safe, attitudes by slerp) or
+ * the seed's nearest-sample rule, per-stream latency offsets, NO_POSE rather than
+ * extrapolation across gaps, and whether the answer is final (a live stream may still
+ * bring the samples it depends on).
  */
 #pragma once
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <string>
 #include <vector>
 
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/line_of_sight.h"
 
 namespace sea_target_geolocation {
 
@@ -33,6 +34,7 @@ struct PodSample {
 /// reader, the live side and the matchers apply.
 const char* sampleProblem(const InsSample& sample);
 const char* sampleProblem(const PodSample& sample);
+const char* sampleProblem(const LosSample& sample);
 
 /**
  * @brief A sample that was refused (a value out of range, a field that did not parse)
@@ -51,29 +53,56 @@ struct StreamRepairs {
   std::size_t invalid = 0;       ///< samples refused by sampleProblem() here (readers refuse them first)
 };
 
-/// The result of a lookup: a value, or why there is none.
+/**
+ * @brief What the rest of the recording tells about a stream, to decide whether an
+ * answer is final. Offline the recording is complete (ended); live it is not until the
+ * caller has waited long enough, and the other pose streams' progress is the evidence
+ * that a silent stream is in an outage rather than late. Streams are taken to arrive in
+ * stamp order and within time_matching.max_gap_s of each other.
+ */
+struct Horizon {
+  bool ended = true;          ///< no more samples will come
+  double others = -INFINITY;  ///< newest stamp of the other pose streams (image clock)
+};
+
+/// The result of a lookup: a value, or why there is none; and whether later samples
+/// could still change it (then ready_at is the stream time they are awaited to).
 template <typename T>
 struct Matched {
   bool ok = false;
   T value{};
   const char* why = "";
+  bool final = true;
+  double ready_at = NAN;
 };
 
 /**
- * @brief One time-stamped stream. Samples are sorted by stamp on construction
- * (stable), exact duplicates of a stamp keep the first, samples that sampleProblem()
- * refuses join @p refused; each repair is counted. Stamps are shifted by @p offset_s
- * onto the image clock (t_image = stamp + offset).
+ * @brief One time-stamped stream on the image clock (t_image = stamp + offset).
+ * Built whole (a recording: sorted, stable, on construction) or a sample at a time (a
+ * live stream: each inserted in order); either way repeated stamps keep the first,
+ * samples that sampleProblem() refuses join the refused ones, and each repair is
+ * counted.
  */
 template <typename Sample>
 class Track {
  public:
+  explicit Track(double offset_s = 0.0) : offset_s_(offset_s) {}
   Track(const std::vector<Sample>& samples, double offset_s, const std::vector<RefusedSample>& refused = {});
+  /// One more sample (stamp on the stream's clock).
+  void add(Sample sample);
+  /// One more refused sample (stamp on the stream's clock).
+  void refuse(double stamp, const char* why);
+  /// Forgets samples and refusals before @p t (image clock).
+  void forgetBefore(double t);
+
   std::size_t size() const { return samples_.size(); }
   const std::vector<Sample>& samples() const { return samples_; }
   const StreamRepairs& repairs() const { return repairs_; }
+  std::size_t refused() const { return refused_total_; }
   double firstStamp() const { return samples_.empty() ? 0.0 : samples_.front().stamp; }
   double lastStamp() const { return samples_.empty() ? 0.0 : samples_.back().stamp; }
+  /// The newest stamp (image clock), −∞ when empty.
+  double newest() const { return samples_.empty() ? -INFINITY : samples_.back().stamp; }
 
  protected:
   /// Index i with samples[i].stamp ≤ t < samples[i+1].stamp, clamped to [0, n−2].
@@ -81,11 +110,14 @@ class Track {
   /// The reason of a refused sample strictly between @p from and @p to (image clock),
   /// or null.
   const char* refusedBetween(double from, double to) const;
+  void addRefused(double stamp_on_image_clock, const char* why);
   std::vector<Sample> samples_;
   StreamRepairs repairs_;
-  /// Refused samples on the image clock, by stamp; why is "a sample needed here was
-  /// refused: …" (interned).
+  /// Refused samples on the image clock, by stamp; why is "a sample needed at this
+  /// time was refused: …" (interned).
   std::vector<RefusedSample> refused_;
+  std::size_t refused_total_ = 0;
+  double offset_s_ = 0.0;
 };
 
 /// Interpolation of one sample pair at fraction w ∈ [0, 1] (or slightly outside for
@@ -93,62 +125,36 @@ class Track {
 InsPose interpolateIns(const InsPose& a, const InsPose& b, double w);
 PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w);
 
+/// Past either end of a stream (within max_gap_s): extrapolate the end pair (INS,
+/// pod) or hold the end value (the filtered line of sight).
+enum class EndPolicy { Extrapolate, Hold };
+
 /// Time matcher for one stream kind.
 template <typename Sample, typename Value>
 class Matcher : public Track<Sample> {
  public:
+  Matcher(double offset_s, const TimeMatchingConfig& config, EndPolicy end = EndPolicy::Extrapolate);
   Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config,
-          const std::vector<RefusedSample>& refused = {});
-  /// The stream's value at image time @p t.
-  Matched<Value> at(double t) const;
+          const std::vector<RefusedSample>& refused = {}, EndPolicy end = EndPolicy::Extrapolate);
+  /**
+   * @brief The stream's value at image time @p t. With a complete recording (the
+   * default horizon) every answer is final. Otherwise an answer that later samples
+   * could change is not final: an image past the newest sample waits for the next one
+   * — or, past max_gap_s of evidence that the other streams went on without this one,
+   * it is NO_POSE, as an image at the edge of a gap is offline; the same rule applies
+   * offline where a stream ends while the others go on.
+   */
+  Matched<Value> at(double t, const Horizon& horizon = Horizon()) const;
 
  private:
+  Matched<Value> nearest(double t, const Horizon& horizon) const;
+  Matched<Value> single(double t, const Horizon& horizon) const;
   TimeMatchingConfig config_;
+  EndPolicy end_;
 };
 
 using InsMatcher = Matcher<InsSample, InsPose>;
 using PodMatcher = Matcher<PodSample, PodAngles>;
-
-/**
- * @brief The recent samples of a live stream, kept in stamp order, for the same
- * matchers as the offline pipeline: a matcher built on window() around an image time
- * gives exactly what it gives on the whole recorded stream, as long as the window
- * holds the bracketing samples.
- */
-template <typename Sample>
-class SampleHistory {
- public:
-  /// Keeps samples up to @p keep_s older than the newest.
-  explicit SampleHistory(double keep_s = 10.0) : keep_s_(keep_s) {}
-
-  /// Adds a sample (late ones are inserted in order) and forgets the old ones.
-  void add(const Sample& s) {
-    if (samples_.empty() || s.stamp >= samples_.back().stamp) {
-      samples_.push_back(s);
-    } else {
-      auto at = std::upper_bound(samples_.begin(), samples_.end(), s.stamp,
-                                 [](double t, const Sample& x) { return t < x.stamp; });
-      samples_.insert(at, s);
-    }
-    while (!samples_.empty() && samples_.front().stamp < samples_.back().stamp - keep_s_) samples_.pop_front();
-  }
-  bool empty() const { return samples_.empty(); }
-  std::size_t size() const { return samples_.size(); }
-  double newest() const { return samples_.empty() ? -INFINITY : samples_.back().stamp; }
-  void clear() { samples_.clear(); }
-
-  /// The samples with stamps in [t − span, t + span].
-  std::vector<Sample> window(double t, double span) const {
-    auto first = std::lower_bound(samples_.begin(), samples_.end(), t - span,
-                                  [](const Sample& x, double v) { return x.stamp < v; });
-    auto last = std::upper_bound(first, samples_.end(), t + span,
-                                 [](double v, const Sample& x) { return v < x.stamp; });
-    return std::vector<Sample>(first, last);
-  }
-
- private:
-  double keep_s_;
-  std::deque<Sample> samples_;
-};
+using LosMatcher = Matcher<LosSample, LosAttitude>;
 
 }  // namespace sea_target_geolocation

@@ -150,7 +150,7 @@ std::string filterCsv(const Pipeline::RunSummary& summary) {
   const FilteredAttitudes& out = summary.filter_output;
   for (std::size_t i = 0; i < out.stamps.size(); ++i) {
     appendStamp(csv, out.stamps[i]);
-    for (const LosAttitude* a : {&summary.measured[i], &out.attitudes[i]}) {
+    for (const LosAttitude* a : {&out.measured[i], &out.attitudes[i]}) {
       for (double v : {a->heading_deg, a->pitch_deg, a->roll_deg}) {
         csv += ',';
         appendFixed(csv, v, 6);

@@ -8,22 +8,6 @@
 
 namespace sea_target_geolocation {
 
-Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod) {
-  return rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
-         rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
-                                      deg2rad(config.install.roll_deg)) *
-         podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), config.pod);
-}
-
-LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& r) {
-  const auto hpr = headingPitchRollFromRotation(r);
-  return {rad2deg(hpr.heading_rad), rad2deg(hpr.pitch_rad), rad2deg(hpr.roll_rad)};
-}
-
-Eigen::Matrix3d rotationFromLosAttitude(const LosAttitude& a) {
-  return rotationFromHeadingPitchRoll(deg2rad(a.heading_deg), deg2rad(a.pitch_deg), deg2rad(a.roll_deg));
-}
-
 AttitudeFilter::AttitudeFilter(const FilterConfig& config) : config_(config) {}
 
 void AttitudeFilter::start(double stamp, const LosAttitude& z) {
@@ -126,27 +110,6 @@ std::array<double, 3> AttitudeFilter::measurementSigmaDeg() const {
 }
 std::array<double, 3> AttitudeFilter::processSigmaDeg() const {
   return {std::sqrt(axes_[0].q), std::sqrt(axes_[1].q), std::sqrt(axes_[2].q)};
-}
-
-bool FilteredAttitudes::at(double t, double max_gap_s, LosAttitude& out) const {
-  if (stamps.empty() || !std::isfinite(t)) return false;
-  const auto upper = std::upper_bound(stamps.begin(), stamps.end(), t);
-  if (upper == stamps.begin()) {
-    if (stamps.front() - t > max_gap_s) return false;
-    out = attitudes.front();
-    return true;
-  }
-  if (upper == stamps.end()) {
-    if (t - stamps.back() > max_gap_s) return false;
-    out = attitudes.back();
-    return true;
-  }
-  const std::size_t i = static_cast<std::size_t>(upper - stamps.begin()) - 1;
-  if (stamps[i + 1] - stamps[i] > max_gap_s) return false;
-  const double w = (t - stamps[i]) / (stamps[i + 1] - stamps[i]);
-  const Eigen::Quaterniond a(rotationFromLosAttitude(attitudes[i])), b(rotationFromLosAttitude(attitudes[i + 1]));
-  out = losAttitudeFromRotation(a.slerp(w, b).toRotationMatrix());
-  return true;
 }
 
 }  // namespace sea_target_geolocation

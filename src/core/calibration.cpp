@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/time_matching.h"
 
@@ -379,9 +380,8 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
 
 std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
                                                 const TruthTable& truth, std::size_t& skipped) {
-  const TimeMatchingConfig& tm = config.time_matching;
-  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm, streams.rejected_ins.refused);
-  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm, streams.rejected_pod.refused);
+  // The poses of `process`, without the filter: the calibration wants the raw chain.
+  const PoseTimeline timeline = PoseTimeline::recorded(config, streams, /*with_filter=*/false);
   std::vector<CalibrationPoint> points;
   skipped = 0;
   for (const auto& record : streams.detections) {
@@ -390,17 +390,16 @@ std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const Reco
       continue;
     }
     const Detection& d = record.detection;
-    const auto at_ins = ins.at(d.stamp);
-    const auto at_pod = pod.at(d.stamp);
+    const ImagePose pose = timeline.at(d.stamp);
     const auto where = truth.at(d.target_id, d.stamp);
-    if (!at_ins.ok || !at_pod.ok || !where) {
+    if (!pose.ok() || !where) {
       ++skipped;
       continue;
     }
     CalibrationPoint p;
     p.id = "t" + std::to_string(d.target_id) + "f" + std::to_string(d.frame);
-    p.observation.ins = at_ins.value;
-    p.observation.pod = at_pod.value;
+    p.observation.ins = *pose.platform;
+    p.observation.pod = pose.pod;
     p.observation.pixel = d.pixel;
     p.observation.surface_height_m = where->height_m;
     p.truth = *where;

@@ -1,5 +1,7 @@
 #include "sea_target_geolocation/pipeline.h"
 
+#include "sea_target_geolocation/pose_timeline.h"
+
 #include <GeographicLib/Geodesic.hpp>
 
 #include <algorithm>
@@ -20,39 +22,25 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
 Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSource& detections, const TruthTable* truth,
                                    const std::function<void(const DetectionOutcome&)>& sink,
                                    const std::function<void(double)>& progress) const {
-  const TimeMatchingConfig& tm = config_.time_matching;
-  const InsMatcher ins(streams.ins, tm.ins_offset_s, tm, streams.rejected_ins.refused);
-  const PodMatcher pod(streams.pod, tm.pod_offset_s, tm, streams.rejected_pod.refused);
   RunSummary summary;
-  summary.ins = ins.repairs();
-  summary.pod = pod.repairs();
-  summary.ins_used = ins.size();
-  summary.pod_used = pod.size();
-
-  // The line-of-sight filter runs at the pod's rate: each pod sample with the INS
-  // interpolated at its time is one measurement of the camera attitude.
   FilteredAttitudes& filtered = summary.filter_output;
-  if (config_.filter.enabled) {
-    AttitudeFilter filter(config_.filter);
-    for (const PodSample& p : pod.samples()) {
-      const auto at = ins.at(p.stamp);
-      if (!at.ok) continue;
-      const Eigen::Matrix3d enu_from_camera = enuFromCamera(config_, at.value, p.pod);
-      const LosAttitude measured = losAttitudeFromRotation(enu_from_camera);
-      filtered.stamps.push_back(p.stamp);
-      filtered.attitudes.push_back(filter.update(p.stamp, measured));
-      summary.measured.push_back(measured);
-    }
-    summary.filtered = true;
-    summary.nis = filter.nis();
-  }
+  const PoseTimeline timeline = PoseTimeline::recorded(
+      config_, streams, true, [&filtered](double t, const LosAttitude& measured, const LosAttitude& out) {
+        filtered.stamps.push_back(t);
+        filtered.attitudes.push_back(out);
+        filtered.measured.push_back(measured);
+      });
+  summary.ins = timeline.ins().repairs();
+  summary.pod = timeline.pod().repairs();
+  summary.ins_used = timeline.ins().size();
+  summary.pod_used = timeline.pod().size();
+  summary.filtered = timeline.filtered();
+  summary.nis = timeline.filter().nis();
 
-  // Detections of one image share a stamp: match and prepare the pose once.
+  // Detections of one image share a stamp: its pose is prepared once.
   double cached_stamp = NAN;
+  ImagePose image;
   PoseGeometry pose;
-  InsPose platform;
-  bool has_platform = false;
-
   std::size_t i = 0;
   for (const DetectionRecord* next; (next = detections.next()) != nullptr; ++i) {
     const DetectionRecord& record = *next;
@@ -68,29 +56,15 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSour
     const Detection& d = record.detection;
     if (!(d.stamp == cached_stamp)) {
       cached_stamp = d.stamp;
-      const auto ins_at = ins.at(d.stamp);
-      const auto pod_at = pod.at(d.stamp);
-      has_platform = ins_at.ok;
-      platform = ins_at.value;
-      LosAttitude attitude;
-      const bool attitude_ok = !summary.filtered || filtered.at(d.stamp, tm.max_gap_s, attitude);
-      if (!ins_at.ok || !pod_at.ok || !attitude_ok) {
-        pose = PoseGeometry();
-        pose.status = Status::NoPose;
-        pose.detail = !ins_at.ok ? ins_at.why : !pod_at.ok ? pod_at.why : "no filtered line of sight at this time";
-      } else if (summary.filtered) {
-        pose = locator_.prepare(ins_at.value, pod_at.value, rotationFromLosAttitude(attitude));
-      } else {
-        pose = locator_.prepare(ins_at.value, pod_at.value);
-      }
+      image = timeline.at(d.stamp);
+      pose = poseGeometry(locator_, image);
     }
-    outcome.platform = platform;
-    outcome.has_platform = has_platform;
+    outcome.platform = image.platform;
     outcome.result = locator_.locate(pose, d.pixel, std::nullopt, model_);
     if (truth) {
       outcome.truth = truth->at(d.target_id, d.stamp);
       if (outcome.truth && outcome.result.ok()) {
-        outcome.error = compareWithTruth(outcome.result, platform, *outcome.truth);
+        outcome.error = compareWithTruth(outcome.result, *outcome.platform, *outcome.truth);
       }
     }
     sink(outcome);

@@ -1,12 +1,12 @@
 #include "sea_target_geolocation/time_matching.h"
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/text.h"
-
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+
+#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/text.h"
 
 namespace sea_target_geolocation {
 
@@ -14,11 +14,18 @@ namespace {
 
 const InsPose& valueOf(const InsSample& s) { return s.pose; }
 const PodAngles& valueOf(const PodSample& s) { return s.pod; }
+const LosAttitude& valueOf(const LosSample& s) { return s.attitude; }
 InsPose interpolate(const InsPose& a, const InsPose& b, double w) { return interpolateIns(a, b, w); }
 PodAngles interpolate(const PodAngles& a, const PodAngles& b, double w) { return interpolatePod(a, b, w); }
+LosAttitude interpolate(const LosAttitude& a, const LosAttitude& b, double w) { return interpolateLos(a, b, w); }
 
 /// a + w·(b − a) along the shorter way round, in degrees.
 double lerpAngle(double a, double b, double w) { return a + w * wrapDeg180(b - a); }
+
+template <typename Sample>
+bool byStamp(double t, const Sample& s) {
+  return t < s.stamp;
+}
 
 }  // namespace
 
@@ -30,6 +37,15 @@ const char* sampleProblem(const InsSample& s) {
 const char* sampleProblem(const PodSample& s) {
   if (!std::isfinite(s.stamp)) return "pod stamp not a number";
   return invalidPod(s.pod);
+}
+
+const char* sampleProblem(const LosSample& s) {
+  const LosAttitude& a = s.attitude;
+  if (!std::isfinite(s.stamp)) return "line-of-sight stamp not a number";
+  if (!std::isfinite(a.heading_deg) || !std::isfinite(a.pitch_deg) || !std::isfinite(a.roll_deg)) {
+    return "line-of-sight attitude not a number";
+  }
+  return nullptr;
 }
 
 InsPose interpolateIns(const InsPose& a, const InsPose& b, double w) {
@@ -62,17 +78,12 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w) {
   return out;
 }
 
+// --- Track ----------------------------------------------------------------------------
+
 template <typename Sample>
-Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s, const std::vector<RefusedSample>& refused) {
+Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s, const std::vector<RefusedSample>& refused)
+    : offset_s_(offset_s) {
   reserveLarge(samples_, samples.size());
-  // Each refusal reason once as the NO_POSE reason of the images that would need it.
-  auto refuse = [this, offset_s](double stamp, const char* why) {
-    if (!std::isfinite(stamp)) return;  // a sample without a time closes no bracket
-    static thread_local std::string message;
-    message = "a sample needed at this time was refused: ";
-    message += why;
-    refused_.push_back({stamp + offset_s, internText(message)});
-  };
   for (const RefusedSample& r : refused) refuse(r.stamp, r.why);
   double previous = -INFINITY;
   for (Sample s : samples) {
@@ -94,8 +105,63 @@ Track<Sample>::Track(const std::vector<Sample>& samples, double offset_s, const 
                                [](const Sample& a, const Sample& b) { return a.stamp == b.stamp; });
   repairs_.duplicates = static_cast<std::size_t>(samples_.end() - end);
   samples_.erase(end, samples_.end());
-  std::stable_sort(refused_.begin(), refused_.end(),
-                   [](const RefusedSample& a, const RefusedSample& b) { return a.stamp < b.stamp; });
+}
+
+template <typename Sample>
+void Track<Sample>::add(Sample s) {
+  if (const char* problem = sampleProblem(s)) {
+    ++repairs_.invalid;
+    refuse(s.stamp, problem);
+    return;
+  }
+  s.stamp += offset_s_;
+  if (samples_.empty() || s.stamp > samples_.back().stamp) {
+    samples_.push_back(s);
+    return;
+  }
+  // Late: in stamp order, as sorting the recording would have put it; a repeated stamp
+  // keeps the first.
+  const auto at = std::upper_bound(samples_.begin(), samples_.end(), s.stamp, byStamp<Sample>);
+  if (at != samples_.begin() && (at - 1)->stamp == s.stamp) {
+    ++repairs_.duplicates;
+    return;
+  }
+  ++repairs_.out_of_order;
+  samples_.insert(at, s);
+}
+
+template <typename Sample>
+void Track<Sample>::refuse(double stamp, const char* why) {
+  ++refused_total_;
+  if (std::isfinite(stamp)) addRefused(stamp + offset_s_, why);  // a sample without a time closes no bracket
+}
+
+template <typename Sample>
+void Track<Sample>::addRefused(double stamp, const char* why) {
+  // Each refusal reason once as the NO_POSE reason of the images that would need it.
+  static thread_local std::string message;
+  message = "a sample needed at this time was refused: ";
+  message += why;
+  const RefusedSample r{stamp, internText(message)};
+  const auto at = std::upper_bound(refused_.begin(), refused_.end(), stamp,
+                                   [](double t, const RefusedSample& x) { return t < x.stamp; });
+  refused_.insert(at, r);
+}
+
+template <typename Sample>
+void Track<Sample>::forgetBefore(double t) {
+  samples_.erase(samples_.begin(), std::lower_bound(samples_.begin(), samples_.end(), t,
+                                                    [](const Sample& s, double v) { return s.stamp < v; }));
+  refused_.erase(refused_.begin(), std::lower_bound(refused_.begin(), refused_.end(), t,
+                                                    [](const RefusedSample& s, double v) { return s.stamp < v; }));
+}
+
+template <typename Sample>
+std::size_t Track<Sample>::bracket(double t) const {
+  const auto upper = std::upper_bound(samples_.begin(), samples_.end(), t, byStamp<Sample>);
+  const std::size_t i = static_cast<std::size_t>(upper - samples_.begin());
+  if (i == 0) return 0;
+  return std::min(i - 1, samples_.size() - 2);
 }
 
 template <typename Sample>
@@ -105,75 +171,100 @@ const char* Track<Sample>::refusedBetween(double from, double to) const {
   return first != refused_.end() && first->stamp < to ? first->why : nullptr;
 }
 
-template <typename Sample>
-std::size_t Track<Sample>::bracket(double t) const {
-  const auto upper = std::upper_bound(samples_.begin(), samples_.end(), t,
-                                      [](double value, const Sample& s) { return value < s.stamp; });
-  const std::size_t i = static_cast<std::size_t>(upper - samples_.begin());
-  if (i == 0) return 0;
-  return std::min(i - 1, samples_.size() - 2);
-}
+// --- Matcher --------------------------------------------------------------------------
+
+template <typename Sample, typename Value>
+Matcher<Sample, Value>::Matcher(double offset_s, const TimeMatchingConfig& config, EndPolicy end)
+    : Track<Sample>(offset_s), config_(config), end_(end) {}
 
 template <typename Sample, typename Value>
 Matcher<Sample, Value>::Matcher(const std::vector<Sample>& samples, double offset_s, const TimeMatchingConfig& config,
-                                const std::vector<RefusedSample>& refused)
-    : Track<Sample>(samples, offset_s, refused), config_(config) {}
+                                const std::vector<RefusedSample>& refused, EndPolicy end)
+    : Track<Sample>(samples, offset_s, refused), config_(config), end_(end) {}
+
+namespace {
+
+/// An answer that later samples may still change.
+template <typename Value>
+Matched<Value> pending(Matched<Value> out, double ready_at) {
+  out.final = false;
+  out.ready_at = ready_at;
+  return out;
+}
+
+}  // namespace
 
 template <typename Sample, typename Value>
-Matched<Value> Matcher<Sample, Value>::at(double t) const {
+Matched<Value> Matcher<Sample, Value>::nearest(double t, const Horizon& h) const {
+  // The seed's rule: the closest sample, if within the window (half the image period
+  // by default, 17 ms at 30 Hz). Final once no later sample can be closer: the stream
+  // reached t + distance, or the others went on past it (by max_gap_s more).
   Matched<Value> out;
   const auto& s = this->samples_;
+  const Sample* near = &s[0];
+  if (s.size() > 1) {
+    const std::size_t i = this->bracket(t);
+    near = (std::abs(t - s[i].stamp) <= std::abs(s[i + 1].stamp - t)) ? &s[i] : &s[i + 1];
+  }
+  const double d = std::min(std::abs(t - near->stamp), config_.nearest_window_s);
+  const bool complete = h.ended || this->newest() >= t + d || h.others > t + d + config_.max_gap_s;
+  if (std::abs(t - near->stamp) > config_.nearest_window_s) {
+    out.why = s.size() == 1 ? "stream has a single sample, not at this time" : "no sample within the nearest-match window";
+    return complete ? out : pending(out, t + d);
+  }
+  if (!complete) return pending(out, t + d);
+  // A refused sample nearer than the sample used would have been the one used.
+  if (!this->refused_.empty()) {
+    const double dn = std::abs(t - near->stamp);
+    if (const char* refused = this->refusedBetween(t - dn - 1e-12, t + dn)) {
+      out.why = refused;
+      return out;
+    }
+  }
+  out.ok = true;
+  out.value = valueOf(*near);
+  return out;
+}
+
+template <typename Sample, typename Value>
+Matched<Value> Matcher<Sample, Value>::at(double t, const Horizon& h) const {
+  Matched<Value> out;
+  const auto& s = this->samples_;
+  const double gap = config_.max_gap_s;
   if (!std::isfinite(t)) {
     out.why = "image stamp is not a number";
     return out;
   }
   if (s.empty()) {
     out.why = "stream has no samples";
-    return out;
+    return h.ended ? out : pending(out, t);
   }
-  // A refused sample nearer to t than the sample used would have been the one used.
-  auto refusedNearer = [this, t](double used) {
-    const double d = std::abs(t - used);
-    return this->refused_.empty() ? nullptr : this->refusedBetween(t - d - 1e-12, t + d);
-  };
-  if (s.size() == 1) {
-    if (std::abs(t - s[0].stamp) <= (config_.mode == MatchMode::Nearest ? config_.nearest_window_s : 0.0)) {
-      if (const char* refused = refusedNearer(s[0].stamp)) {
-        out.why = refused;
-        return out;
-      }
-      out.ok = true;
-      out.value = valueOf(s[0]);
-    } else {
-      out.why = "stream has a single sample, not at this time";
-    }
-    return out;
-  }
+  if (config_.mode == MatchMode::Nearest) return nearest(t, h);
+  if (s.size() == 1) return single(t, h);
   const std::size_t i = this->bracket(t);
   const Sample& a = s[i];
   const Sample& b = s[i + 1];
-  if (config_.mode == MatchMode::Nearest) {
-    // The seed's rule: the closest sample, if within the window (half the image
-    // period by default, 17 ms at 30 Hz).
-    const Sample& near = (std::abs(t - a.stamp) <= std::abs(b.stamp - t)) ? a : b;
-    if (std::abs(t - near.stamp) > config_.nearest_window_s) {
-      out.why = "no sample within the nearest-match window";
-      return out;
-    }
-    if (const char* refused = refusedNearer(near.stamp)) {
-      out.why = refused;
-      return out;
-    }
-    out.ok = true;
-    out.value = valueOf(near);
+  if (t < a.stamp - gap) {
+    out.why = "image before the stream starts (beyond max_gap_s)";
     return out;
   }
-  if (t < a.stamp - config_.max_gap_s || t > b.stamp + config_.max_gap_s) {
-    out.why = t < a.stamp ? "image before the stream starts (beyond max_gap_s)"
-                          : "image after the stream ends (beyond max_gap_s)";
-    return out;
+  if (t > b.stamp) {
+    // Past the newest sample: the stream may go on (live: its next samples may still
+    // be on their way, even ones before t), or it ended here. If the other streams went
+    // on past t + max_gap_s (+ max_gap_s for their arrival) without it, this is an
+    // outage, not the end of the recording: no pose, offline and live alike.
+    const bool outage = h.others > t + 2.0 * gap;
+    if (!outage && !h.ended) return pending(out, t + 2.0 * gap);
+    if (t > b.stamp + gap) {
+      out.why = "image after the stream ends (beyond max_gap_s)";
+      return out;
+    }
+    if (outage) {
+      out.why = "the stream stopped while the others went on (no sample within max_gap_s after the image)";
+      return out;
+    }
   }
-  if (t >= a.stamp && t <= b.stamp && b.stamp - a.stamp > config_.max_gap_s) {
+  if (t >= a.stamp && t <= b.stamp && b.stamp - a.stamp > gap) {
     out.why = "gap in the stream longer than max_gap_s";
     return out;
   }
@@ -187,15 +278,48 @@ Matched<Value> Matcher<Sample, Value>::at(double t) const {
       return out;
     }
   }
-  const double w = (t - a.stamp) / (b.stamp - a.stamp);
   out.ok = true;
-  out.value = interpolate(valueOf(a), valueOf(b), w);
+  if (end_ == EndPolicy::Hold && t < a.stamp) {
+    out.value = valueOf(a);
+  } else if (end_ == EndPolicy::Hold && t >= s.back().stamp) {
+    out.value = valueOf(s.back());
+  } else {
+    out.value = interpolate(valueOf(a), valueOf(b), (t - a.stamp) / (b.stamp - a.stamp));
+  }
+  return out;
+}
+
+template <typename Sample, typename Value>
+Matched<Value> Matcher<Sample, Value>::single(double t, const Horizon& h) const {
+  Matched<Value> out;
+  const Sample& only = this->samples_.front();
+  if (end_ == EndPolicy::Hold) {  // the value holds max_gap_s either side
+    if (t > only.stamp && !h.ended) return pending(out, t);
+    if (std::abs(t - only.stamp) > config_.max_gap_s) {
+      out.why = t < only.stamp ? "image before the stream starts (beyond max_gap_s)"
+                               : "image after the stream ends (beyond max_gap_s)";
+      return out;
+    }
+    out.ok = true;
+    out.value = valueOf(only);
+    return out;
+  }
+  // A second sample is needed to interpolate (or to know there is none).
+  if (!h.ended) return pending(out, t);
+  if (t == only.stamp) {
+    out.ok = true;
+    out.value = valueOf(only);
+  } else {
+    out.why = "stream has a single sample, not at this time";
+  }
   return out;
 }
 
 template class Track<InsSample>;
 template class Track<PodSample>;
+template class Track<LosSample>;
 template class Matcher<InsSample, InsPose>;
 template class Matcher<PodSample, PodAngles>;
+template class Matcher<LosSample, LosAttitude>;
 
 }  // namespace sea_target_geolocation

@@ -18,9 +18,9 @@ namespace sea_target_geolocation {
 
 namespace {
 
-/// Matchers are built on the samples this far either side of the image time (or
-/// farther when max_gap_s asks): more than any bracket time matching accepts.
-constexpr double kMatchWindow_s = 2.0;
+/// History kept behind the newest sample: far more than an image waits (wait_s) or
+/// a detector lags behind the streams.
+constexpr double kHistory_s = 30.0;
 
 geometry_msgs::Point point(const Eigen::Vector3d& p) {
   geometry_msgs::Point q;
@@ -55,9 +55,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       config_(loadNodeConfig(pnh, name)),
       locator_(config_),
       listener_(tf_),
-      ins_(30.0),
-      pod_(30.0),
-      los_(30.0),
+      timeline_(config_, PoseTimeline::LineOfSight::None),
       nh_(nh),
       updater_(nh, pnh),
       detections_in_("detections", 1.0),
@@ -67,6 +65,8 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       results_out_("geolocations", 1.0) {
   pnh.param<std::string>("camera_frame", camera_frame_, frames::kPodCameraOptical);
   pnh.param("use_filter", use_filter_, config_.filter.enabled);
+  // With the filter, the line of sight is the AttitudeFilter's (line_of_sight topic).
+  timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
   double marker_rate_hz = 10.0;
@@ -107,29 +107,19 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
 
 void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
-  const InsSample s = insSample(*msg);
-  if (invalidIns(s.pose)) {
-    ++rejected_ins_;  // locate() would refuse it; keep it out of the interpolation
-  } else {
-    ins_.add(s);
-  }
+  timeline_.addIns(insSample(*msg));  // (a refused sample closes its brackets, as offline)
   drain();
 }
 
 void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  const PodSample s = podSample(*msg);
-  if (invalidPod(s.pod)) {
-    ++rejected_pod_;
-  } else {
-    pod_.add(s);
-  }
+  timeline_.addPod(podSample(*msg));
   drain();
 }
 
 void LiveGeolocator::onLineOfSight(const LineOfSight::ConstPtr& msg) {
   los_in_.tick();
-  los_.add({seconds(msg->header.stamp), {msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
+  timeline_.addLineOfSight({seconds(msg->header.stamp), {msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
   drain();
 }
 
@@ -145,23 +135,20 @@ void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
   updater_.update();
 }
 
-LiveGeolocator::Readiness LiveGeolocator::ready(double t) const {
-  const TimeMatchingConfig& tm = config_.time_matching;
-  if (ins_.newest() + tm.ins_offset_s < t || pod_.newest() + tm.pod_offset_s < t) return kWaitStreams;
-  if (use_filter_) return los_.newest() >= t ? kReady : kWaitStreams;
+bool LiveGeolocator::tfReady(double t) {
   // The FrameChain's transforms for the newest INS/pod may still be on their way.
   ros::Time stamp;
-  if (!rosTimeFromSeconds(t, stamp)) return kReady;  // located as INVALID_INPUT
+  if (!rosTimeFromSeconds(t, stamp)) return true;  // located as INVALID_INPUT
   std::string why;
-  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp, &why)) return kReady;
+  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp, &why)) return true;
   // Older than anything TF holds (it started after this image): waiting won't help.
-  if (why.find("into the past") != std::string::npos) return kReady;
+  if (why.find("into the past") != std::string::npos) return true;
   try {
     // TF far behind the streams (FrameChain stopped): waiting would not help either.
     const ros::Time latest = tf_.lookupTransform(frames::kEarth, camera_frame_, ros::Time(0)).header.stamp;
-    return latest + ros::Duration(1.0) < stamp ? kReady : kWaitTf;
+    return latest + ros::Duration(1.0) < stamp;
   } catch (const tf2::TransformException&) {
-    return kReady;  // no chain at all: the INS/pod chain will be used
+    return true;  // no chain at all: the INS/pod chain will be used
   }
 }
 
@@ -171,67 +158,44 @@ void LiveGeolocator::drain() {
     const Pending& p = pending_.front();
     const bool waited = (now - p.arrived).toSec() >= wait_s_;
     const double t = seconds(p.msg->header.stamp);
-    const Readiness r = t > 0 ? ready(t) : kReady;
-    if (r != kReady && !waited) {
+    // The pose rule of `seageo process`: final, or the image waits for later samples
+    // (at most wait_s, then as if the recording had ended there).
+    const ImagePose pose = t > 0 ? timeline_.at(t, waited) : ImagePose();
+    if (!pose.final) break;  // keep arrival order
+    if (pose.ok() && !use_filter_ && !waited && !tfReady(t)) {
       // The streams are in and TF is a moment behind them (its own thread): look again
       // in a millisecond rather than at the next message or tick.
-      if (r == kWaitTf) {
-        retry_.stop();
-        retry_.start();
-      }
-      break;  // keep arrival order
+      retry_.stop();
+      retry_.start();
+      break;
     }
     if (waited) ++timed_out_;
     const DetectionArray::ConstPtr msg = p.msg;
     pending_.pop_front();
-    locateImage(*msg);
+    locateImage(*msg, pose);
   }
+  // A bounded history: what no waiting image can need any more.
+  const double newest = std::max(timeline_.ins().newest(), timeline_.pod().newest());
+  if (std::isfinite(newest)) timeline_.forgetBefore(newest - kHistory_s);
 }
 
-PoseGeometry LiveGeolocator::poseAt(const ros::Time& stamp, InsPose& platform, bool& has_platform) {
+PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImagePose& image) {
   const double t = seconds(stamp);
-  const TimeMatchingConfig& tm = config_.time_matching;
-  PoseGeometry pose;
-  has_platform = false;
   if (!(t > 0)) {
+    PoseGeometry pose;
     pose.status = Status::InvalidInput;
     pose.detail = "image stamp not positive";
     return pose;
   }
-  const double span = std::max(kMatchWindow_s, 2.0 * tm.max_gap_s + 1.0);
-  const InsMatcher ins(ins_.window(t - tm.ins_offset_s, span), tm.ins_offset_s, tm);
-  const PodMatcher pod(pod_.window(t - tm.pod_offset_s, span), tm.pod_offset_s, tm);
-  const auto ins_at = ins.at(t);
-  const auto pod_at = pod.at(t);
-  has_platform = ins_at.ok;
-  platform = ins_at.value;
-  if (!ins_at.ok || !pod_at.ok) {
-    pose.status = Status::NoPose;
-    pose.detail = !ins_at.ok ? ins_at.why : pod_at.why;
-    return pose;
-  }
-  if (use_filter_) {
-    FilteredAttitudes filtered;
-    for (const LosSample& s : los_.window(t, span)) {
-      filtered.stamps.push_back(s.stamp);
-      filtered.attitudes.push_back(s.attitude);
-    }
-    LosAttitude attitude;
-    if (!filtered.at(t, tm.max_gap_s, attitude)) {
-      pose.status = Status::NoPose;
-      pose.detail = "no filtered line of sight at this time";
-      return pose;
-    }
-    return locator_.prepare(ins_at.value, pod_at.value, rotationFromLosAttitude(attitude));
-  }
-  pose = locator_.prepare(ins_at.value, pod_at.value);
-  if (!pose.ok()) return pose;
+  PoseGeometry pose = poseGeometry(locator_, image);
+  if (!pose.ok() || image.line_of_sight) return pose;
   try {
+    // The camera attitude from TF (tf2's interpolation of the same chain).
     const Eigen::Isometry3d earth_from_optical =
         tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, camera_frame_, stamp));
     const Eigen::Matrix3d enu_from_camera =
         pose.ecef_from_enu.transpose() * earth_from_optical.linear() * opticalFromCamera();
-    return locator_.prepare(ins_at.value, pod_at.value, enu_from_camera);
+    return locator_.prepare(*image.platform, image.pod, enu_from_camera);
   } catch (const tf2::TransformException& e) {
     // The same chain from the matched messages: what FrameChain would have published.
     ++tf_fallbacks_;
@@ -240,11 +204,9 @@ PoseGeometry LiveGeolocator::poseAt(const ros::Time& stamp, InsPose& platform, b
   }
 }
 
-void LiveGeolocator::locateImage(const DetectionArray& msg) {
-  InsPose platform;
-  bool has_platform = false;
-  const PoseGeometry pose = poseAt(msg.header.stamp, platform, has_platform);
-  if (has_platform && pose.ok()) {
+void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image) {
+  const PoseGeometry pose = poseGeometryAt(msg.header.stamp, image);
+  if (pose.ok()) {
     track_ecef_.push_back(pose.ecef);
     while (track_ecef_.size() > track_length_) track_ecef_.pop_front();
   }
@@ -406,8 +368,8 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   for (int s = 0; s < 4; ++s) status.add(std::string("results ") + statusName(static_cast<Status>(s)), status_counts_[s]);
   status.add("waiting images", pending_.size());
   status.add("images located after waiting wait_s", timed_out_);
-  status.add("INS messages rejected", rejected_ins_);
-  status.add("pod messages rejected", rejected_pod_);
+  status.add("INS messages refused", timeline_.ins().refused());
+  status.add("pod messages refused", timeline_.pod().refused());
   status.add("TF lookups failed (INS/pod chain used)", tf_fallbacks_);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).

@@ -3,9 +3,10 @@
  * @brief The AttitudeFilter job (SPEC §3.3, §6): the adaptive line-of-sight filter of
  * `seageo process`, live. Each pod message, with the INS matched at its time, is one
  * measurement of the camera attitude; the filtered attitude is published on
- * `line_of_sight` (LineOfSight) for the Geolocator (use_filter: true). The measurement,
- * the filter and the time matching are the offline pipeline's own classes, so the live
- * and offline filters see the same inputs and give the same output.
+ * `line_of_sight` (LineOfSight) for the Geolocator (use_filter: true). The measurement
+ * loop, the filter and the time matching are the offline pipeline's own
+ * (PoseTimeline), so the live and offline filters see the same inputs and give the
+ * same output.
  */
 #pragma once
 
@@ -21,7 +22,7 @@
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/pose_timeline.h"
 
 namespace sea_target_geolocation {
 
@@ -32,32 +33,30 @@ class LiveAttitudeFilter {
   /// pod message waits for the INS to pass its time), `stale_s`.
   LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
 
-  const AttitudeFilter& filter() const { return filter_; }
+  const AttitudeFilter& filter() const { return timeline_.filter(); }
 
  private:
-  struct Pending {
-    PodSample pod;  ///< stamp already on the image clock
+  struct Arrival {
+    double stamp;  ///< image clock
     ros::WallTime arrived;
   };
   void onIns(const InsSolution::ConstPtr& msg);
   void onPod(const PodState::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
   void drain();
+  void publish(double t, const LosAttitude& measured, const LosAttitude& filtered);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   Config config_;
-  AttitudeFilter filter_;
+  PoseTimeline timeline_;
   double wait_s_ = 0.5;
-  SampleHistory<InsSample> ins_;
-  std::deque<Pending> pending_;
-  double last_stamp_ = -INFINITY;
+  std::deque<Arrival> arrivals_;  ///< pod samples not yet waited for long enough
   ros::Subscriber ins_sub_, pod_sub_;
   ros::Publisher los_pub_;
   ros::WallTimer timer_;
   diagnostic_updater::Updater updater_;
   StreamMonitor ins_in_, pod_in_, los_out_;
-  std::uint64_t without_ins_ = 0, out_of_order_ = 0, rejected_ = 0;
 };
 
 }  // namespace sea_target_geolocation

@@ -4,19 +4,17 @@
  * stamp and published as a TargetGeolocationArray, a sensor_msgs/NavSatFix per
  * located target (`targets/<id>/fix`) and rviz markers in `map`.
  *
- * The camera attitude at the image stamp is a TF lookup earth ← pod_camera_optical
- * (tf2's interpolation is the time matching of the rotation chain). The position, the
- * focal length and the uncertainty need the INS and pod values at that time as well:
- * the job keeps the recent INS and pod messages and matches them with the offline
- * pipeline's matchers, so the same data give the same numbers as `seageo process`
- * (and the same NO_POSE for gaps longer than time_matching.max_gap_s). With the line-
- * of-sight filter on, the attitude is the AttitudeFilter's instead of TF's.
- *
- * A detection waits (at most `wait_s`, wall clock) until the INS, pod (and filter)
- * streams have passed its stamp; then it is located with what there is. When TF
- * cannot give the attitude (FrameChain silent, extrapolation at the end of a stream)
- * the INS/pod chain is used and the diagnostics count it. Every detection that
- * arrives is published once, in arrival order, with a status.
+ * Whether an image has a pose, and which, is `seageo process`'s own rule: the job
+ * feeds the INS, pod (and filtered line-of-sight) messages into a PoseTimeline and asks
+ * it for each image; the answer is final once the streams have brought the samples it
+ * depends on (or, past max_gap_s of the other streams going on without one, NO_POSE as
+ * at the edge of a gap offline). A detection waits for that (at most `wait_s`, wall
+ * clock, then is answered as if the recording had ended there). The camera attitude of
+ * a located image is a TF lookup earth ← pod_camera_optical (tf2's interpolation of the
+ * same chain); when TF cannot give it (FrameChain silent) the INS/pod chain is used and
+ * the diagnostics count it. With the line-of-sight filter on, the attitude is the
+ * AttitudeFilter's. Every detection that arrives is published once, in arrival order,
+ * with a status.
  */
 #pragma once
 
@@ -40,6 +38,7 @@
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/time_matching.h"
 
@@ -72,12 +71,13 @@ class LiveGeolocator {
   void onPod(const PodState::ConstPtr& msg);
   void onLineOfSight(const LineOfSight::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
-  /// Locates the waiting images that are ready (or waited long enough), in order.
+  /// Locates the waiting images whose pose is final (or waited long enough), in order.
   void drain();
-  enum Readiness { kReady, kWaitStreams, kWaitTf };
-  Readiness ready(double stamp) const;
-  void locateImage(const DetectionArray& msg);
-  PoseGeometry poseAt(const ros::Time& stamp, InsPose& platform, bool& has_platform);
+  /// Whether TF holds the chain at @p t (or waiting for it would not help).
+  bool tfReady(double t);
+  void locateImage(const DetectionArray& msg, const ImagePose& image);
+  /// The image's geometry: the timeline's pose, the attitude from TF.
+  PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image);
   void onMarkerTimer(const ros::WallTimerEvent&);
   void publishMarkers(const ros::Time& stamp, const PoseGeometry& pose, const TargetGeolocationArray& out);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -95,9 +95,7 @@ class LiveGeolocator {
 
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
-  SampleHistory<InsSample> ins_;
-  SampleHistory<PodSample> pod_;
-  SampleHistory<LosSample> los_;
+  PoseTimeline timeline_;
   std::deque<Pending> pending_;
   std::deque<Eigen::Vector3d> track_ecef_;
 
@@ -116,7 +114,7 @@ class LiveGeolocator {
   diagnostic_updater::Updater updater_;
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
   std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
-  std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0, rejected_ins_ = 0, rejected_pod_ = 0;
+  std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0;
   std::uint64_t no_pose_reported_ = 0, fallbacks_reported_ = 0;
   std::string last_tf_error_;
   const void* last_detections_ = nullptr;
