@@ -76,8 +76,13 @@ add_library(${PROJECT_NAME}_core
   src/core/camera.cpp
   src/core/config.cpp
   src/core/csv.cpp
+  src/core/memory.cpp
+  src/core/numbers.cpp
   src/core/distribution.cpp
+  src/core/geodesy.cpp
   src/core/geolocator.cpp
+  src/core/frame_chain.cpp
+  src/core/gimbal.cpp
   src/core/lcm_log.cpp
   src/core/line_of_sight.cpp
   src/core/lcm_receiver.cpp
@@ -87,12 +92,14 @@ add_library(${PROJECT_NAME}_core
   src/core/pose_timeline.cpp
   src/core/rotations.cpp
   src/core/simulator.cpp
+  src/core/status.cpp
   src/core/streams.cpp
   src/core/strict_yaml.cpp
   src/core/surface.cpp
   src/core/text.cpp
   src/core/time_matching.cpp
   src/core/uncertainty.cpp
+  src/core/validation.cpp
 )
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

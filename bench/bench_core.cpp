@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 
 using namespace sea_target_geolocation;

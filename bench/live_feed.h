@@ -40,17 +40,12 @@ inline Feed feedOf(const Simulation& sim, double detector_delay_s) {
 /// @p targets detections spread over the lower half of the image (below the
 /// horizon), moving a little from frame to frame.
 inline DetectionArray::Ptr syntheticImage(double stamp, std::size_t frame, int targets) {
-  auto m = boost::make_shared<DetectionArray>();
-  m->header.stamp = rosTime(stamp);
-  m->frame = static_cast<std::int64_t>(frame);
+  std::vector<Detection> image;
   for (int k = 0; k < targets; ++k) {
-    TargetDetection d;
-    d.target_id = k + 1;
-    d.u_px = 20 + (k % 10) * 60 + 0.1 * (frame % 10);
-    d.v_px = 280 + (k / 10 % 10) * 22;
-    m->detections.push_back(d);
+    image.push_back({stamp, static_cast<std::int64_t>(frame), k + 1,
+                     {20 + (k % 10) * 60 + 0.1 * (frame % 10), 280.0 + (k / 10 % 10) * 22}});
   }
-  return m;
+  return detectionArrayMessage(stamp, static_cast<std::int64_t>(frame), image.data(), image.size());
 }
 
 }  // namespace sea_target_geolocation::bench

@@ -7,6 +7,7 @@
 
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/lcm_receiver.h"
+#include "sea_target_geolocation/validation.h"
 
 using namespace sea_target_geolocation;
 

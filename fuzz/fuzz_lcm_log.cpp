@@ -6,6 +6,7 @@
 
 #include "fuzz_support.h"
 #include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/validation.h"
 
 using namespace sea_target_geolocation;
 

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/streams.h"
 
 using namespace sea_target_geolocation;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sea_target_geolocation/analysis.h"
+#include "sea_target_geolocation/gimbal.h"
 #include "test_support.h"
 
 namespace sea_target_geolocation {

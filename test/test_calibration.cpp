@@ -7,6 +7,7 @@
 #include <random>
 
 #include "sea_target_geolocation/calibration.h"
+#include "sea_target_geolocation/gimbal.h"
 #include "test_support.h"
 
 namespace sea_target_geolocation {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/streams.h"
 

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/geolocator.h"
 
 namespace sea_target_geolocation {
 namespace {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "sea_target_geolocation/gimbal.h"
+
 namespace sea_target_geolocation::test {
 
 Config ellipsoidConfig() {

@@ -15,19 +15,6 @@
 
 namespace sea_target_geolocation {
 
-/// Lets the kernel back this memory with transparent huge pages (MADV_HUGEPAGE) when
-/// it is big enough to matter; a no-op where THP is off or always on. Filling arrays
-/// of tens of MB is otherwise dominated by page faults (measured: a third of
-/// `process` on a one-hour flight in a VM); 2 MB pages take 512 times fewer.
-void adviseHugePages(const void* data, std::size_t bytes);
-
-/// Reserves @p v for @p n elements, on huge pages where that helps (above).
-template <typename T>
-void reserveLarge(std::vector<T>& v, std::size_t n) {
-  v.reserve(n);
-  adviseHugePages(v.data(), v.capacity() * sizeof(T));
-}
-
 /// A file that cannot be read as CSV at all; the message starts with "file:line:".
 class CsvError : public std::runtime_error {
  public:
@@ -92,23 +79,5 @@ class CsvReader {
   std::size_t header_line_ = 0;
   std::vector<std::string> header_;
 };
-
-/// Strict decimal number: optional sign, digits, `.`, exponent; also `nan` and
-/// `inf` (which the validation later rejects with a status). No trailing text.
-std::optional<double> parseNumber(std::string_view text);
-
-/**
- * @brief A time stamp as seconds since the Unix epoch (UTC): either a decimal number
- * or `YYYY-MM-DD HH:MM:SS[.fff…]` with `T` allowed for the space and an optional `Z`.
- * Nothing for malformed text or impossible dates.
- */
-std::optional<double> parseStamp(std::string_view text);
-
-/// Appends @p value with @p decimals fixed decimals (no exponent, no NaN: callers
-/// only pass finite numbers), correctly rounded like std::to_chars.
-void appendFixed(std::string& out, double value, int decimals);
-/// The same into @p out, which must have kFixedChars bytes of room; returns the end.
-char* writeFixed(char* out, double value, int decimals);
-constexpr std::size_t kFixedChars = 64;
 
 }  // namespace sea_target_geolocation

@@ -1,6 +1,7 @@
 /**
  * @file geolocator.h
- * @brief Pixel → latitude, longitude, height with uncertainty (SPEC §2, §3.1).
+ * @brief The locator: pixel → latitude, longitude, height with its uncertainty, by the
+ * exact intersection of the line of sight with the sea surface (SPEC §2, §3.1).
  */
 #pragma once
 
@@ -13,15 +14,13 @@
 
 #include "sea_target_geolocation/camera.h"
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/status.h"
 #include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/uncertainty.h"
 
 namespace sea_target_geolocation {
-
-/// Result status of one detection (SPEC §4).
-enum class Status { Ok, NoIntersection, NoPose, InvalidInput };
-
-/// `OK`, `NO_INTERSECTION`, `NO_POSE`, `INVALID_INPUT`.
-const char* statusName(Status status);
 
 /// `iesi`: exact intersection with the curved surface. `aop`: the seed's flat-earth
 /// comparison method (intersection with a horizontal plane of the platform's ENU).
@@ -34,29 +33,6 @@ struct LocateOptions {
   bool uncertainty = true;   ///< sigmas, correlation, CEP95
   bool ground_range = true;  ///< geodesic platform → target (the costliest part)
 };
-
-/// The INS solution: WGS-84 position (height per `ins.height_reference`) and the
-/// heading/pitch/roll of the body frame (right, forward, up).
-struct InsPose {
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-  double height_m = 0.0;
-  double heading_deg = 0.0;
-  double pitch_deg = 0.0;
-  double roll_deg = 0.0;
-};
-
-/// Pod turret angles and the zoom lens focal length at the image time.
-struct PodAngles {
-  double pan_deg = 0.0;
-  double tilt_deg = 0.0;
-  double focal_mm = 0.0;
-};
-
-/// Why an INS pose or pod state is outside the ranges locate() accepts (static text),
-/// or null when it is valid. The live bridge checks every message with these.
-const char* invalidIns(const InsPose& ins);
-const char* invalidPod(const PodAngles& pod);
 
 /// One detection with everything needed to locate it.
 struct Observation {
@@ -89,19 +65,6 @@ struct Geolocation {
   /// Angle of the pixel ray above the platform's horizontal.
   double rayElevationDeg() const;
 };
-
-/// The indices of the inputs of the uncertainty propagation.
-enum UncertaintyInput : int {
-  kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
-  kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt,
-  kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
-};
-
-/// d(east, north of the target)/d(input): metres per metre, radian, pixel or mm.
-using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
-
-/// Names of the uncertainty inputs, in index order (for budgets and reports).
-const char* uncertaintyInputName(int input);
 
 /**
  * @brief Everything about one INS pose + pod state that all the detections of an
@@ -209,42 +172,5 @@ class Geolocator {
   InsHeightModel ins_heights_;
   std::array<double, kUncertaintyInputCount> sigmas_{};
 };
-
-/**
- * @brief Pan and tilt (in the configured sign convention, pan in (−180, 180]) that
- * put the optical axis along @p direction_enu for this INS attitude and the
- * configured installation. The inverse of the gimbal part of SPEC §2.
- */
-PodAngles podAnglesToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
-                        double focal_mm);
-
-/**
- * @brief Radius of the circle centred on the estimate that holds 95 % of a 2-D
- * Gaussian error with this east/north covariance (exact to 1e-6 relative).
- */
-double cep95FromCovariance(double var_east, double var_north, double cov_east_north);
-
-/// Geodesic distance on WGS-84 (GeographicLib Geodesic).
-double geodesicDistance(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);
-
-/// A point known both ways, as the locator has them: geodetic coordinates, ECEF
-/// position and the ellipsoid normal there (the ENU up vector in ECEF).
-struct GeodeticEcefPoint {
-  double lat_deg, lon_deg, height_m;
-  Eigen::Vector3d ecef, up;
-};
-
-/**
- * @brief The same geodesic distance between the footpoints (height 0) of @p a and
- * @p b, from their ECEF positions: for footpoints up to kShortGeodesicChord_m apart the
- * chord plus the curvature of the normal section at the midpoint (Euler's formula),
- * s = c·(1 + κ²c²/24 + 3κ⁴c⁴/640), which agrees with GeographicLib to 1 µm (tested
- * from 10 m to 100 km at every latitude and azimuth) at a thirtieth of the cost;
- * longer lines go to GeographicLib.
- */
-double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b);
-constexpr double kShortGeodesicChord_m = 100e3;
-/// A geodetic point with its ECEF position and normal (GeographicLib Geocentric).
-GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m);
 
 }  // namespace sea_target_geolocation

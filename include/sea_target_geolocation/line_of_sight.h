@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 
 #include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/pose.h"
 
 namespace sea_target_geolocation {
 

@@ -18,13 +18,6 @@
 
 namespace sea_target_geolocation {
 
-/// A surveyed position (geodetic height).
-struct GeodeticPoint {
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-  double height_m = 0.0;
-};
-
 /// One data row of an observations file, parsed or not.
 struct ObservationRecord {
   std::size_t line = 0;

@@ -14,26 +14,13 @@
 #include <vector>
 
 #include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/line_of_sight.h"
+#include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/validation.h"
 
 namespace sea_target_geolocation {
 
-struct InsSample {
-  double stamp = 0.0;  ///< seconds, on the stream's own clock
-  InsPose pose;
-};
-
-struct PodSample {
-  double stamp = 0.0;
-  PodAngles pod;
-};
-
-/// Why a sample cannot be used (static text), or null: a stamp that is not a number,
-/// or a pose or pod state outside the ranges locate() accepts. The one rule that every
-/// reader, the live side and the matchers apply.
-const char* sampleProblem(const InsSample& sample);
-const char* sampleProblem(const PodSample& sample);
+/// Why a filtered line-of-sight sample cannot be used, or null (see validation.h).
 const char* sampleProblem(const LosSample& sample);
 
 /**

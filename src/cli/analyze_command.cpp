@@ -13,6 +13,7 @@
 #include "commands.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/analysis.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 
 #ifndef SEAGEO_SCRIPTS_DIR

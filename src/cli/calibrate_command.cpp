@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/calibration.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
 

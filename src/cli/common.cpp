@@ -3,6 +3,7 @@
 
 #include "commands.h"
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/numbers.h"
 
 namespace sea_target_geolocation::cli {
 

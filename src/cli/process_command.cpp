@@ -14,6 +14,7 @@
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/streams.h"

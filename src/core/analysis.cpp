@@ -8,6 +8,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "sea_target_geolocation/gimbal.h"
 #include "sea_target_geolocation/pipeline.h"
 
 namespace sea_target_geolocation {

@@ -1,4 +1,5 @@
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/validation.h"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
@@ -11,22 +12,7 @@
 
 namespace sea_target_geolocation {
 
-const char* statusName(Status status) {
-  switch (status) {
-    case Status::Ok: return "OK";
-    case Status::NoIntersection: return "NO_INTERSECTION";
-    case Status::NoPose: return "NO_POSE";
-    case Status::InvalidInput: return "INVALID_INPUT";
-  }
-  return "INVALID_INPUT";
-}
 
-const char* uncertaintyInputName(int input) {
-  static const char* names[kUncertaintyInputCount] = {
-      "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
-      "install pitch", "install roll", "pod pan", "pod tilt", "pixel u", "pixel v", "focal length", "surface height"};
-  return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
-}
 
 double Geolocation::rayHeadingDeg() const { return wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y()))); }
 
@@ -54,22 +40,7 @@ constexpr double kRangeTolerance_m = 1e-4;
 
 }  // namespace
 
-const char* invalidIns(const InsPose& ins) {
-  if (!within(ins.lat_deg, -90.0, 90.0)) return "INS latitude not a number in [-90, 90]";
-  if (!within(ins.lon_deg, -180.0, 360.0)) return "INS longitude not a number in [-180, 360]";
-  if (!within(ins.height_m, -1000.0, 100000.0)) return "INS height not a number in [-1000, 100000] m";
-  if (!within(ins.heading_deg, -360.0, 360.0)) return "INS heading not a number in [-360, 360]";
-  if (!within(ins.pitch_deg, -90.0, 90.0)) return "INS pitch not a number in [-90, 90]";
-  if (!within(ins.roll_deg, -180.0, 180.0)) return "INS roll not a number in [-180, 180]";
-  return nullptr;
-}
 
-const char* invalidPod(const PodAngles& pod) {
-  if (!within(pod.pan_deg, -360.0, 360.0)) return "pod pan not a number in [-360, 360]";
-  if (!within(pod.tilt_deg, -180.0, 180.0)) return "pod tilt not a number in [-180, 180]";
-  if (!within(pod.focal_mm, 1e-3, 1e4)) return "focal length not a number in (0, 10000] mm";
-  return nullptr;
-}
 
 Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid)
     : config_(config),
@@ -114,9 +85,7 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
   if (!std::isfinite(g.height_m)) return invalid("geoid of ins.geoid undefined at the platform position");
   g.surface_height_nadir_m = undulation + surface_.offset();
 
-  thread_local std::vector<double> rotation(9);
-  earth().Forward(g.lat_deg, g.lon_deg, g.height_m, g.ecef.x(), g.ecef.y(), g.ecef.z(), rotation);
-  g.ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+  g.ecef_from_enu = ecefFromEnu(g.lat_deg, g.lon_deg, g.height_m, g.ecef);
 
   // The chain of SPEC §2: C_enu←B · C_B←P · C_P←C, eight elementary rotations.
   const GimbalSigns& sign = config_.pod;
@@ -442,62 +411,5 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   out.cep95_m = cep95FromCovariance(covariance(0, 0), covariance(1, 1), covariance(0, 1));
 }
 
-PodAngles podAnglesToward(const Config& config, const InsPose& ins, const Eigen::Vector3d& direction_enu,
-                        double focal_mm) {
-  const Eigen::Matrix3d enu_from_pod =
-      rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
-      rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
-                                   deg2rad(config.install.roll_deg));
-  const Eigen::Vector3d d = (enu_from_pod.transpose() * direction_enu).normalized();
-  // Optical axis = Az(a)·Ax(b)·ŷ = (−sin a·cos b, cos a·cos b, sin b).
-  const double tilt = std::asin(std::clamp(d.z(), -1.0, 1.0));
-  const double pan = std::atan2(-d.x(), d.y());
-  PodAngles pod;
-  pod.pan_deg = rad2deg(pan) * config.pod.pan;
-  pod.tilt_deg = rad2deg(tilt) * config.pod.tilt;
-  pod.focal_mm = focal_mm;
-  return pod;
-}
-
-double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
-  double distance = 0.0;
-  GeographicLib::Geodesic::WGS84().Inverse(lat1, lon1, lat2, lon2, distance);
-  return distance;
-}
-
-GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m) {
-  thread_local std::vector<double> rotation(9);
-  GeodeticEcefPoint p{lat_deg, lon_deg, height_m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  earth().Forward(lat_deg, lon_deg, height_m, p.ecef.x(), p.ecef.y(), p.ecef.z(), rotation);
-  p.up = Eigen::Vector3d(rotation[2], rotation[5], rotation[8]);  // M is row-major: its third column is up
-  return p;
-}
-
-double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b) {
-  const Eigen::Vector3d chord = (b.ecef - b.height_m * b.up) - (a.ecef - a.height_m * a.up);
-  const double c2 = chord.squaredNorm();
-  if (!(c2 <= kShortGeodesicChord_m * kShortGeodesicChord_m)) {
-    return geodesicDistance(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
-  }
-  // Normal-section curvature in the chord's direction at the midpoint: Euler's
-  // formula κ = cos²α/M + sin²α/N with the meridian and prime-vertical radii
-  // M = a(1−e²)/W³, N = a/W, W² = 1 − e²sin²φ, so κ = (W/a)·(cos²α·W²/(1−e²) + sin²α).
-  // m is the unnormalised mean normal: east = ẑ × m has length |m|·cos φ and
-  // north = m × east |m|²·cos φ, which the ratio for cos²α corrects (two divisions
-  // in all: this runs once per detection).
-  const Eigen::Vector3d m = a.up + b.up;
-  const double m2 = m.squaredNorm();
-  const Eigen::Vector3d east(-m.y(), m.x(), 0.0);
-  const double ce = chord.dot(east), cn = chord.dot(m.cross(east));
-  const double ce2m2 = ce * ce * m2, cn2 = cn * cn;
-  const double cos2_azimuth = ce2m2 + cn2 > 0.0 ? cn2 / (ce2m2 + cn2) : 1.0;  // at a pole M = N
-  const double f = earth().Flattening();
-  const double e2 = f * (2.0 - f);
-  const double w2 = 1.0 - e2 * m.z() * m.z() / m2;
-  const double curvature =
-      std::sqrt(w2) / earth().EquatorialRadius() * (cos2_azimuth * w2 / (1.0 - e2) + 1.0 - cos2_azimuth);
-  const double k2c2 = curvature * curvature * c2;
-  return std::sqrt(c2) * (1.0 + k2c2 / 24.0 + 3.0 * k2c2 * k2c2 / 640.0);
-}
 
 }  // namespace sea_target_geolocation

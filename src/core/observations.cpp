@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/observations.h"
 
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/text.h"
 
 #include <algorithm>

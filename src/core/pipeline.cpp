@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/pipeline.h"
 
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/pose_timeline.h"
 
 #include <GeographicLib/Geodesic.hpp>

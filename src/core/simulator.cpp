@@ -12,7 +12,9 @@
 #include <random>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/gimbal.h"
 #include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/surface.h"
 #include "strict_yaml.h"

@@ -7,6 +7,8 @@
 
 #include <sys/stat.h>
 
+#include "sea_target_geolocation/memory.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/text.h"
 

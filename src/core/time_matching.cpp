@@ -6,7 +6,9 @@
 #include <cmath>
 
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/memory.h"
 #include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/validation.h"
 
 namespace sea_target_geolocation {
 
@@ -29,15 +31,7 @@ bool byStamp(double t, const Sample& s) {
 
 }  // namespace
 
-const char* sampleProblem(const InsSample& s) {
-  if (!std::isfinite(s.stamp)) return "INS stamp not a number";
-  return invalidIns(s.pose);
-}
 
-const char* sampleProblem(const PodSample& s) {
-  if (!std::isfinite(s.stamp)) return "pod stamp not a number";
-  return invalidPod(s.pod);
-}
 
 const char* sampleProblem(const LosSample& s) {
   const LosAttitude& a = s.attitude;

@@ -8,6 +8,14 @@
 
 namespace sea_target_geolocation {
 
+const char* uncertaintyInputName(int input) {
+  static const char* names[kUncertaintyInputCount] = {
+      "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
+      "install pitch", "install roll", "pod pan", "pod tilt", "pixel u", "pixel v", "focal length", "surface height"};
+  return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
+}
+
+
 namespace {
 
 constexpr double kProbability = 0.95;

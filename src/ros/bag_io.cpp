@@ -392,18 +392,9 @@ void writeBag(const std::string& path, const std::vector<InsSample>& ins, const 
       bag.write(topics.pod, m.header.stamp, m);
     }
     forEachImage(detections, [&](std::size_t first, std::size_t last) {
-      DetectionArray m;
-      m.header.stamp = rosTime(detections[first].stamp);
-      m.header.frame_id = kDetectionsFrameId;
-      m.frame = detections[first].frame;
-      for (std::size_t k = first; k < last; ++k) {
-        TargetDetection d;
-        d.target_id = detections[k].target_id;
-        d.u_px = detections[k].pixel.u;
-        d.v_px = detections[k].pixel.v;
-        m.detections.push_back(d);
-      }
-      bag.write(topics.detections, m.header.stamp, m);
+      const Detection& d = detections[first];
+      const DetectionArray::ConstPtr m = detectionArrayMessage(d.stamp, d.frame, &d, last - first);
+      bag.write(topics.detections, rosTime(d.stamp), m);
     });
     bag.close();
   } catch (const rosbag::BagException& e) {

@@ -1,23 +1,28 @@
 #include "sea_target_geolocation/ros/conversions.h"
 
+#include "sea_target_geolocation/lcm_log.h"
+
+#include <boost/make_shared.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 namespace sea_target_geolocation {
 
-bool rosTimeFromSeconds(double seconds, ros::Time& out) {
-  out = ros::Time(0, 0);
-  if (!(seconds >= 0.0) || !(seconds < static_cast<double>(std::numeric_limits<std::uint32_t>::max()))) return false;
+std::optional<ros::Time> rosTimeFromSeconds(double seconds) {
+  if (!(seconds >= 0.0) || !(seconds < static_cast<double>(std::numeric_limits<std::uint32_t>::max()))) {
+    return std::nullopt;
+  }
   const std::int64_t utime = utimeFromSeconds(seconds);
-  out = ros::Time(static_cast<std::uint32_t>(utime / 1000000), static_cast<std::uint32_t>(utime % 1000000) * 1000);
-  return true;
+  return ros::Time(static_cast<std::uint32_t>(utime / 1000000), static_cast<std::uint32_t>(utime % 1000000) * 1000);
 }
 
 ros::Time rosTime(double s) {
-  ros::Time t;
-  if (!rosTimeFromSeconds(s, t)) throw std::out_of_range("stamp " + std::to_string(s) + " s is not a ROS time");
-  return t;
+  const auto t = rosTimeFromSeconds(s);
+  if (!t) throw std::out_of_range("stamp " + std::to_string(s) + " s is not a ROS time");
+  return *t;
 }
 
 double seconds(const ros::Time& t) {
@@ -33,7 +38,7 @@ PodSample podSample(const PodState& m) { return {seconds(m.header.stamp), {m.pan
 InsSolution insMessage(const InsSample& s) {
   InsSolution m;
   m.header.stamp = rosTime(s.stamp);
-  m.header.frame_id = kInsFrameId;
+  m.header.frame_id = frames::kBaseLink;
   m.lat_deg = s.pose.lat_deg;
   m.lon_deg = s.pose.lon_deg;
   m.height_m = s.pose.height_m;
@@ -46,11 +51,56 @@ InsSolution insMessage(const InsSample& s) {
 PodState podMessage(const PodSample& s) {
   PodState m;
   m.header.stamp = rosTime(s.stamp);
-  m.header.frame_id = kPodFrameId;
+  m.header.frame_id = frames::kPodBase;
   m.pan_deg = s.pod.pan_deg;
   m.tilt_deg = s.pod.tilt_deg;
   m.focal_mm = s.pod.focal_mm;
   return m;
+}
+
+DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, const Detection* detections,
+                                          std::size_t count) {
+  auto m = boost::make_shared<DetectionArray>();
+  m->header.stamp = rosTimeFromSeconds(stamp).value_or(ros::Time(0, 0));
+  m->header.frame_id = frames::kPodCameraOptical;
+  m->frame = frame;
+  m->detections.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    m->detections[k].target_id = detections[k].target_id;
+    m->detections[k].u_px = detections[k].pixel.u;
+    m->detections[k].v_px = detections[k].pixel.v;
+  }
+  return m;
+}
+
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, std::int64_t target_id, const Geolocation& g,
+                                             double surface_sigma_m) {
+  auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
+  fix->header.stamp = stamp;
+  fix->header.frame_id = "target_" + std::to_string(target_id);
+  fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  fix->latitude = g.lat_deg;
+  fix->longitude = g.lon_deg;
+  fix->altitude = g.height_m;  // NavSatFix altitude is ellipsoidal, like ours
+  const double c = g.corr_east_north * g.sigma_east_m * g.sigma_north_m;
+  const double su = surface_sigma_m;
+  fix->position_covariance = {g.sigma_east_m * g.sigma_east_m, c, 0, c, g.sigma_north_m * g.sigma_north_m, 0, 0, 0,
+                              su * su};
+  fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
+  return fix;
+}
+
+LineOfSight::Ptr lineOfSightMessage(double stamp, const LosAttitude& filtered, const std::array<double, 3>& sigma_deg,
+                                    const LosAttitude& measured) {
+  auto msg = boost::make_shared<LineOfSight>();
+  msg->header.stamp = rosTime(stamp);
+  msg->header.frame_id = "enu";
+  msg->heading_deg = filtered.heading_deg;
+  msg->pitch_deg = filtered.pitch_deg;
+  msg->roll_deg = filtered.roll_deg;
+  std::copy(sigma_deg.begin(), sigma_deg.end(), msg->sigma_deg.begin());
+  msg->measured_deg = {measured.heading_deg, measured.pitch_deg, measured.roll_deg};
+  return msg;
 }
 
 TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel, const Geolocation& g) {

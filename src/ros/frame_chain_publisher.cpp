@@ -41,11 +41,12 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
     ROS_WARN_THROTTLE_NAMED(5, name_, "%s: pod state rejected: non-finite angle or focal <= 0", name_.c_str());
     return;
   }
-  ros::Time stamp;
-  if (!rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s, stamp)) {
+  const auto on_image_clock = rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s);
+  if (!on_image_clock) {
     ++rejected_;
     return;
   }
+  const ros::Time stamp = *on_image_clock;
   last_pod_ = pod;
   // The gimbal transforms need no INS: published at the pod's own stamp, on the
   // image clock (stamp + pod offset).
@@ -59,11 +60,12 @@ void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
   ins.height_m = ins_heights_->ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);
-  ros::Time stamp;
-  if (!rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.ins_offset_s, stamp)) {
+  const auto on_image_clock = rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.ins_offset_s);
+  if (!on_image_clock) {
     ++rejected_;
     return;
   }
+  const ros::Time stamp = *on_image_clock;
   try {
     if (!datum_) datum_ = GeodeticPoint{ins.lat_deg, ins.lon_deg, 0.0};
     const FrameChain chain = frameChain(config_, *datum_, ins, last_pod_.value_or(PodAngles{0, 0, 50}));

@@ -34,22 +34,10 @@ LcmBridge::LcmBridge(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
     pod_out_.tick();
   };
   handlers.detections = [this](DetectionImage&& image) {
-    auto msg = boost::make_shared<DetectionArray>();
-    // A stamp ROS cannot hold goes out as 0: the geolocator reports its detections
-    // INVALID_INPUT rather than losing them here.
-    if (!rosTimeFromSeconds(image.stamp, msg->header.stamp)) {
+    auto msg = detectionArrayMessage(image.stamp, image.frame, image.detections.data(), image.detections.size());
+    if (!rosTimeFromSeconds(image.stamp)) {  // sent with stamp 0: the geolocator reports it
       std::lock_guard<std::mutex> lock(mutex_);
       ++invalid_stamps_;
-    }
-    msg->header.frame_id = kDetectionsFrameId;
-    msg->frame = image.frame;
-    msg->detections.reserve(image.detections.size());
-    for (const Detection& d : image.detections) {
-      TargetDetection t;
-      t.target_id = d.target_id;
-      t.u_px = d.pixel.u;
-      t.v_px = d.pixel.v;
-      msg->detections.push_back(t);
     }
     last_detections_ = msg.get();
     detections_pub_.publish(msg);

@@ -68,15 +68,7 @@ void LiveAttitudeFilter::drain() {
 }
 
 void LiveAttitudeFilter::publish(double t, const LosAttitude& measured, const LosAttitude& filtered) {
-  auto msg = boost::make_shared<LineOfSight>();
-  msg->header.stamp = rosTime(t);
-  msg->header.frame_id = "enu";
-  msg->heading_deg = filtered.heading_deg;
-  msg->pitch_deg = filtered.pitch_deg;
-  msg->roll_deg = filtered.roll_deg;
-  const auto sigma = timeline_.filter().sigmaDeg();
-  std::copy(sigma.begin(), sigma.end(), msg->sigma_deg.begin());
-  msg->measured_deg = {measured.heading_deg, measured.pitch_deg, measured.roll_deg};
+  const LineOfSight::ConstPtr msg = lineOfSightMessage(t, filtered, timeline_.filter().sigmaDeg(), measured);
   los_pub_.publish(msg);
   los_out_.tick();
 }

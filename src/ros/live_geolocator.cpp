@@ -137,8 +137,9 @@ void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
 
 bool LiveGeolocator::tfReady(double t) {
   // The FrameChain's transforms for the newest INS/pod may still be on their way.
-  ros::Time stamp;
-  if (!rosTimeFromSeconds(t, stamp)) return true;  // located as INVALID_INPUT
+  const auto on_clock = rosTimeFromSeconds(t);
+  if (!on_clock) return true;  // located as INVALID_INPUT
+  const ros::Time stamp = *on_clock;
   std::string why;
   if (tf_.canTransform(frames::kEarth, camera_frame_, stamp, &why)) return true;
   // Older than anything TF holds (it started after this image): waiting won't help.
@@ -229,19 +230,7 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
       it = fix_pubs_.emplace(d.target_id, nh_.advertise<sensor_msgs::NavSatFix>(
                                               "targets/" + std::to_string(d.target_id) + "/fix", 10)).first;
     }
-    auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
-    fix->header.stamp = msg.header.stamp;
-    fix->header.frame_id = "target_" + std::to_string(d.target_id);
-    fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
-    fix->latitude = g.lat_deg;
-    fix->longitude = g.lon_deg;
-    fix->altitude = g.height_m;  // NavSatFix altitude is ellipsoidal, like ours
-    const double c = g.corr_east_north * g.sigma_east_m * g.sigma_north_m;
-    const double su = config_.sigmas.surface_m;
-    fix->position_covariance = {g.sigma_east_m * g.sigma_east_m, c, 0, c, g.sigma_north_m * g.sigma_north_m, 0, 0, 0,
-                                su * su};
-    fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
-    it->second.publish(fix);
+    it->second.publish(navSatFixMessage(msg.header.stamp, d.target_id, g, config_.sigmas.surface_m));
   }
   last_result_ = out.get();
   results_pub_.publish(out);

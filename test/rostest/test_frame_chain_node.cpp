@@ -7,6 +7,7 @@
 
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 
 namespace sea_target_geolocation {

@@ -133,18 +133,7 @@ void replay(const Simulation& sim, OnIns on_ins, OnPod on_pod, OnImage on_image)
 }
 
 DetectionArray::Ptr rosImage(const std::vector<Detection>& image) {
-  auto m = boost::make_shared<DetectionArray>();
-  m->header.stamp = rosTime(image.front().stamp);
-  m->header.frame_id = kDetectionsFrameId;
-  m->frame = image.front().frame;
-  for (const Detection& d : image) {
-    TargetDetection t;
-    t.target_id = d.target_id;
-    t.u_px = d.pixel.u;
-    t.v_px = d.pixel.v;
-    m->detections.push_back(t);
-  }
-  return m;
+  return detectionArrayMessage(image.front().stamp, image.front().frame, image.data(), image.size());
 }
 
 std::vector<std::uint8_t> lcmImage(const std::vector<Detection>& image) {

@@ -1,25 +1,34 @@
 /**
  * @file conversions.h
- * @brief Our messages ↔ the core's types, and stamps. Stamps travel as whole
- * microseconds (like LCM's utime) so that a bag, a log and a CSV of one flight give
- * bit-identical seconds.
+ * @brief Our messages ↔ the core's types, and stamps: every message the package
+ * builds is built here (the jobs only wire them). Stamps travel as whole microseconds
+ * (like LCM's utime) so that a bag, a log and a CSV of one flight give bit-identical
+ * seconds; frame ids are the core's frame names.
  */
 #pragma once
 
 #include <ros/time.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <optional>
 
 #include "sea_target_geolocation/DetectionArray.h"
 #include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/LineOfSight.h"
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/TargetGeolocation.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/frame_chain.h"
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/line_of_sight.h"
+#include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation {
 
-/// Seconds → ros::Time, rounded to the microsecond. False (and @p out zero) when the
-/// value is not a time ros::Time holds (negative, not finite, past 2106).
-bool rosTimeFromSeconds(double seconds, ros::Time& out);
+/// Seconds → ros::Time, rounded to the microsecond; nothing when the value is not a
+/// time ros::Time holds (negative, not finite, past 2106).
+std::optional<ros::Time> rosTimeFromSeconds(double seconds);
 /// The same, throwing std::out_of_range for a stamp ros::Time does not hold.
 ros::Time rosTime(double seconds);
 double seconds(const ros::Time& t);
@@ -29,12 +38,23 @@ PodSample podSample(const PodState& msg);
 InsSolution insMessage(const InsSample& s);
 PodState podMessage(const PodSample& s);
 
-/// Frame names in the headers of our messages.
-constexpr const char* kInsFrameId = "base_link";
-constexpr const char* kPodFrameId = "pod_base";
-constexpr const char* kDetectionsFrameId = "pod_camera_optical";
+/// One image's detections (all of one stamp and frame; @p count may be 0). A stamp
+/// ROS cannot hold goes out as 0, so that the geolocator reports the detections
+/// INVALID_INPUT rather than losing them.
+DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, const Detection* detections,
+                                          std::size_t count);
 
 /// A located detection as a message (status constants as in TargetGeolocation.msg).
 TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel, const Geolocation& g);
+
+/// A located target as sensor_msgs/NavSatFix (ellipsoidal altitude, the east/north
+/// covariance, @p surface_sigma_m up), in the frame `target_<id>`.
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, std::int64_t target_id, const Geolocation& g,
+                                             double surface_sigma_m);
+
+/// The filter's output at @p stamp (image clock): the filtered attitude, its 1σ, and
+/// the attitude measured.
+LineOfSight::Ptr lineOfSightMessage(double stamp, const LosAttitude& filtered, const std::array<double, 3>& sigma_deg,
+                                    const LosAttitude& measured);
 
 }  // namespace sea_target_geolocation

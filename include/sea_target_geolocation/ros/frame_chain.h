@@ -1,68 +1,16 @@
 /**
  * @file frame_chain.h
- * @brief The TF frames of SPEC §2 (REP-103/105) for one INS pose and pod state:
- * earth (ECEF) → map (ENU at a datum) → base_link (INS, x forward, y left, z up) →
- * pod_base (installation) → pod_pan → pod_camera → pod_camera_optical (z forward,
- * x right, y down). The seed's right-forward-up axes are converted here, at the TF
- * boundary; the core keeps them.
+ * @brief The core's frame chain (sea_target_geolocation/frame_chain.h) as TF messages.
  */
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
 
-#include <Eigen/Geometry>
-#include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/frame_chain.h"
 
 namespace sea_target_geolocation {
-
-/// Frame names (no leading '/').
-namespace frames {
-constexpr const char* kEarth = "earth";
-constexpr const char* kMap = "map";
-constexpr const char* kBaseLink = "base_link";
-constexpr const char* kPodBase = "pod_base";
-constexpr const char* kPodPan = "pod_pan";
-constexpr const char* kPodCamera = "pod_camera";
-constexpr const char* kPodCameraOptical = "pod_camera_optical";
-}  // namespace frames
-
-/// parent ← child rotation taking a forward-left-up frame to the seed's
-/// right-forward-up one (and so every FLU frame here to its RFU twin in the core).
-Eigen::Matrix3d rfuFromFlu();
-
-/// optical ← core camera: x right stays, the optical axis (core y) is optical z, the
-/// image-up axis (core z) is optical −y.
-Eigen::Matrix3d opticalFromCamera();
-
-/// ECEF ← ENU at a geodetic point (ellipsoidal height), and the point in ECEF.
-Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double h_m, Eigen::Vector3d& origin);
-
-/// The transforms of the chain as parent ← child poses.
-struct FrameChain {
-  Eigen::Isometry3d earth_from_map;               ///< static: the datum
-  Eigen::Isometry3d map_from_base_link;           ///< INS position and attitude
-  Eigen::Isometry3d base_link_from_pod_base;      ///< static: the installation
-  Eigen::Isometry3d pod_base_from_pod_pan;        ///< pan about z
-  Eigen::Isometry3d pod_pan_from_pod_camera;      ///< tilt about the lateral axis
-  Eigen::Isometry3d pod_camera_from_optical;      ///< static: FLU → optical axes
-};
-
-/**
- * @brief The chain for an INS pose (ellipsoidal height: convert msl first) and pod
- * angles, with the map frame at @p datum. Throws std::invalid_argument for a pose
- * outside its valid ranges.
- */
-FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const InsPose& ins, const PodAngles& pod);
-
-/// pod_base ← pod_pan (pan about z) and pod_pan ← pod_camera (tilt about the lateral
-/// axis): the gimbal alone, no INS needed.
-void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometry3d& pod_base_from_pod_pan,
-                      Eigen::Isometry3d& pod_pan_from_pod_camera);
 
 /// The static transforms (earth→map, base_link→pod_base, pod_camera→optical) and the
 /// moving ones (map→base_link, pod_base→pod_pan, pod_pan→pod_camera) as messages.
@@ -72,8 +20,5 @@ std::vector<geometry_msgs::TransformStamped> movingTransforms(const FrameChain& 
 /// One parent ← child transform as a message.
 geometry_msgs::TransformStamped transformMessage(const Eigen::Isometry3d& transform, const char* parent,
                                                  const char* child, const ros::Time& stamp);
-
-/// The unit ray of a pixel in pod_camera_optical (after distortion removal).
-Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm);
 
 }  // namespace sea_target_geolocation

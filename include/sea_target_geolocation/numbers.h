@@ -1,0 +1,34 @@
+/**
+ * @file numbers.h
+ * @brief Numbers and time stamps as our files write them (SPEC §4): strict parsing
+ * (decimal numbers, Unix seconds or ISO dates in UTC) and fixed-decimal formatting,
+ * both correctly rounded and bit-compatible with std::from_chars / std::to_chars.
+ */
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace sea_target_geolocation {
+
+/// Strict decimal number: optional sign, digits, `.`, exponent; also `nan` and
+/// `inf` (which the validation later rejects with a status). No trailing text.
+std::optional<double> parseNumber(std::string_view text);
+
+/**
+ * @brief A time stamp as seconds since the Unix epoch (UTC): either a decimal number
+ * or `YYYY-MM-DD HH:MM:SS[.fff…]` with `T` allowed for the space and an optional `Z`.
+ * Nothing for malformed text or impossible dates.
+ */
+std::optional<double> parseStamp(std::string_view text);
+
+/// Appends @p value with @p decimals fixed decimals (no exponent, no NaN: callers
+/// only pass finite numbers), correctly rounded like std::to_chars.
+void appendFixed(std::string& out, double value, int decimals);
+/// The same into @p out, which must have kFixedChars bytes of room; returns the end.
+char* writeFixed(char* out, double value, int decimals);
+constexpr std::size_t kFixedChars = 64;
+
+}  // namespace sea_target_geolocation

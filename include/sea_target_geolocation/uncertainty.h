@@ -1,0 +1,31 @@
+/**
+ * @file uncertainty.h
+ * @brief The first-order uncertainty of a located position (SPEC §3.1): the inputs
+ * propagated, their Jacobian, and the radius of the 95 % circle.
+ */
+#pragma once
+
+#include <Eigen/Core>
+
+namespace sea_target_geolocation {
+
+/// The indices of the inputs of the uncertainty propagation.
+enum UncertaintyInput : int {
+  kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
+  kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt,
+  kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
+};
+
+/// d(east, north of the target)/d(input): metres per metre, radian, pixel or mm.
+using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
+
+/// Names of the uncertainty inputs, in index order (for budgets and reports).
+const char* uncertaintyInputName(int input);
+
+/**
+ * @brief Radius of the circle centred on the estimate that holds 95 % of a 2-D
+ * Gaussian error with this east/north covariance (exact to 1e-6 relative).
+ */
+double cep95FromCovariance(double var_east, double var_north, double cov_east_north);
+
+}  // namespace sea_target_geolocation
