@@ -83,21 +83,27 @@ add_library(${PROJECT_NAME}_core
   src/core/geolocator.cpp
   src/core/frame_chain.cpp
   src/core/gimbal.cpp
+  src/core/lcm_codec.cpp
   src/core/lcm_log.cpp
   src/core/line_of_sight.cpp
   src/core/lcm_receiver.cpp
+  src/core/map_writer.cpp
   src/core/observations.cpp
   src/core/output_file.cpp
   src/core/pipeline.cpp
   src/core/pose_timeline.cpp
+  src/core/report.cpp
   src/core/rotations.cpp
   src/core/simulator.cpp
   src/core/status.cpp
+  src/core/results_writer.cpp
+  src/core/stream_csv.cpp
   src/core/streams.cpp
   src/core/strict_yaml.cpp
   src/core/surface.cpp
   src/core/text.cpp
   src/core/time_matching.cpp
+  src/core/truth.cpp
   src/core/uncertainty.cpp
   src/core/validation.cpp
 )
@@ -112,7 +118,7 @@ target_link_libraries(${PROJECT_NAME}_core
 #catkin_lint: ignore_once missing_directory external_interface_path
 target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
 add_dependencies(${PROJECT_NAME}_core ${PROJECT_NAME}_lcmtypes)
-set_source_files_properties(src/core/lcm_log.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
+set_source_files_properties(src/core/lcm_codec.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
 target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

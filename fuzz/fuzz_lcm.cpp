@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/lcm_codec.h"
 #include "sea_target_geolocation/lcm_receiver.h"
 #include "sea_target_geolocation/validation.h"
 

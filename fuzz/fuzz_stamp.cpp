@@ -9,6 +9,7 @@
 
 #include "sea_target_geolocation/csv.h"
 #include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
 
 using namespace sea_target_geolocation;

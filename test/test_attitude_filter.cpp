@@ -8,6 +8,7 @@
 
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/simulator.h"
 #include "test_support.h"
 

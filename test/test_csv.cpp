@@ -14,7 +14,9 @@
 #include "sea_target_geolocation/csv.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
 namespace {

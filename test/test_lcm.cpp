@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/lcm_codec.h"
 #include "seageo_lcm/detections_t.hpp"
 #include "seageo_lcm/ins_t.hpp"
 #include "seageo_lcm/pod_t.hpp"

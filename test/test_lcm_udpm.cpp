@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "sea_target_geolocation/lcm_receiver.h"
+#include "sea_target_geolocation/lcm_codec.h"
 #include "seageo_lcm/ins_t.hpp"
 
 namespace sea_target_geolocation {

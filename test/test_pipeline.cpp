@@ -11,7 +11,11 @@
 #include <vector>
 
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/map_writer.h"
+#include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/truth.h"
 #include "test_support.h"
 
 namespace sea_target_geolocation {

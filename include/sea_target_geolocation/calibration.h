@@ -16,6 +16,7 @@
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
 

@@ -19,6 +19,7 @@
 #include <string>
 #include <thread>
 
+#include "sea_target_geolocation/lcm_codec.h"
 #include "sea_target_geolocation/lcm_log.h"
 
 namespace lcm {

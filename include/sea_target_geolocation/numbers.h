@@ -27,6 +27,8 @@ std::optional<double> parseStamp(std::string_view text);
 /// Appends @p value with @p decimals fixed decimals (no exponent, no NaN: callers
 /// only pass finite numbers), correctly rounded like std::to_chars.
 void appendFixed(std::string& out, double value, int decimals);
+/// The same as a new string.
+std::string fixed(double value, int decimals);
 /// The same into @p out, which must have kFixedChars bytes of room; returns the end.
 char* writeFixed(char* out, double value, int decimals);
 constexpr std::size_t kFixedChars = 64;

@@ -1,7 +1,7 @@
 /**
  * @file observations.h
- * @brief The observations CSV (`locate --input`, `calibrate --points`) and the
- * results CSV/JSON writer (SPEC §4).
+ * @brief The observations CSV of `locate --input` and `calibrate --points` (SPEC §4):
+ * every row parsed, or kept with why not.
  */
 #pragma once
 
@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/geodesy.h"
 #include "sea_target_geolocation/geolocator.h"
 
 namespace sea_target_geolocation {
@@ -47,47 +48,5 @@ ObservationRecord parseObservation(const CsvReader& reader, const ObservationCol
 
 /// Every data row of an observations file.
 std::vector<ObservationRecord> readObservations(CsvReader& reader, bool require_truth);
-
-/// Error against truth (SPEC §2): geodesic distance estimate → truth, and that
-/// divided by the geodesic distance platform → truth.
-struct TruthError {
-  double error_m = 0.0;
-  double rel_error = 0.0;
-};
-TruthError compareWithTruth(const Geolocation& estimate, const InsPose& platform, const GeodeticPoint& truth);
-
-enum class OutputFormat { Csv, Json };
-
-/**
- * @brief Writes results rows: the key columns given (`id`, or `stamp,frame,target_id`),
- * then the result columns of SPEC §4, then `error_m,rel_error` when with_truth.
- * Fields that have no value (a failed row, NaN input) are left empty in CSV and
- * omitted in JSON, so no NaN ever reaches the output. JSON adds the correlation,
- * the ray direction and the reason of a non-OK status.
- */
-class ResultWriter {
- public:
-  ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns, bool with_truth);
-  ~ResultWriter();
-  ResultWriter(const ResultWriter&) = delete;
-  ResultWriter& operator=(const ResultWriter&) = delete;
-
-  /// @p keys are written verbatim (CSV) or as strings (JSON).
-  void write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& result,
-             const std::optional<TruthError>& truth_error);
-  void flush();
-  std::uint64_t rowsWritten() const { return rows_; }
-
- private:
-  std::ostream& out_;
-  OutputFormat format_;
-  std::vector<std::string> key_columns_;
-  bool with_truth_;
-  std::string buffer_;
-  std::uint64_t rows_ = 0;
-};
-
-/// Quotes and escapes a string for JSON.
-void appendJsonString(std::string& out, std::string_view text);
 
 }  // namespace sea_target_geolocation

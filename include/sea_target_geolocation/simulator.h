@@ -12,6 +12,7 @@
 
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
 

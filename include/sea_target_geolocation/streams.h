@@ -1,7 +1,8 @@
 /**
  * @file streams.h
- * @brief The recorded streams of SPEC §4 (ins.csv, pod.csv, detections.csv,
- * truth.csv) as core types, and their CSV readers.
+ * @brief Recorded streams as the pipeline consumes them, whatever the format: the
+ * INS and pod samples, the detections (one record each, parsed or with why not),
+ * what the readers refused, repaired and found damaged, and which streams were read.
  */
 #pragma once
 
@@ -14,9 +15,10 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/pose.h"
 #include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/validation.h"
 
 namespace sea_target_geolocation {
 
@@ -67,29 +69,6 @@ struct StreamRejections {
   /// @p category is @p why without the offending value; @p stamp when it was read.
   void add(const std::string& where, const std::string& why, const char* category, double stamp = NAN);
   bool empty() const { return count == 0; }
-};
-
-/// Surveyed or simulated truth per target: one static position, or a track.
-class TruthTable {
- public:
-  void add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point);
-  /// Sorts the tracks; call once after the last add().
-  void finish();
-  /// The truth of a target at a time: static, or interpolated on its track (nothing
-  /// outside the track's time span or for unknown targets).
-  std::optional<GeodeticPoint> at(std::int64_t target_id, double stamp) const;
-  bool empty() const { return tracks_.empty(); }
-  std::vector<std::int64_t> targets() const;
-  struct Entry {
-    double stamp;
-    GeodeticPoint point;
-  };
-  const std::vector<Entry>& track(std::int64_t target_id) const { return tracks_.at(target_id); }
-  bool isStatic(std::int64_t target_id) const { return static_.count(target_id) != 0; }
-
- private:
-  std::map<std::int64_t, std::vector<Entry>> tracks_;
-  std::map<std::int64_t, bool> static_;
 };
 
 /// A recorded input that cannot be used at all (not a log of its kind, no stream of a
@@ -209,41 +188,12 @@ class DetectionList : public DetectionSource {
   std::size_t i_ = 0;
 };
 
-/// detections.csv a row at a time, so that memory does not grow with the log
-/// (`process` streams it; an hour of flight is a million rows). Throws CsvError when
-/// the file cannot be read or lacks a column; a malformed row is a record with a
-/// failure.
-class DetectionCsvReader : public DetectionSource {
- public:
-  explicit DetectionCsvReader(const std::string& path);
-  const DetectionRecord* next() override;
-  double progress() const override { return reader_.progress(); }
-  std::size_t sizeBytes() const { return reader_.sizeBytes(); }
-
- private:
-  CsvReader reader_;
-  std::size_t c_stamp_, c_frame_, c_id_, c_u_, c_v_;
-  CsvRow row_;
-  DetectionRecord record_;
-};
-
-/// The three CSVs of SPEC §4: INS and pod read, detections.csv streamed.
-std::unique_ptr<RecordedInput> openCsvInput(const std::string& ins, const std::string& pod,
-                                            const std::string& detections);
 /// Streams read whole (bags, tests): detections from streams.detections.
 std::unique_ptr<RecordedInput> inputInMemory(RecordedStreams streams);
 
-/// Readers; malformed rows and refused samples go to streams.rejected_* (pose
-/// streams) or become DetectionRecords with a failure (detections), never silently
-/// dropped.
-void readInsCsv(const std::string& path, RecordedStreams& streams);
-void readPodCsv(const std::string& path, RecordedStreams& streams);
-std::vector<DetectionRecord> readDetectionsCsv(const std::string& path);
 /// A record that could not be read (@p category: @p why without the offending text).
 DetectionRecord failedDetection(std::uint64_t position, std::string why, const char* category,
                                 std::array<std::string, 3> raw_keys = {});
-TruthTable readTruthCsv(const std::string& path);
-
 /// Calls @p image(first, last) for each run of detections that share stamp and frame
 /// (one image: one LCM or ROS message).
 template <typename Function>
@@ -257,23 +207,5 @@ void forEachImage(const std::vector<Detection>& detections, Function image) {
     i = j;
   }
 }
-
-/// Writers of the same formats (used by the simulator and `convert`).
-void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples);
-void writePodCsv(const std::string& path, const std::vector<PodSample>& samples);
-void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& detections);
-void writeTruthCsv(const std::string& path, const TruthTable& truth);
-
-/// Stamps as written by every writer: decimal seconds, microseconds (LCM's unit).
-void appendStamp(std::string& out, double stamp);
-
-/// Decimals each writer keeps: stamps 6 (1 µs), lat/lon 10, heights 4, angles 8,
-/// focal 4, pixels 6. The simulator rounds its output to these, so a flight written
-/// as CSV, LCM log or bag carries bit-identical numbers.
-namespace precision {
-constexpr int kStamp = 6, kLatLon = 10, kHeight = 4, kAngle = 8, kFocal = 4, kPixel = 6;
-}
-/// @p value rounded to @p decimals exactly as the CSV writers and readers round it.
-double quantize(double value, int decimals);
 
 }  // namespace sea_target_geolocation

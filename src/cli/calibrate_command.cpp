@@ -12,6 +12,8 @@
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/report.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation::cli {
 

@@ -23,9 +23,6 @@ using Runner = std::function<int()>;
 /// error: …" and returns nothing (the caller exits with kExitUsage).
 std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command);
 
-/// @p value with @p decimals fixed decimals, for report tables.
-std::string fixed(double value, int decimals);
-
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);

@@ -16,10 +16,4 @@ std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, c
   }
 }
 
-std::string fixed(double value, int decimals) {
-  std::string text;
-  appendFixed(text, value, decimals);
-  return text;
-}
-
 }  // namespace sea_target_geolocation::cli

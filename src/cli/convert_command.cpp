@@ -7,6 +7,7 @@
 #include "inputs.h"
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/bag_io.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation::cli {

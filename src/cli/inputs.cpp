@@ -4,6 +4,7 @@
 
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/bag_io.h"
+#include "sea_target_geolocation/stream_csv.h"
 
 namespace sea_target_geolocation::cli {
 

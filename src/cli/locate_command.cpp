@@ -17,6 +17,8 @@
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation::cli {
 

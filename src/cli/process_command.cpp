@@ -14,10 +14,15 @@
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/map_writer.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/report.h"
+#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/truth.h"
 
 #ifndef SEAGEO_SCRIPTS_DIR
 #define SEAGEO_SCRIPTS_DIR ""

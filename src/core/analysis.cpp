@@ -10,6 +10,7 @@
 
 #include "sea_target_geolocation/gimbal.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/report.h"
 
 namespace sea_target_geolocation {
 

@@ -18,6 +18,7 @@
 #include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
 

@@ -1,4 +1,5 @@
 #include "sea_target_geolocation/lcm_receiver.h"
+#include "sea_target_geolocation/lcm_codec.h"
 #include "sea_target_geolocation/validation.h"
 
 #include <lcm/lcm-cpp.hpp>

@@ -193,4 +193,10 @@ void appendFixed(std::string& out, double value, int decimals) {
   out.append(buffer, static_cast<std::size_t>(writeFixed(buffer, value, decimals) - buffer));
 }
 
+std::string fixed(double value, int decimals) {
+  std::string text;
+  appendFixed(text, value, decimals);
+  return text;
+}
+
 }  // namespace sea_target_geolocation

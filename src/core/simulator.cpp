@@ -16,7 +16,9 @@
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/truth.h"
 #include "strict_yaml.h"
 
 namespace sea_target_geolocation {

@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/ros/conversions.h"
 
+#include "sea_target_geolocation/lcm_codec.h"
 #include "sea_target_geolocation/lcm_log.h"
 
 #include <boost/make_shared.hpp>

@@ -3,6 +3,7 @@
 #include "sea_target_geolocation/DetectionArray.h"
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/lcm_codec.h"
 #include "sea_target_geolocation/ros/conversions.h"
 
 namespace sea_target_geolocation {

@@ -16,6 +16,7 @@
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation {

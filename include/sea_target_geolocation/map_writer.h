@@ -1,0 +1,72 @@
+/**
+ * @file map_writer.h
+ * @brief The maps of a `process` run: results.geojson and results.kml.
+ */
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/truth.h"
+
+namespace sea_target_geolocation {
+
+/**
+ * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,
+ * its estimates (one multi-point per target, thinned to at most
+ * @p max_points_per_target in GeoJSON and a tenth of that in KML; individual points
+ * with their uncertainty when the whole run has at most @p max_individual_points),
+ * and the 95 % circle of each target's mean estimate.
+ *
+ * It keeps what the maps show, not every estimate (results.csv has those): memory
+ * stays bounded however long the flight.
+ */
+class MapWriter {
+ public:
+  explicit MapWriter(std::size_t max_individual_points = 5000, std::size_t max_points_per_target = 20000)
+      : max_individual_(max_individual_points), max_thinned_(std::max<std::size_t>(2, max_points_per_target)) {}
+  // Movable, not copyable: it keeps a pointer into its own map.
+  MapWriter(MapWriter&&) = default;
+  MapWriter& operator=(MapWriter&&) = default;
+  MapWriter(const MapWriter&) = delete;
+  MapWriter& operator=(const MapWriter&) = delete;
+  void add(const DetectionOutcome& outcome);
+  void addPlatformTrack(const std::vector<InsSample>& ins);
+  void addTruth(const TruthTable& truth);
+  std::string geojson() const;
+  std::string kml() const;
+
+  struct Estimate {
+    double stamp, lat, lon, cep95;
+    std::optional<double> error;
+  };
+  /// One target's estimates as the maps see them.
+  struct Target {
+    std::uint64_t count = 0;
+    double first_lon = 0.0;  ///< longitudes are averaged as offsets from this (antimeridian)
+    double lat_sum = 0.0, lon_offset_sum = 0.0, cep95_sum = 0.0;
+    std::uint64_t every = 1;  ///< thinned keeps the estimates whose index is a multiple of this
+    std::vector<std::array<double, 2>> thinned;  ///< lat, lon
+    std::vector<Estimate> individual;  ///< all of them, while the run has few enough
+  };
+  const std::map<std::int64_t, Target>& targets() const { return targets_; }
+  /// Whether the maps carry individual points (the run has few enough).
+  bool individual() const { return located_ <= max_individual_; }
+
+ private:
+  std::size_t max_individual_, max_thinned_;
+  std::map<std::int64_t, Target> targets_;
+  Target* last_target_ = nullptr;  ///< targets_[last_id_]
+  std::int64_t last_id_ = 0;
+  std::vector<std::array<double, 3>> track_;  // lat, lon, height
+  std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
+  std::size_t located_ = 0;
+};
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,85 @@
+/**
+ * @file report.h
+ * @brief The report of a `process` run (report.md, report.json): counts per status,
+ * error percentiles per target and by range, the streams' repairs and refusals, why
+ * detections were not located, the filter's consistency.
+ */
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/distribution.h"
+#include "sea_target_geolocation/pipeline.h"
+
+namespace sea_target_geolocation {
+
+/// Statistics for the report: counts per status, error percentiles, error vs range.
+class ProcessReport {
+ public:
+  ProcessReport() = default;
+  // Movable, not copyable: it keeps a pointer into its own map.
+  ProcessReport(ProcessReport&&) = default;
+  ProcessReport& operator=(ProcessReport&&) = default;
+  ProcessReport(const ProcessReport&) = delete;
+  ProcessReport& operator=(const ProcessReport&) = delete;
+  void add(const DetectionOutcome& outcome);
+  /// Lists these targets even if they were never detected.
+  void addTargets(const std::vector<std::int64_t>& ids);
+  void setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run);
+  /// The report texts.
+  std::string markdown(const std::string& title, const std::string& inputs);
+  std::string json(const std::string& inputs);
+  std::uint64_t total() const;
+  std::uint64_t count(Status status) const { return overall_.counts[static_cast<int>(status)]; }
+
+  struct Group {
+    std::array<std::uint64_t, 4> counts{};
+    Distribution errors_m;
+    Distribution rel_errors;
+    std::uint64_t inside_cep95 = 0; ///< errors within the reported 95 % circle
+  };
+  /// Errors of the overall group by ground range to the truth, in six bins to > 10 km.
+  struct RangeBin {
+    double from_m, to_m;
+    const char* label;
+    Distribution errors_m, rel_errors;
+  };
+  const Group& overall() const { return overall_; }
+  /// The filter's consistency and, when known, the errors without it (side by side).
+  void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
+  const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
+
+ private:
+  Group overall_;
+  std::map<std::int64_t, Group> targets_;
+  Group* last_target_ = nullptr;  ///< targets_[last_id_]
+  std::int64_t last_id_ = 0;
+  std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
+                              {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
+                              {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
+  bool filtered_ = false;
+  FilterConfig filter_;
+  NisStatistics nis_;
+  std::optional<Group> unfiltered_;
+  /// "STATUS: reason" → count; reasons without the values that caused them, so this
+  /// stays small (and at most kMaxReasons, the rest counted together).
+  std::map<std::string, std::uint64_t> reasons_;
+  static constexpr std::size_t kMaxReasons = 64;
+  std::size_t ins_samples_ = 0, pod_samples_ = 0;
+  StreamRejections rejected_ins_, rejected_pod_;
+  std::string selection_;
+  InputDamage damage_;
+  StreamRepairs ins_repairs_, pod_repairs_;
+};
+
+/// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
+double percentile(std::vector<double> values, double p);
+/// The same for values already sorted ascending.
+double sortedPercentile(const std::vector<double>& sorted, double p);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,54 @@
+/**
+ * @file results_writer.h
+ * @brief The results CSV and JSON of SPEC §4: one row per detection, no NaN ever.
+ */
+#pragma once
+
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/truth.h"
+
+namespace sea_target_geolocation {
+
+enum class OutputFormat { Csv, Json };
+
+/**
+ * @brief Writes results rows: the key columns given (`id`, or `stamp,frame,target_id`),
+ * then the result columns of SPEC §4, then `error_m,rel_error` when with_truth.
+ * Fields that have no value (a failed row, NaN input) are left empty in CSV and
+ * omitted in JSON, so no NaN ever reaches the output. JSON adds the correlation,
+ * the ray direction and the reason of a non-OK status.
+ */
+class ResultWriter {
+ public:
+  ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns, bool with_truth);
+  ~ResultWriter();
+  ResultWriter(const ResultWriter&) = delete;
+  ResultWriter& operator=(const ResultWriter&) = delete;
+
+  /// @p keys are written verbatim (CSV) or as strings (JSON).
+  void write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& result,
+             const std::optional<TruthError>& truth_error);
+  void flush();
+  std::uint64_t rowsWritten() const { return rows_; }
+
+ private:
+  std::ostream& out_;
+  OutputFormat format_;
+  std::vector<std::string> key_columns_;
+  bool with_truth_;
+  std::string buffer_;
+  std::uint64_t rows_ = 0;
+};
+
+/// Quotes and escapes a string for JSON.
+void appendJsonString(std::string& out, std::string_view text);
+
+}  // namespace sea_target_geolocation

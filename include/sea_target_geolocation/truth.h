@@ -1,0 +1,54 @@
+/**
+ * @file truth.h
+ * @brief Surveyed or simulated truth (truth.csv, SPEC §4): a static position or a track
+ * per target, and the error of an estimate against it (SPEC §2).
+ */
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/geolocator.h"
+
+namespace sea_target_geolocation {
+
+/// Surveyed or simulated truth per target: one static position, or a track.
+class TruthTable {
+ public:
+  void add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point);
+  /// Sorts the tracks; call once after the last add().
+  void finish();
+  /// The truth of a target at a time: static, or interpolated on its track (nothing
+  /// outside the track's time span or for unknown targets).
+  std::optional<GeodeticPoint> at(std::int64_t target_id, double stamp) const;
+  bool empty() const { return tracks_.empty(); }
+  std::vector<std::int64_t> targets() const;
+  struct Entry {
+    double stamp;
+    GeodeticPoint point;
+  };
+  const std::vector<Entry>& track(std::int64_t target_id) const { return tracks_.at(target_id); }
+  bool isStatic(std::int64_t target_id) const { return static_.count(target_id) != 0; }
+
+ private:
+  std::map<std::int64_t, std::vector<Entry>> tracks_;
+  std::map<std::int64_t, bool> static_;
+};
+
+TruthTable readTruthCsv(const std::string& path);
+
+void writeTruthCsv(const std::string& path, const TruthTable& truth);
+
+/// Error against truth (SPEC §2): geodesic distance estimate → truth, and that
+/// divided by the geodesic distance platform → truth.
+struct TruthError {
+  double error_m = 0.0;
+  double rel_error = 0.0;
+};
+TruthError compareWithTruth(const Geolocation& estimate, const InsPose& platform, const GeodeticPoint& truth);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,230 @@
+#include "sea_target_geolocation/map_writer.h"
+
+#include <GeographicLib/Geodesic.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/truth.h"
+
+namespace sea_target_geolocation {
+
+void MapWriter::add(const DetectionOutcome& o) {
+  if (!o.result.ok()) return;
+  const Geolocation& r = o.result;
+  const std::int64_t id = o.record->detection.target_id;
+  if (!last_target_ || last_id_ != id) {  // (as in ProcessReport::add)
+    last_target_ = &targets_[id];
+    last_id_ = id;
+  }
+  Target& t = *last_target_;
+  if (t.count == 0) t.first_lon = r.lon_deg;
+  t.lat_sum += r.lat_deg;
+  t.lon_offset_sum += wrapDeg180(r.lon_deg - t.first_lon);
+  t.cep95_sum += r.cep95_m;
+  if (t.count % t.every == 0) {
+    t.thinned.push_back({r.lat_deg, r.lon_deg});
+    if (t.thinned.size() > max_thinned_) {  // keep every other one, twice the stride
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < t.thinned.size(); i += 2) t.thinned[kept++] = t.thinned[i];
+      t.thinned.resize(kept);
+      t.every *= 2;
+    }
+  }
+  ++t.count;
+  if (++located_ <= max_individual_) {
+    t.individual.push_back({o.record->detection.stamp, r.lat_deg, r.lon_deg, r.cep95_m,
+                            o.error ? std::optional<double>(o.error->error_m) : std::nullopt});
+  } else if (located_ == max_individual_ + 1) {
+    for (auto& [id, target] : targets_) std::vector<Estimate>().swap(target.individual);
+  }
+}
+
+void MapWriter::addPlatformTrack(const std::vector<InsSample>& ins) {
+  double last = -INFINITY;
+  for (const auto& s : ins) {
+    if (s.stamp - last < 1.0) continue;
+    last = s.stamp;
+    track_.push_back({s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m});
+  }
+}
+
+void MapWriter::addTruth(const TruthTable& truth) {
+  for (auto id : truth.targets()) {
+    double last = -INFINITY;
+    for (const auto& e : truth.track(id)) {
+      if (e.stamp - last < 1.0 && !truth.isStatic(id)) continue;
+      last = e.stamp;
+      truth_[id].push_back(e.point);
+    }
+  }
+}
+
+namespace {
+
+void appendCoordinate(std::string& out, double lon, double lat) {
+  out += '[';
+  appendFixed(out, lon, 9);
+  out += ',';
+  appendFixed(out, lat, 9);
+  out += ']';
+}
+
+
+/// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
+std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
+  std::vector<std::pair<double, double>> ring;
+  for (int k = 0; k <= 36; ++k) {
+    double lat2, lon2;
+    GeographicLib::Geodesic::WGS84().Direct(lat, lon, k * 10.0, radius_m, lat2, lon2);
+    ring.emplace_back(lat2, lon2);
+  }
+  return ring;
+}
+
+struct Mean {
+  double lat, lon, cep95;
+};
+Mean meanOf(const MapWriter::Target& t) {
+  const auto n = static_cast<double>(t.count);
+  return {t.lat_sum / n, wrapDeg180(t.first_lon + t.lon_offset_sum / n), t.cep95_sum / n};
+}
+
+}  // namespace
+
+std::string MapWriter::geojson() const {
+  // Written in place, reserved up front: the estimates are most of its megabytes.
+  std::size_t points = track_.size();
+  for (const auto& [id, list] : truth_) points += list.size();
+  for (const auto& [id, target] : targets_) points += target.thinned.size() + 4 * target.individual.size();
+  std::string j;
+  j.reserve(32 * points + 4096 * (targets_.size() + truth_.size() + 1));
+  j += "{\"type\":\"FeatureCollection\",\"features\":[\n";
+  bool first = true;
+  auto begin_feature = [&](const char* geometry_type) {
+    j += first ? "" : ",\n";
+    first = false;
+    j += "{\"type\":\"Feature\",\"geometry\":{\"type\":\"";
+    j += geometry_type;
+    j += "\",\"coordinates\":";
+  };
+  auto end_feature = [&](const std::string& properties) {
+    j += "},\"properties\":{";
+    j += properties;
+    j += "}}";
+  };
+  // A list of [lon,lat] from elements that get(element) turns into (lat, lon).
+  auto coordinates = [&](const auto& list, auto get) {
+    j += '[';
+    bool first_point = true;
+    for (const auto& element : list) {
+      if (!first_point) j += ',';
+      first_point = false;
+      const auto [lat, lon] = get(element);
+      appendCoordinate(j, lon, lat);
+    }
+    j += ']';
+  };
+  if (!track_.empty()) {
+    begin_feature("LineString");
+    coordinates(track_, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
+    end_feature("\"kind\":\"platform_track\"");
+  }
+  const auto geodetic = [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); };
+  for (const auto& [id, points] : truth_) {
+    if (points.size() == 1) {
+      begin_feature("Point");
+      appendCoordinate(j, points[0].lon_deg, points[0].lat_deg);
+      end_feature("\"kind\":\"truth\",\"target_id\":" + std::to_string(id));
+    } else {
+      begin_feature("LineString");
+      coordinates(points, geodetic);
+      end_feature("\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
+    }
+  }
+  for (const auto& [id, target] : targets_) {
+    begin_feature("MultiPoint");
+    coordinates(target.thinned, [](const std::array<double, 2>& p) { return std::pair(p[0], p[1]); });
+    end_feature("\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
+                ",\"every\":" + std::to_string(target.every));
+    const Mean m = meanOf(target);
+    begin_feature("Polygon");
+    j += '[';
+    coordinates(circle(m.lat, m.lon, m.cep95), [](const std::pair<double, double>& p) { return p; });
+    j += ']';
+    end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
+    if (!individual()) continue;
+    for (const auto& e : target.individual) {
+      std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"stamp\":";
+      appendStamp(props, e.stamp);
+      props += ",\"cep95_m\":" + fixed(e.cep95, 3);
+      if (e.error) props += ",\"error_m\":" + fixed(*e.error, 3);
+      begin_feature("Point");
+      appendCoordinate(j, e.lon, e.lat);
+      end_feature(props);
+    }
+  }
+  j += "\n]}\n";
+  return j;
+}
+
+std::string MapWriter::kml() const {
+  std::string k =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document>\n"
+      "<name>sea_target_geolocation results</name>\n"
+      "<Style id=\"track\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle></Style>\n"
+      "<Style id=\"truth\"><IconStyle><color>ff00ff00</color></IconStyle></Style>\n"
+      "<Style id=\"estimate\"><IconStyle><color>ff0000ff</color><scale>0.5</scale></IconStyle></Style>\n"
+      "<Style id=\"cep\"><LineStyle><color>ff0000ff</color></LineStyle><PolyStyle><color>400000ff</color></PolyStyle></Style>\n";
+  auto kmlCoordinate = [](double lon, double lat, double h) { return fixed(lon, 9) + "," + fixed(lat, 9) + "," + fixed(h, 2); };
+  if (!track_.empty()) {
+    k += "<Placemark><name>platform track</name><styleUrl>#track</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>";
+    for (const auto& p : track_) k += kmlCoordinate(p[1], p[0], p[2]) + " ";
+    k += "</coordinates></LineString></Placemark>\n";
+  }
+  for (const auto& [id, target] : targets_) {
+    k += "<Folder><name>target " + std::to_string(id) + "</name>\n";
+    const auto truth = truth_.find(id);
+    if (truth != truth_.end()) {
+      if (truth->second.size() == 1) {
+        k += "<Placemark><name>truth " + std::to_string(id) + "</name><styleUrl>#truth</styleUrl><Point><coordinates>" +
+             kmlCoordinate(truth->second[0].lon_deg, truth->second[0].lat_deg, 0) + "</coordinates></Point></Placemark>\n";
+      } else {
+        k += "<Placemark><name>truth track " + std::to_string(id) + "</name><LineString><coordinates>";
+        for (const auto& p : truth->second) k += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+        k += "</coordinates></LineString></Placemark>\n";
+      }
+    }
+    const Mean m = meanOf(target);
+    k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
+         " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>";
+    for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) k += kmlCoordinate(lon, lat, 0) + " ";
+    k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+    if (individual()) {
+      for (const auto& e : target.individual) {
+        k += "<Placemark><styleUrl>#estimate</styleUrl><description>stamp ";
+        appendStamp(k, e.stamp);
+        k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
+             "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat, 0) + "</coordinates></Point></Placemark>\n";
+      }
+    } else {
+      // A tenth of the GeoJSON's points: Google Earth is slow with many placemarks.
+      k += "<Placemark><name>estimates (" + std::to_string(target.count) + ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
+      const std::size_t step = std::max<std::size_t>(1, (target.thinned.size() * 10 + max_thinned_ - 1) / max_thinned_);
+      for (std::size_t i = 0; i < target.thinned.size(); i += step) {
+        const auto& [lat, lon] = target.thinned[i];
+        k += "<Point><coordinates>" + kmlCoordinate(lon, lat, 0) + "</coordinates></Point>";
+      }
+      k += "</MultiGeometry></Placemark>\n";
+    }
+    k += "</Folder>\n";
+  }
+  k += "</Document></kml>\n";
+  return k;
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,277 @@
+#include "sea_target_geolocation/report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/results_writer.h"
+
+namespace sea_target_geolocation {
+
+double percentile(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  return sortedPercentile(values, p);
+}
+
+namespace {
+
+/// The order statistic below position p of n values (sortedPercentile's lower index).
+std::size_t indexBelow(std::size_t n, double p) { return static_cast<std::size_t>(std::floor(p / 100.0 * (n - 1))); }
+
+}  // namespace
+
+double sortedPercentile(const std::vector<double>& values, double p) {
+  if (values.empty()) return 0.0;
+  const double position = p / 100.0 * (values.size() - 1);
+  const std::size_t below = indexBelow(values.size(), p);
+  const std::size_t above = std::min(below + 1, values.size() - 1);
+  return values[below] + (position - below) * (values[above] - values[below]);
+}
+
+
+void ProcessReport::add(const DetectionOutcome& o) {
+  const std::int64_t id = o.record->parsed() ? o.record->detection.target_id : -1;
+  // Detections come image by image with the same few targets: look each up once
+  // per change (map nodes do not move).
+  if (!last_target_ || last_id_ != id) {
+    last_target_ = &targets_[id];
+    last_id_ = id;
+  }
+  for (Group* g : {&overall_, last_target_}) {
+    ++g->counts[static_cast<int>(o.result.status)];
+    if (o.error) {
+      g->errors_m.add(o.error->error_m);
+      g->rel_errors.add(o.error->rel_error);
+      g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
+    }
+  }
+  if (o.error) {
+    const double range = o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0;
+    for (auto& bin : bins_) {
+      if (range >= bin.from_m && range < bin.to_m) {
+        bin.errors_m.add(o.error->error_m);
+        bin.rel_errors.add(o.error->rel_error);
+      }
+    }
+  }
+  if (!o.result.ok()) {
+    // Unparsed records count by their category: the message itself holds the bad value.
+    const char* why = o.record->parsed() ? o.result.detail : o.record->failure->category;
+    std::string reason = std::string(statusName(o.result.status)) + ": " + why;
+    if (reasons_.size() >= kMaxReasons && !reasons_.count(reason)) reason = "other reasons";
+    ++reasons_[reason];
+  }
+}
+
+void ProcessReport::addTargets(const std::vector<std::int64_t>& ids) {
+  for (auto id : ids) targets_[id];
+}
+
+void ProcessReport::setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered) {
+  filtered_ = true;
+  filter_ = config;
+  nis_ = nis;
+  if (unfiltered) unfiltered_ = *unfiltered;
+}
+
+void ProcessReport::setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run) {
+  ins_samples_ = run.ins_used;
+  pod_samples_ = run.pod_used;
+  rejected_ins_ = streams.rejected_ins;
+  rejected_pod_ = streams.rejected_pod;
+  rejected_ins_.refused.clear();  // (the report needs the counts, not the stamps)
+  rejected_pod_.refused.clear();
+  selection_ = streams.selection;
+  damage_ = streams.damage;
+  ins_repairs_ = run.ins;
+  pod_repairs_ = run.pod;
+}
+
+std::uint64_t ProcessReport::total() const {
+  std::uint64_t t = 0;
+  for (auto c : overall_.counts) t += c;
+  return t;
+}
+
+namespace {
+
+const Status kStatuses[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
+
+}  // namespace
+
+std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
+  std::ostringstream md;
+  const auto& g = overall_;
+  md << "# " << title << "\n\n" << inputs << "\n\n";
+  md << "## Overall\n\n";
+  md << "| detections | located | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT |\n|---:|---:|---:|---:|---:|---:|\n";
+  md << "| " << total() << " | " << fixed(total() ? 100.0 * count(Status::Ok) / total() : 0.0, 1) << " %";
+  for (Status s : kStatuses) md << " | " << count(s);
+  md << " |\n\n";
+  if (!g.errors_m.empty()) {
+    md << "Against truth (" << g.errors_m.size() << " located detections with truth): error median "
+       << fixed(g.errors_m.percentile(50), 2) << " m, p95 " << fixed(g.errors_m.percentile(95), 2)
+       << " m; relative error median " << fixed(100 * g.rel_errors.percentile(50), 3) << " %, p95 "
+       << fixed(100 * g.rel_errors.percentile(95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
+       << " % of errors inside their reported 95 % circle.\n\n";
+  }
+  md << "## Per target\n\n| target | detections | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT | median error m | p95 error m | median rel. | p95 rel. |\n"
+        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& [id, t] : targets_) {
+    std::uint64_t n = 0;
+    for (auto c : t.counts) n += c;
+    md << "| " << (id < 0 ? std::string("(unparsed)") : std::to_string(id)) << " | " << n;
+    for (Status s : kStatuses) md << " | " << t.counts[static_cast<int>(s)];
+    if (t.errors_m.empty()) {
+      md << " | – | – | – | – |\n";
+    } else {
+      md << " | " << fixed(t.errors_m.percentile(50), 2) << " | " << fixed(t.errors_m.percentile(95), 2) << " | "
+         << fixed(100 * t.rel_errors.percentile(50), 3) << " % | " << fixed(100 * t.rel_errors.percentile(95), 3)
+         << " % |\n";
+    }
+  }
+  if (!g.errors_m.empty()) {
+    md << "\n## Error vs range\n\n| ground range | n | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|---:|\n";
+    for (const auto& bin : bins_) {
+      if (bin.errors_m.empty()) continue;
+      md << "| " << bin.label << " | " << bin.errors_m.size() << " | " << fixed(bin.errors_m.percentile(50), 2)
+         << " | " << fixed(bin.errors_m.percentile(95), 2) << " | "
+         << fixed(100 * bin.rel_errors.percentile(50), 3) << " % | "
+         << fixed(100 * bin.rel_errors.percentile(95), 3) << " % |\n";
+    }
+  }
+  if (filtered_) {
+    md << "\n## Line-of-sight filter\n\nModel " << filterModelName(filter_.model) << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
+       << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
+       << fixed(100 * nis_.inside_95, 1) << " % inside the 95 % bound, over " << nis_.count << " axis updates.\n";
+    if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
+      const auto& u = *unfiltered_;
+      md << "\n| | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|\n"
+         << "| without filter | " << fixed(u.errors_m.percentile(50), 2) << " | "
+         << fixed(u.errors_m.percentile(95), 2) << " | " << fixed(100 * u.rel_errors.percentile(50), 3)
+         << " % | " << fixed(100 * u.rel_errors.percentile(95), 3) << " % |\n"
+         << "| with filter | " << fixed(g.errors_m.percentile(50), 2) << " | "
+         << fixed(g.errors_m.percentile(95), 2) << " | " << fixed(100 * g.rel_errors.percentile(50), 3)
+         << " % | " << fixed(100 * g.rel_errors.percentile(95), 3) << " % |\n";
+    }
+  }
+  md << "\n## Streams\n\n";
+  auto stream = [&md](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
+    md << "- " << name << ": " << used << " samples used, " << refused.count + r.invalid << " refused, "
+       << r.out_of_order << " out of order (sorted), " << r.duplicates << " duplicate stamps dropped\n";
+    for (const auto& [why, n] : refused.reasons) md << "  - refused: " << why << ": " << n << "\n";
+  };
+  if (!selection_.empty()) md << "- " << selection_ << "\n";
+  stream("INS", ins_samples_, rejected_ins_, ins_repairs_);
+  stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  if (damage_.any()) {
+    md << "- **damaged input**: " << damage_.skipped_bytes << " bytes skipped at " << damage_.resyncs << " places, "
+       << damage_.lost_events << " events known lost (their detections are not in the results), "
+       << damage_.truncated_bytes << " bytes of a cut-short end\n";
+    for (const auto& note : damage_.notes) md << "  - " << note << "\n";
+  }
+  if (!reasons_.empty()) {
+    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
+    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
+  }
+  return md.str();
+}
+
+std::string ProcessReport::json(const std::string& inputs) {
+  std::string j = "{\n  \"inputs\": ";
+  appendJsonString(j, inputs);
+  auto group = [](std::string& out, const Group& g) {
+    out += "{\"counts\": {";
+    for (std::size_t i = 0; i < 4; ++i) {
+      out += i ? ", " : "";
+      appendJsonString(out, statusName(kStatuses[i]));
+      out += ": " + std::to_string(g.counts[static_cast<int>(kStatuses[i])]);
+    }
+    out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
+    if (!g.errors_m.empty()) {
+      out += ", \"error_m\": {\"median\": " + fixed(g.errors_m.percentile(50), 4) +
+             ", \"p95\": " + fixed(g.errors_m.percentile(95), 4) + ", \"max\": " + fixed(g.errors_m.percentile(100), 4) +
+             "}, \"rel_error\": {\"median\": " + fixed(g.rel_errors.percentile(50), 8) +
+             ", \"p95\": " + fixed(g.rel_errors.percentile(95), 8) + "}, \"inside_cep95\": " +
+             fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
+    }
+    out += "}";
+  };
+  j += ",\n  \"overall\": ";
+  group(j, overall_);
+  j += ",\n  \"targets\": {";
+  bool first = true;
+  for (const auto& [id, t] : targets_) {
+    j += first ? "\n    " : ",\n    ";
+    first = false;
+    appendJsonString(j, id < 0 ? "unparsed" : std::to_string(id));
+    j += ": ";
+    group(j, t);
+  }
+  j += "\n  },\n  \"error_vs_range\": [";
+  first = true;
+  for (const auto& bin : bins_) {
+    if (bin.errors_m.empty()) continue;
+    const auto& e = bin.errors_m;
+    const auto& r = bin.rel_errors;
+    j += first ? "\n    " : ",\n    ";
+    first = false;
+    j += "{\"from_m\": " + fixed(bin.from_m, 0) + ", \"to_m\": " + (bin.to_m > 1e11 ? std::string("null") : fixed(bin.to_m, 0)) +
+         ", \"n\": " + std::to_string(e.size()) + ", \"median_error_m\": " + fixed(e.percentile(50), 4) +
+         ", \"p95_error_m\": " + fixed(e.percentile(95), 4) + ", \"median_rel_error\": " + fixed(r.percentile(50), 8) +
+         ", \"p95_rel_error\": " + fixed(r.percentile(95), 8) + "}";
+  }
+  j += "\n  ],";
+  if (filtered_) {
+    j += "\n  \"filter\": {\"model\": ";
+    appendJsonString(j, filterModelName(filter_.model));
+    j += ", \"window\": " + std::to_string(filter_.window) + ", \"nis_mean\": " + fixed(nis_.mean, 4) +
+         ", \"nis_inside_95\": " + fixed(nis_.inside_95, 4);
+    if (unfiltered_ && !unfiltered_->errors_m.empty()) {
+      j += ", \"without_filter\": ";
+      group(j, *unfiltered_);
+    }
+    j += "},";
+  }
+  auto stream = [&j](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
+    const std::string n = name;
+    j += "\"" + n + "_samples\": " + std::to_string(used) + ", \"" + n + "_refused\": " +
+         std::to_string(refused.count + r.invalid) + ", \"" + n + "_refused_reasons\": {";
+    bool first_reason = true;
+    for (const auto& [why, count] : refused.reasons) {
+      j += first_reason ? "" : ", ";
+      first_reason = false;
+      appendJsonString(j, why);
+      j += ": " + std::to_string(count);
+    }
+    j += "}, \"" + n + "_out_of_order\": " + std::to_string(r.out_of_order) + ", \"" + n +
+         "_duplicates\": " + std::to_string(r.duplicates);
+  };
+  j += "\n  \"streams\": {";
+  stream("ins", ins_samples_, rejected_ins_, ins_repairs_);
+  j += ", ";
+  stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  j += ", \"selection\": ";
+  appendJsonString(j, selection_);
+  j += ", \"damage\": {\"skipped_bytes\": " + std::to_string(damage_.skipped_bytes) +
+       ", \"resyncs\": " + std::to_string(damage_.resyncs) + ", \"lost_events\": " +
+       std::to_string(damage_.lost_events) + ", \"truncated_bytes\": " + std::to_string(damage_.truncated_bytes) +
+       ", \"notes\": [";
+  for (std::size_t i = 0; i < damage_.notes.size(); ++i) {
+    j += i ? ", " : "";
+    appendJsonString(j, damage_.notes[i]);
+  }
+  j += "]}},\n  \"not_located\": {";
+  first = true;
+  for (const auto& [reason, n] : reasons_) {
+    j += first ? "" : ", ";
+    first = false;
+    appendJsonString(j, reason);
+    j += ": " + std::to_string(n);
+  }
+  j += "}\n}\n";
+  return j;
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,118 @@
+#include "sea_target_geolocation/truth.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "row_parser.h"
+#include "sea_target_geolocation/stream_csv.h"
+
+namespace sea_target_geolocation {
+
+using csv_rows::RowParser;
+using csv_rows::writeFile;
+
+void TruthTable::add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point) {
+  tracks_[target_id].push_back({stamp.value_or(0.0), point});
+  if (!stamp) static_[target_id] = true;
+}
+
+void TruthTable::finish() {
+  for (auto& [id, track] : tracks_) {
+    std::stable_sort(track.begin(), track.end(), [](const Entry& a, const Entry& b) { return a.stamp < b.stamp; });
+  }
+}
+
+std::vector<std::int64_t> TruthTable::targets() const {
+  std::vector<std::int64_t> ids;
+  for (const auto& [id, track] : tracks_) ids.push_back(id);
+  return ids;
+}
+
+std::optional<GeodeticPoint> TruthTable::at(std::int64_t target_id, double stamp) const {
+  const auto it = tracks_.find(target_id);
+  if (it == tracks_.end() || it->second.empty()) return std::nullopt;
+  const auto& track = it->second;
+  if (static_.count(target_id) || track.size() == 1) return track.front().point;
+  if (stamp < track.front().stamp || stamp > track.back().stamp) return std::nullopt;
+  const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
+                                      [](double t, const Entry& e) { return t < e.stamp; });
+  if (upper == track.end()) return track.back().point;
+  const Entry& b = *upper;
+  const Entry& a = *(upper - 1);
+  const double w = b.stamp > a.stamp ? (stamp - a.stamp) / (b.stamp - a.stamp) : 0.0;
+  GeodeticPoint p;
+  p.lat_deg = a.point.lat_deg + w * (b.point.lat_deg - a.point.lat_deg);
+  p.lon_deg = a.point.lon_deg + w * wrapDeg180(b.point.lon_deg - a.point.lon_deg);
+  p.height_m = a.point.height_m + w * (b.point.height_m - a.point.height_m);
+  return p;
+}
+
+TruthTable readTruthCsv(const std::string& path) {
+  CsvReader reader = CsvReader::open(path);
+  const std::size_t c_id = reader.requireColumn("target_id"), c_lat = reader.requireColumn("lat_deg"),
+                    c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m");
+  const auto c_stamp = reader.column("stamp");
+  TruthTable truth;
+  std::map<std::int64_t, std::size_t> first_line;  // without stamps, one row per target
+  CsvRow row;
+  while (reader.next(row)) {
+    RowParser p(reader, row);
+    std::int64_t id = 0;
+    GeodeticPoint point;
+    double stamp = 0.0;
+    p.integer(c_id, id);
+    p.number(c_lat, point.lat_deg);
+    p.number(c_lon, point.lon_deg);
+    p.number(c_h, point.height_m);
+    if (c_stamp) p.stamp(*c_stamp, stamp);
+    // Truth is the yardstick: a bad truth row is an error, not something to skip.
+    if (!p.error().empty()) throw CsvError(reader.where(row) + ": " + p.error());
+    if (!(std::abs(point.lat_deg) <= 90.0) || !std::isfinite(point.lon_deg) || !std::isfinite(point.height_m)) {
+      throw CsvError(reader.where(row) + ": truth position is not a valid latitude/longitude/height");
+    }
+    if (!c_stamp && !first_line.emplace(id, row.line).second) {
+      throw CsvError(reader.where(row) + ": a second row for target " + std::to_string(id) + " (first at line " +
+                     std::to_string(first_line[id]) + ") and no 'stamp' column: a moving target needs stamps, a " +
+                     "static one a single row");
+    }
+    truth.add(id, c_stamp ? std::optional<double>(stamp) : std::nullopt, point);
+  }
+  truth.finish();
+  return truth;
+}
+
+void writeTruthCsv(const std::string& path, const TruthTable& truth) {
+  bool moving = false;
+  for (auto id : truth.targets()) moving |= !truth.isStatic(id);
+  std::string text = moving ? "stamp,target_id,lat_deg,lon_deg,height_m\n" : "target_id,lat_deg,lon_deg,height_m\n";
+  for (auto id : truth.targets()) {
+    for (const auto& e : truth.track(id)) {
+      if (moving) {
+        appendStamp(text, e.stamp);
+        text += ',';
+      }
+      text += std::to_string(id) + ',';
+      appendFixed(text, e.point.lat_deg, precision::kLatLon);
+      text += ',';
+      appendFixed(text, e.point.lon_deg, precision::kLatLon);
+      text += ',';
+      appendFixed(text, e.point.height_m, precision::kHeight);
+      text += '\n';
+    }
+  }
+  writeFile(path, text);
+}
+
+TruthError compareWithTruth(const Geolocation& estimate, const InsPose& platform, const GeodeticPoint& truth) {
+  TruthError error;
+  // The short-line geodesic (GeographicLib's to 1 µm, GeographicLib itself past
+  // 100 km): a fifth of the cost of two Geodesic::Inverse.
+  const GeodeticEcefPoint target = geodeticEcefPoint(truth.lat_deg, truth.lon_deg, truth.height_m);
+  error.error_m = geodesicDistance(geodeticEcefPoint(estimate.lat_deg, estimate.lon_deg, estimate.height_m), target);
+  const double range = geodesicDistance(geodeticEcefPoint(platform.lat_deg, platform.lon_deg, platform.height_m), target);
+  error.rel_error = range > 0.0 ? error.error_m / range : 0.0;
+  return error;
+}
+
+}  // namespace sea_target_geolocation
