@@ -55,6 +55,9 @@ class ProcessReport {
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
 
  private:
+  void appendJsonRangeBins(std::string& j) const;
+  void appendJsonStreams(std::string& j) const;
+
   Group overall_;
   std::map<std::int64_t, Group> targets_;
   Group* last_target_ = nullptr;  ///< targets_[last_id_]

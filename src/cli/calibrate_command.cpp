@@ -60,6 +60,93 @@ std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config
   return pointsFromStreams(config, streams, readTruthCsv(o.truth), skipped);
 }
 
+/// The points used, as an observations CSV (`--write-points`).
+void writePoints(const std::string& path, const std::vector<CalibrationPoint>& points) {
+  OutputFile points_file(path);
+  std::ostream& csv = points_file.stream();
+  csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
+         "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m\n";
+  for (const auto& p : points) {
+    const Observation& ob = p.observation;
+    std::string line = p.id;
+    const std::pair<double, int> fields[] = {
+        {ob.ins.lat_deg, 10}, {ob.ins.lon_deg, 10},   {ob.ins.height_m, 4},     {ob.ins.heading_deg, 8},
+        {ob.ins.pitch_deg, 8}, {ob.ins.roll_deg, 8},  {ob.pod.pan_deg, 8},      {ob.pod.tilt_deg, 8},
+        {ob.pod.focal_mm, 4},  {ob.pixel.u, 6},       {ob.pixel.v, 6},          {ob.surface_height_m.value_or(p.truth.height_m), 4},
+        {p.truth.lat_deg, 10}, {p.truth.lon_deg, 10}, {p.truth.height_m, 4}};
+    for (const auto& [value, decimals] : fields) {
+      line += ',';
+      appendFixed(line, value, decimals);
+    }
+    csv << line << "\n";
+  }
+  points_file.commit();
+}
+
+/// The angles found, their uncertainty and the residuals.
+void reportSolution(std::ostream& report, const Config& config, const CalibrationResult& r, std::size_t points,
+                    std::size_t skipped) {
+  report << "# Installation calibration\n\n"
+         << points << " points (" << skipped << " skipped), " << r.used << " used\n\n"
+         << "| | heading ° | pitch ° | roll ° |\n|---|---:|---:|---:|\n"
+         << "| configured | " << fixed(config.install.heading_deg, 4) << " | " << fixed(config.install.pitch_deg, 4)
+         << " | " << fixed(config.install.roll_deg, 4) << " |\n"
+         << "| closed form (Wahba) | " << fixed(r.wahba_heading_deg, 4) << " | " << fixed(r.wahba_pitch_deg, 4) << " | "
+         << fixed(r.wahba_roll_deg, 4) << " |\n"
+         << "| **calibrated** | " << fixed(r.heading_deg, 4) << " | " << fixed(r.pitch_deg, 4) << " | "
+         << fixed(r.roll_deg, 4) << " |\n"
+         << "| 1σ | " << fixed(r.sigma_deg[0], 4) << " | " << fixed(r.sigma_deg[1], 4) << " | "
+         << fixed(r.sigma_deg[2], 4) << " |\n\n"
+         << "Quaternion C_B←P (w, x, y, z): " << fixed(r.body_from_pod.w(), 9) << ", " << fixed(r.body_from_pod.x(), 9)
+         << ", " << fixed(r.body_from_pod.y(), 9) << ", " << fixed(r.body_from_pod.z(), 9) << "\n\n"
+         << "Residual RMS " << fixed(r.rms_deg, 4) << "° (" << fixed(r.rms_m, 2) << " m at the points' ranges); "
+         << "leave-one-out RMS " << fixed(r.leave_one_out_rms_deg, 4) << "° (" << fixed(r.leave_one_out_rms_m, 2)
+         << " m); residual scatter " << fixed(r.sigma_horizontal_deg, 4) << "° across, "
+         << fixed(r.sigma_vertical_deg, 4) << "° vertical.\n\n";
+}
+
+/// Location errors on the points before and after, and each point's line.
+void reportAccuracy(std::ostream& report, const Config& config, const CalibrationResult& r,
+                    const std::vector<CalibrationPoint>& points) {
+  Config calibrated = config;
+  calibrated.install = {r.heading_deg, r.pitch_deg, r.roll_deg, r.sigma_deg};
+  const auto before = locationErrors(config, points);
+  const auto after = locationErrors(calibrated, points);
+  auto finite = [](const std::vector<double>& x) {
+    std::vector<double> y;
+    for (double v : x) {
+      if (std::isfinite(v)) y.push_back(v);
+    }
+    return y;
+  };
+  report << "Accuracy on the calibration points (located at their surveyed heights):\n\n"
+         << "| | located | median error m | p95 error m | max error m |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& [name, errors] : {std::pair{"before", finite(before)}, std::pair{"after", finite(after)}}) {
+    report << "| " << name << " | " << errors.size() << " | " << fixed(percentile(errors, 50), 2) << " | "
+           << fixed(percentile(errors, 95), 2) << " | " << fixed(percentile(errors, 100), 2) << " |\n";
+  }
+  if (points.size() > 60) return;
+  report << "\n| point | range m | residual ° | residual m | leave-one-out ° | error before m | error after m | |\n"
+            "|---|---:|---:|---:|---:|---:|---:|---|\n";
+  for (std::size_t i = 0; i < r.points.size(); ++i) {
+    const auto& p = r.points[i];
+    report << "| " << p.id << " | " << fixed(p.range_m, 0) << " | " << fixed(p.residual_deg, 4) << " | "
+           << fixed(p.residual_m, 2) << " | " << fixed(p.leave_one_out_deg, 4) << " | " << fixed(before[i], 2) << " | "
+           << fixed(after[i], 2) << " | " << (p.outlier ? "**outlier**" : "") << " |\n";
+  }
+}
+
+/// `--curve`: held-out error against the number of points used.
+void reportCurve(std::ostream& report, const Config& config, const std::vector<CalibrationPoint>& points) {
+  const std::vector<std::size_t> sizes{2, 3, 4, 5, 7, 10, 15, 20, 30, 50, 100};
+  report << "\nMore points calibrate better: prediction error on the points left out, median of 50 random "
+            "subsets per size:\n\n| points used | fit RMS ° | held-out RMS ° | held-out RMS m |\n|---:|---:|---:|---:|\n";
+  for (const auto& c : residualVersusPoints(config, points, sizes, 50, 1)) {
+    report << "| " << c.n << " | " << fixed(c.fit_rms_deg, 4) << " | " << fixed(c.held_out_rms_deg, 4) << " | "
+           << fixed(c.held_out_rms_m, 2) << " |\n";
+  }
+}
+
 int runCalibrate(const CalibrateOptions& o) {
   const auto loaded = loadCommandConfig(o.configs, "calibrate");
   if (!loaded) return kExitUsage;
@@ -83,26 +170,8 @@ int runCalibrate(const CalibrateOptions& o) {
               << " skipped); at least 2 surveyed points are needed\n";
     return kExitFailure;
   }
-  if (!o.write_points.empty()) try {
-    OutputFile points_file(o.write_points);
-    std::ostream& csv = points_file.stream();
-    csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
-           "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m\n";
-    for (const auto& p : points) {
-      const Observation& ob = p.observation;
-      std::string line = p.id;
-      const std::pair<double, int> fields[] = {
-          {ob.ins.lat_deg, 10}, {ob.ins.lon_deg, 10},   {ob.ins.height_m, 4},     {ob.ins.heading_deg, 8},
-          {ob.ins.pitch_deg, 8}, {ob.ins.roll_deg, 8},  {ob.pod.pan_deg, 8},      {ob.pod.tilt_deg, 8},
-          {ob.pod.focal_mm, 4},  {ob.pixel.u, 6},       {ob.pixel.v, 6},          {ob.surface_height_m.value_or(p.truth.height_m), 4},
-          {p.truth.lat_deg, 10}, {p.truth.lon_deg, 10}, {p.truth.height_m, 4}};
-      for (const auto& [value, decimals] : fields) {
-        line += ',';
-        appendFixed(line, value, decimals);
-      }
-      csv << line << "\n";
-    }
-    points_file.commit();
+  try {
+    if (!o.write_points.empty()) writePoints(o.write_points, points);
   } catch (const OutputError& e) {
     std::cerr << "seageo calibrate: " << e.what() << "\n";
     return kExitFailure;
@@ -112,59 +181,9 @@ int runCalibrate(const CalibrateOptions& o) {
   const CalibrationResult r = calibrateInstallation(config, points, options);
 
   std::ostringstream report;
-  report << "# Installation calibration\n\n"
-         << points.size() << " points (" << skipped << " skipped), " << r.used << " used\n\n"
-         << "| | heading ° | pitch ° | roll ° |\n|---|---:|---:|---:|\n"
-         << "| configured | " << fixed(config.install.heading_deg, 4) << " | " << fixed(config.install.pitch_deg, 4)
-         << " | " << fixed(config.install.roll_deg, 4) << " |\n"
-         << "| closed form (Wahba) | " << fixed(r.wahba_heading_deg, 4) << " | " << fixed(r.wahba_pitch_deg, 4) << " | "
-         << fixed(r.wahba_roll_deg, 4) << " |\n"
-         << "| **calibrated** | " << fixed(r.heading_deg, 4) << " | " << fixed(r.pitch_deg, 4) << " | "
-         << fixed(r.roll_deg, 4) << " |\n"
-         << "| 1σ | " << fixed(r.sigma_deg[0], 4) << " | " << fixed(r.sigma_deg[1], 4) << " | "
-         << fixed(r.sigma_deg[2], 4) << " |\n\n"
-         << "Quaternion C_B←P (w, x, y, z): " << fixed(r.body_from_pod.w(), 9) << ", " << fixed(r.body_from_pod.x(), 9)
-         << ", " << fixed(r.body_from_pod.y(), 9) << ", " << fixed(r.body_from_pod.z(), 9) << "\n\n"
-         << "Residual RMS " << fixed(r.rms_deg, 4) << "° (" << fixed(r.rms_m, 2) << " m at the points' ranges); "
-         << "leave-one-out RMS " << fixed(r.leave_one_out_rms_deg, 4) << "° (" << fixed(r.leave_one_out_rms_m, 2)
-         << " m); residual scatter " << fixed(r.sigma_horizontal_deg, 4) << "° across, "
-         << fixed(r.sigma_vertical_deg, 4) << "° vertical.\n\n";
-  Config calibrated = config;
-  calibrated.install = {r.heading_deg, r.pitch_deg, r.roll_deg, r.sigma_deg};
-  const auto before = locationErrors(config, points);
-  const auto after = locationErrors(calibrated, points);
-  auto finite = [](const std::vector<double>& x) {
-    std::vector<double> y;
-    for (double v : x) {
-      if (std::isfinite(v)) y.push_back(v);
-    }
-    return y;
-  };
-  report << "Accuracy on the calibration points (located at their surveyed heights):\n\n"
-         << "| | located | median error m | p95 error m | max error m |\n|---|---:|---:|---:|---:|\n";
-  for (const auto& [name, errors] : {std::pair{"before", finite(before)}, std::pair{"after", finite(after)}}) {
-    report << "| " << name << " | " << errors.size() << " | " << fixed(percentile(errors, 50), 2) << " | "
-           << fixed(percentile(errors, 95), 2) << " | " << fixed(percentile(errors, 100), 2) << " |\n";
-  }
-  if (points.size() <= 60) {
-    report << "\n| point | range m | residual ° | residual m | leave-one-out ° | error before m | error after m | |\n"
-              "|---|---:|---:|---:|---:|---:|---:|---|\n";
-    for (std::size_t i = 0; i < r.points.size(); ++i) {
-      const auto& p = r.points[i];
-      report << "| " << p.id << " | " << fixed(p.range_m, 0) << " | " << fixed(p.residual_deg, 4) << " | "
-             << fixed(p.residual_m, 2) << " | " << fixed(p.leave_one_out_deg, 4) << " | " << fixed(before[i], 2)
-             << " | " << fixed(after[i], 2) << " | " << (p.outlier ? "**outlier**" : "") << " |\n";
-    }
-  }
-  if (o.curve) {
-    std::vector<std::size_t> sizes{2, 3, 4, 5, 7, 10, 15, 20, 30, 50, 100};
-    report << "\nMore points calibrate better: prediction error on the points left out, median of 50 random "
-              "subsets per size:\n\n| points used | fit RMS ° | held-out RMS ° | held-out RMS m |\n|---:|---:|---:|---:|\n";
-    for (const auto& c : residualVersusPoints(config, points, sizes, 50, 1)) {
-      report << "| " << c.n << " | " << fixed(c.fit_rms_deg, 4) << " | " << fixed(c.held_out_rms_deg, 4) << " | "
-             << fixed(c.held_out_rms_m, 2) << " |\n";
-    }
-  }
+  reportSolution(report, config, r, points.size(), skipped);
+  reportAccuracy(report, config, r, points);
+  if (o.curve) reportCurve(report, config, points);
   if (!r.warnings.empty()) {
     report << "\nWarnings:\n\n";
     for (const auto& w : r.warnings) report << "- " << w << "\n";

@@ -86,96 +86,74 @@ class Accounting {
   std::uint64_t messages_ = 0;
 };
 
-int runLocate(const LocateOptions& options) {
-  const auto config = loadCommandConfig(options.configs, "locate");
-  if (!config) return kExitUsage;
-  std::unique_ptr<Geolocator> locator;
-  try {
-    locator = std::make_unique<Geolocator>(*config);  // may open a geoid dataset
-  } catch (const ConfigError& e) {
-    std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
+/// What one run writes to and counts with.
+struct LocateRun {
+  const Geolocator& locator;
+  Model model;
+  std::ostream& out;
+  OutputFormat format;
+  Accounting& accounting;
+};
+
+/// One observation from the command line: kExitOk, or kExitUsage when options are missing.
+int locateOne(const LocateOptions& options, LocateRun& run) {
+  std::string missing;
+  for (const char* field : kRequiredFields) {
+    if (!options.values.count(field)) missing += (missing.empty() ? "" : " ") + optionName(field);
+  }
+  if (!missing.empty()) {
+    std::cerr << "seageo locate: give --input FILE, or one observation with all of: " << missing << "\n";
     return kExitUsage;
   }
-  const Model model = options.model == "aop" ? Model::Aop : Model::Iesi;
-
-  std::unique_ptr<OutputFile> file;
-  if (!options.out.empty()) {
-    try {
-      file = std::make_unique<OutputFile>(options.out);  // appears under its name only when complete
-    } catch (const OutputError& e) {
-      std::cerr << "seageo locate: " << e.what() << "\n";
-      return kExitFailure;
-    }
+  auto value = [&](const char* key) { return options.values.at(key); };
+  Observation obs;
+  obs.ins = {value("ins_lat_deg"), value("ins_lon_deg"), value("ins_height_m"),
+             value("heading_deg"), value("pitch_deg"),   value("roll_deg")};
+  obs.pod = {value("pan_deg"), value("tilt_deg"), value("focal_mm")};
+  obs.pixel = {value("u_px"), value("v_px")};
+  if (options.values.count("surface_height_m")) obs.surface_height_m = value("surface_height_m");
+  const int truth_fields = static_cast<int>(options.values.count("truth_lat_deg") +
+                                            options.values.count("truth_lon_deg") +
+                                            options.values.count("truth_height_m"));
+  if (truth_fields != 0 && truth_fields != 3) {
+    std::cerr << "seageo locate: truth needs all of --truth-lat-deg --truth-lon-deg --truth-height-m\n";
+    return kExitUsage;
   }
-  std::ostream& out = file ? file->stream() : std::cout;
-  auto finish = [&]() -> int {
-    if (file) {
-      try {
-        file->commit();
-      } catch (const OutputError& e) {
-        std::cerr << "seageo locate: " << e.what() << "\n";
-        return kExitFailure;
-      }
-      return kExitOk;
-    }
-    return out ? kExitOk : kExitFailure;
-  };
-  const OutputFormat format = options.json ? OutputFormat::Json : OutputFormat::Csv;
-  Accounting accounting(options.quiet);
-
-  if (options.input.empty()) {
-    // One observation from the command line.
-    std::string missing;
-    for (const char* field : kRequiredFields) {
-      if (!options.values.count(field)) missing += (missing.empty() ? "" : " ") + optionName(field);
-    }
-    if (!missing.empty()) {
-      std::cerr << "seageo locate: give --input FILE, or one observation with all of: " << missing << "\n";
-      return kExitUsage;
-    }
-    auto value = [&](const char* key) { return options.values.at(key); };
-    Observation obs;
-    obs.ins = {value("ins_lat_deg"), value("ins_lon_deg"), value("ins_height_m"),
-               value("heading_deg"), value("pitch_deg"),   value("roll_deg")};
-    obs.pod = {value("pan_deg"), value("tilt_deg"), value("focal_mm")};
-    obs.pixel = {value("u_px"), value("v_px")};
-    if (options.values.count("surface_height_m")) obs.surface_height_m = value("surface_height_m");
-    const int truth_fields = static_cast<int>(options.values.count("truth_lat_deg") +
-                                              options.values.count("truth_lon_deg") +
-                                              options.values.count("truth_height_m"));
-    if (truth_fields != 0 && truth_fields != 3) {
-      std::cerr << "seageo locate: truth needs all of --truth-lat-deg --truth-lon-deg --truth-height-m\n";
-      return kExitUsage;
-    }
-    ResultWriter writer(out, format, {"id"}, truth_fields == 3);
-    const Geolocation result = locator->locate(obs, model);
-    std::optional<TruthError> error;
-    if (truth_fields == 3 && result.ok()) {
-      error = compareWithTruth(result, obs.ins,
-                               {value("truth_lat_deg"), value("truth_lon_deg"), value("truth_height_m")});
-    }
-    writer.write({options.id}, obs.pixel, result, error);
-    writer.flush();
-    accounting.add(result, [] { return "command line"; }, options.id);
-    return finish();
+  ResultWriter writer(run.out, run.format, {"id"}, truth_fields == 3);
+  const Geolocation result = run.locator.locate(obs, run.model);
+  std::optional<TruthError> error;
+  if (truth_fields == 3 && result.ok()) {
+    error = compareWithTruth(result, obs.ins, {value("truth_lat_deg"), value("truth_lon_deg"), value("truth_height_m")});
   }
+  writer.write({options.id}, obs.pixel, result, error);
+  writer.flush();
+  run.accounting.add(result, [] { return "command line"; }, options.id);
+  return kExitOk;
+}
 
+/// With --on-error fail, a first pass: a malformed row fails before anything is written.
+bool allRowsParse(const CsvReader& reader, const ObservationColumns& columns) {
+  CsvReader check = reader;  // (a copy reads the same mapped file again from the first row)
+  CsvRow row;
+  while (check.next(row)) {
+    const ObservationRecord record = parseObservation(check, columns, row);
+    if (record.parsed()) continue;
+    std::cerr << check.where(row) << ": " << record.parse_error << " (--on-error fail)\n";
+    return false;
+  }
+  return true;
+}
+
+/// Every row of --input: kExitOk, or kExitFailure when the file cannot be read.
+int locateBatch(const LocateOptions& options, LocateRun& run) {
   try {
     CsvReader reader = CsvReader::open(options.input);
     const ObservationColumns columns = observationColumns(reader, false);
-    CsvRow row;
-    if (options.on_error == "fail") {  // a first pass: a malformed row fails before anything is written
-      CsvReader check = reader;  // (a copy reads the same mapped file again from the first row)
-      while (check.next(row)) {
-        const ObservationRecord record = parseObservation(check, columns, row);
-        if (record.parsed()) continue;
-        std::cerr << check.where(row) << ": " << record.parse_error << " (--on-error fail)\n";
-        return kExitFailure;
-      }
-    }
-    ResultWriter writer(out, format, {"id"}, columns.hasTruth());
+    if (options.on_error == "fail" && !allRowsParse(reader, columns)) return kExitFailure;
+    ResultWriter writer(run.out, run.format, {"id"}, columns.hasTruth());
     const bool progress = isatty(STDERR_FILENO) && !options.quiet;
     std::uint64_t count = 0;
+    CsvRow row;
     while (reader.next(row)) {
       const ObservationRecord record = parseObservation(reader, columns, row);
       Geolocation result;
@@ -186,11 +164,11 @@ int runLocate(const LocateOptions& options) {
         result.detail = record.parse_error.c_str();
       } else {
         pixel = record.observation.pixel;
-        result = locator->locate(record.observation, model);
+        result = run.locator.locate(record.observation, run.model);
         if (record.truth && result.ok()) error = compareWithTruth(result, record.observation.ins, *record.truth);
       }
       writer.write({record.id}, pixel, result, error);
-      accounting.add(result, [&] { return reader.where(row); }, record.id);
+      run.accounting.add(result, [&] { return reader.where(row); }, record.id);
       if (progress && (++count & 0xFFFF) == 0) {
         std::fprintf(stderr, "\rlocate: %3.0f %%", 100.0 * reader.progress());
       }
@@ -201,8 +179,42 @@ int runLocate(const LocateOptions& options) {
     std::cerr << "seageo locate: " << e.what() << "\n";
     return kExitFailure;
   }
-  if (!options.quiet) accounting.summary(std::cerr);
-  return finish();
+  if (!options.quiet) run.accounting.summary(std::cerr);
+  return kExitOk;
+}
+
+int runLocate(const LocateOptions& options) {
+  const auto config = loadCommandConfig(options.configs, "locate");
+  if (!config) return kExitUsage;
+  std::unique_ptr<Geolocator> locator;
+  try {
+    locator = std::make_unique<Geolocator>(*config);  // may open a geoid dataset
+  } catch (const ConfigError& e) {
+    std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
+    return kExitUsage;
+  }
+  std::unique_ptr<OutputFile> file;
+  if (!options.out.empty()) {
+    try {
+      file = std::make_unique<OutputFile>(options.out);  // appears under its name only when complete
+    } catch (const OutputError& e) {
+      std::cerr << "seageo locate: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  Accounting accounting(options.quiet);
+  LocateRun run{*locator, options.model == "aop" ? Model::Aop : Model::Iesi, file ? file->stream() : std::cout,
+                options.json ? OutputFormat::Json : OutputFormat::Csv, accounting};
+  const int located = options.input.empty() ? locateOne(options, run) : locateBatch(options, run);
+  if (located != kExitOk) return located;
+  if (!file) return run.out ? kExitOk : kExitFailure;
+  try {
+    file->commit();
+  } catch (const OutputError& e) {
+    std::cerr << "seageo locate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  return kExitOk;
 }
 
 }  // namespace

@@ -62,52 +62,87 @@ std::vector<SensitivityRow> sensitivity(const Config& config, const Observation&
   return rows;
 }
 
+namespace {
+
+/// A level platform heading north at @p height looking 30° right of the nose, its pod
+/// aimed (principal point) at a target on the ellipsoid at @p slant metres, found on
+/// the curved surface by bisection on the ground distance.
+Observation aimedObservation(const Config& config, const MonteCarloOptions& options, double height, double slant,
+                             const GeographicLib::LocalCartesian& local) {
+  Observation o;
+  o.ins = {options.latitude_deg, options.longitude_deg, height, 0.0, 0.0, 0.0};
+  double lo = 0.0, hi = slant;
+  GeodeticPoint target;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    GeographicLib::Geodesic::WGS84().Direct(o.ins.lat_deg, o.ins.lon_deg, 30.0, mid, target.lat_deg, target.lon_deg);
+    double x, y, z;
+    local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+    (std::sqrt(x * x + y * y + z * z) < slant ? lo : hi) = mid;
+  }
+  double x, y, z;
+  local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+  const Eigen::Vector3d aim = Eigen::Vector3d(x, y, z).normalized();
+  o.pod = podAnglesToward(config, o.ins, aim, options.focal_mm);
+  o.pixel = {config.camera.principalU(), config.camera.principalV()};
+  o.surface_height_m = 0.0;
+  return o;
+}
+
+/// One observation with every input drawn from its configured sigma (the
+/// installation into @p drawn).
+Observation drawnObservation(const Config& config, const Observation& o, const std::array<double, kUncertaintyInputCount>& sigma,
+                             const GeographicLib::LocalCartesian& local, std::mt19937_64& rng,
+                             std::normal_distribution<double>& normal, Config& drawn) {
+  const auto install_sigma = config.installSigmaDeg();
+  drawn = config;
+  drawn.install.heading_deg += install_sigma[0] * normal(rng);
+  drawn.install.pitch_deg += install_sigma[1] * normal(rng);
+  drawn.install.roll_deg += install_sigma[2] * normal(rng);
+  Observation p = o;
+  local.Reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
+                p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
+  p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + rad2deg(sigma[kInsHeading]) * normal(rng));
+  p.ins.pitch_deg += rad2deg(sigma[kInsPitch]) * normal(rng);
+  p.ins.roll_deg += rad2deg(sigma[kInsRoll]) * normal(rng);
+  p.pod.pan_deg += rad2deg(sigma[kPodPan]) * normal(rng);
+  p.pod.tilt_deg += rad2deg(sigma[kPodTilt]) * normal(rng);
+  p.pixel.u += sigma[kPixelU] * normal(rng);
+  p.pixel.v += sigma[kPixelV] * normal(rng);
+  p.pod.focal_mm += sigma[kFocal] * normal(rng);
+  p.surface_height_m = sigma[kSurfaceHeight] * normal(rng);
+  return p;
+}
+
+}  // namespace
+
 std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOptions& options) {
   const auto geoid = makeGeoidModel(config.surface.model);  // one grid for every draw
   const Geolocator nominal_locator(config, geoid);
   const auto& sigma = nominal_locator.inputSigmas();
   std::vector<MonteCarloCell> cells;
   std::mt19937_64 rng(options.seed);
-  std::normal_distribution<double> normal;
+  std::normal_distribution<double> normal;  // (shared by every cell: it keeps a spare draw)
+  LocateOptions position_only;
+  position_only.uncertainty = false;
+  position_only.ground_range = false;
   for (double height : options.heights_m) {
     for (double slant : options.slant_ranges_m) {
-      MonteCarloCell cell;
+      MonteCarloCell& cell = cells.emplace_back();
       cell.slant_range_m = slant;
       cell.height_m = height;
       if (!(height > 0.0) || !(slant > 0.0)) throw std::invalid_argument("heights and slant ranges must be > 0");
       if (slant <= height * 1.05) {
         cell.impossible = "slant range not above the height";
-        cells.push_back(cell);
         continue;
       }
-      // A level platform heading north looking 30° right of the nose; the target on
-      // the ellipsoid at this slant range (found on the curved surface by bisection on
-      // the ground distance).
-      Observation o;
-      o.ins = {options.latitude_deg, options.longitude_deg, height, 0.0, 0.0, 0.0};
-      const GeographicLib::LocalCartesian local(o.ins.lat_deg, o.ins.lon_deg, height);
-      double lo = 0.0, hi = slant;
-      GeodeticPoint target;
-      for (int it = 0; it < 60; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        GeographicLib::Geodesic::WGS84().Direct(o.ins.lat_deg, o.ins.lon_deg, 30.0, mid, target.lat_deg, target.lon_deg);
-        double x, y, z;
-        local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
-        (std::sqrt(x * x + y * y + z * z) < slant ? lo : hi) = mid;
-      }
-      target.height_m = 0.0;
-      double x, y, z;
-      local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
-      const Eigen::Vector3d aim = Eigen::Vector3d(x, y, z).normalized();
-      o.pod = podAnglesToward(config, o.ins, aim, options.focal_mm);
-      o.pixel = {config.camera.principalU(), config.camera.principalV()};
-      o.surface_height_m = 0.0;
+      const GeographicLib::LocalCartesian local(options.latitude_deg, options.longitude_deg, height);
+      const Observation o = aimedObservation(config, options, height, slant, local);
       const Geolocation nominal = nominal_locator.locate(o);
       // Past the horizon the aim point is below it: the ray meets the sea nearer (or
       // not at all), and this cell's geometry does not exist.
       if (!nominal.ok() || std::abs(nominal.slant_range_m - slant) > 1.0) {
         cell.impossible = "beyond the horizon";
-        cells.push_back(cell);
         continue;
       }
       cell.ground_range_m = nominal.ground_range_m;
@@ -115,29 +150,10 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
         for (int k = 0; k < kUncertaintyInputCount; ++k) cell.budget_m[k] = j->col(k).norm() * sigma[k];
       }
       std::vector<double> errors, rel;
-      LocateOptions position_only;
-      position_only.uncertainty = false;
-      position_only.ground_range = false;
-      const auto install_sigma = config.installSigmaDeg();
       for (std::size_t i = 0; i < options.samples; ++i) {
-        Config drawn = config;
-        drawn.install.heading_deg += install_sigma[0] * normal(rng);
-        drawn.install.pitch_deg += install_sigma[1] * normal(rng);
-        drawn.install.roll_deg += install_sigma[2] * normal(rng);
-        const Geolocator locator(drawn, geoid);
-        Observation p = o;
-        local.Reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
-                      p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
-        p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + rad2deg(sigma[kInsHeading]) * normal(rng));
-        p.ins.pitch_deg += rad2deg(sigma[kInsPitch]) * normal(rng);
-        p.ins.roll_deg += rad2deg(sigma[kInsRoll]) * normal(rng);
-        p.pod.pan_deg += rad2deg(sigma[kPodPan]) * normal(rng);
-        p.pod.tilt_deg += rad2deg(sigma[kPodTilt]) * normal(rng);
-        p.pixel.u += sigma[kPixelU] * normal(rng);
-        p.pixel.v += sigma[kPixelV] * normal(rng);
-        p.pod.focal_mm += sigma[kFocal] * normal(rng);
-        p.surface_height_m = sigma[kSurfaceHeight] * normal(rng);
-        const Geolocation r = locator.locate(p, position_only);
+        Config drawn;
+        const Observation p = drawnObservation(config, o, sigma, local, rng, normal, drawn);
+        const Geolocation r = Geolocator(drawn, geoid).locate(p, position_only);
         if (!r.ok()) {  // a draw that lifts the ray above the horizon
           ++cell.missed;
           continue;
@@ -151,7 +167,6 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
       cell.p95_error_m = percentile(errors, 95);
       cell.median_rel_error = percentile(rel, 50);
       cell.p95_rel_error = percentile(rel, 95);
-      cells.push_back(cell);
     }
   }
   return cells;

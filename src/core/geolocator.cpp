@@ -1,5 +1,4 @@
 #include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/validation.h"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
@@ -10,9 +9,9 @@
 #include <limits>
 #include <vector>
 
+#include "sea_target_geolocation/validation.h"
+
 namespace sea_target_geolocation {
-
-
 
 double Geolocation::rayHeadingDeg() const { return wrapDeg360(rad2deg(std::atan2(ray_enu.x(), ray_enu.y()))); }
 
@@ -145,36 +144,35 @@ Intersection Geolocator::intersect(const PoseGeometry& pose, const Eigen::Vector
                        {pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface});
 }
 
-Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
-                                       std::optional<double> fixed_height_m, const RayStart& ray_start) const {
-  Intersection out;
-  struct Sample {
-    double t, f, slope, lat, lon, h;
-    Eigen::Vector3d p;
-    Eigen::Matrix3d ecef_from_enu;
-  };
-  auto sample = [&](double t) {
-    Sample s;
+namespace {
+
+/// A point Q + t·d of a ray: where it is and how high above the surface.
+struct RaySample {
+  double t, f, slope, lat, lon, h;
+  Eigen::Vector3d p;
+  Eigen::Matrix3d ecef_from_enu;
+};
+
+/// One ray and Newton's method along it on f(t) = h(Q + t·d) − h_s.
+class Ray {
+ public:
+  Ray(const Eigen::Vector3d& q, const Eigen::Vector3d& d, std::optional<double> fixed_height_m,
+      const SurfaceModel& surface)
+      : q_(q), d_(d), fixed_height_m_(fixed_height_m), surface_(surface) {}
+
+  RaySample at(double t) const {
+    RaySample s;
     s.t = t;
-    s.p = q + t * d;
+    s.p = q_ + t * d_;
     geodeticFromEcef(s.p, s.lat, s.lon, s.h, s.ecef_from_enu);
-    const double surface = fixed_height_m ? *fixed_height_m : surface_.height(s.lat, s.lon);
+    const double surface = fixed_height_m_ ? *fixed_height_m_ : surface_.height(s.lat, s.lon);
     s.f = s.h - surface;
     // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
-    s.slope = s.ecef_from_enu.col(2).dot(d);
+    s.slope = s.ecef_from_enu.col(2).dot(d_);
     return s;
-  };
-  auto accept = [&](const Sample& s) {
-    out.hit = true;
-    out.range_m = s.t;
-    out.ecef = s.p;
-    out.lat_deg = s.lat;
-    out.lon_deg = s.lon;
-    out.height_m = s.h;
-    out.ecef_from_enu = s.ecef_from_enu;
-    return out;
-  };
-  auto newton = [&](Sample s, int max_iterations, bool monotone) -> std::optional<Sample> {
+  }
+
+  std::optional<RaySample> newton(RaySample s, int max_iterations, bool monotone) const {
     for (int i = 0; i < max_iterations; ++i) {
       if (!std::isfinite(s.f)) return std::nullopt;
       // Along a line, geodetic height is convex (distance to a convex body), so from
@@ -186,92 +184,109 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
       // Converged in height and along the ray (at grazing incidence a tiny height
       // residual is a long way along the ray).
       if (std::abs(s.f) < kHeightTolerance_m && std::abs(step) < kRangeTolerance_m) return s;
-      s = sample(s.t + step);
+      s = at(s.t + step);
     }
     return std::nullopt;
-  };
-
-  Sample start;
-  start.t = 0.0;
-  start.p = q;
-  start.f = ray_start.height_above_surface_m;
-  start.slope = ray_start.slope;
-  start.h = ray_start.height_above_surface_m + ray_start.surface_height_m;
-  if (!std::isfinite(start.f)) {
-    out.detail = "surface height undefined at the platform";
-    return out;
-  }
-  if (std::abs(start.f) < 1e-3) {
-    out.detail = "platform is on the surface";
-    return out;
-  }
-  const bool above = start.f > 0.0;
-  if (above && start.slope >= 0.0) {
-    out.detail = "line of sight does not descend to the surface";
-    return out;
-  }
-  // From below (a surveyed point above the platform) height is convex along the ray
-  // too: a ray that starts downwards goes through the ground before it rises again.
-  if (!above && start.slope <= 0.0) {
-    out.detail = "line of sight does not rise to the surface above the platform";
-    return out;
   }
 
-  // First guess: the ellipsoid inflated by the surface height under the platform; it
-  // is exact for surface.model = ellipsoid with no offset.
-  const double c = ray_start.surface_height_m;
-  const double a = earth().EquatorialRadius() + c;
-  const double b = earth().EquatorialRadius() * (1.0 - earth().Flattening()) + c;
-  const double qa = (d.x() * d.x() + d.y() * d.y()) / (a * a) + d.z() * d.z() / (b * b);
-  const double qb = (q.x() * d.x() + q.y() * d.y()) / (a * a) + q.z() * d.z() / (b * b);
-  const double qc = (q.x() * q.x() + q.y() * q.y()) / (a * a) + q.z() * q.z() / (b * b) - 1.0;
-  const double disc = qb * qb - qa * qc;
-  if (disc >= 0.0) {
+  /// First guess: the near forward crossing of the ellipsoid inflated by @p c metres
+  /// (exact for surface.model = ellipsoid with no offset).
+  std::optional<double> inflatedEllipsoidCrossing(double c) const {
+    const double a = earth().EquatorialRadius() + c;
+    const double b = earth().EquatorialRadius() * (1.0 - earth().Flattening()) + c;
+    const Eigen::Vector3d& q = q_;
+    const Eigen::Vector3d& d = d_;
+    const double qa = (d.x() * d.x() + d.y() * d.y()) / (a * a) + d.z() * d.z() / (b * b);
+    const double qb = (q.x() * d.x() + q.y() * d.y()) / (a * a) + q.z() * d.z() / (b * b);
+    const double qc = (q.x() * q.x() + q.y() * q.y()) / (a * a) + q.z() * q.z() / (b * b) - 1.0;
+    const double disc = qb * qb - qa * qc;
+    if (disc < 0.0) return std::nullopt;
     const double root = std::sqrt(disc);
     // Near root from outside (stable form), the only forward root from inside.
     const double t0 = qc > 0.0 ? qc / (-qb + root) : (-qb + root) / qa;
-    if (std::isfinite(t0) && t0 > 0.0) {
-      const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
-      if (ellipsoid_itself) {
-        // The surface is the ellipsoid itself (h_s = 0 everywhere): the near root is
-        // the answer, and a point of the ellipsoid has a closed-form latitude,
-        // tan φ = z / ((1 − e²)·ρ), and normal ∝ (x, y, z / (1 − e²)). This skips the
-        // ECEF → geodetic conversion, the costliest step of a result.
-        Sample s;
-        s.t = t0;
-        s.p = q + t0 * d;
-        const double rho = std::hypot(s.p.x(), s.p.y());
-        if (rho > 1.0) {  // (at the poles east is undefined: the general path below)
-          const double f = earth().Flattening();
-          const double one_minus_e2 = (1.0 - f) * (1.0 - f);
-          s.lat = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
-          s.lon = rad2deg(std::atan2(s.p.y(), s.p.x()));
-          s.h = 0.0;
-          s.f = 0.0;
-          const Eigen::Vector3d up = Eigen::Vector3d(s.p.x(), s.p.y(), s.p.z() / one_minus_e2).normalized();
-          const Eigen::Vector3d east(-s.p.y() / rho, s.p.x() / rho, 0.0);
-          s.ecef_from_enu << east, up.cross(east), up;
-          s.slope = up.dot(d);
-          if (above ? s.slope < 0.0 : s.slope > 0.0) return accept(s);
-        }
-      }
-      const auto solved = newton(sample(t0), 12, false);
-      // From above the first crossing descends, from below it ascends.
-      if (solved && solved->t > 0.0 && (above ? solved->slope < 0.0 : solved->slope > 0.0)) {
-        return accept(*solved);
-      }
-    }
+    if (!std::isfinite(t0) || !(t0 > 0.0)) return std::nullopt;
+    return t0;
   }
-  if (above) {
-    // Grazing ray, or a guess that landed on the far crossing: walk from the
-    // platform, which never skips the first crossing.
-    const auto solved = newton(sample(0.0), 200, true);
-    if (solved && solved->t > 0.0) return accept(*solved);
-    out.detail = "line of sight does not reach the surface";
-    return out;
+
+  /// The point at @p t, which lies on the ellipsoid itself, in closed form: tan φ =
+  /// z / ((1 − e²)·ρ), normal ∝ (x, y, z / (1 − e²)). This skips the ECEF → geodetic
+  /// conversion, the costliest step of a result. Nothing at the poles (east undefined).
+  std::optional<RaySample> onEllipsoid(double t) const {
+    RaySample s;
+    s.t = t;
+    s.p = q_ + t * d_;
+    const double rho = std::hypot(s.p.x(), s.p.y());
+    if (!(rho > 1.0)) return std::nullopt;
+    const double f = earth().Flattening();
+    const double one_minus_e2 = (1.0 - f) * (1.0 - f);
+    s.lat = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
+    s.lon = rad2deg(std::atan2(s.p.y(), s.p.x()));
+    s.h = 0.0;
+    s.f = 0.0;
+    const Eigen::Vector3d up = Eigen::Vector3d(s.p.x(), s.p.y(), s.p.z() / one_minus_e2).normalized();
+    const Eigen::Vector3d east(-s.p.y() / rho, s.p.x() / rho, 0.0);
+    s.ecef_from_enu << east, up.cross(east), up;
+    s.slope = up.dot(d_);
+    return s;
   }
-  out.detail = "no forward crossing of the surface from below";
+
+ private:
+  const Eigen::Vector3d& q_;
+  const Eigen::Vector3d& d_;
+  std::optional<double> fixed_height_m_;
+  const SurfaceModel& surface_;
+};
+
+Intersection hitAt(const RaySample& s) {
+  Intersection out;
+  out.hit = true;
+  out.range_m = s.t;
+  out.ecef = s.p;
+  out.lat_deg = s.lat;
+  out.lon_deg = s.lon;
+  out.height_m = s.h;
+  out.ecef_from_enu = s.ecef_from_enu;
   return out;
+}
+
+Intersection missed(const char* why) {
+  Intersection out;
+  out.detail = why;
+  return out;
+}
+
+}  // namespace
+
+Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
+                                       std::optional<double> fixed_height_m, const RayStart& start) const {
+  const double f0 = start.height_above_surface_m;
+  if (!std::isfinite(f0)) return missed("surface height undefined at the platform");
+  if (std::abs(f0) < 1e-3) return missed("platform is on the surface");
+  const bool above = f0 > 0.0;
+  if (above && start.slope >= 0.0) return missed("line of sight does not descend to the surface");
+  // From below (a surveyed point above the platform) height is convex along the ray
+  // too: a ray that starts downwards goes through the ground before it rises again.
+  if (!above && start.slope <= 0.0) return missed("line of sight does not rise to the surface above the platform");
+
+  const Ray ray(q, d, fixed_height_m, surface_);
+  // From above the first crossing descends, from below it ascends.
+  auto rightWay = [above](const RaySample& s) { return above ? s.slope < 0.0 : s.slope > 0.0; };
+  if (const auto t0 = ray.inflatedEllipsoidCrossing(start.surface_height_m)) {
+    const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
+    if (ellipsoid_itself) {
+      // The surface is the ellipsoid itself (h_s = 0 everywhere): the near root is the answer.
+      const auto s = ray.onEllipsoid(*t0);
+      if (s && rightWay(*s)) return hitAt(*s);
+    }
+    const auto solved = ray.newton(ray.at(*t0), 12, false);
+    if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved);
+  }
+  if (!above) return missed("no forward crossing of the surface from below");
+  // Grazing ray, or a guess that landed on the far crossing: walk from the platform,
+  // which never skips the first crossing.
+  const auto solved = ray.newton(ray.at(0.0), 200, true);
+  if (solved && solved->t > 0.0) return hitAt(*solved);
+  return missed("line of sight does not reach the surface");
 }
 
 Geolocation Geolocator::locate(const Observation& obs, const LocateOptions& options) const {

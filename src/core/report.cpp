@@ -178,39 +178,54 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   return md.str();
 }
 
-std::string ProcessReport::json(const std::string& inputs) {
-  std::string j = "{\n  \"inputs\": ";
-  appendJsonString(j, inputs);
-  auto group = [](std::string& out, const Group& g) {
-    out += "{\"counts\": {";
-    for (std::size_t i = 0; i < 4; ++i) {
-      out += i ? ", " : "";
-      appendJsonString(out, statusName(kStatuses[i]));
-      out += ": " + std::to_string(g.counts[static_cast<int>(kStatuses[i])]);
-    }
-    out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
-    if (!g.errors_m.empty()) {
-      out += ", \"error_m\": {\"median\": " + fixed(g.errors_m.percentile(50), 4) +
-             ", \"p95\": " + fixed(g.errors_m.percentile(95), 4) + ", \"max\": " + fixed(g.errors_m.percentile(100), 4) +
-             "}, \"rel_error\": {\"median\": " + fixed(g.rel_errors.percentile(50), 8) +
-             ", \"p95\": " + fixed(g.rel_errors.percentile(95), 8) + "}, \"inside_cep95\": " +
-             fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
-    }
-    out += "}";
-  };
-  j += ",\n  \"overall\": ";
-  group(j, overall_);
-  j += ",\n  \"targets\": {";
+namespace {
+
+/// `{"key": n, …}` of a count table.
+void appendJsonCounts(std::string& j, const std::map<std::string, std::uint64_t>& counts) {
+  j += '{';
   bool first = true;
-  for (const auto& [id, t] : targets_) {
-    j += first ? "\n    " : ",\n    ";
+  for (const auto& [key, n] : counts) {
+    j += first ? "" : ", ";
     first = false;
-    appendJsonString(j, id < 0 ? "unparsed" : std::to_string(id));
-    j += ": ";
-    group(j, t);
+    appendJsonString(j, key);
+    j += ": " + std::to_string(n);
   }
-  j += "\n  },\n  \"error_vs_range\": [";
-  first = true;
+  j += '}';
+}
+
+void appendJsonGroup(std::string& out, const ProcessReport::Group& g) {
+  out += "{\"counts\": {";
+  for (std::size_t i = 0; i < 4; ++i) {
+    out += i ? ", " : "";
+    appendJsonString(out, statusName(kStatuses[i]));
+    out += ": " + std::to_string(g.counts[static_cast<int>(kStatuses[i])]);
+  }
+  out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
+  if (!g.errors_m.empty()) {
+    out += ", \"error_m\": {\"median\": " + fixed(g.errors_m.percentile(50), 4) +
+           ", \"p95\": " + fixed(g.errors_m.percentile(95), 4) + ", \"max\": " + fixed(g.errors_m.percentile(100), 4) +
+           "}, \"rel_error\": {\"median\": " + fixed(g.rel_errors.percentile(50), 8) +
+           ", \"p95\": " + fixed(g.rel_errors.percentile(95), 8) + "}, \"inside_cep95\": " +
+           fixed(static_cast<double>(g.inside_cep95) / g.errors_m.size(), 4);
+  }
+  out += "}";
+}
+
+void appendJsonStream(std::string& j, const char* name, std::size_t used, const StreamRejections& refused,
+                      const StreamRepairs& r) {
+  const std::string n = name;
+  j += "\"" + n + "_samples\": " + std::to_string(used) + ", \"" + n + "_refused\": " +
+       std::to_string(refused.count + r.invalid) + ", \"" + n + "_refused_reasons\": ";
+  appendJsonCounts(j, refused.reasons);
+  j += ", \"" + n + "_out_of_order\": " + std::to_string(r.out_of_order) + ", \"" + n +
+       "_duplicates\": " + std::to_string(r.duplicates);
+}
+
+}  // namespace
+
+void ProcessReport::appendJsonRangeBins(std::string& j) const {
+  j += "[";
+  bool first = true;
   for (const auto& bin : bins_) {
     if (bin.errors_m.empty()) continue;
     const auto& e = bin.errors_m;
@@ -222,36 +237,14 @@ std::string ProcessReport::json(const std::string& inputs) {
          ", \"p95_error_m\": " + fixed(e.percentile(95), 4) + ", \"median_rel_error\": " + fixed(r.percentile(50), 8) +
          ", \"p95_rel_error\": " + fixed(r.percentile(95), 8) + "}";
   }
-  j += "\n  ],";
-  if (filtered_) {
-    j += "\n  \"filter\": {\"model\": ";
-    appendJsonString(j, filterModelName(filter_.model));
-    j += ", \"window\": " + std::to_string(filter_.window) + ", \"nis_mean\": " + fixed(nis_.mean, 4) +
-         ", \"nis_inside_95\": " + fixed(nis_.inside_95, 4);
-    if (unfiltered_ && !unfiltered_->errors_m.empty()) {
-      j += ", \"without_filter\": ";
-      group(j, *unfiltered_);
-    }
-    j += "},";
-  }
-  auto stream = [&j](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
-    const std::string n = name;
-    j += "\"" + n + "_samples\": " + std::to_string(used) + ", \"" + n + "_refused\": " +
-         std::to_string(refused.count + r.invalid) + ", \"" + n + "_refused_reasons\": {";
-    bool first_reason = true;
-    for (const auto& [why, count] : refused.reasons) {
-      j += first_reason ? "" : ", ";
-      first_reason = false;
-      appendJsonString(j, why);
-      j += ": " + std::to_string(count);
-    }
-    j += "}, \"" + n + "_out_of_order\": " + std::to_string(r.out_of_order) + ", \"" + n +
-         "_duplicates\": " + std::to_string(r.duplicates);
-  };
-  j += "\n  \"streams\": {";
-  stream("ins", ins_samples_, rejected_ins_, ins_repairs_);
+  j += "\n  ]";
+}
+
+void ProcessReport::appendJsonStreams(std::string& j) const {
+  j += "{";
+  appendJsonStream(j, "ins", ins_samples_, rejected_ins_, ins_repairs_);
   j += ", ";
-  stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  appendJsonStream(j, "pod", pod_samples_, rejected_pod_, pod_repairs_);
   j += ", \"selection\": ";
   appendJsonString(j, selection_);
   j += ", \"damage\": {\"skipped_bytes\": " + std::to_string(damage_.skipped_bytes) +
@@ -262,15 +255,42 @@ std::string ProcessReport::json(const std::string& inputs) {
     j += i ? ", " : "";
     appendJsonString(j, damage_.notes[i]);
   }
-  j += "]}},\n  \"not_located\": {";
-  first = true;
-  for (const auto& [reason, n] : reasons_) {
-    j += first ? "" : ", ";
+  j += "]}}";
+}
+
+std::string ProcessReport::json(const std::string& inputs) {
+  std::string j = "{\n  \"inputs\": ";
+  appendJsonString(j, inputs);
+  j += ",\n  \"overall\": ";
+  appendJsonGroup(j, overall_);
+  j += ",\n  \"targets\": {";
+  bool first = true;
+  for (const auto& [id, t] : targets_) {
+    j += first ? "\n    " : ",\n    ";
     first = false;
-    appendJsonString(j, reason);
-    j += ": " + std::to_string(n);
+    appendJsonString(j, id < 0 ? "unparsed" : std::to_string(id));
+    j += ": ";
+    appendJsonGroup(j, t);
   }
-  j += "}\n}\n";
+  j += "\n  },\n  \"error_vs_range\": ";
+  appendJsonRangeBins(j);
+  j += ",";
+  if (filtered_) {
+    j += "\n  \"filter\": {\"model\": ";
+    appendJsonString(j, filterModelName(filter_.model));
+    j += ", \"window\": " + std::to_string(filter_.window) + ", \"nis_mean\": " + fixed(nis_.mean, 4) +
+         ", \"nis_inside_95\": " + fixed(nis_.inside_95, 4);
+    if (unfiltered_ && !unfiltered_->errors_m.empty()) {
+      j += ", \"without_filter\": ";
+      appendJsonGroup(j, *unfiltered_);
+    }
+    j += "},";
+  }
+  j += "\n  \"streams\": ";
+  appendJsonStreams(j);
+  j += ",\n  \"not_located\": ";
+  appendJsonCounts(j, reasons_);
+  j += "\n}\n";
   return j;
 }
 

@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <random>
 
 #include "sea_target_geolocation/geolocator.h"
@@ -33,8 +31,7 @@ void setTable21Noise(Scenario& s) {
 
 namespace {
 
-using strict_yaml::Handlers;
-using strict_yaml::Where;
+using namespace strict_yaml;
 
 /// Largest streams a scenario may ask for (memory: ~60 bytes a sample).
 constexpr double kMaxSamples = 20e6;
@@ -58,118 +55,145 @@ void checkLimits(const Scenario& s, const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+// Handlers of one scenario value: checked, then stored in @p field.
+Handler num(double& field) {
+  return [&field](const YAML::Node& n, const Where& w) { field = number(n, w); };
+}
+Handler aboveZero(double& field) {
+  return [&field](const YAML::Node& n, const Where& w) { field = positive(n, w); };
+}
+Handler rate(double& field) {
+  return [&field](const YAML::Node& n, const Where& w) {
+    field = positive(n, w);
+    if (field > 10000) fail(w, "must be at most 10000 Hz");
+  };
+}
+Handler probability(double& field) {
+  return [&field](const YAML::Node& n, const Where& w) {
+    field = number(n, w);
+    if (field < 0 || field > 1) fail(w, "must be in [0, 1]");
+  };
+}
+Handler oneOf(std::string& field, std::initializer_list<const char*> options) {
+  const std::vector<const char*> list(options);
+  return [&field, list](const YAML::Node& n, const Where& w) {
+    const std::string value = text(n, w);
+    for (const char* option : list) {
+      if (value == option) {
+        field = value;
+        return;
+      }
+    }
+    fail(w, "unknown value '" + value + "'");
+  };
+}
+Handler identifier(std::int64_t& field) {
+  return [&field](const YAML::Node& n, const Where& w) { field = whole(n, w, -(1LL << 53), 1LL << 53); };
+}
+Handler section(Handlers handlers) {
+  return [handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
+}
+Handler angleNoise(AngleNoise& a) {
+  return section({{"white_deg", num(a.white_deg)},
+                  {"bias_deg", num(a.bias_deg)},
+                  {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
+}
+
+Handler platformSection(Scenario& s) {
+  return section({{"path", oneOf(s.path, {"hover", "orbit", "line"})},
+                  {"height_m", aboveZero(s.height_m)},
+                  {"speed_mps", num(s.speed_mps)},
+                  {"radius_m", aboveZero(s.radius_m)},
+                  {"course_deg", num(s.course_deg)},
+                  {"wobble", section({{"heading_deg", num(s.wobble_heading_deg)},
+                                      {"pitch_deg", num(s.wobble_pitch_deg)},
+                                      {"roll_deg", num(s.wobble_roll_deg)},
+                                      {"period_s", aboveZero(s.wobble_period_s)}})}});
+}
+
+Handler podSection(Scenario& s) {
+  return section({{"mode", oneOf(s.pod_mode, {"track", "scan"})},
+                  {"track_target", identifier(s.track_target)},
+                  {"scan_rate_dps", aboveZero(s.scan_rate_dps)},
+                  {"scan_half_width_deg", aboveZero(s.scan_half_width_deg)},
+                  {"focal_mm", aboveZero(s.focal_mm)}});
+}
+
+Handler targetsList(Scenario& s) {
+  return [&s](const YAML::Node& n, const Where& w) {
+    if (!n.IsSequence() || n.size() == 0) fail(w, "expected a non-empty list");
+    if (n.size() > 10000) fail(w, "at most 10000 targets");
+    s.targets.clear();
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      SimTarget t;
+      t.id = static_cast<std::int64_t>(i + 1);
+      walk(n[i], w.item(i, n[i]),
+           {{"id", identifier(t.id)},
+            {"north_m", num(t.north_m)},
+            {"east_m", num(t.east_m)},
+            {"velocity_north_mps", num(t.velocity_north_mps)},
+            {"velocity_east_mps", num(t.velocity_east_mps)}});
+      s.targets.push_back(t);
+    }
+  };
+}
+
+Handler noiseSection(Scenario& s) {
+  return section({{"heading", angleNoise(s.heading)},
+                  {"pitch", angleNoise(s.pitch)},
+                  {"roll", angleNoise(s.roll)},
+                  {"pan", angleNoise(s.pan)},
+                  {"tilt", angleNoise(s.tilt)},
+                  {"position_m", num(s.position_sigma_m)},
+                  {"height_m", num(s.height_sigma_m)},
+                  {"pixel_px", num(s.pixel_sigma_px)},
+                  {"none", [&s](const YAML::Node& v, const Where& w) {
+                     if (boolean(v, w)) {
+                       s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
+                       s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
+                     }
+                   }}});
+}
+
+/// Every key a scenario file may have, each storing into @p s.
+Handlers scenarioKeys(Scenario& s, const std::string& path) {
+  return {
+      {"seed", [&s](const YAML::Node& n, const Where& w) { s.seed = static_cast<std::uint64_t>(whole(n, w, 0, 1LL << 53)); }},
+      {"start_stamp", [&s](const YAML::Node& n, const Where& w) {
+         const auto stamp = parseStamp(text(n, w));
+         if (!stamp) fail(w, "not a time stamp");
+         s.start_stamp = *stamp;
+       }},
+      {"duration_s", aboveZero(s.duration_s)},
+      {"origin", section({{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}})},
+      {"platform", platformSection(s)},
+      {"pod", podSection(s)},
+      {"targets", targetsList(s)},
+      {"rates", section({{"ins_hz", rate(s.ins_hz)}, {"pod_hz", rate(s.pod_hz)}, {"image_hz", rate(s.image_hz)},
+                         {"jitter_s", num(s.jitter_s)}})},
+      {"noise", noiseSection(s)},
+      {"install_misalignment_deg", [&s](const YAML::Node& n, const Where& w) { s.install_misalignment_deg = numbers<3>(n, w); }},
+      {"latency_s", section({{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}})},
+      {"dropouts", section({{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
+                            {"detection", probability(s.detection_dropout)}})},
+      {"config", [&s, path](const YAML::Node& n, const Where& w) {
+         if (!n.IsMap()) fail(w, "expected a mapping");
+         applyConfigNode(s.config, n, path);
+       }},
+  };
+}
+
+}  // namespace
+
 Scenario loadScenario(const std::string& path) {
   const YAML::Node root = strict_yaml::loadFile(path);
   Scenario s;
   setTable21Noise(s);
   if (root.IsNull()) return s;
-  using namespace strict_yaml;
-  auto num = [](double& field) { return [&field](const YAML::Node& n, const Where& w) { field = number(n, w); }; };
-  auto above_zero = [](double& field) {
-    return [&field](const YAML::Node& n, const Where& w) { field = positive(n, w); };
-  };
-  auto rate = [](double& field) {
-    return [&field](const YAML::Node& n, const Where& w) {
-      field = positive(n, w);
-      if (field > 10000) fail(w, "must be at most 10000 Hz");
-    };
-  };
-  auto probability = [](double& field) {
-    return [&field](const YAML::Node& n, const Where& w) {
-      field = number(n, w);
-      if (field < 0 || field > 1) fail(w, "must be in [0, 1]");
-    };
-  };
-  auto one_of = [](std::string& field, std::initializer_list<const char*> options) {
-    const std::vector<const char*> list(options);
-    return [&field, list](const YAML::Node& n, const Where& w) {
-      const std::string value = text(n, w);
-      for (const char* option : list) {
-        if (value == option) {
-          field = value;
-          return;
-        }
-      }
-      fail(w, "unknown value '" + value + "'");
-    };
-  };
-  auto section = [](Handlers handlers) {
-    return [handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
-  };
-  auto angle_noise = [&](AngleNoise& a) {
-    return section({{"white_deg", num(a.white_deg)},
-                    {"bias_deg", num(a.bias_deg)},
-                    {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
-  };
-  auto identifier = [](std::int64_t& field) {
-    return [&field](const YAML::Node& n, const Where& w) { field = whole(n, w, -(1LL << 53), 1LL << 53); };
-  };
-  Handlers top{
-      {"seed", [&](const YAML::Node& n, const Where& w) { s.seed = static_cast<std::uint64_t>(whole(n, w, 0, 1LL << 53)); }},
-      {"start_stamp", [&](const YAML::Node& n, const Where& w) {
-         const auto stamp = parseStamp(text(n, w));
-         if (!stamp) fail(w, "not a time stamp");
-         s.start_stamp = *stamp;
-       }},
-      {"duration_s", above_zero(s.duration_s)},
-      {"origin", section({{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}})},
-      {"platform", section({{"path", one_of(s.path, {"hover", "orbit", "line"})},
-                            {"height_m", above_zero(s.height_m)},
-                            {"speed_mps", num(s.speed_mps)},
-                            {"radius_m", above_zero(s.radius_m)},
-                            {"course_deg", num(s.course_deg)},
-                            {"wobble", section({{"heading_deg", num(s.wobble_heading_deg)},
-                                                {"pitch_deg", num(s.wobble_pitch_deg)},
-                                                {"roll_deg", num(s.wobble_roll_deg)},
-                                                {"period_s", above_zero(s.wobble_period_s)}})}})},
-      {"pod", section({{"mode", one_of(s.pod_mode, {"track", "scan"})},
-                       {"track_target", identifier(s.track_target)},
-                       {"scan_rate_dps", above_zero(s.scan_rate_dps)},
-                       {"scan_half_width_deg", above_zero(s.scan_half_width_deg)},
-                       {"focal_mm", above_zero(s.focal_mm)}})},
-      {"targets", [&](const YAML::Node& n, const Where& w) {
-         if (!n.IsSequence() || n.size() == 0) fail(w, "expected a non-empty list");
-         if (n.size() > 10000) fail(w, "at most 10000 targets");
-         s.targets.clear();
-         for (std::size_t i = 0; i < n.size(); ++i) {
-           SimTarget t;
-           t.id = static_cast<std::int64_t>(i + 1);
-           walk(n[i], w.item(i, n[i]),
-                {{"id", identifier(t.id)},
-                 {"north_m", num(t.north_m)},
-                 {"east_m", num(t.east_m)},
-                 {"velocity_north_mps", num(t.velocity_north_mps)},
-                 {"velocity_east_mps", num(t.velocity_east_mps)}});
-           s.targets.push_back(t);
-         }
-       }},
-      {"rates", section({{"ins_hz", rate(s.ins_hz)}, {"pod_hz", rate(s.pod_hz)}, {"image_hz", rate(s.image_hz)},
-                         {"jitter_s", num(s.jitter_s)}})},
-      {"noise", section({{"heading", angle_noise(s.heading)},
-                         {"pitch", angle_noise(s.pitch)},
-                         {"roll", angle_noise(s.roll)},
-                         {"pan", angle_noise(s.pan)},
-                         {"tilt", angle_noise(s.tilt)},
-                         {"position_m", num(s.position_sigma_m)},
-                         {"height_m", num(s.height_sigma_m)},
-                         {"pixel_px", num(s.pixel_sigma_px)},
-                         {"none", [&](const YAML::Node& v, const Where& w) {
-                            if (boolean(v, w)) {
-                              s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
-                              s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
-                            }
-                          }}})},
-      {"install_misalignment_deg", [&](const YAML::Node& n, const Where& w) { s.install_misalignment_deg = numbers<3>(n, w); }},
-      {"latency_s", section({{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}})},
-      {"dropouts", section({{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
-                            {"detection", probability(s.detection_dropout)}})},
-      {"config", [&](const YAML::Node& n, const Where& w) {
-         if (!n.IsMap()) fail(w, "expected a mapping");
-         applyConfigNode(s.config, n, path);
-       }},
-  };
   if (!root.IsMap()) throw ConfigError(path + ": expected a mapping at the top level");
-  walk(root, Where{path, "", root.Mark().line}, top);
+  walk(root, Where{path, "", root.Mark().line}, scenarioKeys(s, path));
   checkLimits(s, path);
   return s;
 }
@@ -231,122 +255,166 @@ class AngleError {
 
 }  // namespace
 
-Simulation simulate(const Scenario& s) {
-  Simulation out;
-  const GeographicLib::LocalCartesian origin(s.origin_lat_deg, s.origin_lon_deg, 0.0);
-  const SurfaceModel surface(s.config.surface);
-  // The truth: the installation as built differs from the nominal one by the
-  // misalignment; the processing is told only the nominal one.
-  Config truth_config = s.config;
-  truth_config.install.heading_deg += s.install_misalignment_deg[0];
-  truth_config.install.pitch_deg += s.install_misalignment_deg[1];
-  truth_config.install.roll_deg += s.install_misalignment_deg[2];
-  const Geolocator truth_locator(truth_config);
+namespace {
 
-  // Independent, seeded random streams per purpose so that changing one rate does not
-  // reshuffle the noise of another stream.
-  std::mt19937_64 seeder(s.seed);
-  auto next_seed = [&seeder] { return seeder(); };
-  std::mt19937_64 time_rng(next_seed()), drop_rng(next_seed()), position_rng(next_seed()), pixel_rng(next_seed());
-  AngleError e_heading(s.heading, next_seed()), e_pitch(s.pitch, next_seed()), e_roll(s.roll, next_seed());
-  AngleError e_pan(s.pan, next_seed()), e_tilt(s.tilt, next_seed());
-  std::uniform_real_distribution<double> u01(0, 1);
-  std::normal_distribution<double> normal;
+/**
+ * @brief One simulated flight, stream by stream. The random streams are independent
+ * and seeded in a fixed order, so that changing one rate does not reshuffle the noise
+ * of another stream.
+ */
+class FlightSimulator {
+ public:
+  explicit FlightSimulator(const Scenario& s)
+      : s_(s),
+        origin_(s.origin_lat_deg, s.origin_lon_deg, 0.0),
+        surface_(s.config.surface),
+        truth_config_(asBuilt(s)),
+        truth_locator_(truth_config_),
+        seeder_(s.seed),
+        time_rng_(seeder_()),
+        drop_rng_(seeder_()),
+        position_rng_(seeder_()),
+        pixel_rng_(seeder_()),
+        e_heading_(s.heading, seeder_()),
+        e_pitch_(s.pitch, seeder_()),
+        e_roll_(s.roll, seeder_()),
+        e_pan_(s.pan, seeder_()),
+        e_tilt_(s.tilt, seeder_()) {
+    tracked_ = &s.targets.front();
+    for (const auto& t : s.targets) {
+      if (t.id == s.track_target) tracked_ = &t;
+    }
+    const InsPose p0 = platformAt(s_, origin_, 0.0);
+    scan_centre_pan_ = podAnglesToward(truth_config_, p0, directionTo(p0, targetAt(*tracked_, 0.0)), s.focal_mm).pan_deg;
+  }
 
-  auto target_at = [&](const SimTarget& target, double t) {
+  void ins(std::vector<InsSample>& out);
+  void pod(std::vector<PodSample>& out);
+  void detections(std::vector<Detection>& out);
+  void truth(TruthTable& out) const;
+
+ private:
+  /// The installation as built: the nominal one off by the misalignment (the
+  /// processing is told only the nominal one).
+  static Config asBuilt(const Scenario& s) {
+    Config c = s.config;
+    c.install.heading_deg += s.install_misalignment_deg[0];
+    c.install.pitch_deg += s.install_misalignment_deg[1];
+    c.install.roll_deg += s.install_misalignment_deg[2];
+    return c;
+  }
+  GeodeticPoint targetAt(const SimTarget& target, double t) const {
     GeodeticPoint p;
     double h;
-    origin.Reverse(target.east_m + target.velocity_east_mps * t, target.north_m + target.velocity_north_mps * t, 0.0,
-                   p.lat_deg, p.lon_deg, h);
-    p.height_m = surface.height(p.lat_deg, p.lon_deg);
+    origin_.Reverse(target.east_m + target.velocity_east_mps * t, target.north_m + target.velocity_north_mps * t, 0.0,
+                    p.lat_deg, p.lon_deg, h);
+    p.height_m = surface_.height(p.lat_deg, p.lon_deg);
     return p;
-  };
-  const SimTarget* tracked = &s.targets.front();
-  for (const auto& t : s.targets) {
-    if (t.id == s.track_target) tracked = &t;
   }
-  auto direction_to = [](const InsPose& from, const GeodeticPoint& to) {
+  static Eigen::Vector3d directionTo(const InsPose& from, const GeodeticPoint& to) {
     const GeographicLib::LocalCartesian local(from.lat_deg, from.lon_deg, from.height_m);
     Eigen::Vector3d enu;
     local.Forward(to.lat_deg, to.lon_deg, to.height_m, enu.x(), enu.y(), enu.z());
     return enu.normalized();
-  };
-  // The pod's true angles at time t.
-  const double scan_centre_pan = [&] {
-    const InsPose p0 = platformAt(s, origin, 0.0);
-    return podAnglesToward(truth_config, p0, direction_to(p0, target_at(*tracked, 0.0)), s.focal_mm).pan_deg;
-  }();
-  auto pod_at = [&](const InsPose& platform, double t) {
-    if (s.pod_mode == "track") {
-      return podAnglesToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
-    }
-    // Scan: a triangle wave in pan at the scan rate, tilt toward the tracked target.
-    PodAngles pod = podAnglesToward(truth_config, platform, direction_to(platform, target_at(*tracked, t)), s.focal_mm);
-    const double period = 4.0 * s.scan_half_width_deg / s.scan_rate_dps;
+  }
+  /// The pod's true angles at time t: toward the tracked target, or a scan (a triangle
+  /// wave in pan at the scan rate, tilt toward the tracked target).
+  PodAngles podAt(const InsPose& platform, double t) const {
+    PodAngles pod = podAnglesToward(truth_config_, platform, directionTo(platform, targetAt(*tracked_, t)), s_.focal_mm);
+    if (s_.pod_mode == "track") return pod;
+    const double period = 4.0 * s_.scan_half_width_deg / s_.scan_rate_dps;
     const double phase = std::fmod(t, period) / period;
     const double triangle = phase < 0.5 ? 4 * phase - 1 : 3 - 4 * phase;
-    pod.pan_deg = wrapDeg180(scan_centre_pan + s.scan_half_width_deg * triangle);
+    pod.pan_deg = wrapDeg180(scan_centre_pan_ + s_.scan_half_width_deg * triangle);
     return pod;
-  };
+  }
 
-  for (double t : sampleTimes(s.ins_hz, s.duration_s, s.jitter_s, time_rng)) {
-    InsPose p = platformAt(s, origin, t);
-    const double de = s.position_sigma_m * normal(position_rng), dn = s.position_sigma_m * normal(position_rng);
-    const double dh = s.height_sigma_m * normal(position_rng);
-    const double noise_heading = e_heading.at(t), noise_pitch = e_pitch.at(t), noise_roll = e_roll.at(t);
-    if (u01(drop_rng) < s.ins_dropout) continue;
+  const Scenario& s_;
+  const GeographicLib::LocalCartesian origin_;
+  const SurfaceModel surface_;
+  const Config truth_config_;
+  const Geolocator truth_locator_;
+  std::mt19937_64 seeder_;
+  std::mt19937_64 time_rng_, drop_rng_, position_rng_, pixel_rng_;
+  AngleError e_heading_, e_pitch_, e_roll_, e_pan_, e_tilt_;
+  std::uniform_real_distribution<double> u01_{0, 1};
+  std::normal_distribution<double> normal_;  ///< one for positions and pixels (it keeps a spare draw)
+  const SimTarget* tracked_ = nullptr;
+  double scan_centre_pan_ = 0.0;
+};
+
+void FlightSimulator::ins(std::vector<InsSample>& out) {
+  for (double t : sampleTimes(s_.ins_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
+    InsPose p = platformAt(s_, origin_, t);
+    const double de = s_.position_sigma_m * normal_(position_rng_), dn = s_.position_sigma_m * normal_(position_rng_);
+    const double dh = s_.height_sigma_m * normal_(position_rng_);
+    const double noise_heading = e_heading_.at(t), noise_pitch = e_pitch_.at(t), noise_roll = e_roll_.at(t);
+    if (u01_(drop_rng_) < s_.ins_dropout) continue;
     const GeographicLib::LocalCartesian here(p.lat_deg, p.lon_deg, p.height_m);
     here.Reverse(de, dn, dh, p.lat_deg, p.lon_deg, p.height_m);
     p.heading_deg = wrapDeg360(p.heading_deg + noise_heading);
     p.pitch_deg += noise_pitch;
     p.roll_deg += noise_roll;
-    out.ins.push_back({s.start_stamp + t + s.ins_latency_s, p});
+    out.push_back({s_.start_stamp + t + s_.ins_latency_s, p});
   }
-  for (double t : sampleTimes(s.pod_hz, s.duration_s, s.jitter_s, time_rng)) {
-    PodAngles pod = pod_at(platformAt(s, origin, t), t);
-    const double noise_pan = e_pan.at(t), noise_tilt = e_tilt.at(t);
-    if (u01(drop_rng) < s.pod_dropout) continue;
+}
+
+void FlightSimulator::pod(std::vector<PodSample>& out) {
+  for (double t : sampleTimes(s_.pod_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
+    PodAngles pod = podAt(platformAt(s_, origin_, t), t);
+    const double noise_pan = e_pan_.at(t), noise_tilt = e_tilt_.at(t);
+    if (u01_(drop_rng_) < s_.pod_dropout) continue;
     pod.pan_deg = wrapDeg180(pod.pan_deg + noise_pan);
     pod.tilt_deg += noise_tilt;
-    out.pod.push_back({s.start_stamp + t + s.pod_latency_s, pod});
+    out.push_back({s_.start_stamp + t + s_.pod_latency_s, pod});
   }
+}
+
+void FlightSimulator::detections(std::vector<Detection>& out) {
   std::int64_t frame = 0;
   LocateOptions position_only;
   position_only.uncertainty = false;
   position_only.ground_range = false;
-  for (double t : sampleTimes(s.image_hz, s.duration_s, s.jitter_s, time_rng)) {
-    const InsPose platform = platformAt(s, origin, t);
-    const PoseGeometry pose = truth_locator.prepare(platform, pod_at(platform, t));
+  for (double t : sampleTimes(s_.image_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
+    const InsPose platform = platformAt(s_, origin_, t);
+    const PoseGeometry pose = truth_locator_.prepare(platform, podAt(platform, t));
     ++frame;
-    for (const auto& target : s.targets) {
-      const GeodeticPoint where = target_at(target, t);
+    for (const auto& target : s_.targets) {
+      const GeodeticPoint where = targetAt(target, t);
       Eigen::Vector3d ecef;
       GeographicLib::Geocentric::WGS84().Forward(where.lat_deg, where.lon_deg, where.height_m, ecef.x(), ecef.y(), ecef.z());
-      const auto pixel = truth_locator.project(pose, ecef);
-      const double du = s.pixel_sigma_px * normal(pixel_rng), dv = s.pixel_sigma_px * normal(pixel_rng);
-      const bool dropped = u01(drop_rng) < s.detection_dropout;
-      if (!pixel || !truth_locator.camera().contains(*pixel)) continue;
+      const auto pixel = truth_locator_.project(pose, ecef);
+      const double du = s_.pixel_sigma_px * normal_(pixel_rng_), dv = s_.pixel_sigma_px * normal_(pixel_rng_);
+      const bool dropped = u01_(drop_rng_) < s_.detection_dropout;
+      if (!pixel || !truth_locator_.camera().contains(*pixel)) continue;
       // Seen only if the line of sight reaches this target first (not beyond the horizon).
-      const Geolocation seen = truth_locator.locate(pose, *pixel, where.height_m, position_only);
+      const Geolocation seen = truth_locator_.locate(pose, *pixel, where.height_m, position_only);
       if (!seen.ok() || (seen.ecef - ecef).norm() > 1.0) continue;
       const Pixel noisy{pixel->u + du, pixel->v + dv};
-      if (dropped || !truth_locator.camera().contains(noisy)) continue;
-      out.detections.push_back({s.start_stamp + t, frame, target.id, noisy});
+      if (dropped || !truth_locator_.camera().contains(noisy)) continue;
+      out.push_back({s_.start_stamp + t, frame, target.id, noisy});
     }
   }
-  for (const auto& target : s.targets) {
+}
+
+void FlightSimulator::truth(TruthTable& out) const {
+  for (const auto& target : s_.targets) {
     const bool moving = target.velocity_east_mps != 0.0 || target.velocity_north_mps != 0.0;
     if (!moving) {
-      out.truth.add(target.id, std::nullopt, target_at(target, 0.0));
+      out.add(target.id, std::nullopt, targetAt(target, 0.0));
       continue;
     }
     // Past the end by a second so the last images (with jitter) have truth too.
-    for (double t = 0.0; t <= s.duration_s + 1.0; t += 0.5) out.truth.add(target.id, s.start_stamp + t, target_at(target, t));
+    for (double t = 0.0; t <= s_.duration_s + 1.0; t += 0.5) out.add(target.id, s_.start_stamp + t, targetAt(target, t));
   }
-  out.truth.finish();
-  // Round to what the files keep, so every output format carries the same numbers.
+  out.finish();
+}
+
+/// Rounds every sample to what the files keep, so every output format carries the
+/// same numbers.
+void quantizeToFiles(Simulation& sim) {
   namespace q = precision;
-  for (auto& x : out.ins) {
+  for (auto& x : sim.ins) {
     x.stamp = quantize(x.stamp, q::kStamp);
     InsPose& p = x.pose;
     p.lat_deg = quantize(p.lat_deg, q::kLatLon);
@@ -356,17 +424,29 @@ Simulation simulate(const Scenario& s) {
     p.pitch_deg = quantize(p.pitch_deg, q::kAngle);
     p.roll_deg = quantize(p.roll_deg, q::kAngle);
   }
-  for (auto& x : out.pod) {
+  for (auto& x : sim.pod) {
     x.stamp = quantize(x.stamp, q::kStamp);
     x.pod.pan_deg = quantize(x.pod.pan_deg, q::kAngle);
     x.pod.tilt_deg = quantize(x.pod.tilt_deg, q::kAngle);
     x.pod.focal_mm = quantize(x.pod.focal_mm, q::kFocal);
   }
-  for (auto& d : out.detections) {
+  for (auto& d : sim.detections) {
     d.stamp = quantize(d.stamp, q::kStamp);
     d.pixel.u = quantize(d.pixel.u, q::kPixel);
     d.pixel.v = quantize(d.pixel.v, q::kPixel);
   }
+}
+
+}  // namespace
+
+Simulation simulate(const Scenario& s) {
+  Simulation out;
+  FlightSimulator flight(s);
+  flight.ins(out.ins);
+  flight.pod(out.pod);
+  flight.detections(out.detections);
+  flight.truth(out.truth);
+  quantizeToFiles(out);
   out.config = s.config;
   // Latency is known to whoever processes the flight: compensate it.
   out.config.time_matching.ins_offset_s = 0.0 - s.ins_latency_s + 0.0;

@@ -43,6 +43,10 @@ run locate --config "$src/config/ellipsoid.yaml" --model aop --input "$src/data/
   --detections calibration_pass/detections.csv --truth calibration_pass/truth.csv --out install.yaml \
   --write-points points.csv --curve >calibrate.txt 2>&1 || echo "calibrate failed" >>failures.txt
 run calibrate --config calibration_pass/config.yaml --points points.csv --out install_from_points.yaml
+"$seageo" analyze sensitivity >sensitivity.md 2>&1 || echo "sensitivity failed" >>failures.txt
+"$seageo" analyze sensitivity --csv --input "$src/data/demo_observations.csv" --step heading=0.1,1 --step pixel_u=2 \
+  >sensitivity.csv 2>&1 || echo "sensitivity --csv failed" >>failures.txt
+run analyze montecarlo --samples 40 --heights 30,150,1000 --out montecarlo --no-plots
 
 if [ -s failures.txt ]; then
   head -5 failures.txt
