@@ -49,13 +49,11 @@ struct Received {
 
 void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Received* out) {
   if (channel == "INS") {
-    InsSample s;
-    const std::string why = decodeIns(rbuf->data, rbuf->data_size, s);
-    if (why.empty()) out->ins.push_back(s); else out->errors.push_back(why);
+    const auto s = decodeIns(rbuf->data, rbuf->data_size);
+    if (s) out->ins.push_back(*s); else out->errors.push_back(s.why());
   } else {
-    DetectionImage d;
-    const std::string why = decodeDetections(rbuf->data, rbuf->data_size, d);
-    if (why.empty()) out->images.push_back(d.detections); else out->errors.push_back(why);
+    const auto d = decodeDetections(rbuf->data, rbuf->data_size);
+    if (d) out->images.push_back(d->detections); else out->errors.push_back(d.why());
   }
 }
 
@@ -87,9 +85,11 @@ TEST(Lcm, CorruptCountIsRejectedBeforeDecoding) {
   std::vector<std::uint8_t> bytes(det.getEncodedSize());
   det.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
   bytes[24] = 0x7f;  // count ≈ 2^31: the generated decoder would try to allocate 48 GB
-  DetectionImage out;
-  EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size(), out).empty());
-  EXPECT_FALSE(decodeDetections(bytes.data(), 10, out).empty());  // truncated
+  EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size()));
+  EXPECT_STREQ(decodeDetections(bytes.data(), 10).why(), "does not decode as seageo_lcm.detections_t");  // truncated
+  bytes[24] = 0;
+  bytes[27] = 0;  // count 0 with two detections after it: does not fit either
+  EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size()));
 }
 
 TEST(Lcm, LogWrittenByLcmsFileProviderIsReadBack) {

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "sea_target_geolocation/maybe.h"
 #include "sea_target_geolocation/pose.h"
 #include "sea_target_geolocation/streams.h"
 
@@ -51,13 +52,13 @@ std::int64_t utimeFromSeconds(double seconds);
 
 /**
  * @brief Decoding of one message of each type, shared by the log reader and the live
- * LCM bridge. Empty when it decoded, else why not: wrong size or fingerprint, a
- * detections count that does not fit the message (checked before the generated
- * decoder sizes its arrays from it).
+ * LCM bridge: the message, or why not (wrong size or fingerprint, a detections count
+ * that does not fit the message — checked before the generated decoder sizes its
+ * arrays from it).
  */
-std::string decodeIns(const void* data, std::size_t size, InsSample& out);
-std::string decodePod(const void* data, std::size_t size, PodSample& out);
-std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out);
+Maybe<InsSample> decodeIns(const void* data, std::size_t size);
+Maybe<PodSample> decodePod(const void* data, std::size_t size);
+Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size);
 
 /// The inverse of the decoders: one message's bytes (the log writer and the tests
 /// that publish over LCM use these).

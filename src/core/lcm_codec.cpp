@@ -49,33 +49,32 @@ std::string typeOf(std::string_view data) {
 }
 }  // namespace lcm_types
 
-std::string decodeIns(const void* data, std::size_t size, InsSample& out) {
+Maybe<InsSample> decodeIns(const void* data, std::size_t size) {
   seageo_lcm::ins_t m{};
-  if (!decode(data, size, m)) return "does not decode as seageo_lcm.ins_t";
-  out = {secondsFromUtime(m.utime), {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}};
-  return "";
+  if (!decode(data, size, m)) return Maybe<InsSample>::failed("does not decode as seageo_lcm.ins_t");
+  return InsSample{secondsFromUtime(m.utime), {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}};
 }
 
-std::string decodePod(const void* data, std::size_t size, PodSample& out) {
+Maybe<PodSample> decodePod(const void* data, std::size_t size) {
   seageo_lcm::pod_t m{};
-  if (!decode(data, size, m)) return "does not decode as seageo_lcm.pod_t";
-  out = {secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
-  return "";
+  if (!decode(data, size, m)) return Maybe<PodSample>::failed("does not decode as seageo_lcm.pod_t");
+  return PodSample{secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
 }
 
-std::string decodeDetections(const void* data, std::size_t size, DetectionImage& out) {
+Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size) {
   seageo_lcm::detections_t m{};
   if (!plausibleDetections(data, size) || !decode(data, size, m) ||
       m.target_id.size() != static_cast<std::size_t>(m.count)) {
-    return "does not decode as seageo_lcm.detections_t";
+    return Maybe<DetectionImage>::failed("does not decode as seageo_lcm.detections_t");
   }
+  DetectionImage out;
   out.stamp = secondsFromUtime(m.utime);
   out.frame = m.frame;
-  out.detections.clear();
+  out.detections.reserve(static_cast<std::size_t>(m.count));
   for (int i = 0; i < m.count; ++i) {
     out.detections.push_back({out.stamp, m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
   }
-  return "";
+  return out;
 }
 
 namespace {

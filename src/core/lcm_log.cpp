@@ -250,16 +250,17 @@ std::string where(const LcmLogReader& reader, const LcmLogEvent& e) {
 }
 
 /// The records one detections event gives: its detections, or one failed record.
-void detectionRecords(const LcmLogEvent& e, DetectionImage& image, std::vector<DetectionRecord>& out) {
+void detectionRecords(const LcmLogEvent& e, std::vector<DetectionRecord>& out) {
   out.clear();
-  const std::string why = decodeDetections(e.data.data(), e.data.size(), image);
-  if (!why.empty()) {
+  const Maybe<DetectionImage> image = decodeDetections(e.data.data(), e.data.size());
+  if (!image) {
     const std::string type = lcm_types::typeOf(e.data);
+    const std::string why = image.why();
     const std::string detail = type == lcm_types::kDetections ? why : why + " (it is " + type + ")";
     out.push_back(failedDetection(e.index, detail, internText(detail)));
     return;
   }
-  for (const Detection& d : image.detections) {
+  for (const Detection& d : image->detections) {
     DetectionRecord r;
     r.position = e.index;
     r.detection = d;
@@ -276,7 +277,7 @@ class LcmLogDetections : public DetectionSource {
       LcmLogEvent e;
       if (!reader_.next(e)) return nullptr;
       if (e.channel != channel_) continue;
-      detectionRecords(e, image_, records_);
+      detectionRecords(e, records_);
       k_ = 0;
     }
     return &records_[k_++];
@@ -286,7 +287,6 @@ class LcmLogDetections : public DetectionSource {
  private:
   LcmLogReader reader_;
   std::string channel_;
-  DetectionImage image_;
   std::vector<DetectionRecord> records_;
   std::size_t k_ = 0;
 };
@@ -335,7 +335,6 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
   std::map<std::string, ChannelContents> channels;
   // A pipe is read once: the records of every event that may be a detection, per channel.
   std::map<std::string, std::vector<DetectionRecord>> held;
-  DetectionImage image;
   std::vector<DetectionRecord> records;
   LcmLogEvent e;
   while (reader.next(e)) {
@@ -345,26 +344,24 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
     ChannelContents& c = channels[channel];
     auto here = [&] { return where(reader, e); };
     if (type == lcm_types::kIns) {
-      InsSample s;
-      const std::string why = decodeIns(e.data.data(), e.data.size(), s);
-      if (why.empty()) {
-        c.poses.addIns(s, here);
+      const Maybe<InsSample> s = decodeIns(e.data.data(), e.data.size());
+      if (s) {
+        c.poses.addIns(*s, here);
       } else {
-        c.poses.rejected_ins.add(here(), why, internText(why));
+        c.poses.rejected_ins.add(here(), s.why(), s.why());
       }
     } else if (type == lcm_types::kPod) {
-      PodSample s;
-      const std::string why = decodePod(e.data.data(), e.data.size(), s);
-      if (why.empty()) {
-        c.poses.addPod(s, here);
+      const Maybe<PodSample> s = decodePod(e.data.data(), e.data.size());
+      if (s) {
+        c.poses.addPod(*s, here);
       } else {
-        c.poses.rejected_pod.add(here(), why, internText(why));
+        c.poses.rejected_pod.add(here(), s.why(), s.why());
       }
     } else if (type != lcm_types::kDetections && c.unknown.size() < StreamRejections::kMaxExamples) {
       c.unknown.push_back({here(), "not one of our LCM types (" + type + ")"});
     }
     if (!reader.rewindable() && type != lcm_types::kIns && type != lcm_types::kPod) {
-      detectionRecords(e, image, records);
+      detectionRecords(e, records);
       auto& list = held[channel];
       list.insert(list.end(), records.begin(), records.end());
     }

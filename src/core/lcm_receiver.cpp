@@ -54,32 +54,23 @@ void LcmReceiver::onMessage(const void* data, std::size_t size, const std::strin
     if (handlers_.rejected) handlers_.rejected(channel, why);
   };
   if (channel == channels_.ins) {
-    InsSample s;
-    std::string why = decodeIns(data, size, s);
-    if (why.empty() && !(s.stamp > 0)) why = "stamp (utime) not positive";
-    if (why.empty()) {
-      if (const char* bad = invalidIns(s.pose)) why = bad;
-    }
-    if (!why.empty()) return reject(counts_.rejected_ins, why);
+    const Maybe<InsSample> s = decodeIns(data, size);
+    const char* why = !s ? s.why() : !(s->stamp > 0) ? "stamp (utime) not positive" : invalidIns(s->pose);
+    if (why) return reject(counts_.rejected_ins, why);
     ++counts_.ins;
-    if (handlers_.ins) handlers_.ins(s);
+    if (handlers_.ins) handlers_.ins(*s);
   } else if (channel == channels_.pod) {
-    PodSample s;
-    std::string why = decodePod(data, size, s);
-    if (why.empty() && !(s.stamp > 0)) why = "stamp (utime) not positive";
-    if (why.empty()) {
-      if (const char* bad = invalidPod(s.pod)) why = bad;
-    }
-    if (!why.empty()) return reject(counts_.rejected_pod, why);
+    const Maybe<PodSample> s = decodePod(data, size);
+    const char* why = !s ? s.why() : !(s->stamp > 0) ? "stamp (utime) not positive" : invalidPod(s->pod);
+    if (why) return reject(counts_.rejected_pod, why);
     ++counts_.pod;
-    if (handlers_.pod) handlers_.pod(s);
+    if (handlers_.pod) handlers_.pod(*s);
   } else if (channel == channels_.detections) {
-    DetectionImage image;
-    const std::string why = decodeDetections(data, size, image);
-    if (!why.empty()) return reject(counts_.rejected_images, why);
+    Maybe<DetectionImage> image = decodeDetections(data, size);
+    if (!image) return reject(counts_.rejected_images, image.why());
     ++counts_.images;
-    counts_.detections += image.detections.size();
-    if (handlers_.detections) handlers_.detections(std::move(image));
+    counts_.detections += image->detections.size();
+    if (handlers_.detections) handlers_.detections(*std::move(image));
   }
 }
 

@@ -1,10 +1,9 @@
 #include "sea_target_geolocation/map_writer.h"
 
-#include <GeographicLib/Geodesic.hpp>
-
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/map_shapes.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/rotations.h"
@@ -72,18 +71,6 @@ void appendCoordinate(std::string& out, double lon, double lat) {
   out += ',';
   appendFixed(out, lat, 9);
   out += ']';
-}
-
-
-/// A circle of radius r metres around (lat, lon) as a ring of geodesic points.
-std::vector<std::pair<double, double>> circle(double lat, double lon, double radius_m) {
-  std::vector<std::pair<double, double>> ring;
-  for (int k = 0; k <= 36; ++k) {
-    double lat2, lon2;
-    GeographicLib::Geodesic::WGS84().Direct(lat, lon, k * 10.0, radius_m, lat2, lon2);
-    ring.emplace_back(lat2, lon2);
-  }
-  return ring;
 }
 
 struct Mean {
@@ -154,7 +141,7 @@ std::string MapWriter::geojson() const {
     const Mean m = meanOf(target);
     begin_feature("Polygon");
     j += '[';
-    coordinates(circle(m.lat, m.lon, m.cep95), [](const std::pair<double, double>& p) { return p; });
+    coordinates(circleAround({m.lat, m.lon, 0.0}, m.cep95), geodetic);
     j += ']';
     end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
     if (!individual()) continue;
@@ -202,7 +189,7 @@ std::string MapWriter::kml() const {
     const Mean m = meanOf(target);
     k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
          " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>";
-    for (const auto& [lat, lon] : circle(m.lat, m.lon, m.cep95)) k += kmlCoordinate(lon, lat, 0) + " ";
+    for (const auto& p : circleAround({m.lat, m.lon, 0.0}, m.cep95)) k += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
     k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
     if (individual()) {
       for (const auto& e : target.individual) {

@@ -1,0 +1,41 @@
+/**
+ * @file markers.h
+ * @brief The Geolocator's rviz markers (SPEC §6) built from the core's shapes
+ * (map_shapes.h): the platform track, the camera footprint, the line of sight to each
+ * located target, the targets with labels and their 95 % ellipses. Everything is given
+ * in ECEF or geodetic coordinates and drawn in the `map` frame.
+ */
+#pragma once
+
+#include <ros/time.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <Eigen/Geometry>
+
+#include <deque>
+#include <vector>
+
+#include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/geodesy.h"
+
+namespace sea_target_geolocation {
+
+/// What one located image shows.
+struct MarkerScene {
+  ros::Time stamp;
+  Eigen::Isometry3d map_from_earth = Eigen::Isometry3d::Identity();
+  const std::deque<Eigen::Vector3d>* track_ecef = nullptr;  ///< platform positions, oldest first
+  std::vector<GeodeticPoint> footprint;                      ///< cameraFootprint() of the image
+  Eigen::Vector3d platform_ecef = Eigen::Vector3d::Zero();
+  const TargetGeolocationArray* results = nullptr;
+  double scale = 1.0;  ///< line widths and sizes (1: a helicopter at a few km)
+};
+
+/**
+ * @brief The markers of @p scene. Namespaces: `platform_track` (kept), and for 2 s
+ * `camera_footprint`, `line_of_sight`, `targets`, `labels`, `uncertainty` (ids are
+ * the target ids).
+ */
+visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,106 @@
+// The Geolocator's rviz markers from a scene: what is drawn, where, and what is not.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <string>
+
+#include "sea_target_geolocation/map_shapes.h"
+#include "sea_target_geolocation/ros/markers.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+/// map = ENU at the datum, as the FrameChain publishes it.
+Eigen::Isometry3d mapFromEarth(const GeodeticPoint& datum) {
+  Eigen::Vector3d origin;
+  const Eigen::Matrix3d ecef_from_enu = ecefFromEnu(datum.lat_deg, datum.lon_deg, datum.height_m, origin);
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = ecef_from_enu.transpose();
+  t.translation() = -(ecef_from_enu.transpose() * origin);
+  return t;
+}
+
+Eigen::Vector3d ecefOf(const GeodeticPoint& p) {
+  Eigen::Vector3d ecef;
+  ecefFromEnu(p.lat_deg, p.lon_deg, p.height_m, ecef);
+  return ecef;
+}
+
+TargetGeolocation located(std::int64_t id, double lat, double lon, double sigma_m) {
+  TargetGeolocation t;
+  t.target_id = id;
+  t.status = TargetGeolocation::OK;
+  t.lat_deg = lat;
+  t.lon_deg = lon;
+  t.sigma_east_m = t.sigma_north_m = sigma_m;
+  t.cep95_m = 2.0 * sigma_m;
+  return t;
+}
+
+std::map<std::string, std::vector<const visualization_msgs::Marker*>> byNamespace(
+    const visualization_msgs::MarkerArray& array) {
+  std::map<std::string, std::vector<const visualization_msgs::Marker*>> out;
+  for (const auto& m : array.markers) out[m.ns].push_back(&m);
+  return out;
+}
+// (The markers point into the array: it must outlive the map.)
+void byNamespace(visualization_msgs::MarkerArray&&) = delete;
+
+TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
+  const GeodeticPoint datum{38.9, 121.6, 0.0};
+  TargetGeolocationArray results;
+  results.targets.push_back(located(7, 38.91, 121.61, 10.0));
+  TargetGeolocation lost;
+  lost.target_id = 8;
+  lost.status = TargetGeolocation::NO_POSE;
+  results.targets.push_back(lost);
+  const std::deque<Eigen::Vector3d> track{ecefOf({38.89, 121.6, 300.0}), ecefOf({38.895, 121.6, 300.0})};
+
+  MarkerScene scene;
+  scene.map_from_earth = mapFromEarth(datum);
+  scene.track_ecef = &track;
+  scene.platform_ecef = track.back();
+  scene.footprint = circleAround({38.91, 121.61, 0.0}, 500.0);  // (any closed ring)
+  scene.results = &results;
+  const visualization_msgs::MarkerArray array = sceneMarkers(scene);
+  const auto ns = byNamespace(array);
+
+  for (const char* name : {"targets", "labels", "uncertainty"}) {
+    ASSERT_EQ(ns.count(name), 1u) << name;
+    ASSERT_EQ(ns.at(name).size(), 1u) << name << ": the NO_POSE target is not drawn";
+    EXPECT_EQ(ns.at(name)[0]->id, 7);
+    EXPECT_EQ(ns.at(name)[0]->header.frame_id, "map");
+  }
+  // The sphere where the target is, in map = ENU at the datum (to the mm).
+  const Eigen::Vector3d at = scene.map_from_earth * ecefOf({38.91, 121.61, 0.0});
+  const auto& sphere = ns.at("targets")[0]->pose.position;
+  EXPECT_NEAR((Eigen::Vector3d(sphere.x, sphere.y, sphere.z) - at).norm(), 0.0, 1e-3);
+  // The ellipse of σ = 10 m is k95·10 m from it all round (the sea curves 0.5 mm in 25 m).
+  const auto& ellipse = ns.at("uncertainty")[0]->points;
+  ASSERT_EQ(ellipse.size(), 37u);
+  for (std::size_t i = 0; i < ellipse.size(); ++i) {
+    const auto& p = ellipse[i];
+    EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), kEllipse95Scale * 10.0, 2e-3) << i;
+  }
+  EXPECT_NE(ns.at("labels")[0]->text.find("CEP95 20 m"), std::string::npos) << ns.at("labels")[0]->text;
+  ASSERT_EQ(ns.count("line_of_sight"), 1u);
+  EXPECT_EQ(ns.at("line_of_sight")[0]->points.size(), 2u);  // platform → target 7 only
+  ASSERT_EQ(ns.count("platform_track"), 1u);
+  EXPECT_EQ(ns.at("platform_track")[0]->points.size(), 2u);
+  EXPECT_EQ(ns.at("platform_track")[0]->lifetime.toSec(), 0.0);  // kept
+  ASSERT_EQ(ns.count("camera_footprint"), 1u);
+  EXPECT_EQ(ns.at("camera_footprint")[0]->points.size(), 37u);
+}
+
+TEST(Markers, NothingToDrawGivesNoEmptyMarkers) {
+  MarkerScene scene;
+  const std::deque<Eigen::Vector3d> one{Eigen::Vector3d(6378137.0, 0, 0)};
+  scene.track_ecef = &one;                  // a single position is no line
+  scene.footprint = {{38.9, 121.6, 0.0}};  // nor is a single corner
+  TargetGeolocationArray none;
+  scene.results = &none;
+  EXPECT_TRUE(sceneMarkers(scene).markers.empty());
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
