@@ -76,27 +76,29 @@ add_library(${PROJECT_NAME}_core
   src/core/camera.cpp
   src/core/config.cpp
   src/core/csv.cpp
-  src/core/memory.cpp
-  src/core/numbers.cpp
   src/core/distribution.cpp
+  src/core/frame_chain.cpp
+  src/core/frame_sequence.cpp
   src/core/geodesy.cpp
   src/core/geolocator.cpp
-  src/core/frame_chain.cpp
   src/core/gimbal.cpp
   src/core/lcm_codec.cpp
   src/core/lcm_log.cpp
-  src/core/line_of_sight.cpp
   src/core/lcm_receiver.cpp
+  src/core/line_of_sight.cpp
+  src/core/map_shapes.cpp
   src/core/map_writer.cpp
+  src/core/memory.cpp
+  src/core/numbers.cpp
   src/core/observations.cpp
   src/core/output_file.cpp
   src/core/pipeline.cpp
   src/core/pose_timeline.cpp
   src/core/report.cpp
+  src/core/results_writer.cpp
   src/core/rotations.cpp
   src/core/simulator.cpp
   src/core/status.cpp
-  src/core/results_writer.cpp
   src/core/stream_csv.cpp
   src/core/streams.cpp
   src/core/strict_yaml.cpp
@@ -139,10 +141,12 @@ add_dependencies(${PROJECT_NAME}_bag ${PROJECT_NAME}_generate_messages_cpp)
 add_library(${PROJECT_NAME}_ros
   src/ros/frame_chain.cpp
   src/ros/frame_chain_publisher.cpp
+  src/ros/graph_memory.cpp
   src/ros/image_overlay.cpp
   src/ros/lcm_bridge.cpp
   src/ros/live_attitude_filter.cpp
   src/ros/live_geolocator.cpp
+  src/ros/markers.cpp
   src/ros/stream_monitor.cpp)
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_bag ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
@@ -236,7 +240,7 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline)
+    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline test_map_shapes)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
@@ -263,11 +267,13 @@ if(BUILD_TESTING)
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
   set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60)
   # ROS layer tests (no roscore needed).
-  add_executable(test_frame_chain EXCLUDE_FROM_ALL test/test_frame_chain.cpp)
-  target_link_libraries(test_frame_chain PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
-  target_compile_options(test_frame_chain PRIVATE ${SEAGEO_WARNINGS})
-  add_dependencies(tests test_frame_chain)
-  gtest_discover_tests(test_frame_chain DISCOVERY_MODE PRE_TEST)
+  foreach(name test_frame_chain test_markers)
+    add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp)
+    target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
+    target_compile_options(${name} PRIVATE ${SEAGEO_WARNINGS})
+    add_dependencies(tests ${name})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  endforeach()
   # rostest: the FrameChain nodelet in a manager publishes the TF tree the core agrees with.
   add_executable(test_frame_chain_node EXCLUDE_FROM_ALL test/rostest/test_frame_chain_node.cpp)
   target_link_libraries(test_frame_chain_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
@@ -332,6 +338,10 @@ if(BUILD_TESTING)
   add_test(NAME golden_outputs
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/golden/golden.sh $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 300 ENVIRONMENT "${SEAGEO_TEST_PATH}")
+  # No function over 80 lines (issue 13): long ones are split into named phases.
+  add_test(NAME function_length
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/function_length.py src include bench fuzz test
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
   add_test(NAME field_faults
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>

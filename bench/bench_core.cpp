@@ -95,6 +95,63 @@ int writeObservations(const char* path, long rows) {
   return out ? 0 : 1;
 }
 
+/// Runs every case kRounds times beside the floor and prints the medians as ratios.
+void runAndPrint(const Case& floor, const std::vector<Case>& cases) {
+  std::printf("frames of %d targets, %d frames, median of %d rounds, one thread\n", kTargetsPerFrame, kFrames,
+              kRounds);
+  std::printf("%-46s %12s %10s\n", "case", "ns/target", "x floor");
+  std::vector<double> floor_times;
+  std::vector<std::vector<double>> times(cases.size());
+  floor.run();  // warm up caches, the CEP table and the geoid grid
+  for (const auto& c : cases) c.run();
+  for (int round = 0; round < kRounds; ++round) {
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      floor_times.push_back(timeOnce(floor.run));
+      times[i].push_back(timeOnce(cases[i].run));
+    }
+  }
+  const double floor_ns = median(floor_times);
+  std::printf("%-46s %12.1f %10.2f\n", floor.name.c_str(), floor_ns, 1.0);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const double ns = median(times[i]);
+    std::printf("%-46s %12.1f %10.2f\n", cases[i].name.c_str(), ns, ns / floor_ns);
+  }
+}
+
+/// The floor: an ECEF → geodetic → ECEF round trip of each located point.
+Case floorCase(const std::vector<Eigen::Vector3d>& points) {
+  return {"floor: Geocentric Forward+Reverse", [&points] {
+            const auto& earth = GeographicLib::Geocentric::WGS84();
+            double sum = 0.0;
+            for (const auto& p : points) {
+              double lat, lon, h, x, y, z;
+              earth.Reverse(p.x(), p.y(), p.z(), lat, lon, h);
+              earth.Forward(lat, lon, h, x, y, z);
+              sum += x;
+            }
+            g_sink = sum;
+          }};
+}
+
+/// Every frame located by @p locator with @p o.
+std::function<void()> locateAll(const std::vector<Frame>& frames, const Geolocator& locator, LocateOptions o) {
+  return [&frames, &locator, o] {
+    double sum = 0.0;
+    for (const auto& f : frames) {
+      const PoseGeometry pose = locator.prepare(f.ins, f.pod);
+      for (const auto& p : f.pixels) sum += locator.locate(pose, p, std::nullopt, o).lat_deg;
+    }
+    g_sink = sum;
+  };
+}
+
+LocateOptions options(Model model, bool uncertainty, bool ground_range) {
+  LocateOptions o(model);
+  o.uncertainty = uncertainty;
+  o.ground_range = ground_range;
+  return o;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -120,34 +177,6 @@ int main(int argc, char** argv) {
       ends.push_back({platform, geodeticEcefPoint(r.lat_deg, r.lon_deg, r.height_m)});
     }
   }
-
-  auto options = [](Model model, bool uncertainty, bool ground_range) {
-    LocateOptions o(model);
-    o.uncertainty = uncertainty;
-    o.ground_range = ground_range;
-    return o;
-  };
-  auto locate_all = [&frames](const Geolocator& locator, LocateOptions o) {
-    return [&frames, &locator, o] {
-      double sum = 0.0;
-      for (const auto& f : frames) {
-        const PoseGeometry pose = locator.prepare(f.ins, f.pod);
-        for (const auto& p : f.pixels) sum += locator.locate(pose, p, std::nullopt, o).lat_deg;
-      }
-      g_sink = sum;
-    };
-  };
-  const Case floor{"floor: Geocentric Forward+Reverse", [&points] {
-                     const auto& earth = GeographicLib::Geocentric::WGS84();
-                     double sum = 0.0;
-                     for (const auto& p : points) {
-                       double lat, lon, h, x, y, z;
-                       earth.Reverse(p.x(), p.y(), p.z(), lat, lon, h);
-                       earth.Forward(lat, lon, h, x, y, z);
-                       sum += x;
-                     }
-                     g_sink = sum;
-                   }};
   const std::vector<Case> cases{
       {"ground range: GeographicLib Geodesic::Inverse",
        [&ends] {
@@ -161,31 +190,12 @@ int main(int argc, char** argv) {
          for (const auto& [from, to] : ends) sum += geodesicDistance(from, to);
          g_sink = sum;
        }},
-      {"position only (ellipsoid)", locate_all(ellipsoid, options(Model::Iesi, false, false))},
-      {"position + uncertainty (ellipsoid)", locate_all(ellipsoid, options(Model::Iesi, true, false))},
-      {"full result: + geodesic ground range", locate_all(ellipsoid, options(Model::Iesi, true, true))},
-      {"full result, egm96 surface", locate_all(egm96, options(Model::Iesi, true, true))},
-      {"full result, aop flat-earth baseline", locate_all(ellipsoid, options(Model::Aop, true, true))},
+      {"position only (ellipsoid)", locateAll(frames, ellipsoid, options(Model::Iesi, false, false))},
+      {"position + uncertainty (ellipsoid)", locateAll(frames, ellipsoid, options(Model::Iesi, true, false))},
+      {"full result: + geodesic ground range", locateAll(frames, ellipsoid, options(Model::Iesi, true, true))},
+      {"full result, egm96 surface", locateAll(frames, egm96, options(Model::Iesi, true, true))},
+      {"full result, aop flat-earth baseline", locateAll(frames, ellipsoid, options(Model::Aop, true, true))},
   };
-
-  std::printf("frames of %d targets, %d frames, median of %d rounds, one thread\n", kTargetsPerFrame, kFrames,
-              kRounds);
-  std::printf("%-46s %12s %10s\n", "case", "ns/target", "x floor");
-  std::vector<double> floor_times;
-  std::vector<std::vector<double>> times(cases.size());
-  floor.run();  // warm up caches, the CEP table and the geoid grid
-  for (const auto& c : cases) c.run();
-  for (int round = 0; round < kRounds; ++round) {
-    for (std::size_t i = 0; i < cases.size(); ++i) {
-      floor_times.push_back(timeOnce(floor.run));
-      times[i].push_back(timeOnce(cases[i].run));
-    }
-  }
-  const double floor_ns = median(floor_times);
-  std::printf("%-46s %12.1f %10.2f\n", floor.name.c_str(), floor_ns, 1.0);
-  for (std::size_t i = 0; i < cases.size(); ++i) {
-    const double ns = median(times[i]);
-    std::printf("%-46s %12.1f %10.2f\n", cases[i].name.c_str(), ns, ns / floor_ns);
-  }
+  runAndPrint(floorCase(points), cases);
   return 0;
 }

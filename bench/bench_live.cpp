@@ -68,6 +68,47 @@ struct Latencies {
 /// A marker subscriber makes the geolocator build its markers (rviz would).
 void ignoreMarkers(const visualization_msgs::MarkerArray::ConstPtr&) {}
 
+/// The publishers the feed goes out on.
+struct Outlets {
+  ros::Publisher ins, pod, detections, echo;
+};
+
+/// Plays the flight's messages at their own pace on the wall clock for @p seconds_run,
+/// each image to the geolocator and (first) to the echo.
+void play(const Simulation& sim, const bench::Feed& feed, double seconds_run, int targets, Outlets& out,
+          Latencies& located, Latencies& echoed, const ros::WallTime& start) {
+  const double t0 = feed.events.front().t;
+  // Stamps are shifted onto the wall clock so that the streams are live.
+  const double shift = start.toSec() - t0;
+  for (const bench::Event& e : feed.events) {
+    if (e.t - t0 > seconds_run) break;
+    const ros::WallTime due = start + ros::WallDuration(e.t - t0);
+    // One reading of the clock: a duration that turned negative would sleep ~136 years.
+    const ros::WallDuration left = due - ros::WallTime::now();
+    if (left > ros::WallDuration(0)) left.sleep();
+    if (e.kind == bench::Event::kIns) {
+      InsSample s = sim.ins[e.index];
+      s.stamp += shift;
+      out.ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
+    } else if (e.kind == bench::Event::kPod) {
+      PodSample s = sim.pod[e.index];
+      s.stamp += shift;
+      out.pod.publish(boost::make_shared<PodState>(podMessage(s)));
+    } else {
+      auto m = bench::syntheticImage(feed.image_stamps[e.index] + shift, e.index, targets);
+      auto copy = boost::make_shared<DetectionArray>(*m);
+      {
+        std::lock_guard<std::mutex> a(located.mutex), b(echoed.mutex);
+        located.sent[m->header.stamp] = ros::WallTime::now();
+        echoed.sent[m->header.stamp] = ros::WallTime::now();
+      }
+      // The echo first: it then measures the queue and transport alone.
+      out.echo.publish(copy);
+      out.detections.publish(m);
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,48 +152,15 @@ int main(int argc, char** argv) {
   if (markers) {
     marker_sub = nh.subscribe("markers", 10, &ignoreMarkers);
   }
-  ros::Publisher ins = nh.advertise<InsSolution>("ins", 1000);
-  ros::Publisher pod = nh.advertise<PodState>("pod", 1000);
-  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 100);
-  ros::Publisher echo = nh.advertise<DetectionArray>("echo_detections", 100);
+  Outlets outlets{nh.advertise<InsSolution>("ins", 1000), nh.advertise<PodState>("pod", 1000),
+                  nh.advertise<DetectionArray>("detections", 100), nh.advertise<DetectionArray>("echo_detections", 100)};
   ros::WallDuration(1.0).sleep();
 
   const bench::Feed feed = bench::feedOf(sim, delay_s);
-  const auto& image_stamps = feed.image_stamps;
-  const auto& events = feed.events;
-  const double t0 = events.front().t;
   const ros::WallTime start = ros::WallTime::now();
-  // Stamps are shifted onto the wall clock so that the streams are live.
-  const double shift = start.toSec() - t0;
   located.warm_until = echoed.warm_until = start + ros::WallDuration(1.0);
   const double cpu0 = cpuSeconds(RUSAGE_SELF), feeder0 = cpuSeconds(RUSAGE_THREAD);
-  for (const bench::Event& e : events) {
-    if (e.t - t0 > seconds_run) break;
-    const ros::WallTime due = start + ros::WallDuration(e.t - t0);
-    // One reading of the clock: a duration that turned negative would sleep ~136 years.
-    const ros::WallDuration left = due - ros::WallTime::now();
-    if (left > ros::WallDuration(0)) left.sleep();
-    if (e.kind == bench::Event::kIns) {
-      InsSample s = sim.ins[e.index];
-      s.stamp += shift;
-      ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
-    } else if (e.kind == bench::Event::kPod) {
-      PodSample s = sim.pod[e.index];
-      s.stamp += shift;
-      pod.publish(boost::make_shared<PodState>(podMessage(s)));
-    } else {
-      auto m = bench::syntheticImage(image_stamps[e.index] + shift, e.index, targets);
-      auto copy = boost::make_shared<DetectionArray>(*m);
-      {
-        std::lock_guard<std::mutex> a(located.mutex), b(echoed.mutex);
-        located.sent[m->header.stamp] = ros::WallTime::now();
-        echoed.sent[m->header.stamp] = ros::WallTime::now();
-      }
-      // The echo first: it then measures the queue and transport alone.
-      echo.publish(copy);
-      detections.publish(m);
-    }
-  }
+  play(sim, feed, seconds_run, targets, outlets, located, echoed, start);
   ros::WallDuration(1.0).sleep();
   const double wall = (ros::WallTime::now() - start).toSec();
   const double cpu = (cpuSeconds(RUSAGE_SELF) - cpu0) - (cpuSeconds(RUSAGE_THREAD) - feeder0);

@@ -29,6 +29,54 @@ double residentMb() {
   return resident * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
+/// What came back from the geolocator.
+struct Returned {
+  std::atomic<std::uint64_t> images{0}, detections{0}, nan{0};
+};
+
+/// What the feeder sent.
+struct Sent {
+  std::uint64_t images = 0, detections = 0;
+};
+
+/// Publishes the flight's streams in time order as fast as the results come back
+/// (never more than 30 images ahead), printing memory every 30 simulated seconds.
+Sent play(const Simulation& sim, const bench::Feed& feed, double duration, int targets, ros::NodeHandle& nh,
+          const Returned& back, const ros::WallTime& start) {
+  ros::Publisher ins = nh.advertise<InsSolution>("ins", 1000);
+  ros::Publisher pod = nh.advertise<PodState>("pod", 1000);
+  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 1000);
+  ros::WallDuration(1.0).sleep();
+  const double t0 = feed.events.front().t;
+  double next_report = 0.0;
+  Sent sent;
+  for (const bench::Event& e : feed.events) {
+    if (e.t - t0 > duration) break;
+    if (e.kind == bench::Event::kIns) {
+      ins.publish(boost::make_shared<InsSolution>(insMessage(sim.ins[e.index])));
+    } else if (e.kind == bench::Event::kPod) {
+      pod.publish(boost::make_shared<PodState>(podMessage(sim.pod[e.index])));
+    } else {
+      // Flow control: never more than 30 images ahead of the results (no queue drops).
+      while (sent.images - back.images > 30) ros::WallDuration(0.0002).sleep();
+      detections.publish(bench::syntheticImage(feed.image_stamps[e.index], e.index, targets));
+      ++sent.images;
+      sent.detections += targets;
+    }
+    if (e.t - t0 >= next_report) {
+      std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", e.t - t0, (ros::WallTime::now() - start).toSec(),
+                  static_cast<unsigned long long>(sent.detections),
+                  static_cast<unsigned long long>(back.detections.load()), residentMb());
+      std::fflush(stdout);
+      next_report += 30.0;
+    }
+  }
+  // The last images wait for INS after their stamp: at the end of the flight that is
+  // the wait_s timeout.
+  for (int i = 0; i < 100 && back.images < sent.images; ++i) ros::WallDuration(0.05).sleep();
+  return sent;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -52,68 +100,32 @@ int main(int argc, char** argv) {
   spinner.start();
   FrameChainPublisher chain(nh, ros::NodeHandle("/soak/frame_chain"), "frame_chain");
   LiveGeolocator geolocator(nh, ros::NodeHandle("/soak/geolocator"), "geolocator");
-  std::atomic<std::uint64_t> images_back{0}, detections_back{0}, nan_seen{0};
+  Returned back;
   ros::Subscriber results = nh.subscribe<TargetGeolocationArray>(
       "geolocations", 1000, [&](const TargetGeolocationArray::ConstPtr& m) {
         for (const auto& t : m->targets) {
-          if (!std::isfinite(t.lat_deg) || !std::isfinite(t.lon_deg) || !std::isfinite(t.cep95_m)) ++nan_seen;
+          if (!std::isfinite(t.lat_deg) || !std::isfinite(t.lon_deg) || !std::isfinite(t.cep95_m)) ++back.nan;
         }
-        detections_back += m->targets.size();
-        ++images_back;
+        back.detections += m->targets.size();
+        ++back.images;
       });
-  ros::Publisher ins = nh.advertise<InsSolution>("ins", 1000);
-  ros::Publisher pod = nh.advertise<PodState>("pod", 1000);
-  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 1000);
-  ros::WallDuration(1.0).sleep();
-
-  // The flight's streams in time order; an image is published 50 ms (simulated) after
-  // its stamp, as a detector would.
+  // An image is published 50 ms (simulated) after its stamp, as a detector would.
   const bench::Feed feed = bench::feedOf(sim, 0.05);
-  const auto& image_stamps = feed.image_stamps;
-  const auto& events = feed.events;
-
-  std::printf("soak: %.0f s simulated, %d targets per image, %zu images\n", duration, targets, image_stamps.size());
+  std::printf("soak: %.0f s simulated, %d targets per image, %zu images\n", duration, targets, feed.image_stamps.size());
   std::printf("%12s %10s %12s %12s %8s\n", "simulated_s", "wall_s", "detections", "results", "RSS_MB");
   const ros::WallTime start = ros::WallTime::now();
-  const double t0 = events.front().t;
-  double next_report = 0.0;
-  std::uint64_t images_out = 0, detections_out = 0;
-  for (const bench::Event& e : events) {
-    if (e.t - t0 > duration) break;
-    if (e.kind == bench::Event::kIns) {
-      ins.publish(boost::make_shared<InsSolution>(insMessage(sim.ins[e.index])));
-    } else if (e.kind == bench::Event::kPod) {
-      pod.publish(boost::make_shared<PodState>(podMessage(sim.pod[e.index])));
-    } else {
-      // Flow control: never more than 30 images ahead of the results (no queue drops).
-      while (images_out - images_back > 30) ros::WallDuration(0.0002).sleep();
-      auto m = bench::syntheticImage(image_stamps[e.index], e.index, targets);
-      detections.publish(m);
-      ++images_out;
-      detections_out += targets;
-    }
-    if (e.t - t0 >= next_report) {
-      std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", e.t - t0, (ros::WallTime::now() - start).toSec(),
-                  static_cast<unsigned long long>(detections_out),
-                  static_cast<unsigned long long>(detections_back.load()), residentMb());
-      std::fflush(stdout);
-      next_report += 30.0;
-    }
-  }
-  // The last images wait for INS after their stamp: at the end of the flight that is
-  // the wait_s timeout.
-  for (int i = 0; i < 100 && images_back < images_out; ++i) ros::WallDuration(0.05).sleep();
+  const Sent sent = play(sim, feed, duration, targets, nh, back, start);
   const double wall = (ros::WallTime::now() - start).toSec();
   const auto& c = geolocator.statusCounts();
-  std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", duration, wall, static_cast<unsigned long long>(detections_out),
-              static_cast<unsigned long long>(detections_back.load()), residentMb());
+  std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", duration, wall, static_cast<unsigned long long>(sent.detections),
+              static_cast<unsigned long long>(back.detections.load()), residentMb());
   std::printf("soak: %.0f simulated s in %.1f wall s (%.1f x real time, %.0f detections/s); drops %lld; "
               "OK %llu, NO_INTERSECTION %llu, NO_POSE %llu, INVALID_INPUT %llu; NaN in results %llu\n",
-              duration, wall, duration / wall, detections_out / wall,
-              static_cast<long long>(detections_out) - static_cast<long long>(detections_back.load()),
+              duration, wall, duration / wall, sent.detections / wall,
+              static_cast<long long>(sent.detections) - static_cast<long long>(back.detections.load()),
               static_cast<unsigned long long>(c[0]), static_cast<unsigned long long>(c[1]),
               static_cast<unsigned long long>(c[2]), static_cast<unsigned long long>(c[3]),
-              static_cast<unsigned long long>(nan_seen.load()));
+              static_cast<unsigned long long>(back.nan.load()));
   std::remove(config.c_str());
-  return detections_out == detections_back && nan_seen == 0 ? 0 : 1;
+  return sent.detections == back.detections && back.nan == 0 ? 0 : 1;
 }

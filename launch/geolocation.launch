@@ -15,10 +15,14 @@
   <arg name="markers" default="true" doc="publish rviz markers"/>
   <arg name="marker_rate_hz" default="10" doc="how often the markers are redrawn (from the newest image)"/>
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
-  <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix)"/>
+  <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
+  <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
 
   <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
+  <!-- One id per roslaunch: what the jobs keep on the parameter server (the first-fix
+       datum, the last frame number) lasts as long as this launch. -->
+  <arg name="_graph_id" value="$(anon seageo_graph)"/>
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
   <arg name="pod_topic" default="pod" doc="pod states (PodState), relative to ns"/>
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
@@ -41,6 +45,7 @@
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_lon_deg" value="$(eval float(arg('datum').split()[1]))"/>
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_height_m" value="$(eval float(arg('datum').split()[2]))"/>
       <param name="stale_s" value="$(arg stale_s)"/>
+      <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
     <node if="$(arg use_filter)" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
@@ -63,6 +68,8 @@
       <param name="markers" value="$(arg markers)"/>
       <param name="marker_rate_hz" value="$(arg marker_rate_hz)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>
+      <param name="every_frame" value="$(arg every_frame)"/>
+      <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
     <node if="$(eval arg('image_topic') != 'none')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"

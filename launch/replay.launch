@@ -8,7 +8,8 @@
        doc="comma-separated YAML files; for a simulated flight, its config.yaml"/>
   <arg name="use_filter" default="false" doc="adaptive line-of-sight filter"/>
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
-  <arg name="datum" default="first_fix" doc="'lat lon height' of map, or first_fix"/>
+  <arg name="datum" default="first_fix" doc="'lat lon height' of map, or first_fix (kept while this launch lasts)"/>
+  <arg name="every_frame" default="false" doc="the recording holds every image, also empty ones (skipped frame numbers are warned); recordings by seageo simulate/convert hold none without detections"/>
   <arg name="wait_s" default="0.5" doc="longest wait of a detection for its INS/pod (s)"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
   <arg name="image_topic" default="none" doc="camera images to draw the results on (image_overlay), or none"/>
@@ -20,6 +21,7 @@
     <arg name="use_filter" value="$(arg use_filter)"/>
     <arg name="standalone" value="$(arg standalone)"/>
     <arg name="datum" value="$(arg datum)"/>
+    <arg name="every_frame" value="$(arg every_frame)"/>
     <arg name="wait_s" value="$(arg wait_s)"/>
     <arg name="stale_s" value="$(arg stale_s)"/>
     <arg name="image_topic" value="$(arg image_topic)"/>

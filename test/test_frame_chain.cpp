@@ -47,6 +47,9 @@ TEST(FrameChain, TfChainAndCoreGiveTheSameRay) {
     EXPECT_LT((core - via_tf).norm(), 1e-9) << "trial " << trial;
     // And the camera sits at the INS position (to a micrometre of ECEF).
     EXPECT_LT((earth_from_optical.translation() - pose.ecef).norm(), 1e-6) << "trial " << trial;
+    // The attitude the Geolocator takes from TF is the core's own.
+    EXPECT_LT((enuFromCamera(pose.ecef_from_enu, earth_from_optical.linear()) - pose.enu_from_camera).norm(), 1e-9)
+        << "trial " << trial;
   }
 }
 

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/map_writer.h"
 #include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/simulator.h"
@@ -306,6 +308,31 @@ TEST(MapWriter, ShortRunsGetIndividualPointsWithTheirUncertainty) {
 // values (every bundled scenario and test), then from a histogram whose bins are
 // 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
 // grow with the number of detections (issue 12: --truth grew ~55 B a detection).
+TEST(FrameSequence, SkippedNumbersAreLostImagesAndStepsBackAreRestarts) {
+  FrameSequence frames;
+  for (std::int64_t f : {10, 11, 12, 15, 16}) frames.add(f);
+  EXPECT_EQ(frames.images(), 5u);
+  EXPECT_EQ(frames.skipped(), 2u);  // 13, 14
+  EXPECT_EQ(frames.restarts(), 0u);
+  frames.add(16);  // a repeat
+  frames.add(1);   // the detector started again
+  frames.add(2);
+  EXPECT_EQ(frames.skipped(), 2u);
+  EXPECT_EQ(frames.restarts(), 2u);
+  // A jump past kMaxSkip (a new numbering), and the extremes of int64: restarts, no overflow.
+  frames.add(2 + FrameSequence::kMaxSkip + 1);
+  frames.add(std::numeric_limits<std::int64_t>::min());
+  frames.add(std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(frames.restarts(), 5u);
+  EXPECT_EQ(frames.skipped(), 2u);
+  // Resumed after an earlier instance's last frame: the images in between were lost.
+  FrameSequence resumed;
+  resumed.resumeAfter(100);
+  resumed.add(104);
+  EXPECT_EQ(resumed.skipped(), 3u);
+  EXPECT_EQ(resumed.images(), 1u);
+}
+
 TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
   std::mt19937_64 rng(12);
   std::lognormal_distribution<double> errors(2.0, 1.0);  // metres: median ~7 m, long tail

@@ -59,6 +59,11 @@ FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const In
 void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometry3d& pod_base_from_pod_pan,
                       Eigen::Isometry3d& pod_pan_from_pod_camera);
 
+/// The camera's attitude in the platform's ENU frame (the core's camera axes) from
+/// the chain's earth ← pod_camera_optical rotation (as TF interpolates it) and the
+/// platform's ECEF ← ENU: what Geolocator::prepare takes as enu_from_camera.
+Eigen::Matrix3d enuFromCamera(const Eigen::Matrix3d& ecef_from_enu, const Eigen::Matrix3d& earth_from_optical);
+
 /// The unit ray of a pixel in pod_camera_optical (after distortion removal).
 Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm);
 

@@ -84,4 +84,8 @@ Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double
   return Eigen::Vector3d(c.x(), -c.z(), c.y()).normalized();
 }
 
+Eigen::Matrix3d enuFromCamera(const Eigen::Matrix3d& ecef_from_enu, const Eigen::Matrix3d& earth_from_optical) {
+  return ecef_from_enu.transpose() * earth_from_optical * opticalFromCamera();
+}
+
 }  // namespace sea_target_geolocation

@@ -2,16 +2,14 @@
 
 #include <sensor_msgs/NavSatFix.h>
 #include <tf2_eigen/tf2_eigen.h>
-#include <visualization_msgs/MarkerArray.h>
-
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "sea_target_geolocation/map_shapes.h"
 #include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/ros/markers.h"
 #include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
@@ -21,23 +19,6 @@ namespace {
 /// History kept behind the newest sample: far more than an image waits (wait_s) or
 /// a detector lags behind the streams.
 constexpr double kHistory_s = 30.0;
-
-geometry_msgs::Point point(const Eigen::Vector3d& p) {
-  geometry_msgs::Point q;
-  q.x = p.x();
-  q.y = p.y();
-  q.z = p.z();
-  return q;
-}
-
-std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
-  std_msgs::ColorRGBA c;
-  c.r = r;
-  c.g = g;
-  c.b = b;
-  c.a = a;
-  return c;
-}
 
 }  // namespace
 
@@ -57,6 +38,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       listener_(tf_),
       timeline_(config_, PoseTimeline::LineOfSight::None),
       nh_(nh),
+      memory_(pnh),
       updater_(nh, pnh),
       detections_in_("detections", 1.0),
       ins_in_("ins", 1.0),
@@ -77,6 +59,12 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param("track_length", track, track);
   max_fix_topics_ = static_cast<std::size_t>(std::max(0, max_fix));
   track_length_ = static_cast<std::size_t>(std::max(2, track));
+  pnh.param("every_frame", every_frame_, true);
+  if (const auto kept = memory_.recall(kLastFrameKey); kept && kept->size() == 1) {
+    // Restarted inside the same graph: the images published meanwhile are counted.
+    frames_.resumeAfter(static_cast<std::int64_t>((*kept)[0]));
+    resumed_ = true;
+  }
   double stale_s = 1.0;
   pnh.param("stale_s", stale_s, stale_s);
   for (StreamMonitor* m : {&detections_in_, &ins_in_, &pod_in_, &los_in_, &results_out_}) m->setStaleAfter(stale_s);
@@ -123,9 +111,28 @@ void LiveGeolocator::onLineOfSight(const LineOfSight::ConstPtr& msg) {
   drain();
 }
 
+LiveGeolocator::~LiveGeolocator() {
+  if (ros::ok()) keepLastFrame();
+}
+
+void LiveGeolocator::keepLastFrame() {
+  const auto last = frames_.last();
+  if (!last || last == kept_frame_) return;
+  memory_.keep(kLastFrameKey, {static_cast<double>(*last)});
+  kept_frame_ = last;
+}
+
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   last_detections_ = msg.get();
   detections_in_.tick();
+  frames_.add(msg->frame);
+  if (resumed_ && frames_.images() == 1) {
+    skipped_at_resume_ = frames_.skipped();
+    if (skipped_at_resume_ > 0) {
+      ROS_WARN_NAMED(name_, "%s: %llu images were published while this Geolocator was not running (frame numbers)",
+                     name_.c_str(), static_cast<unsigned long long>(skipped_at_resume_));
+    }
+  }
   pending_.push_back({msg, ros::WallTime::now()});
   drain();
 }
@@ -194,9 +201,7 @@ PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImageP
     // The camera attitude from TF (tf2's interpolation of the same chain).
     const Eigen::Isometry3d earth_from_optical =
         tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, camera_frame_, stamp));
-    const Eigen::Matrix3d enu_from_camera =
-        pose.ecef_from_enu.transpose() * earth_from_optical.linear() * opticalFromCamera();
-    return locator_.prepare(*image.platform, image.pod, enu_from_camera);
+    return locator_.prepare(*image.platform, image.pod, enuFromCamera(pose.ecef_from_enu, earth_from_optical.linear()));
   } catch (const tf2::TransformException& e) {
     // The same chain from the matched messages: what FrameChain would have published.
     ++tf_fallbacks_;
@@ -248,103 +253,20 @@ void LiveGeolocator::onMarkerTimer(const ros::WallTimerEvent&) {
 
 void LiveGeolocator::publishMarkers(const ros::Time& stamp, const PoseGeometry& pose,
                                     const TargetGeolocationArray& out) {
-  Eigen::Isometry3d map_from_earth;
+  MarkerScene scene;
   try {
-    map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
+    scene.map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
   } catch (const tf2::TransformException& e) {
     last_tf_error_ = e.what();
     return;  // no datum yet: nothing to draw in
   }
-  visualization_msgs::MarkerArray array;
-  auto marker = [&](const char* ns, int id, int type) {
-    visualization_msgs::Marker m;
-    m.header.stamp = stamp;
-    m.header.frame_id = frames::kMap;
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    m.lifetime = ros::Duration(2.0);
-    return m;
-  };
-  auto inMap = [&](double lat, double lon, double h) {
-    Eigen::Vector3d ecef;
-    ecefFromEnu(lat, lon, h, ecef);
-    return Eigen::Vector3d(map_from_earth * ecef);
-  };
-
-  if (track_ecef_.size() >= 2) {
-    auto m = marker("platform_track", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 8.0 * marker_scale_;
-    m.color = color(0.2f, 0.6f, 1.0f);
-    m.lifetime = ros::Duration(0);
-    for (const auto& p : track_ecef_) m.points.push_back(point(map_from_earth * p));
-    array.markers.push_back(m);
-  }
-  if (pose.ok()) {
-    // Camera footprint: the image corners on the sea (those that reach it).
-    const double w = config_.camera.width_px, h = config_.camera.height_px;
-    auto m = marker("camera_footprint", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 5.0 * marker_scale_;
-    m.color = color(1.0f, 1.0f, 0.2f);
-    LocateOptions quick;
-    quick.uncertainty = false;
-    quick.ground_range = false;
-    for (const Pixel& corner : {Pixel{0, 0}, Pixel{w, 0}, Pixel{w, h}, Pixel{0, h}, Pixel{0, 0}}) {
-      const Geolocation g = locator_.locate(pose, corner, std::nullopt, quick);
-      if (g.ok()) m.points.push_back(point(inMap(g.lat_deg, g.lon_deg, g.height_m)));
-    }
-    if (m.points.size() >= 2) array.markers.push_back(m);
-  }
-  const Eigen::Vector3d platform = map_from_earth * pose.ecef;
-  auto los = marker("line_of_sight", 0, visualization_msgs::Marker::LINE_LIST);
-  los.scale.x = 3.0 * marker_scale_;
-  los.color = color(0.0f, 1.0f, 0.4f, 0.8f);
-  for (const TargetGeolocation& t : out.targets) {
-    if (t.status != TargetGeolocation::OK) continue;
-    const int id = static_cast<int>(t.target_id);
-    const Eigen::Vector3d at = inMap(t.lat_deg, t.lon_deg, t.height_m);
-    los.points.push_back(point(platform));
-    los.points.push_back(point(at));
-
-    auto sphere = marker("targets", id, visualization_msgs::Marker::SPHERE);
-    sphere.pose.position = point(at);
-    sphere.scale.x = sphere.scale.y = sphere.scale.z = 30.0 * marker_scale_;
-    sphere.color = color(1.0f, 0.1f, 0.1f);
-    array.markers.push_back(sphere);
-
-    auto label = marker("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    label.pose.position = point(at + Eigen::Vector3d(0, 0, 60.0 * marker_scale_));
-    label.scale.z = 40.0 * marker_scale_;
-    label.color = color(1.0f, 1.0f, 1.0f);
-    char text[96];
-    std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id),
-                  t.lat_deg, t.lon_deg, t.cep95_m);
-    label.text = text;
-    array.markers.push_back(label);
-
-    // The 95 % ellipse of the east/north error, drawn on the local horizontal.
-    auto ellipse = marker("uncertainty", id, visualization_msgs::Marker::LINE_STRIP);
-    ellipse.scale.x = 4.0 * marker_scale_;
-    ellipse.color = color(1.0f, 0.5f, 0.0f);
-    const double c = t.corr_east_north * t.sigma_east_m * t.sigma_north_m;
-    Eigen::Matrix2d cov;
-    cov << t.sigma_east_m * t.sigma_east_m, c, c, t.sigma_north_m * t.sigma_north_m;
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-    const double k95 = std::sqrt(-2.0 * std::log(0.05));  // χ²₂ 95 % radius
-    Eigen::Vector3d target_ecef;
-    const Eigen::Matrix3d ecef_from_enu = ecefFromEnu(t.lat_deg, t.lon_deg, t.height_m, target_ecef);
-    const Eigen::Vector2d axes = eig.eigenvalues().cwiseMax(0.0).cwiseSqrt() * k95;
-    for (int k = 0; k <= 36; ++k) {
-      const double a = k * M_PI / 18.0;
-      const Eigen::Vector2d en = eig.eigenvectors() * Eigen::Vector2d(axes(0) * std::cos(a), axes(1) * std::sin(a));
-      ellipse.points.push_back(point(map_from_earth * (target_ecef + ecef_from_enu * Eigen::Vector3d(en.x(), en.y(), 0.0))));
-    }
-    array.markers.push_back(ellipse);
-  }
-  if (!los.points.empty()) array.markers.push_back(los);
-  markers_pub_.publish(array);
+  scene.stamp = stamp;
+  scene.track_ecef = &track_ecef_;
+  scene.footprint = cameraFootprint(locator_, pose);
+  scene.platform_ecef = pose.ecef;
+  scene.results = &out;
+  scene.scale = marker_scale_;
+  markers_pub_.publish(sceneMarkers(scene));
 }
 
 void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -360,6 +282,9 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("INS messages refused", timeline_.ins().refused());
   status.add("pod messages refused", timeline_.pod().refused());
   status.add("TF lookups failed (INS/pod chain used)", tf_fallbacks_);
+  status.add("frame numbers skipped", frames_.skipped());
+  if (resumed_) status.add("frame numbers skipped while restarting", skipped_at_resume_);
+  status.add("frame numbering restarts", frames_.restarts());
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).
   const std::uint64_t no_pose = status_counts_[static_cast<int>(Status::NoPose)];
@@ -372,8 +297,18 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
           "TF earth <- " + camera_frame_ + " unavailable for " + std::to_string(tf_fallbacks_ - fallbacks_reported_) +
               " images: attitude from the INS/pod messages");
   }
+  if (every_frame_ && frames_.skipped() > skipped_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+          std::to_string(frames_.skipped() - skipped_reported_) + " images never arrived (frame numbers skipped)");
+  }
+  if (frames_.restarts() > restarts_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "the detector's frame numbering started again");
+  }
   no_pose_reported_ = no_pose;
   fallbacks_reported_ = tf_fallbacks_;
+  skipped_reported_ = frames_.skipped();
+  restarts_reported_ = frames_.restarts();
+  keepLastFrame();  // (once a report: a restart counts at most a report's images too many)
 }
 
 }  // namespace sea_target_geolocation

@@ -417,6 +417,89 @@ TEST(Faults, TfGoingStaleMidFlightFallsBackAndSaysSo) {
   }
 }
 
+InsSolution insAt(double stamp, double lat, double lon) {
+  InsSolution m;
+  m.header.stamp = rosTime(stamp);
+  m.lat_deg = lat;
+  m.lon_deg = lon;
+  m.height_m = 300.0;
+  m.heading_deg = 30.0;
+  return m;
+}
+
+TEST(Restarts, FrameChainRestartedInItsGraphKeepsTheFirstFixDatum) {
+  const Flight flight(1.0);
+  ros::NodeHandle nh("datum_keep");
+  const std::string job = "/datum_keep/frame_chain";
+  configure(job, flight);
+  ros::param::set(job + "/graph_id", std::string("launch-1"));
+  ros::Publisher ins = nh.advertise<InsSolution>("ins", 10);
+  auto chain = std::make_unique<FrameChainPublisher>(nh, ros::NodeHandle(job), "keep_frame_chain");
+  ASSERT_TRUE(waitFor([&] { return ins.getNumSubscribers() >= 1; }, 5.0));
+  ins.publish(insAt(1682906400.0, 38.86, 121.64));
+  ASSERT_TRUE(waitFor([&] { return chain->datum().has_value(); }, 5.0));
+  EXPECT_DOUBLE_EQ(chain->datum()->lat_deg, 38.86);
+  std::vector<double> kept;
+  ASSERT_TRUE(ros::param::get(job + "/first_fix_datum", kept));
+  EXPECT_EQ(kept, (std::vector<double>{38.86, 121.64, 0.0}));
+
+  // Restarted in the same launch, with the platform 1.7 km on: map stays where it was.
+  chain = std::make_unique<FrameChainPublisher>(nh, ros::NodeHandle(job), "keep_frame_chain");
+  ASSERT_TRUE(chain->datum().has_value()) << "the datum is known before any message";
+  ASSERT_TRUE(waitFor([&] { return ins.getNumSubscribers() >= 1; }, 5.0));
+  ins.publish(insAt(1682906401.0, 38.8753, 121.64));
+  ros::WallDuration(0.2).sleep();
+  EXPECT_DOUBLE_EQ(chain->datum()->lat_deg, 38.86);
+  EXPECT_DOUBLE_EQ(chain->datum()->lon_deg, 121.64);
+
+  // A new launch (another graph id): a new first fix.
+  ros::param::set(job + "/graph_id", std::string("launch-2"));
+  chain = std::make_unique<FrameChainPublisher>(nh, ros::NodeHandle(job), "keep_frame_chain");
+  EXPECT_FALSE(chain->datum().has_value());
+  ASSERT_TRUE(waitFor([&] { return ins.getNumSubscribers() >= 1; }, 5.0));
+  ins.publish(insAt(1682906402.0, 38.8753, 121.64));
+  ASSERT_TRUE(waitFor([&] { return chain->datum().has_value(); }, 5.0));
+  EXPECT_DOUBLE_EQ(chain->datum()->lat_deg, 38.8753);
+}
+
+TEST(Restarts, GeolocatorCountsTheImagesPublishedWhileItWasDown) {
+  const Flight flight(1.0);
+  ros::NodeHandle nh("frames_keep");
+  const std::string job = "/frames_keep/geolocator";
+  configure(job, flight, {{"wait_s", 0.05}});
+  ros::param::set(job + "/graph_id", std::string("launch-1"));
+  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 100);
+  const Detection one{1682906400.0, 0, 7, {320, 256}};
+  auto image = [&](std::int64_t frame) {
+    detections.publish(detectionArrayMessage(1682906400.0 + 0.04 * static_cast<double>(frame), frame, &one, 1));
+  };
+  auto geolocator = std::make_unique<LiveGeolocator>(nh, ros::NodeHandle(job), "frames_geolocator");
+  ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() >= 1; }, 5.0));
+  for (std::int64_t f : {1, 2, 3, 5, 6}) image(f);  // frame 4 lost
+  ASSERT_TRUE(waitFor([&] { return geolocator->frames().images() == 5; }, 5.0));
+  EXPECT_EQ(geolocator->frames().skipped(), 1u);
+
+  geolocator.reset();  // the Geolocator restarts ...
+  ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() == 0; }, 5.0));
+  for (std::int64_t f : {7, 8, 9}) image(f);  // ... while the detector goes on
+  geolocator = std::make_unique<LiveGeolocator>(nh, ros::NodeHandle(job), "frames_geolocator");
+  ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() >= 1; }, 5.0));
+  image(10);
+  image(2);  // and then the detector restarts its numbering
+  ASSERT_TRUE(waitFor([&] { return geolocator->frames().images() == 2; }, 5.0));
+  EXPECT_EQ(geolocator->skippedWhileRestarting(), 3u) << "frames 7, 8, 9";
+  EXPECT_EQ(geolocator->frames().restarts(), 1u);
+
+  // A new launch: nothing carried over.
+  geolocator.reset();
+  ros::param::set(job + "/graph_id", std::string("launch-2"));
+  geolocator = std::make_unique<LiveGeolocator>(nh, ros::NodeHandle(job), "frames_geolocator");
+  ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() >= 1; }, 5.0));
+  image(40);
+  ASSERT_TRUE(waitFor([&] { return geolocator->frames().images() == 1; }, 5.0));
+  EXPECT_EQ(geolocator->frames().skipped(), 0u);
+}
+
 TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   ros::NodeHandle nh("overlay");
   ros::param::set("/overlay/image_overlay/wait_s", 0.2);

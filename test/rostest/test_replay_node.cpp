@@ -59,96 +59,122 @@ std::map<Key, Row> readResults(const std::string& path) {
 
 const char* statusOf(const TargetGeolocation& t) { return statusName(static_cast<Status>(t.status)); }
 
+/// Everything the graph publishes: results by (stamp, id) and the geolocator's
+/// diagnostics values.
+class LiveResults {
+ public:
+  explicit LiveResults(ros::NodeHandle& nh) {
+    results_ = nh.subscribe<TargetGeolocationArray>("/seageo/geolocations", 1000,
+                                                    [this](const TargetGeolocationArray::ConstPtr& msg) {
+                                                      std::string stamp;
+                                                      appendStamp(stamp, seconds(msg->header.stamp));
+                                                      std::lock_guard<std::mutex> lock(mutex);
+                                                      for (const auto& t : msg->targets) {
+                                                        got[{stamp, t.target_id}].push_back(t);
+                                                        ++received;
+                                                      }
+                                                    });
+    diagnostics_ = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+        "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
+          std::lock_guard<std::mutex> lock(mutex);
+          for (const auto& st : msg->status) {
+            if (st.name.find("geolocator") == std::string::npos) continue;
+            for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
+          }
+        });
+  }
+  /// Waits until @p count detections came back (or the timeout), then a little more
+  /// for anything published twice and for the next diagnostics.
+  void waitFor(std::size_t count, double timeout_s) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    while (ros::ok() && ros::WallTime::now() < deadline) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (received >= count) break;
+      }
+      ros::WallDuration(0.1).sleep();
+    }
+    ros::WallDuration(1.5).sleep();
+  }
+
+  std::mutex mutex;
+  std::map<Key, std::vector<TargetGeolocation>> got;
+  std::size_t received = 0;
+  std::map<std::string, std::string> diagnostics;
+
+ private:
+  ros::Subscriber results_, diagnostics_;
+};
+
+/// How the live results differ from process's.
+struct Comparison {
+  std::size_t ok = 0, status_mismatch = 0, missing = 0, twice = 0;
+  double worst_m = 0, worst_h_m = 0, worst_cep_m = 0;
+};
+
+Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::vector<TargetGeolocation>>& got) {
+  Comparison c;
+  for (const auto& [key, row] : expected) {
+    auto it = got.find(key);
+    if (it == got.end()) {
+      ++c.missing;
+      continue;
+    }
+    if (it->second.size() != 1) ++c.twice;
+    const TargetGeolocation& t = it->second.front();
+    if (row.status != statusOf(t)) {
+      if (++c.status_mismatch < 5) ADD_FAILURE() << key.first << " id " << key.second << ": process " << row.status
+                                                 << ", live " << statusOf(t) << " (" << t.detail << ")";
+      continue;
+    }
+    if (row.status != "OK") continue;
+    ++c.ok;
+    EXPECT_TRUE(std::isfinite(t.lat_deg) && std::isfinite(t.lon_deg) && std::isfinite(t.cep95_m));
+    const double north = (t.lat_deg - row.lat) * M_PI / 180.0 * 6.3567e6;
+    const double east = (t.lon_deg - row.lon) * M_PI / 180.0 * 6.3781e6 * std::cos(row.lat * M_PI / 180.0);
+    c.worst_m = std::max(c.worst_m, std::hypot(north, east));
+    c.worst_h_m = std::max(c.worst_h_m, std::abs(t.height_m - row.h));
+    c.worst_cep_m = std::max(c.worst_cep_m, std::abs(t.cep95_m - row.cep95));
+  }
+  return c;
+}
+
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
   std::string path;
   ASSERT_TRUE(pnh.getParam("results_csv", path));
   const double tolerance_m = pnh.param("tolerance_m", 0.001);
-  const double timeout_s = pnh.param("timeout_s", 90.0);
   const std::map<Key, Row> expected = readResults(path);
   ASSERT_GT(expected.size(), 100u) << path;
 
-  std::mutex mutex;
-  std::map<Key, std::vector<TargetGeolocation>> got;
-  std::size_t received = 0;
-  ros::Subscriber sub = nh.subscribe<TargetGeolocationArray>(
-      "/seageo/geolocations", 1000, [&](const TargetGeolocationArray::ConstPtr& msg) {
-        std::string stamp;
-        appendStamp(stamp, seconds(msg->header.stamp));
-        std::lock_guard<std::mutex> lock(mutex);
-        for (const auto& t : msg->targets) {
-          got[{stamp, t.target_id}].push_back(t);
-          ++received;
-        }
-      });
-  // The geolocator's diagnostics: how often TF could not give the attitude.
-  std::map<std::string, std::string> diagnostics;
-  ros::Subscriber diag_sub = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
-      "/diagnostics", 100, [&](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
-        std::lock_guard<std::mutex> lock(mutex);
-        for (const auto& st : msg->status) {
-          if (st.name.find("geolocator") == std::string::npos) continue;
-          for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
-        }
-      });
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::ok() && ros::WallTime::now() < deadline) {
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (received >= expected.size()) break;
-    }
-    ros::WallDuration(0.1).sleep();
-  }
-  ros::WallDuration(1.5).sleep();  // anything published twice (and the next diagnostics) arrive now
-  std::lock_guard<std::mutex> lock(mutex);
-  ASSERT_EQ(received, expected.size()) << "detections published by the graph vs rows of " << path;
+  LiveResults live(nh);
+  live.waitFor(expected.size(), pnh.param("timeout_s", 90.0));
+  std::lock_guard<std::mutex> lock(live.mutex);
+  ASSERT_EQ(live.received, expected.size()) << "detections published by the graph vs rows of " << path;
+  const Comparison c = compare(expected, live.got);
 
-  std::size_t ok = 0, status_mismatch = 0, missing = 0, twice = 0;
-  double worst_m = 0, worst_h_m = 0, worst_cep_m = 0;
-  for (const auto& [key, row] : expected) {
-    auto it = got.find(key);
-    if (it == got.end()) {
-      ++missing;
-      continue;
-    }
-    if (it->second.size() != 1) ++twice;
-    const TargetGeolocation& t = it->second.front();
-    if (row.status != statusOf(t)) {
-      if (++status_mismatch < 5) ADD_FAILURE() << key.first << " id " << key.second << ": process " << row.status
-                                               << ", live " << statusOf(t) << " (" << t.detail << ")";
-      continue;
-    }
-    if (row.status != "OK") continue;
-    ++ok;
-    ASSERT_TRUE(std::isfinite(t.lat_deg) && std::isfinite(t.lon_deg) && std::isfinite(t.cep95_m));
-    const double north = (t.lat_deg - row.lat) * M_PI / 180.0 * 6.3567e6;
-    const double east = (t.lon_deg - row.lon) * M_PI / 180.0 * 6.3781e6 * std::cos(row.lat * M_PI / 180.0);
-    worst_m = std::max(worst_m, std::hypot(north, east));
-    worst_h_m = std::max(worst_h_m, std::abs(t.height_m - row.h));
-    worst_cep_m = std::max(worst_cep_m, std::abs(t.cep95_m - row.cep95));
-  }
   // The attitude came from TF, not from the fallback (a few images at the end of the
   // bag may be past the last transform).
+  auto& diagnostics = live.diagnostics;
   ASSERT_TRUE(diagnostics.count("TF lookups failed (INS/pod chain used)")) << "no geolocator diagnostics";
   const long fallbacks = std::stol(diagnostics["TF lookups failed (INS/pod chain used)"]);
-  const bool filtered = pnh.param("use_filter", false);
-  if (!filtered) {
+  if (!pnh.param("use_filter", false)) {
     EXPECT_LE(fallbacks, 3) << "TF lookups failed: " << diagnostics["last TF error"];
   }
-  EXPECT_EQ(diagnostics["results OK"], std::to_string(ok));
-  EXPECT_EQ(missing, 0u);
-  EXPECT_EQ(twice, 0u);
-  EXPECT_EQ(status_mismatch, 0u);
-  EXPECT_GT(ok, expected.size() / 2);
+  EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
+  EXPECT_EQ(c.missing, 0u);
+  EXPECT_EQ(c.twice, 0u);
+  EXPECT_EQ(c.status_mismatch, 0u);
+  EXPECT_GT(c.ok, expected.size() / 2);
   std::size_t no_pose = 0;
   for (const auto& [key, row] : expected) no_pose += row.status == "NO_POSE";
   EXPECT_GE(no_pose, static_cast<std::size_t>(pnh.param("min_no_pose", 0))) << "the outages should leave images without a pose";
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
-  EXPECT_LT(worst_m, tolerance_m);
-  EXPECT_LT(worst_h_m, tolerance_m);
-  EXPECT_LT(worst_cep_m, tolerance_m);
+  EXPECT_LT(c.worst_m, tolerance_m);
+  EXPECT_LT(c.worst_h_m, tolerance_m);
+  EXPECT_LT(c.worst_cep_m, tolerance_m);
   std::printf("replay: %zu detections, %zu OK, %zu NO_POSE; largest difference from seageo process: %.3g m horizontal, "
-              "%.3g m height, %.3g m CEP95\n", expected.size(), ok, no_pose, worst_m, worst_h_m, worst_cep_m);
+              "%.3g m height, %.3g m CEP95\n", expected.size(), c.ok, no_pose, c.worst_m, c.worst_h_m, c.worst_cep_m);
 }
 
 }  // namespace

@@ -2,7 +2,10 @@
  * @file frame_chain_publisher.h
  * @brief The FrameChain job (SPEC §6): INS and pod messages → the TF tree of
  * frame_chain.h. The datum (earth → map) is the configured one or the first valid
- * fix; the installation (base_link → pod_base) and the optical axes are static.
+ * fix; the installation (base_link → pod_base) and the optical axes are static. A
+ * first-fix datum is kept on the parameter server for the life of the graph
+ * (GraphMemory): a FrameChain restarted inside the same launch keeps `map` where it was.
+ * Every message is checked with the core's validation (validation.h).
  */
 #pragma once
 
@@ -18,6 +21,7 @@
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/surface.h"
 
@@ -26,22 +30,27 @@ namespace sea_target_geolocation {
 class FrameChainPublisher {
  public:
   /// Parameters (private handle): `config_files` (list of YAML paths, the CLI's
-  /// --config), `datum_lat_deg`/`datum_lon_deg`/`datum_height_m` (optional), `stale_s`.
+  /// --config), `datum_lat_deg`/`datum_lon_deg`/`datum_height_m` (optional), `stale_s`,
+  /// `graph_id` (GraphMemory). Sets `first_fix_datum` (lat, lon, height).
   /// Subscribes `ins`, `pod` on @p nh. Throws ConfigError on a bad configuration.
   FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
 
   std::uint64_t rejected() const { return rejected_; }
+  const std::optional<GeodeticPoint>& datum() const { return datum_; }
+  static constexpr const char* kDatumKey = "first_fix_datum";
 
  private:
   void onIns(const InsSolution::ConstPtr& msg);
   void onPod(const PodState::ConstPtr& msg);
-  void publishStatic();
+  void reject(const char* what, const char* why);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   Config config_;
   std::unique_ptr<InsHeightModel> ins_heights_;  ///< msl INS heights → ellipsoidal (ins.geoid), opened once
+  GraphMemory memory_;
   std::optional<GeodeticPoint> datum_;
+  std::string datum_source_;
   std::optional<PodAngles> last_pod_;
   bool static_sent_ = false;
   std::uint64_t rejected_ = 0;

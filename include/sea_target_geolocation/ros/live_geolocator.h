@@ -15,6 +15,14 @@
  * the diagnostics count it. With the line-of-sight filter on, the attitude is the
  * AttitudeFilter's. Every detection that arrives is published once, in arrival order,
  * with a status.
+ *
+ * The frame numbers of the DetectionArrays tell images that never arrived: the
+ * diagnostics count the numbers skipped (and warn, unless `every_frame` is false for a
+ * detector that sends nothing for an image without targets) and the restarts of the
+ * numbering. The last number seen is kept for the life of the graph (GraphMemory,
+ * `last_frame`, written once a diagnostics report and at shutdown), so that a Geolocator
+ * restarted inside the same launch counts the images published while it was down (too
+ * many by at most one report's worth when it was killed without shutting down).
  */
 #pragma once
 
@@ -37,8 +45,10 @@
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/pose_timeline.h"
+#include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/time_matching.h"
 
@@ -54,12 +64,18 @@ class LiveGeolocator {
   /// @p nh; publishes `geolocations`, `markers`, `targets/<id>/fix`. Throws ConfigError
   /// on a bad configuration.
   LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  ~LiveGeolocator();
+  LiveGeolocator(const LiveGeolocator&) = delete;
+  LiveGeolocator& operator=(const LiveGeolocator&) = delete;
 
   /// Addresses of the last DetectionArray received and the last result published:
   /// the zero-copy test compares them with what the other side saw.
   const void* lastDetectionsAddress() const { return last_detections_; }
   const void* lastResultAddress() const { return last_result_; }
   const std::array<std::uint64_t, 4>& statusCounts() const { return status_counts_; }
+  const FrameSequence& frames() const { return frames_; }
+  std::uint64_t skippedWhileRestarting() const { return skipped_at_resume_; }
+  static constexpr const char* kLastFrameKey = "last_frame";
 
  private:
   struct Pending {
@@ -81,6 +97,7 @@ class LiveGeolocator {
   void onMarkerTimer(const ros::WallTimerEvent&);
   void publishMarkers(const ros::Time& stamp, const PoseGeometry& pose, const TargetGeolocationArray& out);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void keepLastFrame();
 
   std::string name_;
   Config config_;
@@ -100,6 +117,12 @@ class LiveGeolocator {
   std::deque<Eigen::Vector3d> track_ecef_;
 
   ros::NodeHandle nh_;
+  GraphMemory memory_;
+  FrameSequence frames_;
+  bool every_frame_ = true;
+  bool resumed_ = false;  ///< frames_ continues from the last frame of an earlier instance
+  std::uint64_t skipped_at_resume_ = 0;
+  std::optional<std::int64_t> kept_frame_;
   ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_;
   ros::Publisher results_pub_, markers_pub_;
   std::map<std::int64_t, ros::Publisher> fix_pubs_;
@@ -115,7 +138,7 @@ class LiveGeolocator {
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
   std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
   std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0;
-  std::uint64_t no_pose_reported_ = 0, fallbacks_reported_ = 0;
+  std::uint64_t no_pose_reported_ = 0, fallbacks_reported_ = 0, skipped_reported_ = 0, restarts_reported_ = 0;
   std::string last_tf_error_;
   const void* last_detections_ = nullptr;
   const void* last_result_ = nullptr;
