@@ -342,6 +342,9 @@ if(BUILD_TESTING)
   add_test(NAME function_length
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/function_length.py src include bench fuzz test
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  # The core's headers include only their own layer or the ones above (README "Layout").
+  add_test(NAME include_layers
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/include_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/include)
   # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
   add_test(NAME field_faults
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>

@@ -20,7 +20,6 @@
 #include <thread>
 
 #include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/lcm_log.h"
 
 namespace lcm {
 class LCM;

@@ -17,6 +17,7 @@
 
 #include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/lcm_codec.h"
+#include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
