@@ -167,5 +167,20 @@ TEST(PoseTimeline, AFirstSampleAloneWaitsForTheSecond) {
   EXPECT_TRUE(p.ok());  // extrapolated back 10 ms, as process does
 }
 
+TEST(PoseTimeline, ALiveHistoryKeepsThirtySecondsBehindTheNewestSample) {
+  Config config;
+  PoseTimeline live(config, PoseTimeline::LineOfSight::None);
+  live.forgetOld();  // (nothing yet: nothing to do)
+  for (int k = 0; k <= 5000; ++k) {  // 100 s at 50 Hz
+    live.addIns({100.0 + 0.02 * k, {38.86, 121.64, 150, 10, 0, 0}});
+    live.addPod({100.0 + 0.02 * k, {180, -5, 50}});
+  }
+  EXPECT_TRUE(live.at(110.0).ok());
+  live.forgetOld();
+  EXPECT_NEAR(live.ins().firstStamp(), 200.0 - PoseTimeline::kLiveHistory_s, 0.021);
+  EXPECT_FALSE(live.at(110.0).ok()) << "forgotten";
+  EXPECT_TRUE(live.at(200.0 - PoseTimeline::kLiveHistory_s + 1.0).ok()) << "kept";
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation

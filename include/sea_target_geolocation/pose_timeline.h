@@ -71,6 +71,11 @@ class PoseTimeline {
   FilteredCallback on_filtered;
   /// Forgets what is older than @p t (image clock): a live history stays bounded.
   void forgetBefore(double t);
+  /// Live history kept behind the newest INS or pod sample: far more than an image
+  /// or a pod sample waits (wait_s) or a detector lags behind the streams.
+  static constexpr double kLiveHistory_s = 30.0;
+  /// forgetBefore(newest sample − kLiveHistory_s), once there is a sample.
+  void forgetOld();
   /// No more samples will come: every answer is final.
   void finish() { ended_ = true; }
 

@@ -1,6 +1,7 @@
 #include "sea_target_geolocation/pose_timeline.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sea_target_geolocation/streams.h"
 
@@ -80,6 +81,11 @@ void PoseTimeline::runFilter(double assume_ended_until) {
     los_.add({t, filtered});
     if (on_filtered) on_filtered(t, measured, filtered);
   }
+}
+
+void PoseTimeline::forgetOld() {
+  const double newest = std::max(ins_.newest(), pod_.newest());
+  if (std::isfinite(newest)) forgetBefore(newest - kLiveHistory_s);
 }
 
 void PoseTimeline::forgetBefore(double t) {

@@ -63,8 +63,7 @@ void LiveAttitudeFilter::drain() {
     arrivals_.pop_front();
   }
   timeline_.runFilter(waited_until);
-  const double newest = std::max(timeline_.ins().newest(), timeline_.pod().newest());
-  if (std::isfinite(newest)) timeline_.forgetBefore(newest - 30.0);
+  timeline_.forgetOld();
 }
 
 void LiveAttitudeFilter::publish(double t, const LosAttitude& measured, const LosAttitude& filtered) {

@@ -14,14 +14,6 @@
 
 namespace sea_target_geolocation {
 
-namespace {
-
-/// History kept behind the newest sample: far more than an image waits (wait_s) or
-/// a detector lags behind the streams.
-constexpr double kHistory_s = 30.0;
-
-}  // namespace
-
 Config loadNodeConfig(const ros::NodeHandle& pnh, const std::string& name) {
   std::vector<std::string> files;
   pnh.getParam("config_files", files);
@@ -182,9 +174,7 @@ void LiveGeolocator::drain() {
     pending_.pop_front();
     locateImage(*msg, pose);
   }
-  // A bounded history: what no waiting image can need any more.
-  const double newest = std::max(timeline_.ins().newest(), timeline_.pod().newest());
-  if (std::isfinite(newest)) timeline_.forgetBefore(newest - kHistory_s);
+  timeline_.forgetOld();  // a bounded history: what no waiting image can need any more
 }
 
 PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImagePose& image) {
