@@ -7,6 +7,7 @@
 
 #include "fuzz_support.h"
 #include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/truth.h"
 #include "sea_target_geolocation/validation.h"
