@@ -103,8 +103,11 @@ add_library(${PROJECT_NAME}_core
   src/core/streams.cpp
   src/core/strict_yaml.cpp
   src/core/surface.cpp
+  src/core/target_tracker.cpp
   src/core/text.cpp
   src/core/time_matching.cpp
+  src/core/track_log.cpp
+  src/core/track_report.cpp
   src/core/truth.cpp
   src/core/uncertainty.cpp
   src/core/validation.cpp
@@ -240,7 +243,8 @@ if(BUILD_TESTING)
   endif()
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline test_map_shapes)
+    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline test_map_shapes
+    test_target_tracker)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)

@@ -53,3 +53,13 @@ sigmas:                             # 1σ input errors (seed Table 2.1)
   focal_mm: 0.0
   surface_m: 0.5                    # geoid model + tide
   install_deg: 0.1                  # used until a calibration gives install.sigma_deg
+tracking:                           # one track per target id on the sea (tracks.csv)
+  enabled: true
+  velocity_walk_mps_per_sqrt_s: 0.01  # drift change: 0.1 m/s in 100 s (leeway, current)
+  initial_speed_sigma_mps: 1.0      # drift 1σ per axis before the track has seen any
+  gate_probability: 0.999           # innovations outside this χ²₂ gate are outliers
+  restart_after_outliers: 10        # outliers in a row: the track starts again there
+  delete_after_s: 120.0             # a track without detections this long is dropped
+  output_interval_s: 1.0            # tracks.csv row spacing; 0 = a row per detection
+  correlated_ins: true              # INS position/attitude errors do not average out
+  correlated_pod: false             # ... nor pan/tilt errors (true for a biased pod)

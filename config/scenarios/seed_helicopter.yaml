@@ -38,3 +38,6 @@ config:
   install: {heading_deg: 180.0, pitch_deg: 0.0, roll_deg: 0.0}
   surface: {model: egm96, offset_m: 0.0}
   sigmas: {install_deg: 0.02}
+  # This flight's INS errors are white (Table 2.1 drawn anew for every sample), so the
+  # tracks may average them; a real INS's attitude errors are biases (the default).
+  tracking: {correlated_ins: false}

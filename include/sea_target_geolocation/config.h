@@ -88,6 +88,30 @@ struct FilterConfig {
   double reset_gap_s = 1.0;              ///< restart after a gap this long
 };
 
+/// Per-target tracks on the sea (target_tracker.h): a constant-velocity filter on the
+/// local tangent plane of each target, fed with every located detection.
+struct TrackingConfig {
+  bool enabled = true;
+  /// Process noise: the drift velocity's random walk, m/s per √s (leeway and current
+  /// change; 0.01 lets the drift change by 0.1 m/s in 100 s).
+  double velocity_walk_mps_per_sqrt_s = 0.01;
+  double initial_speed_sigma_mps = 1.0;  ///< 1σ per axis of the drift before any is seen
+  /// A detection whose innovation is outside this probability of its χ²₂ gate is an
+  /// outlier: counted, not used.
+  double gate_probability = 0.999;
+  /// This many outliers in a row mean the target moved in a way the track does not
+  /// follow (it turned, or the id was reassigned): the track starts again from there.
+  int restart_after_outliers = 10;
+  double delete_after_s = 120.0;         ///< a track silent this long is dropped
+  double output_interval_s = 1.0;        ///< tracks.csv rows; 0 = one per detection
+  /// Error sources whose errors stay the same from frame to frame and across the
+  /// targets of a frame, so averaging detections does not shrink them: INS position
+  /// and attitude, pod pan/tilt. Installation, focal length and surface height always
+  /// are; the pixel never is.
+  bool correlated_ins = true;
+  bool correlated_pod = false;
+};
+
 /// Input standard deviations for the first-order propagation (SPEC §3.1); the
 /// defaults are the seed's Table 2.1.
 struct SigmaConfig {
@@ -123,6 +147,7 @@ struct Config {
   TimeMatchingConfig time_matching;
   FilterConfig filter;
   SigmaConfig sigmas;
+  TrackingConfig tracking;
 
   /// Installation 1σ (heading, pitch, roll) in degrees as it will be used.
   std::array<double, 3> installSigmaDeg() const;

@@ -56,6 +56,11 @@ struct Geolocation {
   double sigma_north_m = 0.0;
   double corr_east_north = 0.0;
   double cep95_m = 0.0;           ///< radius of the circle holding 95 % of the error
+  /// The part of the east/north covariance that is the same from frame to frame
+  /// (correlatedAcrossFrames: tracking.correlated_*): what averaging cannot shrink.
+  Eigen::Matrix2d correlated_covariance = Eigen::Matrix2d::Zero();
+  /// The whole east/north covariance, m².
+  Eigen::Matrix2d covariance() const;
   /// Unit pixel ray in the platform's ENU frame (set whenever the pose and pixel are valid).
   Eigen::Vector3d ray_enu = Eigen::Vector3d::Zero();
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
@@ -171,6 +176,7 @@ class Geolocator {
   SurfaceModel surface_;
   InsHeightModel ins_heights_;
   std::array<double, kUncertaintyInputCount> sigmas_{};
+  std::array<bool, kUncertaintyInputCount> correlated_{};  ///< correlatedAcrossFrames, from the config
 };
 
 }  // namespace sea_target_geolocation

@@ -33,4 +33,12 @@ std::string fixed(double value, int decimals);
 char* writeFixed(char* out, double value, int decimals);
 constexpr std::size_t kFixedChars = 64;
 
+/// A time stamp as ISO 8601 UTC, `YYYY-MM-DDTHH:MM:SS[.fff]Z` with @p decimals
+/// decimals of the second (0–6), correctly rounded.
+std::string isoTime(double stamp, int decimals = 0);
+
+/// An angle as crews read it, degrees and decimal minutes with the hemisphere:
+/// `38° 51.6000' N` (@p latitude) or `121° 38.4000' E`, minutes with @p decimals.
+std::string degreesDecimalMinutes(double deg, bool latitude, int decimals = 4);
+
 }  // namespace sea_target_geolocation

@@ -15,6 +15,7 @@
 
 #include "sea_target_geolocation/distribution.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/track_log.h"
 
 namespace sea_target_geolocation {
 
@@ -53,6 +54,8 @@ class ProcessReport {
   /// The filter's consistency and, when known, the errors without it (side by side).
   void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
+  /// The run's tracks (kept by the caller; null when tracking is off).
+  void setTracks(const TrackLog* tracks) { tracks_ = tracks; }
 
  private:
   void appendJsonRangeBins(std::string& j) const;
@@ -65,6 +68,7 @@ class ProcessReport {
   std::vector<RangeBin> bins_{{0, 1000, "0–1 km", {}, {}},      {1000, 2000, "1–2 km", {}, {}},
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
+  const TrackLog* tracks_ = nullptr;
   bool filtered_ = false;
   FilterConfig filter_;
   NisStatistics nis_;

@@ -23,6 +23,14 @@ using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
 const char* uncertaintyInputName(int input);
 
 /**
+ * @brief Whether an input's error stays the same from frame to frame and for every
+ * target of a frame, so that averaging detections does not shrink it: installation,
+ * focal length and surface height always; INS position and attitude when
+ * @p correlated_ins, pod pan/tilt when @p correlated_pod; the pixel never.
+ */
+bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod);
+
+/**
  * @brief Radius of the circle centred on the estimate that holds 95 % of a 2-D
  * Gaussian error with this east/north covariance (exact to 1e-6 relative).
  */

@@ -22,6 +22,7 @@
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 
 #ifndef SEAGEO_SCRIPTS_DIR
@@ -46,7 +47,7 @@ struct ProcessOptions {
 /// commits, so that nothing of an earlier run stays beside the new results.
 const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
                                 "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
-                                "error_vs_range.png", "filter_angles.png"};
+                                "error_vs_range.png", "filter_angles.png", "tracks.csv"};
 
 /// The plotting script: $SEAGEO_SCRIPTS_DIR, else the source tree's scripts/.
 std::string plotScript() {
@@ -88,11 +89,15 @@ class StagedOutputs {
 /// Writes each detection's results row and feeds the report and the maps.
 class OutcomeSink {
  public:
-  OutcomeSink(OutputFile& results, bool with_truth, const RecordedStreams& streams, bool quiet)
+  OutcomeSink(OutputFile& results, bool with_truth, const RecordedStreams& streams, const TrackingConfig& tracking,
+              bool quiet)
       : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, with_truth),
-        results_(results), streams_(streams), quiet_(quiet) {}
+        results_(results), streams_(streams), quiet_(quiet) {
+    if (tracking.enabled) tracks.emplace(tracking);
+  }
   ProcessReport report;
   MapWriter map;
+  std::optional<TrackLog> tracks;
 
   void operator()(const DetectionOutcome& outcome) {
     const DetectionRecord& r = *outcome.record;
@@ -110,6 +115,7 @@ class OutcomeSink {
     writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
     report.add(outcome);
     map.add(outcome);
+    if (tracks) tracks->add(outcome);
   }
   void finish() {
     writer_.flush();
@@ -185,7 +191,7 @@ void printSummary(ProcessReport& report, const std::string& out) {
     std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
               << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
   }
-  std::cerr << "process: wrote " << out << "/{results.csv,results.geojson,results.kml,report.md,report.json}\n";
+  std::cerr << "process: wrote " << out << "/{results.csv,tracks.csv,results.geojson,results.kml,report.md,report.json}\n";
 }
 
 /// Locates every detection into staged outputs and commits them.
@@ -197,7 +203,7 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
   std::filesystem::create_directories(o.out);
   removeAbandonedPartials(o.out);
   StagedOutputs outputs(o.out);
-  OutcomeSink sink(outputs.file("results.csv"), with_truth != nullptr, streams, o.quiet);
+  OutcomeSink sink(outputs.file("results.csv"), with_truth != nullptr, streams, config.tracking, o.quiet);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto detections = input.detections();
@@ -218,6 +224,11 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
     Pipeline(raw, model).run(streams, *again, with_truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
+  }
+  if (sink.tracks) {
+    sink.tracks->run(with_truth);
+    sink.report.setTracks(&*sink.tracks);
+    outputs.text("tracks.csv", sink.tracks->csv());
   }
   sink.map.addPlatformTrack(streams.ins);
   if (with_truth) sink.map.addTruth(truth);

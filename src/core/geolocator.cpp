@@ -63,6 +63,16 @@ Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> g
   sigmas_[kPixelV] = s.pixel_px;
   sigmas_[kFocal] = s.focal_mm;
   sigmas_[kSurfaceHeight] = s.surface_m;
+  for (int k = 0; k < kUncertaintyInputCount; ++k) {
+    correlated_[k] = correlatedAcrossFrames(k, config.tracking.correlated_ins, config.tracking.correlated_pod);
+  }
+}
+
+Eigen::Matrix2d Geolocation::covariance() const {
+  const double c = corr_east_north * sigma_east_m * sigma_north_m;
+  Eigen::Matrix2d m;
+  m << sigma_east_m * sigma_east_m, c, c, sigma_north_m * sigma_north_m;
+  return m;
 }
 
 PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const {
@@ -416,8 +426,11 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
                            const Intersection& hit, Geolocation& out) const {
   const PositionJacobian jacobian = jacobianAt(pose, pixel, ray_camera, hit);
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  out.correlated_covariance.setZero();
   for (int k = 0; k < kUncertaintyInputCount; ++k) {
-    covariance += sigmas_[k] * sigmas_[k] * jacobian.col(k) * jacobian.col(k).transpose();
+    const Eigen::Matrix2d term = sigmas_[k] * sigmas_[k] * jacobian.col(k) * jacobian.col(k).transpose();
+    covariance += term;
+    if (correlated_[k]) out.correlated_covariance += term;
   }
   out.sigma_east_m = std::sqrt(covariance(0, 0));
   out.sigma_north_m = std::sqrt(covariance(1, 1));

@@ -1,9 +1,11 @@
 #include "sea_target_geolocation/numbers.h"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <utility>
@@ -197,6 +199,40 @@ std::string fixed(double value, int decimals) {
   std::string text;
   appendFixed(text, value, decimals);
   return text;
+}
+
+std::string isoTime(double stamp, int decimals) {
+  decimals = std::clamp(decimals, 0, 6);
+  // Round once, in whole units of the last decimal, so that 59.9996 s never prints as 60.
+  const double scale = std::pow(10.0, decimals);
+  const double units = std::round(stamp * scale);
+  const double whole = std::floor(units / scale);
+  const auto fraction = static_cast<std::int64_t>(units - whole * scale);
+  const std::time_t t = static_cast<std::time_t>(whole);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[48];
+  std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  if (decimals > 0) {
+    n += static_cast<std::size_t>(std::snprintf(text + n, sizeof text - n, ".%0*lld", decimals,
+                                                static_cast<long long>(fraction)));
+  }
+  return std::string(text, n) + "Z";
+}
+
+std::string degreesDecimalMinutes(double deg, bool latitude, int decimals) {
+  const char hemisphere = latitude ? (deg < 0 ? 'S' : 'N') : (deg < 0 ? 'W' : 'E');
+  // Rounded in minutes first, so that 59.99996′ carries into the degrees.
+  const double scale = std::pow(10.0, decimals);
+  const double minutes_total = std::round(std::fabs(deg) * 60.0 * scale) / scale;
+  const double degrees = std::floor(minutes_total / 60.0);
+  const double minutes = minutes_total - degrees * 60.0;
+  std::string out = std::to_string(static_cast<long long>(degrees)) + "\u00b0 ";
+  if (minutes < 10.0) out += '0';
+  appendFixed(out, minutes, decimals);
+  out += "' ";
+  out += hemisphere;
+  return out;
 }
 
 }  // namespace sea_target_geolocation

@@ -104,6 +104,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   std::ostringstream md;
   const auto& g = overall_;
   md << "# " << title << "\n\n" << inputs << "\n\n";
+  md << targetsMarkdown(tracks_, tracks_ != nullptr);
   md << "## Overall\n\n";
   md << "| detections | located | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT |\n|---:|---:|---:|---:|---:|---:|\n";
   md << "| " << total() << " | " << fixed(total() ? 100.0 * count(Status::Ok) / total() : 0.0, 1) << " %";
@@ -141,6 +142,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
          << fixed(100 * bin.rel_errors.percentile(95), 3) << " % |\n";
     }
   }
+  if (const std::string a = tracks_ ? trackAccuracyMarkdown(*tracks_) : ""; !a.empty()) md << "\n" << a;
   if (filtered_) {
     md << "\n## Line-of-sight filter\n\nModel " << filterModelName(filter_.model) << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
        << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
@@ -261,6 +263,8 @@ void ProcessReport::appendJsonStreams(std::string& j) const {
 std::string ProcessReport::json(const std::string& inputs) {
   std::string j = "{\n  \"inputs\": ";
   appendJsonString(j, inputs);
+  j += ",\n  \"tracks\": ";
+  appendTracksJson(j, tracks_, tracks_ != nullptr);
   j += ",\n  \"overall\": ";
   appendJsonGroup(j, overall_);
   j += ",\n  \"targets\": {";

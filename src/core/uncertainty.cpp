@@ -82,6 +82,19 @@ class RadiusTable {
 
 }  // namespace
 
+bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod) {
+  switch (input) {
+    case kInsEast: case kInsNorth: case kInsUp: case kInsHeading: case kInsPitch: case kInsRoll:
+      return correlated_ins;
+    case kPodPan: case kPodTilt:
+      return correlated_pod;
+    case kPixelU: case kPixelV:
+      return false;
+    default:
+      return true;  // installation, focal length, surface height
+  }
+}
+
 double cep95FromCovariance(double var_east, double var_north, double cov_en) {
   // Eigenvalues of the 2×2 covariance.
   const double mean = 0.5 * (var_east + var_north);

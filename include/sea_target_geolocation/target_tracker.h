@@ -1,0 +1,118 @@
+/**
+ * @file target_tracker.h
+ * @brief Where each target is now and where it drifts (SPEC §10 tracks): one
+ * constant-velocity Kalman filter per target id on the target's local tangent plane,
+ * fed with every located detection and its own covariance, for `process` and the
+ * live Tracker alike.
+ *
+ * The errors of a detection are of two kinds. The pixel's (and, unless configured
+ * otherwise, the pod's) change from frame to frame and average out; the INS's, the
+ * installation's and the surface's are the same for every frame of a pass and every
+ * target of a frame, and do not. The filter averages only the first kind (its
+ * measurement noise is the detection's covariance less its correlated part), and the
+ * position covariance it reports adds the correlated part of the latest detection
+ * back (a bias the track cannot see, bounded by what the detections say it is).
+ */
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <vector>
+
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/geodesy.h"
+
+namespace sea_target_geolocation {
+
+/// One located detection, as the tracker takes it.
+struct TrackMeasurement {
+  double stamp = 0.0;
+  std::int64_t target_id = 0;
+  GeodeticPoint position;                 ///< geodetic height
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();             ///< east/north, m²
+  Eigen::Matrix2d correlated_covariance = Eigen::Matrix2d::Zero();  ///< its part that does not average out
+};
+
+/// A track at one time: where the target is, how it drifts, how well that is known.
+struct TrackState {
+  std::int64_t target_id = 0;
+  double stamp = 0.0;
+  GeodeticPoint position;
+  double vel_east_mps = 0.0, vel_north_mps = 0.0;
+  /// Position covariance east/north, m², the correlated part included.
+  Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d velocity_covariance = Eigen::Matrix2d::Zero();  ///< (m/s)²
+  double cep95_m = 0.0;
+  std::uint64_t detections = 0;   ///< used since the track began
+  std::uint64_t rejected = 0;     ///< outliers of the gate since the track began
+  std::uint64_t restarts = 0;     ///< times the track started again after outliers in a row
+  double first_fix = 0.0;         ///< time of the first detection of the current start
+  double last_fix = 0.0;          ///< time of the latest detection used
+  double speed() const;
+  /// Direction of the drift, clockwise from north, [0, 360).
+  double courseDeg() const;
+  double sigmaEast() const;
+  double sigmaNorth() const;
+  double correlationEastNorth() const;
+};
+
+/// What the tracker did with one measurement.
+enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late };
+
+class TargetTracker {
+ public:
+  explicit TargetTracker(const TrackingConfig& config);
+  /**
+   * @brief Takes one detection. Measurements come in time order; one older than its
+   * track's latest by more than a millisecond is Late (counted, not used). A track
+   * silent for delete_after_s is dropped first and the detection begins a new one.
+   */
+  TrackUpdate add(const TrackMeasurement& m);
+  /**
+   * @brief Calls @p row for every output time up to and including @p stamp that has
+   * not been given yet, with each live track predicted to it (output_interval_s
+   * apart, on multiples of it; with 0, a row for each track at each detection, given
+   * by add()). Drops tracks silent for delete_after_s. Call before add(m) with
+   * m.stamp, and once at the end with the last stamp.
+   */
+  void advanceTo(double stamp, const std::function<void(const TrackState&)>& row);
+  /// With output_interval_s 0: the row of the track a measurement just updated.
+  std::optional<TrackState> lastUpdated() const;
+  /// Every live track predicted to @p stamp (not before its latest detection).
+  std::vector<TrackState> tracksAt(double stamp) const;
+  /// Each live track at its latest detection.
+  std::vector<TrackState> latest() const;
+  std::uint64_t late() const { return late_; }
+  const TrackingConfig& config() const { return config_; }
+
+ private:
+  /// One target's filter: state (east, north, v_east, v_north) on the tangent plane at
+  /// its first detection.
+  struct Track {
+    GeodeticPoint origin;
+    Eigen::Vector4d x = Eigen::Vector4d::Zero();
+    Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
+    double stamp = 0.0;        ///< time of x
+    double up_m = 0.0;         ///< the latest detection's height on the plane
+    Eigen::Matrix2d correlated = Eigen::Matrix2d::Zero();  ///< of the latest detection
+    std::uint64_t detections = 0, rejected = 0, restarts = 0;
+    int outliers_in_row = 0;
+    double first_fix = 0.0;
+  };
+  TrackState stateOf(const Track& track, double stamp) const;
+  void start(Track& track, const TrackMeasurement& m, const Eigen::Vector2d& en, double up);
+  void dropSilent(double stamp);
+
+  TrackingConfig config_;
+  double gate_;  ///< χ²₂ quantile of gate_probability
+  std::map<std::int64_t, Track> tracks_;
+  std::optional<double> next_output_;
+  std::int64_t last_updated_ = -1;
+  bool have_last_updated_ = false;
+  std::uint64_t late_ = 0;
+};
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,107 @@
+/**
+ * @file track_log.h
+ * @brief The tracks of a `process` run: every located detection, put in time order
+ * and run through one TargetTracker; the rows of tracks.csv, each target's latest
+ * state, and with truth the tracks' errors beside those of single detections and of a
+ * plain average of them.
+ */
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/distribution.h"
+#include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/target_tracker.h"
+#include "sea_target_geolocation/truth.h"
+
+namespace sea_target_geolocation {
+
+/// A track row against truth.
+struct TrackTruthError {
+  double age_s = 0.0;            ///< since the track's first detection
+  double error_m = 0.0;          ///< geodesic distance track → truth
+  double vel_error_mps = 0.0;    ///< |track drift − truth drift|
+  double nees = 0.0;             ///< normalised position error squared (χ²₂: mean 2)
+  double average_error_m = 0.0;  ///< the plain average of the detections so far → truth
+};
+
+/// The tracks' accuracy over a run (the report's "Tracks against truth").
+struct TrackAccuracy {
+  /// Track, plain-average and single-frame errors from each age on (10, 30, 120 s).
+  struct ByAge {
+    double from_s;
+    Distribution track_m, average_m;
+  };
+  std::vector<ByAge> by_age{{10, {}, {}}, {30, {}, {}}, {120, {}, {}}};
+  Distribution single_frame_m;
+  static constexpr double kVelocityAge_s = 60.0;
+  double vel_sq_sum = 0.0;        ///< Σ squared drift errors of rows kVelocityAge_s or older
+  std::uint64_t vel_rows = 0;
+  double nees_sum = 0.0;
+  std::uint64_t rows = 0, inside95 = 0;
+  double velocityRms() const;
+  double meanNees() const { return rows ? nees_sum / rows : 0.0; }
+  double coverage95() const { return rows ? static_cast<double>(inside95) / rows : 0.0; }
+};
+
+class TrackLog {
+ public:
+  explicit TrackLog(const TrackingConfig& config) : config_(config) {}
+  /// Keeps the located detections (any order).
+  void add(const DetectionOutcome& outcome);
+  /// Tracks them in time order; with @p truth also the errors.
+  void run(const TruthTable* truth);
+
+  struct Row {
+    TrackState state;
+    std::optional<TrackTruthError> truth;
+  };
+  const std::vector<Row>& rows() const { return rows_; }
+  /// Each target's state at its latest detection (also of tracks dropped since).
+  const std::map<std::int64_t, TrackState>& latest() const { return latest_; }
+  /// With truth: the latest state's error, and the target's single-frame errors.
+  struct TargetTruth {
+    std::optional<TrackTruthError> latest;
+    Distribution single_frame_m;
+  };
+  const std::map<std::int64_t, TargetTruth>& targetTruth() const { return target_truth_; }
+  const TrackAccuracy& accuracy() const { return accuracy_; }
+  std::uint64_t late() const { return late_; }
+  /// tracks.csv (SPEC §10), with error columns when there was truth.
+  std::string csv() const;
+
+ private:
+  struct Located {
+    TrackMeasurement m;
+    std::optional<double> error_m;
+  };
+  std::optional<TrackTruthError> evaluate(const TrackState& state, const TruthTable& truth) const;
+  void account(const TrackTruthError& error);
+
+  TrackingConfig config_;
+  std::vector<Located> located_;
+  std::vector<Row> rows_;
+  std::map<std::int64_t, TrackState> latest_;
+  std::map<std::int64_t, TargetTruth> target_truth_;
+  /// Per target: Σ ECEF of its detections so far and their count (the plain average).
+  std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;
+  TrackAccuracy accuracy_;
+  bool with_truth_ = false;
+  std::uint64_t late_ = 0;
+};
+
+/// The report's "Targets" section: where each target is at its latest detection
+/// (degrees and degrees-decimal-minutes), when, its drift and CEP95; with truth also
+/// the errors. @p enabled false says tracking was off.
+std::string targetsMarkdown(const TrackLog* tracks, bool enabled);
+/// "Tracks against truth": track, plain-average and single-detection p95 by track age,
+/// drift RMS, the 95 % ellipse's coverage and the NEES. Empty without truth.
+std::string trackAccuracyMarkdown(const TrackLog& tracks);
+/// The same two as the report's JSON "tracks" object.
+void appendTracksJson(std::string& out, const TrackLog* tracks, bool enabled);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,214 @@
+#include "sea_target_geolocation/target_tracker.h"
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/uncertainty.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+const GeographicLib::LocalCartesian tangentPlane(const GeodeticPoint& origin) {
+  return GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m,
+                                       GeographicLib::Geocentric::WGS84());
+}
+
+// A measurement older than its track's state by more than this is late.
+constexpr double kLateTolerance_s = 1e-3;
+// The averaged part of a detection's covariance is floored at (1 cm)² per axis, so
+// that a configuration calling every error correlated still gives the filter a noise.
+constexpr double kMinIndependentVariance_m2 = 1e-4;
+
+Eigen::Matrix4d transition(double dt) {
+  Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
+  F(0, 2) = F(1, 3) = dt;
+  return F;
+}
+
+/// White-noise acceleration of spectral density q = walk² over dt (per axis).
+Eigen::Matrix4d processNoise(double walk, double dt) {
+  const double q = walk * walk;
+  Eigen::Matrix4d Q = Eigen::Matrix4d::Zero();
+  for (int a = 0; a < 2; ++a) {
+    Q(a, a) = q * dt * dt * dt / 3.0;
+    Q(a, a + 2) = Q(a + 2, a) = q * dt * dt / 2.0;
+    Q(a + 2, a + 2) = q * dt;
+  }
+  return Q;
+}
+
+}  // namespace
+
+double TrackState::speed() const { return std::hypot(vel_east_mps, vel_north_mps); }
+
+double TrackState::courseDeg() const {
+  double c = rad2deg(std::atan2(vel_east_mps, vel_north_mps));
+  if (c < 0.0) c += 360.0;
+  return c >= 360.0 ? 0.0 : c;
+}
+
+double TrackState::sigmaEast() const { return std::sqrt(position_covariance(0, 0)); }
+double TrackState::sigmaNorth() const { return std::sqrt(position_covariance(1, 1)); }
+double TrackState::correlationEastNorth() const {
+  const double product = sigmaEast() * sigmaNorth();
+  return product > 0.0 ? position_covariance(0, 1) / product : 0.0;
+}
+
+TargetTracker::TargetTracker(const TrackingConfig& config)
+    : config_(config), gate_(-2.0 * std::log(1.0 - config.gate_probability)) {}
+
+void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vector2d& en, double up) {
+  t.x << en, 0.0, 0.0;
+  t.P.setZero();
+  Eigen::Matrix2d independent = m.covariance - m.correlated_covariance;
+  independent.diagonal() = independent.diagonal().cwiseMax(kMinIndependentVariance_m2);
+  t.P.topLeftCorner<2, 2>() = independent;
+  const double v0 = config_.initial_speed_sigma_mps;
+  t.P(2, 2) = t.P(3, 3) = v0 * v0;
+  t.stamp = m.stamp;
+  t.up_m = up;
+  t.correlated = m.correlated_covariance;
+  t.outliers_in_row = 0;
+  t.first_fix = m.stamp;
+  t.detections = 1;
+}
+
+TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
+  dropSilent(m.stamp);
+  have_last_updated_ = false;
+  auto found = tracks_.find(m.target_id);
+  if (found == tracks_.end()) {
+    Track& t = tracks_[m.target_id];
+    t.origin = m.position;
+    start(t, m, Eigen::Vector2d::Zero(), 0.0);
+    last_updated_ = m.target_id;
+    have_last_updated_ = true;
+    return TrackUpdate::Started;
+  }
+  Track& t = found->second;
+  if (m.stamp < t.stamp - kLateTolerance_s) {
+    ++late_;
+    return TrackUpdate::Late;
+  }
+  double e, n, u;
+  tangentPlane(t.origin).Forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
+  const double dt = std::max(0.0, m.stamp - t.stamp);
+  const Eigen::Matrix4d F = transition(dt);
+  const Eigen::Vector4d x = F * t.x;
+  const Eigen::Matrix4d P = F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt);
+  Eigen::Matrix2d R = m.covariance - m.correlated_covariance;
+  R.diagonal() = R.diagonal().cwiseMax(kMinIndependentVariance_m2);
+  const Eigen::Vector2d innovation = Eigen::Vector2d(e, n) - x.head<2>();
+  const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + R;
+  // The gate also allows for the correlated errors, which differ from frame to frame
+  // as the geometry changes: an outlier is a detection no error budget explains.
+  const Eigen::Matrix2d gate_S = S + m.correlated_covariance + t.correlated;
+  if (innovation.dot(gate_S.ldlt().solve(innovation)) > gate_) {
+    if (++t.outliers_in_row < config_.restart_after_outliers) {
+      ++t.rejected;
+      return TrackUpdate::Outlier;
+    }
+    // The last of the outliers in a row begins the track again (it is used, not rejected).
+    const std::uint64_t used = t.detections, rejected = t.rejected;
+    start(t, m, Eigen::Vector2d(e, n), u);
+    t.detections += used;
+    t.rejected = rejected;
+    ++t.restarts;
+    last_updated_ = m.target_id;
+    have_last_updated_ = true;
+    return TrackUpdate::Restarted;
+  }
+  const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
+  t.x = x + K * innovation;
+  // Joseph form: stays symmetric and positive definite whatever the gain.
+  Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity();
+  IKH.leftCols<2>() -= K;
+  t.P = IKH * P * IKH.transpose() + K * R * K.transpose();
+  t.stamp = m.stamp;
+  t.up_m = u;
+  t.correlated = m.correlated_covariance;
+  t.outliers_in_row = 0;
+  ++t.detections;
+  last_updated_ = m.target_id;
+  have_last_updated_ = true;
+  return TrackUpdate::Updated;
+}
+
+TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
+  const double dt = std::max(0.0, stamp - t.stamp);
+  const Eigen::Matrix4d F = transition(dt);
+  const Eigen::Vector4d x = F * t.x;
+  const Eigen::Matrix4d P = F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt);
+  TrackState s;
+  s.stamp = std::max(stamp, t.stamp);
+  tangentPlane(t.origin).Reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
+  s.vel_east_mps = x(2);
+  s.vel_north_mps = x(3);
+  s.position_covariance = P.topLeftCorner<2, 2>() + t.correlated;
+  s.velocity_covariance = P.bottomRightCorner<2, 2>();
+  s.cep95_m = cep95FromCovariance(s.position_covariance(0, 0), s.position_covariance(1, 1), s.position_covariance(0, 1));
+  s.detections = t.detections;
+  s.rejected = t.rejected;
+  s.restarts = t.restarts;
+  s.first_fix = t.first_fix;
+  s.last_fix = t.stamp;
+  return s;
+}
+
+void TargetTracker::dropSilent(double stamp) {
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    it = stamp - it->second.stamp > config_.delete_after_s ? tracks_.erase(it) : std::next(it);
+  }
+}
+
+void TargetTracker::advanceTo(double stamp, const std::function<void(const TrackState&)>& row) {
+  const double step = config_.output_interval_s;
+  if (step <= 0.0) {
+    dropSilent(stamp);
+    return;
+  }
+  if (!next_output_) next_output_ = std::ceil(stamp / step) * step;
+  while (*next_output_ <= stamp) {
+    const double tick = *next_output_;
+    dropSilent(tick);
+    for (const auto& [id, track] : tracks_) {
+      TrackState s = stateOf(track, tick);
+      s.target_id = id;
+      row(s);
+    }
+    next_output_ = tick + step;
+  }
+}
+
+std::optional<TrackState> TargetTracker::lastUpdated() const {
+  if (!have_last_updated_) return std::nullopt;
+  const auto found = tracks_.find(last_updated_);
+  if (found == tracks_.end()) return std::nullopt;
+  TrackState s = stateOf(found->second, found->second.stamp);
+  s.target_id = found->first;
+  return s;
+}
+
+std::vector<TrackState> TargetTracker::tracksAt(double stamp) const {
+  std::vector<TrackState> out;
+  for (const auto& [id, track] : tracks_) {
+    out.push_back(stateOf(track, stamp));
+    out.back().target_id = id;
+  }
+  return out;
+}
+
+std::vector<TrackState> TargetTracker::latest() const {
+  std::vector<TrackState> out;
+  for (const auto& [id, track] : tracks_) {
+    out.push_back(stateOf(track, track.stamp));
+    out.back().target_id = id;
+  }
+  return out;
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,166 @@
+#include "sea_target_geolocation/track_log.h"
+
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/stream_csv.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+// The truth's drift is its track's displacement over this span around the row's time.
+constexpr double kTruthVelocitySpan_s = 1.0;
+// χ²₂ quantile of 0.95: inside the 95 % ellipse when the NEES is below it.
+const double kChi2Two95 = -2.0 * std::log(0.05);
+
+/// East/north of @p p on the tangent plane at @p at.
+Eigen::Vector2d eastNorth(const GeodeticPoint& at, const GeodeticPoint& p) {
+  const GeographicLib::LocalCartesian plane(at.lat_deg, at.lon_deg, at.height_m, GeographicLib::Geocentric::WGS84());
+  double e, n, u;
+  plane.Forward(p.lat_deg, p.lon_deg, p.height_m, e, n, u);
+  return {e, n};
+}
+
+/// The truth's drift at @p stamp, from its track (central where it can, one-sided at
+/// the ends); zero for a static target; nothing outside its track.
+std::optional<Eigen::Vector2d> truthVelocity(const TruthTable& truth, std::int64_t id, double stamp) {
+  if (truth.isStatic(id)) return Eigen::Vector2d::Zero();
+  const double h = kTruthVelocitySpan_s / 2.0;
+  auto before = truth.at(id, stamp - h);
+  auto after = truth.at(id, stamp + h);
+  double span = kTruthVelocitySpan_s;
+  if (!before) before = truth.at(id, stamp), span = h;
+  if (!after) after = truth.at(id, stamp), span = h;
+  if (!before || !after || (!truth.at(id, stamp - h) && !truth.at(id, stamp + h))) return std::nullopt;
+  return eastNorth(*before, *after) / span;
+}
+
+}  // namespace
+
+double TrackAccuracy::velocityRms() const { return vel_rows ? std::sqrt(vel_sq_sum / vel_rows) : 0.0; }
+
+void TrackLog::add(const DetectionOutcome& outcome) {
+  const Geolocation& g = outcome.result;
+  if (!g.ok()) return;
+  Located l;
+  l.m.stamp = outcome.record->detection.stamp;
+  l.m.target_id = outcome.record->detection.target_id;
+  l.m.position = {g.lat_deg, g.lon_deg, g.height_m};
+  l.m.covariance = g.covariance();
+  l.m.correlated_covariance = g.correlated_covariance;
+  if (outcome.error) l.error_m = outcome.error->error_m;
+  located_.push_back(l);
+}
+
+void TrackLog::run(const TruthTable* truth) {
+  with_truth_ = truth != nullptr;
+  std::stable_sort(located_.begin(), located_.end(),
+                   [](const Located& a, const Located& b) { return a.m.stamp < b.m.stamp; });
+  TargetTracker tracker(config_);
+  auto emit = [&](const TrackState& s) {
+    Row row{s, truth ? evaluate(s, *truth) : std::nullopt};
+    if (row.truth) account(*row.truth);
+    rows_.push_back(row);
+  };
+  for (const Located& l : located_) {
+    const std::int64_t id = l.m.target_id;
+    tracker.advanceTo(l.m.stamp, emit);
+    const TrackUpdate update = tracker.add(l.m);
+    if (update == TrackUpdate::Late) continue;
+    auto& [sum, count] = sums_[id];
+    if (update == TrackUpdate::Started) sum.setZero(), count = 0;
+    Eigen::Vector3d ecef;
+    ecefFromEnu(l.m.position.lat_deg, l.m.position.lon_deg, l.m.position.height_m, ecef);
+    sum += ecef;
+    ++count;
+    if (l.error_m) {
+      target_truth_[id].single_frame_m.add(*l.error_m);
+      accuracy_.single_frame_m.add(*l.error_m);
+    }
+    if (const auto s = tracker.lastUpdated()) {
+      latest_[id] = *s;
+      if (config_.output_interval_s <= 0.0 && update != TrackUpdate::Outlier) emit(*s);
+    }
+  }
+  if (!located_.empty()) tracker.advanceTo(located_.back().m.stamp, emit);
+  late_ = tracker.late();
+  if (truth) {
+    for (const auto& [id, state] : latest_) target_truth_[id].latest = evaluate(state, *truth);
+  }
+  located_.clear();
+  located_.shrink_to_fit();
+}
+
+std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const TruthTable& truth) const {
+  const auto at = truth.at(s.target_id, s.stamp);
+  const auto velocity = truthVelocity(truth, s.target_id, s.stamp);
+  if (!at || !velocity) return std::nullopt;
+  TrackTruthError e;
+  e.age_s = s.stamp - s.first_fix;
+  e.error_m = geodesicDistance(s.position.lat_deg, s.position.lon_deg, at->lat_deg, at->lon_deg);
+  e.vel_error_mps = (Eigen::Vector2d(s.vel_east_mps, s.vel_north_mps) - *velocity).norm();
+  const Eigen::Vector2d d = eastNorth(s.position, *at);
+  e.nees = d.dot(s.position_covariance.ldlt().solve(d));
+  const auto& [sum, count] = sums_.at(s.target_id);
+  double lat, lon, h;
+  GeographicLib::Geocentric::WGS84().Reverse(sum.x() / count, sum.y() / count, sum.z() / count, lat, lon, h);
+  e.average_error_m = geodesicDistance(lat, lon, at->lat_deg, at->lon_deg);
+  return e;
+}
+
+void TrackLog::account(const TrackTruthError& e) {
+  for (TrackAccuracy::ByAge& bin : accuracy_.by_age) {
+    if (e.age_s < bin.from_s) continue;
+    bin.track_m.add(e.error_m);
+    bin.average_m.add(e.average_error_m);
+  }
+  if (e.age_s >= TrackAccuracy::kVelocityAge_s) {
+    accuracy_.vel_sq_sum += e.vel_error_mps * e.vel_error_mps;
+    ++accuracy_.vel_rows;
+  }
+  accuracy_.nees_sum += e.nees;
+  ++accuracy_.rows;
+  if (e.nees <= kChi2Two95) ++accuracy_.inside95;
+}
+
+std::string TrackLog::csv() const {
+  std::string out =
+      "stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
+      "corr_east_north,cep95_m,detections,rejected";
+  out += with_truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
+  for (const Row& row : rows_) {
+    const TrackState& s = row.state;
+    appendStamp(out, s.stamp);
+    out += ',' + std::to_string(s.target_id) + ',';
+    appendFixed(out, s.position.lat_deg, 9);
+    out += ',';
+    appendFixed(out, s.position.lon_deg, 9);
+    for (const auto& [value, decimals] : {std::pair{s.vel_east_mps, 4}, {s.vel_north_mps, 4}, {s.speed(), 4},
+                                          {s.courseDeg(), 2}, {s.sigmaEast(), 4}, {s.sigmaNorth(), 4},
+                                          {s.correlationEastNorth(), 4}, {s.cep95_m, 4}}) {
+      out += ',';
+      appendFixed(out, value, decimals);
+    }
+    out += ',' + std::to_string(s.detections) + ',' + std::to_string(s.rejected);
+    if (with_truth_) {
+      if (row.truth) {
+        for (const auto& [value, decimals] : {std::pair{row.truth->error_m, 4}, {row.truth->vel_error_mps, 4},
+                                              {row.truth->nees, 4}, {row.truth->average_error_m, 4}}) {
+          out += ',';
+          appendFixed(out, value, decimals);
+        }
+      } else {
+        out += ",,,,";
+      }
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,125 @@
+// The tracks' part of report.md and report.json (track_log.h).
+#include <sstream>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/track_log.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+std::string orDash(const std::optional<double>& value, int decimals) {
+  return value ? fixed(*value, decimals) : std::string("–");
+}
+
+}  // namespace
+
+std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
+  std::ostringstream md;
+  md << "## Targets\n\n";
+  if (!enabled) return md.str() + "Tracking is off (`tracking.enabled: false`).\n\n";
+  if (!tracks || tracks->latest().empty()) return md.str() + "No target was located.\n\n";
+  const bool truth = !tracks->targetTruth().empty();
+  md << "Where each target was at its latest detection (its track: drift filtered over every detection).\n\n"
+     << "| target | latitude | longitude | latitude | longitude | last fix (UTC) | drift m/s | course ° | CEP95 m | detections | outliers |"
+     << (truth ? " track error m | single-detection median error m | drift error m/s |" : "") << "\n"
+     << "|---:|---:|---:|---|---|---|---:|---:|---:|---:|---:|" << (truth ? "---:|---:|---:|" : "") << "\n";
+  for (const auto& [id, s] : tracks->latest()) {
+    md << "| " << id << " | " << fixed(s.position.lat_deg, 6) << " | " << fixed(s.position.lon_deg, 6) << " | "
+       << degreesDecimalMinutes(s.position.lat_deg, true) << " | " << degreesDecimalMinutes(s.position.lon_deg, false)
+       << " | " << isoTime(s.last_fix, 1) << " | " << fixed(s.speed(), 2) << " | " << fixed(s.courseDeg(), 0) << " | "
+       << fixed(s.cep95_m, 1) << " | " << s.detections << " | " << s.rejected << " |";
+    if (truth) {
+      const auto found = tracks->targetTruth().find(id);
+      std::optional<double> error, single, drift;
+      if (found != tracks->targetTruth().end()) {
+        if (found->second.latest) error = found->second.latest->error_m, drift = found->second.latest->vel_error_mps;
+        if (!found->second.single_frame_m.empty()) single = found->second.single_frame_m.percentile(50);
+      }
+      md << " " << orDash(error, 2) << " | " << orDash(single, 2) << " | " << orDash(drift, 3) << " |";
+    }
+    md << "\n";
+  }
+  md << "\n";
+  return md.str();
+}
+
+std::string trackAccuracyMarkdown(const TrackLog& tracks) {
+  const TrackAccuracy& a = tracks.accuracy();
+  if (a.rows == 0) return "";
+  std::ostringstream md;
+  md << "## Tracks against truth\n\n"
+     << "Over the rows of tracks.csv from each track age on; the plain average is the mean of the target's "
+        "detections so far, the single-detection errors are those of results.csv.\n\n"
+     << "| track age | rows | track p95 m | plain average p95 m | single detection p95 m |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& bin : a.by_age) {
+    if (bin.track_m.empty()) continue;
+    md << "| ≥ " << fixed(bin.from_s, 0) << " s | " << bin.track_m.size() << " | " << fixed(bin.track_m.percentile(95), 2)
+       << " | " << fixed(bin.average_m.percentile(95), 2) << " | " << fixed(a.single_frame_m.percentile(95), 2) << " |\n";
+  }
+  md << "\nDrift: RMS error " << (a.vel_rows ? fixed(a.velocityRms(), 3) + " m/s over " + std::to_string(a.vel_rows) + " rows"
+                                             : std::string("– (no track 60 s old)"))
+     << " of tracks 60 s or older. Consistency: " << fixed(100.0 * a.coverage95(), 1)
+     << " % of " << a.rows << " rows have the truth inside their 95 % ellipse (ideally 95 %), mean NEES "
+     << fixed(a.meanNees(), 2) << " (ideally 2).\n";
+  return md.str();
+}
+
+namespace {
+
+void appendLatestJson(std::string& j, const TrackLog& tracks) {
+  bool first = true;
+  for (const auto& [id, s] : tracks.latest()) {
+    j += first ? "\n    " : ",\n    ";
+    first = false;
+    j += "{\"target_id\": " + std::to_string(id) + ", \"last_fix\": " + fixed(s.last_fix, 6) + ", \"last_fix_utc\": ";
+    appendJsonString(j, isoTime(s.last_fix, 3));
+    j += ", \"lat_deg\": " + fixed(s.position.lat_deg, 9) + ", \"lon_deg\": " + fixed(s.position.lon_deg, 9) + ", \"lat_dm\": ";
+    appendJsonString(j, degreesDecimalMinutes(s.position.lat_deg, true));
+    j += ", \"lon_dm\": ";
+    appendJsonString(j, degreesDecimalMinutes(s.position.lon_deg, false));
+    j += ", \"vel_east_mps\": " + fixed(s.vel_east_mps, 4) + ", \"vel_north_mps\": " + fixed(s.vel_north_mps, 4) +
+         ", \"speed_mps\": " + fixed(s.speed(), 4) + ", \"course_deg\": " + fixed(s.courseDeg(), 2) +
+         ", \"sigma_east_m\": " + fixed(s.sigmaEast(), 4) + ", \"sigma_north_m\": " + fixed(s.sigmaNorth(), 4) +
+         ", \"corr_east_north\": " + fixed(s.correlationEastNorth(), 4) + ", \"cep95_m\": " + fixed(s.cep95_m, 4) +
+         ", \"detections\": " + std::to_string(s.detections) + ", \"rejected\": " + std::to_string(s.rejected) +
+         ", \"restarts\": " + std::to_string(s.restarts);
+    const auto found = tracks.targetTruth().find(id);
+    if (found != tracks.targetTruth().end() && found->second.latest) {
+      j += ", \"error_m\": " + fixed(found->second.latest->error_m, 4) +
+           ", \"vel_error_mps\": " + fixed(found->second.latest->vel_error_mps, 4);
+    }
+    j += "}";
+  }
+}
+
+}  // namespace
+
+void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
+  j += "{\"enabled\": ";
+  j += enabled ? "true" : "false";
+  j += ", \"latest\": [";
+  if (tracks) appendLatestJson(j, *tracks);
+  j += "]";
+  if (tracks && tracks->accuracy().rows > 0) {
+    const TrackAccuracy& a = tracks->accuracy();
+    j += ", \"accuracy\": {\"rows\": " + std::to_string(a.rows) + ", \"coverage95\": " + fixed(a.coverage95(), 4) +
+         ", \"mean_nees\": " + fixed(a.meanNees(), 4) + ", \"velocity_rms_mps\": " + fixed(a.velocityRms(), 4) +
+         ", \"velocity_rows\": " + std::to_string(a.vel_rows) + ", \"single_detection_p95_m\": " +
+         fixed(a.single_frame_m.percentile(95), 4) + ", \"by_age\": [";
+    bool first = true;
+    for (const auto& bin : a.by_age) {
+      if (bin.track_m.empty()) continue;
+      j += first ? "" : ", ";
+      first = false;
+      j += "{\"from_s\": " + fixed(bin.from_s, 0) + ", \"rows\": " + std::to_string(bin.track_m.size()) +
+           ", \"track_p95_m\": " + fixed(bin.track_m.percentile(95), 4) +
+           ", \"average_p95_m\": " + fixed(bin.average_m.percentile(95), 4) + "}";
+    }
+    j += "]}";
+  }
+  j += "}";
+}
+
+}  // namespace sea_target_geolocation
