@@ -305,6 +305,22 @@ TEST(TargetTracker, WritesRowsOnWholeIntervals) {
   for (std::size_t i = 0; i < stamps.size(); ++i) EXPECT_NEAR(stamps[i], 2.0 * (i + 1), 1e-6);
 }
 
+TEST(TargetTracker, WritesNothingForTheSilenceBetweenTwoFlights) {
+  // Two recordings a year apart in one log: rows while the first track coasts
+  // (delete_after_s, 120 s), none for the year between.
+  std::mt19937_64 rng(13);
+  TargetTracker tracker(quietConfig());
+  Motion motion;
+  std::size_t rows = 0;
+  auto row = [&](const TrackState&) { ++rows; };
+  for (double t : {0.0, 3.15e7}) {
+    const TrackMeasurement m = measure(motion, t, 2.0, {0, 0}, Eigen::Matrix2d::Zero(), rng);
+    tracker.advanceTo(m.stamp, row);
+    tracker.add(m);
+  }
+  EXPECT_EQ(rows, 120u);  // 1 … 120 s (the tick at 0 s comes before the first detection)
+}
+
 TEST(Numbers, FormatsIsoTimesAndDegreesDecimalMinutes) {
   EXPECT_EQ(isoTime(1682906400.0), "2023-05-01T02:00:00Z");
   EXPECT_EQ(isoTime(1682906459.99996, 3), "2023-05-01T02:01:00.000Z");  // rounds into the minute

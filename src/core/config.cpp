@@ -117,6 +117,24 @@ const char* noCheck(double) { return nullptr; }
 
 #define SEAGEO_AT(member) [](auto& c) -> auto& { return c.member; }
 
+/// tracking: (target_tracker.h).
+void addTrackingKeys(std::vector<Key>& k) {
+  k.push_back(field("tracking", "enabled", SEAGEO_AT(tracking.enabled), boolean));
+  k.push_back(field("tracking", "velocity_walk_mps_per_sqrt_s", SEAGEO_AT(tracking.velocity_walk_mps_per_sqrt_s), nonNegative));
+  k.push_back(field("tracking", "initial_speed_sigma_mps", SEAGEO_AT(tracking.initial_speed_sigma_mps), positive));
+  k.push_back(field("tracking", "gate_probability", SEAGEO_AT(tracking.gate_probability),
+                    [](const YAML::Node& n, const Where& w) {
+                      const double p = anyNumber(n, w);
+                      if (!(p > 0.5 && p < 1.0)) strict_yaml::fail(w, "must be in (0.5, 1)");
+                      return p;
+                    }));
+  k.push_back(field("tracking", "restart_after_outliers", SEAGEO_AT(tracking.restart_after_outliers), wholeIn(1, 100000)));
+  k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
+  k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
+  k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
+  k.push_back(field("tracking", "correlated_pod", SEAGEO_AT(tracking.correlated_pod), boolean));
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = [] {
     std::vector<Key> k;
@@ -183,20 +201,7 @@ const std::vector<Key>& keys() {
     k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
     k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
     k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
-    k.push_back(field("tracking", "enabled", SEAGEO_AT(tracking.enabled), boolean));
-    k.push_back(field("tracking", "velocity_walk_mps_per_sqrt_s", SEAGEO_AT(tracking.velocity_walk_mps_per_sqrt_s), nonNegative));
-    k.push_back(field("tracking", "initial_speed_sigma_mps", SEAGEO_AT(tracking.initial_speed_sigma_mps), positive));
-    k.push_back(field("tracking", "gate_probability", SEAGEO_AT(tracking.gate_probability),
-                      [](const YAML::Node& n, const Where& w) {
-                        const double p = anyNumber(n, w);
-                        if (!(p > 0.5 && p < 1.0)) strict_yaml::fail(w, "must be in (0.5, 1)");
-                        return p;
-                      }));
-    k.push_back(field("tracking", "restart_after_outliers", SEAGEO_AT(tracking.restart_after_outliers), wholeIn(1, 100000)));
-    k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
-    k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
-    k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
-    k.push_back(field("tracking", "correlated_pod", SEAGEO_AT(tracking.correlated_pod), boolean));
+    addTrackingKeys(k);
     return k;
   }();
   return table;

@@ -3,6 +3,7 @@
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "sea_target_geolocation/numbers.h"
@@ -175,6 +176,12 @@ void TargetTracker::advanceTo(double stamp, const std::function<void(const Track
   while (*next_output_ <= stamp) {
     const double tick = *next_output_;
     dropSilent(tick);
+    if (tracks_.empty()) {
+      // Nothing to write until the next detection: skip the ticks of a long silence at once.
+      next_output_ = std::max(tick + step, std::ceil(stamp / step) * step);
+      if (*next_output_ > stamp) break;
+      continue;
+    }
     for (const auto& [id, track] : tracks_) {
       TrackState s = stateOf(track, tick);
       s.target_id = id;
