@@ -106,6 +106,7 @@ add_library(${PROJECT_NAME}_core
   src/core/target_tracker.cpp
   src/core/text.cpp
   src/core/time_matching.cpp
+  src/core/track_exports.cpp
   src/core/track_log.cpp
   src/core/track_report.cpp
   src/core/truth.cpp
@@ -333,7 +334,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  foreach(script process calibrate analyze faults locate)
+  foreach(script process calibrate analyze faults locate tracks)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

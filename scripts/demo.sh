@@ -14,13 +14,15 @@ mkdir -p "$out"
   --ins "$out/flight/ins.csv" --pod "$out/flight/pod.csv" --detections "$out/flight/detections.csv" \
   --truth "$out/flight/truth.csv" --out "$out/results"
 echo
-sed -n '/^## Overall/,/^## Streams/p' "$out/results/report.md" | sed '$d'
+sed -n '/^## Targets/,/^## Streams/p' "$out/results/report.md" | sed '$d'
 cat <<TXT
 
 Outputs in $out/results:
   results.csv                 every detection, with status, position, uncertainty and error
+  tracks.csv                  each target's track: position, drift, CEP95 once a second
+  tracks.gpx, tracks.nmea     the tracks for a SAR desk (GPX waypoints + tracks; NMEA TLL/TTM)
   report.md, report.json      this report, per target and overall
-  results.geojson, results.kml  open in QGIS or Google Earth (track, truth, estimates, 95 % circles)
+  results.geojson, results.kml  open in QGIS or Google Earth (platform, truth, estimates, tracks with times, latest ellipses, drift arrows)
   map.png, error_histogram.png, error_vs_range.png
 The same flight as an LCM log and a rosbag: $out/flight/flight.lcmlog, flight.bag
 (seageo process --lcm-log ... or --bag ... gives the same results.csv).

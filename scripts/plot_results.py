@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of a `seageo process` run: error histogram, map of estimates vs truth,
+"""Plots of a `seageo process` run: error histogram, map of estimates and tracks,
 error vs range. Reads DIR/results.csv (+ truth and INS CSVs when given), writes PNGs
 into DIR. Uses only the standard library and Debian's python3-matplotlib."""
 import argparse
@@ -80,14 +80,28 @@ def main():
     for target in targets:
         xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in rows if r["target_id"] == target]
         ax.scatter([p[0] for p in xy], [p[1] for p in xy], s=2, alpha=0.5, label=f"target {target} estimates")
-    if args.truth and os.path.exists(args.truth):
+    tracks_csv = os.path.join(args.dir, "tracks.csv")
+    if os.path.exists(tracks_csv):
+        tracks = read_rows(tracks_csv)
+        for target in sorted({r["target_id"] for r in tracks}):
+            xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in tracks if r["target_id"] == target]
+            ax.plot([p[0] for p in xy], [p[1] for p in xy], color="k", lw=1.2)
+            ax.plot([xy[-1][0]], [xy[-1][1]], marker="o", color="k", ms=3)
+        ax.plot([], [], color="k", lw=1.2, marker="o", ms=1.5, label="tracks (dot: latest)")
+    has_truth = bool(args.truth and os.path.exists(args.truth))
+    if has_truth:
         truth = read_rows(args.truth)
-        xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in truth]
-        ax.scatter([p[0] for p in xy], [p[1] for p in xy], marker="x", color="k", s=25, label="truth")
+        for i, target in enumerate(sorted({r["target_id"] for r in truth})):
+            xy = [local_xy(float(r["lat_deg"]), float(r["lon_deg"]), lat0, lon0) for r in truth if r["target_id"] == target]
+            label = "truth" if i == 0 else None
+            if len(xy) == 1:
+                ax.scatter([xy[0][0]], [xy[0][1]], marker="x", color="g", s=25, label=label)
+            else:
+                ax.plot([p[0] for p in xy], [p[1] for p in xy], color="g", lw=0.8, ls="--", label=label)
     ax.set_aspect("equal")
     ax.set_xlabel("east (m)")
     ax.set_ylabel("north (m)")
-    ax.set_title("Estimates vs truth")
+    ax.set_title("Estimates and tracks vs truth" if has_truth else "Estimates and tracks")
     ax.legend(fontsize=7, markerscale=4)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()

@@ -17,6 +17,7 @@
 #include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/simulator.h"
 #include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 #include "test_support.h"
 
@@ -181,6 +182,55 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
     // CSV keeps 1e-10° and 1e-6°: the same answer to a millimetre.
     EXPECT_LT((from_csv[i].result.ecef - direct.outcomes[i].result.ecef).norm(), 0.001) << i;
   }
+}
+
+std::string tracksCsvOf(const Simulation& sim, const RecordedStreams& streams) {
+  TrackLog tracks(sim.config.tracking);
+  Pipeline(sim.config, Model::Iesi).run(streams, &sim.truth, [&](const DetectionOutcome& o) { tracks.add(o); });
+  tracks.run(&sim.truth);
+  return tracks.csv();
+}
+
+TEST(Tracks, TheSameWhateverTheOrderOfTheDetections) {
+  // A detector's log need not be in time order: the tracks are made in time order.
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  const Simulation sim = simulate(s);
+  RecordedStreams streams = test::streamsOf(sim);
+  const std::string in_order = tracksCsvOf(sim, streams);
+  std::reverse(streams.detections.begin(), streams.detections.end());
+  EXPECT_EQ(tracksCsvOf(sim, streams), in_order);
+  EXPECT_GT(std::count(in_order.begin(), in_order.end(), '\n'), 5 * 19);  // five targets, a row a second
+}
+
+TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {
+  // With every INS and pod error white (correlated_* false) and no installation or
+  // surface error, nothing stays: the correlated part is zero and the tracks may
+  // average everything; with the INS correlated it is part of the whole, never more.
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  s.duration_s = 2.0;
+  s.config.sigmas.install_deg = 0.0;
+  s.config.sigmas.surface_m = 0.0;
+  s.config.tracking.correlated_ins = false;
+  Simulation sim = simulate(s);
+  const RecordedStreams streams = test::streamsOf(sim);
+  std::size_t ok = 0;
+  Pipeline(sim.config, Model::Iesi).run(streams, nullptr, [&](const DetectionOutcome& o) {
+    if (!o.result.ok()) return;
+    ++ok;
+    EXPECT_EQ(o.result.correlated_covariance.norm(), 0.0);
+  });
+  sim.config.tracking.correlated_ins = true;
+  Pipeline(sim.config, Model::Iesi).run(streams, nullptr, [&](const DetectionOutcome& o) {
+    if (!o.result.ok()) return;
+    const Eigen::Matrix2d rest = o.result.covariance() - o.result.correlated_covariance;
+    EXPECT_GT(o.result.correlated_covariance.trace(), 0.0);
+    // What is left is the pixel's and the pod's part: still a covariance (1e-9 m² of rounding).
+    EXPECT_GT(rest.trace(), 0.0);
+    EXPECT_GT(rest.determinant(), -1e-9);
+  });
+  EXPECT_GT(ok, 100u);
 }
 
 TEST(Simulator, SameSeedSameFlightOtherSeedOtherNoise) {

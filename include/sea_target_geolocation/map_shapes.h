@@ -38,6 +38,18 @@ extern const double kEllipse95Scale;
 std::vector<GeodeticPoint> errorEllipse95(const GeodeticPoint& centre, double sigma_east_m, double sigma_north_m,
                                           double correlation);
 
+/// The point @p distance_m from @p start along the geodesic of @p azimuth_deg
+/// (GeographicLib's direct problem), at the start's height.
+GeodeticPoint pointAlong(const GeodeticPoint& start, double azimuth_deg, double distance_m);
+
+/**
+ * @brief A drift arrow from @p start: where a target drifting at (@p vel_east_mps,
+ * @p vel_north_mps) will be after @p horizon_s, with a head of two barbs (a fifth of
+ * the length, 25° off the shaft): tail, tip, barb, tip, barb. Just the tail for no drift.
+ */
+std::vector<GeodeticPoint> driftArrow(const GeodeticPoint& start, double vel_east_mps, double vel_north_mps,
+                                      double horizon_s);
+
 /**
  * @brief Where the image's corners meet the sea for @p pose: (0,0), (w,0), (w,h),
  * (0,h) and (0,0) again, leaving out the corners that look above the horizon. Empty

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
@@ -22,7 +24,10 @@ namespace sea_target_geolocation {
  * its estimates (one multi-point per target, thinned to at most
  * @p max_points_per_target in GeoJSON and a tenth of that in KML; individual points
  * with their uncertainty when the whole run has at most @p max_individual_points),
- * and the 95 % circle of each target's mean estimate.
+ * and the 95 % circle of each target's mean estimate; with tracks, each target's track
+ * with its times (GeoJSON `coordTimes`, KML `gx:Track` for Google Earth's time slider),
+ * its latest position with the 95 % ellipse and a drift arrow (where the drift takes
+ * it in kDriftArrow_s).
  *
  * It keeps what the maps show, not every estimate (results.csv has those): memory
  * stays bounded however long the flight.
@@ -39,6 +44,8 @@ class MapWriter {
   void add(const DetectionOutcome& outcome);
   void addPlatformTrack(const std::vector<InsSample>& ins);
   void addTruth(const TruthTable& truth);
+  void addTracks(const TrackLog& tracks);
+  static constexpr double kDriftArrow_s = 600.0;
   std::string geojson() const;
   std::string kml() const;
 
@@ -66,6 +73,14 @@ class MapWriter {
   std::int64_t last_id_ = 0;
   std::vector<std::array<double, 3>> track_;  // lat, lon, height
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
+  struct TrackLine {
+    std::vector<std::array<double, 3>> points;  ///< stamp, lat, lon of each tracks.csv row
+    TrackState latest;
+  };
+  std::map<std::int64_t, TrackLine> tracks_;
+  void appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
+                           const std::function<void(const std::string&)>& end_feature, std::string& j) const;
+  void appendTrackKml(std::int64_t id, std::string& k) const;
   std::size_t located_ = 0;
 };
 

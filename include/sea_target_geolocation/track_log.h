@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,17 @@ class TrackLog {
   struct Row {
     TrackState state;
     std::optional<TrackTruthError> truth;
+    /// Where the platform was at the track's latest detection (for NMEA TTM's
+    /// distance and bearing from own ship).
+    GeodeticPoint platform;
   };
   const std::vector<Row>& rows() const { return rows_; }
   /// Each target's state at its latest detection (also of tracks dropped since).
   const std::map<std::int64_t, TrackState>& latest() const { return latest_; }
+  /// Where the platform was at each target's latest detection.
+  const std::map<std::int64_t, GeodeticPoint>& platformAtLatest() const { return platform_; }
+  /// Whether the track of a target was dropped (silent for delete_after_s) before the end.
+  bool lost(std::int64_t target_id) const { return lost_.count(target_id) != 0; }
   /// With truth: the latest state's error, and the target's single-frame errors.
   struct TargetTruth {
     std::optional<TrackTruthError> latest;
@@ -78,6 +86,7 @@ class TrackLog {
   struct Located {
     TrackMeasurement m;
     std::optional<double> error_m;
+    GeodeticPoint platform;
   };
   std::optional<TrackTruthError> evaluate(const TrackState& state, const TruthTable& truth) const;
   void account(const TrackTruthError& error);
@@ -87,6 +96,8 @@ class TrackLog {
   std::vector<Row> rows_;
   std::map<std::int64_t, TrackState> latest_;
   std::map<std::int64_t, TargetTruth> target_truth_;
+  std::map<std::int64_t, GeodeticPoint> platform_;
+  std::set<std::int64_t> lost_;
   /// Per target: Σ ECEF of its detections so far and their count (the plain average).
   std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;
   TrackAccuracy accuracy_;

@@ -22,6 +22,7 @@
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/track_exports.h"
 #include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 
@@ -47,7 +48,8 @@ struct ProcessOptions {
 /// commits, so that nothing of an earlier run stays beside the new results.
 const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
                                 "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
-                                "error_vs_range.png", "filter_angles.png", "tracks.csv"};
+                                "error_vs_range.png", "filter_angles.png", "tracks.csv",
+                                "tracks.gpx", "tracks.nmea"};
 
 /// The plotting script: $SEAGEO_SCRIPTS_DIR, else the source tree's scripts/.
 std::string plotScript() {
@@ -191,7 +193,7 @@ void printSummary(ProcessReport& report, const std::string& out) {
     std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
               << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
   }
-  std::cerr << "process: wrote " << out << "/{results.csv,tracks.csv,results.geojson,results.kml,report.md,report.json}\n";
+  std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea},results.geojson,results.kml,report.md,report.json}\n";
 }
 
 /// Locates every detection into staged outputs and commits them.
@@ -229,6 +231,9 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
     sink.tracks->run(with_truth);
     sink.report.setTracks(&*sink.tracks);
     outputs.text("tracks.csv", sink.tracks->csv());
+    outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
+    outputs.text("tracks.nmea", tracksNmea(*sink.tracks));
+    sink.map.addTracks(*sink.tracks);
   }
   sink.map.addPlatformTrack(streams.ins);
   if (with_truth) sink.map.addTruth(truth);

@@ -26,6 +26,23 @@ std::vector<GeodeticPoint> ringAround(const GeodeticPoint& centre, const std::fu
   return ring;
 }
 
+GeodeticPoint pointAlong(const GeodeticPoint& start, double azimuth_deg, double distance_m) {
+  GeodeticPoint p{0.0, 0.0, start.height_m};
+  GeographicLib::Geodesic::WGS84().Direct(start.lat_deg, start.lon_deg, azimuth_deg, distance_m, p.lat_deg, p.lon_deg);
+  return p;
+}
+
+std::vector<GeodeticPoint> driftArrow(const GeodeticPoint& start, double vel_east_mps, double vel_north_mps,
+                                      double horizon_s) {
+  const double length = std::hypot(vel_east_mps, vel_north_mps) * horizon_s;
+  if (!(length > 0.0)) return {start};
+  const double course = rad2deg(std::atan2(vel_east_mps, vel_north_mps));
+  const GeodeticPoint tip = pointAlong(start, course, length);
+  // Barbs point back from the tip: the reverse course ± 25°.
+  const double back = course + 180.0;
+  return {start, tip, pointAlong(tip, back - 25.0, 0.2 * length), tip, pointAlong(tip, back + 25.0, 0.2 * length)};
+}
+
 std::vector<GeodeticPoint> circleAround(const GeodeticPoint& centre, double radius_m) {
   return ringAround(centre, [radius_m](double) { return radius_m; });
 }

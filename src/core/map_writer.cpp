@@ -12,6 +12,18 @@
 
 namespace sea_target_geolocation {
 
+namespace {
+
+std::string kmlCoordinate(double lon, double lat, double h) { return fixed(lon, 9) + "," + fixed(lat, 9) + "," + fixed(h, 2); }
+
+std::string kmlLine(const std::vector<GeodeticPoint>& points) {
+  std::string out;
+  for (const auto& p : points) out += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+  return out;
+}
+
+}  // namespace
+
 void MapWriter::add(const DetectionOutcome& o) {
   if (!o.result.ok()) return;
   const Geolocation& r = o.result;
@@ -60,6 +72,13 @@ void MapWriter::addTruth(const TruthTable& truth) {
       last = e.stamp;
       truth_[id].push_back(e.point);
     }
+  }
+}
+
+void MapWriter::addTracks(const TrackLog& tracks) {
+  for (const auto& [id, state] : tracks.latest()) tracks_[id].latest = state;
+  for (const TrackLog::Row& row : tracks.rows()) {
+    tracks_[row.state.target_id].points.push_back({row.state.stamp, row.state.position.lat_deg, row.state.position.lon_deg});
   }
 }
 
@@ -155,19 +174,62 @@ std::string MapWriter::geojson() const {
       end_feature(props);
     }
   }
+  appendTracksGeojson(begin_feature, end_feature, j);
   j += "\n]}\n";
   return j;
 }
 
+void MapWriter::appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
+                                    const std::function<void(const std::string&)>& end_feature, std::string& j) const {
+  auto line = [&](const std::vector<GeodeticPoint>& points) {
+    j += '[';
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (i) j += ',';
+      appendCoordinate(j, points[i].lon_deg, points[i].lat_deg);
+    }
+    j += ']';
+  };
+  for (const auto& [id, track] : tracks_) {
+    const std::string target = "\"target_id\":" + std::to_string(id);
+    if (!track.points.empty()) {
+      begin_feature("LineString");
+      j += '[';
+      std::string times = "[";
+      for (std::size_t i = 0; i < track.points.size(); ++i) {
+        if (i) j += ',', times += ',';
+        appendCoordinate(j, track.points[i][2], track.points[i][1]);
+        times += '"' + isoTime(track.points[i][0], 1) + '"';
+      }
+      j += ']';
+      end_feature("\"kind\":\"track\"," + target + ",\"coordTimes\":" + times + "]");
+    }
+    const TrackState& s = track.latest;
+    begin_feature("Point");
+    appendCoordinate(j, s.position.lon_deg, s.position.lat_deg);
+    end_feature("\"kind\":\"track_latest\"," + target + ",\"time\":\"" + isoTime(s.last_fix, 1) +
+                "\",\"speed_mps\":" + fixed(s.speed(), 3) + ",\"course_deg\":" + fixed(s.courseDeg(), 1) +
+                ",\"cep95_m\":" + fixed(s.cep95_m, 2) + ",\"detections\":" + std::to_string(s.detections));
+    begin_feature("Polygon");
+    j += '[';
+    line(errorEllipse95(s.position, s.sigmaEast(), s.sigmaNorth(), s.correlationEastNorth()));
+    j += ']';
+    end_feature("\"kind\":\"track_latest_ellipse95\"," + target);
+    begin_feature("LineString");
+    line(driftArrow(s.position, s.vel_east_mps, s.vel_north_mps, kDriftArrow_s));
+    end_feature("\"kind\":\"drift_arrow\"," + target + ",\"horizon_s\":" + fixed(kDriftArrow_s, 0));
+  }
+}
+
 std::string MapWriter::kml() const {
   std::string k =
-      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\"><Document>\n"
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\"><Document>\n"
       "<name>sea_target_geolocation results</name>\n"
       "<Style id=\"track\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle></Style>\n"
       "<Style id=\"truth\"><IconStyle><color>ff00ff00</color></IconStyle></Style>\n"
       "<Style id=\"estimate\"><IconStyle><color>ff0000ff</color><scale>0.5</scale></IconStyle></Style>\n"
+      "<Style id=\"trk\"><LineStyle><color>ff000000</color><width>2</width></LineStyle></Style>\n"
+      "<Style id=\"latest\"><IconStyle><color>ff000000</color></IconStyle></Style>\n"
       "<Style id=\"cep\"><LineStyle><color>ff0000ff</color></LineStyle><PolyStyle><color>400000ff</color></PolyStyle></Style>\n";
-  auto kmlCoordinate = [](double lon, double lat, double h) { return fixed(lon, 9) + "," + fixed(lat, 9) + "," + fixed(h, 2); };
   if (!track_.empty()) {
     k += "<Placemark><name>platform track</name><styleUrl>#track</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>";
     for (const auto& p : track_) k += kmlCoordinate(p[1], p[0], p[2]) + " ";
@@ -208,10 +270,40 @@ std::string MapWriter::kml() const {
       }
       k += "</MultiGeometry></Placemark>\n";
     }
+    appendTrackKml(id, k);
     k += "</Folder>\n";
   }
   k += "</Document></kml>\n";
   return k;
+}
+
+void MapWriter::appendTrackKml(std::int64_t id, std::string& k) const {
+  const auto found = tracks_.find(id);
+  if (found == tracks_.end()) return;
+  const TrackLine& track = found->second;
+  const TrackState& s = track.latest;
+  const std::string name = std::to_string(id);
+  if (!track.points.empty()) {
+    // gx:Track: Google Earth's time slider plays it.
+    k += "<Placemark><name>track " + name + "</name><styleUrl>#trk</styleUrl><gx:Track>";
+    for (const auto& p : track.points) k += "<when>" + isoTime(p[0], 1) + "</when>";
+    for (const auto& p : track.points) k += "<gx:coord>" + fixed(p[2], 9) + " " + fixed(p[1], 9) + " 0</gx:coord>";
+    k += "</gx:Track></Placemark>\n";
+  }
+  const std::string when = "<TimeStamp><when>" + isoTime(s.last_fix, 1) + "</when></TimeStamp>";
+  k += "<Placemark><name>target " + name + " latest</name>" + when + "<styleUrl>#latest</styleUrl><description>" +
+       degreesDecimalMinutes(s.position.lat_deg, true) + " " + degreesDecimalMinutes(s.position.lon_deg, false) +
+       ", drift " + fixed(s.speed(), 2) + " m/s toward " + fixed(s.courseDeg(), 0) + "°, CEP95 " + fixed(s.cep95_m, 1) +
+       " m</description><Point><coordinates>" + kmlCoordinate(s.position.lon_deg, s.position.lat_deg, 0) +
+       "</coordinates></Point></Placemark>\n";
+  k += "<Placemark><name>target " + name + " 95 % ellipse</name>" + when +
+       "<styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>" +
+       kmlLine(errorEllipse95(s.position, s.sigmaEast(), s.sigmaNorth(), s.correlationEastNorth())) +
+       "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+  k += "<Placemark><name>target " + name + " drift in " + fixed(kDriftArrow_s / 60.0, 0) + " min</name>" + when +
+       "<styleUrl>#trk</styleUrl><LineString><coordinates>" +
+       kmlLine(driftArrow(s.position, s.vel_east_mps, s.vel_north_mps, kDriftArrow_s)) +
+       "</coordinates></LineString></Placemark>\n";
 }
 
 }  // namespace sea_target_geolocation

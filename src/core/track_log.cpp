@@ -54,6 +54,7 @@ void TrackLog::add(const DetectionOutcome& outcome) {
   l.m.covariance = g.covariance();
   l.m.correlated_covariance = g.correlated_covariance;
   if (outcome.error) l.error_m = outcome.error->error_m;
+  if (outcome.platform) l.platform = {outcome.platform->lat_deg, outcome.platform->lon_deg, outcome.platform->height_m};
   located_.push_back(l);
 }
 
@@ -63,7 +64,7 @@ void TrackLog::run(const TruthTable* truth) {
                    [](const Located& a, const Located& b) { return a.m.stamp < b.m.stamp; });
   TargetTracker tracker(config_);
   auto emit = [&](const TrackState& s) {
-    Row row{s, truth ? evaluate(s, *truth) : std::nullopt};
+    Row row{s, truth ? evaluate(s, *truth) : std::nullopt, platform_[s.target_id]};
     if (row.truth) account(*row.truth);
     rows_.push_back(row);
   };
@@ -84,11 +85,19 @@ void TrackLog::run(const TruthTable* truth) {
     }
     if (const auto s = tracker.lastUpdated()) {
       latest_[id] = *s;
+      if (update != TrackUpdate::Outlier) platform_[id] = l.platform;
       if (config_.output_interval_s <= 0.0 && update != TrackUpdate::Outlier) emit(*s);
     }
   }
   if (!located_.empty()) tracker.advanceTo(located_.back().m.stamp, emit);
   late_ = tracker.late();
+  if (!located_.empty()) {
+    std::set<std::int64_t> alive;
+    for (const TrackState& s : tracker.tracksAt(located_.back().m.stamp)) alive.insert(s.target_id);
+    for (const auto& [id, state] : latest_) {
+      if (!alive.count(id)) lost_.insert(id);
+    }
+  }
   if (truth) {
     for (const auto& [id, state] : latest_) target_truth_[id].latest = evaluate(state, *truth);
   }

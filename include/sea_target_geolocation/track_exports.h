@@ -1,0 +1,33 @@
+/**
+ * @file track_exports.h
+ * @brief The tracks for a search-and-rescue desk: GPX 1.1 (a waypoint at each
+ * target's latest position, a track of its positions over time) and NMEA 0183 target
+ * sentences (TLL and TTM, one pair per tracks.csv row, in time order).
+ */
+#pragma once
+
+#include <string>
+
+#include "sea_target_geolocation/track_log.h"
+
+namespace sea_target_geolocation {
+
+/// tracks.gpx: per target a `wpt` at the latest detection (name, ISO time, CEP95,
+/// drift in the description) and a `trk` of its tracks.csv rows with their times.
+std::string tracksGpx(const TrackLog& tracks);
+
+/**
+ * @brief tracks.nmea: for every tracks.csv row, `$IITLL` (target number, position,
+ * name `T<target_id>`, UTC, status) and `$IITTM` (distance in nautical miles and true
+ * bearing from where the platform was at the track's latest detection, drift in knots
+ * and true course, CPA fields empty, name, status, UTC, automatic acquisition), each
+ * with its checksum. The target number is target_id mod 100 (the sentences have two
+ * digits); the name carries the whole id. Status T (tracking), or L (lost) on the rows
+ * of a track that coasts with no detection for longer than 10 s.
+ */
+std::string tracksNmea(const TrackLog& tracks);
+
+/// The NMEA 0183 checksum of a sentence between `$` and `*` (XOR of its bytes).
+unsigned nmeaChecksum(const std::string& body);
+
+}  // namespace sea_target_geolocation

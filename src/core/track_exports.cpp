@@ -1,0 +1,123 @@
+#include "sea_target_geolocation/track_exports.h"
+
+#include <GeographicLib/Geodesic.hpp>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+
+#include "sea_target_geolocation/numbers.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+constexpr double kMetresPerNauticalMile = 1852.0;
+constexpr double kKnotsPerMps = 3600.0 / 1852.0;
+// A row this long after the track's latest detection says the target is lost.
+constexpr double kLostAfter_s = 10.0;
+
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string driftText(const TrackState& s) {
+  return "drift " + fixed(s.speed(), 2) + " m/s toward " + fixed(s.courseDeg(), 0) + "°, CEP95 " + fixed(s.cep95_m, 1) +
+         " m, " + std::to_string(s.detections) + " detections";
+}
+
+/// ddmm.mmmm,N or dddmm.mmmm,E.
+std::string nmeaAngle(double deg, bool latitude) {
+  const double scale = 1e4;
+  const double minutes_total = std::round(std::fabs(deg) * 60.0 * scale) / scale;
+  const int degrees = static_cast<int>(std::floor(minutes_total / 60.0));
+  const double minutes = minutes_total - degrees * 60.0;
+  char text[32];
+  std::snprintf(text, sizeof text, latitude ? "%02d%07.4f,%c" : "%03d%07.4f,%c", degrees, minutes,
+                latitude ? (deg < 0 ? 'S' : 'N') : (deg < 0 ? 'W' : 'E'));
+  return text;
+}
+
+/// hhmmss.ss (UTC).
+std::string nmeaTime(double stamp) {
+  const double centis = std::round(stamp * 100.0);
+  const double whole = std::floor(centis / 100.0);
+  const std::time_t t = static_cast<std::time_t>(whole);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char text[16];
+  std::snprintf(text, sizeof text, "%02d%02d%02d.%02d", tm.tm_hour, tm.tm_min, tm.tm_sec,
+                static_cast<int>(centis - whole * 100.0));
+  return text;
+}
+
+std::string sentence(const std::string& body) {
+  char checksum[8];
+  std::snprintf(checksum, sizeof checksum, "*%02X\r\n", nmeaChecksum(body));
+  return "$" + body + checksum;
+}
+
+}  // namespace
+
+unsigned nmeaChecksum(const std::string& body) {
+  unsigned sum = 0;
+  for (unsigned char c : body) sum ^= c;
+  return sum;
+}
+
+std::string tracksGpx(const TrackLog& tracks) {
+  std::string g =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<gpx version=\"1.1\" creator=\"sea_target_geolocation\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n";
+  for (const auto& [id, s] : tracks.latest()) {
+    g += "<wpt lat=\"" + fixed(s.position.lat_deg, 8) + "\" lon=\"" + fixed(s.position.lon_deg, 8) + "\"><time>" +
+         isoTime(s.last_fix, 1) + "</time><name>target " + std::to_string(id) + "</name><desc>" +
+         xmlEscaped("latest detection; " + driftText(s)) + "</desc></wpt>\n";
+  }
+  for (const auto& [id, s] : tracks.latest()) {
+    g += "<trk><name>target " + std::to_string(id) + "</name><trkseg>\n";
+    for (const TrackLog::Row& row : tracks.rows()) {
+      if (row.state.target_id != id) continue;
+      g += "<trkpt lat=\"" + fixed(row.state.position.lat_deg, 8) + "\" lon=\"" + fixed(row.state.position.lon_deg, 8) +
+           "\"><time>" + isoTime(row.state.stamp, 1) + "</time></trkpt>\n";
+    }
+    g += "</trkseg></trk>\n";
+  }
+  return g + "</gpx>\n";
+}
+
+std::string tracksNmea(const TrackLog& tracks) {
+  const GeographicLib::Geodesic& earth = GeographicLib::Geodesic::WGS84();
+  std::string out;
+  for (const TrackLog::Row& row : tracks.rows()) {
+    const TrackState& s = row.state;
+    char number[4];
+    std::snprintf(number, sizeof number, "%02d", static_cast<int>(((s.target_id % 100) + 100) % 100));
+    const std::string name = "T" + std::to_string(s.target_id);
+    const std::string time = nmeaTime(s.stamp);
+    const char status = s.stamp - s.last_fix > kLostAfter_s ? 'L' : 'T';
+    out += sentence(std::string("IITLL,") + number + "," + nmeaAngle(s.position.lat_deg, true) +
+                    "," + nmeaAngle(s.position.lon_deg, false) + "," + name + "," + time + "," + status + ",");
+    double distance_m, azimuth_deg, back_azimuth_deg;
+    earth.Inverse(row.platform.lat_deg, row.platform.lon_deg, s.position.lat_deg, s.position.lon_deg, distance_m,
+                  azimuth_deg, back_azimuth_deg);
+    double bearing = std::fmod(azimuth_deg + 360.0, 360.0);
+    if (bearing >= 359.95) bearing = 0.0;  // would print as 360.0
+    out += sentence(std::string("IITTM,") + number + "," +
+                    fixed(distance_m / kMetresPerNauticalMile, 3) + "," + fixed(bearing, 1) + ",T," +
+                    fixed(s.speed() * kKnotsPerMps, 2) + "," + fixed(s.courseDeg(), 1) + ",T,,,N," + name + "," +
+                    status + ",," + time + ",A");
+  }
+  return out;
+}
+
+}  // namespace sea_target_geolocation
