@@ -31,7 +31,7 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 # --- ROS messages (msg/) -----------------------------------------------------------
 add_message_files(FILES
   InsSolution.msg PodState.msg TargetDetection.msg DetectionArray.msg
-  TargetGeolocation.msg TargetGeolocationArray.msg LineOfSight.msg)
+  TargetGeolocation.msg TargetGeolocationArray.msg LineOfSight.msg TargetTrack.msg TargetTrackArray.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -150,6 +150,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/lcm_bridge.cpp
   src/ros/live_attitude_filter.cpp
   src/ros/live_geolocator.cpp
+  src/ros/live_tracker.cpp
   src/ros/markers.cpp
   src/ros/stream_monitor.cpp)
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_bag ${catkin_LIBRARIES})
@@ -160,7 +161,7 @@ add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
-set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node)
+set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node tracker_node)
 foreach(node ${SEAGEO_NODES})
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)

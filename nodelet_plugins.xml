@@ -23,4 +23,9 @@
     <description>The camera image with its located detections drawn (boxes, ids, lat/lon), published
       through image_transport as image_overlay.</description>
   </class>
+  <class name="sea_target_geolocation/Tracker" type="sea_target_geolocation::TrackerNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Per-target tracks from the geolocations (seageo process's TargetTracker): tracks
+      (TargetTrackArray), tracks/ID/fix (NavSatFix), track_markers (MarkerArray in map).</description>
+  </class>
 </library>

@@ -1,6 +1,6 @@
 <launch>
   <!-- The geolocation graph (SPEC §6): FrameChain, AttitudeFilter (when use_filter),
-       Geolocator, as nodelets in one manager or (standalone:=true) as plain nodes.
+       Geolocator, Tracker (when tracking), as nodelets in one manager or (standalone:=true) as plain nodes.
        Inputs: ins, pod, detections in the namespace ns. Included by live_lcm.launch,
        live_ros.launch and replay.launch; usable on its own. -->
   <arg name="ns" default="seageo" doc="namespace of every topic and node"/>
@@ -17,6 +17,7 @@
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
   <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
+  <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
 
   <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
@@ -70,6 +71,15 @@
       <param name="camera_frame" value="$(arg camera_frame)"/>
       <param name="every_frame" value="$(arg every_frame)"/>
       <param name="graph_id" value="$(arg _graph_id)"/>
+    </node>
+
+    <node if="$(arg tracking)" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
+          type="$(eval 'nodelet' if arg('_nodelet') else 'tracker_node')" name="tracker"
+          args="$(eval 'load sea_target_geolocation/Tracker ' + arg('manager') if arg('_nodelet') else '')"
+          output="screen">
+      <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param name="markers" value="$(arg markers)"/>
+      <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
     <node if="$(eval arg('image_topic') != 'none')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"

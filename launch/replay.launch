@@ -10,6 +10,7 @@
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
   <arg name="datum" default="first_fix" doc="'lat lon height' of map, or first_fix (kept while this launch lasts)"/>
   <arg name="every_frame" default="false" doc="the recording holds every image, also empty ones (skipped frame numbers are warned); recordings by seageo simulate/convert hold none without detections"/>
+  <arg name="tracking" default="true" doc="per-target tracks (the Tracker: tracks, tracks/ID/fix, track_markers)"/>
   <arg name="wait_s" default="0.5" doc="longest wait of a detection for its INS/pod (s)"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
   <arg name="image_topic" default="none" doc="camera images to draw the results on (image_overlay), or none"/>
@@ -22,6 +23,7 @@
     <arg name="standalone" value="$(arg standalone)"/>
     <arg name="datum" value="$(arg datum)"/>
     <arg name="every_frame" value="$(arg every_frame)"/>
+    <arg name="tracking" value="$(arg tracking)"/>
     <arg name="wait_s" value="$(arg wait_s)"/>
     <arg name="stale_s" value="$(arg stale_s)"/>
     <arg name="image_topic" value="$(arg image_topic)"/>

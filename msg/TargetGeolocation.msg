@@ -17,3 +17,8 @@ float64 sigma_east_m
 float64 sigma_north_m
 float64 corr_east_north
 float64 cep95_m
+# The part of the east/north covariance that is the same for every frame and target
+# (tracking.correlated_*): what the Tracker does not average away. m².
+float64 correlated_var_east_m2
+float64 correlated_cov_east_north_m2
+float64 correlated_var_north_m2

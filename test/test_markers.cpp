@@ -1,11 +1,13 @@
 // The Geolocator's rviz markers from a scene: what is drawn, where, and what is not.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <string>
 
 #include "sea_target_geolocation/map_shapes.h"
 #include "sea_target_geolocation/ros/markers.h"
+#include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -100,6 +102,48 @@ TEST(Markers, NothingToDrawGivesNoEmptyMarkers) {
   TargetGeolocationArray none;
   scene.results = &none;
   EXPECT_TRUE(sceneMarkers(scene).markers.empty());
+}
+
+TEST(Markers, TracksGetTheirLatestPositionEllipseDriftArrowAndHistory) {
+  const GeodeticPoint datum{38.9, 121.6, 0.0};
+  TargetTrackArray tracks;
+  TargetTrack t;
+  t.target_id = 4;
+  t.lat_deg = 38.91;
+  t.lon_deg = 121.61;
+  t.vel_north_mps = 0.5;  // drifting north at 0.5 m/s: 300 m in the 600 s of the arrow
+  t.speed_mps = 0.5;
+  t.sigma_east_m = t.sigma_north_m = 5.0;
+  t.cep95_m = 12.2;
+  tracks.tracks.push_back(t);
+  const std::map<std::int64_t, std::deque<GeodeticPoint>> history{
+      {4, {{38.9095, 121.61, 0.0}, {38.9098, 121.61, 0.0}, {38.91, 121.61, 0.0}}}};
+  TrackScene scene;
+  scene.map_from_earth = mapFromEarth(datum);
+  scene.tracks = &tracks;
+  scene.history = &history;
+  const visualization_msgs::MarkerArray array = trackSceneMarkers(scene);
+  const auto ns = byNamespace(array);
+  for (const char* name : {"track_latest", "track_labels", "track_ellipse", "drift_arrow", "track_history"}) {
+    ASSERT_EQ(ns.count(name), 1u) << name;
+    EXPECT_EQ(ns.at(name)[0]->id, 4);
+    EXPECT_EQ(ns.at(name)[0]->header.frame_id, "map");
+  }
+  const Eigen::Vector3d at = scene.map_from_earth * ecefOf({38.91, 121.61, 0.0});
+  const auto& arrow = ns.at("drift_arrow")[0]->points;
+  ASSERT_EQ(arrow.size(), 5u);  // tail, tip, barb, tip, barb
+  const Eigen::Vector3d tip(arrow[1].x, arrow[1].y, arrow[1].z);
+  // 300 m north of the target (1 cm: the sea curves 7 mm over 300 m).
+  EXPECT_NEAR((tip - at).norm(), 300.0, 0.01);
+  // North in map is the datum's: 0.01° of longitude away the meridian is turned by
+  // Δλ·sin φ = 0.0063°, 3.3 cm over 300 m.
+  EXPECT_NEAR(tip.x() - at.x(), -300.0 * deg2rad(0.01 * std::sin(deg2rad(38.91))), 0.005);
+  EXPECT_GT(tip.y() - at.y(), 299.9);
+  const auto& ellipse = ns.at("track_ellipse")[0]->points;
+  ASSERT_EQ(ellipse.size(), 37u);
+  for (const auto& p : ellipse) EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), kEllipse95Scale * 5.0, 2e-3);
+  EXPECT_EQ(ns.at("track_history")[0]->points.size(), 3u);
+  EXPECT_NE(ns.at("track_labels")[0]->text.find("drift 0.50 m/s 000"), std::string::npos) << ns.at("track_labels")[0]->text;
 }
 
 }  // namespace

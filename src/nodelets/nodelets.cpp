@@ -12,6 +12,7 @@
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_attitude_filter.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/ros/live_tracker.h"
 
 namespace sea_target_geolocation {
 
@@ -34,6 +35,7 @@ class FrameChainNodelet : public JobNodelet<FrameChainPublisher> {};
 class AttitudeFilterNodelet : public JobNodelet<LiveAttitudeFilter> {};
 class GeolocatorNodelet : public JobNodelet<LiveGeolocator> {};
 class ImageOverlayNodelet : public JobNodelet<ImageOverlay> {};
+class TrackerNodelet : public JobNodelet<LiveTracker> {};
 
 }  // namespace sea_target_geolocation
 
@@ -42,3 +44,4 @@ PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::FrameChainNodelet, nodelet::Nodel
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::AttitudeFilterNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::GeolocatorNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::ImageOverlayNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::TrackerNodelet, nodelet::Nodelet)

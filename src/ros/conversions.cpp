@@ -123,8 +123,65 @@ TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel,
     m.sigma_north_m = g.sigma_north_m;
     m.corr_east_north = g.corr_east_north;
     m.cep95_m = g.cep95_m;
+    m.correlated_var_east_m2 = g.correlated_covariance(0, 0);
+    m.correlated_cov_east_north_m2 = g.correlated_covariance(0, 1);
+    m.correlated_var_north_m2 = g.correlated_covariance(1, 1);
   }
   return m;
+}
+
+TrackMeasurement trackMeasurement(double stamp, const TargetGeolocation& t) {
+  Geolocation g;
+  g.sigma_east_m = t.sigma_east_m;
+  g.sigma_north_m = t.sigma_north_m;
+  g.corr_east_north = t.corr_east_north;
+  TrackMeasurement m;
+  m.stamp = stamp;
+  m.target_id = t.target_id;
+  m.position = {t.lat_deg, t.lon_deg, t.height_m};
+  m.covariance = g.covariance();
+  m.correlated_covariance << t.correlated_var_east_m2, t.correlated_cov_east_north_m2, t.correlated_cov_east_north_m2,
+      t.correlated_var_north_m2;
+  return m;
+}
+
+TargetTrack trackMessage(const TrackState& s) {
+  TargetTrack m;
+  m.target_id = s.target_id;
+  m.lat_deg = s.position.lat_deg;
+  m.lon_deg = s.position.lon_deg;
+  m.height_m = s.position.height_m;
+  m.vel_east_mps = s.vel_east_mps;
+  m.vel_north_mps = s.vel_north_mps;
+  m.speed_mps = s.speed();
+  m.course_deg = s.courseDeg();
+  m.sigma_east_m = s.sigmaEast();
+  m.sigma_north_m = s.sigmaNorth();
+  m.corr_east_north = s.correlationEastNorth();
+  m.cep95_m = s.cep95_m;
+  m.sigma_vel_east_mps = std::sqrt(s.velocity_covariance(0, 0));
+  m.sigma_vel_north_mps = std::sqrt(s.velocity_covariance(1, 1));
+  m.detections = s.detections;
+  m.rejected = s.rejected;
+  m.restarts = s.restarts;
+  m.first_fix = rosTimeFromSeconds(s.first_fix).value_or(ros::Time());
+  m.last_fix = rosTimeFromSeconds(s.last_fix).value_or(ros::Time());
+  return m;
+}
+
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const TrackState& s, double surface_sigma_m) {
+  auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
+  fix->header.stamp = stamp;
+  fix->header.frame_id = "track_" + std::to_string(s.target_id);
+  fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  fix->latitude = s.position.lat_deg;
+  fix->longitude = s.position.lon_deg;
+  fix->altitude = s.position.height_m;
+  const Eigen::Matrix2d& P = s.position_covariance;
+  const double su = surface_sigma_m;
+  fix->position_covariance = {P(0, 0), P(0, 1), 0, P(1, 0), P(1, 1), 0, 0, 0, su * su};
+  fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
+  return fix;
 }
 
 }  // namespace sea_target_geolocation

@@ -10,7 +10,7 @@ import roslaunch.rlutil
 
 launch_dir = sys.argv[1]
 switches = {"standalone": ["true", "false"], "use_filter": ["true", "false"], "rviz": ["true", "false"],
-            "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"]}
+            "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"], "tracking": ["true", "false"]}
 failures = 0
 checked = 0
 for name in sorted(os.listdir(launch_dir)):

@@ -1,7 +1,9 @@
 // Under rostest: a simulated bag replayed through the geolocation graph gives the same
 // results as `seageo process` on the same bag (SPEC §6, issue 6): every detection once,
-// the same status, positions within 1 mm. Parameters (private): results_csv (process
-// output), tolerance_m, timeout_s.
+// the same status, positions within 1 mm; and the Tracker the same tracks as
+// tracks.csv (issue 14): every row once, positions within 1 mm, drifts within 0.1 mm/s,
+// the same counts. Parameters (private): results_csv, tracks_csv (process output),
+// tolerance_m, timeout_s.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -14,6 +16,7 @@
 #include <diagnostic_msgs/DiagnosticArray.h>
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/stream_csv.h"
@@ -57,6 +60,28 @@ std::map<Key, Row> readResults(const std::string& path) {
   return rows;
 }
 
+/// tracks.csv: by (stamp as written, target id), its fields as numbers.
+std::map<Key, std::vector<double>> readTracks(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,...,cep95_m,detections,rejected
+  std::map<Key, std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f(1);
+    for (const char c : line) {
+      if (c == ',') {
+        f.emplace_back();
+      } else {
+        f.back() += c;
+      }
+    }
+    std::vector<double> values;
+    for (std::size_t i = 2; i < 14 && i < f.size(); ++i) values.push_back(std::stod(f[i]));
+    rows[{f[0], std::stoll(f[1])}] = values;
+  }
+  return rows;
+}
+
 const char* statusOf(const TargetGeolocation& t) { return statusName(static_cast<Status>(t.status)); }
 
 /// Everything the graph publishes: results by (stamp, id) and the geolocator's
@@ -74,6 +99,12 @@ class LiveResults {
                                                         ++received;
                                                       }
                                                     });
+    tracks_ = nh.subscribe<TargetTrackArray>("/seageo/tracks", 1000, [this](const TargetTrackArray::ConstPtr& msg) {
+      std::string stamp;
+      appendStamp(stamp, seconds(msg->header.stamp));
+      std::lock_guard<std::mutex> lock(mutex);
+      for (const auto& t : msg->tracks) tracks[{stamp, t.target_id}].push_back(t);
+    });
     diagnostics_ = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
         "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
           std::lock_guard<std::mutex> lock(mutex);
@@ -101,9 +132,10 @@ class LiveResults {
   std::map<Key, std::vector<TargetGeolocation>> got;
   std::size_t received = 0;
   std::map<std::string, std::string> diagnostics;
+  std::map<Key, std::vector<TargetTrack>> tracks;
 
  private:
-  ros::Subscriber results_, diagnostics_;
+  ros::Subscriber results_, tracks_, diagnostics_;
 };
 
 /// How the live results differ from process's.
@@ -137,6 +169,37 @@ Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::
     c.worst_cep_m = std::max(c.worst_cep_m, std::abs(t.cep95_m - row.cep95));
   }
   return c;
+}
+
+/// The Tracker's rows against tracks.csv; returns the largest position difference (m).
+double compareTracks(const std::map<Key, std::vector<double>>& expected, const std::map<Key, std::vector<TargetTrack>>& got) {
+  EXPECT_EQ(got.size(), expected.size()) << "track rows published vs rows of tracks.csv";
+  std::size_t missing = 0, twice = 0, counts = 0;
+  double worst_m = 0, worst_vel = 0, worst_cep = 0;
+  for (const auto& [key, row] : expected) {
+    const auto it = got.find(key);
+    if (it == got.end()) {
+      if (++missing < 5) ADD_FAILURE() << "no track row for " << key.first << " id " << key.second;
+      continue;
+    }
+    twice += it->second.size() != 1;
+    const TargetTrack& t = it->second.front();
+    const double north = (t.lat_deg - row[0]) * M_PI / 180.0 * 6.3567e6;
+    const double east = (t.lon_deg - row[1]) * M_PI / 180.0 * 6.3781e6 * std::cos(row[0] * M_PI / 180.0);
+    worst_m = std::max(worst_m, std::hypot(north, east));
+    worst_vel = std::max({worst_vel, std::abs(t.vel_east_mps - row[2]), std::abs(t.vel_north_mps - row[3])});
+    worst_cep = std::max(worst_cep, std::abs(t.cep95_m - row[9]));
+    counts += t.detections != static_cast<std::uint64_t>(row[10]) || t.rejected != static_cast<std::uint64_t>(row[11]);
+  }
+  EXPECT_EQ(missing, 0u);
+  EXPECT_EQ(twice, 0u);
+  EXPECT_EQ(counts, 0u) << "rows whose detections or rejected counts differ";
+  // tracks.csv keeps 1e-9° (0.1 mm), 1e-4 m/s and 0.1 mm: the bounds are above its rounding.
+  EXPECT_LT(worst_vel, 1e-4 + 1e-9);
+  EXPECT_LT(worst_cep, 1e-3);
+  std::printf("replay: %zu track rows; largest difference from tracks.csv: %.3g m, %.3g m/s, %.3g m CEP95\n",
+              expected.size(), worst_m, worst_vel, worst_cep);
+  return worst_m;
 }
 
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
@@ -175,6 +238,12 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   EXPECT_LT(c.worst_cep_m, tolerance_m);
   std::printf("replay: %zu detections, %zu OK, %zu NO_POSE; largest difference from seageo process: %.3g m horizontal, "
               "%.3g m height, %.3g m CEP95\n", expected.size(), c.ok, no_pose, c.worst_m, c.worst_h_m, c.worst_cep_m);
+  std::string tracks_csv;
+  if (pnh.getParam("tracks_csv", tracks_csv)) {
+    const auto tracks = readTracks(tracks_csv);
+    ASSERT_GT(tracks.size(), 10u) << tracks_csv;
+    EXPECT_LT(compareTracks(tracks, live.tracks), tolerance_m);
+  }
 }
 
 }  // namespace

@@ -18,11 +18,13 @@
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/TargetGeolocation.h"
 #include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/frame_chain.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/line_of_sight.h"
 #include "sea_target_geolocation/pose.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/target_tracker.h"
 
 namespace sea_target_geolocation {
 
@@ -51,6 +53,15 @@ TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel,
 /// covariance, @p surface_sigma_m up), in the frame `target_<id>`.
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, std::int64_t target_id, const Geolocation& g,
                                              double surface_sigma_m);
+
+/// A located target (status OK) of an image at @p stamp as the tracker takes it: the
+/// covariance exactly as `process` forms it (Geolocation::covariance).
+TrackMeasurement trackMeasurement(double stamp, const TargetGeolocation& t);
+/// A track as a message.
+TargetTrack trackMessage(const TrackState& s);
+/// A track's position as sensor_msgs/NavSatFix in the frame `track_<id>` (the east/north
+/// covariance, @p surface_sigma_m up).
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const TrackState& s, double surface_sigma_m);
 
 /// The filter's output at @p stamp (image clock): the filtered attitude, its 1σ, and
 /// the attitude measured.

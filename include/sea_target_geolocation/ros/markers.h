@@ -1,8 +1,9 @@
 /**
  * @file markers.h
- * @brief The Geolocator's rviz markers (SPEC §6) built from the core's shapes
- * (map_shapes.h): the platform track, the camera footprint, the line of sight to each
- * located target, the targets with labels and their 95 % ellipses. Everything is given
+ * @brief The rviz markers (SPEC §6) built from the core's shapes (map_shapes.h): the
+ * Geolocator's platform track, camera footprint, line of sight to each located target,
+ * the targets with labels and their 95 % ellipses; the Tracker's tracks with their
+ * ellipses, drift arrows and history. Everything is given
  * in ECEF or geodetic coordinates and drawn in the `map` frame.
  */
 #pragma once
@@ -12,10 +13,13 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <deque>
+#include <map>
 #include <vector>
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/geodesy.h"
 
 namespace sea_target_geolocation {
@@ -37,5 +41,22 @@ struct MarkerScene {
  * the target ids).
  */
 visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene);
+
+/// What the Tracker shows: every track at one time, with a short history of each.
+struct TrackScene {
+  ros::Time stamp;
+  Eigen::Isometry3d map_from_earth = Eigen::Isometry3d::Identity();
+  const TargetTrackArray* tracks = nullptr;
+  const std::map<std::int64_t, std::deque<GeodeticPoint>>* history = nullptr;  ///< oldest first
+  double scale = 1.0;
+  double drift_horizon_s = 600.0;  ///< the drift arrow's length in time
+};
+
+/**
+ * @brief The markers of @p scene, per track (ids are the target ids) for 2 s:
+ * `track_latest` (sphere), `track_labels`, `track_ellipse` (95 %), `drift_arrow`
+ * (where the drift takes it in drift_horizon_s), `track_history`.
+ */
+visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene);
 
 }  // namespace sea_target_geolocation

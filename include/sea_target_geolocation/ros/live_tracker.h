@@ -1,0 +1,84 @@
+/**
+ * @file live_tracker.h
+ * @brief The Tracker job (SPEC §10): the Geolocator's located targets, in the order
+ * they come, into the core's TargetTracker — `seageo process`'s own tracks — published
+ * as a TargetTrackArray on `tracks` (every tracking.output_interval_s of image time, or
+ * per detection used when it is 0), a sensor_msgs/NavSatFix per track
+ * (`tracks/<id>/fix`) and rviz markers in `map` (`track_markers`: latest position,
+ * 95 % ellipse, drift arrow, the last `history_s` of the track). Diagnostics count the
+ * tracks, the outliers of the gate and the detections that came too late to use.
+ *
+ * `process` tracks its detections in time order, however they were recorded; live
+ * they come in the order the Geolocator answers, which is the order the detector's
+ * messages arrived. So that both see the same sequence, an array waits until one
+ * `reorder_s` newer (image time) has come, or `reorder_s` of wall time without any, and
+ * the waiting ones go to the tracker oldest first. An array older than what the tracker
+ * has already taken is counted late (its detections unused).
+ */
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <deque>
+#include <map>
+#include <string>
+
+#include "sea_target_geolocation/TargetGeolocationArray.h"
+#include "sea_target_geolocation/TargetTrackArray.h"
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/ros/stream_monitor.h"
+#include "sea_target_geolocation/target_tracker.h"
+
+namespace sea_target_geolocation {
+
+class LiveTracker {
+ public:
+  /// Subscribes `geolocations` on @p nh; publishes `tracks`, `tracks/<id>/fix`,
+  /// `track_markers`. Throws ConfigError on a bad configuration.
+  LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  LiveTracker(const LiveTracker&) = delete;
+  LiveTracker& operator=(const LiveTracker&) = delete;
+
+  std::uint64_t outliers() const { return outliers_; }
+  std::uint64_t late() const { return tracker_.late(); }
+
+ private:
+  void onGeolocations(const TargetGeolocationArray::ConstPtr& msg);
+  /// Tracks the waiting arrays up to @p until (image time), oldest first.
+  void release(double until);
+  void track(const TargetGeolocationArray& msg);
+  void publishRows(const ros::Time& stamp);
+  void publishMarkers(const TargetTrackArray& tracks);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  std::string name_;
+  Config config_;
+  TargetTracker tracker_;
+  double history_s_ = 120.0;
+  double reorder_s_ = 1.0;
+  std::multimap<double, TargetGeolocationArray::ConstPtr> waiting_;  ///< by image time, arrival order kept
+  double newest_ = -1e300;
+  ros::WallTimer flush_;
+  double marker_scale_ = 1.0;
+  bool markers_ = true;
+  std::size_t max_fix_topics_ = 256;
+  std::vector<TrackState> rows_;  ///< of the output time being gathered
+  std::map<std::int64_t, std::deque<std::pair<double, GeodeticPoint>>> history_;
+
+  tf2_ros::Buffer tf_;
+  tf2_ros::TransformListener listener_;
+  ros::NodeHandle nh_;
+  ros::Subscriber sub_;
+  ros::Publisher tracks_pub_, markers_pub_;
+  std::map<std::int64_t, ros::Publisher> fix_pubs_;
+  diagnostic_updater::Updater updater_;
+  StreamMonitor in_, out_;
+  std::uint64_t outliers_ = 0, restarts_ = 0, started_ = 0;
+  std::string last_tf_error_;
+};
+
+}  // namespace sea_target_geolocation

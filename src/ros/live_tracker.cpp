@@ -1,0 +1,142 @@
+#include "sea_target_geolocation/ros/live_tracker.h"
+
+#include <tf2_eigen/tf2_eigen.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "sea_target_geolocation/map_writer.h"
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/ros/markers.h"
+
+namespace sea_target_geolocation {
+
+LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : name_(name),
+      config_(loadNodeConfig(pnh, name)),
+      tracker_(config_.tracking),
+      listener_(tf_),
+      nh_(nh),
+      updater_(nh, pnh),
+      in_("geolocations", 1.0),
+      out_("tracks", 1.0) {
+  pnh.param("history_s", history_s_, history_s_);
+  pnh.param("reorder_s", reorder_s_, reorder_s_);
+  reorder_s_ = std::max(0.0, reorder_s_);
+  pnh.param("markers", markers_, true);
+  pnh.param("marker_scale", marker_scale_, 1.0);
+  int max_fix = 256;
+  pnh.param("max_fix_topics", max_fix, max_fix);
+  max_fix_topics_ = static_cast<std::size_t>(std::max(0, max_fix));
+  double stale_s = 1.0;
+  pnh.param("stale_s", stale_s, stale_s);
+  in_.setStaleAfter(stale_s);
+  out_.setStaleAfter(std::max(stale_s, 2.0 * config_.tracking.output_interval_s));
+  tracks_pub_ = nh.advertise<TargetTrackArray>("tracks", 100);
+  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("track_markers", 10);
+  sub_ = nh.subscribe("geolocations", 1000, &LiveTracker::onGeolocations, this);
+  flush_ = nh.createWallTimer(ros::WallDuration(std::max(reorder_s_, 0.01)),
+                              [this](const ros::WallTimerEvent&) { release(1e300); }, true, false);
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " tracker", this, &LiveTracker::diagnose);
+  ROS_INFO_NAMED(name_, "%s: tracks%s, a row every %.2f s, dropped after %.0f s of silence", name_.c_str(),
+                 config_.tracking.enabled ? "" : " OFF (tracking.enabled: false)", config_.tracking.output_interval_s,
+                 config_.tracking.delete_after_s);
+}
+
+void LiveTracker::onGeolocations(const TargetGeolocationArray::ConstPtr& msg) {
+  in_.tick();
+  if (!config_.tracking.enabled) return;
+  const double stamp = seconds(msg->header.stamp);
+  waiting_.emplace(stamp, msg);
+  newest_ = std::max(newest_, stamp);
+  release(newest_ - reorder_s_);
+  // What is left goes after reorder_s of silence (the end of a replay, a stopped detector).
+  flush_.stop();
+  if (!waiting_.empty()) flush_.start();
+}
+
+void LiveTracker::release(double until) {
+  while (!waiting_.empty() && waiting_.begin()->first <= until) {
+    const TargetGeolocationArray::ConstPtr msg = waiting_.begin()->second;
+    waiting_.erase(waiting_.begin());
+    track(*msg);
+  }
+}
+
+void LiveTracker::track(const TargetGeolocationArray& msg) {
+  const double stamp = seconds(msg.header.stamp);
+  // The rows due up to this image, before its detections (as TrackLog::run does).
+  tracker_.advanceTo(stamp, [this](const TrackState& s) {
+    if (!rows_.empty() && rows_.front().stamp != s.stamp) publishRows(rosTime(rows_.front().stamp));
+    rows_.push_back(s);
+  });
+  if (!rows_.empty()) publishRows(rosTime(rows_.front().stamp));
+  for (const TargetGeolocation& t : msg.targets) {
+    if (t.status != TargetGeolocation::OK) continue;
+    const TrackUpdate update = tracker_.add(trackMeasurement(stamp, t));
+    outliers_ += update == TrackUpdate::Outlier;
+    restarts_ += update == TrackUpdate::Restarted;
+    started_ += update == TrackUpdate::Started;
+    if (config_.tracking.output_interval_s > 0.0 || update == TrackUpdate::Outlier || update == TrackUpdate::Late) continue;
+    if (const auto s = tracker_.lastUpdated()) rows_.push_back(*s);
+  }
+  if (!rows_.empty()) publishRows(msg.header.stamp);
+}
+
+void LiveTracker::publishRows(const ros::Time& stamp) {
+  auto out = boost::make_shared<TargetTrackArray>();
+  out->header.stamp = stamp;
+  out->header.frame_id = frames::kEarth;
+  for (const TrackState& s : rows_) {
+    out->tracks.push_back(trackMessage(s));
+    auto& history = history_[s.target_id];
+    history.emplace_back(s.stamp, s.position);
+    while (!history.empty() && history.front().first < s.stamp - history_s_) history.pop_front();
+    if (fix_pubs_.count(s.target_id) == 0 && fix_pubs_.size() < max_fix_topics_) {
+      fix_pubs_[s.target_id] =
+          nh_.advertise<sensor_msgs::NavSatFix>("tracks/" + std::to_string(s.target_id) + "/fix", 10);
+    }
+    const auto pub = fix_pubs_.find(s.target_id);
+    if (pub != fix_pubs_.end()) pub->second.publish(navSatFixMessage(stamp, s, config_.sigmas.surface_m));
+  }
+  rows_.clear();
+  tracks_pub_.publish(out);
+  out_.tick();
+  if (markers_ && markers_pub_.getNumSubscribers() > 0) publishMarkers(*out);
+}
+
+void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
+  TrackScene scene;
+  try {
+    scene.map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
+  } catch (const tf2::TransformException& e) {
+    last_tf_error_ = e.what();
+    return;  // no datum yet: nothing to draw in
+  }
+  std::map<std::int64_t, std::deque<GeodeticPoint>> history;
+  for (const auto& [id, points] : history_) {
+    for (const auto& [t, p] : points) history[id].push_back(p);
+  }
+  scene.stamp = tracks.header.stamp;
+  scene.tracks = &tracks;
+  scene.history = &history;
+  scene.scale = marker_scale_;
+  scene.drift_horizon_s = MapWriter::kDriftArrow_s;
+  markers_pub_.publish(trackSceneMarkers(scene));
+}
+
+void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, config_.tracking.enabled ? "tracking" : "tracking off");
+  in_.report(status);
+  if (config_.tracking.enabled) out_.report(status);
+  status.add("live tracks", tracker_.tracksAt(0.0).size());
+  status.add("tracks started", started_);
+  status.add("outliers (gated)", outliers_);
+  status.add("restarts after outliers in a row", restarts_);
+  status.add("detections too late to use", tracker_.late());
+  status.add("arrays waiting to be put in time order", waiting_.size());
+  if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
+}
+
+}  // namespace sea_target_geolocation
