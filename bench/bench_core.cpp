@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
   }
   const std::vector<Frame> frames = makeFrames(11);
   Config ellipsoid_config;
+  ellipsoid_config.surface.model = "ellipsoid";  // (the default surface is egm96 since SPEC §10)
   Config egm96_config;
   egm96_config.surface.model = "egm96";
   const Geolocator ellipsoid{ellipsoid_config}, egm96{egm96_config};

@@ -54,6 +54,9 @@ echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc
 report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
 report "process CSV" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --out "$work/o1" --no-plots --quiet)"
+printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
+report "process CSV, tracking off" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/no_tracks.yaml" "${csv[@]}" --out "$work/o5" --no-plots --quiet)"
 report "process CSV + truth" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots --quiet)"
 report "process CSV, EGM96 surface" "$detections" \

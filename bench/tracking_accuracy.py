@@ -40,7 +40,7 @@ def main(dirs):
             if age >= 60:
                 vel.append(float(r["vel_error_mps"]))
             nees.append(float(r["nees"]))
-        single += [float(r["error_m"]) for r in csv.DictReader(open(f"{d}/results.csv")) if r["status"] == "OK"]
+        single += [float(r["error_m"]) for r in csv.DictReader(open(f"{d}/results.csv")) if r["status"] == "OK" and r["error_m"]]
     print(f"runs {len(dirs)}, track rows {len(nees)}, detections {len(single)}")
     print("| track age | rows | track p95 m | plain average p95 m | single detection p95 m |")
     print("|---|---:|---:|---:|---:|")

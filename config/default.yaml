@@ -61,5 +61,6 @@ tracking:                           # one track per target id on the sea (tracks
   restart_after_outliers: 10        # outliers in a row: the track starts again there
   delete_after_s: 120.0             # a track without detections this long is dropped
   output_interval_s: 1.0            # tracks.csv row spacing; 0 = a row per detection
+  reorder_s: 1.0                    # detections put back in time order within this window
   correlated_ins: true              # INS position/attitude errors do not average out
   correlated_pod: false             # ... nor pan/tilt errors (true for a biased pod)

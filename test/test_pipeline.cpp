@@ -185,22 +185,36 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
 }
 
 std::string tracksCsvOf(const Simulation& sim, const RecordedStreams& streams) {
-  TrackLog tracks(sim.config.tracking);
+  TrackLog tracks(sim.config.tracking, &sim.truth);
   Pipeline(sim.config, Model::Iesi).run(streams, &sim.truth, [&](const DetectionOutcome& o) { tracks.add(o); });
-  tracks.run(&sim.truth);
+  tracks.finish();
   return tracks.csv();
 }
 
-TEST(Tracks, TheSameWhateverTheOrderOfTheDetections) {
-  // A detector's log need not be in time order: the tracks are made in time order.
+TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {
+  // A detector's log need not be in time order: shuffled within 0.9 s (under
+  // tracking.reorder_s), the detections are tracked in time order all the same, and
+  // the tracks are those of the ordered log. Shuffled over 3 s, some come too late.
   Scenario s = longRangePass();
   setTable21Noise(s);
   const Simulation sim = simulate(s);
   RecordedStreams streams = test::streamsOf(sim);
   const std::string in_order = tracksCsvOf(sim, streams);
-  std::reverse(streams.detections.begin(), streams.detections.end());
-  EXPECT_EQ(tracksCsvOf(sim, streams), in_order);
   EXPECT_GT(std::count(in_order.begin(), in_order.end(), '\n'), 5 * 19);  // five targets, a row a second
+  auto shuffled = [&](double span_s) {
+    RecordedStreams copy = streams;
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> jitter(0.0, span_s);
+    std::vector<std::pair<double, std::size_t>> keys;
+    for (std::size_t i = 0; i < copy.detections.size(); ++i) keys.emplace_back(copy.detections[i].detection.stamp + jitter(rng), i);
+    std::sort(keys.begin(), keys.end());
+    std::vector<DetectionRecord> reordered;
+    for (const auto& [key, i] : keys) reordered.push_back(copy.detections[i]);
+    copy.detections = reordered;
+    return copy;
+  };
+  EXPECT_EQ(tracksCsvOf(sim, shuffled(0.9)), in_order);
+  EXPECT_NE(tracksCsvOf(sim, shuffled(3.0)), in_order);
 }
 
 TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {

@@ -7,6 +7,7 @@
 #include <GeographicLib/LocalCartesian.hpp>
 #include <cmath>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sea_target_geolocation/numbers.h"
@@ -319,6 +320,28 @@ TEST(TargetTracker, WritesNothingForTheSilenceBetweenTwoFlights) {
     tracker.add(m);
   }
   EXPECT_EQ(rows, 120u);  // 1 … 120 s (the tick at 0 s comes before the first detection)
+}
+
+TEST(TimeOrderWindow, GivesOutInTimeOrderWhatCameWithinTheWindow) {
+  // Arrival: 0.0, 0.5 (a), 0.3, 0.5 (b), 1.2, 2.0, 0.1 (too late: 0.3 is out), 2.1; window 1 s.
+  TimeOrderWindow<std::string> w(1.0);
+  std::vector<std::string> out;
+  auto release = [&](std::string s) { out.push_back(std::move(s)); };
+  w.add(0.0, "0.0", release);
+  w.add(0.5, "0.5a", release);
+  w.add(0.3, "0.3", release);
+  w.add(0.5, "0.5b", release);
+  EXPECT_TRUE(out.empty());
+  w.add(1.2, "1.2", release);  // what is 1 s older than 1.2: 0.0
+  EXPECT_EQ(out, (std::vector<std::string>{"0.0"}));
+  w.add(2.0, "2.0", release);  // 0.3, 0.5a, 0.5b (equal stamps in arrival order)
+  EXPECT_EQ(out, (std::vector<std::string>{"0.0", "0.3", "0.5a", "0.5b"}));
+  w.add(0.1, "0.1", release);  // older than 0.5, already out: at once
+  EXPECT_EQ(out.back(), "0.1");
+  w.add(2.1, "2.1", release);
+  EXPECT_EQ(w.size(), 3u);
+  w.flush(release);
+  EXPECT_EQ(out, (std::vector<std::string>{"0.0", "0.3", "0.5a", "0.5b", "0.1", "1.2", "2.0", "2.1"}));
 }
 
 TEST(Numbers, FormatsIsoTimesAndDegreesDecimalMinutes) {

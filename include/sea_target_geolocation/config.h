@@ -104,6 +104,9 @@ struct TrackingConfig {
   int restart_after_outliers = 10;
   double delete_after_s = 120.0;         ///< a track silent this long is dropped
   double output_interval_s = 1.0;        ///< tracks.csv rows; 0 = one per detection
+  /// Detections are tracked in time order: each waits until one this much newer (image
+  /// time) has come (TimeOrderWindow). Older than what was tracked already: late, unused.
+  double reorder_s = 1.0;
   /// Error sources whose errors stay the same from frame to frame and across the
   /// targets of a frame, so averaging detections does not shrink them: INS position
   /// and attitude, pod pan/tilt. Installation, focal length and surface height always

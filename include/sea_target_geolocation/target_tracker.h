@@ -15,8 +15,13 @@
  */
 #pragma once
 
+#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Core>
 #include <cstdint>
+#include <deque>
+#include <iterator>
+#include <limits>
+#include <utility>
 #include <functional>
 #include <map>
 #include <optional>
@@ -59,6 +64,49 @@ struct TrackState {
   double correlationEastNorth() const;
 };
 
+/**
+ * @brief Puts what arrives a little out of time order back in order, for the tracks
+ * offline and live alike (the one rule): an item waits until one @p window_s newer has
+ * arrived (or flush()), then the waiting ones go out oldest first, equal stamps in
+ * arrival order. An item older than one already given out goes out at once (the
+ * tracker counts it late). Memory: the items of one window.
+ */
+template <typename T>
+class TimeOrderWindow {
+ public:
+  explicit TimeOrderWindow(double window_s) : window_s_(window_s) {}
+  template <typename Release>
+  void add(double stamp, T item, Release&& release) {
+    if (stamp < released_) {
+      release(std::move(item));
+      return;
+    }
+    // Nearly always the newest: appended; otherwise placed after its equals.
+    auto at = waiting_.end();
+    while (at != waiting_.begin() && std::prev(at)->first > stamp) --at;
+    waiting_.emplace(at, stamp, std::move(item));
+    const double until = waiting_.back().first - window_s_;
+    while (!waiting_.empty() && waiting_.front().first <= until) pop(release);
+  }
+  template <typename Release>
+  void flush(Release&& release) {
+    while (!waiting_.empty()) pop(release);
+  }
+  std::size_t size() const { return waiting_.size(); }
+
+ private:
+  template <typename Release>
+  void pop(Release& release) {
+    released_ = waiting_.front().first;
+    T item = std::move(waiting_.front().second);
+    waiting_.pop_front();
+    release(std::move(item));
+  }
+  double window_s_;
+  double released_ = -std::numeric_limits<double>::infinity();
+  std::deque<std::pair<double, T>> waiting_;
+};
+
 /// What the tracker did with one measurement.
 enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late };
 
@@ -67,8 +115,9 @@ class TargetTracker {
   explicit TargetTracker(const TrackingConfig& config);
   /**
    * @brief Takes one detection. Measurements come in time order; one older than its
-   * track's latest by more than a millisecond is Late (counted, not used). A track
-   * silent for delete_after_s is dropped first and the detection begins a new one.
+   * track's latest by more than a millisecond is Late (counted, not used). When its
+   * track has been silent for delete_after_s it is dropped and the detection begins a
+   * new one.
    */
   TrackUpdate add(const TrackMeasurement& m);
   /**
@@ -85,6 +134,8 @@ class TargetTracker {
   std::vector<TrackState> tracksAt(double stamp) const;
   /// Each live track at its latest detection.
   std::vector<TrackState> latest() const;
+  /// The last state of each track dropped after its silence (the latest per target id).
+  const std::map<std::int64_t, TrackState>& dropped() const { return dropped_; }
   std::uint64_t late() const { return late_; }
   const TrackingConfig& config() const { return config_; }
 
@@ -93,6 +144,7 @@ class TargetTracker {
   /// its first detection.
   struct Track {
     GeodeticPoint origin;
+    GeographicLib::LocalCartesian plane;  ///< the tangent plane at origin
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
     Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
     double stamp = 0.0;        ///< time of x
@@ -105,10 +157,12 @@ class TargetTracker {
   TrackState stateOf(const Track& track, double stamp) const;
   void start(Track& track, const TrackMeasurement& m, const Eigen::Vector2d& en, double up);
   void dropSilent(double stamp);
+  std::map<std::int64_t, Track>::iterator drop(std::map<std::int64_t, Track>::iterator it);
 
   TrackingConfig config_;
   double gate_;  ///< χ²₂ quantile of gate_probability
   std::map<std::int64_t, Track> tracks_;
+  std::map<std::int64_t, TrackState> dropped_;
   std::optional<double> next_output_;
   std::int64_t last_updated_ = -1;
   bool have_last_updated_ = false;

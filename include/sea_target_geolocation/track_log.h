@@ -1,13 +1,15 @@
 /**
  * @file track_log.h
  * @brief The tracks of a `process` run: every located detection, put in time order
- * and run through one TargetTracker; the rows of tracks.csv, each target's latest
- * state, and with truth the tracks' errors beside those of single detections and of a
- * plain average of them.
+ * (TimeOrderWindow, tracking.reorder_s, as live) and run through one TargetTracker as
+ * it comes; the rows of tracks.csv, each target's latest state, and with truth the
+ * tracks' errors beside those of single detections and of a plain average of them.
+ * Memory: the rows (one per target per output interval), not the detections.
  */
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -51,11 +53,12 @@ struct TrackAccuracy {
 
 class TrackLog {
  public:
-  explicit TrackLog(const TrackingConfig& config) : config_(config) {}
-  /// Keeps the located detections (any order).
+  /// With @p truth (kept by the caller, may be null) the rows get their errors.
+  TrackLog(const TrackingConfig& config, const TruthTable* truth);
+  /// Takes a detection's outcome (the located ones are tracked).
   void add(const DetectionOutcome& outcome);
-  /// Tracks them in time order; with @p truth also the errors.
-  void run(const TruthTable* truth);
+  /// After the last add(): the detections still waiting, the last rows.
+  void finish();
 
   struct Row {
     TrackState state;
@@ -64,7 +67,7 @@ class TrackLog {
     /// distance and bearing from own ship).
     GeodeticPoint platform;
   };
-  const std::vector<Row>& rows() const { return rows_; }
+  const std::deque<Row>& rows() const { return rows_; }
   /// Each target's state at its latest detection (also of tracks dropped since).
   const std::map<std::int64_t, TrackState>& latest() const { return latest_; }
   /// Where the platform was at each target's latest detection.
@@ -78,7 +81,8 @@ class TrackLog {
   };
   const std::map<std::int64_t, TargetTruth>& targetTruth() const { return target_truth_; }
   const TrackAccuracy& accuracy() const { return accuracy_; }
-  std::uint64_t late() const { return late_; }
+  /// Located detections that came more than reorder_s out of time order (not used).
+  std::uint64_t late() const { return tracker_.late(); }
   /// tracks.csv (SPEC §10), with error columns when there was truth.
   std::string csv() const;
 
@@ -90,10 +94,15 @@ class TrackLog {
   };
   std::optional<TrackTruthError> evaluate(const TrackState& state, const TruthTable& truth) const;
   void account(const TrackTruthError& error);
+  void track(const Located& l);
+  void emit(const TrackState& s);
 
   TrackingConfig config_;
-  std::vector<Located> located_;
-  std::vector<Row> rows_;
+  const TruthTable* truth_;
+  TargetTracker tracker_;
+  TimeOrderWindow<Located> window_;
+  std::optional<double> last_stamp_;
+  std::deque<Row> rows_;  ///< (a deque: grows without copying what it holds)
   std::map<std::int64_t, TrackState> latest_;
   std::map<std::int64_t, TargetTruth> target_truth_;
   std::map<std::int64_t, GeodeticPoint> platform_;
@@ -101,8 +110,6 @@ class TrackLog {
   /// Per target: Σ ECEF of its detections so far and their count (the plain average).
   std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;
   TrackAccuracy accuracy_;
-  bool with_truth_ = false;
-  std::uint64_t late_ = 0;
 };
 
 /// The report's "Targets" section: where each target is at its latest detection

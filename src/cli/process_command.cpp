@@ -91,11 +91,11 @@ class StagedOutputs {
 /// Writes each detection's results row and feeds the report and the maps.
 class OutcomeSink {
  public:
-  OutcomeSink(OutputFile& results, bool with_truth, const RecordedStreams& streams, const TrackingConfig& tracking,
-              bool quiet)
-      : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, with_truth),
+  OutcomeSink(OutputFile& results, const TruthTable* truth, const RecordedStreams& streams,
+              const TrackingConfig& tracking, bool quiet)
+      : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, truth != nullptr),
         results_(results), streams_(streams), quiet_(quiet) {
-    if (tracking.enabled) tracks.emplace(tracking);
+    if (tracking.enabled) tracks.emplace(tracking, truth);
   }
   ProcessReport report;
   MapWriter map;
@@ -205,7 +205,7 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
   std::filesystem::create_directories(o.out);
   removeAbandonedPartials(o.out);
   StagedOutputs outputs(o.out);
-  OutcomeSink sink(outputs.file("results.csv"), with_truth != nullptr, streams, config.tracking, o.quiet);
+  OutcomeSink sink(outputs.file("results.csv"), with_truth, streams, config.tracking, o.quiet);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto detections = input.detections();
@@ -228,7 +228,7 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
     outputs.text("filter.csv", filterCsv(summary));
   }
   if (sink.tracks) {
-    sink.tracks->run(with_truth);
+    sink.tracks->finish();
     sink.report.setTracks(&*sink.tracks);
     outputs.text("tracks.csv", sink.tracks->csv());
     outputs.text("tracks.gpx", tracksGpx(*sink.tracks));

@@ -131,6 +131,7 @@ void addTrackingKeys(std::vector<Key>& k) {
   k.push_back(field("tracking", "restart_after_outliers", SEAGEO_AT(tracking.restart_after_outliers), wholeIn(1, 100000)));
   k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
   k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
+  k.push_back(field("tracking", "reorder_s", SEAGEO_AT(tracking.reorder_s), nonNegative));
   k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
   k.push_back(field("tracking", "correlated_pod", SEAGEO_AT(tracking.correlated_pod), boolean));
 }

@@ -13,11 +13,6 @@ namespace sea_target_geolocation {
 
 namespace {
 
-const GeographicLib::LocalCartesian tangentPlane(const GeodeticPoint& origin) {
-  return GeographicLib::LocalCartesian(origin.lat_deg, origin.lon_deg, origin.height_m,
-                                       GeographicLib::Geocentric::WGS84());
-}
-
 // A measurement older than its track's state by more than this is late.
 constexpr double kLateTolerance_s = 1e-3;
 // The averaged part of a detection's covariance is floored at (1 cm)² per axis, so
@@ -79,12 +74,17 @@ void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vect
 }
 
 TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
-  dropSilent(m.stamp);
   have_last_updated_ = false;
   auto found = tracks_.find(m.target_id);
+  if (found != tracks_.end() && m.stamp - found->second.stamp > config_.delete_after_s) {
+    drop(found);  // silent too long: this detection begins a new track
+    found = tracks_.end();
+  }
   if (found == tracks_.end()) {
     Track& t = tracks_[m.target_id];
     t.origin = m.position;
+    t.plane = GeographicLib::LocalCartesian(m.position.lat_deg, m.position.lon_deg, m.position.height_m,
+                                            GeographicLib::Geocentric::WGS84());
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
     last_updated_ = m.target_id;
     have_last_updated_ = true;
@@ -96,7 +96,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     return TrackUpdate::Late;
   }
   double e, n, u;
-  tangentPlane(t.origin).Forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
+  t.plane.Forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
   const double dt = std::max(0.0, m.stamp - t.stamp);
   const Eigen::Matrix4d F = transition(dt);
   const Eigen::Vector4d x = F * t.x;
@@ -108,7 +108,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   // The gate also allows for the correlated errors, which differ from frame to frame
   // as the geometry changes: an outlier is a detection no error budget explains.
   const Eigen::Matrix2d gate_S = S + m.correlated_covariance + t.correlated;
-  if (innovation.dot(gate_S.ldlt().solve(innovation)) > gate_) {
+  if (innovation.dot(gate_S.inverse() * innovation) > gate_) {
     if (++t.outliers_in_row < config_.restart_after_outliers) {
       ++t.rejected;
       return TrackUpdate::Outlier;
@@ -125,10 +125,9 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   }
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
   t.x = x + K * innovation;
-  // Joseph form: stays symmetric and positive definite whatever the gain.
-  Eigen::Matrix4d IKH = Eigen::Matrix4d::Identity();
-  IKH.leftCols<2>() -= K;
-  t.P = IKH * P * IKH.transpose() + K * R * K.transpose();
+  // P − K S Kᵀ with the optimal gain, kept exactly symmetric.
+  t.P = P - K * S * K.transpose();
+  t.P = 0.5 * (t.P + t.P.transpose()).eval();
   t.stamp = m.stamp;
   t.up_m = u;
   t.correlated = m.correlated_covariance;
@@ -146,7 +145,7 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
   const Eigen::Matrix4d P = F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt);
   TrackState s;
   s.stamp = std::max(stamp, t.stamp);
-  tangentPlane(t.origin).Reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
+  t.plane.Reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
   s.vel_east_mps = x(2);
   s.vel_north_mps = x(3);
   s.position_covariance = P.topLeftCorner<2, 2>() + t.correlated;
@@ -160,9 +159,16 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
   return s;
 }
 
+std::map<std::int64_t, TargetTracker::Track>::iterator TargetTracker::drop(std::map<std::int64_t, Track>::iterator it) {
+  TrackState s = stateOf(it->second, it->second.stamp);
+  s.target_id = it->first;
+  dropped_[it->first] = s;
+  return tracks_.erase(it);
+}
+
 void TargetTracker::dropSilent(double stamp) {
   for (auto it = tracks_.begin(); it != tracks_.end();) {
-    it = stamp - it->second.stamp > config_.delete_after_s ? tracks_.erase(it) : std::next(it);
+    it = stamp - it->second.stamp > config_.delete_after_s ? drop(it) : std::next(it);
   }
 }
 

@@ -44,6 +44,9 @@ std::optional<Eigen::Vector2d> truthVelocity(const TruthTable& truth, std::int64
 
 double TrackAccuracy::velocityRms() const { return vel_rows ? std::sqrt(vel_sq_sum / vel_rows) : 0.0; }
 
+TrackLog::TrackLog(const TrackingConfig& config, const TruthTable* truth)
+    : config_(config), truth_(truth), tracker_(config), window_(config.reorder_s) {}
+
 void TrackLog::add(const DetectionOutcome& outcome) {
   const Geolocation& g = outcome.result;
   if (!g.ok()) return;
@@ -55,54 +58,58 @@ void TrackLog::add(const DetectionOutcome& outcome) {
   l.m.correlated_covariance = g.correlated_covariance;
   if (outcome.error) l.error_m = outcome.error->error_m;
   if (outcome.platform) l.platform = {outcome.platform->lat_deg, outcome.platform->lon_deg, outcome.platform->height_m};
-  located_.push_back(l);
+  window_.add(l.m.stamp, std::move(l), [this](const Located& ready) { track(ready); });
 }
 
-void TrackLog::run(const TruthTable* truth) {
-  with_truth_ = truth != nullptr;
-  std::stable_sort(located_.begin(), located_.end(),
-                   [](const Located& a, const Located& b) { return a.m.stamp < b.m.stamp; });
-  TargetTracker tracker(config_);
-  auto emit = [&](const TrackState& s) {
-    Row row{s, truth ? evaluate(s, *truth) : std::nullopt, platform_[s.target_id]};
-    if (row.truth) account(*row.truth);
-    rows_.push_back(row);
-  };
-  for (const Located& l : located_) {
-    const std::int64_t id = l.m.target_id;
-    tracker.advanceTo(l.m.stamp, emit);
-    const TrackUpdate update = tracker.add(l.m);
-    if (update == TrackUpdate::Late) continue;
+void TrackLog::emit(const TrackState& s) {
+  Row row{s, truth_ ? evaluate(s, *truth_) : std::nullopt, platform_[s.target_id]};
+  if (row.truth) account(*row.truth);
+  rows_.push_back(row);
+}
+
+void TrackLog::track(const Located& l) {
+  const std::int64_t id = l.m.target_id;
+  const auto emit = [this](const TrackState& s) { this->emit(s); };
+  tracker_.advanceTo(l.m.stamp, emit);
+  last_stamp_ = std::max(last_stamp_.value_or(l.m.stamp), l.m.stamp);
+  const TrackUpdate update = tracker_.add(l.m);
+  if (update == TrackUpdate::Late) return;
+  if (truth_) {
+    // The plain average of the target's detections, for the comparison.
     auto& [sum, count] = sums_[id];
     if (update == TrackUpdate::Started) sum.setZero(), count = 0;
     Eigen::Vector3d ecef;
     ecefFromEnu(l.m.position.lat_deg, l.m.position.lon_deg, l.m.position.height_m, ecef);
     sum += ecef;
     ++count;
-    if (l.error_m) {
-      target_truth_[id].single_frame_m.add(*l.error_m);
-      accuracy_.single_frame_m.add(*l.error_m);
-    }
-    if (const auto s = tracker.lastUpdated()) {
-      latest_[id] = *s;
-      if (update != TrackUpdate::Outlier) platform_[id] = l.platform;
-      if (config_.output_interval_s <= 0.0 && update != TrackUpdate::Outlier) emit(*s);
-    }
   }
-  if (!located_.empty()) tracker.advanceTo(located_.back().m.stamp, emit);
-  late_ = tracker.late();
-  if (!located_.empty()) {
-    std::set<std::int64_t> alive;
-    for (const TrackState& s : tracker.tracksAt(located_.back().m.stamp)) alive.insert(s.target_id);
-    for (const auto& [id, state] : latest_) {
-      if (!alive.count(id)) lost_.insert(id);
-    }
+  if (l.error_m) {
+    target_truth_[id].single_frame_m.add(*l.error_m);
+    accuracy_.single_frame_m.add(*l.error_m);
   }
-  if (truth) {
-    for (const auto& [id, state] : latest_) target_truth_[id].latest = evaluate(state, *truth);
+  if (update == TrackUpdate::Outlier) return;
+  platform_[id] = l.platform;
+  if (config_.output_interval_s <= 0.0) {
+    if (const auto s = tracker_.lastUpdated()) emit(*s);
   }
-  located_.clear();
-  located_.shrink_to_fit();
+}
+
+void TrackLog::finish() {
+  window_.flush([this](const Located& ready) { track(ready); });
+  if (!last_stamp_) return;
+  tracker_.advanceTo(*last_stamp_, [this](const TrackState& s) { emit(s); });
+  // Each target's latest state: of its live track, else of the last one dropped.
+  for (const auto& [id, state] : tracker_.dropped()) {
+    latest_[id] = state;
+    lost_.insert(id);
+  }
+  for (const TrackState& s : tracker_.latest()) {
+    latest_[s.target_id] = s;
+    lost_.erase(s.target_id);
+  }
+  if (truth_) {
+    for (const auto& [id, state] : latest_) target_truth_[id].latest = evaluate(state, *truth_);
+  }
 }
 
 std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const TruthTable& truth) const {
@@ -115,7 +122,7 @@ std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const Tru
   e.vel_error_mps = (Eigen::Vector2d(s.vel_east_mps, s.vel_north_mps) - *velocity).norm();
   const Eigen::Vector2d d = eastNorth(s.position, *at);
   e.nees = d.dot(s.position_covariance.ldlt().solve(d));
-  const auto& [sum, count] = sums_.at(s.target_id);
+  const auto& [sum, count] = sums_.at(s.target_id);  // (kept whenever there is truth)
   double lat, lon, h;
   GeographicLib::Geocentric::WGS84().Reverse(sum.x() / count, sum.y() / count, sum.z() / count, lat, lon, h);
   e.average_error_m = geodesicDistance(lat, lon, at->lat_deg, at->lon_deg);
@@ -141,7 +148,7 @@ std::string TrackLog::csv() const {
   std::string out =
       "stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
       "corr_east_north,cep95_m,detections,rejected";
-  out += with_truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
+  out += truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
   for (const Row& row : rows_) {
     const TrackState& s = row.state;
     appendStamp(out, s.stamp);
@@ -156,7 +163,7 @@ std::string TrackLog::csv() const {
       appendFixed(out, value, decimals);
     }
     out += ',' + std::to_string(s.detections) + ',' + std::to_string(s.rejected);
-    if (with_truth_) {
+    if (truth_) {
       if (row.truth) {
         for (const auto& [value, decimals] : {std::pair{row.truth->error_m, 4}, {row.truth->vel_error_mps, 4},
                                               {row.truth->nees, 4}, {row.truth->average_error_m, 4}}) {

@@ -42,6 +42,10 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
     md << "\n";
   }
   md << "\n";
+  if (tracks->late() > 0) {
+    md << tracks->late() << " located detections came more than `tracking.reorder_s` out of time order and were "
+       << "not used by the tracks (they are in results.csv).\n\n";
+  }
   return md.str();
 }
 
@@ -102,6 +106,7 @@ void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
   j += ", \"latest\": [";
   if (tracks) appendLatestJson(j, *tracks);
   j += "]";
+  if (tracks) j += ", \"late\": " + std::to_string(tracks->late());
   if (tracks && tracks->accuracy().rows > 0) {
     const TrackAccuracy& a = tracks->accuracy();
     j += ", \"accuracy\": {\"rows\": " + std::to_string(a.rows) + ", \"coverage95\": " + fixed(a.coverage95(), 4) +

@@ -15,14 +15,13 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     : name_(name),
       config_(loadNodeConfig(pnh, name)),
       tracker_(config_.tracking),
+      window_(config_.tracking.reorder_s),
       listener_(tf_),
       nh_(nh),
       updater_(nh, pnh),
       in_("geolocations", 1.0),
       out_("tracks", 1.0) {
   pnh.param("history_s", history_s_, history_s_);
-  pnh.param("reorder_s", reorder_s_, reorder_s_);
-  reorder_s_ = std::max(0.0, reorder_s_);
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
   int max_fix = 256;
@@ -35,8 +34,11 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
   tracks_pub_ = nh.advertise<TargetTrackArray>("tracks", 100);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("track_markers", 10);
   sub_ = nh.subscribe("geolocations", 1000, &LiveTracker::onGeolocations, this);
-  flush_ = nh.createWallTimer(ros::WallDuration(std::max(reorder_s_, 0.01)),
-                              [this](const ros::WallTimerEvent&) { release(1e300); }, true, false);
+  flush_ = nh.createWallTimer(ros::WallDuration(std::max(config_.tracking.reorder_s, 0.01)),
+                              [this](const ros::WallTimerEvent&) {
+                                window_.flush([this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
+                              },
+                              true, false);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " tracker", this, &LiveTracker::diagnose);
   ROS_INFO_NAMED(name_, "%s: tracks%s, a row every %.2f s, dropped after %.0f s of silence", name_.c_str(),
@@ -47,21 +49,11 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
 void LiveTracker::onGeolocations(const TargetGeolocationArray::ConstPtr& msg) {
   in_.tick();
   if (!config_.tracking.enabled) return;
-  const double stamp = seconds(msg->header.stamp);
-  waiting_.emplace(stamp, msg);
-  newest_ = std::max(newest_, stamp);
-  release(newest_ - reorder_s_);
+  // In time order as `process` takes them (the core's TimeOrderWindow, reorder_s).
+  window_.add(seconds(msg->header.stamp), msg, [this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
   // What is left goes after reorder_s of silence (the end of a replay, a stopped detector).
   flush_.stop();
-  if (!waiting_.empty()) flush_.start();
-}
-
-void LiveTracker::release(double until) {
-  while (!waiting_.empty() && waiting_.begin()->first <= until) {
-    const TargetGeolocationArray::ConstPtr msg = waiting_.begin()->second;
-    waiting_.erase(waiting_.begin());
-    track(*msg);
-  }
+  if (window_.size() > 0) flush_.start();
 }
 
 void LiveTracker::track(const TargetGeolocationArray& msg) {
@@ -135,7 +127,7 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("outliers (gated)", outliers_);
   status.add("restarts after outliers in a row", restarts_);
   status.add("detections too late to use", tracker_.late());
-  status.add("arrays waiting to be put in time order", waiting_.size());
+  status.add("arrays waiting to be put in time order", window_.size());
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
 }
 

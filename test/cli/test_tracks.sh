@@ -99,6 +99,24 @@ f = open('$w/n/tracks.nmea').readline().split(',')
 lat = int(f[2][:2]) + float(f[2][2:]) / 60
 sys.exit(0 if abs(lat - float(row['lat_deg'])) < 0.0001 / 60 + 1e-9 and f[3] == 'N' else 1)"
 
+# Detections far out of time order: the tracks use those within reorder_s and count the rest.
+/usr/bin/python3 -c "
+import csv
+rows = list(csv.DictReader(open('$w/sim/detections.csv')))
+late = [r for r in rows if 100.0 <= float(r['stamp']) - float(rows[0]['stamp']) < 101.0]
+rest = [r for r in rows if r not in late]
+w = csv.DictWriter(open('$w/late.csv', 'w', newline=''), fieldnames=list(rows[0].keys()), lineterminator='\n')
+w.writeheader(); w.writerows(rest + late)  # one second of detections written 50 s after their time
+"
+"$seageo" process --config "$w/sim/config.yaml" --ins "$w/sim/ins.csv" --pod "$w/sim/pod.csv" --detections "$w/late.csv" \
+  --out "$w/late" --no-plots --quiet
+check "detections 50 s out of order are counted late, said in the report, still in results.csv" py "
+import json, sys
+d = json.load(open('$w/late/report.json'))
+late = d['tracks']['late']
+md = open('$w/late/report.md').read()
+sys.exit(0 if 100 < late <= 160 and f'{late} located detections came more than' in md and d['overall']['counts']['OK'] > 20000 else 1)"
+
 # A row per detection used.
 printf 'tracking: {output_interval_s: 0}\n' >"$w/every.yaml"
 "$seageo" process --config "$w/sim/config.yaml" --config "$w/every.yaml" "${csv_in[@]}" --out "$w/e" --no-plots --quiet

@@ -8,12 +8,11 @@
  * 95 % ellipse, drift arrow, the last `history_s` of the track). Diagnostics count the
  * tracks, the outliers of the gate and the detections that came too late to use.
  *
- * `process` tracks its detections in time order, however they were recorded; live
- * they come in the order the Geolocator answers, which is the order the detector's
- * messages arrived. So that both see the same sequence, an array waits until one
- * `reorder_s` newer (image time) has come, or `reorder_s` of wall time without any, and
- * the waiting ones go to the tracker oldest first. An array older than what the tracker
- * has already taken is counted late (its detections unused).
+ * Both `process` and this job put the detections back in time order with the core's
+ * TimeOrderWindow (tracking.reorder_s): live they come in the order the Geolocator
+ * answers, which is the order the detector's messages arrived. An array waits until
+ * one reorder_s newer (image time) has come, or reorder_s of wall time without any; one
+ * older than what the tracker has already taken is counted late (its detections unused).
  */
 #pragma once
 
@@ -48,8 +47,6 @@ class LiveTracker {
 
  private:
   void onGeolocations(const TargetGeolocationArray::ConstPtr& msg);
-  /// Tracks the waiting arrays up to @p until (image time), oldest first.
-  void release(double until);
   void track(const TargetGeolocationArray& msg);
   void publishRows(const ros::Time& stamp);
   void publishMarkers(const TargetTrackArray& tracks);
@@ -59,9 +56,7 @@ class LiveTracker {
   Config config_;
   TargetTracker tracker_;
   double history_s_ = 120.0;
-  double reorder_s_ = 1.0;
-  std::multimap<double, TargetGeolocationArray::ConstPtr> waiting_;  ///< by image time, arrival order kept
-  double newest_ = -1e300;
+  TimeOrderWindow<TargetGeolocationArray::ConstPtr> window_;
   ros::WallTimer flush_;
   double marker_scale_ = 1.0;
   bool markers_ = true;
