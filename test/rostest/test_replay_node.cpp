@@ -31,21 +31,26 @@ struct Row {
 };
 using Key = std::pair<std::string, std::int64_t>;  // stamp as written, target id
 
+/// Every field of a CSV line, the empty ones too (a row that is not OK ends in empty fields).
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f(1);
+  for (const char c : line) {
+    if (c == ',') {
+      f.emplace_back();
+    } else {
+      f.back() += c;
+    }
+  }
+  return f;
+}
+
 std::map<Key, Row> readResults(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);  // header: stamp,frame,target_id,u_px,v_px,status,lat_deg,lon_deg,height_m,...,cep95_m
   std::map<Key, Row> rows;
   while (std::getline(in, line)) {
-    // Every field, the empty ones too (a row that is not OK ends in empty fields).
-    std::vector<std::string> f(1);
-    for (const char c : line) {
-      if (c == ',') {
-        f.emplace_back();
-      } else {
-        f.back() += c;
-      }
-    }
+    const std::vector<std::string> f = fields(line);
     if (f.size() < 14) continue;
     Row r;
     r.status = f[5];
@@ -67,14 +72,7 @@ std::map<Key, std::vector<double>> readTracks(const std::string& path) {
   std::getline(in, line);  // stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,...,cep95_m,detections,rejected
   std::map<Key, std::vector<double>> rows;
   while (std::getline(in, line)) {
-    std::vector<std::string> f(1);
-    for (const char c : line) {
-      if (c == ',') {
-        f.emplace_back();
-      } else {
-        f.back() += c;
-      }
-    }
+    const std::vector<std::string> f = fields(line);
     std::vector<double> values;
     for (std::size_t i = 2; i < 14 && i < f.size(); ++i) values.push_back(std::stod(f[i]));
     rows[{f[0], std::stoll(f[1])}] = values;
