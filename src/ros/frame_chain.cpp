@@ -26,4 +26,13 @@ std::vector<geometry_msgs::TransformStamped> movingTransforms(const FrameChain& 
           transformMessage(c.pod_pan_from_pod_camera, frames::kPodPan, frames::kPodCamera, stamp)};
 }
 
+std::optional<Eigen::Isometry3d> latestMapFromEarth(const tf2_ros::Buffer& tf, std::string& error) {
+  try {
+    return tf2::transformToEigen(tf.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
+  } catch (const tf2::TransformException& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+}
+
 }  // namespace sea_target_geolocation

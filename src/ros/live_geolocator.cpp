@@ -244,12 +244,9 @@ void LiveGeolocator::onMarkerTimer(const ros::WallTimerEvent&) {
 void LiveGeolocator::publishMarkers(const ros::Time& stamp, const PoseGeometry& pose,
                                     const TargetGeolocationArray& out) {
   MarkerScene scene;
-  try {
-    scene.map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
-  } catch (const tf2::TransformException& e) {
-    last_tf_error_ = e.what();
-    return;  // no datum yet: nothing to draw in
-  }
+  const auto map_from_earth = latestMapFromEarth(tf_, last_tf_error_);
+  if (!map_from_earth) return;  // no datum yet: nothing to draw in
+  scene.map_from_earth = *map_from_earth;
   scene.stamp = stamp;
   scene.track_ecef = &track_ecef_;
   scene.footprint = cameraFootprint(locator_, pose);

@@ -100,12 +100,9 @@ void LiveTracker::publishRows(const ros::Time& stamp) {
 
 void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
   TrackScene scene;
-  try {
-    scene.map_from_earth = tf2::transformToEigen(tf_.lookupTransform(frames::kMap, frames::kEarth, ros::Time(0)));
-  } catch (const tf2::TransformException& e) {
-    last_tf_error_ = e.what();
-    return;  // no datum yet: nothing to draw in
-  }
+  const auto map_from_earth = latestMapFromEarth(tf_, last_tf_error_);
+  if (!map_from_earth) return;  // no datum yet: nothing to draw in
+  scene.map_from_earth = *map_from_earth;
   std::map<std::int64_t, std::deque<GeodeticPoint>> history;
   for (const auto& [id, points] : history_) {
     for (const auto& [t, p] : points) history[id].push_back(p);

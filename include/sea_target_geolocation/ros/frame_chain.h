@@ -5,7 +5,10 @@
 #pragma once
 
 #include <geometry_msgs/TransformStamped.h>
+#include <tf2_ros/buffer.h>
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "sea_target_geolocation/frame_chain.h"
@@ -20,5 +23,9 @@ std::vector<geometry_msgs::TransformStamped> movingTransforms(const FrameChain& 
 /// One parent ← child transform as a message.
 geometry_msgs::TransformStamped transformMessage(const Eigen::Isometry3d& transform, const char* parent,
                                                  const char* child, const ros::Time& stamp);
+
+/// The newest map ← earth (the datum) that @p tf holds, for drawing in `map`; nothing,
+/// and the reason in @p error, before the FrameChain has published it.
+std::optional<Eigen::Isometry3d> latestMapFromEarth(const tf2_ros::Buffer& tf, std::string& error);
 
 }  // namespace sea_target_geolocation
