@@ -37,6 +37,15 @@ constexpr std::size_t kFixedChars = 64;
 /// decimals of the second (0–6), correctly rounded.
 std::string isoTime(double stamp, int decimals = 0);
 
+/// An angle split into whole degrees and minutes rounded to @p decimals (59.99996′
+/// carries into the degrees), with its hemisphere letter (N/S or E/W).
+struct DegreesMinutes {
+  int degrees;
+  double minutes;
+  char hemisphere;
+};
+DegreesMinutes degreesMinutes(double deg, bool latitude, int decimals);
+
 /// An angle as crews read it, degrees and decimal minutes with the hemisphere:
 /// `38° 51.6000' N` (@p latitude) or `121° 38.4000' E`, minutes with @p decimals.
 std::string degreesDecimalMinutes(double deg, bool latitude, int decimals = 4);

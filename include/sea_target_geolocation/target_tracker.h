@@ -137,6 +137,7 @@ class TargetTracker {
   /// The last state of each track dropped after its silence (the latest per target id).
   const std::map<std::int64_t, TrackState>& dropped() const { return dropped_; }
   std::uint64_t late() const { return late_; }
+  std::size_t size() const { return tracks_.size(); }  ///< live tracks
   const TrackingConfig& config() const { return config_; }
 
  private:
@@ -154,7 +155,11 @@ class TargetTracker {
     int outliers_in_row = 0;
     double first_fix = 0.0;
   };
+  /// The track's state and covariance predicted to @p stamp (not before its own time).
+  std::pair<Eigen::Vector4d, Eigen::Matrix4d> predicted(const Track& track, double stamp) const;
   TrackState stateOf(const Track& track, double stamp) const;
+  /// Every live track at @p stamp, or at its latest detection.
+  std::vector<TrackState> states(std::optional<double> stamp) const;
   void start(Track& track, const TrackMeasurement& m, const Eigen::Vector2d& en, double up);
   void dropSilent(double stamp);
   std::map<std::int64_t, Track>::iterator drop(std::map<std::int64_t, Track>::iterator it);
@@ -164,8 +169,7 @@ class TargetTracker {
   std::map<std::int64_t, Track> tracks_;
   std::map<std::int64_t, TrackState> dropped_;
   std::optional<double> next_output_;
-  std::int64_t last_updated_ = -1;
-  bool have_last_updated_ = false;
+  std::optional<std::int64_t> last_updated_;  ///< the track the last add() used
   std::uint64_t late_ = 0;
 };
 

@@ -220,18 +220,22 @@ std::string isoTime(double stamp, int decimals) {
   return std::string(text, n) + "Z";
 }
 
-std::string degreesDecimalMinutes(double deg, bool latitude, int decimals) {
+DegreesMinutes degreesMinutes(double deg, bool latitude, int decimals) {
   const char hemisphere = latitude ? (deg < 0 ? 'S' : 'N') : (deg < 0 ? 'W' : 'E');
   // Rounded in minutes first, so that 59.99996′ carries into the degrees.
   const double scale = std::pow(10.0, decimals);
   const double minutes_total = std::round(std::fabs(deg) * 60.0 * scale) / scale;
   const double degrees = std::floor(minutes_total / 60.0);
-  const double minutes = minutes_total - degrees * 60.0;
-  std::string out = std::to_string(static_cast<long long>(degrees)) + "\u00b0 ";
-  if (minutes < 10.0) out += '0';
-  appendFixed(out, minutes, decimals);
+  return {static_cast<int>(degrees), minutes_total - degrees * 60.0, hemisphere};
+}
+
+std::string degreesDecimalMinutes(double deg, bool latitude, int decimals) {
+  const DegreesMinutes dm = degreesMinutes(deg, latitude, decimals);
+  std::string out = std::to_string(dm.degrees) + "\u00b0 ";
+  if (dm.minutes < 10.0) out += '0';
+  appendFixed(out, dm.minutes, decimals);
   out += "' ";
-  out += hemisphere;
+  out += dm.hemisphere;
   return out;
 }
 

@@ -74,7 +74,7 @@ void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vect
 }
 
 TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
-  have_last_updated_ = false;
+  last_updated_.reset();
   auto found = tracks_.find(m.target_id);
   if (found != tracks_.end() && m.stamp - found->second.stamp > config_.delete_after_s) {
     drop(found);  // silent too long: this detection begins a new track
@@ -87,7 +87,6 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
                                             GeographicLib::Geocentric::WGS84());
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
     last_updated_ = m.target_id;
-    have_last_updated_ = true;
     return TrackUpdate::Started;
   }
   Track& t = found->second;
@@ -97,10 +96,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   }
   double e, n, u;
   t.plane.Forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
-  const double dt = std::max(0.0, m.stamp - t.stamp);
-  const Eigen::Matrix4d F = transition(dt);
-  const Eigen::Vector4d x = F * t.x;
-  const Eigen::Matrix4d P = F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt);
+  const auto [x, P] = predicted(t, m.stamp);
   Eigen::Matrix2d R = m.covariance - m.correlated_covariance;
   R.diagonal() = R.diagonal().cwiseMax(kMinIndependentVariance_m2);
   const Eigen::Vector2d innovation = Eigen::Vector2d(e, n) - x.head<2>();
@@ -120,7 +116,6 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     t.rejected = rejected;
     ++t.restarts;
     last_updated_ = m.target_id;
-    have_last_updated_ = true;
     return TrackUpdate::Restarted;
   }
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
@@ -134,15 +129,17 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   t.outliers_in_row = 0;
   ++t.detections;
   last_updated_ = m.target_id;
-  have_last_updated_ = true;
   return TrackUpdate::Updated;
 }
 
-TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
+std::pair<Eigen::Vector4d, Eigen::Matrix4d> TargetTracker::predicted(const Track& t, double stamp) const {
   const double dt = std::max(0.0, stamp - t.stamp);
   const Eigen::Matrix4d F = transition(dt);
-  const Eigen::Vector4d x = F * t.x;
-  const Eigen::Matrix4d P = F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt);
+  return {F * t.x, F * t.P * F.transpose() + processNoise(config_.velocity_walk_mps_per_sqrt_s, dt)};
+}
+
+TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
+  const auto [x, P] = predicted(t, stamp);
   TrackState s;
   s.stamp = std::max(stamp, t.stamp);
   t.plane.Reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
@@ -198,27 +195,22 @@ void TargetTracker::advanceTo(double stamp, const std::function<void(const Track
 }
 
 std::optional<TrackState> TargetTracker::lastUpdated() const {
-  if (!have_last_updated_) return std::nullopt;
-  const auto found = tracks_.find(last_updated_);
+  if (!last_updated_) return std::nullopt;
+  const auto found = tracks_.find(*last_updated_);
   if (found == tracks_.end()) return std::nullopt;
   TrackState s = stateOf(found->second, found->second.stamp);
   s.target_id = found->first;
   return s;
 }
 
-std::vector<TrackState> TargetTracker::tracksAt(double stamp) const {
-  std::vector<TrackState> out;
-  for (const auto& [id, track] : tracks_) {
-    out.push_back(stateOf(track, stamp));
-    out.back().target_id = id;
-  }
-  return out;
-}
+std::vector<TrackState> TargetTracker::tracksAt(double stamp) const { return states(stamp); }
 
-std::vector<TrackState> TargetTracker::latest() const {
+std::vector<TrackState> TargetTracker::latest() const { return states(std::nullopt); }
+
+std::vector<TrackState> TargetTracker::states(std::optional<double> stamp) const {
   std::vector<TrackState> out;
   for (const auto& [id, track] : tracks_) {
-    out.push_back(stateOf(track, track.stamp));
+    out.push_back(stateOf(track, stamp.value_or(track.stamp)));
     out.back().target_id = id;
   }
   return out;

@@ -3,7 +3,8 @@
 #include <GeographicLib/Geodesic.hpp>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
+#include <map>
+#include <vector>
 
 #include "sea_target_geolocation/numbers.h"
 
@@ -37,27 +38,16 @@ std::string driftText(const TrackState& s) {
 
 /// ddmm.mmmm,N or dddmm.mmmm,E.
 std::string nmeaAngle(double deg, bool latitude) {
-  const double scale = 1e4;
-  const double minutes_total = std::round(std::fabs(deg) * 60.0 * scale) / scale;
-  const int degrees = static_cast<int>(std::floor(minutes_total / 60.0));
-  const double minutes = minutes_total - degrees * 60.0;
+  const DegreesMinutes dm = degreesMinutes(deg, latitude, 4);
   char text[32];
-  std::snprintf(text, sizeof text, latitude ? "%02d%07.4f,%c" : "%03d%07.4f,%c", degrees, minutes,
-                latitude ? (deg < 0 ? 'S' : 'N') : (deg < 0 ? 'W' : 'E'));
+  std::snprintf(text, sizeof text, latitude ? "%02d%07.4f,%c" : "%03d%07.4f,%c", dm.degrees, dm.minutes, dm.hemisphere);
   return text;
 }
 
-/// hhmmss.ss (UTC).
+/// hhmmss.ss (UTC): the time of day of the ISO form, without its colons.
 std::string nmeaTime(double stamp) {
-  const double centis = std::round(stamp * 100.0);
-  const double whole = std::floor(centis / 100.0);
-  const std::time_t t = static_cast<std::time_t>(whole);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  char text[16];
-  std::snprintf(text, sizeof text, "%02d%02d%02d.%02d", tm.tm_hour, tm.tm_min, tm.tm_sec,
-                static_cast<int>(centis - whole * 100.0));
-  return text;
+  const std::string iso = isoTime(stamp, 2);  // YYYY-MM-DDTHH:MM:SS.ssZ
+  return iso.substr(11, 2) + iso.substr(14, 2) + iso.substr(17, 5);
 }
 
 std::string sentence(const std::string& body) {
@@ -83,12 +73,14 @@ std::string tracksGpx(const TrackLog& tracks) {
          isoTime(s.last_fix, 1) + "</time><name>target " + std::to_string(id) + "</name><desc>" +
          xmlEscaped("latest detection; " + driftText(s)) + "</desc></wpt>\n";
   }
-  for (const auto& [id, s] : tracks.latest()) {
+  std::map<std::int64_t, std::vector<const TrackState*>> per_target;
+  for (const TrackLog::Row& row : tracks.rows()) per_target[row.state.target_id].push_back(&row.state);
+  for (const auto& entry : tracks.latest()) {
+    const std::int64_t id = entry.first;
     g += "<trk><name>target " + std::to_string(id) + "</name><trkseg>\n";
-    for (const TrackLog::Row& row : tracks.rows()) {
-      if (row.state.target_id != id) continue;
-      g += "<trkpt lat=\"" + fixed(row.state.position.lat_deg, 8) + "\" lon=\"" + fixed(row.state.position.lon_deg, 8) +
-           "\"><time>" + isoTime(row.state.stamp, 1) + "</time></trkpt>\n";
+    for (const TrackState* p : per_target[id]) {
+      g += "<trkpt lat=\"" + fixed(p->position.lat_deg, 8) + "\" lon=\"" + fixed(p->position.lon_deg, 8) + "\"><time>" +
+           isoTime(p->stamp, 1) + "</time></trkpt>\n";
     }
     g += "</trkseg></trk>\n";
   }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/map_shapes.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/stream_csv.h"
 
@@ -15,8 +16,6 @@ namespace {
 
 // The truth's drift is its track's displacement over this span around the row's time.
 constexpr double kTruthVelocitySpan_s = 1.0;
-// χ²₂ quantile of 0.95: inside the 95 % ellipse when the NEES is below it.
-const double kChi2Two95 = -2.0 * std::log(0.05);
 
 /// East/north of @p p on the tangent plane at @p at.
 Eigen::Vector2d eastNorth(const GeodeticPoint& at, const GeodeticPoint& p) {
@@ -141,7 +140,8 @@ void TrackLog::account(const TrackTruthError& e) {
   }
   accuracy_.nees_sum += e.nees;
   ++accuracy_.rows;
-  if (e.nees <= kChi2Two95) ++accuracy_.inside95;
+  // Inside the 95 % ellipse (map_shapes.h) when the NEES is below its χ²₂ radius squared.
+  if (e.nees <= kEllipse95Scale * kEllipse95Scale) ++accuracy_.inside95;
 }
 
 std::string TrackLog::csv() const {

@@ -119,7 +119,7 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.summary(diagnostic_msgs::DiagnosticStatus::OK, config_.tracking.enabled ? "tracking" : "tracking off");
   in_.report(status);
   if (config_.tracking.enabled) out_.report(status);
-  status.add("live tracks", tracker_.tracksAt(0.0).size());
+  status.add("live tracks", tracker_.size());
   status.add("tracks started", started_);
   status.add("outliers (gated)", outliers_);
   status.add("restarts after outliers in a row", restarts_);
