@@ -145,6 +145,7 @@ add_dependencies(${PROJECT_NAME}_bag ${PROJECT_NAME}_generate_messages_cpp)
 add_library(${PROJECT_NAME}_ros
   src/ros/frame_chain.cpp
   src/ros/frame_chain_publisher.cpp
+  src/ros/fix_topics.cpp
   src/ros/graph_memory.cpp
   src/ros/image_overlay.cpp
   src/ros/lcm_bridge.cpp
@@ -152,6 +153,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/live_geolocator.cpp
   src/ros/live_tracker.cpp
   src/ros/markers.cpp
+  src/ros/standard_inputs.cpp
   src/ros/stream_monitor.cpp)
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_bag ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
@@ -161,7 +163,8 @@ add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
 add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
-set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node tracker_node)
+set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node tracker_node
+  standard_inputs_node)
 foreach(node ${SEAGEO_NODES})
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)
@@ -258,6 +261,8 @@ if(BUILD_TESTING)
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
   endforeach()
   add_dependencies(tests seageo)
+  # Every language's messages (Python too: rostopic echo, rostest scripts).
+  add_dependencies(tests ${PROJECT_NAME}_generate_messages)
   # The fuzz targets are built (with clang and libFuzzer) only by fuzz_smoke; here they are
   # compiled, not linked, with the tests, so that a change of the core's headers cannot
   # break them unseen until then.
@@ -290,7 +295,9 @@ if(BUILD_TESTING)
   add_dependencies(tests test_lcm_udpm)
   add_test(NAME lcm_udpm_in_netns
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
-  set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60)
+  set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+  add_test(NAME lcm_udpm_skips_without_namespaces
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm_skip.sh ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh)
   # ROS layer tests (no roscore needed).
   foreach(name test_frame_chain test_markers)
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp)
@@ -331,8 +338,9 @@ if(BUILD_TESTING)
     set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
       ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   endforeach()
-  # catkin_lint, warnings as errors (the ignores above say why each is ignored).
-  add_test(NAME catkin_lint COMMAND catkin_lint --strict ${CMAKE_CURRENT_SOURCE_DIR})
+  # catkin_lint, warnings as errors (the ignores above say why each is ignored), with a
+  # rosdep database built offline from rosdep/keys.yaml: a key rosdep cannot resolve fails.
+  add_test(NAME catkin_lint COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/rosdep_lint.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_lint PROPERTIES ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # Every launch file and argument combination passes roslaunch's check.
   add_test(NAME roslaunch_check
@@ -382,7 +390,7 @@ install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${P
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config data launch lcm rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The plotting scripts seageo process runs; the other scripts/ are repository tools
 # (set up, build, demo, sanitizers, benchmarks) and are not installed.

@@ -28,4 +28,9 @@
     <description>Per-target tracks from the geolocations (seageo process's TargetTracker): tracks
       (TargetTrackArray), tracks/ID/fix (NavSatFix), track_markers (MarkerArray in map).</description>
   </class>
+  <class name="sea_target_geolocation/StandardInputs" type="sea_target_geolocation::StandardInputsNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Standard messages as the graph's inputs: fix (NavSatFix) + imu (Imu, REP-103 orientation
+      in ENU) → ins (InsSolution); joint_states (JointState) → pod (PodState).</description>
+  </class>
 </library>

@@ -39,13 +39,19 @@
   <depend>proj</depend>
   <depend>libopencv-dev</depend>
   <depend>yaml-cpp</depend>
-  <depend>lcm</depend>
-  <build_depend>libcli11-dev</build_depend>
-  <exec_depend>proj-data</exec_depend>
+  <!-- rosdep keys as rosdistro's rosdep/base.yaml and python.yaml name them (rosdep/keys.yaml
+       holds the same keys for the test that lints against them); liblcm-dev brings
+       lcm-gen, libproj-dev (key proj) brings PROJ's grids (proj-data). -->
+  <depend>liblcm-dev</depend>
+  <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
 
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>xvfb</test_depend>
+  <test_depend>python3-pil</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

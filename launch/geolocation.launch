@@ -1,46 +1,85 @@
 <launch>
-  <!-- The geolocation graph (SPEC §6): FrameChain, AttitudeFilter (when use_filter),
-       Geolocator, Tracker (when tracking), as nodelets in one manager or (standalone:=true) as plain nodes.
-       Inputs: ins, pod, detections in the namespace ns. Included by live_lcm.launch,
-       live_ros.launch and replay.launch; usable on its own. -->
+  <!-- The geolocation graph (SPEC §6): FrameChain, AttitudeFilter (unless use_filter is
+       false), Geolocator, Tracker (when tracking), ImageOverlay (when image_topic), as
+       nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
+       detections in the namespace ns, or the standard messages (standard_inputs:=true).
+       Included by live_lcm.launch, live_ros.launch and replay.launch (which pass all
+       their args); usable on its own. Every job is required: a job that cannot start
+       (a configuration file missing or wrong) stops the launch. -->
   <arg name="ns" default="seageo" doc="namespace of every topic and node"/>
   <arg name="config_files" default="$(find sea_target_geolocation)/config/default.yaml"
        doc="comma-separated YAML files applied in order, as repeated seageo --config (add the calibrate output last)"/>
-  <arg name="use_filter" default="false" doc="line of sight from the AttitudeFilter instead of the raw chain"/>
+  <arg name="use_filter" default="config" doc="line of sight from the AttitudeFilter: true, false, or config (filter.enabled of the configuration)"/>
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
   <arg name="manager" default="seageo_manager" doc="nodelet manager (in ns)"/>
   <arg name="start_manager" default="true" doc="start the manager here (false: load into an existing one)"/>
   <arg name="wait_s" default="0.5" doc="longest wait (wall s) of a detection for the INS/pod streams to pass its stamp"/>
   <arg name="stale_s" default="1.0" doc="silence (wall s) after which diagnostics call a stream stale"/>
-  <arg name="markers" default="true" doc="publish rviz markers"/>
-  <arg name="marker_rate_hz" default="10" doc="how often the markers are redrawn (from the newest image)"/>
+  <arg name="markers" default="true" doc="publish rviz markers (Geolocator and Tracker)"/>
+  <arg name="marker_rate_hz" default="10" doc="how often the Geolocator's markers are redrawn (from the newest image)"/>
+  <arg name="marker_scale" default="1.0" doc="size of the rviz markers (1: 30 m spheres, for scenes of kilometres)"/>
+  <arg name="track_length" default="2000" doc="platform track points the Geolocator draws"/>
+  <arg name="max_fix_topics" default="256" doc="most targets/ID/fix and tracks/ID/fix topics (ids beyond: in the diagnostics)"/>
+  <arg name="history_s" default="120" doc="track history the Tracker draws (s)"/>
   <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
   <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
-
-  <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
-  <!-- One id per roslaunch: what the jobs keep on the parameter server (the first-fix
-       datum, the last frame number) lasts as long as this launch. -->
-  <arg name="_graph_id" value="$(anon seageo_graph)"/>
+  <arg name="overlay_wait_s" default="0.3" doc="longest wait (wall s) of an image for its results in the overlay"/>
+  <arg name="box_px" default="24" doc="size of the overlay's boxes (px)"/>
+  <arg name="match_tolerance_s" default="0.0167" doc="the overlay pairs an image with the results stamped nearest to it within this (s; half a frame at 30 Hz)"/>
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
   <arg name="pod_topic" default="pod" doc="pod states (PodState), relative to ns"/>
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
+  <arg name="standard_inputs" default="false" doc="INS from NavSatFix + Imu (and the gimbal from JointState): the StandardInputs job publishes ins (and pod)"/>
+  <arg name="fix_topic" default="fix" doc="with standard_inputs: sensor_msgs/NavSatFix of the INS, relative to ns"/>
+  <arg name="imu_topic" default="imu" doc="with standard_inputs: sensor_msgs/Imu, orientation of base_link in ENU (REP-103/145), relative to ns"/>
+  <arg name="standard_gimbal" default="true" doc="with standard_inputs: the gimbal from joint_states too (false: your driver publishes PodState)"/>
+  <arg name="joint_states_topic" default="joint_states" doc="with standard_gimbal: sensor_msgs/JointState of the gimbal, relative to ns"/>
+  <arg name="pan_joint" default="pan" doc="JointState name of the pan joint"/>
+  <arg name="tilt_joint" default="tilt" doc="JointState name of the tilt joint"/>
+  <arg name="pan_sign" default="1" doc="PodState pan = pan_sign × the pan joint's position (1 or -1)"/>
+  <arg name="tilt_sign" default="1" doc="PodState tilt = tilt_sign × the tilt joint's position (1 or -1)"/>
+  <arg name="focal_mm" default="0" doc="with standard_gimbal: the lens focal length (mm), required"/>
+  <arg name="pixel_topic" default="clicked_pixel" doc="pixels to locate (geometry_msgs/PointStamped: x = u, y = v, stamp = image time), relative to ns"/>
+
+  <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
+  <arg name="_pkg" value="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"/>
+  <!-- One id per roslaunch: what the jobs keep on the parameter server (the first-fix
+       datum, the last frame number) lasts as long as this launch. -->
+  <arg name="_graph_id" value="$(anon seageo_graph)"/>
   <group ns="$(arg ns)">
     <remap from="ins" to="$(arg ins_topic)"/>
     <remap from="pod" to="$(arg pod_topic)"/>
     <remap from="detections" to="$(arg detections_topic)"/>
+    <remap from="clicked_pixel" to="$(arg pixel_topic)"/>
 
     <node if="$(eval arg('_nodelet') and arg('start_manager'))" pkg="nodelet" type="nodelet" name="$(arg manager)"
-          args="manager" output="screen">
+          args="manager" output="screen" required="true">
       <param name="num_worker_threads" value="4"/>
     </node>
 
-    <node pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'frame_chain_node')" name="frame_chain"
-          args="$(eval 'load sea_target_geolocation/FrameChain ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen">
+    <node if="$(arg standard_inputs)" pkg="$(arg _pkg)"
+          type="$(eval 'nodelet' if arg('_nodelet') else 'standard_inputs_node')" name="standard_inputs"
+          args="$(eval 'load sea_target_geolocation/StandardInputs ' + arg('manager') if arg('_nodelet') else '')"
+          output="screen" required="true">
+      <remap from="fix" to="$(arg fix_topic)"/>
+      <remap from="imu" to="$(arg imu_topic)"/>
+      <remap from="joint_states" to="$(arg joint_states_topic)"/>
+      <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param name="gimbal" value="$(arg standard_gimbal)"/>
+      <param name="pan_joint" value="$(arg pan_joint)"/>
+      <param name="tilt_joint" value="$(arg tilt_joint)"/>
+      <param name="pan_sign" value="$(arg pan_sign)"/>
+      <param name="tilt_sign" value="$(arg tilt_sign)"/>
+      <param name="focal_mm" value="$(arg focal_mm)"/>
+      <param name="wait_s" value="$(arg wait_s)"/>
+      <param name="stale_s" value="$(arg stale_s)"/>
+    </node>
+
+    <node pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'frame_chain_node')" name="frame_chain"
+          args="$(eval 'load sea_target_geolocation/FrameChain ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_lat_deg" value="$(eval float(arg('datum').split()[0]))"/>
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_lon_deg" value="$(eval float(arg('datum').split()[1]))"/>
@@ -49,44 +88,51 @@
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
-    <node if="$(arg use_filter)" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
+    <node if="$(eval arg('use_filter') != 'false')" pkg="$(arg _pkg)"
           type="$(eval 'nodelet' if arg('_nodelet') else 'attitude_filter_node')" name="attitude_filter"
-          args="$(eval 'load sea_target_geolocation/AttitudeFilter ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen">
+          args="$(eval 'load sea_target_geolocation/AttitudeFilter ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param if="$(eval arg('use_filter') != 'config')" name="use_filter" value="$(arg use_filter)"/>
       <param name="wait_s" value="$(arg wait_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'geolocator_node')" name="geolocator"
-          args="$(eval 'load sea_target_geolocation/Geolocator ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen">
+    <node pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'geolocator_node')" name="geolocator"
+          args="$(eval 'load sea_target_geolocation/Geolocator ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
-      <param name="use_filter" value="$(arg use_filter)"/>
+      <param if="$(eval arg('use_filter') != 'config')" name="use_filter" value="$(arg use_filter)"/>
       <param name="wait_s" value="$(arg wait_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
       <param name="markers" value="$(arg markers)"/>
       <param name="marker_rate_hz" value="$(arg marker_rate_hz)"/>
+      <param name="marker_scale" value="$(arg marker_scale)"/>
+      <param name="track_length" value="$(arg track_length)"/>
+      <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>
       <param name="every_frame" value="$(arg every_frame)"/>
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
-    <node if="$(arg tracking)" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'tracker_node')" name="tracker"
-          args="$(eval 'load sea_target_geolocation/Tracker ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen">
+    <node if="$(arg tracking)" pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'tracker_node')"
+          name="tracker" args="$(eval 'load sea_target_geolocation/Tracker ' + arg('manager') if arg('_nodelet') else '')" output="screen"
+          required="true">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param name="markers" value="$(arg markers)"/>
+      <param name="marker_scale" value="$(arg marker_scale)"/>
+      <param name="history_s" value="$(arg history_s)"/>
+      <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node if="$(eval arg('image_topic') != 'none')" pkg="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"
+    <node if="$(eval arg('image_topic') != 'none')" pkg="$(arg _pkg)"
           type="$(eval 'nodelet' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
-          args="$(eval 'load sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen">
+          args="$(eval 'load sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')" output="screen"
+          required="true">
       <remap from="image" to="$(arg image_topic)"/>
+      <param name="wait_s" value="$(arg overlay_wait_s)"/>
+      <param name="box_px" value="$(arg box_px)"/>
+      <param name="match_tolerance_s" value="$(arg match_tolerance_s)"/>
+      <param name="stale_s" value="$(arg stale_s)"/>
     </node>
   </group>
 </launch>

@@ -22,6 +22,10 @@ PACKAGES=(
   ros-sensor-msgs ros-visualization-msgs ros-diagnostic-msgs
   libsensor-msgs-dev libvisualization-msgs-dev libdiagnostic-msgs-dev
   libdiagnostic-updater-dev libimage-transport-dev libcv-bridge-dev rviz
+  # the ROS command-line tools the README uses (rosrun, rostopic, rosnode, rosservice,
+  # rosmsg, rosparam, rospack, tf2_tools echo.py / view_frames.py) and rosdep (the lint test)
+  rosbash rospack-tools python3-rostopic python3-rosnode python3-rosservice python3-rosmsg python3-rosparam
+  python3-tf2-ros tf2-tools python3-rosdep2
   # tests, plots, headless rendering
   xvfb xauth python3-matplotlib python3-numpy python3-pil iproute2 time bc bsdextrautils
 )

@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "sea_target_geolocation/frame_chain.h"
 #include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
@@ -70,3 +71,50 @@ TEST(Wrap, Ranges) {
 
 }  // namespace
 }  // namespace sea_target_geolocation
+
+// REP-103: base_link is x forward, y left, z up, its orientation the rotation ENU ← base_link.
+namespace {
+sea_target_geolocation::HeadingPitchRoll fromRep103(const Eigen::Quaterniond& q) {
+  return sea_target_geolocation::insAttitudeFromEnuOrientation(q);
+}
+Eigen::Quaterniond about(const Eigen::Vector3d& axis, double deg) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(deg * M_PI / 180.0, axis));
+}
+}  // namespace
+
+TEST(Rep103, YawZeroFacesEastAndYawCounterClockwiseTurnsTheHeadingBack) {
+  using sea_target_geolocation::rad2deg;
+  EXPECT_NEAR(rad2deg(fromRep103(Eigen::Quaterniond::Identity()).heading_rad), 90.0, 1e-9) << "x forward = east";
+  EXPECT_NEAR(rad2deg(fromRep103(about(Eigen::Vector3d::UnitZ(), 90)).heading_rad), 0.0, 1e-9) << "yaw +90° = north";
+  EXPECT_NEAR(rad2deg(fromRep103(about(Eigen::Vector3d::UnitZ(), -30)).heading_rad), 120.0, 1e-9);
+  EXPECT_NEAR(rad2deg(fromRep103(about(Eigen::Vector3d::UnitZ(), 180)).heading_rad), 270.0, 1e-9) << "west";
+}
+
+TEST(Rep103, NoseUpIsNegativeRotationAboutLeftAndRightWingDownIsPositiveAboutForward) {
+  using sea_target_geolocation::rad2deg;
+  // Facing north (yaw 90°), then the body's own pitch and roll.
+  const Eigen::Quaterniond north = about(Eigen::Vector3d::UnitZ(), 90);
+  const auto up = fromRep103(north * about(Eigen::Vector3d::UnitY(), -10));
+  EXPECT_NEAR(rad2deg(up.pitch_rad), 10.0, 1e-9) << "REP-103 pitch about y (left) is nose-down positive";
+  EXPECT_NEAR(rad2deg(up.roll_rad), 0.0, 1e-9);
+  EXPECT_NEAR(rad2deg(up.heading_rad), 0.0, 1e-9);
+  const auto right_down = fromRep103(north * about(Eigen::Vector3d::UnitX(), 5));
+  EXPECT_NEAR(rad2deg(right_down.roll_rad), 5.0, 1e-9) << "about x forward, +: the left wing rises";
+  EXPECT_NEAR(rad2deg(right_down.pitch_rad), 0.0, 1e-9);
+}
+
+TEST(Rep103, RoundTripThroughTheChainsBaseLinkRotation) {
+  using namespace sea_target_geolocation;
+  std::mt19937 rng(103);
+  std::uniform_real_distribution<double> heading(0.0, 360.0), pitch(-80.0, 80.0), roll(-170.0, 170.0);
+  for (int i = 0; i < 1000; ++i) {
+    const double h = heading(rng), p = pitch(rng), r = roll(rng);
+    // What FrameChain publishes as map ← base_link: ENU ← RFU body · RFU ← FLU.
+    const Eigen::Matrix3d enu_from_flu =
+        rotationFromHeadingPitchRoll(deg2rad(h), deg2rad(p), deg2rad(r)) * rfuFromFlu();
+    const HeadingPitchRoll back = insAttitudeFromEnuOrientation(Eigen::Quaterniond(enu_from_flu));
+    EXPECT_NEAR(wrapDeg180(rad2deg(back.heading_rad) - h), 0.0, 1e-9);
+    EXPECT_NEAR(rad2deg(back.pitch_rad), p, 1e-9);
+    EXPECT_NEAR(wrapDeg180(rad2deg(back.roll_rad) - r), 0.0, 1e-9);
+  }
+}

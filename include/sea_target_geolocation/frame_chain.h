@@ -15,6 +15,7 @@
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/geodesy.h"
 #include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
 
@@ -32,6 +33,14 @@ constexpr const char* kPodCameraOptical = "pod_camera_optical";
 /// parent ← child rotation taking a forward-left-up frame to the seed's
 /// right-forward-up one (and so every FLU frame here to its RFU twin in the core).
 Eigen::Matrix3d rfuFromFlu();
+
+/**
+ * @brief The INS attitude of SPEC §2 (heading clockwise from true north, pitch nose-up,
+ * roll right-wing-down; degrees) from a REP-103 orientation: the rotation
+ * ENU ← base_link (x forward, y left, z up), as a sensor_msgs/Imu of an INS driver
+ * following REP-145 reports it. The inverse of the chain's map ← base_link rotation.
+ */
+HeadingPitchRoll insAttitudeFromEnuOrientation(const Eigen::Quaterniond& enu_from_base_link);
 
 /// optical ← core camera: x right stays, the optical axis (core y) is optical z, the
 /// image-up axis (core z) is optical −y.

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -139,6 +140,30 @@ class Matcher : public Track<Sample> {
   TimeMatchingConfig config_;
   EndPolicy end_;
 };
+
+/**
+ * @brief The entry of @p by_stamp (a std::map keyed by stamp, s) nearest to @p t within
+ * @p tolerance_s, or end(): how an image meets the results of the same image when the
+ * two are stamped by different clocks or rounded differently (the overlay; half a frame
+ * by default). @p final says whether a later entry could still be nearer: only while no
+ * entry at or after @p t has arrived (entries arrive in stamp order).
+ */
+template <typename Map>
+typename Map::const_iterator nearestStampWithin(const Map& by_stamp, double t, double tolerance_s, bool* final) {
+  auto after = by_stamp.lower_bound(t);
+  if (final) *final = after != by_stamp.end();
+  auto best = by_stamp.end();
+  double best_gap = tolerance_s;
+  if (after != by_stamp.end() && after->first - t <= best_gap) {
+    best = after;
+    best_gap = after->first - t;
+  }
+  if (after != by_stamp.begin()) {
+    auto before = std::prev(after);
+    if (t - before->first <= tolerance_s && (best == by_stamp.end() || t - before->first < best_gap)) best = before;
+  }
+  return best;
+}
 
 using InsMatcher = Matcher<InsSample, InsPose>;
 using PodMatcher = Matcher<PodSample, PodAngles>;

@@ -16,9 +16,6 @@
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 
-#ifndef SEAGEO_SCRIPTS_DIR
-#define SEAGEO_SCRIPTS_DIR ""
-#endif
 
 namespace sea_target_geolocation::cli {
 
@@ -249,8 +246,7 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
     for (const char* name : {"/heatmap_median.png", "/heatmap_p95.png"}) std::remove((o.out + name).c_str());
     std::cout << md.str();
     if (!o.no_plots) {
-      const char* env = std::getenv("SEAGEO_SCRIPTS_DIR");
-      const std::string script = std::string(env && *env ? env : SEAGEO_SCRIPTS_DIR) + "/plot_heatmap.py";
+      const std::string script = scriptPath("plot_heatmap.py");
       const std::string command = "/usr/bin/python3 '" + script + "' '" + o.out + "/montecarlo.csv'";
       if (std::system(command.c_str()) != 0) std::cerr << "analyze: warning: heat map not made (" << command << ")\n";
     }

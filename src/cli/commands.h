@@ -23,6 +23,11 @@ using Runner = std::function<int()>;
 /// error: …" and returns nothing (the caller exits with kExitUsage).
 std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command);
 
+/// Where a plotting script @p name (plot_results.py, plot_heatmap.py) is:
+/// $SEAGEO_SCRIPTS_DIR when set; else beside the seageo executable (an install space or
+/// a package, where they are installed together); else the source tree it was built from.
+std::string scriptPath(const std::string& name);
+
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);

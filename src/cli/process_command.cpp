@@ -26,10 +26,6 @@
 #include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 
-#ifndef SEAGEO_SCRIPTS_DIR
-#define SEAGEO_SCRIPTS_DIR ""
-#endif
-
 namespace sea_target_geolocation::cli {
 
 namespace {
@@ -50,12 +46,6 @@ const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.
                                 "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
                                 "error_vs_range.png", "filter_angles.png", "tracks.csv",
                                 "tracks.gpx", "tracks.nmea"};
-
-/// The plotting script: $SEAGEO_SCRIPTS_DIR, else the source tree's scripts/.
-std::string plotScript() {
-  const char* env = std::getenv("SEAGEO_SCRIPTS_DIR");
-  return std::string(env && *env ? env : SEAGEO_SCRIPTS_DIR) + "/plot_results.py";
-}
 
 /// The outputs of one run, staged under temporary names until commit().
 class StagedOutputs {
@@ -176,7 +166,7 @@ std::string filterCsv(const Pipeline::RunSummary& summary) {
 }
 
 void runPlots(const ProcessOptions& o) {
-  const std::string command = "/usr/bin/python3 '" + plotScript() + "' '" + o.out + "'" +
+  const std::string command = "/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" +
                               (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
                               (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'") + (o.quiet ? " --quiet" : "");
   if (std::system(command.c_str()) != 0) {

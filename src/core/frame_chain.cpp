@@ -19,6 +19,12 @@ Eigen::Matrix3d rfuFromFlu() {
   return m;
 }
 
+HeadingPitchRoll insAttitudeFromEnuOrientation(const Eigen::Quaterniond& enu_from_base_link) {
+  // ENU ← RFU body = (ENU ← FLU base_link) · (FLU ← RFU).
+  const Eigen::Matrix3d enu_from_body = enu_from_base_link.normalized().toRotationMatrix() * rfuFromFlu().transpose();
+  return headingPitchRollFromRotation(enu_from_body);
+}
+
 Eigen::Matrix3d opticalFromCamera() {
   Eigen::Matrix3d m;
   m << 1, 0, 0,

@@ -13,6 +13,7 @@
 #include "sea_target_geolocation/ros/live_attitude_filter.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/ros/live_tracker.h"
+#include "sea_target_geolocation/ros/standard_inputs.h"
 
 namespace sea_target_geolocation {
 
@@ -23,8 +24,11 @@ class JobNodelet : public nodelet::Nodelet {
     try {
       job_ = std::make_unique<Job>(getNodeHandle(), getPrivateNodeHandle(), getName());
     } catch (const std::exception& e) {
-      // A bad configuration or LCM URL: say so and stay idle (the manager lives on).
+      // A bad configuration or LCM URL: say so, and fail the load, so that the loader
+      // process exits and a launch whose node is required="true" stops (the manager
+      // itself lives on for its other nodelets).
       NODELET_FATAL("%s", e.what());
+      throw;
     }
   }
   std::unique_ptr<Job> job_;
@@ -36,6 +40,7 @@ class AttitudeFilterNodelet : public JobNodelet<LiveAttitudeFilter> {};
 class GeolocatorNodelet : public JobNodelet<LiveGeolocator> {};
 class ImageOverlayNodelet : public JobNodelet<ImageOverlay> {};
 class TrackerNodelet : public JobNodelet<LiveTracker> {};
+class StandardInputsNodelet : public JobNodelet<StandardInputs> {};
 
 }  // namespace sea_target_geolocation
 
@@ -45,3 +50,4 @@ PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::AttitudeFilterNodelet, nodelet::N
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::GeolocatorNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::ImageOverlayNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::TrackerNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::StandardInputsNodelet, nodelet::Nodelet)

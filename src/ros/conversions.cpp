@@ -74,11 +74,10 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
   return m;
 }
 
-sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, std::int64_t target_id, const Geolocation& g,
-                                             double surface_sigma_m) {
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const Geolocation& g, double surface_sigma_m) {
   auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
   fix->header.stamp = stamp;
-  fix->header.frame_id = "target_" + std::to_string(target_id);
+  fix->header.frame_id = frames::kEarth;  // WGS-84, the frame of the TF chain's root
   fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   fix->latitude = g.lat_deg;
   fix->longitude = g.lon_deg;
@@ -172,7 +171,7 @@ TargetTrack trackMessage(const TrackState& s) {
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const TrackState& s, double surface_sigma_m) {
   auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
   fix->header.stamp = stamp;
-  fix->header.frame_id = "track_" + std::to_string(s.target_id);
+  fix->header.frame_id = frames::kEarth;
   fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   fix->latitude = s.position.lat_deg;
   fix->longitude = s.position.lon_deg;

@@ -3,9 +3,11 @@
 #include <cv_bridge/cv_bridge.h>
 #include <opencv2/imgproc.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/time_matching.h"
 
 namespace sea_target_geolocation {
 
@@ -15,46 +17,82 @@ constexpr double kResultsKept_s = 5.0;
 }  // namespace
 
 ImageOverlay::ImageOverlay(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
-    : name_(name), transport_(nh) {
+    : name_(name),
+      transport_(nh),
+      updater_(nh, pnh),
+      images_in_("image", 1.0),
+      results_in_("geolocations", 1.0),
+      overlay_out_("image_overlay", 1.0) {
   pnh.param("wait_s", wait_s_, wait_s_);
   pnh.param("box_px", box_px_, box_px_);
+  pnh.param("match_tolerance_s", tolerance_s_, tolerance_s_);
+  double stale_s = 1.0;
+  pnh.param("stale_s", stale_s, stale_s);
+  for (StreamMonitor* m : {&images_in_, &results_in_, &overlay_out_}) m->setStaleAfter(stale_s);
   overlay_pub_ = transport_.advertise("image_overlay", 2);
   image_sub_ = transport_.subscribe("image", 5, &ImageOverlay::onImage, this);
   results_sub_ = nh.subscribe("geolocations", 100, &ImageOverlay::onResults, this);
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &ImageOverlay::onTimer, this);
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " image overlay", this, &ImageOverlay::diagnose);
 }
 
 void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
-  results_[results->header.stamp] = results;
-  while (!results_.empty() && results_.begin()->first + ros::Duration(kResultsKept_s) < results->header.stamp) {
-    results_.erase(results_.begin());
-  }
-  // Images waiting for exactly these results go out now.
-  for (auto it = waiting_.begin(); it != waiting_.end();) {
-    if (it->image->header.stamp == results->header.stamp) {
-      publish(it->image, results.get());
-      it = waiting_.erase(it);
-    } else {
-      ++it;
-    }
-  }
+  results_in_.tick();
+  const double t = results->header.stamp.toSec();
+  results_[t] = results;
+  while (!results_.empty() && results_.begin()->first + kResultsKept_s < t) results_.erase(results_.begin());
+  release(false);
 }
 
 void ImageOverlay::onImage(const sensor_msgs::ImageConstPtr& image) {
-  const auto it = results_.find(image->header.stamp);
-  if (it != results_.end()) return publish(image, it->second.get());
+  images_in_.tick();
   waiting_.push_back({image, ros::WallTime::now()});
   while (waiting_.size() > kMaxWaiting) {
-    publish(waiting_.front().image, nullptr);
+    bool final = false;
+    publish(waiting_.front().image, match(*waiting_.front().image, &final));
+    waiting_.pop_front();
+  }
+  release(false);
+}
+
+void ImageOverlay::onTimer(const ros::WallTimerEvent&) {
+  release(true);
+  updater_.update();
+}
+
+const TargetGeolocationArray* ImageOverlay::match(const sensor_msgs::Image& image, bool* final) const {
+  const double t = image.header.stamp.toSec();
+  const auto it = nearestStampWithin(results_, t, tolerance_s_, final);
+  return it == results_.end() ? nullptr : it->second.get();
+}
+
+void ImageOverlay::release(bool timed_out) {
+  const ros::WallTime now = ros::WallTime::now();
+  while (!waiting_.empty()) {
+    bool final = false;
+    const TargetGeolocationArray* results = match(*waiting_.front().image, &final);
+    const bool waited = (now - waiting_.front().arrived).toSec() >= wait_s_;
+    if (!final && !(timed_out && waited)) break;  // images go out in the order they came
+    if (!final) ++timed_out_;
+    publish(waiting_.front().image, results);
     waiting_.pop_front();
   }
 }
 
-void ImageOverlay::onTimer(const ros::WallTimerEvent&) {
-  const ros::WallTime now = ros::WallTime::now();
-  while (!waiting_.empty() && (now - waiting_.front().arrived).toSec() >= wait_s_) {
-    publish(waiting_.front().image, nullptr);
-    waiting_.pop_front();
+void ImageOverlay::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "OK");
+  images_in_.report(status);
+  results_in_.report(status);
+  overlay_out_.report(status);
+  status.add("drawn with results", drawn_);
+  status.add("not located (no results within the tolerance)", unmatched_);
+  status.add("sent after waiting wait_s", timed_out_);
+  status.add("match tolerance (s)", tolerance_s_);
+  status.add("largest image/results stamp offset drawn (s)", largest_offset_s_);
+  if (images_in_.count() > 0 && drawn_ == 0 && unmatched_ > 0) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+          "no image has met its results: are images and detections stamped by the same clock?");
   }
 }
 
@@ -75,6 +113,7 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
                 {0, 0, 255}, 1, cv::LINE_AA);
   } else {
     ++drawn_;
+    largest_offset_s_ = std::max(largest_offset_s_, std::abs((results->header.stamp - image->header.stamp).toSec()));
     for (const TargetGeolocation& t : results->targets) {
       const bool ok = t.status == TargetGeolocation::OK;
       const cv::Scalar colour = ok ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255);
@@ -97,6 +136,7 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
     }
   }
   overlay_pub_.publish(cv->toImageMsg());
+  overlay_out_.tick();
 }
 
 }  // namespace sea_target_geolocation

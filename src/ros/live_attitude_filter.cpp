@@ -19,12 +19,19 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
   double stale_s = 1.0;
   pnh.param("stale_s", stale_s, stale_s);
   for (StreamMonitor* m : {&ins_in_, &pod_in_, &los_out_}) m->setStaleAfter(stale_s);
+  // The same switch as the Geolocator's: `use_filter` when given, else filter.enabled.
+  pnh.param("use_filter", enabled_, config_.filter.enabled);
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " line-of-sight filter", this, &LiveAttitudeFilter::diagnose);
+  if (!enabled_) {
+    ROS_INFO_NAMED(name_, "%s: filter off (use_filter false, or filter.enabled false in the configuration): idle",
+                   name_.c_str());
+    return;
+  }
   los_pub_ = nh.advertise<LineOfSight>("line_of_sight", 1000);
   ins_sub_ = nh.subscribe("ins", 1000, &LiveAttitudeFilter::onIns, this);
   pod_sub_ = nh.subscribe("pod", 1000, &LiveAttitudeFilter::onPod, this);
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveAttitudeFilter::onTimer, this);
-  updater_.setHardwareID("sea_target_geolocation");
-  updater_.add(name_ + " line-of-sight filter", this, &LiveAttitudeFilter::diagnose);
   ROS_INFO_NAMED(name_, "%s: %s%s filter, window %d", name_.c_str(), filterModelName(config_.filter.model),
                  config_.filter.adaptive ? " adaptive" : "", config_.filter.window);
   // The measurement loop is `seageo process`'s own (PoseTimeline::runFilter): each pod

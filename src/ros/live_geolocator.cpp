@@ -31,6 +31,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       timeline_(config_, PoseTimeline::LineOfSight::None),
       nh_(nh),
       memory_(pnh),
+      fixes_(nh, pnh, "targets"),
       updater_(nh, pnh),
       detections_in_("detections", 1.0),
       ins_in_("ins", 1.0),
@@ -46,10 +47,8 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   double marker_rate_hz = 10.0;
   pnh.param("marker_rate_hz", marker_rate_hz, marker_rate_hz);
   pnh.param("wait_s", wait_s_, 0.5);
-  int max_fix = 256, track = 2000;
-  pnh.param("max_fix_topics", max_fix, max_fix);
+  int track = 2000;
   pnh.param("track_length", track, track);
-  max_fix_topics_ = static_cast<std::size_t>(std::max(0, max_fix));
   track_length_ = static_cast<std::size_t>(std::max(2, track));
   pnh.param("every_frame", every_frame_, true);
   if (const auto kept = memory_.recall(kLastFrameKey); kept && kept->size() == 1) {
@@ -218,14 +217,7 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
     out->targets.push_back(geolocationMessage(d.target_id, pixel, g));
     ++status_counts_[static_cast<int>(g.status)];
 
-    if (!g.ok()) continue;
-    auto it = fix_pubs_.find(d.target_id);
-    if (it == fix_pubs_.end()) {
-      if (fix_pubs_.size() >= max_fix_topics_) continue;
-      it = fix_pubs_.emplace(d.target_id, nh_.advertise<sensor_msgs::NavSatFix>(
-                                              "targets/" + std::to_string(d.target_id) + "/fix", 10)).first;
-    }
-    it->second.publish(navSatFixMessage(msg.header.stamp, d.target_id, g, config_.sigmas.surface_m));
+    if (g.ok()) fixes_.publish(d.target_id, navSatFixMessage(msg.header.stamp, g, config_.sigmas.surface_m));
   }
   last_result_ = out.get();
   results_pub_.publish(out);
@@ -272,6 +264,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("frame numbers skipped", frames_.skipped());
   if (resumed_) status.add("frame numbers skipped while restarting", skipped_at_resume_);
   status.add("frame numbering restarts", frames_.restarts());
+  fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).
   const std::uint64_t no_pose = status_counts_[static_cast<int>(Status::NoPose)];

@@ -18,15 +18,13 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
       window_(config_.tracking.reorder_s),
       listener_(tf_),
       nh_(nh),
+      fixes_(nh, pnh, "tracks"),
       updater_(nh, pnh),
       in_("geolocations", 1.0),
       out_("tracks", 1.0) {
   pnh.param("history_s", history_s_, history_s_);
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
-  int max_fix = 256;
-  pnh.param("max_fix_topics", max_fix, max_fix);
-  max_fix_topics_ = static_cast<std::size_t>(std::max(0, max_fix));
   double stale_s = 1.0;
   pnh.param("stale_s", stale_s, stale_s);
   in_.setStaleAfter(stale_s);
@@ -85,12 +83,7 @@ void LiveTracker::publishRows(const ros::Time& stamp) {
     auto& history = history_[s.target_id];
     history.emplace_back(s.stamp, s.position);
     while (!history.empty() && history.front().first < s.stamp - history_s_) history.pop_front();
-    if (fix_pubs_.count(s.target_id) == 0 && fix_pubs_.size() < max_fix_topics_) {
-      fix_pubs_[s.target_id] =
-          nh_.advertise<sensor_msgs::NavSatFix>("tracks/" + std::to_string(s.target_id) + "/fix", 10);
-    }
-    const auto pub = fix_pubs_.find(s.target_id);
-    if (pub != fix_pubs_.end()) pub->second.publish(navSatFixMessage(stamp, s, config_.sigmas.surface_m));
+    fixes_.publish(s.target_id, navSatFixMessage(stamp, s, config_.sigmas.surface_m));
   }
   rows_.clear();
   tracks_pub_.publish(out);
@@ -125,6 +118,7 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("restarts after outliers in a row", restarts_);
   status.add("detections too late to use", tracker_.late());
   status.add("arrays waiting to be put in time order", window_.size());
+  fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
 }
 

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Every shipped launch file parses and names nodes that exist (roslaunch's own
-check), for each combination of the arguments that change which nodes start.
+check): every combination of the switches that change how the jobs run (standalone,
+use_filter), and each other switch that changes which nodes start at each of its values.
 Usage: check_launch.py LAUNCH_DIR"""
 import itertools
 import os
@@ -9,16 +10,21 @@ import sys
 import roslaunch.rlutil
 
 launch_dir = sys.argv[1]
-switches = {"standalone": ["true", "false"], "use_filter": ["true", "false"], "rviz": ["true", "false"],
-            "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"], "tracking": ["true", "false"]}
+crossed = {"standalone": ["false", "true"], "use_filter": ["config", "true", "false"]}
+others = {"rviz": ["true", "false"], "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"],
+          "tracking": ["true", "false"], "standard_inputs": ["false", "true"], "standard_gimbal": ["true", "false"]}
+configurations = [dict(zip(crossed, values)) for values in itertools.product(*crossed.values())]
+for key, values in others.items():
+    for value in values:
+        configurations.append({**configurations[0], key: value, **({"standard_inputs": "true"} if key == "standard_gimbal" else {})})
 failures = 0
 checked = 0
 for name in sorted(os.listdir(launch_dir)):
     if not name.endswith(".launch"):
         continue
     path = os.path.join(launch_dir, name)
-    for values in itertools.product(*switches.values()):
-        args = [f"{k}:={v}" for k, v in zip(switches, values)]
+    for configuration in configurations:
+        args = [f"{k}:={v}" for k, v in configuration.items()]
         args += ["bag:=/nonexistent/flight.bag"]
         # roslaunch reads name:=value arguments from sys.argv.
         sys.argv = ["check_launch"] + args

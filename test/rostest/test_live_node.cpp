@@ -20,6 +20,7 @@
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
+#include "sea_target_geolocation/ros/standard_inputs.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/simulator.h"
@@ -501,6 +502,96 @@ TEST(Restarts, GeolocatorCountsTheImagesPublishedWhileItWasDown) {
   EXPECT_EQ(geolocator->frames().skipped(), 0u);
 }
 
+TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
+  ros::NodeHandle nh("standard");
+  const std::string job = "/standard/standard_inputs";
+  ros::param::set(job + "/pan_joint", std::string("turret_yaw"));
+  ros::param::set(job + "/tilt_joint", std::string("turret_pitch"));
+  ros::param::set(job + "/pan_sign", -1.0);
+  ros::param::set(job + "/focal_mm", 50.0);
+  StandardInputs inputs(nh, ros::NodeHandle(job), "standard_inputs");
+  std::mutex mutex;
+  std::vector<InsSolution::ConstPtr> ins;
+  std::vector<PodState::ConstPtr> pod;
+  ros::Subscriber ins_sub = nh.subscribe<InsSolution>("ins", 10, [&](const InsSolution::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    ins.push_back(m);
+  });
+  ros::Subscriber pod_sub = nh.subscribe<PodState>("pod", 10, [&](const PodState::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    pod.push_back(m);
+  });
+  ros::Publisher fix = nh.advertise<sensor_msgs::NavSatFix>("fix", 10);
+  ros::Publisher imu = nh.advertise<sensor_msgs::Imu>("imu", 10);
+  ros::Publisher joints = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+  ASSERT_TRUE(waitFor([&] { return fix.getNumSubscribers() > 0 && imu.getNumSubscribers() > 0 &&
+                                   joints.getNumSubscribers() > 0 && ins_sub.getNumPublishers() > 0 &&
+                                   pod_sub.getNumPublishers() > 0; }, 5.0));
+  // REP-103 yaw (about up, counter-clockwise from east): 90° faces north, 80° heading 10°.
+  auto imuAt = [&](double t, double yaw_deg) {
+    sensor_msgs::Imu m;
+    m.header.stamp = ros::Time(t);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+    m.orientation.w = q.w();
+    m.orientation.x = q.x();
+    m.orientation.y = q.y();
+    m.orientation.z = q.z();
+    imu.publish(m);
+  };
+  sensor_msgs::NavSatFix f;
+  f.header.stamp = ros::Time(1000.010);
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f.latitude = 38.86;
+  f.longitude = 121.64;
+  f.altitude = 210.5;
+  imuAt(1000.000, 90.0);
+  fix.publish(f);  // waits for the Imu message after it
+  sensor_msgs::NavSatFix lost = f;
+  lost.header.stamp = ros::Time(1000.015);
+  lost.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  fix.publish(lost);
+  ros::WallDuration(0.05).sleep();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_TRUE(ins.empty()) << "no Imu after the fix yet: nothing is extrapolated";
+  }
+  imuAt(1000.020, 80.0);
+  sensor_msgs::JointState j;
+  j.header.stamp = ros::Time(1000.012);
+  j.name = {"turret_pitch", "turret_yaw"};
+  j.position = {-0.2, 0.1};
+  joints.publish(j);
+  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return ins.size() == 1 && pod.size() == 1; }, 5.0));
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_EQ(ins[0]->header.stamp, f.header.stamp);
+  EXPECT_DOUBLE_EQ(ins[0]->lat_deg, 38.86);
+  EXPECT_DOUBLE_EQ(ins[0]->lon_deg, 121.64);
+  EXPECT_DOUBLE_EQ(ins[0]->height_m, 210.5);
+  EXPECT_NEAR(ins[0]->heading_deg, 5.0, 1e-6) << "halfway between headings 0° and 10° (slerp)";
+  EXPECT_NEAR(ins[0]->pitch_deg, 0.0, 1e-9);
+  EXPECT_NEAR(ins[0]->roll_deg, 0.0, 1e-9);
+  EXPECT_NEAR(pod[0]->pan_deg, -0.1 * 180.0 / M_PI, 1e-9) << "pan_sign -1";
+  EXPECT_NEAR(pod[0]->tilt_deg, -0.2 * 180.0 / M_PI, 1e-9);
+  EXPECT_DOUBLE_EQ(pod[0]->focal_mm, 50.0);
+  EXPECT_EQ(pod[0]->header.stamp, j.header.stamp);
+}
+
+TEST(StandardInputs, AnMslConfigurationOrAMissingFocalLengthStopsTheJob) {
+  ros::NodeHandle nh("standard_bad");
+  const std::string job = "/standard_bad/standard_inputs";
+  EXPECT_THROW(StandardInputs(nh, ros::NodeHandle(job), "standard_inputs"), ConfigError) << "focal_mm unset";
+  ros::param::set(job + "/focal_mm", 50.0);
+  ros::param::set(job + "/pan_sign", 2.0);
+  EXPECT_THROW(StandardInputs(nh, ros::NodeHandle(job), "standard_inputs"), ConfigError) << "a sign of 2";
+  ros::param::set(job + "/pan_sign", 1.0);
+  EXPECT_NO_THROW(StandardInputs(nh, ros::NodeHandle(job), "standard_inputs"));
+  const std::string msl = testing::TempDir() + "/standard_inputs_msl.yaml";
+  std::ofstream(msl) << "ins:\n  height_reference: msl\n";
+  ros::param::set(job + "/config_files", std::vector<std::string>{msl});
+  EXPECT_THROW(StandardInputs(nh, ros::NodeHandle(job), "standard_inputs"), ConfigError)
+      << "NavSatFix altitudes are ellipsoidal";
+}
+
 TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   ros::NodeHandle nh("overlay");
   ros::param::set("/overlay/image_overlay/wait_s", 0.2);
@@ -564,6 +655,56 @@ TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   EXPECT_EQ(drawn[1]->header.stamp, orphan->header.stamp);
   EXPECT_EQ(overlay.drawn(), 1u);
   EXPECT_EQ(overlay.unmatched(), 1u);
+}
+
+TEST(ImageOverlay, ResultsStampedByAnotherClockMeetTheirImageWithinHalfAFrame) {
+  ros::NodeHandle nh("overlay_tolerance");
+  ros::param::set("/overlay_tolerance/image_overlay/wait_s", 0.3);
+  ImageOverlay overlay(nh, ros::NodeHandle("/overlay_tolerance/image_overlay"), "image_overlay");
+  std::mutex mutex;
+  std::vector<sensor_msgs::ImageConstPtr> drawn;
+  ros::Subscriber sub = nh.subscribe<sensor_msgs::Image>("image_overlay", 10, [&](const sensor_msgs::ImageConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    drawn.push_back(m);
+  });
+  ros::Publisher images = nh.advertise<sensor_msgs::Image>("image", 10);
+  ros::Publisher results = nh.advertise<TargetGeolocationArray>("geolocations", 10);
+  ASSERT_TRUE(waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
+                                   sub.getNumPublishers() > 0; }, 5.0));
+  auto image = [&](std::uint32_t sec, std::uint32_t nsec) {
+    auto m = boost::make_shared<sensor_msgs::Image>();
+    m->header.stamp = ros::Time(sec, nsec);
+    m->encoding = "mono8";
+    m->width = 64;
+    m->height = 48;
+    m->step = 64;
+    m->data.assign(64 * 48, 0);
+    images.publish(m);
+  };
+  auto located = [&](std::uint32_t sec, std::uint32_t nsec) {
+    auto m = boost::make_shared<TargetGeolocationArray>();
+    m->header.stamp = ros::Time(sec, nsec);
+    TargetGeolocation t;
+    t.status = TargetGeolocation::OK;
+    t.u_px = 30;
+    t.v_px = 20;
+    m->targets = {t};
+    results.publish(m);
+  };
+  // A camera stamp in nanoseconds; the detector's LCM stamp 4.2 ms later (µs clock).
+  image(1682906402, 123456789);
+  ros::WallDuration(0.03).sleep();
+  located(1682906402, 127656000);
+  // 25 ms apart: more than half a frame (16.7 ms at 30 Hz), another image's results.
+  image(1682906403, 0);
+  ros::WallDuration(0.03).sleep();
+  located(1682906403, 25000000);
+  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return drawn.size() == 2; }, 5.0));
+  EXPECT_EQ(overlay.drawn(), 1u) << "the 4.2 ms pair is one image";
+  EXPECT_EQ(overlay.unmatched(), 1u) << "the 25 ms pair is not";
+  std::lock_guard<std::mutex> lock(mutex);
+  const sensor_msgs::Image& a = *drawn[0];
+  EXPECT_EQ(a.data[(20 - 12) * a.step + 3 * 30 + 1], 255) << "the 4.2 ms result is boxed on its image";
 }
 
 }  // namespace

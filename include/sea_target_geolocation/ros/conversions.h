@@ -50,9 +50,9 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
 TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel, const Geolocation& g);
 
 /// A located target as sensor_msgs/NavSatFix (ellipsoidal altitude, the east/north
-/// covariance, @p surface_sigma_m up), in the frame `target_<id>`.
-sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, std::int64_t target_id, const Geolocation& g,
-                                             double surface_sigma_m);
+/// covariance, @p surface_sigma_m up), frame_id `earth` (a frame of the TF chain; the
+/// topic says which target).
+sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const Geolocation& g, double surface_sigma_m);
 
 /// A located target (status OK) of an image at @p stamp as the tracker takes it: the
 /// covariance exactly as `process` forms it (Geolocation::covariance).

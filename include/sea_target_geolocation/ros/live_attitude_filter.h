@@ -51,6 +51,7 @@ class LiveAttitudeFilter {
   Config config_;
   PoseTimeline timeline_;
   double wait_s_ = 0.5;
+  bool enabled_ = true;  ///< use_filter, else filter.enabled: false leaves the job idle
   std::deque<Arrival> arrivals_;  ///< pod samples not yet waited for long enough
   ros::Subscriber ins_sub_, pod_sub_;
   ros::Publisher los_pub_;

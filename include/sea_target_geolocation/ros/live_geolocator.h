@@ -48,6 +48,7 @@
 #include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/pose_timeline.h"
+#include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/time_matching.h"
@@ -107,7 +108,6 @@ class LiveGeolocator {
   bool markers_ = true;
   double marker_scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
   double wait_s_ = 0.5;
-  std::size_t max_fix_topics_ = 256;
   std::size_t track_length_ = 2000;
 
   tf2_ros::Buffer tf_;
@@ -125,7 +125,7 @@ class LiveGeolocator {
   std::optional<std::int64_t> kept_frame_;
   ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_;
   ros::Publisher results_pub_, markers_pub_;
-  std::map<std::int64_t, ros::Publisher> fix_pubs_;
+  FixTopics fixes_;
   ros::WallTimer timer_, retry_, marker_timer_;
   struct Latest {
     TargetGeolocationArray::ConstPtr results;

@@ -29,6 +29,7 @@
 #include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/target_tracker.h"
 
@@ -60,7 +61,6 @@ class LiveTracker {
   ros::WallTimer flush_;
   double marker_scale_ = 1.0;
   bool markers_ = true;
-  std::size_t max_fix_topics_ = 256;
   std::vector<TrackState> rows_;  ///< of the output time being gathered
   std::map<std::int64_t, std::deque<std::pair<double, GeodeticPoint>>> history_;
 
@@ -69,7 +69,7 @@ class LiveTracker {
   ros::NodeHandle nh_;
   ros::Subscriber sub_;
   ros::Publisher tracks_pub_, markers_pub_;
-  std::map<std::int64_t, ros::Publisher> fix_pubs_;
+  FixTopics fixes_;
   diagnostic_updater::Updater updater_;
   StreamMonitor in_, out_;
   std::uint64_t outliers_ = 0, restarts_ = 0, started_ = 0;

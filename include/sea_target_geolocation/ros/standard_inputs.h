@@ -1,0 +1,84 @@
+/**
+ * @file standard_inputs.h
+ * @brief The StandardInputs job: the standard ROS messages of an INS and a gimbal as
+ * the graph's own inputs (SPEC §10), for drivers that do not publish InsSolution and
+ * PodState.
+ *
+ * * INS: `fix` (sensor_msgs/NavSatFix: latitude, longitude, altitude above the WGS-84
+ *   ellipsoid) + `imu` (sensor_msgs/Imu: the orientation of base_link — x forward,
+ *   y left, z up — in ENU with true north, REP-103/REP-145) → `ins` (InsSolution) at each
+ *   fix's stamp, the orientation slerped between the two Imu messages around it (the
+ *   fix waits, at most `wait_s` wall, for the Imu message after it). A fix without
+ *   status (STATUS_NO_FIX), or outside every Imu message kept, is not passed on and
+ *   is counted. The configuration must say `ins.height_reference: ellipsoid`
+ *   (NavSatFix altitudes are ellipsoidal): anything else stops the job.
+ * * Gimbal: `joint_states` (sensor_msgs/JointState) → `pod` (PodState):
+ *   pan_deg = `pan_sign` · degrees(position of `pan_joint`), tilt likewise with
+ *   `tilt_joint`, `tilt_sign` (PodState's angles are then read with the configured
+ *   pod.pan_positive/tilt_positive); focal length `focal_mm` (a fixed lens, required).
+ *   Messages without both joints, or with a value that is not finite, are counted.
+ *   `gimbal: false` leaves the gimbal to a driver publishing PodState.
+ *
+ * The conversion of the orientation is the core's (insAttitudeFromEnuOrientation).
+ */
+#pragma once
+
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <Eigen/Geometry>
+#include <deque>
+#include <string>
+
+#include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/PodState.h"
+#include "sea_target_geolocation/ros/stream_monitor.h"
+
+namespace sea_target_geolocation {
+
+class StandardInputs {
+ public:
+  /// Subscribes `fix`, `imu`, `joint_states` on @p nh; publishes `ins`, `pod`. Throws
+  /// ConfigError on a bad configuration or parameters.
+  StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+
+  std::uint64_t insPublished() const { return ins_out_.count(); }
+  std::uint64_t podPublished() const { return pod_out_.count(); }
+
+ private:
+  struct Attitude {
+    double stamp;
+    Eigen::Quaterniond enu_from_base_link;
+  };
+  struct WaitingFix {
+    sensor_msgs::NavSatFix::ConstPtr fix;
+    ros::WallTime arrived;
+  };
+  void onFix(const sensor_msgs::NavSatFix::ConstPtr& msg);
+  void onImu(const sensor_msgs::Imu::ConstPtr& msg);
+  void onJoints(const sensor_msgs::JointState::ConstPtr& msg);
+  void onTimer(const ros::WallTimerEvent&);
+  /// Publishes the waiting fixes whose attitude is known; with @p timed_out, drops
+  /// (and counts) those that waited wait_s without one.
+  void release(bool timed_out);
+  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+
+  std::string name_;
+  std::string pan_joint_ = "pan", tilt_joint_ = "tilt";
+  bool gimbal_ = true;
+  double pan_sign_ = 1.0, tilt_sign_ = 1.0, focal_mm_ = 0.0, wait_s_ = 0.5, keep_s_ = 2.0;
+  std::deque<Attitude> attitudes_;  ///< the last keep_s of Imu orientations, by stamp
+  std::deque<WaitingFix> waiting_;
+  ros::Subscriber fix_sub_, imu_sub_, joints_sub_;
+  ros::Publisher ins_pub_, pod_pub_;
+  ros::WallTimer timer_;
+  diagnostic_updater::Updater updater_;
+  StreamMonitor fix_in_, imu_in_, joints_in_, ins_out_, pod_out_;
+  std::uint64_t no_fix_ = 0, no_attitude_ = 0, imu_refused_ = 0, joints_refused_ = 0;
+  std::string last_problem_;
+};
+
+}  // namespace sea_target_geolocation

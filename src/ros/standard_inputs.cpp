@@ -1,0 +1,183 @@
+#include "sea_target_geolocation/ros/standard_inputs.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/frame_chain.h"
+#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/ros/live_geolocator.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+double sign(const ros::NodeHandle& pnh, const std::string& key) {
+  double s = 1.0;
+  pnh.param(key, s, s);
+  if (s != 1.0 && s != -1.0) throw ConfigError("parameter " + key + " must be 1 or -1, not " + std::to_string(s));
+  return s;
+}
+}  // namespace
+
+StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+    : name_(name),
+      updater_(nh, pnh),
+      fix_in_("fix", 1.0),
+      imu_in_("imu", 1.0),
+      joints_in_("joint_states", 1.0),
+      ins_out_("ins", 1.0),
+      pod_out_("pod", 1.0) {
+  const Config config = loadNodeConfig(pnh, name);
+  if (config.ins_height_reference != HeightReference::Ellipsoid) {
+    throw ConfigError("NavSatFix altitudes are above the WGS-84 ellipsoid: the configuration must say "
+                      "ins.height_reference: ellipsoid for the standard inputs");
+  }
+  pnh.param("gimbal", gimbal_, gimbal_);
+  pnh.param("pan_joint", pan_joint_, pan_joint_);
+  pnh.param("tilt_joint", tilt_joint_, tilt_joint_);
+  pan_sign_ = sign(pnh, "pan_sign");
+  tilt_sign_ = sign(pnh, "tilt_sign");
+  pnh.param("focal_mm", focal_mm_, focal_mm_);
+  if (gimbal_ && !(focal_mm_ > 0.0 && focal_mm_ <= 10000.0)) {
+    throw ConfigError("parameter focal_mm (the lens focal length for joint_states) must be in (0, 10000] mm, not " +
+                      std::to_string(focal_mm_));
+  }
+  pnh.param("wait_s", wait_s_, wait_s_);
+  double stale_s = 1.0;
+  pnh.param("stale_s", stale_s, stale_s);
+  for (StreamMonitor* m : {&fix_in_, &imu_in_, &joints_in_, &ins_out_, &pod_out_}) m->setStaleAfter(stale_s);
+  ins_pub_ = nh.advertise<InsSolution>("ins", 1000);
+  fix_sub_ = nh.subscribe("fix", 1000, &StandardInputs::onFix, this);
+  imu_sub_ = nh.subscribe("imu", 1000, &StandardInputs::onImu, this);
+  if (gimbal_) {
+    pod_pub_ = nh.advertise<PodState>("pod", 1000);
+    joints_sub_ = nh.subscribe("joint_states", 1000, &StandardInputs::onJoints, this);
+  }
+  timer_ = nh.createWallTimer(ros::WallDuration(0.02), &StandardInputs::onTimer, this);
+  updater_.setHardwareID("sea_target_geolocation");
+  updater_.add(name_ + " standard inputs", this, &StandardInputs::diagnose);
+  ROS_INFO_NAMED(name_, "%s: NavSatFix + Imu → ins%s", name_.c_str(),
+                 gimbal_ ? (", JointState (" + pan_joint_ + ", " + tilt_joint_ + ") → pod").c_str() : "");
+}
+
+void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
+  imu_in_.tick();
+  const auto& o = msg->orientation;
+  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+  // covariance[0] = -1 says "no orientation" (sensor_msgs/Imu).
+  if (msg->orientation_covariance[0] == -1.0 || !std::isfinite(q.norm()) || std::abs(q.norm() - 1.0) > 1e-3) {
+    ++imu_refused_;
+    last_problem_ = "Imu without a unit orientation quaternion";
+    return;
+  }
+  const double t = msg->header.stamp.toSec();
+  if (!attitudes_.empty() && t <= attitudes_.back().stamp) {
+    ++imu_refused_;
+    last_problem_ = "Imu stamp not after the previous one";
+    return;
+  }
+  attitudes_.push_back({t, q.normalized()});
+  while (attitudes_.size() > 2 && attitudes_.front().stamp < t - keep_s_) attitudes_.pop_front();
+  release(false);
+}
+
+void StandardInputs::onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
+  fix_in_.tick();
+  if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) {
+    ++no_fix_;
+    last_problem_ = "NavSatFix without a fix (status NO_FIX)";
+    return;
+  }
+  waiting_.push_back({msg, ros::WallTime::now()});
+  release(false);
+}
+
+void StandardInputs::onTimer(const ros::WallTimerEvent&) {
+  release(true);
+  updater_.update();
+}
+
+void StandardInputs::release(bool timed_out) {
+  const ros::WallTime now = ros::WallTime::now();
+  while (!waiting_.empty()) {
+    const sensor_msgs::NavSatFix& fix = *waiting_.front().fix;
+    const double t = fix.header.stamp.toSec();
+    const auto after = std::lower_bound(attitudes_.begin(), attitudes_.end(), t,
+                                        [](const Attitude& a, double s) { return a.stamp < s; });
+    if (after == attitudes_.end()) {  // the Imu message after the fix has not come yet
+      if (!(timed_out && (now - waiting_.front().arrived).toSec() >= wait_s_)) return;
+      ++no_attitude_;
+      last_problem_ = "no Imu message after the fix within wait_s";
+      waiting_.pop_front();
+      continue;
+    }
+    if (after == attitudes_.begin() && after->stamp > t) {  // before every Imu message kept
+      ++no_attitude_;
+      last_problem_ = "fix older than every Imu message kept";
+      waiting_.pop_front();
+      continue;
+    }
+    Eigen::Quaterniond q = after->enu_from_base_link;
+    if (after->stamp > t) {
+      const Attitude& before = *std::prev(after);
+      q = before.enu_from_base_link.slerp((t - before.stamp) / (after->stamp - before.stamp), after->enu_from_base_link);
+    }
+    const HeadingPitchRoll a = insAttitudeFromEnuOrientation(q);
+    auto ins = boost::make_shared<InsSolution>();
+    ins->header.stamp = fix.header.stamp;
+    ins->header.frame_id = frames::kBaseLink;
+    ins->lat_deg = fix.latitude;
+    ins->lon_deg = fix.longitude;
+    ins->height_m = fix.altitude;
+    ins->heading_deg = rad2deg(a.heading_rad);
+    ins->pitch_deg = rad2deg(a.pitch_rad);
+    ins->roll_deg = rad2deg(a.roll_rad);
+    ins_pub_.publish(ins);
+    ins_out_.tick();
+    waiting_.pop_front();
+  }
+}
+
+void StandardInputs::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
+  joints_in_.tick();
+  double pan = NAN, tilt = NAN;
+  for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
+    if (msg->name[i] == pan_joint_) pan = msg->position[i];
+    if (msg->name[i] == tilt_joint_) tilt = msg->position[i];
+  }
+  if (!std::isfinite(pan) || !std::isfinite(tilt)) {
+    ++joints_refused_;
+    last_problem_ = "JointState without finite positions of " + pan_joint_ + " and " + tilt_joint_;
+    return;
+  }
+  auto pod = boost::make_shared<PodState>();
+  pod->header.stamp = msg->header.stamp;
+  pod->header.frame_id = frames::kPodBase;
+  pod->pan_deg = rad2deg(pan_sign_ * pan);
+  pod->tilt_deg = rad2deg(tilt_sign_ * tilt);
+  pod->focal_mm = focal_mm_;
+  pod_pub_.publish(pod);
+  pod_out_.tick();
+}
+
+void StandardInputs::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  status.summary(diagnostic_msgs::DiagnosticStatus::OK, "converting");
+  fix_in_.report(status);
+  imu_in_.report(status);
+  ins_out_.report(status);
+  if (gimbal_) {
+    joints_in_.report(status);
+    pod_out_.report(status);
+  }
+  status.add("fixes without a fix status", no_fix_);
+  status.add("fixes without an Imu attitude around them", no_attitude_);
+  status.add("Imu messages refused", imu_refused_);
+  status.add("JointState messages refused", joints_refused_);
+  status.add("fixes waiting for the next Imu message", waiting_.size());
+  if (!last_problem_.empty()) status.add("last problem", last_problem_);
+  if (no_attitude_ + imu_refused_ + joints_refused_ > 0) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "messages not converted (see the counts)");
+  }
+}
+
+}  // namespace sea_target_geolocation
