@@ -347,6 +347,11 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
             ${CMAKE_CURRENT_SOURCE_DIR}/launch)
   set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
+  # A missing configuration file stops the launch (required jobs), nodelets and nodes.
+  add_test(NAME launch_stops_on_bad_config
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/bad_config_stops.sh ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(launch_stops_on_bad_config PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+    ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # rviz under xvfb with the shipped config draws the replayed scene (screenshot kept).
   add_test(NAME rviz_screenshot
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rviz/screenshot.sh
