@@ -32,6 +32,7 @@
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
   <arg name="pod_topic" default="pod" doc="pod states (PodState), relative to ns"/>
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
+  <arg name="pixel_id" default="-1" doc="target id of the results of clicked pixels (pixel_geolocations)"/>
   <arg name="standard_inputs" default="false" doc="INS from NavSatFix + Imu (and the gimbal from JointState): the StandardInputs job publishes ins (and pod)"/>
   <arg name="fix_topic" default="fix" doc="with standard_inputs: sensor_msgs/NavSatFix of the INS, relative to ns"/>
   <arg name="imu_topic" default="imu" doc="with standard_inputs: sensor_msgs/Imu, orientation of base_link in ENU (REP-103/145), relative to ns"/>
@@ -110,6 +111,7 @@
       <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>
       <param name="every_frame" value="$(arg every_frame)"/>
+      <param name="pixel_id" value="$(arg pixel_id)"/>
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 

@@ -51,6 +51,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param("track_length", track, track);
   track_length_ = static_cast<std::size_t>(std::max(2, track));
   pnh.param("every_frame", every_frame_, true);
+  pnh.param("pixel_id", pixel_id_, pixel_id_);
   if (const auto kept = memory_.recall(kLastFrameKey); kept && kept->size() == 1) {
     // Restarted inside the same graph: the images published meanwhile are counted.
     frames_.resumeAfter(static_cast<std::int64_t>((*kept)[0]));
@@ -64,6 +65,8 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   results_pub_ = nh.advertise<TargetGeolocationArray>("geolocations", 100);
   markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
   detections_sub_ = nh.subscribe("detections", 1000, &LiveGeolocator::onDetections, this);
+  pixel_pub_ = nh.advertise<TargetGeolocationArray>("pixel_geolocations", 10);
+  pixel_sub_ = nh.subscribe("clicked_pixel", 10, &LiveGeolocator::onPixel, this);
   ins_sub_ = nh.subscribe("ins", 1000, &LiveGeolocator::onIns, this);
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
@@ -111,6 +114,19 @@ void LiveGeolocator::keepLastFrame() {
   if (!last || last == kept_frame_) return;
   memory_.keep(kLastFrameKey, {static_cast<double>(*last)});
   kept_frame_ = last;
+}
+
+void LiveGeolocator::onPixel(const geometry_msgs::PointStamped::ConstPtr& msg) {
+  auto image = boost::make_shared<DetectionArray>();
+  image->header = msg->header;
+  image->frame = -1;
+  TargetDetection d;
+  d.target_id = pixel_id_;
+  d.u_px = msg->point.x;
+  d.v_px = msg->point.y;
+  image->detections.push_back(d);
+  pending_.push_back({image, ros::WallTime::now(), true});
+  drain();
 }
 
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
@@ -170,8 +186,9 @@ void LiveGeolocator::drain() {
     }
     if (waited) ++timed_out_;
     const DetectionArray::ConstPtr msg = p.msg;
+    const bool pixel = p.pixel;
     pending_.pop_front();
-    locateImage(*msg, pose);
+    locateImage(*msg, pose, pixel);
   }
   timeline_.forgetOld();  // a bounded history: what no waiting image can need any more
 }
@@ -199,8 +216,21 @@ PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImageP
   }
 }
 
-void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image) {
+void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel) {
   const PoseGeometry pose = poseGeometryAt(msg.header.stamp, image);
+  if (pixel) {
+    auto out = boost::make_shared<TargetGeolocationArray>();
+    out->header.stamp = msg.header.stamp;
+    out->header.frame_id = frames::kEarth;
+    out->frame = msg.frame;
+    for (const TargetDetection& d : msg.detections) {
+      const Pixel p{d.u_px, d.v_px};
+      out->targets.push_back(geolocationMessage(d.target_id, p, locator_.locate(pose, p)));
+    }
+    ++pixels_located_;
+    pixel_pub_.publish(out);
+    return;
+  }
   if (pose.ok()) {
     track_ecef_.push_back(pose.ecef);
     while (track_ecef_.size() > track_length_) track_ecef_.pop_front();
@@ -264,6 +294,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("frame numbers skipped", frames_.skipped());
   if (resumed_) status.add("frame numbers skipped while restarting", skipped_at_resume_);
   status.add("frame numbering restarts", frames_.restarts());
+  status.add("operator pixels located (clicked_pixel)", pixels_located_);
   fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).

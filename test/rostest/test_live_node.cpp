@@ -4,6 +4,7 @@
 // file://, the faults of issue 6 (streams that stop, TF missing, LCM garbage) and the
 // image overlay.
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/PointStamped.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -500,6 +501,56 @@ TEST(Restarts, GeolocatorCountsTheImagesPublishedWhileItWasDown) {
   image(40);
   ASSERT_TRUE(waitFor([&] { return geolocator->frames().images() == 1; }, 5.0));
   EXPECT_EQ(geolocator->frames().skipped(), 0u);
+}
+
+TEST(ClickedPixel, APixelAtAnImageStampIsLocatedExactlyAsTheDetectorsDetectionThere) {
+  const Flight flight(3.0);
+  ros::NodeHandle nh("click");
+  configure("/click/geolocator", flight, {{"wait_s", 0.2}, {"pixel_id", 77}});
+  Outputs out(nh);
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/click/geolocator"), "click_geolocator");
+  std::mutex mutex;
+  std::vector<TargetGeolocationArray::ConstPtr> clicked;
+  ros::Subscriber sub = nh.subscribe<TargetGeolocationArray>("pixel_geolocations", 100,
+                                                             [&](const TargetGeolocationArray::ConstPtr& m) {
+                                                               std::lock_guard<std::mutex> lock(mutex);
+                                                               clicked.push_back(m);
+                                                             });
+  ros::Publisher pixels = nh.advertise<geometry_msgs::PointStamped>("clicked_pixel", 10);
+  Feeder feed(nh);
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && pixels.getNumSubscribers() >= 1 &&
+                                   sub.getNumPublishers() >= 1; }, 5.0));
+  const std::size_t published = feed.run(flight.sim, {100, 100}, {100, 100});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
+  // Click where the detector saw targets, at the stamps of three images.
+  std::vector<TargetGeolocation> expected;
+  {
+    std::lock_guard<std::mutex> lock(out.mutex);
+    for (std::size_t i : {std::size_t(5), out.results.size() / 2, out.results.size() - 10}) {
+      const TargetGeolocation& g = out.results[i]->targets.front();
+      ASSERT_EQ(g.status, TargetGeolocation::OK);
+      geometry_msgs::PointStamped click;
+      click.header.stamp = out.results[i]->header.stamp;
+      click.point.x = g.u_px;
+      click.point.y = g.v_px;
+      pixels.publish(click);
+      expected.push_back(g);
+    }
+  }
+  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return clicked.size() == 3; }, 5.0));
+  std::lock_guard<std::mutex> lock(mutex);
+  for (std::size_t i = 0; i < 3; ++i) {
+    ASSERT_EQ(clicked[i]->targets.size(), 1u);
+    const TargetGeolocation& c = clicked[i]->targets[0];
+    EXPECT_EQ(c.target_id, 77);
+    EXPECT_EQ(c.status, TargetGeolocation::OK) << c.detail;
+    // The same pose rule and the same geometry: equal to the last bit but for TF's
+    // interpolation order (1e-9° ≈ 0.1 mm).
+    EXPECT_NEAR(c.lat_deg, expected[i].lat_deg, 1e-9);
+    EXPECT_NEAR(c.lon_deg, expected[i].lon_deg, 1e-9);
+    EXPECT_NEAR(c.cep95_m, expected[i].cep95_m, 1e-6);
+  }
+  EXPECT_EQ(out.located(), published) << "clicks are not mixed into the detector's results";
 }
 
 TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {

@@ -23,6 +23,13 @@
  * `last_frame`, written once a diagnostics report and at shutdown), so that a Geolocator
  * restarted inside the same launch counts the images published while it was down (too
  * many by at most one report's worth when it was killed without shutting down).
+ *
+ * A pixel to locate (an operator's click: geometry_msgs/PointStamped on `clicked_pixel`,
+ * x = u, y = v, header.stamp = the image time — the convention of rqt_image_view's mouse
+ * topic) waits and is located by the same rule as a detection, and its result goes out
+ * on `pixel_geolocations` (a TargetGeolocationArray with one target, id `pixel_id`,
+ * default -1), apart from the detector's results: it is counted, tracked and drawn as
+ * none of them.
  */
 #pragma once
 
@@ -48,6 +55,8 @@
 #include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/pose_timeline.h"
+#include <geometry_msgs/PointStamped.h>
+
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
@@ -82,17 +91,19 @@ class LiveGeolocator {
   struct Pending {
     DetectionArray::ConstPtr msg;
     ros::WallTime arrived;
+    bool pixel = false;  ///< an operator's pixel (clicked_pixel), not the detector's
   };
   void onDetections(const DetectionArray::ConstPtr& msg);
   void onIns(const InsSolution::ConstPtr& msg);
   void onPod(const PodState::ConstPtr& msg);
   void onLineOfSight(const LineOfSight::ConstPtr& msg);
+  void onPixel(const geometry_msgs::PointStamped::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
   /// Locates the waiting images whose pose is final (or waited long enough), in order.
   void drain();
   /// Whether TF holds the chain at @p t (or waiting for it would not help).
   bool tfReady(double t);
-  void locateImage(const DetectionArray& msg, const ImagePose& image);
+  void locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel);
   /// The image's geometry: the timeline's pose, the attitude from TF.
   PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image);
   void onMarkerTimer(const ros::WallTimerEvent&);
@@ -123,8 +134,10 @@ class LiveGeolocator {
   bool resumed_ = false;  ///< frames_ continues from the last frame of an earlier instance
   std::uint64_t skipped_at_resume_ = 0;
   std::optional<std::int64_t> kept_frame_;
-  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_;
-  ros::Publisher results_pub_, markers_pub_;
+  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_;
+  ros::Publisher results_pub_, markers_pub_, pixel_pub_;
+  int pixel_id_ = -1;
+  std::uint64_t pixels_located_ = 0;
   FixTopics fixes_;
   ros::WallTimer timer_, retry_, marker_timer_;
   struct Latest {
