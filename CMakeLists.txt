@@ -347,6 +347,10 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
             ${CMAKE_CURRENT_SOURCE_DIR}/launch)
   set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
+  # The README's launch-argument and parameter tables are what the launch files and jobs say.
+  add_test(NAME launch_tables
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/launch_args_table.py ${CMAKE_CURRENT_SOURCE_DIR}/launch
+            ${CMAKE_CURRENT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/src/ros)
   # A missing configuration file stops the launch (required jobs), nodelets and nodes.
   add_test(NAME launch_stops_on_bad_config
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/bad_config_stops.sh ${CMAKE_CURRENT_SOURCE_DIR})

@@ -59,7 +59,7 @@ def check(launch_dir, readme_path, src_dir):
         if block != table(launch_dir):
             failures.append("README's launch-argument table differs from the launch files; the table they give:\n"
                             + table(launch_dir))
-    section = readme.split("**Parameters.**", 1)[-1].split("**Launch files**", 1)[0]
+    section = readme.split("**Parameters.**", 1)[-1].split("**Launch files", 1)[0]
     documented = set(re.findall(r"`([a-z_]+)`", section))
     for name in sorted(parameters_read(src_dir) - documented):
         failures.append(f"parameter {name} is read by a job but not in the README's parameter table")
