@@ -185,9 +185,13 @@ bool LcmLogReader::next(LcmLogEvent& event) {
         ++damage_.resyncs;
         std::string lost;
         // (lcm-logger numbers events from 0: damage at the start lost those before)
-        if (event.number > last_number_ + 1 &&
-            static_cast<std::uint64_t>(event.number - last_number_ - 1) <= skipped / kHeader + 1) {
-          const auto n = static_cast<std::uint64_t>(event.number - last_number_ - 1);
+        // (numbers are the file's: any int64, so the gap is taken in unsigned arithmetic)
+        const std::uint64_t gap =
+            event.number > last_number_
+                ? static_cast<std::uint64_t>(event.number) - static_cast<std::uint64_t>(last_number_) - 1
+                : 0;
+        if (gap > 0 && gap <= skipped / kHeader + 1) {
+          const std::uint64_t n = gap;
           damage_.lost_events += n;
           lost = ", " + std::to_string(n) + " event" + (n == 1 ? "" : "s") + " lost (numbers " +
                  std::to_string(last_number_ + 1) + (n > 1 ? "–" + std::to_string(event.number - 1) : "") + ")";
