@@ -32,6 +32,7 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 add_message_files(FILES
   InsSolution.msg PodState.msg TargetDetection.msg DetectionArray.msg
   TargetGeolocation.msg TargetGeolocationArray.msg LineOfSight.msg TargetTrack.msg TargetTrackArray.msg)
+add_service_files(FILES LocatePixel.srv PointPod.srv)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -93,6 +94,7 @@ add_library(${PROJECT_NAME}_core
   src/core/observations.cpp
   src/core/output_file.cpp
   src/core/pipeline.cpp
+  src/core/pointing.cpp
   src/core/pose_timeline.cpp
   src/core/report.cpp
   src/core/results_writer.cpp
@@ -181,6 +183,7 @@ add_executable(seageo
   src/cli/convert_command.cpp
   src/cli/inputs.cpp
   src/cli/locate_command.cpp
+  src/cli/point_command.cpp
   src/cli/process_command.cpp
   src/cli/simulate_command.cpp
 )
@@ -371,7 +374,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  foreach(script process calibrate analyze faults locate tracks)
+  foreach(script process calibrate analyze faults locate tracks point)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

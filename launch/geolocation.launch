@@ -32,6 +32,7 @@
   <arg name="ins_topic" default="ins" doc="INS solutions (InsSolution), relative to ns"/>
   <arg name="pod_topic" default="pod" doc="pod states (PodState), relative to ns"/>
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
+  <arg name="point_topic" default="/clicked_point" doc="positions to point the pod at (geometry_msgs/PointStamped in any TF frame; rviz's Publish Point) → pod_pointing"/>
   <arg name="pixel_id" default="-1" doc="target id of the results of clicked pixels (pixel_geolocations)"/>
   <arg name="standard_inputs" default="false" doc="INS from NavSatFix + Imu (and the gimbal from JointState): the StandardInputs job publishes ins (and pod)"/>
   <arg name="fix_topic" default="fix" doc="with standard_inputs: sensor_msgs/NavSatFix of the INS, relative to ns"/>
@@ -55,6 +56,7 @@
     <remap from="pod" to="$(arg pod_topic)"/>
     <remap from="detections" to="$(arg detections_topic)"/>
     <remap from="clicked_pixel" to="$(arg pixel_topic)"/>
+    <remap from="point_at" to="$(arg point_topic)"/>
 
     <node if="$(eval arg('_nodelet') and arg('start_manager'))" pkg="nodelet" type="nodelet" name="$(arg manager)"
           args="manager" output="screen" required="true">

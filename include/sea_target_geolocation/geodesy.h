@@ -20,6 +20,9 @@ struct GeodeticPoint {
 /// (GeographicLib Geocentric): the one place this is computed.
 Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double height_m, Eigen::Vector3d& ecef);
 
+/// The geodetic point (ellipsoidal height) of an ECEF position (GeographicLib Geocentric).
+GeodeticPoint geodeticFromEcef(const Eigen::Vector3d& ecef);
+
 /// Geodesic distance on WGS-84 (GeographicLib Geodesic).
 double geodesicDistance(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);
 

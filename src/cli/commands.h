@@ -34,5 +34,6 @@ Runner addSimulateCommand(CLI::App& app);
 Runner addConvertCommand(CLI::App& app);
 Runner addCalibrateCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
+Runner addPointCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

@@ -15,7 +15,8 @@ int main(int argc, char** argv) {
   std::map<const CLI::App*, Runner> runners;
   for (const auto& [name, add] : {std::pair{"locate", &addLocateCommand}, std::pair{"process", &addProcessCommand},
                                   std::pair{"simulate", &addSimulateCommand}, std::pair{"convert", &addConvertCommand},
-                                  std::pair{"calibrate", &addCalibrateCommand}, std::pair{"analyze", &addAnalyzeCommand}}) {
+                                  std::pair{"calibrate", &addCalibrateCommand}, std::pair{"analyze", &addAnalyzeCommand},
+                                  std::pair{"point", &addPointCommand}}) {
     const Runner runner = add(app);
     runners[app.get_subcommand(name)] = runner;
   }

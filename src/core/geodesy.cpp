@@ -29,6 +29,12 @@ double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
   return distance;
 }
 
+GeodeticPoint geodeticFromEcef(const Eigen::Vector3d& ecef) {
+  GeodeticPoint p;
+  GeographicLib::Geocentric::WGS84().Reverse(ecef.x(), ecef.y(), ecef.z(), p.lat_deg, p.lon_deg, p.height_m);
+  return p;
+}
+
 GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m) {
   GeodeticEcefPoint p{lat_deg, lon_deg, height_m, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   p.up = ecefFromEnu(lat_deg, lon_deg, height_m, p.ecef).col(2);

@@ -42,7 +42,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   pod_sub_ = nh.subscribe("pod", 1000, &FrameChainPublisher::onPod, this);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " frame chain", this, &FrameChainPublisher::diagnose);
-  timer_ = nh.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { updater_.update(); });
+  timer_ = diagnosticsTimer(nh, updater_);
 }
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {

@@ -35,6 +35,7 @@ ImageOverlay::ImageOverlay(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &ImageOverlay::onTimer, this);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " image overlay", this, &ImageOverlay::diagnose);
+  diagnostics_timer_ = diagnosticsTimer(nh, updater_);
 }
 
 void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
@@ -58,7 +59,6 @@ void ImageOverlay::onImage(const sensor_msgs::ImageConstPtr& image) {
 
 void ImageOverlay::onTimer(const ros::WallTimerEvent&) {
   release(true);
-  updater_.update();
 }
 
 const TargetGeolocationArray* ImageOverlay::match(const sensor_msgs::Image& image, bool* final) const {

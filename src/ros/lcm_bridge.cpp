@@ -56,7 +56,7 @@ LcmBridge::LcmBridge(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
 
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " LCM bridge", this, &LcmBridge::diagnose);
-  timer_ = nh.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { updater_.update(); });
+  timer_ = diagnosticsTimer(nh, updater_);
   receiver_->start();
   ROS_INFO_NAMED(name_, "%s: LCM '%s', channels %s %s %s", name_.c_str(), url.empty() ? "(default)" : url.c_str(),
                  channels.ins.c_str(), channels.pod.c_str(), channels.detections.c_str());

@@ -23,6 +23,7 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
   pnh.param("use_filter", enabled_, config_.filter.enabled);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " line-of-sight filter", this, &LiveAttitudeFilter::diagnose);
+  diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   if (!enabled_) {
     ROS_INFO_NAMED(name_, "%s: filter off (use_filter false, or filter.enabled false in the configuration): idle",
                    name_.c_str());
@@ -57,7 +58,6 @@ void LiveAttitudeFilter::onPod(const PodState::ConstPtr& msg) {
 
 void LiveAttitudeFilter::onTimer(const ros::WallTimerEvent&) {
   drain();
-  updater_.update();
 }
 
 void LiveAttitudeFilter::drain() {
@@ -80,6 +80,10 @@ void LiveAttitudeFilter::publish(double t, const LosAttitude& measured, const Lo
 }
 
 void LiveAttitudeFilter::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  if (!enabled_) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "filter off (idle)");
+    return;
+  }
   status.summary(diagnostic_msgs::DiagnosticStatus::OK, "filtering");
   ins_in_.report(status);
   pod_in_.report(status);

@@ -67,6 +67,10 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   detections_sub_ = nh.subscribe("detections", 1000, &LiveGeolocator::onDetections, this);
   pixel_pub_ = nh.advertise<TargetGeolocationArray>("pixel_geolocations", 10);
   pixel_sub_ = nh.subscribe("clicked_pixel", 10, &LiveGeolocator::onPixel, this);
+  locate_srv_ = nh.advertiseService("locate_pixel", &LiveGeolocator::onLocatePixel, this);
+  point_srv_ = nh.advertiseService("point_pod", &LiveGeolocator::onPointPod, this);
+  pointing_pub_ = nh.advertise<PodState>("pod_pointing", 10);
+  point_sub_ = nh.subscribe("point_at", 10, &LiveGeolocator::onPointTopic, this);
   ins_sub_ = nh.subscribe("ins", 1000, &LiveGeolocator::onIns, this);
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
@@ -83,19 +87,22 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
 
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " geolocator", this, &LiveGeolocator::diagnose);
+  diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   ROS_INFO_NAMED(name_, "%s: attitude from %s, waits up to %.2f s for the streams", name_.c_str(),
                  use_filter_ ? "the line-of-sight filter" : ("TF earth <- " + camera_frame_).c_str(), wait_s_);
 }
 
 void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
-  timeline_.addIns(insSample(*msg));  // (a refused sample closes its brackets, as offline)
+  newest_ins_ = insSample(*msg);
+  timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
 }
 
 void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  timeline_.addPod(podSample(*msg));
+  newest_pod_ = podSample(*msg);
+  timeline_.addPod(*newest_pod_);
   drain();
 }
 
@@ -129,6 +136,84 @@ void LiveGeolocator::onPixel(const geometry_msgs::PointStamped::ConstPtr& msg) {
   drain();
 }
 
+bool LiveGeolocator::onLocatePixel(LocatePixel::Request& request, LocatePixel::Response& response) {
+  double t = seconds(request.stamp);
+  const Pixel pixel{request.u_px, request.v_px};
+  ImagePose image;
+  if (t <= 0 && newest_ins_ && newest_pod_) t = std::min(newest_ins_->stamp, newest_pod_->stamp);
+  if (t > 0) image = timeline_.at(t, false);
+  if (t > 0 && !image.final) {
+    Geolocation g;
+    g.status = Status::NoPose;
+    g.detail = "the INS/pod streams have not passed this stamp yet (publish on clicked_pixel to wait)";
+    response.result = geolocationMessage(pixel_id_, pixel, g);
+    return true;
+  }
+  response.result = geolocationMessage(pixel_id_, pixel, locator_.locate(poseGeometryAt(rosTime(t), image), pixel));
+  ++pixels_located_;
+  return true;
+}
+
+Pointing LiveGeolocator::pointFor(double t, double lat_deg, double lon_deg, std::optional<double> height_m) const {
+  std::optional<InsPose> ins;
+  if (t > 0) {
+    ins = timeline_.at(t, false).platform;
+  } else if (newest_ins_) {
+    ins = newest_ins_->pose;
+  }
+  Pointing p;
+  if (!ins || !newest_pod_) {
+    p.status = Status::NoPose;
+    p.detail = !ins ? "no INS pose at that stamp" : "no pod message yet (its focal length)";
+    return p;
+  }
+  return pointAt(locator_, *ins, newest_pod_->pod.focal_mm, lat_deg, lon_deg, height_m);
+}
+
+bool LiveGeolocator::onPointPod(PointPod::Request& request, PointPod::Response& response) {
+  const std::optional<double> height = std::isfinite(request.height_m) ? std::optional<double>(request.height_m)
+                                                                         : std::nullopt;
+  const Pointing p = pointFor(seconds(request.stamp), request.lat_deg, request.lon_deg, height);
+  response.status = static_cast<std::uint8_t>(p.status);
+  response.detail = p.detail;
+  if (p.ok()) {
+    response.pan_deg = p.pod.pan_deg;
+    response.tilt_deg = p.pod.tilt_deg;
+    response.focal_mm = p.pod.focal_mm;
+  }
+  response.slant_range_m = p.slant_range_m;
+  response.depression_deg = p.depression_deg;
+  return true;
+}
+
+void LiveGeolocator::onPointTopic(const geometry_msgs::PointStamped::ConstPtr& msg) {
+  try {
+    const Eigen::Isometry3d earth_from_frame =
+        tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, msg->header.frame_id, msg->header.stamp));
+    const GeodeticPoint target =
+        geodeticFromEcef(earth_from_frame * Eigen::Vector3d(msg->point.x, msg->point.y, msg->point.z));
+    // A point clicked on the scene is on the sea: its height is the surface's.
+    const Pointing p = pointFor(0.0, target.lat_deg, target.lon_deg, std::nullopt);
+    if (!p.ok()) {
+      ROS_WARN_NAMED(name_, "%s: cannot point at %.6f %.6f: %s: %s", name_.c_str(), target.lat_deg, target.lon_deg,
+                     statusName(p.status), p.detail);
+      return;
+    }
+    auto out = boost::make_shared<PodState>();
+    out->header.stamp = newest_ins_ ? rosTime(newest_ins_->stamp) : msg->header.stamp;
+    out->header.frame_id = frames::kPodBase;
+    out->pan_deg = p.pod.pan_deg;
+    out->tilt_deg = p.pod.tilt_deg;
+    out->focal_mm = p.pod.focal_mm;
+    pointing_pub_.publish(out);
+    ROS_INFO_NAMED(name_, "%s: to see %.6f %.6f (%.0f m away): pan %.3f°, tilt %.3f°", name_.c_str(), target.lat_deg,
+                   target.lon_deg, p.slant_range_m, p.pod.pan_deg, p.pod.tilt_deg);
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_NAMED(name_, "%s: point_at: no transform earth ← %s: %s", name_.c_str(), msg->header.frame_id.c_str(),
+                   e.what());
+  }
+}
+
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   last_detections_ = msg.get();
   detections_in_.tick();
@@ -146,7 +231,6 @@ void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
 
 void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
   drain();
-  updater_.update();
 }
 
 bool LiveGeolocator::tfReady(double t) {

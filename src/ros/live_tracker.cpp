@@ -39,6 +39,7 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
                               true, false);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " tracker", this, &LiveTracker::diagnose);
+  diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   ROS_INFO_NAMED(name_, "%s: tracks%s, a row every %.2f s, dropped after %.0f s of silence", name_.c_str(),
                  config_.tracking.enabled ? "" : " OFF (tracking.enabled: false)", config_.tracking.output_interval_s,
                  config_.tracking.delete_after_s);

@@ -56,6 +56,7 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &StandardInputs::onTimer, this);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " standard inputs", this, &StandardInputs::diagnose);
+  diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   ROS_INFO_NAMED(name_, "%s: NavSatFix + Imu → ins%s", name_.c_str(),
                  gimbal_ ? (", JointState (" + pan_joint_ + ", " + tilt_joint_ + ") → pod").c_str() : "");
 }
@@ -94,7 +95,6 @@ void StandardInputs::onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
 
 void StandardInputs::onTimer(const ros::WallTimerEvent&) {
   release(true);
-  updater_.update();
 }
 
 void StandardInputs::release(bool timed_out) {

@@ -60,4 +60,8 @@ void raise(diagnostic_updater::DiagnosticStatusWrapper& status, unsigned char le
   }
 }
 
+ros::WallTimer diagnosticsTimer(ros::NodeHandle& nh, diagnostic_updater::Updater& updater) {
+  return nh.createWallTimer(ros::WallDuration(1.0), [&updater](const ros::WallTimerEvent&) { updater.force_update(); });
+}
+
 }  // namespace sea_target_geolocation

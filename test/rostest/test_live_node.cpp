@@ -503,6 +503,48 @@ TEST(Restarts, GeolocatorCountsTheImagesPublishedWhileItWasDown) {
   EXPECT_EQ(geolocator->frames().skipped(), 0u);
 }
 
+/// locate_pixel answers as the detections were answered (@p expected, at @p stamps),
+/// NO_POSE for a stamp the streams have not passed; point_pod's angles, put into the
+/// core's locate() at the image centre with the INS sample's pose, give the position back.
+void expectServicesAgree(const Flight& flight, const std::string& ns, const std::vector<ros::Time>& stamps,
+                         const std::vector<TargetGeolocation>& expected) {
+  for (std::size_t i = 0; i < 3; ++i) {
+    LocatePixel srv;
+    srv.request.stamp = stamps[i];
+    srv.request.u_px = expected[i].u_px;
+    srv.request.v_px = expected[i].v_px;
+    ASSERT_TRUE(ros::service::call(ns + "/locate_pixel", srv));
+    EXPECT_EQ(srv.response.result.status, TargetGeolocation::OK) << srv.response.result.detail;
+    EXPECT_NEAR(srv.response.result.lat_deg, expected[i].lat_deg, 1e-9);
+    EXPECT_NEAR(srv.response.result.lon_deg, expected[i].lon_deg, 1e-9);
+  }
+  LocatePixel future;
+  future.request.stamp = stamps.back() + ros::Duration(60.0);
+  ASSERT_TRUE(ros::service::call(ns + "/locate_pixel", future));
+  EXPECT_EQ(future.response.result.status, TargetGeolocation::NO_POSE) << "the streams have not passed it: said, not guessed";
+
+  // Pointing: the pan/tilt for a located target's position at an INS sample's stamp,
+  // put into the core's locate() at the image centre with that sample's pose, give it back.
+  const InsSample& ins = flight.sim.ins[flight.sim.ins.size() / 2];
+  PointPod point;
+  point.request.stamp = rosTime(ins.stamp);
+  point.request.lat_deg = expected[1].lat_deg;
+  point.request.lon_deg = expected[1].lon_deg;
+  point.request.height_m = std::nan("");
+  ASSERT_TRUE(ros::service::call(ns + "/point_pod", point));
+  ASSERT_EQ(point.response.status, TargetGeolocation::OK) << point.response.detail;
+  const Geolocator core(flight.sim.config);
+  const Observation centre{ins.pose,
+                           {point.response.pan_deg, point.response.tilt_deg, point.response.focal_mm},
+                           {flight.sim.config.camera.principalU(), flight.sim.config.camera.principalV()},
+                           std::nullopt};
+  const Geolocation back = core.locate(centre);
+  ASSERT_TRUE(back.ok()) << back.detail;
+  EXPECT_NEAR(back.lat_deg, expected[1].lat_deg, 1e-8);  // 1e-8° ≈ 1 mm
+  EXPECT_NEAR(back.lon_deg, expected[1].lon_deg, 1e-8);
+  EXPECT_GT(point.response.slant_range_m, 100.0);
+}
+
 TEST(ClickedPixel, APixelAtAnImageStampIsLocatedExactlyAsTheDetectorsDetectionThere) {
   const Flight flight(3.0);
   ros::NodeHandle nh("click");
@@ -551,6 +593,10 @@ TEST(ClickedPixel, APixelAtAnImageStampIsLocatedExactlyAsTheDetectorsDetectionTh
     EXPECT_NEAR(c.cep95_m, expected[i].cep95_m, 1e-6);
   }
   EXPECT_EQ(out.located(), published) << "clicks are not mixed into the detector's results";
+
+  std::vector<ros::Time> stamps;
+  for (const auto& c : clicked) stamps.push_back(c->header.stamp);
+  expectServicesAgree(flight, "/click", stamps, expected);
 }
 
 TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {

@@ -11,7 +11,7 @@ import sys
 LAYERS = [
     ("values", "numbers text memory maybe status pose geodesy rotations distribution frame_sequence"),
     ("model", "config camera surface validation uncertainty gimbal"),
-    ("geometry", "geolocator frame_chain map_shapes"),
+    ("geometry", "geolocator frame_chain map_shapes pointing"),
     ("time", "line_of_sight time_matching attitude_filter pose_timeline target_tracker"),
     ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth"),
     ("outputs", "pipeline track_log track_exports report results_writer map_writer output_file"),

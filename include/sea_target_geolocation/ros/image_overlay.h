@@ -63,6 +63,7 @@ class ImageOverlay {
   std::map<double, TargetGeolocationArray::ConstPtr> results_;  ///< recent, by stamp (s)
   std::deque<Waiting> waiting_;
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor images_in_, results_in_, overlay_out_;
   std::uint64_t drawn_ = 0, unmatched_ = 0, timed_out_ = 0;
   double largest_offset_s_ = 0.0;

@@ -57,6 +57,7 @@ class LiveAttitudeFilter {
   ros::Publisher los_pub_;
   ros::WallTimer timer_;
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor ins_in_, pod_in_, los_out_;
 };
 

@@ -29,7 +29,14 @@
  * topic) waits and is located by the same rule as a detection, and its result goes out
  * on `pixel_geolocations` (a TargetGeolocationArray with one target, id `pixel_id`,
  * default -1), apart from the detector's results: it is counted, tracked and drawn as
- * none of them.
+ * none of them. The service `locate_pixel` (LocatePixel.srv) answers the same at once,
+ * NO_POSE when the streams have not yet passed the stamp.
+ *
+ * Pointing (the reverse): the service `point_pod` (PointPod.srv: a lat/lon → the pan and
+ * tilt that put it at the image centre, pointing.h) and the topic `point_at`
+ * (geometry_msgs/PointStamped in any TF frame — rviz's "Publish Point" gives one in
+ * map — for the newest INS pose), whose answer goes out on `pod_pointing` (PodState: the
+ * pan/tilt a pod controller should take) and in the log.
  */
 #pragma once
 
@@ -47,6 +54,8 @@
 
 #include "sea_target_geolocation/DetectionArray.h"
 #include "sea_target_geolocation/InsSolution.h"
+#include "sea_target_geolocation/LocatePixel.h"
+#include "sea_target_geolocation/PointPod.h"
 #include "sea_target_geolocation/LineOfSight.h"
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/TargetGeolocationArray.h"
@@ -54,6 +63,7 @@
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/pointing.h"
 #include "sea_target_geolocation/pose_timeline.h"
 #include <geometry_msgs/PointStamped.h>
 
@@ -98,6 +108,11 @@ class LiveGeolocator {
   void onPod(const PodState::ConstPtr& msg);
   void onLineOfSight(const LineOfSight::ConstPtr& msg);
   void onPixel(const geometry_msgs::PointStamped::ConstPtr& msg);
+  bool onLocatePixel(LocatePixel::Request& request, LocatePixel::Response& response);
+  bool onPointPod(PointPod::Request& request, PointPod::Response& response);
+  void onPointTopic(const geometry_msgs::PointStamped::ConstPtr& msg);
+  /// pointAt for the INS pose at @p t (≤ 0: the newest INS message) and the newest focal length.
+  Pointing pointFor(double t, double lat_deg, double lon_deg, std::optional<double> height_m) const;
   void onTimer(const ros::WallTimerEvent&);
   /// Locates the waiting images whose pose is final (or waited long enough), in order.
   void drain();
@@ -134,8 +149,11 @@ class LiveGeolocator {
   bool resumed_ = false;  ///< frames_ continues from the last frame of an earlier instance
   std::uint64_t skipped_at_resume_ = 0;
   std::optional<std::int64_t> kept_frame_;
-  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_;
-  ros::Publisher results_pub_, markers_pub_, pixel_pub_;
+  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_, point_sub_;
+  ros::Publisher results_pub_, markers_pub_, pixel_pub_, pointing_pub_;
+  ros::ServiceServer locate_srv_, point_srv_;
+  std::optional<InsSample> newest_ins_;
+  std::optional<PodSample> newest_pod_;
   int pixel_id_ = -1;
   std::uint64_t pixels_located_ = 0;
   FixTopics fixes_;
@@ -148,6 +166,7 @@ class LiveGeolocator {
   std::uint64_t drawn_sequence_ = 0;
 
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
   std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
   std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0;

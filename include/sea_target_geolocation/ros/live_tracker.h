@@ -71,6 +71,7 @@ class LiveTracker {
   ros::Publisher tracks_pub_, markers_pub_;
   FixTopics fixes_;
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor in_, out_;
   std::uint64_t outliers_ = 0, restarts_ = 0, started_ = 0;
   std::string last_tf_error_;

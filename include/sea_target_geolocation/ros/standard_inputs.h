@@ -76,6 +76,7 @@ class StandardInputs {
   ros::Publisher ins_pub_, pod_pub_;
   ros::WallTimer timer_;
   diagnostic_updater::Updater updater_;
+  ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor fix_in_, imu_in_, joints_in_, ins_out_, pod_out_;
   std::uint64_t no_fix_ = 0, no_attitude_ = 0, imu_refused_ = 0, joints_refused_ = 0;
   std::string last_problem_;

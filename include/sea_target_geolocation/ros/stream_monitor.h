@@ -8,7 +8,8 @@
 #pragma once
 
 #include <diagnostic_updater/DiagnosticStatusWrapper.h>
-#include <ros/time.h>
+#include <diagnostic_updater/diagnostic_updater.h>
+#include <ros/ros.h>
 
 #include <deque>
 #include <mutex>
@@ -48,6 +49,12 @@ class StreamMonitor {
   ros::WallTime last_;
   bool started_ = false;
 };
+
+/// A wall timer that publishes @p updater's diagnostics once a second of wall time,
+/// whatever ROS time does: diagnostic_updater's own schedule runs on ROS time, which
+/// under use_sim_time (replay.launch) stops with the bag, so the last counts would never
+/// go out. Every job keeps the returned timer.
+ros::WallTimer diagnosticsTimer(ros::NodeHandle& nh, diagnostic_updater::Updater& updater);
 
 /// Raises @p status to at least @p level and adds @p message to its summary (the
 /// first problem replaces the "OK" text; later ones are appended).
