@@ -109,6 +109,8 @@
       <param name="markers" value="$(arg markers)"/>
       <param name="marker_rate_hz" value="$(arg marker_rate_hz)"/>
       <param name="marker_scale" value="$(arg marker_scale)"/>
+      <!-- One label a target: the Tracker's when it runs. -->
+      <param name="labels" value="$(eval not arg('tracking'))"/>
       <param name="track_length" value="$(arg track_length)"/>
       <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
       <param name="camera_frame" value="$(arg camera_frame)"/>

@@ -85,36 +85,56 @@ TEST(MapShapes, DegenerateCovarianceDrawsAThinEllipse) {
   EXPECT_NEAR(distanceTo(kCentre, flat[0]), kEllipse95Scale * 1e-3, 1e-5);
 }
 
-TEST(MapShapes, FootprintCornersImageToTheImageCorners) {
+TEST(MapShapes, FootprintRingImagesToTheImageBorder) {
   const Config config = test::ellipsoidConfig();
   const Geolocator locator(config);
   const InsPose ins{38.9, 121.6, 1000.0, 30.0, 2.0, -1.0};
   const PoseGeometry down =
       locator.prepare(ins, podAnglesToward(config, ins, Eigen::Vector3d(0.2, 0.1, -1.0).normalized(), 50.0));
-  const auto footprint = cameraFootprint(locator, down);
-  ASSERT_EQ(footprint.size(), 5u);
+  const Footprint footprint = cameraFootprint(locator, down, 4);
+  ASSERT_EQ(footprint.ring.size(), 17u);  // 4 an edge, closed
+  EXPECT_TRUE(footprint.horizon.empty());
   const double w = config.camera.width_px, h = config.camera.height_px;
   const Pixel corners[] = {{0, 0}, {w, 0}, {w, h}, {0, h}, {0, 0}};
-  for (std::size_t i = 0; i < footprint.size(); ++i) {
+  for (std::size_t c = 0; c < 5; ++c) {
+    const GeodeticPoint& p = footprint.ring[4 * c];
     Eigen::Vector3d ecef;
-    ecefFromEnu(footprint[i].lat_deg, footprint[i].lon_deg, footprint[i].height_m, ecef);
+    ecefFromEnu(p.lat_deg, p.lon_deg, p.height_m, ecef);
     const auto pixel = locator.project(down, ecef);
     ASSERT_TRUE(pixel);
-    EXPECT_NEAR(pixel->u, corners[i].u, 1e-3) << i;  // (the corners are located to the mm)
-    EXPECT_NEAR(pixel->v, corners[i].v, 1e-3) << i;
-    EXPECT_NEAR(footprint[i].height_m, 0.0, 1e-3);
+    EXPECT_NEAR(pixel->u, corners[c].u, 1e-3) << c;  // (the corners are located to the mm)
+    EXPECT_NEAR(pixel->v, corners[c].v, 1e-3) << c;
+    EXPECT_NEAR(p.height_m, 0.0, 1e-3);
   }
 }
 
-TEST(MapShapes, FootprintLeavesOutCornersAboveTheHorizon) {
+TEST(MapShapes, FootprintAboveTheHorizonIsClosedByTheHorizon) {
   const Config config = test::ellipsoidConfig();
   const Geolocator locator(config);
   const InsPose ins{38.9, 121.6, 150.0, 0.0, 0.0, 0.0};
   // The optical axis 1° down: the image's top edge (v = 0) looks above the horizon.
   const Eigen::Vector3d axis(0.0, std::cos(deg2rad(1.0)), -std::sin(deg2rad(1.0)));
-  const auto footprint = cameraFootprint(locator, locator.prepare(ins, podAnglesToward(config, ins, axis, 50.0)));
-  ASSERT_EQ(footprint.size(), 2u);  // (w, h) and (0, h)
-  EXPECT_TRUE(cameraFootprint(locator, PoseGeometry{}).empty());
+  const PoseGeometry pose = locator.prepare(ins, podAnglesToward(config, ins, axis, 50.0));
+  const Footprint footprint = cameraFootprint(locator, pose, 8);
+  ASSERT_EQ(footprint.ring.size(), 33u);
+  EXPECT_EQ(footprint.ring.front().lat_deg, footprint.ring.back().lat_deg) << "closed";
+  ASSERT_GE(footprint.horizon.size(), 9u) << "the top edge at least";
+  // The horizon from 150 m is √(2 R h) ≈ 43.7 km away (refraction aside); the points
+  // the bisection finds graze the sea just short of it.
+  const double horizon_m = std::sqrt(2.0 * 6.371e6 * 150.0);
+  for (const GeodeticPoint& p : footprint.horizon) {
+    const double d = geodesicDistance(ins.lat_deg, ins.lon_deg, p.lat_deg, p.lon_deg);
+    EXPECT_GT(d, 0.9 * horizon_m);
+    EXPECT_LT(d, 1.01 * horizon_m);
+  }
+  // The horizon is one stretch at the end of the ring (before the closing point).
+  const GeodeticPoint& last_on_horizon = footprint.horizon.back();
+  const GeodeticPoint& before_close = footprint.ring[footprint.ring.size() - 2];
+  EXPECT_EQ(last_on_horizon.lat_deg, before_close.lat_deg);
+  EXPECT_TRUE(cameraFootprint(locator, PoseGeometry{}).ring.empty());
+  // Looking at the sky: nothing of the image is on the sea.
+  const Eigen::Vector3d up(0.0, std::cos(deg2rad(20.0)), std::sin(deg2rad(20.0)));
+  EXPECT_TRUE(cameraFootprint(locator, locator.prepare(ins, podAnglesToward(config, ins, up, 50.0))).ring.empty());
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
   scene.map_from_earth = mapFromEarth(datum);
   scene.track_ecef = &track;
   scene.platform_ecef = track.back();
-  scene.footprint = circleAround({38.91, 121.61, 0.0}, 500.0);  // (any closed ring)
+  scene.footprint.ring = circleAround({38.91, 121.61, 0.0}, 500.0);  // (any closed ring)
   scene.results = &results;
   const visualization_msgs::MarkerArray array = sceneMarkers(scene);
   const auto ns = byNamespace(array);
@@ -77,12 +77,14 @@ TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
   const Eigen::Vector3d at = scene.map_from_earth * ecefOf({38.91, 121.61, 0.0});
   const auto& sphere = ns.at("targets")[0]->pose.position;
   EXPECT_NEAR((Eigen::Vector3d(sphere.x, sphere.y, sphere.z) - at).norm(), 0.0, 1e-3);
-  // The ellipse of σ = 10 m is k95·10 m from it all round (the sea curves 0.5 mm in 25 m).
+  // The ellipse of σ = 10 m is k95·10 m from it all round (the sea curves 0.5 mm in 25 m),
+  // 16 m up: above the 30 m sphere's top, so that a view from above shows it.
   const auto& ellipse = ns.at("uncertainty")[0]->points;
   ASSERT_EQ(ellipse.size(), 37u);
   for (std::size_t i = 0; i < ellipse.size(); ++i) {
     const auto& p = ellipse[i];
-    EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), kEllipse95Scale * 10.0, 2e-3) << i;
+    EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 10.0, 16.0), 2e-3) << i;
+    EXPECT_NEAR(p.z - at.z(), 16.0, 0.05) << i;
   }
   EXPECT_NE(ns.at("labels")[0]->text.find("CEP95 20 m"), std::string::npos) << ns.at("labels")[0]->text;
   ASSERT_EQ(ns.count("line_of_sight"), 1u);
@@ -92,13 +94,59 @@ TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
   EXPECT_EQ(ns.at("platform_track")[0]->lifetime.toSec(), 0.0);  // kept
   ASSERT_EQ(ns.count("camera_footprint"), 1u);
   EXPECT_EQ(ns.at("camera_footprint")[0]->points.size(), 37u);
+  ASSERT_EQ(ns.count("camera_footprint_area"), 1u) << "the footprint is an area, not only its outline";
+  EXPECT_EQ(ns.at("camera_footprint_area")[0]->points.size(), 3u * 36u);  // a fan of 36 triangles
+  EXPECT_EQ(ns.count("horizon"), 0u) << "no horizon edge given, none drawn";
+}
+
+// The labels of close targets, seen as rviz/seageo.rviz sees them (looking down 43°,
+// any heading, text facing the view): no two overlap. An orthographic view; the labels
+// are billboards of the marker's height and 0.6 × height a character wide.
+TEST(Markers, LabelsOfCloseTargetsDoNotOverlapFromAnyHeading) {
+  const GeodeticPoint datum{38.9, 121.6, 0.0};
+  TargetGeolocationArray results;
+  // Four targets within 120 m, and one 3 km away.
+  results.targets = {located(1, 38.9100, 121.6100, 8.0), located(2, 38.9105, 121.6102, 8.0),
+                     located(3, 38.9098, 121.6110, 8.0), located(4, 38.9110, 121.6095, 8.0),
+                     located(5, 38.9370, 121.6100, 8.0)};
+  MarkerScene scene;
+  scene.map_from_earth = mapFromEarth(datum);
+  scene.results = &results;
+  const visualization_msgs::MarkerArray array = sceneMarkers(scene);
+  const auto ns = byNamespace(array);
+  ASSERT_EQ(ns.at("labels").size(), 5u) << "one label a target";
+  ASSERT_EQ(ns.count("labels_leaders"), 1u);
+  EXPECT_EQ(ns.at("labels_leaders")[0]->points.size(), 10u) << "a leader line from each label to its target";
+  const double pitch = 0.75;  // rviz/seageo.rviz's Orbit view
+  for (double yaw = 0.0; yaw < 2 * M_PI; yaw += M_PI / 12) {
+    const Eigen::Vector3d right(-std::sin(yaw), std::cos(yaw), 0.0);
+    const Eigen::Vector3d to_camera(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+    const Eigen::Vector3d up = to_camera.cross(right).normalized() * -1.0;
+    const auto& labels = ns.at("labels");
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      for (std::size_t j = i + 1; j < labels.size(); ++j) {
+        const auto& a = *labels[i];
+        const auto& b = *labels[j];
+        const Eigen::Vector3d d(a.pose.position.x - b.pose.position.x, a.pose.position.y - b.pose.position.y,
+                                a.pose.position.z - b.pose.position.z);
+        const double width = 0.6 * a.scale.z * 0.5 * (a.text.size() + b.text.size());
+        const bool overlap = std::abs(d.dot(right)) < width && std::abs(d.dot(up)) < a.scale.z;
+        EXPECT_FALSE(overlap) << "labels " << a.text << " / " << b.text << " at yaw " << yaw;
+      }
+    }
+  }
+  // Labels off (the Tracker labels the targets): none, and no leaders.
+  scene.labels = false;
+  const visualization_msgs::MarkerArray quiet = sceneMarkers(scene);
+  EXPECT_EQ(byNamespace(quiet).count("labels"), 0u);
+  EXPECT_EQ(byNamespace(quiet).count("labels_leaders"), 0u);
 }
 
 TEST(Markers, NothingToDrawGivesNoEmptyMarkers) {
   MarkerScene scene;
   const std::deque<Eigen::Vector3d> one{Eigen::Vector3d(6378137.0, 0, 0)};
   scene.track_ecef = &one;                  // a single position is no line
-  scene.footprint = {{38.9, 121.6, 0.0}};  // nor is a single corner
+  scene.footprint.ring = {{38.9, 121.6, 0.0}};  // nor is a single corner
   TargetGeolocationArray none;
   scene.results = &none;
   EXPECT_TRUE(sceneMarkers(scene).markers.empty());
@@ -141,7 +189,8 @@ TEST(Markers, TracksGetTheirLatestPositionEllipseDriftArrowAndHistory) {
   EXPECT_GT(tip.y() - at.y(), 299.9);
   const auto& ellipse = ns.at("track_ellipse")[0]->points;
   ASSERT_EQ(ellipse.size(), 37u);
-  for (const auto& p : ellipse) EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), kEllipse95Scale * 5.0, 2e-3);
+  // 11 m up: above the 20 m sphere.
+  for (const auto& p : ellipse) EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 5.0, 11.0), 2e-3);
   EXPECT_EQ(ns.at("track_history")[0]->points.size(), 3u);
   EXPECT_NE(ns.at("track_labels")[0]->text.find("drift 0.50 m/s 000"), std::string::npos) << ns.at("track_labels")[0]->text;
 }

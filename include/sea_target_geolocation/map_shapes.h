@@ -50,11 +50,25 @@ GeodeticPoint pointAlong(const GeodeticPoint& start, double azimuth_deg, double 
 std::vector<GeodeticPoint> driftArrow(const GeodeticPoint& start, double vel_east_mps, double vel_north_mps,
                                       double horizon_s);
 
+/// The part of the sea an image shows (see cameraFootprint).
+struct Footprint {
+  /// Closed (the first point repeated at the end), in the image's clockwise order from
+  /// its top-left: the image border where it meets the sea, and the horizon where the
+  /// border looks above it. Empty when no part of the image meets the sea.
+  std::vector<GeodeticPoint> ring;
+  /// The stretch of the ring that is the horizon (the rays that graze the surface), in
+  /// the ring's order; empty when the whole image is on the sea.
+  std::vector<GeodeticPoint> horizon;
+};
+
 /**
- * @brief Where the image's corners meet the sea for @p pose: (0,0), (w,0), (w,h),
- * (0,h) and (0,0) again, leaving out the corners that look above the horizon. Empty
- * when @p pose is not usable.
+ * @brief The footprint of an image for @p pose: the border sampled at
+ * @p samples_per_edge pixels an edge, each located on the surface; where the border
+ * looks above the horizon, the horizon instead — found by bisection, on the line from a
+ * pixel that meets the sea to the border pixel that does not (the pixels that meet the
+ * surface are a convex region of the image: the rays that meet a convex surface form a
+ * convex cone), to 1e-6 of that line. Empty when @p pose is not usable.
  */
-std::vector<GeodeticPoint> cameraFootprint(const Geolocator& locator, const PoseGeometry& pose);
+Footprint cameraFootprint(const Geolocator& locator, const PoseGeometry& pose, int samples_per_edge = 8);
 
 }  // namespace sea_target_geolocation

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sea_target_geolocation/rotations.h"
 
@@ -62,18 +63,78 @@ std::vector<GeodeticPoint> errorEllipse95(const GeodeticPoint& centre, double si
   });
 }
 
-std::vector<GeodeticPoint> cameraFootprint(const Geolocator& locator, const PoseGeometry& pose) {
-  std::vector<GeodeticPoint> corners;
-  if (!pose.ok()) return corners;
+namespace {
+
+/// The image border, clockwise from the top-left corner, @p n pixels an edge.
+std::vector<Pixel> borderPixels(double w, double h, int n) {
+  std::vector<Pixel> border;
+  for (int k = 0; k < n; ++k) border.push_back({w * k / n, 0.0});
+  for (int k = 0; k < n; ++k) border.push_back({w, h * k / n});
+  for (int k = 0; k < n; ++k) border.push_back({w - w * k / n, h});
+  for (int k = 0; k < n; ++k) border.push_back({0.0, h - h * k / n});
+  return border;
+}
+
+}  // namespace
+
+Footprint cameraFootprint(const Geolocator& locator, const PoseGeometry& pose, int samples_per_edge) {
+  Footprint out;
+  if (!pose.ok()) return out;
   const double w = locator.camera().config().width_px, h = locator.camera().config().height_px;
   LocateOptions quick;
   quick.uncertainty = false;
   quick.ground_range = false;
-  for (const Pixel& corner : {Pixel{0, 0}, Pixel{w, 0}, Pixel{w, h}, Pixel{0, h}, Pixel{0, 0}}) {
-    const Geolocation g = locator.locate(pose, corner, std::nullopt, quick);
-    if (g.ok()) corners.push_back({g.lat_deg, g.lon_deg, g.height_m});
+  auto on_sea = [&](const Pixel& p) {
+    const Geolocation g = locator.locate(pose, p, std::nullopt, quick);
+    return g.ok() ? std::optional<GeodeticPoint>(GeodeticPoint{g.lat_deg, g.lon_deg, g.height_m}) : std::nullopt;
+  };
+  const std::vector<Pixel> border = borderPixels(w, h, std::max(1, samples_per_edge));
+  std::vector<std::optional<GeodeticPoint>> hits;
+  std::vector<Pixel> inside;  // border pixels on the sea
+  for (const Pixel& p : border) {
+    hits.push_back(on_sea(p));
+    if (hits.back()) inside.push_back(p);
   }
-  return corners;
+  if (inside.empty()) return out;
+  // A pixel inside the convex region of pixels on the sea: the mean of its border pixels.
+  Pixel anchor{0.0, 0.0};
+  for (const Pixel& p : inside) anchor = {anchor.u + p.u / inside.size(), anchor.v + p.v / inside.size()};
+  if (!on_sea(anchor)) anchor = inside.front();
+  // The last pixel on the sea from the anchor toward @p outside (bisection).
+  auto horizon_toward = [&](const Pixel& outside) {
+    double lo = 0.0, hi = 1.0;
+    std::optional<GeodeticPoint> last = on_sea(anchor);
+    for (int k = 0; k < 20; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      const auto g = on_sea({anchor.u + mid * (outside.u - anchor.u), anchor.v + mid * (outside.v - anchor.v)});
+      if (g) {
+        lo = mid;
+        last = g;
+      } else {
+        hi = mid;
+      }
+    }
+    return *last;
+  };
+  // The border pixels on the sea are one arc of the border (a convex region), the
+  // others the rest: start at the first pixel on the sea after those that are not, so
+  // that the horizon is one stretch at the end of the ring.
+  const std::size_t n = border.size();
+  std::size_t start = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (hits[k] && !hits[(k + n - 1) % n]) start = k;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = (start + i) % n;
+    if (hits[k]) {
+      out.ring.push_back(*hits[k]);
+    } else {
+      out.ring.push_back(horizon_toward(border[k]));
+      out.horizon.push_back(out.ring.back());
+    }
+  }
+  out.ring.push_back(out.ring.front());
+  return out;
 }
 
 }  // namespace sea_target_geolocation

@@ -44,6 +44,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
+  pnh.param("labels", labels_, labels_);
   double marker_rate_hz = 10.0;
   pnh.param("marker_rate_hz", marker_rate_hz, marker_rate_hz);
   pnh.param("wait_s", wait_s_, 0.5);
@@ -356,6 +357,7 @@ void LiveGeolocator::publishMarkers(const ros::Time& stamp, const PoseGeometry& 
   scene.stamp = stamp;
   scene.track_ecef = &track_ecef_;
   scene.footprint = cameraFootprint(locator_, pose);
+  scene.labels = labels_;
   scene.platform_ecef = pose.ecef;
   scene.results = &out;
   scene.scale = marker_scale_;

@@ -1,6 +1,8 @@
 #include "sea_target_geolocation/ros/markers.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include "sea_target_geolocation/frame_chain.h"
 #include "sea_target_geolocation/map_shapes.h"
@@ -80,10 +82,34 @@ class SceneBuilder : public Drawer {
   }
 
   void footprint(visualization_msgs::MarkerArray& array) const {
+    const std::vector<GeodeticPoint>& ring = scene_.footprint.ring;
+    if (ring.size() < 4) return;  // (closed: at least a triangle)
     auto m = marker("camera_footprint", 0, visualization_msgs::Marker::LINE_STRIP);
     m.scale.x = 5.0 * scene_.scale;
     m.color = color(1.0f, 1.0f, 0.2f);
-    line(array, m, scene_.footprint);
+    line(array, m, ring);
+    // The area: a fan from the centroid (the footprint is convex), translucent.
+    auto area = marker("camera_footprint_area", 0, visualization_msgs::Marker::TRIANGLE_LIST);
+    area.scale.x = area.scale.y = area.scale.z = 1.0;
+    area.color = color(1.0f, 1.0f, 0.2f, 0.3f);
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector3d> corners;
+    for (std::size_t k = 0; k + 1 < ring.size(); ++k) corners.push_back(inMap(ring[k]));
+    for (const auto& p : corners) centre += p / static_cast<double>(corners.size());
+    // Each triangle counter-clockwise seen from above (normal up: lit from above in
+    // rviz); the ring runs either way round depending on the camera's roll.
+    const Eigen::Vector3d up = (centre - inMap(Eigen::Vector3d::Zero())).normalized();
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const Eigen::Vector3d& a = corners[k];
+      const Eigen::Vector3d& b = corners[(k + 1) % corners.size()];
+      const bool ccw = (a - centre).cross(b - centre).dot(up) > 0.0;
+      for (const Eigen::Vector3d& p : {centre, ccw ? a : b, ccw ? b : a}) area.points.push_back(point(p));
+    }
+    array.markers.push_back(area);
+    auto horizon = marker("horizon", 0, visualization_msgs::Marker::LINE_STRIP);
+    horizon.scale.x = 12.0 * scene_.scale;
+    horizon.color = color(1.0f, 0.6f, 0.1f);
+    line(array, horizon, scene_.footprint.horizon);
   }
 
   /// The sphere, label and 95 % ellipse of one located target.
@@ -94,25 +120,20 @@ class SceneBuilder : public Drawer {
 
     auto sphere = marker("targets", id, visualization_msgs::Marker::SPHERE);
     sphere.pose.position = point(at);
-    sphere.scale.x = sphere.scale.y = sphere.scale.z = 30.0 * scene_.scale;
+    sphere.scale.x = sphere.scale.y = sphere.scale.z = kSphere_m * scene_.scale;
     sphere.color = color(1.0f, 0.1f, 0.1f);
     array.markers.push_back(sphere);
 
-    auto label = marker("labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
-    label.pose.position = point(at + Eigen::Vector3d(0, 0, 60.0 * scene_.scale));
-    label.scale.z = 40.0 * scene_.scale;
-    label.color = color(1.0f, 1.0f, 1.0f);
-    char text[96];
-    std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id), t.lat_deg,
-                  t.lon_deg, t.cep95_m);
-    label.text = text;
-    array.markers.push_back(label);
-
+    // The ellipse above the sphere's top, so that a view from above shows it over it.
     auto ellipse = marker("uncertainty", id, visualization_msgs::Marker::LINE_STRIP);
     ellipse.scale.x = 4.0 * scene_.scale;
     ellipse.color = color(1.0f, 0.5f, 0.0f);
-    line(array, ellipse, errorEllipse95(where, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
+    GeodeticPoint lifted = where;
+    lifted.height_m += 0.5 * kSphere_m * scene_.scale + 1.0;
+    line(array, ellipse, errorEllipse95(lifted, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
   }
+
+  static constexpr double kSphere_m = 30.0;
 
  private:
   const MarkerScene& scene_;
@@ -130,20 +151,12 @@ void trackMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const
   sphere.color = color(0.1f, 1.0f, 0.3f);
   array.markers.push_back(sphere);
 
-  auto label = d.marker("track_labels", id, visualization_msgs::Marker::TEXT_VIEW_FACING);
-  label.pose.position = point(at + Eigen::Vector3d(0, 0, -50.0 * d.scale()));
-  label.scale.z = 35.0 * d.scale();
-  label.color = color(0.6f, 1.0f, 0.6f);
-  char text[128];
-  std::snprintf(text, sizeof text, "track %lld  %.5f, %.5f  drift %.2f m/s %03.0f°  CEP95 %.0f m",
-                static_cast<long long>(t.target_id), t.lat_deg, t.lon_deg, t.speed_mps, t.course_deg, t.cep95_m);
-  label.text = text;
-  array.markers.push_back(label);
-
   auto ellipse = d.marker("track_ellipse", id, visualization_msgs::Marker::LINE_STRIP);
   ellipse.scale.x = 3.0 * d.scale();
   ellipse.color = color(0.1f, 1.0f, 0.3f);
-  d.line(array, ellipse, errorEllipse95(where, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
+  GeodeticPoint lifted = where;
+  lifted.height_m += 10.0 * d.scale() + 1.0;  // above the sphere
+  d.line(array, ellipse, errorEllipse95(lifted, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
 
   auto arrow = d.marker("drift_arrow", id, visualization_msgs::Marker::LINE_STRIP);
   arrow.scale.x = 3.0 * d.scale();
@@ -158,7 +171,58 @@ void trackMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const
   }
 }
 
+/// Text markers at placeLabels() positions, with a leader line to each anchor.
+void labelMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const char* ns,
+                  const std::vector<std::pair<int, Eigen::Vector3d>>& anchors, const std::vector<std::string>& texts,
+                  double height, const std_msgs::ColorRGBA& colour) {
+  if (anchors.empty()) return;
+  std::vector<Eigen::Vector3d> at;
+  std::vector<std::size_t> lengths;
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    at.push_back(anchors[i].second);
+    lengths.push_back(texts[i].size());
+  }
+  const std::vector<Eigen::Vector3d> placed = placeLabels(at, lengths, height);
+  auto leaders = d.marker((std::string(ns) + "_leaders").c_str(), 0, visualization_msgs::Marker::LINE_LIST);
+  leaders.scale.x = 1.5 * d.scale();
+  leaders.color = colour;
+  leaders.color.a = 0.6f;
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    auto label = d.marker(ns, anchors[i].first, visualization_msgs::Marker::TEXT_VIEW_FACING);
+    label.pose.position = point(placed[i]);
+    label.scale.z = height;
+    label.color = colour;
+    label.text = texts[i];
+    array.markers.push_back(label);
+    leaders.points.push_back(point(anchors[i].second));
+    leaders.points.push_back(point(placed[i] - Eigen::Vector3d(0, 0, 0.6 * height)));
+  }
+  array.markers.push_back(leaders);
+}
+
 }  // namespace
+
+std::vector<Eigen::Vector3d> placeLabels(const std::vector<Eigen::Vector3d>& anchors,
+                                         const std::vector<std::size_t>& lengths, double height) {
+  std::size_t longest = 1;
+  for (std::size_t n : lengths) longest = std::max(longest, n);
+  const double width = 0.6 * height * static_cast<double>(longest);
+  std::vector<Eigen::Vector3d> placed(anchors.size());
+  std::vector<std::size_t> leader(anchors.size());  // the first anchor of each one's group
+  std::map<std::size_t, int> stacked;                // labels placed above each group's first
+  for (std::size_t i = 0; i < anchors.size(); ++i) {
+    leader[i] = i;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (leader[j] == j && (anchors[i] - anchors[j]).head<2>().norm() < width) {
+        leader[i] = j;
+        break;
+      }
+    }
+    const int level = stacked[leader[i]]++;
+    placed[i] = anchors[leader[i]] + Eigen::Vector3d(0, 0, 2.0 * height + 1.6 * height * level);
+  }
+  return placed;
+}
 
 visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene) {
   const Drawer d(scene.stamp, scene.map_from_earth, scene.scale);
@@ -172,6 +236,17 @@ visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene) {
     }
     trackMarkers(d, array, t, history, scene.drift_horizon_s);
   }
+  // One label a track (the target's), decluttered.
+  std::vector<std::pair<int, Eigen::Vector3d>> anchors;
+  std::vector<std::string> texts;
+  for (const TargetTrack& t : scene.tracks->tracks) {
+    char text[128];
+    std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  drift %.2f m/s %03.0f°  CEP95 %.0f m",
+                  static_cast<long long>(t.target_id), t.lat_deg, t.lon_deg, t.speed_mps, t.course_deg, t.cep95_m);
+    anchors.emplace_back(static_cast<int>(t.target_id), d.inMap(GeodeticPoint{t.lat_deg, t.lon_deg, t.height_m}));
+    texts.push_back(text);
+  }
+  labelMarkers(d, array, "track_labels", anchors, texts, 35.0 * scene.scale, color(0.6f, 1.0f, 0.6f));
   return array;
 }
 
@@ -184,14 +259,23 @@ visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene) {
   los.scale.x = 3.0 * scene.scale;
   los.color = color(0.0f, 1.0f, 0.4f, 0.8f);
   const Eigen::Vector3d platform = b.inMap(scene.platform_ecef);
+  std::vector<std::pair<int, Eigen::Vector3d>> anchors;
+  std::vector<std::string> texts;
   if (scene.results) {
     for (const TargetGeolocation& t : scene.results->targets) {
       if (t.status != TargetGeolocation::OK) continue;
+      const Eigen::Vector3d at = b.inMap(GeodeticPoint{t.lat_deg, t.lon_deg, t.height_m});
       los.points.push_back(point(platform));
-      los.points.push_back(point(b.inMap(GeodeticPoint{t.lat_deg, t.lon_deg, t.height_m})));
+      los.points.push_back(point(at));
       b.target(array, t);
+      char text[96];
+      std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id),
+                    t.lat_deg, t.lon_deg, t.cep95_m);
+      anchors.emplace_back(static_cast<int>(t.target_id), at);
+      texts.push_back(text);
     }
   }
+  if (scene.labels) labelMarkers(b, array, "labels", anchors, texts, 40.0 * scene.scale, color(1.0f, 1.0f, 1.0f));
   if (!los.points.empty()) array.markers.push_back(los);
   return array;
 }

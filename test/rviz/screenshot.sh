@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # rviz under xvfb-run with the shipped config, fed by launch/replay.launch playing a
 # simulated bag: the screenshot (saved as a test artifact) must show the scene, not
-# an empty window. Usage: screenshot.sh SEAGEO SOURCE_DIR WORK_DIR
+# an empty window, and what a person reads in it: the camera footprint as an area on the
+# sea (its translucent fill), the targets, the platform track. (That the labels of close
+# targets do not overlap in this view is test_markers' LabelsOfCloseTargets…: text
+# cannot be told apart in pixels.) Usage: screenshot.sh SEAGEO SOURCE_DIR WORK_DIR
 set -euo pipefail
 seageo=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -27,8 +30,11 @@ w, h = img.size
 px = img.crop((w // 3, 0, w, h)).getdata()
 targets = sum(1 for r, g, b in px if r > 170 and g < 90 and b < 90)     # red target spheres
 track = sum(1 for r, g, b in px if b > 170 and r < 120 and g > 90)      # blue platform track
+# The footprint's fill: yellow at 30 % over the dark sea (the outline alone is a line).
+area = sum(1 for r, g, b in px if 60 < r < 160 and 60 < g < 170 and b < 90 and abs(r - g) < 35)
 colours = len(set(px))
-print(f"screenshot {w}x{h}: {colours} colours, {targets} target pixels, {track} track pixels")
-ok = colours > 50 and targets > 20 and track > 20
+print(f"screenshot {w}x{h}: {colours} colours, {targets} target pixels, {track} track pixels, "
+      f"{area} footprint-area pixels")
+ok = colours > 50 and targets > 20 and track > 20 and area > 3000
 sys.exit(0 if ok else 1)
 PY

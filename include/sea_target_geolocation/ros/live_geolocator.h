@@ -133,6 +133,7 @@ class LiveGeolocator {
   bool use_filter_ = false;
   bool markers_ = true;
   double marker_scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
+  bool labels_ = true;         ///< false when the Tracker labels the targets
   double wait_s_ = 0.5;
   std::size_t track_length_ = 2000;
 

@@ -21,6 +21,7 @@
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/map_shapes.h"
 
 namespace sea_target_geolocation {
 
@@ -29,16 +30,19 @@ struct MarkerScene {
   ros::Time stamp;
   Eigen::Isometry3d map_from_earth = Eigen::Isometry3d::Identity();
   const std::deque<Eigen::Vector3d>* track_ecef = nullptr;  ///< platform positions, oldest first
-  std::vector<GeodeticPoint> footprint;                      ///< cameraFootprint() of the image
+  Footprint footprint;                                       ///< cameraFootprint() of the image
   Eigen::Vector3d platform_ecef = Eigen::Vector3d::Zero();
   const TargetGeolocationArray* results = nullptr;
   double scale = 1.0;  ///< line widths and sizes (1: a helicopter at a few km)
+  bool labels = true;  ///< false when the Tracker labels the targets (one label a target)
 };
 
 /**
  * @brief The markers of @p scene. Namespaces: `platform_track` (kept), and for 2 s
- * `camera_footprint`, `line_of_sight`, `targets`, `labels`, `uncertainty` (ids are
- * the target ids).
+ * `camera_footprint` (outline), `camera_footprint_area` (the sea the image shows,
+ * translucent), `horizon` (the footprint's horizon edge), `line_of_sight`, `targets`,
+ * `labels`, `label_leaders`, `uncertainty` (ids are the target ids). The 95 % ellipses
+ * are drawn above the spheres; labels are decluttered (placeLabels).
  */
 visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene);
 
@@ -58,5 +62,16 @@ struct TrackScene {
  * (where the drift takes it in drift_horizon_s), `track_history`.
  */
 visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene);
+
+/**
+ * @brief Where labels go (map): one above each anchor, except that the labels of anchors
+ * closer to each other than a label is wide (0.6·@p height per character, the longest
+ * of @p lengths) share the position above the first of them and are stacked 1.6·@p height
+ * apart in height, in their order, so that none hides another in a view from above the
+ * horizontal by up to 50° (rviz/seageo.rviz looks down 43°; a label leads back to its
+ * target by a line).
+ */
+std::vector<Eigen::Vector3d> placeLabels(const std::vector<Eigen::Vector3d>& anchors,
+                                         const std::vector<std::size_t>& lengths, double height);
 
 }  // namespace sea_target_geolocation
