@@ -34,6 +34,8 @@
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
   <arg name="point_topic" default="/clicked_point" doc="positions to point the pod at (geometry_msgs/PointStamped in any TF frame; rviz's Publish Point) → pod_pointing"/>
   <arg name="pixel_id" default="-1" doc="target id of the results of clicked pixels (pixel_geolocations)"/>
+  <arg name="camera_info" default="false" doc="the camera from sensor_msgs/CameraInfo on camera_info_topic (K, plumb-bob D; its focal length replaces the pod's)"/>
+  <arg name="camera_info_topic" default="camera_info" doc="with camera_info: the CameraInfo topic, relative to ns"/>
   <arg name="standard_inputs" default="false" doc="INS from NavSatFix + Imu (and the gimbal from JointState): the StandardInputs job publishes ins (and pod)"/>
   <arg name="fix_topic" default="fix" doc="with standard_inputs: sensor_msgs/NavSatFix of the INS, relative to ns"/>
   <arg name="imu_topic" default="imu" doc="with standard_inputs: sensor_msgs/Imu, orientation of base_link in ENU (REP-103/145), relative to ns"/>
@@ -57,6 +59,7 @@
     <remap from="detections" to="$(arg detections_topic)"/>
     <remap from="clicked_pixel" to="$(arg pixel_topic)"/>
     <remap from="point_at" to="$(arg point_topic)"/>
+    <remap from="camera_info" to="$(arg camera_info_topic)"/>
 
     <node if="$(eval arg('_nodelet') and arg('start_manager'))" pkg="nodelet" type="nodelet" name="$(arg manager)"
           args="manager" output="screen" required="true">
@@ -116,6 +119,7 @@
       <param name="camera_frame" value="$(arg camera_frame)"/>
       <param name="every_frame" value="$(arg every_frame)"/>
       <param name="pixel_id" value="$(arg pixel_id)"/>
+      <param name="camera_info" value="$(arg camera_info)"/>
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 

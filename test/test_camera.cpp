@@ -1,6 +1,11 @@
 // Pixel ↔ ray: principal point, axes, distortion removal and its inverse.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
+#include <opencv2/calib3d.hpp>
+
 #include "sea_target_geolocation/camera.h"
 
 namespace sea_target_geolocation {
@@ -74,6 +79,58 @@ TEST(Camera, BehindTheImagePlaneHasNoPixel) {
   const CameraModel camera{CameraConfig{}};
   EXPECT_FALSE(camera.pixelFromRay(Eigen::Vector3d(0, -1, 0), 50).has_value());
   EXPECT_FALSE(camera.pixelFromRay(Eigen::Vector3d(1, 0, 0), 50).has_value());
+}
+
+// A CameraInfo's K and D mean what OpenCV means by them: the ray of a pixel is OpenCV's
+// undistorted normalised point (x', y') as (x', 1, −y') in C, whatever the pitch chosen.
+TEST(Camera, IntrinsicsGiveOpenCvsRays) {
+  Intrinsics k;
+  k.width_px = 1280;
+  k.height_px = 1024;
+  k.fx_px = 3400.0;
+  k.fy_px = 3380.0;  // not square pixels
+  k.cx_px = 652.5;
+  k.cy_px = 498.25;
+  k.distortion = {-0.21, 0.08, 0.0012, -0.0007, 0.01};
+  for (double pitch : {0.012, 0.0345}) {
+    double focal = 0.0;
+    const CameraModel camera(cameraFromIntrinsics(k, pitch, focal));
+    EXPECT_DOUBLE_EQ(focal, 3400.0 * pitch);
+    const cv::Matx33d K(k.fx_px, 0, k.cx_px, 0, k.fy_px, k.cy_px, 0, 0, 1);
+    const std::vector<double> D(k.distortion.begin(), k.distortion.end());
+    for (const Pixel& p : {Pixel{0, 0}, Pixel{1280, 0}, Pixel{640, 512}, Pixel{100, 900}, Pixel{1200, 1000}}) {
+      std::vector<cv::Point2d> in{{p.u, p.v}}, out;
+      cv::undistortPoints(in, out, K, D, cv::noArray(), cv::noArray(),
+                          cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 100, 1e-12));
+      const Eigen::Vector3d ray = camera.rayFromPixel(p, focal);
+      // (x, f, −y) mm: x/f and −z/f are the normalised coordinates.
+      EXPECT_NEAR(ray.x() / ray.y(), out[0].x, 1e-7) << p.u << "," << p.v;  // 1e-7 rad ≈ 0.3 mpx here
+      EXPECT_NEAR(-ray.z() / ray.y(), out[0].y, 1e-7) << p.u << "," << p.v;
+    }
+  }
+}
+
+TEST(Camera, IntrinsicsThatAreNoCameraAreRefused) {
+  Intrinsics k;
+  k.width_px = 640;
+  k.height_px = 512;
+  k.fx_px = k.fy_px = 1000;
+  k.cx_px = 320;
+  k.cy_px = 256;
+  double focal = 0.0;
+  EXPECT_NO_THROW(cameraFromIntrinsics(k, 0.015, focal));
+  Intrinsics bad = k;
+  bad.fx_px = 0;  // an uncalibrated CameraInfo has K all zero
+  EXPECT_THROW(cameraFromIntrinsics(bad, 0.015, focal), ConfigError);
+  bad = k;
+  bad.cx_px = 700;
+  EXPECT_THROW(cameraFromIntrinsics(bad, 0.015, focal), ConfigError);
+  bad = k;
+  bad.distortion[0] = NAN;
+  EXPECT_THROW(cameraFromIntrinsics(bad, 0.015, focal), ConfigError);
+  bad = k;
+  bad.width_px = 0;
+  EXPECT_THROW(cameraFromIntrinsics(bad, 0.015, focal), ConfigError);
 }
 
 }  // namespace

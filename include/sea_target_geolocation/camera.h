@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 
 #include "sea_target_geolocation/config.h"
@@ -47,5 +48,24 @@ class CameraModel {
   double cu_, cv_;
   bool distorted_;
 };
+
+/// A calibrated pinhole camera as OpenCV and sensor_msgs/CameraInfo give it: the image
+/// size, the matrix K's fx, fy, cx, cy (pixels) and plumb-bob coefficients k1 k2 p1 p2 k3.
+struct Intrinsics {
+  int width_px = 0;
+  int height_px = 0;
+  double fx_px = 0.0, fy_px = 0.0, cx_px = 0.0, cy_px = 0.0;
+  std::array<double, 5> distortion{0, 0, 0, 0, 0};
+};
+
+/**
+ * @brief The camera of @p k in this package's terms: its size, principal point and
+ * distortion; pixel pitch @p pitch_x_mm across and pitch_x·fx/fy down (so that K's
+ * aspect ratio holds); and, in @p focal_mm, the focal length K implies, fx·pitch_x —
+ * what the pod's focal length is then replaced by (the calibration is the better
+ * measurement). Throws ConfigError when @p k is not a camera (a size or focal length
+ * not positive, a principal point off the image, a value not finite).
+ */
+CameraConfig cameraFromIntrinsics(const Intrinsics& k, double pitch_x_mm, double& focal_mm);
 
 }  // namespace sea_target_geolocation

@@ -2,6 +2,8 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include <cmath>
+
 #include <vector>
 
 namespace sea_target_geolocation {
@@ -66,6 +68,29 @@ std::optional<Pixel> CameraModel::pixelFromRay(const Eigen::Vector3d& ray, doubl
   cv::projectPoints(object, cv::Vec3d(0, 0, 0), cv::Vec3d(0, 0, 0),
                     intrinsics(focal_mm / dx, focal_mm / dy, cu_, cv_), k, image);
   return Pixel{image[0].x, image[0].y};
+}
+
+CameraConfig cameraFromIntrinsics(const Intrinsics& k, double pitch_x_mm, double& focal_mm) {
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (k.width_px <= 0 || k.height_px <= 0) throw ConfigError("camera intrinsics: image size not positive");
+  if (!(k.fx_px > 0.0) || !(k.fy_px > 0.0) || !finite(k.fx_px) || !finite(k.fy_px)) {
+    throw ConfigError("camera intrinsics: fx and fy must be positive");
+  }
+  if (!(k.cx_px >= 0.0 && k.cx_px <= k.width_px && k.cy_px >= 0.0 && k.cy_px <= k.height_px)) {
+    throw ConfigError("camera intrinsics: principal point off the image");
+  }
+  for (double d : k.distortion) {
+    if (!finite(d)) throw ConfigError("camera intrinsics: distortion coefficient not finite");
+  }
+  if (!(pitch_x_mm > 0.0) || !finite(pitch_x_mm)) throw ConfigError("camera intrinsics: pixel pitch not positive");
+  CameraConfig c;
+  c.width_px = k.width_px;
+  c.height_px = k.height_px;
+  c.pixel_pitch_mm = {pitch_x_mm, pitch_x_mm * k.fx_px / k.fy_px};
+  c.principal_point_px = std::array<double, 2>{k.cx_px, k.cy_px};
+  c.distortion = k.distortion;
+  focal_mm = k.fx_px * pitch_x_mm;
+  return c;
 }
 
 }  // namespace sea_target_geolocation

@@ -72,6 +72,9 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   point_srv_ = nh.advertiseService("point_pod", &LiveGeolocator::onPointPod, this);
   pointing_pub_ = nh.advertise<PodState>("pod_pointing", 10);
   point_sub_ = nh.subscribe("point_at", 10, &LiveGeolocator::onPointTopic, this);
+  bool camera_info = false;
+  pnh.param("camera_info", camera_info, camera_info);
+  if (camera_info) camera_info_sub_ = nh.subscribe("camera_info", 10, &LiveGeolocator::onCameraInfo, this);
   ins_sub_ = nh.subscribe("ins", 1000, &LiveGeolocator::onIns, this);
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
@@ -137,6 +140,48 @@ void LiveGeolocator::onPixel(const geometry_msgs::PointStamped::ConstPtr& msg) {
   drain();
 }
 
+void LiveGeolocator::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) {
+  Intrinsics k;
+  k.width_px = static_cast<int>(msg->width);
+  k.height_px = static_cast<int>(msg->height);
+  k.fx_px = msg->K[0];
+  k.fy_px = msg->K[4];
+  k.cx_px = msg->K[2];
+  k.cy_px = msg->K[5];
+  const bool plumb_bob = msg->distortion_model == "plumb_bob" && msg->D.size() == 5;
+  if (!plumb_bob && !msg->D.empty()) {
+    ++camera_info_refused_;
+    camera_info_problem_ = "distortion model '" + msg->distortion_model + "' with " + std::to_string(msg->D.size()) +
+                           " coefficients: only plumb_bob (5) is modelled";
+    return;
+  }
+  if (plumb_bob) std::copy(msg->D.begin(), msg->D.end(), k.distortion.begin());
+  if (intrinsics_ && intrinsics_->fx_px == k.fx_px && intrinsics_->fy_px == k.fy_px &&
+      intrinsics_->cx_px == k.cx_px && intrinsics_->cy_px == k.cy_px && intrinsics_->distortion == k.distortion &&
+      intrinsics_->width_px == k.width_px && intrinsics_->height_px == k.height_px) {
+    return;  // the same camera (drivers repeat it with every image)
+  }
+  try {
+    Config config = config_;
+    double focal = 0.0;
+    config.camera = cameraFromIntrinsics(k, config_.camera.pixel_pitch_mm[0], focal);
+    locator_ = Geolocator(config, locator_.surface().geoidPointer());
+    intrinsics_ = k;
+    camera_info_focal_mm_ = focal;
+    ++camera_info_changes_;
+    ROS_INFO_NAMED(name_, "%s: camera from camera_info: %dx%d, fx %.1f fy %.1f px (focal %.2f mm), c (%.1f, %.1f)",
+                   name_.c_str(), k.width_px, k.height_px, k.fx_px, k.fy_px, focal, k.cx_px, k.cy_px);
+  } catch (const ConfigError& e) {
+    ++camera_info_refused_;
+    camera_info_problem_ = e.what();
+  }
+}
+
+ImagePose LiveGeolocator::withCameraFocal(ImagePose image) const {
+  if (intrinsics_) image.pod.focal_mm = camera_info_focal_mm_;
+  return image;
+}
+
 bool LiveGeolocator::onLocatePixel(LocatePixel::Request& request, LocatePixel::Response& response) {
   double t = seconds(request.stamp);
   const Pixel pixel{request.u_px, request.v_px};
@@ -150,7 +195,8 @@ bool LiveGeolocator::onLocatePixel(LocatePixel::Request& request, LocatePixel::R
     response.result = geolocationMessage(pixel_id_, pixel, g);
     return true;
   }
-  response.result = geolocationMessage(pixel_id_, pixel, locator_.locate(poseGeometryAt(rosTime(t), image), pixel));
+  response.result =
+      geolocationMessage(pixel_id_, pixel, locator_.locate(poseGeometryAt(rosTime(t), withCameraFocal(image)), pixel));
   ++pixels_located_;
   return true;
 }
@@ -168,7 +214,8 @@ Pointing LiveGeolocator::pointFor(double t, double lat_deg, double lon_deg, std:
     p.detail = !ins ? "no INS pose at that stamp" : "no pod message yet (its focal length)";
     return p;
   }
-  return pointAt(locator_, *ins, newest_pod_->pod.focal_mm, lat_deg, lon_deg, height_m);
+  return pointAt(locator_, *ins, intrinsics_ ? camera_info_focal_mm_ : newest_pod_->pod.focal_mm, lat_deg, lon_deg,
+                 height_m);
 }
 
 bool LiveGeolocator::onPointPod(PointPod::Request& request, PointPod::Response& response) {
@@ -302,7 +349,7 @@ PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImageP
 }
 
 void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel) {
-  const PoseGeometry pose = poseGeometryAt(msg.header.stamp, image);
+  const PoseGeometry pose = poseGeometryAt(msg.header.stamp, withCameraFocal(image));
   if (pixel) {
     auto out = boost::make_shared<TargetGeolocationArray>();
     out->header.stamp = msg.header.stamp;
@@ -381,6 +428,13 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   if (resumed_) status.add("frame numbers skipped while restarting", skipped_at_resume_);
   status.add("frame numbering restarts", frames_.restarts());
   status.add("operator pixels located (clicked_pixel)", pixels_located_);
+  if (camera_info_sub_) {
+    status.add("camera from camera_info", intrinsics_ ? "yes" : "not yet (the configured camera)");
+    status.add("camera_info changes used", camera_info_changes_);
+    status.add("camera_info refused", camera_info_refused_);
+    if (!camera_info_problem_.empty()) status.add("last camera_info problem", camera_info_problem_);
+    if (camera_info_refused_ > 0) raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "camera_info refused");
+  }
   fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).

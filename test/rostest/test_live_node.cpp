@@ -5,6 +5,7 @@
 // image overlay.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PointStamped.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
@@ -24,6 +25,7 @@
 #include "sea_target_geolocation/ros/standard_inputs.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/simulator.h"
 
 namespace sea_target_geolocation {
@@ -597,6 +599,71 @@ TEST(ClickedPixel, APixelAtAnImageStampIsLocatedExactlyAsTheDetectorsDetectionTh
   std::vector<ros::Time> stamps;
   for (const auto& c : clicked) stamps.push_back(c->header.stamp);
   expectServicesAgree(flight, "/click", stamps, expected);
+}
+
+TEST(CameraInfo, ItsKAndDReplaceTheConfiguredCameraAndThePodsFocalLength) {
+  const Flight flight(2.0);
+  ros::NodeHandle nh("camera_info");
+  configure("/camera_info/geolocator", flight, {{"wait_s", 0.2}});
+  ros::param::set("/camera_info/geolocator/camera_info", true);
+  Outputs out(nh);
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/camera_info/geolocator"), "camera_info_geolocator");
+  ros::Publisher info = nh.advertise<sensor_msgs::CameraInfo>("camera_info", 1, true);
+  Feeder feed(nh);
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && info.getNumSubscribers() >= 1; }, 5.0));
+  // A calibration that disagrees with the configuration: 70 mm (the pod says 35),
+  // non-square pixels, an off-centre principal point, distortion.
+  const CameraConfig& configured = flight.sim.config.camera;
+  const double pitch = configured.pixel_pitch_mm[0];
+  sensor_msgs::CameraInfo k;
+  k.width = configured.width_px;
+  k.height = configured.height_px;
+  k.distortion_model = "plumb_bob";
+  k.D = {-0.05, 0.01, 0.0005, -0.0003, 0.0};
+  k.K = {70.0 / pitch, 0, 300.0, 0, 70.0 / pitch * 1.01, 270.0, 0, 0, 1};
+  info.publish(k);
+  sensor_msgs::CameraInfo junk = k;  // a driver's "not calibrated": refused, counted
+  junk.K = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  ros::WallDuration(0.2).sleep();
+  const std::size_t published = feed.run(flight.sim, {100, 100}, {100, 100});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
+  info.publish(junk);
+
+  // The same images through the core with that camera and 70 mm (no TF here: the chain
+  // of the matched messages, which is the core's own).
+  Config config = flight.sim.config;
+  double focal = 0.0;
+  config.camera = cameraFromIntrinsics({static_cast<int>(k.width), static_cast<int>(k.height), k.K[0], k.K[4], k.K[2],
+                                        k.K[5], {k.D[0], k.D[1], k.D[2], k.D[3], k.D[4]}},
+                                       pitch, focal);
+  ASSERT_NEAR(focal, 70.0, 1e-9);
+  const Geolocator core(config);
+  PoseTimeline timeline(config, PoseTimeline::LineOfSight::None);
+  for (const InsSample& s : flight.sim.ins) timeline.addIns(s);
+  for (const PodSample& s : flight.sim.pod) timeline.addPod(s);
+  std::size_t compared = 0;
+  std::unique_lock<std::mutex> lock(out.mutex);
+  for (std::size_t i = 0; i < out.results.size(); i += 3) {
+    ImagePose image = timeline.at(seconds(out.results[i]->header.stamp), true);
+    ASSERT_TRUE(image.ok());
+    image.pod.focal_mm = focal;
+    const PoseGeometry pose = poseGeometry(core, image);
+    for (const TargetGeolocation& g : out.results[i]->targets) {
+      const Geolocation expected = core.locate(pose, {g.u_px, g.v_px});
+      ASSERT_EQ(g.status, static_cast<int>(expected.status));
+      if (!expected.ok()) continue;
+      EXPECT_NEAR(g.lat_deg, expected.lat_deg, 1e-9);
+      EXPECT_NEAR(g.lon_deg, expected.lon_deg, 1e-9);
+      ++compared;
+    }
+  }
+  lock.unlock();
+  EXPECT_GT(compared, 50u);
+  // The uncalibrated CameraInfo (K all zero) was refused and said.
+  ASSERT_TRUE(waitFor([&] {
+    const auto d = out.diagnostic("camera_info_geolocator");
+    return d && value(*d, "camera_info refused") == "1";
+  }, 5.0));
 }
 
 TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {

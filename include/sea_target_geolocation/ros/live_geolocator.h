@@ -32,6 +32,12 @@
  * none of them. The service `locate_pixel` (LocatePixel.srv) answers the same at once,
  * NO_POSE when the streams have not yet passed the stamp.
  *
+ * With `camera_info` true, the camera is the one sensor_msgs/CameraInfo on `camera_info`
+ * describes (K, plumb-bob D; cameraFromIntrinsics): its size, principal point and
+ * distortion replace the configuration's, and the focal length K implies replaces the
+ * pod's. Until the first one arrives the configured camera is used; a CameraInfo that
+ * is no camera (K all zero, another distortion model) is refused and counted.
+ *
  * Pointing (the reverse): the service `point_pod` (PointPod.srv: a lat/lon → the pan and
  * tilt that put it at the image centre, pointing.h) and the topic `point_at`
  * (geometry_msgs/PointStamped in any TF frame — rviz's "Publish Point" gives one in
@@ -66,6 +72,7 @@
 #include "sea_target_geolocation/pointing.h"
 #include "sea_target_geolocation/pose_timeline.h"
 #include <geometry_msgs/PointStamped.h>
+#include <sensor_msgs/CameraInfo.h>
 
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
@@ -111,6 +118,9 @@ class LiveGeolocator {
   bool onLocatePixel(LocatePixel::Request& request, LocatePixel::Response& response);
   bool onPointPod(PointPod::Request& request, PointPod::Response& response);
   void onPointTopic(const geometry_msgs::PointStamped::ConstPtr& msg);
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
+  /// @p image with the focal length of the CameraInfo, when one is used.
+  ImagePose withCameraFocal(ImagePose image) const;
   /// pointAt for the INS pose at @p t (≤ 0: the newest INS message) and the newest focal length.
   Pointing pointFor(double t, double lat_deg, double lon_deg, std::optional<double> height_m) const;
   void onTimer(const ros::WallTimerEvent&);
@@ -153,6 +163,11 @@ class LiveGeolocator {
   ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_, point_sub_;
   ros::Publisher results_pub_, markers_pub_, pixel_pub_, pointing_pub_;
   ros::ServiceServer locate_srv_, point_srv_;
+  ros::Subscriber camera_info_sub_;
+  std::optional<Intrinsics> intrinsics_;  ///< the CameraInfo's, once one was used
+  double camera_info_focal_mm_ = 0.0;
+  std::uint64_t camera_info_changes_ = 0, camera_info_refused_ = 0;
+  std::string camera_info_problem_;
   std::optional<InsSample> newest_ins_;
   std::optional<PodSample> newest_pod_;
   int pixel_id_ = -1;
