@@ -21,6 +21,7 @@ find_package(BZip2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(GeographicLib REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core calib3d imgproc)
+# (seageo view also links opencv_imgcodecs and opencv_highgui: only the command line.)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -83,6 +84,7 @@ add_library(${PROJECT_NAME}_core
   src/core/geodesy.cpp
   src/core/geolocator.cpp
   src/core/gimbal.cpp
+  src/core/image_annotation.cpp
   src/core/lcm_codec.cpp
   src/core/lcm_log.cpp
   src/core/lcm_receiver.cpp
@@ -155,6 +157,7 @@ add_library(${PROJECT_NAME}_ros
   src/ros/live_geolocator.cpp
   src/ros/live_tracker.cpp
   src/ros/markers.cpp
+  src/ros/pixel_viewer.cpp
   src/ros/standard_inputs.cpp
   src/ros/stream_monitor.cpp)
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_bag ${catkin_LIBRARIES})
@@ -173,6 +176,10 @@ foreach(node ${SEAGEO_NODES})
   target_compile_options(${node} PRIVATE ${SEAGEO_WARNINGS})
   # rosrun and roslaunch find nodes in devel/lib/<package> (catkin's default).
 endforeach()
+# The clickable viewer: a node only (its window needs the main thread), with highgui.
+add_executable(pixel_viewer_node src/nodes/pixel_viewer_node.cpp)
+target_link_libraries(pixel_viewer_node PRIVATE ${PROJECT_NAME}_ros opencv_highgui)
+target_compile_options(pixel_viewer_node PRIVATE ${SEAGEO_WARNINGS})
 
 # --- command line --------------------------------------------------------------
 add_executable(seageo
@@ -190,10 +197,17 @@ add_executable(seageo
 target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core ${PROJECT_NAME}_bag CLI11::CLI11)
 target_compile_definitions(seageo PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
-# Standalone builds put it at build/bin, where the README and the scripts look for it;
-# in a catkin workspace it stays in devel/lib/<package> for rosrun.
+# `seageo view`, which seageo execs from beside itself (the GUI libraries load only then).
+add_executable(seageo_view src/cli/view_main.cpp src/cli/view_command.cpp src/cli/common.cpp src/cli/inputs.cpp)
+target_link_libraries(seageo_view PRIVATE ${PROJECT_NAME}_core ${PROJECT_NAME}_bag CLI11::CLI11 opencv_imgcodecs
+  opencv_highgui)
+target_compile_definitions(seageo_view PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_compile_options(seageo_view PRIVATE ${SEAGEO_WARNINGS})
+add_dependencies(seageo seageo_view)
+# Standalone builds put them at build/bin, where the README and the scripts look for
+# seageo; in a catkin workspace they stay in devel/lib/<package> for rosrun.
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
-  set_target_properties(seageo PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  set_target_properties(seageo seageo_view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
 # --- benchmarks (not part of the tests, not installed) ---------------------------
@@ -374,7 +388,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  foreach(script process calibrate analyze faults locate tracks point)
+  foreach(script process calibrate analyze faults locate tracks point view)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})
@@ -397,7 +411,7 @@ if(BUILD_TESTING)
   set_tests_properties(field_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo ${SEAGEO_NODES}
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node ${SEAGEO_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

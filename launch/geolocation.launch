@@ -33,6 +33,8 @@
   <arg name="pod_topic" default="pod" doc="pod states (PodState), relative to ns"/>
   <arg name="detections_topic" default="detections" doc="detections (DetectionArray), relative to ns"/>
   <arg name="point_topic" default="/clicked_point" doc="positions to point the pod at (geometry_msgs/PointStamped in any TF frame; rviz's Publish Point) → pod_pointing"/>
+  <arg name="viewer" default="false" doc="open the clickable viewer (an OpenCV window: click a pixel to locate it)"/>
+  <arg name="viewer_image" default="image_overlay" doc="what the viewer shows (relative to ns): the overlay, or a camera topic"/>
   <arg name="pixel_id" default="-1" doc="target id of the results of clicked pixels (pixel_geolocations)"/>
   <arg name="camera_info" default="false" doc="the camera from sensor_msgs/CameraInfo on camera_info_topic (K, plumb-bob D; its focal length replaces the pod's)"/>
   <arg name="camera_info_topic" default="camera_info" doc="with camera_info: the CameraInfo topic, relative to ns"/>
@@ -143,6 +145,10 @@
       <param name="box_px" value="$(arg box_px)"/>
       <param name="match_tolerance_s" value="$(arg match_tolerance_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
+    </node>
+
+    <node if="$(arg viewer)" pkg="sea_target_geolocation" type="pixel_viewer_node" name="pixel_viewer" output="screen">
+      <remap from="image" to="$(arg viewer_image)"/>
     </node>
   </group>
 </launch>

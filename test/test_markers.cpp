@@ -195,5 +195,20 @@ TEST(Markers, TracksGetTheirLatestPositionEllipseDriftArrowAndHistory) {
   EXPECT_NE(ns.at("track_labels")[0]->text.find("drift 0.50 m/s 000"), std::string::npos) << ns.at("track_labels")[0]->text;
 }
 
+TEST(Markers, AClickedPixelIsASphereAndALabelWhereItWasLocated) {
+  const GeodeticPoint datum{38.9, 121.6, 0.0};
+  const Eigen::Isometry3d map_from_earth = mapFromEarth(datum);
+  const visualization_msgs::MarkerArray array = pixelMarkers(ros::Time(1), map_from_earth, located(-1, 38.91, 121.61, 5.0));
+  ASSERT_EQ(array.markers.size(), 2u);
+  const Eigen::Vector3d at = map_from_earth * ecefOf({38.91, 121.61, 0.0});
+  const auto& p = array.markers[0].pose.position;
+  EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), 0.0, 1e-3);
+  EXPECT_EQ(array.markers[0].ns, "clicked_pixel");
+  EXPECT_NE(array.markers[1].text.find("38.91000, 121.61000"), std::string::npos) << array.markers[1].text;
+  TargetGeolocation lost = located(-1, 38.91, 121.61, 5.0);
+  lost.status = TargetGeolocation::NO_POSE;
+  EXPECT_TRUE(pixelMarkers(ros::Time(1), map_from_earth, lost).markers.empty()) << "nothing drawn where nothing was located";
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation

@@ -28,6 +28,10 @@ std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, c
 /// a package, where they are installed together); else the source tree it was built from.
 std::string scriptPath(const std::string& name);
 
+/// Replaces this process by the executable @p name beside seageo, with the arguments
+/// @p command and @p args; returns kExitFailure (with a message) when it cannot.
+int execBeside(const std::string& name, const std::string& command, const std::vector<std::string>& args);
+
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);
 Runner addSimulateCommand(CLI::App& app);
@@ -35,5 +39,6 @@ Runner addConvertCommand(CLI::App& app);
 Runner addCalibrateCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
 Runner addPointCommand(CLI::App& app);
+Runner addViewCommand(CLI::App& app);
 
 }  // namespace sea_target_geolocation::cli

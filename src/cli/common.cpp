@@ -1,7 +1,11 @@
 // Helpers shared by the subcommands.
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
+
+#include <unistd.h>
 
 #include "commands.h"
 #include "sea_target_geolocation/csv.h"
@@ -12,6 +16,20 @@
 #endif
 
 namespace sea_target_geolocation::cli {
+
+int execBeside(const std::string& name, const std::string& command, const std::vector<std::string>& args) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const std::string path = (fs::read_symlink("/proc/self/exe", error).parent_path() / name).string();
+  std::vector<std::string> words{path, command};
+  words.insert(words.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& w : words) argv.push_back(w.data());
+  argv.push_back(nullptr);
+  ::execv(path.c_str(), argv.data());
+  std::cerr << "seageo " << command << ": cannot run " << path << ": " << std::strerror(errno) << "\n";
+  return kExitFailure;
+}
 
 std::string scriptPath(const std::string& name) {
   namespace fs = std::filesystem;

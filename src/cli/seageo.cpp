@@ -21,6 +21,11 @@ int main(int argc, char** argv) {
     runners[app.get_subcommand(name)] = runner;
   }
 
+  // `view` runs seageo_view (installed beside seageo): the GUI libraries load only then.
+  CLI::App* view = app.add_subcommand("view", "Step through recorded images with their INS/pod readings and located "
+                                              "detections; click to locate (seageo view --help)");
+  view->prefix_command();
+  view->set_help_flag();  // (seageo_view prints the help)
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -35,6 +40,7 @@ int main(int argc, char** argv) {
   }
   // An interrupted run leaves no partial output under a real name.
   sea_target_geolocation::removePartialOutputsOnSignal();
+  if (view->parsed()) return execBeside("seageo_view", "view", view->remaining());
   for (const auto& [command, runner] : runners) {
     if (!command->parsed()) continue;
     try {

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/image_annotation.h"
 #include "sea_target_geolocation/time_matching.h"
 
 namespace sea_target_geolocation {
@@ -106,33 +107,21 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
     return;
   }
   cv::Mat& m = cv->image;
-  const double font = std::max(0.35, m.cols / 1600.0);
   if (!results) {
     ++unmatched_;
-    cv::putText(m, "not located (no results for this image)", {8, 20}, cv::FONT_HERSHEY_SIMPLEX, font,
-                {0, 0, 255}, 1, cv::LINE_AA);
+    drawBanner(m, {"not located (no results for this image)"});
   } else {
     ++drawn_;
     largest_offset_s_ = std::max(largest_offset_s_, std::abs((results->header.stamp - image->header.stamp).toSec()));
     for (const TargetGeolocation& t : results->targets) {
-      const bool ok = t.status == TargetGeolocation::OK;
-      const cv::Scalar colour = ok ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255);
-      const cv::Point centre(static_cast<int>(std::lround(t.u_px)), static_cast<int>(std::lround(t.v_px)));
-      const cv::Point half(box_px_ / 2, box_px_ / 2);
-      cv::rectangle(m, centre - half, centre + half, colour, 2);
-      char line1[64], line2[96];
-      std::snprintf(line1, sizeof line1, "%lld", static_cast<long long>(t.target_id));
-      if (ok) {
-        std::snprintf(line2, sizeof line2, "%.5f %.5f +-%.0f m", t.lat_deg, t.lon_deg, t.cep95_m);
-      } else {
-        std::snprintf(line2, sizeof line2, "%s", t.status <= TargetGeolocation::INVALID_INPUT
-                                                      ? statusName(static_cast<Status>(t.status))
-                                                      : "?");
-      }
-      cv::putText(m, line1, centre + cv::Point(box_px_ / 2 + 3, -4), cv::FONT_HERSHEY_SIMPLEX, font, colour, 1,
-                  cv::LINE_AA);
-      cv::putText(m, line2, centre + cv::Point(box_px_ / 2 + 3, 12), cv::FONT_HERSHEY_SIMPLEX, font * 0.8, colour, 1,
-                  cv::LINE_AA);
+      ImageMark mark;
+      mark.u_px = t.u_px;
+      mark.v_px = t.v_px;
+      mark.ok = t.status == TargetGeolocation::OK;
+      mark.title = std::to_string(t.target_id);
+      mark.detail = mark.ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m)
+                            : (t.status <= TargetGeolocation::INVALID_INPUT ? statusName(static_cast<Status>(t.status)) : "?");
+      drawImageMark(m, mark, box_px_);
     }
   }
   overlay_pub_.publish(cv->toImageMsg());

@@ -361,6 +361,11 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
     }
     ++pixels_located_;
     pixel_pub_.publish(out);
+    // The clicked point in rviz, at once (not on the marker timer).
+    const auto map_from_earth = markers_ ? latestMapFromEarth(tf_, last_tf_error_) : std::nullopt;
+    if (map_from_earth && !out->targets.empty()) {
+      markers_pub_.publish(pixelMarkers(msg.header.stamp, *map_from_earth, out->targets.front(), marker_scale_));
+    }
     return;
   }
   if (pose.ok()) {

@@ -250,6 +250,30 @@ visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene) {
   return array;
 }
 
+visualization_msgs::MarkerArray pixelMarkers(const ros::Time& stamp, const Eigen::Isometry3d& map_from_earth,
+                                             const TargetGeolocation& result, double scale) {
+  const Drawer d(stamp, map_from_earth, scale);
+  visualization_msgs::MarkerArray array;
+  if (result.status != TargetGeolocation::OK) return array;
+  const Eigen::Vector3d at = d.inMap(GeodeticPoint{result.lat_deg, result.lon_deg, result.height_m});
+  auto sphere = d.marker("clicked_pixel", 0, visualization_msgs::Marker::SPHERE);
+  sphere.pose.position = point(at);
+  sphere.scale.x = sphere.scale.y = sphere.scale.z = 25.0 * scale;
+  sphere.color = color(1.0f, 1.0f, 1.0f);
+  sphere.lifetime = ros::Duration(0);
+  array.markers.push_back(sphere);
+  auto label = d.marker("clicked_pixel", 1, visualization_msgs::Marker::TEXT_VIEW_FACING);
+  label.pose.position = point(at + Eigen::Vector3d(0, 0, 80.0 * scale));
+  label.scale.z = 35.0 * scale;
+  label.color = color(1.0f, 1.0f, 1.0f);
+  label.lifetime = ros::Duration(0);
+  char text[96];
+  std::snprintf(text, sizeof text, "clicked  %.5f, %.5f  CEP95 %.0f m", result.lat_deg, result.lon_deg, result.cep95_m);
+  label.text = text;
+  array.markers.push_back(label);
+  return array;
+}
+
 visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene) {
   const SceneBuilder b(scene);
   visualization_msgs::MarkerArray array;

@@ -3,7 +3,7 @@
 # copy of the source in a fresh workspace, catkin_make, catkin_make install; then the
 # source, build and devel spaces are removed and everything runs from the install space
 # alone: rosrun seageo (locate on the worked example; simulate; process with its plots,
-# whose scripts must come from the install space), roslaunch replay.launch on the
+# whose scripts must come from the install space; view, whose seageo_view must be there), roslaunch replay.launch on the
 # simulated bag, and rostopic echo of a result (the Python messages are installed).
 # Usage: build_in_workspace.sh SOURCE_DIR
 set -euo pipefail
@@ -46,6 +46,7 @@ rosrun sea_target_geolocation seageo simulate --scenario "$ws/scenario.yaml" --o
   fail "simulate"
 rosrun sea_target_geolocation seageo process --config "$ws/sim/config.yaml" --bag "$ws/sim/flight.bag" \
   --truth "$ws/sim/truth.csv" --out "$ws/process" --quiet >"$ws/process.log" 2>&1 || fail "process"
+rosrun sea_target_geolocation seageo view --help 2>&1 | grep -q -- '--images' || fail "seageo view (seageo_view beside seageo) from the install space"
 for f in results.csv report.md tracks.csv map.png error_histogram.png error_vs_range.png; do
   [ -s "$ws/process/$f" ] || fail "process from the install space did not write $f"
 done

@@ -22,6 +22,7 @@
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
+#include "sea_target_geolocation/ros/pixel_viewer.h"
 #include "sea_target_geolocation/ros/standard_inputs.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
@@ -664,6 +665,55 @@ TEST(CameraInfo, ItsKAndDReplaceTheConfiguredCameraAndThePodsFocalLength) {
     const auto d = out.diagnostic("camera_info_geolocator");
     return d && value(*d, "camera_info refused") == "1";
   }, 5.0));
+}
+
+TEST(PixelViewer, AClickOnTheShownImageIsPublishedWithItsStampAndTheAnswerDrawnThere) {
+  ros::NodeHandle nh("viewer");
+  PixelViewer viewer(nh, ros::NodeHandle("~"));
+  std::mutex mutex;
+  std::vector<geometry_msgs::PointStamped> clicks;
+  ros::Subscriber sub = nh.subscribe<geometry_msgs::PointStamped>("clicked_pixel", 10,
+                                                                  [&](const geometry_msgs::PointStamped::ConstPtr& m) {
+                                                                    std::lock_guard<std::mutex> lock(mutex);
+                                                                    clicks.push_back(*m);
+                                                                  });
+  ros::Publisher images = nh.advertise<sensor_msgs::Image>("image", 2);
+  ros::Publisher answers = nh.advertise<TargetGeolocationArray>("pixel_geolocations", 2);
+  ASSERT_TRUE(waitFor([&] { return images.getNumSubscribers() > 0 && answers.getNumSubscribers() > 0 &&
+                                   sub.getNumPublishers() > 0; }, 5.0));
+  EXPECT_FALSE(viewer.click(5, 5)) << "no image shown yet";
+  sensor_msgs::Image image;
+  image.header.stamp = ros::Time(1682906400, 250000000);
+  image.encoding = "mono8";
+  image.width = 320;
+  image.height = 240;
+  image.step = 320;
+  image.data.assign(320 * 240, 30);
+  images.publish(image);
+  ASSERT_TRUE(waitFor([&] { return !viewer.frame().empty(); }, 5.0));
+  ASSERT_TRUE(viewer.click(100, 150));
+  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return clicks.size() == 1; }, 5.0));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_EQ(clicks[0].header.stamp, image.header.stamp) << "the stamp of the image shown";
+    EXPECT_EQ(clicks[0].point.x, 100.0);
+    EXPECT_EQ(clicks[0].point.y, 150.0);
+  }
+  TargetGeolocationArray answer;
+  answer.header.stamp = image.header.stamp;
+  TargetGeolocation g;
+  g.status = TargetGeolocation::OK;
+  g.u_px = 100;
+  g.v_px = 150;
+  g.lat_deg = 38.9;
+  g.lon_deg = 121.6;
+  answer.targets = {g};
+  answers.publish(answer);
+  ASSERT_TRUE(waitFor([&] { return viewer.answers() == 1; }, 5.0));
+  const cv::Mat frame = viewer.frame();
+  const cv::Vec3b arm = frame.at<cv::Vec3b>(150, 100 + 6);  // on the cross's horizontal arm
+  EXPECT_GT(arm[1], 200) << "a green cross where the located click was (anti-aliased)";
+  EXPECT_LT(arm[2], 80);
 }
 
 TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {

@@ -63,6 +63,11 @@ struct TrackScene {
  */
 visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene);
 
+/// The newest clicked pixel's result (namespace `clicked_pixel`, kept until the next
+/// click): a white sphere where it was located and a label with its position.
+visualization_msgs::MarkerArray pixelMarkers(const ros::Time& stamp, const Eigen::Isometry3d& map_from_earth,
+                                             const TargetGeolocation& result, double scale = 1.0);
+
 /**
  * @brief Where labels go (map): one above each anchor, except that the labels of anchors
  * closer to each other than a label is wide (0.6·@p height per character, the longest
