@@ -806,20 +806,42 @@ TEST(StandardInputs, AnMslConfigurationOrAMissingFocalLengthStopsTheJob) {
       << "NavSatFix altitudes are ellipsoidal";
 }
 
-TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
-  ros::NodeHandle nh("overlay");
-  ros::param::set("/overlay/image_overlay/wait_s", 0.2);
-  ImageOverlay overlay(nh, ros::NodeHandle("/overlay/image_overlay"), "image_overlay");
+/// An ImageOverlay in namespace @p ns with what the tests feed it and what it drew.
+struct OverlayRig {
+  ros::NodeHandle nh;
+  ImageOverlay overlay;
   std::mutex mutex;
   std::vector<sensor_msgs::ImageConstPtr> drawn;
-  ros::Subscriber sub = nh.subscribe<sensor_msgs::Image>("image_overlay", 10, [&](const sensor_msgs::ImageConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    drawn.push_back(m);
-  });
-  ros::Publisher images = nh.advertise<sensor_msgs::Image>("image", 10);
-  ros::Publisher results = nh.advertise<TargetGeolocationArray>("geolocations", 10);
-  ASSERT_TRUE(waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
-                                   sub.getNumPublishers() > 0; }, 5.0));
+  ros::Subscriber sub;
+  ros::Publisher images, results;
+  /// (The overlay reads wait_s when it is made: set before.)
+  static ros::NodeHandle withWait(const std::string& ns, double wait_s) {
+    ros::param::set("/" + ns + "/image_overlay/wait_s", wait_s);
+    return ros::NodeHandle(ns);
+  }
+  OverlayRig(const std::string& ns, double wait_s)
+      : nh(withWait(ns, wait_s)), overlay(nh, ros::NodeHandle("/" + ns + "/image_overlay"), "image_overlay") {
+    sub = nh.subscribe<sensor_msgs::Image>("image_overlay", 10, [this](const sensor_msgs::ImageConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex);
+      drawn.push_back(m);
+    });
+    images = nh.advertise<sensor_msgs::Image>("image", 10);
+    results = nh.advertise<TargetGeolocationArray>("geolocations", 10);
+  }
+  bool connected() {
+    return waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
+                                sub.getNumPublishers() > 0; }, 5.0);
+  }
+};
+
+TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
+  OverlayRig rig("overlay", 0.2);
+  ASSERT_TRUE(rig.connected());
+  ImageOverlay& overlay = rig.overlay;
+  std::mutex& mutex = rig.mutex;
+  std::vector<sensor_msgs::ImageConstPtr>& drawn = rig.drawn;
+  ros::Publisher& images = rig.images;
+  ros::Publisher& results = rig.results;
 
   // A black mono IR image; its results come after it, as they do live.
   auto image = boost::make_shared<sensor_msgs::Image>();
@@ -872,19 +894,13 @@ TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
 }
 
 TEST(ImageOverlay, ResultsStampedByAnotherClockMeetTheirImageWithinHalfAFrame) {
-  ros::NodeHandle nh("overlay_tolerance");
-  ros::param::set("/overlay_tolerance/image_overlay/wait_s", 0.3);
-  ImageOverlay overlay(nh, ros::NodeHandle("/overlay_tolerance/image_overlay"), "image_overlay");
-  std::mutex mutex;
-  std::vector<sensor_msgs::ImageConstPtr> drawn;
-  ros::Subscriber sub = nh.subscribe<sensor_msgs::Image>("image_overlay", 10, [&](const sensor_msgs::ImageConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    drawn.push_back(m);
-  });
-  ros::Publisher images = nh.advertise<sensor_msgs::Image>("image", 10);
-  ros::Publisher results = nh.advertise<TargetGeolocationArray>("geolocations", 10);
-  ASSERT_TRUE(waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
-                                   sub.getNumPublishers() > 0; }, 5.0));
+  OverlayRig rig("overlay_tolerance", 0.3);
+  ASSERT_TRUE(rig.connected());
+  ImageOverlay& overlay = rig.overlay;
+  std::mutex& mutex = rig.mutex;
+  std::vector<sensor_msgs::ImageConstPtr>& drawn = rig.drawn;
+  ros::Publisher& images = rig.images;
+  ros::Publisher& results = rig.results;
   auto image = [&](std::uint32_t sec, std::uint32_t nsec) {
     auto m = boost::make_shared<sensor_msgs::Image>();
     m->header.stamp = ros::Time(sec, nsec);
