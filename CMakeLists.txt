@@ -137,6 +137,7 @@ set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE 
 # libraries than with the live layer (roscpp, tf2, image_transport), which cut its
 # start-up from 0.15 s to ~0.05 s.
 add_library(${PROJECT_NAME}_bag
+  src/ros/bag_images.cpp
   src/ros/bag_io.cpp
   src/ros/conversions.cpp)
 # (roslz4 and bzip2: the chunks of a bag read without its index, see bag_io.cpp)
@@ -388,11 +389,19 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  foreach(script process calibrate analyze faults locate tracks point view)
+  foreach(script process calibrate analyze faults locate tracks point)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})
   endforeach()
+  # seageo view on a folder of images and on a bag of them (the helper writes the bag).
+  add_executable(make_image_bag EXCLUDE_FROM_ALL test/tools/make_image_bag.cpp)
+  target_link_libraries(make_image_bag PRIVATE ${PROJECT_NAME}_bag opencv_imgcodecs)
+  target_compile_options(make_image_bag PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests make_image_bag)
+  add_test(NAME cli_view
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_view.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR} $<TARGET_FILE:make_image_bag>)
   # Every command on the bundled scenarios, byte-identical to test/golden/outputs.sha256.
   add_test(NAME golden_outputs
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/golden/golden.sh $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR})

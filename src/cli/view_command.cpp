@@ -1,5 +1,6 @@
 // seageo view: the seed's locator program without Windows. Step through a recorded
-// dataset (a folder of images named by their stamps, plus the INS/pod/detection logs),
+// dataset (a folder of images named by their stamps, or a bag's image topic, plus the
+// INS/pod/detection logs),
 // see each image's INS and pod readings and its located detections, and click a pixel
 // to locate it. Each click prints a CSV line with the observation it used, so that
 // `seageo locate` gives the same answer. --script drives the same actions without a
@@ -17,6 +18,7 @@
 
 #include "commands.h"
 #include "inputs.h"
+#include "sea_target_geolocation/ros/bag_images.h"
 #include "sea_target_geolocation/image_annotation.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/pose_timeline.h"
@@ -31,13 +33,52 @@ namespace fs = std::filesystem;
 struct ViewOptions {
   std::vector<std::string> configs;
   StreamInputs inputs;
-  std::string images, script, save;
+  std::string images, image_bag, image_topic, script, save;
   double tolerance_s = 0.5 / 30.0;
 };
 
 struct ImageFile {
   double stamp;
   std::string path;
+};
+
+/// The images shown, by stamp: a folder of stamped files or a bag's image topic.
+class ImageSource {
+ public:
+  virtual ~ImageSource() = default;
+  virtual std::size_t size() const = 0;
+  virtual double stamp(std::size_t i) const = 0;
+  virtual std::string name(std::size_t i) const = 0;
+  /// 8-bit BGR, or empty with @p why.
+  virtual cv::Mat load(std::size_t i, std::string& why) const = 0;
+};
+
+class FolderImages : public ImageSource {
+ public:
+  explicit FolderImages(std::vector<ImageFile> files) : files_(std::move(files)) {}
+  std::size_t size() const override { return files_.size(); }
+  double stamp(std::size_t i) const override { return files_[i].stamp; }
+  std::string name(std::size_t i) const override { return fs::path(files_[i].path).filename().string(); }
+  cv::Mat load(std::size_t i, std::string& why) const override {
+    cv::Mat m = cv::imread(files_[i].path, cv::IMREAD_COLOR);
+    if (m.empty()) why = "cannot read " + files_[i].path;
+    return m;
+  }
+
+ private:
+  std::vector<ImageFile> files_;
+};
+
+class BagImageSource : public ImageSource {
+ public:
+  BagImageSource(const std::string& path, const std::string& topic) : bag_(path, topic) {}
+  std::size_t size() const override { return bag_.size(); }
+  double stamp(std::size_t i) const override { return bag_.stamp(i); }
+  std::string name(std::size_t i) const override { return bag_.topic() + " #" + std::to_string(i + 1); }
+  cv::Mat load(std::size_t i, std::string& why) const override { return bag_.bgr(i, why); }
+
+ private:
+  BagImages bag_;
 };
 
 /// The images of @p dir whose names (without the extension) are stamps, by stamp; the
@@ -68,7 +109,7 @@ const char* const kClickHeader =
 
 class Viewer {
  public:
-  Viewer(const Config& config, const ViewOptions& o, std::vector<ImageFile> images, const RecordedInput& input)
+  Viewer(const Config& config, const ViewOptions& o, std::unique_ptr<ImageSource> images, const RecordedInput& input)
       : locator_(config),
         timeline_(PoseTimeline::recorded(config, input.streams, config.filter.enabled)),
         images_(std::move(images)),
@@ -80,25 +121,25 @@ class Viewer {
     }
   }
 
-  std::size_t size() const { return images_.size(); }
+  std::size_t size() const { return images_->size(); }
   std::size_t index() const { return index_; }
   void show(std::size_t i) {
-    index_ = std::min(i, images_.size() - 1);
+    index_ = std::min(i, images_->size() - 1);
     render();
   }
   const cv::Mat& view() const { return view_; }
 
   /// Locates (u, v) of the image shown, prints the CSV line, draws it.
   void click(double u, double v) {
-    const ImageFile& image = images_[index_];
-    const ImagePose pose = timeline_.at(image.stamp, true);
+    const double stamp = images_->stamp(index_);
+    const ImagePose pose = timeline_.at(stamp, true);
     const Geolocation g = locator_.locate(poseGeometry(locator_, pose), {u, v});
     const InsPose ins = pose.platform.value_or(InsPose{});
     const bool known = pose.platform.has_value();
     auto value = [&](double x, int decimals) { return known ? fixed(x, decimals) : std::string(); };
     if (!header_printed_) std::cout << kClickHeader << "\n";
     header_printed_ = true;
-    std::cout << fixed(image.stamp, 6) << "," << fixed(u, 3) << "," << fixed(v, 3) << "," << statusName(g.status)
+    std::cout << fixed(stamp, 6) << "," << fixed(u, 3) << "," << fixed(v, 3) << "," << statusName(g.status)
               << "," << (g.ok() ? fixed(g.lat_deg, 9) : "") << "," << (g.ok() ? fixed(g.lon_deg, 9) : "") << ","
               << (g.ok() ? fixed(g.height_m, 3) : "") << "," << (g.ok() ? fixed(g.cep95_m, 3) : "") << ","
               << value(ins.lat_deg, 9) << "," << value(ins.lon_deg, 9) << "," << value(ins.height_m, 3) << ","
@@ -115,18 +156,22 @@ class Viewer {
   bool save(const std::string& name) const {
     if (save_.empty()) return false;
     fs::create_directories(save_);
-    const std::string path = save_ + "/" + (name.empty() ? fs::path(images_[index_].path).stem().string() + ".png" : name);
+    const std::string path = save_ + "/" + (name.empty() ? fixed(images_->stamp(index_), 6) + ".png" : name);
     return cv::imwrite(path, view_);
   }
 
  private:
   void render() {
-    const ImageFile& image = images_[index_];
-    view_ = cv::imread(image.path, cv::IMREAD_COLOR);
-    if (view_.empty()) view_ = cv::Mat(512, 640, CV_8UC3, cv::Scalar(40, 40, 40));
-    const ImagePose pose = timeline_.at(image.stamp, true);
-    std::vector<std::string> banner{"image " + std::to_string(index_ + 1) + "/" + std::to_string(images_.size()) +
-                                    "  " + isoTime(image.stamp, 3) + "  " + fs::path(image.path).filename().string()};
+    const double stamp = images_->stamp(index_);
+    std::string why;
+    view_ = images_->load(index_, why);
+    std::vector<std::string> banner{"image " + std::to_string(index_ + 1) + "/" + std::to_string(images_->size()) +
+                                    "  " + isoTime(stamp, 3) + "  " + images_->name(index_)};
+    if (view_.empty()) {
+      view_ = cv::Mat(512, 640, CV_8UC3, cv::Scalar(40, 40, 40));
+      banner.push_back("(image not shown: " + why + ")");
+    }
+    const ImagePose pose = timeline_.at(stamp, true);
     if (pose.platform) {
       const InsPose& i = *pose.platform;
       char line[160];
@@ -139,7 +184,7 @@ class Viewer {
     }
     if (!pose.ok()) banner.push_back(std::string("NO_POSE: ") + pose.why);
     const PoseGeometry geometry = poseGeometry(locator_, pose);
-    const auto detections = nearestStampWithin(detections_, image.stamp, tolerance_s_, nullptr);
+    const auto detections = nearestStampWithin(detections_, stamp, tolerance_s_, nullptr);
     if (detections != detections_.end()) {
       for (const Detection& d : detections->second) {
         const Geolocation g = locator_.locate(geometry, d.pixel);
@@ -155,7 +200,7 @@ class Viewer {
 
   Geolocator locator_;
   PoseTimeline timeline_;
-  std::vector<ImageFile> images_;
+  std::unique_ptr<ImageSource> images_;
   std::map<double, std::vector<Detection>> detections_;  ///< by image stamp
   std::map<std::size_t, std::vector<ImageMark>> clicks_;
   double tolerance_s_;
@@ -228,18 +273,28 @@ int runView(const ViewOptions& o) {
     std::cerr << "seageo view: " << usage << "\n";
     return kExitUsage;
   }
+  if (o.images.empty() == o.image_bag.empty()) {
+    std::cerr << "seageo view: give the images: --images DIR or --image-bag BAG\n";
+    return kExitUsage;
+  }
   std::size_t ignored = 0;
-  std::vector<ImageFile> images;
+  std::unique_ptr<ImageSource> images;
   std::unique_ptr<RecordedInput> input;
   try {
-    images = listImages(o.images, ignored);
+    if (!o.images.empty()) {
+      images = std::make_unique<FolderImages>(listImages(o.images, ignored));
+    } else {
+      images = std::make_unique<BagImageSource>(o.image_bag, o.image_topic);
+    }
     input = o.inputs.open();
   } catch (const std::exception& e) {
     std::cerr << "seageo view: " << e.what() << "\n";
     return kExitFailure;
   }
-  if (ignored > 0) std::cerr << "seageo view: " << ignored << " files in " << o.images << " are not images named by a stamp: not shown\n";
-  if (images.empty()) {
+  if (ignored > 0) {
+    std::cerr << "seageo view: " << ignored << " files in " << o.images << " are not images named by a stamp: not shown\n";
+  }
+  if (images->size() == 0) {
     std::cerr << "seageo view: no image named by its stamp (e.g. 1682906400.533333.png) in " << o.images << "\n";
     return kExitFailure;
   }
@@ -259,8 +314,10 @@ Runner addViewCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   o->inputs.addOptions(cmd);
   cmd->add_option("--images", o->images, "Folder of images named by their stamps (1682906400.533333.png)")
-      ->required()
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--image-bag", o->image_bag, "Or: a bag with the camera images (sensor_msgs/Image)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--image-topic", o->image_topic, "--image-bag: the image topic (default: its only image topic)");
   cmd->add_option("--match-tolerance-s", o->tolerance_s,
                   "An image meets the detections stamped nearest to it within this (default half a frame at 30 Hz)");
   cmd->add_option("--script", o->script,

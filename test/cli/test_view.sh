@@ -4,10 +4,12 @@
 # locate` on that observation gives the same position; a click on a detection's pixel
 # gives `seageo process`'s result for it; the saved view shows the located detections
 # boxed in green; files that are not stamped images are said; errors have exit codes.
-# Usage: test_view.sh SEAGEO SOURCE_DIR
+# The same on a bag of those images (make_image_bag) gives the same clicks.
+# Usage: test_view.sh SEAGEO SOURCE_DIR MAKE_IMAGE_BAG
 set -u
 seageo=$1
 src=$2
+make_image_bag=$3
 source "$(dirname "$0")/common.sh"
 work=$w
 
@@ -75,6 +77,18 @@ from PIL import Image; import sys
 img = Image.open('$work/saved/view2.png').convert('RGB')
 r, g, b = img.getpixel((int(round($u)), int(round($v)) - 12))
 sys.exit(0 if g > 200 and r < 60 and b < 60 else 1)"
+
+# The images from a bag, as a camera driver records them: the same clicks.
+"$make_image_bag" "$work/images" "$work/images.bag" /camera/image_raw >/dev/null
+"$seageo" view "${csvs[@]}" --image-bag "$work/images.bag" --script "$work/script" --save "$work/saved_bag" \
+  >"$work/clicks_bag.csv" 2>/dev/null
+check "from a bag's image topic: exit 0" test $? -eq 0
+check "... the same clicks, to the digit" cmp -s "$work/clicks.csv" "$work/clicks_bag.csv"
+check "... the view saved" test -s "$work/saved_bag/view2.png"
+"$seageo" view "${csvs[@]}" --image-bag "$sim/flight.bag" --script "$work/script" >/dev/null 2>"$work/err4"
+check "a bag without images: exit 1, said" bash -c "test $? -eq 1 && grep -q 'no sensor_msgs/Image topic' '$work/err4'"
+"$seageo" view "${csvs[@]}" --images "$work/images" --image-bag "$work/images.bag" --script "$work/script" >/dev/null 2>&1
+check "images twice (folder and bag): usage, exit 2" test $? -eq 2
 
 mkdir -p "$work/empty"
 "$seageo" view "${csvs[@]}" --images "$work/empty" --script "$work/script" >/dev/null 2>"$work/err2"
