@@ -59,6 +59,9 @@ roslaunch sea_target_geolocation replay.launch bag:="$ws/sim/flight.bag" config_
 launch_pid=$!
 echo=$(timeout 60 rostopic echo -n 1 /seageo/geolocations 2>&1) || fail "no result on /seageo/geolocations: $echo"
 echo "$echo" | grep -q 'status: ' || fail "rostopic echo printed no result: $echo"
-rosnode list | grep -q '^/seageo/geolocator$' || fail "no geolocator node"
+# (rosnode's calls to the master can time out on a loaded machine: asked a few times)
+nodes=""
+for _ in $(seq 1 20); do nodes=$(rosnode list 2>/dev/null) && break; sleep 1; done
+echo "$nodes" | grep -q '^/seageo/geolocator$' || fail "no geolocator node in: $nodes"
 echo "catkin workspace: built, installed; from the install space alone seageo located, simulated,"
 echo "processed with plots, and replay.launch published results rostopic could print"
