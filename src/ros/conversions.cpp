@@ -74,6 +74,10 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
   return m;
 }
 
+const char* statusText(std::uint8_t status) {
+  return status <= TargetGeolocation::INVALID_INPUT ? statusName(static_cast<Status>(status)) : "?";
+}
+
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const Geolocation& g, double surface_sigma_m) {
   auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
   fix->header.stamp = stamp;

@@ -8,6 +8,7 @@
 
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/image_annotation.h"
+#include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/time_matching.h"
 
 namespace sea_target_geolocation {
@@ -119,8 +120,7 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
       mark.v_px = t.v_px;
       mark.ok = t.status == TargetGeolocation::OK;
       mark.title = std::to_string(t.target_id);
-      mark.detail = mark.ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m)
-                            : (t.status <= TargetGeolocation::INVALID_INPUT ? statusName(static_cast<Status>(t.status)) : "?");
+      mark.detail = mark.ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m) : statusText(t.status);
       drawImageMark(m, mark, box_px_);
     }
   }

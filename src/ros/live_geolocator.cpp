@@ -350,15 +350,20 @@ PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImageP
 
 void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel) {
   const PoseGeometry pose = poseGeometryAt(msg.header.stamp, withCameraFocal(image));
+  auto out = boost::make_shared<TargetGeolocationArray>();
+  out->header.stamp = msg.header.stamp;
+  out->header.frame_id = frames::kEarth;
+  out->frame = msg.frame;
+  out->targets.reserve(msg.detections.size());
+  for (const TargetDetection& d : msg.detections) {
+    const Pixel p{d.u_px, d.v_px};
+    const Geolocation g = locator_.locate(pose, p);
+    out->targets.push_back(geolocationMessage(d.target_id, p, g));
+    if (pixel) continue;  // an operator's pixel is counted, tracked and drawn as no detection
+    ++status_counts_[static_cast<int>(g.status)];
+    if (g.ok()) fixes_.publish(d.target_id, navSatFixMessage(msg.header.stamp, g, config_.sigmas.surface_m));
+  }
   if (pixel) {
-    auto out = boost::make_shared<TargetGeolocationArray>();
-    out->header.stamp = msg.header.stamp;
-    out->header.frame_id = frames::kEarth;
-    out->frame = msg.frame;
-    for (const TargetDetection& d : msg.detections) {
-      const Pixel p{d.u_px, d.v_px};
-      out->targets.push_back(geolocationMessage(d.target_id, p, locator_.locate(pose, p)));
-    }
     ++pixels_located_;
     pixel_pub_.publish(out);
     // The clicked point in rviz, at once (not on the marker timer).
@@ -371,20 +376,6 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
   if (pose.ok()) {
     track_ecef_.push_back(pose.ecef);
     while (track_ecef_.size() > track_length_) track_ecef_.pop_front();
-  }
-
-  auto out = boost::make_shared<TargetGeolocationArray>();
-  out->header.stamp = msg.header.stamp;
-  out->header.frame_id = frames::kEarth;
-  out->frame = msg.frame;
-  out->targets.reserve(msg.detections.size());
-  for (const TargetDetection& d : msg.detections) {
-    const Pixel pixel{d.u_px, d.v_px};
-    const Geolocation g = locator_.locate(pose, pixel);
-    out->targets.push_back(geolocationMessage(d.target_id, pixel, g));
-    ++status_counts_[static_cast<int>(g.status)];
-
-    if (g.ok()) fixes_.publish(d.target_id, navSatFixMessage(msg.header.stamp, g, config_.sigmas.surface_m));
   }
   last_result_ = out.get();
   results_pub_.publish(out);

@@ -3,7 +3,7 @@
 #include <cv_bridge/cv_bridge.h>
 #include <geometry_msgs/PointStamped.h>
 
-#include "sea_target_geolocation/status.h"
+#include "sea_target_geolocation/ros/conversions.h"
 
 namespace sea_target_geolocation {
 
@@ -47,12 +47,9 @@ void PixelViewer::onAnswer(const TargetGeolocationArray::ConstPtr& answer) {
   std::lock_guard<std::mutex> lock(mutex_);
   for (const TargetGeolocation& t : answer->targets) {
     const bool ok = t.status == TargetGeolocation::OK;
-    marks_.push_back({t.u_px, t.v_px, "click",
-                      ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m)
-                         : std::string(t.status <= TargetGeolocation::INVALID_INPUT
-                                           ? statusName(static_cast<Status>(t.status))
-                                           : "?") + ": " + t.detail,
-                      ok, true});
+    const std::string detail =
+        ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m) : std::string(statusText(t.status)) + ": " + t.detail;
+    marks_.push_back({t.u_px, t.v_px, "click", detail, ok, true});
     ++answers_;
   }
   while (marks_.size() > kMarksKept) marks_.pop_front();

@@ -47,6 +47,10 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
                                           std::size_t count);
 
 /// A located detection as a message (status constants as in TargetGeolocation.msg).
+/// The name of a TargetGeolocation status ("OK", "NO_POSE", …; "?" for a value no
+/// Status has: a message from a newer or broken sender).
+const char* statusText(std::uint8_t status);
+
 TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel, const Geolocation& g);
 
 /// A located target as sensor_msgs/NavSatFix (ellipsoidal altitude, the east/north
