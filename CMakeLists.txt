@@ -91,6 +91,7 @@ add_library(${PROJECT_NAME}_core
   src/core/line_of_sight.cpp
   src/core/map_shapes.cpp
   src/core/map_writer.cpp
+  src/core/plot_data.cpp
   src/core/memory.cpp
   src/core/numbers.cpp
   src/core/observations.cpp

@@ -8,7 +8,7 @@ def save(fig, path):
     folder, name = os.path.split(path)
     partial = os.path.join(folder, f".{name}.partial-{os.getpid()}")
     try:
-        fig.savefig(partial, dpi=110, format="png")
+        fig.savefig(partial, dpi=110, format="png", bbox_inches="tight", pad_inches=0.1)
         os.replace(partial, path)
     finally:
         if os.path.exists(partial):

@@ -20,7 +20,7 @@ double distanceTo(const GeodeticPoint& a, const GeodeticPoint& b) {
   return geodesicDistance(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg);
 }
 
-TEST(MapShapes, CircleIsAClosedRingAtItsRadiusClockwiseFromNorth) {
+TEST(MapShapes, CircleIsAClosedRingAtItsRadiusCounterClockwiseFromNorth) {
   const auto ring = circleAround(kCentre, 37.5);
   ASSERT_EQ(ring.size(), 37u);
   EXPECT_EQ(ring.front().lat_deg, ring.back().lat_deg);
@@ -31,8 +31,21 @@ TEST(MapShapes, CircleIsAClosedRingAtItsRadiusClockwiseFromNorth) {
     double s12, azi1, azi2;
     GeographicLib::Geodesic::WGS84().Inverse(kCentre.lat_deg, kCentre.lon_deg, ring[k].lat_deg, ring[k].lon_deg, s12,
                                              azi1, azi2);
-    EXPECT_NEAR(std::remainder(azi1 - 10.0 * static_cast<double>(k), 360.0), 0.0, 1e-6) << k;  // 1 µm across at 37 m
+    EXPECT_NEAR(std::remainder(azi1 + 10.0 * static_cast<double>(k), 360.0), 0.0, 1e-6) << k;  // 1 µm across at 37 m
   }
+  // RFC 7946 §3.1.6 and KML: an outer ring runs counter-clockwise, a positive shoelace
+  // area in (lon, lat). The same test fails for the clockwise ring (negative area).
+  double twice_area = 0.0;
+  for (std::size_t k = 0; k + 1 < ring.size(); ++k) {
+    twice_area += ring[k].lon_deg * ring[k + 1].lat_deg - ring[k + 1].lon_deg * ring[k].lat_deg;
+  }
+  EXPECT_GT(twice_area, 0.0);
+  const auto ellipse = errorEllipse95(kCentre, 30.0, 10.0, 0.6);
+  twice_area = 0.0;
+  for (std::size_t k = 0; k + 1 < ellipse.size(); ++k) {
+    twice_area += ellipse[k].lon_deg * ellipse[k + 1].lat_deg - ellipse[k + 1].lon_deg * ellipse[k].lat_deg;
+  }
+  EXPECT_GT(twice_area, 0.0);
 }
 
 /// The ENU offset (east, north) of @p p from the centre.

@@ -24,6 +24,10 @@ class Distribution {
   /// The p-th percentile (0–100), linearly between order statistics like
   /// sortedPercentile(); 0 when empty.
   double percentile(double p) const;
+  /// Counts in @p n equal bins over [@p lower, @p upper) (n + 2 numbers: the bins, then
+  /// how many fell below and at or above). Exact while exact(); after, each 0.07 %-wide
+  /// bin of the histogram is shared out by overlap, so counts may be off by one or two.
+  std::vector<std::uint64_t> histogram(double lower, double upper, int n) const;
 
  private:
   double orderStatistic(std::uint64_t k) const;  ///< the k-th smallest (0-based)

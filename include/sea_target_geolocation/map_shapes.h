@@ -16,8 +16,9 @@ namespace sea_target_geolocation {
 
 /**
  * @brief A closed ring around @p centre: the points at geodesic distance
- * radius_m(azimuth) from it, at azimuths k·360°/@p segments from north (clockwise
- * seen from above), the first repeated at the end; every point at the centre's
+ * radius_m(azimuth) from it, at azimuths −k·360°/@p segments from north:
+ * counter-clockwise seen from above, as RFC 7946 (GeoJSON) and KML want a polygon's
+ * outer ring; the first point repeated at the end; every point at the centre's
  * height. GeographicLib's direct geodesic problem, exact at any radius.
  */
 std::vector<GeodeticPoint> ringAround(const GeodeticPoint& centre, const std::function<double(double azimuth_deg)>& radius_m,

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
 
@@ -21,9 +22,10 @@ namespace sea_target_geolocation {
 
 /**
  * @brief GeoJSON and KML of a run: the platform track (1 s), each target's truth,
- * its estimates (one multi-point per target, thinned to at most
- * @p max_points_per_target in GeoJSON and a tenth of that in KML; individual points
- * with their uncertainty when the whole run has at most @p max_individual_points),
+ * its estimates (individual points with their time and uncertainty when the whole run
+ * has at most @p max_individual_points, else one multi-point per target thinned to at
+ * most @p max_points_per_target in GeoJSON and a tenth of that in KML, the thinning
+ * said in its name),
  * and the 95 % circle of each target's mean estimate; with tracks, each target's track
  * with its times (GeoJSON `coordTimes`, KML `gx:Track` for Google Earth's time slider),
  * its latest position with the 95 % ellipse and a drift arrow (where the drift takes
@@ -42,7 +44,9 @@ class MapWriter {
   MapWriter(const MapWriter&) = delete;
   MapWriter& operator=(const MapWriter&) = delete;
   void add(const DetectionOutcome& outcome);
-  void addPlatformTrack(const std::vector<InsSample>& ins);
+  /// The platform track at 1 s, heights made ellipsoidal by @p heights (GeoJSON, RFC 7946)
+  /// and above mean sea level by @p egm96 (KML's `absolute`, Google Earth's EGM96).
+  void addPlatformTrack(const std::vector<InsSample>& ins, const InsHeightModel& heights, const GeoidModel& egm96);
   void addTruth(const TruthTable& truth);
   void addTracks(const TrackLog& tracks);
   static constexpr double kDriftArrow_s = 600.0;
@@ -59,10 +63,25 @@ class MapWriter {
     double first_lon = 0.0;  ///< longitudes are averaged as offsets from this (antimeridian)
     double lat_sum = 0.0, lon_offset_sum = 0.0, cep95_sum = 0.0;
     std::uint64_t every = 1;  ///< thinned keeps the estimates whose index is a multiple of this
-    std::vector<std::array<double, 2>> thinned;  ///< lat, lon
+    std::vector<std::array<double, 3>> thinned;  ///< lat, lon, stamp
     std::vector<Estimate> individual;  ///< all of them, while the run has few enough
   };
   const std::map<std::int64_t, Target>& targets() const { return targets_; }
+  /// The platform track: stamp, lat, lon, ellipsoidal height, MSL height (1 s apart).
+  const std::vector<std::array<double, 5>>& platformTrack() const { return track_; }
+  /// Each target's truth: one point, or its track at 1 s.
+  const std::map<std::int64_t, std::vector<GeodeticPoint>>& truth() const { return truth_; }
+  /// The mean of a target's estimates and the mean of their CEP95 radii.
+  struct Mean {
+    double lat, lon, cep95;
+  };
+  static Mean meanOf(const Target& target);
+  /// A target's track: its tracks.csv rows and its latest state.
+  struct TrackLine {
+    std::vector<std::array<double, 3>> points;  ///< stamp, lat, lon of each tracks.csv row
+    TrackState latest;
+  };
+  const std::map<std::int64_t, TrackLine>& trackLines() const { return tracks_; }
   /// Whether the maps carry individual points (the run has few enough).
   bool individual() const { return located_ <= max_individual_; }
 
@@ -71,12 +90,8 @@ class MapWriter {
   std::map<std::int64_t, Target> targets_;
   Target* last_target_ = nullptr;  ///< targets_[last_id_]
   std::int64_t last_id_ = 0;
-  std::vector<std::array<double, 3>> track_;  // lat, lon, height
+  std::vector<std::array<double, 5>> track_;  // stamp, lat, lon, ellipsoidal height, MSL height
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
-  struct TrackLine {
-    std::vector<std::array<double, 3>> points;  ///< stamp, lat, lon of each tracks.csv row
-    TrackState latest;
-  };
   std::map<std::int64_t, TrackLine> tracks_;
   void appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
                            const std::function<void(const std::string&)>& end_feature, std::string& j) const;

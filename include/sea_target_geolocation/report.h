@@ -51,6 +51,7 @@ class ProcessReport {
     Distribution errors_m, rel_errors;
   };
   const Group& overall() const { return overall_; }
+  const std::vector<RangeBin>& rangeBins() const { return bins_; }
   /// The filter's consistency and, when known, the errors without it (side by side).
   void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }

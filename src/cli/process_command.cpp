@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -18,9 +19,11 @@
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/plot_data.h"
 #include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/track_exports.h"
 #include "sea_target_geolocation/track_log.h"
@@ -89,6 +92,7 @@ class OutcomeSink {
   }
   ProcessReport report;
   MapWriter map;
+  ErrorSamples error_samples;
   std::optional<TrackLog> tracks;
 
   void operator()(const DetectionOutcome& outcome) {
@@ -107,6 +111,7 @@ class OutcomeSink {
     writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
     report.add(outcome);
     map.add(outcome);
+    error_samples.add(outcome);
     if (tracks) tracks->add(outcome);
   }
   void finish() {
@@ -165,13 +170,20 @@ std::string filterCsv(const Pipeline::RunSummary& summary) {
   return csv;
 }
 
-void runPlots(const ProcessOptions& o) {
-  const std::string command = "/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" +
-                              (o.truth.empty() ? "" : " --truth '" + o.truth + "'") +
-                              (o.inputs.ins.empty() ? "" : " --ins '" + o.inputs.ins + "'") + (o.quiet ? " --quiet" : "");
-  if (std::system(command.c_str()) != 0) {
-    std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
+/// Draws the plots from @p plot_data (plotDataJson), given on the script's standard input.
+void runPlots(const ProcessOptions& o, const std::string& plot_data) {
+  const std::string command =
+      "/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" + (o.quiet ? " --quiet" : "");
+  // A script that dies early must not take seageo with it (SIGPIPE): the write fails instead.
+  const auto previous = std::signal(SIGPIPE, SIG_IGN);
+  FILE* script = ::popen(command.c_str(), "w");
+  bool ok = script != nullptr;
+  if (script) {
+    ok = std::fwrite(plot_data.data(), 1, plot_data.size(), script) == plot_data.size();
+    ok = ::pclose(script) == 0 && ok;
   }
+  std::signal(SIGPIPE, previous);
+  if (!ok) std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
 }
 
 void printSummary(ProcessReport& report, const std::string& out) {
@@ -187,8 +199,9 @@ void printSummary(ProcessReport& report, const std::string& out) {
 }
 
 /// Locates every detection into staged outputs and commits them.
-void locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
-                    const TruthTable& truth) {
+/// Returns the plot data of the run (plotDataJson).
+std::string locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
+                           const TruthTable& truth) {
   const RecordedStreams& streams = input.streams;
   const Model model = o.model == "aop" ? Model::Aop : Model::Iesi;
   const TruthTable* with_truth = o.truth.empty() ? nullptr : &truth;
@@ -225,7 +238,7 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
     outputs.text("tracks.nmea", tracksNmea(*sink.tracks));
     sink.map.addTracks(*sink.tracks);
   }
-  sink.map.addPlatformTrack(streams.ins);
+  sink.map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
   if (with_truth) sink.map.addTruth(truth);
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
@@ -236,6 +249,8 @@ void locateAndWrite(const ProcessOptions& o, const Config& config, const Recorde
   outputs.text("results.kml", sink.map.kml());
   outputs.commit();
   if (!o.quiet) printSummary(sink.report, o.out);
+  return o.no_plots ? std::string() : plotDataJson(sink.report, sink.map, sink.error_samples,
+                                                   summary.filtered ? &summary.filter_output : nullptr);
 }
 
 int runProcess(const ProcessOptions& o) {
@@ -256,13 +271,14 @@ int runProcess(const ProcessOptions& o) {
   }
   reportInputProblems(input->streams, o.quiet, "process");
   if (o.on_error == "fail" && !strictInputCheck(*input)) return kExitFailure;
+  std::string plot_data;
   try {
-    locateAndWrite(o, *config, *input, truth);
+    plot_data = locateAndWrite(o, *config, *input, truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
     return kExitFailure;
   }
-  if (!o.no_plots) runPlots(o);
+  if (!o.no_plots) runPlots(o, plot_data);
   return kExitOk;
 }
 

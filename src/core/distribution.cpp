@@ -85,4 +85,43 @@ double Distribution::percentile(double p) const {
   return a + (position - static_cast<double>(below)) * (orderStatistic(above) - a);
 }
 
+std::vector<std::uint64_t> Distribution::histogram(double lower, double upper, int n) const {
+  std::vector<std::uint64_t> counts(static_cast<std::size_t>(n) + 2, 0);
+  if (n <= 0 || !(upper > lower)) return counts;
+  const double width = (upper - lower) / n;
+  // Slots in value order: −1 below, 0 … n−1 the bins, n at or above; stored below at n, above at n+1.
+  auto slotOf = [&](double v) -> int {
+    if (v < lower) return -1;
+    if (v >= upper) return n;
+    return std::min(static_cast<int>((v - lower) / width), n - 1);
+  };
+  auto index = [n](int slot) { return static_cast<std::size_t>(slot < 0 ? n : slot == n ? n + 1 : slot); };
+  if (bins_.empty()) {
+    for (double v : values_) ++counts[index(slotOf(v))];
+    return counts;
+  }
+  std::vector<double> shares(counts.size(), 0.0);
+  for (std::size_t b = 0; b < kBins; ++b) {
+    if (bins_[b] == 0) continue;
+    double from = min_, to = max_;
+    if (b > 0 && b + 1 < kBins) boundsOf(b, from, to);
+    from = std::max(from, min_);
+    to = std::min(to, max_);
+    const int first = slotOf(from), last = slotOf(to);
+    if (first == last || !(to > from)) {
+      shares[index(first)] += bins_[b];
+      continue;
+    }
+    // The bin's values spread evenly over [from, to]: shared by overlap with each slot.
+    for (int k = first; k <= last; ++k) {
+      const double k_from = k < 0 ? -INFINITY : lower + width * k;
+      const double k_to = k >= n ? INFINITY : k < 0 ? lower : lower + width * (k + 1);
+      const double overlap = std::min(to, k_to) - std::max(from, k_from);
+      if (overlap > 0) shares[index(k)] += bins_[b] * overlap / (to - from);
+    }
+  }
+  for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = static_cast<std::uint64_t>(std::llround(shares[k]));
+  return counts;
+}
+
 }  // namespace sea_target_geolocation

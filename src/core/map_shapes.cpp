@@ -17,13 +17,14 @@ std::vector<GeodeticPoint> ringAround(const GeodeticPoint& centre, const std::fu
   std::vector<GeodeticPoint> ring;
   ring.reserve(static_cast<std::size_t>(segments) + 1);
   const double step = 360.0 / segments;
-  for (int k = 0; k <= segments; ++k) {
-    const double azimuth = k * step;
+  for (int k = 0; k < segments; ++k) {
+    const double azimuth = k == 0 ? 0.0 : 360.0 - k * step;  // north, then west: counter-clockwise
     GeodeticPoint p{0.0, 0.0, centre.height_m};
     GeographicLib::Geodesic::WGS84().Direct(centre.lat_deg, centre.lon_deg, azimuth, radius_m(azimuth), p.lat_deg,
                                             p.lon_deg);
     ring.push_back(p);
   }
+  ring.push_back(ring.front());
   return ring;
 }
 

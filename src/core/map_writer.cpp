@@ -8,18 +8,28 @@
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/rotations.h"
 #include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/thinning.h"
 #include "sea_target_geolocation/truth.h"
 
 namespace sea_target_geolocation {
 
 namespace {
 
-std::string kmlCoordinate(double lon, double lat, double h) { return fixed(lon, 9) + "," + fixed(lat, 9) + "," + fixed(h, 2); }
+/// A point on the sea: no height, so KML's default altitude mode (clampToGround) holds.
+std::string kmlCoordinate(double lon, double lat) { return fixed(lon, 9) + "," + fixed(lat, 9); }
 
 std::string kmlLine(const std::vector<GeodeticPoint>& points) {
   std::string out;
-  for (const auto& p : points) out += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+  for (const auto& p : points) out += kmlCoordinate(p.lon_deg, p.lat_deg) + " ";
   return out;
+}
+
+/// "every 16th of 1037": how a thinned set was chosen, for its name.
+std::string thinningNote(std::uint64_t every, std::uint64_t count) {
+  if (every <= 1) return "all " + std::to_string(count);
+  const std::uint64_t tens = every % 100;
+  const char* suffix = tens >= 11 && tens <= 13 ? "th" : every % 10 == 1 ? "st" : every % 10 == 2 ? "nd" : every % 10 == 3 ? "rd" : "th";
+  return "every " + std::to_string(every) + suffix + " of " + std::to_string(count);
 }
 
 }  // namespace
@@ -37,15 +47,7 @@ void MapWriter::add(const DetectionOutcome& o) {
   t.lat_sum += r.lat_deg;
   t.lon_offset_sum += wrapDeg180(r.lon_deg - t.first_lon);
   t.cep95_sum += r.cep95_m;
-  if (t.count % t.every == 0) {
-    t.thinned.push_back({r.lat_deg, r.lon_deg});
-    if (t.thinned.size() > max_thinned_) {  // keep every other one, twice the stride
-      std::size_t kept = 0;
-      for (std::size_t i = 0; i < t.thinned.size(); i += 2) t.thinned[kept++] = t.thinned[i];
-      t.thinned.resize(kept);
-      t.every *= 2;
-    }
-  }
+  keepThinned(t.thinned, t.every, t.count, {r.lat_deg, r.lon_deg, o.record->detection.stamp}, max_thinned_);
   ++t.count;
   if (++located_ <= max_individual_) {
     t.individual.push_back({o.record->detection.stamp, r.lat_deg, r.lon_deg, r.cep95_m,
@@ -55,12 +57,16 @@ void MapWriter::add(const DetectionOutcome& o) {
   }
 }
 
-void MapWriter::addPlatformTrack(const std::vector<InsSample>& ins) {
+void MapWriter::addPlatformTrack(const std::vector<InsSample>& ins, const InsHeightModel& heights,
+                                 const GeoidModel& egm96) {
   double last = -INFINITY;
   for (const auto& s : ins) {
     if (s.stamp - last < 1.0) continue;
+    const double ellipsoidal = heights.ellipsoidal(s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m);
+    const double msl = ellipsoidal - egm96.undulation(s.pose.lat_deg, s.pose.lon_deg);
+    if (!std::isfinite(msl)) continue;  // no geoid there: the track skips the sample
     last = s.stamp;
-    track_.push_back({s.pose.lat_deg, s.pose.lon_deg, s.pose.height_m});
+    track_.push_back({s.stamp, s.pose.lat_deg, s.pose.lon_deg, ellipsoidal, msl});
   }
 }
 
@@ -92,15 +98,12 @@ void appendCoordinate(std::string& out, double lon, double lat) {
   out += ']';
 }
 
-struct Mean {
-  double lat, lon, cep95;
-};
-Mean meanOf(const MapWriter::Target& t) {
+}  // namespace
+
+MapWriter::Mean MapWriter::meanOf(const MapWriter::Target& t) {
   const auto n = static_cast<double>(t.count);
   return {t.lat_sum / n, wrapDeg180(t.first_lon + t.lon_offset_sum / n), t.cep95_sum / n};
 }
-
-}  // namespace
 
 std::string MapWriter::geojson() const {
   // Written in place, reserved up front: the estimates are most of its megabytes.
@@ -136,36 +139,58 @@ std::string MapWriter::geojson() const {
     j += ']';
   };
   if (!track_.empty()) {
+    // RFC 7946 §4: a third coordinate is the height above the WGS-84 ellipsoid.
     begin_feature("LineString");
-    coordinates(track_, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
-    end_feature("\"kind\":\"platform_track\"");
+    j += '[';
+    for (std::size_t i = 0; i < track_.size(); ++i) {
+      if (i) j += ',';
+      j += '[';
+      appendFixed(j, track_[i][2], 9);
+      j += ',';
+      appendFixed(j, track_[i][1], 9);
+      j += ',';
+      appendFixed(j, track_[i][3], 2);
+      j += ']';
+    }
+    j += ']';
+    end_feature("\"kind\":\"platform_track\",\"name\":\"platform track (1 s)\",\"start_time\":\"" +
+                isoTime(track_.front()[0], 1) + "\",\"end_time\":\"" + isoTime(track_.back()[0], 1) +
+                "\",\"stroke\":\"#808080\"");
   }
   const auto geodetic = [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); };
   for (const auto& [id, points] : truth_) {
     if (points.size() == 1) {
       begin_feature("Point");
       appendCoordinate(j, points[0].lon_deg, points[0].lat_deg);
-      end_feature("\"kind\":\"truth\",\"target_id\":" + std::to_string(id));
+      end_feature("\"kind\":\"truth\",\"target_id\":" + std::to_string(id) + ",\"name\":\"truth " + std::to_string(id) +
+                  "\",\"marker-color\":\"#00a000\",\"marker-symbol\":\"cross\"");
     } else {
       begin_feature("LineString");
       coordinates(points, geodetic);
-      end_feature("\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id));
+      end_feature("\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id) + ",\"name\":\"truth track " +
+                  std::to_string(id) + "\",\"stroke\":\"#00a000\"");
     }
   }
   for (const auto& [id, target] : targets_) {
-    begin_feature("MultiPoint");
-    coordinates(target.thinned, [](const std::array<double, 2>& p) { return std::pair(p[0], p[1]); });
-    end_feature("\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
-                ",\"every\":" + std::to_string(target.every));
+    // Each estimate once: individual points when the run is short, else the thinned set.
+    if (!individual()) {
+      begin_feature("MultiPoint");
+      coordinates(target.thinned, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
+      end_feature("\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" +
+                  std::to_string(target.count) + ",\"every\":" + std::to_string(target.every) + ",\"name\":\"target " +
+                  std::to_string(id) + " estimates (" + thinningNote(target.every, target.count) + ")\"");
+    }
     const Mean m = meanOf(target);
     begin_feature("Polygon");
     j += '[';
     coordinates(circleAround({m.lat, m.lon, 0.0}, m.cep95), geodetic);
     j += ']';
-    end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2));
+    end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2) +
+                ",\"name\":\"target " + std::to_string(id) + " mean estimate, mean CEP95 circle\"");
     if (!individual()) continue;
     for (const auto& e : target.individual) {
-      std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"stamp\":";
+      std::string props = "\"kind\":\"estimate\",\"target_id\":" + std::to_string(id) + ",\"time\":\"" +
+                          isoTime(e.stamp, 3) + "\",\"stamp\":";
       appendStamp(props, e.stamp);
       props += ",\"cep95_m\":" + fixed(e.cep95, 3);
       if (e.error) props += ",\"error_m\":" + fixed(*e.error, 3);
@@ -225,14 +250,18 @@ std::string MapWriter::kml() const {
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<kml xmlns=\"http://www.opengis.net/kml/2.2\" xmlns:gx=\"http://www.google.com/kml/ext/2.2\"><Document>\n"
       "<name>sea_target_geolocation results</name>\n"
       "<Style id=\"track\"><LineStyle><color>ff00ffff</color><width>2</width></LineStyle></Style>\n"
-      "<Style id=\"truth\"><IconStyle><color>ff00ff00</color></IconStyle></Style>\n"
+      "<Style id=\"truth\"><IconStyle><color>ff00a000</color><Icon><href>http://maps.google.com/mapfiles/kml/shapes/cross-hairs.png</href></Icon></IconStyle></Style>\n"
+      "<Style id=\"truth_track\"><LineStyle><color>ff00a000</color><width>2</width></LineStyle></Style>\n"
       "<Style id=\"estimate\"><IconStyle><color>ff0000ff</color><scale>0.5</scale></IconStyle></Style>\n"
       "<Style id=\"trk\"><LineStyle><color>ff000000</color><width>2</width></LineStyle></Style>\n"
       "<Style id=\"latest\"><IconStyle><color>ff000000</color></IconStyle></Style>\n"
       "<Style id=\"cep\"><LineStyle><color>ff0000ff</color></LineStyle><PolyStyle><color>400000ff</color></PolyStyle></Style>\n";
   if (!track_.empty()) {
-    k += "<Placemark><name>platform track</name><styleUrl>#track</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>";
-    for (const auto& p : track_) k += kmlCoordinate(p[1], p[0], p[2]) + " ";
+    // KML's `absolute` is above mean sea level (EGM96 in Google Earth): the heights are MSL.
+    k += "<Placemark><name>platform track (1 s, heights above mean sea level)</name><TimeSpan><begin>" +
+         isoTime(track_.front()[0], 1) + "</begin><end>" + isoTime(track_.back()[0], 1) +
+         "</end></TimeSpan><styleUrl>#track</styleUrl><LineString><altitudeMode>absolute</altitudeMode><coordinates>";
+    for (const auto& p : track_) k += kmlCoordinate(p[2], p[1]) + "," + fixed(p[4], 2) + " ";
     k += "</coordinates></LineString></Placemark>\n";
   }
   for (const auto& [id, target] : targets_) {
@@ -241,32 +270,34 @@ std::string MapWriter::kml() const {
     if (truth != truth_.end()) {
       if (truth->second.size() == 1) {
         k += "<Placemark><name>truth " + std::to_string(id) + "</name><styleUrl>#truth</styleUrl><Point><coordinates>" +
-             kmlCoordinate(truth->second[0].lon_deg, truth->second[0].lat_deg, 0) + "</coordinates></Point></Placemark>\n";
+             kmlCoordinate(truth->second[0].lon_deg, truth->second[0].lat_deg) + "</coordinates></Point></Placemark>\n";
       } else {
-        k += "<Placemark><name>truth track " + std::to_string(id) + "</name><LineString><coordinates>";
-        for (const auto& p : truth->second) k += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+        k += "<Placemark><name>truth track " + std::to_string(id) +
+             "</name><styleUrl>#truth_track</styleUrl><LineString><coordinates>" + kmlLine(truth->second);
         k += "</coordinates></LineString></Placemark>\n";
       }
     }
     const Mean m = meanOf(target);
     k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
-         " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>";
-    for (const auto& p : circleAround({m.lat, m.lon, 0.0}, m.cep95)) k += kmlCoordinate(p.lon_deg, p.lat_deg, 0) + " ";
+         " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>" +
+         kmlLine(circleAround({m.lat, m.lon, 0.0}, m.cep95));
     k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
     if (individual()) {
       for (const auto& e : target.individual) {
-        k += "<Placemark><styleUrl>#estimate</styleUrl><description>stamp ";
+        k += "<Placemark><TimeStamp><when>" + isoTime(e.stamp, 3) +
+             "</when></TimeStamp><styleUrl>#estimate</styleUrl><description>stamp ";
         appendStamp(k, e.stamp);
         k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
-             "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat, 0) + "</coordinates></Point></Placemark>\n";
+             "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat) + "</coordinates></Point></Placemark>\n";
       }
     } else {
       // A tenth of the GeoJSON's points: Google Earth is slow with many placemarks.
-      k += "<Placemark><name>estimates (" + std::to_string(target.count) + ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
       const std::size_t step = std::max<std::size_t>(1, (target.thinned.size() * 10 + max_thinned_ - 1) / max_thinned_);
+      k += "<Placemark><name>estimates (" + thinningNote(target.every * step, target.count) +
+           ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
       for (std::size_t i = 0; i < target.thinned.size(); i += step) {
-        const auto& [lat, lon] = target.thinned[i];
-        k += "<Point><coordinates>" + kmlCoordinate(lon, lat, 0) + "</coordinates></Point>";
+        const auto& [lat, lon, stamp] = target.thinned[i];
+        k += "<Point><coordinates>" + kmlCoordinate(lon, lat) + "</coordinates></Point>";
       }
       k += "</MultiGeometry></Placemark>\n";
     }
@@ -285,7 +316,7 @@ void MapWriter::appendTrackKml(std::int64_t id, std::string& k) const {
   const std::string name = std::to_string(id);
   if (!track.points.empty()) {
     // gx:Track: Google Earth's time slider plays it.
-    k += "<Placemark><name>track " + name + "</name><styleUrl>#trk</styleUrl><gx:Track>";
+    k += "<Placemark><name>track " + name + "</name><styleUrl>#trk</styleUrl><gx:Track><altitudeMode>clampToGround</altitudeMode>";
     for (const auto& p : track.points) k += "<when>" + isoTime(p[0], 1) + "</when>";
     for (const auto& p : track.points) k += "<gx:coord>" + fixed(p[2], 9) + " " + fixed(p[1], 9) + " 0</gx:coord>";
     k += "</gx:Track></Placemark>\n";
@@ -294,7 +325,7 @@ void MapWriter::appendTrackKml(std::int64_t id, std::string& k) const {
   k += "<Placemark><name>target " + name + " latest</name>" + when + "<styleUrl>#latest</styleUrl><description>" +
        degreesDecimalMinutes(s.position.lat_deg, true) + " " + degreesDecimalMinutes(s.position.lon_deg, false) +
        ", drift " + fixed(s.speed(), 2) + " m/s toward " + fixed(s.courseDeg(), 0) + "°, CEP95 " + fixed(s.cep95_m, 1) +
-       " m</description><Point><coordinates>" + kmlCoordinate(s.position.lon_deg, s.position.lat_deg, 0) +
+       " m</description><Point><coordinates>" + kmlCoordinate(s.position.lon_deg, s.position.lat_deg) +
        "</coordinates></Point></Placemark>\n";
   k += "<Placemark><name>target " + name + " 95 % ellipse</name>" + when +
        "<styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>" +

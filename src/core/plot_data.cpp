@@ -1,0 +1,179 @@
+#include "sea_target_geolocation/plot_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/thinning.h"
+
+namespace sea_target_geolocation {
+
+void ErrorSamples::add(const DetectionOutcome& o) {
+  if (!o.result.ok() || !o.error) return;
+  // The report's ground range to the truth, error / relative error (ProcessReport::add).
+  const double range = o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0;
+  keepThinned(kept_, every_, seen_++, {range, o.error->error_m}, max_);
+}
+
+namespace {
+
+/// Appends a JSON number; a non-finite value (which plots cannot use) becomes 0.
+void number(std::string& j, double v, int decimals) { appendFixed(j, std::isfinite(v) ? v : 0.0, decimals); }
+
+/// Appends [a,b,…] of the elements get(element, out) writes, separated by commas.
+template <class List, class Get>
+void list(std::string& j, const List& elements, Get get, std::size_t step = 1) {
+  j += '[';
+  bool first = true;
+  for (std::size_t i = 0; i < elements.size(); i += step) {
+    if (!first) j += ',';
+    first = false;
+    get(elements[i]);
+  }
+  j += ']';
+}
+
+std::size_t stepFor(std::size_t size, std::size_t max) { return std::max<std::size_t>(1, (size + max - 1) / max); }
+
+void appendErrors(std::string& j, const ProcessReport& report) {
+  const Distribution& errors = report.overall().errors_m;
+  j += "\"errors\":{\"count\":" + std::to_string(errors.size());
+  if (!errors.empty()) {
+    const double top = std::max(errors.percentile(99.5), 1e-3);
+    const auto counts = errors.histogram(0.0, top, kHistogramBins);
+    j += ",\"p50\":";
+    number(j, errors.percentile(50), 4);
+    j += ",\"p95\":";
+    number(j, errors.percentile(95), 4);
+    j += ",\"edges\":[";
+    for (int k = 0; k <= kHistogramBins; ++k) {
+      if (k) j += ',';
+      number(j, top * k / kHistogramBins, 5);
+    }
+    j += "],\"counts\":[";
+    for (int k = 0; k < kHistogramBins; ++k) j += (k ? "," : "") + std::to_string(counts[static_cast<std::size_t>(k)]);
+    j += "],\"above\":" + std::to_string(counts.back());
+  }
+  j += "},\n\"range_bins\":";
+  list(j, report.rangeBins(), [&](const ProcessReport::RangeBin& bin) {
+    j += "{\"from_m\":";
+    number(j, bin.from_m, 0);
+    j += ",\"to_m\":";
+    number(j, std::min(bin.to_m, 1e9), 0);
+    j += ",\"count\":" + std::to_string(bin.errors_m.size()) + ",\"p50\":";
+    number(j, bin.errors_m.percentile(50), 4);
+    j += ",\"p95\":";
+    number(j, bin.errors_m.percentile(95), 4);
+    j += '}';
+  });
+}
+
+}  // namespace
+
+std::string plotDataJson(const ProcessReport& report, const MapWriter& map, const ErrorSamples& samples,
+                         const FilteredAttitudes* filter) {
+  std::string j = "{";
+  appendErrors(j, report);
+  j += ",\n\"error_vs_range\":{\"every\":" + std::to_string(samples.every()) + ",\"points\":";
+  list(j, samples.points(), [&](const std::array<double, 2>& p) {
+    j += '[';
+    number(j, p[0], 1);
+    j += ',';
+    number(j, p[1], 3);
+    j += ']';
+  });
+  j += "},\n\"platform\":";
+  list(j, map.platformTrack(), [&](const std::array<double, 5>& p) {
+    j += '[';
+    number(j, p[1], 8);
+    j += ',';
+    number(j, p[2], 8);
+    j += ']';
+  });
+  double t0 = INFINITY;
+  for (const auto& [id, target] : map.targets()) {
+    if (!target.thinned.empty()) t0 = std::min(t0, target.thinned.front()[2]);
+  }
+  j += ",\n\"start_time\":\"" + (std::isfinite(t0) ? isoTime(t0, 1) : std::string()) + "\"";
+  j += ",\n\"targets\":[";
+  bool first = true;
+  for (const auto& [id, target] : map.targets()) {
+    j += first ? "" : ",\n";
+    first = false;
+    const MapWriter::Mean m = MapWriter::meanOf(target);
+    const std::size_t step = stepFor(target.thinned.size(), kPlotPointsPerTarget);
+    j += "{\"id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
+         ",\"every\":" + std::to_string(target.every * step) + ",\"mean\":[";
+    number(j, m.lat, 8);
+    j += ',';
+    number(j, m.lon, 8);
+    j += "],\"cep95_m\":";
+    number(j, m.cep95, 2);
+    j += ",\"points\":";
+    list(j, target.thinned, [&](const std::array<double, 3>& p) {
+      j += '[';
+      number(j, p[2] - t0, 2);
+      j += ',';
+      number(j, p[0], 8);
+      j += ',';
+      number(j, p[1], 8);
+      j += ']';
+    }, step);
+    j += '}';
+  }
+  j += "],\n\"truth\":[";
+  first = true;
+  for (const auto& [id, points] : map.truth()) {
+    j += first ? "" : ",";
+    first = false;
+    j += "{\"id\":" + std::to_string(id) + ",\"points\":";
+    list(j, points, [&](const GeodeticPoint& p) {
+      j += '[';
+      number(j, p.lat_deg, 8);
+      j += ',';
+      number(j, p.lon_deg, 8);
+      j += ']';
+    });
+    j += '}';
+  }
+  j += "],\n\"tracks\":[";
+  first = true;
+  for (const auto& [id, track] : map.trackLines()) {
+    j += first ? "" : ",";
+    first = false;
+    j += "{\"id\":" + std::to_string(id) + ",\"points\":";
+    list(j, track.points, [&](const std::array<double, 3>& p) {
+      j += '[';
+      number(j, p[1], 8);
+      j += ',';
+      number(j, p[2], 8);
+      j += ']';
+    });
+    j += '}';
+  }
+  j += "]";
+  if (filter && !filter->stamps.empty()) {
+    const std::size_t step = stepFor(filter->stamps.size(), 5000);
+    j += ",\n\"filter\":{\"t\":";
+    const double f0 = filter->stamps.front();
+    list(j, filter->stamps, [&](double t) { number(j, t - f0, 3); }, step);
+    for (const auto& [name, series] : {std::pair{"measured", &filter->measured}, std::pair{"filtered", &filter->attitudes}}) {
+      j += ",\"" + std::string(name) + "\":";
+      list(j, *series, [&](const LosAttitude& a) {
+        j += '[';
+        number(j, a.heading_deg, 5);
+        j += ',';
+        number(j, a.pitch_deg, 5);
+        j += ',';
+        number(j, a.roll_deg, 5);
+        j += ']';
+      }, step);
+    }
+    j += '}';
+  }
+  j += "}\n";
+  return j;
+}
+
+}  // namespace sea_target_geolocation
