@@ -279,6 +279,7 @@ if(BUILD_TESTING)
     add_dependencies(tests ${name})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
   endforeach()
+  target_link_libraries(test_surface PRIVATE PkgConfig::PROJ)  # PROJ's interpolation, to compare ours with
   add_dependencies(tests seageo)
   # Every language's messages (Python too: rostopic echo, rostest scripts).
   add_dependencies(tests ${PROJECT_NAME}_generate_messages)

@@ -23,13 +23,15 @@ class GeoidModel {
 /**
  * @brief Builds the geoid of `surface.model`:
  *  - `ellipsoid`: N = 0;
- *  - `egm96`: Debian proj-data's 15′ grid `egm96_15.gtx`, read and bilinearly
- *    interpolated by PROJ (`+proj=vgridshift`);
+ *  - `egm96`: Debian proj-data's 15′ grid `egm96_15.gtx`, found in PROJ's search
+ *    path, read once per process and interpolated bilinearly as PROJ's
+ *    `+proj=vgridshift` does (tested equal to it);
  *  - anything else: a GeographicLib geoid dataset of that name (e.g. `egm2008-1`),
  *    cubic interpolation, from GeographicLib's geoid directory.
  * Throws ConfigError when the dataset is not installed.
  *
- * Not thread-safe (PROJ objects are per thread): give each thread its own model.
+ * Every model is safe to share between threads (the grids are read-only once loaded;
+ * GeographicLib's dataset is loaded whole, in its thread-safe mode).
  */
 std::shared_ptr<const GeoidModel> makeGeoidModel(const std::string& model);
 
