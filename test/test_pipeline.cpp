@@ -14,6 +14,9 @@
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/frame_sequence.h"
 #include "sea_target_geolocation/map_writer.h"
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/plot_data.h"
+#include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/simulator.h"
 #include "sea_target_geolocation/stream_csv.h"
@@ -419,6 +422,104 @@ TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
       }
     }
   }
+}
+
+// The histogram the error plot draws: exact counts while exact, then shared out of the
+// fine bins (0.07 % of the value wide) by overlap: only the two fine bins that straddle
+// a plot bin's edges can be split wrongly, each at most 1/24 of a plot bin here (14 mm
+// at 20 m against 0.33 m), so a count is within 8 % of the exact one and none is lost.
+TEST(Percentiles, HistogramCountsEqualTheValuesInEachBin) {
+  std::mt19937_64 rng(16);
+  std::lognormal_distribution<double> errors(1.5, 0.8);
+  for (std::size_t n : {std::size_t{1000}, Distribution::kExact + 1, std::size_t{400000}}) {
+    Distribution d;
+    std::vector<double> values(n);
+    for (auto& v : values) {
+      v = errors(rng);
+      d.add(v);
+    }
+    const double top = d.percentile(99.5);
+    const int bins = 60;
+    const auto counts = d.histogram(0.0, top, bins);
+    ASSERT_EQ(counts.size(), static_cast<std::size_t>(bins) + 2);
+    std::vector<std::uint64_t> expected(counts.size(), 0);
+    for (double v : values) {
+      expected[v >= top ? bins + 1 : static_cast<std::size_t>(std::min(v / (top / bins), bins - 1.0))]++;
+    }
+    std::uint64_t total = 0;
+    for (std::size_t k = 0; k < counts.size(); ++k) {
+      total += counts[k];
+      if (d.exact()) {
+        EXPECT_EQ(counts[k], expected[k]) << "n " << n << " bin " << k;
+      } else {
+        EXPECT_NEAR(static_cast<double>(counts[k]), static_cast<double>(expected[k]),
+                    3.0 + 0.08 * static_cast<double>(expected[k]))
+            << "n " << n << " bin " << k;
+      }
+    }
+    EXPECT_NEAR(static_cast<double>(total), static_cast<double>(n), d.exact() ? 0.0 : 0.5 * (bins + 2));
+    EXPECT_EQ(counts[static_cast<std::size_t>(bins)], 0u);  // nothing below 0
+  }
+}
+
+/// The JSON number after "key": in text (the first one).
+double jsonNumber(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find("\"" + key + "\":");
+  if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
+  return std::stod(text.substr(at + key.size() + 3));
+}
+
+TEST(PlotData, TheHistogramsPercentilesAreTheReportsAndEveryValueIsANumber) {
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  s.pixel_sigma_px = 1.0;
+  const Simulation sim = simulate(s);
+  const Config& config = sim.config;
+  const RecordedStreams streams = test::streamsOf(sim);
+  const TruthTable& truth = sim.truth;
+  ProcessReport report;
+  MapWriter map;
+  ErrorSamples samples(500);
+  report.addTargets(truth.targets());
+  Pipeline(config, Model::Iesi).run(streams, &truth, [&](const DetectionOutcome& o) {
+    report.add(o);
+    map.add(o);
+    samples.add(o);
+  });
+  map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
+  map.addTruth(truth);
+  const std::string json = plotDataJson(report, map, samples, nullptr);
+  EXPECT_EQ(jsonNumber(json, "p50"), std::stod(fixed(report.overall().errors_m.percentile(50), 4)));
+  EXPECT_EQ(jsonNumber(json, "p95"), std::stod(fixed(report.overall().errors_m.percentile(95), 4)));
+  EXPECT_EQ(jsonNumber(json, "count"), static_cast<double>(report.overall().errors_m.size()));
+  EXPECT_LE(samples.points().size(), 500u);
+  EXPECT_GT(samples.points().size(), 250u);  // evenly thinned, not cut short
+  EXPECT_EQ(json.find("nan"), std::string::npos);
+  EXPECT_EQ(json.find("inf"), std::string::npos);
+  EXPECT_NE(json.find("\"platform\":[["), std::string::npos);
+  EXPECT_NE(json.find("\"truth\":[{\"id\":"), std::string::npos);
+}
+
+// RFC 7946: GeoJSON heights are above the ellipsoid; KML's `absolute` is above mean sea
+// level. INS heights recorded as MSL: GeoJSON gets them + N, KML as recorded.
+TEST(MapWriter, PlatformHeightsAreEllipsoidalInGeojsonAndMslInKml) {
+  Config config;
+  config.ins_height_reference = HeightReference::Msl;
+  InsSample sample;
+  sample.stamp = 1682899200.0;
+  sample.pose.lat_deg = 38.8786;
+  sample.pose.lon_deg = 121.6032;
+  sample.pose.height_m = 150.0;
+  const auto egm96 = makeGeoidModel("egm96");
+  const double n = egm96->undulation(sample.pose.lat_deg, sample.pose.lon_deg);  // ≈ 9 m: far above 1 cm
+  MapWriter map;
+  map.addPlatformTrack({sample}, InsHeightModel(config), *egm96);
+  EXPECT_NE(map.geojson().find("[121.603200000,38.878600000," + fixed(150.0 + n, 2) + "]"), std::string::npos);
+  const std::string kml = map.kml();
+  EXPECT_NE(kml.find("<altitudeMode>absolute</altitudeMode><coordinates>121.603200000,38.878600000,150.00 "),
+            std::string::npos)
+      << kml;
+  EXPECT_NE(kml.find("<begin>2023-05-01T00:00:00.0Z</begin>"), std::string::npos) << kml;
 }
 
 }  // namespace

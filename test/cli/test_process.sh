@@ -42,8 +42,26 @@ check "report.md has per-target and range tables" bash -c "grep -q '## Per targe
 # Relative p95 under 2 % for this seed-like geometry (Table 2.1 noise, < 2 km).
 check "accuracy within the seed's 5 % claim with margin" python3 -c "import json,sys; d=json.load(open('$w/csv/report.json')); sys.exit(0 if d['overall']['rel_error']['p95']<0.02 else 1)"
 
-"$seageo" process --config "$w/sim/config.yaml" $(csv_in "$w/sim") --truth "$w/sim/truth.csv" --out "$w/plots" --quiet
+"$seageo" process --config "$w/sim/config.yaml" $(csv_in "$w/sim") --truth "$w/sim/truth.csv" --out "$w/plots" --quiet 2>"$w/plots.err"
 check "plots are made" test -s "$w/plots/error_histogram.png" -a -s "$w/plots/map.png" -a -s "$w/plots/error_vs_range.png"
+check "--quiet: nothing on stderr, matplotlib's warnings included" test ! -s "$w/plots.err"
+# The plots are drawn from what seageo gathered, not from a CSV: the same map from every input.
+"$seageo" process --config "$w/sim/config.yaml" --lcm-log "$w/sim/flight.lcmlog" --truth "$w/sim/truth.csv" --out "$w/plots_lcm" --quiet
+"$seageo" process --config "$w/sim/config.yaml" --bag "$w/sim/flight.bag" --truth "$w/sim/truth.csv" --out "$w/plots_bag" --quiet
+check "the same map.png and GeoJSON (platform track included) from CSV, LCM log and bag" bash -c \
+  "cmp -s '$w/plots/map.png' '$w/plots_lcm/map.png' && cmp -s '$w/plots/map.png' '$w/plots_bag/map.png' &&
+   cmp -s '$w/plots/results.geojson' '$w/plots_bag/results.geojson' && grep -q platform_track '$w/plots_bag/results.geojson'"
+check "GeoJSON and KML keep the GIS conventions (rings, times, altitude modes, styles)" \
+  python3 "$src/test/tools/check_gis.py" "$w/plots/results.geojson" "$w/plots/results.kml"
+# The checker itself fails on a clockwise ring.
+python3 - "$w/plots/results.geojson" "$w/cw.geojson" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+ring = next(f for f in d["features"] if f["geometry"]["type"] == "Polygon")["geometry"]["coordinates"][0]
+ring.reverse()
+json.dump(d, open(sys.argv[2], "w"))
+PY
+check "the GIS check fails on a clockwise ring" bash -c "! python3 '$src/test/tools/check_gis.py' '$w/cw.geojson' '$w/plots/results.kml' >/dev/null"
 
 # convert round trips are byte-identical.
 "$seageo" convert --bag "$w/sim/flight.bag" --to-csv "$w/conv" 2>/dev/null

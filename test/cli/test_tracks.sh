@@ -60,6 +60,8 @@ check "without truth the header is the contract" test "$(head -1 "$w/n/tracks.cs
 check "without truth every target has a position" bash -c "test \$(grep -cE '^\| [1-5] \| 38\.[0-9]{6} \|' '$w/n/report.md') -eq 5"
 check "without truth the tracks are the same" bash -c "cut -d, -f1-14 '$w/t/tracks.csv' | cmp -s - '$w/n/tracks.csv'"
 
+check "tracks' GeoJSON and KML keep the GIS conventions (ellipse rings, times)" \
+  python3 "$src/test/tools/check_gis.py" "$w/t/results.geojson" "$w/t/results.kml"
 check "GeoJSON: a track with a time per point, the latest with its ellipse and drift arrow" py "
 import json, sys
 f = json.load(open('$w/n/results.geojson'))['features']
