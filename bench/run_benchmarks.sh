@@ -4,8 +4,10 @@
 #  2. seageo locate --input on 1,000,000 rows end to end (parse, locate, write),
 #     next to `cat` of the same file as the I/O baseline, with peak memory;
 #  3. seageo process on a simulated one-hour flight (30 Hz × 10 targets ≈ 1.08 M
-#     detections, 180 k INS + 180 k pod rows) from CSV and from the LCM log, with
-#     and without truth, on the EGM96 surface, next to `cat` of the inputs.
+#     detections, 180 k INS + 180 k pod rows): first as a user runs it by default
+#     (truth, plots and all) beside the same run with --no-plots, and the plots'
+#     share of it; then from CSV and from the LCM log, with and without truth, on the
+#     EGM96 surface, next to `cat` of the inputs.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 export PATH=/usr/bin:$PATH
@@ -52,6 +54,14 @@ detections=$(($(wc -l <"$f/detections.csv") - 1))
 csv=(--ins "$f/ins.csv" --pod "$f/pod.csv" --detections "$f/detections.csv")
 echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc -l <"$f/pod.csv") - 1)) pod rows"
 report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
+# What a user runs: the default (plots included), beside the same run without plots.
+default_run=$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0" --quiet)
+no_plots_run=$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0n" --no-plots --quiet)
+report "process CSV + truth (default)" "$detections" "$default_run"
+report "process CSV + truth, --no-plots" "$detections" "$no_plots_run"
+printf '   default run / --no-plots: %.2f x; the plots are %.0f %% of the default run\n' \
+  "$(echo "${default_run% *} / ${no_plots_run% *}" | bc -l)" \
+  "$(echo "100 * (${default_run% *} - ${no_plots_run% *}) / ${default_run% *}" | bc -l)"
 report "process CSV" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --out "$work/o1" --no-plots --quiet)"
 printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"

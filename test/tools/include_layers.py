@@ -9,12 +9,12 @@ import re
 import sys
 
 LAYERS = [
-    ("values", "numbers text memory maybe status pose geodesy rotations distribution frame_sequence"),
+    ("values", "numbers text memory maybe status pose geodesy rotations distribution frame_sequence thinning"),
     ("model", "config camera surface validation uncertainty gimbal"),
     ("geometry", "geolocator frame_chain map_shapes pointing"),
     ("time", "line_of_sight time_matching attitude_filter pose_timeline target_tracker"),
     ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth"),
-    ("outputs", "pipeline track_log track_exports report results_writer map_writer output_file image_annotation"),
+    ("outputs", "pipeline track_log track_exports report results_writer map_writer plot_data output_file image_annotation"),
     ("tools", "simulator calibration analysis"),
 ]
 RANK = {name + ".h": rank for rank, (_, names) in enumerate(LAYERS) for name in names.split()}
