@@ -1,5 +1,19 @@
 """Shared by the plotting scripts of seageo (Debian's python3-matplotlib)."""
+import argparse
 import os
+import warnings
+
+
+def arguments(description, positional, help_text):
+    """The scripts' command line: one positional argument and --quiet, which also
+    silences the warnings of matplotlib and numpy."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument(positional, help=help_text)
+    parser.add_argument("--quiet", action="store_true", help="no message or warning on stderr")
+    args = parser.parse_args()
+    if args.quiet:
+        warnings.simplefilter("ignore")
+    return args
 
 
 def save(fig, path):

@@ -4,12 +4,10 @@ range × platform height, on a logarithmic colour scale (the errors span decades
 Impossible geometries are labelled with the reason; a cell whose draws sometimes
 missed the sea says how many. Reads montecarlo.csv, writes heatmap_median.png and
 heatmap_p95.png beside it (Debian's python3-matplotlib)."""
-import argparse
 import csv
 import math
 import os
 import sys
-import warnings
 
 import matplotlib
 
@@ -17,16 +15,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.colors import LogNorm  # noqa: E402
 
-from plot_common import save  # noqa: E402
+from plot_common import arguments, save  # noqa: E402
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("csv")
-    parser.add_argument("--quiet", action="store_true", help="no message or warning on stderr")
-    args = parser.parse_args()
-    if args.quiet:
-        warnings.simplefilter("ignore")
+    args = arguments(__doc__, "csv", "montecarlo.csv of seageo analyze montecarlo")
     with open(args.csv, newline="") as f:
         rows = list(csv.DictReader(f))
     ranges = sorted({float(r["slant_range_m"]) for r in rows})

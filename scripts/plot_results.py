@@ -4,12 +4,10 @@ estimates, tracks and truth, filter angles. Reads the plot data seageo gathered 
 it ran (JSON on standard input, see plot_data.h) and writes PNGs into DIR; it reads
 no results file, so it costs the same whatever the run's length or input format.
 Debian's python3-matplotlib and python3-numpy."""
-import argparse
 import json
 import math
 import os
 import sys
-import warnings
 
 import matplotlib
 
@@ -19,7 +17,7 @@ import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from plot_common import save  # noqa: E402
+from plot_common import arguments, save  # noqa: E402
 
 EARTH_RADIUS_M = 6371008.8  # for plotting offsets only; the numbers come from seageo
 
@@ -244,12 +242,7 @@ def filter_angles(data, out_dir):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("dir")
-    parser.add_argument("--quiet", action="store_true", help="no message or warning on stderr")
-    args = parser.parse_args()
-    if args.quiet:
-        warnings.simplefilter("ignore")
+    args = arguments(__doc__, "dir", "the output directory of seageo process")
     data = json.load(sys.stdin)
     made = []
     if not data["targets"]:

@@ -93,6 +93,8 @@ class MapWriter {
   std::vector<std::array<double, 5>> track_;  // stamp, lat, lon, ellipsoidal height, MSL height
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
   std::map<std::int64_t, TrackLine> tracks_;
+  void appendPlatformGeojson(const std::function<void(const char*)>& begin_feature,
+                             const std::function<void(const std::string&)>& end_feature, std::string& j) const;
   void appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
                            const std::function<void(const std::string&)>& end_feature, std::string& j) const;
   void appendTrackKml(std::int64_t id, std::string& k) const;

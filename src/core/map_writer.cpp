@@ -138,25 +138,7 @@ std::string MapWriter::geojson() const {
     }
     j += ']';
   };
-  if (!track_.empty()) {
-    // RFC 7946 §4: a third coordinate is the height above the WGS-84 ellipsoid.
-    begin_feature("LineString");
-    j += '[';
-    for (std::size_t i = 0; i < track_.size(); ++i) {
-      if (i) j += ',';
-      j += '[';
-      appendFixed(j, track_[i][2], 9);
-      j += ',';
-      appendFixed(j, track_[i][1], 9);
-      j += ',';
-      appendFixed(j, track_[i][3], 2);
-      j += ']';
-    }
-    j += ']';
-    end_feature("\"kind\":\"platform_track\",\"name\":\"platform track (1 s)\",\"start_time\":\"" +
-                isoTime(track_.front()[0], 1) + "\",\"end_time\":\"" + isoTime(track_.back()[0], 1) +
-                "\",\"stroke\":\"#808080\"");
-  }
+  appendPlatformGeojson(begin_feature, end_feature, j);
   const auto geodetic = [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); };
   for (const auto& [id, points] : truth_) {
     if (points.size() == 1) {
@@ -202,6 +184,29 @@ std::string MapWriter::geojson() const {
   appendTracksGeojson(begin_feature, end_feature, j);
   j += "\n]}\n";
   return j;
+}
+
+void MapWriter::appendPlatformGeojson(const std::function<void(const char*)>& begin_feature,
+                                      const std::function<void(const std::string&)>& end_feature, std::string& j) const {
+  if (!track_.empty()) {
+    // RFC 7946 §4: a third coordinate is the height above the WGS-84 ellipsoid.
+    begin_feature("LineString");
+    j += '[';
+    for (std::size_t i = 0; i < track_.size(); ++i) {
+      if (i) j += ',';
+      j += '[';
+      appendFixed(j, track_[i][2], 9);
+      j += ',';
+      appendFixed(j, track_[i][1], 9);
+      j += ',';
+      appendFixed(j, track_[i][3], 2);
+      j += ']';
+    }
+    j += ']';
+    end_feature("\"kind\":\"platform_track\",\"name\":\"platform track (1 s)\",\"start_time\":\"" +
+                isoTime(track_.front()[0], 1) + "\",\"end_time\":\"" + isoTime(track_.back()[0], 1) +
+                "\",\"stroke\":\"#808080\"");
+  }
 }
 
 void MapWriter::appendTracksGeojson(const std::function<void(const char*)>& begin_feature,

@@ -34,6 +34,36 @@ void list(std::string& j, const List& elements, Get get, std::size_t step = 1) {
   j += ']';
 }
 
+/// Appends [lat,lon] to 8 decimals (1 mm).
+void latLon(std::string& j, double lat, double lon) {
+  j += '[';
+  number(j, lat, 8);
+  j += ',';
+  number(j, lon, 8);
+  j += ']';
+}
+
+/// Appends ,"name":[{"id":…,"points":[[lat,lon],…]},…] of @p per_id, a map id → value
+/// whose points_of(value) lists the points and lat_lon_of(point) gives (lat, lon).
+template <class Map, class PointsOf, class LatLonOf>
+void perTarget(std::string& j, const char* name, const Map& per_id, PointsOf points_of, LatLonOf lat_lon_of) {
+  j += ",\n\"";
+  j += name;
+  j += "\":[";
+  bool first = true;
+  for (const auto& [id, value] : per_id) {
+    j += first ? "" : ",";
+    first = false;
+    j += "{\"id\":" + std::to_string(id) + ",\"points\":";
+    list(j, points_of(value), [&](const auto& p) {
+      const auto [lat, lon] = lat_lon_of(p);
+      latLon(j, lat, lon);
+    });
+    j += '}';
+  }
+  j += ']';
+}
+
 std::size_t stepFor(std::size_t size, std::size_t max) { return std::max<std::size_t>(1, (size + max - 1) / max); }
 
 void appendErrors(std::string& j, const ProcessReport& report) {
@@ -84,13 +114,7 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
     j += ']';
   });
   j += "},\n\"platform\":";
-  list(j, map.platformTrack(), [&](const std::array<double, 5>& p) {
-    j += '[';
-    number(j, p[1], 8);
-    j += ',';
-    number(j, p[2], 8);
-    j += ']';
-  });
+  list(j, map.platformTrack(), [&](const std::array<double, 5>& p) { latLon(j, p[1], p[2]); });
   double t0 = INFINITY;
   for (const auto& [id, target] : map.targets()) {
     if (!target.thinned.empty()) t0 = std::min(t0, target.thinned.front()[2]);
@@ -122,37 +146,13 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
     }, step);
     j += '}';
   }
-  j += "],\n\"truth\":[";
-  first = true;
-  for (const auto& [id, points] : map.truth()) {
-    j += first ? "" : ",";
-    first = false;
-    j += "{\"id\":" + std::to_string(id) + ",\"points\":";
-    list(j, points, [&](const GeodeticPoint& p) {
-      j += '[';
-      number(j, p.lat_deg, 8);
-      j += ',';
-      number(j, p.lon_deg, 8);
-      j += ']';
-    });
-    j += '}';
-  }
-  j += "],\n\"tracks\":[";
-  first = true;
-  for (const auto& [id, track] : map.trackLines()) {
-    j += first ? "" : ",";
-    first = false;
-    j += "{\"id\":" + std::to_string(id) + ",\"points\":";
-    list(j, track.points, [&](const std::array<double, 3>& p) {
-      j += '[';
-      number(j, p[1], 8);
-      j += ',';
-      number(j, p[2], 8);
-      j += ']';
-    });
-    j += '}';
-  }
   j += "]";
+  perTarget(
+      j, "truth", map.truth(), [](const std::vector<GeodeticPoint>& points) -> const auto& { return points; },
+      [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); });
+  perTarget(
+      j, "tracks", map.trackLines(), [](const MapWriter::TrackLine& track) -> const auto& { return track.points; },
+      [](const std::array<double, 3>& p) { return std::pair(p[1], p[2]); });
   if (filter && !filter->stamps.empty()) {
     const std::size_t step = stepFor(filter->stamps.size(), 5000);
     j += ",\n\"filter\":{\"t\":";
