@@ -7,7 +7,7 @@
 #     detections, 180 k INS + 180 k pod rows): first as a user runs it by default
 #     (truth, plots and all) beside the same run with --no-plots, and the plots'
 #     share of it; then from CSV and from the LCM log, with and without truth, on the
-#     EGM96 surface, next to `cat` of the inputs.
+#     EGM96 surface, on every core (--jobs), next to `cat` of the inputs.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 export PATH=/usr/bin:$PATH
@@ -71,5 +71,7 @@ report "process CSV + truth" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots --quiet)"
 report "process CSV, EGM96 surface" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --config "$here/bench/egm96.yaml" "${csv[@]}" --out "$work/o4" --no-plots --quiet)"
+report "process CSV + truth, --jobs $(nproc)" "$detections" \
+  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o6" --no-plots --quiet --jobs "$(nproc)")"
 report "process LCM log" "$detections" \
   "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots --quiet)"

@@ -134,6 +134,56 @@ TEST(EndToEnd, EveryDetectionAccountedForThroughDropoutsAndGaps) {
   }
 }
 
+// --jobs: the same outcomes in the same order on 1, 2 and 5 threads, through batch
+// edges that split images, gaps (NO_POSE), unparsed records and the truth errors.
+TEST(EndToEnd, SeveralThreadsGiveTheSameOutcomesInTheSameOrder) {
+  Scenario s = longRangePass();
+  setTable21Noise(s);
+  s.ins_dropout = 0.2;
+  s.duration_s = 100.0;
+  s.speed_mps = 8.0;  // still short of the nearest target at the end
+  const Simulation sim = simulate(s);
+  ASSERT_GT(sim.detections.size(), 3 * 4096u);  // several batches of the parallel run
+  RecordedStreams streams = test::streamsOf(sim);
+  auto failure = std::make_shared<RecordFailure>();
+  failure->why = "column 'u_px': not a number";
+  failure->category = "unreadable row";
+  streams.detections[5000].failure = failure;
+  auto run = [&](int jobs) {
+    std::vector<DetectionOutcome> outcomes;
+    std::vector<std::uint64_t> positions;
+    Pipeline(sim.config, Model::Iesi).jobs(jobs).run(streams, &sim.truth, [&](const DetectionOutcome& o) {
+      outcomes.push_back(o);
+      positions.push_back(o.record->position);
+    });
+    return std::pair(outcomes, positions);
+  };
+  const auto [one, one_positions] = run(1);
+  ASSERT_EQ(one.size(), streams.detections.size());
+  for (int jobs : {2, 5}) {
+    const auto [many, many_positions] = run(jobs);
+    ASSERT_EQ(many.size(), one.size()) << jobs;
+    EXPECT_EQ(many_positions, one_positions) << jobs;
+    std::size_t no_pose = 0;
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      const Geolocation &a = one[i].result, &b = many[i].result;
+      ASSERT_EQ(a.status, b.status) << i;
+      ASSERT_STREQ(a.detail, b.detail) << i;
+      no_pose += a.status == Status::NoPose;
+      // Bit for bit: the same computation, not merely close.
+      ASSERT_EQ(a.lat_deg, b.lat_deg) << i;
+      ASSERT_EQ(a.lon_deg, b.lon_deg) << i;
+      ASSERT_EQ(a.cep95_m, b.cep95_m) << i;
+      ASSERT_EQ(one[i].error.has_value(), many[i].error.has_value()) << i;
+      if (one[i].error) {
+        ASSERT_EQ(one[i].error->error_m, many[i].error->error_m) << i;
+      }
+    }
+    EXPECT_GT(no_pose, 0u);
+    EXPECT_EQ(many[5000].result.status, Status::InvalidInput);
+  }
+}
+
 TEST(EndToEnd, LatencyIsCompensatedByTheOffsets) {
   Scenario s = longRangePass();
   s.ins_latency_s = 0.040;

@@ -64,6 +64,8 @@ struct Geolocation {
   /// Unit pixel ray in the platform's ENU frame (set whenever the pose and pixel are valid).
   Eigen::Vector3d ray_enu = Eigen::Vector3d::Zero();
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
+  /// The ellipsoid normal at the target (ECEF, unit; the target's ENU up), when OK.
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
   bool ok() const { return status == Status::Ok; }
   /// Direction of the pixel ray, clockwise from north, [0, 360).
   double rayHeadingDeg() const;

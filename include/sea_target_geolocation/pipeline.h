@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <initializer_list>
@@ -18,6 +19,7 @@
 
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/time_matching.h"
 #include "sea_target_geolocation/truth.h"
@@ -54,11 +56,30 @@ class Pipeline {
               const std::function<void(const DetectionOutcome&)>& sink,
               const std::function<void(double)>& progress = nullptr) const;
   const Geolocator& locator() const { return locator_; }
+  /// Locates on @p jobs threads (≥ 1; 1 by default): the outcomes, and their order,
+  /// are the same as on one.
+  Pipeline& jobs(int jobs) {
+    jobs_ = std::max(1, jobs);
+    return *this;
+  }
 
  private:
+  /// What an image's detections share: its pose, prepared at its first detection.
+  struct PoseCache {
+    double stamp = NAN;
+    ImagePose image;
+    PoseGeometry pose;
+    std::optional<GeodeticEcefPoint> platform_point;  ///< for the truth errors
+  };
+  DetectionOutcome outcomeOf(const DetectionRecord& record, const PoseTimeline& timeline, const TruthTable* truth,
+                             PoseCache& cache) const;
+  void runInParallel(const PoseTimeline& timeline, DetectionSource& detections, const TruthTable* truth,
+                     const std::function<void(const DetectionOutcome&)>& sink,
+                     const std::function<void(double)>& progress) const;
   Config config_;
   Model model_;
   Geolocator locator_;
+  int jobs_ = 1;
 };
 
 }  // namespace sea_target_geolocation

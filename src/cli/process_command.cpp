@@ -41,6 +41,7 @@ struct ProcessOptions {
   std::string on_error = "skip";
   bool no_plots = false;
   bool quiet = false;
+  int jobs = 1;
 };
 
 /// Every file `process` may write. Those a run does not write are removed when it
@@ -212,7 +213,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto detections = input.detections();
-  const auto summary = Pipeline(config, model).run(
+  const auto summary = Pipeline(config, model).jobs(o.jobs).run(
       streams, *detections, with_truth, [&](const DetectionOutcome& outcome) { sink(outcome); },
       [&](double fraction) {
         if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
@@ -226,7 +227,8 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     Config raw = config;
     raw.filter.enabled = false;
     const auto again = input.detections();
-    Pipeline(raw, model).run(streams, *again, with_truth, [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
+    Pipeline(raw, model).jobs(o.jobs).run(streams, *again, with_truth,
+                                          [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
   }
@@ -294,6 +296,8 @@ Runner addProcessCommand(CLI::App& app) {
   cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
   cmd->add_flag("--no-plots", o->no_plots, "Do not run the matplotlib plots");
+  cmd->add_option("--jobs", o->jobs, "Threads that locate (the outputs are byte-identical to one)")
+      ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No messages on stderr");
   return [o] { return runProcess(*o); };
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace sea_target_geolocation {
 
@@ -12,13 +14,19 @@ namespace {
 constexpr int kSteps = 1024, kMinExponent = -19, kMaxExponent = 31;
 constexpr std::size_t kBins = static_cast<std::size_t>((kMaxExponent - kMinExponent + 1) * kSteps + 2);
 
+const double kSmallest = std::ldexp(0.5, kMinExponent);
+
 std::size_t binOf(double v) {
-  if (!(v >= std::ldexp(0.5, kMinExponent))) return 0;
-  int e = 0;
-  const double m = std::frexp(v, &e);  // v = m·2^e, m in [0.5, 1)
+  if (!(v >= kSmallest)) return 0;
+  // v = m·2^e with m in [0.5, 1) (frexp's form), read from the bits of a normal double
+  // (every v ≥ kSmallest is one): e is the biased exponent − 1022, and the bin within
+  // the octave, ⌊(m − 0.5)·2·kSteps⌋, is the top 10 bits of the stored fraction.
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int e = static_cast<int>((bits >> 52) & 0x7ff) - 1022;
   if (e > kMaxExponent) return kBins - 1;
-  return 1 + static_cast<std::size_t>((e - kMinExponent) * kSteps) +
-         static_cast<std::size_t>((m - 0.5) * 2 * kSteps);
+  static_assert(kSteps == 1024, "the top 10 bits of the fraction");
+  return 1 + static_cast<std::size_t>((e - kMinExponent) * kSteps) + static_cast<std::size_t>((bits >> 42) & 0x3ff);
 }
 
 /// [lower, upper) of a bin.

@@ -370,6 +370,7 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   out.lon_deg = hit.lon_deg;
   out.height_m = hit.height_m;
   out.ecef = hit.ecef;
+  out.up = hit.ecef_from_enu.col(2);
   out.slant_range_m = hit.range_m;
   if (options.ground_range) {
     out.ground_range_m = geodesicDistance({pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef, pose.ecef_from_enu.col(2)},

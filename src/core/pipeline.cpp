@@ -1,5 +1,8 @@
 #include "sea_target_geolocation/pipeline.h"
 
+#include <array>
+#include <future>
+
 #include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/truth.h"
 
@@ -32,40 +35,104 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSour
   summary.filtered = timeline.filtered();
   summary.nis = timeline.filter().nis();
 
-  // Detections of one image share a stamp: its pose is prepared once.
-  double cached_stamp = NAN;
-  ImagePose image;
-  PoseGeometry pose;
-  std::size_t i = 0;
-  for (const DetectionRecord* next; (next = detections.next()) != nullptr; ++i) {
-    const DetectionRecord& record = *next;
-    if (progress && (i & 0xFFFF) == 0) progress(detections.progress());
-    DetectionOutcome outcome;
-    outcome.record = &record;
-    if (!record.parsed()) {
-      outcome.result.status = Status::InvalidInput;
-      outcome.result.detail = record.parseError().c_str();
-      sink(outcome);
-      continue;
+  if (jobs_ <= 1) {
+    PoseCache cache;
+    std::size_t i = 0;
+    for (const DetectionRecord* next; (next = detections.next()) != nullptr; ++i) {
+      if (progress && (i & 0xFFFF) == 0) progress(detections.progress());
+      sink(outcomeOf(*next, timeline, truth, cache));
     }
-    const Detection& d = record.detection;
-    if (!(d.stamp == cached_stamp)) {
-      cached_stamp = d.stamp;
-      image = timeline.at(d.stamp);
-      pose = poseGeometry(locator_, image);
-    }
-    outcome.platform = image.platform;
-    outcome.result = locator_.locate(pose, d.pixel, std::nullopt, model_);
-    if (truth) {
-      outcome.truth = truth->at(d.target_id, d.stamp);
-      if (outcome.truth && outcome.result.ok()) {
-        outcome.error = compareWithTruth(outcome.result, *outcome.platform, *outcome.truth);
-      }
-    }
-    sink(outcome);
+  } else {
+    runInParallel(timeline, detections, truth, sink, progress);
   }
   if (progress) progress(1.0);
   return summary;
+}
+
+DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTimeline& timeline,
+                                     const TruthTable* truth, PoseCache& cache) const {
+  DetectionOutcome outcome;
+  outcome.record = &record;
+  if (!record.parsed()) {
+    outcome.result.status = Status::InvalidInput;
+    outcome.result.detail = record.parseError().c_str();
+    return outcome;
+  }
+  const Detection& d = record.detection;
+  // Detections of one image share a stamp: its pose is prepared once.
+  if (!(d.stamp == cache.stamp)) {
+    cache.stamp = d.stamp;
+    cache.image = timeline.at(d.stamp);
+    cache.pose = poseGeometry(locator_, cache.image);
+    cache.platform_point.reset();
+  }
+  outcome.platform = cache.image.platform;
+  outcome.result = locator_.locate(cache.pose, d.pixel, std::nullopt, model_);
+  if (truth) {
+    const auto truth_point = truth->ecefAt(d.target_id, d.stamp);
+    if (truth_point) outcome.truth = GeodeticPoint{truth_point->lat_deg, truth_point->lon_deg, truth_point->height_m};
+    if (truth_point && outcome.result.ok()) {
+      if (!cache.platform_point) {
+        const InsPose& p = *outcome.platform;
+        cache.platform_point = geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);
+      }
+      outcome.error = compareWithTruth(outcome.result, *cache.platform_point, *truth_point);
+    }
+  }
+  return outcome;
+}
+
+void Pipeline::runInParallel(const PoseTimeline& timeline, DetectionSource& detections, const TruthTable* truth,
+                             const std::function<void(const DetectionOutcome&)>& sink,
+                             const std::function<void(double)>& progress) const {
+  // Batches of records, copied out of the source (its record lives until the next
+  // call). While this thread hands batch k to the sink in input order, jobs − 1
+  // workers locate batch k + 1, each a contiguous share of it. Every outcome is the
+  // one the single-threaded loop computes (a share's pose cache starts empty, and a
+  // pose prepared twice is the same pose), so the outputs are byte-identical.
+  constexpr std::size_t kBatch = 4096;
+  const std::size_t workers = static_cast<std::size_t>(jobs_ - 1);
+  struct Batch {
+    std::vector<DetectionRecord> records;
+    std::vector<DetectionOutcome> outcomes;
+  };
+  std::array<Batch, 2> batches;
+  auto read = [&](Batch& batch) {
+    batch.records.clear();
+    while (batch.records.size() < kBatch) {
+      const DetectionRecord* next = detections.next();
+      if (!next) break;
+      batch.records.push_back(*next);
+    }
+    batch.outcomes.resize(batch.records.size());
+    return !batch.records.empty();
+  };
+  auto locate = [&](Batch& batch) {
+    std::vector<std::future<void>> shares;
+    const std::size_t n = batch.records.size(), per = (n + workers - 1) / workers;
+    for (std::size_t from = 0; from < n; from += per) {
+      const std::size_t to = std::min(n, from + per);
+      shares.push_back(std::async(std::launch::async, [this, &batch, &timeline, truth, from, to] {
+        PoseCache cache;
+        for (std::size_t k = from; k < to; ++k) batch.outcomes[k] = outcomeOf(batch.records[k], timeline, truth, cache);
+      }));
+    }
+    return shares;
+  };
+  std::size_t current = 0;
+  bool more = read(batches[current]);
+  std::vector<std::future<void>> pending = locate(batches[current]);
+  while (more) {
+    for (auto& share : pending) share.get();  // rethrows a worker's exception here
+    Batch& ready = batches[current];
+    Batch& next = batches[1 - current];
+    const bool next_more = read(next);
+    pending = next_more ? locate(next) : std::vector<std::future<void>>{};
+    if (progress) progress(detections.progress());
+    for (const DetectionOutcome& outcome : ready.outcomes) sink(outcome);
+    current = 1 - current;
+    more = next_more;
+  }
 }
 
 }  // namespace sea_target_geolocation

@@ -18,9 +18,39 @@ void TruthTable::add(std::int64_t target_id, std::optional<double> stamp, const 
 }
 
 void TruthTable::finish() {
+  static_points_.clear();
+  track_points_.clear();
   for (auto& [id, track] : tracks_) {
     std::stable_sort(track.begin(), track.end(), [](const Entry& a, const Entry& b) { return a.stamp < b.stamp; });
+    if (track.empty()) continue;
+    if (static_.count(id) || track.size() == 1) {
+      const GeodeticPoint& p = track.front().point;
+      static_points_[id] = geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);
+      continue;
+    }
+    auto& points = track_points_[id];
+    for (const Entry& e : track) points.push_back(geodeticEcefPoint(e.point.lat_deg, e.point.lon_deg, e.point.height_m));
   }
+}
+
+std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, double stamp) const {
+  if (const auto found = static_points_.find(target_id); found != static_points_.end()) return found->second;
+  const auto p = at(target_id, stamp);
+  const auto points = track_points_.find(target_id);
+  if (!p || points == track_points_.end()) {
+    if (!p) return std::nullopt;
+    return geodeticEcefPoint(p->lat_deg, p->lon_deg, p->height_m);  // finish() not called
+  }
+  const auto& track = tracks_.at(target_id);
+  const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
+                                      [](double t, const Entry& e) { return t < e.stamp; });
+  if (upper == track.end()) return points->second.back();
+  const auto k = static_cast<std::size_t>(upper - track.begin());
+  const GeodeticEcefPoint &a = points->second[k - 1], &b = points->second[k];
+  const double w = upper->stamp > (upper - 1)->stamp ? (stamp - (upper - 1)->stamp) / (upper->stamp - (upper - 1)->stamp) : 0.0;
+  // The chord between two track points sags below the surface by d²/8R: 2e-8 m at 1 km.
+  return GeodeticEcefPoint{p->lat_deg, p->lon_deg, p->height_m, a.ecef + w * (b.ecef - a.ecef),
+                           (a.up + w * (b.up - a.up)).normalized()};
 }
 
 std::vector<std::int64_t> TruthTable::targets() const {
@@ -105,12 +135,18 @@ void writeTruthCsv(const std::string& path, const TruthTable& truth) {
 }
 
 TruthError compareWithTruth(const Geolocation& estimate, const InsPose& platform, const GeodeticPoint& truth) {
+  return compareWithTruth(estimate, geodeticEcefPoint(platform.lat_deg, platform.lon_deg, platform.height_m),
+                          geodeticEcefPoint(truth.lat_deg, truth.lon_deg, truth.height_m));
+}
+
+TruthError compareWithTruth(const Geolocation& estimate, const GeodeticEcefPoint& platform,
+                            const GeodeticEcefPoint& truth) {
   TruthError error;
   // The short-line geodesic (GeographicLib's to 1 µm, GeographicLib itself past
   // 100 km): a fifth of the cost of two Geodesic::Inverse.
-  const GeodeticEcefPoint target = geodeticEcefPoint(truth.lat_deg, truth.lon_deg, truth.height_m);
-  error.error_m = geodesicDistance(geodeticEcefPoint(estimate.lat_deg, estimate.lon_deg, estimate.height_m), target);
-  const double range = geodesicDistance(geodeticEcefPoint(platform.lat_deg, platform.lon_deg, platform.height_m), target);
+  // The estimate's ECEF position and normal are the locator's own.
+  error.error_m = geodesicDistance({estimate.lat_deg, estimate.lon_deg, estimate.height_m, estimate.ecef, estimate.up}, truth);
+  const double range = geodesicDistance(platform, truth);
   error.rel_error = range > 0.0 ? error.error_m / range : 0.0;
   return error;
 }

@@ -63,6 +63,22 @@ json.dump(d, open(sys.argv[2], "w"))
 PY
 check "the GIS check fails on a clockwise ring" bash -c "! python3 '$src/test/tools/check_gis.py' '$w/cw.geojson' '$w/plots/results.kml' >/dev/null"
 
+# --jobs: every output byte-identical to one thread's, through several batches, the
+# filter's second pass and the LCM reader (the seed-like MEMS orbit: 10,803 detections).
+"$seageo" simulate --scenario "$src/config/scenarios/mems_helicopter.yaml" --out "$w/mems" 2>/dev/null
+printf 'filter: {enabled: true}\n' >"$w/filter_on.yaml"
+for jobs in 1 2 3; do
+  "$seageo" process --config "$w/mems/config.yaml" --config "$w/filter_on.yaml" --lcm-log "$w/mems/flight.lcmlog" \
+    --truth "$w/mems/truth.csv" --out "$w/jobs$jobs" --no-plots --quiet --jobs $jobs
+done
+same_outputs() {  # same_outputs DIR_A DIR_B: every file of A is in B, byte for byte
+  for f in "$1"/*; do cmp -s "$f" "$2/$(basename "$f")" || return 1; done
+}
+check "--jobs 2 and 3 give byte-identical outputs (results, report, maps, tracks, filter)" bash -c \
+  "$(declare -f same_outputs); test -s '$w/jobs1/filter.csv' && same_outputs '$w/jobs1' '$w/jobs2' && same_outputs '$w/jobs1' '$w/jobs3'"
+"$seageo" process --config "$w/sim/config.yaml" $(csv_in "$w/sim") --out "$w/jobs0" --jobs 0 2>/dev/null; rc=$?
+check "--jobs 0 is a usage error" test $rc -eq 2
+
 # convert round trips are byte-identical.
 "$seageo" convert --bag "$w/sim/flight.bag" --to-csv "$w/conv" 2>/dev/null
 check "bag → CSV identical to the simulated CSV" bash -c "cmp -s '$w/conv/ins.csv' '$w/sim/ins.csv' && cmp -s '$w/conv/pod.csv' '$w/sim/pod.csv' && cmp -s '$w/conv/detections.csv' '$w/sim/detections.csv'"
