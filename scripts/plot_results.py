@@ -160,13 +160,15 @@ def map_plot(data, out_dir):
             # Under the estimates a wide ring; over them a small cross, so the point shows.
             zoom.plot(x, y, "o", mfc="none", mec="#00a000", mew=2.0, ms=13, zorder=1)
             zoom.plot(x, y, "x", color="#006000", mew=1.0, ms=5, zorder=5)
-        else:
+        else:  # a wide band under the estimates, a thin dashed line over them
             zoom.plot(x, y, color="#00a000", lw=3, alpha=0.5, zorder=1, solid_capstyle="round")
+            zoom.plot(x, y, color="#006000", lw=0.8, ls="--", zorder=5)
     if any(len(t["points"]) == 1 for t in truth):
         handles.append(Line2D([], [], marker="o", ls="", mfc="none", mec="#00a000", mew=2, ms=9, label="truth (×)"))
     if any(len(t["points"]) > 1 for t in truth):
         handles.append(Line2D([], [], color="#00a000", lw=3, alpha=0.5, label="truth track"))
     t_max = max((p[0] for t in targets for p in t["points"]), default=0.0)
+    per_unit, unit_name = (60.0, "minutes") if t_max >= 120 else (1.0, "seconds")  # the colour bar's time unit
     scatter = None
     thinned = any(t["every"] > 1 for t in targets)
     for t in targets:
@@ -174,7 +176,7 @@ def map_plot(data, out_dir):
             continue
         p = np.array(t["points"], dtype=float)
         x, y = frame.xy(p[:, 1], p[:, 2])
-        scatter = zoom.scatter(x, y, c=p[:, 0] / 60.0, cmap="viridis", vmin=0, vmax=max(t_max / 60.0, 1e-3),
+        scatter = zoom.scatter(x, y, c=p[:, 0] / per_unit, cmap="viridis", vmin=0, vmax=max(t_max / per_unit, 1e-3),
                                s=4, linewidths=0, alpha=0.6, zorder=2, rasterized=True)
     handles.append(Line2D([], [], marker="o", ls="", color="#3a8f8a", ms=4,
                           label="estimates" + (" (thinned)" if thinned else "")))
@@ -213,7 +215,7 @@ def map_plot(data, out_dir):
     zoom.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8, frameon=False)
     if scatter is not None:
         start = data.get("start_time", "")
-        fig.colorbar(scatter, ax=zoom, shrink=0.85, label=f"minutes since {start.replace('T', ' ').rstrip('Z')} UTC")
+        fig.colorbar(scatter, ax=zoom, shrink=0.85, label=f"{unit_name} since {start.replace('T', ' ').rstrip('Z')} UTC")
     fig.tight_layout()
     save(fig, os.path.join(out_dir, "map.png"))
     plt.close(fig)
