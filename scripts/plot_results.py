@@ -245,7 +245,10 @@ def filter_angles(data, out_dir):
 
 def main():
     args = arguments(__doc__, "dir", "the output directory of seageo process")
-    data = json.load(sys.stdin)
+    raw = sys.stdin.read()
+    if not raw:  # seageo started this script, then the run failed: nothing to draw
+        return 0
+    data = json.loads(raw)
     made = []
     if not data["targets"]:
         if not args.quiet:

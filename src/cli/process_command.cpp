@@ -171,21 +171,39 @@ std::string filterCsv(const Pipeline::RunSummary& summary) {
   return csv;
 }
 
-/// Draws the plots from @p plot_data (plotDataJson), given on the script's standard input.
-void runPlots(const ProcessOptions& o, const std::string& plot_data) {
-  const std::string command =
-      "/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" + (o.quiet ? " --quiet" : "");
-  // A script that dies early must not take seageo with it (SIGPIPE): the write fails instead.
-  const auto previous = std::signal(SIGPIPE, SIG_IGN);
-  FILE* script = ::popen(command.c_str(), "w");
-  bool ok = script != nullptr;
-  if (script) {
-    ok = std::fwrite(plot_data.data(), 1, plot_data.size(), script) == plot_data.size();
-    ok = ::pclose(script) == 0 && ok;
+/// The plotting script, started before the run so that its start-up (Python,
+/// matplotlib, numpy) overlaps the locating; it draws when given the plot data
+/// (plotDataJson) on its standard input, and does nothing when given none.
+class PlotScript {
+ public:
+  explicit PlotScript(const ProcessOptions& o)
+      : command_("/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" + (o.quiet ? " --quiet" : "")) {
+    // A script that dies early must not take seageo with it (SIGPIPE): the write fails instead.
+    previous_ = std::signal(SIGPIPE, SIG_IGN);
+    script_ = ::popen(command_.c_str(), "w");
   }
-  std::signal(SIGPIPE, previous);
-  if (!ok) std::cerr << "process: warning: plots not made (" << command << " failed); results are complete\n";
-}
+  ~PlotScript() { close(); }
+  PlotScript(const PlotScript&) = delete;
+  PlotScript& operator=(const PlotScript&) = delete;
+  /// Hands over the data and waits for the plots; a warning when they were not made.
+  void draw(const std::string& plot_data) {
+    bool ok = script_ != nullptr &&
+              std::fwrite(plot_data.data(), 1, plot_data.size(), script_) == plot_data.size();
+    ok = close() && ok;
+    if (!ok) std::cerr << "process: warning: plots not made (" << command_ << " failed); results are complete\n";
+  }
+
+ private:
+  bool close() {
+    const bool ok = script_ != nullptr && ::pclose(script_) == 0;
+    if (script_) std::signal(SIGPIPE, previous_);
+    script_ = nullptr;
+    return ok;
+  }
+  std::string command_;
+  FILE* script_ = nullptr;
+  void (*previous_)(int) = SIG_DFL;
+};
 
 void printSummary(ProcessReport& report, const std::string& out) {
   const auto& g = report.overall();
@@ -273,14 +291,15 @@ int runProcess(const ProcessOptions& o) {
   }
   reportInputProblems(input->streams, o.quiet, "process");
   if (o.on_error == "fail" && !strictInputCheck(*input)) return kExitFailure;
-  std::string plot_data;
+  std::optional<PlotScript> plots;
+  if (!o.no_plots) plots.emplace(o);
   try {
-    plot_data = locateAndWrite(o, *config, *input, truth);
+    const std::string plot_data = locateAndWrite(o, *config, *input, truth);
+    if (plots) plots->draw(plot_data);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
-    return kExitFailure;
+    return kExitFailure;  // the script, given no data, draws nothing
   }
-  if (!o.no_plots) runPlots(o, plot_data);
   return kExitOk;
 }
 

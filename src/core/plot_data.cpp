@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
+#include <utility>
 
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/rotations.h"
@@ -34,14 +36,18 @@ void list(std::string& j, const List& elements, Get get, std::size_t step = 1) {
   j += ']';
 }
 
-/// Appends [lat,lon] to 8 decimals (1 mm).
-void latLon(std::string& j, double lat, double lon) {
+/// Appends [v₁,v₂,…], each (value, decimals).
+void tuple(std::string& j, std::initializer_list<std::pair<double, int>> values) {
   j += '[';
-  number(j, lat, 8);
-  j += ',';
-  number(j, lon, 8);
+  for (const auto& [value, decimals] : values) {
+    if (j.back() != '[') j += ',';
+    number(j, value, decimals);
+  }
   j += ']';
 }
+
+/// Appends [lat,lon] to 8 decimals (1 mm).
+void latLon(std::string& j, double lat, double lon) { tuple(j, {{lat, 8}, {lon, 8}}); }
 
 /// Appends ,"name":[{"id":…,"points":[[lat,lon],…]},…] of @p per_id, a map id → value
 /// whose points_of(value) lists the points and lat_lon_of(point) gives (lat, lon).
@@ -106,13 +112,7 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
   std::string j = "{";
   appendErrors(j, report);
   j += ",\n\"error_vs_range\":{\"every\":" + std::to_string(samples.every()) + ",\"points\":";
-  list(j, samples.points(), [&](const std::array<double, 2>& p) {
-    j += '[';
-    number(j, p[0], 1);
-    j += ',';
-    number(j, p[1], 3);
-    j += ']';
-  });
+  list(j, samples.points(), [&](const std::array<double, 2>& p) { tuple(j, {{p[0], 1}, {p[1], 3}}); });
   j += "},\n\"platform\":";
   list(j, map.platformTrack(), [&](const std::array<double, 5>& p) { latLon(j, p[1], p[2]); });
   double t0 = INFINITY;
@@ -128,22 +128,13 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
     const MapWriter::Mean m = MapWriter::meanOf(target);
     const std::size_t step = stepFor(target.thinned.size(), kPlotPointsPerTarget);
     j += "{\"id\":" + std::to_string(id) + ",\"count\":" + std::to_string(target.count) +
-         ",\"every\":" + std::to_string(target.every * step) + ",\"mean\":[";
-    number(j, m.lat, 8);
-    j += ',';
-    number(j, m.lon, 8);
-    j += "],\"cep95_m\":";
+         ",\"every\":" + std::to_string(target.every * step) + ",\"mean\":";
+    latLon(j, m.lat, m.lon);
+    j += ",\"cep95_m\":";
     number(j, m.cep95, 2);
     j += ",\"points\":";
-    list(j, target.thinned, [&](const std::array<double, 3>& p) {
-      j += '[';
-      number(j, p[2] - t0, 2);
-      j += ',';
-      number(j, p[0], 8);
-      j += ',';
-      number(j, p[1], 8);
-      j += ']';
-    }, step);
+    list(j, target.thinned, [&](const std::array<double, 3>& p) { tuple(j, {{p[2] - t0, 2}, {p[0], 8}, {p[1], 8}}); },
+         step);
     j += '}';
   }
   j += "]";
@@ -161,13 +152,7 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
     for (const auto& [name, series] : {std::pair{"measured", &filter->measured}, std::pair{"filtered", &filter->attitudes}}) {
       j += ",\"" + std::string(name) + "\":";
       list(j, *series, [&](const LosAttitude& a) {
-        j += '[';
-        number(j, a.heading_deg, 5);
-        j += ',';
-        number(j, a.pitch_deg, 5);
-        j += ',';
-        number(j, a.roll_deg, 5);
-        j += ']';
+        tuple(j, {{a.heading_deg, 5}, {a.pitch_deg, 5}, {a.roll_deg, 5}});
       }, step);
     }
     j += '}';
