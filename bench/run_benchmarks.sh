@@ -54,24 +54,37 @@ detections=$(($(wc -l <"$f/detections.csv") - 1))
 csv=(--ins "$f/ins.csv" --pod "$f/pod.csv" --detections "$f/detections.csv")
 echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc -l <"$f/pod.csv") - 1)) pod rows"
 report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
-# What a user runs: the default (plots included), beside the same run without plots.
-default_run=$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0" --quiet)
-no_plots_run=$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0n" --no-plots --quiet)
-report "process CSV + truth (default)" "$detections" "$default_run"
-report "process CSV + truth, --no-plots" "$detections" "$no_plots_run"
-printf '   default run / --no-plots: %.2f x; the plots are %.0f %% of the default run\n' \
-  "$(echo "${default_run% *} / ${no_plots_run% *}" | bc -l)" \
-  "$(echo "100 * (${default_run% *} - ${no_plots_run% *}) / ${default_run% *}" | bc -l)"
-report "process CSV" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --out "$work/o1" --no-plots --quiet)"
+seageo=("$build/bin/seageo" process --config "$f/config.yaml" --quiet)
 printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
+# The issue's ratios compare two runs: they are measured interleaved (A B A B …, median
+# of 5 each), so that this VM's drift over a minute falls on both alike.
+pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
+  local name_a=$1 name_b=$2 what=$3 a=() b=() ra=() rb=()
+  shift 3
+  while [ "$1" != "--" ]; do a+=("$1"); shift; done
+  shift
+  b=("$@")
+  for _ in 1 2 3 4 5; do
+    ra+=("$(measure "${seageo[@]}" "${a[@]}")")
+    rb+=("$(measure "${seageo[@]}" "${b[@]}")")
+  done
+  local ma mb
+  ma=$(printf '%s\n' "${ra[@]}" | sort -n | sed -n 3p)
+  mb=$(printf '%s\n' "${rb[@]}" | sort -n | sed -n 3p)
+  report "$name_a" "$detections" "$ma"
+  report "$name_b" "$detections" "$mb"
+  printf '   %s: %.2f\n' "$what" "$(echo "${mb% *} / ${ma% *}" | bc -l)"
+}
+# What a user runs: the default (plots included), beside the same run without plots.
+pair "process CSV + truth, --no-plots" "process CSV + truth (default)" "default run / --no-plots (x)" \
+  "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0n" --no-plots -- "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0"
+pair "process CSV" "process CSV + truth" "time with truth / without (x; speed = its inverse)" \
+  "${csv[@]}" --out "$work/o1" --no-plots -- "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots
+pair "process CSV (ellipsoid)" "process CSV, EGM96 surface" "time on EGM96 / on the ellipsoid (x)" \
+  "${csv[@]}" --out "$work/o1" --no-plots -- --config "$here/bench/egm96.yaml" "${csv[@]}" --out "$work/o4" --no-plots
+pair "process CSV + truth, --jobs 1" "process CSV + truth, --jobs $(nproc)" "time on $(nproc) threads / on one (x)" \
+  "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots -- "${csv[@]}" --truth "$f/truth.csv" --out "$work/o6" --no-plots --jobs "$(nproc)"
 report "process CSV, tracking off" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/no_tracks.yaml" "${csv[@]}" --out "$work/o5" --no-plots --quiet)"
-report "process CSV + truth" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots --quiet)"
-report "process CSV, EGM96 surface" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --config "$here/bench/egm96.yaml" "${csv[@]}" --out "$work/o4" --no-plots --quiet)"
-report "process CSV + truth, --jobs $(nproc)" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o6" --no-plots --quiet --jobs "$(nproc)")"
-report "process LCM log" "$detections" \
-  "$(median_of_3 "$build/bin/seageo" process --config "$f/config.yaml" --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots --quiet)"
+  "$(median_of_3 "${seageo[@]}" --config "$work/no_tracks.yaml" "${csv[@]}" --out "$work/o5" --no-plots)"
+pair "process CSV" "process LCM log" "time from the LCM log / from CSV (x)" \
+  "${csv[@]}" --out "$work/o1" --no-plots -- --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots
