@@ -26,8 +26,10 @@ class TruthTable {
   /// outside the track's time span or for unknown targets).
   std::optional<GeodeticPoint> at(std::int64_t target_id, double stamp) const;
   /// at() with its ECEF position and normal: a static target's computed once, a track's
-  /// interpolated between its points' (computed once, in finish()) — within 1e-9 m of
-  /// geodeticEcefPoint(at(…)) for points up to a kilometre apart.
+  /// interpolated between its points' (computed once, in finish()). The interpolated
+  /// point lies on the chord, d²/8R below the surface for points d apart (2e-8 m at 1 m,
+  /// 2 cm at 1 km), along the normal: the footpoint distances of the truth errors move by
+  /// far less than that.
   std::optional<GeodeticEcefPoint> ecefAt(std::int64_t target_id, double stamp) const;
   bool empty() const { return tracks_.empty(); }
   std::vector<std::int64_t> targets() const;

@@ -48,7 +48,7 @@ std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, doub
   const auto k = static_cast<std::size_t>(upper - track.begin());
   const GeodeticEcefPoint &a = points->second[k - 1], &b = points->second[k];
   const double w = upper->stamp > (upper - 1)->stamp ? (stamp - (upper - 1)->stamp) / (upper->stamp - (upper - 1)->stamp) : 0.0;
-  // The chord between two track points sags below the surface by d²/8R: 2e-8 m at 1 km.
+  // On the chord between the two track points (see the header for how far below them).
   return GeodeticEcefPoint{p->lat_deg, p->lon_deg, p->height_m, a.ecef + w * (b.ecef - a.ecef),
                            (a.up + w * (b.up - a.up)).normalized()};
 }
