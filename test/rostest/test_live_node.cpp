@@ -832,26 +832,31 @@ struct OverlayRig {
     return waitFor([&] { return images.getNumSubscribers() > 0 && results.getNumSubscribers() > 0 &&
                                 sub.getNumPublishers() > 0; }, 5.0);
   }
+  /// Waits until the overlay has sent exactly @p n images.
+  bool drawnExactly(std::size_t n) {
+    return waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return drawn.size() == n; }, 5.0);
+  }
+  /// A black mono IR image of @p width × @p height at @p stamp.
+  static boost::shared_ptr<sensor_msgs::Image> blackImage(const ros::Time& stamp, std::uint32_t width,
+                                                          std::uint32_t height) {
+    auto m = boost::make_shared<sensor_msgs::Image>();
+    m->header.stamp = stamp;
+    m->encoding = "mono8";
+    m->width = width;
+    m->height = height;
+    m->step = width;
+    m->data.assign(static_cast<std::size_t>(width) * height, 0);
+    return m;
+  }
 };
 
 TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   OverlayRig rig("overlay", 0.2);
   ASSERT_TRUE(rig.connected());
-  ImageOverlay& overlay = rig.overlay;
-  std::mutex& mutex = rig.mutex;
-  std::vector<sensor_msgs::ImageConstPtr>& drawn = rig.drawn;
-  ros::Publisher& images = rig.images;
-  ros::Publisher& results = rig.results;
 
   // A black mono IR image; its results come after it, as they do live.
-  auto image = boost::make_shared<sensor_msgs::Image>();
-  image->header.stamp = ros::Time(1682906400, 500000000);
-  image->encoding = "mono8";
-  image->width = 640;
-  image->height = 512;
-  image->step = 640;
-  image->data.assign(640 * 512, 0);
-  images.publish(image);
+  const auto image = OverlayRig::blackImage(ros::Time(1682906400, 500000000), 640, 512);
+  rig.images.publish(image);
   auto located = boost::make_shared<TargetGeolocationArray>();
   located->header.stamp = image->header.stamp;
   TargetGeolocation ok;
@@ -868,15 +873,15 @@ TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   lost.v_px = 300;
   located->targets = {ok, lost};
   ros::WallDuration(0.05).sleep();
-  results.publish(located);
+  rig.results.publish(located);
   // A second image nobody located.
   auto orphan = boost::make_shared<sensor_msgs::Image>(*image);
   orphan->header.stamp = ros::Time(1682906401, 0);
-  images.publish(orphan);
+  rig.images.publish(orphan);
 
-  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return drawn.size() == 2; }, 5.0));
-  std::lock_guard<std::mutex> lock(mutex);
-  const sensor_msgs::Image& a = *drawn[0];
+  ASSERT_TRUE(rig.drawnExactly(2));
+  std::lock_guard<std::mutex> lock(rig.mutex);
+  const sensor_msgs::Image& a = *rig.drawn[0];
   ASSERT_EQ(a.encoding, "bgr8");
   ASSERT_EQ(a.header.stamp, image->header.stamp);
   auto at = [&](const sensor_msgs::Image& m, int u, int v) { return &m.data[v * m.step + 3 * u]; };
@@ -888,28 +893,16 @@ TEST(ImageOverlay, LocatedDetectionsAreBoxedAndImagesWithoutResultsStillGoOut) {
   EXPECT_EQ(red_edge[2], 255) << "NO_POSE target boxed in red";
   const std::uint8_t* centre = at(a, 200, 150);
   EXPECT_EQ(centre[0] + centre[1] + centre[2], 0) << "the box leaves the target itself visible";
-  EXPECT_EQ(drawn[1]->header.stamp, orphan->header.stamp);
-  EXPECT_EQ(overlay.drawn(), 1u);
-  EXPECT_EQ(overlay.unmatched(), 1u);
+  EXPECT_EQ(rig.drawn[1]->header.stamp, orphan->header.stamp);
+  EXPECT_EQ(rig.overlay.drawn(), 1u);
+  EXPECT_EQ(rig.overlay.unmatched(), 1u);
 }
 
 TEST(ImageOverlay, ResultsStampedByAnotherClockMeetTheirImageWithinHalfAFrame) {
   OverlayRig rig("overlay_tolerance", 0.3);
   ASSERT_TRUE(rig.connected());
-  ImageOverlay& overlay = rig.overlay;
-  std::mutex& mutex = rig.mutex;
-  std::vector<sensor_msgs::ImageConstPtr>& drawn = rig.drawn;
-  ros::Publisher& images = rig.images;
-  ros::Publisher& results = rig.results;
   auto image = [&](std::uint32_t sec, std::uint32_t nsec) {
-    auto m = boost::make_shared<sensor_msgs::Image>();
-    m->header.stamp = ros::Time(sec, nsec);
-    m->encoding = "mono8";
-    m->width = 64;
-    m->height = 48;
-    m->step = 64;
-    m->data.assign(64 * 48, 0);
-    images.publish(m);
+    rig.images.publish(OverlayRig::blackImage(ros::Time(sec, nsec), 64, 48));
   };
   auto located = [&](std::uint32_t sec, std::uint32_t nsec) {
     auto m = boost::make_shared<TargetGeolocationArray>();
@@ -919,7 +912,7 @@ TEST(ImageOverlay, ResultsStampedByAnotherClockMeetTheirImageWithinHalfAFrame) {
     t.u_px = 30;
     t.v_px = 20;
     m->targets = {t};
-    results.publish(m);
+    rig.results.publish(m);
   };
   // A camera stamp in nanoseconds; the detector's LCM stamp 4.2 ms later (µs clock).
   image(1682906402, 123456789);
@@ -929,11 +922,11 @@ TEST(ImageOverlay, ResultsStampedByAnotherClockMeetTheirImageWithinHalfAFrame) {
   image(1682906403, 0);
   ros::WallDuration(0.03).sleep();
   located(1682906403, 25000000);
-  ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return drawn.size() == 2; }, 5.0));
-  EXPECT_EQ(overlay.drawn(), 1u) << "the 4.2 ms pair is one image";
-  EXPECT_EQ(overlay.unmatched(), 1u) << "the 25 ms pair is not";
-  std::lock_guard<std::mutex> lock(mutex);
-  const sensor_msgs::Image& a = *drawn[0];
+  ASSERT_TRUE(rig.drawnExactly(2));
+  EXPECT_EQ(rig.overlay.drawn(), 1u) << "the 4.2 ms pair is one image";
+  EXPECT_EQ(rig.overlay.unmatched(), 1u) << "the 25 ms pair is not";
+  std::lock_guard<std::mutex> lock(rig.mutex);
+  const sensor_msgs::Image& a = *rig.drawn[0];
   EXPECT_EQ(a.data[(20 - 12) * a.step + 3 * 30 + 1], 255) << "the 4.2 ms result is boxed on its image";
 }
 
