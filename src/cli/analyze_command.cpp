@@ -264,7 +264,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
   cmd->require_subcommand(1);
   auto s = std::make_shared<SensitivityOptions>();
   CLI::App* sens = cmd->add_subcommand("sensitivity", "Perturb each input of one geometry by given steps (seed Tables 3.4–3.8)");
-  sens->add_option("--config", s->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
+  addConfigOption(sens, s->configs);
   sens->add_option("--input", s->input, "Observations CSV holding the geometry (default: the SPEC §2 worked example)");
   sens->add_option("--id", s->id, "Which observation of --input (default: the first)");
   sens->add_option("--step", s->steps, "NAME=a,b,c: steps for one input (height m; heading/pitch/roll/pan/tilt °; "
@@ -272,7 +272,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
   sens->add_flag("--csv", s->csv, "CSV instead of a table");
   auto m = std::make_shared<MonteCarloCliOptions>();
   CLI::App* mc = cmd->add_subcommand("montecarlo", "Median and p95 relative error over slant range × height, heat maps, error budget");
-  mc->add_option("--config", m->configs, "Configuration YAML (the sigmas drawn); repeat to layer files")->check(CLI::ExistingFile);
+  addConfigOption(mc, m->configs, "the sigmas drawn");
   mc->add_option("--ranges", m->ranges, "Slant ranges, m (default 500 1000 2000 3000 5000 8000)")->delimiter(',');
   mc->add_option("--heights", m->heights, "Platform heights, m (default 30 150 300 1000)")->delimiter(',');
   mc->add_option("--samples", m->samples, "Draws per cell (default 400)")->check(CLI::PositiveNumber);

@@ -204,7 +204,7 @@ int runCalibrate(const CalibrateOptions& o) {
 Runner addCalibrateCommand(CLI::App& app) {
   auto o = std::make_shared<CalibrateOptions>();
   CLI::App* cmd = app.add_subcommand("calibrate", "Estimate the pod/INS installation angles from surveyed points");
-  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
+  addConfigOption(cmd, o->configs);
   cmd->add_option("--points", o->points, "Observations CSV with truth_lat_deg,truth_lon_deg,truth_height_m");
   o->inputs.addOptions(cmd);
   cmd->add_option("--truth", o->truth, "truth.csv of the surveyed targets, with logs: every detection is a point");

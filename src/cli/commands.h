@@ -19,6 +19,10 @@ constexpr int kExitUsage = 2;
 
 using Runner = std::function<int()>;
 
+/// The --config option of a command, into @p configs (existing files, repeatable);
+/// @p what, when given, says what the command takes from them.
+void addConfigOption(CLI::App* command, std::vector<std::string>& configs, const std::string& what = "");
+
 /// Loads the --config files; on a ConfigError prints "seageo COMMAND: configuration
 /// error: …" and returns nothing (the caller exits with kExitUsage).
 std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command);

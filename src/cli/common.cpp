@@ -41,6 +41,13 @@ std::string scriptPath(const std::string& name) {
   return std::string(SEAGEO_SCRIPTS_DIR) + "/" + name;
 }
 
+void addConfigOption(CLI::App* command, std::vector<std::string>& configs, const std::string& what) {
+  command->add_option("--config", configs,
+                      "Configuration YAML" + (what.empty() ? "" : " (" + what + ")") +
+                          "; repeat to layer files (later keys win)")
+      ->check(CLI::ExistingFile);
+}
+
 std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command) {
   try {
     return loadConfig(paths);

@@ -223,8 +223,7 @@ Runner addLocateCommand(CLI::App& app) {
   auto options = std::make_shared<LocateOptions>();
   CLI::App* cmd = app.add_subcommand(
       "locate", "Locate detections given as full observations (pose, pod angles, pixel) and print results CSV");
-  cmd->add_option("--config", options->configs, "Configuration YAML; repeat to layer files (later keys win)")
-      ->check(CLI::ExistingFile);
+  addConfigOption(cmd, options->configs);
   auto* input = cmd->add_option("--input", options->input,
                                 "Observations CSV: id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,"
                                 "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,truth_*]");

@@ -61,8 +61,7 @@ Runner addPointCommand(CLI::App& app) {
   auto o = std::make_shared<PointOptions>();
   CLI::App* cmd = app.add_subcommand(
       "point", "Pan and tilt that put a position (lat, lon[, height]) at the image centre, for an INS pose");
-  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files (later keys win)")
-      ->check(CLI::ExistingFile);
+  addConfigOption(cmd, o->configs);
   cmd->add_option("--ins-lat-deg", o->ins.lat_deg, "Platform latitude (deg)")->required();
   cmd->add_option("--ins-lon-deg", o->ins.lon_deg, "Platform longitude (deg)")->required();
   cmd->add_option("--ins-height-m", o->ins.height_m, "Platform height (m, per ins.height_reference)")->required();

@@ -308,7 +308,7 @@ int runProcess(const ProcessOptions& o) {
 Runner addProcessCommand(CLI::App& app) {
   auto o = std::make_shared<ProcessOptions>();
   CLI::App* cmd = app.add_subcommand("process", "Time-match, locate and evaluate recorded INS, pod and detection logs");
-  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files")->check(CLI::ExistingFile);
+  addConfigOption(cmd, o->configs);
   o->inputs.addOptions(cmd);
   cmd->add_option("--truth", o->truth, "truth.csv: target_id,lat_deg,lon_deg,height_m [+ stamp for moving targets]");
   cmd->add_option("--out", o->out, "Output directory (created)")->required();

@@ -310,8 +310,7 @@ Runner addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewOptions>();
   CLI::App* cmd = app.add_subcommand(
       "view", "Step through recorded images with their INS/pod readings and located detections; click to locate");
-  cmd->add_option("--config", o->configs, "Configuration YAML; repeat to layer files (later keys win)")
-      ->check(CLI::ExistingFile);
+  addConfigOption(cmd, o->configs);
   o->inputs.addOptions(cmd);
   cmd->add_option("--images", o->images, "Folder of images named by their stamps (1682906400.533333.png)")
       ->check(CLI::ExistingDirectory);
