@@ -43,8 +43,18 @@ class TruthTable {
  private:
   std::map<std::int64_t, std::vector<Entry>> tracks_;
   std::map<std::int64_t, bool> static_;
-  std::map<std::int64_t, GeodeticEcefPoint> static_points_;  ///< by finish()
-  std::map<std::int64_t, std::vector<GeodeticEcefPoint>> track_points_;  ///< by finish(), as tracks_
+  /// By finish(): geodeticEcefPoint of every entry of a track (of the first of a static target).
+  std::map<std::int64_t, std::vector<GeodeticEcefPoint>> track_points_;
+  /// Where a stamp falls on a target's track: entries upper − 1 and upper, weight w of
+  /// upper; or, when single, the entry upper alone (a static target, the track's end).
+  struct Bracket {
+    const std::vector<Entry>* track;
+    std::size_t upper;
+    double w;
+    bool single;
+  };
+  std::optional<Bracket> bracket(std::int64_t target_id, double stamp) const;
+  static GeodeticPoint pointOf(const Bracket& at);
 };
 
 TruthTable readTruthCsv(const std::string& path);

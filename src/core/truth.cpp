@@ -18,39 +18,17 @@ void TruthTable::add(std::int64_t target_id, std::optional<double> stamp, const 
 }
 
 void TruthTable::finish() {
-  static_points_.clear();
   track_points_.clear();
   for (auto& [id, track] : tracks_) {
     std::stable_sort(track.begin(), track.end(), [](const Entry& a, const Entry& b) { return a.stamp < b.stamp; });
-    if (track.empty()) continue;
-    if (static_.count(id) || track.size() == 1) {
-      const GeodeticPoint& p = track.front().point;
-      static_points_[id] = geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);
-      continue;
-    }
+    // A static target's one point; a track's every point.
+    const std::size_t n = static_.count(id) ? std::min<std::size_t>(1, track.size()) : track.size();
     auto& points = track_points_[id];
-    for (const Entry& e : track) points.push_back(geodeticEcefPoint(e.point.lat_deg, e.point.lon_deg, e.point.height_m));
+    for (std::size_t k = 0; k < n; ++k) {
+      const GeodeticPoint& p = track[k].point;
+      points.push_back(geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m));
+    }
   }
-}
-
-std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, double stamp) const {
-  if (const auto found = static_points_.find(target_id); found != static_points_.end()) return found->second;
-  const auto p = at(target_id, stamp);
-  const auto points = track_points_.find(target_id);
-  if (!p || points == track_points_.end()) {
-    if (!p) return std::nullopt;
-    return geodeticEcefPoint(p->lat_deg, p->lon_deg, p->height_m);  // finish() not called
-  }
-  const auto& track = tracks_.at(target_id);
-  const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
-                                      [](double t, const Entry& e) { return t < e.stamp; });
-  if (upper == track.end()) return points->second.back();
-  const auto k = static_cast<std::size_t>(upper - track.begin());
-  const GeodeticEcefPoint &a = points->second[k - 1], &b = points->second[k];
-  const double w = upper->stamp > (upper - 1)->stamp ? (stamp - (upper - 1)->stamp) / (upper->stamp - (upper - 1)->stamp) : 0.0;
-  // On the chord between the two track points (see the header for how far below them).
-  return GeodeticEcefPoint{p->lat_deg, p->lon_deg, p->height_m, a.ecef + w * (b.ecef - a.ecef),
-                           (a.up + w * (b.up - a.up)).normalized()};
 }
 
 std::vector<std::int64_t> TruthTable::targets() const {
@@ -59,23 +37,50 @@ std::vector<std::int64_t> TruthTable::targets() const {
   return ids;
 }
 
-std::optional<GeodeticPoint> TruthTable::at(std::int64_t target_id, double stamp) const {
+std::optional<TruthTable::Bracket> TruthTable::bracket(std::int64_t target_id, double stamp) const {
   const auto it = tracks_.find(target_id);
   if (it == tracks_.end() || it->second.empty()) return std::nullopt;
   const auto& track = it->second;
-  if (static_.count(target_id) || track.size() == 1) return track.front().point;
+  if (static_.count(target_id) || track.size() == 1) return Bracket{&track, 0, 0.0, true};
   if (stamp < track.front().stamp || stamp > track.back().stamp) return std::nullopt;
   const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
                                       [](double t, const Entry& e) { return t < e.stamp; });
-  if (upper == track.end()) return track.back().point;
+  if (upper == track.end()) return Bracket{&track, track.size() - 1, 0.0, true};
   const Entry& b = *upper;
   const Entry& a = *(upper - 1);
   const double w = b.stamp > a.stamp ? (stamp - a.stamp) / (b.stamp - a.stamp) : 0.0;
+  return Bracket{&track, static_cast<std::size_t>(upper - track.begin()), w, false};
+}
+
+GeodeticPoint TruthTable::pointOf(const Bracket& at) {
+  const auto& track = *at.track;
+  if (at.single) return track[at.upper].point;
+  const GeodeticPoint &a = track[at.upper - 1].point, &b = track[at.upper].point;
   GeodeticPoint p;
-  p.lat_deg = a.point.lat_deg + w * (b.point.lat_deg - a.point.lat_deg);
-  p.lon_deg = a.point.lon_deg + w * wrapDeg180(b.point.lon_deg - a.point.lon_deg);
-  p.height_m = a.point.height_m + w * (b.point.height_m - a.point.height_m);
+  p.lat_deg = a.lat_deg + at.w * (b.lat_deg - a.lat_deg);
+  p.lon_deg = a.lon_deg + at.w * wrapDeg180(b.lon_deg - a.lon_deg);
+  p.height_m = a.height_m + at.w * (b.height_m - a.height_m);
   return p;
+}
+
+std::optional<GeodeticPoint> TruthTable::at(std::int64_t target_id, double stamp) const {
+  const auto b = bracket(target_id, stamp);
+  if (!b) return std::nullopt;
+  return pointOf(*b);
+}
+
+std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, double stamp) const {
+  const auto b = bracket(target_id, stamp);
+  if (!b) return std::nullopt;
+  const GeodeticPoint p = pointOf(*b);
+  const auto points = track_points_.find(target_id);
+  if (points == track_points_.end()) return geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);  // no finish()
+  const auto& ecef = points->second;
+  if (b->single) return ecef[b->upper];
+  // On the chord between the two track points (see the header for how far below them).
+  const GeodeticEcefPoint &from = ecef[b->upper - 1], &to = ecef[b->upper];
+  return GeodeticEcefPoint{p.lat_deg, p.lon_deg, p.height_m, from.ecef + b->w * (to.ecef - from.ecef),
+                           (from.up + b->w * (to.up - from.up)).normalized()};
 }
 
 TruthTable readTruthCsv(const std::string& path) {
