@@ -1,6 +1,7 @@
 """Shared by the plotting scripts of seageo (Debian's python3-matplotlib)."""
 import argparse
 import os
+import sys
 import warnings
 
 
@@ -24,6 +25,18 @@ def save(fig, path):
     try:
         fig.savefig(partial, dpi=110, format="png", bbox_inches="tight", pad_inches=0.1)
         os.replace(partial, path)
+    except OSError as e:  # a full disk, a vanished directory: one line, not a traceback
+        print(f"{os.path.basename(sys.argv[0])}: cannot write {path}: {e.strerror or e}", file=sys.stderr)
+        sys.exit(1)
     finally:
         if os.path.exists(partial):
             os.remove(partial)
+
+
+def run(main):
+    """Runs a script's main: its exit code; an interrupt (Ctrl-C, seageo's process group
+    stopped) ends it quietly, leaving no partial PNG (save() writes under another name)."""
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:
+        sys.exit(130)

@@ -17,7 +17,7 @@ import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from plot_common import arguments, save  # noqa: E402
+from plot_common import arguments, run, save  # noqa: E402
 
 EARTH_RADIUS_M = 6371008.8  # for plotting offsets only; the numbers come from seageo
 
@@ -269,4 +269,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    run(main)
