@@ -409,6 +409,55 @@ TEST(GroundRange, ShortLineGeodesicEqualsGeographicLibToOneMicrometre) {
   }
 }
 
+// Every ray sample goes ECEF → geodetic: the locator's own fast form must be
+// GeographicLib's answer, alone and next to an earlier sample. 0.1 µm in position and 1e-12 in the basis are a hundred
+// times above the double round-off of 6.4e6 m coordinates (≈ 1 nm) and ten thousand
+// times below the millimetre results.csv prints; heights from 2 km under the sea to
+// 100 km, every latitude up to the axis, where the library takes over.
+TEST(Geodesy, FastGeodeticFrameEqualsGeographicLib) {
+  const auto& earth = GeographicLib::Geocentric::WGS84();
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  double worst_position = 0.0, worst_height = 0.0, worst_basis = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    double lat = -90.0 + 180.0 * unit(rng);
+    if (i % 10 == 0) lat = (unit(rng) < 0.5 ? -1.0 : 1.0) * (89.9 + 0.1 * unit(rng));
+    const double lon = -180.0 + 360.0 * unit(rng);
+    const double h = i % 3 == 0 ? -2000.0 + 12000.0 * unit(rng) : -2e3 + 1.2e5 * unit(rng);
+    std::vector<double> m(9);
+    double x, y, z;
+    earth.Forward(lat, lon, h, x, y, z, m);
+    const Eigen::Vector3d p(x, y, z);
+    double ref_lat, ref_lon, ref_h;
+    earth.Reverse(x, y, z, ref_lat, ref_lon, ref_h, m);
+    // Every other point as a Newton sample is: next to an earlier one (up to 5 km off).
+    GeodeticFrame near;
+    const Eigen::Vector3d offset = 5e3 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+    if (i % 2 == 1) near = geodeticFrameFromEcef(p + offset);
+    const GeodeticFrame fast = geodeticFrameFromEcef(p, i % 2 == 1 ? &near : nullptr);
+    const double radius = 6.4e6;
+    const double dlon = std::remainder(fast.lon_deg - ref_lon, 360.0);
+    worst_position = std::max({worst_position, std::abs(fast.lat_deg - ref_lat) * M_PI / 180.0 * radius,
+                               std::abs(dlon) * M_PI / 180.0 * radius * std::cos(ref_lat * M_PI / 180.0)});
+    worst_height = std::max(worst_height, std::abs(fast.height_m - ref_h));
+    const Eigen::Matrix3d reference = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data());
+    worst_basis = std::max(worst_basis, (fast.ecef_from_enu - reference).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst_position, 1e-7);
+  EXPECT_LT(worst_height, 1e-7);
+  EXPECT_LT(worst_basis, 1e-12);
+  // On the axis and far out the library answers (the same numbers exactly).
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 0.0, 6356852.0), Eigen::Vector3d(3e7, 1e7, 2e7),
+                                  Eigen::Vector3d(20.0, -10.0, -6356700.0)}) {
+    double lat, lon, h;
+    earth.Reverse(p.x(), p.y(), p.z(), lat, lon, h);
+    const GeodeticFrame g = geodeticFrameFromEcef(p);
+    EXPECT_EQ(g.lat_deg, lat);
+    EXPECT_EQ(g.lon_deg, lon);
+    EXPECT_EQ(g.height_m, h);
+  }
+}
+
 TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
   const Geolocator locator{test::ellipsoidConfig()};
   Observation o = test::workedExample();

@@ -421,10 +421,6 @@ TEST(MapWriter, ShortRunsGetIndividualPointsWithTheirUncertainty) {
   EXPECT_NE(geojson.find("\"cep95_m\":4.250,\"error_m\":1.500"), std::string::npos);
 }
 
-// The report's percentiles: exact while a group holds up to Distribution::kExact
-// values (every bundled scenario and test), then from a histogram whose bins are
-// 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
-// grow with the number of detections (issue 12: --truth grew ~55 B a detection).
 TEST(FrameSequence, SkippedNumbersAreLostImagesAndStepsBackAreRestarts) {
   FrameSequence frames;
   for (std::int64_t f : {10, 11, 12, 15, 16}) frames.add(f);
@@ -450,6 +446,10 @@ TEST(FrameSequence, SkippedNumbersAreLostImagesAndStepsBackAreRestarts) {
   EXPECT_EQ(resumed.images(), 1u);
 }
 
+// The report's percentiles: exact while a group holds up to Distribution::kExact
+// values (every bundled scenario and test), then from a histogram whose bins are
+// 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
+// grow with the number of detections (issue 12: --truth grew ~55 B a detection).
 TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
   std::mt19937_64 rng(12);
   std::lognormal_distribution<double> errors(2.0, 1.0);  // metres: median ~7 m, long tail
@@ -472,6 +472,25 @@ TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
       }
     }
   }
+}
+
+// A histogram bin holds two bytes and carries past 65 535 elsewhere: a long run that
+// puts 150 000 values in one bin (a fixed error, a stuck sensor) keeps every count.
+TEST(Percentiles, ABinPastSixtyFiveThousandKeepsItsCount) {
+  Distribution d;
+  for (int i = 0; i < 150000; ++i) d.add(5.0);
+  for (int i = 0; i < 50000; ++i) d.add(10.0);
+  ASSERT_FALSE(d.exact());
+  EXPECT_EQ(d.size(), 200000u);
+  const auto counts = d.histogram(0.0, 20.0, 4);
+  EXPECT_EQ(counts, (std::vector<std::uint64_t>{0, 150000, 50000, 0, 0, 0}));
+  // 5.0 opens a bin 4/1024 m wide ([4, 8) in 1024 steps): the median is in it; the
+  // 76th percentile is in the last bin, clamped to the largest value.
+  for (double p : {50.0, 74.0}) {
+    EXPECT_GE(d.percentile(p), 5.0);
+    EXPECT_LT(d.percentile(p), 5.0 + 4.0 / 1024);
+  }
+  EXPECT_EQ(d.percentile(76.0), 10.0);
 }
 
 // The histogram the error plot draws: exact counts while exact, then shared out of the

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <unordered_map>
 #include <vector>
 
 namespace sea_target_geolocation {
@@ -36,7 +37,13 @@ class Distribution {
   double min_ = 0.0, max_ = 0.0;
   mutable std::vector<double> values_;  ///< while exact (sorted on demand)
   mutable bool sorted_ = true;
-  std::vector<std::uint32_t> bins_;     ///< once past kExact
+  void count(std::size_t bin);
+  std::uint64_t binCount(std::size_t bin) const;
+  /// Once past kExact: each bin's count modulo 2¹⁶, the rest in carries_ (the few
+  /// bins of a very long run that pass 65 535). Two bytes a bin keep the bins a
+  /// report updates for every detection in the cache (they are its cost with truth).
+  std::vector<std::uint16_t> bins_;
+  std::unordered_map<std::size_t, std::uint64_t> carries_;
 };
 
 }  // namespace sea_target_geolocation

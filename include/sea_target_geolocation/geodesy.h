@@ -23,6 +23,26 @@ Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double height_m, Eig
 /// The geodetic point (ellipsoidal height) of an ECEF position (GeographicLib Geocentric).
 GeodeticPoint geodeticFromEcef(const Eigen::Vector3d& ecef);
 
+/// A geodetic point with the local ENU basis there: ecef_from_enu's columns are east,
+/// north and up in ECEF.
+struct GeodeticFrame {
+  double lat_deg, lon_deg, height_m;
+  Eigen::Matrix3d ecef_from_enu;
+};
+
+/**
+ * @brief ECEF → geodetic with the ENU basis, as every ray sample of the locator needs
+ * it. Within kFastGeodeticHeight_m of the ellipsoid and away from the polar axis it
+ * iterates on the latitude (tan φ = z / (ρ·(1 − e²·N/(N + h))), starting from h = 0),
+ * square roots only, one pass below 500 m and two above (each pass shrinks the
+ * latitude error by about e²·h/(N + h)); tested equal to GeographicLib's Reverse
+ * within 0.1 µm. Elsewhere GeographicLib's Reverse. With @p near, a frame within a
+ * few kilometres, latitude and longitude are taken as differences from it (no atan2):
+ * Newton's samples along one ray are metres apart.
+ */
+GeodeticFrame geodeticFrameFromEcef(const Eigen::Vector3d& ecef, const GeodeticFrame* near = nullptr);
+constexpr double kFastGeodeticHeight_m = 100e3;
+
 /// Geodesic distance on WGS-84 (GeographicLib Geodesic).
 double geodesicDistance(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);
 

@@ -69,7 +69,6 @@ class Pipeline {
     double stamp = NAN;
     ImagePose image;
     PoseGeometry pose;
-    std::optional<GeodeticEcefPoint> platform_point;  ///< for the truth errors
   };
   DetectionOutcome outcomeOf(const DetectionRecord& record, const PoseTimeline& timeline, const TruthTable* truth,
                              PoseCache& cache) const;

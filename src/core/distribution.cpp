@@ -50,12 +50,22 @@ void Distribution::add(double v) {
     if (values_.size() > kExact) toHistogram();
     return;
   }
-  ++bins_[binOf(v)];
+  count(binOf(v));
+}
+
+void Distribution::count(std::size_t b) {
+  if (++bins_[b] == 0) carries_[b] += 1u << 16;
+}
+
+std::uint64_t Distribution::binCount(std::size_t b) const {
+  if (carries_.empty()) return bins_[b];
+  const auto carry = carries_.find(b);
+  return bins_[b] + (carry == carries_.end() ? 0 : carry->second);
 }
 
 void Distribution::toHistogram() {
   bins_.assign(kBins, 0);
-  for (double v : values_) ++bins_[binOf(v)];
+  for (double v : values_) count(binOf(v));
   std::vector<double>().swap(values_);
 }
 
@@ -71,14 +81,15 @@ double Distribution::orderStatistic(std::uint64_t k) const {
   if (k + 1 == count_) return max_;
   std::uint64_t before = 0;
   for (std::size_t b = 0; b < kBins; ++b) {
-    if (before + bins_[b] <= k) {
-      before += bins_[b];
+    const std::uint64_t in_bin = binCount(b);
+    if (before + in_bin <= k) {
+      before += in_bin;
       continue;
     }
     double lower = min_, upper = max_;
     if (b > 0 && b + 1 < kBins) boundsOf(b, lower, upper);
     // The values of a bin spread evenly over it, each at the middle of its share.
-    const double at = lower + (upper - lower) * (static_cast<double>(k - before) + 0.5) / bins_[b];
+    const double at = lower + (upper - lower) * (static_cast<double>(k - before) + 0.5) / static_cast<double>(in_bin);
     return std::clamp(at, min_, max_);
   }
   return max_;
@@ -110,14 +121,15 @@ std::vector<std::uint64_t> Distribution::histogram(double lower, double upper, i
   }
   std::vector<double> shares(counts.size(), 0.0);
   for (std::size_t b = 0; b < kBins; ++b) {
-    if (bins_[b] == 0) continue;
+    const auto in_bin = static_cast<double>(binCount(b));
+    if (in_bin == 0) continue;
     double from = min_, to = max_;
     if (b > 0 && b + 1 < kBins) boundsOf(b, from, to);
     from = std::max(from, min_);
     to = std::min(to, max_);
     const int first = slotOf(from), last = slotOf(to);
     if (first == last || !(to > from)) {
-      shares[index(first)] += bins_[b];
+      shares[index(first)] += in_bin;
       continue;
     }
     // The bin's values spread evenly over [from, to]: shared by overlap with each slot.
@@ -125,7 +137,7 @@ std::vector<std::uint64_t> Distribution::histogram(double lower, double upper, i
       const double k_from = k < 0 ? -INFINITY : lower + width * k;
       const double k_to = k >= n ? INFINITY : k < 0 ? lower : lower + width * (k + 1);
       const double overlap = std::min(to, k_to) - std::max(from, k_from);
-      if (overlap > 0) shares[index(k)] += bins_[b] * overlap / (to - from);
+      if (overlap > 0) shares[index(k)] += in_bin * overlap / (to - from);
     }
   }
   for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = static_cast<std::uint64_t>(std::llround(shares[k]));

@@ -23,6 +23,79 @@ Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double height_m, Eig
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
 }
 
+namespace {
+
+GeodeticFrame geographicLibFrame(const Eigen::Vector3d& p) {
+  thread_local std::vector<double> rotation(9);
+  GeodeticFrame g;
+  earth().Reverse(p.x(), p.y(), p.z(), g.lat_deg, g.lon_deg, g.height_m, rotation);
+  g.ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+  return g;
+}
+
+}  // namespace
+
+namespace {
+
+/// asin(y) for |y| ≤ 1e-3, where the series' next term (5y⁷/112) is below 1e-22.
+double smallAsin(double y) {
+  const double y2 = y * y;
+  return y * (1.0 + y2 * (1.0 / 6.0 + y2 * (3.0 / 40.0)));
+}
+
+}  // namespace
+
+GeodeticFrame geodeticFrameFromEcef(const Eigen::Vector3d& p, const GeodeticFrame* near) {
+  const double a = earth().EquatorialRadius();
+  const double f = earth().Flattening();
+  const double e2 = f * (2.0 - f);
+  const double rho = std::sqrt(p.x() * p.x() + p.y() * p.y());
+  // Near the axis east is ill-defined and the fixed point slows down: the library.
+  if (!(rho > 1e3)) return geographicLibFrame(p);
+  // (c, s) ∝ (cos φ, sin φ); on the ellipsoid (h = 0) tan φ = z / ((1 − e²)·ρ) exactly.
+  double c = (1.0 - e2) * rho, s = p.z();
+  double inverse_norm = 1.0 / std::sqrt(c * c + s * s);
+  c *= inverse_norm;
+  s *= inverse_norm;
+  // One pass is at rounding (3 nm) for |h| < 150 m and 11 nm at 1 km; two are at
+  // rounding up to 100 km (measured against GeographicLib at 200 000 points per band).
+  int passes = 1;
+  for (int pass = 0; pass < passes; ++pass) {
+    const double w = std::sqrt(1.0 - e2 * s * s);
+    // The height along the normal at φ: stationary in φ, so exact to second order.
+    const double h = rho * c + p.z() * s - a * w;
+    if (pass == 0) {
+      if (!(std::abs(h) < kFastGeodeticHeight_m)) return geographicLibFrame(p);
+      if (std::abs(h) > 500.0) passes = 2;
+    }
+    // tan φ = z / (ρ·(1 − e²·N/(N + h))) with N = a/w.
+    c = rho * (1.0 - e2 * a / (a + h * w));
+    s = p.z();
+    inverse_norm = 1.0 / std::sqrt(c * c + s * s);
+    c *= inverse_norm;
+    s *= inverse_norm;
+  }
+  GeodeticFrame g;
+  g.height_m = rho * c + p.z() * s - a * std::sqrt(1.0 - e2 * s * s);
+  const double inverse_rho = 1.0 / rho;
+  const double cl = p.x() * inverse_rho, sl = p.y() * inverse_rho;
+  // Next to a known frame the angles are that frame's plus the sines of the small
+  // differences (their rounding, 1e-16 rad, is 1 nm), two atan2 fewer.
+  const double sin_dlat = near ? s * near->ecef_from_enu(2, 1) - c * near->ecef_from_enu(2, 2) : 1.0;
+  const double sin_dlon = near ? sl * near->ecef_from_enu(1, 0) + cl * near->ecef_from_enu(0, 0) : 1.0;
+  if (near && std::abs(sin_dlat) <= 1e-3 && std::abs(sin_dlon) <= 1e-3 && std::abs(near->lon_deg) < 179.0) {
+    g.lat_deg = near->lat_deg + smallAsin(sin_dlat) * (180.0 / M_PI);
+    g.lon_deg = near->lon_deg + smallAsin(sin_dlon) * (180.0 / M_PI);
+  } else {
+    g.lat_deg = std::atan2(s, c) * (180.0 / M_PI);
+    g.lon_deg = std::atan2(p.y(), p.x()) * (180.0 / M_PI);
+  }
+  g.ecef_from_enu << -sl, -s * cl, c * cl,
+                      cl, -s * sl, c * sl,
+                     0.0, c, s;
+  return g;
+}
+
 double geodesicDistance(double lat1, double lon1, double lat2, double lon2) {
   double distance = 0.0;
   GeographicLib::Geodesic::WGS84().Inverse(lat1, lon1, lat2, lon2, distance);

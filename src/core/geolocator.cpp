@@ -24,10 +24,11 @@ const GeographicLib::Geocentric& earth() { return GeographicLib::Geocentric::WGS
 /// ECEF → geodetic, with the ENU basis at that point as the columns of ecef_from_enu.
 void geodeticFromEcef(const Eigen::Vector3d& p, double& lat, double& lon, double& h,
                       Eigen::Matrix3d& ecef_from_enu) {
-  thread_local std::vector<double> rotation(9);
-  earth().Reverse(p.x(), p.y(), p.z(), lat, lon, h, rotation);
-  // GeographicLib stores M row-major: ecef = M · enu.
-  ecef_from_enu = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(rotation.data());
+  const GeodeticFrame g = geodeticFrameFromEcef(p);
+  lat = g.lat_deg;
+  lon = g.lon_deg;
+  h = g.height_m;
+  ecef_from_enu = g.ecef_from_enu;
 }
 
 bool within(double value, double lo, double hi) { return std::isfinite(value) && value >= lo && value <= hi; }
@@ -158,9 +159,9 @@ namespace {
 
 /// A point Q + t·d of a ray: where it is and how high above the surface.
 struct RaySample {
-  double t, f, slope, lat, lon, h;
+  double t, f, slope, surface;
   Eigen::Vector3d p;
-  Eigen::Matrix3d ecef_from_enu;
+  GeodeticFrame g;
 };
 
 /// One ray and Newton's method along it on f(t) = h(Q + t·d) − h_s.
@@ -170,31 +171,44 @@ class Ray {
       const SurfaceModel& surface)
       : q_(q), d_(d), fixed_height_m_(fixed_height_m), surface_(surface) {}
 
-  RaySample at(double t) const {
+  /// The sample at @p t; @p near, an earlier sample of this ray, saves two atan2.
+  RaySample at(double t, const RaySample* near = nullptr) const {
     RaySample s;
     s.t = t;
     s.p = q_ + t * d_;
-    geodeticFromEcef(s.p, s.lat, s.lon, s.h, s.ecef_from_enu);
-    const double surface = fixed_height_m_ ? *fixed_height_m_ : surface_.height(s.lat, s.lon);
-    s.f = s.h - surface;
+    s.g = geodeticFrameFromEcef(s.p, near ? &near->g : nullptr);
+    s.surface = fixed_height_m_ ? *fixed_height_m_ : surface_.height(s.g.lat_deg, s.g.lon_deg);
+    s.f = s.g.height_m - s.surface;
     // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
-    s.slope = s.ecef_from_enu.col(2).dot(d_);
+    s.slope = s.g.ecef_from_enu.col(2).dot(d_);
     return s;
   }
 
-  std::optional<RaySample> newton(RaySample s, int max_iterations, bool monotone) const {
+  /// Newton from @p s. With @p start_surface (the surface height at t = 0) the step
+  /// also follows the surface's own change along the ray, taken from the last two
+  /// samples (a secant on h_s): on a geoid that change (about 1e-4 m per metre) would
+  /// otherwise cost a third sample for most rays.
+  std::optional<RaySample> newton(RaySample s, int max_iterations, bool monotone,
+                                  std::optional<double> start_surface = std::nullopt) const {
+    double previous_t = 0.0, previous_surface = start_surface.value_or(0.0);
     for (int i = 0; i < max_iterations; ++i) {
       if (!std::isfinite(s.f)) return std::nullopt;
       // Along a line, geodetic height is convex (distance to a convex body), so from
       // above the surface a Newton step never passes the first crossing, and a
       // non-negative slope there means the ray has stopped descending: no crossing.
       if (monotone && s.slope >= 0.0) return std::nullopt;
-      if (s.slope == 0.0) return std::nullopt;
-      const double step = -s.f / s.slope;
+      double slope = s.slope;
+      if (start_surface && std::abs(s.t - previous_t) > 1e-3) {
+        slope -= (s.surface - previous_surface) / (s.t - previous_t);
+      }
+      if (slope == 0.0) return std::nullopt;
+      const double step = -s.f / slope;
       // Converged in height and along the ray (at grazing incidence a tiny height
       // residual is a long way along the ray).
       if (std::abs(s.f) < kHeightTolerance_m && std::abs(step) < kRangeTolerance_m) return s;
-      s = at(s.t + step);
+      previous_t = s.t;
+      previous_surface = s.surface;
+      s = at(s.t + step, &s);
     }
     return std::nullopt;
   }
@@ -229,13 +243,14 @@ class Ray {
     if (!(rho > 1.0)) return std::nullopt;
     const double f = earth().Flattening();
     const double one_minus_e2 = (1.0 - f) * (1.0 - f);
-    s.lat = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
-    s.lon = rad2deg(std::atan2(s.p.y(), s.p.x()));
-    s.h = 0.0;
+    s.g.lat_deg = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
+    s.g.lon_deg = rad2deg(std::atan2(s.p.y(), s.p.x()));
+    s.g.height_m = 0.0;
     s.f = 0.0;
+    s.surface = 0.0;
     const Eigen::Vector3d up = Eigen::Vector3d(s.p.x(), s.p.y(), s.p.z() / one_minus_e2).normalized();
     const Eigen::Vector3d east(-s.p.y() / rho, s.p.x() / rho, 0.0);
-    s.ecef_from_enu << east, up.cross(east), up;
+    s.g.ecef_from_enu << east, up.cross(east), up;
     s.slope = up.dot(d_);
     return s;
   }
@@ -252,10 +267,10 @@ Intersection hitAt(const RaySample& s) {
   out.hit = true;
   out.range_m = s.t;
   out.ecef = s.p;
-  out.lat_deg = s.lat;
-  out.lon_deg = s.lon;
-  out.height_m = s.h;
-  out.ecef_from_enu = s.ecef_from_enu;
+  out.lat_deg = s.g.lat_deg;
+  out.lon_deg = s.g.lon_deg;
+  out.height_m = s.g.height_m;
+  out.ecef_from_enu = s.g.ecef_from_enu;
   return out;
 }
 
@@ -288,7 +303,7 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
       const auto s = ray.onEllipsoid(*t0);
       if (s && rightWay(*s)) return hitAt(*s);
     }
-    const auto solved = ray.newton(ray.at(*t0), 12, false);
+    const auto solved = ray.newton(ray.at(*t0), 12, false, start.surface_height_m);
     if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved);
   }
   if (!above) return missed("no forward crossing of the surface from below");

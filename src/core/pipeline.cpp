@@ -64,7 +64,6 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
     cache.stamp = d.stamp;
     cache.image = timeline.at(d.stamp);
     cache.pose = poseGeometry(locator_, cache.image);
-    cache.platform_point.reset();
   }
   outcome.platform = cache.image.platform;
   outcome.result = locator_.locate(cache.pose, d.pixel, std::nullopt, model_);
@@ -72,11 +71,10 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
     const auto truth_point = truth->ecefAt(d.target_id, d.stamp);
     if (truth_point) outcome.truth = GeodeticPoint{truth_point->lat_deg, truth_point->lon_deg, truth_point->height_m};
     if (truth_point && outcome.result.ok()) {
-      if (!cache.platform_point) {
-        const InsPose& p = *outcome.platform;
-        cache.platform_point = geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);
-      }
-      outcome.error = compareWithTruth(outcome.result, *cache.platform_point, *truth_point);
+      // The platform as the locator placed it (ellipsoidal height, ECEF, normal).
+      const PoseGeometry& p = cache.pose;
+      outcome.error = compareWithTruth(outcome.result, {p.lat_deg, p.lon_deg, p.height_m, p.ecef, p.ecef_from_enu.col(2)},
+                                       *truth_point);
     }
   }
   return outcome;

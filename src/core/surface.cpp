@@ -69,7 +69,8 @@ class GtxGeoid final : public GeoidModel {
     if (!(y >= 0.0 && y <= rows_ - 1)) return std::numeric_limits<double>::quiet_NaN();
     double x = (lon_deg - west_) / dlon_;
     if (wraps_) {
-      x = std::fmod(x, cols_);
+     // fmod only for longitudes off the grid.s own range.
+      if (!(x >= 0.0 && x < cols_)) x = std::fmod(x, cols_);
       if (x < 0.0) x += cols_;
     } else if (!(x >= 0.0 && x <= cols_ - 1)) {
       return std::numeric_limits<double>::quiet_NaN();
