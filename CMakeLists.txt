@@ -48,7 +48,7 @@ catkin_package(
 set(SEAGEO_WARNINGS -Wall -Wextra -Werror)
 
 # --- LCM types (lcm/*.lcm → C++ headers at build time) --------------------------
-set(SEAGEO_LCM_TYPES ins_t pod_t detections_t)
+set(SEAGEO_LCM_TYPES ins_t pod_t gimbal3_t detections_t)
 set(SEAGEO_LCM_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmtypes)
 set(SEAGEO_LCM_HEADERS)
 foreach(type ${SEAGEO_LCM_TYPES})

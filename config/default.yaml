@@ -10,6 +10,7 @@ camera:
 pod:
   pan_positive: ccw                 # ccw | cw, seen from above
   tilt_positive: up                 # up | down
+  roll_positive: cw                 # cw | ccw about the optical axis seen from behind (three-axis gimbals)
 install:                            # pod base → INS body (seageo calibrate writes this)
   heading_deg: 180.0
   pitch_deg: 0.0
@@ -49,6 +50,7 @@ sigmas:                             # 1σ input errors (seed Table 2.1)
   roll_deg: 0.02
   pan_deg: 0.02
   tilt_deg: 0.02
+  gimbal_roll_deg: 0.0              # a three-axis gimbal's roll (0: none)
   pixel_px: 1.0
   focal_mm: 0.0
   surface_m: 0.5                    # geoid model + tide

@@ -21,9 +21,13 @@ Observation geometry() {
   return o;
 }
 
+// Also on a rolled three-axis gimbal: the roll is the chain's ninth rotation and turns
+// every axis after it, so its column and the others' are checked there too.
 TEST(Sensitivity, SmallStepsMatchTheAnalyticJacobian) {
+  for (const double roll : {0.0, 25.0, -140.0}) {
   const Config config;
-  const Observation o = geometry();
+  Observation o = geometry();
+  o.pod.roll_deg = roll;
   const auto jacobian = Geolocator(config).positionJacobian(o);
   ASSERT_TRUE(jacobian.has_value());
   // input, step (its unit), Jacobian column, step in the Jacobian's unit
@@ -35,6 +39,7 @@ TEST(Sensitivity, SmallStepsMatchTheAnalyticJacobian) {
   } cases[] = {{"height", 0.01, kInsUp, 1.0},           {"heading", 0.001, kInsHeading, kDegToRad},
                {"pitch", 0.001, kInsPitch, kDegToRad},  {"roll", 0.001, kInsRoll, kDegToRad},
                {"pan", 0.001, kPodPan, kDegToRad},      {"tilt", 0.001, kPodTilt, kDegToRad},
+               {"gimbal_roll", 0.001, kPodRoll, kDegToRad},
                {"pixel_u", 0.05, kPixelU, 1.0},         {"pixel_v", 0.05, kPixelV, 1.0},
                {"focal", 0.005, kFocal, 1.0}};
   for (const auto& c : cases) {
@@ -44,8 +49,9 @@ TEST(Sensitivity, SmallStepsMatchTheAnalyticJacobian) {
     const double first_order = jacobian->col(c.column).norm() * c.step * c.scale;
     // Steps this small are in the linear regime: 1 % agreement (plus 0.1 mm for the
     // geodesic's rounding) checks both the Jacobian and the perturbation.
-    EXPECT_NEAR(rows[0].error_m, first_order, 0.01 * first_order + 1e-4) << c.input;
-    EXPECT_GT(rows[0].error_m, 0.0) << c.input;
+    EXPECT_NEAR(rows[0].error_m, first_order, 0.01 * first_order + 1e-4) << c.input << " roll " << roll;
+    EXPECT_GT(rows[0].error_m, 0.0) << c.input << " roll " << roll;
+  }
   }
 }
 

@@ -26,8 +26,9 @@ Noise table21() { return {0.04, 0.02, 0.02, 0.02, 0.02, 1.0, 0.02}; }
 /// Surveyed points seen from a platform on a hill: @p n points spread over azimuth
 /// (or within @p cone_deg of one direction) and over the image, with the true
 /// installation @p truth; the observations carry @p noise.
+/// With @p max_roll_deg the gimbal rolls by up to that much at each point (SPEC §10).
 std::vector<CalibrationPoint> surveyedPoints(const InstallConfig& truth, int n, std::uint64_t seed, const Noise& noise = {},
-                                             double cone_deg = 360.0) {
+                                             double cone_deg = 360.0, double max_roll_deg = 0.0) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u01(0, 1);
   std::normal_distribution<double> normal;
@@ -50,6 +51,7 @@ std::vector<CalibrationPoint> surveyedPoints(const InstallConfig& truth, int n, 
     Observation o;
     o.ins = ins;
     o.pod = podAnglesToward(true_config, ins, aim, 50.0);
+    if (max_roll_deg > 0.0) o.pod.roll_deg = max_roll_deg * (2 * u01(rng) - 1);
     const auto pixel = locator.project(locator.prepare(o.ins, o.pod), ecef);
     if (!pixel || !locator.camera().contains(*pixel)) continue;
     o.pixel = *pixel;
@@ -85,6 +87,17 @@ TEST(Calibration, NoiseFreeRecoveryFromTwoAndThirtyPoints) {
     EXPECT_LT(r.rms_deg, 1e-6) << n;
     EXPECT_EQ(r.used, static_cast<std::size_t>(n));
   }
+}
+
+// A three-axis gimbal's roll turns each point's pixel about the image centre: the
+// calibration must take it through the chain (and is far off when it is dropped).
+TEST(Calibration, NoiseFreeRecoveryWithARollingGimbal) {
+  const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
+  auto points = surveyedPoints(truth, 30, 3, {}, 360.0, 60.0);
+  ASSERT_EQ(points.size(), 30u);
+  expectRecovered(calibrateInstallation(kDefaults, points), truth, 0.01);
+  for (auto& p : points) p.observation.pod.roll_deg = 0.0;
+  EXPECT_GT(calibrateInstallation(kDefaults, points).rms_deg, 0.1);
 }
 
 TEST(Calibration, NoiseFreeRecoveryOfRandomInstallations) {

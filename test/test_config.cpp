@@ -39,13 +39,16 @@ TEST(Config, ShippedDefaultFileEqualsTheBuiltInDefaults) {
   EXPECT_EQ(c.camera.pixel_pitch_mm, d.camera.pixel_pitch_mm);
   EXPECT_EQ(c.install.heading_deg, d.install.heading_deg);
   EXPECT_EQ(c.sigmas.tilt_deg, d.sigmas.tilt_deg);
+  EXPECT_EQ(c.sigmas.gimbal_roll_deg, d.sigmas.gimbal_roll_deg);
+  EXPECT_EQ(c.pod.roll, d.pod.roll);
   EXPECT_EQ(c.time_matching.max_gap_s, d.time_matching.max_gap_s);
 }
 
 TEST(Config, MissingKeysKeepDefaultsAndLaterFilesOverride) {
   Config c;
   applyConfigText(c, "camera: {width: 1280}\nsurface: {model: egm96}\n", "a.yaml");
-  applyConfigText(c, "surface: {offset_m: 0.4}\npod: {pan_positive: cw, tilt_positive: down}\n", "b.yaml");
+  applyConfigText(c, "surface: {offset_m: 0.4}\npod: {pan_positive: cw, tilt_positive: down, roll_positive: ccw}\n",
+                  "b.yaml");
   EXPECT_EQ(c.camera.width_px, 1280);
   EXPECT_EQ(c.camera.height_px, 512);
   EXPECT_DOUBLE_EQ(c.camera.principalU(), 640.0);  // follows the width when not given
@@ -53,6 +56,9 @@ TEST(Config, MissingKeysKeepDefaultsAndLaterFilesOverride) {
   EXPECT_DOUBLE_EQ(c.surface.offset_m, 0.4);
   EXPECT_DOUBLE_EQ(c.pod.pan, -1.0);
   EXPECT_DOUBLE_EQ(c.pod.tilt, -1.0);
+  EXPECT_DOUBLE_EQ(c.pod.roll, -1.0);
+  const Config defaults;
+  EXPECT_DOUBLE_EQ(defaults.pod.roll, 1.0);  // cw: MISB ST 0601's sense
 }
 
 TEST(Config, CalibrationOutputApplies) {

@@ -15,6 +15,7 @@
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/truth.h"
 
@@ -269,6 +270,33 @@ TEST(Observations, EveryRowComesBackWithItsLineAndAnyErrorNamed) {
   EXPECT_EQ(records[3].id, "short");
   // NaN parses; the locator turns it into INVALID_INPUT.
   EXPECT_TRUE(records[4].parsed());
+}
+
+// A three-axis gimbal: roll_deg in pod.csv and pod_roll_deg in observations (their
+// roll_deg is the INS's), optional, written only when a roll is not zero.
+TEST(Observations, GimbalRollIsAnOptionalColumn) {
+  std::string text = std::string(kHeader) + ",pod_roll_deg\n";
+  text += "a,38.8,121.6,86.9,246.5,-0.2,2.1,36.9,1.8,50,240,336,-12.5\n";
+  CsvReader reader = CsvReader::fromText(text, "obs.csv");
+  const auto records = readObservations(reader, false);
+  ASSERT_EQ(records.size(), 1u);
+  EXPECT_EQ(records[0].observation.pod.roll_deg, -12.5);
+  EXPECT_EQ(records[0].observation.ins.roll_deg, 2.1);
+
+  const std::string dir = ::testing::TempDir();
+  std::vector<PodSample> pod{{10.0, {30.0, -5.0, 50.0}}, {10.02, {30.5, -5.5, 50.0}}};
+  writePodCsv(dir + "/two_axis.csv", pod);
+  std::ifstream two_axis(dir + "/two_axis.csv");
+  std::string header;
+  std::getline(two_axis, header);
+  EXPECT_EQ(header, "stamp,pan_deg,tilt_deg,focal_mm");
+  pod[1].pod.roll_deg = 179.25;
+  writePodCsv(dir + "/three_axis.csv", pod);
+  RecordedStreams streams;
+  readPodCsv(dir + "/three_axis.csv", streams);
+  ASSERT_EQ(streams.pod.size(), 2u);
+  EXPECT_EQ(streams.pod[0].pod.roll_deg, 0.0);
+  EXPECT_EQ(streams.pod[1].pod.roll_deg, 179.25);
 }
 
 TEST(Observations, TruthColumnsRequiredForCalibration) {

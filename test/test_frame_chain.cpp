@@ -23,7 +23,10 @@ TEST(FrameChain, TfChainAndCoreGiveTheSameRay) {
     config.install = {360 * u01(rng) - 180, 40 * u01(rng) - 20, 40 * u01(rng) - 20, std::nullopt};
     const InsPose ins{-60 + 120 * u01(rng), 360 * u01(rng) - 180, 20 + 3000 * u01(rng),
                       trial % 7 == 0 ? 359.99 : 360 * u01(rng), 30 * u01(rng) - 15, 40 * u01(rng) - 20};
-    const PodAngles pod{360 * u01(rng) - 180, -90 + 100 * u01(rng), 25 + 125 * u01(rng)};
+    // Every other trial on a rolling (three-axis) gimbal, either roll sign.
+    config.pod.roll = u01(rng) < 0.5 ? 1.0 : -1.0;
+    const PodAngles pod{360 * u01(rng) - 180, -90 + 100 * u01(rng), 25 + 125 * u01(rng),
+                        trial % 2 == 0 ? 360 * u01(rng) - 180 : 0.0};
     // The map datum up to 30 km from the platform: the ENU frames differ by ~0.3°.
     GeodeticPoint datum;
     GeographicLib::Geodesic::WGS84().Direct(ins.lat_deg, ins.lon_deg, 360 * u01(rng), 30000 * u01(rng), datum.lat_deg,

@@ -58,12 +58,13 @@ struct Sweep {
 
 TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
   Sweep s;
-  int tested = 0, nadir_like = 0, wrapped_heading = 0, far = 0, large_install = 0;
+  int tested = 0, nadir_like = 0, wrapped_heading = 0, far = 0, large_install = 0, rolled = 0;
   const double special_headings[] = {359.99, 0.01, 0.0, 180.0};
   for (int trial = 0; tested < 1500 && trial < 20000; ++trial) {
     Config config = test::ellipsoidConfig();
     config.pod.pan = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
+    config.pod.roll = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.install = {s.uniform(-180, 180), s.uniform(-30, 30), s.uniform(-30, 30), std::nullopt};
     if (trial % 3 == 0) config.surface.offset_m = s.uniform(-5, 5);
     const Geolocator locator{config};
@@ -91,7 +92,9 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
     const double half_field = std::atan(0.5 * 512 * 0.015 / focal) * 0.8;
     Eigen::Vector3d aim = test::directionEnu(ins, target);
     aim = (Az(s.uniform(-half_field, half_field)) * Ax(s.uniform(-half_field, half_field)) * aim).normalized();
-    const PodAngles pod = test::pointAt(config, ins, aim, focal);
+    PodAngles pod = test::pointAt(config, ins, aim, focal);
+    // Half the trials on a three-axis gimbal: the roll turns the image about its centre.
+    if (trial % 2 == 0) pod.roll_deg = s.uniform(-180, 180);
     const PoseGeometry pose = locator.prepare(ins, pod);
     ASSERT_TRUE(pose.ok()) << pose.detail;
     const auto pixel = locator.project(pose, target);
@@ -107,6 +110,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
     wrapped_heading += ins.heading_deg > 359.0 || ins.heading_deg < 1.0;
     far += slant > 15000.0;
     large_install += std::abs(config.install.heading_deg) > 150.0;
+    rolled += std::abs(pod.roll_deg) > 30.0;
   }
   EXPECT_EQ(tested, 1500);
   // The sweep really covers the corners it claims to.
@@ -114,6 +118,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
   EXPECT_GT(wrapped_heading, 50);
   EXPECT_GT(far, 50);
   EXPECT_GT(large_install, 100);
+  EXPECT_GT(rolled, 400);
 }
 
 // Level platform looking north, pod pointed 10° down: a simple scene for sign tests.
@@ -194,6 +199,39 @@ TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_NEAR(r.rayElevationDeg(), -10.0, 1e-9);
   EXPECT_NEAR(bearing(o.ins, r), 90.0, 1e-6);
+}
+
+// SPEC §10: positive gimbal roll turns the camera clockwise about its optical axis as
+// seen from behind it (MISB ST 0601's sensor relative roll), so the image's right edge
+// dips: a pixel right of centre then looks lower and lands nearer, a pixel above the
+// centre swings right. The centre pixel does not move.
+TEST(Signs, PositiveGimbalRollIsClockwiseSeenFromBehind) {
+  const Geolocator locator{test::ellipsoidConfig()};
+  Observation o = levelScene();
+  const Geolocation centre = locator.locate(o);
+  o.pixel.u = 500.0;
+  const double right_level = locator.locate(o).ground_range_m;
+  o.pod.roll_deg = 10.0;
+  const double right_rolled = locator.locate(o).ground_range_m;
+  EXPECT_LT(right_rolled, right_level - 100.0);
+  o.pod.roll_deg = -10.0;
+  EXPECT_GT(locator.locate(o).ground_range_m, right_level + 100.0);
+  o = levelScene();
+  o.pod.roll_deg = 10.0;
+  EXPECT_LT(distance(locator.locate(o).ecef, centre.ecef), 1e-6);
+  // 56 px above the centre is 0.96° above the axis (0.84 mm at 50 mm); rolled 10° it
+  // swings 0.96°·sin 10° = 0.17° to the right (0.17° of bearing at 10° depression).
+  o.pixel.v = 200.0;
+  EXPECT_NEAR(wrapDeg180(bearing(o.ins, locator.locate(o)) - bearing(o.ins, centre)), 0.167, 0.01);
+  o.pod.roll_deg = -10.0;
+  EXPECT_NEAR(wrapDeg180(bearing(o.ins, locator.locate(o)) - bearing(o.ins, centre)), -0.167, 0.01);
+  o.pod.roll_deg = 10.0;
+  // A pod that counts roll counter-clockwise, fed the negated angle, lands the same.
+  Config ccw = test::ellipsoidConfig();
+  ccw.pod.roll = -1.0;
+  Observation negated = o;
+  negated.pod.roll_deg = -10.0;
+  EXPECT_LT(distance(Geolocator{ccw}.locate(negated).ecef, locator.locate(o).ecef), 1e-6);
 }
 
 TEST(Signs, ConfiguredConventionsAreHonoured) {

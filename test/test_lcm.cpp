@@ -92,6 +92,30 @@ TEST(Lcm, CorruptCountIsRejectedBeforeDecoding) {
   EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size()));
 }
 
+// A rolling gimbal goes out as gimbal3_t (pod_t keeps its fingerprint, so logs
+// recorded with it still read); both come back as pod samples, the roll included.
+TEST(Lcm, ARollingGimbalTravelsAsGimbal3AndPodTStillDecodes) {
+  PodSample rolled{1682906400.5, {36.9, -12.25, 50.0}};
+  rolled.pod.roll_deg = -33.5;
+  const auto three_axis = encodePod(rolled);
+  EXPECT_EQ(lcm_types::typeOf({reinterpret_cast<const char*>(three_axis.data()), three_axis.size()}), lcm_types::kPod);
+  const auto back = decodePod(three_axis.data(), three_axis.size());
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->pod.roll_deg, -33.5);
+  EXPECT_EQ(back->pod.tilt_deg, -12.25);
+  EXPECT_EQ(back->pod.focal_mm, 50.0);
+  EXPECT_EQ(back->stamp, 1682906400.5);
+  EXPECT_FALSE(decodePod(three_axis.data(), three_axis.size() - 1));  // cut: refused
+  PodSample two_axis = rolled;
+  two_axis.pod.roll_deg = 0.0;
+  const auto plain = encodePod(two_axis);
+  EXPECT_EQ(plain.size() + 8, three_axis.size());  // pod_t: one double fewer
+  const auto plain_back = decodePod(plain.data(), plain.size());
+  ASSERT_TRUE(plain_back);
+  EXPECT_EQ(plain_back->pod.roll_deg, 0.0);
+  EXPECT_EQ(plain_back->pod.pan_deg, 36.9);
+}
+
 TEST(Lcm, LogWrittenByLcmsFileProviderIsReadBack) {
   const auto path = std::filesystem::temp_directory_path() / ("seageo_lcm_" + std::to_string(::getpid()) + ".lcmlog");
   {

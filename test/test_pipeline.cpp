@@ -82,6 +82,30 @@ TEST(EndToEnd, NoiseFreeFlightWithinFiveCentimetresToFiveKilometres) {
   EXPECT_GT(farthest, 4900.0);
 }
 
+// A three-axis gimbal rolling ±40° through the flight (8°/s at most): its roll travels
+// with the pod samples and is interpolated between them, so the noise-free answer
+// stays within the same 5 cm (at 36°/s, a 7 s period, the 50 Hz samples' linear
+// interpolation alone costs 0.12 m at the far grazing targets); the same flight with
+// the roll dropped lands tens of metres off.
+TEST(EndToEnd, ARollingGimbalIsFollowedAndDroppingTheRollIsWrong) {
+  Scenario s = longRangePass();
+  s.gimbal_roll_deg = 40.0;
+  s.gimbal_roll_period_s = 30.0;
+  Simulation sim = simulate(s);
+  double largest_roll = 0.0;
+  for (const auto& p : sim.pod) largest_roll = std::max(largest_roll, std::abs(p.pod.roll_deg));
+  EXPECT_GT(largest_roll, 39.0);
+  double worst = 0.0;
+  for (const auto& o : process(sim).outcomes) {
+    ASSERT_TRUE(o.result.ok()) << o.result.detail;
+    worst = std::max(worst, o.error->error_m);
+  }
+  EXPECT_LT(worst, 0.05);
+  for (auto& p : sim.pod) p.pod.roll_deg = 0.0;
+  const Processed unrolled = process(sim);
+  EXPECT_GT(unrolled.report.overall().errors_m.percentile(95), 10.0);
+}
+
 TEST(EndToEnd, NoisyFlightErrorsMatchTheReportedUncertainty) {
   Scenario s = longRangePass();
   setTable21Noise(s);

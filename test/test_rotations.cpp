@@ -51,13 +51,13 @@ TEST(Euler, RecoveryRoundTripsIncludingNorth) {
 
 TEST(Gimbal, ReferencePodPanCcwTiltUp) {
   const GimbalSigns reference;
-  const Eigen::Vector3d left = podBaseFromCamera(deg2rad(90), 0, reference) * kForward;
+  const Eigen::Vector3d left = podBaseFromCamera(deg2rad(90), 0, 0, reference) * kForward;
   EXPECT_TRUE(left.isApprox(-kRight, 1e-12));  // ccw seen from above: forward → left
-  const Eigen::Vector3d up = podBaseFromCamera(0, deg2rad(30), reference) * kForward;
+  const Eigen::Vector3d up = podBaseFromCamera(0, deg2rad(30), 0, reference) * kForward;
   EXPECT_NEAR(up.z(), 0.5, 1e-12);
   const GimbalSigns flipped{-1.0, -1.0};
-  EXPECT_TRUE((podBaseFromCamera(deg2rad(-90), deg2rad(-30), flipped) * kForward)
-                  .isApprox(podBaseFromCamera(deg2rad(90), deg2rad(30), reference) * kForward, 1e-12));
+  EXPECT_TRUE((podBaseFromCamera(deg2rad(-90), deg2rad(-30), 0, flipped) * kForward)
+                  .isApprox(podBaseFromCamera(deg2rad(90), deg2rad(30), 0, reference) * kForward, 1e-12));
 }
 
 TEST(Wrap, Ranges) {

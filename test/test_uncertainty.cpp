@@ -47,6 +47,7 @@ struct Geometry {
   double azimuth_deg;   ///< of the target from the platform
   double focal_mm;
   double sigma_focal_mm;
+  double gimbal_roll_deg = 0.0, sigma_gimbal_roll_deg = 0.0;  ///< a three-axis gimbal's
 };
 
 class MonteCarlo : public ::testing::TestWithParam<Geometry> {};
@@ -55,6 +56,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
   const Geometry g = GetParam();
   Config config;
   config.sigmas.focal_mm = g.sigma_focal_mm;
+  config.sigmas.gimbal_roll_deg = g.sigma_gimbal_roll_deg;
   const Geolocator nominal_locator{config};
   const SigmaConfig& s = config.sigmas;
 
@@ -65,6 +67,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
                             std::cos(deg2rad(g.azimuth_deg)) * std::cos(depression), -std::sin(depression));
   // Point the pod a little off the target so the pixel is off-centre.
   o.pod = test::pointAt(config, o.ins, aim, g.focal_mm);
+  o.pod.roll_deg = g.gimbal_roll_deg;
   o.pixel = {400.0, 200.0};
   o.surface_height_m = 0.0;
   const Geolocation nominal = nominal_locator.locate(o);
@@ -97,6 +100,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     p.pod.pan_deg += s.pan_deg * normal(rng);
     p.pod.tilt_deg += s.tilt_deg * normal(rng);
     p.pod.focal_mm += s.focal_mm * normal(rng);
+    if (g.sigma_gimbal_roll_deg > 0.0) p.pod.roll_deg += g.sigma_gimbal_roll_deg * normal(rng);
     p.pixel.u += s.pixel_px * normal(rng);
     p.pixel.v += s.pixel_px * normal(rng);
     p.surface_height_m = s.surface_m * normal(rng);
@@ -123,8 +127,40 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Geometry{"helicopter_150m_1km", 150, 1000, 30, 1, -2, 75, 50, 0.0},
                       Geometry{"helicopter_300m_3km", 300, 3000, 200, -3, 4, 170, 100, 0.0},
                       Geometry{"uav_1000m_5km_rolled", 1000, 5000, 359.99, 5, 15, 300, 150, 0.2},
-                      Geometry{"ship_40m_500m", 40, 500, 0.01, 2, -6, 10, 25, 0.0}),
+                      Geometry{"ship_40m_500m", 40, 500, 0.01, 2, -6, 10, 25, 0.0},
+                      // A three-axis gimbal rolled 35° whose roll is known to 0.3°: the
+                      // off-centre pixel swings about the image centre (the 16th input).
+                      Geometry{"uav_800m_4km_gimbal_roll", 800, 4000, 120, 2, -5, 200, 35, 0.0, 35.0, 0.3}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// The gimbal roll turns the image about its centre: with every other sigma zero, its
+// sigma alone gives the centre pixel no circle at all and a pixel 0.1 rad off the
+// axis one of metres (0.1 rad × 0.5° is 0.9 mrad, ~2.6 m across the 2.9 km line of
+// sight and more along the ground at 10° depression: 7.2 m computed).
+TEST(Propagation, GimbalRollSigmaMattersOffCentreOnly) {
+  Observation o;
+  o.ins = {38.86, 121.64, 500.0, 30.0, 1.0, -2.0};
+  o.pod = {180.0, -10.0, 50.0, 20.0};  // looking forward 10° down, the camera rolled 20°
+  Config rolling;
+  rolling.sigmas = SigmaConfig{};
+  for (double* sigma : {&rolling.sigmas.ins_horizontal_m, &rolling.sigmas.ins_horizontal_ppm, &rolling.sigmas.ins_height_m,
+                        &rolling.sigmas.ins_height_ppm, &rolling.sigmas.heading_deg, &rolling.sigmas.pitch_deg,
+                        &rolling.sigmas.roll_deg, &rolling.sigmas.pan_deg, &rolling.sigmas.tilt_deg,
+                        &rolling.sigmas.pixel_px, &rolling.sigmas.focal_mm, &rolling.sigmas.surface_m,
+                        &rolling.sigmas.install_deg}) {
+    *sigma = 0.0;
+  }
+  rolling.sigmas.gimbal_roll_deg = 0.5;
+  const Geolocator locator{rolling};
+  o.pixel = {320, 256};
+  const Geolocation centre = locator.locate(o);
+  o.pixel = {560, 500};
+  const Geolocation corner = locator.locate(o);
+  ASSERT_TRUE(centre.ok() && corner.ok());
+  EXPECT_LT(centre.cep95_m, 1e-6);
+  EXPECT_GT(corner.cep95_m, 3.0) << corner.cep95_m;
+  EXPECT_LT(corner.cep95_m, 30.0);
+}
 
 TEST(Propagation, SigmaGrowsWithRangeAndShrinksWithBetterSensors) {
   Observation o = test::workedExample();

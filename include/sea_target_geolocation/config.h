@@ -128,6 +128,8 @@ struct SigmaConfig {
   double roll_deg = 0.02;
   double pan_deg = 0.02;
   double tilt_deg = 0.02;
+  /// Gimbal roll about the optical axis: 0 by default (a two-axis gimbal has none).
+  double gimbal_roll_deg = 0.0;
   double pixel_px = 1.0;
   double focal_mm = 0.0;
   double surface_m = 0.5;            ///< geoid model + tide

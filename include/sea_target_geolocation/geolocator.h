@@ -86,10 +86,10 @@ struct PoseGeometry {
   Eigen::Matrix3d ecef_from_enu = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d enu_from_camera = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d ecef_from_camera = Eigen::Matrix3d::Identity();
-  /// For the eight angles of the chain (heading, pitch, roll, install heading, pitch,
-  /// roll, pan, tilt), the signed rotation axis of that angle in ECEF: a change δa
-  /// turns every ray d of the image by δd = δa · (axis × d).
-  std::array<Eigen::Vector3d, 8> rotation_axis_ecef;
+  /// For the nine angles of the chain (heading, pitch, roll, install heading, pitch,
+  /// roll, pan, tilt, gimbal roll), the signed rotation axis of that angle in ECEF: a
+  /// change δa turns every ray d of the image by δd = δa · (axis × d).
+  std::array<Eigen::Vector3d, kChainAngles> rotation_axis_ecef;
   /// Surface height under the platform, the first guess of the intersection.
   double surface_height_nadir_m = 0.0;
   bool ok() const { return status == Status::Ok; }

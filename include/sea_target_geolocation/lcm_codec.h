@@ -40,6 +40,8 @@ constexpr const char* kPod = "seageo_lcm.pod_t";
 constexpr const char* kDetections = "seageo_lcm.detections_t";
 std::int64_t insFingerprint();
 std::int64_t podFingerprint();
+/// seageo_lcm.gimbal3_t: a three-axis pod on the pod channel (pod_t + roll_deg).
+std::int64_t gimbal3Fingerprint();
 std::int64_t detectionsFingerprint();
 /// The type name for the fingerprint a message starts with, or "unknown type".
 std::string typeOf(std::string_view data);

@@ -24,6 +24,8 @@ struct PodAngles {
   double pan_deg = 0.0;
   double tilt_deg = 0.0;
   double focal_mm = 0.0;
+  /// About the optical axis; 0 for a two-axis gimbal (SPEC §10).
+  double roll_deg = 0.0;
 };
 
 struct InsSample {

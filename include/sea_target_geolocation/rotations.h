@@ -63,18 +63,21 @@ struct HeadingPitchRoll {
 };
 HeadingPitchRoll headingPitchRollFromRotation(const Eigen::Matrix3d& rotation);
 
-/// Sign of the pan and tilt angles as reported by a pod (`pod.pan_positive`,
-/// `pod.tilt_positive`). +1 is the reference pod: pan counter-clockwise seen from
-/// above, tilt up.
+/// Sign of the pan, tilt and roll angles as reported by a pod (`pod.pan_positive`,
+/// `pod.tilt_positive`, `pod.roll_positive`). +1 is the reference pod: pan
+/// counter-clockwise seen from above, tilt up, roll clockwise about the optical axis
+/// seen from behind the camera (MISB ST 0601's sensor relative roll).
 struct GimbalSigns {
   double pan = +1.0;
   double tilt = +1.0;
+  double roll = +1.0;
 };
 
-/// @brief C_pod_base←camera = Az(s_pan·pan) · Ax(s_tilt·tilt) (SPEC §2).
-inline Eigen::Matrix3d podBaseFromCamera(double pan_rad, double tilt_rad,
+/// @brief C_pod_base←camera = Az(s_pan·pan) · Ax(s_tilt·tilt) · Ay(s_roll·roll) (SPEC §2,
+/// §10): the roll turns the camera about its optical axis (+y), last.
+inline Eigen::Matrix3d podBaseFromCamera(double pan_rad, double tilt_rad, double roll_rad,
                                          const GimbalSigns& signs) {
-  return Az(signs.pan * pan_rad) * Ax(signs.tilt * tilt_rad);
+  return Az(signs.pan * pan_rad) * Ax(signs.tilt * tilt_rad) * Ay(signs.roll * roll_rad);
 }
 
 /// Wraps an angle in degrees to (−180, 180].

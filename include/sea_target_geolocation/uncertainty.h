@@ -12,9 +12,12 @@ namespace sea_target_geolocation {
 /// The indices of the inputs of the uncertainty propagation.
 enum UncertaintyInput : int {
   kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
-  kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt,
+  kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt, kPodRoll,
   kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
 };
+
+/// The angles of the rotation chain, heading (kInsHeading) to gimbal roll (kPodRoll).
+constexpr int kChainAngles = 9;
 
 /// d(east, north of the target)/d(input): metres per metre, radian, pixel or mm.
 using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;

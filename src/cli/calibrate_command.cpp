@@ -1,4 +1,5 @@
 // seageo calibrate: installation angles from surveyed points.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -64,8 +65,12 @@ std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config
 void writePoints(const std::string& path, const std::vector<CalibrationPoint>& points) {
   OutputFile points_file(path);
   std::ostream& csv = points_file.stream();
+  // pod_roll_deg only for a gimbal that rolls: a two-axis pod's file stays as it was.
+  const bool roll = std::any_of(points.begin(), points.end(),
+                                [](const CalibrationPoint& p) { return p.observation.pod.roll_deg != 0.0; });
   csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
-         "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m\n";
+         "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m"
+      << (roll ? ",pod_roll_deg\n" : "\n");
   for (const auto& p : points) {
     const Observation& ob = p.observation;
     std::string line = p.id;
@@ -77,6 +82,10 @@ void writePoints(const std::string& path, const std::vector<CalibrationPoint>& p
     for (const auto& [value, decimals] : fields) {
       line += ',';
       appendFixed(line, value, decimals);
+    }
+    if (roll) {
+      line += ',';
+      appendFixed(line, ob.pod.roll_deg, 8);
     }
     csv << line << "\n";
   }

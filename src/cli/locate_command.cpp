@@ -41,8 +41,8 @@ struct LocateOptions {
 const std::array<const char*, 11> kRequiredFields{"ins_lat_deg", "ins_lon_deg", "ins_height_m", "heading_deg",
                                                   "pitch_deg",   "roll_deg",    "pan_deg",      "tilt_deg",
                                                   "focal_mm",    "u_px",        "v_px"};
-const std::array<const char*, 4> kOptionalFields{"surface_height_m", "truth_lat_deg", "truth_lon_deg",
-                                                 "truth_height_m"};
+const std::array<const char*, 5> kOptionalFields{"surface_height_m", "pod_roll_deg", "truth_lat_deg",
+                                                 "truth_lon_deg", "truth_height_m"};
 
 std::string optionName(const std::string& column) {
   std::string name = "--" + column;
@@ -110,6 +110,7 @@ int locateOne(const LocateOptions& options, LocateRun& run) {
   obs.ins = {value("ins_lat_deg"), value("ins_lon_deg"), value("ins_height_m"),
              value("heading_deg"), value("pitch_deg"),   value("roll_deg")};
   obs.pod = {value("pan_deg"), value("tilt_deg"), value("focal_mm")};
+  if (options.values.count("pod_roll_deg")) obs.pod.roll_deg = value("pod_roll_deg");
   obs.pixel = {value("u_px"), value("v_px")};
   if (options.values.count("surface_height_m")) obs.surface_height_m = value("surface_height_m");
   const int truth_fields = static_cast<int>(options.values.count("truth_lat_deg") +
@@ -226,7 +227,7 @@ Runner addLocateCommand(CLI::App& app) {
   addConfigOption(cmd, options->configs);
   auto* input = cmd->add_option("--input", options->input,
                                 "Observations CSV: id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,"
-                                "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,truth_*]");
+                                "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,pod_roll_deg][,truth_*]");
   cmd->add_option("--model", options->model, "iesi: exact curved surface (default); aop: flat-earth baseline")
       ->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_flag("--json", options->json, "One JSON object per result instead of CSV");

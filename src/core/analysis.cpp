@@ -31,11 +31,12 @@ void perturb(Observation& o, const std::string& input, double step) {
   else if (input == "roll") o.ins.roll_deg += step;
   else if (input == "pan") o.pod.pan_deg += step;
   else if (input == "tilt") o.pod.tilt_deg += step;
+  else if (input == "gimbal_roll") o.pod.roll_deg += step;
   else if (input == "pixel_u") o.pixel.u += step;
   else if (input == "pixel_v") o.pixel.v += step;
   else if (input == "focal") o.pod.focal_mm += step;
   else throw std::invalid_argument("unknown sensitivity input '" + input +
-                                   "' (height, heading, pitch, roll, pan, tilt, pixel_u, pixel_v, focal)");
+                                   "' (height, heading, pitch, roll, pan, tilt, gimbal_roll, pixel_u, pixel_v, focal)");
 }
 
 }  // namespace
@@ -107,6 +108,8 @@ Observation drawnObservation(const Config& config, const Observation& o, const s
   p.ins.roll_deg += rad2deg(sigma[kInsRoll]) * normal(rng);
   p.pod.pan_deg += rad2deg(sigma[kPodPan]) * normal(rng);
   p.pod.tilt_deg += rad2deg(sigma[kPodTilt]) * normal(rng);
+  // Drawn only for a rolling gimbal, so that the draws of a two-axis one stay the same.
+  if (sigma[kPodRoll] > 0.0) p.pod.roll_deg += rad2deg(sigma[kPodRoll]) * normal(rng);
   p.pixel.u += sigma[kPixelU] * normal(rng);
   p.pixel.v += sigma[kPixelV] * normal(rng);
   p.pod.focal_mm += sigma[kFocal] * normal(rng);

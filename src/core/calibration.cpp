@@ -37,7 +37,7 @@ CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoi
   v.body = (enu_from_body.transpose() * enu).normalized();
   v.up = enu_from_body.transpose() * Eigen::Vector3d::UnitZ();
   const CameraModel camera(config.camera);
-  v.pod = (podBaseFromCamera(deg2rad(o.pod.pan_deg), deg2rad(o.pod.tilt_deg), config.pod) *
+  v.pod = (podBaseFromCamera(deg2rad(o.pod.pan_deg), deg2rad(o.pod.tilt_deg), deg2rad(o.pod.roll_deg), config.pod) *
            camera.rayFromPixel(o.pixel, o.pod.focal_mm))
               .normalized();
   return v;

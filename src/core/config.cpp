@@ -153,6 +153,7 @@ const std::vector<Key>& keys() {
     k.push_back(list<5>("camera", "distortion", SEAGEO_AT(camera.distortion), noCheck));
     k.push_back(named<double>("pod", "pan_positive", SEAGEO_AT(pod.pan), {{"ccw", 1.0}, {"cw", -1.0}}));
     k.push_back(named<double>("pod", "tilt_positive", SEAGEO_AT(pod.tilt), {{"up", 1.0}, {"down", -1.0}}));
+    k.push_back(named<double>("pod", "roll_positive", SEAGEO_AT(pod.roll), {{"cw", 1.0}, {"ccw", -1.0}}));
     k.push_back(field("install", "heading_deg", SEAGEO_AT(install.heading_deg), anyNumber));
     k.push_back(field("install", "pitch_deg", SEAGEO_AT(install.pitch_deg), anyNumber));
     k.push_back(field("install", "roll_deg", SEAGEO_AT(install.roll_deg), anyNumber));
@@ -198,6 +199,7 @@ const std::vector<Key>& keys() {
     k.push_back(field("sigmas", "roll_deg", SEAGEO_AT(sigmas.roll_deg), nonNegative));
     k.push_back(field("sigmas", "pan_deg", SEAGEO_AT(sigmas.pan_deg), nonNegative));
     k.push_back(field("sigmas", "tilt_deg", SEAGEO_AT(sigmas.tilt_deg), nonNegative));
+    k.push_back(field("sigmas", "gimbal_roll_deg", SEAGEO_AT(sigmas.gimbal_roll_deg), nonNegative));
     k.push_back(field("sigmas", "pixel_px", SEAGEO_AT(sigmas.pixel_px), nonNegative));
     k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
     k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));

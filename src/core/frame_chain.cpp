@@ -80,7 +80,10 @@ void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometr
                       Eigen::Isometry3d& pod_pan_from_pod_camera) {
   const Eigen::Matrix3d flu = rfuFromFlu();
   pod_base_from_pod_pan = pose(flu.transpose() * Az(config.pod.pan * deg2rad(pod.pan_deg)) * flu);
-  pod_pan_from_pod_camera = pose(flu.transpose() * Ax(config.pod.tilt * deg2rad(pod.tilt_deg)) * flu);
+  // The gimbal roll (SPEC §10) turns the camera about its own forward axis after the
+  // tilt: folded into pod_pan → pod_camera, so the frame names stay those of SPEC §6.
+  pod_pan_from_pod_camera = pose(flu.transpose() * Ax(config.pod.tilt * deg2rad(pod.tilt_deg)) *
+                                 Ay(config.pod.roll * deg2rad(pod.roll_deg)) * flu);
 }
 
 Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm) {

@@ -60,6 +60,7 @@ Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> g
   sigmas_[kInstallRoll] = deg2rad(install[2]);
   sigmas_[kPodPan] = deg2rad(s.pan_deg);
   sigmas_[kPodTilt] = deg2rad(s.tilt_deg);
+  sigmas_[kPodRoll] = deg2rad(s.gimbal_roll_deg);
   sigmas_[kPixelU] = s.pixel_px;
   sigmas_[kPixelV] = s.pixel_px;
   sigmas_[kFocal] = s.focal_mm;
@@ -97,19 +98,20 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
 
   g.ecef_from_enu = ecefFromEnu(g.lat_deg, g.lon_deg, g.height_m, g.ecef);
 
-  // The chain of SPEC §2: C_enu←B · C_B←P · C_P←C, eight elementary rotations.
+  // The chain of SPEC §2 and §10: C_enu←B · C_B←P · C_P←C, nine elementary rotations.
   const GimbalSigns& sign = config_.pod;
-  const std::array<Axis, 8> axis{Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X};
-  const std::array<double, 8> sense{-1, +1, +1, -1, +1, +1, sign.pan, sign.tilt};
-  const std::array<double, 8> angle{
+  const std::array<Axis, kChainAngles> axis{Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X,
+                                            Axis::Y, Axis::Z, Axis::X, Axis::Y};
+  const std::array<double, kChainAngles> sense{-1, +1, +1, -1, +1, +1, sign.pan, sign.tilt, sign.roll};
+  const std::array<double, kChainAngles> angle{
       deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg),
       deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg),
-      deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg)};
+      deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), deg2rad(pod.roll_deg)};
   // d = L_k · A_k(s_k·a_k) · R_k · r with L_k the product left of factor k, so
   // ∂d/∂a_k = L_k·s_k[e_k]×·A_k·R_k·r = (s_k·L_k·e_k) × d: each angle turns the ray
   // about its own axis carried into ENU by the rotations left of it.
   Eigen::Matrix3d left = Eigen::Matrix3d::Identity();
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < kChainAngles; ++k) {
     const int column = static_cast<int>(axis[k]);
     g.rotation_axis_ecef[k] = g.ecef_from_enu * (sense[k] * left.col(column));
     left = left * elementaryRotation(axis[k], sense[k] * angle[k]);
@@ -411,7 +413,8 @@ PositionJacobian Geolocator::jacobianAt(const PoseGeometry& pose, const Pixel& p
 
   PositionJacobian jacobian;
   for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
-  for (int k = 0; k < 8; ++k) {
+  static_assert(kPodRoll - kInsHeading + 1 == kChainAngles, "the chain's angles are contiguous inputs");
+  for (int k = 0; k < kChainAngles; ++k) {
     jacobian.col(kInsHeading + k) = to_en * (s * pose.rotation_axis_ecef[k].cross(big_d));
   }
   const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);

@@ -5,6 +5,7 @@
 
 #include "seageo_lcm/detections_t.hpp"
 #include "seageo_lcm/ins_t.hpp"
+#include "seageo_lcm/gimbal3_t.hpp"
 #include "seageo_lcm/pod_t.hpp"
 
 namespace sea_target_geolocation {
@@ -38,12 +39,13 @@ bool plausibleDetections(const void* data, std::size_t size) {
 namespace lcm_types {
 std::int64_t insFingerprint() { return seageo_lcm::ins_t::getHash(); }
 std::int64_t podFingerprint() { return seageo_lcm::pod_t::getHash(); }
+std::int64_t gimbal3Fingerprint() { return seageo_lcm::gimbal3_t::getHash(); }
 std::int64_t detectionsFingerprint() { return seageo_lcm::detections_t::getHash(); }
 std::string typeOf(std::string_view data) {
   if (data.size() < 8) return "unknown type";
   const std::int64_t hash = be64(data.data());
   if (hash == insFingerprint()) return kIns;
-  if (hash == podFingerprint()) return kPod;
+  if (hash == podFingerprint() || hash == gimbal3Fingerprint()) return kPod;
   if (hash == detectionsFingerprint()) return kDetections;
   return "unknown type";
 }
@@ -56,6 +58,13 @@ Maybe<InsSample> decodeIns(const void* data, std::size_t size) {
 }
 
 Maybe<PodSample> decodePod(const void* data, std::size_t size) {
+  if (size >= 8 && be64(static_cast<const char*>(data)) == lcm_types::gimbal3Fingerprint()) {
+    seageo_lcm::gimbal3_t m{};
+    if (!decode(data, size, m)) return Maybe<PodSample>::failed("does not decode as seageo_lcm.gimbal3_t");
+    PodSample s{secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
+    s.pod.roll_deg = m.roll_deg;
+    return s;
+  }
   seageo_lcm::pod_t m{};
   if (!decode(data, size, m)) return Maybe<PodSample>::failed("does not decode as seageo_lcm.pod_t");
   return PodSample{secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
@@ -99,6 +108,15 @@ std::vector<std::uint8_t> encodeIns(const InsSample& s) {
 }
 
 std::vector<std::uint8_t> encodePod(const PodSample& s) {
+  if (s.pod.roll_deg != 0.0) {  // a rolling gimbal needs the three-axis type
+    seageo_lcm::gimbal3_t m{};
+    m.utime = utimeFromSeconds(s.stamp);
+    m.pan_deg = s.pod.pan_deg;
+    m.tilt_deg = s.pod.tilt_deg;
+    m.roll_deg = s.pod.roll_deg;
+    m.focal_mm = s.pod.focal_mm;
+    return bytesOf(m);
+  }
   seageo_lcm::pod_t m{};
   m.utime = utimeFromSeconds(s.stamp);
   m.pan_deg = s.pod.pan_deg;

@@ -8,7 +8,7 @@ Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const Po
   return rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
          rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
                                       deg2rad(config.install.roll_deg)) *
-         podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), config.pod);
+         podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), deg2rad(pod.roll_deg), config.pod);
 }
 
 LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& r) {

@@ -25,6 +25,7 @@ ObservationColumns observationColumns(const CsvReader& table, bool require_truth
   c.u = table.requireColumn("u_px");
   c.v = table.requireColumn("v_px");
   c.surface = table.column("surface_height_m");
+  c.pod_roll = table.column("pod_roll_deg");
   if (require_truth) {
     c.truth_lat = table.requireColumn("truth_lat_deg");
     c.truth_lon = table.requireColumn("truth_lon_deg");
@@ -79,6 +80,7 @@ ObservationRecord parseObservation(const CsvReader& table, const ObservationColu
   number(c.pan, o.pod.pan_deg);
   number(c.tilt, o.pod.tilt_deg);
   number(c.focal, o.pod.focal_mm);
+  if (c.pod_roll) number(*c.pod_roll, o.pod.roll_deg);
   number(c.u, o.pixel.u);
   number(c.v, o.pixel.v);
   // An empty surface_height_m means "use the surface model" for that row.

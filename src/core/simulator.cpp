@@ -118,7 +118,9 @@ Handler podSection(Scenario& s) {
                   {"track_target", identifier(s.track_target)},
                   {"scan_rate_dps", aboveZero(s.scan_rate_dps)},
                   {"scan_half_width_deg", aboveZero(s.scan_half_width_deg)},
-                  {"focal_mm", aboveZero(s.focal_mm)}});
+                  {"focal_mm", aboveZero(s.focal_mm)},
+                  {"gimbal_roll_deg", num(s.gimbal_roll_deg)},
+                  {"gimbal_roll_period_s", aboveZero(s.gimbal_roll_period_s)}});
 }
 
 Handler targetsList(Scenario& s) {
@@ -321,6 +323,8 @@ class FlightSimulator {
   /// wave in pan at the scan rate, tilt toward the tracked target).
   PodAngles podAt(const InsPose& platform, double t) const {
     PodAngles pod = podAnglesToward(truth_config_, platform, directionTo(platform, targetAt(*tracked_, t)), s_.focal_mm);
+    // The roll turns the image about the optical axis: the pointing is unchanged.
+    pod.roll_deg = s_.gimbal_roll_deg * std::sin(2 * kPi * t / s_.gimbal_roll_period_s);
     if (s_.pod_mode == "track") return pod;
     const double period = 4.0 * s_.scan_half_width_deg / s_.scan_rate_dps;
     const double phase = std::fmod(t, period) / period;
@@ -429,6 +433,7 @@ void quantizeToFiles(Simulation& sim) {
     x.pod.pan_deg = quantize(x.pod.pan_deg, q::kAngle);
     x.pod.tilt_deg = quantize(x.pod.tilt_deg, q::kAngle);
     x.pod.focal_mm = quantize(x.pod.focal_mm, q::kFocal);
+    x.pod.roll_deg = quantize(x.pod.roll_deg, q::kAngle);
   }
   for (auto& d : sim.detections) {
     d.stamp = quantize(d.stamp, q::kStamp);

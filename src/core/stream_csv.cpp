@@ -53,6 +53,7 @@ void readPodCsv(const std::string& path, RecordedStreams& streams) {
   CsvReader reader = CsvReader::open(path);
   const std::size_t c_stamp = reader.requireColumn("stamp"), c_pan = reader.requireColumn("pan_deg"),
                     c_tilt = reader.requireColumn("tilt_deg"), c_focal = reader.requireColumn("focal_mm");
+  const auto c_roll = reader.column("roll_deg");  // a three-axis gimbal's (SPEC §10)
   reserveLarge(streams.pod, reader.sizeBytes() / 32);  // rows are ~50 bytes: one allocation
   CsvRow row;
   while (reader.next(row)) {
@@ -62,6 +63,7 @@ void readPodCsv(const std::string& path, RecordedStreams& streams) {
     p.number(c_pan, s.pod.pan_deg);
     p.number(c_tilt, s.pod.tilt_deg);
     p.number(c_focal, s.pod.focal_mm);
+    if (c_roll) p.number(*c_roll, s.pod.roll_deg);
     if (p.ok()) {
       streams.addPod(s, [&] { return reader.where(row); });
     } else {
@@ -126,7 +128,9 @@ void writeInsCsv(const std::string& path, const std::vector<InsSample>& samples)
 }
 
 void writePodCsv(const std::string& path, const std::vector<PodSample>& samples) {
-  std::string text = "stamp,pan_deg,tilt_deg,focal_mm\n";
+  // roll_deg only for a gimbal that rolls: a two-axis pod's file keeps its four columns.
+  const bool roll = std::any_of(samples.begin(), samples.end(), [](const PodSample& s) { return s.pod.roll_deg != 0.0; });
+  std::string text = roll ? "stamp,pan_deg,tilt_deg,focal_mm,roll_deg\n" : "stamp,pan_deg,tilt_deg,focal_mm\n";
   for (const auto& s : samples) {
     appendStamp(text, s.stamp);
     text += ',';
@@ -135,6 +139,10 @@ void writePodCsv(const std::string& path, const std::vector<PodSample>& samples)
     appendFixed(text, s.pod.tilt_deg, precision::kAngle);
     text += ',';
     appendFixed(text, s.pod.focal_mm, precision::kFocal);
+    if (roll) {
+      text += ',';
+      appendFixed(text, s.pod.roll_deg, precision::kAngle);
+    }
     text += '\n';
   }
   writeFile(path, text);

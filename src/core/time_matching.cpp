@@ -69,6 +69,7 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w) {
   if (out.pan_deg < -360.0) out.pan_deg += 360.0;
   out.tilt_deg = a.tilt_deg + w * (b.tilt_deg - a.tilt_deg);
   out.focal_mm = a.focal_mm + w * (b.focal_mm - a.focal_mm);
+  out.roll_deg = wrapDeg180(lerpAngle(a.roll_deg, b.roll_deg, w));
   return out;
 }
 

@@ -11,7 +11,7 @@ namespace sea_target_geolocation {
 const char* uncertaintyInputName(int input) {
   static const char* names[kUncertaintyInputCount] = {
       "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
-      "install pitch", "install roll", "pod pan", "pod tilt", "pixel u", "pixel v", "focal length", "surface height"};
+      "install pitch", "install roll", "pod pan", "pod tilt", "pod roll", "pixel u", "pixel v", "focal length", "surface height"};
   return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
 }
 
@@ -86,7 +86,7 @@ bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod)
   switch (input) {
     case kInsEast: case kInsNorth: case kInsUp: case kInsHeading: case kInsPitch: case kInsRoll:
       return correlated_ins;
-    case kPodPan: case kPodTilt:
+    case kPodPan: case kPodTilt: case kPodRoll:
       return correlated_pod;
     case kPixelU: case kPixelV:
       return false;

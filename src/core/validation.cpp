@@ -23,6 +23,7 @@ const char* invalidIns(const InsPose& ins) {
 const char* invalidPod(const PodAngles& pod) {
   if (!within(pod.pan_deg, -360.0, 360.0)) return "pod pan not a number in [-360, 360]";
   if (!within(pod.tilt_deg, -180.0, 180.0)) return "pod tilt not a number in [-180, 180]";
+  if (!within(pod.roll_deg, -180.0, 180.0)) return "pod roll not a number in [-180, 180]";
   if (!within(pod.focal_mm, 1e-3, 1e4)) return "focal length not a number in (0, 10000] mm";
   return nullptr;
 }
