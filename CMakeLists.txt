@@ -27,6 +27,8 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
+# MPEG-TS demultiplexing of KLV data streams (MISB ST 0601 in full-motion video).
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
 # --- ROS messages (msg/) -----------------------------------------------------------
@@ -85,6 +87,8 @@ add_library(${PROJECT_NAME}_core
   src/core/geolocator.cpp
   src/core/gimbal.cpp
   src/core/image_annotation.cpp
+  src/core/klv.cpp
+  src/core/klv_streams.cpp
   src/core/lcm_codec.cpp
   src/core/lcm_log.cpp
   src/core/lcm_receiver.cpp
@@ -124,7 +128,7 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC
 # (GeographicLib's headers are in /usr/include; OpenCV's come with its imported targets.)
 target_link_libraries(${PROJECT_NAME}_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
-  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM)
+  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM PkgConfig::LIBAV)
 # The generated LCM headers: used inside this package only (the bridge, the tests).
 #catkin_lint: ignore_once missing_directory external_interface_path
 target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
@@ -242,7 +246,7 @@ if(SEAGEO_FUZZERS)
     target_compile_definitions(fuzz_${kind}_csv PRIVATE SEAGEO_FUZZ_KIND=${kind_index})
     list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${kind}_csv)
   endforeach()
-  foreach(name observations stamp config lcm lcm_log)
+  foreach(name observations stamp config lcm lcm_log klv)
     add_executable(fuzz_${name} EXCLUDE_FROM_ALL fuzz/fuzz_${name}.cpp)
     list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${name})
   endforeach()
@@ -268,7 +272,7 @@ if(BUILD_TESTING)
   set(SEAGEO_TESTS
     test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
     test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline test_map_shapes
-    test_target_tracker)
+    test_target_tracker test_klv)
   foreach(name ${SEAGEO_TESTS})
     add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
     target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
@@ -292,7 +296,7 @@ if(BUILD_TESTING)
       target_compile_definitions(fuzz_compiles_csv_${kind_index} PRIVATE SEAGEO_FUZZ_KIND=${kind_index})
       list(APPEND SEAGEO_FUZZ_COMPILES fuzz_compiles_csv_${kind_index})
     endforeach()
-    foreach(name observations stamp config lcm lcm_log)
+    foreach(name observations stamp config lcm lcm_log klv)
       add_library(fuzz_compiles_${name} OBJECT EXCLUDE_FROM_ALL fuzz/fuzz_${name}.cpp)
       list(APPEND SEAGEO_FUZZ_COMPILES fuzz_compiles_${name})
     endforeach()
@@ -391,7 +395,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
-  foreach(script process calibrate analyze faults locate tracks point)
+  foreach(script process calibrate analyze faults locate tracks point klv)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

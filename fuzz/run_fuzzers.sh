@@ -20,7 +20,7 @@ cmake --build "$build" --target fuzzers -j2 >"$build/fuzz/build.log" 2>&1 || { t
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 failed=0
-for target in ins_csv pod_csv detections_csv truth_csv observations stamp config lcm lcm_log; do
+for target in ins_csv pod_csv detections_csv truth_csv observations stamp config lcm lcm_log klv; do
   work=$build/fuzz/corpus_$target
   mkdir -p "$work"
   cp -n "$here/fuzz/corpus/$target/"* "$work/" 2>/dev/null || true

@@ -12,6 +12,8 @@ PACKAGES=(
   # core libraries
   libeigen3-dev libgeographiclib-dev geographiclib-tools libopencv-dev
   libyaml-cpp-dev libproj-dev proj-data proj-bin libcli11-dev
+  # MPEG-TS demultiplexing (KLV data streams of full-motion video)
+  libavformat-dev libavcodec-dev libavutil-dev
   # LCM (its pkg-config file needs glib's)
   liblcm-dev liblcm-bin libglib2.0-dev
   # ROS 1 from Debian (not /opt/ros)

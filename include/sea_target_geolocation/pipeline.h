@@ -62,6 +62,13 @@ class Pipeline {
     jobs_ = std::max(1, jobs);
     return *this;
   }
+  /// The surface height at an image's time, where the recording says it (MISB ST 0601
+  /// frame-centre elevations, `--klv-surface frame-centre`); none: the surface model.
+  /// Called once per image; must be safe to call from several threads.
+  Pipeline& surfaceHeights(std::function<std::optional<double>(double stamp)> surface_at) {
+    surface_at_ = std::move(surface_at);
+    return *this;
+  }
 
  private:
   /// What an image's detections share: its pose, prepared at its first detection.
@@ -69,6 +76,7 @@ class Pipeline {
     double stamp = NAN;
     ImagePose image;
     PoseGeometry pose;
+    std::optional<double> surface_height_m;  ///< from surface_at_
   };
   DetectionOutcome outcomeOf(const DetectionRecord& record, const PoseTimeline& timeline, const TruthTable* truth,
                              PoseCache& cache) const;
@@ -79,6 +87,7 @@ class Pipeline {
   Model model_;
   Geolocator locator_;
   int jobs_ = 1;
+  std::function<std::optional<double>(double)> surface_at_;
 };
 
 }  // namespace sea_target_geolocation

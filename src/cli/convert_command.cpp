@@ -5,6 +5,7 @@
 
 #include "commands.h"
 #include "inputs.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/bag_io.h"
 #include "sea_target_geolocation/stream_csv.h"
@@ -15,6 +16,7 @@ namespace sea_target_geolocation::cli {
 namespace {
 
 struct ConvertOptions {
+  std::vector<std::string> configs;
   StreamInputs inputs;
   std::string to_csv, to_lcm_log, to_bag;
   std::string on_error = "skip";
@@ -29,8 +31,11 @@ int runConvert(const ConvertOptions& o) {
     std::cerr << "seageo convert: give exactly one of --to-csv DIR, --to-lcm-log FILE, --to-bag FILE\n";
     return kExitUsage;
   }
+  const auto loaded = loadCommandConfig(o.configs, "convert");
+  if (!loaded) return kExitUsage;
+  const Config config = o.inputs.klvConfig(*loaded);
   try {
-    const auto input = o.inputs.open();
+    const auto input = o.inputs.open(config);
     const RecordedStreams& streams = input->streams;
     // What cannot be converted is said, never dropped without a word.
     std::uint64_t skipped = reportInputProblems(streams, false, "convert");
@@ -55,6 +60,13 @@ int runConvert(const ConvertOptions& o) {
       writeInsCsv(o.to_csv + "/ins.csv", streams.ins);
       writePodCsv(o.to_csv + "/pod.csv", streams.pod);
       writeDetectionsCsv(o.to_csv + "/detections.csv", detections);
+      // The KLV's angles mean what they mean under ST 0601's conventions: the
+      // configuration to process the CSVs with says so.
+      if (!o.inputs.klv.empty()) {
+        writeFileAtomically(o.to_csv + "/config.yaml",
+                            "# Written by seageo convert --klv: MISB ST 0601's conventions for these CSVs.\n" +
+                                configToYaml(config));
+      }
     } else if (!o.to_lcm_log.empty()) {
       writeLcmLog(o.to_lcm_log, streams.ins, streams.pod, detections);
     } else {
@@ -75,6 +87,7 @@ int runConvert(const ConvertOptions& o) {
 Runner addConvertCommand(CLI::App& app) {
   auto o = std::make_shared<ConvertOptions>();
   CLI::App* cmd = app.add_subcommand("convert", "Convert recorded INS, pod and detection streams between CSV, LCM log and rosbag");
+  addConfigOption(cmd, o->configs);
   o->inputs.addOptions(cmd);
   cmd->add_option("--to-csv", o->to_csv, "Write DIR/ins.csv, DIR/pod.csv, DIR/detections.csv");
   cmd->add_option("--to-lcm-log", o->to_lcm_log, "Write an LCM log (channels INS, POD, DETECTIONS)");

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "sea_target_geolocation/klv_streams.h"
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/ros/bag_io.h"
 #include "sea_target_geolocation/stream_csv.h"
@@ -14,6 +15,8 @@ void StreamInputs::addOptions(CLI::App* cmd) {
   cmd->add_option("--detections", detections, "detections.csv: stamp,frame,target_id,u_px,v_px");
   cmd->add_option("--lcm-log", lcm_log, "LCM log instead of the CSVs (our types found on any channel)");
   cmd->add_option("--bag", bag, "rosbag instead of the CSVs (our message types found on any topic)");
+  cmd->add_option("--klv", klv,
+                  "MISB ST 0601 KLV (raw, or MPEG-TS) for the INS and pod, with --detections on its time stamps");
   cmd->add_option("--ins-topic", topics.ins, "--bag: topic of the InsSolution messages (default: found by type)");
   cmd->add_option("--pod-topic", topics.pod, "--bag: topic of the PodState messages (default: found by type)");
   cmd->add_option("--detections-topic", topics.detections,
@@ -25,10 +28,17 @@ void StreamInputs::addOptions(CLI::App* cmd) {
 }
 
 std::string StreamInputs::usageError() const {
+  if (!klv.empty()) {
+    if (detections.empty() || !ins.empty() || !pod.empty() || !lcm_log.empty() || !bag.empty()) {
+      return "--klv FILE takes the pose from the KLV: give it with --detections only";
+    }
+    return "";
+  }
   const bool csv = !ins.empty() || !pod.empty() || !detections.empty();
   const int sources = csv + !lcm_log.empty() + !bag.empty();
   if (sources != 1 || (csv && (ins.empty() || pod.empty() || detections.empty()))) {
-    return "give either --ins, --pod and --detections (CSV), or --lcm-log FILE, or --bag FILE";
+    return "give either --ins, --pod and --detections (CSV), or --lcm-log FILE, or --bag FILE, or --klv FILE "
+           "with --detections";
   }
   const bool some_topic = !topics.ins.empty() || !topics.pod.empty() || !topics.detections.empty();
   const bool some_channel = !channels.ins.empty() || !channels.pod.empty() || !channels.detections.empty();
@@ -38,12 +48,27 @@ std::string StreamInputs::usageError() const {
 }
 
 std::unique_ptr<RecordedInput> StreamInputs::open() const {
+  if (!klv.empty()) throw std::runtime_error("--klv is read by process, convert and locate only");
   if (!lcm_log.empty()) return openLcmLog(lcm_log, channels);
   if (!bag.empty()) return inputInMemory(readBag(bag, topics));
   return openCsvInput(ins, pod, detections);
 }
 
+std::unique_ptr<RecordedInput> StreamInputs::open(const Config& config) const {
+  if (!klv.empty()) return openKlvInput(klv, detections, config);
+  return open();
+}
+
+Config StreamInputs::klvConfig(Config config) const {
+  if (!klv.empty()) applyKlvConventions(config);
+  return config;
+}
+
 std::string StreamInputs::describe() const {
+  if (!klv.empty()) {
+    return "MISB ST 0601 KLV `" + klv + "` (installation identity, pan = sensor relative azimuth cw, tilt = "
+           "relative elevation, roll = relative roll cw), detections `" + detections + "`";
+  }
   if (!lcm_log.empty()) return "LCM log `" + lcm_log + "`";
   if (!bag.empty()) return "rosbag `" + bag + "`";
   return "INS `" + ins + "`, pod `" + pod + "`, detections `" + detections + "`";

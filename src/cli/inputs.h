@@ -6,12 +6,13 @@
 #include <memory>
 #include <string>
 
+#include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation::cli {
 
 struct StreamInputs {
-  std::string ins, pod, detections, lcm_log, bag;
+  std::string ins, pod, detections, lcm_log, bag, klv;
   StreamNames topics, channels;  ///< for --bag, --lcm-log; empty names: found by type
 
   /// Registers --ins --pod --detections --lcm-log --bag and the topic and channel
@@ -22,6 +23,11 @@ struct StreamInputs {
   /// Opens the input: the pose streams read, the detections ready for passes.
   /// Throws InputError, CsvError or std::runtime_error on an input that cannot be used.
   std::unique_ptr<RecordedInput> open() const;
+  /// The same, and a KLV recording (--klv) with @p config (applyKlvConventions done:
+  /// see klvConfig()); the result is then a KlvInput.
+  std::unique_ptr<RecordedInput> open(const Config& config) const;
+  /// @p config with ST 0601's conventions when --klv is given (SPEC §10), else as it is.
+  Config klvConfig(Config config) const;
   /// "INS `a`, pod `b`, detections `c`" / "LCM log `x`" / "rosbag `y`", for reports.
   std::string describe() const;
 };

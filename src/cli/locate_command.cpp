@@ -15,6 +15,7 @@
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/csv.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/klv_streams.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/results_writer.h"
@@ -32,6 +33,7 @@ struct LocateOptions {
   std::string on_error = "skip";
   bool json = false;
   bool quiet = false;
+  std::string klv, klv_surface = "sea";
   // One observation given as options, named like the observations CSV columns.
   std::string id = "1";
   std::map<std::string, double> values;
@@ -184,9 +186,40 @@ int locateBatch(const LocateOptions& options, LocateRun& run) {
   return kExitOk;
 }
 
+/// --klv: the image centre of every packet, id = its index among the file's packets.
+int locateKlv(const LocateOptions& options, const Config& config, LocateRun& run) {
+  try {
+    const auto input = openKlvInput(options.klv, config);
+    ResultWriter writer(run.out, run.format, {"id"}, false);
+    const Pixel centre{config.camera.principalU(), config.camera.principalV()};
+    for (std::size_t i = 0; i < input->producer.size(); ++i) {
+      const KlvProducerView& view = input->producer[i];
+      Geolocation result;
+      if (view.ins && view.pod) {
+        std::optional<double> surface;
+        if (options.klv_surface == "frame-centre" && view.frame_centre) surface = view.frame_centre->height_m;
+        result = run.locator.locate(run.locator.prepare(*view.ins, *view.pod), centre, surface, run.model);
+      } else {
+        result.status = Status::InvalidInput;
+        result.detail = view.problem.c_str();
+      }
+      const std::string id = std::to_string(i);
+      writer.write({id}, centre, result, std::nullopt);
+      run.accounting.add(result, [&] { return options.klv + ": packet at byte " + std::to_string(view.offset); }, id);
+    }
+    writer.flush();
+  } catch (const std::exception& e) {
+    std::cerr << "seageo locate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+  if (!options.quiet) run.accounting.summary(std::cerr);
+  return kExitOk;
+}
+
 int runLocate(const LocateOptions& options) {
-  const auto config = loadCommandConfig(options.configs, "locate");
+  auto config = loadCommandConfig(options.configs, "locate");
   if (!config) return kExitUsage;
+  if (!options.klv.empty()) applyKlvConventions(*config);  // SPEC §10
   std::unique_ptr<Geolocator> locator;
   try {
     locator = std::make_unique<Geolocator>(*config);  // may open a geoid dataset
@@ -206,7 +239,9 @@ int runLocate(const LocateOptions& options) {
   Accounting accounting(options.quiet);
   LocateRun run{*locator, options.model == "aop" ? Model::Aop : Model::Iesi, file ? file->stream() : std::cout,
                 options.json ? OutputFormat::Json : OutputFormat::Csv, accounting};
-  const int located = options.input.empty() ? locateOne(options, run) : locateBatch(options, run);
+  const int located = !options.klv.empty()     ? locateKlv(options, *config, run)
+                      : options.input.empty() ? locateOne(options, run)
+                                              : locateBatch(options, run);
   if (located != kExitOk) return located;
   if (!file) return run.out ? kExitOk : kExitFailure;
   try {
@@ -228,6 +263,12 @@ Runner addLocateCommand(CLI::App& app) {
   auto* input = cmd->add_option("--input", options->input,
                                 "Observations CSV: id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,"
                                 "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,pod_roll_deg][,truth_*]");
+  auto* klv = cmd->add_option("--klv", options->klv,
+                              "MISB ST 0601 KLV (raw or MPEG-TS): the image centre of every packet (id = its index)")
+                  ->excludes(input);
+  cmd->add_option("--klv-surface", options->klv_surface,
+                  "--klv: sea (default) or frame-centre (each packet's frame-centre height)")
+      ->check(CLI::IsMember({"sea", "frame-centre"}));
   cmd->add_option("--model", options->model, "iesi: exact curved surface (default); aop: flat-earth baseline")
       ->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_flag("--json", options->json, "One JSON object per result instead of CSV");
@@ -235,12 +276,13 @@ Runner addLocateCommand(CLI::App& app) {
   cmd->add_option("--on-error", options->on_error, "Malformed rows: skip (reported, INVALID_INPUT) or fail")
       ->check(CLI::IsMember({"skip", "fail"}));
   cmd->add_flag("--quiet", options->quiet, "No per-row messages or summary on stderr");
-  cmd->add_option("--id", options->id, "Id of the single observation")->excludes(input);
+  cmd->add_option("--id", options->id, "Id of the single observation")->excludes(input)->excludes(klv);
   auto add_value = [&](const char* column, bool required) {
     cmd->add_option_function<double>(
            optionName(column), [options, column](double v) { options->values[column] = v; },
            std::string(required ? "Single observation: " : "Single observation, optional: ") + column)
-        ->excludes(input);
+        ->excludes(input)
+        ->excludes(klv);
   };
   for (const char* column : kRequiredFields) add_value(column, true);
   for (const char* column : kOptionalFields) add_value(column, false);

@@ -14,6 +14,7 @@
 
 #include "commands.h"
 #include "inputs.h"
+#include "sea_target_geolocation/klv_streams.h"
 #include "sea_target_geolocation/observations.h"
 #include "sea_target_geolocation/map_writer.h"
 #include "sea_target_geolocation/numbers.h"
@@ -42,6 +43,7 @@ struct ProcessOptions {
   bool no_plots = false;
   bool quiet = false;
   int jobs = 1;
+  std::string klv_surface = "sea";
 };
 
 /// Every file `process` may write. Those a run does not write are removed when it
@@ -49,7 +51,7 @@ struct ProcessOptions {
 const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
                                 "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
                                 "error_vs_range.png", "filter_angles.png", "tracks.csv",
-                                "tracks.gpx", "tracks.nmea"};
+                                "tracks.gpx", "tracks.nmea", "klv_consistency.csv"};
 
 /// The outputs of one run, staged under temporary names until commit().
 class StagedOutputs {
@@ -230,8 +232,13 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   OutcomeSink sink(outputs.file("results.csv"), with_truth, streams, config.tracking, o.quiet);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
+  const auto* klv_input = dynamic_cast<const KlvInput*>(&input);
+  std::function<std::optional<double>(double)> surface_at;
+  if (klv_input && o.klv_surface == "frame-centre") {
+    surface_at = [klv_input](double stamp) { return klv_input->frameCentreHeightAt(stamp); };
+  }
   const auto detections = input.detections();
-  const auto summary = Pipeline(config, model).jobs(o.jobs).run(
+  const auto summary = Pipeline(config, model).jobs(o.jobs).surfaceHeights(surface_at).run(
       streams, *detections, with_truth, [&](const DetectionOutcome& outcome) { sink(outcome); },
       [&](double fraction) {
         if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
@@ -245,7 +252,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     Config raw = config;
     raw.filter.enabled = false;
     const auto again = input.detections();
-    Pipeline(raw, model).jobs(o.jobs).run(streams, *again, with_truth,
+    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface_at).run(streams, *again, with_truth,
                                           [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
@@ -262,8 +269,15 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (with_truth) sink.map.addTruth(truth);
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
-                                "; surface " + config.surface.model + "; time matching " + matchModeName(config.time_matching.mode) + ".";
-  outputs.text("report.md", sink.report.markdown("seageo process report", described));
+                                "; surface " + (surface_at ? std::string("each KLV packet's frame-centre height (sea where a packet has none)") : config.surface.model) + "; time matching " + matchModeName(config.time_matching.mode) + ".";
+  std::string markdown = sink.report.markdown("seageo process report", described);
+  if (klv_input) {
+    // The producer's own frame centre and slant range beside ours, packet by packet.
+    const auto consistency = klvConsistency(config, *klv_input);
+    outputs.text("klv_consistency.csv", klvConsistencyCsv(consistency));
+    markdown += klvConsistencyMarkdown(consistency, klv_input->stats);
+  }
+  outputs.text("report.md", markdown);
   outputs.text("report.json", sink.report.json(described));
   outputs.text("results.geojson", sink.map.geojson());
   outputs.text("results.kml", sink.map.kml());
@@ -282,8 +296,9 @@ int runProcess(const ProcessOptions& o) {
   }
   std::unique_ptr<RecordedInput> input;
   TruthTable truth;
+  const Config run_config = o.inputs.klvConfig(*config);
   try {
-    input = o.inputs.open();
+    input = o.inputs.open(run_config);
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
@@ -294,7 +309,7 @@ int runProcess(const ProcessOptions& o) {
   std::optional<PlotScript> plots;
   if (!o.no_plots) plots.emplace(o);
   try {
-    const std::string plot_data = locateAndWrite(o, *config, *input, truth);
+    const std::string plot_data = locateAndWrite(o, run_config, *input, truth);
     if (plots) plots->draw(plot_data);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
@@ -318,6 +333,9 @@ Runner addProcessCommand(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Threads that locate (the outputs are byte-identical to one)")
       ->check(CLI::Range(1, 64));
   cmd->add_flag("--quiet", o->quiet, "No messages on stderr");
+  cmd->add_option("--klv-surface", o->klv_surface,
+                  "--klv: sea (the configured surface, default) or frame-centre (each packet's frame-centre height)")
+      ->check(CLI::IsMember({"sea", "frame-centre"}));
   return [o] { return runProcess(*o); };
 }
 

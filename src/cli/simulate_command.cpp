@@ -33,7 +33,7 @@ int runSimulate(const SimulateOptions& options) {
     writeBag(options.out + "/flight.bag", sim.ins, sim.pod, sim.detections);
     std::cerr << "simulate: " << sim.ins.size() << " INS, " << sim.pod.size() << " pod samples, "
               << sim.detections.size() << " detections of " << scenario.targets.size() << " targets over "
-              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, flight.lcmlog, flight.bag, config.yaml\n";
+              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, flight.{lcmlog,bag,klv,ts}, config.yaml\n";
   } catch (const std::exception& e) {
     std::cerr << "seageo simulate: " << e.what() << "\n";
     return kExitFailure;

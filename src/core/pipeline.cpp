@@ -64,9 +64,10 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
     cache.stamp = d.stamp;
     cache.image = timeline.at(d.stamp);
     cache.pose = poseGeometry(locator_, cache.image);
+    cache.surface_height_m = surface_at_ ? surface_at_(d.stamp) : std::nullopt;
   }
   outcome.platform = cache.image.platform;
-  outcome.result = locator_.locate(cache.pose, d.pixel, std::nullopt, model_);
+  outcome.result = locator_.locate(cache.pose, d.pixel, cache.surface_height_m, model_);
   if (truth) {
     const auto truth_point = truth->ecefAt(d.target_id, d.stamp);
     if (truth_point) outcome.truth = GeodeticPoint{truth_point->lat_deg, truth_point->lon_deg, truth_point->height_m};

@@ -11,9 +11,11 @@
 
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/gimbal.h"
+#include "sea_target_geolocation/klv_streams.h"
 #include "sea_target_geolocation/lcm_log.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/stream_csv.h"
 #include "sea_target_geolocation/surface.h"
 #include "sea_target_geolocation/truth.h"
@@ -459,12 +461,37 @@ Simulation simulate(const Scenario& s) {
   return out;
 }
 
+void writeKlvFiles(const Simulation& sim, const std::string& dir) {
+  // One packet per image, with the pose the CSV run matches to it (the files' own
+  // samples, interpolated), so that KLV → process differs from CSV → process only by
+  // the standard's quantisation.
+  RecordedStreams streams;
+  streams.ins = sim.ins;
+  streams.pod = sim.pod;
+  const PoseTimeline timeline = PoseTimeline::recorded(sim.config, streams, false);
+  const Geolocator locator(sim.config);
+  std::vector<std::vector<std::uint8_t>> packets;
+  std::vector<double> stamps;
+  std::string raw;
+  for (const auto& d : sim.detections) {
+    if (!stamps.empty() && d.stamp == stamps.back()) continue;
+    const ImagePose pose = timeline.at(d.stamp, true);
+    if (!pose.ok() || !pose.platform) continue;
+    packets.push_back(klv::encode(klvPacketOf(sim.config, locator, d.stamp, *pose.platform, pose.pod)));
+    stamps.push_back(d.stamp);
+    raw.append(reinterpret_cast<const char*>(packets.back().data()), packets.back().size());
+  }
+  writeFileAtomically(dir + "/flight.klv", raw);
+  klv::writeTransportStream(dir + "/flight.ts", packets, stamps);
+}
+
 void writeSimulationFiles(const Simulation& sim, const std::string& dir) {
   writeInsCsv(dir + "/ins.csv", sim.ins);
   writePodCsv(dir + "/pod.csv", sim.pod);
   writeDetectionsCsv(dir + "/detections.csv", sim.detections);
   writeTruthCsv(dir + "/truth.csv", sim.truth);
   writeLcmLog(dir + "/flight.lcmlog", sim.ins, sim.pod, sim.detections);
+  writeKlvFiles(sim, dir);
   writeFileAtomically(dir + "/config.yaml",
                       "# Written by seageo simulate: the nominal configuration to process this flight with.\n" +
                           configToYaml(sim.config));

@@ -1,0 +1,90 @@
+/**
+ * @file klv.h
+ * @brief MISB ST 0601 "UAS Datalink Local Set" KLV: the packets full-motion video
+ * carries its pose in, read and written by our own code (SMPTE ST 336 framing, BER
+ * lengths and BER-OID tags, the 16-bit checksum of tag 1, the standard's integer
+ * mappings and ST 1201 IMAPB). Which tag goes where in the locator: README, "MISB ST
+ * 0601".
+ */
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sea_target_geolocation {
+namespace klv {
+
+/// The universal label every ST 0601 packet starts with.
+constexpr std::array<std::uint8_t, 16> kUasLocalSetKey{0x06, 0x0E, 0x2B, 0x34, 0x02, 0x0B, 0x01, 0x01,
+                                                       0x0E, 0x01, 0x03, 0x01, 0x01, 0x00, 0x00, 0x00};
+
+/// The items of one packet that the locator uses; absent when the packet does not
+/// carry the tag or carries its error value ("out of range").
+struct UasPacket {
+  std::optional<std::uint64_t> time_us;  ///< tag 2: microseconds since 1970 (UTC, no leap seconds)
+  std::optional<double> platform_heading_deg, platform_pitch_deg, platform_roll_deg;  ///< 5, 6 / 90, 7 / 91
+  std::optional<double> sensor_lat_deg, sensor_lon_deg;                               ///< 13, 14
+  std::optional<double> sensor_msl_m, sensor_hae_m;                                   ///< 15, 75 / 104
+  std::optional<double> hfov_deg, vfov_deg;                                           ///< 16, 17
+  std::optional<double> relative_azimuth_deg, relative_elevation_deg, relative_roll_deg;  ///< 18, 19, 20
+  std::optional<double> slant_range_m;                                                ///< 21
+  std::optional<double> frame_lat_deg, frame_lon_deg, frame_msl_m, frame_hae_m;       ///< 23, 24, 25, 78
+  /// Tags 26–33: the corners' latitude and longitude offsets from the frame centre.
+  std::array<std::optional<double>, 4> corner_dlat_deg, corner_dlon_deg;
+  std::optional<int> version;  ///< tag 65
+  int unknown_tags = 0;        ///< items skipped: tags we do not read, or a known tag of a wrong length
+};
+
+/// What reading a byte stream found, besides the packets.
+struct ReadStats {
+  std::uint64_t packets = 0;           ///< ST 0601 packets whose checksum held
+  std::uint64_t bad_checksum = 0;      ///< ST 0601 packets refused: checksum wrong or missing
+  std::uint64_t malformed = 0;         ///< ST 0601 packets refused: an item runs past the set
+  std::uint64_t other_sets = 0;        ///< other SMPTE KLV sets skipped (security, VMTI, …)
+  std::uint64_t skipped_bytes = 0;     ///< bytes that began no KLV set (resynchronised past)
+  std::uint64_t truncated_bytes = 0;   ///< a last set cut short
+  std::vector<std::string> notes;      ///< the first problems, "byte N: why"
+};
+
+/// One packet read, with where it began.
+struct ReadPacket {
+  std::uint64_t offset = 0;
+  UasPacket packet;
+};
+
+/**
+ * @brief Every ST 0601 packet of @p data in order. A packet whose checksum fails or
+ * whose items do not fit is counted in @p stats and not returned; bytes between sets
+ * are skipped to the next universal label; other SMPTE sets are skipped by their
+ * length. Never throws on content.
+ */
+std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, ReadStats& stats);
+
+/// The packets of a file: raw KLV, or MPEG-TS (by its 0x47 sync bytes), whose KLV
+/// data streams are demultiplexed with libavformat. Throws InputError when the file
+/// cannot be read or a transport stream holds no KLV data stream.
+std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats);
+
+/// An MPEG-TS file (libavformat's muxer) with one KLV data stream holding @p packets,
+/// presented at @p stamps (seconds, one per packet). Throws std::runtime_error.
+void writeTransportStream(const std::string& path, const std::vector<std::vector<std::uint8_t>>& packets,
+                          const std::vector<double>& stamps);
+
+/// The checksum of tag 1 over @p size bytes (universal label to the checksum's
+/// length byte): the 16-bit sum of the bytes, even-indexed ones shifted left by 8.
+std::uint16_t checksum(const std::uint8_t* data, std::size_t size);
+
+/// One packet, every item of @p packet that is set (tag 2 first, the checksum last),
+/// with the standard's mappings; values outside a tag's range are clamped to it.
+std::vector<std::uint8_t> encode(const UasPacket& packet);
+
+/// ST 1201 IMAPB of @p bytes bytes over [@p lo, @p hi]: the value, or nothing for
+/// the reserved (special-value) codes. Exposed for tests.
+std::optional<double> imapbDecode(std::uint64_t code, int bytes, double lo, double hi);
+std::uint64_t imapbEncode(double value, int bytes, double lo, double hi);
+
+}  // namespace klv
+}  // namespace sea_target_geolocation

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# MISB ST 0601 end to end (issue 17): simulate writes its flight as raw KLV and as
+# MPEG-TS; process, convert and locate read them under the standard's conventions;
+# the producer's frame centre is reported beside ours; damaged, cut and foreign
+# files are counted or refused by name, every detection still accounted for.
+# Usage: test_klv.sh SEAGEO SOURCE_DIR
+set -u
+seageo=$1
+src=$2
+source "$(dirname "$0")/common.sh"
+rows() { grep -vcE '^\s*(#|$)' "$1" | awk '{print $1 - 1}'; }
+status_count() { cut -d, -f6 "$1" | grep -c "^$2$"; }
+klv() {  # klv OUT_DIR FILE ARGS...
+  local out=$1 file=$2; shift 2
+  "$seageo" process --config "$w/sim/config.yaml" --klv "$file" --detections "$w/sim/detections.csv" \
+    --truth "$w/sim/truth.csv" --out "$out" --no-plots --quiet "$@"
+}
+
+"$seageo" simulate --scenario "$src/test/data/short_flight.yaml" --out "$w/sim" 2>/dev/null
+check "simulate writes flight.klv and flight.ts" test -s "$w/sim/flight.klv" -a -s "$w/sim/flight.ts"
+check "flight.ts is a transport stream (0x47 sync every 188 bytes)" \
+  python3 -c "b=open('$w/sim/flight.ts','rb').read(); import sys; sys.exit(0 if len(b)%188==0 and all(b[i]==0x47 for i in range(0,len(b),188)) else 1)"
+detections=$(rows "$w/sim/detections.csv")
+
+"$seageo" process --config "$w/sim/config.yaml" --ins "$w/sim/ins.csv" --pod "$w/sim/pod.csv" \
+  --detections "$w/sim/detections.csv" --truth "$w/sim/truth.csv" --out "$w/csv" --no-plots --quiet
+klv "$w/klv" "$w/sim/flight.klv"; rc=$?
+check "process --klv exits 0" test $rc -eq 0
+klv "$w/ts" "$w/sim/flight.ts"
+check "the .ts gives the raw KLV's results byte for byte" cmp -s "$w/klv/results.csv" "$w/ts/results.csv"
+check "every detection exactly once, all located" test "$(status_count "$w/klv/results.csv" OK)" -eq "$detections"
+check "no NaN in the KLV results" bash -c "! grep -qiE 'nan|inf' '$w/klv/results.csv'"
+# Against the CSV run: within the quantisation (16-bit platform heading: 2.7 mdeg,
+# ~0.15 m at these 3 km ranges; 0.5 m here is that with room, and 100 times below
+# the flight's own errors).
+check "KLV and CSV results agree within the standard's quantisation" python3 - "$w/csv/results.csv" "$w/klv/results.csv" <<'PY'
+import csv, math, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+assert len(a) == len(b)
+worst = 0.0
+for x, y in zip(a, b):
+    dn = (float(x['lat_deg']) - float(y['lat_deg'])) * 111132.0
+    de = (float(x['lon_deg']) - float(y['lon_deg'])) * 111320.0 * math.cos(math.radians(float(x['lat_deg'])))
+    worst = max(worst, math.hypot(dn, de))
+print('worst difference %.3f m' % worst)
+sys.exit(0 if 0.001 < worst < 0.5 else 1)
+PY
+check "report has the producer-consistency section" grep -q "MISB ST 0601: the producer's frame centre beside ours" "$w/klv/report.md"
+check "klv_consistency.csv: one row per packet, distances under 0.5 m" python3 - "$w/klv/klv_consistency.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+sys.exit(0 if len(rows) > 100 and all(float(r['distance_m']) < 0.5 for r in rows) else 1)
+PY
+klv "$w/fc" "$w/sim/flight.klv" --klv-surface frame-centre
+check "--klv-surface frame-centre lands on the packets' frame-centre heights" python3 - "$w/fc/results.csv" "$w/klv/results.csv" <<'PY'
+import csv, sys
+fc = list(csv.DictReader(open(sys.argv[1]))); sea = list(csv.DictReader(open(sys.argv[2])))
+# Tag 78 is 16 bits over 19.9 km (0.3 m): the heights differ from the geoid's by that.
+d = [abs(float(a['height_m']) - float(b['height_m'])) for a, b in zip(fc, sea)]
+sys.exit(0 if len(fc) == len(sea) and 0.0 < max(d) < 0.31 else 1)
+PY
+
+# Damage: one flipped byte inside a packet, a file cut short, a file of zeros.
+python3 -c "
+b=bytearray(open('$w/sim/flight.klv','rb').read()); b[len(b)//2]^=0xFF
+open('$w/flipped.klv','wb').write(b)
+open('$w/cut.klv','wb').write(b[:len(b)*6//10])
+open('$w/zeros.klv','wb').write(bytes(5000))"
+klv "$w/flipped" "$w/flipped.klv"; rc=$?
+check "a flipped byte: exit 0" test $rc -eq 0
+check "a flipped byte: one packet fails its checksum, in the report" grep -q "1 failed their checksum" "$w/flipped/report.md"
+check "a flipped byte: every detection still there" test "$(rows "$w/flipped/results.csv")" -eq "$detections"
+klv "$w/cut" "$w/cut.klv"
+check "a cut file: every detection accounted for, the rest NO_POSE" \
+  test "$(rows "$w/cut/results.csv")" -eq "$detections" -a "$(status_count "$w/cut/results.csv" NO_POSE)" -gt 0
+"$seageo" process --config "$w/sim/config.yaml" --klv "$w/zeros.klv" --detections "$w/sim/detections.csv" \
+  --out "$w/zeros" --no-plots --quiet 2>"$w/zeros.err"; rc=$?
+check "no ST 0601 packet at all: exit 1 naming the file" bash -c "test $rc -eq 1 && grep -q 'zeros.klv: no MISB ST 0601 packet' '$w/zeros.err'"
+"$seageo" process --klv "$w/sim/flight.klv" --ins "$w/sim/ins.csv" --detections "$w/sim/detections.csv" \
+  --out "$w/both" 2>/dev/null; rc=$?
+check "--klv with --ins is a usage error" test $rc -eq 2
+
+"$seageo" convert --config "$w/sim/config.yaml" --klv "$w/sim/flight.ts" --detections "$w/sim/detections.csv" \
+  --to-csv "$w/conv" 2>/dev/null
+check "convert --klv --to-csv writes the CSVs and ST 0601's config" \
+  bash -c "test -s '$w/conv/pod.csv' -a -s '$w/conv/config.yaml' && grep -q 'pan_positive: cw' '$w/conv/config.yaml' && grep -q 'ins_offset_s: 0' '$w/conv/config.yaml'"
+"$seageo" process --config "$w/conv/config.yaml" --ins "$w/conv/ins.csv" --pod "$w/conv/pod.csv" \
+  --detections "$w/conv/detections.csv" --truth "$w/sim/truth.csv" --out "$w/conv_run" --no-plots --quiet
+check "the converted CSVs locate like the KLV (CSV's 1e-6 deg angles aside)" python3 - "$w/klv/results.csv" "$w/conv_run/results.csv" <<'PY'
+import csv, sys
+a = list(csv.DictReader(open(sys.argv[1]))); b = list(csv.DictReader(open(sys.argv[2])))
+worst = max(abs(float(x['lat_deg']) - float(y['lat_deg'])) + abs(float(x['lon_deg']) - float(y['lon_deg'])) for x, y in zip(a, b))
+sys.exit(0 if len(a) == len(b) and worst < 2e-6 else 1)
+PY
+
+"$seageo" locate --config "$w/sim/config.yaml" --klv "$w/sim/flight.klv" --out "$w/centres.csv" --quiet
+packets=$(python3 -c "import csv; print(len(list(csv.DictReader(open('$w/klv/klv_consistency.csv')))))")
+check "locate --klv: one row per packet, ids from 0" \
+  bash -c "test $(rows "$w/centres.csv") -eq $packets && sed -n 2p '$w/centres.csv' | grep -q '^0,320.000,256.000,OK,'"
+
+echo "$failures failure(s)"
+exit $((failures > 0))
