@@ -51,6 +51,82 @@ double signedAngle(double deg) { return wrapDeg180(deg); }
 
 }  // namespace
 
+namespace {
+
+/// One packet's samples into @p streams (or refused with the reason), and what the
+/// producer said, for the consistency report.
+KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_path, const CameraConfig& camera,
+                          const GeoidModel& geoid, double previous_stamp, RecordedStreams& streams) {
+  const klv::UasPacket& k = read.packet;
+  const std::string where = klv_path + ": packet at byte " + std::to_string(read.offset);
+  KlvProducerView view;
+  view.offset = read.offset;
+  if (!k.time_us) {
+    streams.rejected_ins.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
+    streams.rejected_pod.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
+    view.stamp = previous_stamp;  // keeps the views in time order
+    view.problem = "no precision time stamp (tag 2)";
+    return view;
+  }
+  const double stamp = static_cast<double>(*k.time_us) * 1e-6;
+  view.stamp = stamp;
+  if (k.slant_range_m) view.slant_range_m = *k.slant_range_m;
+  if (k.frame_lat_deg && k.frame_lon_deg && (k.frame_hae_m || k.frame_msl_m)) {
+    const double height =
+        k.frame_hae_m ? *k.frame_hae_m : *k.frame_msl_m + geoid.undulation(*k.frame_lat_deg, *k.frame_lon_deg);
+    view.frame_centre = GeodeticPoint{*k.frame_lat_deg, *k.frame_lon_deg, height};
+  }
+
+  const char* ins_missing = !k.sensor_lat_deg || !k.sensor_lon_deg ? "no sensor latitude/longitude (tags 13, 14)"
+                            : !k.sensor_hae_m && !k.sensor_msl_m  ? "no sensor height (tag 104, 75 or 15)"
+                            : !k.platform_heading_deg             ? "no platform heading (tag 5)"
+                            : !k.platform_pitch_deg               ? "no platform pitch (tag 90 or 6)"
+                            : !k.platform_roll_deg                ? "no platform roll (tag 91 or 7)"
+                                                                  : nullptr;
+  if (ins_missing) {
+    streams.rejected_ins.add(where, ins_missing, ins_missing, stamp);
+    view.problem = ins_missing;
+  } else {
+    InsSample s;
+    s.stamp = stamp;
+    s.pose.lat_deg = *k.sensor_lat_deg;
+    s.pose.lon_deg = *k.sensor_lon_deg;
+    s.pose.height_m = k.sensor_hae_m ? *k.sensor_hae_m
+                                     : *k.sensor_msl_m + geoid.undulation(*k.sensor_lat_deg, *k.sensor_lon_deg);
+    s.pose.heading_deg = *k.platform_heading_deg;
+    s.pose.pitch_deg = *k.platform_pitch_deg;
+    s.pose.roll_deg = *k.platform_roll_deg;
+    const std::size_t before = streams.ins.size();
+    streams.addIns(s, [&] { return where; });
+    if (streams.ins.size() > before) view.ins = s.pose;
+    if (const char* problem = view.ins ? nullptr : sampleProblem(s)) view.problem = problem;
+  }
+  const char* pod_missing = !k.relative_azimuth_deg     ? "no sensor relative azimuth (tag 18)"
+                            : !k.relative_elevation_deg ? "no sensor relative elevation (tag 19)"
+                            : !k.hfov_deg || !(*k.hfov_deg > 0.0) ? "no horizontal field of view (tag 16)"
+                                                                  : nullptr;
+  if (pod_missing) {
+    streams.rejected_pod.add(where, pod_missing, pod_missing, stamp);
+    if (view.problem.empty()) view.problem = pod_missing;
+  } else {
+    PodSample s;
+    s.stamp = stamp;
+    s.pod.pan_deg = signedAngle(*k.relative_azimuth_deg);
+    s.pod.tilt_deg = *k.relative_elevation_deg;
+    s.pod.roll_deg = k.relative_roll_deg ? signedAngle(*k.relative_roll_deg) : 0.0;
+    s.pod.focal_mm = focalFromFieldOfView(camera, *k.hfov_deg);
+    const std::size_t before = streams.pod.size();
+    streams.addPod(s, [&] { return where; });
+    if (streams.pod.size() > before) view.pod = s.pod;
+    if (const char* problem = view.pod ? nullptr : sampleProblem(s); problem && view.problem.empty()) {
+      view.problem = problem;
+    }
+  }
+  return view;
+}
+
+}  // namespace
+
 std::optional<double> KlvInput::frameCentreHeightAt(double stamp) const {
   // Packets come in time order (a recording): the last one at or before the stamp.
   const auto after = std::upper_bound(producer.begin(), producer.end(), stamp,
@@ -88,73 +164,8 @@ std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const std::s
                 std::to_string(input->stats.malformed) + " were malformed: not used");
   }
   for (const auto& read : packets) {
-    const klv::UasPacket& k = read.packet;
-    const std::string where = klv_path + ": packet at byte " + std::to_string(read.offset);
-    KlvProducerView view;
-    view.offset = read.offset;
-    if (!k.time_us) {
-      streams.rejected_ins.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
-      streams.rejected_pod.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
-      view.stamp = input->producer.empty() ? -INFINITY : input->producer.back().stamp;  // keeps the order
-      view.problem = "no precision time stamp (tag 2)";
-      input->producer.push_back(view);
-      continue;
-    }
-    const double stamp = static_cast<double>(*k.time_us) * 1e-6;
-    view.stamp = stamp;
-    if (k.slant_range_m) view.slant_range_m = *k.slant_range_m;
-    if (k.frame_lat_deg && k.frame_lon_deg && (k.frame_hae_m || k.frame_msl_m)) {
-      const double height =
-          k.frame_hae_m ? *k.frame_hae_m : *k.frame_msl_m + geoid->undulation(*k.frame_lat_deg, *k.frame_lon_deg);
-      view.frame_centre = GeodeticPoint{*k.frame_lat_deg, *k.frame_lon_deg, height};
-    }
-
-    const char* ins_missing = !k.sensor_lat_deg || !k.sensor_lon_deg ? "no sensor latitude/longitude (tags 13, 14)"
-                              : !k.sensor_hae_m && !k.sensor_msl_m  ? "no sensor height (tag 104, 75 or 15)"
-                              : !k.platform_heading_deg             ? "no platform heading (tag 5)"
-                              : !k.platform_pitch_deg               ? "no platform pitch (tag 90 or 6)"
-                              : !k.platform_roll_deg                ? "no platform roll (tag 91 or 7)"
-                                                                    : nullptr;
-    if (ins_missing) {
-      streams.rejected_ins.add(where, ins_missing, ins_missing, stamp);
-      view.problem = ins_missing;
-    } else {
-      InsSample s;
-      s.stamp = stamp;
-      s.pose.lat_deg = *k.sensor_lat_deg;
-      s.pose.lon_deg = *k.sensor_lon_deg;
-      s.pose.height_m = k.sensor_hae_m ? *k.sensor_hae_m
-                                       : *k.sensor_msl_m + geoid->undulation(*k.sensor_lat_deg, *k.sensor_lon_deg);
-      s.pose.heading_deg = *k.platform_heading_deg;
-      s.pose.pitch_deg = *k.platform_pitch_deg;
-      s.pose.roll_deg = *k.platform_roll_deg;
-      const std::size_t before = streams.ins.size();
-      streams.addIns(s, [&] { return where; });
-      if (streams.ins.size() > before) view.ins = s.pose;
-      if (const char* problem = view.ins ? nullptr : sampleProblem(s)) view.problem = problem;
-    }
-    const char* pod_missing = !k.relative_azimuth_deg     ? "no sensor relative azimuth (tag 18)"
-                              : !k.relative_elevation_deg ? "no sensor relative elevation (tag 19)"
-                              : !k.hfov_deg || !(*k.hfov_deg > 0.0) ? "no horizontal field of view (tag 16)"
-                                                                    : nullptr;
-    if (pod_missing) {
-      streams.rejected_pod.add(where, pod_missing, pod_missing, stamp);
-      if (view.problem.empty()) view.problem = pod_missing;
-    } else {
-      PodSample s;
-      s.stamp = stamp;
-      s.pod.pan_deg = signedAngle(*k.relative_azimuth_deg);
-      s.pod.tilt_deg = *k.relative_elevation_deg;
-      s.pod.roll_deg = k.relative_roll_deg ? signedAngle(*k.relative_roll_deg) : 0.0;
-      s.pod.focal_mm = focalFromFieldOfView(config.camera, *k.hfov_deg);
-      const std::size_t before = streams.pod.size();
-      streams.addPod(s, [&] { return where; });
-      if (streams.pod.size() > before) view.pod = s.pod;
-      if (const char* problem = view.pod ? nullptr : sampleProblem(s); problem && view.problem.empty()) {
-        view.problem = problem;
-      }
-    }
-    input->producer.push_back(view);
+    const double previous = input->producer.empty() ? -INFINITY : input->producer.back().stamp;
+    input->producer.push_back(samplesOf(read, klv_path, config.camera, *geoid, previous, streams));
   }
   return input;
 }

@@ -13,7 +13,7 @@ LAYERS = [
     ("model", "config camera surface validation uncertainty gimbal"),
     ("geometry", "geolocator frame_chain map_shapes pointing"),
     ("time", "line_of_sight time_matching attitude_filter pose_timeline target_tracker"),
-    ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth"),
+    ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth klv klv_streams"),
     ("outputs", "pipeline track_log track_exports report results_writer map_writer plot_data output_file image_annotation"),
     ("tools", "simulator calibration analysis"),
 ]
