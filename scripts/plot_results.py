@@ -243,6 +243,24 @@ def filter_angles(data, out_dir):
     plt.close(fig)
 
 
+def klv_consistency(data, out_dir):
+    rows = np.array([[np.nan if v is None else v for v in r] for r in data["klv"]], dtype=float)
+    t, distance, slant = rows[:, 0], rows[:, 1], rows[:, 2]
+    fig, axes = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True)
+    axes[0].plot(t, distance, lw=0.8, color="C0")
+    axes[0].set_ylabel("frame centre:\nours → producer's (m)")
+    axes[1].plot(t, slant, lw=0.8, color="C1")
+    axes[1].axhline(0.0, color="0.5", lw=0.5)
+    axes[1].set_ylabel("slant range:\nours − producer's (m)")
+    axes[1].set_xlabel("time since the first packet (s)")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+    fig.suptitle("MISB ST 0601: the producer's frame centre and slant range beside ours")
+    fig.tight_layout()
+    save(fig, os.path.join(out_dir, "klv_consistency.png"))
+    plt.close(fig)
+
+
 def main():
     args = arguments(__doc__, "dir", "the output directory of seageo process")
     raw = sys.stdin.read()
@@ -263,6 +281,9 @@ def main():
     if "filter" in data:
         filter_angles(data, args.dir)
         made.append("filter_angles.png")
+    if data.get("klv"):
+        klv_consistency(data, args.dir)
+        made.append("klv_consistency.png")
     if not args.quiet:
         print("plots: " + ", ".join(os.path.join(args.dir, m) for m in made), file=sys.stderr)
     return 0

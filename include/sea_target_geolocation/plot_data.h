@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/attitude_filter.h"
+#include "sea_target_geolocation/klv_streams.h"
 #include "sea_target_geolocation/map_writer.h"
 #include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/report.h"
@@ -52,6 +53,6 @@ constexpr int kHistogramBins = 60;
  * Numbers only, no NaN: every value written is finite.
  */
 std::string plotDataJson(const ProcessReport& report, const MapWriter& map, const ErrorSamples& samples,
-                         const FilteredAttitudes* filter);
+                         const FilteredAttitudes* filter, const std::vector<KlvConsistency>* klv = nullptr);
 
 }  // namespace sea_target_geolocation

@@ -51,7 +51,8 @@ struct ProcessOptions {
 const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
                                 "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
                                 "error_vs_range.png", "filter_angles.png", "tracks.csv",
-                                "tracks.gpx", "tracks.nmea", "klv_consistency.csv"};
+                                "tracks.gpx", "tracks.nmea", "klv_consistency.csv",
+                                "klv_consistency.png"};
 
 /// The outputs of one run, staged under temporary names until commit().
 class StagedOutputs {
@@ -271,9 +272,10 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
                                 "; surface " + (surface_at ? std::string("each KLV packet's frame-centre height (sea where a packet has none)") : config.surface.model) + "; time matching " + matchModeName(config.time_matching.mode) + ".";
   std::string markdown = sink.report.markdown("seageo process report", described);
+  std::vector<KlvConsistency> consistency;
   if (klv_input) {
     // The producer's own frame centre and slant range beside ours, packet by packet.
-    const auto consistency = klvConsistency(config, *klv_input);
+    consistency = klvConsistency(config, *klv_input);
     outputs.text("klv_consistency.csv", klvConsistencyCsv(consistency));
     markdown += klvConsistencyMarkdown(consistency, klv_input->stats);
   }
@@ -284,7 +286,8 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   outputs.commit();
   if (!o.quiet) printSummary(sink.report, o.out);
   return o.no_plots ? std::string() : plotDataJson(sink.report, sink.map, sink.error_samples,
-                                                   summary.filtered ? &summary.filter_output : nullptr);
+                                                   summary.filtered ? &summary.filter_output : nullptr,
+                                                   klv_input ? &consistency : nullptr);
 }
 
 int runProcess(const ProcessOptions& o) {

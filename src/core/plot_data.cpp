@@ -108,7 +108,7 @@ void appendErrors(std::string& j, const ProcessReport& report) {
 }  // namespace
 
 std::string plotDataJson(const ProcessReport& report, const MapWriter& map, const ErrorSamples& samples,
-                         const FilteredAttitudes* filter) {
+                         const FilteredAttitudes* filter, const std::vector<KlvConsistency>* klv) {
   std::string j = "{";
   appendErrors(j, report);
   j += ",\n\"error_vs_range\":{\"every\":" + std::to_string(samples.every()) + ",\"points\":";
@@ -156,6 +156,30 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
       }, step);
     }
     j += '}';
+  }
+  if (klv && !klv->empty()) {
+    // The producer's frame centre against ours, per packet (t, distance, slant difference).
+    std::vector<const KlvConsistency*> rows;
+    for (const auto& r : *klv) {
+      if (r.distance_m || r.slant_difference_m) rows.push_back(&r);
+    }
+    const double k0 = klv->front().stamp;
+    j += ",\n\"klv\":";
+    auto optional = [&j](const std::optional<double>& v) {
+      j += ',';
+      if (v && std::isfinite(*v)) {
+        appendFixed(j, *v, 3);
+      } else {
+        j += "null";  // not given by this packet
+      }
+    };
+    list(j, rows, [&](const KlvConsistency* r) {
+      j += '[';
+      number(j, r->stamp - k0, 3);
+      optional(r->distance_m);
+      optional(r->slant_difference_m);
+      j += ']';
+    }, stepFor(rows.size(), 5000));
   }
   j += "}\n";
   return j;

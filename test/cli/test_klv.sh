@@ -51,6 +51,9 @@ import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 sys.exit(0 if len(rows) > 100 and all(float(r['distance_m']) < 0.5 for r in rows) else 1)
 PY
+"$seageo" process --config "$w/sim/config.yaml" --klv "$w/sim/flight.ts" --detections "$w/sim/detections.csv" \
+  --out "$w/plots" --quiet
+check "the plots include the consistency figure" test -s "$w/plots/klv_consistency.png" -a -s "$w/plots/map.png"
 klv "$w/fc" "$w/sim/flight.klv" --klv-surface frame-centre
 check "--klv-surface frame-centre lands on the packets' frame-centre heights" python3 - "$w/fc/results.csv" "$w/klv/results.csv" <<'PY'
 import csv, sys
