@@ -47,6 +47,8 @@
   <arg name="tilt_joint" default="tilt" doc="JointState name of the tilt joint"/>
   <arg name="pan_sign" default="1" doc="PodState pan = pan_sign × the pan joint's position (1 or -1)"/>
   <arg name="tilt_sign" default="1" doc="PodState tilt = tilt_sign × the tilt joint's position (1 or -1)"/>
+  <arg name="roll_joint" default="" doc="JointState name of a three-axis gimbal's roll joint (empty: no roll)"/>
+  <arg name="roll_sign" default="1" doc="PodState roll = roll_sign × the roll joint's position (1 or -1)"/>
   <arg name="focal_mm" default="0" doc="with standard_gimbal: the lens focal length (mm), required"/>
   <arg name="pixel_topic" default="clicked_pixel" doc="pixels to locate (geometry_msgs/PointStamped: x = u, y = v, stamp = image time), relative to ns"/>
 
@@ -81,6 +83,8 @@
       <param name="tilt_joint" value="$(arg tilt_joint)"/>
       <param name="pan_sign" value="$(arg pan_sign)"/>
       <param name="tilt_sign" value="$(arg tilt_sign)"/>
+      <param name="roll_joint" value="$(arg roll_joint)"/>
+      <param name="roll_sign" value="$(arg roll_sign)"/>
       <param name="focal_mm" value="$(arg focal_mm)"/>
       <param name="wait_s" value="$(arg wait_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>

@@ -4,3 +4,6 @@ std_msgs/Header header
 float64 pan_deg
 float64 tilt_deg
 float64 focal_mm
+# A three-axis gimbal's roll about the optical axis (pod.roll_positive); 0 for a
+# two-axis pod. (Bags of the definition without it are still read, as roll 0.)
+float64 roll_deg

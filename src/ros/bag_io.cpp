@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -60,7 +61,22 @@ const char* layoutOf(const std::vector<std::uint8_t>& bytes);
 template <>
 const char* layoutOf<InsSolution>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 6 * 8, 0); }
 template <>
-const char* layoutOf<PodState>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 3 * 8, 0); }
+const char* layoutOf<PodState>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 4 * 8, 0); }
+
+/// PodState before the gimbal roll (SPEC §10): header, pan, tilt, focal. Its bags are
+/// still read, the roll 0.
+constexpr const char* kTwoAxisPodStateMd5 = "8a940c020987089a74f0c901878d6c78";
+
+const char* deserializeTwoAxis(const std::vector<std::uint8_t>& bytes, PodState& out) {
+  if (const char* why = layoutProblem(bytes, 3 * 8, 0)) return why;
+  ros::serialization::IStream in(const_cast<std::uint8_t*>(bytes.data()), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, out.header);
+  ros::serialization::deserialize(in, out.pan_deg);
+  ros::serialization::deserialize(in, out.tilt_deg);
+  ros::serialization::deserialize(in, out.focal_mm);
+  out.roll_deg = 0.0;
+  return nullptr;
+}
 template <>
 const char* layoutOf<DetectionArray>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 8, 24); }
 
@@ -76,6 +92,9 @@ template <typename Message>
 const char* deserialize(const RawMessage& m, Message& out) {
   if (m.datatype != DataType<Message>::value()) {
     return internText("not a " + std::string(DataType<Message>::value()) + " (" + m.datatype + ")");
+  }
+  if constexpr (std::is_same_v<Message, PodState>) {
+    if (m.md5sum == kTwoAxisPodStateMd5) return deserializeTwoAxis(m.bytes, out);
   }
   if (m.md5sum != MD5Sum<Message>::value()) {
     return internText("a " + m.datatype + " of another definition (md5 " + m.md5sum + ")");

@@ -34,7 +34,9 @@ InsSample insSample(const InsSolution& m) {
   return {seconds(m.header.stamp), {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}};
 }
 
-PodSample podSample(const PodState& m) { return {seconds(m.header.stamp), {m.pan_deg, m.tilt_deg, m.focal_mm}}; }
+PodSample podSample(const PodState& m) {
+  return {seconds(m.header.stamp), {m.pan_deg, m.tilt_deg, m.focal_mm, m.roll_deg}};
+}
 
 InsSolution insMessage(const InsSample& s) {
   InsSolution m;
@@ -56,6 +58,7 @@ PodState podMessage(const PodSample& s) {
   m.pan_deg = s.pod.pan_deg;
   m.tilt_deg = s.pod.tilt_deg;
   m.focal_mm = s.pod.focal_mm;
+  m.roll_deg = s.pod.roll_deg;
   return m;
 }
 

@@ -47,7 +47,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm};
+  const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm, msg->roll_deg};
   if (const char* why = invalidPod(pod)) return reject("pod state", why);
   const auto on_image_clock = rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s);
   if (!on_image_clock) return reject("pod state", "stamp not representable as a ROS time");

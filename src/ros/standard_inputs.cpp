@@ -35,8 +35,10 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param("gimbal", gimbal_, gimbal_);
   pnh.param("pan_joint", pan_joint_, pan_joint_);
   pnh.param("tilt_joint", tilt_joint_, tilt_joint_);
+  pnh.param("roll_joint", roll_joint_, roll_joint_);  // a three-axis gimbal's; empty: none
   pan_sign_ = sign(pnh, "pan_sign");
   tilt_sign_ = sign(pnh, "tilt_sign");
+  roll_sign_ = sign(pnh, "roll_sign");
   pnh.param("focal_mm", focal_mm_, focal_mm_);
   if (gimbal_ && !(focal_mm_ > 0.0 && focal_mm_ <= 10000.0)) {
     throw ConfigError("parameter focal_mm (the lens focal length for joint_states) must be in (0, 10000] mm, not " +
@@ -140,10 +142,16 @@ void StandardInputs::release(bool timed_out) {
 
 void StandardInputs::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
   joints_in_.tick();
-  double pan = NAN, tilt = NAN;
+  double pan = NAN, tilt = NAN, roll = roll_joint_.empty() ? 0.0 : NAN;
   for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
     if (msg->name[i] == pan_joint_) pan = msg->position[i];
     if (msg->name[i] == tilt_joint_) tilt = msg->position[i];
+    if (!roll_joint_.empty() && msg->name[i] == roll_joint_) roll = msg->position[i];
+  }
+  if (!std::isfinite(roll)) {
+    ++joints_refused_;
+    last_problem_ = "JointState without a finite position of the roll joint " + roll_joint_;
+    return;
   }
   if (!std::isfinite(pan) || !std::isfinite(tilt)) {
     ++joints_refused_;
@@ -155,6 +163,7 @@ void StandardInputs::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
   pod->header.frame_id = frames::kPodBase;
   pod->pan_deg = rad2deg(pan_sign_ * pan);
   pod->tilt_deg = rad2deg(tilt_sign_ * tilt);
+  pod->roll_deg = rad2deg(roll_sign_ * roll);
   pod->focal_mm = focal_mm_;
   pod_pub_.publish(pod);
   pod_out_.tick();

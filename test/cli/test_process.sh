@@ -31,6 +31,18 @@ process "$w/lcm" --lcm-log "$w/sim/flight.lcmlog"
 process "$w/bag" --bag "$w/sim/flight.bag"
 check "LCM log gives identical results.csv" cmp -s "$w/csv/results.csv" "$w/lcm/results.csv"
 check "bag gives identical results.csv" cmp -s "$w/csv/results.csv" "$w/bag/results.csv"
+# A bag recorded before PodState had the gimbal roll (its md5 8a940c02…, three doubles
+# after the header) still reads, the roll 0: the same results.
+python3 - "$w/sim/flight.bag" "$w/two_axis.bag" 2>/dev/null <<'PY'
+import sys, rosbag
+with rosbag.Bag(sys.argv[1]) as bag_in, rosbag.Bag(sys.argv[2], "w") as bag_out:
+    for topic, (datatype, data, md5, pos, pytype), stamp in bag_in.read_messages(raw=True):
+        if datatype == "sea_target_geolocation/PodState":
+            data, md5 = data[:-8], "8a940c020987089a74f0c901878d6c78"
+        bag_out.write(topic, (datatype, data, md5, pos, pytype), stamp, raw=True)
+PY
+process "$w/two_axis" --bag "$w/two_axis.bag"
+check "a bag of the two-axis PodState gives identical results.csv" cmp -s "$w/csv/results.csv" "$w/two_axis/results.csv"
 check "every detection exactly once" test "$(rows "$w/csv/results.csv")" -eq "$(rows "$w/sim/detections.csv")"
 check "results have truth columns" bash -c "head -1 '$w/csv/results.csv' | grep -q '^stamp,frame,target_id,u_px,v_px,status,.*,error_m,rel_error$'"
 check "all located" test "$(status_count "$w/csv/results.csv" OK)" -eq "$(rows "$w/sim/detections.csv")"

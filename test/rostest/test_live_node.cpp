@@ -722,6 +722,8 @@ TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
   ros::param::set(job + "/pan_joint", std::string("turret_yaw"));
   ros::param::set(job + "/tilt_joint", std::string("turret_pitch"));
   ros::param::set(job + "/pan_sign", -1.0);
+  ros::param::set(job + "/roll_joint", std::string("turret_roll"));  // a three-axis gimbal
+  ros::param::set(job + "/roll_sign", -1.0);
   ros::param::set(job + "/focal_mm", 50.0);
   StandardInputs inputs(nh, ros::NodeHandle(job), "standard_inputs");
   std::mutex mutex;
@@ -772,8 +774,8 @@ TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
   imuAt(1000.020, 80.0);
   sensor_msgs::JointState j;
   j.header.stamp = ros::Time(1000.012);
-  j.name = {"turret_pitch", "turret_yaw"};
-  j.position = {-0.2, 0.1};
+  j.name = {"turret_pitch", "turret_roll", "turret_yaw"};
+  j.position = {-0.2, 0.3, 0.1};
   joints.publish(j);
   ASSERT_TRUE(waitFor([&] { std::lock_guard<std::mutex> lock(mutex); return ins.size() == 1 && pod.size() == 1; }, 5.0));
   std::lock_guard<std::mutex> lock(mutex);
@@ -786,6 +788,7 @@ TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
   EXPECT_NEAR(ins[0]->roll_deg, 0.0, 1e-9);
   EXPECT_NEAR(pod[0]->pan_deg, -0.1 * 180.0 / M_PI, 1e-9) << "pan_sign -1";
   EXPECT_NEAR(pod[0]->tilt_deg, -0.2 * 180.0 / M_PI, 1e-9);
+  EXPECT_NEAR(pod[0]->roll_deg, -0.3 * 180.0 / M_PI, 1e-9) << "roll_sign -1";
   EXPECT_DOUBLE_EQ(pod[0]->focal_mm, 50.0);
   EXPECT_EQ(pod[0]->header.stamp, j.header.stamp);
 }

@@ -15,8 +15,10 @@
  * * Gimbal: `joint_states` (sensor_msgs/JointState) → `pod` (PodState):
  *   pan_deg = `pan_sign` · degrees(position of `pan_joint`), tilt likewise with
  *   `tilt_joint`, `tilt_sign` (PodState's angles are then read with the configured
- *   pod.pan_positive/tilt_positive); focal length `focal_mm` (a fixed lens, required).
- *   Messages without both joints, or with a value that is not finite, are counted.
+ *   pod.pan_positive/tilt_positive); a three-axis gimbal's roll from `roll_joint`,
+ *   `roll_sign` when `roll_joint` is set (else 0); focal length `focal_mm` (a fixed
+ *   lens, required). Messages without the joints, or with a value that is not finite,
+ *   are counted.
  *   `gimbal: false` leaves the gimbal to a driver publishing PodState.
  *
  * The conversion of the orientation is the core's (insAttitudeFromEnuOrientation).
@@ -67,9 +69,9 @@ class StandardInputs {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
-  std::string pan_joint_ = "pan", tilt_joint_ = "tilt";
+  std::string pan_joint_ = "pan", tilt_joint_ = "tilt", roll_joint_;
   bool gimbal_ = true;
-  double pan_sign_ = 1.0, tilt_sign_ = 1.0, focal_mm_ = 0.0, wait_s_ = 0.5, keep_s_ = 2.0;
+  double pan_sign_ = 1.0, tilt_sign_ = 1.0, roll_sign_ = 1.0, focal_mm_ = 0.0, wait_s_ = 0.5, keep_s_ = 2.0;
   std::deque<Attitude> attitudes_;  ///< the last keep_s of Imu orientations, by stamp
   std::deque<WaitingFix> waiting_;
   ros::Subscriber fix_sub_, imu_sub_, joints_sub_;
