@@ -27,8 +27,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
-# MPEG-TS demultiplexing of KLV data streams (MISB ST 0601 in full-motion video).
-pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavformat libavcodec libavutil)
+# MPEG-TS demultiplexing of KLV data streams (MISB ST 0601 in full-motion video):
+# libavformat's headers at build time, the library loaded at run time (klv.cpp).
+pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
 # --- ROS messages (msg/) -----------------------------------------------------------
@@ -128,7 +129,9 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC
 # (GeographicLib's headers are in /usr/include; OpenCV's come with its imported targets.)
 target_link_libraries(${PROJECT_NAME}_core
   PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
-  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM PkgConfig::LIBAV)
+  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM ${CMAKE_DL_LIBS})
+# libavformat's headers only: klv.cpp loads the library when a transport stream is met.
+target_include_directories(${PROJECT_NAME}_core PRIVATE ${LIBAV_INCLUDE_DIRS})
 # The generated LCM headers: used inside this package only (the bridge, the tests).
 #catkin_lint: ignore_once missing_directory external_interface_path
 target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)

@@ -5,8 +5,11 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <type_traits>
 
 #include "sea_target_geolocation/streams.h"
+
+#include <dlfcn.h>
 
 extern "C" {
 #include <libavformat/avformat.h>
@@ -384,6 +387,73 @@ std::vector<std::uint8_t> encode(const UasPacket& k) {
 
 namespace {
 
+/**
+ * libavformat, loaded when a transport stream is first read or written: linked into
+ * every program of the package it would load its ~130 codec libraries at each start
+ * (60–90 ms and 27 MB measured here), for the few runs that meet MPEG-TS. The
+ * functions are those of the headers this file is compiled with (the sonames follow
+ * their major versions).
+ */
+class LibAv {
+ public:
+  static const LibAv& get() {
+    static const LibAv lib;
+    if (!lib.error_.empty()) throw InputError(lib.error_);
+    return lib;
+  }
+  decltype(&avformat_open_input) open_input;
+  decltype(&avformat_find_stream_info) find_stream_info;
+  decltype(&avformat_close_input) close_input;
+  decltype(&av_read_frame) read_frame;
+  decltype(&avformat_alloc_output_context2) alloc_output_context2;
+  decltype(&avformat_new_stream) new_stream;
+  decltype(&avio_open) io_open;
+  decltype(&avio_closep) io_closep;
+  decltype(&avformat_write_header) write_header;
+  decltype(&av_interleaved_write_frame) interleaved_write_frame;
+  decltype(&av_write_trailer) write_trailer;
+  decltype(&avformat_free_context) free_context;
+  decltype(&av_packet_alloc) packet_alloc;
+  decltype(&av_packet_free) packet_free;
+  decltype(&av_packet_unref) packet_unref;
+  decltype(&av_new_packet) new_packet;
+
+ private:
+  LibAv() {
+    const std::string format_name = "libavformat.so." + std::to_string(LIBAVFORMAT_VERSION_MAJOR);
+    const std::string codec_name = "libavcodec.so." + std::to_string(LIBAVCODEC_VERSION_MAJOR);
+    void* format = ::dlopen(format_name.c_str(), RTLD_NOW | RTLD_LOCAL);
+    void* codec = ::dlopen(codec_name.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!format || !codec) {
+      const char* why = ::dlerror();
+      error_ = "MPEG-TS needs " + format_name + " and " + codec_name + " (Debian's libavformat" +
+               std::to_string(LIBAVFORMAT_VERSION_MAJOR) + "): " + (why ? why : "not found");
+      return;
+    }
+    auto bind = [this](void* lib, auto& function, const char* name) {
+      function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(::dlsym(lib, name));
+      if (!function && error_.empty()) error_ = std::string("libavformat lacks ") + name;
+    };
+    bind(format, open_input, "avformat_open_input");
+    bind(format, find_stream_info, "avformat_find_stream_info");
+    bind(format, close_input, "avformat_close_input");
+    bind(format, read_frame, "av_read_frame");
+    bind(format, alloc_output_context2, "avformat_alloc_output_context2");
+    bind(format, new_stream, "avformat_new_stream");
+    bind(format, io_open, "avio_open");
+    bind(format, io_closep, "avio_closep");
+    bind(format, write_header, "avformat_write_header");
+    bind(format, interleaved_write_frame, "av_interleaved_write_frame");
+    bind(format, write_trailer, "av_write_trailer");
+    bind(format, free_context, "avformat_free_context");
+    bind(codec, packet_alloc, "av_packet_alloc");
+    bind(codec, packet_free, "av_packet_free");
+    bind(codec, packet_unref, "av_packet_unref");
+    bind(codec, new_packet, "av_new_packet");
+  }
+  std::string error_;
+};
+
 bool looksLikeTransportStream(const std::vector<std::uint8_t>& bytes) {
   if (bytes.size() < 2 * 188) return false;
   for (std::size_t k = 0; k < 4 && k * 188 < bytes.size(); ++k) {
@@ -394,15 +464,17 @@ bool looksLikeTransportStream(const std::vector<std::uint8_t>& bytes) {
 
 /// The KLV data streams of a transport stream, their packets' payloads in order.
 std::vector<std::uint8_t> demuxKlv(const std::string& path) {
+  const LibAv& av = LibAv::get();
   AVFormatContext* format = nullptr;
-  if (avformat_open_input(&format, path.c_str(), nullptr, nullptr) < 0) {
+  if (av.open_input(&format, path.c_str(), nullptr, nullptr) < 0) {
     throw InputError(path + ": libavformat cannot open it as a transport stream");
   }
   struct Close {
+    const LibAv& av;
     AVFormatContext*& f;
-    ~Close() { avformat_close_input(&f); }
-  } close{format};
-  if (avformat_find_stream_info(format, nullptr) < 0) throw InputError(path + ": no streams found in it");
+    ~Close() { av.close_input(&f); }
+  } close{av, format};
+  if (av.find_stream_info(format, nullptr) < 0) throw InputError(path + ": no streams found in it");
   std::vector<bool> klv(format->nb_streams, false);
   bool any = false;
   for (unsigned i = 0; i < format->nb_streams; ++i) {
@@ -411,15 +483,15 @@ std::vector<std::uint8_t> demuxKlv(const std::string& path) {
   }
   if (!any) throw InputError(path + ": the transport stream has no KLV data stream (SMPTE 336M)");
   std::vector<std::uint8_t> bytes;
-  AVPacket* packet = av_packet_alloc();
-  while (av_read_frame(format, packet) >= 0) {
+  AVPacket* packet = av.packet_alloc();
+  while (av.read_frame(format, packet) >= 0) {
     if (packet->stream_index >= 0 && static_cast<unsigned>(packet->stream_index) < klv.size() &&
         klv[static_cast<std::size_t>(packet->stream_index)]) {
       bytes.insert(bytes.end(), packet->data, packet->data + packet->size);
     }
-    av_packet_unref(packet);
+    av.packet_unref(packet);
   }
-  av_packet_free(&packet);
+  av.packet_free(&packet);
   return bytes;
 }
 
@@ -427,42 +499,44 @@ std::vector<std::uint8_t> demuxKlv(const std::string& path) {
 
 void writeTransportStream(const std::string& path, const std::vector<std::vector<std::uint8_t>>& packets,
                           const std::vector<double>& stamps) {
+  const LibAv& av = LibAv::get();
   AVFormatContext* format = nullptr;
-  if (avformat_alloc_output_context2(&format, nullptr, "mpegts", path.c_str()) < 0 || !format) {
+  if (av.alloc_output_context2(&format, nullptr, "mpegts", path.c_str()) < 0 || !format) {
     throw std::runtime_error(path + ": libavformat has no MPEG-TS muxer");
   }
   struct Free {
+    const LibAv& av;
     AVFormatContext* f;
     ~Free() {
-      if (f->pb) avio_closep(&f->pb);
-      avformat_free_context(f);
+      if (f->pb) av.io_closep(&f->pb);
+      av.free_context(f);
     }
-  } free_format{format};
-  AVStream* stream = avformat_new_stream(format, nullptr);
+  } free_format{av, format};
+  AVStream* stream = av.new_stream(format, nullptr);
   if (!stream) throw std::runtime_error(path + ": cannot add a KLV stream");
   stream->codecpar->codec_type = AVMEDIA_TYPE_DATA;
   stream->codecpar->codec_id = AV_CODEC_ID_SMPTE_KLV;
   stream->time_base = AVRational{1, 90000};
-  if (avio_open(&format->pb, path.c_str(), AVIO_FLAG_WRITE) < 0) throw std::runtime_error(path + ": cannot be written");
-  if (avformat_write_header(format, nullptr) < 0) throw std::runtime_error(path + ": MPEG-TS header not written");
-  AVPacket* packet = av_packet_alloc();
+  if (av.io_open(&format->pb, path.c_str(), AVIO_FLAG_WRITE) < 0) throw std::runtime_error(path + ": cannot be written");
+  if (av.write_header(format, nullptr) < 0) throw std::runtime_error(path + ": MPEG-TS header not written");
+  AVPacket* packet = av.packet_alloc();
   const double first = stamps.empty() ? 0.0 : stamps.front();
   for (std::size_t i = 0; i < packets.size(); ++i) {
-    if (av_new_packet(packet, static_cast<int>(packets[i].size())) < 0) break;
+    if (av.new_packet(packet, static_cast<int>(packets[i].size())) < 0) break;
     std::memcpy(packet->data, packets[i].data(), packets[i].size());
     // Presentation times on the 90 kHz clock from the first packet (the KLV's own
     // tag 2 carries the absolute time).
     packet->pts = packet->dts = std::llround((stamps[i] - first) * 90000.0);
     packet->stream_index = stream->index;
-    const int written = av_interleaved_write_frame(format, packet);
-    av_packet_unref(packet);
+    const int written = av.interleaved_write_frame(format, packet);
+    av.packet_unref(packet);
     if (written < 0) {
-      av_packet_free(&packet);
+      av.packet_free(&packet);
       throw std::runtime_error(path + ": a KLV packet was not written");
     }
   }
-  av_packet_free(&packet);
-  if (av_write_trailer(format) < 0) throw std::runtime_error(path + ": MPEG-TS trailer not written");
+  av.packet_free(&packet);
+  if (av.write_trailer(format) < 0) throw std::runtime_error(path + ": MPEG-TS trailer not written");
 }
 
 std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats) {
