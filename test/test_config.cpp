@@ -126,6 +126,17 @@ TEST(Config, MslHeightsHaveAGeoidWhateverTheSurface) {
   EXPECT_EQ(again.surface.model, "ellipsoid");
 }
 
+// fuzz_config found a carriage return kept inside a plain scalar ("egm96     \r"):
+// a dataset name is refused unless it could be a file name, so what is accepted
+// writes back and reads the same.
+TEST(Config, AGeoidNameWithControlCharactersIsRefused) {
+  Config c;
+  EXPECT_THROW(applyConfigText(c, "surface:\n  model: egm96     \r    # comment\n", "cr.yaml"), ConfigError);
+  EXPECT_THROW(applyConfigText(c, "ins: {geoid: \"egm 96\"}\n", "space.yaml"), ConfigError);
+  applyConfigText(c, "surface: {model: egm2008-1}\n", "ok.yaml");
+  EXPECT_EQ(c.surface.model, "egm2008-1");
+}
+
 TEST(Config, ImageSizeIsAWholeNumberInRange) {
   EXPECT_NE(errorOf("camera: {width: 64444444444444444444444444444444}\n").find("whole number in [1, 100000]"),
             std::string::npos);

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -108,6 +109,13 @@ bool boolean(const YAML::Node& n, const Where& w) { return strict_yaml::boolean(
 std::string modelName(const YAML::Node& n, const Where& w) {
   std::string model = strict_yaml::text(n, w);
   if (model.empty()) strict_yaml::fail(w, "must not be empty");
+  // A dataset's file name: a stray carriage return or space (which YAML keeps inside a
+  // plain scalar) would name no file, and would not survive being written back.
+  for (const char c : model) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) {
+      strict_yaml::fail(w, "a geoid dataset name is letters, digits, '-', '_' and '.'");
+    }
+  }
   return model;
 }
 auto wholeIn(long long lo, long long hi) {

@@ -1,0 +1,55 @@
+# Reference hardware of the seed work (SPEC §4): 640×512 IR camera with 15 µm
+# pixels, pod zero azimuth pointing aft of the INS, sea surface = the EGM96 geoid.
+# Every key is optional; missing keys take these values.
+camera:
+  width: 640
+  height: 512
+  pixel_pitch_mm: [0.015, 0.015]
+  principal_point_px: [320, 256]
+  distortion: [0, 0, 0, 0, 0]      # OpenCV k1, k2, p1, p2, k3
+pod:
+  pan_positive: ccw                 # ccw | cw, seen from above
+  tilt_positive: up                 # up | down
+install:                            # pod base → INS body (seageo calibrate writes this)
+  heading_deg: 180.0
+  pitch_deg: 0.0
+  roll_deg: 0.0
+surface:
+  model: egm96                     # egm96 | ellipsoid | a GeographicLib geoid name
+  offset_m: 0.0                     # tide / local datum above the geoid
+ins:
+  height_reference: ellipsoid       # ellipsoid | msl
+  geoid: egm96                      # converts msl heights, whatever surface.model
+time_matching:
+  mode: interpolate                 # interpolate | nearest
+  max_gap_s: 0.1                    # longest gap interpolated across (and extrapolated)
+  nearest_window_s: 0.017           # mode nearest: the seed's half image period
+  ins_offset_s: 0.0                 # added to INS stamps to put them on the image clock
+  pod_offset_s: 0.0
+filter:                             # adaptive Kalman filter on the line of sight
+  enabled: false
+  model: constant_rate              # constant_rate | random_walk (the seed's)
+  adaptive: true                    # Sage-Husa estimate of R from innovations
+  adapt_process: true               # ... and of Q (R then runs low; see the README)
+  window: 50                        # innovations per estimate (the seed used 5)
+  initial_sigma_deg: 1.0
+  measurement_sigma_deg: 0.05       # initial √R (fixed when not adaptive)
+  process_sigma_deg: 0.5            # initial √Q: °/√s (random walk), °/s/√s (constant rate)
+  min_sigma_deg: 0.001              # bounds of the adaptive √R and √Q
+  max_sigma_deg: 5.0
+  reset_gap_s: 1.0                  # restart after a gap in the measurements
+sigmas:                             # 1σ input errors (seed Table 2.1)
+  ins_horizontal_m: 0.02
+  ins_horizontal_ppm: 1.0
+  ins_height_m: 0.10
+  ins_height_ppm: 1.0
+  rtk_baseline_m: 10000.0           # distance to the RTK base the ppm terms apply to
+  heading_deg: 0.04
+  pitch_deg: 0.02
+  roll_deg: 0.02
+  pan_deg: 0.02
+  tilt_deg: 0.02
+  pixel_px: 1.0
+  focal_mm: 0.0
+  surface_m: 0.5                    # geoid model + tide
+  install_deg: 0.1                  # used until a calibration gives install.sigma_deg
