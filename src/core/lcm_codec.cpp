@@ -57,17 +57,37 @@ Maybe<InsSample> decodeIns(const void* data, std::size_t size) {
   return InsSample{secondsFromUtime(m.utime), {m.lat_deg, m.lon_deg, m.height_m, m.heading_deg, m.pitch_deg, m.roll_deg}};
 }
 
+namespace {
+
+/// The fields pod_t and gimbal3_t share (the roll is gimbal3_t's own).
+template <typename Message>
+PodSample podSampleOf(const Message& m) {
+  return {secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
+}
+
+template <typename Message>
+Message podMessageOf(const PodSample& s) {
+  Message m{};
+  m.utime = utimeFromSeconds(s.stamp);
+  m.pan_deg = s.pod.pan_deg;
+  m.tilt_deg = s.pod.tilt_deg;
+  m.focal_mm = s.pod.focal_mm;
+  return m;
+}
+
+}  // namespace
+
 Maybe<PodSample> decodePod(const void* data, std::size_t size) {
   if (size >= 8 && be64(static_cast<const char*>(data)) == lcm_types::gimbal3Fingerprint()) {
     seageo_lcm::gimbal3_t m{};
     if (!decode(data, size, m)) return Maybe<PodSample>::failed("does not decode as seageo_lcm.gimbal3_t");
-    PodSample s{secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
+    PodSample s = podSampleOf(m);
     s.pod.roll_deg = m.roll_deg;
     return s;
   }
   seageo_lcm::pod_t m{};
   if (!decode(data, size, m)) return Maybe<PodSample>::failed("does not decode as seageo_lcm.pod_t");
-  return PodSample{secondsFromUtime(m.utime), {m.pan_deg, m.tilt_deg, m.focal_mm}};
+  return podSampleOf(m);
 }
 
 Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size) {
@@ -109,20 +129,11 @@ std::vector<std::uint8_t> encodeIns(const InsSample& s) {
 
 std::vector<std::uint8_t> encodePod(const PodSample& s) {
   if (s.pod.roll_deg != 0.0) {  // a rolling gimbal needs the three-axis type
-    seageo_lcm::gimbal3_t m{};
-    m.utime = utimeFromSeconds(s.stamp);
-    m.pan_deg = s.pod.pan_deg;
-    m.tilt_deg = s.pod.tilt_deg;
+    auto m = podMessageOf<seageo_lcm::gimbal3_t>(s);
     m.roll_deg = s.pod.roll_deg;
-    m.focal_mm = s.pod.focal_mm;
     return bytesOf(m);
   }
-  seageo_lcm::pod_t m{};
-  m.utime = utimeFromSeconds(s.stamp);
-  m.pan_deg = s.pod.pan_deg;
-  m.tilt_deg = s.pod.tilt_deg;
-  m.focal_mm = s.pod.focal_mm;
-  return bytesOf(m);
+  return bytesOf(podMessageOf<seageo_lcm::pod_t>(s));
 }
 
 std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
