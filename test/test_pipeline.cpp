@@ -517,6 +517,38 @@ TEST(Percentiles, ABinPastSixtyFiveThousandKeepsItsCount) {
   EXPECT_EQ(d.percentile(76.0), 10.0);
 }
 
+// A report keeps each target's errors and forms the overall distribution by merging
+// them: that must equal adding every value to one distribution, in every state the
+// parts and the whole can be in (both exact, exact parts whose union is past the cap,
+// histograms with carries, an exact part merged into a histogram, empty parts).
+TEST(Percentiles, MergingPartsEqualsAddingEveryValue) {
+  std::mt19937_64 rng(17);
+  std::lognormal_distribution<double> errors(2.0, 1.0);
+  const std::vector<std::vector<std::size_t>> splits{
+      {0, 0}, {10, 0, 7}, {30000, 30000}, {40000, 40000}, {Distribution::kExact, 1}, {200000, 3, 0, 90000}};
+  for (const auto& sizes : splits) {
+    for (bool stuck : {false, true}) {  // stuck: most values in one bin, past 65 535 in it
+      Distribution whole, merged;
+      std::vector<Distribution> parts(sizes.size());
+      for (std::size_t k = 0; k < sizes.size(); ++k) {
+        for (std::size_t i = 0; i < sizes[k]; ++i) {
+          const double v = stuck && i % 4 != 0 ? 5.0 : errors(rng);
+          parts[k].add(v);
+          whole.add(v);
+        }
+      }
+      for (const auto& part : parts) merged.merge(part);
+      SCOPED_TRACE(testing::Message() << "parts of " << sizes[0] << "… stuck " << stuck);
+      ASSERT_EQ(merged.size(), whole.size());
+      ASSERT_EQ(merged.exact(), whole.exact());
+      for (double p : {0.0, 1.0, 50.0, 95.0, 99.9, 100.0}) ASSERT_EQ(merged.percentile(p), whole.percentile(p)) << p;
+      if (!whole.empty()) {
+        ASSERT_EQ(merged.histogram(0.0, whole.percentile(99), 40), whole.histogram(0.0, whole.percentile(99), 40));
+      }
+    }
+  }
+}
+
 // The histogram the error plot draws: exact counts while exact, then shared out of the
 // fine bins (0.07 % of the value wide) by overlap: only the two fine bins that straddle
 // a plot bin's edges can be split wrongly, each at most 1/24 of a plot bin here (14 mm

@@ -18,6 +18,10 @@ class Distribution {
   static constexpr std::size_t kExact = 1u << 16;
 
   void add(double value);
+  /// Adds every value of @p other: the result is the same as adding them one by one
+  /// (same percentiles, same histogram), so a report can keep only the parts of a
+  /// union and form the whole once, at the end.
+  void merge(const Distribution& other);
   std::uint64_t size() const { return count_; }
   bool empty() const { return count_ == 0; }
   /// Whether percentile() is exact (else within 0.1 % relative, and exact at 0 and 100).
@@ -38,6 +42,7 @@ class Distribution {
   mutable std::vector<double> values_;  ///< while exact (sorted on demand)
   mutable bool sorted_ = true;
   void count(std::size_t bin);
+  void count(std::size_t bin, std::uint64_t n);
   std::uint64_t binCount(std::size_t bin) const;
   /// Once past kExact: each bin's count modulo 2¹⁶, the rest in carries_ (the few
   /// bins of a very long run that pass 65 535). Two bytes a bin keep the bins a

@@ -50,7 +50,9 @@ class ProcessReport {
     const char* label;
     Distribution errors_m, rel_errors;
   };
-  const Group& overall() const { return overall_; }
+  /// Every detection's group. Its error distributions are the union of the targets'
+  /// (formed here, when asked after new errors, rather than added to twice per detection).
+  const Group& overall() const;
   const std::vector<RangeBin>& rangeBins() const { return bins_; }
   /// The filter's consistency and, when known, the errors without it (side by side).
   void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
@@ -62,7 +64,8 @@ class ProcessReport {
   void appendJsonRangeBins(std::string& j) const;
   void appendJsonStreams(std::string& j) const;
 
-  Group overall_;
+  mutable Group overall_;
+  mutable bool overall_errors_stale_ = false;  ///< errors added since overall_'s were formed
   std::map<std::int64_t, Group> targets_;
   Group* last_target_ = nullptr;  ///< targets_[last_id_]
   std::int64_t last_id_ = 0;

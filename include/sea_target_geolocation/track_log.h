@@ -89,6 +89,7 @@ class TrackLog {
  private:
   struct Located {
     TrackMeasurement m;
+    Eigen::Vector3d ecef;  ///< the located point (the locator's, as compareWithTruth uses it)
     std::optional<double> error_m;
     GeodeticPoint platform;
   };

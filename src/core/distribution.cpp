@@ -57,6 +57,36 @@ void Distribution::count(std::size_t b) {
   if (++bins_[b] == 0) carries_[b] += 1u << 16;
 }
 
+void Distribution::count(std::size_t b, std::uint64_t n) {
+  const std::uint64_t total = binCount(b) + n;
+  bins_[b] = static_cast<std::uint16_t>(total & 0xffff);
+  if (total > 0xffff) carries_[b] = total - (total & 0xffff);
+}
+
+void Distribution::merge(const Distribution& other) {
+  if (other.count_ == 0) return;
+  min_ = count_ == 0 ? other.min_ : std::min(min_, other.min_);
+  max_ = count_ == 0 ? other.max_ : std::max(max_, other.max_);
+  count_ += other.count_;
+  if (bins_.empty() && other.bins_.empty() && values_.size() + other.values_.size() <= kExact) {
+    values_.insert(values_.end(), other.values_.begin(), other.values_.end());
+    sorted_ = false;
+    return;
+  }
+  // Past kExact values in all, as add() would be by now: a histogram.
+  if (bins_.empty()) toHistogram();
+  if (other.bins_.empty()) {
+    for (double v : other.values_) count(binOf(v));
+    return;
+  }
+  for (std::size_t b = 0; b < kBins; ++b) {
+    if (other.bins_[b] != 0 || !other.carries_.empty()) {
+      const std::uint64_t n = other.binCount(b);
+      if (n != 0) count(b, n);
+    }
+  }
+}
+
 std::uint64_t Distribution::binCount(std::size_t b) const {
   if (carries_.empty()) return bins_[b];
   const auto carry = carries_.find(b);

@@ -40,13 +40,12 @@ void ProcessReport::add(const DetectionOutcome& o) {
   }
   for (Group* g : {&overall_, last_target_}) {
     ++g->counts[static_cast<int>(o.result.status)];
-    if (o.error) {
-      g->errors_m.add(o.error->error_m);
-      g->rel_errors.add(o.error->rel_error);
-      g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
-    }
+    if (o.error) g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
   }
   if (o.error) {
+    last_target_->errors_m.add(o.error->error_m);
+    last_target_->rel_errors.add(o.error->rel_error);
+    overall_errors_stale_ = true;
     const double range = o.error->rel_error > 0 ? o.error->error_m / o.error->rel_error : 0.0;
     for (auto& bin : bins_) {
       if (range >= bin.from_m && range < bin.to_m) {
@@ -62,6 +61,19 @@ void ProcessReport::add(const DetectionOutcome& o) {
     if (reasons_.size() >= kMaxReasons && !reasons_.count(reason)) reason = "other reasons";
     ++reasons_[reason];
   }
+}
+
+const ProcessReport::Group& ProcessReport::overall() const {
+  if (overall_errors_stale_) {
+    overall_.errors_m = {};
+    overall_.rel_errors = {};
+    for (const auto& [id, target] : targets_) {
+      overall_.errors_m.merge(target.errors_m);
+      overall_.rel_errors.merge(target.rel_errors);
+    }
+    overall_errors_stale_ = false;
+  }
+  return overall_;
 }
 
 void ProcessReport::addTargets(const std::vector<std::int64_t>& ids) {
@@ -102,7 +114,7 @@ const Status kStatuses[] = {Status::Ok, Status::NoIntersection, Status::NoPose, 
 
 std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
   std::ostringstream md;
-  const auto& g = overall_;
+  const auto& g = overall();
   md << "# " << title << "\n\n" << inputs << "\n\n";
   md << targetsMarkdown(tracks_, tracks_ != nullptr);
   md << "## Overall\n\n";
@@ -266,7 +278,7 @@ std::string ProcessReport::json(const std::string& inputs) {
   j += ",\n  \"tracks\": ";
   appendTracksJson(j, tracks_, tracks_ != nullptr);
   j += ",\n  \"overall\": ";
-  appendJsonGroup(j, overall_);
+  appendJsonGroup(j, overall());
   j += ",\n  \"targets\": {";
   bool first = true;
   for (const auto& [id, t] : targets_) {

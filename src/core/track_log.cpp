@@ -55,6 +55,7 @@ void TrackLog::add(const DetectionOutcome& outcome) {
   l.m.position = {g.lat_deg, g.lon_deg, g.height_m};
   l.m.covariance = g.covariance();
   l.m.correlated_covariance = g.correlated_covariance;
+  l.ecef = g.ecef;
   if (outcome.error) l.error_m = outcome.error->error_m;
   if (outcome.platform) l.platform = {outcome.platform->lat_deg, outcome.platform->lon_deg, outcome.platform->height_m};
   window_.add(l.m.stamp, std::move(l), [this](const Located& ready) { track(ready); });
@@ -77,15 +78,11 @@ void TrackLog::track(const Located& l) {
     // The plain average of the target's detections, for the comparison.
     auto& [sum, count] = sums_[id];
     if (update == TrackUpdate::Started) sum.setZero(), count = 0;
-    Eigen::Vector3d ecef;
-    ecefFromEnu(l.m.position.lat_deg, l.m.position.lon_deg, l.m.position.height_m, ecef);
-    sum += ecef;
+    sum += l.ecef;
     ++count;
   }
-  if (l.error_m) {
-    target_truth_[id].single_frame_m.add(*l.error_m);
-    accuracy_.single_frame_m.add(*l.error_m);
-  }
+  // (accuracy_.single_frame_m, their union, is formed in finish().)
+  if (l.error_m) target_truth_[id].single_frame_m.add(*l.error_m);
   if (update == TrackUpdate::Outlier) return;
   platform_[id] = l.platform;
   if (config_.output_interval_s <= 0.0) {
@@ -109,6 +106,8 @@ void TrackLog::finish() {
   if (truth_) {
     for (const auto& [id, state] : latest_) target_truth_[id].latest = evaluate(state, *truth_);
   }
+  accuracy_.single_frame_m = {};
+  for (const auto& [id, target] : target_truth_) accuracy_.single_frame_m.merge(target.single_frame_m);
 }
 
 std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const TruthTable& truth) const {
