@@ -31,24 +31,27 @@ class TruthTable {
   /// 2 cm at 1 km), along the normal: the footpoint distances of the truth errors move by
   /// far less than that.
   std::optional<GeodeticEcefPoint> ecefAt(std::int64_t target_id, double stamp) const;
-  bool empty() const { return tracks_.empty(); }
+  bool empty() const { return targets_.empty(); }
   std::vector<std::int64_t> targets() const;
   struct Entry {
     double stamp;
     GeodeticPoint point;
   };
-  const std::vector<Entry>& track(std::int64_t target_id) const { return tracks_.at(target_id); }
-  bool isStatic(std::int64_t target_id) const { return static_.count(target_id) != 0; }
+  const std::vector<Entry>& track(std::int64_t target_id) const { return targets_.at(target_id).track; }
+  bool isStatic(std::int64_t target_id) const;
 
  private:
-  std::map<std::int64_t, std::vector<Entry>> tracks_;
-  std::map<std::int64_t, bool> static_;
-  /// By finish(): geodeticEcefPoint of every entry of a track (of the first of a static target).
-  std::map<std::int64_t, std::vector<GeodeticEcefPoint>> track_points_;
+  struct Target {
+    std::vector<Entry> track;
+    bool is_static = false;
+    /// By finish(): geodeticEcefPoint of every entry of a track (of the first of a static target).
+    std::vector<GeodeticEcefPoint> points;
+  };
+  std::map<std::int64_t, Target> targets_;
   /// Where a stamp falls on a target's track: entries upper − 1 and upper, weight w of
   /// upper; or, when single, the entry upper alone (a static target, the track's end).
   struct Bracket {
-    const std::vector<Entry>* track;
+    const Target* target;
     std::size_t upper;
     double w;
     bool single;

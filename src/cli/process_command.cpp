@@ -89,9 +89,9 @@ class StagedOutputs {
 class OutcomeSink {
  public:
   OutcomeSink(OutputFile& results, const TruthTable* truth, const RecordedStreams& streams,
-              const TrackingConfig& tracking, bool quiet)
+              const TrackingConfig& tracking, bool quiet, bool plots)
       : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, truth != nullptr),
-        results_(results), streams_(streams), quiet_(quiet) {
+        results_(results), streams_(streams), quiet_(quiet), plots_(plots) {
     if (tracking.enabled) tracks.emplace(tracking, truth);
   }
   ProcessReport report;
@@ -115,7 +115,7 @@ class OutcomeSink {
     writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
     report.add(outcome);
     map.add(outcome);
-    error_samples.add(outcome);
+    if (plots_) error_samples.add(outcome);  // (only the error-vs-range plot draws them)
     if (tracks) tracks->add(outcome);
   }
   void finish() {
@@ -128,6 +128,7 @@ class OutcomeSink {
   OutputFile& results_;
   const RecordedStreams& streams_;
   bool quiet_;
+  bool plots_;
   int reported_ = 0;
   char keys_[3][kFixedChars];  // stamp, frame, target_id of a row, formatted in place
 };
@@ -230,7 +231,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   std::filesystem::create_directories(o.out);
   removeAbandonedPartials(o.out);
   StagedOutputs outputs(o.out);
-  OutcomeSink sink(outputs.file("results.csv"), with_truth, streams, config.tracking, o.quiet);
+  OutcomeSink sink(outputs.file("results.csv"), with_truth, streams, config.tracking, o.quiet, !o.no_plots);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto* klv_input = dynamic_cast<const KlvInput*>(&input);

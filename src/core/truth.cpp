@@ -13,47 +13,72 @@ using csv_rows::RowParser;
 using csv_rows::writeFile;
 
 void TruthTable::add(std::int64_t target_id, std::optional<double> stamp, const GeodeticPoint& point) {
-  tracks_[target_id].push_back({stamp.value_or(0.0), point});
-  if (!stamp) static_[target_id] = true;
+  Target& target = targets_[target_id];
+  target.track.push_back({stamp.value_or(0.0), point});
+  if (!stamp) target.is_static = true;
 }
 
 void TruthTable::finish() {
-  track_points_.clear();
-  for (auto& [id, track] : tracks_) {
+  for (auto& [id, target] : targets_) {
+    auto& track = target.track;
     std::stable_sort(track.begin(), track.end(), [](const Entry& a, const Entry& b) { return a.stamp < b.stamp; });
     // A static target's one point; a track's every point.
-    const std::size_t n = static_.count(id) ? std::min<std::size_t>(1, track.size()) : track.size();
-    auto& points = track_points_[id];
+    const std::size_t n = target.is_static ? std::min<std::size_t>(1, track.size()) : track.size();
+    target.points.clear();
     for (std::size_t k = 0; k < n; ++k) {
       const GeodeticPoint& p = track[k].point;
-      points.push_back(geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m));
+      target.points.push_back(geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m));
     }
   }
 }
 
 std::vector<std::int64_t> TruthTable::targets() const {
   std::vector<std::int64_t> ids;
-  for (const auto& [id, track] : tracks_) ids.push_back(id);
+  for (const auto& [id, target] : targets_) ids.push_back(id);
   return ids;
 }
 
+bool TruthTable::isStatic(std::int64_t target_id) const {
+  const auto it = targets_.find(target_id);
+  return it != targets_.end() && it->second.is_static;
+}
+
 std::optional<TruthTable::Bracket> TruthTable::bracket(std::int64_t target_id, double stamp) const {
-  const auto it = tracks_.find(target_id);
-  if (it == tracks_.end() || it->second.empty()) return std::nullopt;
-  const auto& track = it->second;
-  if (static_.count(target_id) || track.size() == 1) return Bracket{&track, 0, 0.0, true};
-  if (stamp < track.front().stamp || stamp > track.back().stamp) return std::nullopt;
-  const auto upper = std::upper_bound(track.begin(), track.end(), stamp,
-                                      [](double t, const Entry& e) { return t < e.stamp; });
-  if (upper == track.end()) return Bracket{&track, track.size() - 1, 0.0, true};
-  const Entry& b = *upper;
-  const Entry& a = *(upper - 1);
+  const auto it = targets_.find(target_id);
+  if (it == targets_.end() || it->second.track.empty()) return std::nullopt;
+  const Target& target = it->second;
+  const auto& track = target.track;
+  if (target.is_static || track.size() == 1) return Bracket{&target, 0, 0.0, true};
+  if (!(stamp >= track.front().stamp && stamp <= track.back().stamp)) return std::nullopt;  // (NaN too)
+  // The first entry after stamp. A simulated or logged track is sampled at a steady
+  // rate: its place guessed from the stamp is right or next to it; else a search.
+  const auto after = [stamp](const Entry& e) { return stamp < e.stamp; };
+  const std::size_t n = track.size();
+  const double span = track.back().stamp - track.front().stamp;
+  std::size_t upper = n;
+  if (span > 0.0) {
+    const auto guess = static_cast<std::size_t>((stamp - track.front().stamp) / span * static_cast<double>(n - 1)) + 1;
+    for (std::size_t k = guess > 1 ? guess - 1 : 1; k < std::min(n, guess + 2); ++k) {
+      if (after(track[k]) && !after(track[k - 1])) {
+        upper = k;
+        break;
+      }
+    }
+  }
+  if (upper == n) {
+    upper = static_cast<std::size_t>(std::upper_bound(track.begin(), track.end(), stamp,
+                                                      [](double t, const Entry& e) { return t < e.stamp; }) -
+                                     track.begin());
+  }
+  if (upper == n) return Bracket{&target, n - 1, 0.0, true};
+  const Entry& b = track[upper];
+  const Entry& a = track[upper - 1];
   const double w = b.stamp > a.stamp ? (stamp - a.stamp) / (b.stamp - a.stamp) : 0.0;
-  return Bracket{&track, static_cast<std::size_t>(upper - track.begin()), w, false};
+  return Bracket{&target, upper, w, false};
 }
 
 GeodeticPoint TruthTable::pointOf(const Bracket& at) {
-  const auto& track = *at.track;
+  const auto& track = at.target->track;
   if (at.single) return track[at.upper].point;
   const GeodeticPoint &a = track[at.upper - 1].point, &b = track[at.upper].point;
   GeodeticPoint p;
@@ -73,9 +98,8 @@ std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, doub
   const auto b = bracket(target_id, stamp);
   if (!b) return std::nullopt;
   const GeodeticPoint p = pointOf(*b);
-  const auto points = track_points_.find(target_id);
-  if (points == track_points_.end()) return geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);  // no finish()
-  const auto& ecef = points->second;
+  const auto& ecef = b->target->points;
+  if (ecef.empty()) return geodeticEcefPoint(p.lat_deg, p.lon_deg, p.height_m);  // no finish()
   if (b->single) return ecef[b->upper];
   // On the chord between the two track points (see the header for how far below them).
   const GeodeticEcefPoint &from = ecef[b->upper - 1], &to = ecef[b->upper];
