@@ -165,6 +165,7 @@ class Geolocator {
     double height_above_surface_m;
     double slope;
     double surface_height_m;
+    GeodeticFrame frame;  ///< at the ray's start (the platform): the first sample's near frame
   };
   Intersection intersectFrom(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                              std::optional<double> fixed_height_m, const RayStart& start) const;

@@ -147,14 +147,15 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   Eigen::Matrix3d ecef_from_enu;
   geodeticFromEcef(q, lat, lon, h, ecef_from_enu);
   const double surface = fixed_height_m ? *fixed_height_m : surface_.height(lat, lon);
-  return intersectFrom(q, d, fixed_height_m, {h - surface, ecef_from_enu.col(2).dot(d), surface});
+  return intersectFrom(q, d, fixed_height_m, {h - surface, ecef_from_enu.col(2).dot(d), surface, {lat, lon, h, ecef_from_enu}});
 }
 
 Intersection Geolocator::intersect(const PoseGeometry& pose, const Eigen::Vector3d& d,
                                    std::optional<double> fixed_height_m) const {
   const double surface = fixed_height_m ? *fixed_height_m : pose.surface_height_nadir_m;
   return intersectFrom(pose.ecef, d, fixed_height_m,
-                       {pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface});
+                       {pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface,
+                        {pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef_from_enu}});
 }
 
 namespace {
@@ -173,12 +174,13 @@ class Ray {
       const SurfaceModel& surface)
       : q_(q), d_(d), fixed_height_m_(fixed_height_m), surface_(surface) {}
 
-  /// The sample at @p t; @p near, an earlier sample of this ray, saves two atan2.
-  RaySample at(double t, const RaySample* near = nullptr) const {
+  /// The sample at @p t; @p near, the frame of an earlier sample of this ray or of its
+  /// start, saves two atan2 (when within a few kilometres).
+  RaySample at(double t, const GeodeticFrame* near) const {
     RaySample s;
     s.t = t;
     s.p = q_ + t * d_;
-    s.g = geodeticFrameFromEcef(s.p, near ? &near->g : nullptr);
+    s.g = geodeticFrameFromEcef(s.p, near);
     s.surface = fixed_height_m_ ? *fixed_height_m_ : surface_.height(s.g.lat_deg, s.g.lon_deg);
     s.f = s.g.height_m - s.surface;
     // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
@@ -210,7 +212,7 @@ class Ray {
       if (std::abs(s.f) < kHeightTolerance_m && std::abs(step) < kRangeTolerance_m) return s;
       previous_t = s.t;
       previous_surface = s.surface;
-      s = at(s.t + step, &s);
+      s = at(s.t + step, &s.g);
     }
     return std::nullopt;
   }
@@ -305,13 +307,13 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
       const auto s = ray.onEllipsoid(*t0);
       if (s && rightWay(*s)) return hitAt(*s);
     }
-    const auto solved = ray.newton(ray.at(*t0), 12, false, start.surface_height_m);
+    const auto solved = ray.newton(ray.at(*t0, &start.frame), 12, false, start.surface_height_m);
     if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved);
   }
   if (!above) return missed("no forward crossing of the surface from below");
   // Grazing ray, or a guess that landed on the far crossing: walk from the platform,
   // which never skips the first crossing.
-  const auto solved = ray.newton(ray.at(0.0), 200, true);
+  const auto solved = ray.newton(ray.at(0.0, &start.frame), 200, true);
   if (solved && solved->t > 0.0) return hitAt(*solved);
   return missed("line of sight does not reach the surface");
 }
