@@ -65,9 +65,9 @@ class GtxGeoid final : public GeoidModel {
   }
 
   double undulation(double lat_deg, double lon_deg) const override {
-    const double y = (lat_deg - south_) / dlat_;
+    const double y = (lat_deg - south_) * per_dlat_;
     if (!(y >= 0.0 && y <= rows_ - 1)) return std::numeric_limits<double>::quiet_NaN();
-    double x = (lon_deg - west_) / dlon_;
+    double x = (lon_deg - west_) * per_dlon_;
     if (wraps_) {
      // fmod only for longitudes off the grid.s own range.
       if (!(x >= 0.0 && x < cols_)) x = std::fmod(x, cols_);
@@ -110,9 +110,11 @@ class GtxGeoid final : public GeoidModel {
     rows_ = static_cast<std::int32_t>(big_endian(32, 4));
     cols_ = static_cast<std::int32_t>(big_endian(36, 4));
     if (!(dlat_ > 0.0 && dlon_ > 0.0 && rows_ >= 2 && cols_ >= 2 && rows_ <= 100000 && cols_ <= 100000 &&
-          std::isfinite(south_) && std::isfinite(west_))) {
+          std::isfinite(south_) && std::isfinite(west_) && std::isfinite(1.0 / dlat_) && std::isfinite(1.0 / dlon_))) {
       throw bad("header is not a GTX grid's");
     }
+    per_dlat_ = 1.0 / dlat_;
+    per_dlon_ = 1.0 / dlon_;
     wraps_ = std::abs(cols_ * dlon_ - 360.0) < 1e-9;
     const std::size_t count = static_cast<std::size_t>(rows_) * static_cast<std::size_t>(cols_);
     std::vector<std::uint32_t> raw(count);
@@ -132,6 +134,7 @@ class GtxGeoid final : public GeoidModel {
 
   std::string path_;
   double south_ = 0, west_ = 0, dlat_ = 0, dlon_ = 0;
+  double per_dlat_ = 0, per_dlon_ = 0;  ///< 1 / the steps (exact for EGM96's 0.25°): a multiply per lookup, not a division
   int rows_ = 0, cols_ = 0;
   bool wraps_ = false;
   std::vector<float> values_;
