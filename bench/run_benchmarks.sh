@@ -56,8 +56,13 @@ echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc
 report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
 seageo=("$build/bin/seageo" process --config "$f/config.yaml" --quiet)
 printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
-# The issue's ratios compare two runs: they are measured interleaved (A B A B …, median
-# of 5 each), so that this VM's drift over a minute falls on both alike.
+# The issue's ratios compare two runs: they are measured interleaved (A B A B …, five
+# each), so that this VM's drift over a minute falls on both alike. The ratio is that
+# of the medians of elapsed time; beside it the ratio of the best runs (noise on a
+# shared VM only ever adds time) and of the median CPU time (user + system).
+measure_cpu() {  # prints "seconds max_rss_kB cpu_seconds"
+  /usr/bin/time -f '%e %M %U %S' "$@" 2>&1 >/dev/null | tail -n 1 | awk '{print $1, $2, $3 + $4}'
+}
 pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
   local name_a=$1 name_b=$2 what=$3 a=() b=() ra=() rb=()
   shift 3
@@ -65,15 +70,21 @@ pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
   shift
   b=("$@")
   for _ in 1 2 3 4 5; do
-    ra+=("$(measure "${seageo[@]}" "${a[@]}")")
-    rb+=("$(measure "${seageo[@]}" "${b[@]}")")
+    ra+=("$(measure_cpu "${seageo[@]}" "${a[@]}")")
+    rb+=("$(measure_cpu "${seageo[@]}" "${b[@]}")")
   done
   local ma mb
   ma=$(printf '%s\n' "${ra[@]}" | sort -n | sed -n 3p)
   mb=$(printf '%s\n' "${rb[@]}" | sort -n | sed -n 3p)
-  report "$name_a" "$detections" "$ma"
-  report "$name_b" "$detections" "$mb"
-  printf '   %s: %.2f\n' "$what" "$(echo "${mb% *} / ${ma% *}" | bc -l)"
+  report "$name_a" "$detections" "$(echo "$ma" | cut -d' ' -f1,2)"
+  report "$name_b" "$detections" "$(echo "$mb" | cut -d' ' -f1,2)"
+  local best_a best_b cpu_a cpu_b
+  best_a=$(printf '%s\n' "${ra[@]}" | sort -n | sed -n 1p | cut -d' ' -f1)
+  best_b=$(printf '%s\n' "${rb[@]}" | sort -n | sed -n 1p | cut -d' ' -f1)
+  cpu_a=$(printf '%s\n' "${ra[@]}" | cut -d' ' -f3 | sort -n | sed -n 3p)
+  cpu_b=$(printf '%s\n' "${rb[@]}" | cut -d' ' -f3 | sort -n | sed -n 3p)
+  printf '   %s: %.2f (best runs %.2f, CPU time %.2f)\n' "$what" "$(echo "${mb%% *} / ${ma%% *}" | bc -l)" \
+    "$(echo "$best_b / $best_a" | bc -l)" "$(echo "$cpu_b / $cpu_a" | bc -l)"
 }
 # What a user runs: the default (plots included), beside the same run without plots.
 pair "process CSV + truth, --no-plots" "process CSV + truth (default)" "default run / --no-plots (x)" \
