@@ -25,6 +25,16 @@ TEST(Geoid, Egm96AtDalian) {
   EXPECT_NEAR(geoid->undulation(38.8786, 121.6032), 9.04, 0.02);
 }
 
+// A grid is read once per process: asked for again after every user let go of it,
+// the same model comes back (simulate asks once per KLV packet; reading the 4 MB grid
+// each time made an hour's flight take minutes).
+TEST(Geoid, LoadedOncePerProcess) {
+  const GeoidModel* first = makeGeoidModel("egm96").get();
+  EXPECT_EQ(makeGeoidModel("egm96").get(), first);
+  EXPECT_NE(makeGeoidModel("ellipsoid").get(), first);
+  EXPECT_EQ(makeGeoidModel("ellipsoid").get(), makeGeoidModel("ellipsoid").get());
+}
+
 TEST(Geoid, Egm96KnownExtremes) {
   // Published EGM96 features: the Indian Ocean low (≈ −106 m near 5 N 78 E) and the
   // New Guinea high (≈ +85 m near 5 S 145 E). Loose bounds: they prove the grid is

@@ -192,12 +192,16 @@ int locateKlv(const LocateOptions& options, const Config& config, LocateRun& run
     const auto input = openKlvInput(options.klv, config);
     ResultWriter writer(run.out, run.format, {"id"}, false);
     const Pixel centre{config.camera.principalU(), config.camera.principalV()};
+    std::size_t without_frame_centre = 0;  // located on the configured surface instead
     for (std::size_t i = 0; i < input->producer.size(); ++i) {
       const KlvProducerView& view = input->producer[i];
       Geolocation result;
       if (view.ins && view.pod) {
         std::optional<double> surface;
-        if (options.klv_surface == "frame-centre" && view.frame_centre) surface = view.frame_centre->height_m;
+        if (options.klv_surface == "frame-centre") {
+          if (view.frame_centre) surface = view.frame_centre->height_m;
+          else ++without_frame_centre;
+        }
         result = run.locator.locate(run.locator.prepare(*view.ins, *view.pod), centre, surface, run.model);
       } else {
         result.status = Status::InvalidInput;
@@ -208,6 +212,11 @@ int locateKlv(const LocateOptions& options, const Config& config, LocateRun& run
       run.accounting.add(result, [&] { return options.klv + ": packet at byte " + std::to_string(view.offset); }, id);
     }
     writer.flush();
+    if (without_frame_centre > 0 && !options.quiet) {
+      std::cerr << "seageo locate: " << without_frame_centre << " of " << input->producer.size()
+                << " packets have no frame-centre height (tags 23–25 or 78): located on the configured surface ("
+                << config.surface.model << ")\n";
+    }
   } catch (const std::exception& e) {
     std::cerr << "seageo locate: " << e.what() << "\n";
     return kExitFailure;

@@ -239,9 +239,17 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (klv_input && o.klv_surface == "frame-centre") {
     surface_at = [klv_input](double stamp) { return klv_input->frameCentreHeightAt(stamp); };
   }
+  // Detections whose packet had no frame-centre height: located on the configured surface.
+  std::uint64_t without_frame_centre = 0;
   const auto detections = input.detections();
   const auto summary = Pipeline(config, model).jobs(o.jobs).surfaceHeights(surface_at).run(
-      streams, *detections, with_truth, [&](const DetectionOutcome& outcome) { sink(outcome); },
+      streams, *detections, with_truth,
+      [&](const DetectionOutcome& outcome) {
+        sink(outcome);
+        if (surface_at && outcome.record->parsed() && !surface_at(outcome.record->detection.stamp)) {
+          ++without_frame_centre;
+        }
+      },
       [&](double fraction) {
         if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
       });
@@ -269,9 +277,17 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   }
   sink.map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
   if (with_truth) sink.map.addTruth(truth);
+  const std::string surface =
+      surface_at ? "each KLV packet's frame-centre height (" + config.surface.model + " for the " +
+                       std::to_string(without_frame_centre) + " detections whose packet has none)"
+                 : config.surface.model;
+  if (without_frame_centre > 0 && !o.quiet) {
+    std::cerr << "process: " << without_frame_centre << " detections' KLV packets have no frame-centre height: "
+              << "located on the configured surface (" << config.surface.model << ")\n";
+  }
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
-                                "; surface " + (surface_at ? std::string("each KLV packet's frame-centre height (sea where a packet has none)") : config.surface.model) + "; time matching " + matchModeName(config.time_matching.mode) + ".";
+                                "; surface " + surface + "; time matching " + matchModeName(config.time_matching.mode) + ".";
   std::string markdown = sink.report.markdown("seageo process report", described);
   std::vector<KlvConsistency> consistency;
   if (klv_input) {

@@ -44,10 +44,6 @@ std::vector<std::string> projSearchPaths() {
 class GtxGeoid final : public GeoidModel {
  public:
   static std::shared_ptr<const GtxGeoid> load(const std::string& name) {
-    static std::mutex mutex;
-    static std::map<std::string, std::weak_ptr<const GtxGeoid>> loaded;
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (auto grid = loaded[name].lock()) return grid;
     std::string tried;
     for (const std::string& dir : projSearchPaths()) {
       const std::string path = dir + "/" + name;
@@ -56,9 +52,7 @@ class GtxGeoid final : public GeoidModel {
         tried += (tried.empty() ? "" : ", ") + dir;
         continue;
       }
-      auto grid = std::shared_ptr<const GtxGeoid>(new GtxGeoid(path, in));
-      loaded[name] = grid;
-      return grid;
+      return std::shared_ptr<const GtxGeoid>(new GtxGeoid(path, in));
     }
     throw ConfigError("surface.model: geoid grid '" + name + "' not found in PROJ's directories (" + tried +
                       "); on Debian it ships in the proj-data package");
@@ -162,9 +156,19 @@ class GeographicLibGeoid final : public GeoidModel {
 }  // namespace
 
 std::shared_ptr<const GeoidModel> makeGeoidModel(const std::string& model) {
-  if (model == "ellipsoid") return std::make_shared<EllipsoidGeoid>();
-  if (model == "egm96") return GtxGeoid::load("egm96_15.gtx");
-  return std::make_shared<GeographicLibGeoid>(model);
+  // Loaded once per process and kept: a grid is megabytes read from disk (EGM2008's
+  // hundreds), and callers ask per use (simulate's KLV writer once per packet took
+  // 2.5 minutes for an hour's flight when the last user's release freed the grid).
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const GeoidModel>> loaded;
+  const std::lock_guard<std::mutex> lock(mutex);
+  std::shared_ptr<const GeoidModel>& kept = loaded[model];
+  if (!kept) {
+    if (model == "ellipsoid") kept = std::make_shared<EllipsoidGeoid>();
+    else if (model == "egm96") kept = GtxGeoid::load("egm96_15.gtx");
+    else kept = std::make_shared<GeographicLibGeoid>(model);
+  }
+  return kept;
 }
 
 SurfaceModel::SurfaceModel(const SurfaceConfig& config)

@@ -63,6 +63,52 @@ d = [abs(float(a['height_m']) - float(b['height_m'])) for a, b in zip(fc, sea)]
 sys.exit(0 if len(fc) == len(sea) and 0.0 < max(d) < 0.31 else 1)
 PY
 
+# Packets without a frame-centre height (a producer that omits tags 23–25 and 78):
+# their detections are located on the configured surface and counted, not hidden.
+python3 - "$w/sim/flight.klv" "$w/no_fc.klv" <<'PY'
+import sys
+data = open(sys.argv[1], 'rb').read()
+def ber(b, i):  # BER length at i -> (value, bytes)
+    if b[i] < 0x80: return b[i], 1
+    n = b[i] & 0x7f
+    return int.from_bytes(b[i + 1:i + 1 + n], 'big'), 1 + n
+def ber_bytes(n):
+    if n < 0x80: return bytes([n])
+    body = n.to_bytes((n.bit_length() + 7) // 8, 'big')
+    return bytes([0x80 | len(body)]) + body
+def checksum(b):
+    s = 0
+    for i, x in enumerate(b): s = (s + (x << (8 * ((i + 1) % 2)))) & 0xffff
+    return s
+out, i, k, stripped = bytearray(), 0, 0, 0
+while i < len(data):
+    key = data[i:i + 16]
+    length, n = ber(data, i + 16)
+    value = data[i + 16 + n:i + 16 + n + length]
+    i += 16 + n + length
+    items, j = bytearray(), 0
+    while j < len(value) - 4:  # every item but the checksum (tags < 128 here)
+        tag = value[j]; ln, m = ber(value, j + 1)
+        if not (k % 3 == 0 and tag in (23, 24, 25, 78)): items += value[j:j + 1 + m + ln]
+        j += 1 + m + ln
+    stripped += k % 3 == 0
+    packet = bytearray(key) + ber_bytes(len(items) + 4) + items + bytes([1, 2])
+    packet += checksum(packet).to_bytes(2, 'big')
+    out += packet; k += 1
+open(sys.argv[2], 'wb').write(out)
+print(stripped, 'of', k, 'packets without a frame centre')
+PY
+klv "$w/no_fc" "$w/no_fc.klv" --klv-surface frame-centre 2>/dev/null
+check "packets without a frame centre: every detection still there, all located" \
+  test "$(status_count "$w/no_fc/results.csv" OK)" -eq "$detections"
+check "packets without a frame centre: the report counts the detections that fell back" \
+  grep -qE "egm96 for the [1-9][0-9]* detections whose packet has none" "$w/no_fc/report.md"
+"$seageo" process --config "$w/sim/config.yaml" --klv "$w/no_fc.klv" --detections "$w/sim/detections.csv" \
+  --out "$w/no_fc2" --no-plots --klv-surface frame-centre 2>"$w/no_fc.err"
+check "packets without a frame centre: a warning on stderr" grep -q "KLV packets have no frame-centre height" "$w/no_fc.err"
+"$seageo" locate --config "$w/sim/config.yaml" --klv "$w/no_fc.klv" --klv-surface frame-centre --out "$w/no_fc_locate.csv" 2>"$w/no_fc_locate.err"
+check "locate --klv: packets without a frame centre are counted" grep -qE "^seageo locate: [1-9][0-9]* of [0-9]+ packets have no frame-centre height" "$w/no_fc_locate.err"
+
 # Damage: one flipped byte inside a packet, a file cut short, a file of zeros.
 python3 -c "
 b=bytearray(open('$w/sim/flight.klv','rb').read()); b[len(b)//2]^=0xFF
