@@ -29,9 +29,11 @@ TEST(Geoid, Egm96AtDalian) {
 // the same model comes back (simulate asks once per KLV packet; reading the 4 MB grid
 // each time made an hour's flight take minutes).
 TEST(Geoid, LoadedOncePerProcess) {
-  const GeoidModel* first = makeGeoidModel("egm96").get();
-  EXPECT_EQ(makeGeoidModel("egm96").get(), first);
-  EXPECT_NE(makeGeoidModel("ellipsoid").get(), first);
+  const std::weak_ptr<const GeoidModel> first = makeGeoidModel("egm96");
+  ASSERT_FALSE(first.expired());  // kept with no user left
+  EXPECT_EQ(makeGeoidModel("egm96"), first.lock());
+  const GeoidModel* egm96 = first.lock().get();
+  EXPECT_NE(makeGeoidModel("ellipsoid").get(), egm96);
   EXPECT_EQ(makeGeoidModel("ellipsoid").get(), makeGeoidModel("ellipsoid").get());
 }
 
