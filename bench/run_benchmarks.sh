@@ -99,3 +99,26 @@ report "process CSV, tracking off" "$detections" \
   "$(median_of_3 "${seageo[@]}" --config "$work/no_tracks.yaml" "${csv[@]}" --out "$work/o5" --no-plots)"
 pair "process CSV" "process LCM log" "time from the LCM log / from CSV (x)" \
   "${csv[@]}" --out "$work/o1" --no-plots -- --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots
+
+# Instructions executed, counted by callgrind on a five-minute flight (90 k detections):
+# the same every run, where the times above move ±10 % with the VM. They leave out
+# what instructions do not show (cache misses, page faults, the bytes written), so they
+# sit below the time ratios; the two together bound the cost.
+echo "== instructions (callgrind), simulated five-minute flight"
+sed 's/^duration_s: 3600/duration_s: 300/' "$here/bench/one_hour_flight.yaml" >"$work/five_minutes.yaml"
+"$build/bin/seageo" simulate --scenario "$work/five_minutes.yaml" --out "$work/five" 2>/dev/null
+f5=$work/five
+csv5=(--ins "$f5/ins.csv" --pod "$f5/pod.csv" --detections "$f5/detections.csv")
+instructions() {  # instructions ARGS... → the count
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$build/bin/seageo" process --config "$f5/config.yaml" \
+    --quiet --no-plots "$@" 2>&1 >/dev/null | awk '/refs:/ {gsub(",", "", $NF); print $NF}'
+}
+plain5=$(instructions "${csv5[@]}" --out "$work/i1")
+truth5=$(instructions "${csv5[@]}" --truth "$f5/truth.csv" --out "$work/i2")
+egm5=$(instructions --config "$here/bench/egm96.yaml" "${csv5[@]}" --out "$work/i3")
+detections5=$(($(wc -l <"$f5/detections.csv") - 1))
+printf '%-34s %6.0f instructions per detection\n' "process CSV" "$(echo "$plain5 / $detections5" | bc -l)" \
+  "process CSV + truth" "$(echo "$truth5 / $detections5" | bc -l)" \
+  "process CSV, EGM96 surface" "$(echo "$egm5 / $detections5" | bc -l)"
+printf '   instructions with truth / without: %.3f; on EGM96 / on the ellipsoid: %.3f\n' \
+  "$(echo "$truth5 / $plain5" | bc -l)" "$(echo "$egm5 / $plain5" | bc -l)"

@@ -30,6 +30,8 @@ PACKAGES=(
   python3-tf2-ros tf2-tools python3-rosdep2
   # tests, plots, headless rendering
   xvfb xauth python3-matplotlib python3-numpy python3-pil iproute2 time bc bsdextrautils
+  # bench/: instruction counts (callgrind), steady where this VM's times are not
+  valgrind
 )
 
 missing=()
