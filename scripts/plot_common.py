@@ -17,13 +17,16 @@ def arguments(description, positional, help_text):
     return args
 
 
-def save(fig, path):
+def save(fig, path, tight=False):
     """Writes the figure under a temporary name and renames it into place, so that a
-    PNG appears only when complete (an interrupted run leaves none half-written)."""
+    PNG appears only when complete (an interrupted run leaves none half-written).
+    tight: crop to what is drawn, for a figure with a legend outside its axes (it costs
+    one more drawing of the figure; tight_layout() does for the others)."""
     folder, name = os.path.split(path)
     partial = os.path.join(folder, f".{name}.partial-{os.getpid()}")
     try:
-        fig.savefig(partial, dpi=110, format="png", bbox_inches="tight", pad_inches=0.1)
+        extra = {"bbox_inches": "tight", "pad_inches": 0.1} if tight else {}
+        fig.savefig(partial, dpi=110, format="png", **extra)
         os.replace(partial, path)
     except OSError as e:  # a full disk, a vanished directory: one line, not a traceback
         print(f"{os.path.basename(sys.argv[0])}: cannot write {path}: {e.strerror or e}", file=sys.stderr)

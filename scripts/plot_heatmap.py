@@ -61,7 +61,7 @@ def main():
             bar.minorticks_off()
         ax.set_title(f"Relative error, {title}")
         fig.tight_layout()
-        save(fig, os.path.join(out_dir, name))
+        save(fig, os.path.join(out_dir, name), tight=True)
         plt.close(fig)
     if not args.quiet:
         print("heat maps: " + os.path.join(out_dir, "heatmap_median.png") + ", heatmap_p95.png", file=sys.stderr)

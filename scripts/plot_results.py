@@ -217,7 +217,7 @@ def map_plot(data, out_dir):
         start = data.get("start_time", "")
         fig.colorbar(scatter, ax=zoom, shrink=0.85, label=f"{unit_name} since {start.replace('T', ' ').rstrip('Z')} UTC")
     fig.tight_layout()
-    save(fig, os.path.join(out_dir, "map.png"))
+    save(fig, os.path.join(out_dir, "map.png"), tight=True)  # the legend is below the axes
     plt.close(fig)
 
 
