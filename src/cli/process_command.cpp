@@ -246,7 +246,10 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
       streams, *detections, with_truth,
       [&](const DetectionOutcome& outcome) {
         sink(outcome);
-        if (surface_at && outcome.record->parsed() && !surface_at(outcome.record->detection.stamp)) {
+        // (Only those a surface was met for: not NO_POSE or INVALID_INPUT.)
+        const Status status = outcome.result.status;
+        if (surface_at && (status == Status::Ok || status == Status::NoIntersection) &&
+            !surface_at(outcome.record->detection.stamp)) {
           ++without_frame_centre;
         }
       },
