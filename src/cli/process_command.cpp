@@ -221,6 +221,38 @@ void printSummary(ProcessReport& report, const std::string& out) {
   std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea},results.geojson,results.kml,report.md,report.json}\n";
 }
 
+/// --klv-surface frame-centre: each image's surface is the height of the frame centre
+/// its KLV packet gives; the detections whose packet has none are located on the
+/// configured surface instead, and counted (the report and stderr say how many).
+class KlvSurface {
+ public:
+  KlvSurface(const KlvInput* klv, const std::string& mode) {
+    if (klv && mode == "frame-centre") at = [klv](double stamp) { return klv->frameCentreHeightAt(stamp); };
+  }
+  std::function<std::optional<double>(double)> at;  ///< empty: the configured surface throughout
+
+  void count(const DetectionOutcome& outcome) {
+    // Only those a surface was met for: not NO_POSE or INVALID_INPUT.
+    const Status status = outcome.result.status;
+    if (at && (status == Status::Ok || status == Status::NoIntersection) && !at(outcome.record->detection.stamp)) {
+      ++fell_back_;
+    }
+  }
+  /// The report's words for the surface (and the warning, unless quiet).
+  std::string describe(const Config& config, bool quiet) const {
+    if (!at) return config.surface.model;
+    if (fell_back_ > 0 && !quiet) {
+      std::cerr << "process: " << fell_back_ << " detections' KLV packets have no frame-centre height: "
+                << "located on the configured surface (" << config.surface.model << ")\n";
+    }
+    return "each KLV packet's frame-centre height (" + config.surface.model + " for the " +
+           std::to_string(fell_back_) + " detections whose packet has none)";
+  }
+
+ private:
+  std::uint64_t fell_back_ = 0;
+};
+
 /// Locates every detection into staged outputs and commits them.
 /// Returns the plot data of the run (plotDataJson).
 std::string locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
@@ -235,23 +267,13 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto* klv_input = dynamic_cast<const KlvInput*>(&input);
-  std::function<std::optional<double>(double)> surface_at;
-  if (klv_input && o.klv_surface == "frame-centre") {
-    surface_at = [klv_input](double stamp) { return klv_input->frameCentreHeightAt(stamp); };
-  }
-  // Detections whose packet had no frame-centre height: located on the configured surface.
-  std::uint64_t without_frame_centre = 0;
+  KlvSurface surface(klv_input, o.klv_surface);
   const auto detections = input.detections();
-  const auto summary = Pipeline(config, model).jobs(o.jobs).surfaceHeights(surface_at).run(
+  const auto summary = Pipeline(config, model).jobs(o.jobs).surfaceHeights(surface.at).run(
       streams, *detections, with_truth,
       [&](const DetectionOutcome& outcome) {
         sink(outcome);
-        // (Only those a surface was met for: not NO_POSE or INVALID_INPUT.)
-        const Status status = outcome.result.status;
-        if (surface_at && (status == Status::Ok || status == Status::NoIntersection) &&
-            !surface_at(outcome.record->detection.stamp)) {
-          ++without_frame_centre;
-        }
+        surface.count(outcome);
       },
       [&](double fraction) {
         if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
@@ -265,7 +287,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     Config raw = config;
     raw.filter.enabled = false;
     const auto again = input.detections();
-    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface_at).run(streams, *again, with_truth,
+    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface.at).run(streams, *again, with_truth,
                                           [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
@@ -280,17 +302,9 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   }
   sink.map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
   if (with_truth) sink.map.addTruth(truth);
-  const std::string surface =
-      surface_at ? "each KLV packet's frame-centre height (" + config.surface.model + " for the " +
-                       std::to_string(without_frame_centre) + " detections whose packet has none)"
-                 : config.surface.model;
-  if (without_frame_centre > 0 && !o.quiet) {
-    std::cerr << "process: " << without_frame_centre << " detections' KLV packets have no frame-centre height: "
-              << "located on the configured surface (" << config.surface.model << ")\n";
-  }
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
-                                "; surface " + surface + "; time matching " + matchModeName(config.time_matching.mode) + ".";
+                                "; surface " + surface.describe(config, o.quiet) + "; time matching " + matchModeName(config.time_matching.mode) + ".";
   std::string markdown = sink.report.markdown("seageo process report", described);
   std::vector<KlvConsistency> consistency;
   if (klv_input) {
