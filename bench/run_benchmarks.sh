@@ -27,16 +27,17 @@ trap 'rm -rf "$work"' EXIT
 rows=1000000
 "$build/bin/bench_core" --write-observations "$work/obs.csv" $rows
 echo "== seageo locate --input, $rows rows ($(du -m "$work/obs.csv" | cut -f1) MB), median of 3"
-measure() {  # prints "seconds max_rss_kB"
-  /usr/bin/time -f '%e %M' "$@" 2>&1 >/dev/null | tail -n 1
+measure() {  # prints "seconds max_rss_kB cpu_seconds" (cpu: user + system)
+  /usr/bin/time -f '%e %M %U %S' "$@" 2>&1 >/dev/null | tail -n 1 | awk '{print $1, $2, $3 + $4}'
 }
-median_of_3() {  # median_of_3 COMMAND... → "seconds max_rss_kB"
+median_of_3() {  # median_of_3 COMMAND... → "seconds max_rss_kB cpu_seconds"
   local results=()
   for _ in 1 2 3; do results+=("$(measure "$@")"); done
   printf '%s\n' "${results[@]}" | sort -n | sed -n 2p
 }
-report() {  # report NAME ROWS "seconds rss"
-  local seconds=${3% *} rss=${3#* }
+report() {  # report NAME ROWS "seconds rss [cpu]"
+  local seconds rss
+  read -r seconds rss _ <<<"$3"
   # /usr/bin/time has 10 ms resolution: a run that short is counted as 10 ms (rates are then lower bounds).
   [ "$seconds" = "0.00" ] && seconds=0.01
   printf '%-34s %6.2f s  %9.0f rows/s  %5.2f x core  peak RSS %5.0f MB\n' "$1" "$seconds" \
@@ -60,9 +61,6 @@ printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
 # each), so that this VM's drift over a minute falls on both alike. The ratio is that
 # of the medians of elapsed time; beside it the ratio of the best runs (noise on a
 # shared VM only ever adds time) and of the median CPU time (user + system).
-measure_cpu() {  # prints "seconds max_rss_kB cpu_seconds"
-  /usr/bin/time -f '%e %M %U %S' "$@" 2>&1 >/dev/null | tail -n 1 | awk '{print $1, $2, $3 + $4}'
-}
 pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
   local name_a=$1 name_b=$2 what=$3 a=() b=() ra=() rb=()
   shift 3
@@ -70,14 +68,14 @@ pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
   shift
   b=("$@")
   for _ in 1 2 3 4 5; do
-    ra+=("$(measure_cpu "${seageo[@]}" "${a[@]}")")
-    rb+=("$(measure_cpu "${seageo[@]}" "${b[@]}")")
+    ra+=("$(measure "${seageo[@]}" "${a[@]}")")
+    rb+=("$(measure "${seageo[@]}" "${b[@]}")")
   done
   local ma mb
   ma=$(printf '%s\n' "${ra[@]}" | sort -n | sed -n 3p)
   mb=$(printf '%s\n' "${rb[@]}" | sort -n | sed -n 3p)
-  report "$name_a" "$detections" "$(echo "$ma" | cut -d' ' -f1,2)"
-  report "$name_b" "$detections" "$(echo "$mb" | cut -d' ' -f1,2)"
+  report "$name_a" "$detections" "$ma"
+  report "$name_b" "$detections" "$mb"
   local best_a best_b cpu_a cpu_b
   best_a=$(printf '%s\n' "${ra[@]}" | sort -n | sed -n 1p | cut -d' ' -f1)
   best_b=$(printf '%s\n' "${rb[@]}" | sort -n | sed -n 1p | cut -d' ' -f1)
