@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace sea_target_geolocation {
@@ -24,7 +25,9 @@ class OutputError : public std::runtime_error {
 
 /**
  * @brief One output file. Writes go to `.NAME.partial-PID` in the same directory;
- * commit() flushes, closes and renames it to NAME. Destroyed without commit(), or
+ * commit() flushes, closes and renames it to NAME (through a symbolic link: the file it
+ * names). A path that is no regular file (a terminal, a pipe, /dev/stdout) is written
+ * in place. Destroyed without commit(), or
  * when the process is interrupted (SIGINT, SIGTERM, SIGHUP: see
  * removePartialOutputsOnSignal), the temporary file is removed. Throws OutputError on
  * any failure, naming the file and errno (a full disk is "No space left on device").
@@ -44,13 +47,14 @@ class OutputFile {
   void commit();
   bool committed() const { return committed_; }
   const std::string& path() const { return path_; }
-  /// Where the bytes are until commit() (for tools that write the file themselves).
+  /// Where the bytes are until commit() (empty for a path that is no regular file,
+  /// such as /dev/stdout or a pipe: written in place).
   const std::string& temporaryPath() const { return temporary_; }
 
  private:
   class Buffer;
   void fail(const std::string& what, int error) const;
-  std::string path_, temporary_;
+  std::string path_, target_, temporary_;
   std::unique_ptr<Buffer> buffer_;
   std::unique_ptr<std::ostream> stream_;
   bool committed_ = false;
@@ -77,6 +81,66 @@ class OutputPath {
   std::string path_, temporary_;
   bool committed_ = false;
   int slot_ = -1;
+};
+
+/// Whether @p a and @p b name the same file: the same inode when both exist (hard and
+/// symbolic links included), else the same absolute path once `.`, `..` and the
+/// symbolic links of its folders are resolved.
+bool sameFile(const std::string& a, const std::string& b);
+
+/**
+ * @brief What one run reads and writes, checked before anything is written: an output
+ * that is one of the run's inputs, or another of its outputs, would destroy it.
+ */
+class RunPaths {
+ public:
+  /// @p what names the path in messages (an option: "--truth").
+  RunPaths& input(const std::string& what, const std::string& path);
+  RunPaths& output(const std::string& what, const std::string& path);
+  /// Empty, or "--out D/tracks.csv is the input --truth D/tracks.csv" for the first clash.
+  std::string clash() const;
+
+ private:
+  std::vector<std::pair<std::string, std::string>> inputs_, outputs_;
+};
+
+/**
+ * @brief A folder a command writes several files into under names of its own
+ * (`process`, `simulate`, `convert --to-csv`, `analyze montecarlo`), and the manifest
+ * it keeps there, `seageo-manifest.txt`: the names of the files seageo wrote in it. A
+ * run replaces or removes only files a manifest lists; a file under one of its names
+ * that no manifest lists (a user's, an older version's) is never touched: a run that
+ * would replace it does not start (refusal()), one that would only remove it keeps it
+ * (kept()).
+ */
+class OutputFolder {
+ public:
+  static constexpr const char* kManifest = "seageo-manifest.txt";
+  /// Creates @p dir if needed and reads its manifest. @p names: every file the command
+  /// can write there; @p writes: those this run writes (a subset).
+  OutputFolder(std::string dir, std::vector<std::string> names, std::vector<std::string> writes);
+  /// Empty, or why the run must not start: files it would replace that are not seageo's.
+  std::string refusal() const;
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  const std::string& dir() const { return dir_; }
+  /// Before the files are written: the manifest lists them (an interrupted run leaves
+  /// nothing a later run would take for someone else's).
+  void begin();
+  /// After the files are written: removes the files of an earlier run (listed, among
+  /// `names`, not written now), and rewrites the manifest with @p written.
+  void finish(const std::vector<std::string>& written);
+  /// Files another program wrote afterwards (the plots): listed too, those that exist.
+  void record(const std::vector<std::string>& more);
+  /// What finish() removed, and the files under our names that it kept (not ours).
+  const std::vector<std::string>& removed() const { return removed_; }
+  const std::vector<std::string>& kept() const { return kept_; }
+
+ private:
+  void writeManifest() const;
+  std::string dir_;
+  std::vector<std::string> names_, writes_;
+  std::vector<std::string> listed_;  ///< the manifest's names (kept sorted)
+  std::vector<std::string> removed_, kept_;
 };
 
 /**

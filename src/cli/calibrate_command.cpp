@@ -166,6 +166,12 @@ int runCalibrate(const CalibrateOptions& o) {
                  "with --truth truth.csv\n";
     return kExitUsage;
   }
+  RunPaths paths;
+  for (const std::string& c : o.configs) paths.input("--config", c);
+  o.inputs.addTo(paths);
+  paths.input("--points", o.points).input("--truth", o.truth);
+  paths.output("--out", o.out).output("--write-points", o.write_points);
+  if (!pathsAreSafe(paths, "calibrate")) return kExitUsage;
   std::vector<CalibrationPoint> points;
   std::size_t skipped = 0;
   try {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/output_file.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -35,6 +36,19 @@ std::string scriptPath(const std::string& name);
 /// Replaces this process by the executable @p name beside seageo, with the arguments
 /// @p command and @p args; returns kExitFailure (with a message) when it cannot.
 int execBeside(const std::string& name, const std::string& command, const std::vector<std::string>& args);
+
+/// The output folder @p dir (given as @p option) of a command that writes @p writes there (of all the
+/// @p names it can write), after refusing a run whose outputs would replace one of
+/// its inputs (@p paths: the inputs so far) or files that are not seageo's. On
+/// refusal prints "seageo COMMAND: …" and returns nothing (the caller exits with
+/// kExitUsage).
+std::optional<OutputFolder> openOutputFolder(const std::string& dir, const std::vector<std::string>& names,
+                                             const std::vector<std::string>& writes, RunPaths paths,
+                                             const std::string& command, const std::string& option = "--out");
+/// Refuses (prints, returns false) a run whose outputs clash with its inputs.
+bool pathsAreSafe(const RunPaths& paths, const std::string& command);
+/// "COMMAND: removed from an earlier run: …" and the files kept, on stderr.
+void sayRemovedAndKept(const OutputFolder& folder, const std::string& command);
 
 Runner addLocateCommand(CLI::App& app);
 Runner addProcessCommand(CLI::App& app);

@@ -48,6 +48,47 @@ void addConfigOption(CLI::App* command, std::vector<std::string>& configs, const
       ->check(CLI::ExistingFile);
 }
 
+bool pathsAreSafe(const RunPaths& paths, const std::string& command) {
+  const std::string clash = paths.clash();
+  if (clash.empty()) return true;
+  std::cerr << "seageo " << command << ": " << clash << ": it would be destroyed; choose another output\n";
+  return false;
+}
+
+std::optional<OutputFolder> openOutputFolder(const std::string& dir, const std::vector<std::string>& names,
+                                             const std::vector<std::string>& writes, RunPaths paths,
+                                             const std::string& command, const std::string& option) {
+  for (const std::string& name : names) paths.output(option, dir + "/" + name);
+  paths.output(option, dir + "/" + OutputFolder::kManifest);
+  if (!pathsAreSafe(paths, command)) return std::nullopt;
+  try {
+    OutputFolder folder(dir, names, writes);
+    if (const std::string refusal = folder.refusal(); !refusal.empty()) {
+      std::cerr << "seageo " << command << ": " << refusal << "\n";
+      return std::nullopt;
+    }
+    return folder;
+  } catch (const std::exception& e) {  // (a file where the folder should be, no permission)
+    std::cerr << "seageo " << command << ": cannot write into " << dir << ": " << e.what() << "\n";
+    return std::nullopt;
+  }
+}
+
+void sayRemovedAndKept(const OutputFolder& folder, const std::string& command) {
+  auto list = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+  };
+  if (!folder.removed().empty()) {
+    std::cerr << command << ": removed from an earlier run in " << folder.dir() << ": " << list(folder.removed()) << "\n";
+  }
+  if (!folder.kept().empty()) {
+    std::cerr << command << ": kept " << list(folder.kept()) << " in " << folder.dir() << " (no " << OutputFolder::kManifest
+              << " lists them: not seageo's)\n";
+  }
+}
+
 std::optional<Config> loadCommandConfig(const std::vector<std::string>& paths, const std::string& command) {
   try {
     return loadConfig(paths);

@@ -34,6 +34,19 @@ int runConvert(const ConvertOptions& o) {
   const auto loaded = loadCommandConfig(o.configs, "convert");
   if (!loaded) return kExitUsage;
   const Config config = o.inputs.klvConfig(*loaded);
+  RunPaths paths;
+  o.inputs.addTo(paths);
+  for (const std::string& c : o.configs) paths.input("--config", c);
+  paths.output("--to-lcm-log", o.to_lcm_log).output("--to-bag", o.to_bag);
+  std::optional<OutputFolder> folder;
+  const std::vector<std::string> csv_names{"ins.csv", "pod.csv", "detections.csv", "config.yaml"};
+  if (!o.to_csv.empty()) {
+    std::vector<std::string> writes(csv_names.begin(), csv_names.end() - (o.inputs.klv.empty() ? 1 : 0));
+    folder = openOutputFolder(o.to_csv, csv_names, writes, paths, "convert", "--to-csv");
+    if (!folder) return kExitUsage;
+  } else if (!pathsAreSafe(paths, "convert")) {
+    return kExitUsage;
+  }
   try {
     const auto input = o.inputs.open(config);
     const RecordedStreams& streams = input->streams;
@@ -55,8 +68,8 @@ int runConvert(const ConvertOptions& o) {
                 << (streams.damage.any() ? ", the input is damaged" : "") << " (--on-error fail)\n";
       return kExitFailure;
     }
-    if (!o.to_csv.empty()) {
-      std::filesystem::create_directories(o.to_csv);
+    if (folder) {
+      folder->begin();
       writeInsCsv(o.to_csv + "/ins.csv", streams.ins);
       writePodCsv(o.to_csv + "/pod.csv", streams.pod);
       writeDetectionsCsv(o.to_csv + "/detections.csv", detections);
@@ -67,6 +80,7 @@ int runConvert(const ConvertOptions& o) {
                             "# Written by seageo convert --klv: MISB ST 0601's conventions for these CSVs.\n" +
                                 configToYaml(config));
       }
+      folder->finish({csv_names.begin(), csv_names.end() - (o.inputs.klv.empty() ? 1 : 0)});
     } else if (!o.to_lcm_log.empty()) {
       writeLcmLog(o.to_lcm_log, streams.ins, streams.pod, detections);
     } else {

@@ -64,6 +64,11 @@ Config StreamInputs::klvConfig(Config config) const {
   return config;
 }
 
+void StreamInputs::addTo(RunPaths& paths) const {
+  paths.input("--ins", ins).input("--pod", pod).input("--detections", detections);
+  paths.input("--lcm-log", lcm_log).input("--bag", bag).input("--klv", klv);
+}
+
 std::string StreamInputs::describe() const {
   if (!klv.empty()) {
     return "MISB ST 0601 KLV `" + klv + "` (installation identity, pan = sensor relative azimuth cw, tilt = "
@@ -79,6 +84,13 @@ std::uint64_t reportInputProblems(const RecordedStreams& streams, bool quiet, co
   if (quiet) return refused;
   if (!streams.selection.empty()) std::cerr << command << ": " << streams.selection << "\n";
   for (const auto& note : streams.damage.notes) std::cerr << note << "\n";
+  for (const auto& note : streams.notes) std::cerr << note << "\n";
+  for (const auto& [name, clock] : {std::pair{"INS", &streams.ins_clock}, std::pair{"pod", &streams.pod_clock}}) {
+    if (const auto& jump = clock->jump()) {
+      std::cerr << jump->where << ": the " << name << " clock went back " << jump->back_s
+                << " s: no later " << name << " sample is used\n";
+    }
+  }
   for (const auto* rejected : {&streams.rejected_ins, &streams.rejected_pod}) {
     for (const auto& r : rejected->examples) std::cerr << r.where << ": " << r.why << " (sample refused)\n";
     if (rejected->count > rejected->examples.size()) {

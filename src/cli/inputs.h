@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/streams.h"
 
 namespace sea_target_geolocation::cli {
@@ -28,6 +29,8 @@ struct StreamInputs {
   std::unique_ptr<RecordedInput> open(const Config& config) const;
   /// @p config with ST 0601's conventions when --klv is given (SPEC §10), else as it is.
   Config klvConfig(Config config) const;
+  /// Adds the files given to @p paths as inputs, each named by its option.
+  void addTo(RunPaths& paths) const;
   /// "INS `a`, pod `b`, detections `c`" / "LCM log `x`" / "rosbag `y`", for reports.
   std::string describe() const;
 };

@@ -236,6 +236,10 @@ int runLocate(const LocateOptions& options) {
     std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
     return kExitUsage;
   }
+  RunPaths paths;
+  for (const std::string& c : options.configs) paths.input("--config", c);
+  paths.input("--input", options.input).input("--klv", options.klv).output("--out", options.out);
+  if (!pathsAreSafe(paths, "locate")) return kExitUsage;
   std::unique_ptr<OutputFile> file;
   if (!options.out.empty()) {
     try {

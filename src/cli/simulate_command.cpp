@@ -26,11 +26,18 @@ int runSimulate(const SimulateOptions& options) {
     return kExitUsage;
   }
   if (options.seed) scenario.seed = *options.seed;
+  RunPaths paths;
+  paths.input("--scenario", options.scenario);
+  const auto& names = simulationFileNames();
+  auto folder = openOutputFolder(options.out, names, names, paths, "simulate");
+  if (!folder) return kExitUsage;
   try {
-    std::filesystem::create_directories(options.out);
     const Simulation sim = simulate(scenario);
+    folder->begin();
     writeSimulationFiles(sim, options.out);
     writeBag(options.out + "/flight.bag", sim.ins, sim.pod, sim.detections);
+    folder->finish(names);
+    sayRemovedAndKept(*folder, "simulate");
     std::cerr << "simulate: " << sim.ins.size() << " INS, " << sim.pod.size() << " pod samples, "
               << sim.detections.size() << " detections of " << scenario.targets.size() << " targets over "
               << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, flight.{lcmlog,bag,klv,ts}, config.yaml\n";

@@ -11,6 +11,9 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
 #include <streambuf>
 #include <vector>
 
@@ -119,7 +122,36 @@ class OutputFile::Buffer : public std::streambuf {
   std::vector<char> data_;
 };
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)), temporary_(temporaryFor(path_)) {
+namespace {
+
+/// Where an output's bytes go: a symbolic link is followed (the file it names is
+/// replaced, not the link). Sets @p direct for a path that is no regular file (a
+/// terminal, a pipe, /dev/stdout): written in place, never renamed over.
+std::string outputTarget(const std::string& path, bool& direct) {
+  struct stat info {};
+  direct = ::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode);
+  if (direct) return path;
+  char* resolved = ::realpath(path.c_str(), nullptr);
+  if (!resolved) return path;  // (does not exist yet)
+  std::string target = resolved;
+  std::free(resolved);
+  return target;
+}
+
+}  // namespace
+
+OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+  bool direct = false;
+  const std::string target = outputTarget(path_, direct);
+  if (direct) {
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CLOEXEC);
+    if (fd < 0) throw OutputError(path_ + ": cannot write: " + reason(errno));
+    buffer_ = std::make_unique<Buffer>(fd);
+    stream_ = std::make_unique<std::ostream>(buffer_.get());
+    return;
+  }
+  target_ = target;
+  temporary_ = temporaryFor(target_);
   slot_ = registerPartial(temporary_);
   const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (fd < 0) {
@@ -136,7 +168,7 @@ OutputFile::~OutputFile() {
   if (!committed_) {
     stream_.reset();
     buffer_.reset();  // closes
-    ::unlink(temporary_.c_str());
+    if (!temporary_.empty()) ::unlink(temporary_.c_str());
   }
   unregisterPartial(slot_);
 }
@@ -156,7 +188,7 @@ void OutputFile::commit() {
   if (committed_) return;
   stream_->flush();
   if (!buffer_->close()) fail("write failed", buffer_->error() ? buffer_->error() : EIO);
-  if (::rename(temporary_.c_str(), path_.c_str()) != 0) fail("cannot rename into place", errno);
+  if (!temporary_.empty() && ::rename(temporary_.c_str(), target_.c_str()) != 0) fail("cannot rename into place", errno);
   committed_ = true;
 }
 
@@ -166,7 +198,10 @@ void writeFileAtomically(const std::string& path, std::string_view content) {
   file.commit();
 }
 
-OutputPath::OutputPath(std::string path) : path_(std::move(path)), temporary_(temporaryFor(path_)) {
+OutputPath::OutputPath(std::string path) : path_(std::move(path)) {
+  bool direct = false;
+  path_ = outputTarget(path_, direct);
+  temporary_ = temporaryFor(path_);
   slot_ = registerPartial(temporary_);
 }
 
@@ -206,6 +241,133 @@ std::size_t removeAbandonedPartials(const std::string& dir) {
   }
   ::closedir(d);
   return removed;
+}
+
+// --- what a run reads and writes ---------------------------------------------------
+
+bool sameFile(const std::string& a, const std::string& b) {
+  struct stat sa {}, sb {};
+  const bool ea = ::stat(a.c_str(), &sa) == 0, eb = ::stat(b.c_str(), &sb) == 0;
+  if (ea && eb) return sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  if (ea != eb) return false;  // one exists, the other not: different files
+  std::error_code error;
+  const auto ca = std::filesystem::weakly_canonical(a, error);
+  const auto cb = std::filesystem::weakly_canonical(b, error);
+  return !error && ca == cb;
+}
+
+RunPaths& RunPaths::input(const std::string& what, const std::string& path) {
+  if (!path.empty()) inputs_.emplace_back(what, path);
+  return *this;
+}
+
+RunPaths& RunPaths::output(const std::string& what, const std::string& path) {
+  if (!path.empty()) outputs_.emplace_back(what, path);
+  return *this;
+}
+
+std::string RunPaths::clash() const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i) {
+    const auto& [what, path] = outputs_[i];
+    struct stat info {};
+    // Writing to a terminal, a pipe or a device replaces nothing.
+    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) continue;
+    for (const auto& [input_what, input] : inputs_) {
+      if (sameFile(path, input)) return what + " " + path + " is the input " + input_what + " " + input;
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (sameFile(path, outputs_[j].second)) {
+        return what + " " + path + " is also the output " + outputs_[j].first + " " + outputs_[j].second;
+      }
+    }
+  }
+  return "";
+}
+
+// --- folders of outputs and their manifest -------------------------------------------
+
+namespace {
+
+constexpr const char* kManifestHeader =
+    "# seageo-manifest: the files seageo wrote in this folder. A later seageo run replaces or\n"
+    "# removes only the files listed here; take a name out to keep that file from it.\n";
+
+bool contains(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+bool exists(const std::string& path) {
+  struct stat info {};
+  return ::lstat(path.c_str(), &info) == 0;
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(std::string dir, std::vector<std::string> names, std::vector<std::string> writes)
+    : dir_(std::move(dir)), names_(std::move(names)), writes_(std::move(writes)) {
+  std::filesystem::create_directories(dir_);
+  removeAbandonedPartials(dir_);
+  std::ifstream manifest(path(kManifest));
+  for (std::string line; std::getline(manifest, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    // A name, never a path: a manifest cannot make a run touch another folder.
+    if (line.empty() || line[0] == '#' || line.find('/') != std::string::npos || line == "." || line == "..") continue;
+    if (!contains(listed_, line)) listed_.push_back(line);
+  }
+  std::sort(listed_.begin(), listed_.end());
+}
+
+std::string OutputFolder::refusal() const {
+  std::string foreign;
+  for (const std::string& name : writes_) {
+    if (exists(path(name)) && !contains(listed_, name)) foreign += (foreign.empty() ? "" : ", ") + name;
+  }
+  if (foreign.empty()) return "";
+  return dir_ + " holds " + foreign + " that no " + kManifest +
+         " lists (not written by seageo, or by an older version): they would be replaced. Move them away, or "
+         "write into another folder";
+}
+
+void OutputFolder::begin() {
+  for (const std::string& name : writes_) {
+    if (!contains(listed_, name)) listed_.push_back(name);
+  }
+  std::sort(listed_.begin(), listed_.end());
+  writeManifest();
+}
+
+void OutputFolder::finish(const std::vector<std::string>& written) {
+  for (const std::string& name : names_) {
+    if (contains(written, name) || !exists(path(name))) continue;
+    if (!contains(listed_, name)) {
+      kept_.push_back(name);  // someone else's: never ours to remove
+      continue;
+    }
+    if (std::remove(path(name).c_str()) != 0 && errno != ENOENT) {
+      throw OutputError(path(name) + ": cannot remove the file of an earlier run: " + reason(errno));
+    }
+    removed_.push_back(name);
+  }
+  std::vector<std::string> listed;
+  for (const std::string& name : listed_) {
+    if (contains(written, name) || (!contains(names_, name) && exists(path(name)))) listed.push_back(name);
+  }
+  listed_ = std::move(listed);
+  record(written);
+}
+
+void OutputFolder::record(const std::vector<std::string>& more) {
+  for (const std::string& name : more) {
+    if (exists(path(name)) && !contains(listed_, name)) listed_.push_back(name);
+  }
+  std::sort(listed_.begin(), listed_.end());
+  writeManifest();
+}
+
+void OutputFolder::writeManifest() const {
+  std::string text = kManifestHeader;
+  for (const std::string& name : listed_) text += name + "\n";
+  writeFileAtomically(path(kManifest), text);
 }
 
 }  // namespace sea_target_geolocation
