@@ -83,7 +83,7 @@ TEST(Config, UnknownKeyIsAnErrorNamingItAndItsLine) {
 TEST(Config, BadValuesAreErrorsNamingTheKey) {
   EXPECT_NE(errorOf("camera: {width: abc}\n").find("camera.width"), std::string::npos);
   EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [0.015]}\n").find("list of 2"), std::string::npos);
-  EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [0, 0.015]}\n").find("> 0"), std::string::npos);
+  EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [0, 0.015]}\n").find("(0, 0.1]"), std::string::npos);
   EXPECT_NE(errorOf("pod: {pan_positive: left}\n").find("ccw|cw"), std::string::npos);
   EXPECT_NE(errorOf("ins: {height_reference: geoid}\n").find("ellipsoid|msl"), std::string::npos);
   EXPECT_NE(errorOf("sigmas: {pixel_px: -1}\n").find(">= 0"), std::string::npos);
@@ -160,12 +160,34 @@ TEST(Config, FailingFileLeavesConfigUntouched) {
   EXPECT_EQ(c.camera.width_px, 640);
 }
 
-TEST(Config, EmptyFileChangesNothingAndMissingFileIsAnError) {
-  Config c;
-  applyConfigText(c, "", "empty.yaml");
-  applyConfigText(c, "# only a comment\n", "comment.yaml");
-  EXPECT_EQ(c.camera.width_px, 640);
+TEST(Config, EmptyFileAndMissingFileAreErrors) {
+  // A file given is meant to say something: an empty one (a failed export, the wrong
+  // file) must not pass for "all defaults".
+  EXPECT_NE(errorOf("").find("test.yaml: the configuration is empty"), std::string::npos);
+  EXPECT_NE(errorOf("# only a comment\n\n").find("test.yaml: the configuration is empty"), std::string::npos);
   EXPECT_THROW(loadConfig({"/nonexistent/seageo.yaml"}), ConfigError);
+}
+
+TEST(Config, ValuesNoCameraCanHaveAreRefusedNamingTheKey) {
+  // µm written as mm: 15 "mm" pixels.
+  EXPECT_NE(errorOf("camera: {pixel_pitch_mm: [15, 15]}\n").find("key 'camera.pixel_pitch_mm'"), std::string::npos);
+  EXPECT_EQ(errorOf("camera: {pixel_pitch_mm: [0.1, 0.0024]}\n"), "");
+  // A principal point from a full-resolution calibration on a binned stream: refused on
+  // the final configuration, naming the file and line of each key involved.
+  const std::string dir = ::testing::TempDir();
+  const std::string full = dir + "/full_resolution.yaml", binned = dir + "/binned.yaml";
+  std::ofstream(full) << "camera:\n  principal_point_px: [1279.5, 1023.5]\n";
+  std::ofstream(binned) << "camera: {width: 1280, height: 1024}\n";
+  EXPECT_NO_THROW(loadConfig({full, binned}));  // set in either order, checked on the result
+  EXPECT_NO_THROW(loadConfig({binned, full}));
+  try {
+    loadConfig({full});
+    ADD_FAILURE() << "a principal point outside the 640x512 image was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(full + ":2: key 'camera.principal_point_px': (1279.5, 1023.5) px is outside the 640x512 image"),
+              std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -41,12 +41,22 @@ class CameraModel {
   /// the direction points behind the image plane.
   std::optional<Pixel> pixelFromRay(const Eigen::Vector3d& ray_camera, double focal_mm) const;
 
+  /// Widest field of view a focal length may give across the image (from the principal
+  /// point to the farther edge, both sides): wider is no lens but a unit mistake.
+  static constexpr double kMaxFieldOfViewDeg = 170.0;
+  /// Why @p focal_mm cannot be this camera's focal length (static text), or null: its
+  /// horizontal field of view would exceed kMaxFieldOfViewDeg (a focal length in metres).
+  const char* focalProblem(double focal_mm) const;
+  /// The shortest focal length focalProblem() accepts, mm.
+  double minimumFocalMm() const { return min_focal_mm_; }
+
   const CameraConfig& config() const { return config_; }
 
  private:
   CameraConfig config_;
   double cu_, cv_;
   bool distorted_;
+  double min_focal_mm_;
 };
 
 /// A calibrated pinhole camera as OpenCV and sensor_msgs/CameraInfo give it: the image

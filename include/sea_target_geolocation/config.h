@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -103,6 +104,12 @@ struct TrackingConfig {
   /// follow (it turned, or the id was reassigned): the track starts again from there.
   int restart_after_outliers = 10;
   double delete_after_s = 120.0;         ///< a track silent this long is dropped
+  /// Track life: a track is tentative until confirm_hits of its detections fall within
+  /// confirm_window images (of the whole stream); one not confirmed within
+  /// confirm_window images of its first detection is dropped. Only confirmed tracks
+  /// are written or published (a detector that gives every detection a new id, clutter).
+  int confirm_hits = 3;
+  int confirm_window = 5;
   double output_interval_s = 1.0;        ///< tracks.csv rows; 0 = one per detection
   /// Detections are tracked in time order: each waits until one this much newer (image
   /// time) has come (TimeOrderWindow). Older than what was tracked already: late, unused.
@@ -154,9 +161,21 @@ struct Config {
   SigmaConfig sigmas;
   TrackingConfig tracking;
 
+  /// Where each key given in a file was set last ("camera.width" → "pod.yaml:3"), for
+  /// messages about values that only fail together (checkPhysical).
+  std::map<std::string, std::string> key_origins;
+
   /// Installation 1σ (heading, pitch, roll) in degrees as it will be used.
   std::array<double, 3> installSigmaDeg() const;
 };
+
+/**
+ * @brief Refuses a configuration whose values cannot describe a real camera, whatever
+ * the files that set them (a principal point and the image size may come from two
+ * files): a principal point outside the image. Throws ConfigError naming the key and
+ * where it was set. loadConfig() and the scenario loader call it on the final result.
+ */
+void checkPhysical(const Config& config);
 
 /**
  * @brief Applies one YAML file on top of @p config: keys present override, keys
@@ -171,7 +190,9 @@ void applyConfigText(Config& config, const std::string& yaml_text, const std::st
 /// The whole configuration as YAML that applyConfigText reads back unchanged.
 std::string configToYaml(const Config& config);
 
-/// Defaults, then each file in order (later files override earlier keys).
+/// Defaults, then each file in order (later files override earlier keys), then
+/// checkPhysical(). An empty file (or one of comments only) is a ConfigError: a file
+/// given is meant to say something.
 Config loadConfig(const std::vector<std::string>& paths);
 
 }  // namespace sea_target_geolocation

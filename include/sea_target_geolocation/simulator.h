@@ -97,6 +97,8 @@ Simulation simulate(const Scenario& scenario);
 /// Writes ins.csv, pod.csv, detections.csv, truth.csv, flight.lcmlog and config.yaml
 /// into @p dir (the rosbag is written by the ROS layer: see bag_io.h).
 void writeSimulationFiles(const Simulation& simulation, const std::string& dir);
+/// The names writeSimulationFiles() and `simulate` (its bag) write in their folder.
+const std::vector<std::string>& simulationFileNames();
 /// DIR/flight.klv (raw MISB ST 0601) and DIR/flight.ts (the same packets in MPEG-TS):
 /// a packet per image, with the pose the CSV run matches to it.
 void writeKlvFiles(const Simulation& simulation, const std::string& dir);

@@ -10,9 +10,11 @@
 #include <numeric>
 #include <sstream>
 
+#include "child_process.h"
 #include "commands.h"
 #include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/analysis.h"
+#include "sea_target_geolocation/camera.h"
 #include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/observations.h"
 
@@ -226,15 +228,26 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
   const auto loaded = loadCommandConfig(o.configs, "analyze montecarlo");
   if (!loaded) return kExitUsage;
   if (!checkGrid(o)) return kExitUsage;
+  if (const char* why = CameraModel(loaded->camera).focalProblem(o.focal_mm)) {
+    std::cerr << "seageo analyze montecarlo: --focal-mm " << o.focal_mm << ": " << why << "\n";
+    return kExitUsage;
+  }
   MonteCarloOptions options;
   if (!o.ranges.empty()) options.slant_ranges_m = o.ranges;
   if (!o.heights.empty()) options.heights_m = o.heights;
   options.samples = o.samples;
   options.seed = o.seed;
   options.focal_mm = o.focal_mm;
+  RunPaths paths;
+  for (const std::string& c : o.configs) paths.input("--config", c);
+  const std::vector<std::string> names{"montecarlo.csv", "montecarlo.md", "heatmap_median.png", "heatmap_p95.png"};
+  auto folder = openOutputFolder(o.out, names,
+                                 o.no_plots ? std::vector<std::string>(names.begin(), names.begin() + 2) : names, paths,
+                                 "analyze montecarlo");
+  if (!folder) return kExitUsage;
   const auto cells = monteCarlo(*loaded, options);
   try {
-    std::filesystem::create_directories(o.out);
+    folder->begin();
     OutputFile csv_file(o.out + "/montecarlo.csv");
     writeMonteCarloCsv(csv_file.stream(), cells);
     std::ostringstream md;
@@ -243,12 +256,12 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
     writeFileAtomically(o.out + "/montecarlo.md", md.str());
     csv_file.commit();  // the plotting script reads it next
     // The heat maps of an earlier run would not show these figures.
-    for (const char* name : {"/heatmap_median.png", "/heatmap_p95.png"}) std::remove((o.out + name).c_str());
+    folder->finish({"montecarlo.csv", "montecarlo.md"});
     std::cout << md.str();
     if (!o.no_plots) {
-      const std::string script = scriptPath("plot_heatmap.py");
-      const std::string command = "/usr/bin/python3 '" + script + "' '" + o.out + "/montecarlo.csv'";
-      if (std::system(command.c_str()) != 0) std::cerr << "analyze: warning: heat map not made (" << command << ")\n";
+      ChildProcess script({"/usr/bin/python3", scriptPath("plot_heatmap.py"), "--", o.out + "/montecarlo.csv"}, false);
+      if (!script.finish()) std::cerr << "analyze: warning: heat map not made (" << script.describe() << " failed)\n";
+      folder->record({"heatmap_median.png", "heatmap_p95.png"});
     }
   } catch (const std::exception& e) {
     std::cerr << "seageo analyze montecarlo: " << e.what() << "\n";

@@ -2,6 +2,7 @@
 
 #include <opencv2/calib3d.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <vector>
@@ -12,7 +13,14 @@ CameraModel::CameraModel(const CameraConfig& config)
     : config_(config),
       cu_(config.principalU()),
       cv_(config.principalV()),
-      distorted_(config.hasDistortion()) {}
+      distorted_(config.hasDistortion()),
+      min_focal_mm_(std::max(cu_, config.width_px - cu_) * config.pixel_pitch_mm[0] /
+                    std::tan(kMaxFieldOfViewDeg / 2.0 * M_PI / 180.0)) {}
+
+const char* CameraModel::focalProblem(double focal_mm) const {
+  if (focal_mm >= min_focal_mm_) return nullptr;
+  return "focal length too short for this camera: a field of view over 170 degrees (a focal length in metres?)";
+}
 
 bool CameraModel::contains(const Pixel& p) const {
   return p.u >= 0.0 && p.u <= config_.width_px && p.v >= 0.0 && p.v <= config_.height_px;

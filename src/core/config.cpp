@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -138,6 +139,8 @@ void addTrackingKeys(std::vector<Key>& k) {
                     }));
   k.push_back(field("tracking", "restart_after_outliers", SEAGEO_AT(tracking.restart_after_outliers), wholeIn(1, 100000)));
   k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
+  k.push_back(field("tracking", "confirm_hits", SEAGEO_AT(tracking.confirm_hits), wholeIn(1, 1000)));
+  k.push_back(field("tracking", "confirm_window", SEAGEO_AT(tracking.confirm_window), wholeIn(1, 100000)));
   k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
   k.push_back(field("tracking", "reorder_s", SEAGEO_AT(tracking.reorder_s), nonNegative));
   k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
@@ -149,8 +152,10 @@ const std::vector<Key>& keys() {
     std::vector<Key> k;
     k.push_back(field("camera", "width", SEAGEO_AT(camera.width_px), wholeIn(1, 100000)));
     k.push_back(field("camera", "height", SEAGEO_AT(camera.height_px), wholeIn(1, 100000)));
-    k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm),
-                        [](double x) { return x > 0 ? nullptr : "pixel pitch must be > 0"; }));
+    // Imaging sensors have pixels of 1–30 µm: a pitch over 0.1 mm is micrometres written as mm.
+    k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm), [](double x) {
+      return x > 0 && x <= 0.1 ? nullptr : "pixel pitch must be in (0, 0.1] mm (a sensor's pixels are 1-30 um: micrometres given?)";
+    }));
     // Written as the principal point in use: (W/2, H/2) unless configured.
     k.push_back({"camera", "principal_point_px",
                  [](Config& c, const YAML::Node& n, const Where& w) { c.camera.principal_point_px = strict_yaml::numbers<2>(n, w); },
@@ -227,7 +232,10 @@ namespace strict_yaml {
 void applyConfigNode(Config& c, const YAML::Node& root, const std::string& origin) {
   std::map<std::string, Handlers> sections;
   for (const Key& key : keys()) {
-    sections[key.section][key.name] = [&c, &key](const YAML::Node& n, const Where& w) { key.read(c, n, w); };
+    sections[key.section][key.name] = [&c, &key](const YAML::Node& n, const Where& w) {
+      key.read(c, n, w);
+      c.key_origins[w.key] = w.origin + ":" + std::to_string(w.line + 1);
+    };
   }
   Handlers top;
   for (const auto& [name, handlers] : sections) {
@@ -243,7 +251,10 @@ void applyConfigNode(Config& c, const YAML::Node& root, const std::string& origi
 
 void applyConfigText(Config& config, const std::string& yaml_text, const std::string& origin) {
   const YAML::Node root = strict_yaml::loadDocument(yaml_text, origin);
-  if (root.IsNull()) return;  // an empty file changes nothing
+  if (root.IsNull()) {
+    throw ConfigError(origin + ": the configuration is empty (no key is set in it): give the keys to set, or leave "
+                               "the file out for the defaults");
+  }
   Config updated = config;  // all or nothing: a failing file leaves config untouched
   try {
     strict_yaml::applyConfigNode(updated, root, origin);
@@ -276,9 +287,30 @@ std::string configToYaml(const Config& c) {
   return std::string(out.c_str()) + "\n";
 }
 
+void checkPhysical(const Config& c) {
+  const auto where = [&c](const std::string& key) {
+    const auto it = c.key_origins.find(key);
+    return (it == c.key_origins.end() ? std::string("(default)") : it->second) + ": key '" + key + "'";
+  };
+  if (c.tracking.confirm_hits > c.tracking.confirm_window) {
+    throw ConfigError(where("tracking.confirm_hits") + ": " + std::to_string(c.tracking.confirm_hits) +
+                      " detections cannot fall within " + std::to_string(c.tracking.confirm_window) + " images (" +
+                      where("tracking.confirm_window") + ")");
+  }
+  const double u = c.camera.principalU(), v = c.camera.principalV();
+  if (!(u >= 0 && u <= c.camera.width_px && v >= 0 && v <= c.camera.height_px)) {
+    std::ostringstream what;
+    what << where("camera.principal_point_px") << ": (" << u << ", " << v << ") px is outside the " << c.camera.width_px
+         << "x" << c.camera.height_px << " image (" << where("camera.width") << ", " << where("camera.height")
+         << "): a calibration made at another resolution, or a binned stream?";
+    throw ConfigError(what.str());
+  }
+}
+
 Config loadConfig(const std::vector<std::string>& paths) {
   Config config;
   for (const auto& path : paths) applyConfigFile(config, path);
+  checkPhysical(config);
   return config;
 }
 

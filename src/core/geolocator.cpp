@@ -86,6 +86,7 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
   };
   if (const char* why = invalidIns(ins)) return invalid(why);
   if (const char* why = invalidPod(pod)) return invalid(why);
+  if (const char* why = camera_.focalProblem(pod.focal_mm)) return invalid(why);
 
   g.lat_deg = ins.lat_deg;
   g.lon_deg = ins.lon_deg;

@@ -195,10 +195,11 @@ Scenario loadScenario(const std::string& path) {
   const YAML::Node root = strict_yaml::loadFile(path);
   Scenario s;
   setTable21Noise(s);
-  if (root.IsNull()) return s;
+  if (root.IsNull()) throw ConfigError(path + ": the scenario is empty (no key is set in it)");
   if (!root.IsMap()) throw ConfigError(path + ": expected a mapping at the top level");
   walk(root, Where{path, "", root.Mark().line}, scenarioKeys(s, path));
   checkLimits(s, path);
+  checkPhysical(s.config);
   return s;
 }
 
@@ -483,6 +484,12 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
   }
   writeFileAtomically(dir + "/flight.klv", raw);
   klv::writeTransportStream(dir + "/flight.ts", packets, stamps);
+}
+
+const std::vector<std::string>& simulationFileNames() {
+  static const std::vector<std::string> names{"ins.csv",     "pod.csv",    "detections.csv", "truth.csv",  "flight.lcmlog",
+                                              "flight.klv",  "flight.ts",  "config.yaml",    "flight.bag"};
+  return names;
 }
 
 void writeSimulationFiles(const Simulation& sim, const std::string& dir) {
