@@ -34,7 +34,10 @@ struct CsvRow {
 constexpr std::size_t kMaxCsvLineBytes = 4096;
 
 /**
- * @brief Reads a CSV file row by row. The whole file is held in memory once (a
+ * @brief Reads a CSV file row by row. A later line that is a header (two exports joined
+ * with `cat`, the second in another column order) is taken as one: the rows after it
+ * are re-mapped to the first header's columns by name (and a note says so), or, when
+ * it lacks one of them, reading stops with a CsvError naming the line. The whole file is held in memory once (a
  * regular file is mapped; a pipe is read once, to its end); rows are split on demand
  * into a caller-owned CsvRow, so memory does not grow with the number of rows beyond
  * the file itself. A UTF-8 byte-order mark is skipped; UTF-16 text is refused by name.
@@ -64,11 +67,17 @@ class CsvReader {
   /// "file:line" for messages about a row.
   std::string where(const CsvRow& row) const;
   std::size_t sizeBytes() const { return buffer_.size(); }
+  /// What reading did that a person should know, "file:line: …" (a second header row
+  /// re-mapped).
+  const std::vector<std::string>& notes() const { return notes_; }
   /// Fraction of the file consumed, for progress bars.
   double progress() const { return buffer_.empty() ? 1.0 : static_cast<double>(position_) / buffer_.size(); }
 
  private:
   bool nextLine(std::string_view& line);
+  /// A data line that is a header (files joined with `cat`): re-maps the columns by name,
+  /// or throws CsvError when it lacks one of the first header's.
+  bool takeHeaderRow(const CsvRow& row);
   static CsvReader fromStorage(std::shared_ptr<const void> storage, std::string_view text, const std::string& origin);
 
   std::string origin_;
@@ -78,6 +87,13 @@ class CsvReader {
   std::size_t line_number_ = 0;
   std::size_t header_line_ = 0;
   std::vector<std::string> header_;
+  /// After a second header: for each column of the first, its index in the rows now;
+  /// empty while the rows follow the first header.
+  std::vector<std::size_t> remap_;
+  std::size_t width_ = 0;  ///< fields in a row under the header in force
+  std::size_t remap_line_ = 0;
+  std::vector<std::string_view> raw_;
+  std::vector<std::string> notes_;
 };
 
 }  // namespace sea_target_geolocation

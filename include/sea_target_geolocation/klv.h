@@ -46,6 +46,9 @@ struct ReadStats {
   std::uint64_t other_sets = 0;        ///< other SMPTE KLV sets skipped (security, VMTI, …)
   std::uint64_t skipped_bytes = 0;     ///< bytes that began no KLV set (resynchronised past)
   std::uint64_t truncated_bytes = 0;   ///< a last set cut short
+  /// Places where a transport stream's continuity counters show transport packets of
+  /// a KLV stream lost.
+  std::uint64_t continuity_gaps = 0;
   std::vector<std::string> notes;      ///< the first problems, "byte N: why"
 };
 

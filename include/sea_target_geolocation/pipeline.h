@@ -19,6 +19,7 @@
 
 #include "sea_target_geolocation/attitude_filter.h"
 #include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/image_times.h"
 #include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/streams.h"
 #include "sea_target_geolocation/time_matching.h"
@@ -46,6 +47,7 @@ class Pipeline {
     bool filtered = false;   ///< the line-of-sight filter was applied
     NisStatistics nis;       ///< its consistency
     FilteredAttitudes filter_output;   ///< filtered and raw line of sight at each measurement time
+    ImageTimesSummary image_times;     ///< detections whose stamp cannot be an image time
   };
   RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,

@@ -8,8 +8,10 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,8 @@ class ProcessReport {
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
   void setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run);
+  /// What the inputs' patterns say may be a wrong unit (unit_checks.h): first in the report.
+  void setWarnings(std::vector<std::string> warnings) { warnings_ = std::move(warnings); }
   /// The report texts.
   std::string markdown(const std::string& title, const std::string& inputs);
   std::string json(const std::string& inputs);
@@ -57,12 +61,17 @@ class ProcessReport {
   /// The filter's consistency and, when known, the errors without it (side by side).
   void setFilter(const FilterConfig& config, const NisStatistics& nis, const Group* unfiltered);
   const std::map<std::int64_t, Group>& perTarget() const { return targets_; }
+  /// Targets with a group of their own; the detections of further ids are pooled under
+  /// kOtherTargets (a detector that gives every detection a new id).
+  static constexpr std::size_t kMaxTargets = 1000;
+  static constexpr std::int64_t kOtherTargets = std::numeric_limits<std::int64_t>::min();
   /// The run's tracks (kept by the caller; null when tracking is off).
   void setTracks(const TrackLog* tracks) { tracks_ = tracks; }
 
  private:
   void appendJsonRangeBins(std::string& j) const;
   void appendJsonStreams(std::string& j) const;
+  void appendStreamsMarkdown(std::ostream& md) const;
 
   mutable Group overall_;
   mutable bool overall_errors_stale_ = false;  ///< errors added since overall_'s were formed
@@ -86,6 +95,10 @@ class ProcessReport {
   std::string selection_;
   InputDamage damage_;
   StreamRepairs ins_repairs_, pod_repairs_;
+  std::string image_times_;  ///< what the image-time checks found (empty: nothing)
+  std::vector<std::string> warnings_;
+  std::vector<std::string> notes_;  ///< the pose streams' reading notes
+  std::optional<ClockJump> ins_jump_, pod_jump_;
 };
 
 /// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.

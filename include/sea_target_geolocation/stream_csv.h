@@ -24,6 +24,7 @@ class DetectionCsvReader : public DetectionSource {
   explicit DetectionCsvReader(const std::string& path);
   const DetectionRecord* next() override;
   double progress() const override { return reader_.progress(); }
+  std::vector<std::string> notes() const override { return reader_.notes(); }
   std::size_t sizeBytes() const { return reader_.sizeBytes(); }
 
  private:

@@ -17,6 +17,8 @@
 
 #include "sea_target_geolocation/camera.h"
 #include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/status.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include "sea_target_geolocation/time_matching.h"
 #include "sea_target_geolocation/validation.h"
 
@@ -44,6 +46,10 @@ struct DetectionRecord {
   Detection detection;
   std::uint64_t position = 0;  ///< line in the CSV, event in the LCM log, message in the bag
   std::shared_ptr<const RecordFailure> failure;  ///< null when it parsed
+  /// A detection that parsed but whose stamp cannot be an image time (ImageTimes): why
+  /// (static or interned text), and the status it is given instead of being located.
+  const char* refused = nullptr;
+  Status refused_status = Status::Ok;
   bool parsed() const { return !failure; }
   const std::string& parseError() const;
 };
@@ -68,6 +74,9 @@ struct StreamRejections {
   std::vector<RefusedSample> refused;
   /// @p category is @p why without the offending value; @p stamp when it was read.
   void add(const std::string& where, const std::string& why, const char* category, double stamp = NAN);
+  /// One refusal counted under @p from is counted under @p to instead (what a sample
+  /// was became clear only from the samples after it).
+  void recount(const char* from, const char* to);
   bool empty() const { return count == 0; }
 };
 
@@ -128,29 +137,72 @@ struct RecordedStreams {
   StreamRejections rejected_ins;
   StreamRejections rejected_pod;
   std::string detections_source;         ///< the file the detections came from
+  /// Where the INS and pod samples came from (a file, a log's channel, a bag's topic).
+  std::string ins_source = "the INS stream", pod_source = "the pod stream";
   std::string position_name = "line";    ///< what DetectionRecord::position counts
   /// Which topics or channels were read (empty for CSV), for the report and stderr.
   std::string selection;
   InputDamage damage;
+  /// What reading did that a person should know ("ins.csv:9001: a second header row …").
+  std::vector<std::string> notes;
   /// "file:line" for CSV, "file: log event N" for logs, for messages.
   std::string where(const DetectionRecord& record) const;
 
-  /// Every reader adds its samples here: a valid one joins its stream, any other is
-  /// refused with its reason; @p where (called only then) says where it was.
+  /// The pose streams' clocks in file order (stream_clock.h): where one went back.
+  StreamClock ins_clock{clock_tolerance::kPoseStream_s};
+  StreamClock pod_clock{clock_tolerance::kPoseStream_s};
+
+  /// Every reader adds its samples here, in file order: a valid one joins its stream,
+  /// any other is refused with its reason; @p where (called only then) says where it
+  /// was. Refused besides the values: a sample whose stamp went back (a glitch; after a
+  /// clock jump, every later one), and two samples at one stamp that disagree (two
+  /// sources on one stream: which is right is unknown, so neither is used).
   template <typename Where>
-  void addIns(const InsSample& sample, const Where& where) { add(sample, ins, rejected_ins, where); }
+  void addIns(const InsSample& sample, const Where& where) { add(sample, ins, rejected_ins, ins_clock, where); }
   template <typename Where>
-  void addPod(const PodSample& sample, const Where& where) { add(sample, pod, rejected_pod, where); }
+  void addPod(const PodSample& sample, const Where& where) { add(sample, pod, rejected_pod, pod_clock, where); }
 
  private:
   template <typename Sample, typename Where>
-  static void add(const Sample& sample, std::vector<Sample>& stream, StreamRejections& rejected, const Where& where) {
+  void add(const Sample& sample, std::vector<Sample>& stream, StreamRejections& rejected, StreamClock& clock,
+           const Where& where) {
     if (const char* problem = sampleProblem(sample)) {
       rejected.add(where(), problem, problem, sample.stamp);
-    } else {
-      stream.push_back(sample);
+      return;
     }
+    const bool jumped = clock.jump().has_value();
+    switch (clock.add(sample.stamp, where)) {
+      case StreamClock::Verdict::InOrder:
+        break;
+      case StreamClock::Verdict::Behind:
+        rejected.add(where(), kClockGlitch, kClockGlitch);  // (its time is not the stream's: no bracket closed)
+        return;
+      case StreamClock::Verdict::AfterJump:
+        if (!jumped) rejected.recount(kClockGlitch, kAfterClockJump);  // the sample before began the jump
+        rejected.add(where(), afterJump(*clock.jump()), kAfterClockJump);
+        return;
+    }
+    if (!stream.empty() && stream.back().stamp == sample.stamp && !sameSample(stream.back(), sample)) {
+      // Both refused, at their stamp: no bracket may reach across it.
+      rejected.add(where(), kConflictingSamples, kConflictingSamples, sample.stamp);
+      rejected.add(std::string(where()) + " (the sample before it)", kConflictingSamples, kConflictingSamples, sample.stamp);
+      stream.pop_back();
+      conflicting_stamps_.push_back(sample.stamp);
+      return;
+    }
+    if (!conflicting_stamps_.empty() && conflicting_stamps_.back() == sample.stamp) {
+      rejected.add(where(), kConflictingSamples, kConflictingSamples, sample.stamp);
+      return;
+    }
+    stream.push_back(sample);
   }
+  static std::string afterJump(const ClockJump& jump);
+  static bool sameSample(const InsSample& a, const InsSample& b);
+  static bool sameSample(const PodSample& a, const PodSample& b);
+  static constexpr const char* kClockGlitch = "stamp behind the stream's time by more than 0.1 s (a clock glitch)";
+  static constexpr const char* kAfterClockJump = "after the stream's clock went back (offset to the images unknown)";
+  static constexpr const char* kConflictingSamples = "two samples at one stamp disagree (two sources on one stream?)";
+  std::vector<double> conflicting_stamps_;
 };
 
 /// Detections one at a time, wherever they are held.
@@ -161,6 +213,8 @@ class DetectionSource {
   virtual const DetectionRecord* next() = 0;
   /// Fraction consumed, for progress bars.
   virtual double progress() const = 0;
+  /// What reading did that a person should know (see RecordedStreams::notes), so far.
+  virtual std::vector<std::string> notes() const { return {}; }
 };
 
 /**

@@ -82,6 +82,10 @@ class Track {
   void refuse(double stamp, const char* why);
   /// Forgets samples and refusals before @p t (image clock).
   void forgetBefore(double t);
+  /// The stream's samples end here for @p why (interned text: its clock went back, and
+  /// what came after is on another clock): an image after the last sample has no pose,
+  /// for that reason.
+  void endWith(const char* why) { end_reason_ = why; }
 
   std::size_t size() const { return samples_.size(); }
   const std::vector<Sample>& samples() const { return samples_; }
@@ -106,6 +110,7 @@ class Track {
   std::vector<RefusedSample> refused_;
   std::size_t refused_total_ = 0;
   double offset_s_ = 0.0;
+  const char* end_reason_ = nullptr;
 };
 
 /// Interpolation of one sample pair at fraction w ∈ [0, 1] (or slightly outside for

@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
@@ -149,12 +150,67 @@ CsvReader CsvReader::fromStorage(std::shared_ptr<const void> storage, std::strin
   return reader;
 }
 
+namespace {
+
+/// A field that can be a column name: a letter or '_' first, then letters, digits, '_'.
+bool isName(std::string_view f) {
+  if (f.empty() || !(std::isalpha(static_cast<unsigned char>(f[0])) || f[0] == '_')) return false;
+  for (char c : f) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_')) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool CsvReader::takeHeaderRow(const CsvRow& row) {
+  // A header: names only, at least half of them columns of the first header.
+  std::size_t known = 0;
+  for (const auto& f : row.fields) {
+    if (!isName(f)) return false;
+    known += column(f).has_value();
+  }
+  if (2 * known < row.fields.size() || known == 0) return false;
+  std::vector<std::size_t> remap;
+  std::string missing;
+  for (const std::string& name : header_) {
+    const auto at = std::find(row.fields.begin(), row.fields.end(), name);
+    if (at == row.fields.end()) missing += (missing.empty() ? "'" : ", '") + name + "'";
+    remap.push_back(static_cast<std::size_t>(at - row.fields.begin()));
+  }
+  const std::string here = where(row);
+  if (!missing.empty()) {
+    throw CsvError(here + ": a second header row without the column(s) " + missing +
+                   " of the first (two files joined?): read them separately");
+  }
+  remap_ = std::move(remap);
+  width_ = row.fields.size();
+  remap_line_ = row.line;
+  notes_.push_back(here + ": a second header row (two files joined?): the rows after it are read by its column names");
+  return true;
+}
+
 bool CsvReader::next(CsvRow& row) {
   std::string_view line;
-  if (!nextLine(line)) return false;
-  row.line = line_number_;
-  row.error = splitFields(line, row.fields);
-  if (row.error) row.fields.clear();
+  for (;;) {
+    if (!nextLine(line)) return false;
+    row.line = line_number_;
+    row.error = splitFields(line, row.fields);
+    if (row.error) {
+      row.fields.clear();
+      return true;
+    }
+    if (!takeHeaderRow(row)) break;
+  }
+  if (remap_.empty()) return true;
+  if (row.fields.size() != width_) {
+    row.fields.clear();
+    row.error = internText("wrong number of fields for the header row at line " + std::to_string(remap_line_));
+    return true;
+  }
+  raw_.swap(row.fields);
+  row.fields.clear();
+  for (std::size_t i : remap_) row.fields.push_back(raw_[i]);
   return true;
 }
 

@@ -462,8 +462,32 @@ bool looksLikeTransportStream(const std::vector<std::uint8_t>& bytes) {
   return true;
 }
 
+/// Places where the continuity counter of one of @p pids skips (ISO/IEC 13818-1
+/// §2.4.3.3: it counts the packets with a payload of each PID modulo 16; a packet may
+/// be repeated once, and a discontinuity indicator in the adaptation field resets it):
+/// transport packets lost there. (libavformat only logs these, and clears the flag it
+/// sets when the gap falls between two whole PES packets.)
+std::uint64_t continuityGaps(const std::vector<std::uint8_t>& ts, const std::vector<int>& pids) {
+  std::vector<int> last(0x2000, -1);
+  std::uint64_t gaps = 0;
+  for (std::size_t at = 0; at + 188 <= ts.size(); at += 188) {
+    const std::uint8_t* p = ts.data() + at;
+    if (p[0] != 0x47) continue;
+    const int pid = ((p[1] & 0x1F) << 8) | p[2];
+    if (std::find(pids.begin(), pids.end(), pid) == pids.end()) continue;
+    const int control = (p[3] >> 4) & 0x3, cc = p[3] & 0xF;
+    const bool payload = control & 1;
+    const bool discontinuity = (control & 2) && p[4] > 0 && (p[5] & 0x80);
+    const int previous = last[pid];
+    last[pid] = cc;
+    if (previous < 0 || discontinuity || !payload) continue;
+    if (cc != ((previous + 1) & 0xF) && cc != previous) ++gaps;
+  }
+  return gaps;
+}
+
 /// The KLV data streams of a transport stream, their packets' payloads in order.
-std::vector<std::uint8_t> demuxKlv(const std::string& path) {
+std::vector<std::uint8_t> demuxKlv(const std::string& path, const std::vector<std::uint8_t>& ts, ReadStats& stats) {
   const LibAv& av = LibAv::get();
   AVFormatContext* format = nullptr;
   if (av.open_input(&format, path.c_str(), nullptr, nullptr) < 0) {
@@ -482,6 +506,11 @@ std::vector<std::uint8_t> demuxKlv(const std::string& path) {
     any = any || klv[i];
   }
   if (!any) throw InputError(path + ": the transport stream has no KLV data stream (SMPTE 336M)");
+  std::vector<int> pids;  // (libavformat's MPEG-TS streams carry their PID as the stream id)
+  for (unsigned i = 0; i < format->nb_streams; ++i) {
+    if (klv[i]) pids.push_back(format->streams[i]->id);
+  }
+  stats.continuity_gaps += continuityGaps(ts, pids);
   std::vector<std::uint8_t> bytes;
   AVPacket* packet = av.packet_alloc();
   while (av.read_frame(format, packet) >= 0) {
@@ -544,7 +573,7 @@ std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats) {
   if (!in) throw InputError(path + ": cannot be opened");
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw InputError(path + ": read error");
-  if (looksLikeTransportStream(bytes)) bytes = demuxKlv(path);
+  if (looksLikeTransportStream(bytes)) bytes = demuxKlv(path, bytes, stats);
   return readPackets(bytes.data(), bytes.size(), stats);
 }
 

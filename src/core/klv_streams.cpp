@@ -154,11 +154,17 @@ std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const std::s
   const auto geoid = makeGeoidModel(config.ins_geoid);
   RecordedStreams& streams = input->streams;
   streams.detections_source = detections_path;
+  streams.ins_source = streams.pod_source = klv_path;
   streams.selection = "KLV: " + std::to_string(input->stats.packets) + " ST 0601 packets";
   InputDamage& damage = streams.damage;
   damage.skipped_bytes = input->stats.skipped_bytes;
   damage.truncated_bytes = input->stats.truncated_bytes;
   for (const auto& note : input->stats.notes) damage.note(klv_path + ": " + note);
+  if (input->stats.continuity_gaps > 0) {
+    damage.resyncs += input->stats.continuity_gaps;
+    damage.note(klv_path + ": " + std::to_string(input->stats.continuity_gaps) +
+                " gaps in the KLV stream's continuity counters (transport packets lost): KLV packets are missing there");
+  }
   if (input->stats.bad_checksum + input->stats.malformed > 0) {
     damage.note(klv_path + ": " + std::to_string(input->stats.bad_checksum) + " packets failed their checksum and " +
                 std::to_string(input->stats.malformed) + " were malformed: not used");

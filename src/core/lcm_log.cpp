@@ -395,6 +395,8 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
                      "'; the log holds " + census.describe());
   }
   s.detections_source = path;
+  s.ins_source = path + " channel '" + ins + "'";
+  s.pod_source = path + " channel '" + pod + "'";
   s.position_name = "log event";
   s.selection = "LCM channels: " + selectionLine(census, "INS", ins, lcm_types::kIns) + ", " +
                 selectionLine(census, "pod", pod, lcm_types::kPod) + ", " +

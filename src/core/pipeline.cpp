@@ -17,10 +17,13 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTa
   return run(streams, detections, truth, sink, progress);
 }
 
-Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSource& detections, const TruthTable* truth,
+Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSource& recorded, const TruthTable* truth,
                                    const std::function<void(const DetectionOutcome&)>& sink,
                                    const std::function<void(double)>& progress) const {
   RunSummary summary;
+  // Whether each stamp can be an image time, in input order (image_times.h).
+  CheckedDetections detections(recorded, config_.tracking.reorder_s,
+                               [&streams](const DetectionRecord& r) { return streams.where(r); });
   FilteredAttitudes& filtered = summary.filter_output;
   const PoseTimeline timeline = PoseTimeline::recorded(
       config_, streams, true, [&filtered](double t, const LosAttitude& measured, const LosAttitude& out) {
@@ -46,6 +49,7 @@ Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, DetectionSour
     runInParallel(timeline, detections, truth, sink, progress);
   }
   if (progress) progress(1.0);
+  summary.image_times = detections.summary();
   return summary;
 }
 
@@ -56,6 +60,11 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
   if (!record.parsed()) {
     outcome.result.status = Status::InvalidInput;
     outcome.result.detail = record.parseError().c_str();
+    return outcome;
+  }
+  if (record.refused) {
+    outcome.result.status = record.refused_status;
+    outcome.result.detail = record.refused;
     return outcome;
   }
   const Detection& d = record.detection;

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/text.h"
 
 namespace sea_target_geolocation {
 
@@ -14,6 +16,12 @@ namespace {
 TimeMatchingConfig interpolating(TimeMatchingConfig c) {
   c.mode = MatchMode::Interpolate;
   return c;
+}
+
+/// The NO_POSE reason of the images after a stream's clock jump (interned).
+const char* endOfStream(const char* stream, const ClockJump& jump) {
+  return internText(std::string("the ") + stream + " clock went back " + fixed(jump.back_s, 3) + " s at " + jump.where +
+                    ": no later " + stream + " sample is used (their offset to the image clock is unknown)");
 }
 
 }  // namespace
@@ -43,6 +51,8 @@ PoseTimeline PoseTimeline::recorded(const Config& config, const RecordedStreams&
   PoseTimeline timeline(config, with_filter && config.filter.enabled ? LineOfSight::Filter : LineOfSight::None);
   timeline.ins_ = InsMatcher(streams.ins, tm.ins_offset_s, tm, streams.rejected_ins.refused);
   timeline.pod_ = PodMatcher(streams.pod, tm.pod_offset_s, tm, streams.rejected_pod.refused);
+  if (const auto& jump = streams.ins_clock.jump()) timeline.ins_.endWith(endOfStream("INS", *jump));
+  if (const auto& jump = streams.pod_clock.jump()) timeline.pod_.endWith(endOfStream("pod", *jump));
   timeline.ended_ = true;
   timeline.on_filtered = on_filtered;
   timeline.runFilter();

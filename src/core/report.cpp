@@ -35,7 +35,11 @@ void ProcessReport::add(const DetectionOutcome& o) {
   // Detections come image by image with the same few targets: look each up once
   // per change (map nodes do not move).
   if (!last_target_ || last_id_ != id) {
-    last_target_ = &targets_[id];
+    auto found = targets_.find(id);
+    // Beyond kMaxTargets ids (a new id per detection), the rest are pooled: memory
+    // must not grow with the detector's numbering.
+    if (found == targets_.end()) found = targets_.emplace(targets_.size() < kMaxTargets ? id : kOtherTargets, Group()).first;
+    last_target_ = &found->second;
     last_id_ = id;
   }
   for (Group* g : {&overall_, last_target_}) {
@@ -98,6 +102,10 @@ void ProcessReport::setStreams(const RecordedStreams& streams, const Pipeline::R
   damage_ = streams.damage;
   ins_repairs_ = run.ins;
   pod_repairs_ = run.pod;
+  image_times_ = run.image_times.describe(streams.detections_source);
+  ins_jump_ = streams.ins_clock.jump();
+  notes_ = streams.notes;
+  pod_jump_ = streams.pod_clock.jump();
 }
 
 std::uint64_t ProcessReport::total() const {
@@ -110,12 +118,22 @@ namespace {
 
 const Status kStatuses[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
 
+std::string targetName(std::int64_t id) {
+  if (id == ProcessReport::kOtherTargets) return "(ids beyond the first " + std::to_string(ProcessReport::kMaxTargets) + ")";
+  return id < 0 ? std::string("(unparsed)") : std::to_string(id);
+}
+
 }  // namespace
 
 std::string ProcessReport::markdown(const std::string& title, const std::string& inputs) {
   std::ostringstream md;
   const auto& g = overall();
   md << "# " << title << "\n\n" << inputs << "\n\n";
+  if (!warnings_.empty()) {
+    md << "## Warnings\n\n";
+    for (const std::string& w : warnings_) md << "- **" << w << "**\n";
+    md << "\n";
+  }
   md << targetsMarkdown(tracks_, tracks_ != nullptr);
   md << "## Overall\n\n";
   md << "| detections | located | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT |\n|---:|---:|---:|---:|---:|---:|\n";
@@ -134,7 +152,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   for (const auto& [id, t] : targets_) {
     std::uint64_t n = 0;
     for (auto c : t.counts) n += c;
-    md << "| " << (id < 0 ? std::string("(unparsed)") : std::to_string(id)) << " | " << n;
+    md << "| " << targetName(id) << " | " << n;
     for (Status s : kStatuses) md << " | " << t.counts[static_cast<int>(s)];
     if (t.errors_m.empty()) {
       md << " | – | – | – | – |\n";
@@ -170,6 +188,15 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
          << " % | " << fixed(100 * g.rel_errors.percentile(95), 3) << " % |\n";
     }
   }
+  appendStreamsMarkdown(md);
+  if (!reasons_.empty()) {
+    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
+    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
+  }
+  return md.str();
+}
+
+void ProcessReport::appendStreamsMarkdown(std::ostream& md) const {
   md << "\n## Streams\n\n";
   auto stream = [&md](const char* name, std::size_t used, const StreamRejections& refused, const StreamRepairs& r) {
     md << "- " << name << ": " << used << " samples used, " << refused.count + r.invalid << " refused, "
@@ -179,17 +206,20 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   if (!selection_.empty()) md << "- " << selection_ << "\n";
   stream("INS", ins_samples_, rejected_ins_, ins_repairs_);
   stream("pod", pod_samples_, rejected_pod_, pod_repairs_);
+  for (const auto& [name, jump] : {std::pair{"INS", &ins_jump_}, std::pair{"pod", &pod_jump_}}) {
+    if (*jump) {
+      md << "- **" << name << " clock jump**: the stamps went back " << fixed((*jump)->back_s, 3) << " s at "
+         << (*jump)->where << "; no " << name << " sample after it is used (their offset to the image clock is unknown)\n";
+    }
+  }
+  if (!image_times_.empty()) md << "- **detections**: " << image_times_ << "\n";
+  for (const std::string& note : notes_) md << "- " << note << "\n";
   if (damage_.any()) {
     md << "- **damaged input**: " << damage_.skipped_bytes << " bytes skipped at " << damage_.resyncs << " places, "
        << damage_.lost_events << " events known lost (their detections are not in the results), "
        << damage_.truncated_bytes << " bytes of a cut-short end\n";
     for (const auto& note : damage_.notes) md << "  - " << note << "\n";
   }
-  if (!reasons_.empty()) {
-    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
-    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
-  }
-  return md.str();
 }
 
 namespace {
@@ -275,6 +305,14 @@ void ProcessReport::appendJsonStreams(std::string& j) const {
 std::string ProcessReport::json(const std::string& inputs) {
   std::string j = "{\n  \"inputs\": ";
   appendJsonString(j, inputs);
+  if (!warnings_.empty()) {
+    j += ",\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings_.size(); ++i) {
+      j += i ? ", " : "";
+      appendJsonString(j, warnings_[i]);
+    }
+    j += "]";
+  }
   j += ",\n  \"tracks\": ";
   appendTracksJson(j, tracks_, tracks_ != nullptr);
   j += ",\n  \"overall\": ";
@@ -284,7 +322,7 @@ std::string ProcessReport::json(const std::string& inputs) {
   for (const auto& [id, t] : targets_) {
     j += first ? "\n    " : ",\n    ";
     first = false;
-    appendJsonString(j, id < 0 ? "unparsed" : std::to_string(id));
+    appendJsonString(j, id == kOtherTargets ? "other" : id < 0 ? "unparsed" : std::to_string(id));
     j += ": ";
     appendJsonGroup(j, t);
   }

@@ -47,6 +47,7 @@ void readInsCsv(const std::string& path, RecordedStreams& streams) {
       streams.rejected_ins.add(reader.where(row), p.error(), p.category(), stampOf(row, c_stamp));
     }
   }
+  streams.notes.insert(streams.notes.end(), reader.notes().begin(), reader.notes().end());
 }
 
 void readPodCsv(const std::string& path, RecordedStreams& streams) {
@@ -70,6 +71,7 @@ void readPodCsv(const std::string& path, RecordedStreams& streams) {
       streams.rejected_pod.add(reader.where(row), p.error(), p.category(), stampOf(row, c_stamp));
     }
   }
+  streams.notes.insert(streams.notes.end(), reader.notes().begin(), reader.notes().end());
 }
 
 DetectionCsvReader::DetectionCsvReader(const std::string& path)
@@ -190,6 +192,8 @@ std::unique_ptr<RecordedInput> openCsvInput(const std::string& ins, const std::s
   readInsCsv(ins, input->streams);
   readPodCsv(pod, input->streams);
   input->streams.detections_source = detections;
+  input->streams.ins_source = ins;
+  input->streams.pod_source = pod;
   return input;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/text.h"
 
 namespace sea_target_geolocation {
@@ -18,9 +19,32 @@ void StreamRejections::add(const std::string& where, const std::string& why, con
   if (std::isfinite(stamp)) refused.push_back({stamp, category});
 }
 
+void StreamRejections::recount(const char* from, const char* to) {
+  const auto it = reasons.find(from);
+  if (it == reasons.end() || it->second == 0) return;
+  if (--it->second == 0) reasons.erase(it);
+  ++reasons[to];
+}
+
 const std::string& DetectionRecord::parseError() const {
   static const std::string none;
   return failure ? failure->why : none;
+}
+
+std::string RecordedStreams::afterJump(const ClockJump& jump) {
+  return "after the clock went back " + fixed(jump.back_s, 3) + " s at " + jump.where +
+         ": its offset to the images is unknown";
+}
+
+bool RecordedStreams::sameSample(const InsSample& a, const InsSample& b) {
+  const InsPose &p = a.pose, &q = b.pose;
+  return p.lat_deg == q.lat_deg && p.lon_deg == q.lon_deg && p.height_m == q.height_m &&
+         p.heading_deg == q.heading_deg && p.pitch_deg == q.pitch_deg && p.roll_deg == q.roll_deg;
+}
+
+bool RecordedStreams::sameSample(const PodSample& a, const PodSample& b) {
+  const PodAngles &p = a.pod, &q = b.pod;
+  return p.pan_deg == q.pan_deg && p.tilt_deg == q.tilt_deg && p.focal_mm == q.focal_mm && p.roll_deg == q.roll_deg;
 }
 
 std::string RecordedStreams::where(const DetectionRecord& record) const {

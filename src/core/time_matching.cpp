@@ -243,6 +243,10 @@ Matched<Value> Matcher<Sample, Value>::at(double t, const Horizon& h) const {
     out.why = "image before the stream starts (beyond max_gap_s)";
     return out;
   }
+  if (t > b.stamp && this->end_reason_) {
+    out.why = this->end_reason_;
+    return out;
+  }
   if (t > b.stamp) {
     // Past the newest sample: the stream may go on (live: its next samples may still
     // be on their way, even ones before t), or it ended here. If the other streams went

@@ -288,6 +288,8 @@ BagStreams chooseTopics(const StreamCensus& census, const StreamNames& topics, c
   chosen.det = census.choose(DataType<DetectionArray>::value(), topics.detections, "topic", "--detections-topic", path);
   streams.selection = "bag topics: INS from " + chosen.ins + ", pod from " + chosen.pod + ", detections from " +
                       chosen.det;
+  streams.ins_source = path + " topic " + chosen.ins;
+  streams.pod_source = path + " topic " + chosen.pod;
   return chosen;
 }
 

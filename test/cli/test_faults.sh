@@ -62,14 +62,14 @@ rc=$(run pod_dropout $(csv_in "$w/f"))
 check "pod dropout 11-13 s: NO_POSE in the gap, OK around" bash -c "test $rc -eq 0 && $(declare -f statuses); w='$w' t0='$t0' max_gap='$max_gap' statuses '$w/pod_dropout/results.csv' 11 13 NO_POSE"
 
 # Clock jump backwards: from 10 s on, the INS clock reads 4 s early (stamps repeat and
-# go back). Sorting puts the late half among the early one: the report counts the
-# out-of-order samples and nothing crashes or is lost.
+# go back). A discontinuity, not disorder: no INS sample after it is used, the images
+# after 10 s are NO_POSE naming the jump (file:line), nothing crashes or is lost.
 fresh
 awk -F, -v OFS=, -v t="$(echo "$t0 + 10" | bc)" 'NR > 1 && $1 >= t {$1 = sprintf("%.6f", $1 - 4)} {print}' \
   "$w/sim/ins.csv" >"$w/f/ins.csv"
 rc=$(run jump_back $(csv_in "$w/f"))
 check "clock jump backwards: exit 0, every detection once, no NaN" bash -c "test $rc -eq 0 && test \$(grep -vc '^stamp' '$w/jump_back/results.csv') -eq \$(grep -vc '^stamp' '$w/sim/detections.csv') && ! grep -qiE 'nan|inf' '$w/jump_back/results.csv'"
-check "clock jump backwards: the report counts out-of-order INS samples" python3 -c "import json,sys; d=json.load(open('$w/jump_back/report.json'))['streams']; sys.exit(0 if d['ins_out_of_order'] > 0 else 1)"
+check "clock jump backwards: the jump named in the report, the images after it NO_POSE for it" bash -c "grep -q 'INS clock jump.*went back 3.9[0-9]* s at .*ins.csv:[0-9]*' '$w/jump_back/report.md' && grep -q 'NO_POSE: the INS clock went back' '$w/jump_back/report.md' && $(declare -f statuses); w='$w' t0='$t0' max_gap='$max_gap' statuses '$w/jump_back/results.csv' 9.9 20 NO_POSE"
 
 # NaN burst: 40 INS rows (0.8 s) with NaN attitude. They parse (nan is a number) and
 # are refused with their reason, counted in both reports; the detections they would

@@ -121,9 +121,11 @@ check "still every detection once" test "$(rows "$w/bad_det/results.csv")" -eq "
 check "malformed detection with --on-error fail: exit 1, file:line, nothing written" \
   bash -c "test $rc -eq 1 && grep -q 'bad/detections.csv:20: ' '$w/err' && test ! -e '$w/bad_det2/results.csv'"
 
-# Unsorted and duplicated INS rows: sorted and de-duplicated, same results.
+# INS rows a little out of order (neighbours swapped, 20 ms) and repeated (the same row
+# twice): sorted and de-duplicated, the same results.
 cp "$w/sim/detections.csv" "$w/bad/"
-{ head -1 "$w/sim/ins.csv"; tail -n +2 "$w/sim/ins.csv" | sort -t, -k1,1r; sed -n '100,110p' "$w/sim/ins.csv"; } >"$w/bad/ins.csv"
+awk 'NR == 1 {print; next} NR % 50 == 25 {held = $0; next} held != "" {print; print held; held = ""; next}
+     NR >= 100 && NR <= 110 {print; print; next} {print} END {if (held != "") print held}' "$w/sim/ins.csv" >"$w/bad/ins.csv"
 process "$w/unsorted" $(csv_in "$w/bad")
 check "unsorted + duplicate INS give the same results" cmp -s "$w/unsorted/results.csv" "$w/csv/results.csv"
 check "report counts the repairs" python3 -c "import json,sys; d=json.load(open('$w/unsorted/report.json'))['streams']; sys.exit(0 if d['ins_duplicates']==11 and d['ins_out_of_order']>0 else 1)"

@@ -9,11 +9,11 @@ import re
 import sys
 
 LAYERS = [
-    ("values", "numbers text memory maybe status pose geodesy rotations distribution frame_sequence thinning"),
+    ("values", "numbers text memory maybe status pose geodesy rotations distribution frame_sequence thinning stream_clock"),
     ("model", "config camera surface validation uncertainty gimbal"),
     ("geometry", "geolocator frame_chain map_shapes pointing"),
     ("time", "line_of_sight time_matching attitude_filter pose_timeline target_tracker"),
-    ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth klv klv_streams"),
+    ("inputs", "csv streams stream_csv lcm_codec lcm_log lcm_receiver observations truth klv klv_streams unit_checks image_times"),
     ("outputs", "pipeline track_log track_exports report results_writer map_writer plot_data output_file image_annotation"),
     ("tools", "simulator calibration analysis"),
 ]

@@ -1,0 +1,42 @@
+/**
+ * @file unit_checks.h
+ * @brief Values that are legal one by one but whose whole-stream pattern fits only a
+ * wrong unit (docs/reliability.md, "Units"): pod or INS angles in radians, a position
+ * in radians, pixels normalised to [0, 1] or from a binned image. Each is a warning
+ * naming the stream and the unit suspected, not a refusal: a pod staring within ±π
+ * degrees is legal. Values that cannot be physical at all are refused where they are
+ * read (config.h's checkPhysical, CameraModel::focalProblem, validation.h).
+ */
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/streams.h"
+
+namespace sea_target_geolocation {
+
+/// The warnings the INS and pod streams of a recording deserve (empty: none).
+std::vector<std::string> poseUnitWarnings(const RecordedStreams& streams);
+
+/// The range of the pixels of a detection stream, for pixelUnitWarning().
+struct PixelExtent {
+  std::uint64_t count = 0;
+  double min_u = std::numeric_limits<double>::infinity(), max_u = -std::numeric_limits<double>::infinity();
+  double min_v = std::numeric_limits<double>::infinity(), max_v = -std::numeric_limits<double>::infinity();
+  void add(const Pixel& p) {
+    ++count;
+    min_u = p.u < min_u ? p.u : min_u;
+    max_u = p.u > max_u ? p.u : max_u;
+    min_v = p.v < min_v ? p.v : min_v;
+    max_v = p.v > max_v ? p.v : max_v;
+  }
+};
+
+/// The warning a detection stream's pixels deserve for this camera (empty: none).
+std::string pixelUnitWarning(const PixelExtent& pixels, const CameraConfig& camera, const std::string& source);
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,145 @@
+#include "sea_target_geolocation/image_times.h"
+
+#include <algorithm>
+#include <iterator>
+#include <sstream>
+
+#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/text.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+constexpr const char* kSharedStamp =
+    "the image stamp is shared by two frame numbers: it is no image time (stamps coarser than the frames)";
+constexpr const char* kGlitch = "the image stamp is behind the detections' time (a clock glitch)";
+
+}  // namespace
+
+std::string ImageTimesSummary::describe(const std::string& source) const {
+  std::ostringstream out;
+  if (shared_images > 0) {
+    out << source << ": " << shared_images << " images (" << shared_detections
+        << " detections) share their stamp with another frame number";
+    if (std::isfinite(quantum_s)) out << "; the stamps step by " << fixed(quantum_s, 3) << " s or more";
+    if (std::isfinite(frame_period_s)) out << " while the frames come every " << fixed(frame_period_s, 3) << " s";
+    out << ": such a stamp is no image time, those detections are INVALID_INPUT.";
+  }
+  for (const std::string& note : notes) out << (out.tellp() > 0 ? " " : "") << note << ".";
+  if (jump) {
+    out << (out.tellp() > 0 ? " " : "") << source << ": the detection stamps went back " << fixed(jump->back_s, 3)
+        << " s at " << jump->where << ": the " << after_jump
+        << " detections from there on are NO_POSE (their offset to the INS and pod clocks is unknown).";
+  } else if (glitches > 0) {
+    out << (out.tellp() > 0 ? " " : "") << source << ": " << glitches
+        << " images stamped behind the detections' time (glitches): NO_POSE.";
+  }
+  return out.str();
+}
+
+CheckedDetections::CheckedDetections(DetectionSource& in, double reorder_s,
+                                     std::function<std::string(const DetectionRecord&)> where)
+    : in_(in), where_(std::move(where)), clock_(clock_tolerance::detections(reorder_s)) {}
+
+void CheckedDetections::mark(DetectionRecord& r) const {
+  if (!r.parsed()) return;
+  if (shared_) {
+    r.refused = kSharedStamp;
+    r.refused_status = Status::InvalidInput;
+  } else if (clock_refusal_) {
+    r.refused = clock_refusal_;
+    r.refused_status = Status::NoPose;
+  }
+}
+
+void CheckedDetections::startImage(const DetectionRecord& first) {
+  const double stamp = first.detection.stamp;
+  ++summary_.images;
+  if (std::isfinite(previous_stamp_) && stamp > previous_stamp_) {
+    summary_.quantum_s = std::isfinite(summary_.quantum_s) ? std::min(summary_.quantum_s, stamp - previous_stamp_)
+                                                           : stamp - previous_stamp_;
+  }
+  previous_stamp_ = stamp;
+  if (!first_) first_.emplace(stamp, first.detection.frame);
+  last_.emplace(stamp, first.detection.frame);
+  const bool jumped = clock_.jump().has_value();
+  switch (clock_.add(stamp, [&] { return where_(first); })) {
+    case StreamClock::Verdict::InOrder:
+      clock_refusal_ = nullptr;
+      break;
+    case StreamClock::Verdict::Behind:
+      clock_refusal_ = kGlitch;
+      break;
+    case StreamClock::Verdict::AfterJump:
+      if (!jumped) {
+        const ClockJump& j = *clock_.jump();
+        clock_refusal_ = internText("the detection stamps went back " + fixed(j.back_s, 3) + " s at " + j.where +
+                                    ": their offset to the INS and pod clocks is unknown");
+      }
+      break;
+  }
+  have_image_ = true;
+  stamp_ = stamp;
+  frame_ = first.detection.frame;
+  shared_ = false;
+}
+
+const DetectionRecord* CheckedDetections::next() {
+  for (;;) {
+    if (!ready_.empty()) {
+      current_ = std::move(ready_.front());
+      ready_.pop_front();
+      if (current_.refused && current_.refused_status == Status::NoPose) ++summary_.after_jump;
+      return &current_;
+    }
+    const DetectionRecord* r = in_.next();
+    if (!r) {
+      if (waiting_.empty()) break;
+      for (auto& w : waiting_) mark(w);
+      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
+      waiting_.clear();
+      continue;
+    }
+    if (!r->parsed()) {
+      (waiting_.empty() ? ready_ : waiting_).push_back(*r);
+      continue;
+    }
+    summary_.pixels.add(r->detection.pixel);
+    if (!have_image_ || !(r->detection.stamp == stamp_)) {
+      for (auto& w : waiting_) mark(w);  // the image before: decided, no other frame on its stamp
+      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
+      waiting_.clear();
+      startImage(*r);
+      waiting_.push_back(*r);
+      continue;
+    }
+    if (r->detection.frame != frame_) {  // another frame on the same stamp
+      if (!shared_) {
+        shared_ = true;
+        ++summary_.shared_images;  // (the first frame on the stamp)
+        for (auto& w : waiting_) {
+          if (w.parsed()) ++summary_.shared_detections;
+        }
+      }
+      ++summary_.shared_images;
+      frame_ = r->detection.frame;
+    }
+    if (shared_) ++summary_.shared_detections;
+    waiting_.push_back(*r);
+    if (shared_ || waiting_.size() >= kMaxWaiting) {
+      for (auto& w : waiting_) mark(w);
+      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
+      waiting_.clear();
+    }
+  }
+  summary_.notes = in_.notes();
+  summary_.glitches = clock_.glitches();
+  summary_.jump = clock_.jump();
+  if (first_ && last_ && last_->second != first_->second) {
+    summary_.frame_period_s = (last_->first - first_->first) / static_cast<double>(last_->second - first_->second);
+  }
+  return nullptr;
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,70 @@
+#include "sea_target_geolocation/unit_checks.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sea_target_geolocation/numbers.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+// A stream must have this many samples, and an angle must move this much (in the
+// stream's own unit), before a pattern says anything about its unit.
+constexpr std::size_t kMinSamples = 10;
+constexpr double kMinMotion = 0.2;
+
+struct Range {
+  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+  double span() const { return hi - lo; }
+  bool within(double a, double b) const { return lo >= a && hi <= b; }
+};
+
+}  // namespace
+
+std::vector<std::string> poseUnitWarnings(const RecordedStreams& s) {
+  std::vector<std::string> out;
+  if (s.ins.size() >= kMinSamples) {
+    Range lat, lon, heading, pitch, roll;
+    for (const InsSample& x : s.ins) {
+      lat.add(x.pose.lat_deg), lon.add(x.pose.lon_deg), heading.add(x.pose.heading_deg);
+      pitch.add(x.pose.pitch_deg), roll.add(x.pose.roll_deg);
+    }
+    if (lat.within(-kPi / 2, kPi / 2) && lon.within(-kPi, 2 * kPi)) {
+      out.push_back(s.ins_source + ": latitude and longitude never leave [-1.571, 1.571] x [-3.142, 6.283]: radians? "
+                    "(degrees are expected; degrees so near 0 N 0 E are legal)");
+    }
+    if (heading.within(-kPi, 2 * kPi) && pitch.within(-kPi, kPi) && roll.within(-kPi, kPi) &&
+        heading.span() > kMinMotion) {
+      out.push_back(s.ins_source + ": heading, pitch and roll never leave +-pi (+-3.142) while the heading turns by " +
+                    fixed(heading.span(), 3) + ": radians? (degrees are expected)");
+    }
+  }
+  if (s.pod.size() >= kMinSamples) {
+    Range pan, tilt;
+    for (const PodSample& x : s.pod) pan.add(x.pod.pan_deg), tilt.add(x.pod.tilt_deg);
+    if (pan.within(-2 * kPi, 2 * kPi) && tilt.within(-kPi, kPi) && pan.span() > kMinMotion) {
+      out.push_back(s.pod_source + ": pan and tilt never leave +-pi (+-3.142) while the pan moves by " +
+                    fixed(pan.span(), 3) + ": radians? (degrees are expected; a pod staring within +-3 degrees is legal)");
+    }
+  }
+  return out;
+}
+
+std::string pixelUnitWarning(const PixelExtent& p, const CameraConfig& camera, const std::string& source) {
+  if (p.count < kMinSamples) return "";
+  if (p.min_u >= 0 && p.max_u <= 1 && p.min_v >= 0 && p.max_v <= 1) {
+    return source + ": every pixel of " + std::to_string(p.count) +
+           " detections is inside [0, 1] x [0, 1]: coordinates normalised to the image? (pixels are expected: u in [0, " +
+           std::to_string(camera.width_px) + "], v in [0, " + std::to_string(camera.height_px) + "])";
+  }
+  if (p.count >= 100 && p.max_u <= camera.width_px / 2.0 && p.max_v <= camera.height_px / 2.0) {
+    return source + ": every pixel of " + std::to_string(p.count) + " detections is in the top-left quarter of the " +
+           std::to_string(camera.width_px) + "x" + std::to_string(camera.height_px) +
+           " image: a detector working on a binned (half-size) image? (camera.width/height must be its size)";
+  }
+  return "";
+}
+
+}  // namespace sea_target_geolocation
