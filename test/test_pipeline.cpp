@@ -262,10 +262,11 @@ TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
 }
 
 std::string tracksCsvOf(const Simulation& sim, const RecordedStreams& streams) {
-  TrackLog tracks(sim.config.tracking, &sim.truth);
+  std::string csv;
+  TrackLog tracks(sim.config.tracking, &sim.truth, [&](const TrackLog::Row& row) { tracks.appendCsv(csv, row); });
   Pipeline(sim.config, Model::Iesi).run(streams, &sim.truth, [&](const DetectionOutcome& o) { tracks.add(o); });
   tracks.finish();
-  return tracks.csv();
+  return tracks.csvHeader() + csv;
 }
 
 TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {

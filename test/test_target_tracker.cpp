@@ -63,9 +63,13 @@ double nees(const TrackState& s, const Motion& motion) {
   return d.dot(s.position_covariance.inverse() * d);
 }
 
+/// The filter alone: every track confirmed at its first detection (the track life has
+/// tests of its own below).
 TrackingConfig quietConfig() {
   TrackingConfig c;
   c.output_interval_s = 1.0;
+  c.confirm_hits = 1;
+  c.confirm_window = 1;
   return c;
 }
 
@@ -320,6 +324,67 @@ TEST(TargetTracker, WritesNothingForTheSilenceBetweenTwoFlights) {
     tracker.add(m);
   }
   EXPECT_EQ(rows, 120u);  // 1 … 120 s (the tick at 0 s comes before the first detection)
+}
+
+/// A measurement of target @p id at image time @p t (seconds from 1.7e9), at a fixed place.
+TrackMeasurement at(std::int64_t id, double t) {
+  TrackMeasurement m;
+  m.stamp = 1.7e9 + t;
+  m.target_id = id;
+  m.position = onPlane({100.0 * id, 0.0});
+  m.covariance = Eigen::Matrix2d::Identity() * 4.0;
+  return m;
+}
+
+TEST(TrackLife, ConfirmedAfterHitsWithinTheWindowAndOnlyThenWritten) {
+  // confirm_hits 3 within confirm_window 5 images: a target seen in every image is
+  // confirmed at its third detection; no row and no latest state before that.
+  TrackingConfig c;
+  c.output_interval_s = 0.0;  // a row per detection used
+  TargetTracker tracker(c);
+  std::vector<int> rows_after;
+  for (int k = 0; k < 6; ++k) {
+    tracker.add(at(1, k / 30.0));
+    rows_after.push_back(tracker.lastUpdated() ? 1 : 0);
+  }
+  EXPECT_EQ(rows_after, (std::vector<int>{0, 0, 1, 1, 1, 1}));
+  EXPECT_TRUE(tracker.confirmed(1));
+  EXPECT_EQ(tracker.latest().size(), 1u);
+  EXPECT_EQ(tracker.latest()[0].detections, 6u);  // (the tentative ones count)
+  EXPECT_EQ(tracker.unconfirmedTracks(), 0u);
+}
+
+TEST(TrackLife, ANewIdInEveryImageIsNeverConfirmed) {
+  // A detector numbering every detection anew: tentative tracks that die within the
+  // window, counted, never a row, and never more than a window's worth alive.
+  TrackingConfig c;
+  TargetTracker tracker(c);
+  std::size_t rows = 0, most_alive = 0;
+  for (int k = 0; k < 3000; ++k) {
+    tracker.advanceTo(1.7e9 + k / 30.0, [&](const TrackState&) { ++rows; });
+    tracker.add(at(1000 + k, k / 30.0));
+    most_alive = std::max(most_alive, tracker.size());
+  }
+  EXPECT_EQ(rows, 0u);
+  EXPECT_TRUE(tracker.latest().empty());
+  EXPECT_EQ(tracker.unconfirmedTracks(), 3000u);
+  EXPECT_EQ(tracker.unconfirmedDetections(), 3000u);
+  EXPECT_LE(most_alive, static_cast<std::size_t>(c.confirm_window));
+}
+
+TEST(TrackLife, HitsSpreadWiderThanTheWindowDoNotConfirm) {
+  // Seen in images 0, 3 and 6 (other targets in between) with confirm 3 of 5: the
+  // tentative track is dropped at image 5, and image 6 begins another.
+  TrackingConfig c;
+  TargetTracker tracker(c);
+  for (int k = 0; k <= 6; ++k) {
+    if (k % 3 == 0) tracker.add(at(1, k / 30.0));
+    tracker.add(at(2, k / 30.0));
+  }
+  EXPECT_FALSE(tracker.confirmed(1));
+  EXPECT_TRUE(tracker.confirmed(2));
+  EXPECT_EQ(tracker.unconfirmedTracks(), 2u);  // (the first dropped, the second still tentative)
+  EXPECT_EQ(tracker.unconfirmedDetections(), 3u);
 }
 
 TEST(TimeOrderWindow, GivesOutInTimeOrderWhatCameWithinTheWindow) {

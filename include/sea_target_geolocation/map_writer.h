@@ -98,6 +98,7 @@ class MapWriter {
   void appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
                            const std::function<void(const std::string&)>& end_feature, std::string& j) const;
   void appendTrackKml(std::int64_t id, std::string& k) const;
+  std::size_t expectedGeojsonBytes() const;
   std::size_t located_ = 0;
 };
 

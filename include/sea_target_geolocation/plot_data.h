@@ -37,6 +37,8 @@ class ErrorSamples {
 
 /// At most this many estimates per target go to the map plot (the GeoJSON keeps more).
 constexpr std::size_t kPlotPointsPerTarget = 4000;
+/// Targets the map plot draws (the first ones by id).
+constexpr std::size_t kPlotTargets = 100;
 /// Bins of the error histogram, over [0, its 99.5th percentile).
 constexpr int kHistogramBins = 60;
 

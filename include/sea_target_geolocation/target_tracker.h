@@ -132,12 +132,20 @@ class TargetTracker {
   std::optional<TrackState> lastUpdated() const;
   /// Every live track predicted to @p stamp (not before its latest detection).
   std::vector<TrackState> tracksAt(double stamp) const;
-  /// Each live track at its latest detection.
+  /// Each live confirmed track at its latest detection.
   std::vector<TrackState> latest() const;
-  /// The last state of each track dropped after its silence (the latest per target id).
-  const std::map<std::int64_t, TrackState>& dropped() const { return dropped_; }
+  /// Called with the last state of each confirmed track dropped after its silence.
+  std::function<void(const TrackState&)> on_dropped;
+  /// Called with the target id of each track dropped before it was confirmed.
+  std::function<void(std::int64_t)> on_unconfirmed;
   std::uint64_t late() const { return late_; }
-  std::size_t size() const { return tracks_.size(); }  ///< live tracks
+  std::size_t size() const { return tracks_.size(); }  ///< live tracks, tentative ones included
+  /// Tracks dropped before they were confirmed (and those still tentative), and the
+  /// detections they held.
+  std::uint64_t unconfirmedTracks() const;
+  std::uint64_t unconfirmedDetections() const;
+  /// Whether the track of @p target_id is confirmed (false when there is none).
+  bool confirmed(std::int64_t target_id) const;
   const TrackingConfig& config() const { return config_; }
 
  private:
@@ -154,6 +162,9 @@ class TargetTracker {
     std::uint64_t detections = 0, rejected = 0, restarts = 0;
     int outliers_in_row = 0;
     double first_fix = 0.0;
+    bool confirmed = false;
+    std::uint64_t first_image = 0;
+    std::deque<std::uint64_t> hits;  ///< images of its latest confirm_hits detections
   };
   /// The track's state and covariance predicted to @p stamp (not before its own time).
   std::pair<Eigen::Vector4d, Eigen::Matrix4d> predicted(const Track& track, double stamp) const;
@@ -163,11 +174,17 @@ class TargetTracker {
   void start(Track& track, const TrackMeasurement& m, const Eigen::Vector2d& en, double up);
   void dropSilent(double stamp);
   std::map<std::int64_t, Track>::iterator drop(std::map<std::int64_t, Track>::iterator it);
+  /// Counts @p stamp's image; on a new one, drops the tentative tracks it ends.
+  void nextImage(double stamp);
+  /// A detection used by @p track: confirms it once confirm_hits fall in confirm_window images.
+  void hit(Track& track);
 
   TrackingConfig config_;
   double gate_;  ///< χ²₂ quantile of gate_probability
   std::map<std::int64_t, Track> tracks_;
-  std::map<std::int64_t, TrackState> dropped_;
+  std::uint64_t image_ = 0;  ///< images seen (distinct stamps, in time order)
+  double image_stamp_ = -std::numeric_limits<double>::infinity();
+  std::uint64_t unconfirmed_tracks_ = 0, unconfirmed_detections_ = 0;
   std::optional<double> next_output_;
   std::optional<std::int64_t> last_updated_;  ///< the track the last add() used
   std::uint64_t late_ = 0;

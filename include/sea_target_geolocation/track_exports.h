@@ -17,7 +17,7 @@ namespace sea_target_geolocation {
 std::string tracksGpx(const TrackLog& tracks);
 
 /**
- * @brief tracks.nmea: for every tracks.csv row, `$IITLL` (target number, position,
+ * @brief tracks.nmea, a row at a time: for every tracks.csv row, `$IITLL` (target number, position,
  * name `T<target_id>`, UTC, status) and `$IITTM` (distance in nautical miles and true
  * bearing from where the platform was at the track's latest detection, drift in knots
  * and true course, CPA fields empty, name, status, UTC, automatic acquisition), each
@@ -25,7 +25,7 @@ std::string tracksGpx(const TrackLog& tracks);
  * digits); the name carries the whole id. Status T (tracking), or L (lost) on the rows
  * of a track that coasts with no detection for longer than 10 s.
  */
-std::string tracksNmea(const TrackLog& tracks);
+void appendNmea(std::string& out, const TrackLog::Row& row);
 
 /// The NMEA 0183 checksum of a sentence between `$` and `*` (XOR of its bytes).
 unsigned nmeaChecksum(const std::string& body);

@@ -8,7 +8,9 @@
  */
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <functional>
 #include <deque>
 #include <map>
 #include <optional>
@@ -53,8 +55,11 @@ struct TrackAccuracy {
 
 class TrackLog {
  public:
+  struct Row;
+  /// Takes each row as it is made, in time order (tracks.csv, tracks.nmea stream them).
+  using RowSink = std::function<void(const Row&)>;
   /// With @p truth (kept by the caller, may be null) the rows get their errors.
-  TrackLog(const TrackingConfig& config, const TruthTable* truth);
+  TrackLog(const TrackingConfig& config, const TruthTable* truth, RowSink sink = nullptr);
   /// Takes a detection's outcome (the located ones are tracked).
   void add(const DetectionOutcome& outcome);
   /// After the last add(): the detections still waiting, the last rows.
@@ -67,9 +72,19 @@ class TrackLog {
     /// distance and bearing from own ship).
     GeodeticPoint platform;
   };
-  const std::deque<Row>& rows() const { return rows_; }
-  /// Each target's state at its latest detection (also of tracks dropped since).
+  /// Each target's state at its latest detection (also of tracks dropped since), for at
+  /// most kMaxTargets targets (the first seen: a detector that gives every detection a
+  /// new id must not make memory grow with them; their rows still reach the sink).
   const std::map<std::int64_t, TrackState>& latest() const { return latest_; }
+  static constexpr std::size_t kMaxTargets = 1000;
+  /// Confirmed tracks of targets beyond kMaxTargets (their rows reached the sink only).
+  std::uint64_t tracksBeyondLimit() const { return beyond_limit_; }
+  /// The rows' positions per target (stamp, lat, lon), for the maps and GPX tracks.
+  const std::map<std::int64_t, std::vector<std::array<double, 3>>>& points() const { return points_; }
+  /// Tracks dropped before they were confirmed, and their detections (tracking.confirm_*).
+  std::uint64_t unconfirmedTracks() const { return tracker_.unconfirmedTracks(); }
+  std::uint64_t unconfirmedDetections() const { return tracker_.unconfirmedDetections(); }
+  std::uint64_t rowCount() const { return row_count_; }
   /// Where the platform was at each target's latest detection.
   const std::map<std::int64_t, GeodeticPoint>& platformAtLatest() const { return platform_; }
   /// Whether the track of a target was dropped (silent for delete_after_s) before the end.
@@ -83,8 +98,9 @@ class TrackLog {
   const TrackAccuracy& accuracy() const { return accuracy_; }
   /// Located detections that came more than reorder_s out of time order (not used).
   std::uint64_t late() const { return tracker_.late(); }
-  /// tracks.csv (SPEC §10), with error columns when there was truth.
-  std::string csv() const;
+  /// tracks.csv (docs/formats.md): its header line, and each row's line.
+  std::string csvHeader() const;
+  void appendCsv(std::string& out, const Row& row) const;
 
  private:
   struct Located {
@@ -97,16 +113,22 @@ class TrackLog {
   void account(const TrackTruthError& error);
   void track(const Located& l);
   void emit(const TrackState& s);
+  /// Whether the target has (or may be given) per-target detail.
+  bool detailed(std::int64_t id);
 
   TrackingConfig config_;
   const TruthTable* truth_;
   TargetTracker tracker_;
   TimeOrderWindow<Located> window_;
   std::optional<double> last_stamp_;
-  std::deque<Row> rows_;  ///< (a deque: grows without copying what it holds)
+  RowSink sink_;
+  std::uint64_t row_count_ = 0, beyond_limit_ = 0;
+  std::set<std::int64_t> detailed_;  ///< the targets with detail, at most kMaxTargets
+  std::map<std::int64_t, std::vector<std::array<double, 3>>> points_;
   std::map<std::int64_t, TrackState> latest_;
   std::map<std::int64_t, TargetTruth> target_truth_;
   std::map<std::int64_t, GeodeticPoint> platform_;
+  GeodeticPoint last_platform_;  ///< at the latest detection tracked (for targets without detail)
   std::set<std::int64_t> lost_;
   /// Per target: Σ ECEF of its detections so far and their count (the plain average).
   std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;

@@ -2,8 +2,8 @@
 // maps and plots.
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
-#include <csignal>
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 
+#include "child_process.h"
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/klv_streams.h"
@@ -29,6 +30,7 @@
 #include "sea_target_geolocation/track_exports.h"
 #include "sea_target_geolocation/track_log.h"
 #include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/unit_checks.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -46,53 +48,74 @@ struct ProcessOptions {
   std::string klv_surface = "sea";
 };
 
-/// Every file `process` may write. Those a run does not write are removed when it
-/// commits, so that nothing of an earlier run stays beside the new results.
-const char* const kOutputs[] = {"results.csv",  "results.geojson",     "results.kml", "report.md",
-                                "report.json",  "filter.csv",          "map.png",     "error_histogram.png",
-                                "error_vs_range.png", "filter_angles.png", "tracks.csv",
-                                "tracks.gpx", "tracks.nmea", "klv_consistency.csv",
-                                "klv_consistency.png"};
+/// Every file `process` may write.
+const std::vector<std::string> kOutputs{"results.csv",  "results.geojson",  "results.kml", "report.md",
+                                        "report.json",  "filter.csv",       "map.png",     "error_histogram.png",
+                                        "error_vs_range.png", "filter_angles.png", "tracks.csv", "tracks.gpx",
+                                        "tracks.nmea", "klv_consistency.csv", "klv_consistency.png"};
+
+/// The files a run with these options and this configuration writes, plots included.
+std::vector<std::string> outputsOf(const ProcessOptions& o, const Config& config) {
+  std::vector<std::string> names{"results.csv", "results.geojson", "results.kml", "report.md", "report.json"};
+  const bool klv = !o.inputs.klv.empty();
+  if (config.filter.enabled) names.push_back("filter.csv");
+  if (config.tracking.enabled) names.insert(names.end(), {"tracks.csv", "tracks.gpx", "tracks.nmea"});
+  if (klv) names.push_back("klv_consistency.csv");
+  if (!o.no_plots) {
+    names.push_back("map.png");
+    if (!o.truth.empty()) names.insert(names.end(), {"error_histogram.png", "error_vs_range.png"});
+    if (config.filter.enabled) names.push_back("filter_angles.png");
+    if (klv) names.push_back("klv_consistency.png");
+  }
+  return names;
+}
 
 /// The outputs of one run, staged under temporary names until commit().
 class StagedOutputs {
  public:
-  explicit StagedOutputs(std::string dir) : dir_(std::move(dir)) {}
+  explicit StagedOutputs(OutputFolder& folder) : folder_(folder) {}
   OutputFile& file(const std::string& name) {
-    files_.push_back(std::make_unique<OutputFile>(dir_ + "/" + name));
+    files_.push_back(std::make_unique<OutputFile>(folder_.path(name)));
+    names_.push_back(name);
     return *files_.back();
   }
   void text(const std::string& name, const std::string& content) { file(name).write(content); }
-  /// Removes what an earlier run left that this one does not replace, then renames
-  /// every file into place, results.csv last.
+  /// Renames every file into place, results.csv last, then removes what an earlier run
+  /// of ours left that this one does not replace (the manifest says which).
   void commit() {
-    for (const char* name : kOutputs) {
-      bool staged = false;
-      for (const auto& f : files_) staged |= f->path() == dir_ + "/" + name;
-      if (!staged && std::remove((dir_ + "/" + name).c_str()) != 0 && errno != ENOENT) {
-        throw OutputError(dir_ + "/" + name + ": cannot remove the file of an earlier run: " + std::strerror(errno));
-      }
-    }
+    folder_.begin();
     for (int results_last = 0; results_last < 2; ++results_last) {
       for (const auto& f : files_) {
-        if ((f->path() == dir_ + "/results.csv") == (results_last == 1)) f->commit();
+        if ((f->path() == folder_.path("results.csv")) == (results_last == 1)) f->commit();
       }
     }
+    folder_.finish(names_);
   }
 
  private:
-  std::string dir_;
+  OutputFolder& folder_;
   std::vector<std::unique_ptr<OutputFile>> files_;
+  std::vector<std::string> names_;
 };
 
 /// Writes each detection's results row and feeds the report and the maps.
 class OutcomeSink {
  public:
-  OutcomeSink(OutputFile& results, const TruthTable* truth, const RecordedStreams& streams,
+  OutcomeSink(OutputFile& results, StagedOutputs& outputs, const TruthTable* truth, const RecordedStreams& streams,
               const TrackingConfig& tracking, bool quiet, bool plots)
       : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, truth != nullptr),
         results_(results), streams_(streams), quiet_(quiet), plots_(plots) {
-    if (tracking.enabled) tracks.emplace(tracking, truth);
+    if (!tracking.enabled) return;
+    OutputFile& csv = outputs.file("tracks.csv");
+    OutputFile& nmea = outputs.file("tracks.nmea");
+    // The rows go to their files as they are made: memory does not grow with them.
+    tracks.emplace(tracking, truth, [this, &csv, &nmea](const TrackLog::Row& row) {
+      tracks->appendCsv(track_csv_, row);
+      appendNmea(track_nmea_, row);
+      if (track_csv_.size() > (1 << 20)) flushTracks(csv, nmea);
+    });
+    track_files_ = {&csv, &nmea};
+    track_csv_ = tracks->csvHeader();
   }
   ProcessReport report;
   MapWriter map;
@@ -121,9 +144,21 @@ class OutcomeSink {
   void finish() {
     writer_.flush();
     if (!results_.stream()) results_.write("");  // surfaces a write error with the file's name
+    if (tracks) {
+      tracks->finish();
+      flushTracks(*track_files_[0], *track_files_[1]);
+    }
   }
 
  private:
+  void flushTracks(OutputFile& csv, OutputFile& nmea) {
+    csv.write(track_csv_);
+    nmea.write(track_nmea_);
+    track_csv_.clear();
+    track_nmea_.clear();
+  }
+  std::string track_csv_, track_nmea_;
+  std::array<OutputFile*, 2> track_files_{};
   ResultWriter writer_;
   OutputFile& results_;
   const RecordedStreams& streams_;
@@ -180,33 +215,23 @@ std::string filterCsv(const Pipeline::RunSummary& summary) {
 /// (plotDataJson) on its standard input, and does nothing when given none.
 class PlotScript {
  public:
-  explicit PlotScript(const ProcessOptions& o)
-      : command_("/usr/bin/python3 '" + scriptPath("plot_results.py") + "' '" + o.out + "'" + (o.quiet ? " --quiet" : "")) {
-    // A script that dies early must not take seageo with it (SIGPIPE): the write fails instead.
-    previous_ = std::signal(SIGPIPE, SIG_IGN);
-    script_ = ::popen(command_.c_str(), "w");
-  }
-  ~PlotScript() { close(); }
-  PlotScript(const PlotScript&) = delete;
-  PlotScript& operator=(const PlotScript&) = delete;
+  explicit PlotScript(const ProcessOptions& o) : script_(plotArguments(o), true) {}
   /// Hands over the data and waits for the plots; a warning when they were not made.
   void draw(const std::string& plot_data) {
-    bool ok = script_ != nullptr &&
-              std::fwrite(plot_data.data(), 1, plot_data.size(), script_) == plot_data.size();
-    ok = close() && ok;
-    if (!ok) std::cerr << "process: warning: plots not made (" << command_ << " failed); results are complete\n";
+    bool ok = script_.started() && script_.write(plot_data);
+    ok = script_.finish() && ok;
+    if (!ok) std::cerr << "process: warning: plots not made (" << script_.describe() << " failed); results are complete\n";
   }
 
  private:
-  bool close() {
-    const bool ok = script_ != nullptr && ::pclose(script_) == 0;
-    if (script_) std::signal(SIGPIPE, previous_);
-    script_ = nullptr;
-    return ok;
+  static std::vector<std::string> plotArguments(const ProcessOptions& o) {
+    std::vector<std::string> argv{"/usr/bin/python3", scriptPath("plot_results.py")};
+    if (o.quiet) argv.push_back("--quiet");
+    argv.push_back("--");  // whatever the folder is called, it is not an option
+    argv.push_back(o.out);
+    return argv;
   }
-  std::string command_;
-  FILE* script_ = nullptr;
-  void (*previous_)(int) = SIG_DFL;
+  ChildProcess script_;
 };
 
 void printSummary(ProcessReport& report, const std::string& out) {
@@ -256,14 +281,12 @@ class KlvSurface {
 /// Locates every detection into staged outputs and commits them.
 /// Returns the plot data of the run (plotDataJson).
 std::string locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
-                           const TruthTable& truth) {
+                           const TruthTable& truth, OutputFolder& folder) {
   const RecordedStreams& streams = input.streams;
   const Model model = o.model == "aop" ? Model::Aop : Model::Iesi;
   const TruthTable* with_truth = o.truth.empty() ? nullptr : &truth;
-  std::filesystem::create_directories(o.out);
-  removeAbandonedPartials(o.out);
-  StagedOutputs outputs(o.out);
-  OutcomeSink sink(outputs.file("results.csv"), with_truth, streams, config.tracking, o.quiet, !o.no_plots);
+  StagedOutputs outputs(folder);
+  OutcomeSink sink(outputs.file("results.csv"), outputs, with_truth, streams, config.tracking, o.quiet, !o.no_plots);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto* klv_input = dynamic_cast<const KlvInput*>(&input);
@@ -281,6 +304,14 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (progress_bar) std::fprintf(stderr, "\n");
   sink.finish();
   sink.report.setStreams(streams, summary);
+  std::vector<std::string> warnings = poseUnitWarnings(streams);
+  const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
+  if (!pixels.empty()) warnings.push_back(pixels);
+  if (!o.quiet) {
+    for (const std::string& w : warnings) std::cerr << "process: warning: " << w << "\n";
+    if (summary.image_times.any()) std::cerr << "process: " << summary.image_times.describe(streams.detections_source) << "\n";
+  }
+  sink.report.setWarnings(warnings);
   if (summary.filtered) {
     // Side by side: the same run without the filter, for the report only.
     ProcessReport unfiltered;
@@ -293,11 +324,8 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     outputs.text("filter.csv", filterCsv(summary));
   }
   if (sink.tracks) {
-    sink.tracks->finish();
     sink.report.setTracks(&*sink.tracks);
-    outputs.text("tracks.csv", sink.tracks->csv());
     outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
-    outputs.text("tracks.nmea", tracksNmea(*sink.tracks));
     sink.map.addTracks(*sink.tracks);
   }
   sink.map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
@@ -318,7 +346,10 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   outputs.text("results.geojson", sink.map.geojson());
   outputs.text("results.kml", sink.map.kml());
   outputs.commit();
-  if (!o.quiet) printSummary(sink.report, o.out);
+  if (!o.quiet) {
+    printSummary(sink.report, o.out);
+    sayRemovedAndKept(folder, "process");
+  }
   return o.no_plots ? std::string() : plotDataJson(sink.report, sink.map, sink.error_samples,
                                                    summary.filtered ? &summary.filter_output : nullptr,
                                                    klv_input ? &consistency : nullptr);
@@ -331,9 +362,15 @@ int runProcess(const ProcessOptions& o) {
     std::cerr << "seageo process: " << usage << "\n";
     return kExitUsage;
   }
+  const Config run_config = o.inputs.klvConfig(*config);
+  RunPaths paths;
+  o.inputs.addTo(paths);
+  paths.input("--truth", o.truth);
+  for (const std::string& c : o.configs) paths.input("--config", c);
+  auto folder = openOutputFolder(o.out, kOutputs, outputsOf(o, run_config), paths, "process");
+  if (!folder) return kExitUsage;
   std::unique_ptr<RecordedInput> input;
   TruthTable truth;
-  const Config run_config = o.inputs.klvConfig(*config);
   try {
     input = o.inputs.open(run_config);
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
@@ -346,8 +383,11 @@ int runProcess(const ProcessOptions& o) {
   std::optional<PlotScript> plots;
   if (!o.no_plots) plots.emplace(o);
   try {
-    const std::string plot_data = locateAndWrite(o, run_config, *input, truth);
-    if (plots) plots->draw(plot_data);
+    const std::string plot_data = locateAndWrite(o, run_config, *input, truth, *folder);
+    if (plots) {
+      plots->draw(plot_data);
+      folder->record(outputsOf(o, run_config));  // (the PNGs the script wrote join the list)
+    }
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
     return kExitFailure;  // the script, given no data, draws nothing

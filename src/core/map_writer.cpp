@@ -5,6 +5,7 @@
 
 #include "sea_target_geolocation/map_shapes.h"
 #include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/report.h"
 #include "sea_target_geolocation/results_writer.h"
 #include "sea_target_geolocation/rotations.h"
 #include "sea_target_geolocation/stream_csv.h"
@@ -38,8 +39,12 @@ void MapWriter::add(const DetectionOutcome& o) {
   if (!o.result.ok()) return;
   const Geolocation& r = o.result;
   const std::int64_t id = o.record->detection.target_id;
-  if (!last_target_ || last_id_ != id) {  // (as in ProcessReport::add)
-    last_target_ = &targets_[id];
+  if (!last_target_ || last_id_ != id) {  // (as in ProcessReport::add, further ids pooled)
+    auto found = targets_.find(id);
+    if (found == targets_.end()) {
+      found = targets_.emplace(targets_.size() < ProcessReport::kMaxTargets ? id : ProcessReport::kOtherTargets, Target()).first;
+    }
+    last_target_ = &found->second;
     last_id_ = id;
   }
   Target& t = *last_target_;
@@ -83,9 +88,7 @@ void MapWriter::addTruth(const TruthTable& truth) {
 
 void MapWriter::addTracks(const TrackLog& tracks) {
   for (const auto& [id, state] : tracks.latest()) tracks_[id].latest = state;
-  for (const TrackLog::Row& row : tracks.rows()) {
-    tracks_[row.state.target_id].points.push_back({row.state.stamp, row.state.position.lat_deg, row.state.position.lon_deg});
-  }
+  for (const auto& [id, points] : tracks.points()) tracks_[id].points = points;
 }
 
 namespace {
@@ -105,13 +108,16 @@ MapWriter::Mean MapWriter::meanOf(const MapWriter::Target& t) {
   return {t.lat_sum / n, wrapDeg180(t.first_lon + t.lon_offset_sum / n), t.cep95_sum / n};
 }
 
-std::string MapWriter::geojson() const {
-  // Written in place, reserved up front: the estimates are most of its megabytes.
+std::size_t MapWriter::expectedGeojsonBytes() const {
   std::size_t points = track_.size();
   for (const auto& [id, list] : truth_) points += list.size();
   for (const auto& [id, target] : targets_) points += target.thinned.size() + 4 * target.individual.size();
+  return 32 * points + 4096 * (targets_.size() + truth_.size() + 1);
+}
+
+std::string MapWriter::geojson() const {
   std::string j;
-  j.reserve(32 * points + 4096 * (targets_.size() + truth_.size() + 1));
+  j.reserve(expectedGeojsonBytes());  // written in place: the estimates are most of its megabytes
   j += "{\"type\":\"FeatureCollection\",\"features\":[\n";
   bool first = true;
   auto begin_feature = [&](const char* geometry_type) {
@@ -154,6 +160,7 @@ std::string MapWriter::geojson() const {
     }
   }
   for (const auto& [id, target] : targets_) {
+    if (id == ProcessReport::kOtherTargets) continue;  // (ids beyond the first kMaxTargets: not drawn)
     // Each estimate once: individual points when the run is short, else the thinned set.
     if (!individual()) {
       begin_feature("MultiPoint");
@@ -270,6 +277,7 @@ std::string MapWriter::kml() const {
     k += "</coordinates></LineString></Placemark>\n";
   }
   for (const auto& [id, target] : targets_) {
+    if (id == ProcessReport::kOtherTargets) continue;
     k += "<Folder><name>target " + std::to_string(id) + "</name>\n";
     const auto truth = truth_.find(id);
     if (truth != truth_.end()) {

@@ -122,7 +122,11 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
   j += ",\n\"start_time\":\"" + (std::isfinite(t0) ? isoTime(t0, 1) : std::string()) + "\"";
   j += ",\n\"targets\":[";
   bool first = true;
+  std::size_t drawn = 0;
   for (const auto& [id, target] : map.targets()) {
+    // A map of a hundred targets is already hard to read; more (a detector numbering every
+    // detection anew) are in results.csv and the report.
+    if (id == ProcessReport::kOtherTargets || ++drawn > kPlotTargets) continue;
     j += first ? "" : ",\n";
     first = false;
     const MapWriter::Mean m = MapWriter::meanOf(target);

@@ -73,8 +73,55 @@ void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vect
   t.detections = 1;
 }
 
+void TargetTracker::nextImage(double stamp) {
+  if (!(stamp > image_stamp_)) return;
+  image_stamp_ = stamp;
+  ++image_;
+  const auto window = static_cast<std::uint64_t>(config_.confirm_window);
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    Track& t = it->second;
+    if (!t.confirmed && image_ - t.first_image >= window) {
+      ++unconfirmed_tracks_;
+      unconfirmed_detections_ += t.detections;
+      const std::int64_t id = it->first;
+      it = tracks_.erase(it);
+      if (on_unconfirmed) on_unconfirmed(id);
+    } else {
+      ++it;
+    }
+  }
+}
+
+void TargetTracker::hit(Track& t) {
+  t.hits.push_back(image_);
+  const auto needed = static_cast<std::size_t>(config_.confirm_hits);
+  while (t.hits.size() > needed) t.hits.pop_front();
+  if (!t.confirmed && t.hits.size() == needed &&
+      image_ - t.hits.front() < static_cast<std::uint64_t>(config_.confirm_window)) {
+    t.confirmed = true;
+  }
+}
+
+std::uint64_t TargetTracker::unconfirmedTracks() const {
+  std::uint64_t n = unconfirmed_tracks_;
+  for (const auto& [id, t] : tracks_) n += !t.confirmed;
+  return n;
+}
+
+std::uint64_t TargetTracker::unconfirmedDetections() const {
+  std::uint64_t n = unconfirmed_detections_;
+  for (const auto& [id, t] : tracks_) n += t.confirmed ? 0 : t.detections;
+  return n;
+}
+
+bool TargetTracker::confirmed(std::int64_t target_id) const {
+  const auto found = tracks_.find(target_id);
+  return found != tracks_.end() && found->second.confirmed;
+}
+
 TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   last_updated_.reset();
+  nextImage(m.stamp);
   auto found = tracks_.find(m.target_id);
   if (found != tracks_.end() && m.stamp - found->second.stamp > config_.delete_after_s) {
     drop(found);  // silent too long: this detection begins a new track
@@ -86,6 +133,8 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     t.plane = GeographicLib::LocalCartesian(m.position.lat_deg, m.position.lon_deg, m.position.height_m,
                                             GeographicLib::Geocentric::WGS84());
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
+    t.first_image = image_;
+    hit(t);
     last_updated_ = m.target_id;
     return TrackUpdate::Started;
   }
@@ -115,6 +164,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     t.detections += used;
     t.rejected = rejected;
     ++t.restarts;
+    hit(t);
     last_updated_ = m.target_id;
     return TrackUpdate::Restarted;
   }
@@ -128,6 +178,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   t.correlated = m.correlated_covariance;
   t.outliers_in_row = 0;
   ++t.detections;
+  hit(t);
   last_updated_ = m.target_id;
   return TrackUpdate::Updated;
 }
@@ -157,9 +208,19 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
 }
 
 std::map<std::int64_t, TargetTracker::Track>::iterator TargetTracker::drop(std::map<std::int64_t, Track>::iterator it) {
-  TrackState s = stateOf(it->second, it->second.stamp);
-  s.target_id = it->first;
-  dropped_[it->first] = s;
+  const std::int64_t id = it->first;
+  if (!it->second.confirmed) {
+    ++unconfirmed_tracks_;
+    unconfirmed_detections_ += it->second.detections;
+    it = tracks_.erase(it);
+    if (on_unconfirmed) on_unconfirmed(id);
+    return it;
+  }
+  if (on_dropped) {
+    TrackState s = stateOf(it->second, it->second.stamp);
+    s.target_id = id;
+    on_dropped(s);
+  }
   return tracks_.erase(it);
 }
 
@@ -186,6 +247,7 @@ void TargetTracker::advanceTo(double stamp, const std::function<void(const Track
       continue;
     }
     for (const auto& [id, track] : tracks_) {
+      if (!track.confirmed) continue;
       TrackState s = stateOf(track, tick);
       s.target_id = id;
       row(s);
@@ -197,7 +259,7 @@ void TargetTracker::advanceTo(double stamp, const std::function<void(const Track
 std::optional<TrackState> TargetTracker::lastUpdated() const {
   if (!last_updated_) return std::nullopt;
   const auto found = tracks_.find(*last_updated_);
-  if (found == tracks_.end()) return std::nullopt;
+  if (found == tracks_.end() || !found->second.confirmed) return std::nullopt;
   TrackState s = stateOf(found->second, found->second.stamp);
   s.target_id = found->first;
   return s;
@@ -210,6 +272,7 @@ std::vector<TrackState> TargetTracker::latest() const { return states(std::nullo
 std::vector<TrackState> TargetTracker::states(std::optional<double> stamp) const {
   std::vector<TrackState> out;
   for (const auto& [id, track] : tracks_) {
+    if (!track.confirmed) continue;
     out.push_back(stateOf(track, stamp.value_or(track.stamp)));
     out.back().target_id = id;
   }

@@ -73,24 +73,24 @@ std::string tracksGpx(const TrackLog& tracks) {
          isoTime(s.last_fix, 1) + "</time><name>target " + std::to_string(id) + "</name><desc>" +
          xmlEscaped("latest detection; " + driftText(s)) + "</desc></wpt>\n";
   }
-  std::map<std::int64_t, std::vector<const TrackState*>> per_target;
-  for (const TrackLog::Row& row : tracks.rows()) per_target[row.state.target_id].push_back(&row.state);
   for (const auto& entry : tracks.latest()) {
     const std::int64_t id = entry.first;
     g += "<trk><name>target " + std::to_string(id) + "</name><trkseg>\n";
-    for (const TrackState* p : per_target[id]) {
-      g += "<trkpt lat=\"" + fixed(p->position.lat_deg, 8) + "\" lon=\"" + fixed(p->position.lon_deg, 8) + "\"><time>" +
-           isoTime(p->stamp, 1) + "</time></trkpt>\n";
+    const auto points = tracks.points().find(id);
+    if (points != tracks.points().end()) {
+      for (const auto& [stamp, lat, lon] : points->second) {
+        g += "<trkpt lat=\"" + fixed(lat, 8) + "\" lon=\"" + fixed(lon, 8) + "\"><time>" + isoTime(stamp, 1) +
+             "</time></trkpt>\n";
+      }
     }
     g += "</trkseg></trk>\n";
   }
   return g + "</gpx>\n";
 }
 
-std::string tracksNmea(const TrackLog& tracks) {
+void appendNmea(std::string& out, const TrackLog::Row& row) {
   const GeographicLib::Geodesic& earth = GeographicLib::Geodesic::WGS84();
-  std::string out;
-  for (const TrackLog::Row& row : tracks.rows()) {
+  {
     const TrackState& s = row.state;
     char number[4];
     std::snprintf(number, sizeof number, "%02d", static_cast<int>(((s.target_id % 100) + 100) % 100));
@@ -109,7 +109,6 @@ std::string tracksNmea(const TrackLog& tracks) {
                     fixed(s.speed() * kKnotsPerMps, 2) + "," + fixed(s.courseDeg(), 1) + ",T,,,N," + name + "," +
                     status + ",," + time + ",A");
   }
-  return out;
 }
 
 }  // namespace sea_target_geolocation

@@ -43,8 +43,29 @@ std::optional<Eigen::Vector2d> truthVelocity(const TruthTable& truth, std::int64
 
 double TrackAccuracy::velocityRms() const { return vel_rows ? std::sqrt(vel_sq_sum / vel_rows) : 0.0; }
 
-TrackLog::TrackLog(const TrackingConfig& config, const TruthTable* truth)
-    : config_(config), truth_(truth), tracker_(config), window_(config.reorder_s) {}
+TrackLog::TrackLog(const TrackingConfig& config, const TruthTable* truth, RowSink sink)
+    : config_(config), truth_(truth), tracker_(config), window_(config.reorder_s), sink_(std::move(sink)) {
+  tracker_.on_dropped = [this](const TrackState& s) {
+    if (!detailed(s.target_id)) return;
+    latest_[s.target_id] = s;
+    lost_.insert(s.target_id);
+  };
+  // What a track that never became one held: gone with it (memory stays bounded however
+  // many ids the detector makes up).
+  tracker_.on_unconfirmed = [this](std::int64_t id) {
+    if (detailed_.count(id)) return;
+    sums_.erase(id);
+    target_truth_.erase(id);
+    platform_.erase(id);
+  };
+}
+
+bool TrackLog::detailed(std::int64_t id) {
+  if (detailed_.count(id)) return true;
+  if (detailed_.size() >= kMaxTargets) return false;
+  detailed_.insert(id);
+  return true;
+}
 
 void TrackLog::add(const DetectionOutcome& outcome) {
   const Geolocation& g = outcome.result;
@@ -62,9 +83,14 @@ void TrackLog::add(const DetectionOutcome& outcome) {
 }
 
 void TrackLog::emit(const TrackState& s) {
-  Row row{s, truth_ ? evaluate(s, *truth_) : std::nullopt, platform_[s.target_id]};
+  const bool detail = detailed(s.target_id);
+  Row row{s, truth_ && detail ? evaluate(s, *truth_) : std::nullopt, {}};
+  const auto p = platform_.find(s.target_id);
+  row.platform = p != platform_.end() ? p->second : last_platform_;
   if (row.truth) account(*row.truth);
-  rows_.push_back(row);
+  if (detail) points_[s.target_id].push_back({s.stamp, s.position.lat_deg, s.position.lon_deg});
+  ++row_count_;
+  if (sink_) sink_(row);
 }
 
 void TrackLog::track(const Located& l) {
@@ -72,8 +98,21 @@ void TrackLog::track(const Located& l) {
   const auto emit = [this](const TrackState& s) { this->emit(s); };
   tracker_.advanceTo(l.m.stamp, emit);
   last_stamp_ = std::max(last_stamp_.value_or(l.m.stamp), l.m.stamp);
+  const bool was_confirmed = tracker_.confirmed(id);
   const TrackUpdate update = tracker_.add(l.m);
   if (update == TrackUpdate::Late) return;
+  last_platform_ = l.platform;
+  // A target gets its detail when its track is confirmed, while there is room.
+  if (tracker_.confirmed(id) && !was_confirmed && !detailed(id)) {
+    ++beyond_limit_;
+    tracker_.on_unconfirmed(id);  // (its tentative detail goes)
+  }
+  if (tracker_.confirmed(id) && !detailed_.count(id)) {
+    if (update != TrackUpdate::Outlier && config_.output_interval_s <= 0.0) {
+      if (const auto s = tracker_.lastUpdated()) emit(*s);
+    }
+    return;
+  }
   if (truth_) {
     // The plain average of the target's detections, for the comparison.
     auto& [sum, count] = sums_[id];
@@ -95,11 +134,8 @@ void TrackLog::finish() {
   if (!last_stamp_) return;
   tracker_.advanceTo(*last_stamp_, [this](const TrackState& s) { emit(s); });
   // Each target's latest state: of its live track, else of the last one dropped.
-  for (const auto& [id, state] : tracker_.dropped()) {
-    latest_[id] = state;
-    lost_.insert(id);
-  }
   for (const TrackState& s : tracker_.latest()) {
+    if (!detailed(s.target_id)) continue;
     latest_[s.target_id] = s;
     lost_.erase(s.target_id);
   }
@@ -143,39 +179,40 @@ void TrackLog::account(const TrackTruthError& e) {
   if (e.nees <= kEllipse95Scale * kEllipse95Scale) ++accuracy_.inside95;
 }
 
-std::string TrackLog::csv() const {
+std::string TrackLog::csvHeader() const {
   std::string out =
       "stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
       "corr_east_north,cep95_m,detections,rejected";
   out += truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
-  for (const Row& row : rows_) {
-    const TrackState& s = row.state;
-    appendStamp(out, s.stamp);
-    out += ',' + std::to_string(s.target_id) + ',';
-    appendFixed(out, s.position.lat_deg, 9);
-    out += ',';
-    appendFixed(out, s.position.lon_deg, 9);
-    for (const auto& [value, decimals] : {std::pair{s.vel_east_mps, 4}, {s.vel_north_mps, 4}, {s.speed(), 4},
-                                          {s.courseDeg(), 2}, {s.sigmaEast(), 4}, {s.sigmaNorth(), 4},
-                                          {s.correlationEastNorth(), 4}, {s.cep95_m, 4}}) {
-      out += ',';
-      appendFixed(out, value, decimals);
-    }
-    out += ',' + std::to_string(s.detections) + ',' + std::to_string(s.rejected);
-    if (truth_) {
-      if (row.truth) {
-        for (const auto& [value, decimals] : {std::pair{row.truth->error_m, 4}, {row.truth->vel_error_mps, 4},
-                                              {row.truth->nees, 4}, {row.truth->average_error_m, 4}}) {
-          out += ',';
-          appendFixed(out, value, decimals);
-        }
-      } else {
-        out += ",,,,";
-      }
-    }
-    out += '\n';
-  }
   return out;
+}
+
+void TrackLog::appendCsv(std::string& out, const Row& row) const {
+  const TrackState& s = row.state;
+  appendStamp(out, s.stamp);
+  out += ',' + std::to_string(s.target_id) + ',';
+  appendFixed(out, s.position.lat_deg, 9);
+  out += ',';
+  appendFixed(out, s.position.lon_deg, 9);
+  for (const auto& [value, decimals] : {std::pair{s.vel_east_mps, 4}, {s.vel_north_mps, 4}, {s.speed(), 4},
+                                        {s.courseDeg(), 2}, {s.sigmaEast(), 4}, {s.sigmaNorth(), 4},
+                                        {s.correlationEastNorth(), 4}, {s.cep95_m, 4}}) {
+    out += ',';
+    appendFixed(out, value, decimals);
+  }
+  out += ',' + std::to_string(s.detections) + ',' + std::to_string(s.rejected);
+  if (truth_) {
+    if (row.truth) {
+      for (const auto& [value, decimals] : {std::pair{row.truth->error_m, 4}, {row.truth->vel_error_mps, 4},
+                                            {row.truth->nees, 4}, {row.truth->average_error_m, 4}}) {
+        out += ',';
+        appendFixed(out, value, decimals);
+      }
+    } else {
+      out += ",,,,";
+    }
+  }
+  out += '\n';
 }
 
 }  // namespace sea_target_geolocation

@@ -15,11 +15,38 @@ std::string orDash(const std::optional<double>& value, int decimals) {
 
 }  // namespace
 
+namespace {
+
+/// What the track life and the limits left out, in words (empty: nothing).
+std::string leftOut(const TrackLog& tracks) {
+  std::ostringstream md;
+  if (tracks.unconfirmedTracks() > 0) {
+    md << tracks.unconfirmedTracks() << " tracks (" << tracks.unconfirmedDetections()
+       << " located detections) ended before they were confirmed (`tracking.confirm_hits` detections within "
+          "`tracking.confirm_window` images): they are in results.csv, not here";
+    if (tracks.latest().empty() || tracks.unconfirmedTracks() > 10 * tracks.latest().size()) {
+      md << ". **So many unconfirmed tracks mean the detector's ids do not last from image to image** (a new id per "
+            "detection?)";
+    }
+    md << ".\n\n";
+  }
+  if (tracks.tracksBeyondLimit() > 0) {
+    md << tracks.tracksBeyondLimit() << " confirmed tracks of ids beyond the first " << TrackLog::kMaxTargets
+       << " are in tracks.csv and tracks.nmea only.\n\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
 std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
   std::ostringstream md;
   md << "## Targets\n\n";
   if (!enabled) return md.str() + "Tracking is off (`tracking.enabled: false`).\n\n";
-  if (!tracks || tracks->latest().empty()) return md.str() + "No target was located.\n\n";
+  if (!tracks || tracks->latest().empty()) {
+    return md.str() + (tracks && tracks->unconfirmedTracks() ? "No track was confirmed.\n\n" + leftOut(*tracks)
+                                                            : std::string("No target was located.\n\n"));
+  }
   const bool truth = !tracks->targetTruth().empty();
   md << "Where each target was at its latest detection (its track: drift filtered over every detection).\n\n"
      << "| target | latitude | longitude | latitude | longitude | last fix (UTC) | drift m/s | course ° | CEP95 m | detections | outliers |"
@@ -41,7 +68,7 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
     }
     md << "\n";
   }
-  md << "\n";
+  md << "\n" << leftOut(*tracks);
   if (tracks->late() > 0) {
     md << tracks->late() << " located detections came more than `tracking.reorder_s` out of time order and were "
        << "not used by the tracks (they are in results.csv).\n\n";
@@ -107,6 +134,11 @@ void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
   if (tracks) appendLatestJson(j, *tracks);
   j += "]";
   if (tracks) j += ", \"late\": " + std::to_string(tracks->late());
+  if (tracks && (tracks->unconfirmedTracks() > 0 || tracks->tracksBeyondLimit() > 0)) {
+    j += ", \"unconfirmed_tracks\": " + std::to_string(tracks->unconfirmedTracks()) +
+         ", \"unconfirmed_detections\": " + std::to_string(tracks->unconfirmedDetections()) +
+         ", \"tracks_beyond_limit\": " + std::to_string(tracks->tracksBeyondLimit());
+  }
   if (tracks && tracks->accuracy().rows > 0) {
     const TrackAccuracy& a = tracks->accuracy();
     j += ", \"accuracy\": {\"rows\": " + std::to_string(a.rows) + ", \"coverage95\": " + fixed(a.coverage95(), 4) +

@@ -101,7 +101,9 @@ f = open('$w/n/tracks.nmea').readline().split(',')
 lat = int(f[2][:2]) + float(f[2][2:]) / 60
 sys.exit(0 if abs(lat - float(row['lat_deg'])) < 0.0001 / 60 + 1e-9 and f[3] == 'N' else 1)"
 
-# Detections far out of time order: the tracks use those within reorder_s and count the rest.
+# Detections far out of time order: a second of them written 20 s after the rest. Older
+# than the newest by more than max(1 s, reorder_s) is a clock going back (the rule live
+# and offline): those are NO_POSE naming where, every other detection is located.
 /usr/bin/python3 -c "
 import csv
 rows = list(csv.DictReader(open('$w/sim/detections.csv')))
@@ -112,21 +114,25 @@ w.writeheader(); w.writerows(rest + late)  # one second of detections written 50
 "
 "$seageo" process --config "$w/sim/config.yaml" --ins "$w/sim/ins.csv" --pod "$w/sim/pod.csv" --detections "$w/late.csv" \
   --out "$w/late" --no-plots --quiet
-check "detections 50 s out of order are counted late, said in the report, still in results.csv" py "
-import json, sys
+check "detections 20 s out of order: NO_POSE for the clock going back, named, the rest located" py "
+import csv, json, sys
 d = json.load(open('$w/late/report.json'))
-late = d['tracks']['late']
+rows = list(csv.DictReader(open('$w/late/results.csv')))
+t0 = float(rows[0]['stamp'])
+late = [r for r in rows[-200:] if 100.0 <= float(r['stamp']) - t0 < 101.0]
 md = open('$w/late/report.md').read()
-sys.exit(0 if 100 < late <= 160 and f'{late} located detections came more than' in md and d['overall']['counts']['OK'] > 20000 else 1)"
+sys.exit(0 if len(late) > 100 and all(r['status'] == 'NO_POSE' for r in late) and 'the detection stamps went back' in md
+         and 'late.csv:' in md and d['overall']['counts']['OK'] > 20000 else 1)"
 
 # A row per detection used.
 printf 'tracking: {output_interval_s: 0}\n' >"$w/every.yaml"
 "$seageo" process --config "$w/sim/config.yaml" --config "$w/every.yaml" "${csv_in[@]}" --out "$w/e" --no-plots --quiet
-check "output_interval_s 0: a row per detection used" py "
+check "output_interval_s 0: a row per detection used once the track is confirmed" py "
 import csv, json, sys
 rows = sum(1 for _ in open('$w/e/tracks.csv')) - 1
 d = json.load(open('$w/e/report.json'))['tracks']['latest']
-sys.exit(0 if rows == sum(t['detections'] for t in d) > 1000 else 1)"
+# (a track's first confirm_hits - 1 = 2 detections come before it is confirmed: no row)
+sys.exit(0 if rows == sum(t['detections'] - 2 for t in d) > 1000 else 1)"
 
 # Tracking off: no track files, none left from the earlier run in the same directory.
 printf 'tracking: {enabled: false}\n' >"$w/off.yaml"
