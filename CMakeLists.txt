@@ -88,6 +88,7 @@ add_library(${PROJECT_NAME}_core
   src/core/geolocator.cpp
   src/core/gimbal.cpp
   src/core/image_annotation.cpp
+  src/core/image_times.cpp
   src/core/klv.cpp
   src/core/klv_streams.cpp
   src/core/lcm_codec.cpp
@@ -120,6 +121,7 @@ add_library(${PROJECT_NAME}_core
   src/core/track_log.cpp
   src/core/track_report.cpp
   src/core/truth.cpp
+  src/core/unit_checks.cpp
   src/core/uncertainty.cpp
   src/core/validation.cpp
 )
@@ -185,6 +187,13 @@ foreach(node ${SEAGEO_NODES})
   target_compile_options(${node} PRIVATE ${SEAGEO_WARNINGS})
   # rosrun and roslaunch find nodes in devel/lib/<package> (catkin's default).
 endforeach()
+# The launch files' nodelet loader (a respawned job loads at once, and into a restarted
+# manager) and their guard (a configuration that cannot load stops the launch).
+foreach(node nodelet_loader config_guard)
+  add_executable(${node} src/nodes/${node}.cpp)
+  target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)
+  target_compile_options(${node} PRIVATE ${SEAGEO_WARNINGS})
+endforeach()
 # The clickable viewer: a node only (its window needs the main thread), with highgui.
 add_executable(pixel_viewer_node src/nodes/pixel_viewer_node.cpp)
 target_link_libraries(pixel_viewer_node PRIVATE ${PROJECT_NAME}_ros opencv_highgui)
@@ -195,6 +204,7 @@ add_executable(seageo
   src/cli/seageo.cpp
   src/cli/analyze_command.cpp
   src/cli/calibrate_command.cpp
+  src/cli/child_process.cpp
   src/cli/common.cpp
   src/cli/convert_command.cpp
   src/cli/inputs.cpp
@@ -357,7 +367,7 @@ if(BUILD_TESTING)
   add_executable(test_replay_node EXCLUDE_FROM_ALL test/rostest/test_replay_node.cpp)
   target_link_libraries(test_replay_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
   target_compile_options(test_replay_node PRIVATE ${SEAGEO_WARNINGS})
-  add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES})
+  add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES} nodelet_loader config_guard)
   foreach(variant nodelet node filter outages outages_filter)
     add_test(NAME rostest_replay_${variant}
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
@@ -429,7 +439,8 @@ if(BUILD_TESTING)
   set_tests_properties(field_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node ${SEAGEO_NODES}
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node
+  nodelet_loader config_guard ${SEAGEO_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -4,13 +4,16 @@
        nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
        detections in the namespace ns, or the standard messages (standard_inputs:=true).
        Included by live_lcm.launch, live_ros.launch and replay.launch (which pass all
-       their args); usable on its own. Every job is required: a job that cannot start
-       (a configuration file missing or wrong) stops the launch. -->
+       their args); usable on its own. With respawn (the default) a job that dies is
+       started again (in nodelet mode the manager, and the loaders put the nodelets back
+       into it), while the guard, the one required node, stops the launch when the
+       configuration cannot load; respawn:=false makes every job required instead. -->
   <arg name="ns" default="seageo" doc="namespace of every topic and node"/>
   <arg name="config_files" default="$(find sea_target_geolocation)/config/default.yaml"
        doc="comma-separated YAML files applied in order, as repeated seageo --config (add the calibrate output last)"/>
   <arg name="use_filter" default="config" doc="line of sight from the AttitudeFilter: true, false, or config (filter.enabled of the configuration)"/>
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
+  <arg name="respawn" default="true" doc="start a job that dies again (nodelet mode: the manager, its nodelets reloaded); false: every job required, one that dies ends the launch"/>
   <arg name="manager" default="seageo_manager" doc="nodelet manager (in ns)"/>
   <arg name="start_manager" default="true" doc="start the manager here (false: load into an existing one)"/>
   <arg name="wait_s" default="0.5" doc="longest wait (wall s) of a detection for the INS/pod streams to pass its stamp"/>
@@ -21,7 +24,6 @@
   <arg name="track_length" default="2000" doc="platform track points the Geolocator draws"/>
   <arg name="max_fix_topics" default="256" doc="most targets/ID/fix and tracks/ID/fix topics (ids beyond: in the diagnostics)"/>
   <arg name="history_s" default="120" doc="track history the Tracker draws (s)"/>
-  <arg name="camera_frame" default="pod_camera_optical" doc="TF frame of the camera the Geolocator looks up"/>
   <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
@@ -53,7 +55,7 @@
   <arg name="pixel_topic" default="clicked_pixel" doc="pixels to locate (geometry_msgs/PointStamped: x = u, y = v, stamp = image time), relative to ns"/>
 
   <arg name="_nodelet" value="$(eval not arg('standalone'))"/>
-  <arg name="_pkg" value="$(eval 'nodelet' if arg('_nodelet') else 'sea_target_geolocation')"/>
+  <arg name="_required" value="$(eval not arg('respawn'))"/>
   <!-- One id per roslaunch: what the jobs keep on the parameter server (the first-fix
        datum, the last frame number) lasts as long as this launch. -->
   <arg name="_graph_id" value="$(anon seageo_graph)"/>
@@ -65,15 +67,22 @@
     <remap from="point_at" to="$(arg point_topic)"/>
     <remap from="camera_info" to="$(arg camera_info_topic)"/>
 
+    <!-- Loads the configuration once: when it cannot, the launch stops (the one node
+         that is always required; it stays up doing nothing). -->
+    <node pkg="sea_target_geolocation" type="config_guard" name="config_guard" output="screen" required="true">
+      <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param name="standard_inputs" value="$(arg standard_inputs)"/>
+    </node>
+
     <node if="$(eval arg('_nodelet') and arg('start_manager'))" pkg="nodelet" type="nodelet" name="$(arg manager)"
-          args="manager" output="screen" required="true">
+          args="manager" output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <param name="num_worker_threads" value="4"/>
     </node>
 
-    <node if="$(arg standard_inputs)" pkg="$(arg _pkg)"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'standard_inputs_node')" name="standard_inputs"
-          args="$(eval 'load sea_target_geolocation/StandardInputs ' + arg('manager') if arg('_nodelet') else '')"
-          output="screen" required="true">
+    <node if="$(arg standard_inputs)" pkg="sea_target_geolocation"
+          type="$(eval 'nodelet_loader' if arg('_nodelet') else 'standard_inputs_node')" name="standard_inputs"
+          args="$(eval 'sea_target_geolocation/StandardInputs ' + arg('manager') if arg('_nodelet') else '')"
+          output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <remap from="fix" to="$(arg fix_topic)"/>
       <remap from="imu" to="$(arg imu_topic)"/>
       <remap from="joint_states" to="$(arg joint_states_topic)"/>
@@ -90,8 +99,8 @@
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'frame_chain_node')" name="frame_chain"
-          args="$(eval 'load sea_target_geolocation/FrameChain ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
+    <node pkg="sea_target_geolocation" type="$(eval 'nodelet_loader' if arg('_nodelet') else 'frame_chain_node')" name="frame_chain"
+          args="$(eval 'sea_target_geolocation/FrameChain ' + arg('manager') if arg('_nodelet') else '')" output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_lat_deg" value="$(eval float(arg('datum').split()[0]))"/>
       <param if="$(eval arg('datum') != 'first_fix')" name="datum_lon_deg" value="$(eval float(arg('datum').split()[1]))"/>
@@ -100,17 +109,17 @@
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
-    <node if="$(eval arg('use_filter') != 'false')" pkg="$(arg _pkg)"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'attitude_filter_node')" name="attitude_filter"
-          args="$(eval 'load sea_target_geolocation/AttitudeFilter ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
+    <node if="$(eval arg('use_filter') != 'false')" pkg="sea_target_geolocation"
+          type="$(eval 'nodelet_loader' if arg('_nodelet') else 'attitude_filter_node')" name="attitude_filter"
+          args="$(eval 'sea_target_geolocation/AttitudeFilter ' + arg('manager') if arg('_nodelet') else '')" output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param if="$(eval arg('use_filter') != 'config')" name="use_filter" value="$(arg use_filter)"/>
       <param name="wait_s" value="$(arg wait_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'geolocator_node')" name="geolocator"
-          args="$(eval 'load sea_target_geolocation/Geolocator ' + arg('manager') if arg('_nodelet') else '')" output="screen" required="true">
+    <node pkg="sea_target_geolocation" type="$(eval 'nodelet_loader' if arg('_nodelet') else 'geolocator_node')" name="geolocator"
+          args="$(eval 'sea_target_geolocation/Geolocator ' + arg('manager') if arg('_nodelet') else '')" output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param if="$(eval arg('use_filter') != 'config')" name="use_filter" value="$(arg use_filter)"/>
       <param name="wait_s" value="$(arg wait_s)"/>
@@ -122,16 +131,15 @@
       <param name="labels" value="$(eval not arg('tracking'))"/>
       <param name="track_length" value="$(arg track_length)"/>
       <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
-      <param name="camera_frame" value="$(arg camera_frame)"/>
       <param name="every_frame" value="$(arg every_frame)"/>
       <param name="pixel_id" value="$(arg pixel_id)"/>
       <param name="camera_info" value="$(arg camera_info)"/>
       <param name="graph_id" value="$(arg _graph_id)"/>
     </node>
 
-    <node if="$(arg tracking)" pkg="$(arg _pkg)" type="$(eval 'nodelet' if arg('_nodelet') else 'tracker_node')"
-          name="tracker" args="$(eval 'load sea_target_geolocation/Tracker ' + arg('manager') if arg('_nodelet') else '')" output="screen"
-          required="true">
+    <node if="$(arg tracking)" pkg="sea_target_geolocation" type="$(eval 'nodelet_loader' if arg('_nodelet') else 'tracker_node')"
+          name="tracker" args="$(eval 'sea_target_geolocation/Tracker ' + arg('manager') if arg('_nodelet') else '')" output="screen"
+          respawn="$(arg respawn)" required="$(arg _required)">
       <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
       <param name="markers" value="$(arg markers)"/>
       <param name="marker_scale" value="$(arg marker_scale)"/>
@@ -140,10 +148,10 @@
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node if="$(eval arg('image_topic') != 'none')" pkg="$(arg _pkg)"
-          type="$(eval 'nodelet' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
-          args="$(eval 'load sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')" output="screen"
-          required="true">
+    <node if="$(eval arg('image_topic') != 'none')" pkg="sea_target_geolocation"
+          type="$(eval 'nodelet_loader' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
+          args="$(eval 'sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')" output="screen"
+          respawn="$(arg respawn)" required="$(arg _required)">
       <remap from="image" to="$(arg image_topic)"/>
       <param name="wait_s" value="$(arg overlay_wait_s)"/>
       <param name="box_px" value="$(arg box_px)"/>

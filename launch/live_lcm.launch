@@ -9,15 +9,16 @@
   <arg name="ns" default="seageo" doc="namespace of every topic and node"/>
   <arg name="manager" default="seageo_manager" doc="nodelet manager (in ns)"/>
   <arg name="standalone" default="false" doc="plain nodes instead of nodelets"/>
+  <arg name="respawn" default="true" doc="start a job that dies again (nodelet mode: the manager, its nodelets reloaded); false: every job required, one that dies ends the launch"/>
   <arg name="stale_s" default="1.0" doc="diagnostics: stream stale after this silence (s)"/>
   <arg name="rviz" default="false" doc="start rviz with rviz/seageo.rviz"/>
 
   <include file="$(dirname)/geolocation.launch" pass_all_args="true"/>
   <group ns="$(arg ns)">
-    <node pkg="$(eval 'sea_target_geolocation' if arg('standalone') else 'nodelet')"
-          type="$(eval 'lcm_bridge_node' if arg('standalone') else 'nodelet')" name="lcm_bridge"
-          args="$(eval '' if arg('standalone') else 'load sea_target_geolocation/LcmBridge ' + arg('manager'))"
-          output="screen" required="true">
+    <node pkg="sea_target_geolocation"
+          type="$(eval 'lcm_bridge_node' if arg('standalone') else 'nodelet_loader')" name="lcm_bridge"
+          args="$(eval '' if arg('standalone') else 'sea_target_geolocation/LcmBridge ' + arg('manager'))"
+          output="screen" respawn="$(arg respawn)" required="$(eval not arg('respawn'))">
       <param name="lcm_url" value="$(arg lcm_url)"/>
       <param name="ins_channel" value="$(arg ins_channel)"/>
       <param name="pod_channel" value="$(arg pod_channel)"/>

@@ -14,6 +14,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   std::vector<std::string> files;
   pnh.getParam("config_files", files);
   config_ = loadConfig(files);
+  clock_ = LiveClock(clock_tolerance::detections(config_.tracking.reorder_s));
   ins_heights_ = std::make_unique<InsHeightModel>(config_);
   double lat = 0, lon = 0, h = 0;
   if (pnh.getParam("datum_lat_deg", lat) && pnh.getParam("datum_lon_deg", lon)) {
@@ -47,6 +48,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
+  clock_.jumpedBack(seconds(msg->header.stamp));  // (TF's listeners clear their buffers on a jump: counted here)
   const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm, msg->roll_deg};
   if (const char* why = invalidPod(pod)) return reject("pod state", why);
   const auto on_image_clock = rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s);
@@ -63,6 +65,7 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
 
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
+  clock_.jumpedBack(seconds(msg->header.stamp));
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
   if (const char* why = invalidIns(ins)) return reject("INS solution", why);
   ins.height_m = ins_heights_->ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);
@@ -102,6 +105,7 @@ void FrameChainPublisher::diagnose(diagnostic_updater::DiagnosticStatusWrapper& 
   ins_in_.report(status);
   pod_in_.report(status);
   status.add("messages rejected", rejected_);
+  status.add("ROS time jumps back", clock_.jumps());
   status.add("datum", datum_ ? std::to_string(datum_->lat_deg) + " " + std::to_string(datum_->lon_deg) + " " +
                                    std::to_string(datum_->height_m)
                              : std::string("waiting for the first INS fix"));

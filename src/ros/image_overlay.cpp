@@ -40,9 +40,18 @@ ImageOverlay::ImageOverlay(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
 }
 
+void ImageOverlay::restartIfTimeWentBack(double t) {
+  if (!clock_.jumpedBack(t)) return;
+  // A looped bag: results of the old time would meet the new images of the same stamps.
+  for (const Waiting& w : waiting_) publish(w.image, match(*w.image, nullptr));
+  waiting_.clear();
+  results_.clear();
+}
+
 void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
   results_in_.tick();
   const double t = results->header.stamp.toSec();
+  restartIfTimeWentBack(t);
   results_[t] = results;
   while (!results_.empty() && results_.begin()->first + kResultsKept_s < t) results_.erase(results_.begin());
   release(false);
@@ -50,6 +59,7 @@ void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
 
 void ImageOverlay::onImage(const sensor_msgs::ImageConstPtr& image) {
   images_in_.tick();
+  restartIfTimeWentBack(image->header.stamp.toSec());
   waiting_.push_back({image, ros::WallTime::now()});
   while (waiting_.size() > kMaxWaiting) {
     bool final = false;

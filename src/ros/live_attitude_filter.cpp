@@ -11,6 +11,7 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
     : name_(name),
       config_(loadNodeConfig(pnh, name)),
       timeline_(config_, PoseTimeline::LineOfSight::Filter),
+      clock_(clock_tolerance::detections(config_.tracking.reorder_s)),
       updater_(nh, pnh),
       ins_in_("ins", 1.0),
       pod_in_("pod", 1.0),
@@ -42,14 +43,27 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
   };
 }
 
+void LiveAttitudeFilter::restartIfTimeWentBack(const ros::Time& stamp) {
+  if (!clock_.jumpedBack(seconds(stamp))) return;
+  // A looped bag: the filter of the old time ends; it starts again on the new one.
+  timeline_ = PoseTimeline(config_, PoseTimeline::LineOfSight::Filter);
+  timeline_.on_filtered = [this](double t, const LosAttitude& measured, const LosAttitude& filtered) {
+    publish(t, measured, filtered);
+  };
+  arrivals_.clear();
+  ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: filter reset", name_.c_str(), clock_.lastJumpSeconds());
+}
+
 void LiveAttitudeFilter::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   timeline_.addIns(insSample(*msg));
   drain();
 }
 
 void LiveAttitudeFilter::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   const PodSample s = podSample(*msg);
   timeline_.addPod(s);
   arrivals_.push_back({s.stamp + config_.time_matching.pod_offset_s, ros::WallTime::now()});
@@ -99,6 +113,7 @@ void LiveAttitudeFilter::diagnose(diagnostic_updater::DiagnosticStatusWrapper& s
   status.add("pod samples too late for the filter", timeline_.lateForTheFilter());
   status.add("INS messages refused", timeline_.ins().refused());
   status.add("pod messages refused", timeline_.pod().refused());
+  status.add("ROS time jumps back (filter reset)", clock_.jumps());
   if (nis.count > 100 && (nis.mean > 3.0 || nis.mean < 0.2)) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "filter inconsistent (NIS far from 1)");
   }

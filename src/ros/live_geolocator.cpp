@@ -10,6 +10,7 @@
 #include "sea_target_geolocation/ros/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 #include "sea_target_geolocation/ros/markers.h"
+#include "sea_target_geolocation/numbers.h"
 #include "sea_target_geolocation/surface.h"
 
 namespace sea_target_geolocation {
@@ -27,6 +28,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
     : name_(name),
       config_(loadNodeConfig(pnh, name)),
       locator_(config_),
+      clock_(clock_tolerance::detections(config_.tracking.reorder_s)),
       listener_(tf_),
       timeline_(config_, PoseTimeline::LineOfSight::None),
       nh_(nh),
@@ -38,7 +40,6 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       pod_in_("pod", 1.0),
       los_in_("line_of_sight", 1.0),
       results_out_("geolocations", 1.0) {
-  pnh.param<std::string>("camera_frame", camera_frame_, frames::kPodCameraOptical);
   pnh.param("use_filter", use_filter_, config_.filter.enabled);
   // With the filter, the line of sight is the AttitudeFilter's (line_of_sight topic).
   timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
@@ -82,7 +83,6 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   if (markers_ && marker_rate_hz > 0) {
     marker_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / marker_rate_hz), &LiveGeolocator::onMarkerTimer, this);
   }
-  retry_ = nh.createWallTimer(ros::WallDuration(0.001), [this](const ros::WallTimerEvent&) { drain(); }, true, false);
 
   // The geoid grid loads on first use: here, not on the first detection (≈0.5 s).
   const ros::WallTime warm = ros::WallTime::now();
@@ -93,11 +93,25 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   updater_.add(name_ + " geolocator", this, &LiveGeolocator::diagnose);
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   ROS_INFO_NAMED(name_, "%s: attitude from %s, waits up to %.2f s for the streams", name_.c_str(),
-                 use_filter_ ? "the line-of-sight filter" : ("TF earth <- " + camera_frame_).c_str(), wait_s_);
+                 use_filter_ ? "the line-of-sight filter" : "the INS, installation and gimbal (as seageo process)",
+                 wait_s_);
+}
+
+void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp) {
+  if (!clock_.jumpedBack(seconds(stamp))) return;
+  // A looped bag, a restarted simulator: what was waiting is answered with what there
+  // was, then every history starts again from the new time.
+  drain(true);
+  timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
+  newest_ins_.reset();
+  newest_pod_.reset();
+  track_ecef_.clear();
+  ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: histories reset", name_.c_str(), clock_.lastJumpSeconds());
 }
 
 void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   newest_ins_ = insSample(*msg);
   timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
@@ -105,6 +119,7 @@ void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
 
 void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   newest_pod_ = podSample(*msg);
   timeline_.addPod(*newest_pod_);
   drain();
@@ -112,6 +127,7 @@ void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
 
 void LiveGeolocator::onLineOfSight(const LineOfSight::ConstPtr& msg) {
   los_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   timeline_.addLineOfSight({seconds(msg->header.stamp), {msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
   drain();
 }
@@ -186,8 +202,14 @@ bool LiveGeolocator::onLocatePixel(LocatePixel::Request& request, LocatePixel::R
   double t = seconds(request.stamp);
   const Pixel pixel{request.u_px, request.v_px};
   ImagePose image;
-  if (t <= 0 && newest_ins_ && newest_pod_) t = std::min(newest_ins_->stamp, newest_pod_->stamp);
-  if (t > 0) image = timeline_.at(t, false);
+  // 0: the newest time both streams have passed (on the image clock), located with what
+  // they brought: final, as at the end of a recording.
+  const bool newest = t <= 0;
+  if (newest && newest_ins_ && newest_pod_) {
+    t = std::min(newest_ins_->stamp + config_.time_matching.ins_offset_s,
+                 newest_pod_->stamp + config_.time_matching.pod_offset_s);
+  }
+  if (t > 0) image = timeline_.at(t, newest);
   if (t > 0 && !image.final) {
     Geolocation g;
     g.status = Status::NoPose;
@@ -265,6 +287,7 @@ void LiveGeolocator::onPointTopic(const geometry_msgs::PointStamped::ConstPtr& m
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   last_detections_ = msg.get();
   detections_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp);
   frames_.add(msg->frame);
   if (resumed_ && frames_.images() == 1) {
     skipped_at_resume_ = frames_.skipped();
@@ -281,41 +304,16 @@ void LiveGeolocator::onTimer(const ros::WallTimerEvent&) {
   drain();
 }
 
-bool LiveGeolocator::tfReady(double t) {
-  // The FrameChain's transforms for the newest INS/pod may still be on their way.
-  const auto on_clock = rosTimeFromSeconds(t);
-  if (!on_clock) return true;  // located as INVALID_INPUT
-  const ros::Time stamp = *on_clock;
-  std::string why;
-  if (tf_.canTransform(frames::kEarth, camera_frame_, stamp, &why)) return true;
-  // Older than anything TF holds (it started after this image): waiting won't help.
-  if (why.find("into the past") != std::string::npos) return true;
-  try {
-    // TF far behind the streams (FrameChain stopped): waiting would not help either.
-    const ros::Time latest = tf_.lookupTransform(frames::kEarth, camera_frame_, ros::Time(0)).header.stamp;
-    return latest + ros::Duration(1.0) < stamp;
-  } catch (const tf2::TransformException&) {
-    return true;  // no chain at all: the INS/pod chain will be used
-  }
-}
-
-void LiveGeolocator::drain() {
+void LiveGeolocator::drain(bool all) {
   const ros::WallTime now = ros::WallTime::now();
   while (!pending_.empty()) {
     const Pending& p = pending_.front();
-    const bool waited = (now - p.arrived).toSec() >= wait_s_;
+    const bool waited = all || (now - p.arrived).toSec() >= wait_s_;
     const double t = seconds(p.msg->header.stamp);
     // The pose rule of `seageo process`: final, or the image waits for later samples
     // (at most wait_s, then as if the recording had ended there).
     const ImagePose pose = t > 0 ? timeline_.at(t, waited) : ImagePose();
     if (!pose.final) break;  // keep arrival order
-    if (pose.ok() && !use_filter_ && !waited && !tfReady(t)) {
-      // The streams are in and TF is a moment behind them (its own thread): look again
-      // in a millisecond rather than at the next message or tick.
-      retry_.stop();
-      retry_.start();
-      break;
-    }
     if (waited) ++timed_out_;
     const DetectionArray::ConstPtr msg = p.msg;
     const bool pixel = p.pixel;
@@ -325,27 +323,16 @@ void LiveGeolocator::drain() {
   timeline_.forgetOld();  // a bounded history: what no waiting image can need any more
 }
 
-PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImagePose& image) {
-  const double t = seconds(stamp);
-  if (!(t > 0)) {
+PoseGeometry LiveGeolocator::poseGeometryAt(const ros::Time& stamp, const ImagePose& image) const {
+  if (!(seconds(stamp) > 0)) {
     PoseGeometry pose;
     pose.status = Status::InvalidInput;
     pose.detail = "image stamp not positive";
     return pose;
   }
-  PoseGeometry pose = poseGeometry(locator_, image);
-  if (!pose.ok() || image.line_of_sight) return pose;
-  try {
-    // The camera attitude from TF (tf2's interpolation of the same chain).
-    const Eigen::Isometry3d earth_from_optical =
-        tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, camera_frame_, stamp));
-    return locator_.prepare(*image.platform, image.pod, enuFromCamera(pose.ecef_from_enu, earth_from_optical.linear()));
-  } catch (const tf2::TransformException& e) {
-    // The same chain from the matched messages: what FrameChain would have published.
-    ++tf_fallbacks_;
-    last_tf_error_ = e.what();
-    return pose;
-  }
+  // The camera pose of `seageo process`: the timeline's (max_gap_s and every rule of
+  // time matching hold), composed once. TF is the same chain, published for the others.
+  return poseGeometry(locator_, image);
 }
 
 void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel) {
@@ -419,7 +406,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("images located after waiting wait_s", timed_out_);
   status.add("INS messages refused", timeline_.ins().refused());
   status.add("pod messages refused", timeline_.pod().refused());
-  status.add("TF lookups failed (INS/pod chain used)", tf_fallbacks_);
+  status.add("ROS time jumps back (histories reset)", clock_.jumps());
   status.add("frame numbers skipped", frames_.skipped());
   if (resumed_) status.add("frame numbers skipped while restarting", skipped_at_resume_);
   status.add("frame numbering restarts", frames_.restarts());
@@ -439,10 +426,9 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
     raise(status, diagnostic_msgs::DiagnosticStatus::ERROR,
           std::to_string(no_pose - no_pose_reported_) + " detections without a pose (NO_POSE)");
   }
-  if (tf_fallbacks_ > fallbacks_reported_) {
+  if (clock_.jumps() > jumps_reported_) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
-          "TF earth <- " + camera_frame_ + " unavailable for " + std::to_string(tf_fallbacks_ - fallbacks_reported_) +
-              " images: attitude from the INS/pod messages");
+          "ROS time went back " + fixed(clock_.lastJumpSeconds(), 3) + " s: every history reset");
   }
   if (every_frame_ && frames_.skipped() > skipped_reported_) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
@@ -452,7 +438,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "the detector's frame numbering started again");
   }
   no_pose_reported_ = no_pose;
-  fallbacks_reported_ = tf_fallbacks_;
+  jumps_reported_ = clock_.jumps();
   skipped_reported_ = frames_.skipped();
   restarts_reported_ = frames_.restarts();
   keepLastFrame();  // (once a report: a restart counts at most a report's images too many)

@@ -16,6 +16,7 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
       config_(loadNodeConfig(pnh, name)),
       tracker_(config_.tracking),
       window_(config_.tracking.reorder_s),
+      clock_(clock_tolerance::detections(config_.tracking.reorder_s)),
       listener_(tf_),
       nh_(nh),
       fixes_(nh, pnh, "tracks"),
@@ -48,6 +49,14 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
 void LiveTracker::onGeolocations(const TargetGeolocationArray::ConstPtr& msg) {
   in_.tick();
   if (!config_.tracking.enabled) return;
+  if (clock_.jumpedBack(seconds(msg->header.stamp))) {
+    // A looped bag, a restarted simulator: the tracks of the old time end here.
+    window_.flush([this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
+    tracker_ = TargetTracker(config_.tracking);
+    window_ = TimeOrderWindow<TargetGeolocationArray::ConstPtr>(config_.tracking.reorder_s);
+    history_.clear();
+    ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: tracks reset", name_.c_str(), clock_.lastJumpSeconds());
+  }
   // In time order as `process` takes them (the core's TimeOrderWindow, reorder_s).
   window_.add(seconds(msg->header.stamp), msg, [this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
   // What is left goes after reorder_s of silence (the end of a replay, a stopped detector).
@@ -83,8 +92,14 @@ void LiveTracker::publishRows(const ros::Time& stamp) {
     out->tracks.push_back(trackMessage(s));
     auto& history = history_[s.target_id];
     history.emplace_back(s.stamp, s.position);
-    while (!history.empty() && history.front().first < s.stamp - history_s_) history.pop_front();
     fixes_.publish(s.target_id, navSatFixMessage(stamp, s, config_.sigmas.surface_m));
+  }
+  // Histories older than history_s go, those of targets gone included (memory stays
+  // bounded however many ids come and go).
+  const double oldest = seconds(stamp) - history_s_;
+  for (auto it = history_.begin(); it != history_.end();) {
+    while (!it->second.empty() && it->second.front().first < oldest) it->second.pop_front();
+    it = it->second.empty() ? history_.erase(it) : std::next(it);
   }
   rows_.clear();
   tracks_pub_.publish(out);
@@ -118,6 +133,13 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("outliers (gated)", outliers_);
   status.add("restarts after outliers in a row", restarts_);
   status.add("detections too late to use", tracker_.late());
+  status.add("tracks never confirmed", tracker_.unconfirmedTracks());
+  status.add("ROS time jumps back (tracks reset)", clock_.jumps());
+  if (clock_.jumps() > jumps_reported_) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+          "ROS time went back " + std::to_string(clock_.lastJumpSeconds()) + " s: tracks reset");
+  }
+  jumps_reported_ = clock_.jumps();
   status.add("arrays waiting to be put in time order", window_.size());
   fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);

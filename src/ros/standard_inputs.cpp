@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/camera.h"
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/frame_chain.h"
 #include "sea_target_geolocation/ros/conversions.h"
@@ -19,6 +20,27 @@ double sign(const ros::NodeHandle& pnh, const std::string& key) {
 }
 }  // namespace
 
+void checkStandardInputs(const ros::NodeHandle& pnh, const Config& config) {
+  if (config.ins_height_reference != HeightReference::Ellipsoid) {
+    throw ConfigError("NavSatFix altitudes are above the WGS-84 ellipsoid: the configuration must say "
+                      "ins.height_reference: ellipsoid for the standard inputs");
+  }
+  for (const char* key : {"pan_sign", "tilt_sign", "roll_sign"}) sign(pnh, key);
+  bool gimbal = true;
+  double focal_mm = 0.0;
+  pnh.param("gimbal", gimbal, gimbal);
+  pnh.param("focal_mm", focal_mm, focal_mm);
+  if (gimbal && !(focal_mm > 0.0 && focal_mm <= 10000.0)) {
+    throw ConfigError("parameter focal_mm (the lens focal length for joint_states) must be in (0, 10000] mm, not " +
+                      std::to_string(focal_mm));
+  }
+  if (gimbal) {
+    if (const char* why = CameraModel(config.camera).focalProblem(focal_mm)) {
+      throw ConfigError("parameter focal_mm " + std::to_string(focal_mm) + ": " + why);
+    }
+  }
+}
+
 StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : name_(name),
       updater_(nh, pnh),
@@ -28,10 +50,7 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       ins_out_("ins", 1.0),
       pod_out_("pod", 1.0) {
   const Config config = loadNodeConfig(pnh, name);
-  if (config.ins_height_reference != HeightReference::Ellipsoid) {
-    throw ConfigError("NavSatFix altitudes are above the WGS-84 ellipsoid: the configuration must say "
-                      "ins.height_reference: ellipsoid for the standard inputs");
-  }
+  checkStandardInputs(pnh, config);
   pnh.param("gimbal", gimbal_, gimbal_);
   pnh.param("pan_joint", pan_joint_, pan_joint_);
   pnh.param("tilt_joint", tilt_joint_, tilt_joint_);
@@ -40,10 +59,6 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   tilt_sign_ = sign(pnh, "tilt_sign");
   roll_sign_ = sign(pnh, "roll_sign");
   pnh.param("focal_mm", focal_mm_, focal_mm_);
-  if (gimbal_ && !(focal_mm_ > 0.0 && focal_mm_ <= 10000.0)) {
-    throw ConfigError("parameter focal_mm (the lens focal length for joint_states) must be in (0, 10000] mm, not " +
-                      std::to_string(focal_mm_));
-  }
   pnh.param("wait_s", wait_s_, wait_s_);
   double stale_s = 1.0;
   pnh.param("stale_s", stale_s, stale_s);
@@ -63,8 +78,17 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
                  gimbal_ ? (", JointState (" + pan_joint_ + ", " + tilt_joint_ + ") → pod").c_str() : "");
 }
 
+void StandardInputs::restartIfTimeWentBack(double t) {
+  if (!clock_.jumpedBack(t)) return;
+  // A looped bag: orientations of the old time would be slerped into fixes of the new.
+  no_attitude_ += waiting_.size();
+  waiting_.clear();
+  attitudes_.clear();
+}
+
 void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   imu_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp.toSec());
   const auto& o = msg->orientation;
   const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
   // covariance[0] = -1 says "no orientation" (sensor_msgs/Imu).
@@ -86,6 +110,7 @@ void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
 
 void StandardInputs::onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
   fix_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp.toSec());
   if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) {
     ++no_fix_;
     last_problem_ = "NavSatFix without a fix (status NO_FIX)";
@@ -142,6 +167,7 @@ void StandardInputs::release(bool timed_out) {
 
 void StandardInputs::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
   joints_in_.tick();
+  restartIfTimeWentBack(msg->header.stamp.toSec());
   double pan = NAN, tilt = NAN, roll = roll_joint_.empty() ? 0.0 : NAN;
   for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
     if (msg->name[i] == pan_joint_) pan = msg->position[i];
@@ -183,6 +209,7 @@ void StandardInputs::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   status.add("Imu messages refused", imu_refused_);
   status.add("JointState messages refused", joints_refused_);
   status.add("fixes waiting for the next Imu message", waiting_.size());
+  status.add("ROS time jumps back (histories reset)", clock_.jumps());
   if (!last_problem_.empty()) status.add("last problem", last_problem_);
   if (no_attitude_ + imu_refused_ + joints_refused_ > 0) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "messages not converted (see the counts)");

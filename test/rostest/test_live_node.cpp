@@ -26,6 +26,7 @@
 #include "sea_target_geolocation/ros/standard_inputs.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
+#include "sea_target_geolocation/pipeline.h"
 #include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/simulator.h"
 
@@ -358,29 +359,6 @@ TEST(Faults, InsThenPodStopAndResume) {
   EXPECT_TRUE(said_no_pose) << "the geolocator's diagnostics never reported detections without a pose";
 }
 
-TEST(Faults, WithoutTfTheMessagesChainIsUsedAndCounted) {
-  const Flight flight(2.0);
-  ros::NodeHandle nh("no_tf");
-  configure("/no_tf/geolocator", flight, {{"wait_s", 0.1}});
-  ros::param::set("/no_tf/geolocator/camera_frame", std::string("camera_nobody_publishes"));
-  Outputs out(nh);
-  LiveGeolocator geolocator(nh, ros::NodeHandle("/no_tf/geolocator"), "no_tf_geolocator");
-  Feeder feed(nh);
-  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1; }, 5.0));
-  const std::size_t published = feed.run(flight.sim, {-1, -1}, {-1, -1});
-  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
-  EXPECT_EQ(geolocator.statusCounts()[0], published);
-  out.clearDiagnostics();
-  ASSERT_TRUE(waitFor([&] { return out.diagnostic("no_tf_geolocator").has_value(); }, 5.0));
-  const auto d = *out.diagnostic("no_tf_geolocator");
-  std::size_t images = 0;
-  forEachImage(flight.sim.detections, [&](std::size_t, std::size_t) { ++images; });
-  EXPECT_EQ(value(d, "TF lookups failed (INS/pod chain used)"), std::to_string(images));
-  EXPECT_NE(value(d, "last TF error").find("does not exist"), std::string::npos) << value(d, "last TF error");
-  EXPECT_GE(d.level, diagnostic_msgs::DiagnosticStatus::WARN);
-}
-
-
 /// The part of a flight in [from_s, to_s) of its first INS stamp.
 Simulation slice(const Simulation& sim, double from_s, double to_s) {
   const double t0 = sim.ins.front().stamp;
@@ -393,7 +371,11 @@ Simulation slice(const Simulation& sim, double from_s, double to_s) {
   return part;
 }
 
-TEST(Faults, TfGoingStaleMidFlightFallsBackAndSaysSo) {
+TEST(Faults, ThePoseIsTheStreamsWhateverTfDoes) {
+  // TF's interpolation knows no max_gap_s: a FrameChain that stops (or restarts) would
+  // let it reach across the gap. The Geolocator takes the pose from the streams, as
+  // `seageo process` does: with the FrameChain stopped half-way, every detection is
+  // located exactly as the offline pipeline locates it.
   const Flight flight(4.0);
   ros::NodeHandle nh("stale_tf");
   configure("/stale_tf/frame_chain", flight);
@@ -405,22 +387,32 @@ TEST(Faults, TfGoingStaleMidFlightFallsBackAndSaysSo) {
   ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
   std::size_t published = feed.run(slice(flight.sim, 0.0, 2.0), {-1, -1}, {-1, -1});
   ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
-  out.clearDiagnostics();
-  ASSERT_TRUE(waitFor([&] { return out.diagnostic("stale_tf_geolocator").has_value(); }, 5.0));
-  const std::string before = value(*out.diagnostic("stale_tf_geolocator"), "TF lookups failed (INS/pod chain used)");
   chain.reset();  // the FrameChain stops: TF goes stale while the streams go on
   published += feed.run(slice(flight.sim, 2.0, 4.0), {-1, -1}, {-1, -1});
   ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0)) << out.located() << " of " << published;
-  EXPECT_EQ(geolocator.statusCounts()[0], published) << "every detection still located";
-  out.clearDiagnostics();
-  ASSERT_TRUE(waitFor([&] { return out.diagnostic("stale_tf_geolocator").has_value(); }, 5.0));
-  const auto d = *out.diagnostic("stale_tf_geolocator");
-  EXPECT_LE(std::stol(before), 2) << "TF was used while the FrameChain ran";
-  EXPECT_GT(std::stol(value(d, "TF lookups failed (INS/pod chain used)")), 40) << "after it stopped, the fallback";
+  RecordedStreams streams;
+  streams.ins = flight.sim.ins;
+  streams.pod = flight.sim.pod;
+  for (const Detection& d : flight.sim.detections) streams.detections.push_back({d, 0, nullptr});
+  std::map<std::pair<double, std::int64_t>, Geolocation> offline;
+  Pipeline(flight.sim.config, Model::Iesi).run(streams, nullptr, [&](const DetectionOutcome& o) {
+    offline[{o.record->detection.stamp, o.record->detection.target_id}] = o.result;
+  });
   std::lock_guard<std::mutex> lock(out.mutex);
+  std::size_t compared = 0;
   for (const auto& r : out.results) {
-    for (const auto& g : r->targets) ASSERT_TRUE(std::isfinite(g.lat_deg) && std::isfinite(g.cep95_m));
+    for (const auto& g : r->targets) {
+      const auto expected = offline.find({seconds(r->header.stamp), g.target_id});
+      ASSERT_NE(expected, offline.end());
+      ASSERT_EQ(g.status, static_cast<std::uint8_t>(expected->second.status)) << g.detail;
+      if (!expected->second.ok()) continue;
+      // 1e-9 degrees is 0.1 mm: the stamps' microsecond rounding through ROS time.
+      EXPECT_NEAR(g.lat_deg, expected->second.lat_deg, 1e-9);
+      EXPECT_NEAR(g.lon_deg, expected->second.lon_deg, 1e-9);
+      ++compared;
+    }
   }
+  EXPECT_GT(compared, published * 9 / 10);
 }
 
 InsSolution insAt(double stamp, double lat, double lon) {

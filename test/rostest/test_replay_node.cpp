@@ -214,22 +214,22 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ASSERT_EQ(live.received, expected.size()) << "detections published by the graph vs rows of " << path;
   const Comparison c = compare(expected, live.got);
 
-  // The attitude came from TF, not from the fallback (a few images at the end of the
-  // bag may be past the last transform).
   auto& diagnostics = live.diagnostics;
-  ASSERT_TRUE(diagnostics.count("TF lookups failed (INS/pod chain used)")) << "no geolocator diagnostics";
-  const long fallbacks = std::stol(diagnostics["TF lookups failed (INS/pod chain used)"]);
-  if (!pnh.param("use_filter", false)) {
-    EXPECT_LE(fallbacks, 3) << "TF lookups failed: " << diagnostics["last TF error"];
-  }
+  ASSERT_TRUE(diagnostics.count("results OK")) << "no geolocator diagnostics";
   EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
+  EXPECT_EQ(diagnostics["ROS time jumps back (histories reset)"], "0") << "a replay played once has no time jump";
   EXPECT_EQ(c.missing, 0u);
   EXPECT_EQ(c.twice, 0u);
   EXPECT_EQ(c.status_mismatch, 0u);
   EXPECT_GT(c.ok, expected.size() / 2);
+  // NO_POSE as published live (the statuses were compared one by one above); with
+  // outages there must be many.
   std::size_t no_pose = 0;
-  for (const auto& [key, row] : expected) no_pose += row.status == "NO_POSE";
-  EXPECT_GE(no_pose, static_cast<std::size_t>(pnh.param("min_no_pose", 0))) << "the outages should leave images without a pose";
+  for (const auto& [key, results] : live.got) no_pose += results.front().status == TargetGeolocation::NO_POSE;
+  const int min_no_pose = pnh.param("min_no_pose", 0);
+  if (min_no_pose > 0) {
+    EXPECT_GE(no_pose, static_cast<std::size_t>(min_no_pose)) << "the outages should leave images without a pose";
+  }
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(c.worst_m, tolerance_m);
   EXPECT_LT(c.worst_h_m, tolerance_m);

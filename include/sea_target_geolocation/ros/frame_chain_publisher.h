@@ -20,6 +20,7 @@
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
@@ -47,6 +48,7 @@ class FrameChainPublisher {
 
   std::string name_;
   Config config_;
+  LiveClock clock_{1.0};
   std::unique_ptr<InsHeightModel> ins_heights_;  ///< msl INS heights → ellipsoidal (ins.geoid), opened once
   GraphMemory memory_;
   std::optional<GeodeticPoint> datum_;

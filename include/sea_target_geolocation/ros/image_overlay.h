@@ -17,6 +17,9 @@
 #include <ros/ros.h>
 
 #include <deque>
+
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include <map>
 #include <string>
 
@@ -43,6 +46,7 @@ class ImageOverlay {
   void onImage(const sensor_msgs::ImageConstPtr& image);
   void onResults(const TargetGeolocationArray::ConstPtr& results);
   void onTimer(const ros::WallTimerEvent&);
+  void restartIfTimeWentBack(double t);
   /// Publishes the waiting images whose match is decided (or, with @p timed_out, the
   /// oldest ones that waited wait_s), in arrival order.
   void release(bool timed_out);
@@ -62,6 +66,7 @@ class ImageOverlay {
   ros::WallTimer timer_;
   std::map<double, TargetGeolocationArray::ConstPtr> results_;  ///< recent, by stamp (s)
   std::deque<Waiting> waiting_;
+  LiveClock clock_{clock_tolerance::detections(TrackingConfig().reorder_s)};
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor images_in_, results_in_, overlay_out_;

@@ -23,6 +23,7 @@
 #include "sea_target_geolocation/config.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/pose_timeline.h"
+#include "sea_target_geolocation/stream_clock.h"
 
 namespace sea_target_geolocation {
 
@@ -44,12 +45,14 @@ class LiveAttitudeFilter {
   void onPod(const PodState::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
   void drain();
+  void restartIfTimeWentBack(const ros::Time& stamp);
   void publish(double t, const LosAttitude& measured, const LosAttitude& filtered);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   Config config_;
   PoseTimeline timeline_;
+  LiveClock clock_;  ///< a stamp going back resets the filter
   double wait_s_ = 0.5;
   bool enabled_ = true;  ///< use_filter, else filter.enabled: false leaves the job idle
   std::deque<Arrival> arrivals_;  ///< pod samples not yet waited for long enough

@@ -10,11 +10,13 @@
  * depends on (or, past max_gap_s of the other streams going on without one, NO_POSE as
  * at the edge of a gap offline). A detection waits for that (at most `wait_s`, wall
  * clock, then is answered as if the recording had ended there). The camera attitude of
- * a located image is a TF lookup earth ← pod_camera_optical (tf2's interpolation of the
- * same chain); when TF cannot give it (FrameChain silent) the INS/pod chain is used and
- * the diagnostics count it. With the line-of-sight filter on, the attitude is the
- * AttitudeFilter's. Every detection that arrives is published once, in arrival order,
- * with a status.
+ * a located image is the one the timeline's INS and pod compose, as offline: the
+ * FrameChain publishes the same chain as TF for rviz and other nodes, but TF's
+ * interpolation does not know max_gap_s, so no pose is taken from it. With the
+ * line-of-sight filter on, the attitude is the AttitudeFilter's. Every detection that
+ * arrives is published once, in arrival order, with a status. A stamp older than the
+ * newest seen by more than max(1 s, tracking.reorder_s) (a looped bag, a restarted
+ * simulator) resets the histories (LiveClock).
  *
  * The frame numbers of the DetectionArrays tell images that never arrived: the
  * diagnostics count the numbers skipped (and warn, unless `every_frame` is false for a
@@ -71,6 +73,7 @@
 #include "sea_target_geolocation/geolocator.h"
 #include "sea_target_geolocation/pointing.h"
 #include "sea_target_geolocation/pose_timeline.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include <geometry_msgs/PointStamped.h>
 #include <sensor_msgs/CameraInfo.h>
 
@@ -124,13 +127,14 @@ class LiveGeolocator {
   /// pointAt for the INS pose at @p t (≤ 0: the newest INS message) and the newest focal length.
   Pointing pointFor(double t, double lat_deg, double lon_deg, std::optional<double> height_m) const;
   void onTimer(const ros::WallTimerEvent&);
-  /// Locates the waiting images whose pose is final (or waited long enough), in order.
-  void drain();
-  /// Whether TF holds the chain at @p t (or waiting for it would not help).
-  bool tfReady(double t);
+  /// Locates the waiting images whose pose is final (or waited long enough; with @p all
+  /// every one), in order.
+  void drain(bool all = false);
+  /// On a stamp older than the newest by more than the clock's tolerance: resets.
+  void restartIfTimeWentBack(const ros::Time& stamp);
   void locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel);
-  /// The image's geometry: the timeline's pose, the attitude from TF.
-  PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image);
+  /// The image's geometry from the timeline's pose.
+  PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image) const;
   void onMarkerTimer(const ros::WallTimerEvent&);
   void publishMarkers(const ros::Time& stamp, const PoseGeometry& pose, const TargetGeolocationArray& out);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -139,7 +143,7 @@ class LiveGeolocator {
   std::string name_;
   Config config_;
   Geolocator locator_;
-  std::string camera_frame_;
+  LiveClock clock_;  ///< the stamps of every input: a jump back resets the histories
   bool use_filter_ = false;
   bool markers_ = true;
   double marker_scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
@@ -173,7 +177,7 @@ class LiveGeolocator {
   int pixel_id_ = -1;
   std::uint64_t pixels_located_ = 0;
   FixTopics fixes_;
-  ros::WallTimer timer_, retry_, marker_timer_;
+  ros::WallTimer timer_, marker_timer_;
   struct Latest {
     TargetGeolocationArray::ConstPtr results;
     PoseGeometry pose;
@@ -185,8 +189,8 @@ class LiveGeolocator {
   ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
   std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
-  std::uint64_t tf_fallbacks_ = 0, timed_out_ = 0;
-  std::uint64_t no_pose_reported_ = 0, fallbacks_reported_ = 0, skipped_reported_ = 0, restarts_reported_ = 0;
+  std::uint64_t timed_out_ = 0;
+  std::uint64_t no_pose_reported_ = 0, jumps_reported_ = 0, skipped_reported_ = 0, restarts_reported_ = 0;
   std::string last_tf_error_;
   const void* last_detections_ = nullptr;
   const void* last_result_ = nullptr;

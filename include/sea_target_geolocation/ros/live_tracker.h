@@ -31,6 +31,7 @@
 #include "sea_target_geolocation/geodesy.h"
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include "sea_target_geolocation/target_tracker.h"
 
 namespace sea_target_geolocation {
@@ -58,6 +59,8 @@ class LiveTracker {
   TargetTracker tracker_;
   double history_s_ = 120.0;
   TimeOrderWindow<TargetGeolocationArray::ConstPtr> window_;
+  LiveClock clock_;  ///< a stamp going back resets the tracks
+  std::uint64_t jumps_reported_ = 0;
   ros::WallTimer flush_;
   double marker_scale_ = 1.0;
   bool markers_ = true;

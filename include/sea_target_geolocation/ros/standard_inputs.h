@@ -33,6 +33,9 @@
 
 #include <Eigen/Geometry>
 #include <deque>
+
+#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/stream_clock.h"
 #include <string>
 
 #include "sea_target_geolocation/InsSolution.h"
@@ -40,6 +43,10 @@
 #include "sea_target_geolocation/ros/stream_monitor.h"
 
 namespace sea_target_geolocation {
+
+/// Throws ConfigError when the private parameters @p pnh (gimbal, focal_mm, the signs)
+/// and @p config cannot serve the standard inputs (the job and the launch's guard).
+void checkStandardInputs(const ros::NodeHandle& pnh, const Config& config);
 
 class StandardInputs {
  public:
@@ -63,6 +70,7 @@ class StandardInputs {
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onJoints(const sensor_msgs::JointState::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
+  void restartIfTimeWentBack(double t);
   /// Publishes the waiting fixes whose attitude is known; with @p timed_out, drops
   /// (and counts) those that waited wait_s without one.
   void release(bool timed_out);
@@ -74,6 +82,7 @@ class StandardInputs {
   double pan_sign_ = 1.0, tilt_sign_ = 1.0, roll_sign_ = 1.0, focal_mm_ = 0.0, wait_s_ = 0.5, keep_s_ = 2.0;
   std::deque<Attitude> attitudes_;  ///< the last keep_s of Imu orientations, by stamp
   std::deque<WaitingFix> waiting_;
+  LiveClock clock_{clock_tolerance::detections(TrackingConfig().reorder_s)};
   ros::Subscriber fix_sub_, imu_sub_, joints_sub_;
   ros::Publisher ins_pub_, pod_pub_;
   ros::WallTimer timer_;
