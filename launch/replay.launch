@@ -12,12 +12,14 @@
   <arg name="use_sim_time" default="true" doc="ROS time from the player's /clock (the recording's time)"/>
   <arg name="rviz" default="true" doc="start rviz with rviz/seageo.rviz"/>
   <arg name="player_required" default="false" doc="end the launch when the bag ends"/>
+  <arg name="loop" default="false" doc="play the bag again and again (each loop takes ROS time back: the jobs reset their histories)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <arg name="_clock" value="$(eval '--clock' if arg('use_sim_time') else '')"/>
+  <arg name="_loop" value="$(eval '--loop' if arg('loop') else '')"/>
   <include file="$(dirname)/geolocation.launch" pass_all_args="true"/>
   <node pkg="rosbag" type="play" name="player" required="$(arg player_required)" output="screen"
-        args="--quiet $(arg _clock) --rate=$(arg rate) --delay=$(arg delay) $(arg bag)">
+        args="--quiet $(arg _clock) $(arg _loop) --rate=$(arg rate) --delay=$(arg delay) $(arg bag)">
     <remap from="/ins" to="/$(arg ns)/ins"/>
     <remap from="/pod" to="/$(arg ns)/pod"/>
     <remap from="/detections" to="/$(arg ns)/detections"/>

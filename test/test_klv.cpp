@@ -107,6 +107,15 @@ TEST(Klv, ErrorValuesAreMissingAndFullRangeTagsWin) {
   EXPECT_EQ(k.unknown_tags, 1);
 }
 
+TEST(Klv, AnImapbCodeBeyondTheRangeIsMissing) {
+  // IMAPB(-900, 40 000) in 3 bytes can code up to -900 + 2^16 m: beyond 40 000 m the
+  // value is outside tag 104's range, like an error value (tag 75 then serves).
+  EXPECT_FALSE(klv::imapbDecode(0x7FFFFF, 3, -900.0, 40000.0).has_value());
+  EXPECT_NEAR(*klv::imapbDecode(klv::imapbEncode(40000.0, 3, -900.0, 40000.0), 3, -900.0, 40000.0), 40000.0, 1.0 / 128);
+  const klv::UasPacket k = only(packetOf({104, 3, 0x7F, 0xFF, 0xFF, 75, 2, 0x00, 0x00}));
+  EXPECT_EQ(*k.sensor_hae_m, -900.0);
+}
+
 TEST(Klv, DamageIsCountedAndTheNextPacketStillReads) {
   klv::UasPacket a;
   a.time_us = 1000;

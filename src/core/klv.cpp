@@ -254,7 +254,11 @@ std::optional<double> imapbDecode(std::uint64_t code, int bytes, double lo, doub
   const double s_r = std::ldexp(1.0, b_pow - d_pow);
   const double s_f = std::ldexp(1.0, d_pow - b_pow);
   const double z_offset = lo < 0.0 && hi > 0.0 ? s_f * lo - std::floor(s_f * lo) : 0.0;
-  return s_r * (static_cast<double>(code) - z_offset) + lo;
+  // The codes reach past hi (to lo + 2^b_pow): such a value is outside the item's range,
+  // as an error code would be (fuzz_klv found a sensor height of 45,828 m).
+  const double value = s_r * (static_cast<double>(code) - z_offset) + lo;
+  if (!(value >= lo && value <= hi)) return std::nullopt;
+  return value;
 }
 
 std::uint64_t imapbEncode(double value, int bytes, double lo, double hi) {

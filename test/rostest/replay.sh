@@ -2,8 +2,11 @@
 # Simulates a short flight (with latencies and dropouts), processes its bag with
 # seageo, then replays the bag through the ROS graph under rostest and compares.
 # Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter | outages |
-#        outages_filter): the outage variants replay a bag with INS and pod outages and a
-#        detector ahead of and behind the streams (make_outages.py).
+#        outages_filter | loop | restart_frame_chain | kill_geolocator | kill_manager): the
+#        outage variants replay a bag with INS and pod outages and a detector ahead of and
+#        behind the streams (make_outages.py); loop plays the bag twice (rosbag play
+#        --loop: ROS time goes back); the others kill a job a third of the way through
+#        (it respawns) and compare what was published.
 set -euo pipefail
 seageo=$1 src=$2 work=$3 variant=$4
 rm -rf "$work" && mkdir -p "$work"
@@ -27,6 +30,10 @@ case "$variant" in
     bag=$work/outages.bag
     args+=(min_no_pose:=300) ;;
   filter) ;;
+  loop) args+=(loops:=2) ;;
+  restart_frame_chain) args+=(standalone:=true kill_node:=/seageo/frame_chain kill_loses:=false) ;;
+  kill_geolocator) args+=(standalone:=true kill_node:=/seageo/geolocator) ;;
+  kill_manager) args+=(kill_node:=/seageo/seageo_manager) ;;
   *) echo "unknown variant $variant" >&2; exit 2 ;;
 esac
 config_args=()

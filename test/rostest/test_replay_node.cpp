@@ -13,6 +13,10 @@
 #include <mutex>
 #include <sstream>
 
+#include <signal.h>
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+
 #include <diagnostic_msgs/DiagnosticArray.h>
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
@@ -125,6 +129,22 @@ class LiveResults {
     }
     ros::WallDuration(1.5).sleep();
   }
+  /// Waits until nothing more has come for @p quiet_s (or the timeout).
+  void waitQuiet(double quiet_s, double timeout_s) {
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout_s);
+    std::size_t last = 0;
+    ros::WallTime since = ros::WallTime::now();
+    while (ros::ok() && ros::WallTime::now() < deadline) {
+      std::size_t now;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        now = received;
+      }
+      if (now != last) last = now, since = ros::WallTime::now();
+      if (now > 0 && (ros::WallTime::now() - since).toSec() > quiet_s) break;
+      ros::WallDuration(0.1).sleep();
+    }
+  }
 
   std::mutex mutex;
   std::map<Key, std::vector<TargetGeolocation>> got;
@@ -142,7 +162,12 @@ struct Comparison {
   double worst_m = 0, worst_h_m = 0, worst_cep_m = 0;
 };
 
-Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::vector<TargetGeolocation>>& got) {
+void compareOne(const Key& key, const Row& row, const TargetGeolocation& t, Comparison& c);
+
+/// Each detection should come @p copies times (once per loop of the bag); every copy
+/// is compared.
+Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::vector<TargetGeolocation>>& got,
+                   std::size_t copies = 1) {
   Comparison c;
   for (const auto& [key, row] : expected) {
     auto it = got.find(key);
@@ -150,14 +175,21 @@ Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::
       ++c.missing;
       continue;
     }
-    if (it->second.size() != 1) ++c.twice;
-    const TargetGeolocation& t = it->second.front();
+    // (a looped bag may have begun another loop by now: the first copies are compared)
+    if (copies == 1 ? it->second.size() != 1 : it->second.size() < copies) ++c.twice;
+    for (std::size_t k = 0; k < std::min(copies, it->second.size()); ++k) compareOne(key, row, it->second[k], c);
+  }
+  return c;
+}
+
+void compareOne(const Key& key, const Row& row, const TargetGeolocation& t, Comparison& c) {
+  {
     if (row.status != statusOf(t)) {
       if (++c.status_mismatch < 5) ADD_FAILURE() << key.first << " id " << key.second << ": process " << row.status
                                                  << ", live " << statusOf(t) << " (" << t.detail << ")";
-      continue;
+      return;
     }
-    if (row.status != "OK") continue;
+    if (row.status != "OK") return;
     ++c.ok;
     EXPECT_TRUE(std::isfinite(t.lat_deg) && std::isfinite(t.lon_deg) && std::isfinite(t.cep95_m));
     const double north = (t.lat_deg - row.lat) * M_PI / 180.0 * 6.3567e6;
@@ -166,11 +198,11 @@ Comparison compare(const std::map<Key, Row>& expected, const std::map<Key, std::
     c.worst_h_m = std::max(c.worst_h_m, std::abs(t.height_m - row.h));
     c.worst_cep_m = std::max(c.worst_cep_m, std::abs(t.cep95_m - row.cep95));
   }
-  return c;
 }
 
 /// The Tracker's rows against tracks.csv; returns the largest position difference (m).
-double compareTracks(const std::map<Key, std::vector<double>>& expected, const std::map<Key, std::vector<TargetTrack>>& got) {
+double compareTracks(const std::map<Key, std::vector<double>>& expected, const std::map<Key, std::vector<TargetTrack>>& got,
+                     std::size_t copies = 1) {
   EXPECT_EQ(got.size(), expected.size()) << "track rows published vs rows of tracks.csv";
   std::size_t missing = 0, twice = 0, counts = 0;
   double worst_m = 0, worst_vel = 0, worst_cep = 0;
@@ -180,8 +212,8 @@ double compareTracks(const std::map<Key, std::vector<double>>& expected, const s
       if (++missing < 5) ADD_FAILURE() << "no track row for " << key.first << " id " << key.second;
       continue;
     }
-    twice += it->second.size() != 1;
-    const TargetTrack& t = it->second.front();
+    twice += copies == 1 ? it->second.size() != 1 : it->second.size() < copies;
+    const TargetTrack& t = it->second[std::min(copies, it->second.size()) - 1];  // (each loop starts again)
     const double north = (t.lat_deg - row[0]) * M_PI / 180.0 * 6.3567e6;
     const double east = (t.lon_deg - row[1]) * M_PI / 180.0 * 6.3781e6 * std::cos(row[0] * M_PI / 180.0);
     worst_m = std::max(worst_m, std::hypot(north, east));
@@ -200,6 +232,69 @@ double compareTracks(const std::map<Key, std::vector<double>>& expected, const s
   return worst_m;
 }
 
+/// Sends SIGKILL to the process of the ROS node @p name (its pid from the node itself).
+bool killNode(const std::string& name) {
+  XmlRpc::XmlRpcValue request, response, payload;
+  request[0] = ros::this_node::getName();
+  request[1] = name;
+  if (!ros::master::execute("lookupNode", request, response, payload, false)) return false;
+  std::string host;
+  std::uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue args, result;
+  args[0] = ros::this_node::getName();
+  if (!client.execute("getPid", args, result) || result.size() < 3) return false;
+  const int pid = static_cast<int>(result[2]);
+  std::printf("replay: killing %s (pid %d)\n", name.c_str(), pid);
+  return pid > 0 && ::kill(pid, SIGKILL) == 0;
+}
+
+/// After a job was killed and respawned: whatever was published equals process, and
+/// results came again after the restart. With @p loses (the Geolocator itself was
+/// killed) the images of its down time are missing, counted by the respawned one.
+void checkAfterKill(const std::map<Key, Row>& expected, const LiveResults& live, double tolerance_m, bool loses) {
+  // The images the graph did not publish (its down time), and the second after them:
+  // a job restarted has the history of a recording that begins there (extrapolation
+  // before its first samples, as at the start of a bag), process a longer one.
+  double gap_end = -1;
+  for (const auto& [key, row] : expected) {
+    if (!live.got.count(key)) gap_end = std::max(gap_end, std::stod(key.first));
+  }
+  Comparison c;
+  std::string last_stamp;
+  std::size_t seam = 0;
+  for (const auto& [key, results] : live.got) {
+    const auto row = expected.find(key);
+    ASSERT_NE(row, expected.end()) << key.first << " " << key.second << " was not in the bag";
+    c.twice += results.size() != 1;
+    last_stamp = std::max(last_stamp, key.first);
+    const double t = std::stod(key.first);
+    if (t > gap_end && t < gap_end + 1.0) {
+      ++seam;
+      continue;
+    }
+    for (const TargetGeolocation& r : results) compareOne(key, row->second, r, c);
+  }
+  const std::string expected_last = expected.rbegin()->first.first;
+  EXPECT_EQ(c.status_mismatch, 0u);
+  EXPECT_EQ(c.twice, 0u);
+  EXPECT_LT(c.worst_m, tolerance_m);
+  EXPECT_LT(c.worst_cep_m, tolerance_m);
+  EXPECT_GT(std::stod(last_stamp), std::stod(expected_last) - 1.0) << "results came again after the restart";
+  if (loses) {
+    EXPECT_LT(live.received, expected.size()) << "the Geolocator's down time should lose images";
+    EXPECT_GT(live.received, expected.size() / 2);
+    auto& d = const_cast<LiveResults&>(live).diagnostics;
+    EXPECT_GT(std::stol(d["frame numbers skipped while restarting"]), 0) << "the respawned Geolocator counts its loss";
+  } else {
+    EXPECT_EQ(live.received, expected.size()) << "a FrameChain restart must lose nothing";
+  }
+  EXPECT_LT(seam, live.received / 5) << "the seam after the restart is a second";
+  std::printf("replay after a kill: %zu of %zu detections (%zu in the second after the down time not compared), "
+              "largest difference from seageo process %.3g m\n", live.received, expected.size(), seam, c.worst_m);
+}
+
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
   std::string path;
@@ -209,15 +304,40 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ASSERT_GT(expected.size(), 100u) << path;
 
   LiveResults live(nh);
-  live.waitFor(expected.size(), pnh.param("timeout_s", 90.0));
+  const auto loops = static_cast<std::size_t>(pnh.param("loops", 1));
+  const std::string kill = pnh.param("kill_node", std::string());
+  if (!kill.empty()) {
+    // Kill a job (SIGKILL, as a crash) a third of the way through; it is respawned.
+    live.waitFor(expected.size() / 3, pnh.param("timeout_s", 90.0));
+    ASSERT_TRUE(killNode(kill)) << "could not kill " << kill;
+    live.waitQuiet(6.0, pnh.param("timeout_s", 90.0));
+  } else {
+    live.waitFor(loops * expected.size(), pnh.param("timeout_s", 90.0));
+  }
   std::lock_guard<std::mutex> lock(live.mutex);
-  ASSERT_EQ(live.received, expected.size()) << "detections published by the graph vs rows of " << path;
-  const Comparison c = compare(expected, live.got);
+  if (!kill.empty()) {
+    checkAfterKill(expected, live, tolerance_m, pnh.param("kill_loses", true));
+    return;
+  }
+  if (loops == 1) {
+    ASSERT_EQ(live.received, expected.size()) << "detections published by the graph vs rows of " << path;
+  } else {
+    ASSERT_GE(live.received, loops * expected.size()) << "detections published over " << loops << " loops of the bag";
+  }
+  const Comparison c = compare(expected, live.got, loops);
 
   auto& diagnostics = live.diagnostics;
   ASSERT_TRUE(diagnostics.count("results OK")) << "no geolocator diagnostics";
-  EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
-  EXPECT_EQ(diagnostics["ROS time jumps back (histories reset)"], "0") << "a replay played once has no time jump";
+  if (loops == 1) {
+    EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
+  } else {
+    EXPECT_GE(std::stoul(diagnostics["results OK"]), c.ok);  // (a third loop may have begun)
+  }
+  EXPECT_GE(std::stoul(diagnostics["ROS time jumps back (histories reset)"]), loops - 1)
+      << "each loop of the bag is one jump back";
+  if (loops == 1) {
+    EXPECT_EQ(diagnostics["ROS time jumps back (histories reset)"], "0");
+  }
   EXPECT_EQ(c.missing, 0u);
   EXPECT_EQ(c.twice, 0u);
   EXPECT_EQ(c.status_mismatch, 0u);
@@ -240,7 +360,7 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   if (pnh.getParam("tracks_csv", tracks_csv)) {
     const auto tracks = readTracks(tracks_csv);
     ASSERT_GT(tracks.size(), 10u) << tracks_csv;
-    EXPECT_LT(compareTracks(tracks, live.tracks), tolerance_m);
+    EXPECT_LT(compareTracks(tracks, live.tracks, loops), tolerance_m);
   }
 }
 
