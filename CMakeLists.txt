@@ -379,6 +379,9 @@ if(BUILD_TESTING)
   # rosdep database built offline from rosdep/keys.yaml: a key rosdep cannot resolve fails.
   add_test(NAME catkin_lint COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/rosdep_lint.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_lint PROPERTIES ENVIRONMENT "${SEAGEO_TEST_PATH}")
+  # rostopic echo of what the graph publishes needs each message's Python class.
+  add_test(NAME python_message_classes
+    COMMAND /usr/bin/python3 -c "import std_msgs.msg, geometry_msgs.msg, sensor_msgs.msg, visualization_msgs.msg, diagnostic_msgs.msg, tf2_msgs.msg, rosgraph_msgs.msg")
   # Every launch file and argument combination passes roslaunch's check.
   add_test(NAME roslaunch_check
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
@@ -437,6 +440,10 @@ if(BUILD_TESTING)
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(field_faults PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
+  add_test(NAME field_faults_paths_units_clocks
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_paths_units_clocks.sh $<TARGET_FILE:seageo>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(field_faults_paths_units_clocks PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
 endif()
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node

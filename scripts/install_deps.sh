@@ -28,6 +28,9 @@ PACKAGES=(
   # rosmsg, rosparam, rospack, tf2_tools echo.py / view_frames.py) and rosdep (the lint test)
   rosbash rospack-tools python3-rostopic python3-rosnode python3-rosservice python3-rosmsg python3-rosparam
   python3-tf2-ros tf2-tools python3-rosdep2
+  # the message classes of the topics we publish, for rostopic echo and Python nodes
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-visualization-msgs
+  python3-diagnostic-msgs python3-tf2-msgs python3-rosgraph-msgs
   # tests, plots, headless rendering
   xvfb xauth python3-matplotlib python3-numpy python3-pil iproute2 time bc bsdextrautils
   # bench/: instruction counts (callgrind), steady where this VM's times are not

@@ -21,6 +21,7 @@
 #include "sea_target_geolocation/ros/bag_images.h"
 #include "sea_target_geolocation/image_annotation.h"
 #include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/output_file.h"
 #include "sea_target_geolocation/pose_timeline.h"
 #include "sea_target_geolocation/time_matching.h"
 
@@ -152,13 +153,28 @@ class Viewer {
     render();
   }
 
-  /// Writes the view to --save/@p name (or the image's own name).
-  bool save(const std::string& name) const {
-    if (save_.empty()) return false;
+  /// Writes the view to --save/@p name (or the image's own stamp): a file name, not a
+  /// path, .png when it has no extension, never one of the inputs. Empty, or why not.
+  std::string save(std::string name) const {
+    if (save_.empty()) return "nothing saved (give --save DIR)";
+    if (name.empty()) name = fixed(images_->stamp(index_), 6) + ".png";
+    if (name.find('/') != std::string::npos || name == "." || name == "..") {
+      return "'" + name + "' is a path: save takes a file name (the folder is --save's)";
+    }
+    if (fs::path(name).extension().empty()) name += ".png";
+    if (!cv::haveImageWriter(name)) return "no image format for '" + name + "' (png, jpg, tif, bmp, ppm)";
+    const std::string path = save_ + "/" + name;
+    for (const std::string& input : inputs_) {
+      if (sameFile(path, input)) return path + " is the input " + input + ": it would be replaced";
+    }
+    std::vector<unsigned char> bytes;
+    if (!cv::imencode(fs::path(name).extension().string(), view_, bytes)) return "the view could not be encoded as " + name;
     fs::create_directories(save_);
-    const std::string path = save_ + "/" + (name.empty() ? fixed(images_->stamp(index_), 6) + ".png" : name);
-    return cv::imwrite(path, view_);
+    writeFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+    return "";
   }
+  /// Files that a saved view must never replace.
+  void protect(std::vector<std::string> inputs) { inputs_ = std::move(inputs); }
 
  private:
   void render() {
@@ -205,6 +221,7 @@ class Viewer {
   std::map<std::size_t, std::vector<ImageMark>> clicks_;
   double tolerance_s_;
   std::string save_;
+  std::vector<std::string> inputs_;
   std::size_t index_ = 0;
   cv::Mat view_;
   bool header_printed_ = false;
@@ -224,7 +241,12 @@ int runScript(Viewer& viewer, const std::string& path) {
     if (!(words >> action) || action[0] == '#') continue;
     double a = 0, b = 0;
     std::string name;
-    if (action == "image" && words >> a && a >= 1) {
+    if (action == "image" && words >> a) {
+      if (!(a >= 1 && a <= static_cast<double>(viewer.size()))) {
+        std::cerr << "seageo view: " << path << ":" << number << ": images are numbered from 1 to " << viewer.size()
+                  << ", not " << a << "\n";
+        return kExitUsage;
+      }
       viewer.show(static_cast<std::size_t>(a) - 1);
     } else if (action == "next") {
       viewer.show(viewer.index() + 1);
@@ -234,8 +256,8 @@ int runScript(Viewer& viewer, const std::string& path) {
       viewer.click(a, b);
     } else if (action == "save") {
       words >> name;
-      if (!viewer.save(name)) {
-        std::cerr << "seageo view: " << path << ":" << number << ": nothing saved (give --save DIR)\n";
+      if (const std::string why = viewer.save(name); !why.empty()) {
+        std::cerr << "seageo view: " << path << ":" << number << ": " << why << "\n";
         return kExitFailure;
       }
     } else {
@@ -261,9 +283,25 @@ int runWindow(Viewer& viewer) {
     if (key == 'q' || key == 27 || cv::getWindowProperty(window, cv::WND_PROP_VISIBLE) < 1) break;
     if (key == 'n' || key == ' ' || key == 83) viewer.show(viewer.index() + 1);
     if (key == 'p' || key == 8 || key == 81) viewer.show(viewer.index() == 0 ? 0 : viewer.index() - 1);
-    if (key == 's' && !viewer.save("")) std::cerr << "seageo view: give --save DIR to save views\n";
+    if (key == 's') {
+      if (const std::string why = viewer.save(""); !why.empty()) std::cerr << "seageo view: " << why << "\n";
+    }
   }
   return kExitOk;
+}
+
+/// Every file the run reads (a saved view must replace none).
+std::vector<std::string> inputFiles(const ViewOptions& o) {
+  std::vector<std::string> files(o.configs.begin(), o.configs.end());
+  for (const std::string* p : {&o.inputs.ins, &o.inputs.pod, &o.inputs.detections, &o.inputs.lcm_log, &o.inputs.bag,
+                               &o.inputs.klv, &o.image_bag, &o.script}) {
+    if (!p->empty()) files.push_back(*p);
+  }
+  std::error_code error;
+  if (!o.images.empty()) {
+    for (const auto& entry : fs::directory_iterator(o.images, error)) files.push_back(entry.path().string());
+  }
+  return files;
 }
 
 int runView(const ViewOptions& o) {
@@ -299,7 +337,12 @@ int runView(const ViewOptions& o) {
     return kExitFailure;
   }
   reportInputProblems(input->streams, false, "view");
+  if (!o.save.empty() && !o.images.empty() && sameFile(o.save, o.images)) {
+    std::cerr << "seageo view: --save " << o.save << " is the --images folder: a saved view would replace an image\n";
+    return kExitUsage;
+  }
   Viewer viewer(*config, o, std::move(images), *input);
+  viewer.protect(inputFiles(o));
   viewer.show(0);
   return o.script.empty() ? runWindow(viewer) : runScript(viewer, o.script);
 }

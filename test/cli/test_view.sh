@@ -98,6 +98,18 @@ printf 'image 1\nzoom 3\n' >"$work/bad_script"
 check "a script action that is none: exit 2, with its line" bash -c "test $? -eq 2 && grep -q 'bad_script:2: not an action' '$work/err3'"
 "$seageo" view --images "$work/images" >/dev/null 2>&1
 check "no input streams: usage, exit 2" test $? -eq 2
+printf 'image 0\n' >"$work/zero_script"
+"$seageo" view "${csvs[@]}" --images "$work/images" --script "$work/zero_script" >/dev/null 2>"$work/err5"
+check "image 0: exit 2, images are numbered from 1" bash -c "test $? -eq 2 && grep -q 'images are numbered from 1 to 5, not 0' '$work/err5'"
+printf 'image 1\nsave plain\nsave ../outside.png\n' >"$work/names_script"
+"$seageo" view "${csvs[@]}" --images "$work/images" --save "$work/named" --script "$work/names_script" >/dev/null 2>"$work/err6"
+check "save NAME without an extension writes NAME.png; a path is refused, nothing outside written" bash -c \
+  "test $? -eq 1 && test -s '$work/named/plain.png' && grep -q 'names_script:3: .* is a path' '$work/err6' && test ! -e '$work/outside.png'"
+cp -r "$work/images" "$work/images_copy"
+before=$(sha256sum "$work/images_copy"/*.png | sha256sum)
+"$seageo" view "${csvs[@]}" --images "$work/images_copy" --save "$work/images_copy" --script "$work/names_script" >/dev/null 2>"$work/err7"
+check "--save into the --images folder: exit 2, no image replaced" bash -c \
+  "test $? -eq 2 && grep -q 'is the --images folder' '$work/err7' && test \"\$(sha256sum '$work/images_copy'/*.png | sha256sum)\" = '$before'"
 
 echo "view: $failures failures"
 [ "$failures" -eq 0 ]
