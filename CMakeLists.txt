@@ -41,7 +41,8 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_geometry ${PROJECT_NAME}_estimation ${PROJECT_NAME}_io
+    ${PROJECT_NAME}_reporting ${PROJECT_NAME}_app ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros
   CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs visualization_msgs diagnostic_msgs
     diagnostic_updater cv_bridge image_transport roscpp roscpp_serialization rosbag rosbag_storage roslz4 tf2 tf2_eigen tf2_ros nodelet pluginlib
   DEPENDS GeographicLib OpenCV BZip2
@@ -70,107 +71,83 @@ add_custom_target(${PROJECT_NAME}_lcmtypes DEPENDS ${SEAGEO_LCM_HEADERS})
 # decoded double was 0). Every file that includes generated LCM types needs this.
 set(SEAGEO_LCM_COMPILE_OPTIONS -fno-strict-aliasing)
 
-# ROS headers for the ROS layer, its nodes and tests (the core does not include any).
-include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
+# --- the ROS-free layers (docs/architecture.md) ------------------------------------
+# Each layer is a folder (include/sea_target_geolocation/LAYER/, src/LAYER/) and a shared
+# library that links only the layers below it. The linker keeps the layering: a library
+# built with --no-undefined must find every symbol it uses in what it links, so a call
+# upwards does not link; test/tools/layers.py checks the includes (headers too).
+option(SEAGEO_NO_UNDEFINED "Refuse undefined symbols in the layer libraries" ON)
+foreach(layer core geometry estimation io reporting app)
+  file(GLOB SEAGEO_${layer}_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cpp)
+endforeach()
+# What every layer library shares: warnings as errors, --no-undefined.
+function(seageo_layer_properties target)
+  target_compile_options(${target} PRIVATE ${SEAGEO_WARNINGS})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(SEAGEO_NO_UNDEFINED AND NOT SEAGEO_FUZZERS)
+    target_link_options(${target} PRIVATE -Wl,--no-undefined)
+  endif()
+endfunction()
 
-# --- ROS-free core -------------------------------------------------------------
-add_library(${PROJECT_NAME}_core
-  src/core/analysis.cpp
-  src/core/attitude_filter.cpp
-  src/core/calibration.cpp
-  src/core/camera.cpp
-  src/core/config.cpp
-  src/core/csv.cpp
-  src/core/distribution.cpp
-  src/core/frame_chain.cpp
-  src/core/frame_sequence.cpp
-  src/core/geodesy.cpp
-  src/core/geolocator.cpp
-  src/core/gimbal.cpp
-  src/core/image_annotation.cpp
-  src/core/image_times.cpp
-  src/core/klv.cpp
-  src/core/klv_streams.cpp
-  src/core/lcm_codec.cpp
-  src/core/lcm_log.cpp
-  src/core/lcm_receiver.cpp
-  src/core/line_of_sight.cpp
-  src/core/map_shapes.cpp
-  src/core/map_writer.cpp
-  src/core/plot_data.cpp
-  src/core/memory.cpp
-  src/core/numbers.cpp
-  src/core/observations.cpp
-  src/core/output_file.cpp
-  src/core/pipeline.cpp
-  src/core/pointing.cpp
-  src/core/pose_timeline.cpp
-  src/core/report.cpp
-  src/core/results_writer.cpp
-  src/core/rotations.cpp
-  src/core/simulator.cpp
-  src/core/status.cpp
-  src/core/stream_csv.cpp
-  src/core/streams.cpp
-  src/core/strict_yaml.cpp
-  src/core/surface.cpp
-  src/core/target_tracker.cpp
-  src/core/text.cpp
-  src/core/time_matching.cpp
-  src/core/track_exports.cpp
-  src/core/track_log.cpp
-  src/core/track_report.cpp
-  src/core/truth.cpp
-  src/core/unit_checks.cpp
-  src/core/uncertainty.cpp
-  src/core/validation.cpp
-)
+# values: numbers, text, statuses, poses, the configuration's types, recorded streams
+add_library(${PROJECT_NAME}_core ${SEAGEO_core_SOURCES})
+seageo_layer_properties(${PROJECT_NAME}_core)
+# Our headers, for every layer above (each links core).
 target_include_directories(${PROJECT_NAME}_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-# (GeographicLib's headers are in /usr/include; OpenCV's come with its imported targets.)
-target_link_libraries(${PROJECT_NAME}_core
-  PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} ${OpenCV_LIBS}
+# the math: frames, the chain, the ray and the surface, uncertainty, pointing, shapes
+add_library(${PROJECT_NAME}_geometry ${SEAGEO_geometry_SOURCES})
+target_link_libraries(${PROJECT_NAME}_geometry PUBLIC ${PROJECT_NAME}_core Eigen3::Eigen ${GeographicLib_LIBRARIES}
+  opencv_core opencv_calib3d)
+seageo_layer_properties(${PROJECT_NAME}_geometry)
+# time and state: time matching, the pose timeline, the filters, the tracker, calibration
+add_library(${PROJECT_NAME}_estimation ${SEAGEO_estimation_SOURCES})
+target_link_libraries(${PROJECT_NAME}_estimation PUBLIC ${PROJECT_NAME}_geometry)
+seageo_layer_properties(${PROJECT_NAME}_estimation)
+# files and messages: CSV, the YAML configuration, geoid grids, LCM, KLV, outputs
+add_library(${PROJECT_NAME}_io ${SEAGEO_io_SOURCES})
+target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_estimation
   PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM ${CMAKE_DL_LIBS})
+seageo_layer_properties(${PROJECT_NAME}_io)
 # libavformat's headers only: klv.cpp loads the library when a transport stream is met.
-target_include_directories(${PROJECT_NAME}_core PRIVATE ${LIBAV_INCLUDE_DIRS})
-# The generated LCM headers: used inside this package only (the bridge, the tests).
+target_include_directories(${PROJECT_NAME}_io PRIVATE ${LIBAV_INCLUDE_DIRS})
+# The generated LCM headers: used inside this package only (the codec, the bridge, tests).
 #catkin_lint: ignore_once missing_directory external_interface_path
-target_include_directories(${PROJECT_NAME}_core PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
-add_dependencies(${PROJECT_NAME}_core ${PROJECT_NAME}_lcmtypes)
-set_source_files_properties(src/core/lcm_codec.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
-target_compile_options(${PROJECT_NAME}_core PRIVATE ${SEAGEO_WARNINGS})
-set_target_properties(${PROJECT_NAME}_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(${PROJECT_NAME}_io PUBLIC $<BUILD_INTERFACE:${SEAGEO_LCM_DIR}>)
+add_dependencies(${PROJECT_NAME}_io ${PROJECT_NAME}_lcmtypes)
+set_source_files_properties(src/io/lcm_codec.cpp PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
+# what a run writes: the report, results, maps, track exports, plot data
+add_library(${PROJECT_NAME}_reporting ${SEAGEO_reporting_SOURCES})
+target_link_libraries(${PROJECT_NAME}_reporting PUBLIC ${PROJECT_NAME}_io opencv_imgproc)
+seageo_layer_properties(${PROJECT_NAME}_reporting)
+# what a command does: the pipeline, the simulator, the analyses
+add_library(${PROJECT_NAME}_app ${SEAGEO_app_SOURCES})
+target_link_libraries(${PROJECT_NAME}_app PUBLIC ${PROJECT_NAME}_reporting)
+seageo_layer_properties(${PROJECT_NAME}_app)
+set(SEAGEO_LAYERS core geometry estimation io reporting app)
 
 # --- ROS messages ↔ core types, bags: all the command line needs of ROS ---------------
 # Only rosbag_storage and the serialization: the command line loads ~60 fewer shared
 # libraries than with the live layer (roscpp, tf2, image_transport), which cut its
 # start-up from 0.15 s to ~0.05 s.
 add_library(${PROJECT_NAME}_bag
-  src/ros/bag_images.cpp
-  src/ros/bag_io.cpp
-  src/ros/conversions.cpp)
+  src/bag/bag_images.cpp
+  src/bag/bag_io.cpp
+  src/bag/conversions.cpp)
 # (roslz4 and bzip2: the chunks of a bag read without its index, see bag_io.cpp)
-target_link_libraries(${PROJECT_NAME}_bag PUBLIC ${PROJECT_NAME}_core ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
+target_link_libraries(${PROJECT_NAME}_bag PUBLIC ${PROJECT_NAME}_app ${rosbag_storage_LIBRARIES} ${roscpp_serialization_LIBRARIES}
   PRIVATE ${roslz4_LIBRARIES} BZip2::BZip2)
+# ROS headers on the ROS targets only (the layers below include none). PUBLIC: the bag
+# layer's headers include message headers, so what uses them needs the paths too.
+#catkin_lint: ignore_once external_interface_path
+target_include_directories(${PROJECT_NAME}_bag SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 target_compile_options(${PROJECT_NAME}_bag PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_bag ${PROJECT_NAME}_generate_messages_cpp)
 
 # --- ROS layer: the live jobs -------------------------------------------------------
-add_library(${PROJECT_NAME}_ros
-  src/ros/frame_chain.cpp
-  src/ros/frame_chain_publisher.cpp
-  src/ros/fix_topics.cpp
-  src/ros/graph_memory.cpp
-  src/ros/image_overlay.cpp
-  src/ros/lcm_bridge.cpp
-  src/ros/live_attitude_filter.cpp
-  src/ros/live_geolocator.cpp
-  src/ros/live_tracker.cpp
-  src/ros/markers.cpp
-  src/ros/pixel_viewer.cpp
-  src/ros/standard_inputs.cpp
-  src/ros/stream_monitor.cpp)
+file(GLOB SEAGEO_ROS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/ros/*.cpp)
+add_library(${PROJECT_NAME}_ros ${SEAGEO_ROS_SOURCES})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_bag ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(${PROJECT_NAME}_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -200,27 +177,27 @@ target_link_libraries(pixel_viewer_node PRIVATE ${PROJECT_NAME}_ros opencv_highg
 target_compile_options(pixel_viewer_node PRIVATE ${SEAGEO_WARNINGS})
 
 # --- command line --------------------------------------------------------------
+# What seageo and seageo_view share (the input options, child processes), compiled once.
+add_library(seageo_cli_common STATIC src/cli/common.cpp src/cli/inputs.cpp src/cli/child_process.cpp)
+target_link_libraries(seageo_cli_common PUBLIC ${PROJECT_NAME}_bag CLI11::CLI11)
+target_compile_definitions(seageo_cli_common PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_compile_options(seageo_cli_common PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(seageo_cli_common PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(seageo
   src/cli/seageo.cpp
   src/cli/analyze_command.cpp
   src/cli/calibrate_command.cpp
-  src/cli/child_process.cpp
-  src/cli/common.cpp
   src/cli/convert_command.cpp
-  src/cli/inputs.cpp
   src/cli/locate_command.cpp
   src/cli/point_command.cpp
   src/cli/process_command.cpp
   src/cli/simulate_command.cpp
 )
-target_link_libraries(seageo PRIVATE ${PROJECT_NAME}_core ${PROJECT_NAME}_bag CLI11::CLI11)
-target_compile_definitions(seageo PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+target_link_libraries(seageo PRIVATE seageo_cli_common)
 target_compile_options(seageo PRIVATE ${SEAGEO_WARNINGS})
 # `seageo view`, which seageo execs from beside itself (the GUI libraries load only then).
-add_executable(seageo_view src/cli/view_main.cpp src/cli/view_command.cpp src/cli/common.cpp src/cli/inputs.cpp)
-target_link_libraries(seageo_view PRIVATE ${PROJECT_NAME}_core ${PROJECT_NAME}_bag CLI11::CLI11 opencv_imgcodecs
-  opencv_highgui)
-target_compile_definitions(seageo_view PRIVATE SEAGEO_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+add_executable(seageo_view src/cli/view_main.cpp src/cli/view_command.cpp)
+target_link_libraries(seageo_view PRIVATE seageo_cli_common opencv_imgcodecs opencv_highgui)
 target_compile_options(seageo_view PRIVATE ${SEAGEO_WARNINGS})
 add_dependencies(seageo seageo_view)
 # Standalone builds put them at build/bin, where the README and the scripts look for
@@ -232,7 +209,7 @@ endif()
 # --- benchmarks (not part of the tests, not installed) ---------------------------
 #catkin_lint: ignore uninstalled_target
 add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
-target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_core)
+target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_app)
 target_compile_options(bench_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_executable(bench_live EXCLUDE_FROM_ALL bench/bench_live.cpp)
@@ -248,8 +225,10 @@ set_target_properties(bench_soak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BIN
 option(SEAGEO_FUZZERS "Build the libFuzzer targets (needs clang)" OFF)
 if(SEAGEO_FUZZERS)
   set(SEAGEO_SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=all)
-  target_compile_options(${PROJECT_NAME}_core PRIVATE -fsanitize=fuzzer-no-link ${SEAGEO_SANITIZE} -g)
-  target_link_options(${PROJECT_NAME}_core PUBLIC ${SEAGEO_SANITIZE})
+  foreach(layer ${SEAGEO_LAYERS})
+    target_compile_options(${PROJECT_NAME}_${layer} PRIVATE -fsanitize=fuzzer-no-link ${SEAGEO_SANITIZE} -g)
+    target_link_options(${PROJECT_NAME}_${layer} PUBLIC ${SEAGEO_SANITIZE})
+  endforeach()
   add_custom_target(fuzzers)
   set(SEAGEO_FUZZ_KINDS ins pod detections truth)
   foreach(kind_index RANGE 1 4)
@@ -264,7 +243,7 @@ if(SEAGEO_FUZZERS)
     list(APPEND SEAGEO_FUZZ_TARGETS fuzz_${name})
   endforeach()
   foreach(target ${SEAGEO_FUZZ_TARGETS})
-    target_link_libraries(${target} PRIVATE ${PROJECT_NAME}_core)
+    target_link_libraries(${target} PRIVATE ${PROJECT_NAME}_io)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer ${SEAGEO_SANITIZE} -g)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer ${SEAGEO_SANITIZE})
     set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/fuzz)
@@ -282,21 +261,28 @@ if(BUILD_TESTING)
   if(NOT TARGET tests)
     add_custom_target(tests)
   endif()
-  set(SEAGEO_TESTS
-    test_rotations test_camera test_geolocator test_surface test_uncertainty test_config test_csv
-    test_time_matching test_pipeline test_calibration test_analysis test_attitude_filter test_output_file test_pose_timeline test_map_shapes
-    test_target_tracker test_klv)
-  foreach(name ${SEAGEO_TESTS})
-    add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp test/test_support.cpp)
-    target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_core GTest::gtest GTest::gtest_main)
-    target_compile_options(${name} PRIVATE ${SEAGEO_WARNINGS})
-    target_compile_definitions(${name} PRIVATE
-      SEAGEO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
-      SEAGEO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
-    add_dependencies(tests ${name})
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
+  # The unit tests: a file per unit in test/unit/LAYER/, one executable per layer.
+  add_library(seageo_test_support STATIC test/unit/support.cpp)
+  target_link_libraries(seageo_test_support PUBLIC ${PROJECT_NAME}_app GTest::gtest)
+  target_compile_options(seageo_test_support PRIVATE ${SEAGEO_WARNINGS})
+  target_compile_definitions(seageo_test_support PUBLIC
+    SEAGEO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    SEAGEO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  set_target_properties(seageo_test_support PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  foreach(layer core geometry estimation io reporting app)
+    file(GLOB SEAGEO_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/${layer}/test_*.cpp)
+    list(FILTER SEAGEO_UNIT_SOURCES EXCLUDE REGEX "test_lcm_udpm\\.cpp$")
+    add_executable(unit_${layer} EXCLUDE_FROM_ALL ${SEAGEO_UNIT_SOURCES})
+    target_link_libraries(unit_${layer} PRIVATE ${PROJECT_NAME}_${layer} seageo_test_support GTest::gtest_main)
+    target_include_directories(unit_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
+    target_compile_options(unit_${layer} PRIVATE ${SEAGEO_WARNINGS})
+    add_dependencies(tests unit_${layer})
+    gtest_discover_tests(unit_${layer} DISCOVERY_MODE PRE_TEST)
   endforeach()
-  target_link_libraries(test_surface PRIVATE PkgConfig::PROJ)  # PROJ's interpolation, to compare ours with
+  # PROJ's interpolation, to compare ours with; LCM's own providers and log writer.
+  target_link_libraries(unit_io PRIVATE PkgConfig::PROJ PkgConfig::LCM)
+  set_source_files_properties(test/unit/io/test_lcm_codec.cpp test/unit/io/test_lcm_log.cpp
+    PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
   add_dependencies(tests seageo)
   # Every language's messages (Python too: rostopic echo, rostest scripts).
   add_dependencies(tests ${PROJECT_NAME}_generate_messages)
@@ -314,35 +300,28 @@ if(BUILD_TESTING)
       list(APPEND SEAGEO_FUZZ_COMPILES fuzz_compiles_${name})
     endforeach()
     foreach(target ${SEAGEO_FUZZ_COMPILES})
-      target_link_libraries(${target} PRIVATE ${PROJECT_NAME}_core)
+      target_link_libraries(${target} PRIVATE ${PROJECT_NAME}_io)
       target_compile_options(${target} PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
       add_dependencies(tests ${target})
     endforeach()
   endif()
-  # LCM through its own memq:// and file:// providers.
-  add_executable(test_lcm EXCLUDE_FROM_ALL test/test_lcm.cpp)
-  target_link_libraries(test_lcm PRIVATE ${PROJECT_NAME}_core PkgConfig::LCM GTest::gtest GTest::gtest_main)
-  target_compile_options(test_lcm PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
-  add_dependencies(tests test_lcm)
-  gtest_discover_tests(test_lcm DISCOVERY_MODE PRE_TEST)
   # LCM multicast, only inside a network namespace of its own.
-  add_executable(test_lcm_udpm EXCLUDE_FROM_ALL test/test_lcm_udpm.cpp)
-  target_link_libraries(test_lcm_udpm PRIVATE ${PROJECT_NAME}_core PkgConfig::LCM GTest::gtest GTest::gtest_main)
+  add_executable(test_lcm_udpm EXCLUDE_FROM_ALL test/unit/io/test_lcm_udpm.cpp)
+  target_link_libraries(test_lcm_udpm PRIVATE ${PROJECT_NAME}_app PkgConfig::LCM GTest::gtest GTest::gtest_main)
   target_compile_options(test_lcm_udpm PRIVATE ${SEAGEO_WARNINGS} ${SEAGEO_LCM_COMPILE_OPTIONS})
   add_dependencies(tests test_lcm_udpm)
   add_test(NAME lcm_udpm_in_netns
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
   set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
   add_test(NAME lcm_udpm_skips_without_namespaces
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm_skip.sh ${CMAKE_CURRENT_SOURCE_DIR}/test/test_lcm_udpm.sh)
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm_skip.sh ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm.sh)
   # ROS layer tests (no roscore needed).
-  foreach(name test_frame_chain test_markers)
-    add_executable(${name} EXCLUDE_FROM_ALL test/${name}.cpp)
-    target_link_libraries(${name} PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
-    target_compile_options(${name} PRIVATE ${SEAGEO_WARNINGS})
-    add_dependencies(tests ${name})
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
-  endforeach()
+  file(GLOB SEAGEO_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/ros/test_*.cpp)
+  add_executable(unit_ros EXCLUDE_FROM_ALL ${SEAGEO_UNIT_SOURCES})
+  target_link_libraries(unit_ros PRIVATE ${PROJECT_NAME}_ros GTest::gtest GTest::gtest_main)
+  target_compile_options(unit_ros PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests unit_ros)
+  gtest_discover_tests(unit_ros DISCOVERY_MODE PRE_TEST)
   # rostest: the FrameChain nodelet in a manager publishes the TF tree the core agrees with.
   add_executable(test_frame_chain_node EXCLUDE_FROM_ALL test/rostest/test_frame_chain_node.cpp)
   target_link_libraries(test_frame_chain_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
@@ -432,9 +411,9 @@ if(BUILD_TESTING)
   add_test(NAME function_length
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/function_length.py src include bench fuzz test
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-  # The core's headers include only their own layer or the ones above (README "Layout").
-  add_test(NAME include_layers
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/include_layers.py ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  # Each layer includes only itself and the layers below; libraries stay in their files.
+  add_test(NAME layers
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/layers.py ${CMAKE_CURRENT_SOURCE_DIR})
   # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
   add_test(NAME field_faults
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>
@@ -446,7 +425,8 @@ if(BUILD_TESTING)
   set_tests_properties(field_faults_paths_units_clocks PROPERTIES TIMEOUT 600 ENVIRONMENT "${SEAGEO_TEST_PATH}")
 endif()
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_geometry ${PROJECT_NAME}_estimation ${PROJECT_NAME}_io
+  ${PROJECT_NAME}_reporting ${PROJECT_NAME}_app ${PROJECT_NAME}_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_nodelets seageo seageo_view pixel_viewer_node
   nodelet_loader config_guard ${SEAGEO_NODES}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

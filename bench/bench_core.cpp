@@ -20,9 +20,10 @@
 #include <utility>
 #include <vector>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/observations.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 using namespace sea_target_geolocation;
 
@@ -163,7 +164,7 @@ int main(int argc, char** argv) {
   ellipsoid_config.surface.model = "ellipsoid";  // (the default surface is egm96 since SPEC §10)
   Config egm96_config;
   egm96_config.surface.model = "egm96";
-  const Geolocator ellipsoid{ellipsoid_config}, egm96{egm96_config};
+  const Geolocator ellipsoid{ellipsoid_config, loadGeoidGrids(ellipsoid_config)}, egm96{egm96_config};
 
   // Targets for the floor: the located points themselves; for the ground-range cases
   // the platform and each target as the locator has them.

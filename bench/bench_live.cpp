@@ -18,10 +18,11 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 #include "live_feed.h"
 
 using namespace sea_target_geolocation;

@@ -12,10 +12,11 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 #include "live_feed.h"
 
 using namespace sea_target_geolocation;
@@ -120,12 +121,10 @@ int main(int argc, char** argv) {
   std::printf("%12.0f %10.1f %12llu %12llu %8.1f\n", duration, wall, static_cast<unsigned long long>(sent.detections),
               static_cast<unsigned long long>(back.detections.load()), residentMb());
   std::printf("soak: %.0f simulated s in %.1f wall s (%.1f x real time, %.0f detections/s); drops %lld; "
-              "OK %llu, NO_INTERSECTION %llu, NO_POSE %llu, INVALID_INPUT %llu; NaN in results %llu\n",
+              "%s; NaN in results %llu\n",
               duration, wall, duration / wall, sent.detections / wall,
               static_cast<long long>(sent.detections) - static_cast<long long>(back.detections.load()),
-              static_cast<unsigned long long>(c[0]), static_cast<unsigned long long>(c[1]),
-              static_cast<unsigned long long>(c[2]), static_cast<unsigned long long>(c[3]),
-              static_cast<unsigned long long>(back.nan.load()));
+              statusCountsText(c).c_str(), static_cast<unsigned long long>(back.nan.load()));
   std::remove(config.c_str());
   return sent.detections == back.detections && back.nan == 0 ? 0 : 1;
 }

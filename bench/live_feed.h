@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "sea_target_geolocation/DetectionArray.h"
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/app/simulator.h"
 
 namespace sea_target_geolocation::bench {
 

@@ -4,7 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 
 using namespace sea_target_geolocation;
 

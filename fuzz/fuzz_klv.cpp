@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "sea_target_geolocation/klv.h"
+#include "sea_target_geolocation/io/klv.h"
 
 using namespace sea_target_geolocation;
 

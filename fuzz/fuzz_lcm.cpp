@@ -5,10 +5,10 @@
 #include <cstdint>
 #include <cstdlib>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/lcm_receiver.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_receiver.h"
+#include "sea_target_geolocation/core/validation.h"
 
 using namespace sea_target_geolocation;
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/io/lcm_log.h"
+#include "sea_target_geolocation/core/validation.h"
 
 using namespace sea_target_geolocation;
 

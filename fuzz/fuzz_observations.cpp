@@ -3,8 +3,8 @@
 // CsvError.
 #include <cstdint>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/io/observations.h"
 
 using namespace sea_target_geolocation;
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <string_view>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/streams.h"
 
 using namespace sea_target_geolocation;
 

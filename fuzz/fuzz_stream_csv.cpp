@@ -6,11 +6,11 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/truth.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/core/validation.h"
 
 using namespace sea_target_geolocation;
 

@@ -1,16 +1,15 @@
-#include "sea_target_geolocation/analysis.h"
+#include "sea_target_geolocation/app/analysis.h"
 
-#include <GeographicLib/Geodesic.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "sea_target_geolocation/gimbal.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/report.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/reporting/report.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 
@@ -43,7 +42,7 @@ void perturb(Observation& o, const std::string& input, double step) {
 
 std::vector<SensitivityRow> sensitivity(const Config& config, const Observation& observation,
                                         const std::vector<std::pair<std::string, std::vector<double>>>& steps) {
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const Geolocation nominal = locator.locate(observation);
   if (!nominal.ok()) throw std::invalid_argument(std::string("the geometry is not located: ") + nominal.detail);
   std::vector<SensitivityRow> rows;
@@ -69,20 +68,20 @@ namespace {
 /// aimed (principal point) at a target on the ellipsoid at @p slant metres, found on
 /// the curved surface by bisection on the ground distance.
 Observation aimedObservation(const Config& config, const MonteCarloOptions& options, double height, double slant,
-                             const GeographicLib::LocalCartesian& local) {
+                             const TangentPlane& local) {
   Observation o;
   o.ins = {options.latitude_deg, options.longitude_deg, height, 0.0, 0.0, 0.0};
   double lo = 0.0, hi = slant;
   GeodeticPoint target;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
-    GeographicLib::Geodesic::WGS84().Direct(o.ins.lat_deg, o.ins.lon_deg, 30.0, mid, target.lat_deg, target.lon_deg);
+    geodesicDirect(o.ins.lat_deg, o.ins.lon_deg, 30.0, mid, target.lat_deg, target.lon_deg);
     double x, y, z;
-    local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+    local.forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
     (std::sqrt(x * x + y * y + z * z) < slant ? lo : hi) = mid;
   }
   double x, y, z;
-  local.Forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
+  local.forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
   const Eigen::Vector3d aim = Eigen::Vector3d(x, y, z).normalized();
   o.pod = podAnglesToward(config, o.ins, aim, options.focal_mm);
   o.pixel = {config.camera.principalU(), config.camera.principalV()};
@@ -93,7 +92,7 @@ Observation aimedObservation(const Config& config, const MonteCarloOptions& opti
 /// One observation with every input drawn from its configured sigma (the
 /// installation into @p drawn).
 Observation drawnObservation(const Config& config, const Observation& o, const std::array<double, kUncertaintyInputCount>& sigma,
-                             const GeographicLib::LocalCartesian& local, std::mt19937_64& rng,
+                             const TangentPlane& local, std::mt19937_64& rng,
                              std::normal_distribution<double>& normal, Config& drawn) {
   const auto install_sigma = config.installSigmaDeg();
   drawn = config;
@@ -101,7 +100,7 @@ Observation drawnObservation(const Config& config, const Observation& o, const s
   drawn.install.pitch_deg += install_sigma[1] * normal(rng);
   drawn.install.roll_deg += install_sigma[2] * normal(rng);
   Observation p = o;
-  local.Reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
+  local.reverse(sigma[kInsEast] * normal(rng), sigma[kInsNorth] * normal(rng), sigma[kInsUp] * normal(rng),
                 p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
   p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + rad2deg(sigma[kInsHeading]) * normal(rng));
   p.ins.pitch_deg += rad2deg(sigma[kInsPitch]) * normal(rng);
@@ -120,8 +119,8 @@ Observation drawnObservation(const Config& config, const Observation& o, const s
 }  // namespace
 
 std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOptions& options) {
-  const auto geoid = makeGeoidModel(config.surface.model);  // one grid for every draw
-  const Geolocator nominal_locator(config, geoid);
+  const GeoidGrids grids = loadGeoidGrids(config);  // one grid for every draw
+  const Geolocator nominal_locator(config, grids);
   const auto& sigma = nominal_locator.inputSigmas();
   std::vector<MonteCarloCell> cells;
   std::mt19937_64 rng(options.seed);
@@ -139,7 +138,7 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
         cell.impossible = "slant range not above the height";
         continue;
       }
-      const GeographicLib::LocalCartesian local(options.latitude_deg, options.longitude_deg, height);
+      const TangentPlane local(options.latitude_deg, options.longitude_deg, height);
       const Observation o = aimedObservation(config, options, height, slant, local);
       const Geolocation nominal = nominal_locator.locate(o);
       // Past the horizon the aim point is below it: the ray meets the sea nearer (or
@@ -156,7 +155,7 @@ std::vector<MonteCarloCell> monteCarlo(const Config& config, const MonteCarloOpt
       for (std::size_t i = 0; i < options.samples; ++i) {
         Config drawn;
         const Observation p = drawnObservation(config, o, sigma, local, rng, normal, drawn);
-        const Geolocation r = Geolocator(drawn, geoid).locate(p, position_only);
+        const Geolocation r = Geolocator(drawn, grids).locate(p, position_only);
         if (!r.ok()) {  // a draw that lifts the ray above the horizon
           ++cell.missed;
           continue;

@@ -1,14 +1,15 @@
-#include "sea_target_geolocation/pipeline.h"
+#include "sea_target_geolocation/app/pipeline.h"
 
 #include <array>
 #include <future>
 
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 
-Pipeline::Pipeline(const Config& config, Model model) : config_(config), model_(model), locator_(config) {}
+Pipeline::Pipeline(const Config& config, Model model) : config_(config), model_(model), locator_(config, loadGeoidGrids(config)) {}
 
 Pipeline::RunSummary Pipeline::run(const RecordedStreams& streams, const TruthTable* truth,
                                    const std::function<void(const DetectionOutcome&)>& sink,

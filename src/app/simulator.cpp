@@ -1,212 +1,29 @@
-#include "sea_target_geolocation/simulator.h"
-
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
-#include <yaml-cpp/yaml.h>
+#include "sea_target_geolocation/app/simulator.h"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/gimbal.h"
-#include "sea_target_geolocation/klv_streams.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/truth.h"
-#include "strict_yaml.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/io/klv_streams.h"
+#include "sea_target_geolocation/io/lcm_log.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
-
-void setTable21Noise(Scenario& s) {
-  s.heading.white_deg = 0.04;
-  s.pitch.white_deg = 0.02;
-  s.roll.white_deg = 0.02;
-  s.pan.white_deg = 0.02;
-  s.tilt.white_deg = 0.02;
-}
-
-namespace {
-
-using namespace strict_yaml;
-
-/// Largest streams a scenario may ask for (memory: ~60 bytes a sample).
-constexpr double kMaxSamples = 20e6;
-
-/// What a scenario asks that the simulator cannot do in bounded memory.
-void checkLimits(const Scenario& s, const std::string& path) {
-  const double images = s.duration_s * s.image_hz;
-  const struct {
-    const char* what;
-    double count;
-  } streams[] = {{"INS samples", s.duration_s * s.ins_hz},
-                 {"pod samples", s.duration_s * s.pod_hz},
-                 {"detections (images × targets)", images * static_cast<double>(s.targets.size())}};
-  for (const auto& stream : streams) {
-    if (stream.count > kMaxSamples) {
-      throw ConfigError(path + ": the scenario asks for " + std::to_string(static_cast<long long>(stream.count)) + " " +
-                        stream.what + " (duration_s × rates): at most 20000000; simulate a shorter run or lower rates");
-    }
-  }
-}
-
-}  // namespace
-
-namespace {
-
-// Handlers of one scenario value: checked, then stored in @p field.
-Handler num(double& field) {
-  return [&field](const YAML::Node& n, const Where& w) { field = number(n, w); };
-}
-Handler aboveZero(double& field) {
-  return [&field](const YAML::Node& n, const Where& w) { field = positive(n, w); };
-}
-Handler rate(double& field) {
-  return [&field](const YAML::Node& n, const Where& w) {
-    field = positive(n, w);
-    if (field > 10000) fail(w, "must be at most 10000 Hz");
-  };
-}
-Handler probability(double& field) {
-  return [&field](const YAML::Node& n, const Where& w) {
-    field = number(n, w);
-    if (field < 0 || field > 1) fail(w, "must be in [0, 1]");
-  };
-}
-Handler oneOf(std::string& field, std::initializer_list<const char*> options) {
-  const std::vector<const char*> list(options);
-  return [&field, list](const YAML::Node& n, const Where& w) {
-    const std::string value = text(n, w);
-    for (const char* option : list) {
-      if (value == option) {
-        field = value;
-        return;
-      }
-    }
-    fail(w, "unknown value '" + value + "'");
-  };
-}
-Handler identifier(std::int64_t& field) {
-  return [&field](const YAML::Node& n, const Where& w) { field = whole(n, w, -(1LL << 53), 1LL << 53); };
-}
-Handler section(Handlers handlers) {
-  return [handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
-}
-Handler angleNoise(AngleNoise& a) {
-  return section({{"white_deg", num(a.white_deg)},
-                  {"bias_deg", num(a.bias_deg)},
-                  {"random_walk_deg_per_sqrt_s", num(a.random_walk_deg_per_sqrt_s)}});
-}
-
-Handler platformSection(Scenario& s) {
-  return section({{"path", oneOf(s.path, {"hover", "orbit", "line"})},
-                  {"height_m", aboveZero(s.height_m)},
-                  {"speed_mps", num(s.speed_mps)},
-                  {"radius_m", aboveZero(s.radius_m)},
-                  {"course_deg", num(s.course_deg)},
-                  {"wobble", section({{"heading_deg", num(s.wobble_heading_deg)},
-                                      {"pitch_deg", num(s.wobble_pitch_deg)},
-                                      {"roll_deg", num(s.wobble_roll_deg)},
-                                      {"period_s", aboveZero(s.wobble_period_s)}})}});
-}
-
-Handler podSection(Scenario& s) {
-  return section({{"mode", oneOf(s.pod_mode, {"track", "scan"})},
-                  {"track_target", identifier(s.track_target)},
-                  {"scan_rate_dps", aboveZero(s.scan_rate_dps)},
-                  {"scan_half_width_deg", aboveZero(s.scan_half_width_deg)},
-                  {"focal_mm", aboveZero(s.focal_mm)},
-                  {"gimbal_roll_deg", num(s.gimbal_roll_deg)},
-                  {"gimbal_roll_period_s", aboveZero(s.gimbal_roll_period_s)}});
-}
-
-Handler targetsList(Scenario& s) {
-  return [&s](const YAML::Node& n, const Where& w) {
-    if (!n.IsSequence() || n.size() == 0) fail(w, "expected a non-empty list");
-    if (n.size() > 10000) fail(w, "at most 10000 targets");
-    s.targets.clear();
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      SimTarget t;
-      t.id = static_cast<std::int64_t>(i + 1);
-      walk(n[i], w.item(i, n[i]),
-           {{"id", identifier(t.id)},
-            {"north_m", num(t.north_m)},
-            {"east_m", num(t.east_m)},
-            {"velocity_north_mps", num(t.velocity_north_mps)},
-            {"velocity_east_mps", num(t.velocity_east_mps)}});
-      s.targets.push_back(t);
-    }
-  };
-}
-
-Handler noiseSection(Scenario& s) {
-  return section({{"heading", angleNoise(s.heading)},
-                  {"pitch", angleNoise(s.pitch)},
-                  {"roll", angleNoise(s.roll)},
-                  {"pan", angleNoise(s.pan)},
-                  {"tilt", angleNoise(s.tilt)},
-                  {"position_m", num(s.position_sigma_m)},
-                  {"height_m", num(s.height_sigma_m)},
-                  {"pixel_px", num(s.pixel_sigma_px)},
-                  {"none", [&s](const YAML::Node& v, const Where& w) {
-                     if (boolean(v, w)) {
-                       s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
-                       s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
-                     }
-                   }}});
-}
-
-/// Every key a scenario file may have, each storing into @p s.
-Handlers scenarioKeys(Scenario& s, const std::string& path) {
-  return {
-      {"seed", [&s](const YAML::Node& n, const Where& w) { s.seed = static_cast<std::uint64_t>(whole(n, w, 0, 1LL << 53)); }},
-      {"start_stamp", [&s](const YAML::Node& n, const Where& w) {
-         const auto stamp = parseStamp(text(n, w));
-         if (!stamp) fail(w, "not a time stamp");
-         s.start_stamp = *stamp;
-       }},
-      {"duration_s", aboveZero(s.duration_s)},
-      {"origin", section({{"lat_deg", num(s.origin_lat_deg)}, {"lon_deg", num(s.origin_lon_deg)}})},
-      {"platform", platformSection(s)},
-      {"pod", podSection(s)},
-      {"targets", targetsList(s)},
-      {"rates", section({{"ins_hz", rate(s.ins_hz)}, {"pod_hz", rate(s.pod_hz)}, {"image_hz", rate(s.image_hz)},
-                         {"jitter_s", num(s.jitter_s)}})},
-      {"noise", noiseSection(s)},
-      {"install_misalignment_deg", [&s](const YAML::Node& n, const Where& w) { s.install_misalignment_deg = numbers<3>(n, w); }},
-      {"latency_s", section({{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}})},
-      {"dropouts", section({{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
-                            {"detection", probability(s.detection_dropout)}})},
-      {"config", [&s, path](const YAML::Node& n, const Where& w) {
-         if (!n.IsMap()) fail(w, "expected a mapping");
-         applyConfigNode(s.config, n, path);
-       }},
-  };
-}
-
-}  // namespace
-
-Scenario loadScenario(const std::string& path) {
-  const YAML::Node root = strict_yaml::loadFile(path);
-  Scenario s;
-  setTable21Noise(s);
-  if (root.IsNull()) throw ConfigError(path + ": the scenario is empty (no key is set in it)");
-  if (!root.IsMap()) throw ConfigError(path + ": expected a mapping at the top level");
-  walk(root, Where{path, "", root.Mark().line}, scenarioKeys(s, path));
-  checkLimits(s, path);
-  checkPhysical(s.config);
-  return s;
-}
 
 namespace {
 
 /// Platform truth at time t since the start.
-InsPose platformAt(const Scenario& s, const GeographicLib::LocalCartesian& origin, double t) {
+InsPose platformAt(const Scenario& s, const TangentPlane& origin, double t) {
   double east = 0, north = 0, heading = s.course_deg;
   if (s.path == "orbit") {
     // Clockwise seen from above, starting due south of the origin... heading east→
@@ -223,7 +40,7 @@ InsPose platformAt(const Scenario& s, const GeographicLib::LocalCartesian& origi
   const double phase = 2 * kPi * t / s.wobble_period_s;
   InsPose p;
   double h;
-  origin.Reverse(east, north, 0.0, p.lat_deg, p.lon_deg, h);
+  origin.reverse(east, north, 0.0, p.lat_deg, p.lon_deg, h);
   p.height_m = s.height_m;
   p.heading_deg = wrapDeg360(heading + s.wobble_heading_deg * std::sin(phase));
   p.pitch_deg = s.wobble_pitch_deg * std::sin(phase + 1.0);
@@ -272,9 +89,9 @@ class FlightSimulator {
   explicit FlightSimulator(const Scenario& s)
       : s_(s),
         origin_(s.origin_lat_deg, s.origin_lon_deg, 0.0),
-        surface_(s.config.surface),
+        surface_(makeGeoidModel(s.config.surface.model), s.config.surface.offset_m),
         truth_config_(asBuilt(s)),
-        truth_locator_(truth_config_),
+        truth_locator_(truth_config_, loadGeoidGrids(truth_config_)),
         seeder_(s.seed),
         time_rng_(seeder_()),
         drop_rng_(seeder_()),
@@ -311,15 +128,15 @@ class FlightSimulator {
   GeodeticPoint targetAt(const SimTarget& target, double t) const {
     GeodeticPoint p;
     double h;
-    origin_.Reverse(target.east_m + target.velocity_east_mps * t, target.north_m + target.velocity_north_mps * t, 0.0,
+    origin_.reverse(target.east_m + target.velocity_east_mps * t, target.north_m + target.velocity_north_mps * t, 0.0,
                     p.lat_deg, p.lon_deg, h);
     p.height_m = surface_.height(p.lat_deg, p.lon_deg);
     return p;
   }
   static Eigen::Vector3d directionTo(const InsPose& from, const GeodeticPoint& to) {
-    const GeographicLib::LocalCartesian local(from.lat_deg, from.lon_deg, from.height_m);
+    const TangentPlane local(from.lat_deg, from.lon_deg, from.height_m);
     Eigen::Vector3d enu;
-    local.Forward(to.lat_deg, to.lon_deg, to.height_m, enu.x(), enu.y(), enu.z());
+    local.forward(to.lat_deg, to.lon_deg, to.height_m, enu.x(), enu.y(), enu.z());
     return enu.normalized();
   }
   /// The pod's true angles at time t: toward the tracked target, or a scan (a triangle
@@ -337,7 +154,7 @@ class FlightSimulator {
   }
 
   const Scenario& s_;
-  const GeographicLib::LocalCartesian origin_;
+  const TangentPlane origin_;
   const SurfaceModel surface_;
   const Config truth_config_;
   const Geolocator truth_locator_;
@@ -357,8 +174,8 @@ void FlightSimulator::ins(std::vector<InsSample>& out) {
     const double dh = s_.height_sigma_m * normal_(position_rng_);
     const double noise_heading = e_heading_.at(t), noise_pitch = e_pitch_.at(t), noise_roll = e_roll_.at(t);
     if (u01_(drop_rng_) < s_.ins_dropout) continue;
-    const GeographicLib::LocalCartesian here(p.lat_deg, p.lon_deg, p.height_m);
-    here.Reverse(de, dn, dh, p.lat_deg, p.lon_deg, p.height_m);
+    const TangentPlane here(p.lat_deg, p.lon_deg, p.height_m);
+    here.reverse(de, dn, dh, p.lat_deg, p.lon_deg, p.height_m);
     p.heading_deg = wrapDeg360(p.heading_deg + noise_heading);
     p.pitch_deg += noise_pitch;
     p.roll_deg += noise_roll;
@@ -389,7 +206,7 @@ void FlightSimulator::detections(std::vector<Detection>& out) {
     for (const auto& target : s_.targets) {
       const GeodeticPoint where = targetAt(target, t);
       Eigen::Vector3d ecef;
-      GeographicLib::Geocentric::WGS84().Forward(where.lat_deg, where.lon_deg, where.height_m, ecef.x(), ecef.y(), ecef.z());
+      ecefFromGeodetic(where.lat_deg, where.lon_deg, where.height_m, ecef);
       const auto pixel = truth_locator_.project(pose, ecef);
       const double du = s_.pixel_sigma_px * normal_(pixel_rng_), dv = s_.pixel_sigma_px * normal_(pixel_rng_);
       const bool dropped = u01_(drop_rng_) < s_.detection_dropout;
@@ -470,7 +287,7 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
   streams.ins = sim.ins;
   streams.pod = sim.pod;
   const PoseTimeline timeline = PoseTimeline::recorded(sim.config, streams, false);
-  const Geolocator locator(sim.config);
+  const Geolocator locator(sim.config, loadGeoidGrids(sim.config));
   std::vector<std::vector<std::uint8_t>> packets;
   std::vector<double> stamps;
   std::string raw;

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/ros/bag_images.h"
+#include "sea_target_geolocation/bag/bag_images.h"
 
 #include <rosbag/view.h>
 #include <sensor_msgs/Image.h>
@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <set>
 
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

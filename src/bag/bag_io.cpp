@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/ros/bag_io.h"
+#include "sea_target_geolocation/bag/bag_io.h"
 
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
@@ -18,10 +18,10 @@
 #include "sea_target_geolocation/DetectionArray.h"
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/io/lcm_log.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation {
 

@@ -1,7 +1,7 @@
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/bag/conversions.h"
 
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_log.h"
 
 #include <boost/make_shared.hpp>
 
@@ -77,8 +77,17 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
   return m;
 }
 
+// The message's constants are the status table's values.
+static_assert(TargetGeolocation::OK == statusIndex(Status::Ok) &&
+                  TargetGeolocation::NO_INTERSECTION == statusIndex(Status::NoIntersection) &&
+                  TargetGeolocation::NO_POSE == statusIndex(Status::NoPose) &&
+                  TargetGeolocation::INVALID_INPUT == statusIndex(Status::InvalidInput) &&
+                  TargetGeolocation::INVALID_INPUT + 1 == kStatusCount,
+              "TargetGeolocation.msg's status constants must match core/status.h");
+
 const char* statusText(std::uint8_t status) {
-  return status <= TargetGeolocation::INVALID_INPUT ? statusName(static_cast<Status>(status)) : "?";
+  const auto s = statusFromCode(status);
+  return s ? statusName(*s) : "?";
 }
 
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const Geolocation& g, double surface_sigma_m) {

@@ -12,11 +12,12 @@
 
 #include "child_process.h"
 #include "commands.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/analysis.h"
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/app/analysis.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/observations.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 
 namespace sea_target_geolocation::cli {
@@ -108,7 +109,7 @@ int runSensitivity(const SensitivityOptions& o) {
   auto steps = defaultSensitivitySteps();
   if (!applySteps(o.steps, steps)) return kExitUsage;
   try {
-    const Geolocation nominal = Geolocator(config).locate(observation);
+    const Geolocation nominal = Geolocator(config, loadGeoidGrids(config)).locate(observation);
     const auto rows = sensitivity(config, observation, steps);
     if (!o.csv) {
       printSensitivityTable(geometry, nominal, steps, rows);

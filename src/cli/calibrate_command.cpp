@@ -9,12 +9,16 @@
 
 #include "commands.h"
 #include "inputs.h"
-#include "sea_target_geolocation/calibration.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/report.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/app/calibration_points.h"
+#include "sea_target_geolocation/estimation/calibration.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/reporting/report.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/io/observations.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -68,24 +72,21 @@ void writePoints(const std::string& path, const std::vector<CalibrationPoint>& p
   // pod_roll_deg only for a gimbal that rolls: a two-axis pod's file stays as it was.
   const bool roll = std::any_of(points.begin(), points.end(),
                                 [](const CalibrationPoint& p) { return p.observation.pod.roll_deg != 0.0; });
-  csv << "id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px,"
-         "surface_height_m,truth_lat_deg,truth_lon_deg,truth_height_m"
-      << (roll ? ",pod_roll_deg\n" : "\n");
+  using namespace csv_schema;
+  static_assert(kObsId == 0 && kObsPodRoll == kObservations.size() - 1, "the id first, the optional roll last");
+  csv << (roll ? csvHeader(kObservations) : csvHeader(kObservations, {kObsPodRoll}));
   for (const auto& p : points) {
     const Observation& ob = p.observation;
     std::string line = p.id;
-    const std::pair<double, int> fields[] = {
-        {ob.ins.lat_deg, 10}, {ob.ins.lon_deg, 10},   {ob.ins.height_m, 4},     {ob.ins.heading_deg, 8},
-        {ob.ins.pitch_deg, 8}, {ob.ins.roll_deg, 8},  {ob.pod.pan_deg, 8},      {ob.pod.tilt_deg, 8},
-        {ob.pod.focal_mm, 4},  {ob.pixel.u, 6},       {ob.pixel.v, 6},          {ob.surface_height_m.value_or(p.truth.height_m), 4},
-        {p.truth.lat_deg, 10}, {p.truth.lon_deg, 10}, {p.truth.height_m, 4}};
-    for (const auto& [value, decimals] : fields) {
+    const std::array<double, kObservations.size()> fields{
+        0.0,  // the id, written above
+        ob.ins.lat_deg, ob.ins.lon_deg, ob.ins.height_m, ob.ins.heading_deg, ob.ins.pitch_deg, ob.ins.roll_deg,
+        ob.pod.pan_deg, ob.pod.tilt_deg, ob.pod.focal_mm, ob.pixel.u, ob.pixel.v,
+        ob.surface_height_m.value_or(p.truth.height_m), p.truth.lat_deg, p.truth.lon_deg, p.truth.height_m,
+        ob.pod.roll_deg};
+    for (std::size_t k = kObsId + 1; k < (roll ? kObservations.size() : kObsPodRoll); ++k) {
       line += ',';
-      appendFixed(line, value, decimals);
-    }
-    if (roll) {
-      line += ',';
-      appendFixed(line, ob.pod.roll_deg, 8);
+      appendFixed(line, fields[k], kObservations[k].decimals);
     }
     csv << line << "\n";
   }
@@ -119,8 +120,8 @@ void reportAccuracy(std::ostream& report, const Config& config, const Calibratio
                     const std::vector<CalibrationPoint>& points) {
   Config calibrated = config;
   calibrated.install = {r.heading_deg, r.pitch_deg, r.roll_deg, r.sigma_deg};
-  const auto before = locationErrors(config, points);
-  const auto after = locationErrors(calibrated, points);
+  const auto before = locationErrors(config, loadGeoidGrids(config), points);
+  const auto after = locationErrors(calibrated, loadGeoidGrids(calibrated), points);
   auto finite = [](const std::vector<double>& x) {
     std::vector<double> y;
     for (double v : x) {
@@ -150,7 +151,7 @@ void reportCurve(std::ostream& report, const Config& config, const std::vector<C
   const std::vector<std::size_t> sizes{2, 3, 4, 5, 7, 10, 15, 20, 30, 50, 100};
   report << "\nMore points calibrate better: prediction error on the points left out, median of 50 random "
             "subsets per size:\n\n| points used | fit RMS ° | held-out RMS ° | held-out RMS m |\n|---:|---:|---:|---:|\n";
-  for (const auto& c : residualVersusPoints(config, points, sizes, 50, 1)) {
+  for (const auto& c : residualVersusPoints(config, loadGeoidGrids(config), points, sizes, 50, 1)) {
     report << "| " << c.n << " | " << fixed(c.fit_rms_deg, 4) << " | " << fixed(c.held_out_rms_deg, 4) << " | "
            << fixed(c.held_out_rms_m, 2) << " |\n";
   }
@@ -193,7 +194,7 @@ int runCalibrate(const CalibrateOptions& o) {
   }
   CalibrationOptions options;
   options.outlier_threshold = o.outlier_threshold;
-  const CalibrationResult r = calibrateInstallation(config, points, options);
+  const CalibrationResult r = calibrateInstallation(config, loadGeoidGrids(config), points, options);
 
   std::ostringstream report;
   reportSolution(report, config, r, points.size(), skipped);

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/io/output_file.h"
 
 namespace sea_target_geolocation::cli {
 

@@ -8,8 +8,9 @@
 #include <unistd.h>
 
 #include "commands.h"
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 
 #ifndef SEAGEO_SCRIPTS_DIR
 #define SEAGEO_SCRIPTS_DIR ""

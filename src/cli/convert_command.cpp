@@ -5,11 +5,12 @@
 
 #include "commands.h"
 #include "inputs.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/ros/bag_io.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/io/lcm_log.h"
+#include "sea_target_geolocation/bag/bag_io.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 
 namespace sea_target_geolocation::cli {
 

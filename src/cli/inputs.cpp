@@ -2,17 +2,17 @@
 
 #include <iostream>
 
-#include "sea_target_geolocation/klv_streams.h"
-#include "sea_target_geolocation/lcm_log.h"
-#include "sea_target_geolocation/ros/bag_io.h"
-#include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/io/klv_streams.h"
+#include "sea_target_geolocation/io/lcm_log.h"
+#include "sea_target_geolocation/bag/bag_io.h"
+#include "sea_target_geolocation/io/stream_csv.h"
 
 namespace sea_target_geolocation::cli {
 
 void StreamInputs::addOptions(CLI::App* cmd) {
-  cmd->add_option("--ins", ins, "ins.csv: stamp,lat_deg,lon_deg,height_m,heading_deg,pitch_deg,roll_deg");
-  cmd->add_option("--pod", pod, "pod.csv: stamp,pan_deg,tilt_deg,focal_mm");
-  cmd->add_option("--detections", detections, "detections.csv: stamp,frame,target_id,u_px,v_px");
+  cmd->add_option("--ins", ins, "ins.csv: " + csvColumnsHelp(csv_schema::kIns));
+  cmd->add_option("--pod", pod, "pod.csv: " + csvColumnsHelp(csv_schema::kPod));
+  cmd->add_option("--detections", detections, "detections.csv: " + csvColumnsHelp(csv_schema::kDetections));
   cmd->add_option("--lcm-log", lcm_log, "LCM log instead of the CSVs (our types found on any channel)");
   cmd->add_option("--bag", bag, "rosbag instead of the CSVs (our message types found on any topic)");
   cmd->add_option("--klv", klv,

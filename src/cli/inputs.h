@@ -6,9 +6,9 @@
 #include <memory>
 #include <string>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation::cli {
 

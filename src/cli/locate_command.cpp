@@ -12,14 +12,15 @@
 #include <vector>
 
 #include "commands.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/klv_streams.h"
-#include "sea_target_geolocation/observations.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/results_writer.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/klv_streams.h"
+#include "sea_target_geolocation/io/observations.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -39,12 +40,11 @@ struct LocateOptions {
   std::map<std::string, double> values;
 };
 
-/// The observation columns, as options --ins-lat-deg etc.
-const std::array<const char*, 11> kRequiredFields{"ins_lat_deg", "ins_lon_deg", "ins_height_m", "heading_deg",
-                                                  "pitch_deg",   "roll_deg",    "pan_deg",      "tilt_deg",
-                                                  "focal_mm",    "u_px",        "v_px"};
-const std::array<const char*, 5> kOptionalFields{"surface_height_m", "pod_roll_deg", "truth_lat_deg",
-                                                 "truth_lon_deg", "truth_height_m"};
+/// The observation columns but the id (--id), as options --ins-lat-deg etc.
+std::vector<CsvColumn> observationFields() {
+  using namespace csv_schema;
+  return {kObservations.begin() + kObsId + 1, kObservations.end()};
+}
 
 std::string optionName(const std::string& column) {
   std::string name = "--" + column;
@@ -61,7 +61,7 @@ class Accounting {
   /// @p where is called only for rows that are reported.
   template <typename Where>
   void add(const Geolocation& result, const Where& where, const std::string& id) {
-    ++counts_[static_cast<int>(result.status)];
+    ++counts_[statusIndex(result.status)];
     if (!result.ok() && !quiet_) {
       if (messages_ < kMaxMessages) {
         std::cerr << where() << ": id '" << id << "': " << statusName(result.status) << ": " << result.detail << "\n";
@@ -73,18 +73,13 @@ class Accounting {
     if (messages_ > kMaxMessages) err << "... and " << messages_ - kMaxMessages << " more rows not located\n";
     std::uint64_t total = 0;
     for (auto c : counts_) total += c;
-    err << "locate: " << total << " rows: ";
-    const Status order[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
-    for (std::size_t i = 0; i < 4; ++i) {
-      err << (i ? ", " : "") << statusName(order[i]) << " " << counts_[static_cast<int>(order[i])];
-    }
-    err << "\n";
+    err << "locate: " << total << " rows: " << statusCountsText(counts_) << "\n";
   }
 
  private:
   static constexpr std::uint64_t kMaxMessages = 20;
   bool quiet_;
-  std::array<std::uint64_t, 4> counts_{};
+  StatusCounts counts_{};
   std::uint64_t messages_ = 0;
 };
 
@@ -100,8 +95,10 @@ struct LocateRun {
 /// One observation from the command line: kExitOk, or kExitUsage when options are missing.
 int locateOne(const LocateOptions& options, LocateRun& run) {
   std::string missing;
-  for (const char* field : kRequiredFields) {
-    if (!options.values.count(field)) missing += (missing.empty() ? "" : " ") + optionName(field);
+  for (const CsvColumn& field : observationFields()) {
+    if (field.required && !options.values.count(field.name)) {
+      missing += (missing.empty() ? "" : " ") + optionName(field.name);
+    }
   }
   if (!missing.empty()) {
     std::cerr << "seageo locate: give --input FILE, or one observation with all of: " << missing << "\n";
@@ -231,7 +228,7 @@ int runLocate(const LocateOptions& options) {
   if (!options.klv.empty()) applyKlvConventions(*config);  // SPEC §10
   std::unique_ptr<Geolocator> locator;
   try {
-    locator = std::make_unique<Geolocator>(*config);  // may open a geoid dataset
+    locator = std::make_unique<Geolocator>(*config, loadGeoidGrids(*config));  // may open a geoid dataset
   } catch (const ConfigError& e) {
     std::cerr << "seageo locate: configuration error: " << e.what() << "\n";
     return kExitUsage;
@@ -274,8 +271,7 @@ Runner addLocateCommand(CLI::App& app) {
       "locate", "Locate detections given as full observations (pose, pod angles, pixel) and print results CSV");
   addConfigOption(cmd, options->configs);
   auto* input = cmd->add_option("--input", options->input,
-                                "Observations CSV: id,ins_lat_deg,ins_lon_deg,ins_height_m,heading_deg,pitch_deg,"
-                                "roll_deg,pan_deg,tilt_deg,focal_mm,u_px,v_px[,surface_height_m][,pod_roll_deg][,truth_*]");
+                                "Observations CSV: " + csvColumnsHelp(csv_schema::kObservations));
   auto* klv = cmd->add_option("--klv", options->klv,
                               "MISB ST 0601 KLV (raw or MPEG-TS): the image centre of every packet (id = its index)")
                   ->excludes(input);
@@ -297,8 +293,7 @@ Runner addLocateCommand(CLI::App& app) {
         ->excludes(input)
         ->excludes(klv);
   };
-  for (const char* column : kRequiredFields) add_value(column, true);
-  for (const char* column : kOptionalFields) add_value(column, false);
+  for (const CsvColumn& column : observationFields()) add_value(column.name, column.required);
   return [options] { return runLocate(*options); };
 }
 

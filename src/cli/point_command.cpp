@@ -4,8 +4,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/pointing.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/pointing.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -27,7 +28,7 @@ const char* const kHeader =
 int runPoint(const PointOptions& o) {
   const std::optional<Config> config = loadCommandConfig(o.configs, "point");
   if (!config) return kExitUsage;
-  const Geolocator locator(*config);
+  const Geolocator locator(*config, loadGeoidGrids(*config));
   const Pointing p = pointAt(locator, o.ins, o.focal_mm, o.lat_deg, o.lon_deg, o.height_m);
   // Angles only when they do what was asked; the centre as located, when it was.
   auto angle = [&](double v) { return p.ok() ? fixed(v, 6) : std::string(); };

@@ -15,22 +15,23 @@
 #include "child_process.h"
 #include "commands.h"
 #include "inputs.h"
-#include "sea_target_geolocation/klv_streams.h"
-#include "sea_target_geolocation/observations.h"
-#include "sea_target_geolocation/map_writer.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/plot_data.h"
-#include "sea_target_geolocation/report.h"
-#include "sea_target_geolocation/results_writer.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/track_exports.h"
-#include "sea_target_geolocation/track_log.h"
-#include "sea_target_geolocation/truth.h"
-#include "sea_target_geolocation/unit_checks.h"
+#include "sea_target_geolocation/io/klv_streams.h"
+#include "sea_target_geolocation/io/observations.h"
+#include "sea_target_geolocation/reporting/map_writer.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/reporting/plot_data.h"
+#include "sea_target_geolocation/reporting/report.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/reporting/track_exports.h"
+#include "sea_target_geolocation/reporting/track_log.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/estimation/unit_checks.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -236,9 +237,7 @@ class PlotScript {
 
 void printSummary(ProcessReport& report, const std::string& out) {
   const auto& g = report.overall();
-  std::cerr << "process: " << report.total() << " detections: OK " << report.count(Status::Ok) << ", NO_INTERSECTION "
-            << report.count(Status::NoIntersection) << ", NO_POSE " << report.count(Status::NoPose)
-            << ", INVALID_INPUT " << report.count(Status::InvalidInput) << "\n";
+  std::cerr << "process: " << report.total() << " detections: " << statusCountsText(g.counts) << "\n";
   if (!g.errors_m.empty()) {
     std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
               << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
@@ -328,7 +327,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
     sink.map.addTracks(*sink.tracks);
   }
-  sink.map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
+  sink.map.addPlatformTrack(streams.ins, InsHeightModel(config, loadGeoidGrids(config).ins), *makeGeoidModel("egm96"));
   if (with_truth) sink.map.addTruth(truth);
   const std::string described = "Inputs: " + o.inputs.describe() +
                                 (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
@@ -402,7 +401,7 @@ Runner addProcessCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("process", "Time-match, locate and evaluate recorded INS, pod and detection logs");
   addConfigOption(cmd, o->configs);
   o->inputs.addOptions(cmd);
-  cmd->add_option("--truth", o->truth, "truth.csv: target_id,lat_deg,lon_deg,height_m [+ stamp for moving targets]");
+  cmd->add_option("--truth", o->truth, "truth.csv: " + csvColumnsHelp(csv_schema::kTruth) + " (stamp for moving targets)");
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));

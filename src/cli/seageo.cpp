@@ -4,7 +4,7 @@
 #include <string>
 
 #include "commands.h"
-#include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/io/output_file.h"
 
 int main(int argc, char** argv) {
   using namespace sea_target_geolocation::cli;

@@ -4,8 +4,8 @@
 #include <memory>
 
 #include "commands.h"
-#include "sea_target_geolocation/ros/bag_io.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/bag/bag_io.h"
+#include "sea_target_geolocation/app/simulator.h"
 
 namespace sea_target_geolocation::cli {
 

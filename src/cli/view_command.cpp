@@ -18,12 +18,14 @@
 
 #include "commands.h"
 #include "inputs.h"
-#include "sea_target_geolocation/ros/bag_images.h"
-#include "sea_target_geolocation/image_annotation.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/bag/bag_images.h"
+#include "sea_target_geolocation/reporting/image_annotation.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/timeline.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -111,7 +113,7 @@ const char* const kClickHeader =
 class Viewer {
  public:
   Viewer(const Config& config, const ViewOptions& o, std::unique_ptr<ImageSource> images, const RecordedInput& input)
-      : locator_(config),
+      : locator_(config, loadGeoidGrids(config)),
         timeline_(PoseTimeline::recorded(config, input.streams, config.filter.enabled)),
         images_(std::move(images)),
         tolerance_s_(o.tolerance_s),
@@ -200,7 +202,7 @@ class Viewer {
     }
     if (!pose.ok()) banner.push_back(std::string("NO_POSE: ") + pose.why);
     const PoseGeometry geometry = poseGeometry(locator_, pose);
-    const auto detections = nearestStampWithin(detections_, stamp, tolerance_s_, nullptr);
+    const auto detections = timeline::nearestWithin(detections_, stamp, tolerance_s_, nullptr);
     if (detections != detections_.end()) {
       for (const Detection& d : detections->second) {
         const Geolocation g = locator_.locate(geometry, d.pixel);

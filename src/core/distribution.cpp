@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/distribution.h"
+#include "sea_target_geolocation/core/distribution.h"
 
 #include <algorithm>
 #include <cmath>
@@ -125,13 +125,33 @@ double Distribution::orderStatistic(std::uint64_t k) const {
   return max_;
 }
 
-double Distribution::percentile(double p) const {
-  if (count_ == 0) return 0.0;
-  const double position = p / 100.0 * static_cast<double>(count_ - 1);
+namespace {
+
+/// The percentile rule, once: position p/100·(n − 1) among the n values in order,
+/// linearly between the order statistics either side (kth(k): the k-th smallest).
+template <typename Kth>
+double interpolatedPercentile(std::uint64_t n, double p, const Kth& kth) {
+  if (n == 0) return 0.0;
+  const double position = p / 100.0 * static_cast<double>(n - 1);
   const auto below = static_cast<std::uint64_t>(std::floor(position));
-  const std::uint64_t above = std::min(below + 1, count_ - 1);
-  const double a = orderStatistic(below);
-  return a + (position - static_cast<double>(below)) * (orderStatistic(above) - a);
+  const std::uint64_t above = std::min(below + 1, n - 1);
+  const double a = kth(below);
+  return a + (position - static_cast<double>(below)) * (kth(above) - a);
+}
+
+}  // namespace
+
+double Distribution::percentile(double p) const {
+  return interpolatedPercentile(count_, p, [this](std::uint64_t k) { return orderStatistic(k); });
+}
+
+double sortedPercentile(const std::vector<double>& sorted, double p) {
+  return interpolatedPercentile(sorted.size(), p, [&sorted](std::uint64_t k) { return sorted[k]; });
+}
+
+double percentile(std::vector<double> values, double p) {
+  std::sort(values.begin(), values.end());
+  return sortedPercentile(values, p);
 }
 
 std::vector<std::uint64_t> Distribution::histogram(double lower, double upper, int n) const {

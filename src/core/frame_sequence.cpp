@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/frame_sequence.h"
+#include "sea_target_geolocation/core/frame_sequence.h"
 
 namespace sea_target_geolocation {
 

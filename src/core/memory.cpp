@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/memory.h"
+#include "sea_target_geolocation/core/memory.h"
 
 #include <sys/mman.h>
 

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/core/numbers.h"
 
 #include <algorithm>
 #include <array>

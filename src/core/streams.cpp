@@ -1,10 +1,10 @@
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/streams.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation {
 

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/text.h"
 
 #include <mutex>
 #include <unordered_set>

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/core/validation.h"
 
 #include <cmath>
 

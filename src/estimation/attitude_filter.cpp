@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/attitude_filter.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
 
 #include <Eigen/Geometry>
 

@@ -1,7 +1,5 @@
-#include "sea_target_geolocation/calibration.h"
+#include "sea_target_geolocation/estimation/calibration.h"
 
-#include <GeographicLib/LocalCartesian.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
@@ -14,32 +12,28 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/time_matching.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/geometry/chain.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 namespace sea_target_geolocation {
 
 CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point,
-                                      const InsHeightModel* heights) {
+                                      const InsHeightModel& heights) {
   const Observation& o = point.observation;
-  const double height = heights ? heights->ellipsoidal(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m)
-                                : InsHeightModel(config).ellipsoidal(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m);
-  const GeographicLib::LocalCartesian platform(o.ins.lat_deg, o.ins.lon_deg, height);
+  const double height = heights.ellipsoidal(o.ins.lat_deg, o.ins.lon_deg, o.ins.height_m);
+  const TangentPlane platform(o.ins.lat_deg, o.ins.lon_deg, height);
   Eigen::Vector3d enu;
-  platform.Forward(point.truth.lat_deg, point.truth.lon_deg, point.truth.height_m, enu.x(), enu.y(), enu.z());
+  platform.forward(point.truth.lat_deg, point.truth.lon_deg, point.truth.height_m, enu.x(), enu.y(), enu.z());
   CalibrationVectors v;
   v.range_m = enu.norm();
-  const Eigen::Matrix3d enu_from_body =
-      rotationFromHeadingPitchRoll(deg2rad(o.ins.heading_deg), deg2rad(o.ins.pitch_deg), deg2rad(o.ins.roll_deg));
+  const Chain chain = rayChain(config, o.ins, o.pod);
+  const Eigen::Matrix3d enu_from_body = stageRotation(chain, kInsStage);
   v.body = (enu_from_body.transpose() * enu).normalized();
   v.up = enu_from_body.transpose() * Eigen::Vector3d::UnitZ();
   const CameraModel camera(config.camera);
-  v.pod = (podBaseFromCamera(deg2rad(o.pod.pan_deg), deg2rad(o.pod.tilt_deg), deg2rad(o.pod.roll_deg), config.pod) *
-           camera.rayFromPixel(o.pixel, o.pod.focal_mm))
-              .normalized();
+  v.pod = (stageRotation(chain, kGimbalStage) * camera.rayFromPixel(o.pixel, o.pod.focal_mm)).normalized();
   return v;
 }
 
@@ -337,12 +331,12 @@ void warnings(const std::vector<CalibrationPoint>& points, const Calibration& c,
 
 }  // namespace
 
-CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
-                                        const CalibrationOptions& options) {
+CalibrationResult calibrateInstallation(const Config& config, const GeoidGrids& grids,
+                                        const std::vector<CalibrationPoint>& points, const CalibrationOptions& options) {
   if (points.size() < 2) throw std::invalid_argument("calibration needs at least 2 surveyed points");
   Calibration c;
-  const InsHeightModel heights(config);  // opened once, not per point
-  for (const auto& p : points) c.v.push_back(calibrationVectors(config, p, &heights));
+  const InsHeightModel heights(config, grids.ins);
+  for (const auto& p : points) c.v.push_back(calibrationVectors(config, p, heights));
   c.outlier.assign(points.size(), false);
   markDuplicates(c);
   priorNoise(config, points, c);
@@ -379,38 +373,9 @@ CalibrationResult calibrateInstallation(const Config& config, const std::vector<
   return out;
 }
 
-std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
-                                                const TruthTable& truth, std::size_t& skipped) {
-  // The poses of `process`, without the filter: the calibration wants the raw chain.
-  const PoseTimeline timeline = PoseTimeline::recorded(config, streams, /*with_filter=*/false);
-  std::vector<CalibrationPoint> points;
-  skipped = 0;
-  for (const auto& record : streams.detections) {
-    if (!record.parsed()) {
-      ++skipped;
-      continue;
-    }
-    const Detection& d = record.detection;
-    const ImagePose pose = timeline.at(d.stamp);
-    const auto where = truth.at(d.target_id, d.stamp);
-    if (!pose.ok() || !where) {
-      ++skipped;
-      continue;
-    }
-    CalibrationPoint p;
-    p.id = "t" + std::to_string(d.target_id) + "f" + std::to_string(d.frame);
-    p.observation.ins = *pose.platform;
-    p.observation.pod = pose.pod;
-    p.observation.pixel = d.pixel;
-    p.observation.surface_height_m = where->height_m;
-    p.truth = *where;
-    points.push_back(std::move(p));
-  }
-  return points;
-}
-
-std::vector<double> locationErrors(const Config& config, const std::vector<CalibrationPoint>& points) {
-  const Geolocator locator(config);
+std::vector<double> locationErrors(const Config& config, const GeoidGrids& grids,
+                                   const std::vector<CalibrationPoint>& points) {
+  const Geolocator locator(config, grids);
   std::vector<double> errors;
   LocateOptions options;
   options.uncertainty = false;
@@ -424,11 +389,12 @@ std::vector<double> locationErrors(const Config& config, const std::vector<Calib
   return errors;
 }
 
-std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
+std::vector<CurvePoint> residualVersusPoints(const Config& config, const GeoidGrids& grids,
+                                             const std::vector<CalibrationPoint>& points,
                                              const std::vector<std::size_t>& sizes, int repeats, std::uint64_t seed) {
-  const InsHeightModel heights(config);  // opened once, not per point
+  const InsHeightModel heights(config, grids.ins);
   std::vector<CalibrationVectors> v;
-  for (const auto& p : points) v.push_back(calibrationVectors(config, p, &heights));
+  for (const auto& p : points) v.push_back(calibrationVectors(config, p, heights));
   std::mt19937_64 rng(seed);
   std::vector<CurvePoint> curve;
   for (std::size_t n : sizes) {
@@ -461,53 +427,5 @@ std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::ve
   return curve;
 }
 
-std::string calibrationYaml(const CalibrationResult& r, std::size_t points_given) {
-  YAML::Emitter y;
-  y.SetDoublePrecision(15);
-  y << YAML::Comment("Written by seageo calibrate. Apply with --config base.yaml --config this.yaml.");
-  y << YAML::BeginMap;
-  y << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "heading_deg" << YAML::Value << r.heading_deg;
-  y << YAML::Key << "pitch_deg" << YAML::Value << r.pitch_deg;
-  y << YAML::Key << "roll_deg" << YAML::Value << r.roll_deg;
-  y << YAML::Key << "sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_deg[0] << r.sigma_deg[1]
-    << r.sigma_deg[2] << YAML::EndSeq;
-  y << YAML::EndMap;
-  y << YAML::Key << "calibration" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "points" << YAML::Value << points_given;
-  y << YAML::Key << "used" << YAML::Value << r.used;
-  y << YAML::Key << "quaternion_body_from_pod_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq
-    << r.body_from_pod.w() << r.body_from_pod.x() << r.body_from_pod.y() << r.body_from_pod.z() << YAML::EndSeq;
-  y << YAML::Key << "closed_form_start_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.wahba_heading_deg
-    << r.wahba_pitch_deg << r.wahba_roll_deg << YAML::EndSeq;
-  y << YAML::Key << "rms_deg" << YAML::Value << r.rms_deg;
-  y << YAML::Key << "rms_m" << YAML::Value << r.rms_m;
-  y << YAML::Key << "leave_one_out_rms_deg" << YAML::Value << r.leave_one_out_rms_deg;
-  y << YAML::Key << "leave_one_out_rms_m" << YAML::Value << r.leave_one_out_rms_m;
-  y << YAML::Key << "residual_sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_horizontal_deg
-    << r.sigma_vertical_deg << YAML::EndSeq;
-  y << YAML::Key << "rejected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (const auto& p : r.points) {
-    if (p.outlier) y << p.id;
-  }
-  y << YAML::EndSeq;
-  y << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
-  for (const auto& w : r.warnings) y << w;
-  y << YAML::EndSeq;
-  // Every point's residual for a survey-sized set; for long logs only the outliers.
-  const bool all = r.points.size() <= 1000;
-  y << YAML::Key << (all ? "residuals" : "outlier_residuals") << YAML::Value << YAML::BeginSeq;
-  for (const auto& p : r.points) {
-    if (!all && !p.outlier) continue;
-    y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id << YAML::Key << "deg" << YAML::Value
-      << p.residual_deg << YAML::Key << "m" << YAML::Value << p.residual_m << YAML::Key << "range_m" << YAML::Value
-      << p.range_m << YAML::Key << "leave_one_out_deg" << YAML::Value << p.leave_one_out_deg << YAML::Key << "outlier"
-      << YAML::Value << p.outlier << YAML::EndMap;
-  }
-  y << YAML::EndSeq;
-  y << YAML::EndMap;
-  y << YAML::EndMap;
-  return std::string(y.c_str()) + "\n";
-}
 
 }  // namespace sea_target_geolocation

@@ -1,11 +1,11 @@
-#include "sea_target_geolocation/image_times.h"
+#include "sea_target_geolocation/estimation/image_times.h"
 
 #include <algorithm>
 #include <iterator>
 #include <sstream>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation {
 

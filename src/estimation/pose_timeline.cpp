@@ -1,11 +1,12 @@
-#include "sea_target_geolocation/pose_timeline.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/core/text.h"
+#include "sea_target_geolocation/core/timeline.h"
 
 namespace sea_target_geolocation {
 
@@ -78,9 +79,8 @@ void PoseTimeline::addLineOfSight(const LosSample& sample) { los_.add(sample); }
 void PoseTimeline::runFilter(double assume_ended_until) {
   if (line_of_sight_ != LineOfSight::Filter) return;
   const auto& pods = pod_.samples();
-  auto next = std::upper_bound(pods.begin(), pods.end(), last_filtered_,
-                               [](double t, const PodSample& p) { return t < p.stamp; });
-  for (; next != pods.end(); ++next) {
+  for (auto next = pods.begin() + static_cast<std::ptrdiff_t>(timeline::firstAfter(pods, last_filtered_));
+       next != pods.end(); ++next) {
     const double t = next->stamp;
     const auto ins = ins_.at(t, {ended_ || t <= assume_ended_until, pod_.newest()});
     if (!ins.final) break;

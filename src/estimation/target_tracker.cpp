@@ -1,13 +1,12 @@
-#include "sea_target_geolocation/target_tracker.h"
+#include "sea_target_geolocation/estimation/target_tracker.h"
 
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/uncertainty.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/geometry/uncertainty.h"
 
 namespace sea_target_geolocation {
 
@@ -130,8 +129,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   if (found == tracks_.end()) {
     Track& t = tracks_[m.target_id];
     t.origin = m.position;
-    t.plane = GeographicLib::LocalCartesian(m.position.lat_deg, m.position.lon_deg, m.position.height_m,
-                                            GeographicLib::Geocentric::WGS84());
+    t.plane = TangentPlane(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
     t.first_image = image_;
     hit(t);
@@ -144,7 +142,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     return TrackUpdate::Late;
   }
   double e, n, u;
-  t.plane.Forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
+  t.plane.forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
   const auto [x, P] = predicted(t, m.stamp);
   Eigen::Matrix2d R = m.covariance - m.correlated_covariance;
   R.diagonal() = R.diagonal().cwiseMax(kMinIndependentVariance_m2);
@@ -193,7 +191,7 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
   const auto [x, P] = predicted(t, stamp);
   TrackState s;
   s.stamp = std::max(stamp, t.stamp);
-  t.plane.Reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
+  t.plane.reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
   s.vel_east_mps = x(2);
   s.vel_north_mps = x(3);
   s.position_covariance = P.topLeftCorner<2, 2>() + t.correlated;

@@ -1,14 +1,14 @@
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/memory.h"
-#include "sea_target_geolocation/text.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/core/memory.h"
+#include "sea_target_geolocation/core/text.h"
+#include "sea_target_geolocation/core/timeline.h"
+#include "sea_target_geolocation/core/validation.h"
 
 namespace sea_target_geolocation {
 
@@ -17,17 +17,16 @@ namespace {
 const InsPose& valueOf(const InsSample& s) { return s.pose; }
 const PodAngles& valueOf(const PodSample& s) { return s.pod; }
 const LosAttitude& valueOf(const LosSample& s) { return s.attitude; }
+const Eigen::Quaterniond& valueOf(const OrientationSample& s) { return s.enu_from_base_link; }
 InsPose interpolate(const InsPose& a, const InsPose& b, double w) { return interpolateIns(a, b, w); }
 PodAngles interpolate(const PodAngles& a, const PodAngles& b, double w) { return interpolatePod(a, b, w); }
 LosAttitude interpolate(const LosAttitude& a, const LosAttitude& b, double w) { return interpolateLos(a, b, w); }
+Eigen::Quaterniond interpolate(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double w) {
+  return a.slerp(w, b);
+}
 
 /// a + w·(b − a) along the shorter way round, in degrees.
 double lerpAngle(double a, double b, double w) { return a + w * wrapDeg180(b - a); }
-
-template <typename Sample>
-bool byStamp(double t, const Sample& s) {
-  return t < s.stamp;
-}
 
 }  // namespace
 
@@ -39,6 +38,13 @@ const char* sampleProblem(const LosSample& s) {
   if (!std::isfinite(a.heading_deg) || !std::isfinite(a.pitch_deg) || !std::isfinite(a.roll_deg)) {
     return "line-of-sight attitude not a number";
   }
+  return nullptr;
+}
+
+const char* sampleProblem(const OrientationSample& s) {
+  if (!std::isfinite(s.stamp)) return "orientation stamp not a number";
+  const double norm = s.enu_from_base_link.norm();
+  if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-3) return "orientation not a unit quaternion";
   return nullptr;
 }
 
@@ -116,7 +122,7 @@ void Track<Sample>::add(Sample s) {
   }
   // Late: in stamp order, as sorting the recording would have put it; a repeated stamp
   // keeps the first.
-  const auto at = std::upper_bound(samples_.begin(), samples_.end(), s.stamp, byStamp<Sample>);
+  const auto at = samples_.begin() + static_cast<std::ptrdiff_t>(timeline::firstAfter(samples_, s.stamp));
   if (at != samples_.begin() && (at - 1)->stamp == s.stamp) {
     ++repairs_.duplicates;
     return;
@@ -138,32 +144,24 @@ void Track<Sample>::addRefused(double stamp, const char* why) {
   message = "a sample needed at this time was refused: ";
   message += why;
   const RefusedSample r{stamp, internText(message)};
-  const auto at = std::upper_bound(refused_.begin(), refused_.end(), stamp,
-                                   [](double t, const RefusedSample& x) { return t < x.stamp; });
-  refused_.insert(at, r);
+  refused_.insert(refused_.begin() + static_cast<std::ptrdiff_t>(timeline::firstAfter(refused_, stamp)), r);
 }
 
 template <typename Sample>
 void Track<Sample>::forgetBefore(double t) {
-  samples_.erase(samples_.begin(), std::lower_bound(samples_.begin(), samples_.end(), t,
-                                                    [](const Sample& s, double v) { return s.stamp < v; }));
-  refused_.erase(refused_.begin(), std::lower_bound(refused_.begin(), refused_.end(), t,
-                                                    [](const RefusedSample& s, double v) { return s.stamp < v; }));
+  samples_.erase(samples_.begin(), samples_.begin() + static_cast<std::ptrdiff_t>(timeline::firstAtOrAfter(samples_, t)));
+  refused_.erase(refused_.begin(), refused_.begin() + static_cast<std::ptrdiff_t>(timeline::firstAtOrAfter(refused_, t)));
 }
 
 template <typename Sample>
 std::size_t Track<Sample>::bracket(double t) const {
-  const auto upper = std::upper_bound(samples_.begin(), samples_.end(), t, byStamp<Sample>);
-  const std::size_t i = static_cast<std::size_t>(upper - samples_.begin());
-  if (i == 0) return 0;
-  return std::min(i - 1, samples_.size() - 2);
+  return timeline::pairAround(samples_, t);
 }
 
 template <typename Sample>
 const char* Track<Sample>::refusedBetween(double from, double to) const {
-  const auto first = std::upper_bound(refused_.begin(), refused_.end(), from,
-                                      [](double t, const RefusedSample& r) { return t < r.stamp; });
-  return first != refused_.end() && first->stamp < to ? first->why : nullptr;
+  const std::size_t first = timeline::firstAfter(refused_, from);
+  return first < refused_.size() && refused_[first].stamp < to ? refused_[first].why : nullptr;
 }
 
 // --- Matcher --------------------------------------------------------------------------
@@ -317,8 +315,10 @@ Matched<Value> Matcher<Sample, Value>::single(double t, const Horizon& h) const 
 template class Track<InsSample>;
 template class Track<PodSample>;
 template class Track<LosSample>;
+template class Track<OrientationSample>;
 template class Matcher<InsSample, InsPose>;
 template class Matcher<PodSample, PodAngles>;
 template class Matcher<LosSample, LosAttitude>;
+template class Matcher<OrientationSample, Eigen::Quaterniond>;
 
 }  // namespace sea_target_geolocation

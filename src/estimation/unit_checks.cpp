@@ -1,9 +1,10 @@
-#include "sea_target_geolocation/unit_checks.h"
+#include "sea_target_geolocation/estimation/unit_checks.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 

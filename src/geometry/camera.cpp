@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/geometry/camera.h"
 
 #include <opencv2/calib3d.hpp>
 

@@ -1,12 +1,12 @@
-#include "sea_target_geolocation/frame_chain.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
 
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 
 #include <stdexcept>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/core/validation.h"
+
+#include "sea_target_geolocation/geometry/chain.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 
@@ -47,9 +47,9 @@ Eigen::Isometry3d pose(const Eigen::Matrix3d& rotation, const Eigen::Vector3d& t
 
 
 FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const InsPose& ins, const PodAngles& pod) {
-  const Geolocator locator(config, makeGeoidModel("ellipsoid"));
-  if (!locator.prepare(ins, pod).ok()) throw std::invalid_argument("INS pose or pod angles out of range");
+  if (invalidIns(ins) || invalidPod(pod)) throw std::invalid_argument("INS pose or pod angles out of range");
   const Eigen::Matrix3d flu = rfuFromFlu();
+  const Chain chain = rayChain(config, ins, pod);
   FrameChain c;
   Eigen::Vector3d datum_ecef, platform_ecef;
   const Eigen::Matrix3d ecef_from_datum_enu = ecefFromEnu(datum.lat_deg, datum.lon_deg, datum.height_m, datum_ecef);
@@ -58,14 +58,10 @@ FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const In
   // The INS attitude is relative to the ENU at the platform, which is turned from the
   // map's ENU by the difference of the two positions on the ellipsoid.
   const Eigen::Matrix3d map_from_platform_enu = ecef_from_datum_enu.transpose() * ecef_from_platform_enu;
-  const Eigen::Matrix3d enu_from_body_rfu =
-      rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg));
-  c.map_from_base_link =
-      pose(map_from_platform_enu * enu_from_body_rfu * flu, ecef_from_datum_enu.transpose() * (platform_ecef - datum_ecef));
+  c.map_from_base_link = pose(map_from_platform_enu * stageRotation(chain, kInsStage) * flu,
+                              ecef_from_datum_enu.transpose() * (platform_ecef - datum_ecef));
   // Every other frame is the FLU twin of its RFU frame in the core: R_flu = Fᵀ·R_rfu·F.
-  const Eigen::Matrix3d installation = rotationFromHeadingPitchRoll(
-      deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg), deg2rad(config.install.roll_deg));
-  c.base_link_from_pod_base = pose(flu.transpose() * installation * flu);
+  c.base_link_from_pod_base = pose(flu.transpose() * stageRotation(chain, kInstallationStage) * flu);
   gimbalTransforms(config, pod, c.pod_base_from_pod_pan, c.pod_pan_from_pod_camera);
   // Optical: x right = −y_flu, y down = −z_flu, z forward = x_flu.
   Eigen::Matrix3d optical;
@@ -79,11 +75,14 @@ FrameChain frameChain(const Config& config, const GeodeticPoint& datum, const In
 void gimbalTransforms(const Config& config, const PodAngles& pod, Eigen::Isometry3d& pod_base_from_pod_pan,
                       Eigen::Isometry3d& pod_pan_from_pod_camera) {
   const Eigen::Matrix3d flu = rfuFromFlu();
-  pod_base_from_pod_pan = pose(flu.transpose() * Az(config.pod.pan * deg2rad(pod.pan_deg)) * flu);
-  // The gimbal roll (SPEC §10) turns the camera about its own forward axis after the
-  // tilt: folded into pod_pan → pod_camera, so the frame names stay those of SPEC §6.
-  pod_pan_from_pod_camera = pose(flu.transpose() * Ax(config.pod.tilt * deg2rad(pod.tilt_deg)) *
-                                 Ay(config.pod.roll * deg2rad(pod.roll_deg)) * flu);
+  const Chain chain = rayChain(config, InsPose{}, pod);
+  // pod_pan is the frame after the pan step; the tilt and the gimbal roll (which turns
+  // the camera about its own forward axis) fold into pod_pan → pod_camera, so that the
+  // frame names stay those of the TF tree (docs/ros.md).
+  pod_base_from_pod_pan = pose(flu.transpose() * chain[kGimbalStage.begin].rotation() * flu);
+  Eigen::Matrix3d pan_from_camera = flu.transpose();
+  for (int k = kGimbalStage.begin + 1; k < kGimbalStage.end; ++k) pan_from_camera = pan_from_camera * chain[k].rotation();
+  pod_pan_from_pod_camera = pose(pan_from_camera * flu);
 }
 
 Eigen::Vector3d opticalRay(const CameraModel& camera, const Pixel& pixel, double focal_mm) {

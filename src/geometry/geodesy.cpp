@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>

@@ -1,15 +1,14 @@
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
 
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/Geodesic.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/core/validation.h"
+#include "sea_target_geolocation/geometry/chain.h"
 
 namespace sea_target_geolocation {
 
@@ -19,7 +18,6 @@ double Geolocation::rayElevationDeg() const { return rad2deg(std::asin(std::clam
 
 namespace {
 
-const GeographicLib::Geocentric& earth() { return GeographicLib::Geocentric::WGS84(); }
 
 /// ECEF → geodetic, with the ENU basis at that point as the columns of ecef_from_enu.
 void geodeticFromEcef(const Eigen::Vector3d& p, double& lat, double& lon, double& h,
@@ -42,11 +40,23 @@ constexpr double kRangeTolerance_m = 1e-4;
 
 
 
-Geolocator::Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid)
+namespace {
+
+std::shared_ptr<const GeoidModel> surfaceGrid(const Config& config, const GeoidGrids& grids) {
+  if (!grids.surface && config.surface.model != "ellipsoid") {
+    throw std::invalid_argument("Geolocator: no grid given for surface.model " + config.surface.model);
+  }
+  return grids.surface ? grids.surface : ellipsoidGeoid();
+}
+
+}  // namespace
+
+Geolocator::Geolocator(const Config& config, const GeoidGrids& grids)
     : config_(config),
+      grids_(grids),
       camera_(config.camera),
-      surface_(geoid ? SurfaceModel(std::move(geoid), config.surface.offset_m) : SurfaceModel(config.surface)),
-      ins_heights_(config, surface_.geoidPointer(), config.surface.model) {
+      surface_(surfaceGrid(config, grids), config.surface.offset_m),
+      ins_heights_(config, grids.ins) {
   const SigmaConfig& s = config.sigmas;
   const auto install = config.installSigmaDeg();
   sigmas_[kInsEast] = s.insHorizontal();
@@ -99,23 +109,15 @@ PoseGeometry Geolocator::prepare(const InsPose& ins, const PodAngles& pod) const
 
   g.ecef_from_enu = ecefFromEnu(g.lat_deg, g.lon_deg, g.height_m, g.ecef);
 
-  // The chain of SPEC §2 and §10: C_enu←B · C_B←P · C_P←C, nine elementary rotations.
-  const GimbalSigns& sign = config_.pod;
-  const std::array<Axis, kChainAngles> axis{Axis::Z, Axis::X, Axis::Y, Axis::Z, Axis::X,
-                                            Axis::Y, Axis::Z, Axis::X, Axis::Y};
-  const std::array<double, kChainAngles> sense{-1, +1, +1, -1, +1, +1, sign.pan, sign.tilt, sign.roll};
-  const std::array<double, kChainAngles> angle{
-      deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg),
-      deg2rad(config_.install.heading_deg), deg2rad(config_.install.pitch_deg), deg2rad(config_.install.roll_deg),
-      deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), deg2rad(pod.roll_deg)};
-  // d = L_k · A_k(s_k·a_k) · R_k · r with L_k the product left of factor k, so
+  // d = L_k · A_k(s_k·a_k) · R_k · r with L_k the product left of step k, so
   // ∂d/∂a_k = L_k·s_k[e_k]×·A_k·R_k·r = (s_k·L_k·e_k) × d: each angle turns the ray
   // about its own axis carried into ENU by the rotations left of it.
+  const Chain chain = rayChain(config_, ins, pod);
   Eigen::Matrix3d left = Eigen::Matrix3d::Identity();
   for (int k = 0; k < kChainAngles; ++k) {
-    const int column = static_cast<int>(axis[k]);
-    g.rotation_axis_ecef[k] = g.ecef_from_enu * (sense[k] * left.col(column));
-    left = left * elementaryRotation(axis[k], sense[k] * angle[k]);
+    const ChainStep& step = chain[k];
+    g.rotation_axis_ecef[k] = g.ecef_from_enu * (step.sense * left.col(static_cast<int>(step.axis)));
+    left = left * step.rotation();
   }
   g.enu_from_camera = left;
   g.ecef_from_camera = g.ecef_from_enu * left;
@@ -221,8 +223,8 @@ class Ray {
   /// First guess: the near forward crossing of the ellipsoid inflated by @p c metres
   /// (exact for surface.model = ellipsoid with no offset).
   std::optional<double> inflatedEllipsoidCrossing(double c) const {
-    const double a = earth().EquatorialRadius() + c;
-    const double b = earth().EquatorialRadius() * (1.0 - earth().Flattening()) + c;
+    const double a = wgs84EquatorialRadius() + c;
+    const double b = wgs84EquatorialRadius() * (1.0 - wgs84Flattening()) + c;
     const Eigen::Vector3d& q = q_;
     const Eigen::Vector3d& d = d_;
     const double qa = (d.x() * d.x() + d.y() * d.y()) / (a * a) + d.z() * d.z() / (b * b);
@@ -246,7 +248,7 @@ class Ray {
     s.p = q_ + t * d_;
     const double rho = std::hypot(s.p.x(), s.p.y());
     if (!(rho > 1.0)) return std::nullopt;
-    const double f = earth().Flattening();
+    const double f = wgs84Flattening();
     const double one_minus_e2 = (1.0 - f) * (1.0 - f);
     s.g.lat_deg = rad2deg(std::atan2(s.p.z(), one_minus_e2 * rho));
     s.g.lon_deg = rad2deg(std::atan2(s.p.y(), s.p.x()));
@@ -363,15 +365,15 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
     const double t = depth / ray_enu.z();
     // Flat earth has no horizon: past the real one (√(H·(2R + H)) for a height H above
     // the surface) its answer is not a place on the sea at all.
-    const double above = -depth, radius = earth().EquatorialRadius();
+    const double above = -depth, radius = wgs84EquatorialRadius();
     if (t * std::hypot(ray_enu.x(), ray_enu.y()) > std::sqrt(std::max(0.0, above * (2.0 * radius + above)))) {
       out.status = Status::NoIntersection;
       out.detail = "flat-earth intersection beyond the horizon";
       return out;
     }
-    const GeographicLib::LocalCartesian local(pose.lat_deg, pose.lon_deg, pose.height_m, earth());
+    const TangentPlane local(pose.lat_deg, pose.lon_deg, pose.height_m);
     const Eigen::Vector3d p = t * ray_enu;
-    local.Reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
+    local.reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
     hit.hit = true;
     hit.range_m = t;
     hit.ecef = pose.ecef + t * direction;

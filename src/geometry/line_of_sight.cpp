@@ -1,14 +1,13 @@
-#include "sea_target_geolocation/line_of_sight.h"
+#include "sea_target_geolocation/geometry/line_of_sight.h"
 
 #include <Eigen/Geometry>
+
+#include "sea_target_geolocation/geometry/chain.h"
 
 namespace sea_target_geolocation {
 
 Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod) {
-  return rotationFromHeadingPitchRoll(deg2rad(ins.heading_deg), deg2rad(ins.pitch_deg), deg2rad(ins.roll_deg)) *
-         rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
-                                      deg2rad(config.install.roll_deg)) *
-         podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), deg2rad(pod.roll_deg), config.pod);
+  return enuFromCameraRotation(rayChain(config, ins, pod));
 }
 
 LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& r) {

@@ -1,12 +1,11 @@
-#include "sea_target_geolocation/map_shapes.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
 
-#include <GeographicLib/Geodesic.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <optional>
 
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 
@@ -20,7 +19,7 @@ std::vector<GeodeticPoint> ringAround(const GeodeticPoint& centre, const std::fu
   for (int k = 0; k < segments; ++k) {
     const double azimuth = k == 0 ? 0.0 : 360.0 - k * step;  // north, then west: counter-clockwise
     GeodeticPoint p{0.0, 0.0, centre.height_m};
-    GeographicLib::Geodesic::WGS84().Direct(centre.lat_deg, centre.lon_deg, azimuth, radius_m(azimuth), p.lat_deg,
+    geodesicDirect(centre.lat_deg, centre.lon_deg, azimuth, radius_m(azimuth), p.lat_deg,
                                             p.lon_deg);
     ring.push_back(p);
   }
@@ -30,7 +29,7 @@ std::vector<GeodeticPoint> ringAround(const GeodeticPoint& centre, const std::fu
 
 GeodeticPoint pointAlong(const GeodeticPoint& start, double azimuth_deg, double distance_m) {
   GeodeticPoint p{0.0, 0.0, start.height_m};
-  GeographicLib::Geodesic::WGS84().Direct(start.lat_deg, start.lon_deg, azimuth_deg, distance_m, p.lat_deg, p.lon_deg);
+  geodesicDirect(start.lat_deg, start.lon_deg, azimuth_deg, distance_m, p.lat_deg, p.lon_deg);
   return p;
 }
 

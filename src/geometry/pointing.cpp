@@ -1,9 +1,9 @@
-#include "sea_target_geolocation/pointing.h"
+#include "sea_target_geolocation/geometry/pointing.h"
 
 #include <cmath>
 
-#include "sea_target_geolocation/geodesy.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cmath>
 
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
 
 namespace sea_target_geolocation {
 

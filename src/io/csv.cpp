@@ -1,6 +1,6 @@
-#include "sea_target_geolocation/csv.h"
+#include "sea_target_geolocation/io/csv.h"
 
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/text.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>

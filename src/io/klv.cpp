@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/klv.h"
+#include "sea_target_geolocation/io/klv.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <iterator>
 #include <type_traits>
 
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/streams.h"
 
 #include <dlfcn.h>
 

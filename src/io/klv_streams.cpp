@@ -1,14 +1,17 @@
-#include "sea_target_geolocation/klv_streams.h"
+#include "sea_target_geolocation/io/klv_streams.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "sea_target_geolocation/distribution.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/rotations.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/core/distribution.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/timeline.h"
+#include "sea_target_geolocation/geometry/chain.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 
@@ -129,12 +132,9 @@ KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_pa
 
 std::optional<double> KlvInput::frameCentreHeightAt(double stamp) const {
   // Packets come in time order (a recording): the last one at or before the stamp.
-  const auto after = std::upper_bound(producer.begin(), producer.end(), stamp,
-                                      [](double t, const KlvProducerView& v) { return t < v.stamp; });
-  if (after == producer.begin()) return std::nullopt;
-  const auto& view = *std::prev(after);
-  if (!view.frame_centre) return std::nullopt;
-  return view.frame_centre->height_m;
+  const KlvProducerView* view = timeline::lastAtOrBefore(producer, stamp);
+  if (!view || !view->frame_centre) return std::nullopt;
+  return view->frame_centre->height_m;
 }
 
 std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const Config& config) {
@@ -177,7 +177,7 @@ std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const std::s
 }
 
 std::vector<KlvConsistency> klvConsistency(const Config& config, const KlvInput& input) {
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const Pixel centre{config.camera.principalU(), config.camera.principalV()};
   std::vector<KlvConsistency> rows;
   for (const auto& view : input.producer) {
@@ -265,17 +265,16 @@ klv::UasPacket klvPacketOf(const Config& config, const Geolocator& locator, doub
   k.platform_roll_deg = ins.roll_deg;
   k.sensor_lat_deg = ins.lat_deg;
   k.sensor_lon_deg = ins.lon_deg;
-  const InsHeightModel heights(config);
+  const InsHeightModel& heights = locator.insHeights();  // (the same configuration)
   const double hae = heights.ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);
   const auto geoid = makeGeoidModel(config.ins_geoid);
   k.sensor_hae_m = hae;
   k.sensor_msl_m = hae - geoid->undulation(ins.lat_deg, ins.lon_deg);
   // The gimbal as ST 0601 has it: the camera's attitude in the platform frame, in the
   // same Euler form (identity installation, azimuth clockwise).
+  const Chain chain = rayChain(config, ins, pod);
   const Eigen::Matrix3d body_from_camera =
-      rotationFromHeadingPitchRoll(deg2rad(config.install.heading_deg), deg2rad(config.install.pitch_deg),
-                                   deg2rad(config.install.roll_deg)) *
-      podBaseFromCamera(deg2rad(pod.pan_deg), deg2rad(pod.tilt_deg), deg2rad(pod.roll_deg), config.pod);
+      stageRotation(chain, kInstallationStage) * stageRotation(chain, kGimbalStage);
   const auto hpr = headingPitchRollFromRotation(body_from_camera);
   k.relative_azimuth_deg = wrapDeg360(rad2deg(hpr.heading_rad));
   k.relative_elevation_deg = rad2deg(hpr.pitch_rad);

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
 
 #include <cmath>
 #include <limits>

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/io/lcm_log.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -11,9 +11,9 @@
 #include <limits>
 #include <map>
 
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation {
 

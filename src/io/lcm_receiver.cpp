@@ -1,6 +1,6 @@
-#include "sea_target_geolocation/lcm_receiver.h"
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/io/lcm_receiver.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/core/validation.h"
 
 #include <lcm/lcm-cpp.hpp>
 

@@ -1,7 +1,7 @@
-#include "sea_target_geolocation/observations.h"
+#include "sea_target_geolocation/io/observations.h"
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,29 +11,31 @@
 namespace sea_target_geolocation {
 
 ObservationColumns observationColumns(const CsvReader& table, bool require_truth) {
+  using namespace csv_schema;
+  const auto at = findColumns(table, kObservations);
   ObservationColumns c;
-  c.id = table.requireColumn("id");
-  c.lat = table.requireColumn("ins_lat_deg");
-  c.lon = table.requireColumn("ins_lon_deg");
-  c.height = table.requireColumn("ins_height_m");
-  c.heading = table.requireColumn("heading_deg");
-  c.pitch = table.requireColumn("pitch_deg");
-  c.roll = table.requireColumn("roll_deg");
-  c.pan = table.requireColumn("pan_deg");
-  c.tilt = table.requireColumn("tilt_deg");
-  c.focal = table.requireColumn("focal_mm");
-  c.u = table.requireColumn("u_px");
-  c.v = table.requireColumn("v_px");
-  c.surface = table.column("surface_height_m");
-  c.pod_roll = table.column("pod_roll_deg");
+  c.id = *at[kObsId];
+  c.lat = *at[kObsLat];
+  c.lon = *at[kObsLon];
+  c.height = *at[kObsHeight];
+  c.heading = *at[kObsHeading];
+  c.pitch = *at[kObsPitch];
+  c.roll = *at[kObsRoll];
+  c.pan = *at[kObsPan];
+  c.tilt = *at[kObsTilt];
+  c.focal = *at[kObsFocal];
+  c.u = *at[kObsU];
+  c.v = *at[kObsV];
+  c.surface = at[kObsSurface];
+  c.pod_roll = at[kObsPodRoll];
   if (require_truth) {
-    c.truth_lat = table.requireColumn("truth_lat_deg");
-    c.truth_lon = table.requireColumn("truth_lon_deg");
-    c.truth_height = table.requireColumn("truth_height_m");
+    c.truth_lat = table.requireColumn(kObservations[kObsTruthLat].name);
+    c.truth_lon = table.requireColumn(kObservations[kObsTruthLon].name);
+    c.truth_height = table.requireColumn(kObservations[kObsTruthHeight].name);
   } else {
-    c.truth_lat = table.column("truth_lat_deg");
-    c.truth_lon = table.column("truth_lon_deg");
-    c.truth_height = table.column("truth_height_m");
+    c.truth_lat = at[kObsTruthLat];
+    c.truth_lon = at[kObsTruthLon];
+    c.truth_height = at[kObsTruthHeight];
     if (c.truth_lat.has_value() != c.truth_lon.has_value() || c.truth_lat.has_value() != c.truth_height.has_value()) {
       throw CsvError(table.origin() + ": truth needs all three columns truth_lat_deg, truth_lon_deg, truth_height_m");
     }

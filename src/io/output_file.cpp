@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/io/output_file.h"
 
 #include <dirent.h>
 #include <fcntl.h>

@@ -10,10 +10,10 @@
 #include <string>
 #include <string_view>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/output_file.h"
-#include "sea_target_geolocation/text.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/output_file.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation::csv_rows {
 

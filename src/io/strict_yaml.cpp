@@ -1,4 +1,4 @@
-#include "strict_yaml.h"
+#include "sea_target_geolocation/io/strict_yaml.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,11 +1,12 @@
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/io/truth.h"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "row_parser.h"
-#include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/core/timeline.h"
+#include "sea_target_geolocation/io/stream_csv.h"
 
 namespace sea_target_geolocation {
 
@@ -50,26 +51,9 @@ std::optional<TruthTable::Bracket> TruthTable::bracket(std::int64_t target_id, d
   const auto& track = target.track;
   if (target.is_static || track.size() == 1) return Bracket{&target, 0, 0.0, true};
   if (!(stamp >= track.front().stamp && stamp <= track.back().stamp)) return std::nullopt;  // (NaN too)
-  // The first entry after stamp. A simulated or logged track is sampled at a steady
-  // rate: its place guessed from the stamp is right or next to it; else a search.
-  const auto after = [stamp](const Entry& e) { return stamp < e.stamp; };
+  // A simulated or logged track is sampled at a steady rate.
   const std::size_t n = track.size();
-  const double span = track.back().stamp - track.front().stamp;
-  std::size_t upper = n;
-  if (span > 0.0) {
-    const auto guess = static_cast<std::size_t>((stamp - track.front().stamp) / span * static_cast<double>(n - 1)) + 1;
-    for (std::size_t k = guess > 1 ? guess - 1 : 1; k < std::min(n, guess + 2); ++k) {
-      if (after(track[k]) && !after(track[k - 1])) {
-        upper = k;
-        break;
-      }
-    }
-  }
-  if (upper == n) {
-    upper = static_cast<std::size_t>(std::upper_bound(track.begin(), track.end(), stamp,
-                                                      [](double t, const Entry& e) { return t < e.stamp; }) -
-                                     track.begin());
-  }
+  const std::size_t upper = timeline::firstAfterSteady(track, stamp);
   if (upper == n) return Bracket{&target, n - 1, 0.0, true};
   const Entry& b = track[upper];
   const Entry& a = track[upper - 1];
@@ -109,9 +93,10 @@ std::optional<GeodeticEcefPoint> TruthTable::ecefAt(std::int64_t target_id, doub
 
 TruthTable readTruthCsv(const std::string& path) {
   CsvReader reader = CsvReader::open(path);
-  const std::size_t c_id = reader.requireColumn("target_id"), c_lat = reader.requireColumn("lat_deg"),
-                    c_lon = reader.requireColumn("lon_deg"), c_h = reader.requireColumn("height_m");
-  const auto c_stamp = reader.column("stamp");
+  using namespace csv_schema;
+  const auto c = findColumns(reader, kTruth);
+  const std::size_t c_id = *c[kTruthTarget], c_lat = *c[kTruthLat], c_lon = *c[kTruthLon], c_h = *c[kTruthHeight];
+  const auto c_stamp = c[kTruthStamp];
   TruthTable truth;
   std::map<std::int64_t, std::size_t> first_line;  // without stamps, one row per target
   CsvRow row;
@@ -144,7 +129,8 @@ TruthTable readTruthCsv(const std::string& path) {
 void writeTruthCsv(const std::string& path, const TruthTable& truth) {
   bool moving = false;
   for (auto id : truth.targets()) moving |= !truth.isStatic(id);
-  std::string text = moving ? "stamp,target_id,lat_deg,lon_deg,height_m\n" : "target_id,lat_deg,lon_deg,height_m\n";
+  using namespace csv_schema;
+  std::string text = moving ? csvHeader(kTruth) : csvHeader(kTruth, {kTruthStamp});
   for (auto id : truth.targets()) {
     for (const auto& e : truth.track(id)) {
       if (moving) {
@@ -152,11 +138,11 @@ void writeTruthCsv(const std::string& path, const TruthTable& truth) {
         text += ',';
       }
       text += std::to_string(id) + ',';
-      appendFixed(text, e.point.lat_deg, precision::kLatLon);
+      appendFixed(text, e.point.lat_deg, kTruth[kTruthLat].decimals);
       text += ',';
-      appendFixed(text, e.point.lon_deg, precision::kLatLon);
+      appendFixed(text, e.point.lon_deg, kTruth[kTruthLon].decimals);
       text += ',';
-      appendFixed(text, e.point.height_m, precision::kHeight);
+      appendFixed(text, e.point.height_m, kTruth[kTruthHeight].decimals);
       text += '\n';
     }
   }

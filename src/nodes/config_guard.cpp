@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/ros/standard_inputs.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "config_guard");

@@ -1,4 +1,4 @@
-#include "sea_target_geolocation/image_annotation.h"
+#include "sea_target_geolocation/reporting/image_annotation.h"
 
 #include <opencv2/imgproc.hpp>
 

@@ -1,16 +1,16 @@
-#include "sea_target_geolocation/map_writer.h"
+#include "sea_target_geolocation/reporting/map_writer.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/map_shapes.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/report.h"
-#include "sea_target_geolocation/results_writer.h"
-#include "sea_target_geolocation/rotations.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/thinning.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/reporting/report.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/thinning.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
 

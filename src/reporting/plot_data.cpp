@@ -1,13 +1,13 @@
-#include "sea_target_geolocation/plot_data.h"
+#include "sea_target_geolocation/reporting/plot_data.h"
 
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <utility>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/rotations.h"
-#include "sea_target_geolocation/thinning.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/core/thinning.h"
 
 namespace sea_target_geolocation {
 

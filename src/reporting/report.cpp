@@ -1,33 +1,13 @@
-#include "sea_target_geolocation/report.h"
+#include "sea_target_geolocation/reporting/report.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
 
 namespace sea_target_geolocation {
-
-double percentile(std::vector<double> values, double p) {
-  std::sort(values.begin(), values.end());
-  return sortedPercentile(values, p);
-}
-
-namespace {
-
-/// The order statistic below position p of n values (sortedPercentile's lower index).
-std::size_t indexBelow(std::size_t n, double p) { return static_cast<std::size_t>(std::floor(p / 100.0 * (n - 1))); }
-
-}  // namespace
-
-double sortedPercentile(const std::vector<double>& values, double p) {
-  if (values.empty()) return 0.0;
-  const double position = p / 100.0 * (values.size() - 1);
-  const std::size_t below = indexBelow(values.size(), p);
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - below) * (values[above] - values[below]);
-}
 
 
 void ProcessReport::add(const DetectionOutcome& o) {
@@ -43,7 +23,7 @@ void ProcessReport::add(const DetectionOutcome& o) {
     last_id_ = id;
   }
   for (Group* g : {&overall_, last_target_}) {
-    ++g->counts[static_cast<int>(o.result.status)];
+    ++g->counts[statusIndex(o.result.status)];
     if (o.error) g->inside_cep95 += o.error->error_m <= o.result.cep95_m;
   }
   if (o.error) {
@@ -91,7 +71,7 @@ void ProcessReport::setFilter(const FilterConfig& config, const NisStatistics& n
   if (unfiltered) unfiltered_ = *unfiltered;
 }
 
-void ProcessReport::setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run) {
+void ProcessReport::setStreams(const RecordedStreams& streams, const RunSummary& run) {
   ins_samples_ = run.ins_used;
   pod_samples_ = run.pod_used;
   rejected_ins_ = streams.rejected_ins;
@@ -116,7 +96,19 @@ std::uint64_t ProcessReport::total() const {
 
 namespace {
 
-const Status kStatuses[] = {Status::Ok, Status::NoIntersection, Status::NoPose, Status::InvalidInput};
+/// " | OK | NO_INTERSECTION | …": a table's status columns.
+std::string statusColumns() {
+  std::string out;
+  for (Status s : kStatuses) out += std::string(" | ") + statusName(s);
+  return out;
+}
+
+/// "---:|" for each of @p n right-aligned columns.
+std::string alignedRight(std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += "---:|";
+  return out;
+}
 
 std::string targetName(std::int64_t id) {
   if (id == ProcessReport::kOtherTargets) return "(ids beyond the first " + std::to_string(ProcessReport::kMaxTargets) + ")";
@@ -136,7 +128,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   }
   md << targetsMarkdown(tracks_, tracks_ != nullptr);
   md << "## Overall\n\n";
-  md << "| detections | located | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT |\n|---:|---:|---:|---:|---:|---:|\n";
+  md << "| detections | located" << statusColumns() << " |\n|---:|---:|" << alignedRight(kStatusCount) << "\n";
   md << "| " << total() << " | " << fixed(total() ? 100.0 * count(Status::Ok) / total() : 0.0, 1) << " %";
   for (Status s : kStatuses) md << " | " << count(s);
   md << " |\n\n";
@@ -147,13 +139,13 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
        << fixed(100 * g.rel_errors.percentile(95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
        << " % of errors inside their reported 95 % circle.\n\n";
   }
-  md << "## Per target\n\n| target | detections | OK | NO_INTERSECTION | NO_POSE | INVALID_INPUT | median error m | p95 error m | median rel. | p95 rel. |\n"
-        "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "## Per target\n\n| target | detections" << statusColumns()
+     << " | median error m | p95 error m | median rel. | p95 rel. |\n|---:|---:|" << alignedRight(kStatusCount + 4) << "\n";
   for (const auto& [id, t] : targets_) {
     std::uint64_t n = 0;
     for (auto c : t.counts) n += c;
     md << "| " << targetName(id) << " | " << n;
-    for (Status s : kStatuses) md << " | " << t.counts[static_cast<int>(s)];
+    for (Status s : kStatuses) md << " | " << t.counts[statusIndex(s)];
     if (t.errors_m.empty()) {
       md << " | – | – | – | – |\n";
     } else {
@@ -239,10 +231,10 @@ void appendJsonCounts(std::string& j, const std::map<std::string, std::uint64_t>
 
 void appendJsonGroup(std::string& out, const ProcessReport::Group& g) {
   out += "{\"counts\": {";
-  for (std::size_t i = 0; i < 4; ++i) {
+  for (std::size_t i = 0; i < kStatusCount; ++i) {
     out += i ? ", " : "";
     appendJsonString(out, statusName(kStatuses[i]));
-    out += ": " + std::to_string(g.counts[static_cast<int>(kStatuses[i])]);
+    out += ": " + std::to_string(g.counts[i]);
   }
   out += "}, \"with_truth\": " + std::to_string(g.errors_m.size());
   if (!g.errors_m.empty()) {

@@ -1,11 +1,11 @@
-#include "sea_target_geolocation/results_writer.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
 

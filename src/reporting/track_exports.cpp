@@ -1,12 +1,11 @@
-#include "sea_target_geolocation/track_exports.h"
+#include "sea_target_geolocation/reporting/track_exports.h"
 
-#include <GeographicLib/Geodesic.hpp>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <vector>
 
-#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/core/numbers.h"
 
 namespace sea_target_geolocation {
 
@@ -89,7 +88,6 @@ std::string tracksGpx(const TrackLog& tracks) {
 }
 
 void appendNmea(std::string& out, const TrackLog::Row& row) {
-  const GeographicLib::Geodesic& earth = GeographicLib::Geodesic::WGS84();
   {
     const TrackState& s = row.state;
     char number[4];
@@ -100,7 +98,7 @@ void appendNmea(std::string& out, const TrackLog::Row& row) {
     out += sentence(std::string("IITLL,") + number + "," + nmeaAngle(s.position.lat_deg, true) +
                     "," + nmeaAngle(s.position.lon_deg, false) + "," + name + "," + time + "," + status + ",");
     double distance_m, azimuth_deg, back_azimuth_deg;
-    earth.Inverse(row.platform.lat_deg, row.platform.lon_deg, s.position.lat_deg, s.position.lon_deg, distance_m,
+    geodesicInverse(row.platform.lat_deg, row.platform.lon_deg, s.position.lat_deg, s.position.lon_deg, distance_m,
                   azimuth_deg, back_azimuth_deg);
     double bearing = std::fmod(azimuth_deg + 360.0, 360.0);
     if (bearing >= 359.95) bearing = 0.0;  // would print as 360.0

@@ -1,14 +1,12 @@
-#include "sea_target_geolocation/track_log.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 
-#include <GeographicLib/Geocentric.hpp>
-#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/map_shapes.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/stream_csv.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/io/stream_csv.h"
 
 namespace sea_target_geolocation {
 
@@ -19,9 +17,9 @@ constexpr double kTruthVelocitySpan_s = 1.0;
 
 /// East/north of @p p on the tangent plane at @p at.
 Eigen::Vector2d eastNorth(const GeodeticPoint& at, const GeodeticPoint& p) {
-  const GeographicLib::LocalCartesian plane(at.lat_deg, at.lon_deg, at.height_m, GeographicLib::Geocentric::WGS84());
+  const TangentPlane plane(at.lat_deg, at.lon_deg, at.height_m);
   double e, n, u;
-  plane.Forward(p.lat_deg, p.lon_deg, p.height_m, e, n, u);
+  plane.forward(p.lat_deg, p.lon_deg, p.height_m, e, n, u);
   return {e, n};
 }
 
@@ -157,9 +155,8 @@ std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const Tru
   const Eigen::Vector2d d = eastNorth(s.position, *at);
   e.nees = d.dot(s.position_covariance.ldlt().solve(d));
   const auto& [sum, count] = sums_.at(s.target_id);  // (kept whenever there is truth)
-  double lat, lon, h;
-  GeographicLib::Geocentric::WGS84().Reverse(sum.x() / count, sum.y() / count, sum.z() / count, lat, lon, h);
-  e.average_error_m = geodesicDistance(lat, lon, at->lat_deg, at->lon_deg);
+  const GeodeticPoint mean = geodeticFromEcef(Eigen::Vector3d(sum / static_cast<double>(count)));
+  e.average_error_m = geodesicDistance(mean.lat_deg, mean.lon_deg, at->lat_deg, at->lon_deg);
   return e;
 }
 

@@ -1,9 +1,9 @@
 // The tracks' part of report.md and report.json (track_log.h).
 #include <sstream>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/results_writer.h"
-#include "sea_target_geolocation/track_log.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/reporting/results_writer.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 
 namespace sea_target_geolocation {
 

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <vector>
 
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/core/validation.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 
@@ -15,7 +17,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
   pnh.getParam("config_files", files);
   config_ = loadConfig(files);
   clock_ = LiveClock(clock_tolerance::detections(config_.tracking.reorder_s));
-  ins_heights_ = std::make_unique<InsHeightModel>(config_);
+  ins_heights_ = std::make_unique<InsHeightModel>(config_, loadGeoidGrids(config_).ins);
   double lat = 0, lon = 0, h = 0;
   if (pnh.getParam("datum_lat_deg", lat) && pnh.getParam("datum_lon_deg", lon)) {
     pnh.param("datum_height_m", h, 0.0);

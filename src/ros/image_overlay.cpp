@@ -6,10 +6,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/image_annotation.h"
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/reporting/image_annotation.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/core/timeline.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 namespace sea_target_geolocation {
 
@@ -75,7 +76,7 @@ void ImageOverlay::onTimer(const ros::WallTimerEvent&) {
 
 const TargetGeolocationArray* ImageOverlay::match(const sensor_msgs::Image& image, bool* final) const {
   const double t = image.header.stamp.toSec();
-  const auto it = nearestStampWithin(results_, t, tolerance_s_, final);
+  const auto it = timeline::nearestWithin(results_, t, tolerance_s_, final);
   return it == results_.end() ? nullptr : it->second.get();
 }
 

@@ -3,8 +3,8 @@
 #include "sea_target_geolocation/DetectionArray.h"
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/bag/conversions.h"
 
 namespace sea_target_geolocation {
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 
 namespace sea_target_geolocation {

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/map_shapes.h"
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 #include "sea_target_geolocation/ros/markers.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 
@@ -27,7 +29,7 @@ Config loadNodeConfig(const ros::NodeHandle& pnh, const std::string& name) {
 LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : name_(name),
       config_(loadNodeConfig(pnh, name)),
-      locator_(config_),
+      locator_(config_, loadGeoidGrids(config_)),
       clock_(clock_tolerance::detections(config_.tracking.reorder_s)),
       listener_(tf_),
       timeline_(config_, PoseTimeline::LineOfSight::None),
@@ -181,7 +183,7 @@ void LiveGeolocator::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg) 
     Config config = config_;
     double focal = 0.0;
     config.camera = cameraFromIntrinsics(k, config_.camera.pixel_pitch_mm[0], focal);
-    locator_ = Geolocator(config, locator_.surface().geoidPointer());
+    locator_ = Geolocator(config, locator_.grids());
     intrinsics_ = k;
     camera_info_focal_mm_ = focal;
     ++camera_info_changes_;
@@ -347,7 +349,7 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
     const Geolocation g = locator_.locate(pose, p);
     out->targets.push_back(geolocationMessage(d.target_id, p, g));
     if (pixel) continue;  // an operator's pixel is counted, tracked and drawn as no detection
-    ++status_counts_[static_cast<int>(g.status)];
+    ++status_counts_[statusIndex(g.status)];
     if (g.ok()) fixes_.publish(d.target_id, navSatFixMessage(msg.header.stamp, g, config_.sigmas.surface_m));
   }
   if (pixel) {
@@ -401,7 +403,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   pod_in_.report(status);
   if (use_filter_) los_in_.report(status);
   results_out_.report(status);
-  for (int s = 0; s < 4; ++s) status.add(std::string("results ") + statusName(static_cast<Status>(s)), status_counts_[s]);
+  for (Status s : kStatuses) status.add(std::string("results ") + statusName(s), status_counts_[statusIndex(s)]);
   status.add("waiting images", pending_.size());
   status.add("images located after waiting wait_s", timed_out_);
   status.add("INS messages refused", timeline_.ins().refused());
@@ -421,7 +423,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   fixes_.report(status);
   if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
   // What went wrong since the last report (the totals are in the values).
-  const std::uint64_t no_pose = status_counts_[static_cast<int>(Status::NoPose)];
+  const std::uint64_t no_pose = status_counts_[statusIndex(Status::NoPose)];
   if (no_pose > no_pose_reported_) {
     raise(status, diagnostic_msgs::DiagnosticStatus::ERROR,
           std::to_string(no_pose - no_pose_reported_) + " detections without a pose (NO_POSE)");

@@ -3,8 +3,8 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "sea_target_geolocation/map_writer.h"
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/reporting/map_writer.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 #include "sea_target_geolocation/ros/markers.h"

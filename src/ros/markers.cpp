@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "sea_target_geolocation/frame_chain.h"
-#include "sea_target_geolocation/map_shapes.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
 
 namespace sea_target_geolocation {
 

@@ -3,7 +3,7 @@
 #include <cv_bridge/cv_bridge.h>
 #include <geometry_msgs/PointStamped.h>
 
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/bag/conversions.h"
 
 namespace sea_target_geolocation {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/frame_chain.h"
-#include "sea_target_geolocation/ros/conversions.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
+#include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
 
 namespace sea_target_geolocation {
@@ -51,6 +51,8 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       pod_out_("pod", 1.0) {
   const Config config = loadNodeConfig(pnh, name);
   checkStandardInputs(pnh, config);
+  matching_ = config.time_matching;
+  attitudes_ = OrientationMatcher(0.0, matching_);
   pnh.param("gimbal", gimbal_, gimbal_);
   pnh.param("pan_joint", pan_joint_, pan_joint_);
   pnh.param("tilt_joint", tilt_joint_, tilt_joint_);
@@ -83,7 +85,8 @@ void StandardInputs::restartIfTimeWentBack(double t) {
   // A looped bag: orientations of the old time would be slerped into fixes of the new.
   no_attitude_ += waiting_.size();
   waiting_.clear();
-  attitudes_.clear();
+  attitudes_ = OrientationMatcher(0.0, matching_);
+  newest_fix_ = -INFINITY;
 }
 
 void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
@@ -98,13 +101,8 @@ void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
     return;
   }
   const double t = msg->header.stamp.toSec();
-  if (!attitudes_.empty() && t <= attitudes_.back().stamp) {
-    ++imu_refused_;
-    last_problem_ = "Imu stamp not after the previous one";
-    return;
-  }
-  attitudes_.push_back({t, q.normalized()});
-  while (attitudes_.size() > 2 && attitudes_.front().stamp < t - keep_s_) attitudes_.pop_front();
+  attitudes_.add({t, q.normalized()});
+  if (attitudes_.size() > 2) attitudes_.forgetBefore(attitudes_.newest() - keep_s_);
   release(false);
 }
 
@@ -117,6 +115,7 @@ void StandardInputs::onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
     return;
   }
   waiting_.push_back({msg, ros::WallTime::now()});
+  newest_fix_ = std::max(newest_fix_, msg->header.stamp.toSec());
   release(false);
 }
 
@@ -129,27 +128,23 @@ void StandardInputs::release(bool timed_out) {
   while (!waiting_.empty()) {
     const sensor_msgs::NavSatFix& fix = *waiting_.front().fix;
     const double t = fix.header.stamp.toSec();
-    const auto after = std::lower_bound(attitudes_.begin(), attitudes_.end(), t,
-                                        [](const Attitude& a, double s) { return a.stamp < s; });
-    if (after == attitudes_.end()) {  // the Imu message after the fix has not come yet
+    // The orientation at the fix by the time-matching rule of the whole package (slerp
+    // within max_gap_s); the fixes are the evidence that a silent Imu is in an outage.
+    const Matched<Eigen::Quaterniond> q = attitudes_.at(t, Horizon{false, newest_fix_});
+    if (!q.final) {  // the Imu message after the fix has not come yet
       if (!(timed_out && (now - waiting_.front().arrived).toSec() >= wait_s_)) return;
       ++no_attitude_;
       last_problem_ = "no Imu message after the fix within wait_s";
       waiting_.pop_front();
       continue;
     }
-    if (after == attitudes_.begin() && after->stamp > t) {  // before every Imu message kept
+    if (!q.ok) {
       ++no_attitude_;
-      last_problem_ = "fix older than every Imu message kept";
+      last_problem_ = std::string("no Imu orientation at the fix: ") + q.why;
       waiting_.pop_front();
       continue;
     }
-    Eigen::Quaterniond q = after->enu_from_base_link;
-    if (after->stamp > t) {
-      const Attitude& before = *std::prev(after);
-      q = before.enu_from_base_link.slerp((t - before.stamp) / (after->stamp - before.stamp), after->enu_from_base_link);
-    }
-    const HeadingPitchRoll a = insAttitudeFromEnuOrientation(q);
+    const HeadingPitchRoll a = insAttitudeFromEnuOrientation(q.value);
     auto ins = boost::make_shared<InsSolution>();
     ins->header.stamp = fix.header.stamp;
     ins->header.frame_id = frames::kBaseLink;

@@ -7,8 +7,9 @@
 
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -62,7 +63,7 @@ TEST(FrameChainNodelet, PublishesTheTreeTheCoreAgreesWith) {
   EXPECT_LT((got.linear() - expected.linear()).norm(), 1e-9);
   EXPECT_LT((got.translation() - expected.translation()).norm(), 1e-6);
   // The optical axis is the core's line of sight of the image centre.
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const PoseGeometry pose = locator.prepare({ins.lat_deg, ins.lon_deg, ins.height_m, ins.heading_deg, ins.pitch_deg,
                                              ins.roll_deg},
                                             {pod.pan_deg, pod.tilt_deg, pod.focal_mm});

@@ -17,18 +17,20 @@
 #include <mutex>
 #include <unistd.h>
 
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/lcm_log.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_log.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
 #include "sea_target_geolocation/ros/pixel_viewer.h"
 #include "sea_target_geolocation/ros/standard_inputs.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -528,7 +530,7 @@ void expectServicesAgree(const Flight& flight, const std::string& ns, const std:
   point.request.height_m = std::nan("");
   ASSERT_TRUE(ros::service::call(ns + "/point_pod", point));
   ASSERT_EQ(point.response.status, TargetGeolocation::OK) << point.response.detail;
-  const Geolocator core(flight.sim.config);
+  const Geolocator core(flight.sim.config, loadGeoidGrids(flight.sim.config));
   const Observation centre{ins.pose,
                            {point.response.pan_deg, point.response.tilt_deg, point.response.focal_mm},
                            {flight.sim.config.camera.principalU(), flight.sim.config.camera.principalV()},
@@ -630,7 +632,7 @@ TEST(CameraInfo, ItsKAndDReplaceTheConfiguredCameraAndThePodsFocalLength) {
                                         k.K[5], {k.D[0], k.D[1], k.D[2], k.D[3], k.D[4]}},
                                        pitch, focal);
   ASSERT_NEAR(focal, 70.0, 1e-9);
-  const Geolocator core(config);
+  const Geolocator core(config, loadGeoidGrids(config));
   PoseTimeline timeline(config, PoseTimeline::LineOfSight::None);
   for (const InsSample& s : flight.sim.ins) timeline.addIns(s);
   for (const PodSample& s : flight.sim.pod) timeline.addPod(s);

@@ -21,10 +21,10 @@
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/ros/conversions.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/bag/conversions.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 namespace {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "sea_target_geolocation/numbers.h"
+#include "sea_target_geolocation/core/numbers.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

@@ -1,11 +1,11 @@
-#include "test_support.h"
+#include "support.h"
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <cmath>
 
-#include "sea_target_geolocation/gimbal.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
 
 namespace sea_target_geolocation::test {
 
@@ -13,6 +13,31 @@ Config ellipsoidConfig() {
   Config config;
   config.surface.model = "ellipsoid";
   return config;
+}
+
+Config egm96Config() {
+  Config config;
+  config.surface.model = "egm96";
+  return config;
+}
+
+Scenario longRangePass() {
+  Scenario s;
+  s.seed = 11;
+  s.duration_s = 20.0;
+  s.path = "line";
+  s.height_m = 300.0;
+  s.speed_mps = 40.0;
+  s.course_deg = 0.0;
+  s.focal_mm = 25.0;
+  s.pod_mode = "track";
+  s.track_target = 3;
+  s.targets = {{1, 1500, -150, 0, 0}, {2, 3000, 100, 0, 0}, {3, 4000, 0, 0.5, 0.3}, {4, 5000, 200, 0, 0},
+               {5, 2200, -300, -0.4, 0}};
+  s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
+  s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
+  s.config.surface.model = "egm96";
+  return s;
 }
 
 Observation workedExample() {

@@ -1,21 +1,35 @@
-// Helpers shared by the core tests: geometry set-ups and the SPEC §2 worked example.
+// Helpers shared by the unit tests: geometry set-ups, the worked example of
+// docs/frames.md, a simulated pass.
 #pragma once
 
 #include <Eigen/Core>
 #include <random>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/simulator.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/io/scenario.h"
 
 namespace sea_target_geolocation::test {
 
-/// The worked example of SPEC §2 (seed §2.3).
+/// Draws for the random geometry sweeps, the same on every run.
+struct Sweep {
+  std::mt19937_64 rng{20230101};
+  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+};
+
+/// The worked example of docs/frames.md.
 Observation workedExample();
 
 /// The reference hardware with the sea on the bare WGS-84 ellipsoid (surface.model
-/// ellipsoid, offset 0): the geometry of SPEC §2's worked example. The default
-/// surface is EGM96 (SPEC §10).
+/// ellipsoid, offset 0): the geometry of the worked example.
 Config ellipsoidConfig();
+
+/// The reference hardware over EGM96 (the default surface, named).
+Config egm96Config();
+
+/// A straight noise-free pass at 300 m with five targets 1.5 to 5 km ahead, a wide
+/// lens tracking target 3, over EGM96.
+Scenario longRangePass();
 
 /// ECEF of a geodetic point.
 Eigen::Vector3d ecefFromGeodetic(double lat_deg, double lon_deg, double height_m);

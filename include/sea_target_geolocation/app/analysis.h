@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
 
 namespace sea_target_geolocation {
 

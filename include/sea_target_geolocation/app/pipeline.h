@@ -17,38 +17,23 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/image_times.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/time_matching.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/estimation/image_times.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/reporting/outcome.h"
 
 namespace sea_target_geolocation {
-
-/// What happened to one detection.
-struct DetectionOutcome {
-  const DetectionRecord* record = nullptr;
-  Geolocation result;
-  std::optional<InsPose> platform;       ///< the matched INS pose, when there was one
-  std::optional<GeodeticPoint> truth;    ///< the target's truth at the image time
-  std::optional<TruthError> error;       ///< when located and truth is known
-};
 
 /// Runs every detection through time matching and the locator, in input order, and
 /// hands each outcome to @p sink. Every detection produces exactly one outcome.
 class Pipeline {
  public:
   Pipeline(const Config& config, Model model);
-  struct RunSummary {
-    StreamRepairs ins, pod;  ///< what sorting the pose streams repaired
-    std::size_t ins_used = 0, pod_used = 0;  ///< samples the matchers hold (after the repairs)
-    bool filtered = false;   ///< the line-of-sight filter was applied
-    NisStatistics nis;       ///< its consistency
-    FilteredAttitudes filter_output;   ///< filtered and raw line of sight at each measurement time
-    ImageTimesSummary image_times;     ///< detections whose stamp cannot be an image time
-  };
+  using RunSummary = sea_target_geolocation::RunSummary;
   RunSummary run(const RecordedStreams& streams, const TruthTable* truth,
               const std::function<void(const DetectionOutcome&)>& sink,
               const std::function<void(double)>& progress = nullptr) const;

@@ -10,78 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/io/scenario.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
-
-/// Error model of one angle: constant bias, white noise per sample, random walk.
-struct AngleNoise {
-  double white_deg = 0.0;
-  double bias_deg = 0.0;
-  double random_walk_deg_per_sqrt_s = 0.0;
-};
-
-struct SimTarget {
-  std::int64_t id = 1;
-  double north_m = 0.0;    ///< from the scenario origin at t = 0
-  double east_m = 0.0;
-  double velocity_north_mps = 0.0;
-  double velocity_east_mps = 0.0;
-};
-
-struct Scenario {
-  std::uint64_t seed = 1;
-  double start_stamp = 1682942400.0;  ///< 2023-05-01 12:00:00 UTC
-  double duration_s = 60.0;
-  double origin_lat_deg = 38.86;
-  double origin_lon_deg = 121.64;
-
-  std::string path = "orbit";      ///< hover | orbit | line
-  double height_m = 150.0;         ///< ellipsoidal height of the INS
-  double speed_mps = 30.0;
-  double radius_m = 2000.0;        ///< orbit radius around the origin
-  double course_deg = 0.0;         ///< line: direction of travel; hover: heading
-  double wobble_heading_deg = 0.5;
-  double wobble_pitch_deg = 0.5;
-  double wobble_roll_deg = 1.0;
-  double wobble_period_s = 8.0;
-
-  std::string pod_mode = "track";  ///< track | scan
-  std::int64_t track_target = 1;
-  double scan_rate_dps = 10.0;
-  double scan_half_width_deg = 20.0;
-  double focal_mm = 100.0;
-  /// A three-axis gimbal (SPEC §10): its roll about the optical axis, a sine of this
-  /// amplitude and period (0: the two-axis pod of every bundled scenario).
-  double gimbal_roll_deg = 0.0;
-  double gimbal_roll_period_s = 20.0;
-
-  std::vector<SimTarget> targets{SimTarget{}};
-
-  double ins_hz = 50.0, pod_hz = 50.0, image_hz = 30.0;
-  double jitter_s = 0.001;         ///< uniform ± on every sample time
-
-  AngleNoise heading, pitch, roll, pan, tilt;
-  double position_sigma_m = 0.02;
-  double height_sigma_m = 0.10;
-  double pixel_sigma_px = 1.0;
-  std::array<double, 3> install_misalignment_deg{0, 0, 0};
-  double ins_latency_s = 0.0;      ///< INS stamps are late by this much
-  double pod_latency_s = 0.0;
-  double ins_dropout = 0.0;        ///< probability a sample is lost
-  double pod_dropout = 0.0;
-  double detection_dropout = 0.0;
-
-  Config config;                   ///< camera, pod signs, nominal install, surface
-};
-
-/// Seed Table 2.1 noise on every angle (white), the default for scenario files.
-void setTable21Noise(Scenario& scenario);
-
-/// Reads a scenario YAML; unknown keys are errors naming the key (ConfigError).
-Scenario loadScenario(const std::string& path);
 
 struct Simulation {
   std::vector<InsSample> ins;

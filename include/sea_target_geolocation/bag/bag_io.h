@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

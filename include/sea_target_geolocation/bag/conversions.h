@@ -19,12 +19,12 @@
 #include "sea_target_geolocation/TargetGeolocation.h"
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
-#include "sea_target_geolocation/frame_chain.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/line_of_sight.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/target_tracker.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/line_of_sight.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/estimation/target_tracker.h"
 
 namespace sea_target_geolocation {
 

@@ -1,6 +1,7 @@
 /**
  * @file config.h
- * @brief The configuration schema of SPEC §4, its defaults and its YAML loader.
+ * @brief The configuration: its schema, its defaults, and the values no camera can
+ * have (the YAML files are io/config_yaml.h).
  */
 #pragma once
 
@@ -11,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/rotations.h"
 
 namespace sea_target_geolocation {
 
@@ -19,6 +19,16 @@ namespace sea_target_geolocation {
 class ConfigError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+/// Sign of the pan, tilt and roll angles as reported by a pod (`pod.pan_positive`,
+/// `pod.tilt_positive`, `pod.roll_positive`). +1 is the reference pod: pan
+/// counter-clockwise seen from above, tilt up, roll clockwise about the optical axis
+/// seen from behind the camera (MISB ST 0601's sensor relative roll).
+struct GimbalSigns {
+  double pan = +1.0;
+  double tilt = +1.0;
+  double roll = +1.0;
 };
 
 struct CameraConfig {
@@ -176,23 +186,5 @@ struct Config {
  * where it was set. loadConfig() and the scenario loader call it on the final result.
  */
 void checkPhysical(const Config& config);
-
-/**
- * @brief Applies one YAML file on top of @p config: keys present override, keys
- * absent keep their value. Throws ConfigError naming file, line and key for an unknown
- * key, a value of the wrong type, or a value out of range.
- */
-void applyConfigFile(Config& config, const std::string& path);
-
-/// Same as applyConfigFile for YAML text; @p origin names it in messages.
-void applyConfigText(Config& config, const std::string& yaml_text, const std::string& origin);
-
-/// The whole configuration as YAML that applyConfigText reads back unchanged.
-std::string configToYaml(const Config& config);
-
-/// Defaults, then each file in order (later files override earlier keys), then
-/// checkPhysical(). An empty file (or one of comments only) is a ConfigError: a file
-/// given is meant to say something.
-Config loadConfig(const std::vector<std::string>& paths);
 
 }  // namespace sea_target_geolocation

@@ -51,4 +51,9 @@ class Distribution {
   std::unordered_map<std::size_t, std::uint64_t> carries_;
 };
 
+/// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
+double percentile(std::vector<double> values, double p);
+/// The same for values already sorted ascending.
+double sortedPercentile(const std::vector<double>& sorted, double p);
+
 }  // namespace sea_target_geolocation

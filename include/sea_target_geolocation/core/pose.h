@@ -28,6 +28,12 @@ struct PodAngles {
   double roll_deg = 0.0;
 };
 
+/// Image-plane pixel: origin top-left, u right, v down.
+struct Pixel {
+  double u = 0.0;
+  double v = 0.0;
+};
+
 struct InsSample {
   double stamp = 0.0;  ///< seconds, on the stream's own clock
   InsPose pose;

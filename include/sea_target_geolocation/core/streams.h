@@ -12,17 +12,33 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/status.h"
-#include "sea_target_geolocation/stream_clock.h"
-#include "sea_target_geolocation/time_matching.h"
-#include "sea_target_geolocation/validation.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/status.h"
+#include "sea_target_geolocation/core/stream_clock.h"
+#include "sea_target_geolocation/core/validation.h"
 
 namespace sea_target_geolocation {
+
+/**
+ * @brief A sample that was refused (a value out of range, a field that did not parse)
+ * at a time that could still be read. No interpolation may use it or reach across it:
+ * an image whose bracket would need it has no pose, with this reason.
+ */
+struct RefusedSample {
+  double stamp = 0.0;    ///< on the stream's own clock
+  const char* why = "";  ///< static or interned text (internText)
+};
+
+/// What sorting a stream found and did, for the report.
+struct StreamRepairs {
+  std::size_t out_of_order = 0;  ///< samples whose stamp was below the previous one
+  std::size_t duplicates = 0;    ///< samples dropped because their stamp repeated
+  std::size_t invalid = 0;       ///< samples refused by sampleProblem() here (readers refuse them first)
+};
 
 /// One detection: a target's pixel in one image.
 struct Detection {

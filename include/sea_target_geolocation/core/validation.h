@@ -5,7 +5,7 @@
  */
 #pragma once
 
-#include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/core/pose.h"
 
 namespace sea_target_geolocation {
 

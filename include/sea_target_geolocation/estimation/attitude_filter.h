@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/line_of_sight.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/line_of_sight.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 

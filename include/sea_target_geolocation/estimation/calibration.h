@@ -11,12 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/observations.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/surface.h"
 
 namespace sea_target_geolocation {
 
@@ -68,9 +65,8 @@ struct CalibrationVectors {
   Eigen::Vector3d up;     ///< local vertical in the body frame (residuals split on it)
   double range_m = 0.0;
 };
-/// @p heights converts `msl` INS heights (built from the configuration when null).
-CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point,
-                                      const InsHeightModel* heights = nullptr);
+/// @p heights converts `msl` INS heights.
+CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoint& point, const InsHeightModel& heights);
 
 /**
  * @brief Estimates the installation from N ≥ 2 points: closed-form Wahba (SVD), then
@@ -80,21 +76,15 @@ CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoi
  * warnings for poorly determined axes. Throws
  * std::invalid_argument for fewer than two usable points.
  */
-CalibrationResult calibrateInstallation(const Config& config, const std::vector<CalibrationPoint>& points,
+CalibrationResult calibrateInstallation(const Config& config, const GeoidGrids& grids,
+                                        const std::vector<CalibrationPoint>& points,
                                         const CalibrationOptions& options = CalibrationOptions());
 
-/**
- * @brief Every detection of a surveyed target in recorded streams, time-matched as
- * `process` does, is a calibration point (id "t<target>f<frame>"); the surveyed
- * height is the surface height of that point. @p skipped counts detections without a
- * pose or without truth.
- */
-std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
-                                                const TruthTable& truth, std::size_t& skipped);
 
 /// Error of locating each point (at its surveyed height) with the installation of
 /// @p config: geodesic distance to the truth, metres.
-std::vector<double> locationErrors(const Config& config, const std::vector<CalibrationPoint>& points);
+std::vector<double> locationErrors(const Config& config, const GeoidGrids& grids,
+                                   const std::vector<CalibrationPoint>& points);
 
 /// Prediction error on held-out points when calibrating from n of them: for each n,
 /// @p repeats random subsets (seeded) are calibrated and the RMS angle between the
@@ -105,11 +95,9 @@ struct CurvePoint {
   double held_out_rms_deg;  ///< median over subsets of the held-out RMS
   double held_out_rms_m;
 };
-std::vector<CurvePoint> residualVersusPoints(const Config& config, const std::vector<CalibrationPoint>& points,
+std::vector<CurvePoint> residualVersusPoints(const Config& config, const GeoidGrids& grids,
+                                             const std::vector<CalibrationPoint>& points,
                                              const std::vector<std::size_t>& sizes, int repeats, std::uint64_t seed);
 
-/// The file `seageo calibrate` writes: `install:` (angles and sigma_deg) and a
-/// `calibration:` block of information that the locator does not read.
-std::string calibrationYaml(const CalibrationResult& result, std::size_t points_given);
 
 }  // namespace sea_target_geolocation

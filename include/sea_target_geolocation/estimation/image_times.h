@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/stream_clock.h"
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/unit_checks.h"
+#include "sea_target_geolocation/core/stream_clock.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/estimation/unit_checks.h"
 
 namespace sea_target_geolocation {
 

@@ -16,11 +16,11 @@
 #include <functional>
 #include <optional>
 
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/line_of_sight.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/line_of_sight.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 namespace sea_target_geolocation {
 

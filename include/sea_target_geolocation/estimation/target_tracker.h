@@ -15,7 +15,6 @@
  */
 #pragma once
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Core>
 #include <cstdint>
 #include <deque>
@@ -27,8 +26,8 @@
 #include <optional>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
 
 namespace sea_target_geolocation {
 
@@ -153,7 +152,7 @@ class TargetTracker {
   /// its first detection.
   struct Track {
     GeodeticPoint origin;
-    GeographicLib::LocalCartesian plane;  ///< the tangent plane at origin
+    TangentPlane plane;  ///< the tangent plane at origin
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
     Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
     double stamp = 0.0;        ///< time of x

@@ -14,32 +14,27 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/line_of_sight.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/validation.h"
+#include <Eigen/Geometry>
+
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/line_of_sight.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/core/validation.h"
 
 namespace sea_target_geolocation {
 
 /// Why a filtered line-of-sight sample cannot be used, or null (see validation.h).
 const char* sampleProblem(const LosSample& sample);
 
-/**
- * @brief A sample that was refused (a value out of range, a field that did not parse)
- * at a time that could still be read. No interpolation may use it or reach across it:
- * an image whose bracket would need it has no pose, with this reason.
- */
-struct RefusedSample {
-  double stamp = 0.0;    ///< on the stream's own clock
-  const char* why = "";  ///< static or interned text (internText)
+/// An orientation at a time: a REP-103 attitude (ENU ← base_link), as the live
+/// standard inputs receive an INS's sensor_msgs/Imu, interpolated by slerp.
+struct OrientationSample {
+  double stamp = 0.0;
+  Eigen::Quaterniond enu_from_base_link = Eigen::Quaterniond::Identity();
 };
-
-/// What sorting a stream found and did, for the report.
-struct StreamRepairs {
-  std::size_t out_of_order = 0;  ///< samples whose stamp was below the previous one
-  std::size_t duplicates = 0;    ///< samples dropped because their stamp repeated
-  std::size_t invalid = 0;       ///< samples refused by sampleProblem() here (readers refuse them first)
-};
+/// Why an orientation cannot be used (not finite, not a unit quaternion), or null.
+const char* sampleProblem(const OrientationSample& sample);
 
 /**
  * @brief What the rest of the recording tells about a stream, to decide whether an
@@ -146,32 +141,9 @@ class Matcher : public Track<Sample> {
   EndPolicy end_;
 };
 
-/**
- * @brief The entry of @p by_stamp (a std::map keyed by stamp, s) nearest to @p t within
- * @p tolerance_s, or end(): how an image meets the results of the same image when the
- * two are stamped by different clocks or rounded differently (the overlay; half a frame
- * by default). @p final says whether a later entry could still be nearer: only while no
- * entry at or after @p t has arrived (entries arrive in stamp order).
- */
-template <typename Map>
-typename Map::const_iterator nearestStampWithin(const Map& by_stamp, double t, double tolerance_s, bool* final) {
-  auto after = by_stamp.lower_bound(t);
-  if (final) *final = after != by_stamp.end();
-  auto best = by_stamp.end();
-  double best_gap = tolerance_s;
-  if (after != by_stamp.end() && after->first - t <= best_gap) {
-    best = after;
-    best_gap = after->first - t;
-  }
-  if (after != by_stamp.begin()) {
-    auto before = std::prev(after);
-    if (t - before->first <= tolerance_s && (best == by_stamp.end() || t - before->first < best_gap)) best = before;
-  }
-  return best;
-}
-
 using InsMatcher = Matcher<InsSample, InsPose>;
 using PodMatcher = Matcher<PodSample, PodAngles>;
 using LosMatcher = Matcher<LosSample, LosAttitude>;
+using OrientationMatcher = Matcher<OrientationSample, Eigen::Quaterniond>;
 
 }  // namespace sea_target_geolocation

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

@@ -9,15 +9,10 @@
 #include <array>
 #include <optional>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/pose.h"
 
 namespace sea_target_geolocation {
-
-/// Image-plane pixel: origin top-left, u right, v down.
-struct Pixel {
-  double u = 0.0;
-  double v = 0.0;
-};
 
 class CameraModel {
  public:

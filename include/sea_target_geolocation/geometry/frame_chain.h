@@ -11,11 +11,11 @@
 
 #include <Eigen/Geometry>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geodesy.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 

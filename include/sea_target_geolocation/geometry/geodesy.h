@@ -1,10 +1,16 @@
 /**
  * @file geodesy.h
  * @brief Points on WGS-84 and the distances between them: geodetic ↔ ECEF, the local
- * ENU frame, geodesic distances (GeographicLib; a short-line form exact to 1 µm).
+ * ENU frame and tangent planes, geodesics (GeographicLib; a short-line form exact to
+ * 1 µm). The package's one facade over GeographicLib (docs/architecture.md).
  */
 #pragma once
 
+// The one place GeographicLib is included (besides the geoid grids of surface.h):
+// every geodetic computation of the package goes through these.
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Core>
 
 namespace sea_target_geolocation {
@@ -42,6 +48,48 @@ struct GeodeticFrame {
  */
 GeodeticFrame geodeticFrameFromEcef(const Eigen::Vector3d& ecef, const GeodeticFrame* near = nullptr);
 constexpr double kFastGeodeticHeight_m = 100e3;
+
+/// WGS-84's equatorial radius (m) and flattening, as GeographicLib defines them.
+inline double wgs84EquatorialRadius() { return GeographicLib::Geocentric::WGS84().EquatorialRadius(); }
+inline double wgs84Flattening() { return GeographicLib::Geocentric::WGS84().Flattening(); }
+
+/// ECEF of a geodetic point (GeographicLib Geocentric).
+inline void ecefFromGeodetic(double lat_deg, double lon_deg, double height_m, Eigen::Vector3d& ecef) {
+  GeographicLib::Geocentric::WGS84().Forward(lat_deg, lon_deg, height_m, ecef.x(), ecef.y(), ecef.z());
+}
+
+/// East, north, up metres on the tangent plane at a geodetic point, and back
+/// (GeographicLib LocalCartesian: exact, not a flat-earth approximation).
+class TangentPlane {
+ public:
+  TangentPlane() = default;
+  TangentPlane(double lat_deg, double lon_deg, double height_m) : plane_(lat_deg, lon_deg, height_m) {}
+  explicit TangentPlane(const GeodeticPoint& origin) : TangentPlane(origin.lat_deg, origin.lon_deg, origin.height_m) {}
+  void forward(double lat_deg, double lon_deg, double height_m, double& east, double& north, double& up) const {
+    plane_.Forward(lat_deg, lon_deg, height_m, east, north, up);
+  }
+  void reverse(double east, double north, double up, double& lat_deg, double& lon_deg, double& height_m) const {
+    plane_.Reverse(east, north, up, lat_deg, lon_deg, height_m);
+  }
+
+ private:
+  GeographicLib::LocalCartesian plane_{0.0, 0.0, 0.0};
+};
+
+/// The point @p distance_m from (lat1, lon1) along the geodesic leaving at azimuth
+/// @p azimuth_deg (clockwise from north), on WGS-84 (GeographicLib Geodesic::Direct).
+inline void geodesicDirect(double lat1_deg, double lon1_deg, double azimuth_deg, double distance_m, double& lat2_deg,
+                           double& lon2_deg) {
+  GeographicLib::Geodesic::WGS84().Direct(lat1_deg, lon1_deg, azimuth_deg, distance_m, lat2_deg, lon2_deg);
+}
+
+/// Distance and azimuths (at each end) of the geodesic between two points
+/// (GeographicLib Geodesic::Inverse).
+inline void geodesicInverse(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg, double& distance_m,
+                            double& azimuth1_deg, double& azimuth2_deg) {
+  GeographicLib::Geodesic::WGS84().Inverse(lat1_deg, lon1_deg, lat2_deg, lon2_deg, distance_m, azimuth1_deg,
+                                           azimuth2_deg);
+}
 
 /// Geodesic distance on WGS-84 (GeographicLib Geodesic).
 double geodesicDistance(double lat1_deg, double lon1_deg, double lat2_deg, double lon2_deg);

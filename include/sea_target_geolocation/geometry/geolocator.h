@@ -12,13 +12,14 @@
 #include <optional>
 #include <string>
 
-#include "sea_target_geolocation/camera.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geodesy.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/status.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/uncertainty.h"
+#include "sea_target_geolocation/geometry/camera.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/status.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/geometry/uncertainty.h"
 
 namespace sea_target_geolocation {
 
@@ -107,9 +108,10 @@ struct Intersection {
 
 class Geolocator {
  public:
-  /// @p geoid, when given, replaces the model named in config.surface (sharing one
-  /// loaded grid between locators).
-  explicit Geolocator(const Config& config, std::shared_ptr<const GeoidModel> geoid = nullptr);
+  /// @p grids: those config.surface.model and ins.geoid name, loaded (io's
+  /// loadGeoidGrids); a model other than the ellipsoid without its grid is a
+  /// programming error (std::invalid_argument).
+  Geolocator(const Config& config, const GeoidGrids& grids);
 
   /// Validates the pose and builds the per-image geometry.
   PoseGeometry prepare(const InsPose& ins, const PodAngles& pod) const;
@@ -158,6 +160,7 @@ class Geolocator {
   const CameraModel& camera() const { return camera_; }
   const SurfaceModel& surface() const { return surface_; }
   const InsHeightModel& insHeights() const { return ins_heights_; }
+  const GeoidGrids& grids() const { return grids_; }
 
  private:
   /// Height above the surface and its rate along the ray at the start of the ray.
@@ -175,6 +178,7 @@ class Geolocator {
                  const Intersection& hit, Geolocation& out) const;
 
   Config config_;
+  GeoidGrids grids_;
   CameraModel camera_;
   SurfaceModel surface_;
   InsHeightModel ins_heights_;

@@ -8,8 +8,9 @@
 
 #include <Eigen/Core>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/pose.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/rotations.h"
+#include "sea_target_geolocation/core/pose.h"
 
 namespace sea_target_geolocation {
 

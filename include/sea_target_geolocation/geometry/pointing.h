@@ -10,8 +10,8 @@
 
 #include <optional>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/gimbal.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
 
 namespace sea_target_geolocation {
 

@@ -1,6 +1,7 @@
 /**
  * @file rotations.h
- * @brief The frames and Euler forms of SPEC §2, defined once.
+ * @brief Elementary rotations and the heading/pitch/roll Euler form (docs/frames.md),
+ * defined once.
  *
  * Ax, Ay, Az are active right-handed rotations: they turn a vector counter-clockwise
  * as seen from the tip of the axis. Angles are radians here; degrees live only at the
@@ -8,9 +9,12 @@
  */
 #pragma once
 
+#include <array>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+
 
 namespace sea_target_geolocation {
 
@@ -42,16 +46,20 @@ inline Eigen::Matrix3d Ay(double a) { return elementaryRotation(Axis::Y, a); }
 inline Eigen::Matrix3d Az(double a) { return elementaryRotation(Axis::Z, a); }
 
 /**
- * @brief The seed's heading/pitch/roll Euler form, shared by the INS attitude and the
- * installation rotation (SPEC §2): `Az(−ψ) · Ax(θ) · Ay(φ)`.
+ * @brief The heading/pitch/roll Euler form shared by the INS attitude and the
+ * installation rotation (docs/frames.md): `Az(−ψ) · Ax(θ) · Ay(φ)`.
  *
  * Heading ψ is clockwise from north (hence the minus: Az is counter-clockwise), pitch
  * θ is nose-up about the right axis x, roll φ is right-wing-down about the forward
  * axis y. For the INS this is C_enu←body with body = (right, forward, up).
  */
+constexpr std::array<Axis, 3> kHeadingPitchRollAxes{Axis::Z, Axis::X, Axis::Y};
+constexpr std::array<double, 3> kHeadingPitchRollSense{-1, +1, +1};
 inline Eigen::Matrix3d rotationFromHeadingPitchRoll(double heading_rad, double pitch_rad,
                                                     double roll_rad) {
-  return Az(-heading_rad) * Ax(pitch_rad) * Ay(roll_rad);
+  return elementaryRotation(kHeadingPitchRollAxes[0], kHeadingPitchRollSense[0] * heading_rad) *
+         elementaryRotation(kHeadingPitchRollAxes[1], kHeadingPitchRollSense[1] * pitch_rad) *
+         elementaryRotation(kHeadingPitchRollAxes[2], kHeadingPitchRollSense[2] * roll_rad);
 }
 
 /// Heading (clockwise from y, [0, 2π)), pitch and roll recovered from a rotation
@@ -62,23 +70,6 @@ struct HeadingPitchRoll {
   double roll_rad = 0.0;
 };
 HeadingPitchRoll headingPitchRollFromRotation(const Eigen::Matrix3d& rotation);
-
-/// Sign of the pan, tilt and roll angles as reported by a pod (`pod.pan_positive`,
-/// `pod.tilt_positive`, `pod.roll_positive`). +1 is the reference pod: pan
-/// counter-clockwise seen from above, tilt up, roll clockwise about the optical axis
-/// seen from behind the camera (MISB ST 0601's sensor relative roll).
-struct GimbalSigns {
-  double pan = +1.0;
-  double tilt = +1.0;
-  double roll = +1.0;
-};
-
-/// @brief C_pod_base←camera = Az(s_pan·pan) · Ax(s_tilt·tilt) · Ay(s_roll·roll) (SPEC §2,
-/// §10): the roll turns the camera about its optical axis (+y), last.
-inline Eigen::Matrix3d podBaseFromCamera(double pan_rad, double tilt_rad, double roll_rad,
-                                         const GimbalSigns& signs) {
-  return Az(signs.pan * pan_rad) * Ax(signs.tilt * tilt_rad) * Ay(signs.roll * roll_rad);
-}
 
 /// Wraps an angle in degrees to (−180, 180].
 double wrapDeg180(double deg);

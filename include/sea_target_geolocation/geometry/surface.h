@@ -6,8 +6,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
 
 namespace sea_target_geolocation {
 
@@ -20,25 +21,48 @@ class GeoidModel {
   virtual std::string description() const = 0;
 };
 
+/// N = 0: the bare WGS-84 ellipsoid (one shared instance: SurfaceModel tells it apart).
+std::shared_ptr<const GeoidModel> ellipsoidGeoid();
+
+/// Where a grid's values are: its south-west node and steps (degrees), its size.
+struct GridShape {
+  double south_deg = 0, west_deg = 0, step_lat_deg = 0, step_lon_deg = 0;
+  int rows = 0, cols = 0;
+};
+
 /**
- * @brief Builds the geoid of `surface.model`:
- *  - `ellipsoid`: N = 0;
- *  - `egm96`: Debian proj-data's 15′ grid `egm96_15.gtx`, found in PROJ's search
- *    path, read once per process and interpolated bilinearly as PROJ's
- *    `+proj=vgridshift` does (tested equal to it);
- *  - anything else: a GeographicLib geoid dataset of that name (e.g. `egm2008-1`),
- *    cubic interpolation, from GeographicLib's geoid directory.
- * Throws ConfigError when the dataset is not installed.
- *
- * Every model is safe to share between threads (the grids are read-only once loaded;
- * GeographicLib's dataset is loaded whole, in its thread-safe mode).
+ * @brief A geoid given as a grid of undulations (rows × cols, south row first, west to
+ * east), interpolated bilinearly as PROJ's vgridshift does; a grid that spans 360° of
+ * longitude wraps around. NaN outside the grid and at missing values. Read-only: shared
+ * by every model and thread (io's geoid_files reads the grids).
  */
-std::shared_ptr<const GeoidModel> makeGeoidModel(const std::string& model);
+class GridGeoid final : public GeoidModel {
+ public:
+  GridGeoid(const GridShape& shape, std::vector<float> values, std::string description);
+  double undulation(double lat_deg, double lon_deg) const override;
+  std::string description() const override { return description_; }
+
+ private:
+  double south_, west_;
+  double per_dlat_, per_dlon_;  ///< 1 / the steps (exact for EGM96's 0.25°): a multiply per lookup, not a division
+  int rows_, cols_;
+  bool wraps_;
+  std::vector<float> values_;
+  std::string description_;
+};
+
+/// The grids a configuration's surface.model and ins.geoid name, as the locator takes
+/// them (io's loadGeoidGrids reads them): the surface's (null: the ellipsoid) and, for
+/// MSL INS heights, ins.geoid's.
+struct GeoidGrids {
+  std::shared_ptr<const GeoidModel> surface;
+  std::shared_ptr<const GeoidModel> ins;
+};
 
 /// The sea surface: geoid plus a constant offset (tide, local datum).
 class SurfaceModel {
  public:
-  explicit SurfaceModel(const SurfaceConfig& config);
+  /// @p geoid: ellipsoidGeoid() for the bare ellipsoid.
   SurfaceModel(std::shared_ptr<const GeoidModel> geoid, double offset_m);
 
   bool isEllipsoid() const { return ellipsoid_; }
@@ -64,10 +88,8 @@ class SurfaceModel {
  */
 class InsHeightModel {
  public:
-  /// @p surface_geoid is shared when it is the geoid ins.geoid names.
-  InsHeightModel(const Config& config, const std::shared_ptr<const GeoidModel>& surface_geoid,
-                 const std::string& surface_model);
-  explicit InsHeightModel(const Config& config);
+  /// @p ins_geoid: the grid of ins.geoid, required for MSL heights (loadGeoidGrids).
+  InsHeightModel(const Config& config, std::shared_ptr<const GeoidModel> ins_geoid);
   /// NaN where the geoid is undefined.
   double ellipsoidal(double lat_deg, double lon_deg, double height_m) const {
     return geoid_ ? height_m + geoid_->undulation(lat_deg, lon_deg) : height_m;

@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/klv.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/klv.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "sea_target_geolocation/maybe.h"
-#include "sea_target_geolocation/pose.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/core/maybe.h"
+#include "sea_target_geolocation/core/pose.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sea_target_geolocation/lcm_codec.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 

@@ -19,7 +19,7 @@
 #include <string>
 #include <thread>
 
-#include "sea_target_geolocation/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
 
 namespace lcm {
 class LCM;

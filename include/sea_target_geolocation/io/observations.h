@@ -13,9 +13,10 @@
 #include <string_view>
 #include <vector>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/geodesy.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/io/csv_schema.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
 
 namespace sea_target_geolocation {
 

@@ -1,8 +1,8 @@
 /**
  * @file stream_csv.h
- * @brief The CSV files of SPEC §4 for the INS, pod and detection streams: readers
- * (every row a sample, a refusal or a failed record) and writers, and the decimals they
- * keep.
+ * @brief The CSV files of the INS, pod and detection streams (docs/formats.md; their
+ * columns in csv_schema.h): readers (every row a sample, a refusal or a failed record)
+ * and writers.
  */
 #pragma once
 
@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/csv.h"
-#include "sea_target_geolocation/streams.h"
+#include "sea_target_geolocation/io/csv.h"
+#include "sea_target_geolocation/io/csv_schema.h"
+#include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
 
@@ -29,12 +30,12 @@ class DetectionCsvReader : public DetectionSource {
 
  private:
   CsvReader reader_;
-  std::size_t c_stamp_, c_frame_, c_id_, c_u_, c_v_;
+  std::array<std::optional<std::size_t>, csv_schema::kDetections.size()> columns_;
   CsvRow row_;
   DetectionRecord record_;
 };
 
-/// The three CSVs of SPEC §4: INS and pod read, detections.csv streamed.
+/// The three stream CSVs: INS and pod read, detections.csv streamed.
 std::unique_ptr<RecordedInput> openCsvInput(const std::string& ins, const std::string& pod,
                                             const std::string& detections);
 /// Readers; malformed rows and refused samples go to streams.rejected_* (pose
@@ -51,12 +52,6 @@ void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& d
 /// Stamps as written by every writer: decimal seconds, microseconds (LCM's unit).
 void appendStamp(std::string& out, double stamp);
 
-/// Decimals each writer keeps: stamps 6 (1 µs), lat/lon 10, heights 4, angles 8,
-/// focal 4, pixels 6. The simulator rounds its output to these, so a flight written
-/// as CSV, LCM log or bag carries bit-identical numbers.
-namespace precision {
-constexpr int kStamp = 6, kLatLon = 10, kHeight = 4, kAngle = 8, kFocal = 4, kPixel = 6;
-}
 /// @p value rounded to @p decimals exactly as the CSV writers and readers round it.
 double quantize(double value, int decimals);
 

@@ -12,7 +12,7 @@
 #include <map>
 #include <string>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
 
 namespace sea_target_geolocation::strict_yaml {
 

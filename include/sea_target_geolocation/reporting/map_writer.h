@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/track_log.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/reporting/outcome.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/reporting/track_log.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
 

@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/klv_streams.h"
-#include "sea_target_geolocation/map_writer.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/report.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
+#include "sea_target_geolocation/io/klv_streams.h"
+#include "sea_target_geolocation/reporting/map_writer.h"
+#include "sea_target_geolocation/reporting/outcome.h"
+#include "sea_target_geolocation/reporting/report.h"
 
 namespace sea_target_geolocation {
 

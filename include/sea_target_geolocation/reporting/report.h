@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/distribution.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/track_log.h"
+#include "sea_target_geolocation/core/distribution.h"
+#include "sea_target_geolocation/reporting/outcome.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 
 namespace sea_target_geolocation {
 
@@ -33,17 +33,17 @@ class ProcessReport {
   void add(const DetectionOutcome& outcome);
   /// Lists these targets even if they were never detected.
   void addTargets(const std::vector<std::int64_t>& ids);
-  void setStreams(const RecordedStreams& streams, const Pipeline::RunSummary& run);
+  void setStreams(const RecordedStreams& streams, const RunSummary& run);
   /// What the inputs' patterns say may be a wrong unit (unit_checks.h): first in the report.
   void setWarnings(std::vector<std::string> warnings) { warnings_ = std::move(warnings); }
   /// The report texts.
   std::string markdown(const std::string& title, const std::string& inputs);
   std::string json(const std::string& inputs);
   std::uint64_t total() const;
-  std::uint64_t count(Status status) const { return overall_.counts[static_cast<int>(status)]; }
+  std::uint64_t count(Status status) const { return overall_.counts[statusIndex(status)]; }
 
   struct Group {
-    std::array<std::uint64_t, 4> counts{};
+    StatusCounts counts{};
     Distribution errors_m;
     Distribution rel_errors;
     std::uint64_t inside_cep95 = 0; ///< errors within the reported 95 % circle
@@ -100,10 +100,5 @@ class ProcessReport {
   std::vector<std::string> notes_;  ///< the pose streams' reading notes
   std::optional<ClockJump> ins_jump_, pod_jump_;
 };
-
-/// Percentile (0–100) by linear interpolation between order statistics; 0 if empty.
-double percentile(std::vector<double> values, double p);
-/// The same for values already sorted ascending.
-double sortedPercentile(const std::vector<double>& sorted, double p);
 
 }  // namespace sea_target_geolocation

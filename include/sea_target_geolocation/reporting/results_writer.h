@@ -12,8 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
 

@@ -8,7 +8,7 @@
 
 #include <string>
 
-#include "sea_target_geolocation/track_log.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 
 namespace sea_target_geolocation {
 

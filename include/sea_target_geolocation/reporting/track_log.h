@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/distribution.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/target_tracker.h"
-#include "sea_target_geolocation/truth.h"
+#include "sea_target_geolocation/core/distribution.h"
+#include "sea_target_geolocation/reporting/outcome.h"
+#include "sea_target_geolocation/estimation/target_tracker.h"
+#include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/frame_chain.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
 
 namespace sea_target_geolocation {
 

@@ -19,12 +19,12 @@
 
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/PodState.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/stream_clock.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/stream_clock.h"
 #include "sea_target_geolocation/ros/frame_chain.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
-#include "sea_target_geolocation/surface.h"
+#include "sea_target_geolocation/geometry/surface.h"
 
 namespace sea_target_geolocation {
 

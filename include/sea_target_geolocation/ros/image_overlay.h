@@ -6,7 +6,7 @@
  * image_transport as `image_overlay`. An image meets the results whose stamp is nearest
  * to its own within `match_tolerance_s` (default half a frame at 30 Hz: a camera driver
  * and a detector rarely stamp the same image identically, and an LCM microsecond stamp
- * never equals a ROS camera's nanoseconds) — nearestStampWithin, the core's rule. An
+ * never equals a ROS camera's nanoseconds) — timeline::nearestWithin, the core's rule. An
  * image waits at most `wait_s` (wall) for its results and then goes out marked "not
  * located". Diagnostics: images in, drawn, not located, the largest stamp offset used.
  */
@@ -18,8 +18,8 @@
 
 #include <deque>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/stream_clock.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/stream_clock.h"
 #include <map>
 #include <string>
 

@@ -16,7 +16,7 @@
 #include <mutex>
 #include <string>
 
-#include "sea_target_geolocation/lcm_receiver.h"
+#include "sea_target_geolocation/io/lcm_receiver.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 
 namespace sea_target_geolocation {

@@ -19,11 +19,11 @@
 #include "sea_target_geolocation/InsSolution.h"
 #include "sea_target_geolocation/LineOfSight.h"
 #include "sea_target_geolocation/PodState.h"
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
+#include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/stream_clock.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/core/stream_clock.h"
 
 namespace sea_target_geolocation {
 

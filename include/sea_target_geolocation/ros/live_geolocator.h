@@ -67,20 +67,20 @@
 #include "sea_target_geolocation/LineOfSight.h"
 #include "sea_target_geolocation/PodState.h"
 #include "sea_target_geolocation/TargetGeolocationArray.h"
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/frame_sequence.h"
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/pointing.h"
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/stream_clock.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/frame_sequence.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/pointing.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/core/stream_clock.h"
 #include <geometry_msgs/PointStamped.h>
 #include <sensor_msgs/CameraInfo.h>
 
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 namespace sea_target_geolocation {
 
@@ -102,7 +102,7 @@ class LiveGeolocator {
   /// the zero-copy test compares them with what the other side saw.
   const void* lastDetectionsAddress() const { return last_detections_; }
   const void* lastResultAddress() const { return last_result_; }
-  const std::array<std::uint64_t, 4>& statusCounts() const { return status_counts_; }
+  const StatusCounts& statusCounts() const { return status_counts_; }
   const FrameSequence& frames() const { return frames_; }
   std::uint64_t skippedWhileRestarting() const { return skipped_at_resume_; }
   static constexpr const char* kLastFrameKey = "last_frame";
@@ -188,7 +188,7 @@ class LiveGeolocator {
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
   StreamMonitor detections_in_, ins_in_, pod_in_, los_in_, results_out_;
-  std::array<std::uint64_t, 4> status_counts_{};  ///< per Status
+  StatusCounts status_counts_{};
   std::uint64_t timed_out_ = 0;
   std::uint64_t no_pose_reported_ = 0, jumps_reported_ = 0, skipped_reported_ = 0, restarts_reported_ = 0;
   std::string last_tf_error_;

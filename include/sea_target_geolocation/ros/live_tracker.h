@@ -27,12 +27,12 @@
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/geodesy.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
-#include "sea_target_geolocation/stream_clock.h"
-#include "sea_target_geolocation/target_tracker.h"
+#include "sea_target_geolocation/core/stream_clock.h"
+#include "sea_target_geolocation/estimation/target_tracker.h"
 
 namespace sea_target_geolocation {
 

@@ -20,8 +20,8 @@
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
-#include "sea_target_geolocation/geodesy.h"
-#include "sea_target_geolocation/map_shapes.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
 
 namespace sea_target_geolocation {
 

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
-#include "sea_target_geolocation/image_annotation.h"
+#include "sea_target_geolocation/reporting/image_annotation.h"
 
 namespace sea_target_geolocation {
 

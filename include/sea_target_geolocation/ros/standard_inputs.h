@@ -7,10 +7,11 @@
  * * INS: `fix` (sensor_msgs/NavSatFix: latitude, longitude, altitude above the WGS-84
  *   ellipsoid) + `imu` (sensor_msgs/Imu: the orientation of base_link — x forward,
  *   y left, z up — in ENU with true north, REP-103/REP-145) → `ins` (InsSolution) at each
- *   fix's stamp, the orientation slerped between the two Imu messages around it (the
- *   fix waits, at most `wait_s` wall, for the Imu message after it). A fix without
- *   status (STATUS_NO_FIX), or outside every Imu message kept, is not passed on and
- *   is counted. The configuration must say `ins.height_reference: ellipsoid`
+ *   fix's stamp, the orientation slerped between the two Imu messages around it by the
+ *   package's time-matching rule (time_matching.max_gap_s; the fix waits, at most
+ *   `wait_s` wall, for the Imu message after it). A fix without status
+ *   (STATUS_NO_FIX), or without an orientation by that rule, is not passed on and is
+ *   counted. The configuration must say `ins.height_reference: ellipsoid`
  *   (NavSatFix altitudes are ellipsoidal): anything else stops the job.
  * * Gimbal: `joint_states` (sensor_msgs/JointState) → `pod` (PodState):
  *   pan_deg = `pan_sign` · degrees(position of `pan_joint`), tilt likewise with
@@ -34,8 +35,9 @@
 #include <Eigen/Geometry>
 #include <deque>
 
-#include "sea_target_geolocation/config.h"
-#include "sea_target_geolocation/stream_clock.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/stream_clock.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 #include <string>
 
 #include "sea_target_geolocation/InsSolution.h"
@@ -58,10 +60,6 @@ class StandardInputs {
   std::uint64_t podPublished() const { return pod_out_.count(); }
 
  private:
-  struct Attitude {
-    double stamp;
-    Eigen::Quaterniond enu_from_base_link;
-  };
   struct WaitingFix {
     sensor_msgs::NavSatFix::ConstPtr fix;
     ros::WallTime arrived;
@@ -80,7 +78,9 @@ class StandardInputs {
   std::string pan_joint_ = "pan", tilt_joint_ = "tilt", roll_joint_;
   bool gimbal_ = true;
   double pan_sign_ = 1.0, tilt_sign_ = 1.0, roll_sign_ = 1.0, focal_mm_ = 0.0, wait_s_ = 0.5, keep_s_ = 2.0;
-  std::deque<Attitude> attitudes_;  ///< the last keep_s of Imu orientations, by stamp
+  TimeMatchingConfig matching_;
+  OrientationMatcher attitudes_{0.0, TimeMatchingConfig()};  ///< the last keep_s of Imu orientations
+  double newest_fix_ = -INFINITY;
   std::deque<WaitingFix> waiting_;
   LiveClock clock_{clock_tolerance::detections(TrackingConfig().reorder_s)};
   ros::Subscriber fix_sub_, imu_sub_, joints_sub_;

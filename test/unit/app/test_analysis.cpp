@@ -2,9 +2,10 @@
 // deterministic for a seed, and the error budget adds up to the reported sigma.
 #include <gtest/gtest.h>
 
-#include "sea_target_geolocation/analysis.h"
-#include "sea_target_geolocation/gimbal.h"
-#include "test_support.h"
+#include "sea_target_geolocation/app/analysis.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -28,7 +29,7 @@ TEST(Sensitivity, SmallStepsMatchTheAnalyticJacobian) {
   const Config config;
   Observation o = geometry();
   o.pod.roll_deg = roll;
-  const auto jacobian = Geolocator(config).positionJacobian(o);
+  const auto jacobian = Geolocator(config, loadGeoidGrids(config)).positionJacobian(o);
   ASSERT_TRUE(jacobian.has_value());
   // input, step (its unit), Jacobian column, step in the Jacobian's unit
   const struct {
@@ -63,7 +64,7 @@ TEST(Sensitivity, SeedStepsGrowAndRelativeErrorIsOverGroundRange) {
       EXPECT_GT(rows[i + 1].error_m, rows[i].error_m) << rows[i].input;
     }
   }
-  const Geolocation nominal = Geolocator(Config{}).locate(geometry());
+  const Geolocation nominal = Geolocator(Config{}, loadGeoidGrids(Config{})).locate(geometry());
   EXPECT_NEAR(rows[0].rel_error, rows[0].error_m / nominal.ground_range_m, 1e-12);
   EXPECT_THROW(sensitivity(Config{}, geometry(), {{"yaw", {1.0}}}), std::invalid_argument);
   Observation sky = geometry();
@@ -94,7 +95,7 @@ TEST(MonteCarlo, DeterministicForASeedAndStableAcrossSeeds) {
 
 TEST(Budget, ContributionsAddUpToTheReportedSigma) {
   const Config config;
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const Geolocation r = locator.locate(geometry());
   const auto j = locator.positionJacobian(geometry());
   ASSERT_TRUE(r.ok() && j.has_value());

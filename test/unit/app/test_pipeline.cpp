@@ -1,51 +1,26 @@
-// End to end on simulated flights: noise-free accuracy, honest uncertainty under
-// noise, every detection accounted for, faults in the streams.
+// The pipeline end to end on simulated flights: noise-free accuracy, honest uncertainty
+// under noise, every detection accounted for, threads, latency, the tracks, the filter.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <limits>
 #include <random>
 #include <vector>
 
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/frame_sequence.h"
-#include "sea_target_geolocation/map_writer.h"
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/plot_data.h"
-#include "sea_target_geolocation/surface.h"
-#include "sea_target_geolocation/report.h"
-#include "sea_target_geolocation/simulator.h"
-#include "sea_target_geolocation/stream_csv.h"
-#include "sea_target_geolocation/track_log.h"
-#include "sea_target_geolocation/truth.h"
-#include "test_support.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/scenario.h"
+#include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/reporting/report.h"
+#include "sea_target_geolocation/reporting/track_log.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
-
-/// A straight pass at 300 m with targets from 0.5 to 5 km ahead, wide lens.
-Scenario longRangePass() {
-  Scenario s;
-  s.seed = 11;
-  s.duration_s = 20.0;
-  s.path = "line";
-  s.height_m = 300.0;
-  s.speed_mps = 40.0;
-  s.course_deg = 0.0;
-  s.focal_mm = 25.0;
-  s.pod_mode = "track";
-  s.track_target = 3;
-  s.targets = {{1, 1500, -150, 0, 0}, {2, 3000, 100, 0, 0}, {3, 4000, 0, 0.5, 0.3}, {4, 5000, 200, 0, 0},
-               {5, 2200, -300, -0.4, 0}};
-  s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{};
-  s.position_sigma_m = s.height_sigma_m = s.pixel_sigma_px = 0.0;
-  s.config.surface.model = "egm96";
-  return s;
-}
 
 struct Processed {
   std::vector<DetectionOutcome> outcomes;
@@ -65,7 +40,7 @@ Processed process(const Simulation& sim, Model model = Model::Iesi) {
 }
 
 TEST(EndToEnd, NoiseFreeFlightWithinFiveCentimetresToFiveKilometres) {
-  const Simulation sim = simulate(longRangePass());
+  const Simulation sim = simulate(test::longRangePass());
   ASSERT_GT(sim.detections.size(), 1000u);
   const Processed run = process(sim);
   ASSERT_EQ(run.outcomes.size(), sim.detections.size());
@@ -88,7 +63,7 @@ TEST(EndToEnd, NoiseFreeFlightWithinFiveCentimetresToFiveKilometres) {
 // interpolation alone costs 0.12 m at the far grazing targets); the same flight with
 // the roll dropped lands tens of metres off.
 TEST(EndToEnd, ARollingGimbalIsFollowedAndDroppingTheRollIsWrong) {
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   s.gimbal_roll_deg = 40.0;
   s.gimbal_roll_period_s = 30.0;
   Simulation sim = simulate(s);
@@ -107,7 +82,7 @@ TEST(EndToEnd, ARollingGimbalIsFollowedAndDroppingTheRollIsWrong) {
 }
 
 TEST(EndToEnd, NoisyFlightErrorsMatchTheReportedUncertainty) {
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   setTable21Noise(s);
   s.position_sigma_m = 0.02;
   s.height_sigma_m = 0.10;
@@ -129,7 +104,7 @@ TEST(EndToEnd, NoisyFlightErrorsMatchTheReportedUncertainty) {
 }
 
 TEST(EndToEnd, EveryDetectionAccountedForThroughDropoutsAndGaps) {
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   s.ins_dropout = 0.2;
   s.pod_dropout = 0.1;
   Simulation sim = simulate(s);
@@ -161,7 +136,7 @@ TEST(EndToEnd, EveryDetectionAccountedForThroughDropoutsAndGaps) {
 // --jobs: the same outcomes in the same order on 1, 2 and 5 threads, through batch
 // edges that split images, gaps (NO_POSE), unparsed records and the truth errors.
 TEST(EndToEnd, SeveralThreadsGiveTheSameOutcomesInTheSameOrder) {
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   setTable21Noise(s);
   s.ins_dropout = 0.2;
   s.duration_s = 100.0;
@@ -209,7 +184,7 @@ TEST(EndToEnd, SeveralThreadsGiveTheSameOutcomesInTheSameOrder) {
 }
 
 TEST(EndToEnd, LatencyIsCompensatedByTheOffsets) {
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   s.ins_latency_s = 0.040;
   s.pod_latency_s = 0.015;
   const Simulation sim = simulate(s);
@@ -224,7 +199,7 @@ TEST(EndToEnd, LatencyIsCompensatedByTheOffsets) {
 }
 
 TEST(EndToEnd, CsvRoundTripGivesTheSameResults) {
-  const Simulation sim = simulate(longRangePass());
+  const Simulation sim = simulate(test::longRangePass());
   const auto dir = std::filesystem::temp_directory_path() / ("seageo_pipeline_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   writeSimulationFiles(sim, dir.string());
@@ -273,7 +248,7 @@ TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {
   // A detector's log need not be in time order: shuffled within 0.9 s (under
   // tracking.reorder_s), the detections are tracked in time order all the same, and
   // the tracks are those of the ordered log. Shuffled over 3 s, some come too late.
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   setTable21Noise(s);
   const Simulation sim = simulate(s);
   RecordedStreams streams = test::streamsOf(sim);
@@ -299,7 +274,7 @@ TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {
   // With every INS and pod error white (correlated_* false) and no installation or
   // surface error, nothing stays: the correlated part is zero and the tracks may
   // average everything; with the INS correlated it is part of the whole, never more.
-  Scenario s = longRangePass();
+  Scenario s = test::longRangePass();
   setTable21Noise(s);
   s.duration_s = 2.0;
   s.config.sigmas.install_deg = 0.0;
@@ -325,327 +300,42 @@ TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {
   EXPECT_GT(ok, 100u);
 }
 
-TEST(Simulator, SameSeedSameFlightOtherSeedOtherNoise) {
-  Scenario s = longRangePass();
-  setTable21Noise(s);
-  const Simulation a = simulate(s), b = simulate(s);
-  s.seed = 12;
-  const Simulation c = simulate(s);
-  ASSERT_EQ(a.ins.size(), b.ins.size());
-  for (std::size_t i = 0; i < a.ins.size(); ++i) ASSERT_EQ(a.ins[i].pose.heading_deg, b.ins[i].pose.heading_deg);
-  EXPECT_NE(a.ins[5].pose.heading_deg, c.ins[5].pose.heading_deg);
-}
-
-TEST(Simulator, OnlyTargetsInViewAreDetected) {
-  Scenario s = longRangePass();
-  s.targets.push_back({9, -3000, 0, 0, 0});  // behind the camera
-  s.targets.push_back({10, 80000, 0, 0, 0});  // beyond the horizon of a 300 m platform (62 km)
+TEST(FilteredFlight, MemsGradeNoiseP95AtLeastThirtyPercentLower) {
+  Scenario s;
+  s.seed = 21;
+  s.duration_s = 120;
+  s.path = "orbit";
+  s.height_m = 200;
+  s.speed_mps = 25;
+  s.radius_m = 1500;
+  s.wobble_heading_deg = 0.5;
+  s.wobble_pitch_deg = 0.8;
+  s.wobble_roll_deg = 1.5;
+  s.wobble_period_s = 9;
+  s.focal_mm = 35;
+  s.targets = {{1, 300, 200, 0, 0}, {2, 360, 130, 0, 0}, {3, 230, 280, 0, 0}};
+  // MEMS grade: 0.1° white on every angle at 50 Hz, plus the Table 2.1 accuracies as biases.
+  s.heading = {0.1, 0.04, 0.0};
+  s.pitch = {0.1, 0.02, 0.0};
+  s.roll = {0.1, 0.02, 0.0};
+  s.pan = {0.1, 0.02, 0.0};
+  s.tilt = {0.1, 0.02, 0.0};
+  s.config.surface.model = "egm96";
   const Simulation sim = simulate(s);
-  for (const auto& d : sim.detections) {
-    EXPECT_NE(d.target_id, 9);
-    EXPECT_NE(d.target_id, 10);
-  }
-}
-
-// The maps keep bounded memory: thinned multi-points, running means. A synthetic run
-// across the antimeridian checks the thinning, the counts and the mean exactly.
-// Issue 12: absurd rates ran out of memory; scenarios are as strict as configurations.
-TEST(Simulator, ScenariosWithinLimitsAndStrictYaml) {
-  const auto path = std::filesystem::temp_directory_path() / ("seageo_scenario_" + std::to_string(::getpid()) + ".yaml");
-  auto error = [&](const std::string& yaml) {
-    std::ofstream(path) << yaml;
-    try {
-      loadScenario(path.string());
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
-  EXPECT_NE(error("duration_s: 3600\nrates: {ins_hz: 10000}\n").find("36000000 INS samples (duration_s × rates): at most"),
-            std::string::npos);
-  EXPECT_NE(error("rates: {pod_hz: 1e6}\n").find("must be at most 10000 Hz"), std::string::npos);
-  EXPECT_NE(error("seed: 1\nseed: 2\n").find(":2: key 'seed': given twice"), std::string::npos);
-  EXPECT_NE(error("noise: {none: \"true\"}\n").find("the quoted string"), std::string::npos);
-  EXPECT_NE(error("config:\n  surface: {modle: egm96}\n").find("key 'surface.modle': unknown key"), std::string::npos);
-  EXPECT_EQ(error("duration_s: 10\ntargets: [{id: 4, north_m: 100}]\n"), "");
-  std::filesystem::remove(path);
-}
-
-TEST(MapWriter, ThinsLongRunsAndKeepsTheExactMean) {
-  DetectionRecord record;
-  record.detection.target_id = 4;
-  auto outcome = [&record](double lat, double lon, double cep95) {
-    DetectionOutcome o;
-    o.record = &record;
-    o.result.status = Status::Ok;
-    o.result.lat_deg = lat;
-    o.result.lon_deg = lon;
-    o.result.cep95_m = cep95;
-    return o;
-  };
-  MapWriter map(/*max_individual_points=*/50, /*max_points_per_target=*/100);
-  const int n = 1037;
-  double lat_sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double lat = 10.0 + 1e-4 * i, lon = i % 2 ? 179.9999 : -179.9999;
-    lat_sum += lat;
-    map.add(outcome(lat, lon, 2.0 + i % 3));
-    DetectionOutcome failed = outcome(0, 0, 0);
-    failed.result.status = Status::NoPose;
-    map.add(failed);  // not on the map
-  }
-  ASSERT_EQ(map.targets().size(), 1u);
-  const MapWriter::Target& t = map.targets().at(4);
-  EXPECT_EQ(t.count, static_cast<std::uint64_t>(n));
-  EXPECT_FALSE(map.individual());
-  EXPECT_TRUE(t.individual.empty());  // released once the run had too many
-  // Stride 16: 1037 estimates → indices 0, 16, …, 1024, 65 points (≤ 100).
-  EXPECT_EQ(t.every, 16u);
-  ASSERT_EQ(t.thinned.size(), 65u);
-  EXPECT_DOUBLE_EQ(t.thinned[3][0], 10.0 + 1e-4 * 48);
-  EXPECT_DOUBLE_EQ(t.thinned.back()[0], 10.0 + 1e-4 * 1024);
-  EXPECT_DOUBLE_EQ(t.lat_sum / n, lat_sum / n);
-  // 519 estimates at −179.9999°, 518 at +179.9999° (0.0002° east of them, not 359.9998° west).
-  EXPECT_NEAR(wrapDeg180(t.first_lon + t.lon_offset_sum / n), -179.9999 - 0.0002 * 518 / n, 1e-9);
-  EXPECT_NEAR(t.cep95_sum / n, 3.0, 0.01);
-  const std::string geojson = map.geojson();
-  EXPECT_NE(geojson.find("\"count\":1037,\"every\":16"), std::string::npos);
-  EXPECT_EQ(geojson.find("\"kind\":\"estimate\","), std::string::npos);  // no individual points
-  // KML: a tenth of the GeoJSON's limit, 10 points here (every 7th of 65).
-  const std::string kml = map.kml();
-  std::size_t points = 0;
-  for (std::size_t at = kml.find("<Point>"); at != std::string::npos; at = kml.find("<Point>", at + 1)) ++points;
-  EXPECT_EQ(points, 10u);
-}
-
-TEST(MapWriter, ShortRunsGetIndividualPointsWithTheirUncertainty) {
-  DetectionRecord record;
-  record.detection.target_id = 1;
-  MapWriter map(/*max_individual_points=*/50);
-  for (int i = 0; i < 50; ++i) {
-    DetectionOutcome o;
-    o.record = &record;
-    o.result.status = Status::Ok;
-    o.result.lat_deg = 38.9;
-    o.result.lon_deg = 121.6 + 1e-5 * i;
-    o.result.cep95_m = 4.25;
-    TruthError error;
-    error.error_m = 1.5;
-    o.error = error;
-    map.add(o);
-  }
-  EXPECT_TRUE(map.individual());
-  EXPECT_EQ(map.targets().at(1).individual.size(), 50u);
-  const std::string geojson = map.geojson();
-  std::size_t points = 0;
-  for (std::size_t at = geojson.find("\"kind\":\"estimate\","); at != std::string::npos;
-       at = geojson.find("\"kind\":\"estimate\",", at + 1)) {
-    ++points;
-  }
-  EXPECT_EQ(points, 50u);
-  EXPECT_NE(geojson.find("\"cep95_m\":4.250,\"error_m\":1.500"), std::string::npos);
-}
-
-TEST(FrameSequence, SkippedNumbersAreLostImagesAndStepsBackAreRestarts) {
-  FrameSequence frames;
-  for (std::int64_t f : {10, 11, 12, 15, 16}) frames.add(f);
-  EXPECT_EQ(frames.images(), 5u);
-  EXPECT_EQ(frames.skipped(), 2u);  // 13, 14
-  EXPECT_EQ(frames.restarts(), 0u);
-  frames.add(16);  // a repeat
-  frames.add(1);   // the detector started again
-  frames.add(2);
-  EXPECT_EQ(frames.skipped(), 2u);
-  EXPECT_EQ(frames.restarts(), 2u);
-  // A jump past kMaxSkip (a new numbering), and the extremes of int64: restarts, no overflow.
-  frames.add(2 + FrameSequence::kMaxSkip + 1);
-  frames.add(std::numeric_limits<std::int64_t>::min());
-  frames.add(std::numeric_limits<std::int64_t>::max());
-  EXPECT_EQ(frames.restarts(), 5u);
-  EXPECT_EQ(frames.skipped(), 2u);
-  // Resumed after an earlier instance's last frame: the images in between were lost.
-  FrameSequence resumed;
-  resumed.resumeAfter(100);
-  resumed.add(104);
-  EXPECT_EQ(resumed.skipped(), 3u);
-  EXPECT_EQ(resumed.images(), 1u);
-}
-
-// The report's percentiles: exact while a group holds up to Distribution::kExact
-// values (every bundled scenario and test), then from a histogram whose bins are
-// 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
-// grow with the number of detections (issue 12: --truth grew ~55 B a detection).
-TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
-  std::mt19937_64 rng(12);
-  std::lognormal_distribution<double> errors(2.0, 1.0);  // metres: median ~7 m, long tail
-  for (std::size_t n : {0, 1, 2, 3, 20, 101, 4097, static_cast<int>(Distribution::kExact),
-                        static_cast<int>(Distribution::kExact) + 1, 1000000}) {
-    Distribution d;
-    std::vector<double> values(n);
-    for (auto& v : values) {
-      v = errors(rng);
-      d.add(v);
-    }
-    std::sort(values.begin(), values.end());
-    EXPECT_EQ(d.exact(), n <= Distribution::kExact);
-    for (double p : {0.0, 50.0, 95.0, 100.0}) {
-      const double exact = sortedPercentile(values, p);
-      if (d.exact() || p == 0.0 || p == 100.0) {
-        ASSERT_EQ(d.percentile(p), exact) << "n " << n << " p " << p;
-      } else {
-        ASSERT_NEAR(d.percentile(p), exact, 1e-3 * exact) << "n " << n << " p " << p;
-      }
-    }
-  }
-}
-
-// A histogram bin holds two bytes and carries past 65 535 elsewhere: a long run that
-// puts 150 000 values in one bin (a fixed error, a stuck sensor) keeps every count.
-TEST(Percentiles, ABinPastSixtyFiveThousandKeepsItsCount) {
-  Distribution d;
-  for (int i = 0; i < 150000; ++i) d.add(5.0);
-  for (int i = 0; i < 50000; ++i) d.add(10.0);
-  ASSERT_FALSE(d.exact());
-  EXPECT_EQ(d.size(), 200000u);
-  const auto counts = d.histogram(0.0, 20.0, 4);
-  EXPECT_EQ(counts, (std::vector<std::uint64_t>{0, 150000, 50000, 0, 0, 0}));
-  // 5.0 opens a bin 4/1024 m wide ([4, 8) in 1024 steps): the median is in it; the
-  // 76th percentile is in the last bin, clamped to the largest value.
-  for (double p : {50.0, 74.0}) {
-    EXPECT_GE(d.percentile(p), 5.0);
-    EXPECT_LT(d.percentile(p), 5.0 + 4.0 / 1024);
-  }
-  EXPECT_EQ(d.percentile(76.0), 10.0);
-}
-
-// A report keeps each target's errors and forms the overall distribution by merging
-// them: that must equal adding every value to one distribution, in every state the
-// parts and the whole can be in (both exact, exact parts whose union is past the cap,
-// histograms with carries, an exact part merged into a histogram, empty parts).
-TEST(Percentiles, MergingPartsEqualsAddingEveryValue) {
-  std::mt19937_64 rng(17);
-  std::lognormal_distribution<double> errors(2.0, 1.0);
-  const std::vector<std::vector<std::size_t>> splits{
-      {0, 0}, {10, 0, 7}, {30000, 30000}, {40000, 40000}, {Distribution::kExact, 1}, {200000, 3, 0, 90000}};
-  for (const auto& sizes : splits) {
-    for (bool stuck : {false, true}) {  // stuck: most values in one bin, past 65 535 in it
-      Distribution whole, merged;
-      std::vector<Distribution> parts(sizes.size());
-      for (std::size_t k = 0; k < sizes.size(); ++k) {
-        for (std::size_t i = 0; i < sizes[k]; ++i) {
-          const double v = stuck && i % 4 != 0 ? 5.0 : errors(rng);
-          parts[k].add(v);
-          whole.add(v);
-        }
-      }
-      for (const auto& part : parts) merged.merge(part);
-      SCOPED_TRACE(testing::Message() << "parts of " << sizes[0] << "… stuck " << stuck);
-      ASSERT_EQ(merged.size(), whole.size());
-      ASSERT_EQ(merged.exact(), whole.exact());
-      for (double p : {0.0, 1.0, 50.0, 95.0, 99.9, 100.0}) ASSERT_EQ(merged.percentile(p), whole.percentile(p)) << p;
-      if (!whole.empty()) {
-        ASSERT_EQ(merged.histogram(0.0, whole.percentile(99), 40), whole.histogram(0.0, whole.percentile(99), 40));
-      }
-    }
-  }
-}
-
-// The histogram the error plot draws: exact counts while exact, then shared out of the
-// fine bins (0.07 % of the value wide) by overlap: only the two fine bins that straddle
-// a plot bin's edges can be split wrongly, each at most 1/24 of a plot bin here (14 mm
-// at 20 m against 0.33 m), so a count is within 8 % of the exact one and none is lost.
-TEST(Percentiles, HistogramCountsEqualTheValuesInEachBin) {
-  std::mt19937_64 rng(16);
-  std::lognormal_distribution<double> errors(1.5, 0.8);
-  for (std::size_t n : {std::size_t{1000}, Distribution::kExact + 1, std::size_t{400000}}) {
-    Distribution d;
-    std::vector<double> values(n);
-    for (auto& v : values) {
-      v = errors(rng);
-      d.add(v);
-    }
-    const double top = d.percentile(99.5);
-    const int bins = 60;
-    const auto counts = d.histogram(0.0, top, bins);
-    ASSERT_EQ(counts.size(), static_cast<std::size_t>(bins) + 2);
-    std::vector<std::uint64_t> expected(counts.size(), 0);
-    for (double v : values) {
-      expected[v >= top ? bins + 1 : static_cast<std::size_t>(std::min(v / (top / bins), bins - 1.0))]++;
-    }
-    std::uint64_t total = 0;
-    for (std::size_t k = 0; k < counts.size(); ++k) {
-      total += counts[k];
-      if (d.exact()) {
-        EXPECT_EQ(counts[k], expected[k]) << "n " << n << " bin " << k;
-      } else {
-        EXPECT_NEAR(static_cast<double>(counts[k]), static_cast<double>(expected[k]),
-                    3.0 + 0.08 * static_cast<double>(expected[k]))
-            << "n " << n << " bin " << k;
-      }
-    }
-    EXPECT_NEAR(static_cast<double>(total), static_cast<double>(n), d.exact() ? 0.0 : 0.5 * (bins + 2));
-    EXPECT_EQ(counts[static_cast<std::size_t>(bins)], 0u);  // nothing below 0
-  }
-}
-
-/// The JSON number after "key": in text (the first one).
-double jsonNumber(const std::string& text, const std::string& key) {
-  const std::size_t at = text.find("\"" + key + "\":");
-  if (at == std::string::npos) return std::numeric_limits<double>::quiet_NaN();
-  return std::stod(text.substr(at + key.size() + 3));
-}
-
-TEST(PlotData, TheHistogramsPercentilesAreTheReportsAndEveryValueIsANumber) {
-  Scenario s = longRangePass();
-  setTable21Noise(s);
-  s.pixel_sigma_px = 1.0;
-  const Simulation sim = simulate(s);
-  const Config& config = sim.config;
   const RecordedStreams streams = test::streamsOf(sim);
-  const TruthTable& truth = sim.truth;
-  ProcessReport report;
-  MapWriter map;
-  ErrorSamples samples(500);
-  report.addTargets(truth.targets());
-  Pipeline(config, Model::Iesi).run(streams, &truth, [&](const DetectionOutcome& o) {
-    report.add(o);
-    map.add(o);
-    samples.add(o);
-  });
-  map.addPlatformTrack(streams.ins, InsHeightModel(config), *makeGeoidModel("egm96"));
-  map.addTruth(truth);
-  const std::string json = plotDataJson(report, map, samples, nullptr);
-  EXPECT_EQ(jsonNumber(json, "p50"), std::stod(fixed(report.overall().errors_m.percentile(50), 4)));
-  EXPECT_EQ(jsonNumber(json, "p95"), std::stod(fixed(report.overall().errors_m.percentile(95), 4)));
-  EXPECT_EQ(jsonNumber(json, "count"), static_cast<double>(report.overall().errors_m.size()));
-  EXPECT_LE(samples.points().size(), 500u);
-  EXPECT_GT(samples.points().size(), 250u);  // evenly thinned, not cut short
-  EXPECT_EQ(json.find("nan"), std::string::npos);
-  EXPECT_EQ(json.find("inf"), std::string::npos);
-  EXPECT_NE(json.find("\"platform\":[["), std::string::npos);
-  EXPECT_NE(json.find("\"truth\":[{\"id\":"), std::string::npos);
-}
-
-// RFC 7946: GeoJSON heights are above the ellipsoid; KML's `absolute` is above mean sea
-// level. INS heights recorded as MSL: GeoJSON gets them + N, KML as recorded.
-TEST(MapWriter, PlatformHeightsAreEllipsoidalInGeojsonAndMslInKml) {
-  Config config;
-  config.ins_height_reference = HeightReference::Msl;
-  InsSample sample;
-  sample.stamp = 1682899200.0;
-  sample.pose.lat_deg = 38.8786;
-  sample.pose.lon_deg = 121.6032;
-  sample.pose.height_m = 150.0;
-  const auto egm96 = makeGeoidModel("egm96");
-  const double n = egm96->undulation(sample.pose.lat_deg, sample.pose.lon_deg);  // ≈ 9 m: far above 1 cm
-  MapWriter map;
-  map.addPlatformTrack({sample}, InsHeightModel(config), *egm96);
-  EXPECT_NE(map.geojson().find("[121.603200000,38.878600000," + fixed(150.0 + n, 2) + "]"), std::string::npos);
-  const std::string kml = map.kml();
-  EXPECT_NE(kml.find("<altitudeMode>absolute</altitudeMode><coordinates>121.603200000,38.878600000,150.00 "),
-            std::string::npos)
-      << kml;
-  EXPECT_NE(kml.find("<begin>2023-05-01T00:00:00.0Z</begin>"), std::string::npos) << kml;
+  auto p95 = [&](bool filtered) {
+    Config config = sim.config;
+    config.filter.enabled = filtered;
+    ProcessReport report;
+    const auto summary = Pipeline(config, Model::Iesi).run(streams, &sim.truth, [&](const DetectionOutcome& o) { report.add(o); });
+    if (filtered) {
+      EXPECT_NEAR(summary.nis.mean, 1.0, 0.3);
+    }
+    EXPECT_EQ(report.count(Status::Ok), sim.detections.size());
+    return report.overall().rel_errors.percentile(95);
+  };
+  const double without = p95(false), with = p95(true);
+  EXPECT_LT(with, 0.7 * without) << "p95 relative error without " << without << ", with " << with;
 }
 
 }  // namespace

@@ -1,16 +1,13 @@
-// The line-of-sight filter (SPEC §3.3): variance reduction, no spike at north,
-// adaptive R converging to the true noise, consistency, no divergence, lag on a slew,
-// and the geolocation gain on a MEMS-grade flight.
+// The line-of-sight filter (docs/accuracy.md): variance reduction, no spike at north,
+// adaptive R converging to the true noise, consistency, no divergence, lag on a slew.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <iostream>
 #include <random>
 
-#include "sea_target_geolocation/attitude_filter.h"
-#include "sea_target_geolocation/pipeline.h"
-#include "sea_target_geolocation/report.h"
-#include "sea_target_geolocation/simulator.h"
-#include "test_support.h"
+#include "sea_target_geolocation/estimation/attitude_filter.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -186,44 +183,6 @@ TEST(AttitudeFilter, BadMeasurementsNeverEnterTheState) {
   // A stamp going backwards restarts from that measurement.
   const LosAttitude restarted = filter.update(0.01, {50.0, 2.0, 0.0});
   EXPECT_DOUBLE_EQ(restarted.heading_deg, 50.0);
-}
-
-TEST(FilteredFlight, MemsGradeNoiseP95AtLeastThirtyPercentLower) {
-  Scenario s;
-  s.seed = 21;
-  s.duration_s = 120;
-  s.path = "orbit";
-  s.height_m = 200;
-  s.speed_mps = 25;
-  s.radius_m = 1500;
-  s.wobble_heading_deg = 0.5;
-  s.wobble_pitch_deg = 0.8;
-  s.wobble_roll_deg = 1.5;
-  s.wobble_period_s = 9;
-  s.focal_mm = 35;
-  s.targets = {{1, 300, 200, 0, 0}, {2, 360, 130, 0, 0}, {3, 230, 280, 0, 0}};
-  // MEMS grade: 0.1° white on every angle at 50 Hz, plus the Table 2.1 accuracies as biases.
-  s.heading = {0.1, 0.04, 0.0};
-  s.pitch = {0.1, 0.02, 0.0};
-  s.roll = {0.1, 0.02, 0.0};
-  s.pan = {0.1, 0.02, 0.0};
-  s.tilt = {0.1, 0.02, 0.0};
-  s.config.surface.model = "egm96";
-  const Simulation sim = simulate(s);
-  const RecordedStreams streams = test::streamsOf(sim);
-  auto p95 = [&](bool filtered) {
-    Config config = sim.config;
-    config.filter.enabled = filtered;
-    ProcessReport report;
-    const auto summary = Pipeline(config, Model::Iesi).run(streams, &sim.truth, [&](const DetectionOutcome& o) { report.add(o); });
-    if (filtered) {
-      EXPECT_NEAR(summary.nis.mean, 1.0, 0.3);
-    }
-    EXPECT_EQ(report.count(Status::Ok), sim.detections.size());
-    return report.overall().rel_errors.percentile(95);
-  };
-  const double without = p95(false), with = p95(true);
-  EXPECT_LT(with, 0.7 * without) << "p95 relative error without " << without << ", with " << with;
 }
 
 }  // namespace

@@ -6,9 +6,11 @@
 
 #include <random>
 
-#include "sea_target_geolocation/calibration.h"
-#include "sea_target_geolocation/gimbal.h"
-#include "test_support.h"
+#include "sea_target_geolocation/estimation/calibration.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -34,7 +36,7 @@ std::vector<CalibrationPoint> surveyedPoints(const InstallConfig& truth, int n, 
   std::normal_distribution<double> normal;
   Config true_config;
   true_config.install = truth;
-  const Geolocator locator{true_config};
+  const Geolocator locator{true_config, loadGeoidGrids(true_config)};
   std::vector<CalibrationPoint> points;
   for (int trial = 0; static_cast<int>(points.size()) < n && trial < 100 * n; ++trial) {
     InsPose ins{38.9, 121.6, 120.0, 360 * u01(rng), -3 + 6 * u01(rng), -3 + 6 * u01(rng)};
@@ -82,7 +84,7 @@ TEST(Calibration, NoiseFreeRecoveryFromTwoAndThirtyPoints) {
   for (int n : {2, 30}) {
     const auto points = surveyedPoints(truth, n, 1);
     ASSERT_EQ(static_cast<int>(points.size()), n);
-    const CalibrationResult r = calibrateInstallation(kDefaults, points);
+    const CalibrationResult r = calibrateInstallation(kDefaults, {}, points);
     expectRecovered(r, truth, 0.01);
     EXPECT_LT(r.rms_deg, 1e-6) << n;
     EXPECT_EQ(r.used, static_cast<std::size_t>(n));
@@ -95,9 +97,9 @@ TEST(Calibration, NoiseFreeRecoveryWithARollingGimbal) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   auto points = surveyedPoints(truth, 30, 3, {}, 360.0, 60.0);
   ASSERT_EQ(points.size(), 30u);
-  expectRecovered(calibrateInstallation(kDefaults, points), truth, 0.01);
+  expectRecovered(calibrateInstallation(kDefaults, {}, points), truth, 0.01);
   for (auto& p : points) p.observation.pod.roll_deg = 0.0;
-  EXPECT_GT(calibrateInstallation(kDefaults, points).rms_deg, 0.1);
+  EXPECT_GT(calibrateInstallation(kDefaults, {}, points).rms_deg, 0.1);
 }
 
 TEST(Calibration, NoiseFreeRecoveryOfRandomInstallations) {
@@ -106,7 +108,7 @@ TEST(Calibration, NoiseFreeRecoveryOfRandomInstallations) {
   for (int trial = 0; trial < 20; ++trial) {
     const InstallConfig truth{heading(rng), tilt(rng), tilt(rng), std::nullopt};
     const auto points = surveyedPoints(truth, trial % 2 ? 2 : 30, 100 + trial);
-    const CalibrationResult r = calibrateInstallation(kDefaults, points);
+    const CalibrationResult r = calibrateInstallation(kDefaults, {}, points);
     expectRecovered(r, truth, 0.01);
   }
 }
@@ -117,7 +119,7 @@ TEST(Calibration, TableTwoOneNoiseTwentyPointsWithinFiveHundredthsAndHonestSigma
   const int trials = 200;
   int within = 0;
   for (int t = 0; t < trials; ++t) {
-    const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 20, 1000 + t, table21()));
+    const CalibrationResult r = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 20, 1000 + t, table21()));
     const double errors[] = {wrapDeg180(r.heading_deg - truth.heading_deg), r.pitch_deg - truth.pitch_deg,
                              r.roll_deg - truth.roll_deg};
     bool all = true;
@@ -144,7 +146,7 @@ TEST(Calibration, MorePointsCalibrateBetter) {
   auto rms_error = [&](int n) {
     double sum = 0;
     for (int t = 0; t < 40; ++t) {
-      const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, n, 5000 + t, table21()));
+      const CalibrationResult r = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, n, 5000 + t, table21()));
       sum += std::pow(wrapDeg180(r.heading_deg - truth.heading_deg), 2) + std::pow(r.pitch_deg - truth.pitch_deg, 2) +
              std::pow(r.roll_deg - truth.roll_deg, 2);
     }
@@ -158,13 +160,13 @@ TEST(Calibration, MorePointsCalibrateBetter) {
 
 TEST(Calibration, NarrowConeWarnsAndNamesTheAxis) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
-  const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 10, 9, table21(), 2.0));
+  const CalibrationResult r = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 10, 9, table21(), 2.0));
   bool warned = false;
   for (const auto& w : r.warnings) warned |= w.find("poorly determined") != std::string::npos;
   EXPECT_TRUE(warned);
-  const CalibrationResult spread = calibrateInstallation(kDefaults, surveyedPoints(truth, 10, 9, table21()));
+  const CalibrationResult spread = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 10, 9, table21()));
   for (const auto& w : spread.warnings) EXPECT_EQ(w.find("lines of sight lie within"), std::string::npos) << w;
-  const CalibrationResult two = calibrateInstallation(kDefaults, surveyedPoints(truth, 2, 9, table21()));
+  const CalibrationResult two = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 2, 9, table21()));
   ASSERT_FALSE(two.warnings.empty());
   EXPECT_NE(two.warnings.front().find("only 2 points"), std::string::npos);
 }
@@ -173,7 +175,7 @@ TEST(Calibration, GrossOutlierIsRejectedAndNamed) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   auto points = surveyedPoints(truth, 10, 11, table21());
   points[6].observation.pixel.u += 40.0;  // a mis-clicked pixel: 0.7° off
-  const CalibrationResult r = calibrateInstallation(kDefaults, points);
+  const CalibrationResult r = calibrateInstallation(kDefaults, {}, points);
   EXPECT_TRUE(r.points[6].outlier);
   int rejected = 0;
   for (const auto& p : r.points) rejected += p.outlier;
@@ -187,7 +189,7 @@ TEST(Calibration, GrossOutlierIsRejectedAndNamed) {
 
 TEST(Calibration, LeaveOneOutPredictsWorseThanTheFitButClose) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
-  const CalibrationResult r = calibrateInstallation(kDefaults, surveyedPoints(truth, 15, 12, table21()));
+  const CalibrationResult r = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 15, 12, table21()));
   EXPECT_GT(r.leave_one_out_rms_deg, r.rms_deg);
   EXPECT_LT(r.leave_one_out_rms_deg, 2.0 * r.rms_deg);
   EXPECT_GT(r.rms_m, 0.0);
@@ -197,25 +199,25 @@ TEST(Calibration, LeaveOneOutPredictsWorseThanTheFitButClose) {
 TEST(Calibration, RepeatedObservationsAreOneAndDegenerateGeometryIsRefused) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   const auto points = surveyedPoints(truth, 3, 21, table21());
-  EXPECT_THROW(calibrateInstallation(kDefaults, std::vector<CalibrationPoint>(50, points[0])), std::invalid_argument);
+  EXPECT_THROW(calibrateInstallation(kDefaults, {}, std::vector<CalibrationPoint>(50, points[0])), std::invalid_argument);
   // Two distinct observations, each 25 times: the sigmas of two, not of fifty.
   std::vector<CalibrationPoint> repeated;
   for (int i = 0; i < 25; ++i) repeated.insert(repeated.end(), {points[0], points[1]});
-  const CalibrationResult r = calibrateInstallation(kDefaults, repeated);
-  const CalibrationResult two = calibrateInstallation(kDefaults, {points[0], points[1]});
+  const CalibrationResult r = calibrateInstallation(kDefaults, {}, repeated);
+  const CalibrationResult two = calibrateInstallation(kDefaults, {}, {points[0], points[1]});
   EXPECT_EQ(r.used, 2u);
   for (int a = 0; a < 3; ++a) EXPECT_NEAR(r.sigma_deg[a], two.sigma_deg[a], 1e-12);
   EXPECT_TRUE(r.points[2].duplicate);
   // Never more confident than the sensors allow: noise-free points still get the
   // configured noise of one observation (0.04° heading ...), so sigmas of ~0.01°, not 0.
-  const CalibrationResult clean = calibrateInstallation(kDefaults, surveyedPoints(truth, 20, 22));
+  const CalibrationResult clean = calibrateInstallation(kDefaults, {}, surveyedPoints(truth, 20, 22));
   for (int a = 0; a < 3; ++a) EXPECT_GT(clean.sigma_deg[a], 1e-3);
 }
 
 TEST(Calibration, YamlAppliesAsAConfigFile) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   const auto points = surveyedPoints(truth, 8, 13, table21());
-  const CalibrationResult r = calibrateInstallation(kDefaults, points);
+  const CalibrationResult r = calibrateInstallation(kDefaults, {}, points);
   Config c;
   applyConfigText(c, calibrationYaml(r, points.size()), "install.yaml");
   EXPECT_NEAR(c.install.heading_deg, r.heading_deg, 1e-8);
@@ -227,7 +229,7 @@ TEST(Calibration, YamlAppliesAsAConfigFile) {
 
 TEST(Calibration, FewerThanTwoPointsIsAnError) {
   const auto points = surveyedPoints(InstallConfig{}, 1, 14);
-  EXPECT_THROW(calibrateInstallation(kDefaults, points), std::invalid_argument);
+  EXPECT_THROW(calibrateInstallation(kDefaults, {}, points), std::invalid_argument);
 }
 
 }  // namespace

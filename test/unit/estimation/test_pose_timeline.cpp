@@ -6,10 +6,10 @@
 
 #include <algorithm>
 
-#include "sea_target_geolocation/pose_timeline.h"
-#include "sea_target_geolocation/simulator.h"
-#include "sea_target_geolocation/streams.h"
-#include "test_support.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {

@@ -1,17 +1,17 @@
-// Per-target tracks (issue 14): the filter is consistent on white errors, stays honest
-// when part of the error is common to every frame, gates outliers, coasts through
-// gaps, drops silent tracks and follows a target that turns.
-#include <gtest/gtest.h>
-
+// Per-target tracks: the filter is consistent on white errors, stays honest when part
+// of the error is common to every frame, gates outliers, coasts through gaps, drops
+// silent tracks, follows a target that turns; tracks are confirmed before written.
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
 #include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "sea_target_geolocation/numbers.h"
-#include "sea_target_geolocation/target_tracker.h"
+#include "sea_target_geolocation/estimation/target_tracker.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -407,16 +407,6 @@ TEST(TimeOrderWindow, GivesOutInTimeOrderWhatCameWithinTheWindow) {
   EXPECT_EQ(w.size(), 3u);
   w.flush(release);
   EXPECT_EQ(out, (std::vector<std::string>{"0.0", "0.3", "0.5a", "0.5b", "0.1", "1.2", "2.0", "2.1"}));
-}
-
-TEST(Numbers, FormatsIsoTimesAndDegreesDecimalMinutes) {
-  EXPECT_EQ(isoTime(1682906400.0), "2023-05-01T02:00:00Z");
-  EXPECT_EQ(isoTime(1682906459.99996, 3), "2023-05-01T02:01:00.000Z");  // rounds into the minute
-  EXPECT_EQ(isoTime(1682906400.25, 1), "2023-05-01T02:00:00.3Z");       // an exact half rounds away from zero
-  EXPECT_EQ(degreesDecimalMinutes(38.86, true), "38\u00b0 51.6000' N");
-  EXPECT_EQ(degreesDecimalMinutes(-121.64, false), "121\u00b0 38.4000' W");
-  EXPECT_EQ(degreesDecimalMinutes(10.999999999, true), "11\u00b0 00.0000' N");  // carries into the degrees
-  EXPECT_EQ(degreesDecimalMinutes(-0.5, true), "0\u00b0 30.0000' S");
 }
 
 }  // namespace

@@ -1,13 +1,12 @@
-// Time matching (SPEC §3.4): exact on linear motion, wrap-safe, slerp, offsets,
+// Time matching (docs/formats.md): exact on linear motion, wrap-safe, slerp, offsets,
 // gaps, the seed's nearest rule, and repairs of unsorted streams.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <map>
 #include <random>
 
-#include "sea_target_geolocation/streams.h"
-#include "sea_target_geolocation/time_matching.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/estimation/time_matching.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -233,27 +232,3 @@ TEST(Refused, TheStreamsRefuseWhatTheMatchersWould) {
 
 }  // namespace
 }  // namespace sea_target_geolocation
-
-TEST(NearestStamp, NearestWithinTheToleranceAndFinalOnceAStampAtOrAfterArrived) {
-  using sea_target_geolocation::nearestStampWithin;
-  std::map<double, int> by_stamp{{10.000, 1}, {10.033, 2}, {10.100, 3}};
-  bool final = false;
-  auto at = [&](double t, double tolerance) {
-    auto it = nearestStampWithin(by_stamp, t, tolerance, &final);
-    return it == by_stamp.end() ? 0 : it->second;
-  };
-  EXPECT_EQ(at(10.004, 0.0167), 1);  // 4 ms after the first
-  EXPECT_TRUE(final);
-  EXPECT_EQ(at(10.020, 0.0167), 2);  // 13 ms before the second, 20 ms after the first
-  EXPECT_EQ(at(10.0665, 0.0167), 0);  // 33.5 ms from both: none
-  EXPECT_TRUE(final) << "10.100 arrived: nothing nearer can come";
-  EXPECT_EQ(at(10.110, 0.0167), 3);
-  EXPECT_FALSE(final) << "a stamp between 10.110 and 10.1267 could still arrive";
-  EXPECT_EQ(at(10.200, 0.0167), 0);
-  EXPECT_FALSE(final);
-  EXPECT_EQ(at(10.0165, 0.0), 0) << "zero tolerance: equal stamps only";
-  EXPECT_EQ(at(10.033, 0.0), 2);
-  std::map<double, int> none;
-  EXPECT_EQ(nearestStampWithin(none, 1.0, 1.0, &final), none.end());
-  EXPECT_FALSE(final);
-}

@@ -6,7 +6,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "sea_target_geolocation/camera.h"
+#include "sea_target_geolocation/geometry/camera.h"
 
 namespace sea_target_geolocation {
 namespace {

@@ -1,17 +1,16 @@
-// Geolocation core: worked example, round trip, sign conventions, intersection edge
-// cases, AOP baseline, bad input.
+// The locator: the worked example, the round trip, sign conventions, intersection edge
+// cases, the flat-earth (AOP) baseline, bad input.
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
-#include <utility>
-#include <vector>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/pointing.h"
-#include "test_support.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -22,7 +21,7 @@ using test::ecefFromGeodetic;
 // The exact answer of SPEC §2, given to 1e-8° (≈ 1 mm): the tolerance below is 1 mm
 // plus that rounding.
 TEST(WorkedExample, ExactAnswerToOneMillimetre) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const Geolocation r = locator.locate(test::workedExample());
   ASSERT_TRUE(r.ok()) << r.detail;
   EXPECT_LT(geodesicDistance(r.lat_deg, r.lon_deg, 38.92586764, 121.68299896), 0.001 + 0.0011);
@@ -32,7 +31,7 @@ TEST(WorkedExample, ExactAnswerToOneMillimetre) {
 
 TEST(WorkedExample, SeedPrintedAnswerWithinTwelveMetres) {
   // The seed rounds the optical-axis angles to 0.01°, which moves it 11.7 m.
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const Geolocation r = locator.locate(test::workedExample());
   ASSERT_TRUE(r.ok());
   const double d = geodesicDistance(r.lat_deg, r.lon_deg, 38.92577726, 121.68292988);
@@ -41,7 +40,7 @@ TEST(WorkedExample, SeedPrintedAnswerWithinTwelveMetres) {
 }
 
 TEST(WorkedExample, OpticalAxisAttitude) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const auto o = test::workedExample();
   const PoseGeometry pose = locator.prepare(o.ins, o.pod);
   const Eigen::Vector3d axis = pose.enu_from_camera.col(1);
@@ -51,13 +50,8 @@ TEST(WorkedExample, OpticalAxisAttitude) {
 
 // A random geometry of the round-trip sweep: a platform, an attitude, an installation,
 // sign conventions and a target on the surface that the camera sees.
-struct Sweep {
-  std::mt19937_64 rng{20230101};
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
-};
-
 TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
-  Sweep s;
+  test::Sweep s;
   int tested = 0, nadir_like = 0, wrapped_heading = 0, far = 0, large_install = 0, rolled = 0;
   const double special_headings[] = {359.99, 0.01, 0.0, 180.0};
   for (int trial = 0; tested < 1500 && trial < 20000; ++trial) {
@@ -67,7 +61,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
     config.pod.roll = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.install = {s.uniform(-180, 180), s.uniform(-30, 30), s.uniform(-30, 30), std::nullopt};
     if (trial % 3 == 0) config.surface.offset_m = s.uniform(-5, 5);
-    const Geolocator locator{config};
+    const Geolocator locator{config, loadGeoidGrids(config)};
 
     InsPose ins;
     ins.lat_deg = s.uniform(-70, 70);
@@ -139,7 +133,7 @@ double bearing(const InsPose& from, const Geolocation& to) {
 }
 
 TEST(Signs, CentrePixelOfLevelSceneLooksAlongTheAxis) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const Observation o = levelScene();
   const Geolocation r = locator.locate(o);
   ASSERT_TRUE(r.ok());
@@ -153,7 +147,7 @@ TEST(Signs, CentrePixelOfLevelSceneLooksAlongTheAxis) {
 }
 
 TEST(Signs, PixelBelowCentreLandsNearer) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   const double centre = locator.locate(o).ground_range_m;
   o.pixel.v = 400.0;
@@ -165,7 +159,7 @@ TEST(Signs, PixelBelowCentreLandsNearer) {
 }
 
 TEST(Signs, PixelRightOfCentreLandsRightOfTheLineOfSight) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   const double centre = bearing(o.ins, locator.locate(o));
   o.pixel.u = 500.0;
@@ -175,7 +169,7 @@ TEST(Signs, PixelRightOfCentreLandsRightOfTheLineOfSight) {
 }
 
 TEST(Signs, PositivePanTurnsCounterClockwiseAndPositiveTiltLooksUp) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   const Geolocation base = locator.locate(o);
   o.pod.pan_deg += 5.0;  // ccw seen from above: the bearing decreases
@@ -186,7 +180,7 @@ TEST(Signs, PositivePanTurnsCounterClockwiseAndPositiveTiltLooksUp) {
 }
 
 TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.ins.heading_deg = 90.0;  // nose east → the forward-looking pod looks east
   EXPECT_NEAR(bearing(o.ins, locator.locate(o)), 90.0, 1e-6);
@@ -206,7 +200,7 @@ TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
 // dips: a pixel right of centre then looks lower and lands nearer, a pixel above the
 // centre swings right. The centre pixel does not move.
 TEST(Signs, PositiveGimbalRollIsClockwiseSeenFromBehind) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   const Geolocation centre = locator.locate(o);
   o.pixel.u = 500.0;
@@ -231,7 +225,7 @@ TEST(Signs, PositiveGimbalRollIsClockwiseSeenFromBehind) {
   ccw.pod.roll = -1.0;
   Observation negated = o;
   negated.pod.roll_deg = -10.0;
-  EXPECT_LT(distance(Geolocator{ccw}.locate(negated).ecef, locator.locate(o).ecef), 1e-6);
+  EXPECT_LT(distance(Geolocator{ccw, loadGeoidGrids(ccw)}.locate(negated).ecef, locator.locate(o).ecef), 1e-6);
 }
 
 TEST(Signs, ConfiguredConventionsAreHonoured) {
@@ -240,7 +234,7 @@ TEST(Signs, ConfiguredConventionsAreHonoured) {
   Config flipped = test::ellipsoidConfig();
   flipped.pod.pan = -1.0;
   flipped.pod.tilt = -1.0;
-  const Geolocator reference{test::ellipsoidConfig()}, other{flipped};
+  const Geolocator reference{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())}, other{flipped, loadGeoidGrids(flipped)};
   Observation o = test::workedExample();
   const Geolocation a = reference.locate(o);
   o.pod.pan_deg = -o.pod.pan_deg;
@@ -254,7 +248,7 @@ TEST(Signs, ConfiguredConventionsAreHonoured) {
 }
 
 TEST(Intersection, RayAboveHorizonHasNoIntersection) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.pod.tilt_deg = 5.0;
   const Geolocation r = locator.locate(o);
@@ -268,7 +262,7 @@ TEST(Intersection, RayAboveHorizonHasNoIntersection) {
 // Along a grazing ray every point before the returned one must be above the surface:
 // the result is the first crossing, never the far one.
 TEST(Intersection, GrazingRaysReturnTheFirstCrossing) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const InsPose ins{10.0, 20.0, 1000.0, 33.0, 0.0, 0.0};
   const Eigen::Vector3d q = ecefFromGeodetic(ins.lat_deg, ins.lon_deg, ins.height_m);
   const PoseGeometry pose = locator.prepare(ins, {0.0, 0.0, 50.0});
@@ -297,7 +291,7 @@ TEST(Intersection, GrazingRaysReturnTheFirstCrossing) {
 }
 
 TEST(Intersection, NearRootOfEllipsoidNotTheFarOne) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   const Geolocation r = locator.locate(levelScene());
   ASSERT_TRUE(r.ok());
   EXPECT_LT(r.slant_range_m, 3000.0);  // the far crossing is on the other side of the Earth
@@ -307,7 +301,7 @@ TEST(Intersection, NearRootOfEllipsoidNotTheFarOne) {
 TEST(Intersection, FromBelowASurveyedHeightLooksUp) {
   // A surveyed point on a hill at 300 m seen from a boat: the only forward crossing
   // ascends.
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.ins.height_m = 10.0;
   o.pod.tilt_deg = 5.0;
@@ -331,7 +325,7 @@ TEST(Intersection, FromBelowASurveyedHeightLooksUp) {
 TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
   Config raised = test::ellipsoidConfig();
   raised.surface.offset_m = 1e-7;
-  const Geolocator closed{test::ellipsoidConfig()}, general{raised};
+  const Geolocator closed{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())}, general{raised, loadGeoidGrids(raised)};
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int located = 0;
@@ -366,7 +360,7 @@ TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
 // Issue 12: flat earth has no horizon. A ray just below the horizontal met its plane
 // thousands of km away with a height of 1e304 and CEP95 0, all "OK".
 TEST(Aop, PastTheHorizonThereIsNoFlatEarthAnswer) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.ins.height_m = 100.0;  // horizon at 35.7 km
   for (double depression_deg : {0.001, 0.05, 0.1}) {
@@ -384,7 +378,7 @@ TEST(Aop, PastTheHorizonThereIsNoFlatEarthAnswer) {
 }
 
 TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.ins.height_m = 150.0;
   double previous = 0.0;
@@ -410,94 +404,8 @@ TEST(Aop, AgreesAtShortRangeAndDivergesWithRange) {
   }
 }
 
-GeodeticEcefPoint pointAt(double lat, double lon, double h) { return geodeticEcefPoint(lat, lon, h); }
-
-// The short-line geodesic against GeographicLib, everywhere on the globe (a tenth of
-// the draws within 1° of a pole), both points off the ellipsoid as the platform and
-// a raised sea are. Its own error is 0.26 µm at 100 km and falls as s⁵; the 1 µm
-// tolerance is above that and the nanometres of Direct/Inverse round-off, and a
-// thousand times below the 1 mm that results.csv prints.
-TEST(GroundRange, ShortLineGeodesicEqualsGeographicLibToOneMicrometre) {
-  const auto& geodesic = GeographicLib::Geodesic::WGS84();
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  for (double longest : {10.0, 1e3, 1e4, 5e4, 0.999 * kShortGeodesicChord_m}) {
-    double worst = 0.0;
-    for (int i = 0; i < 20000; ++i) {
-      double lat1 = -89.9 + 179.8 * unit(rng);
-      if (i % 10 == 0) lat1 = (unit(rng) < 0.5 ? -1.0 : 1.0) * (89.0 + unit(rng));
-      const double lon1 = -180.0 + 360.0 * unit(rng);
-      const double s = longest * (0.5 + 0.5 * unit(rng));
-      double lat2, lon2;
-      geodesic.Direct(lat1, lon1, 360.0 * unit(rng), s, lat2, lon2);
-      double reference;
-      geodesic.Inverse(lat1, lon1, lat2, lon2, reference);
-      const double fast = geodesicDistance(pointAt(lat1, lon1, 3000.0 * unit(rng)), pointAt(lat2, lon2, -50.0 + 100.0 * unit(rng)));
-      worst = std::max(worst, std::abs(fast - reference));
-    }
-    EXPECT_LT(worst, 1e-6) << "lines up to " << longest << " m";
-  }
-  // Coincident footpoints (looking straight down) are 0, not NaN.
-  EXPECT_EQ(geodesicDistance(pointAt(38.9, 121.6, 300.0), pointAt(38.9, 121.6, 0.0)), 0.0);
-  // Past the short-line limit GeographicLib answers: across the antimeridian too.
-  for (const auto& [lat2, lon2] : {std::pair{10.0, 179.5}, std::pair{-45.0, -170.0}, std::pair{80.0, 0.0}}) {
-    double reference;
-    geodesic.Inverse(10.0, -179.5, lat2, lon2, reference);
-    EXPECT_EQ(geodesicDistance(pointAt(10.0, -179.5, 100.0), pointAt(lat2, lon2, 0.0)), reference);
-  }
-}
-
-// Every ray sample goes ECEF → geodetic: the locator's own fast form must be
-// GeographicLib's answer, alone and next to an earlier sample. 0.1 µm in position and 1e-12 in the basis are a hundred
-// times above the double round-off of 6.4e6 m coordinates (≈ 1 nm) and ten thousand
-// times below the millimetre results.csv prints; heights from 2 km under the sea to
-// 100 km, every latitude up to the axis, where the library takes over.
-TEST(Geodesy, FastGeodeticFrameEqualsGeographicLib) {
-  const auto& earth = GeographicLib::Geocentric::WGS84();
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  double worst_position = 0.0, worst_height = 0.0, worst_basis = 0.0;
-  for (int i = 0; i < 200000; ++i) {
-    double lat = -90.0 + 180.0 * unit(rng);
-    if (i % 10 == 0) lat = (unit(rng) < 0.5 ? -1.0 : 1.0) * (89.9 + 0.1 * unit(rng));
-    const double lon = -180.0 + 360.0 * unit(rng);
-    const double h = i % 3 == 0 ? -2000.0 + 12000.0 * unit(rng) : -2e3 + 1.2e5 * unit(rng);
-    std::vector<double> m(9);
-    double x, y, z;
-    earth.Forward(lat, lon, h, x, y, z, m);
-    const Eigen::Vector3d p(x, y, z);
-    double ref_lat, ref_lon, ref_h;
-    earth.Reverse(x, y, z, ref_lat, ref_lon, ref_h, m);
-    // Every other point as a Newton sample is: next to an earlier one (up to 5 km off).
-    GeodeticFrame near;
-    const Eigen::Vector3d offset = 5e3 * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
-    if (i % 2 == 1) near = geodeticFrameFromEcef(p + offset);
-    const GeodeticFrame fast = geodeticFrameFromEcef(p, i % 2 == 1 ? &near : nullptr);
-    const double radius = 6.4e6;
-    const double dlon = std::remainder(fast.lon_deg - ref_lon, 360.0);
-    worst_position = std::max({worst_position, std::abs(fast.lat_deg - ref_lat) * M_PI / 180.0 * radius,
-                               std::abs(dlon) * M_PI / 180.0 * radius * std::cos(ref_lat * M_PI / 180.0)});
-    worst_height = std::max(worst_height, std::abs(fast.height_m - ref_h));
-    const Eigen::Matrix3d reference = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data());
-    worst_basis = std::max(worst_basis, (fast.ecef_from_enu - reference).cwiseAbs().maxCoeff());
-  }
-  EXPECT_LT(worst_position, 1e-7);
-  EXPECT_LT(worst_height, 1e-7);
-  EXPECT_LT(worst_basis, 1e-12);
-  // On the axis and far out the library answers (the same numbers exactly).
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0.0, 0.0, 6356852.0), Eigen::Vector3d(3e7, 1e7, 2e7),
-                                  Eigen::Vector3d(20.0, -10.0, -6356700.0)}) {
-    double lat, lon, h;
-    earth.Reverse(p.x(), p.y(), p.z(), lat, lon, h);
-    const GeodeticFrame g = geodeticFrameFromEcef(p);
-    EXPECT_EQ(g.lat_deg, lat);
-    EXPECT_EQ(g.lon_deg, lon);
-    EXPECT_EQ(g.height_m, h);
-  }
-}
-
 TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = test::workedExample();
   for (double tilt : {-60.0, -5.0, 1.82}) {
     o.pod.tilt_deg = tilt;
@@ -509,7 +417,7 @@ TEST(GroundRange, LocateReportsTheGeodesicFromPlatformToTarget) {
 }
 
 TEST(BadInput, InvalidPoseAndPixelGiveInvalidInputWithoutNaN) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   auto expect_invalid = [&](Observation o, const char* what) {
     const Geolocation r = locator.locate(o);
     EXPECT_EQ(r.status, Status::InvalidInput) << what;
@@ -553,73 +461,12 @@ TEST(BadInput, InvalidPoseAndPixelGiveInvalidInputWithoutNaN) {
 }
 
 TEST(BadInput, PixelOnTheImageBorderIsValid) {
-  const Geolocator locator{test::ellipsoidConfig()};
+  const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = levelScene();
   o.pixel = {0.0, 512.0};
   EXPECT_TRUE(locator.locate(o).ok());
   o.pixel = {640.0, 0.0};
   EXPECT_TRUE(locator.locate(o).ok());
-}
-
-}  // namespace
-}  // namespace sea_target_geolocation
-
-namespace sea_target_geolocation {
-namespace {
-
-// The reverse question: pan/tilt for a position, checked by a locate() of its own.
-TEST(Pointing, PointingAtAPositionThenLocatingTheImageCentreGivesItBack) {
-  Sweep s;
-  int tested = 0;
-  for (int trial = 0; trial < 500; ++trial) {
-    Config config = test::ellipsoidConfig();
-    config.pod.pan = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-    config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-    config.install = {s.uniform(-180, 180), s.uniform(-10, 10), s.uniform(-10, 10), std::nullopt};
-    config.surface.offset_m = s.uniform(-3, 3);
-    const Geolocator locator{config};
-    InsPose ins{s.uniform(-70, 70), s.uniform(-180, 180), std::exp(s.uniform(std::log(20.0), std::log(3000.0))),
-                s.uniform(0, 360), s.uniform(-10, 10), s.uniform(-20, 20)};
-    // A position on the sea up to 80 % of the horizon, any bearing.
-    const double horizon = std::sqrt(2 * 6.371e6 * (ins.height_m - config.surface.offset_m));
-    double lat = 0, lon = 0, azi2 = 0;
-    GeographicLib::Geodesic::WGS84().Direct(ins.lat_deg, ins.lon_deg, s.uniform(0, 360),
-                                            s.uniform(10.0, 0.8 * horizon), lat, lon, azi2);
-    const Pointing p = pointAt(locator, ins, 50.0, lat, lon);
-    ASSERT_TRUE(p.ok()) << p.detail;
-    // Independently: the observation with those angles at the principal point.
-    const Observation centre{ins, p.pod, {config.camera.principalU(), config.camera.principalV()}, std::nullopt};
-    const Geolocation g = locator.locate(centre);
-    ASSERT_TRUE(g.ok()) << g.detail;
-    double distance = 0;
-    GeographicLib::Geodesic::WGS84().Inverse(g.lat_deg, g.lon_deg, lat, lon, distance);
-    EXPECT_LT(distance, 1e-3) << "trial " << trial;  // the intersection is exact to µm; 1 mm is the test's tolerance
-    EXPECT_NEAR(g.height_m, config.surface.offset_m, 1e-4);
-    EXPECT_GT(p.depression_deg, 0.0) << "a point on the sea is below the horizontal";
-    ++tested;
-  }
-  EXPECT_EQ(tested, 500);
-}
-
-TEST(Pointing, BeyondTheHorizonOrOutOfRangeIsAStatusNotAnAngle) {
-  const Geolocator locator{test::ellipsoidConfig()};
-  const InsPose ins{38.9, 121.6, 300.0, 30.0, 0.0, 0.0};
-  // 300 m sees the sea to ~62 km: 90 km north is behind the curve of the earth.
-  double lat = 0, lon = 0, azi2 = 0;
-  GeographicLib::Geodesic::WGS84().Direct(ins.lat_deg, ins.lon_deg, 0.0, 90000.0, lat, lon, azi2);
-  const Pointing far = pointAt(locator, ins, 50.0, lat, lon);
-  EXPECT_EQ(far.status, Status::NoIntersection);
-  EXPECT_GT(far.centre_error_m, 1.0);
-  EXPECT_EQ(pointAt(locator, ins, 50.0, 91.0, 121.6).status, Status::InvalidInput);
-  EXPECT_EQ(pointAt(locator, ins, 0.0, 38.92, 121.6).status, Status::InvalidInput) << "focal 0";
-  InsPose bad = ins;
-  bad.pitch_deg = 95.0;
-  EXPECT_EQ(pointAt(locator, bad, 50.0, 38.92, 121.6).status, Status::InvalidInput);
-  // A point in the air above the sea (an aircraft at 2 km) is looked up at.
-  const Pointing air = pointAt(locator, ins, 50.0, 38.95, 121.6, 2000.0);
-  ASSERT_TRUE(air.ok()) << air.detail;
-  EXPECT_LT(air.depression_deg, 0.0);
-  EXPECT_LT(air.centre_error_m, 1e-3);
 }
 
 }  // namespace

@@ -7,9 +7,10 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "sea_target_geolocation/gimbal.h"
-#include "sea_target_geolocation/map_shapes.h"
-#include "test_support.h"
+#include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -100,7 +101,7 @@ TEST(MapShapes, DegenerateCovarianceDrawsAThinEllipse) {
 
 TEST(MapShapes, FootprintRingImagesToTheImageBorder) {
   const Config config = test::ellipsoidConfig();
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const InsPose ins{38.9, 121.6, 1000.0, 30.0, 2.0, -1.0};
   const PoseGeometry down =
       locator.prepare(ins, podAnglesToward(config, ins, Eigen::Vector3d(0.2, 0.1, -1.0).normalized(), 50.0));
@@ -123,7 +124,7 @@ TEST(MapShapes, FootprintRingImagesToTheImageBorder) {
 
 TEST(MapShapes, FootprintAboveTheHorizonIsClosedByTheHorizon) {
   const Config config = test::ellipsoidConfig();
-  const Geolocator locator(config);
+  const Geolocator locator(config, loadGeoidGrids(config));
   const InsPose ins{38.9, 121.6, 150.0, 0.0, 0.0, 0.0};
   // The optical axis 1° down: the image's top edge (v = 0) looks above the horizon.
   const Eigen::Vector3d axis(0.0, std::cos(deg2rad(1.0)), -std::sin(deg2rad(1.0)));

@@ -1,10 +1,12 @@
-// The Euler forms of SPEC §2: directions of each angle, recovery, wrapping.
+// The Euler form (docs/frames.md): the direction of each angle, recovery, wrapping,
+// and REP-103's orientations read as INS attitudes.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
-#include "sea_target_geolocation/frame_chain.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -47,17 +49,6 @@ TEST(Euler, RecoveryRoundTripsIncludingNorth) {
     EXPECT_NEAR(rad2deg(back.pitch_rad), p, 1e-9);
     EXPECT_NEAR(rad2deg(back.roll_rad), r, 1e-9);
   }
-}
-
-TEST(Gimbal, ReferencePodPanCcwTiltUp) {
-  const GimbalSigns reference;
-  const Eigen::Vector3d left = podBaseFromCamera(deg2rad(90), 0, 0, reference) * kForward;
-  EXPECT_TRUE(left.isApprox(-kRight, 1e-12));  // ccw seen from above: forward → left
-  const Eigen::Vector3d up = podBaseFromCamera(0, deg2rad(30), 0, reference) * kForward;
-  EXPECT_NEAR(up.z(), 0.5, 1e-12);
-  const GimbalSigns flipped{-1.0, -1.0};
-  EXPECT_TRUE((podBaseFromCamera(deg2rad(-90), deg2rad(-30), 0, flipped) * kForward)
-                  .isApprox(podBaseFromCamera(deg2rad(90), deg2rad(30), 0, reference) * kForward, 1e-12));
 }
 
 TEST(Wrap, Ranges) {

@@ -1,116 +1,19 @@
-// Surface height models: EGM96 (our GTX reader against PROJ's), msl INS heights,
-// missing datasets.
+// The surface: targets on the geoid plus the offset, the geoid at low depression, MSL
+// INS heights converted with ins.geoid whatever the surface, per-observation heights.
 #include <gtest/gtest.h>
-#include <proj.h>
 
-#include <random>
-
-#include "sea_target_geolocation/geolocator.h"
-#include "sea_target_geolocation/surface.h"
-#include "test_support.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/geometry/surface.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
 
-Config egm96() {
-  Config c;
-  c.surface.model = "egm96";
-  return c;
-}
-
-TEST(Geoid, Egm96AtDalian) {
-  const auto geoid = makeGeoidModel("egm96");
-  // SPEC §2: N ≈ +9.04 m at Dalian. The 15′ grid interpolated bilinearly is good to a
-  // few centimetres here; 2 cm is the check.
-  EXPECT_NEAR(geoid->undulation(38.8786, 121.6032), 9.04, 0.02);
-}
-
-// A grid is read once per process: asked for again after every user let go of it,
-// the same model comes back (simulate asks once per KLV packet; reading the 4 MB grid
-// each time made an hour's flight take minutes).
-TEST(Geoid, LoadedOncePerProcess) {
-  const std::weak_ptr<const GeoidModel> first = makeGeoidModel("egm96");
-  ASSERT_FALSE(first.expired());  // kept with no user left
-  EXPECT_EQ(makeGeoidModel("egm96"), first.lock());
-  const GeoidModel* egm96 = first.lock().get();
-  EXPECT_NE(makeGeoidModel("ellipsoid").get(), egm96);
-  EXPECT_EQ(makeGeoidModel("ellipsoid").get(), makeGeoidModel("ellipsoid").get());
-}
-
-TEST(Geoid, Egm96KnownExtremes) {
-  // Published EGM96 features: the Indian Ocean low (≈ −106 m near 5 N 78 E) and the
-  // New Guinea high (≈ +85 m near 5 S 145 E). Loose bounds: they prove the grid is
-  // read with the right sign and orientation, not its exact values.
-  const auto geoid = makeGeoidModel("egm96");
-  EXPECT_LT(geoid->undulation(5.0, 78.0), -95.0);
-  EXPECT_GT(geoid->undulation(-5.0, 145.0), 70.0);
-  // Longitudes east of 180 and negative ones agree.
-  EXPECT_NEAR(geoid->undulation(38.0, -70.0), geoid->undulation(38.0, 290.0), 1e-9);
-}
-
-/// PROJ's own interpolation of the same grid: vgridshift with z = 0 gives N.
-class ProjEgm96 {
- public:
-  ProjEgm96() : context_(proj_context_create()) {
-    transform_ = proj_create(context_, "+proj=vgridshift +grids=egm96_15.gtx +multiplier=1");
-  }
-  ~ProjEgm96() {
-    proj_destroy(transform_);
-    proj_context_destroy(context_);
-  }
-  bool ok() const { return transform_ != nullptr; }
-  double operator()(double lat, double lon) const {
-    return proj_trans(transform_, PJ_FWD, proj_coord(proj_torad(lon), proj_torad(lat), 0.0, 0.0)).xyz.z;
-  }
-
- private:
-  PJ_CONTEXT* context_;
-  PJ* transform_ = nullptr;
-};
-
-TEST(Geoid, Egm96GridReaderEqualsProjEverywhere) {
-  const ProjEgm96 proj;
-  ASSERT_TRUE(proj.ok());
-  const auto geoid = makeGeoidModel("egm96");
-  // 1 µm: both interpolate the same float32 values bilinearly in double precision; a
-  // wrong row, column, orientation or wrap is metres off.
-  constexpr double kTolerance_m = 1e-6;
-  std::mt19937_64 rng(96);
-  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0);
-  double worst = 0.0;
-  for (int i = 0; i < 200000; ++i) {
-    const double la = lat(rng), lo = lon(rng);
-    worst = std::max(worst, std::abs(geoid->undulation(la, lo) - proj(la, lo)));
-  }
-  EXPECT_LT(worst, kTolerance_m);
-  // Grid nodes, cell middles, the poles, the antimeridian and the grid's last column
-  // (179.75°, where it wraps to −180°).
-  for (double la : {-90.0, -89.875, -45.0, -0.125, 0.0, 38.8786, 89.875, 90.0}) {
-    for (double lo : {-180.0, -179.875, -0.25, 0.0, 121.6032, 179.75, 179.875, 179.999999, 180.0}) {
-      EXPECT_NEAR(geoid->undulation(la, lo), proj(la, lo), kTolerance_m) << la << " " << lo;
-    }
-  }
-  EXPECT_TRUE(std::isnan(geoid->undulation(90.5, 0.0)));
-  EXPECT_TRUE(std::isnan(geoid->undulation(std::nan(""), 0.0)));
-  EXPECT_TRUE(std::isnan(geoid->undulation(0.0, std::nan(""))));
-  // Loaded once: a second model shares the first's grid.
-  EXPECT_EQ(makeGeoidModel("egm96").get(), geoid.get());
-}
-
-TEST(Geoid, UnknownDatasetIsAConfigErrorNamingIt) {
-  try {
-    makeGeoidModel("egm2008-1-not-installed");
-    FAIL() << "expected ConfigError";
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("egm2008-1-not-installed"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("surface.model"), std::string::npos) << e.what();
-  }
-}
-
 TEST(Surface, TargetsLieExactlyOnTheGeoidPlusOffset) {
-  Config config = egm96();
+  Config config = test::egm96Config();
   config.surface.offset_m = 0.7;  // tide
-  const Geolocator locator{config};
+  const Geolocator locator{config, loadGeoidGrids(config)};
   const auto geoid = makeGeoidModel("egm96");
   Observation o = test::workedExample();
   for (double u : {10.0, 320.0, 600.0}) {
@@ -132,16 +35,16 @@ TEST(Surface, GeoidMattersAtLowDepression) {
   o.ins = {38.8786, 121.6032, 150.0 + 9.04, 90.0, 0.0, 0.0};
   o.pod = {180.0, -3.0, 50.0};
   o.pixel = {320, 256};
-  const Geolocation with = Geolocator{egm96()}.locate(o);
-  const Geolocation without = Geolocator{test::ellipsoidConfig()}.locate(o);
+  const Geolocation with = Geolocator{test::egm96Config(), loadGeoidGrids(test::egm96Config())}.locate(o);
+  const Geolocation without = Geolocator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())}.locate(o);
   ASSERT_TRUE(with.ok() && without.ok());
   EXPECT_NEAR(without.ground_range_m / with.ground_range_m, 159.04 / 150.0, 0.01);
 }
 
 TEST(Surface, MslHeightReferenceIsConvertedWithTheSameGeoid) {
-  Config msl = egm96();
+  Config msl = test::egm96Config();
   msl.ins_height_reference = HeightReference::Msl;
-  const Geolocator locator_msl{msl}, locator_ellipsoid{egm96()};
+  const Geolocator locator_msl{msl, loadGeoidGrids(msl)}, locator_ellipsoid{test::egm96Config(), loadGeoidGrids(test::egm96Config())};
   const auto geoid = makeGeoidModel("egm96");
   Observation o = test::workedExample();
   const double n = geoid->undulation(o.ins.lat_deg, o.ins.lon_deg);
@@ -163,7 +66,7 @@ TEST(Surface, MslHeightReferenceIsConvertedWithTheSameGeoid) {
 TEST(Surface, MslHeightsAreConvertedEvenOverTheEllipsoid) {
   Config msl = test::ellipsoidConfig();
   msl.ins_height_reference = HeightReference::Msl;
-  const Geolocator locator_msl{msl}, locator_ellipsoid{test::ellipsoidConfig()};
+  const Geolocator locator_msl{msl, loadGeoidGrids(msl)}, locator_ellipsoid{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
   Observation o = test::workedExample();
   const double n = makeGeoidModel("egm96")->undulation(o.ins.lat_deg, o.ins.lon_deg);
   EXPECT_NEAR(n, 9.2, 0.1);  // EGM96 at the platform of the worked example
@@ -176,7 +79,7 @@ TEST(Surface, MslHeightsAreConvertedEvenOverTheEllipsoid) {
 }
 
 TEST(Surface, PerObservationHeightOverridesTheModel) {
-  const Geolocator locator{egm96()};
+  const Geolocator locator{test::egm96Config(), loadGeoidGrids(test::egm96Config())};
   Observation o = test::workedExample();
   o.surface_height_m = 25.0;
   const Geolocation r = locator.locate(o);

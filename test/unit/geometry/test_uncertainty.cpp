@@ -7,8 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "sea_target_geolocation/geolocator.h"
-#include "test_support.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "support.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -57,7 +58,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
   Config config;
   config.sigmas.focal_mm = g.sigma_focal_mm;
   config.sigmas.gimbal_roll_deg = g.sigma_gimbal_roll_deg;
-  const Geolocator nominal_locator{config};
+  const Geolocator nominal_locator{config, loadGeoidGrids(config)};
   const SigmaConfig& s = config.sigmas;
 
   Observation o;
@@ -90,7 +91,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     perturbed.install.heading_deg += s.install_deg * normal(rng);
     perturbed.install.pitch_deg += s.install_deg * normal(rng);
     perturbed.install.roll_deg += s.install_deg * normal(rng);
-    const Geolocator locator{perturbed};
+    const Geolocator locator{perturbed, loadGeoidGrids(perturbed)};
     Observation p = o;
     at_platform.Reverse(s.insHorizontal() * normal(rng), s.insHorizontal() * normal(rng),
                         s.insHeight() * normal(rng), p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
@@ -151,7 +152,7 @@ TEST(Propagation, GimbalRollSigmaMattersOffCentreOnly) {
     *sigma = 0.0;
   }
   rolling.sigmas.gimbal_roll_deg = 0.5;
-  const Geolocator locator{rolling};
+  const Geolocator locator{rolling, loadGeoidGrids(rolling)};
   o.pixel = {320, 256};
   const Geolocation centre = locator.locate(o);
   o.pixel = {560, 500};
@@ -165,15 +166,15 @@ TEST(Propagation, GimbalRollSigmaMattersOffCentreOnly) {
 TEST(Propagation, SigmaGrowsWithRangeAndShrinksWithBetterSensors) {
   Observation o = test::workedExample();
   o.pixel = {320, 500};
-  const Geolocation coarse = Geolocator{Config{}}.locate(o);
+  const Geolocation coarse = Geolocator{Config{}, loadGeoidGrids(Config{})}.locate(o);
   Config better;
   better.sigmas.install_deg = 0.01;
   better.sigmas.heading_deg = 0.004;
-  const Geolocation fine = Geolocator{better}.locate(o);
+  const Geolocation fine = Geolocator{better, loadGeoidGrids(better)}.locate(o);
   ASSERT_TRUE(coarse.ok() && fine.ok());
   EXPECT_LT(fine.cep95_m, 0.5 * coarse.cep95_m);
   o.pixel = {320, 400};  // farther
-  const Geolocation farther = Geolocator{Config{}}.locate(o);
+  const Geolocation farther = Geolocator{Config{}, loadGeoidGrids(Config{})}.locate(o);
   ASSERT_TRUE(farther.ok());
   EXPECT_GT(farther.slant_range_m, coarse.slant_range_m);
   EXPECT_GT(farther.cep95_m, coarse.cep95_m);

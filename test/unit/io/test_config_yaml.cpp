@@ -3,7 +3,8 @@
 
 #include <fstream>
 
-#include "sea_target_geolocation/config.h"
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/io/config_yaml.h"
 
 namespace sea_target_geolocation {
 namespace {

@@ -11,8 +11,8 @@
 #include <vector>
 #include <thread>
 
-#include "sea_target_geolocation/lcm_receiver.h"
-#include "sea_target_geolocation/lcm_codec.h"
+#include "sea_target_geolocation/io/lcm_receiver.h"
+#include "sea_target_geolocation/io/lcm_codec.h"
 #include "seageo_lcm/ins_t.hpp"
 
 namespace sea_target_geolocation {

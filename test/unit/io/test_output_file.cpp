@@ -10,7 +10,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "sea_target_geolocation/output_file.h"
+#include "sea_target_geolocation/io/output_file.h"
 
 namespace sea_target_geolocation {
 namespace {

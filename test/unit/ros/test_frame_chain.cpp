@@ -8,7 +8,8 @@
 #include <random>
 
 #include "sea_target_geolocation/ros/frame_chain.h"
-#include "sea_target_geolocation/geolocator.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/io/geoid_files.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -41,7 +42,7 @@ TEST(FrameChain, TfChainAndCoreGiveTheSameRay) {
     const Eigen::Isometry3d earth_from_optical =
         tf2::transformToEigen(buffer.lookupTransform(frames::kEarth, frames::kPodCameraOptical, stamp));
 
-    const Geolocator locator(config);
+    const Geolocator locator(config, loadGeoidGrids(config));
     const PoseGeometry pose = locator.prepare(ins, pod);
     ASSERT_TRUE(pose.ok());
     const Pixel pixel{640 * u01(rng), 512 * u01(rng)};

@@ -5,9 +5,9 @@
 #include <map>
 #include <string>
 
-#include "sea_target_geolocation/map_shapes.h"
+#include "sea_target_geolocation/geometry/map_shapes.h"
 #include "sea_target_geolocation/ros/markers.h"
-#include "sea_target_geolocation/rotations.h"
+#include "sea_target_geolocation/geometry/rotations.h"
 
 namespace sea_target_geolocation {
 namespace {

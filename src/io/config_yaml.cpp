@@ -1,0 +1,328 @@
+#include "sea_target_geolocation/io/config_yaml.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cctype>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <utility>
+#include <vector>
+
+#include "sea_target_geolocation/io/strict_yaml.h"
+
+namespace sea_target_geolocation {
+
+namespace {
+
+using strict_yaml::Where;
+
+/// One key of the configuration: how it is read into a Config and written from one.
+/// The one table of keys below serves the loader and configToYaml alike.
+struct Key {
+  const char* section;
+  const char* name;
+  std::function<void(Config&, const YAML::Node&, const Where&)> read;
+  /// Emits "name: value" (or nothing, for an optional value that is unset).
+  std::function<void(const Config&, YAML::Emitter&)> write;
+};
+
+/// A key read by @p parse into the field @p at names (at(c) is a reference into c) and
+/// written as it is.
+template <typename At, typename Parse>
+Key field(const char* section, const char* name, At at, Parse parse) {
+  return {section, name, [at, parse](Config& c, const YAML::Node& n, const Where& w) { at(c) = parse(n, w); },
+          [at, name](const Config& c, YAML::Emitter& e) { e << YAML::Key << name << YAML::Value << at(c); }};
+}
+
+/// A key whose value is one of @p names (written by name).
+template <typename T, typename At>
+Key named(const char* section, const char* name, At at, std::vector<std::pair<const char*, T>> names) {
+  return {section, name,
+          [at, names](Config& c, const YAML::Node& n, const Where& w) {
+            std::string list;
+            const std::string value = strict_yaml::text(n, w);
+            for (const auto& [text, v] : names) {
+              if (value == text) {
+                at(c) = v;
+                return;
+              }
+              list += (list.empty() ? "" : "|") + std::string(text);
+            }
+            strict_yaml::fail(w, "must be one of " + list + ", got '" + value + "'");
+          },
+          [at, names, name](const Config& c, YAML::Emitter& e) {
+            for (const auto& [text, v] : names) {
+              if (at(c) == v) e << YAML::Key << name << YAML::Value << text;
+            }
+          }};
+}
+
+void writeList(YAML::Emitter& e, const char* name, const double* values, std::size_t n) {
+  e << YAML::Key << name << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (std::size_t i = 0; i < n; ++i) e << values[i];
+  e << YAML::EndSeq;
+}
+
+/// A list of N numbers, each checked by @p check (a message, or null).
+template <std::size_t N, typename At, typename Check>
+Key list(const char* section, const char* name, At at, Check check) {
+  return {section, name,
+          [at, check](Config& c, const YAML::Node& n, const Where& w) {
+            const auto v = strict_yaml::numbers<N>(n, w);
+            for (double x : v) {
+              if (const char* why = check(x)) strict_yaml::fail(w, why);
+            }
+            at(c) = v;
+          },
+          [at, name](const Config& c, YAML::Emitter& e) {
+            const auto& v = at(c);
+            if constexpr (std::is_same_v<std::decay_t<decltype(v)>, std::array<double, N>>) {
+              writeList(e, name, v.data(), N);
+            } else if (v) {  // an optional list
+              writeList(e, name, v->data(), N);
+            }
+          }};
+}
+
+double anyNumber(const YAML::Node& n, const Where& w) { return strict_yaml::number(n, w); }
+double positive(const YAML::Node& n, const Where& w) { return strict_yaml::positive(n, w); }
+double nonNegative(const YAML::Node& n, const Where& w) { return strict_yaml::nonNegative(n, w); }
+bool boolean(const YAML::Node& n, const Where& w) { return strict_yaml::boolean(n, w); }
+std::string modelName(const YAML::Node& n, const Where& w) {
+  std::string model = strict_yaml::text(n, w);
+  if (model.empty()) strict_yaml::fail(w, "must not be empty");
+  // A dataset's file name: a stray carriage return or space (which YAML keeps inside a
+  // plain scalar) would name no file, and would not survive being written back.
+  for (const char c : model) {
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.')) {
+      strict_yaml::fail(w, "a geoid dataset name is letters, digits, '-', '_' and '.'");
+    }
+  }
+  return model;
+}
+auto wholeIn(long long lo, long long hi) {
+  return [lo, hi](const YAML::Node& n, const Where& w) { return static_cast<int>(strict_yaml::whole(n, w, lo, hi)); };
+}
+const char* noCheck(double) { return nullptr; }
+
+#define SEAGEO_AT(member) [](auto& c) -> auto& { return c.member; }
+
+/// tracking: (target_tracker.h).
+void addTrackingKeys(std::vector<Key>& k) {
+  k.push_back(field("tracking", "enabled", SEAGEO_AT(tracking.enabled), boolean));
+  k.push_back(field("tracking", "velocity_walk_mps_per_sqrt_s", SEAGEO_AT(tracking.velocity_walk_mps_per_sqrt_s), nonNegative));
+  k.push_back(field("tracking", "initial_speed_sigma_mps", SEAGEO_AT(tracking.initial_speed_sigma_mps), positive));
+  k.push_back(field("tracking", "gate_probability", SEAGEO_AT(tracking.gate_probability),
+                    [](const YAML::Node& n, const Where& w) {
+                      const double p = anyNumber(n, w);
+                      if (!(p > 0.5 && p < 1.0)) strict_yaml::fail(w, "must be in (0.5, 1)");
+                      return p;
+                    }));
+  k.push_back(field("tracking", "restart_after_outliers", SEAGEO_AT(tracking.restart_after_outliers), wholeIn(1, 100000)));
+  k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
+  k.push_back(field("tracking", "confirm_hits", SEAGEO_AT(tracking.confirm_hits), wholeIn(1, 1000)));
+  k.push_back(field("tracking", "confirm_window", SEAGEO_AT(tracking.confirm_window), wholeIn(1, 100000)));
+  k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
+  k.push_back(field("tracking", "reorder_s", SEAGEO_AT(tracking.reorder_s), nonNegative));
+  k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
+  k.push_back(field("tracking", "correlated_pod", SEAGEO_AT(tracking.correlated_pod), boolean));
+}
+
+const std::vector<Key>& keys() {
+  static const std::vector<Key> table = [] {
+    std::vector<Key> k;
+    k.push_back(field("camera", "width", SEAGEO_AT(camera.width_px), wholeIn(1, 100000)));
+    k.push_back(field("camera", "height", SEAGEO_AT(camera.height_px), wholeIn(1, 100000)));
+    // Imaging sensors have pixels of 1–30 µm: a pitch over 0.1 mm is micrometres written as mm.
+    k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm), [](double x) {
+      return x > 0 && x <= 0.1 ? nullptr : "pixel pitch must be in (0, 0.1] mm (a sensor's pixels are 1-30 um: micrometres given?)";
+    }));
+    // Written as the principal point in use: (W/2, H/2) unless configured.
+    k.push_back({"camera", "principal_point_px",
+                 [](Config& c, const YAML::Node& n, const Where& w) { c.camera.principal_point_px = strict_yaml::numbers<2>(n, w); },
+                 [](const Config& c, YAML::Emitter& e) {
+                   const double v[] = {c.camera.principalU(), c.camera.principalV()};
+                   writeList(e, "principal_point_px", v, 2);
+                 }});
+    k.push_back(list<5>("camera", "distortion", SEAGEO_AT(camera.distortion), noCheck));
+    k.push_back(named<double>("pod", "pan_positive", SEAGEO_AT(pod.pan), {{"ccw", 1.0}, {"cw", -1.0}}));
+    k.push_back(named<double>("pod", "tilt_positive", SEAGEO_AT(pod.tilt), {{"up", 1.0}, {"down", -1.0}}));
+    k.push_back(named<double>("pod", "roll_positive", SEAGEO_AT(pod.roll), {{"cw", 1.0}, {"ccw", -1.0}}));
+    k.push_back(field("install", "heading_deg", SEAGEO_AT(install.heading_deg), anyNumber));
+    k.push_back(field("install", "pitch_deg", SEAGEO_AT(install.pitch_deg), anyNumber));
+    k.push_back(field("install", "roll_deg", SEAGEO_AT(install.roll_deg), anyNumber));
+    k.push_back(list<3>("install", "sigma_deg", SEAGEO_AT(install.sigma_deg),
+                        [](double x) { return x >= 0 ? nullptr : "sigmas must be >= 0"; }));
+    k.push_back(field("surface", "model", SEAGEO_AT(surface.model), modelName));
+    k.push_back(field("surface", "offset_m", SEAGEO_AT(surface.offset_m), anyNumber));
+    k.push_back(named<HeightReference>(
+        "ins", "height_reference", SEAGEO_AT(ins_height_reference),
+        {{"ellipsoid", HeightReference::Ellipsoid}, {"msl", HeightReference::Msl}}));
+    k.push_back(field("ins", "geoid", SEAGEO_AT(ins_geoid), [](const YAML::Node& n, const Where& w) {
+      std::string geoid = modelName(n, w);
+      if (geoid == "ellipsoid") strict_yaml::fail(w, "an MSL height needs a geoid (egm96 or a GeographicLib geoid name)");
+      return geoid;
+    }));
+    k.push_back(named<MatchMode>(
+        "time_matching", "mode", SEAGEO_AT(time_matching.mode),
+        {{"interpolate", MatchMode::Interpolate}, {"nearest", MatchMode::Nearest}}));
+    k.push_back(field("time_matching", "max_gap_s", SEAGEO_AT(time_matching.max_gap_s), positive));
+    k.push_back(field("time_matching", "nearest_window_s", SEAGEO_AT(time_matching.nearest_window_s), positive));
+    k.push_back(field("time_matching", "ins_offset_s", SEAGEO_AT(time_matching.ins_offset_s), anyNumber));
+    k.push_back(field("time_matching", "pod_offset_s", SEAGEO_AT(time_matching.pod_offset_s), anyNumber));
+    k.push_back(field("filter", "enabled", SEAGEO_AT(filter.enabled), boolean));
+    k.push_back(named<FilterModel>(
+        "filter", "model", SEAGEO_AT(filter.model),
+        {{"random_walk", FilterModel::RandomWalk}, {"constant_rate", FilterModel::ConstantRate}}));
+    k.push_back(field("filter", "adaptive", SEAGEO_AT(filter.adaptive), boolean));
+    k.push_back(field("filter", "adapt_process", SEAGEO_AT(filter.adapt_process), boolean));
+    k.push_back(field("filter", "window", SEAGEO_AT(filter.window), wholeIn(2, 1000)));
+    k.push_back(field("filter", "initial_sigma_deg", SEAGEO_AT(filter.initial_sigma_deg), positive));
+    k.push_back(field("filter", "measurement_sigma_deg", SEAGEO_AT(filter.measurement_sigma_deg), positive));
+    k.push_back(field("filter", "process_sigma_deg", SEAGEO_AT(filter.process_sigma_deg), positive));
+    k.push_back(field("filter", "min_sigma_deg", SEAGEO_AT(filter.min_sigma_deg), positive));
+    k.push_back(field("filter", "max_sigma_deg", SEAGEO_AT(filter.max_sigma_deg), positive));
+    k.push_back(field("filter", "reset_gap_s", SEAGEO_AT(filter.reset_gap_s), positive));
+    k.push_back(field("sigmas", "ins_horizontal_m", SEAGEO_AT(sigmas.ins_horizontal_m), nonNegative));
+    k.push_back(field("sigmas", "ins_horizontal_ppm", SEAGEO_AT(sigmas.ins_horizontal_ppm), nonNegative));
+    k.push_back(field("sigmas", "ins_height_m", SEAGEO_AT(sigmas.ins_height_m), nonNegative));
+    k.push_back(field("sigmas", "ins_height_ppm", SEAGEO_AT(sigmas.ins_height_ppm), nonNegative));
+    k.push_back(field("sigmas", "rtk_baseline_m", SEAGEO_AT(sigmas.rtk_baseline_m), nonNegative));
+    k.push_back(field("sigmas", "heading_deg", SEAGEO_AT(sigmas.heading_deg), nonNegative));
+    k.push_back(field("sigmas", "pitch_deg", SEAGEO_AT(sigmas.pitch_deg), nonNegative));
+    k.push_back(field("sigmas", "roll_deg", SEAGEO_AT(sigmas.roll_deg), nonNegative));
+    k.push_back(field("sigmas", "pan_deg", SEAGEO_AT(sigmas.pan_deg), nonNegative));
+    k.push_back(field("sigmas", "tilt_deg", SEAGEO_AT(sigmas.tilt_deg), nonNegative));
+    k.push_back(field("sigmas", "gimbal_roll_deg", SEAGEO_AT(sigmas.gimbal_roll_deg), nonNegative));
+    k.push_back(field("sigmas", "pixel_px", SEAGEO_AT(sigmas.pixel_px), nonNegative));
+    k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
+    k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
+    k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
+    addTrackingKeys(k);
+    return k;
+  }();
+  return table;
+}
+
+#undef SEAGEO_AT
+
+}  // namespace
+
+namespace strict_yaml {
+
+void applyConfigNode(Config& c, const YAML::Node& root, const std::string& origin) {
+  std::map<std::string, Handlers> sections;
+  for (const Key& key : keys()) {
+    sections[key.section][key.name] = [&c, &key](const YAML::Node& n, const Where& w) {
+      key.read(c, n, w);
+      c.key_origins[w.key] = w.origin + ":" + std::to_string(w.line + 1);
+    };
+  }
+  Handlers top;
+  for (const auto& [name, handlers] : sections) {
+    top[name] = [handlers = handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
+  }
+  // Written by `seageo calibrate`; information for people, not read by the locator.
+  top["calibration"] = [](const YAML::Node&, const Where&) {};
+  if (!root.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
+  walk(root, Where{origin, "", root.Mark().line}, top);
+}
+
+}  // namespace strict_yaml
+
+void applyConfigText(Config& config, const std::string& yaml_text, const std::string& origin) {
+  const YAML::Node root = strict_yaml::loadDocument(yaml_text, origin);
+  if (root.IsNull()) {
+    throw ConfigError(origin + ": the configuration is empty (no key is set in it): give the keys to set, or leave "
+                               "the file out for the defaults");
+  }
+  Config updated = config;  // all or nothing: a failing file leaves config untouched
+  try {
+    strict_yaml::applyConfigNode(updated, root, origin);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(origin + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  config = updated;
+}
+
+void applyConfigFile(Config& config, const std::string& path) {
+  std::string text;
+  strict_yaml::loadFile(path, &text);  // (cannot open: ConfigError)
+  applyConfigText(config, text, path);
+}
+
+std::string configToYaml(const Config& c) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  out << YAML::BeginMap;
+  const char* open = nullptr;  // the section being written
+  for (const Key& key : keys()) {
+    if (!open || std::string(open) != key.section) {
+      if (open) out << YAML::EndMap;
+      out << YAML::Key << key.section << YAML::Value << YAML::BeginMap;
+      open = key.section;
+    }
+    key.write(c, out);
+  }
+  out << YAML::EndMap << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+Config loadConfig(const std::vector<std::string>& paths) {
+  Config config;
+  for (const auto& path : paths) applyConfigFile(config, path);
+  checkPhysical(config);
+  return config;
+}
+
+std::string calibrationYaml(const CalibrationResult& r, std::size_t points_given) {
+  YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment("Written by seageo calibrate. Apply with --config base.yaml --config this.yaml.");
+  y << YAML::BeginMap;
+  y << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "heading_deg" << YAML::Value << r.heading_deg;
+  y << YAML::Key << "pitch_deg" << YAML::Value << r.pitch_deg;
+  y << YAML::Key << "roll_deg" << YAML::Value << r.roll_deg;
+  y << YAML::Key << "sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_deg[0] << r.sigma_deg[1]
+    << r.sigma_deg[2] << YAML::EndSeq;
+  y << YAML::EndMap;
+  y << YAML::Key << "calibration" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "points" << YAML::Value << points_given;
+  y << YAML::Key << "used" << YAML::Value << r.used;
+  y << YAML::Key << "quaternion_body_from_pod_wxyz" << YAML::Value << YAML::Flow << YAML::BeginSeq
+    << r.body_from_pod.w() << r.body_from_pod.x() << r.body_from_pod.y() << r.body_from_pod.z() << YAML::EndSeq;
+  y << YAML::Key << "closed_form_start_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.wahba_heading_deg
+    << r.wahba_pitch_deg << r.wahba_roll_deg << YAML::EndSeq;
+  y << YAML::Key << "rms_deg" << YAML::Value << r.rms_deg;
+  y << YAML::Key << "rms_m" << YAML::Value << r.rms_m;
+  y << YAML::Key << "leave_one_out_rms_deg" << YAML::Value << r.leave_one_out_rms_deg;
+  y << YAML::Key << "leave_one_out_rms_m" << YAML::Value << r.leave_one_out_rms_m;
+  y << YAML::Key << "residual_sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << r.sigma_horizontal_deg
+    << r.sigma_vertical_deg << YAML::EndSeq;
+  y << YAML::Key << "rejected" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const auto& p : r.points) {
+    if (p.outlier) y << p.id;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "warnings" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : r.warnings) y << w;
+  y << YAML::EndSeq;
+  // Every point's residual for a survey-sized set; for long logs only the outliers.
+  const bool all = r.points.size() <= 1000;
+  y << YAML::Key << (all ? "residuals" : "outlier_residuals") << YAML::Value << YAML::BeginSeq;
+  for (const auto& p : r.points) {
+    if (!all && !p.outlier) continue;
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "id" << YAML::Value << p.id << YAML::Key << "deg" << YAML::Value
+      << p.residual_deg << YAML::Key << "m" << YAML::Value << p.residual_m << YAML::Key << "range_m" << YAML::Value
+      << p.range_m << YAML::Key << "leave_one_out_deg" << YAML::Value << p.leave_one_out_deg << YAML::Key << "outlier"
+      << YAML::Value << p.outlier << YAML::EndMap;
+  }
+  y << YAML::EndSeq;
+  y << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+}  // namespace sea_target_geolocation

@@ -1,0 +1,47 @@
+// results.csv and JSON lines: never a NaN, empty fields for failed rows, the reason.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sea_target_geolocation/reporting/results_writer.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+TEST(ResultWriter, NoNaNEverAndEmptyFieldsForFailedRows) {
+  std::ostringstream out;
+  {
+    ResultWriter writer(out, OutputFormat::Csv, {"id"}, true);
+    Geolocation failed;
+    failed.status = Status::InvalidInput;
+    failed.lat_deg = std::nan("");
+    writer.write({"x"}, {std::nan(""), 3.0}, failed, std::nullopt);
+    Geolocation ok;
+    ok.status = Status::Ok;
+    ok.lat_deg = 38.5;
+    writer.write({"y"}, {1.0, 2.0}, ok, TruthError{1.5, 0.001});
+  }
+  const std::string s = out.str();
+  EXPECT_EQ(s.find("nan"), std::string::npos) << s;
+  EXPECT_NE(s.find("x,,3.000,INVALID_INPUT,,,,,,,,,,\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("y,1.000,2.000,OK,38.500000000,"), std::string::npos) << s;
+  EXPECT_NE(s.find(",1.5000,0.00100000\n"), std::string::npos) << s;
+}
+
+TEST(ResultWriter, JsonEscapesAndCarriesTheReason) {
+  std::ostringstream out;
+  {
+    ResultWriter writer(out, OutputFormat::Json, {"id"}, false);
+    Geolocation failed;
+    failed.status = Status::NoIntersection;
+    failed.detail = "line of sight does not descend";
+    writer.write({"a\"b"}, {1.0, 2.0}, failed, std::nullopt);
+  }
+  EXPECT_EQ(out.str(),
+            "{\"id\":\"a\\\"b\",\"status\":\"NO_INTERSECTION\",\"detail\":\"line of sight does not descend\","
+            "\"u_px\":1.000,\"v_px\":2.000}\n");
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
