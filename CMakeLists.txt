@@ -50,6 +50,9 @@ catkin_package(
 
 # Warnings are errors on our own targets only.
 set(SEAGEO_WARNINGS -Wall -Wextra -Werror)
+# Inline functions (Eigen's, the standard library's, ours) are not exported from each
+# layer's library: fewer symbols for the dynamic linker to resolve at every start.
+add_compile_options(-fvisibility-inlines-hidden)
 
 # --- LCM types (lcm/*.lcm → C++ headers at build time) --------------------------
 set(SEAGEO_LCM_TYPES ins_t pod_t gimbal3_t detections_t)
@@ -108,7 +111,7 @@ seageo_layer_properties(${PROJECT_NAME}_estimation)
 # files and messages: CSV, the YAML configuration, geoid grids, LCM, KLV, outputs
 add_library(${PROJECT_NAME}_io ${SEAGEO_io_SOURCES})
 target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_estimation
-  PRIVATE yaml-cpp PkgConfig::PROJ PkgConfig::LCM ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp PkgConfig::LCM ${CMAKE_DL_LIBS})
 seageo_layer_properties(${PROJECT_NAME}_io)
 # libavformat's headers only: klv.cpp loads the library when a transport stream is met.
 target_include_directories(${PROJECT_NAME}_io PRIVATE ${LIBAV_INCLUDE_DIRS})

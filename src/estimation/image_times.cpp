@@ -85,53 +85,54 @@ void CheckedDetections::startImage(const DetectionRecord& first) {
   shared_ = false;
 }
 
+void CheckedDetections::decideWaiting() {
+  for (std::size_t i = decided_; i < queue_.size(); ++i) mark(queue_[i]);
+  decided_ = queue_.size();
+}
+
 const DetectionRecord* CheckedDetections::next() {
+  if (returned_) {  // the record given out last time
+    queue_.pop_front();
+    --decided_;
+    returned_ = false;
+  }
   for (;;) {
-    if (!ready_.empty()) {
-      current_ = std::move(ready_.front());
-      ready_.pop_front();
-      if (current_.refused && current_.refused_status == Status::NoPose) ++summary_.after_jump;
-      return &current_;
+    if (decided_ > 0) {
+      const DetectionRecord& r = queue_.front();
+      if (r.refused && r.refused_status == Status::NoPose) ++summary_.after_jump;
+      returned_ = true;
+      return &r;
     }
     const DetectionRecord* r = in_.next();
     if (!r) {
-      if (waiting_.empty()) break;
-      for (auto& w : waiting_) mark(w);
-      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
-      waiting_.clear();
+      if (queue_.empty()) break;
+      decideWaiting();
       continue;
     }
     if (!r->parsed()) {
-      (waiting_.empty() ? ready_ : waiting_).push_back(*r);
+      queue_.push_back(*r);
+      if (waiting() == 1) decided_ = queue_.size();  // nothing of an image waits before it
       continue;
     }
     summary_.pixels.add(r->detection.pixel);
     if (!have_image_ || !(r->detection.stamp == stamp_)) {
-      for (auto& w : waiting_) mark(w);  // the image before: decided, no other frame on its stamp
-      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
-      waiting_.clear();
+      decideWaiting();  // the image before: decided, no other frame on its stamp
       startImage(*r);
-      waiting_.push_back(*r);
+      queue_.push_back(*r);
       continue;
     }
     if (r->detection.frame != frame_) {  // another frame on the same stamp
       if (!shared_) {
         shared_ = true;
         ++summary_.shared_images;  // (the first frame on the stamp)
-        for (auto& w : waiting_) {
-          if (w.parsed()) ++summary_.shared_detections;
-        }
+        for (std::size_t i = decided_; i < queue_.size(); ++i) summary_.shared_detections += queue_[i].parsed();
       }
       ++summary_.shared_images;
       frame_ = r->detection.frame;
     }
     if (shared_) ++summary_.shared_detections;
-    waiting_.push_back(*r);
-    if (shared_ || waiting_.size() >= kMaxWaiting) {
-      for (auto& w : waiting_) mark(w);
-      std::move(waiting_.begin(), waiting_.end(), std::back_inserter(ready_));
-      waiting_.clear();
-    }
+    queue_.push_back(*r);
+    if (shared_ || waiting() >= kMaxWaiting) decideWaiting();
   }
   summary_.notes = in_.notes();
   summary_.glitches = clock_.glitches();

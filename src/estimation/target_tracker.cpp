@@ -92,6 +92,7 @@ void TargetTracker::nextImage(double stamp) {
 }
 
 void TargetTracker::hit(Track& t) {
+  if (t.confirmed) return;  // (the hits only serve to confirm)
   t.hits.push_back(image_);
   const auto needed = static_cast<std::size_t>(config_.confirm_hits);
   while (t.hits.size() > needed) t.hits.pop_front();
@@ -122,6 +123,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   last_updated_.reset();
   nextImage(m.stamp);
   auto found = tracks_.find(m.target_id);
+  last_was_confirmed_ = found != tracks_.end() && found->second.confirmed;
   if (found != tracks_.end() && m.stamp - found->second.stamp > config_.delete_after_s) {
     drop(found);  // silent too long: this detection begins a new track
     found = tracks_.end();
@@ -134,11 +136,13 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     t.first_image = image_;
     hit(t);
     last_updated_ = m.target_id;
+    last_confirmed_ = t.confirmed;
     return TrackUpdate::Started;
   }
   Track& t = found->second;
   if (m.stamp < t.stamp - kLateTolerance_s) {
     ++late_;
+    last_confirmed_ = t.confirmed;
     return TrackUpdate::Late;
   }
   double e, n, u;
@@ -154,6 +158,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   if (innovation.dot(gate_S.inverse() * innovation) > gate_) {
     if (++t.outliers_in_row < config_.restart_after_outliers) {
       ++t.rejected;
+      last_confirmed_ = t.confirmed;
       return TrackUpdate::Outlier;
     }
     // The last of the outliers in a row begins the track again (it is used, not rejected).
@@ -164,6 +169,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     ++t.restarts;
     hit(t);
     last_updated_ = m.target_id;
+    last_confirmed_ = t.confirmed;
     return TrackUpdate::Restarted;
   }
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
@@ -178,6 +184,7 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   ++t.detections;
   hit(t);
   last_updated_ = m.target_id;
+  last_confirmed_ = t.confirmed;
   return TrackUpdate::Updated;
 }
 

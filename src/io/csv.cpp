@@ -200,7 +200,10 @@ bool CsvReader::next(CsvRow& row) {
       row.fields.clear();
       return true;
     }
-    if (!takeHeaderRow(row)) break;
+    // (Most rows begin with a number: no header, without a call.)
+    const char first = row.fields.empty() || row.fields[0].empty() ? '0' : row.fields[0][0];
+    const bool could_be_name = (first >= 'a' && first <= 'z') || (first >= 'A' && first <= 'Z') || first == '_';
+    if (!could_be_name || !takeHeaderRow(row)) break;
   }
   if (remap_.empty()) return true;
   if (row.fields.size() != width_) {

@@ -1,9 +1,11 @@
 #include "sea_target_geolocation/io/geoid_files.h"
 
 #include <GeographicLib/Geoid.hpp>
-#include <proj.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -15,15 +17,6 @@
 namespace sea_target_geolocation {
 
 namespace {
-
-/// The directories PROJ searches for its grids (PROJ_DATA, PROJ_LIB, /usr/share/proj…).
-std::vector<std::string> projSearchPaths() {
-  std::vector<std::string> paths;
-  const PJ_INFO info = proj_info();
-  for (std::size_t i = 0; i < info.path_count; ++i) paths.emplace_back(info.paths[i]);
-  if (paths.empty()) paths.emplace_back("/usr/share/proj");
-  return paths;
-}
 
 /**
  * A geoid grid in NOAA's GTX format (the format of proj-data's `egm96_15.gtx`) into a
@@ -112,6 +105,33 @@ class GeographicLibGeoid final : public GeoidModel {
 };
 
 }  // namespace
+
+std::vector<std::string> projSearchPaths() {
+  // PROJ 9's order (proj_info().searchpath): the user's writable directory (under a
+  // home that cannot be written, /tmp), then PROJ_DATA (or the older PROJ_LIB) if set,
+  // else the directory Debian installs to.
+  std::vector<std::string> paths;
+  const auto env = [](const char* name) -> std::string {
+    const char* value = std::getenv(name);
+    return value && *value ? value : "";
+  };
+  if (const std::string xdg = env("XDG_DATA_HOME"); !xdg.empty()) {
+    paths.push_back(xdg + "/proj");
+  } else if (const std::string home = env("HOME"); !home.empty() && ::access(home.c_str(), W_OK) == 0) {
+    paths.push_back(home + "/.local/share/proj");
+  } else {
+    paths.emplace_back("/tmp/proj");
+  }
+  std::string data = env("PROJ_DATA");
+  if (data.empty()) data = env("PROJ_LIB");
+  if (data.empty()) data = "/usr/share/proj";
+  for (std::size_t begin = 0; begin <= data.size();) {
+    const std::size_t end = std::min(data.find(':', begin), data.size());
+    if (end > begin) paths.push_back(data.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return paths;
+}
 
 std::shared_ptr<const GeoidModel> makeGeoidModel(const std::string& model) {
   // Loaded once per process and kept: a grid is megabytes read from disk (EGM2008's

@@ -96,16 +96,16 @@ void TrackLog::track(const Located& l) {
   const auto emit = [this](const TrackState& s) { this->emit(s); };
   tracker_.advanceTo(l.m.stamp, emit);
   last_stamp_ = std::max(last_stamp_.value_or(l.m.stamp), l.m.stamp);
-  const bool was_confirmed = tracker_.confirmed(id);
   const TrackUpdate update = tracker_.add(l.m);
   if (update == TrackUpdate::Late) return;
   last_platform_ = l.platform;
   // A target gets its detail when its track is confirmed, while there is room.
-  if (tracker_.confirmed(id) && !was_confirmed && !detailed(id)) {
+  const bool was_confirmed = tracker_.lastWasConfirmed(), confirmed = tracker_.lastConfirmed();
+  if (confirmed && !was_confirmed && !detailed(id)) {
     ++beyond_limit_;
     tracker_.on_unconfirmed(id);  // (its tentative detail goes)
   }
-  if (tracker_.confirmed(id) && !detailed_.count(id)) {
+  if (confirmed && !detailed_.count(id)) {
     if (update != TrackUpdate::Outlier && config_.output_interval_s <= 0.0) {
       if (const auto s = tracker_.lastUpdated()) emit(*s);
     }

@@ -59,13 +59,18 @@ class CheckedDetections : public DetectionSource {
  private:
   void startImage(const DetectionRecord& first);
   void mark(DetectionRecord& r) const;
+  /// The records of the current image are decided: marked, and ready to give out.
+  void decideWaiting();
+  std::size_t waiting() const { return queue_.size() - decided_; }
   DetectionSource& in_;
   std::function<std::string(const DetectionRecord&)> where_;
   StreamClock clock_;
   ImageTimesSummary summary_;
-  std::deque<DetectionRecord> waiting_;  ///< the current image's, until it is known whether another frame shares its stamp
-  std::deque<DetectionRecord> ready_;    ///< decided, in input order
-  DetectionRecord current_;
+  /// In input order: the first decided_ records are decided (marked, to give out); the
+  /// rest are the current image's, until it is known whether another frame shares its stamp.
+  std::deque<DetectionRecord> queue_;
+  std::size_t decided_ = 0;
+  bool returned_ = false;  ///< the front was given out by the last next()
   bool have_image_ = false;
   double stamp_ = NAN;                     ///< of the current image
   std::int64_t frame_ = 0;

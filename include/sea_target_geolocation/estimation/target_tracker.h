@@ -145,6 +145,9 @@ class TargetTracker {
   std::uint64_t unconfirmedDetections() const;
   /// Whether the track of @p target_id is confirmed (false when there is none).
   bool confirmed(std::int64_t target_id) const;
+  /// Whether the last add()'s target had a confirmed track before it, and has one after.
+  bool lastWasConfirmed() const { return last_was_confirmed_; }
+  bool lastConfirmed() const { return last_confirmed_; }
   const TrackingConfig& config() const { return config_; }
 
  private:
@@ -186,6 +189,7 @@ class TargetTracker {
   std::uint64_t unconfirmed_tracks_ = 0, unconfirmed_detections_ = 0;
   std::optional<double> next_output_;
   std::optional<std::int64_t> last_updated_;  ///< the track the last add() used
+  bool last_was_confirmed_ = false, last_confirmed_ = false;
   std::uint64_t late_ = 0;
 };
 

@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/geometry/surface.h"
@@ -24,6 +25,13 @@ namespace sea_target_geolocation {
  * process and safe to share between threads.
  */
 std::shared_ptr<const GeoidModel> makeGeoidModel(const std::string& model);
+
+/**
+ * @brief The directories searched for `egm96_15.gtx`, in order: the ones PROJ itself
+ * searches (`proj_info().searchpath`; test_geoid_files checks the two agree), found
+ * without loading PROJ, whose start-up costs more than a five-minute flight's CSV parse.
+ */
+std::vector<std::string> projSearchPaths();
 
 /// The grids @p config names: its surface's and, for MSL INS heights, ins.geoid's.
 GeoidGrids loadGeoidGrids(const Config& config);

@@ -6,6 +6,11 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <stdlib.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <string>
+#include <vector>
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/io/geoid_files.h"
@@ -91,6 +96,67 @@ TEST(Geoid, Egm96GridReaderEqualsProjEverywhere) {
   EXPECT_TRUE(std::isnan(geoid->undulation(0.0, std::nan(""))));
   // Loaded once: a second model shares the first's grid.
   EXPECT_EQ(makeGeoidModel("egm96").get(), geoid.get());
+}
+
+struct SearchEnvironment {
+  const char *xdg, *home, *data, *lib;
+};
+
+void setOrUnset(const char* name, const char* value) {
+  if (value) {
+    setenv(name, value, 1);
+  } else {
+    unsetenv(name);
+  }
+}
+
+/// proj_info().searchpath and ours, both in a child process with @p e as its
+/// environment (PROJ reads the variables once per process), as "PROJ's\nours".
+std::string searchPathsUnder(const SearchEnvironment& e) {
+  int fds[2];
+  if (pipe(fds) != 0) return "pipe failed";
+  const pid_t child = fork();
+  if (child == 0) {
+    close(fds[0]);
+    setOrUnset("XDG_DATA_HOME", e.xdg);
+    setOrUnset("HOME", e.home);
+    setOrUnset("PROJ_DATA", e.data);
+    setOrUnset("PROJ_LIB", e.lib);
+    std::string out = proj_info().searchpath;
+    out += "\n";
+    std::string ours;
+    for (const std::string& dir : projSearchPaths()) ours += (ours.empty() ? "" : ":") + dir;
+    out += ours;
+    const ssize_t written = write(fds[1], out.data(), out.size());
+    _exit(written == static_cast<ssize_t>(out.size()) ? 0 : 1);
+  }
+  close(fds[1]);
+  std::string text;
+  char buffer[512];
+  for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) text.append(buffer, static_cast<std::size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? text : "child failed";
+}
+
+// Our search path for the grid equals PROJ's own, under each way a user can set it.
+TEST(Geoid, SearchPathIsProjs) {
+  const std::string home = testing::TempDir();  // a home that can be written
+  const std::vector<SearchEnvironment> cases = {{nullptr, home.c_str(), nullptr, nullptr},
+                                                {nullptr, "/no/such/home", nullptr, nullptr},
+                                                {"/xdg", "/home/crew", nullptr, nullptr},
+                                                {nullptr, "/home/crew", "/grids", nullptr},
+                                                {nullptr, "/home/crew", nullptr, "/old/grids"},
+                                                {nullptr, home.c_str(), "/a:/b", "/ignored"}};
+  for (const SearchEnvironment& e : cases) {
+    const std::string both = searchPathsUnder(e);
+    const std::size_t newline = both.find('\n');
+    ASSERT_NE(newline, std::string::npos) << both;
+    EXPECT_EQ(both.substr(newline + 1), both.substr(0, newline))
+        << "XDG_DATA_HOME=" << (e.xdg ? e.xdg : "") << " PROJ_DATA=" << (e.data ? e.data : "")
+        << " PROJ_LIB=" << (e.lib ? e.lib : "");
+  }
 }
 
 TEST(Geoid, UnknownDatasetIsAConfigErrorNamingIt) {
