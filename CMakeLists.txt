@@ -410,14 +410,14 @@ if(BUILD_TESTING)
   add_test(NAME golden_outputs
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/golden/golden.sh $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 300 ENVIRONMENT "${SEAGEO_TEST_PATH}")
-  # No function over 80 lines (issue 13): long ones are split into named phases.
+  # No function over 80 lines: long ones are split into named phases.
   add_test(NAME function_length
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/function_length.py src include bench fuzz test
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   # Each layer includes only itself and the layers below; libraries stay in their files.
   add_test(NAME layers
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/layers.py ${CMAKE_CURRENT_SOURCE_DIR})
-  # The field-fault corpus of issue 12 (test/faults/: made from a simulated flight).
+  # The field-fault corpus (test/faults/: made from a simulated flight).
   add_test(NAME field_faults
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/faults/test_field_faults.sh $<TARGET_FILE:seageo>
             ${CMAKE_CURRENT_SOURCE_DIR})

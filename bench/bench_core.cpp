@@ -1,4 +1,4 @@
-// Core cost per target for frames of 100 targets, side by side with the floor SPEC §7
+// Core cost per target for frames of 100 targets, side by side with the floor that docs/benchmarks.md names
 // names: one GeographicLib Geocentric::Forward + Reverse. Each case runs in rounds
 // interleaved with the floor, and the medians are compared, so the ratios hold on a
 // busy machine even when the absolute figures move.
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
   }
   const std::vector<Frame> frames = makeFrames(11);
   Config ellipsoid_config;
-  ellipsoid_config.surface.model = "ellipsoid";  // (the default surface is egm96 since SPEC §10)
+  ellipsoid_config.surface.model = "ellipsoid";  // (the default surface is egm96, docs/frames.md)
   Config egm96_config;
   egm96_config.surface.model = "egm96";
   const Geolocator ellipsoid{ellipsoid_config, loadGeoidGrids(ellipsoid_config)}, egm96{egm96_config};

@@ -1,4 +1,4 @@
-// Latency of the live graph (issue 6): FrameChain + Geolocator in this one process, as
+// Latency of the live graph: FrameChain + Geolocator in this one process, as
 // in one nodelet manager, fed in real time by INS and pod at 50 Hz and detections of
 // N targets at 30 Hz. Latency = detection message published → its results received.
 // The baseline in the same run is an echo job on the same transport that republishes

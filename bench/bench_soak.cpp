@@ -1,4 +1,4 @@
-// Soak run (issue 7): FrameChain + Geolocator in this one process (as in one nodelet
+// Soak run: FrameChain + Geolocator in this one process (as in one nodelet
 // manager) replayed at the highest rate they sustain — the feeder keeps at most 30
 // images in flight — with N targets per image, for a long simulated flight. Records
 // resident memory every 30 simulated seconds and counts drops (detections published

@@ -1,8 +1,19 @@
 #!/usr/bin/env bash
-# Latency and CPU of the live graph at 30 Hz × 100 targets (issue 6, SPEC §7): starts
+# Latency and CPU of the live graph at 30 Hz × 100 targets (docs/benchmarks.md): starts
 # a private ROS master on a local port, runs bench_live for 20 s per configuration.
 # Usage: bench/run_live_benchmark.sh [BUILD_DIR] [SECONDS]
 set -euo pipefail
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
+# (bench/write_section.py: with the machine, the date and the commit).
+if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
+  log=$(mktemp)
+  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
+  status=${PIPESTATUS[0]}
+  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
+    "$(dirname "$0")/../docs/benchmarks.md" live_latency "Live latency and CPU (bench/run_live_benchmark.sh)" "$log"
+  rm -f "$log"
+  exit "$status"
+fi
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}

@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
-# Soak run of the live graph (issue 7): ten minutes of simulated flight (or SECONDS),
+# Soak run of the live graph: ten minutes of simulated flight (or SECONDS),
 # 100 targets per image, replayed as fast as the graph sustains; prints resident
 # memory over time, drops and statuses. Starts a private ROS master on a local port.
 # Usage: bench/run_soak.sh [BUILD_DIR] [SECONDS] [TARGETS]
 set -euo pipefail
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
+# (bench/write_section.py: with the machine, the date and the commit).
+if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
+  log=$(mktemp)
+  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
+  status=${PIPESTATUS[0]}
+  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
+    "$(dirname "$0")/../docs/benchmarks.md" soak "Soak of the live graph (bench/run_soak.sh)" "$log"
+  rm -f "$log"
+  exit "$status"
+fi
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}

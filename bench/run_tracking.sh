@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's tracking figures: the drifting search (config/scenarios/
+# The tracking figures of docs/accuracy.md: the drifting search (config/scenarios/
 # drifting_search.yaml) flown RUNS times, each with its own draw of the errors that
 # stay the same for a whole pass — INS heading/pitch/roll biases (1σ 0.05°, 0.03°,
 # 0.03°), installation misalignment (0.02° per axis) and the sea's height against the
@@ -8,6 +8,17 @@
 # declared white (tracking.correlated_ins: false), to show what that does to coverage.
 # Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR]   (default 20 runs, build)
 set -euo pipefail
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
+# (bench/write_section.py: with the machine, the date and the commit).
+if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
+  log=$(mktemp)
+  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
+  status=${PIPESTATUS[0]}
+  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
+    "$(dirname "$0")/../docs/benchmarks.md" tracking "Tracking accuracy (bench/run_tracking.sh)" "$log"
+  rm -f "$log"
+  exit "$status"
+fi
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-20}

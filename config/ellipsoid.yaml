@@ -1,4 +1,4 @@
-# The sea on the bare WGS-84 ellipsoid (N = 0): the geometry of SPEC §2's worked
+# The sea on the bare WGS-84 ellipsoid (N = 0): the geometry of docs/frames.md's worked
 # example and of the seed's printed answers. The default surface is EGM96; ignoring
 # the geoid costs ~87 m at Dalian for a 150 m platform looking 3 km out.
 surface:

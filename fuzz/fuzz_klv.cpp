@@ -1,4 +1,4 @@
-// libFuzzer: MISB ST 0601 KLV through our reader (issue 17): BER lengths and tags
+// libFuzzer: MISB ST 0601 KLV through our reader: BER lengths and tags
 // checked against the bytes there are, the checksum, resynchronisation. Any bytes
 // give packets whose values are finite and within their tags' ranges, counts that
 // add up within the input, and the same packets when re-encoded and read again.

@@ -1,4 +1,4 @@
-// libFuzzer: LCM log files through our reader (issue 12): resynchronisation after
+// libFuzzer: LCM log files through our reader: resynchronisation after
 // damage, lengths checked against the bytes there are, streams chosen by type. Any
 // bytes end in an InputError or in streams whose samples are all valid, detections
 // that parsed or carry a reason, and damage counts within the file.

@@ -1,4 +1,4 @@
-// libFuzzer: number and stamp parsing (both stamp forms of SPEC §4). Numbers parse
+// libFuzzer: number and stamp parsing (both stamp forms of docs/formats.md). Numbers parse
 // strictly (non-finite values only from the spellings nan/inf, which parse so that
 // validation can say what is wrong with them); a stamp that parses is finite and
 // prints back to one that parses to the same microsecond.

@@ -1,4 +1,4 @@
-// libFuzzer: the stream CSV readers (SPEC §4). Built once per file kind
+// libFuzzer: the stream CSV readers (docs/formats.md). Built once per file kind
 // (SEAGEO_FUZZ_KIND = ins, pod, detections, truth). Every data row comes back either as
 // a sample/record or as a refusal with a reason; accepted samples pass sampleProblem();
 // no field of a failed detection that reaches an output holds a byte that is not

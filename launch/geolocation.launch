@@ -1,5 +1,5 @@
 <launch>
-  <!-- The geolocation graph (SPEC §6): FrameChain, AttitudeFilter (unless use_filter is
+  <!-- The geolocation graph (docs/ros.md): FrameChain, AttitudeFilter (unless use_filter is
        false), Geolocator, Tracker (when tracking), ImageOverlay (when image_topic), as
        nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
        detections in the namespace ns, or the standard messages (standard_inputs:=true).

@@ -1,4 +1,4 @@
-# INS solution (SPEC §2): WGS-84 position and the attitude of the body frame
+# INS solution (docs/frames.md): WGS-84 position and the attitude of the body frame
 # (x right, y forward, z up). Heading clockwise from true north, pitch nose-up,
 # roll right-wing-down; degrees.
 std_msgs/Header header

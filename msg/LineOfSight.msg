@@ -1,6 +1,6 @@
-# The filtered line-of-sight attitude (AttitudeFilter, SPEC §3.3): the camera frame
+# The filtered line-of-sight attitude (AttitudeFilter, docs/cli.md): the camera frame
 # (x right, y optical axis, z image-up) in ENU at the platform, in the Euler form of
-# SPEC §2; header.stamp on the image clock (pod stamp + pod offset).
+# docs/frames.md; header.stamp on the image clock (pod stamp + pod offset).
 std_msgs/Header header
 float64 heading_deg
 float64 pitch_deg

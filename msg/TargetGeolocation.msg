@@ -1,4 +1,4 @@
-# A located detection (SPEC §4 results). status is one of the constants.
+# A located detection (docs/formats.md results). status is one of the constants.
 uint8 OK=0
 uint8 NO_INTERSECTION=1
 uint8 NO_POSE=2

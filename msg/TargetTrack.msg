@@ -1,4 +1,4 @@
-# One target's track (SPEC §10, tracks.csv): where the target is at the array's
+# One target's track (docs/formats.md, tracks.csv): where the target is at the array's
 # stamp, its drift, and how well both are known.
 int64 target_id
 float64 lat_deg

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the dependencies and builds seageo (and, with --tests, the test suite)
 # standalone into ./build. Debian's ROS lives in /usr: /usr/bin goes first on PATH so
-# that catkin finds the system python3 with catkin_pkg (SPEC §9).
+# that catkin finds the system python3 with catkin_pkg (docs/architecture.md).
 set -euo pipefail
 export PATH=/usr/bin:/bin:$PATH
 root=$(cd "$(dirname "$0")/.." && pwd)

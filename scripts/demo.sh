@@ -26,6 +26,6 @@ Outputs in $out/results:
   map.png, error_histogram.png, error_vs_range.png
 The same flight as an LCM log and a rosbag: $out/flight/flight.lcmlog, flight.bag
 (seageo process --lcm-log ... or --bag ... gives the same results.csv).
-Single observations, e.g. the SPEC §2 worked example (on the ellipsoid, as SPEC states it):
+Single observations, e.g. the worked example of docs/frames.md (on the ellipsoid, as docs/frames.md states it):
   build/bin/seageo locate --config config/ellipsoid.yaml --input data/demo_observations.csv
 TXT

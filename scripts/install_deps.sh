@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages sea_target_geolocation needs to build, test and
-# run (SPEC §9). Idempotent: packages already present are not reinstalled and apt is
+# run (docs/architecture.md). Idempotent: packages already present are not reinstalled and apt is
 # not touched at all when nothing is missing. Uses sudo only when not root.
 set -euo pipefail
 

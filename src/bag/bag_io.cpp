@@ -63,7 +63,7 @@ const char* layoutOf<InsSolution>(const std::vector<std::uint8_t>& bytes) { retu
 template <>
 const char* layoutOf<PodState>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 4 * 8, 0); }
 
-/// PodState before the gimbal roll (SPEC §10): header, pan, tilt, focal. Its bags are
+/// PodState before the gimbal roll (docs/frames.md): header, pan, tilt, focal. Its bags are
 /// still read, the roll 0.
 constexpr const char* kTwoAxisPodStateMd5 = "8a940c020987089a74f0c901878d6c78";
 

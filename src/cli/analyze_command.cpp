@@ -1,4 +1,4 @@
-// seageo analyze sensitivity|montecarlo: error analysis of the locator (SPEC §3.5).
+// seageo analyze sensitivity|montecarlo: error analysis of the locator (docs/cli.md).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -32,13 +32,13 @@ struct SensitivityOptions {
 };
 
 /// The geometry to perturb: a row of --input (the --id one, else the first usable),
-/// else the SPEC §2 worked example; its description in @p geometry. False (with a
+/// else the worked example of docs/frames.md; its description in @p geometry. False (with a
 /// message) when --input has no such row or cannot be read.
 bool sensitivityGeometry(const SensitivityOptions& o, Observation& observation, std::string& geometry) {
   observation.ins = {38.864295959, 121.640563965, 86.9, 246.54, -0.22, 2.09};
   observation.pod = {36.88, 1.82, 50.0};
   observation.pixel = {240.0, 336.0};
-  geometry = "the SPEC §2 worked example";
+  geometry = "the worked example of docs/frames.md";
   if (o.input.empty()) return true;
   try {
     CsvReader reader = CsvReader::open(o.input);
@@ -279,7 +279,7 @@ Runner addAnalyzeCommand(CLI::App& app) {
   auto s = std::make_shared<SensitivityOptions>();
   CLI::App* sens = cmd->add_subcommand("sensitivity", "Perturb each input of one geometry by given steps (seed Tables 3.4–3.8)");
   addConfigOption(sens, s->configs);
-  sens->add_option("--input", s->input, "Observations CSV holding the geometry (default: the SPEC §2 worked example)");
+  sens->add_option("--input", s->input, "Observations CSV holding the geometry (default: the worked example of docs/frames.md)");
   sens->add_option("--id", s->id, "Which observation of --input (default: the first)");
   sens->add_option("--step", s->steps, "NAME=a,b,c: steps for one input (height m; heading/pitch/roll/pan/tilt °; "
                                        "pixel_u/pixel_v px; focal mm); repeatable");

@@ -13,7 +13,7 @@
 
 namespace sea_target_geolocation::cli {
 
-/// Exit codes of SPEC §5.
+/// Exit codes of docs/cli.md.
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;

@@ -27,7 +27,7 @@ struct StreamInputs {
   /// The same, and a KLV recording (--klv) with @p config (applyKlvConventions done:
   /// see klvConfig()); the result is then a KlvInput.
   std::unique_ptr<RecordedInput> open(const Config& config) const;
-  /// @p config with ST 0601's conventions when --klv is given (SPEC §10), else as it is.
+  /// @p config with ST 0601's conventions when --klv is given (docs/cli.md), else as it is.
   Config klvConfig(Config config) const;
   /// Adds the files given to @p paths as inputs, each named by its option.
   void addTo(RunPaths& paths) const;

@@ -225,7 +225,7 @@ int locateKlv(const LocateOptions& options, const Config& config, LocateRun& run
 int runLocate(const LocateOptions& options) {
   auto config = loadCommandConfig(options.configs, "locate");
   if (!config) return kExitUsage;
-  if (!options.klv.empty()) applyKlvConventions(*config);  // SPEC §10
+  if (!options.klv.empty()) applyKlvConventions(*config);  // docs/cli.md
   std::unique_ptr<Geolocator> locator;
   try {
     locator = std::make_unique<Geolocator>(*config, loadGeoidGrids(*config));  // may open a geoid dataset

@@ -1,4 +1,4 @@
-// seageo point: the pan and tilt that put a position at the image centre (SPEC §10),
+// seageo point: the pan and tilt that put a position at the image centre (docs/ros.md),
 // for an operator given a position (a MAYDAY, a radar contact) rather than a pixel.
 #include <iostream>
 #include <memory>

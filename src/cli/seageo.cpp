@@ -1,4 +1,4 @@
-// seageo: the command-line front end of sea_target_geolocation (SPEC §5).
+// seageo: the command-line front end of sea_target_geolocation (docs/cli.md).
 #include <iostream>
 #include <map>
 #include <string>

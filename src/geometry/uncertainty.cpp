@@ -1,4 +1,4 @@
-// Radius of the 95 % circle of a 2-D Gaussian (SPEC §3.1).
+// Radius of the 95 % circle of a 2-D Gaussian (docs/frames.md).
 #include <algorithm>
 #include <array>
 #include <atomic>

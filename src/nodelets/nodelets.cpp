@@ -1,4 +1,4 @@
-// The nodelets of SPEC §6. Each only constructs its job class (include/…/ros/) on the
+// The nodelets of docs/ros.md. Each only constructs its job class (include/…/ros/) on the
 // nodelet's handles; the same classes run as nodes (src/nodes/). Callbacks of one
 // nodelet come from its single-threaded queue, so the jobs need no locks of their own.
 #include <nodelet/nodelet.h>

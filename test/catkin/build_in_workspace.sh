@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The package as an integrator builds it (SPEC §9, README "In a catkin workspace"): a
+# The package as an integrator builds it (docs/architecture.md, README "In a catkin workspace"): a
 # copy of the source in a fresh workspace, catkin_make, catkin_make install; then the
 # source, build and devel spaces are removed and everything runs from the install space
 # alone: rosrun seageo (locate on the worked example; simulate; process with its plots,

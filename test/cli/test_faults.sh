@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fault injection over `seageo process` (issue 7): INS and pod dropouts, a clock jump
+# Fault injection over `seageo process`: INS and pod dropouts, a clock jump
 # backwards, a burst of NaN, a stream that never starts, detections stamped far from
 # the streams, and an LCM log flooded with garbage. Each must end in statuses (every
 # detection exactly once, NO_POSE where there is no pose and OK elsewhere), reports

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# MISB ST 0601 end to end (issue 17): simulate writes its flight as raw KLV and as
+# MISB ST 0601 end to end: simulate writes its flight as raw KLV and as
 # MPEG-TS; process, convert and locate read them under the standard's conventions;
 # the producer's frame centre is reported beside ours; damaged, cut and foreign
 # files are counted or refused by name, every detection still accounted for.

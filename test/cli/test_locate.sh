@@ -75,7 +75,7 @@ check "truth adds error columns" bash -c "head -1 '$work/tr.csv' | grep -q ',cep
 check "error vs the seed's printed answer is 11.7 m" bash -c "grep '^seed_printed,' '$work/tr.csv' | cut -d, -f13 | grep -qE '^11\.[67]'"
 check "row without truth has empty error" grep -qE '^no_truth,.*,,$' "$work/tr.csv"
 
-# One observation from options (on the ellipsoid, as SPEC §2 states it).
+# One observation from options (on the ellipsoid, as docs/frames.md states it).
 "$seageo" locate --config "$src/config/ellipsoid.yaml" --ins-lat-deg 38.864295959 --ins-lon-deg 121.640563965 --ins-height-m 86.9 --heading-deg 246.54 \
   --pitch-deg -0.22 --roll-deg 2.09 --pan-deg 36.88 --tilt-deg 1.82 --focal-mm 50 --u-px 240 --v-px 336 \
   >"$work/one.csv" 2>/dev/null; rc=$?

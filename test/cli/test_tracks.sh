@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Tracks end to end (issue 14): tracks.csv to its contract, the same tracks from CSV,
+# Tracks end to end: tracks.csv to its contract, the same tracks from CSV,
 # LCM log and bag, the report beginning with where each target is now (with and
 # without truth), the tracks better than single detections on drifting targets, the
 # maps' tracks with their times, GPX and NMEA a SAR desk can load, tracking off.

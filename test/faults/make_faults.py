@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The field-fault corpus of issue 12, made from one clean simulated flight.
+"""The field-fault corpus (docs/reliability.md), made from one clean simulated flight.
 
 Each case is a directory CASE/ with the inputs of one `seageo process` run (ins.csv,
 pod.csv, detections.csv, truth.csv, flight.lcmlog or flight.bag, whichever the case

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 12: `seageo` under the faults field logs bring. The corpus is made by
+# `seageo` under the faults field logs bring. The corpus is made by
 # make_faults.py from a clean simulated flight; each case ends in a clear error, or in
 # results where every detection appears once, no OK result is far off, and the report
 # says what was refused, repaired or lost. Outputs appear only when complete.

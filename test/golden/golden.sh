@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Every command on the bundled scenarios, its outputs checked against the digests in
-# outputs.sha256 beside this script: a refactoring must give byte-identical results
-# (issue 13). A change that is meant to alter results regenerates the digests with
-# --write and says why in its commit.
+# outputs.sha256 beside this script: a refactoring must give byte-identical results.
+# A change that is meant to alter results regenerates the digests with --write and
+# says why in its commit.
 # Usage: golden.sh SEAGEO SOURCE_DIR [--write]
 set -u
 seageo=$(readlink -f "$1")

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""A replay bag with the faults of issue 13: INS and pod outages of several lengths
+"""A replay bag with outages: INS and pod outages of several lengths
 (around and past time_matching.max_gap_s = 0.1 s), a detector ahead of the streams
 (its messages recorded before the INS and pod samples of their time) in one part of
 the flight and behind them (recorded 0.4 s late) in another.

@@ -1,5 +1,5 @@
 // Under rostest: publish an INS solution and a pod state, look the camera up in TF,
-// and compare with the frame chain computed directly (SPEC §2, §6).
+// and compare with the frame chain computed directly (docs/frames.md, docs/ros.md).
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>

@@ -1,7 +1,7 @@
 // Under rostest, the live jobs in this one process (as in one nodelet manager: roscpp
 // hands a message to a subscriber in the same process as the publisher's shared
 // pointer, which is what nodelets rely on). Zero copy, the LCM bridge over memq:// and
-// file://, the faults of issue 6 (streams that stop, TF missing, LCM garbage) and the
+// file://, the faults of a live graph (streams that stop, TF missing, LCM garbage) and the
 // image overlay.
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/PointStamped.h>

@@ -1,7 +1,7 @@
 // Under rostest: a simulated bag replayed through the geolocation graph gives the same
-// results as `seageo process` on the same bag (SPEC §6, issue 6): every detection once,
+// results as `seageo process` on the same bag (docs/ros.md): every detection once,
 // the same status, positions within 1 mm; and the Tracker the same tracks as
-// tracks.csv (issue 14): every row once, positions within 1 mm, drifts within 0.1 mm/s,
+// tracks.csv: every row once, positions within 1 mm, drifts within 0.1 mm/s,
 // the same counts. Parameters (private): results_csv, tracks_csv (process output),
 // tolerance_m, timeout_s.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""No function longer than LIMIT lines (issue 13: long functions are split into named
+"""No function longer than LIMIT lines (long functions are split into named
 phases). Counts from the line of a function's opening brace to its closing one, for
 every function at namespace or class level (lambdas count with the function they are
 in), in the C++ files under the given directories. Comments and string literals are

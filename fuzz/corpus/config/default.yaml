@@ -1,4 +1,4 @@
-# Reference hardware of the seed work (SPEC §4): 640×512 IR camera with 15 µm
+# Reference hardware of the seed work (docs/formats.md): 640×512 IR camera with 15 µm
 # pixels, pod zero azimuth pointing aft of the INS, sea surface = the EGM96 geoid.
 # Every key is optional; missing keys take these values.
 camera:

@@ -1,6 +1,6 @@
 /**
  * @file analysis.h
- * @brief Error analysis (SPEC §3.5): one-at-a-time sensitivity of a geometry, and a
+ * @brief Error analysis (docs/cli.md): one-at-a-time sensitivity of a geometry, and a
  * Monte Carlo of the configured sensor errors over slant range × platform height,
  * with each input's share of the error budget.
  */

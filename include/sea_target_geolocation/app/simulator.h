@@ -1,6 +1,6 @@
 /**
  * @file simulator.h
- * @brief Deterministic flights for demos, tests and benchmarks (SPEC §3.6): a
+ * @brief Deterministic flights for demos, tests and benchmarks (docs/cli.md): a
  * platform path, a pod that tracks a target or scans, static or drifting targets, and
  * sensors with white noise, bias, random walk, latency, jitter and dropouts.
  */

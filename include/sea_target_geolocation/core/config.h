@@ -35,7 +35,7 @@ struct CameraConfig {
   int width_px = 640;
   int height_px = 512;
   std::array<double, 2> pixel_pitch_mm{0.015, 0.015};
-  /// Unset means (width/2, height/2) exactly (SPEC §2).
+  /// Unset means (width/2, height/2) exactly (docs/frames.md).
   std::optional<std::array<double, 2>> principal_point_px;
   /// OpenCV plumb-bob coefficients k1, k2, p1, p2, k3 (normalised image coordinates).
   std::array<double, 5> distortion{0, 0, 0, 0, 0};
@@ -54,7 +54,7 @@ struct InstallConfig {
 };
 
 struct SurfaceConfig {
-  /// `egm96` (the default: the sea is the geoid, SPEC §10), `ellipsoid`, or a
+  /// `egm96` (the default: the sea is the geoid, docs/frames.md), `ellipsoid`, or a
   /// GeographicLib geoid dataset name such as `egm2008-1`.
   std::string model = "egm96";
   double offset_m = 0.0;
@@ -62,7 +62,7 @@ struct SurfaceConfig {
 
 enum class HeightReference { Ellipsoid, Msl };
 
-/// `interpolate` (SPEC §3.4) or `nearest` (the seed's rule).
+/// `interpolate` (docs/cli.md) or `nearest` (the seed's rule).
 enum class MatchMode { Interpolate, Nearest };
 const char* matchModeName(MatchMode mode);
 
@@ -78,7 +78,7 @@ struct TimeMatchingConfig {
 enum class FilterModel { RandomWalk, ConstantRate };
 const char* filterModelName(FilterModel model);
 
-/// The adaptive line-of-sight filter (SPEC §3.3).
+/// The adaptive line-of-sight filter (docs/cli.md).
 struct FilterConfig {
   bool enabled = false;
   FilterModel model = FilterModel::ConstantRate;
@@ -132,7 +132,7 @@ struct TrackingConfig {
   bool correlated_pod = false;
 };
 
-/// Input standard deviations for the first-order propagation (SPEC §3.1); the
+/// Input standard deviations for the first-order propagation (docs/frames.md); the
 /// defaults are the seed's Table 2.1.
 struct SigmaConfig {
   double ins_horizontal_m = 0.02;    ///< per axis, plus ppm × rtk_baseline_m
@@ -156,15 +156,15 @@ struct SigmaConfig {
   double insHeight() const { return ins_height_m + 1e-6 * ins_height_ppm * rtk_baseline_m; }
 };
 
-/// The whole configuration (SPEC §4). Default-constructed, it is the reference
-/// hardware with every default of SPEC.
+/// The whole configuration (docs/formats.md). Default-constructed, it is the reference
+/// hardware with every default of docs/formats.md.
 struct Config {
   CameraConfig camera;
   GimbalSigns pod;
   InstallConfig install;
   SurfaceConfig surface;
   HeightReference ins_height_reference = HeightReference::Ellipsoid;
-  /// The geoid that converts `msl` INS heights, whatever the surface model (SPEC §10).
+  /// The geoid that converts `msl` INS heights, whatever the surface model (docs/frames.md).
   std::string ins_geoid = "egm96";
   TimeMatchingConfig time_matching;
   FilterConfig filter;

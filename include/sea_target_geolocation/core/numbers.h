@@ -1,6 +1,6 @@
 /**
  * @file numbers.h
- * @brief Numbers and time stamps as our files write them (SPEC §4): strict parsing
+ * @brief Numbers and time stamps as our files write them (docs/formats.md): strict parsing
  * (decimal numbers, Unix seconds or ISO dates in UTC) and fixed-decimal formatting,
  * both correctly rounded and bit-compatible with std::from_chars / std::to_chars.
  */

@@ -1,7 +1,7 @@
 /**
  * @file pose.h
  * @brief What the INS and the pod report: the platform pose and the pod state, alone and
- * as time-stamped samples (SPEC §2, §4).
+ * as time-stamped samples (docs/frames.md, docs/formats.md).
  */
 #pragma once
 
@@ -24,7 +24,7 @@ struct PodAngles {
   double pan_deg = 0.0;
   double tilt_deg = 0.0;
   double focal_mm = 0.0;
-  /// About the optical axis; 0 for a two-axis gimbal (SPEC §10).
+  /// About the optical axis; 0 for a two-axis gimbal (docs/formats.md).
   double roll_deg = 0.0;
 };
 

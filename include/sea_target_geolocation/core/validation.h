@@ -1,6 +1,6 @@
 /**
  * @file validation.h
- * @brief The ranges every INS and pod value must be in to be used (SPEC §8): one rule for
+ * @brief The ranges every INS and pod value must be in to be used (docs/reliability.md): one rule for
  * `locate`, every reader, the live side and the time matching.
  */
 #pragma once

@@ -1,7 +1,7 @@
 /**
  * @file attitude_filter.h
  * @brief The seed's adaptive Kalman filter on the line-of-sight attitude, done right
- * (SPEC §3.3): heading, pitch and roll of the camera frame in ENU, each axis its own
+ * (docs/cli.md): heading, pitch and roll of the camera frame in ENU, each axis its own
  * filter, innovations wrapped to (−180°, 180°], Sage-Husa estimates of R and Q from
  * squared innovations over a sliding window, both kept positive and bounded; a
  * random-walk model (the seed's) or a constant-rate model for a slewing pod.

@@ -1,6 +1,6 @@
 /**
  * @file calibration.h
- * @brief Installation-angle calibration from surveyed points (SPEC §3.2): the
+ * @brief Installation-angle calibration from surveyed points (docs/cli.md): the
  * rotation C_B←P between pod base and INS body that best maps each pixel ray onto
  * the line of sight to its surveyed point.
  */

@@ -33,7 +33,7 @@ struct ImagePose {
   std::optional<InsPose> platform; ///< the INS at the image time, whenever it matched
   PodAngles pod;
   /// The camera attitude from the filter (the line of sight), when there is one;
-  /// otherwise the attitude is that the INS, installation and gimbal compose (SPEC §2)
+  /// otherwise the attitude is that the INS, installation and gimbal compose (docs/frames.md)
   /// — live, TF's, which is the same chain.
   std::optional<LosAttitude> line_of_sight;
   bool final = true;               ///< false: later samples may change it

@@ -1,6 +1,6 @@
 /**
  * @file target_tracker.h
- * @brief Where each target is now and where it drifts (SPEC §10 tracks): one
+ * @brief Where each target is now and where it drifts (docs/formats.md tracks): one
  * constant-velocity Kalman filter per target id on the target's local tangent plane,
  * fed with every located detection and its own covariance, for `process` and the
  * live Tracker alike.

@@ -1,6 +1,6 @@
 /**
  * @file time_matching.h
- * @brief A stream's value at the image time (SPEC §3.4): interpolation between the
+ * @brief A stream's value at the image time (docs/cli.md): interpolation between the
  * bracketing samples (positions linearly, pod angles wrap-safe, attitudes by slerp) or
  * the seed's nearest-sample rule, per-stream latency offsets, NO_POSE rather than
  * extrapolation across gaps, and whether the answer is final (a live stream may still

@@ -1,7 +1,7 @@
 /**
  * @file camera.h
  * @brief Pixel ↔ ray in the camera frame C (x right, y optical axis, z image-up),
- * SPEC §2.
+ * docs/frames.md.
  */
 #pragma once
 

@@ -1,6 +1,6 @@
 /**
  * @file frame_chain.h
- * @brief The frames of SPEC §2 as the TF tree names them (REP-103/105) for one INS
+ * @brief The frames of docs/frames.md as the TF tree names them (REP-103/105) for one INS
  * pose and pod state: earth (ECEF) → map (ENU at a datum) → base_link (INS, x forward,
  * y left, z up) → pod_base (installation) → pod_pan → pod_camera → pod_camera_optical
  * (z forward, x right, y down). The seed's right-forward-up axes are converted here,
@@ -35,7 +35,7 @@ constexpr const char* kPodCameraOptical = "pod_camera_optical";
 Eigen::Matrix3d rfuFromFlu();
 
 /**
- * @brief The INS attitude of SPEC §2 (heading clockwise from true north, pitch nose-up,
+ * @brief The INS attitude of docs/frames.md (heading clockwise from true north, pitch nose-up,
  * roll right-wing-down; degrees) from a REP-103 orientation: the rotation
  * ENU ← base_link (x forward, y left, z up), as a sensor_msgs/Imu of an INS driver
  * following REP-145 reports it. The inverse of the chain's map ← base_link rotation.

@@ -1,7 +1,7 @@
 /**
  * @file geolocator.h
  * @brief The locator: pixel → latitude, longitude, height with its uncertainty, by the
- * exact intersection of the line of sight with the sea surface (SPEC §2, §3.1).
+ * exact intersection of the line of sight with the sea surface (docs/frames.md).
  */
 #pragma once
 
@@ -149,7 +149,7 @@ class Geolocator {
   /// Unit line of sight of a pixel in the platform's ENU frame.
   Eigen::Vector3d lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const;
 
-  /// The first-order sensitivity of the located position to every input (SPEC §3.1),
+  /// The first-order sensitivity of the located position to every input (docs/frames.md),
   /// or nothing when the observation is not located.
   std::optional<PositionJacobian> positionJacobian(const Observation& observation) const;
 

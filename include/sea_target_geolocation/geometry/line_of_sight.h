@@ -1,8 +1,8 @@
 /**
  * @file line_of_sight.h
- * @brief The camera's line-of-sight attitude in ENU (what the filter of SPEC §3.3
+ * @brief The camera's line-of-sight attitude in ENU (what the filter of docs/cli.md
  * smooths): the camera frame's heading, pitch and roll, composed from the INS, the
- * installation and the gimbal (SPEC §2), or given by the filter.
+ * installation and the gimbal (docs/frames.md), or given by the filter.
  */
 #pragma once
 
@@ -14,7 +14,7 @@
 
 namespace sea_target_geolocation {
 
-/// Camera (line-of-sight) attitude in ENU, degrees, in the Euler form of SPEC §2:
+/// Camera (line-of-sight) attitude in ENU, degrees, in the Euler form of docs/frames.md:
 /// C_enu←camera = Az(−heading)·Ax(pitch)·Ay(roll) with the camera's y the optical axis.
 struct LosAttitude {
   double heading_deg = 0.0;
@@ -30,7 +30,7 @@ struct LosSample {
 
 LosAttitude losAttitudeFromRotation(const Eigen::Matrix3d& enu_from_camera);
 Eigen::Matrix3d rotationFromLosAttitude(const LosAttitude& attitude);
-/// The camera attitude the INS, the installation and the gimbal compose (SPEC §2):
+/// The camera attitude the INS, the installation and the gimbal compose (docs/frames.md):
 /// what the filter measures.
 Eigen::Matrix3d enuFromCamera(const Config& config, const InsPose& ins, const PodAngles& pod);
 /// Between two attitudes by slerp (w in [0, 1]).

@@ -1,6 +1,6 @@
 /**
  * @file pointing.h
- * @brief The reverse question of locate (SPEC §10 "Pixels and pointing"): given a
+ * @brief The reverse question of locate (docs/ros.md "Pixels and pointing"): given a
  * position on the sea (a MAYDAY, a radar contact, a point clicked on a chart), the pan
  * and tilt that put it at the image centre for the platform's INS pose — the gimbal
  * inverted (gimbal.h) on the direction from the platform to the point, and checked by

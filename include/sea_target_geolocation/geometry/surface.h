@@ -1,6 +1,6 @@
 /**
  * @file surface.h
- * @brief The sea surface as a geodetic height: h_s = N(lat, lon) + offset (SPEC §2).
+ * @brief The sea surface as a geodetic height: h_s = N(lat, lon) + offset (docs/frames.md).
  */
 #pragma once
 
@@ -83,7 +83,7 @@ class SurfaceModel {
 
 /**
  * @brief INS heights as the locator needs them, ellipsoidal: an `msl` height
- * (ins.height_reference) plus the undulation of `ins.geoid` (SPEC §10: always a geoid,
+ * (ins.height_reference) plus the undulation of `ins.geoid` (docs/frames.md: always a geoid,
  * whatever surface.model), an ellipsoidal one as it is. The one place this is decided.
  */
 class InsHeightModel {

@@ -1,6 +1,6 @@
 /**
  * @file uncertainty.h
- * @brief The first-order uncertainty of a located position (SPEC §3.1): the inputs
+ * @brief The first-order uncertainty of a located position (docs/frames.md): the inputs
  * propagated, their Jacobian, and the radius of the 95 % circle.
  */
 #pragma once

@@ -1,6 +1,6 @@
 /**
  * @file csv.h
- * @brief The strict CSV dialect of SPEC §4: one header row, columns by name in any
+ * @brief The strict CSV dialect of docs/formats.md: one header row, columns by name in any
  * order, unknown columns ignored, blank and `#` lines ignored, `.` decimal point.
  */
 #pragma once

@@ -1,6 +1,6 @@
 /**
  * @file klv_streams.h
- * @brief MISB ST 0601 in the locator's terms (SPEC §10): a packet is one INS sample
+ * @brief MISB ST 0601 in the locator's terms (docs/cli.md): a packet is one INS sample
  * and one pod sample at its time stamp, under the standard's conventions —
  * installation identity, pan = sensor relative azimuth (clockwise), tilt = sensor
  * relative elevation (up), roll = sensor relative roll (clockwise), platform angles

@@ -1,6 +1,6 @@
 /**
  * @file lcm_codec.h
- * @brief The LCM types of lcm/ (SPEC §4): one message decoded (checked before the
+ * @brief The LCM types of lcm/ (docs/formats.md): one message decoded (checked before the
  * generated decoder allocates) and encoded, the fingerprints that name a message's
  * type, and the channels the live bridge and the writers use.
  */

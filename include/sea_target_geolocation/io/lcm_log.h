@@ -1,6 +1,6 @@
 /**
  * @file lcm_log.h
- * @brief LCM log files (SPEC §4): our own reader and writer of the lcm-logger file
+ * @brief LCM log files (docs/formats.md): our own reader and writer of the lcm-logger file
  * format, and a log as a pipeline input (streams found by message type on any channel).
  */
 #pragma once

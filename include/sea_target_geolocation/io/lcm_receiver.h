@@ -1,6 +1,6 @@
 /**
  * @file lcm_receiver.h
- * @brief The live LCM input (SPEC §4, §6): one LCM instance on a URL, its handle loop
+ * @brief The live LCM input (docs/formats.md, docs/ros.md): one LCM instance on a URL, its handle loop
  * in a thread of its own, every message decoded and validated before a handler sees
  * it. ROS-free; the LcmBridge nodelet turns the handlers into ROS messages.
  *

@@ -1,6 +1,6 @@
 /**
  * @file observations.h
- * @brief The observations CSV of `locate --input` and `calibrate --points` (SPEC §4):
+ * @brief The observations CSV of `locate --input` and `calibrate --points` (docs/formats.md):
  * every row parsed, or kept with why not.
  */
 #pragma once

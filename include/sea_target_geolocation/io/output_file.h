@@ -1,6 +1,6 @@
 /**
  * @file output_file.h
- * @brief Outputs that appear under their name only when complete (SPEC §10): each is
+ * @brief Outputs that appear under their name only when complete (docs/reliability.md): each is
  * written to a hidden temporary name beside it and renamed into place at the end; a
  * failed write names the file and the system's reason; an interrupted run leaves no
  * partial file under the real name.

@@ -52,7 +52,7 @@ struct Scenario {
   double scan_rate_dps = 10.0;
   double scan_half_width_deg = 20.0;
   double focal_mm = 100.0;
-  /// A three-axis gimbal (SPEC §10): its roll about the optical axis, a sine of this
+  /// A three-axis gimbal (docs/frames.md): its roll about the optical axis, a sine of this
   /// amplitude and period (0: the two-axis pod of every bundled scenario).
   double gimbal_roll_deg = 0.0;
   double gimbal_roll_period_s = 20.0;

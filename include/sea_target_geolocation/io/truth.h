@@ -1,7 +1,7 @@
 /**
  * @file truth.h
- * @brief Surveyed or simulated truth (truth.csv, SPEC §4): a static position or a track
- * per target, and the error of an estimate against it (SPEC §2).
+ * @brief Surveyed or simulated truth (truth.csv, docs/formats.md): a static position or a track
+ * per target, and the error of an estimate against it (docs/frames.md).
  */
 #pragma once
 
@@ -64,7 +64,7 @@ TruthTable readTruthCsv(const std::string& path);
 
 void writeTruthCsv(const std::string& path, const TruthTable& truth);
 
-/// Error against truth (SPEC §2): geodesic distance estimate → truth, and that
+/// Error against truth (docs/frames.md): geodesic distance estimate → truth, and that
 /// divided by the geodesic distance platform → truth.
 struct TruthError {
   double error_m = 0.0;

@@ -1,6 +1,6 @@
 /**
  * @file results_writer.h
- * @brief The results CSV and JSON of SPEC §4: one row per detection, no NaN ever.
+ * @brief The results CSV and JSON of docs/formats.md: one row per detection, no NaN ever.
  */
 #pragma once
 
@@ -21,7 +21,7 @@ enum class OutputFormat { Csv, Json };
 
 /**
  * @brief Writes results rows: the key columns given (`id`, or `stamp,frame,target_id`),
- * then the result columns of SPEC §4, then `error_m,rel_error` when with_truth.
+ * then the result columns of docs/formats.md, then `error_m,rel_error` when with_truth.
  * Fields that have no value (a failed row, NaN input) are left empty in CSV and
  * omitted in JSON, so no NaN ever reaches the output. JSON adds the correlation,
  * the ray direction and the reason of a non-OK status.

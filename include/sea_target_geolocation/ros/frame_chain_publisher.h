@@ -1,6 +1,6 @@
 /**
  * @file frame_chain_publisher.h
- * @brief The FrameChain job (SPEC §6): INS and pod messages → the TF tree of
+ * @brief The FrameChain job (docs/ros.md): INS and pod messages → the TF tree of
  * frame_chain.h. The datum (earth → map) is the configured one or the first valid
  * fix; the installation (base_link → pod_base) and the optical axes are static. A
  * first-fix datum is kept on the parameter server for the life of the graph

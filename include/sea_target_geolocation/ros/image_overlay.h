@@ -1,6 +1,6 @@
 /**
  * @file image_overlay.h
- * @brief The image overlay (SPEC §6): each camera image with its located detections
+ * @brief The image overlay (docs/ros.md): each camera image with its located detections
  * drawn on it (a box around the pixel, the target id, latitude/longitude and CEP95,
  * or the status when the detection was not located), published through
  * image_transport as `image_overlay`. An image meets the results whose stamp is nearest

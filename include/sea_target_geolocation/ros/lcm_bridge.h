@@ -1,6 +1,6 @@
 /**
  * @file lcm_bridge.h
- * @brief The LcmBridge job (SPEC §6): LCM channels INS, POD, DETECTIONS → the ROS
+ * @brief The LcmBridge job (docs/ros.md): LCM channels INS, POD, DETECTIONS → the ROS
  * messages `ins`, `pod`, `detections`. The LCM loop runs in the LcmReceiver's own
  * thread; every message is decoded and validated there (see lcm_receiver.h for what
  * is rejected) and published as a shared message, so nodelets downstream in the same

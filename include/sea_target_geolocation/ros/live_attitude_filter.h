@@ -1,6 +1,6 @@
 /**
  * @file live_attitude_filter.h
- * @brief The AttitudeFilter job (SPEC §3.3, §6): the adaptive line-of-sight filter of
+ * @brief The AttitudeFilter job (docs/cli.md, docs/ros.md): the adaptive line-of-sight filter of
  * `seageo process`, live. Each pod message, with the INS matched at its time, is one
  * measurement of the camera attitude; the filtered attitude is published on
  * `line_of_sight` (LineOfSight) for the Geolocator (use_filter: true). The measurement

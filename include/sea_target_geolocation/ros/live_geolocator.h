@@ -1,6 +1,6 @@
 /**
  * @file live_geolocator.h
- * @brief The Geolocator job (SPEC §6): each DetectionArray is located at its image
+ * @brief The Geolocator job (docs/ros.md): each DetectionArray is located at its image
  * stamp and published as a TargetGeolocationArray, a sensor_msgs/NavSatFix per
  * located target (`targets/<id>/fix`) and rviz markers in `map`.
  *

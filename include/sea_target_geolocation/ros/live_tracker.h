@@ -1,6 +1,6 @@
 /**
  * @file live_tracker.h
- * @brief The Tracker job (SPEC §10): the Geolocator's located targets, in the order
+ * @brief The Tracker job (docs/formats.md): the Geolocator's located targets, in the order
  * they come, into the core's TargetTracker — `seageo process`'s own tracks — published
  * as a TargetTrackArray on `tracks` (every tracking.output_interval_s of image time, or
  * per detection used when it is 0), a sensor_msgs/NavSatFix per track

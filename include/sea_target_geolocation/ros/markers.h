@@ -1,6 +1,6 @@
 /**
  * @file markers.h
- * @brief The rviz markers (SPEC §6) built from the core's shapes (map_shapes.h): the
+ * @brief The rviz markers (docs/ros.md) built from the core's shapes (map_shapes.h): the
  * Geolocator's platform track, camera footprint, line of sight to each located target,
  * the targets with labels and their 95 % ellipses; the Tracker's tracks with their
  * ellipses, drift arrows and history. Everything is given

@@ -1,7 +1,7 @@
 /**
  * @file standard_inputs.h
  * @brief The StandardInputs job: the standard ROS messages of an INS and a gimbal as
- * the graph's own inputs (SPEC §10), for drivers that do not publish InsSolution and
+ * the graph's own inputs (docs/ros.md), for drivers that do not publish InsSolution and
  * PodState.
  *
  * * INS: `fix` (sensor_msgs/NavSatFix: latitude, longitude, altitude above the WGS-84

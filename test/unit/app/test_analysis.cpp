@@ -104,7 +104,7 @@ TEST(Budget, ContributionsAddUpToTheReportedSigma) {
   EXPECT_NEAR(total, r.sigma_east_m * r.sigma_east_m + r.sigma_north_m * r.sigma_north_m, 1e-9 * total);
 }
 
-// Issue 12: cells beyond the horizon were reported with percentages.
+// Cells beyond the horizon were reported with percentages.
 TEST(MonteCarlo, ImpossibleCellsAreMarkedNotComputed) {
   MonteCarloOptions options;
   options.slant_ranges_m = {20, 2000, 40000};

@@ -14,7 +14,7 @@ namespace {
 // The report's percentiles: exact while a group holds up to Distribution::kExact
 // values (every bundled scenario and test), then from a histogram whose bins are
 // 1/1024 of an octave: within 0.1 % of the exact percentile, in memory that does not
-// grow with the number of detections (issue 12: --truth grew ~55 B a detection).
+// grow with the number of detections (--truth once grew ~55 B a detection).
 TEST(Percentiles, ExactUpToTheCapThenWithinATenthOfAPercent) {
   std::mt19937_64 rng(12);
   std::lognormal_distribution<double> errors(2.0, 1.0);  // metres: median ~7 m, long tail

@@ -1,4 +1,4 @@
-// Installation calibration (SPEC §3.2): exact recovery, honest sigmas under noise,
+// Installation calibration (docs/cli.md): exact recovery, honest sigmas under noise,
 // degenerate geometry and outliers named.
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
@@ -28,7 +28,7 @@ Noise table21() { return {0.04, 0.02, 0.02, 0.02, 0.02, 1.0, 0.02}; }
 /// Surveyed points seen from a platform on a hill: @p n points spread over azimuth
 /// (or within @p cone_deg of one direction) and over the image, with the true
 /// installation @p truth; the observations carry @p noise.
-/// With @p max_roll_deg the gimbal rolls by up to that much at each point (SPEC §10).
+/// With @p max_roll_deg the gimbal rolls by up to that much at each point (docs/frames.md).
 std::vector<CalibrationPoint> surveyedPoints(const InstallConfig& truth, int n, std::uint64_t seed, const Noise& noise = {},
                                              double cone_deg = 360.0, double max_roll_deg = 0.0) {
   std::mt19937_64 rng(seed);
@@ -195,7 +195,7 @@ TEST(Calibration, LeaveOneOutPredictsWorseThanTheFitButClose) {
   EXPECT_GT(r.rms_m, 0.0);
 }
 
-// Issue 12: one point given 50 times "calibrated" with a sigma of 2e-9 degrees.
+// One point given 50 times "calibrated" with a sigma of 2e-9 degrees.
 TEST(Calibration, RepeatedObservationsAreOneAndDegenerateGeometryIsRefused) {
   const InstallConfig truth{173.1, -0.97, -0.42, std::nullopt};
   const auto points = surveyedPoints(truth, 3, 21, table21());

@@ -1,4 +1,4 @@
-// The one image-pose rule (issue 13): a recording fed to PoseTimeline message by
+// The one image-pose rule: a recording fed to PoseTimeline message by
 // message, as a live graph receives it, gives every image the answer the whole
 // recording gives — at outage edges, with the filter, with a detector ahead of or
 // behind the streams — and an answer that later samples could change is never final.
@@ -125,7 +125,7 @@ TEST(PoseTimeline, LiveFeedingGivesTheRecordingsAnswersWithADetectorBehind) { li
 TEST(PoseTimeline, LiveFeedingGivesTheRecordingsAnswersWithADetectorAhead) { liveEqualsOffline(false, -0.03); }
 TEST(PoseTimeline, LiveFeedingGivesTheRecordingsAnswersWithTheFilter) { liveEqualsOffline(true, 0.05); }
 
-// The bug of issue 13: an image just after the last sample before a 15 s outage was
+// A bug once here: an image just after the last sample before a 15 s outage was
 // extrapolated live (44–389 m off) where the recording says NO_POSE.
 TEST(PoseTimeline, AtTheEdgeOfAnOutageTheAnswerWaitsThenIsNoPose) {
   Config config;

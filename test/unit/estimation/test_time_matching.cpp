@@ -160,7 +160,7 @@ TEST(Repairs, UnsortedDuplicateAndNonFiniteSamples) {
   for (double t = 0.0; t < 0.38; t += 0.007) EXPECT_EQ(a.at(t).value.height_m, b.at(t).value.height_m);
 }
 
-// Issue 12: one INS row at latitude 91 interpolated with its neighbours put targets
+// One INS row at latitude 91 interpolated with its neighbours put targets
 // 2900 km off. A refused sample (out of range, or a row that did not parse but whose
 // stamp did) is never interpolated and no bracket reaches across it.
 TEST(Refused, ImagesWhoseBracketNeedsARefusedSampleHaveNoPose) {

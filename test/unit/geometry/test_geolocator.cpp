@@ -18,7 +18,7 @@ namespace {
 using test::distance;
 using test::ecefFromGeodetic;
 
-// The exact answer of SPEC §2, given to 1e-8° (≈ 1 mm): the tolerance below is 1 mm
+// The exact answer of docs/frames.md, given to 1e-8° (≈ 1 mm): the tolerance below is 1 mm
 // plus that rounding.
 TEST(WorkedExample, ExactAnswerToOneMillimetre) {
   const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};
@@ -195,7 +195,7 @@ TEST(Signs, HeadingIsClockwiseAndRollRightWingDown) {
   EXPECT_NEAR(bearing(o.ins, r), 90.0, 1e-6);
 }
 
-// SPEC §10: positive gimbal roll turns the camera clockwise about its optical axis as
+// docs/frames.md: positive gimbal roll turns the camera clockwise about its optical axis as
 // seen from behind it (MISB ST 0601's sensor relative roll), so the image's right edge
 // dips: a pixel right of centre then looks lower and lands nearer, a pixel above the
 // centre swings right. The centre pixel does not move.
@@ -357,7 +357,7 @@ TEST(Intersection, ClosedFormOnTheEllipsoidEqualsTheGeneralPath) {
   EXPECT_GT(located, 1500);
 }
 
-// Issue 12: flat earth has no horizon. A ray just below the horizontal met its plane
+// Flat earth has no horizon. A ray just below the horizontal met its plane
 // thousands of km away with a height of 1e304 and CEP95 0, all "OK".
 TEST(Aop, PastTheHorizonThereIsNoFlatEarthAnswer) {
   const Geolocator locator{test::ellipsoidConfig(), loadGeoidGrids(test::ellipsoidConfig())};

@@ -21,7 +21,7 @@ TEST(Surface, TargetsLieExactlyOnTheGeoidPlusOffset) {
       o.pixel = {u, v};
       const Geolocation r = locator.locate(o);
       ASSERT_TRUE(r.ok()) << r.detail;
-      // N is evaluated at the intersection itself (SPEC §2): the height there equals
+      // N is evaluated at the intersection itself (docs/frames.md): the height there equals
       // N(lat, lon) + offset to 1 mm.
       EXPECT_NEAR(r.height_m, geoid->undulation(r.lat_deg, r.lon_deg) + 0.7, 0.001);
     }
@@ -60,9 +60,9 @@ TEST(Surface, MslHeightReferenceIsConvertedWithTheSameGeoid) {
   EXPECT_GT(test::distance(unshifted.ecef, from_msl.ecef), 100.0);
 }
 
-// Issue 12 (found on real MISB data): an MSL INS height with the ellipsoid as the
+// Found on real MISB data: an MSL INS height with the ellipsoid as the
 // surface was taken as ellipsoidal, 9 m (at Dalian) too low. It is converted with
-// ins.geoid whatever the surface (SPEC §10).
+// ins.geoid whatever the surface (docs/frames.md).
 TEST(Surface, MslHeightsAreConvertedEvenOverTheEllipsoid) {
   Config msl = test::ellipsoidConfig();
   msl.ins_height_reference = HeightReference::Msl;

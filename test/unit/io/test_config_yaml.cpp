@@ -26,7 +26,7 @@ TEST(Config, DefaultsAreTheReferenceHardware) {
   EXPECT_DOUBLE_EQ(c.camera.principalU(), 320.0);
   EXPECT_DOUBLE_EQ(c.camera.principalV(), 256.0);
   EXPECT_DOUBLE_EQ(c.install.heading_deg, 180.0);
-  EXPECT_EQ(c.surface.model, "egm96");  // the sea is the geoid (SPEC §10)
+  EXPECT_EQ(c.surface.model, "egm96");  // the sea is the geoid (docs/frames.md)
   EXPECT_EQ(c.ins_geoid, "egm96");
   EXPECT_DOUBLE_EQ(c.sigmas.heading_deg, 0.04);
   EXPECT_DOUBLE_EQ(c.sigmas.surface_m, 0.5);
@@ -101,7 +101,7 @@ TEST(Config, BadValuesAreErrorsNamingTheKey) {
 
 // Found by fuzz_config: a width past INT_MAX was converted to int (undefined
 // behaviour). Image sizes are whole numbers in [1, 100000].
-// Issue 12: what yaml-cpp accepts silently is an error here, naming file and line.
+// What yaml-cpp accepts silently is an error here, naming file and line.
 TEST(Config, DuplicatesSecondDocumentsAndQuotedScalarsAreErrors) {
   EXPECT_EQ(errorOf("surface:\n  model: egm96\n  model: ellipsoid\n"),
             "test.yaml:3: key 'surface.model': given twice (first at line 2)");

@@ -59,7 +59,7 @@ TEST(Csv, TruncatedLastLineIsAnIncompleteRow) {
   EXPECT_EQ(r.where(row), "t.csv:3");
 }
 
-// Issue 12: text that is not quite our CSV, as spreadsheets and power cuts make it.
+// Text that is not quite our CSV, as spreadsheets and power cuts make it.
 TEST(Csv, ByteOrderMarkIsSkippedAndUtf16IsRefusedByName) {
   CsvReader bom = CsvReader::fromText("\xEF\xBB\xBFstamp,target_id\n1,2\n", "truth.csv");
   EXPECT_EQ(bom.header()[0], "stamp");

@@ -21,7 +21,7 @@ namespace {
 
 TEST(Geoid, Egm96AtDalian) {
   const auto geoid = makeGeoidModel("egm96");
-  // SPEC §2: N ≈ +9.04 m at Dalian. The 15′ grid interpolated bilinearly is good to a
+  // docs/frames.md: N ≈ +9.04 m at Dalian. The 15′ grid interpolated bilinearly is good to a
   // few centimetres here; 2 cm is the check.
   EXPECT_NEAR(geoid->undulation(38.8786, 121.6032), 9.04, 0.02);
 }

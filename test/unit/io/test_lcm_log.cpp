@@ -16,7 +16,7 @@
 namespace sea_target_geolocation {
 namespace {
 
-// --- Our reader of the log format (issue 12: liblcm's stopped at the first bad header
+// --- Our reader of the log format (liblcm's stopped at the first bad header
 // and crashed on a length of 0x7fffffff) -------------------------------------------
 
 /// A small flight in memory: 40 INS, 40 pod, 20 images of two targets.

@@ -1,4 +1,4 @@
-// Outputs appear under their name only when complete (issue 12, SPEC §10): a partial
+// Outputs appear under their name only when complete (docs/reliability.md): a partial
 // file never has the real name, and a failed write names the file and the reason.
 #include <gtest/gtest.h>
 

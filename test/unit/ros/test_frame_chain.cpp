@@ -1,4 +1,4 @@
-// The TF frame chain (SPEC §2): a pixel ray taken through tf2 from
+// The TF frame chain (docs/frames.md): a pixel ray taken through tf2 from
 // pod_camera_optical to earth equals the core's line of sight to 1e-9.
 #include <gtest/gtest.h>
 #include <tf2/buffer_core.h>
