@@ -219,6 +219,12 @@ Matched<Value> Matcher<Sample, Value>::nearest(double t, const Horizon& h) const
   return out;
 }
 
+namespace {
+/// The reason of an image inside a stream's outage: a gap longer than max_gap_s, or no
+/// sample within max_gap_s after the image while the other streams went on.
+constexpr const char* kGapReason = "gap in the stream longer than max_gap_s";
+}  // namespace
+
 template <typename Sample, typename Value>
 Matched<Value> Matcher<Sample, Value>::at(double t, const Horizon& h) const {
   Matched<Value> out;
@@ -241,28 +247,16 @@ Matched<Value> Matcher<Sample, Value>::at(double t, const Horizon& h) const {
     out.why = "image before the stream starts (beyond max_gap_s)";
     return out;
   }
-  if (t > b.stamp && this->end_reason_) {
-    out.why = this->end_reason_;
-    return out;
-  }
   if (t > b.stamp) {
-    // Past the newest sample: the stream may go on (live: its next samples may still
-    // be on their way, even ones before t), or it ended here. If the other streams went
-    // on past t + max_gap_s (+ max_gap_s for their arrival) without it, this is an
-    // outage, not the end of the recording: no pose, offline and live alike.
-    const bool outage = h.others > t + 2.0 * gap;
-    if (!outage && !h.ended) return pending(out, t + 2.0 * gap);
-    if (t > b.stamp + gap) {
-      out.why = "image after the stream ends (beyond max_gap_s)";
-      return out;
-    }
-    if (outage) {
-      out.why = "the stream stopped while the others went on (no sample within max_gap_s after the image)";
-      return out;
+    const char* why = nullptr;
+    switch (afterNewest(t, h, why)) {
+      case Beyond::Pending: return pending(out, t + 2.0 * gap);
+      case Beyond::Refused: out.why = why; return out;
+      case Beyond::Extrapolate: break;
     }
   }
   if (t >= a.stamp && t <= b.stamp && b.stamp - a.stamp > gap) {
-    out.why = "gap in the stream longer than max_gap_s";
+    out.why = kGapReason;
     return out;
   }
   if (!this->refused_.empty()) {
@@ -284,6 +278,32 @@ Matched<Value> Matcher<Sample, Value>::at(double t, const Horizon& h) const {
     out.value = interpolate(valueOf(a), valueOf(b), (t - a.stamp) / (b.stamp - a.stamp));
   }
   return out;
+}
+
+template <typename Sample, typename Value>
+Beyond Matcher<Sample, Value>::afterNewest(double t, const Horizon& h, const char*& why) const {
+  const double gap = config_.max_gap_s;
+  if (this->end_reason_) {
+    why = this->end_reason_;
+    return Beyond::Refused;
+  }
+  // Past the newest sample: the stream may go on (live: its next samples may still be on
+  // their way, even ones before t), or it ended here. If the other streams went on past
+  // t + max_gap_s (+ max_gap_s for their arrival) without it, this is an outage, not the
+  // end of the recording: no pose, offline and live alike. An outage is named as the gap
+  // it is, whether or not the stream comes back: live cannot know that yet, and offline
+  // and live give every image the same reason.
+  const bool outage = h.others > t + 2.0 * gap;
+  if (!outage && !h.ended) return Beyond::Pending;
+  if (outage) {
+    why = kGapReason;
+    return Beyond::Refused;
+  }
+  if (t > this->samples_.back().stamp + gap) {
+    why = "image after the stream ends (beyond max_gap_s)";
+    return Beyond::Refused;
+  }
+  return Beyond::Extrapolate;  // within max_gap_s of the end of a recording
 }
 
 template <typename Sample, typename Value>

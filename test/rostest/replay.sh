@@ -42,4 +42,5 @@ for f in "${files[@]}"; do config_args+=(--config "$f"); done
 "$seageo" process --bag "$bag" "${config_args[@]}" --out "$work/process" --quiet --no-plots
 # (Not --text: with it rostest exits 0 even when the test fails.)
 exec rostest "$src/test/rostest/replay.test" bag:="$bag" config_files:="$configs" \
-  results_csv:="$work/process/results.csv" tracks_csv:="$work/process/tracks.csv" "${args[@]}"
+  results_csv:="$work/process/results.csv" tracks_csv:="$work/process/tracks.csv" \
+  report_json:="$work/process/report.json" "${args[@]}"

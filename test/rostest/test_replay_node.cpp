@@ -24,6 +24,7 @@
 #include "sea_target_geolocation/geometry/geolocator.h"
 #include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/io/stream_csv.h"
+#include "sea_target_geolocation/core/status.h"
 #include "sea_target_geolocation/core/streams.h"
 
 namespace sea_target_geolocation {
@@ -232,6 +233,41 @@ double compareTracks(const std::map<Key, std::vector<double>>& expected, const s
   return worst_m;
 }
 
+/// report.json's "not_located" counts ("STATUS: reason" → detections).
+std::map<std::string, std::size_t> notLocated(const std::string& report_json) {
+  std::ifstream in(report_json);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string j = text.str();
+  std::map<std::string, std::size_t> counts;
+  const std::size_t at = j.find("\"not_located\": {");
+  if (at == std::string::npos) return counts;
+  const std::size_t end = j.find('}', at);
+  std::size_t i = j.find('{', at) + 1;
+  while (i < end) {
+    const std::size_t open = j.find('"', i);
+    if (open == std::string::npos || open > end) break;
+    const std::size_t close = j.find('"', open + 1);
+    const std::size_t colon = j.find(':', close);
+    counts[j.substr(open + 1, close - open - 1)] = std::stoul(j.substr(colon + 1));
+    i = j.find_first_of(",}", colon);
+    ++i;
+  }
+  return counts;
+}
+
+/// The same counts from what the graph published.
+std::map<std::string, std::size_t> notLocated(const std::map<Key, std::vector<TargetGeolocation>>& got) {
+  std::map<std::string, std::size_t> counts;
+  for (const auto& [key, results] : got) {
+    const TargetGeolocation& g = results.front();
+    if (g.status == TargetGeolocation::OK) continue;
+    const std::optional<Status> status = statusFromCode(g.status);
+    ++counts[(status ? std::string(statusName(*status)) : "status " + std::to_string(g.status)) + ": " + g.detail];
+  }
+  return counts;
+}
+
 /// Sends SIGKILL to the process of the ROS node @p name (its pid from the node itself).
 bool killNode(const std::string& name) {
   XmlRpc::XmlRpcValue request, response, payload;
@@ -295,6 +331,40 @@ void checkAfterKill(const std::map<Key, Row>& expected, const LiveResults& live,
               "largest difference from seageo process %.3g m\n", live.received, expected.size(), seam, c.worst_m);
 }
 
+/// NO_POSE as published live (the statuses are compared one by one elsewhere); with
+/// outages (@p min_no_pose > 0) there must be many.
+std::size_t countNoPose(const std::map<Key, std::vector<TargetGeolocation>>& got, int min_no_pose) {
+  std::size_t no_pose = 0;
+  for (const auto& [key, results] : got) no_pose += results.front().status == TargetGeolocation::NO_POSE;
+  if (min_no_pose > 0) {
+    EXPECT_GE(no_pose, static_cast<std::size_t>(min_no_pose)) << "the outages should leave images without a pose";
+  }
+  return no_pose;
+}
+
+/// Each detection not located has the same reason live as in process's report.
+void checkReasons(const std::string& report_json, const std::map<Key, std::vector<TargetGeolocation>>& got) {
+  const auto offline = notLocated(report_json), published = notLocated(got);
+  EXPECT_EQ(published, offline) << "reasons for the detections not located, live vs " << report_json;
+  for (const auto& [reason, n] : published) std::printf("replay: %zu x %s\n", n, reason.c_str());
+}
+
+/// The Geolocator's diagnostics: its OK count, and one ROS-time jump per loop of the bag.
+void checkDiagnostics(LiveResults& live, const Comparison& c, std::size_t loops) {
+  auto& diagnostics = live.diagnostics;
+  ASSERT_TRUE(diagnostics.count("results OK")) << "no geolocator diagnostics";
+  if (loops == 1) {
+    EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
+  } else {
+    EXPECT_GE(std::stoul(diagnostics["results OK"]), c.ok);  // (a third loop may have begun)
+  }
+  EXPECT_GE(std::stoul(diagnostics["ROS time jumps back (histories reset)"]), loops - 1)
+      << "each loop of the bag is one jump back";
+  if (loops == 1) {
+    EXPECT_EQ(diagnostics["ROS time jumps back (histories reset)"], "0");
+  }
+}
+
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
   std::string path;
@@ -326,29 +396,16 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   }
   const Comparison c = compare(expected, live.got, loops);
 
-  auto& diagnostics = live.diagnostics;
-  ASSERT_TRUE(diagnostics.count("results OK")) << "no geolocator diagnostics";
-  if (loops == 1) {
-    EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
-  } else {
-    EXPECT_GE(std::stoul(diagnostics["results OK"]), c.ok);  // (a third loop may have begun)
-  }
-  EXPECT_GE(std::stoul(diagnostics["ROS time jumps back (histories reset)"]), loops - 1)
-      << "each loop of the bag is one jump back";
-  if (loops == 1) {
-    EXPECT_EQ(diagnostics["ROS time jumps back (histories reset)"], "0");
-  }
+  checkDiagnostics(live, c, loops);
   EXPECT_EQ(c.missing, 0u);
   EXPECT_EQ(c.twice, 0u);
   EXPECT_EQ(c.status_mismatch, 0u);
   EXPECT_GT(c.ok, expected.size() / 2);
-  // NO_POSE as published live (the statuses were compared one by one above); with
-  // outages there must be many.
-  std::size_t no_pose = 0;
-  for (const auto& [key, results] : live.got) no_pose += results.front().status == TargetGeolocation::NO_POSE;
-  const int min_no_pose = pnh.param("min_no_pose", 0);
-  if (min_no_pose > 0) {
-    EXPECT_GE(no_pose, static_cast<std::size_t>(min_no_pose)) << "the outages should leave images without a pose";
+  const std::size_t no_pose = countNoPose(live.got, pnh.param("min_no_pose", 0));
+  // Each detection not located, for the same reason live as in process's report.
+  std::string report_json;
+  if (loops == 1 && pnh.getParam("report_json", report_json) && !report_json.empty()) {
+    checkReasons(report_json, live.got);
   }
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(c.worst_m, tolerance_m);

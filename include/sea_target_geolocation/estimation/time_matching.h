@@ -117,6 +117,9 @@ PodAngles interpolatePod(const PodAngles& a, const PodAngles& b, double w);
 /// pod) or hold the end value (the filtered line of sight).
 enum class EndPolicy { Extrapolate, Hold };
 
+/// What an image after a stream's newest sample gets.
+enum class Beyond { Extrapolate, Pending, Refused };
+
 /// Time matcher for one stream kind.
 template <typename Sample, typename Value>
 class Matcher : public Track<Sample> {
@@ -137,6 +140,8 @@ class Matcher : public Track<Sample> {
  private:
   Matched<Value> nearest(double t, const Horizon& horizon) const;
   Matched<Value> single(double t, const Horizon& horizon) const;
+  /// at() for an image after the newest sample: refused (with @p why), pending, or extrapolated.
+  Beyond afterNewest(double t, const Horizon& horizon, const char*& why) const;
   TimeMatchingConfig config_;
   EndPolicy end_;
 };

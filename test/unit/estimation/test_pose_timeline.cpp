@@ -52,7 +52,11 @@ Answer of(const ImagePose& p) { return {p.ok(), p.why, p.platform.value_or(InsPo
 
 void expectSame(const Answer& live, const Answer& offline, double t) {
   ASSERT_EQ(live.ok, offline.ok) << "image " << t << ": live '" << live.why << "', offline '" << offline.why << "'";
-  if (!live.ok) return;
+  if (!live.ok) {
+    // Without a pose, the same reason: a user reads the same report live and offline.
+    EXPECT_EQ(live.why, offline.why) << "image " << t;
+    return;
+  }
   // The same samples through the same arithmetic: equal to the bit.
   EXPECT_EQ(live.ins.lat_deg, offline.ins.lat_deg) << t;
   EXPECT_EQ(live.ins.heading_deg, offline.ins.heading_deg) << t;
@@ -140,8 +144,9 @@ TEST(PoseTimeline, AtTheEdgeOfAnOutageTheAnswerWaitsThenIsNoPose) {
   const ImagePose p = live.at(101.03);
   EXPECT_TRUE(p.final);
   EXPECT_FALSE(p.ok());
-  EXPECT_STREQ(p.why, "the stream stopped while the others went on (no sample within max_gap_s after the image)");
-  // The same image when the INS resumes 15 s later: NO_POSE too (the bracket is a gap).
+  EXPECT_STREQ(p.why, "gap in the stream longer than max_gap_s");
+  // The same image when the INS resumes 15 s later: NO_POSE for the same reason (the
+  // bracket is the gap), as the recording says it.
   live.addIns({116.0, {38.86, 121.64, 150, 10, 0, 0}});
   EXPECT_STREQ(live.at(101.03).why, "gap in the stream longer than max_gap_s");
   // At the end of a recording (every stream over) the same image is extrapolated.
