@@ -110,6 +110,26 @@ void play(const Simulation& sim, const bench::Feed& feed, double seconds_run, in
   }
 }
 
+/// The echo's and the Geolocator's latencies (the latter beside the echo's median), the
+/// CPU share and the results' statuses.
+void printSummary(Latencies& located, Latencies& echoed, const LiveGeolocator& geolocator, int targets, double delay_s,
+                  bool markers, double cpu_percent) {
+  char what[128];
+  std::snprintf(what, sizeof what, "echo (transport floor)");
+  echoed.summary(what);
+  double echo_p50;
+  {
+    std::lock_guard<std::mutex> lock(echoed.mutex);
+    echo_p50 = echoed.ms.empty() ? 0 : echoed.ms[echoed.ms.size() / 2];
+  }
+  std::snprintf(what, sizeof what, "geolocator %d targets, detector +%.0f ms%s", targets, delay_s * 1e3,
+                markers ? ", markers" : "");
+  located.summary(what, echo_p50);
+  const auto& counts = geolocator.statusCounts();
+  std::printf("%-44s CPU %.1f %% of one core (FrameChain + Geolocator + TF + echo); results OK %llu, NO_POSE %llu\n",
+              "", cpu_percent, static_cast<unsigned long long>(counts[0]), static_cast<unsigned long long>(counts[2]));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -165,21 +185,7 @@ int main(int argc, char** argv) {
   ros::WallDuration(1.0).sleep();
   const double wall = (ros::WallTime::now() - start).toSec();
   const double cpu = (cpuSeconds(RUSAGE_SELF) - cpu0) - (cpuSeconds(RUSAGE_THREAD) - feeder0);
-  char what[128];
-  std::snprintf(what, sizeof what, "echo (transport floor)");
-  echoed.summary(what);
-  double echo_p50;
-  {
-    std::lock_guard<std::mutex> lock(echoed.mutex);
-    echo_p50 = echoed.ms.empty() ? 0 : echoed.ms[echoed.ms.size() / 2];
-  }
-  std::snprintf(what, sizeof what, "geolocator %d targets, detector +%.0f ms%s", targets, delay_s * 1e3,
-                markers ? ", markers" : "");
-  located.summary(what, echo_p50);
-  const auto& counts = geolocator.statusCounts();
-  std::printf("%-44s CPU %.1f %% of one core (FrameChain + Geolocator + TF + echo); results OK %llu, NO_POSE %llu\n",
-              "", 100.0 * cpu / wall, static_cast<unsigned long long>(counts[0]),
-              static_cast<unsigned long long>(counts[2]));
+  printSummary(located, echoed, geolocator, targets, delay_s, markers, 100.0 * cpu / wall);
   std::remove(config.c_str());
   return 0;
 }

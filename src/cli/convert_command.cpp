@@ -23,6 +23,39 @@ struct ConvertOptions {
   std::string on_error = "skip";
 };
 
+/// The detections that parse; those that do not are counted in @p unreadable and the
+/// first 20 named on stderr (never dropped without a word).
+std::vector<Detection> readableDetections(const RecordedInput& input, std::uint64_t& unreadable) {
+  std::vector<Detection> detections;
+  const auto source = input.detections();
+  while (const DetectionRecord* d = source->next()) {
+    if (d->parsed()) {
+      detections.push_back(d->detection);
+    } else if (++unreadable <= 20) {
+      std::cerr << input.streams.where(*d) << ": " << d->parseError() << " (not converted)\n";
+    }
+  }
+  return detections;
+}
+
+/// --to-csv: the three stream files, and for KLV the configuration of its conventions.
+void writeCsvFolder(const ConvertOptions& o, const Config& config, const RecordedStreams& streams,
+                    const std::vector<Detection>& detections, OutputFolder& folder,
+                    const std::vector<std::string>& csv_names) {
+  folder.begin();
+  writeInsCsv(o.to_csv + "/ins.csv", streams.ins);
+  writePodCsv(o.to_csv + "/pod.csv", streams.pod);
+  writeDetectionsCsv(o.to_csv + "/detections.csv", detections);
+  // The KLV's angles mean what they mean under ST 0601's conventions: the
+  // configuration to process the CSVs with says so.
+  if (!o.inputs.klv.empty()) {
+    writeFileAtomically(o.to_csv + "/config.yaml",
+                        "# Written by seageo convert --klv: MISB ST 0601's conventions for these CSVs.\n" +
+                            configToYaml(config));
+  }
+  folder.finish({csv_names.begin(), csv_names.end() - (o.inputs.klv.empty() ? 1 : 0)});
+}
+
 int runConvert(const ConvertOptions& o) {
   if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
     std::cerr << "seageo convert: " << usage << "\n";
@@ -53,16 +86,8 @@ int runConvert(const ConvertOptions& o) {
     const RecordedStreams& streams = input->streams;
     // What cannot be converted is said, never dropped without a word.
     std::uint64_t skipped = reportInputProblems(streams, false, "convert");
-    std::vector<Detection> detections;
     std::uint64_t unreadable = 0;
-    const auto source = input->detections();
-    while (const DetectionRecord* d = source->next()) {
-      if (d->parsed()) {
-        detections.push_back(d->detection);
-      } else if (++unreadable <= 20) {
-        std::cerr << streams.where(*d) << ": " << d->parseError() << " (not converted)\n";
-      }
-    }
+    const std::vector<Detection> detections = readableDetections(*input, unreadable);
     skipped += unreadable;
     if ((skipped > 0 || streams.damage.any()) && o.on_error == "fail") {
       std::cerr << "seageo convert: " << skipped << " records could not be read"
@@ -70,18 +95,7 @@ int runConvert(const ConvertOptions& o) {
       return kExitFailure;
     }
     if (folder) {
-      folder->begin();
-      writeInsCsv(o.to_csv + "/ins.csv", streams.ins);
-      writePodCsv(o.to_csv + "/pod.csv", streams.pod);
-      writeDetectionsCsv(o.to_csv + "/detections.csv", detections);
-      // The KLV's angles mean what they mean under ST 0601's conventions: the
-      // configuration to process the CSVs with says so.
-      if (!o.inputs.klv.empty()) {
-        writeFileAtomically(o.to_csv + "/config.yaml",
-                            "# Written by seageo convert --klv: MISB ST 0601's conventions for these CSVs.\n" +
-                                configToYaml(config));
-      }
-      folder->finish({csv_names.begin(), csv_names.end() - (o.inputs.klv.empty() ? 1 : 0)});
+      writeCsvFolder(o, config, streams, detections, *folder, csv_names);
     } else if (!o.to_lcm_log.empty()) {
       writeLcmLog(o.to_lcm_log, streams.ins, streams.pod, detections);
     } else {

@@ -277,6 +277,38 @@ class KlvSurface {
   std::uint64_t fell_back_ = 0;
 };
 
+/// The tracks into the report, GPX and maps; the platform's path and the truth into the maps.
+void addTracksAndPlatform(OutcomeSink& sink, StagedOutputs& outputs, const Config& config,
+                          const RecordedStreams& streams, const TruthTable* truth) {
+  if (sink.tracks) {
+    sink.report.setTracks(&*sink.tracks);
+    outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
+    sink.map.addTracks(*sink.tracks);
+  }
+  sink.map.addPlatformTrack(streams.ins, InsHeightModel(config, loadGeoidGrids(config).ins), *makeGeoidModel("egm96"));
+  if (truth) sink.map.addTruth(*truth);
+}
+
+/// The streams' unit warnings (stderr unless --quiet), for the report.
+std::vector<std::string> unitWarnings(const ProcessOptions& o, const Config& config, const RecordedStreams& streams,
+                                      const RunSummary& summary) {
+  std::vector<std::string> warnings = poseUnitWarnings(streams);
+  const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
+  if (!pixels.empty()) warnings.push_back(pixels);
+  if (!o.quiet) {
+    for (const std::string& w : warnings) std::cerr << "process: warning: " << w << "\n";
+    if (summary.image_times.any()) std::cerr << "process: " << summary.image_times.describe(streams.detections_source) << "\n";
+  }
+  return warnings;
+}
+
+/// The report's line on what was run: inputs, truth, model, surface, time matching.
+std::string describeRun(const ProcessOptions& o, const Config& config, const KlvSurface& surface) {
+  return "Inputs: " + o.inputs.describe() + (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") +
+         "; model " + o.model + "; surface " + surface.describe(config, o.quiet) + "; time matching " +
+         matchModeName(config.time_matching.mode) + ".";
+}
+
 /// Locates every detection into staged outputs and commits them.
 /// Returns the plot data of the run (plotDataJson).
 std::string locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
@@ -303,14 +335,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (progress_bar) std::fprintf(stderr, "\n");
   sink.finish();
   sink.report.setStreams(streams, summary);
-  std::vector<std::string> warnings = poseUnitWarnings(streams);
-  const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
-  if (!pixels.empty()) warnings.push_back(pixels);
-  if (!o.quiet) {
-    for (const std::string& w : warnings) std::cerr << "process: warning: " << w << "\n";
-    if (summary.image_times.any()) std::cerr << "process: " << summary.image_times.describe(streams.detections_source) << "\n";
-  }
-  sink.report.setWarnings(warnings);
+  sink.report.setWarnings(unitWarnings(o, config, streams, summary));
   if (summary.filtered) {
     // Side by side: the same run without the filter, for the report only.
     ProcessReport unfiltered;
@@ -322,16 +347,8 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
   }
-  if (sink.tracks) {
-    sink.report.setTracks(&*sink.tracks);
-    outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
-    sink.map.addTracks(*sink.tracks);
-  }
-  sink.map.addPlatformTrack(streams.ins, InsHeightModel(config, loadGeoidGrids(config).ins), *makeGeoidModel("egm96"));
-  if (with_truth) sink.map.addTruth(truth);
-  const std::string described = "Inputs: " + o.inputs.describe() +
-                                (o.truth.empty() ? std::string() : ", truth `" + o.truth + "`") + "; model " + o.model +
-                                "; surface " + surface.describe(config, o.quiet) + "; time matching " + matchModeName(config.time_matching.mode) + ".";
+  addTracksAndPlatform(sink, outputs, config, streams, with_truth);
+  const std::string described = describeRun(o, config, surface);
   std::string markdown = sink.report.markdown("seageo process report", described);
   std::vector<KlvConsistency> consistency;
   if (klv_input) {

@@ -140,9 +140,15 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     return TrackUpdate::Started;
   }
   Track& t = found->second;
+  const TrackUpdate update = updateTrack(t, m);
+  last_confirmed_ = t.confirmed;
+  if (update != TrackUpdate::Late && update != TrackUpdate::Outlier) last_updated_ = m.target_id;
+  return update;
+}
+
+TrackUpdate TargetTracker::updateTrack(Track& t, const TrackMeasurement& m) {
   if (m.stamp < t.stamp - kLateTolerance_s) {
     ++late_;
-    last_confirmed_ = t.confirmed;
     return TrackUpdate::Late;
   }
   double e, n, u;
@@ -158,7 +164,6 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   if (innovation.dot(gate_S.inverse() * innovation) > gate_) {
     if (++t.outliers_in_row < config_.restart_after_outliers) {
       ++t.rejected;
-      last_confirmed_ = t.confirmed;
       return TrackUpdate::Outlier;
     }
     // The last of the outliers in a row begins the track again (it is used, not rejected).
@@ -168,8 +173,6 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     t.rejected = rejected;
     ++t.restarts;
     hit(t);
-    last_updated_ = m.target_id;
-    last_confirmed_ = t.confirmed;
     return TrackUpdate::Restarted;
   }
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
@@ -183,8 +186,6 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   t.outliers_in_row = 0;
   ++t.detections;
   hit(t);
-  last_updated_ = m.target_id;
-  last_confirmed_ = t.confirmed;
   return TrackUpdate::Updated;
 }
 

@@ -321,6 +321,30 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
   return missed("line of sight does not reach the surface");
 }
 
+Intersection Geolocator::intersectFlat(const PoseGeometry& pose, const Eigen::Vector3d& ray_enu,
+                                       const Eigen::Vector3d& direction, std::optional<double> surface_height_m) const {
+  const double surface = surface_height_m ? *surface_height_m : pose.surface_height_nadir_m;
+  const double depth = surface - pose.height_m;  // plane z = h_s − h_platform
+  if (!(ray_enu.z() * depth > 0.0)) return missed("line of sight does not reach the flat-earth plane");
+  const double t = depth / ray_enu.z();
+  // Flat earth has no horizon: past the real one (√(H·(2R + H)) for a height H above
+  // the surface) its answer is not a place on the sea at all.
+  const double above = -depth, radius = wgs84EquatorialRadius();
+  if (t * std::hypot(ray_enu.x(), ray_enu.y()) > std::sqrt(std::max(0.0, above * (2.0 * radius + above)))) {
+    return missed("flat-earth intersection beyond the horizon");
+  }
+  Intersection hit;
+  const TangentPlane local(pose.lat_deg, pose.lon_deg, pose.height_m);
+  const Eigen::Vector3d p = t * ray_enu;
+  local.reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
+  hit.hit = true;
+  hit.range_m = t;
+  hit.ecef = pose.ecef + t * direction;
+  double lat, lon, h;
+  geodeticFromEcef(hit.ecef, lat, lon, h, hit.ecef_from_enu);
+  return hit;
+}
+
 Geolocation Geolocator::locate(const Observation& obs, const LocateOptions& options) const {
   return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, options);
 }
@@ -353,39 +377,12 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   out.ray_enu = ray_enu;
   const Eigen::Vector3d direction = pose.ecef_from_enu * ray_enu;
 
-  Intersection hit;
-  if (options.model == Model::Aop) {
-    const double surface = surface_height_m ? *surface_height_m : pose.surface_height_nadir_m;
-    const double depth = surface - pose.height_m;  // plane z = h_s − h_platform
-    if (!(ray_enu.z() * depth > 0.0)) {
-      out.status = Status::NoIntersection;
-      out.detail = "line of sight does not reach the flat-earth plane";
-      return out;
-    }
-    const double t = depth / ray_enu.z();
-    // Flat earth has no horizon: past the real one (√(H·(2R + H)) for a height H above
-    // the surface) its answer is not a place on the sea at all.
-    const double above = -depth, radius = wgs84EquatorialRadius();
-    if (t * std::hypot(ray_enu.x(), ray_enu.y()) > std::sqrt(std::max(0.0, above * (2.0 * radius + above)))) {
-      out.status = Status::NoIntersection;
-      out.detail = "flat-earth intersection beyond the horizon";
-      return out;
-    }
-    const TangentPlane local(pose.lat_deg, pose.lon_deg, pose.height_m);
-    const Eigen::Vector3d p = t * ray_enu;
-    local.reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
-    hit.hit = true;
-    hit.range_m = t;
-    hit.ecef = pose.ecef + t * direction;
-    double lat, lon, h;
-    geodeticFromEcef(hit.ecef, lat, lon, h, hit.ecef_from_enu);
-  } else {
-    hit = intersect(pose, direction, surface_height_m);
-    if (!hit.hit) {
-      out.status = Status::NoIntersection;
-      out.detail = hit.detail;
-      return out;
-    }
+  const Intersection hit = options.model == Model::Aop ? intersectFlat(pose, ray_enu, direction, surface_height_m)
+                                                       : intersect(pose, direction, surface_height_m);
+  if (!hit.hit) {
+    out.status = Status::NoIntersection;
+    out.detail = hit.detail;
+    return out;
   }
   out.status = Status::Ok;
   out.lat_deg = hit.lat_deg;

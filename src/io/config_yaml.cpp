@@ -108,6 +108,42 @@ const char* noCheck(double) { return nullptr; }
 
 #define SEAGEO_AT(member) [](auto& c) -> auto& { return c.member; }
 
+/// filter: (attitude_filter.h).
+void addFilterKeys(std::vector<Key>& k) {
+  k.push_back(field("filter", "enabled", SEAGEO_AT(filter.enabled), boolean));
+  k.push_back(named<FilterModel>(
+      "filter", "model", SEAGEO_AT(filter.model),
+      {{"random_walk", FilterModel::RandomWalk}, {"constant_rate", FilterModel::ConstantRate}}));
+  k.push_back(field("filter", "adaptive", SEAGEO_AT(filter.adaptive), boolean));
+  k.push_back(field("filter", "adapt_process", SEAGEO_AT(filter.adapt_process), boolean));
+  k.push_back(field("filter", "window", SEAGEO_AT(filter.window), wholeIn(2, 1000)));
+  k.push_back(field("filter", "initial_sigma_deg", SEAGEO_AT(filter.initial_sigma_deg), positive));
+  k.push_back(field("filter", "measurement_sigma_deg", SEAGEO_AT(filter.measurement_sigma_deg), positive));
+  k.push_back(field("filter", "process_sigma_deg", SEAGEO_AT(filter.process_sigma_deg), positive));
+  k.push_back(field("filter", "min_sigma_deg", SEAGEO_AT(filter.min_sigma_deg), positive));
+  k.push_back(field("filter", "max_sigma_deg", SEAGEO_AT(filter.max_sigma_deg), positive));
+  k.push_back(field("filter", "reset_gap_s", SEAGEO_AT(filter.reset_gap_s), positive));
+}
+
+/// sigmas: the inputs of the first-order uncertainty (uncertainty.h).
+void addSigmaKeys(std::vector<Key>& k) {
+  k.push_back(field("sigmas", "ins_horizontal_m", SEAGEO_AT(sigmas.ins_horizontal_m), nonNegative));
+  k.push_back(field("sigmas", "ins_horizontal_ppm", SEAGEO_AT(sigmas.ins_horizontal_ppm), nonNegative));
+  k.push_back(field("sigmas", "ins_height_m", SEAGEO_AT(sigmas.ins_height_m), nonNegative));
+  k.push_back(field("sigmas", "ins_height_ppm", SEAGEO_AT(sigmas.ins_height_ppm), nonNegative));
+  k.push_back(field("sigmas", "rtk_baseline_m", SEAGEO_AT(sigmas.rtk_baseline_m), nonNegative));
+  k.push_back(field("sigmas", "heading_deg", SEAGEO_AT(sigmas.heading_deg), nonNegative));
+  k.push_back(field("sigmas", "pitch_deg", SEAGEO_AT(sigmas.pitch_deg), nonNegative));
+  k.push_back(field("sigmas", "roll_deg", SEAGEO_AT(sigmas.roll_deg), nonNegative));
+  k.push_back(field("sigmas", "pan_deg", SEAGEO_AT(sigmas.pan_deg), nonNegative));
+  k.push_back(field("sigmas", "tilt_deg", SEAGEO_AT(sigmas.tilt_deg), nonNegative));
+  k.push_back(field("sigmas", "gimbal_roll_deg", SEAGEO_AT(sigmas.gimbal_roll_deg), nonNegative));
+  k.push_back(field("sigmas", "pixel_px", SEAGEO_AT(sigmas.pixel_px), nonNegative));
+  k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
+  k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
+  k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
+}
+
 /// tracking: (target_tracker.h).
 void addTrackingKeys(std::vector<Key>& k) {
   k.push_back(field("tracking", "enabled", SEAGEO_AT(tracking.enabled), boolean));
@@ -171,34 +207,8 @@ const std::vector<Key>& keys() {
     k.push_back(field("time_matching", "nearest_window_s", SEAGEO_AT(time_matching.nearest_window_s), positive));
     k.push_back(field("time_matching", "ins_offset_s", SEAGEO_AT(time_matching.ins_offset_s), anyNumber));
     k.push_back(field("time_matching", "pod_offset_s", SEAGEO_AT(time_matching.pod_offset_s), anyNumber));
-    k.push_back(field("filter", "enabled", SEAGEO_AT(filter.enabled), boolean));
-    k.push_back(named<FilterModel>(
-        "filter", "model", SEAGEO_AT(filter.model),
-        {{"random_walk", FilterModel::RandomWalk}, {"constant_rate", FilterModel::ConstantRate}}));
-    k.push_back(field("filter", "adaptive", SEAGEO_AT(filter.adaptive), boolean));
-    k.push_back(field("filter", "adapt_process", SEAGEO_AT(filter.adapt_process), boolean));
-    k.push_back(field("filter", "window", SEAGEO_AT(filter.window), wholeIn(2, 1000)));
-    k.push_back(field("filter", "initial_sigma_deg", SEAGEO_AT(filter.initial_sigma_deg), positive));
-    k.push_back(field("filter", "measurement_sigma_deg", SEAGEO_AT(filter.measurement_sigma_deg), positive));
-    k.push_back(field("filter", "process_sigma_deg", SEAGEO_AT(filter.process_sigma_deg), positive));
-    k.push_back(field("filter", "min_sigma_deg", SEAGEO_AT(filter.min_sigma_deg), positive));
-    k.push_back(field("filter", "max_sigma_deg", SEAGEO_AT(filter.max_sigma_deg), positive));
-    k.push_back(field("filter", "reset_gap_s", SEAGEO_AT(filter.reset_gap_s), positive));
-    k.push_back(field("sigmas", "ins_horizontal_m", SEAGEO_AT(sigmas.ins_horizontal_m), nonNegative));
-    k.push_back(field("sigmas", "ins_horizontal_ppm", SEAGEO_AT(sigmas.ins_horizontal_ppm), nonNegative));
-    k.push_back(field("sigmas", "ins_height_m", SEAGEO_AT(sigmas.ins_height_m), nonNegative));
-    k.push_back(field("sigmas", "ins_height_ppm", SEAGEO_AT(sigmas.ins_height_ppm), nonNegative));
-    k.push_back(field("sigmas", "rtk_baseline_m", SEAGEO_AT(sigmas.rtk_baseline_m), nonNegative));
-    k.push_back(field("sigmas", "heading_deg", SEAGEO_AT(sigmas.heading_deg), nonNegative));
-    k.push_back(field("sigmas", "pitch_deg", SEAGEO_AT(sigmas.pitch_deg), nonNegative));
-    k.push_back(field("sigmas", "roll_deg", SEAGEO_AT(sigmas.roll_deg), nonNegative));
-    k.push_back(field("sigmas", "pan_deg", SEAGEO_AT(sigmas.pan_deg), nonNegative));
-    k.push_back(field("sigmas", "tilt_deg", SEAGEO_AT(sigmas.tilt_deg), nonNegative));
-    k.push_back(field("sigmas", "gimbal_roll_deg", SEAGEO_AT(sigmas.gimbal_roll_deg), nonNegative));
-    k.push_back(field("sigmas", "pixel_px", SEAGEO_AT(sigmas.pixel_px), nonNegative));
-    k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
-    k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
-    k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
+    addFilterKeys(k);
+    addSigmaKeys(k);
     addTrackingKeys(k);
     return k;
   }();

@@ -138,6 +138,33 @@ void putTag(std::vector<std::uint8_t>& out, std::uint32_t tag) {
 
 // --- One packet ------------------------------------------------------------------
 
+/// A tag that is one number of a fixed length: its field and its mapping (IMAPA).
+struct PlainItem {
+  std::uint32_t tag;
+  std::optional<double> UasPacket::*field;
+  const Unsigned* as_unsigned;
+  const Signed* as_signed;
+};
+
+const PlainItem kPlainItems[] = {
+    {5, &UasPacket::platform_heading_deg, &kHeading, nullptr},
+    {13, &UasPacket::sensor_lat_deg, nullptr, &kLatitude},
+    {14, &UasPacket::sensor_lon_deg, nullptr, &kLongitude},
+    {15, &UasPacket::sensor_msl_m, &kAltitude, nullptr},
+    {16, &UasPacket::hfov_deg, &kFieldOfView, nullptr},
+    {17, &UasPacket::vfov_deg, &kFieldOfView, nullptr},
+    {18, &UasPacket::relative_azimuth_deg, &kAzimuth, nullptr},
+    {19, &UasPacket::relative_elevation_deg, nullptr, &kElevation},
+    {20, &UasPacket::relative_roll_deg, &kAzimuth, nullptr},
+    {21, &UasPacket::slant_range_m, &kSlantRange, nullptr},
+    {23, &UasPacket::frame_lat_deg, nullptr, &kLatitude},
+    {24, &UasPacket::frame_lon_deg, nullptr, &kLongitude},
+    {25, &UasPacket::frame_msl_m, &kAltitude, nullptr},
+    {78, &UasPacket::frame_hae_m, &kAltitude, nullptr},
+    {90, &UasPacket::platform_pitch_deg, nullptr, &kFullAngle},
+    {91, &UasPacket::platform_roll_deg, nullptr, &kFullAngle},
+};
+
 /// Decodes one item into @p packet; false when a known tag has a length the standard
 /// does not give it (the item is then ignored).
 bool decodeItem(std::uint32_t tag, const std::uint8_t* v, std::uint64_t length, UasPacket& packet) {
@@ -152,12 +179,16 @@ bool decodeItem(std::uint32_t tag, const std::uint8_t* v, std::uint64_t length, 
     into = decodeSigned(m, v);
     return true;
   };
+  for (const PlainItem& item : kPlainItems) {
+    if (item.tag != tag) continue;
+    return item.as_unsigned ? unsignedTo(packet.*item.field, *item.as_unsigned)
+                            : signedTo(packet.*item.field, *item.as_signed);
+  }
   switch (tag) {
     case 2:
       if (!fits(8)) return false;
       packet.time_us = bigEndian(v, 8);
       return true;
-    case 5: return unsignedTo(packet.platform_heading_deg, kHeading);
     case 6:
       // The full-range tag 90 wins when a packet has both (ST 0601: the same quantity).
       if (packet.platform_pitch_deg && !fits(kPitch.bytes)) return false;
@@ -167,18 +198,6 @@ bool decodeItem(std::uint32_t tag, const std::uint8_t* v, std::uint64_t length, 
       if (packet.platform_roll_deg && !fits(kRoll.bytes)) return false;
       if (packet.platform_roll_deg) return true;
       return signedTo(packet.platform_roll_deg, kRoll);
-    case 13: return signedTo(packet.sensor_lat_deg, kLatitude);
-    case 14: return signedTo(packet.sensor_lon_deg, kLongitude);
-    case 15: return unsignedTo(packet.sensor_msl_m, kAltitude);
-    case 16: return unsignedTo(packet.hfov_deg, kFieldOfView);
-    case 17: return unsignedTo(packet.vfov_deg, kFieldOfView);
-    case 18: return unsignedTo(packet.relative_azimuth_deg, kAzimuth);
-    case 19: return signedTo(packet.relative_elevation_deg, kElevation);
-    case 20: return unsignedTo(packet.relative_roll_deg, kAzimuth);
-    case 21: return unsignedTo(packet.slant_range_m, kSlantRange);
-    case 23: return signedTo(packet.frame_lat_deg, kLatitude);
-    case 24: return signedTo(packet.frame_lon_deg, kLongitude);
-    case 25: return unsignedTo(packet.frame_msl_m, kAltitude);
     case 26: case 27: case 28: case 29: case 30: case 31: case 32: case 33: {
       const int corner = static_cast<int>(tag - 26) / 2;
       return signedTo(tag % 2 == 0 ? packet.corner_dlat_deg[corner] : packet.corner_dlon_deg[corner], kCornerOffset);
@@ -190,9 +209,6 @@ bool decodeItem(std::uint32_t tag, const std::uint8_t* v, std::uint64_t length, 
     case 75:
       if (packet.sensor_hae_m) return fits(kAltitude.bytes);  // tag 104 was finer
       return unsignedTo(packet.sensor_hae_m, kAltitude);
-    case 78: return unsignedTo(packet.frame_hae_m, kAltitude);
-    case 90: return signedTo(packet.platform_pitch_deg, kFullAngle);
-    case 91: return signedTo(packet.platform_roll_deg, kFullAngle);
     case 104:
       if (length < 1 || length > 8) return false;
       packet.sensor_hae_m = imapbDecode(bigEndian(v, static_cast<int>(length)), static_cast<int>(length), kExtendedLo,
@@ -269,27 +285,55 @@ std::uint64_t imapbEncode(double value, int bytes, double lo, double hi) {
   return static_cast<std::uint64_t>(std::floor(s_f * (std::clamp(value, lo, hi) - lo) + z_offset));
 }
 
+namespace {
+
+constexpr std::uint8_t kLabelPrefix[4] = {0x06, 0x0E, 0x2B, 0x34};
+
+void noteAt(ReadStats& stats, std::uint64_t at, const std::string& why) {
+  if (stats.notes.size() < InputDamage::kMaxNotes) stats.notes.push_back("byte " + std::to_string(at) + ": " + why);
+}
+
+/// Not at a universal label: where the next one begins (the bytes between skipped), or
+/// the end when a last label is cut short.
+const std::uint8_t* skipToLabel(const std::uint8_t* p, const std::uint8_t* data, const std::uint8_t* end,
+                                ReadStats& stats) {
+  const auto left = static_cast<std::size_t>(end - p);
+  if (left < 16 && std::equal(p, p + std::min<std::size_t>(4, left), kLabelPrefix)) {
+    stats.truncated_bytes += left;  // a last label, cut short
+    noteAt(stats, static_cast<std::uint64_t>(p - data), "a KLV set cut short by the end of the data");
+    return end;
+  }
+  // Resynchronise on the next universal label's first four bytes.
+  const std::uint8_t* next = std::search(p + 1, end, kLabelPrefix, kLabelPrefix + 4);
+  stats.skipped_bytes += static_cast<std::uint64_t>(next - p);
+  noteAt(stats, static_cast<std::uint64_t>(p - data), std::to_string(next - p) + " bytes that begin no KLV set");
+  return next;
+}
+
+/// A length past the end: the last set cut short, or a damaged length. Looks for a later
+/// set from just after this label (a damaged length must not swallow it).
+const std::uint8_t* skipBadLength(const std::uint8_t* p, std::uint64_t at, const std::uint8_t* end, ReadStats& stats) {
+  const std::uint8_t* next = std::search(p + 16, end, kLabelPrefix, kLabelPrefix + 4);
+  if (next == end) {
+    stats.truncated_bytes += static_cast<std::uint64_t>(end - p);
+    noteAt(stats, at, "a KLV set cut short by the end of the data");
+  } else {
+    ++stats.malformed;
+    stats.skipped_bytes += static_cast<std::uint64_t>(next - p);
+    noteAt(stats, at, "a KLV set whose length runs past the next set");
+  }
+  return next;
+}
+
+}  // namespace
+
 std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, ReadStats& stats) {
   std::vector<ReadPacket> packets;
   const std::uint8_t* end = data + size;
-  auto note = [&stats](std::uint64_t at, const std::string& why) {
-    if (stats.notes.size() < InputDamage::kMaxNotes) stats.notes.push_back("byte " + std::to_string(at) + ": " + why);
-  };
   const std::uint8_t* p = data;
   while (p < end) {
-    const std::uint8_t prefix[4] = {0x06, 0x0E, 0x2B, 0x34};
     if (!isSmpteKey(p, end)) {
-      const auto left = static_cast<std::size_t>(end - p);
-      if (left < 16 && std::equal(p, p + std::min<std::size_t>(4, left), prefix)) {
-        stats.truncated_bytes += left;  // a last label, cut short
-        note(static_cast<std::uint64_t>(p - data), "a KLV set cut short by the end of the data");
-        break;
-      }
-      // Resynchronise on the next universal label's first four bytes.
-      const std::uint8_t* next = std::search(p + 1, end, prefix, prefix + 4);
-      stats.skipped_bytes += static_cast<std::uint64_t>(next - p);
-      note(static_cast<std::uint64_t>(p - data), std::to_string(next - p) + " bytes that begin no KLV set");
-      p = next;
+      p = skipToLabel(p, data, end, stats);
       continue;
     }
     const std::uint64_t at = static_cast<std::uint64_t>(p - data);
@@ -297,18 +341,7 @@ std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, 
     std::size_t length_size;
     const bool uas = std::equal(kUasLocalSetKey.begin(), kUasLocalSetKey.end(), p);
     if (!readLength(p + 16, end, length, length_size) || length > static_cast<std::uint64_t>(end - p - 16 - length_size)) {
-      // A length past the end: the last set cut short, or a damaged length. Look for
-      // a later set from just after this label (a damaged length must not swallow it).
-      const std::uint8_t* next = std::search(p + 16, end, prefix, prefix + 4);
-      if (next == end) {
-        stats.truncated_bytes += static_cast<std::uint64_t>(end - p);
-        note(at, "a KLV set cut short by the end of the data");
-      } else {
-        ++stats.malformed;
-        stats.skipped_bytes += static_cast<std::uint64_t>(next - p);
-        note(at, "a KLV set whose length runs past the next set");
-      }
-      p = next;
+      p = skipBadLength(p, at, end, stats);
       continue;
     }
     const std::uint8_t* value = p + 16 + length_size;
@@ -326,12 +359,12 @@ std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, 
         break;
       case SetResult::BadChecksum:
         ++stats.bad_checksum;
-        note(at, "ST 0601 packet with a wrong or missing checksum: not used");
+        noteAt(stats, at, "ST 0601 packet with a wrong or missing checksum: not used");
         p += 16;  // its length may be the damaged byte: look again right after the label
         break;
       case SetResult::Malformed:
         ++stats.malformed;
-        note(at, "ST 0601 packet whose items run past the set: not used");
+        noteAt(stats, at, "ST 0601 packet whose items run past the set: not used");
         p += 16;
         break;
     }

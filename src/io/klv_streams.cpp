@@ -56,30 +56,9 @@ double signedAngle(double deg) { return wrapDeg180(deg); }
 
 namespace {
 
-/// One packet's samples into @p streams (or refused with the reason), and what the
-/// producer said, for the consistency report.
-KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_path, const CameraConfig& camera,
-                          const GeoidModel& geoid, double previous_stamp, RecordedStreams& streams) {
-  const klv::UasPacket& k = read.packet;
-  const std::string where = klv_path + ": packet at byte " + std::to_string(read.offset);
-  KlvProducerView view;
-  view.offset = read.offset;
-  if (!k.time_us) {
-    streams.rejected_ins.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
-    streams.rejected_pod.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
-    view.stamp = previous_stamp;  // keeps the views in time order
-    view.problem = "no precision time stamp (tag 2)";
-    return view;
-  }
-  const double stamp = static_cast<double>(*k.time_us) * 1e-6;
-  view.stamp = stamp;
-  if (k.slant_range_m) view.slant_range_m = *k.slant_range_m;
-  if (k.frame_lat_deg && k.frame_lon_deg && (k.frame_hae_m || k.frame_msl_m)) {
-    const double height =
-        k.frame_hae_m ? *k.frame_hae_m : *k.frame_msl_m + geoid.undulation(*k.frame_lat_deg, *k.frame_lon_deg);
-    view.frame_centre = GeodeticPoint{*k.frame_lat_deg, *k.frame_lon_deg, height};
-  }
-
+/// The packet's platform pose as an INS sample, or refused naming the missing tag.
+void addInsSample(const klv::UasPacket& k, const std::string& where, double stamp, const GeoidModel& geoid,
+                  RecordedStreams& streams, KlvProducerView& view) {
   const char* ins_missing = !k.sensor_lat_deg || !k.sensor_lon_deg ? "no sensor latitude/longitude (tags 13, 14)"
                             : !k.sensor_hae_m && !k.sensor_msl_m  ? "no sensor height (tag 104, 75 or 15)"
                             : !k.platform_heading_deg             ? "no platform heading (tag 5)"
@@ -104,6 +83,12 @@ KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_pa
     if (streams.ins.size() > before) view.ins = s.pose;
     if (const char* problem = view.ins ? nullptr : sampleProblem(s)) view.problem = problem;
   }
+}
+
+/// The packet's sensor angles and field of view as a pod sample, or refused naming the
+/// missing tag.
+void addPodSample(const klv::UasPacket& k, const std::string& where, double stamp, const CameraConfig& camera,
+                  RecordedStreams& streams, KlvProducerView& view) {
   const char* pod_missing = !k.relative_azimuth_deg     ? "no sensor relative azimuth (tag 18)"
                             : !k.relative_elevation_deg ? "no sensor relative elevation (tag 19)"
                             : !k.hfov_deg || !(*k.hfov_deg > 0.0) ? "no horizontal field of view (tag 16)"
@@ -125,6 +110,34 @@ KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_pa
       view.problem = problem;
     }
   }
+}
+
+/// One packet's samples into @p streams (or refused with the reason), and what the
+/// producer said, for the consistency report.
+KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_path, const CameraConfig& camera,
+                          const GeoidModel& geoid, double previous_stamp, RecordedStreams& streams) {
+  const klv::UasPacket& k = read.packet;
+  const std::string where = klv_path + ": packet at byte " + std::to_string(read.offset);
+  KlvProducerView view;
+  view.offset = read.offset;
+  if (!k.time_us) {
+    streams.rejected_ins.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
+    streams.rejected_pod.add(where, "no precision time stamp (tag 2)", "no precision time stamp (tag 2)");
+    view.stamp = previous_stamp;  // keeps the views in time order
+    view.problem = "no precision time stamp (tag 2)";
+    return view;
+  }
+  const double stamp = static_cast<double>(*k.time_us) * 1e-6;
+  view.stamp = stamp;
+  if (k.slant_range_m) view.slant_range_m = *k.slant_range_m;
+  if (k.frame_lat_deg && k.frame_lon_deg && (k.frame_hae_m || k.frame_msl_m)) {
+    const double height =
+        k.frame_hae_m ? *k.frame_hae_m : *k.frame_msl_m + geoid.undulation(*k.frame_lat_deg, *k.frame_lon_deg);
+    view.frame_centre = GeodeticPoint{*k.frame_lat_deg, *k.frame_lon_deg, height};
+  }
+
+  addInsSample(k, where, stamp, geoid, streams, view);
+  addPodSample(k, where, stamp, camera, streams, view);
   return view;
 }
 

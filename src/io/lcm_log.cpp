@@ -331,21 +331,23 @@ std::string selectionLine(const StreamCensus& census, const char* role, const st
   return std::string(role) + " from '" + channel + "' (" + std::to_string(census.count(channel, type)) + " × " + type + ")";
 }
 
-}  // namespace
-
-std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamNames& names) {
-  LcmLogReader reader(path);
+/// The first pass over a log: which channels hold which types, their pose samples, and
+/// (from a pipe, read once) every event that may hold detections.
+struct LogScan {
   StreamCensus census;
   std::map<std::string, ChannelContents> channels;
-  // A pipe is read once: the records of every event that may be a detection, per channel.
   std::map<std::string, std::vector<DetectionRecord>> held;
+};
+
+LogScan scanLog(LcmLogReader& reader) {
+  LogScan scan;
   std::vector<DetectionRecord> records;
   LcmLogEvent e;
   while (reader.next(e)) {
     const std::string type = lcm_types::typeOf(e.data);
     const std::string channel(e.channel);
-    census.add(channel, type);
-    ChannelContents& c = channels[channel];
+    scan.census.add(channel, type);
+    ChannelContents& c = scan.channels[channel];
     auto here = [&] { return where(reader, e); };
     if (type == lcm_types::kIns) {
       const Maybe<InsSample> s = decodeIns(e.data.data(), e.data.size());
@@ -366,22 +368,17 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
     }
     if (!reader.rewindable() && type != lcm_types::kIns && type != lcm_types::kPod) {
       detectionRecords(e, records);
-      auto& list = held[channel];
+      auto& list = scan.held[channel];
       list.insert(list.end(), records.begin(), records.end());
     }
   }
-  const std::string ins = census.choose(lcm_types::kIns, names.ins, "channel", "--ins-channel", path);
-  const std::string pod = census.choose(lcm_types::kPod, names.pod, "channel", "--pod-channel", path);
-  const std::string det = census.choose(lcm_types::kDetections, names.detections, "channel", "--detections-channel", path);
+  return scan;
+}
 
-  auto input = std::make_unique<LcmLogInput>();
-  RecordedStreams& s = input->streams;
-  s.ins = std::move(channels[ins].poses.ins);
-  s.rejected_ins = std::move(channels[ins].poses.rejected_ins);
-  refuseOtherTypes(census, ins, lcm_types::kIns, channels[ins], s.rejected_ins);
-  s.pod = std::move(channels[pod].poses.pod);
-  s.rejected_pod = std::move(channels[pod].poses.rejected_pod);
-  refuseOtherTypes(census, pod, lcm_types::kPod, channels[pod], s.rejected_pod);
+/// A log without valid INS or pod samples, or without detections, on the chosen channels
+/// is an error naming what the log holds.
+void requireStreams(const std::string& path, const RecordedStreams& s, const StreamCensus& census,
+                    const std::string& ins, const std::string& pod, const std::string& det) {
   if (s.ins.empty() || s.pod.empty()) {
     const bool no_ins = s.ins.empty();
     const StreamRejections& r = no_ins ? s.rejected_ins : s.rejected_pod;
@@ -394,6 +391,28 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
     throw InputError(path + ": no " + std::string(lcm_types::kDetections) + " messages on channel '" + det +
                      "'; the log holds " + census.describe());
   }
+}
+
+}  // namespace
+
+std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamNames& names) {
+  LcmLogReader reader(path);
+  LogScan scan = scanLog(reader);
+  const StreamCensus& census = scan.census;
+  auto& channels = scan.channels;
+  const std::string ins = census.choose(lcm_types::kIns, names.ins, "channel", "--ins-channel", path);
+  const std::string pod = census.choose(lcm_types::kPod, names.pod, "channel", "--pod-channel", path);
+  const std::string det = census.choose(lcm_types::kDetections, names.detections, "channel", "--detections-channel", path);
+
+  auto input = std::make_unique<LcmLogInput>();
+  RecordedStreams& s = input->streams;
+  s.ins = std::move(channels[ins].poses.ins);
+  s.rejected_ins = std::move(channels[ins].poses.rejected_ins);
+  refuseOtherTypes(census, ins, lcm_types::kIns, channels[ins], s.rejected_ins);
+  s.pod = std::move(channels[pod].poses.pod);
+  s.rejected_pod = std::move(channels[pod].poses.rejected_pod);
+  refuseOtherTypes(census, pod, lcm_types::kPod, channels[pod], s.rejected_pod);
+  requireStreams(path, s, census, ins, pod, det);
   s.detections_source = path;
   s.ins_source = path + " channel '" + ins + "'";
   s.pod_source = path + " channel '" + pod + "'";
@@ -406,7 +425,7 @@ std::unique_ptr<RecordedInput> openLcmLog(const std::string& path, const StreamN
   input->channel = det;
   if (!reader.rewindable()) {
     input->held = true;
-    s.detections = std::move(held[det]);
+    s.detections = std::move(scan.held[det]);
   }
   return input;
 }

@@ -43,25 +43,35 @@ ObservationColumns observationColumns(const CsvReader& table, bool require_truth
   return c;
 }
 
-ObservationRecord parseObservation(const CsvReader& table, const ObservationColumns& c, const CsvRow& row) {
-  ObservationRecord record;
+namespace {
+
+/// The row's line and id, or why the row cannot be read at all (the record's parse_error).
+bool rowUsable(const CsvReader& table, const ObservationColumns& c, const CsvRow& row, ObservationRecord& record) {
   record.line = row.line;
   if (row.error) {
     record.parse_error = row.error;
-    return record;
+    return false;
   }
   if (c.id < row.fields.size()) {
     record.id = std::string(printableField(row.fields[c.id]));
     if (record.id.empty() && !row.fields[c.id].empty()) {
       record.parse_error = "column 'id': not printable text of at most 64 bytes";
-      return record;
+      return false;
     }
   }
   if (!table.complete(row)) {
     record.parse_error = "expected " + std::to_string(table.header().size()) + " fields, found " +
                          std::to_string(row.fields.size());
-    return record;
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+ObservationRecord parseObservation(const CsvReader& table, const ObservationColumns& c, const CsvRow& row) {
+  ObservationRecord record;
+  if (!rowUsable(table, c, row, record)) return record;
   auto number = [&](std::size_t column, double& into) {
     if (!record.parse_error.empty()) return;
     const auto value = parseNumber(row.fields[column]);

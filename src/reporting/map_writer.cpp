@@ -115,6 +115,26 @@ std::size_t MapWriter::expectedGeojsonBytes() const {
   return 32 * points + 4096 * (targets_.size() + truth_.size() + 1);
 }
 
+namespace {
+
+/// A list of [lon,lat] from elements that get(element) turns into (lat, lon).
+template <class List, class Get>
+void appendCoordinates(std::string& j, const List& list, Get get) {
+  j += '[';
+  bool first_point = true;
+  for (const auto& element : list) {
+    if (!first_point) j += ',';
+    first_point = false;
+    const auto [lat, lon] = get(element);
+    appendCoordinate(j, lon, lat);
+  }
+  j += ']';
+}
+
+std::pair<double, double> latLonOf(const GeodeticPoint& p) { return {p.lat_deg, p.lon_deg}; }
+
+}  // namespace
+
 std::string MapWriter::geojson() const {
   std::string j;
   j.reserve(expectedGeojsonBytes());  // written in place: the estimates are most of its megabytes
@@ -132,20 +152,16 @@ std::string MapWriter::geojson() const {
     j += properties;
     j += "}}";
   };
-  // A list of [lon,lat] from elements that get(element) turns into (lat, lon).
-  auto coordinates = [&](const auto& list, auto get) {
-    j += '[';
-    bool first_point = true;
-    for (const auto& element : list) {
-      if (!first_point) j += ',';
-      first_point = false;
-      const auto [lat, lon] = get(element);
-      appendCoordinate(j, lon, lat);
-    }
-    j += ']';
-  };
   appendPlatformGeojson(begin_feature, end_feature, j);
-  const auto geodetic = [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); };
+  appendTruthGeojson(begin_feature, end_feature, j);
+  appendTargetsGeojson(begin_feature, end_feature, j);
+  appendTracksGeojson(begin_feature, end_feature, j);
+  j += "\n]}\n";
+  return j;
+}
+
+void MapWriter::appendTruthGeojson(const std::function<void(const char*)>& begin_feature,
+                                   const std::function<void(const std::string&)>& end_feature, std::string& j) const {
   for (const auto& [id, points] : truth_) {
     if (points.size() == 1) {
       begin_feature("Point");
@@ -154,17 +170,22 @@ std::string MapWriter::geojson() const {
                   "\",\"marker-color\":\"#00a000\",\"marker-symbol\":\"cross\"");
     } else {
       begin_feature("LineString");
-      coordinates(points, geodetic);
+      appendCoordinates(j, points, latLonOf);
       end_feature("\"kind\":\"truth_track\",\"target_id\":" + std::to_string(id) + ",\"name\":\"truth track " +
                   std::to_string(id) + "\",\"stroke\":\"#00a000\"");
     }
   }
+}
+
+void MapWriter::appendTargetsGeojson(const std::function<void(const char*)>& begin_feature,
+                                     const std::function<void(const std::string&)>& end_feature,
+                                     std::string& j) const {
   for (const auto& [id, target] : targets_) {
     if (id == ProcessReport::kOtherTargets) continue;  // (ids beyond the first kMaxTargets: not drawn)
     // Each estimate once: individual points when the run is short, else the thinned set.
     if (!individual()) {
       begin_feature("MultiPoint");
-      coordinates(target.thinned, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
+      appendCoordinates(j, target.thinned, [](const std::array<double, 3>& p) { return std::pair(p[0], p[1]); });
       end_feature("\"kind\":\"estimates\",\"target_id\":" + std::to_string(id) + ",\"count\":" +
                   std::to_string(target.count) + ",\"every\":" + std::to_string(target.every) + ",\"name\":\"target " +
                   std::to_string(id) + " estimates (" + thinningNote(target.every, target.count) + ")\"");
@@ -172,7 +193,7 @@ std::string MapWriter::geojson() const {
     const Mean m = meanOf(target);
     begin_feature("Polygon");
     j += '[';
-    coordinates(circleAround({m.lat, m.lon, 0.0}, m.cep95), geodetic);
+    appendCoordinates(j, circleAround({m.lat, m.lon, 0.0}, m.cep95), latLonOf);
     j += ']';
     end_feature("\"kind\":\"mean_estimate_cep95\",\"target_id\":" + std::to_string(id) + ",\"cep95_m\":" + fixed(m.cep95, 2) +
                 ",\"name\":\"target " + std::to_string(id) + " mean estimate, mean CEP95 circle\"");
@@ -188,9 +209,6 @@ std::string MapWriter::geojson() const {
       end_feature(props);
     }
   }
-  appendTracksGeojson(begin_feature, end_feature, j);
-  j += "\n]}\n";
-  return j;
 }
 
 void MapWriter::appendPlatformGeojson(const std::function<void(const char*)>& begin_feature,
@@ -290,35 +308,39 @@ std::string MapWriter::kml() const {
         k += "</coordinates></LineString></Placemark>\n";
       }
     }
-    const Mean m = meanOf(target);
-    k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
-         " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>" +
-         kmlLine(circleAround({m.lat, m.lon, 0.0}, m.cep95));
-    k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
-    if (individual()) {
-      for (const auto& e : target.individual) {
-        k += "<Placemark><TimeStamp><when>" + isoTime(e.stamp, 3) +
-             "</when></TimeStamp><styleUrl>#estimate</styleUrl><description>stamp ";
-        appendStamp(k, e.stamp);
-        k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
-             "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat) + "</coordinates></Point></Placemark>\n";
-      }
-    } else {
-      // A tenth of the GeoJSON's points: Google Earth is slow with many placemarks.
-      const std::size_t step = std::max<std::size_t>(1, (target.thinned.size() * 10 + max_thinned_ - 1) / max_thinned_);
-      k += "<Placemark><name>estimates (" + thinningNote(target.every * step, target.count) +
-           ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
-      for (std::size_t i = 0; i < target.thinned.size(); i += step) {
-        const auto& [lat, lon, stamp] = target.thinned[i];
-        k += "<Point><coordinates>" + kmlCoordinate(lon, lat) + "</coordinates></Point>";
-      }
-      k += "</MultiGeometry></Placemark>\n";
-    }
+    appendEstimatesKml(target, k);
     appendTrackKml(id, k);
     k += "</Folder>\n";
   }
   k += "</Document></kml>\n";
   return k;
+}
+
+void MapWriter::appendEstimatesKml(const Target& target, std::string& k) const {
+  const Mean m = meanOf(target);
+  k += "<Placemark><name>mean estimate, 95 % circle " + fixed(m.cep95, 1) +
+       " m</name><styleUrl>#cep</styleUrl><Polygon><outerBoundaryIs><LinearRing><coordinates>" +
+       kmlLine(circleAround({m.lat, m.lon, 0.0}, m.cep95));
+  k += "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark>\n";
+  if (individual()) {
+    for (const auto& e : target.individual) {
+      k += "<Placemark><TimeStamp><when>" + isoTime(e.stamp, 3) +
+           "</when></TimeStamp><styleUrl>#estimate</styleUrl><description>stamp ";
+      appendStamp(k, e.stamp);
+      k += ", CEP95 " + fixed(e.cep95, 1) + " m" + (e.error ? ", error " + fixed(*e.error, 2) + " m" : "") +
+           "</description><Point><coordinates>" + kmlCoordinate(e.lon, e.lat) + "</coordinates></Point></Placemark>\n";
+    }
+  } else {
+    // A tenth of the GeoJSON's points: Google Earth is slow with many placemarks.
+    const std::size_t step = std::max<std::size_t>(1, (target.thinned.size() * 10 + max_thinned_ - 1) / max_thinned_);
+    k += "<Placemark><name>estimates (" + thinningNote(target.every * step, target.count) +
+         ")</name><styleUrl>#estimate</styleUrl><MultiGeometry>";
+    for (std::size_t i = 0; i < target.thinned.size(); i += step) {
+      const auto& [lat, lon, stamp] = target.thinned[i];
+      k += "<Point><coordinates>" + kmlCoordinate(lon, lat) + "</coordinates></Point>";
+    }
+    k += "</MultiGeometry></Placemark>\n";
+  }
 }
 
 void MapWriter::appendTrackKml(std::int64_t id, std::string& k) const {

@@ -105,21 +105,8 @@ void appendErrors(std::string& j, const ProcessReport& report) {
   });
 }
 
-}  // namespace
-
-std::string plotDataJson(const ProcessReport& report, const MapWriter& map, const ErrorSamples& samples,
-                         const FilteredAttitudes* filter, const std::vector<KlvConsistency>* klv) {
-  std::string j = "{";
-  appendErrors(j, report);
-  j += ",\n\"error_vs_range\":{\"every\":" + std::to_string(samples.every()) + ",\"points\":";
-  list(j, samples.points(), [&](const std::array<double, 2>& p) { tuple(j, {{p[0], 1}, {p[1], 3}}); });
-  j += "},\n\"platform\":";
-  list(j, map.platformTrack(), [&](const std::array<double, 5>& p) { latLon(j, p[1], p[2]); });
-  double t0 = INFINITY;
-  for (const auto& [id, target] : map.targets()) {
-    if (!target.thinned.empty()) t0 = std::min(t0, target.thinned.front()[2]);
-  }
-  j += ",\n\"start_time\":\"" + (std::isfinite(t0) ? isoTime(t0, 1) : std::string()) + "\"";
+/// Each target's thinned detections, times from @p t0 (at most kPlotTargets targets).
+void appendTargets(std::string& j, const MapWriter& map, double t0) {
   j += ",\n\"targets\":[";
   bool first = true;
   std::size_t drawn = 0;
@@ -142,49 +129,72 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
     j += '}';
   }
   j += "]";
+}
+
+/// The line-of-sight filter's measured and filtered attitudes.
+void appendFilter(std::string& j, const FilteredAttitudes& filter) {
+  const std::size_t step = stepFor(filter.stamps.size(), 5000);
+  j += ",\n\"filter\":{\"t\":";
+  const double f0 = filter.stamps.front();
+  list(j, filter.stamps, [&](double t) { number(j, t - f0, 3); }, step);
+  for (const auto& [name, series] : {std::pair{"measured", &filter.measured}, std::pair{"filtered", &filter.attitudes}}) {
+    j += ",\"" + std::string(name) + "\":";
+    list(j, *series, [&](const LosAttitude& a) {
+      tuple(j, {{a.heading_deg, 5}, {a.pitch_deg, 5}, {a.roll_deg, 5}});
+    }, step);
+  }
+  j += '}';
+}
+
+/// The producer's frame centre against ours, per packet (t, distance, slant difference).
+void appendKlv(std::string& j, const std::vector<KlvConsistency>& klv) {
+  std::vector<const KlvConsistency*> rows;
+  for (const auto& r : klv) {
+    if (r.distance_m || r.slant_difference_m) rows.push_back(&r);
+  }
+  const double k0 = klv.front().stamp;
+  j += ",\n\"klv\":";
+  auto optional = [&j](const std::optional<double>& v) {
+    j += ',';
+    if (v && std::isfinite(*v)) {
+      appendFixed(j, *v, 3);
+    } else {
+      j += "null";  // not given by this packet
+    }
+  };
+  list(j, rows, [&](const KlvConsistency* r) {
+    j += '[';
+    number(j, r->stamp - k0, 3);
+    optional(r->distance_m);
+    optional(r->slant_difference_m);
+    j += ']';
+  }, stepFor(rows.size(), 5000));
+}
+
+}  // namespace
+
+std::string plotDataJson(const ProcessReport& report, const MapWriter& map, const ErrorSamples& samples,
+                         const FilteredAttitudes* filter, const std::vector<KlvConsistency>* klv) {
+  std::string j = "{";
+  appendErrors(j, report);
+  j += ",\n\"error_vs_range\":{\"every\":" + std::to_string(samples.every()) + ",\"points\":";
+  list(j, samples.points(), [&](const std::array<double, 2>& p) { tuple(j, {{p[0], 1}, {p[1], 3}}); });
+  j += "},\n\"platform\":";
+  list(j, map.platformTrack(), [&](const std::array<double, 5>& p) { latLon(j, p[1], p[2]); });
+  double t0 = INFINITY;
+  for (const auto& [id, target] : map.targets()) {
+    if (!target.thinned.empty()) t0 = std::min(t0, target.thinned.front()[2]);
+  }
+  j += ",\n\"start_time\":\"" + (std::isfinite(t0) ? isoTime(t0, 1) : std::string()) + "\"";
+  appendTargets(j, map, t0);
   perTarget(
       j, "truth", map.truth(), [](const std::vector<GeodeticPoint>& points) -> const auto& { return points; },
       [](const GeodeticPoint& p) { return std::pair(p.lat_deg, p.lon_deg); });
   perTarget(
       j, "tracks", map.trackLines(), [](const MapWriter::TrackLine& track) -> const auto& { return track.points; },
       [](const std::array<double, 3>& p) { return std::pair(p[1], p[2]); });
-  if (filter && !filter->stamps.empty()) {
-    const std::size_t step = stepFor(filter->stamps.size(), 5000);
-    j += ",\n\"filter\":{\"t\":";
-    const double f0 = filter->stamps.front();
-    list(j, filter->stamps, [&](double t) { number(j, t - f0, 3); }, step);
-    for (const auto& [name, series] : {std::pair{"measured", &filter->measured}, std::pair{"filtered", &filter->attitudes}}) {
-      j += ",\"" + std::string(name) + "\":";
-      list(j, *series, [&](const LosAttitude& a) {
-        tuple(j, {{a.heading_deg, 5}, {a.pitch_deg, 5}, {a.roll_deg, 5}});
-      }, step);
-    }
-    j += '}';
-  }
-  if (klv && !klv->empty()) {
-    // The producer's frame centre against ours, per packet (t, distance, slant difference).
-    std::vector<const KlvConsistency*> rows;
-    for (const auto& r : *klv) {
-      if (r.distance_m || r.slant_difference_m) rows.push_back(&r);
-    }
-    const double k0 = klv->front().stamp;
-    j += ",\n\"klv\":";
-    auto optional = [&j](const std::optional<double>& v) {
-      j += ',';
-      if (v && std::isfinite(*v)) {
-        appendFixed(j, *v, 3);
-      } else {
-        j += "null";  // not given by this packet
-      }
-    };
-    list(j, rows, [&](const KlvConsistency* r) {
-      j += '[';
-      number(j, r->stamp - k0, 3);
-      optional(r->distance_m);
-      optional(r->slant_difference_m);
-      j += ']';
-    }, stepFor(rows.size(), 5000));
-  }
+  if (filter && !filter->stamps.empty()) appendFilter(j, *filter);
+  if (klv && !klv->empty()) appendKlv(j, *klv);
   j += "}\n";
   return j;
 }

@@ -139,6 +139,19 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
        << fixed(100 * g.rel_errors.percentile(95), 3) << " %; " << fixed(100.0 * g.inside_cep95 / g.errors_m.size(), 1)
        << " % of errors inside their reported 95 % circle.\n\n";
   }
+  appendPerTargetMarkdown(md);
+  if (const std::string a = tracks_ ? trackAccuracyMarkdown(*tracks_) : ""; !a.empty()) md << "\n" << a;
+  if (filtered_) appendFilterMarkdown(md);
+  appendStreamsMarkdown(md);
+  if (!reasons_.empty()) {
+    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
+    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
+  }
+  return md.str();
+}
+
+void ProcessReport::appendPerTargetMarkdown(std::ostream& md) {
+  const auto& g = overall();
   md << "## Per target\n\n| target | detections" << statusColumns()
      << " | median error m | p95 error m | median rel. | p95 rel. |\n|---:|---:|" << alignedRight(kStatusCount + 4) << "\n";
   for (const auto& [id, t] : targets_) {
@@ -164,28 +177,23 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
          << fixed(100 * bin.rel_errors.percentile(95), 3) << " % |\n";
     }
   }
-  if (const std::string a = tracks_ ? trackAccuracyMarkdown(*tracks_) : ""; !a.empty()) md << "\n" << a;
-  if (filtered_) {
-    md << "\n## Line-of-sight filter\n\nModel " << filterModelName(filter_.model) << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
-       << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
-       << fixed(100 * nis_.inside_95, 1) << " % inside the 95 % bound, over " << nis_.count << " axis updates.\n";
-    if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
-      const auto& u = *unfiltered_;
-      md << "\n| | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|\n"
-         << "| without filter | " << fixed(u.errors_m.percentile(50), 2) << " | "
-         << fixed(u.errors_m.percentile(95), 2) << " | " << fixed(100 * u.rel_errors.percentile(50), 3)
-         << " % | " << fixed(100 * u.rel_errors.percentile(95), 3) << " % |\n"
-         << "| with filter | " << fixed(g.errors_m.percentile(50), 2) << " | "
-         << fixed(g.errors_m.percentile(95), 2) << " | " << fixed(100 * g.rel_errors.percentile(50), 3)
-         << " % | " << fixed(100 * g.rel_errors.percentile(95), 3) << " % |\n";
-    }
+}
+
+void ProcessReport::appendFilterMarkdown(std::ostream& md) {
+  const auto& g = overall();
+  md << "\n## Line-of-sight filter\n\nModel " << filterModelName(filter_.model) << (filter_.adaptive ? ", adaptive (Sage-Husa)" : "")
+     << ", window " << filter_.window << ". Consistency: mean NIS " << fixed(nis_.mean, 2) << " (ideally 1), "
+     << fixed(100 * nis_.inside_95, 1) << " % inside the 95 % bound, over " << nis_.count << " axis updates.\n";
+  if (unfiltered_ && !unfiltered_->errors_m.empty() && !g.errors_m.empty()) {
+    const auto& u = *unfiltered_;
+    md << "\n| | median error m | p95 error m | median rel. | p95 rel. |\n|---|---:|---:|---:|---:|\n"
+       << "| without filter | " << fixed(u.errors_m.percentile(50), 2) << " | "
+       << fixed(u.errors_m.percentile(95), 2) << " | " << fixed(100 * u.rel_errors.percentile(50), 3)
+       << " % | " << fixed(100 * u.rel_errors.percentile(95), 3) << " % |\n"
+       << "| with filter | " << fixed(g.errors_m.percentile(50), 2) << " | "
+       << fixed(g.errors_m.percentile(95), 2) << " | " << fixed(100 * g.rel_errors.percentile(50), 3)
+       << " % | " << fixed(100 * g.rel_errors.percentile(95), 3) << " % |\n";
   }
-  appendStreamsMarkdown(md);
-  if (!reasons_.empty()) {
-    md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
-    for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
-  }
-  return md.str();
 }
 
 void ProcessReport::appendStreamsMarkdown(std::ostream& md) const {

@@ -281,6 +281,69 @@ struct Feeder {
   }
 };
 
+/// Collects the WARN-or-worse messages of a Geolocator's and a FrameChain's diagnostics
+/// while a flight runs.
+class DiagnosticsWatcher {
+ public:
+  DiagnosticsWatcher(Outputs& out, std::string geolocator, std::string chain)
+      : thread_([this, &out, geolocator, chain] {
+          while (running_) {
+            if (auto d = out.diagnostic(geolocator)) {
+              if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN && (messages.empty() || messages.back() != d->message)) {
+                messages.push_back(d->message);
+              }
+            }
+            if (auto d = out.diagnostic(chain)) {
+              if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN) chain_messages.push_back(d->message);
+            }
+            ros::WallDuration(0.05).sleep();
+          }
+        }) {}
+  ~DiagnosticsWatcher() { stop(); }
+  void stop() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+  }
+  std::vector<std::string> messages, chain_messages;
+
+ private:
+  std::atomic<bool> running_{true};
+  std::thread thread_;
+};
+
+/// The results around an INS gap (2–3.5 s) and a pod gap (4.5–5.5 s), per image time.
+struct GapCounts {
+  std::size_t ok_before = 0, ok_after = 0, no_pose_ins = 0, no_pose_pod = 0, other = 0, gap_images = 0;
+};
+
+GapCounts countAroundGaps(const Outputs& out, double t0, double margin) {
+  GapCounts n;
+  for (const auto& r : out.results) {
+    const double t = seconds(r->header.stamp) - t0;
+    for (const auto& g : r->targets) {
+      EXPECT_TRUE(std::isfinite(g.lat_deg) && std::isfinite(g.lon_deg) && std::isfinite(g.cep95_m));
+      const bool in_ins_gap = t > 2.0 + margin && t < 3.5 - margin;
+      const bool in_pod_gap = t > 4.5 + margin && t < 5.5 - margin;
+      if (in_ins_gap) {
+        n.no_pose_ins += g.status == TargetGeolocation::NO_POSE;
+      } else if (in_pod_gap) {
+        n.no_pose_pod += g.status == TargetGeolocation::NO_POSE;
+      } else if (t < 2.0 - 0.01 && g.status == TargetGeolocation::OK) {
+        ++n.ok_before;
+      } else if (t > 5.5 + margin && g.status == TargetGeolocation::OK) {
+        ++n.ok_after;
+      } else if (!(t >= 1.99 && t <= 5.5 + margin)) {
+        ++n.other;
+      }
+    }
+  }
+  for (const auto& r : out.results) {
+    const double t = seconds(r->header.stamp) - t0;
+    if ((t > 2.0 + margin && t < 3.5 - margin) || (t > 4.5 + margin && t < 5.5 - margin)) n.gap_images += r->targets.size();
+  }
+  return n;
+}
+
 TEST(Faults, InsThenPodStopAndResume) {
   const Flight flight(7.0);
   ros::NodeHandle nh("faults");
@@ -294,62 +357,27 @@ TEST(Faults, InsThenPodStopAndResume) {
   ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
 
   // Watch the diagnostics while the flight runs: an error naming the stale stream.
-  std::vector<std::string> messages, chain_messages;
-  std::atomic<bool> running{true};
-  std::thread watcher([&] {
-    while (running) {
-      if (auto d = out.diagnostic("faults_geolocator")) {
-        if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN &&
-            (messages.empty() || messages.back() != d->message)) {
-          messages.push_back(d->message);
-        }
-      }
-      if (auto d = out.diagnostic("faults_frame_chain")) {
-        if (d->level >= diagnostic_msgs::DiagnosticStatus::WARN) chain_messages.push_back(d->message);
-      }
-      ros::WallDuration(0.05).sleep();
-    }
-  });
+  DiagnosticsWatcher watcher(out, "faults_geolocator", "faults_frame_chain");
   const std::size_t published = feed.run(flight.sim, {2.0, 3.5}, {4.5, 5.5});
   ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0)) << out.located() << " of " << published;
-  running = false;
-  watcher.join();
+  watcher.stop();
+  const std::vector<std::string>& messages = watcher.messages;
+  const std::vector<std::string>& chain_messages = watcher.chain_messages;
 
   // Per image: OK before, NO_POSE in each gap (beyond max_gap_s of its edges), OK after.
   const double t0 = flight.sim.ins.front().stamp;
   const double margin = flight.sim.config.time_matching.max_gap_s + 0.05;
-  std::size_t ok_before = 0, ok_after = 0, no_pose_ins = 0, no_pose_pod = 0, other = 0;
   std::lock_guard<std::mutex> lock(out.mutex);
-  for (const auto& r : out.results) {
-    const double t = seconds(r->header.stamp) - t0;
-    for (const auto& g : r->targets) {
-      ASSERT_TRUE(std::isfinite(g.lat_deg) && std::isfinite(g.lon_deg) && std::isfinite(g.cep95_m));
-      const bool in_ins_gap = t > 2.0 + margin && t < 3.5 - margin;
-      const bool in_pod_gap = t > 4.5 + margin && t < 5.5 - margin;
-      if (in_ins_gap) {
-        no_pose_ins += g.status == TargetGeolocation::NO_POSE;
-      } else if (in_pod_gap) {
-        no_pose_pod += g.status == TargetGeolocation::NO_POSE;
-      } else if (t < 2.0 - 0.01 && g.status == TargetGeolocation::OK) {
-        ++ok_before;
-      } else if (t > 5.5 + margin && g.status == TargetGeolocation::OK) {
-        ++ok_after;
-      } else if (!(t >= 1.99 && t <= 5.5 + margin)) {
-        ++other;
-      }
-    }
-  }
+  const GapCounts n = countAroundGaps(out, t0, margin);
+  const std::size_t ok_before = n.ok_before, ok_after = n.ok_after, no_pose_ins = n.no_pose_ins,
+                    no_pose_pod = n.no_pose_pod, other = n.other;
   EXPECT_GT(ok_before, 100u);
   EXPECT_GT(no_pose_ins, 100u);
   EXPECT_GT(no_pose_pod, 40u);
   EXPECT_GT(ok_after, 100u) << "results resume after the streams do";
   EXPECT_EQ(other, 0u);
   // No detection inside a gap was located: every one in it is NO_POSE.
-  std::size_t gap_images = 0;
-  for (const auto& r : out.results) {
-    const double t = seconds(r->header.stamp) - t0;
-    if ((t > 2.0 + margin && t < 3.5 - margin) || (t > 4.5 + margin && t < 5.5 - margin)) gap_images += r->targets.size();
-  }
+  const std::size_t gap_images = n.gap_images;
   EXPECT_EQ(no_pose_ins + no_pose_pod, gap_images);
   bool said_stale = false;
   for (const auto& m : messages) said_stale |= m.find("stale") != std::string::npos;
@@ -596,6 +624,43 @@ TEST(ClickedPixel, APixelAtAnImageStampIsLocatedExactlyAsTheDetectorsDetectionTh
   expectServicesAgree(flight, "/click", stamps, expected);
 }
 
+/// Every third image of @p out through the core with the camera of @p k and its focal
+/// length (no TF here: the chain of the matched messages, which is the core's own);
+/// returns how many located targets were compared.
+std::size_t compareWithCameraInfo(const Flight& flight, Outputs& out, const sensor_msgs::CameraInfo& k) {
+  const double pitch = flight.sim.config.camera.pixel_pitch_mm[0];
+  // The same images through the core with that camera and 70 mm (no TF here: the chain
+  // of the matched messages, which is the core's own).
+  Config config = flight.sim.config;
+  double focal = 0.0;
+  config.camera = cameraFromIntrinsics({static_cast<int>(k.width), static_cast<int>(k.height), k.K[0], k.K[4], k.K[2],
+                                        k.K[5], {k.D[0], k.D[1], k.D[2], k.D[3], k.D[4]}},
+                                       pitch, focal);
+  EXPECT_NEAR(focal, 70.0, 1e-9);
+  const Geolocator core(config, loadGeoidGrids(config));
+  PoseTimeline timeline(config, PoseTimeline::LineOfSight::None);
+  for (const InsSample& s : flight.sim.ins) timeline.addIns(s);
+  for (const PodSample& s : flight.sim.pod) timeline.addPod(s);
+  std::size_t compared = 0;
+  std::unique_lock<std::mutex> lock(out.mutex);
+  for (std::size_t i = 0; i < out.results.size(); i += 3) {
+    ImagePose image = timeline.at(seconds(out.results[i]->header.stamp), true);
+    EXPECT_TRUE(image.ok());
+    if (!image.ok()) continue;
+    image.pod.focal_mm = focal;
+    const PoseGeometry pose = poseGeometry(core, image);
+    for (const TargetGeolocation& g : out.results[i]->targets) {
+      const Geolocation expected = core.locate(pose, {g.u_px, g.v_px});
+      EXPECT_EQ(g.status, static_cast<int>(expected.status));
+      if (!expected.ok()) continue;
+      EXPECT_NEAR(g.lat_deg, expected.lat_deg, 1e-9);
+      EXPECT_NEAR(g.lon_deg, expected.lon_deg, 1e-9);
+      ++compared;
+    }
+  }
+  return compared;
+}
+
 TEST(CameraInfo, ItsKAndDReplaceTheConfiguredCameraAndThePodsFocalLength) {
   const Flight flight(2.0);
   ros::NodeHandle nh("camera_info");
@@ -624,35 +689,7 @@ TEST(CameraInfo, ItsKAndDReplaceTheConfiguredCameraAndThePodsFocalLength) {
   ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0));
   info.publish(junk);
 
-  // The same images through the core with that camera and 70 mm (no TF here: the chain
-  // of the matched messages, which is the core's own).
-  Config config = flight.sim.config;
-  double focal = 0.0;
-  config.camera = cameraFromIntrinsics({static_cast<int>(k.width), static_cast<int>(k.height), k.K[0], k.K[4], k.K[2],
-                                        k.K[5], {k.D[0], k.D[1], k.D[2], k.D[3], k.D[4]}},
-                                       pitch, focal);
-  ASSERT_NEAR(focal, 70.0, 1e-9);
-  const Geolocator core(config, loadGeoidGrids(config));
-  PoseTimeline timeline(config, PoseTimeline::LineOfSight::None);
-  for (const InsSample& s : flight.sim.ins) timeline.addIns(s);
-  for (const PodSample& s : flight.sim.pod) timeline.addPod(s);
-  std::size_t compared = 0;
-  std::unique_lock<std::mutex> lock(out.mutex);
-  for (std::size_t i = 0; i < out.results.size(); i += 3) {
-    ImagePose image = timeline.at(seconds(out.results[i]->header.stamp), true);
-    ASSERT_TRUE(image.ok());
-    image.pod.focal_mm = focal;
-    const PoseGeometry pose = poseGeometry(core, image);
-    for (const TargetGeolocation& g : out.results[i]->targets) {
-      const Geolocation expected = core.locate(pose, {g.u_px, g.v_px});
-      ASSERT_EQ(g.status, static_cast<int>(expected.status));
-      if (!expected.ok()) continue;
-      EXPECT_NEAR(g.lat_deg, expected.lat_deg, 1e-9);
-      EXPECT_NEAR(g.lon_deg, expected.lon_deg, 1e-9);
-      ++compared;
-    }
-  }
-  lock.unlock();
+  const std::size_t compared = compareWithCameraInfo(flight, out, k);
   EXPECT_GT(compared, 50u);
   // The uncalibrated CameraInfo (K all zero) was refused and said.
   ASSERT_TRUE(waitFor([&] {
@@ -710,15 +747,44 @@ TEST(PixelViewer, AClickOnTheShownImageIsPublishedWithItsStampAndTheAnswerDrawnT
   EXPECT_LT(arm[2], 80);
 }
 
-TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
-  ros::NodeHandle nh("standard");
-  const std::string job = "/standard/standard_inputs";
+/// An Imu message at @p t whose orientation has REP-103 yaw @p yaw_deg (about up,
+/// counter-clockwise from east: 90° faces north, 80° is heading 10°).
+sensor_msgs::Imu imuFacing(double t, double yaw_deg) {
+  sensor_msgs::Imu m;
+  m.header.stamp = ros::Time(t);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
+  m.orientation.w = q.w();
+  m.orientation.x = q.x();
+  m.orientation.y = q.y();
+  m.orientation.z = q.z();
+  return m;
+}
+
+/// A NavSatFix with a fix at @p t.
+sensor_msgs::NavSatFix fixAt(double t, double lat_deg, double lon_deg, double altitude_m) {
+  sensor_msgs::NavSatFix f;
+  f.header.stamp = ros::Time(t);
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f.latitude = lat_deg;
+  f.longitude = lon_deg;
+  f.altitude = altitude_m;
+  return f;
+}
+
+/// A three-axis turret's joint names and signs, and a fixed focal length, for @p job.
+void setTurretJoints(const std::string& job) {
   ros::param::set(job + "/pan_joint", std::string("turret_yaw"));
   ros::param::set(job + "/tilt_joint", std::string("turret_pitch"));
   ros::param::set(job + "/pan_sign", -1.0);
   ros::param::set(job + "/roll_joint", std::string("turret_roll"));  // a three-axis gimbal
   ros::param::set(job + "/roll_sign", -1.0);
   ros::param::set(job + "/focal_mm", 50.0);
+}
+
+TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
+  ros::NodeHandle nh("standard");
+  const std::string job = "/standard/standard_inputs";
+  setTurretJoints(job);
   StandardInputs inputs(nh, ros::NodeHandle(job), "standard_inputs");
   std::mutex mutex;
   std::vector<InsSolution::ConstPtr> ins;
@@ -737,23 +803,8 @@ TEST(StandardInputs, NavSatFixImuAndJointStateBecomeInsSolutionAndPodState) {
   ASSERT_TRUE(waitFor([&] { return fix.getNumSubscribers() > 0 && imu.getNumSubscribers() > 0 &&
                                    joints.getNumSubscribers() > 0 && ins_sub.getNumPublishers() > 0 &&
                                    pod_sub.getNumPublishers() > 0; }, 5.0));
-  // REP-103 yaw (about up, counter-clockwise from east): 90° faces north, 80° heading 10°.
-  auto imuAt = [&](double t, double yaw_deg) {
-    sensor_msgs::Imu m;
-    m.header.stamp = ros::Time(t);
-    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw_deg * M_PI / 180.0, Eigen::Vector3d::UnitZ()));
-    m.orientation.w = q.w();
-    m.orientation.x = q.x();
-    m.orientation.y = q.y();
-    m.orientation.z = q.z();
-    imu.publish(m);
-  };
-  sensor_msgs::NavSatFix f;
-  f.header.stamp = ros::Time(1000.010);
-  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
-  f.latitude = 38.86;
-  f.longitude = 121.64;
-  f.altitude = 210.5;
+  auto imuAt = [&](double t, double yaw_deg) { imu.publish(imuFacing(t, yaw_deg)); };
+  const sensor_msgs::NavSatFix f = fixAt(1000.010, 38.86, 121.64, 210.5);
   imuAt(1000.000, 90.0);
   fix.publish(f);  // waits for the Imu message after it
   sensor_msgs::NavSatFix lost = f;

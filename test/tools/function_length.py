@@ -64,7 +64,7 @@ def long_functions(path, limit):
 
 
 def main(argv):
-    limit = 80
+    limit = 60
     if len(argv) > 2 and argv[1] == "--limit":
         limit = int(argv[2])
         argv = argv[2:]

@@ -180,6 +180,8 @@ class TargetTracker {
   void nextImage(double stamp);
   /// A detection used by @p track: confirms it once confirm_hits fall in confirm_window images.
   void hit(Track& track);
+  /// add() for an existing track: late, an outlier, a restart or an update.
+  TrackUpdate updateTrack(Track& t, const TrackMeasurement& m);
 
   TrackingConfig config_;
   double gate_;  ///< χ²₂ quantile of gate_probability

@@ -138,6 +138,10 @@ class Geolocator {
   /// The same from a prepared pose, reusing its geodetic position (one Reverse less).
   Intersection intersect(const PoseGeometry& pose, const Eigen::Vector3d& direction_ecef,
                          std::optional<double> fixed_height_m) const;
+  /// The flat-earth baseline (`--model aop`): the plane z = h_s − h_platform of the
+  /// platform's ENU frame, nothing past the real horizon.
+  Intersection intersectFlat(const PoseGeometry& pose, const Eigen::Vector3d& ray_enu,
+                             const Eigen::Vector3d& direction_ecef, std::optional<double> surface_height_m) const;
 
   /**
    * @brief The inverse of locate(): the pixel at which a point (ECEF) appears for this

@@ -95,9 +95,15 @@ class MapWriter {
   std::map<std::int64_t, TrackLine> tracks_;
   void appendPlatformGeojson(const std::function<void(const char*)>& begin_feature,
                              const std::function<void(const std::string&)>& end_feature, std::string& j) const;
+  void appendTruthGeojson(const std::function<void(const char*)>& begin_feature,
+                          const std::function<void(const std::string&)>& end_feature, std::string& j) const;
+  void appendTargetsGeojson(const std::function<void(const char*)>& begin_feature,
+                            const std::function<void(const std::string&)>& end_feature, std::string& j) const;
   void appendTracksGeojson(const std::function<void(const char*)>& begin_feature,
                            const std::function<void(const std::string&)>& end_feature, std::string& j) const;
   void appendTrackKml(std::int64_t id, std::string& k) const;
+  /// A target's mean with its 95 % circle, and its estimates (each, or thinned).
+  void appendEstimatesKml(const Target& target, std::string& k) const;
   std::size_t expectedGeojsonBytes() const;
   std::size_t located_ = 0;
 };

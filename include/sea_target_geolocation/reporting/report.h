@@ -72,6 +72,8 @@ class ProcessReport {
   void appendJsonRangeBins(std::string& j) const;
   void appendJsonStreams(std::string& j) const;
   void appendStreamsMarkdown(std::ostream& md) const;
+  void appendPerTargetMarkdown(std::ostream& md);  ///< per target, and error vs range
+  void appendFilterMarkdown(std::ostream& md);     ///< the filter's consistency and effect
 
   mutable Group overall_;
   mutable bool overall_errors_stale_ = false;  ///< errors added since overall_'s were formed

@@ -48,6 +48,17 @@ TEST(WorkedExample, OpticalAxisAttitude) {
   EXPECT_NEAR(rad2deg(std::asin(axis.z())), 0.74, 0.005);
 }
 
+/// The sweep's sign conventions, installation and (every third trial) tide, drawn.
+Config sweepConfig(test::Sweep& s, int trial) {
+  Config config = test::ellipsoidConfig();
+  config.pod.pan = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
+  config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
+  config.pod.roll = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
+  config.install = {s.uniform(-180, 180), s.uniform(-30, 30), s.uniform(-30, 30), std::nullopt};
+  if (trial % 3 == 0) config.surface.offset_m = s.uniform(-5, 5);
+  return config;
+}
+
 // A random geometry of the round-trip sweep: a platform, an attitude, an installation,
 // sign conventions and a target on the surface that the camera sees.
 TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
@@ -55,12 +66,7 @@ TEST(RoundTrip, RandomSweepLocatesBackWithinOneMillimetre) {
   int tested = 0, nadir_like = 0, wrapped_heading = 0, far = 0, large_install = 0, rolled = 0;
   const double special_headings[] = {359.99, 0.01, 0.0, 180.0};
   for (int trial = 0; tested < 1500 && trial < 20000; ++trial) {
-    Config config = test::ellipsoidConfig();
-    config.pod.pan = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-    config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-    config.pod.roll = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
-    config.install = {s.uniform(-180, 180), s.uniform(-30, 30), s.uniform(-30, 30), std::nullopt};
-    if (trial % 3 == 0) config.surface.offset_m = s.uniform(-5, 5);
+    const Config config = sweepConfig(s, trial);
     const Geolocator locator{config, loadGeoidGrids(config)};
 
     InsPose ins;

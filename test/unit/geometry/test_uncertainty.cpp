@@ -53,6 +53,26 @@ struct Geometry {
 
 class MonteCarlo : public ::testing::TestWithParam<Geometry> {};
 
+/// @p o with every input drawn from its sigma (the installation is drawn apart).
+Observation perturbedObservation(const Observation& o, const SigmaConfig& s, double sigma_gimbal_roll_deg,
+                                 const GeographicLib::LocalCartesian& at_platform, std::mt19937_64& rng,
+                                 std::normal_distribution<double>& normal) {
+  Observation p = o;
+  at_platform.Reverse(s.insHorizontal() * normal(rng), s.insHorizontal() * normal(rng),
+                      s.insHeight() * normal(rng), p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
+  p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + s.heading_deg * normal(rng));
+  p.ins.pitch_deg += s.pitch_deg * normal(rng);
+  p.ins.roll_deg += s.roll_deg * normal(rng);
+  p.pod.pan_deg += s.pan_deg * normal(rng);
+  p.pod.tilt_deg += s.tilt_deg * normal(rng);
+  p.pod.focal_mm += s.focal_mm * normal(rng);
+  if (sigma_gimbal_roll_deg > 0.0) p.pod.roll_deg += sigma_gimbal_roll_deg * normal(rng);
+  p.pixel.u += s.pixel_px * normal(rng);
+  p.pixel.v += s.pixel_px * normal(rng);
+  p.surface_height_m = s.surface_m * normal(rng);
+  return p;
+}
+
 TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
   const Geometry g = GetParam();
   Config config;
@@ -92,19 +112,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     perturbed.install.pitch_deg += s.install_deg * normal(rng);
     perturbed.install.roll_deg += s.install_deg * normal(rng);
     const Geolocator locator{perturbed, loadGeoidGrids(perturbed)};
-    Observation p = o;
-    at_platform.Reverse(s.insHorizontal() * normal(rng), s.insHorizontal() * normal(rng),
-                        s.insHeight() * normal(rng), p.ins.lat_deg, p.ins.lon_deg, p.ins.height_m);
-    p.ins.heading_deg = wrapDeg360(p.ins.heading_deg + s.heading_deg * normal(rng));
-    p.ins.pitch_deg += s.pitch_deg * normal(rng);
-    p.ins.roll_deg += s.roll_deg * normal(rng);
-    p.pod.pan_deg += s.pan_deg * normal(rng);
-    p.pod.tilt_deg += s.tilt_deg * normal(rng);
-    p.pod.focal_mm += s.focal_mm * normal(rng);
-    if (g.sigma_gimbal_roll_deg > 0.0) p.pod.roll_deg += g.sigma_gimbal_roll_deg * normal(rng);
-    p.pixel.u += s.pixel_px * normal(rng);
-    p.pixel.v += s.pixel_px * normal(rng);
-    p.surface_height_m = s.surface_m * normal(rng);
+    const Observation p = perturbedObservation(o, s, g.sigma_gimbal_roll_deg, at_platform, rng, normal);
     const Geolocation r = locator.locate(p, positionOnly);
     ASSERT_TRUE(r.ok()) << r.detail;
     double e, nn, u, lat2, lon2, h2;
@@ -115,7 +123,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     sum_nn += nn * nn;
   }
   const double fraction = inside / static_cast<double>(n);
-  // 4000 draws: sd of the fraction is 0.34 %; the band 93–97 % is ±6 sd.
+  // 4000 draws: sd of the fraction is 0.34 %; the band 93–97 % is ±6 sd.
   EXPECT_GE(fraction, 0.93) << g.name << ": CEP95 " << nominal.cep95_m << " m";
   EXPECT_LE(fraction, 0.97) << g.name << ": CEP95 " << nominal.cep95_m << " m";
   // Per-axis sigma within 10 % of the sample (sd of a 4000-sample sd is 1.1 %).
