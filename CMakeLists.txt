@@ -209,7 +209,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set_target_properties(seageo seageo_view PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
 
-# --- benchmarks (not part of the tests, not installed) ---------------------------
+# --- benchmarks (built with the tests, run only by bench/, not installed) ---------------------------
 #catkin_lint: ignore uninstalled_target
 add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_app)
@@ -287,6 +287,8 @@ if(BUILD_TESTING)
   set_source_files_properties(test/unit/io/test_lcm_codec.cpp test/unit/io/test_lcm_log.cpp
     PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
   add_dependencies(tests seageo)
+  # The benchmarks are built with the tests (not run): one that no longer compiles fails the suite.
+  add_dependencies(tests bench_core bench_live bench_soak)
   # Every language's messages (Python too: rostopic echo, rostest scripts).
   add_dependencies(tests ${PROJECT_NAME}_generate_messages)
   # The fuzz targets are built (with clang and libFuzzer) only by fuzz_smoke; here they are
@@ -369,10 +371,10 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/check_launch.py
             ${CMAKE_CURRENT_SOURCE_DIR}/launch)
   set_tests_properties(roslaunch_check PROPERTIES ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
-  # The README's launch-argument and parameter tables are what the launch files and jobs say.
+  # docs/ros.md's launch-argument and parameter tables are what the launch files and jobs say.
   add_test(NAME launch_tables
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/launch_args_table.py ${CMAKE_CURRENT_SOURCE_DIR}/launch
-            ${CMAKE_CURRENT_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/src/ros)
+            ${CMAKE_CURRENT_SOURCE_DIR}/docs/ros.md ${CMAKE_CURRENT_SOURCE_DIR}/src/ros)
   # A missing configuration file stops the launch (required jobs), nodelets and nodes.
   add_test(NAME launch_stops_on_bad_config
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/bad_config_stops.sh ${CMAKE_CURRENT_SOURCE_DIR})
@@ -410,7 +412,11 @@ if(BUILD_TESTING)
   add_test(NAME golden_outputs
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/golden/golden.sh $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(golden_outputs PROPERTIES TIMEOUT 300 ENVIRONMENT "${SEAGEO_TEST_PATH}")
-  # No function over 80 lines: long ones are split into named phases.
+  # The docs hold together: files they name exist, the rule table, no outside brief,
+  # issue numbers or dates of work cited anywhere, a short README.
+  add_test(NAME docs_check
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/docs_check.py ${CMAKE_CURRENT_SOURCE_DIR})
+  # No function over 60 lines: long ones are split into named phases.
   add_test(NAME function_length
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/function_length.py src include bench fuzz test
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
   ellipsoid_config.surface.model = "ellipsoid";  // (the default surface is egm96, docs/frames.md)
   Config egm96_config;
   egm96_config.surface.model = "egm96";
-  const Geolocator ellipsoid{ellipsoid_config, loadGeoidGrids(ellipsoid_config)}, egm96{egm96_config};
+  const Geolocator ellipsoid{ellipsoid_config, loadGeoidGrids(ellipsoid_config)}, egm96{egm96_config, loadGeoidGrids(egm96_config)};
 
   // Targets for the floor: the located points themselves; for the ground-range cases
   // the platform and each target as the locator has them.

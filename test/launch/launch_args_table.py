@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""The README's table of launch arguments, made from the launch files themselves (name,
-default, the files that declare it, its doc=), and the check that the README holds it
+"""The table of launch arguments in docs/ros.md, made from the launch files themselves (name,
+default, the files that declare it, its doc=), and the check that docs/ros.md holds it
 and that its parameter table names every parameter the jobs read.
 
 Usage: launch_args_table.py LAUNCH_DIR            print the table
-       launch_args_table.py LAUNCH_DIR README SRC_ROS_DIR   check (exit 1 on a difference)"""
+       launch_args_table.py LAUNCH_DIR DOC SRC_ROS_DIR   check (exit 1 on a difference)"""
 import os
 import re
 import sys
@@ -53,16 +53,16 @@ def check(launch_dir, readme_path, src_dir):
     readme = open(readme_path).read()
     failures = []
     if BEGIN not in readme or END not in readme:
-        failures.append(f"README has no {BEGIN} … {END} block")
+        failures.append(f"docs/ros.md has no {BEGIN} … {END} block")
     else:
         block = readme.split(BEGIN, 1)[1].split(END, 1)[0].strip() + "\n"
         if block != table(launch_dir):
-            failures.append("README's launch-argument table differs from the launch files; the table they give:\n"
+            failures.append("docs/ros.md's launch-argument table differs from the launch files; the table they give:\n"
                             + table(launch_dir))
     section = readme.split("**Parameters.**", 1)[-1].split("**Launch files", 1)[0]
     documented = set(re.findall(r"`([a-z_]+)`", section))
     for name in sorted(parameters_read(src_dir) - documented):
-        failures.append(f"parameter {name} is read by a job but not in the README's parameter table")
+        failures.append(f"parameter {name} is read by a job but not in the parameter table of docs/ros.md")
     launch_text = "".join(open(os.path.join(launch_dir, f)).read() for f in os.listdir(launch_dir) if f.endswith(".launch"))
     set_by_launch = set(re.findall(r'<param (?:if="[^"]*" )?name="([a-z_]+)"', launch_text)) | \
         set(re.findall(r'<rosparam param="([a-z_]+)"', launch_text))

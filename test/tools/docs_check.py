@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The repository's documentation holds together:
 
-* every file a document names in backquotes (`path/to/file.ext`, or a header or source
+* every file a document links to, or names in backquotes (`path/to/file.ext`, or a header or source
   named from include/sea_target_geolocation/ or src/) exists, so a reference in the code
   or docs resolves inside the repository;
 * docs/architecture.md has its table of which file owns each rule, and every file named
@@ -19,6 +19,7 @@ from pathlib import Path
 ROOT = Path(sys.argv[1]).resolve()
 README_MAX_LINES = 200
 EXTENSIONS = ("h", "cpp", "py", "sh", "yaml", "launch", "md", "msg", "srv", "lcm", "rviz", "xml", "tsv", "txt")
+LINK = re.compile(r"\]\(([^)#\s]+)\)")  # a Markdown link or image: a path relative to the document
 PATH_IN_QUOTES = re.compile(r"`([A-Za-z0-9_./-]+\.(?:" + "|".join(EXTENSIONS) + r"))(?::[0-9-]+)?`")
 # Where a short name (`core/status.h`, `cli/common.cpp`) may live.
 PREFIXES = ("", "include/sea_target_geolocation/", "src/", "test/", "test/unit/", "scripts/", "bench/", "config/",
@@ -47,8 +48,13 @@ def exists(name: str, basenames: set) -> bool:
 
 
 def tracked_files():
-    out = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True, text=True, check=True).stdout
-    for line in out.splitlines():
+    git = subprocess.run(["git", "-C", str(ROOT), "ls-files"], capture_output=True, text=True)
+    if git.returncode == 0:
+        names = git.stdout.splitlines()
+    else:  # not a git checkout: every file but the build trees
+        names = [str(p.relative_to(ROOT)) for p in ROOT.rglob("*")
+                 if p.is_file() and not p.relative_to(ROOT).parts[0].startswith(("build", ".git", "out"))]
+    for line in names:
         path = ROOT / line
         if path.suffix in SKIP_SUFFIXES or SKIP_PARTS & set(Path(line).parts) or not path.is_file():
             continue
@@ -64,6 +70,9 @@ def main() -> int:
             failures.append(f"{doc.relative_to(ROOT)} is missing")
             continue
         for number, line in enumerate(doc.read_text().splitlines(), 1):
+            for target in LINK.findall(line):
+                if not target.startswith(("http://", "https://", "mailto:")) and not (doc.parent / target).exists():
+                    failures.append(f"{doc.relative_to(ROOT)}:{number}: links to {target}, which is not in the repository")
             for name in PATH_IN_QUOTES.findall(line):
                 if not exists(name, basenames):
                     failures.append(f"{doc.relative_to(ROOT)}:{number}: names `{name}`, which is not in the repository")
