@@ -106,9 +106,7 @@ void TrackLog::track(const Located& l) {
     tracker_.on_unconfirmed(id);  // (its tentative detail goes)
   }
   if (confirmed && !detailed_.count(id)) {
-    if (update != TrackUpdate::Outlier && config_.output_interval_s <= 0.0) {
-      if (const auto s = tracker_.lastUpdated()) emit(*s);
-    }
+    if (const auto s = tracker_.updateRow()) emit(*s);
     return;
   }
   if (truth_) {
@@ -122,9 +120,7 @@ void TrackLog::track(const Located& l) {
   if (l.error_m) target_truth_[id].single_frame_m.add(*l.error_m);
   if (update == TrackUpdate::Outlier) return;
   platform_[id] = l.platform;
-  if (config_.output_interval_s <= 0.0) {
-    if (const auto s = tracker_.lastUpdated()) emit(*s);
-  }
+  if (const auto s = tracker_.updateRow()) emit(*s);
 }
 
 void TrackLog::finish() {

@@ -36,6 +36,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
       nh_(nh),
       memory_(pnh),
       fixes_(nh, pnh, "targets"),
+      markers_(nh, pnh, locator_, tf_),
       updater_(nh, pnh),
       detections_in_("detections", 1.0),
       ins_in_("ins", 1.0),
@@ -45,15 +46,7 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pnh.param("use_filter", use_filter_, config_.filter.enabled);
   // With the filter, the line of sight is the AttitudeFilter's (line_of_sight topic).
   timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
-  pnh.param("markers", markers_, true);
-  pnh.param("marker_scale", marker_scale_, 1.0);
-  pnh.param("labels", labels_, labels_);
-  double marker_rate_hz = 10.0;
-  pnh.param("marker_rate_hz", marker_rate_hz, marker_rate_hz);
   pnh.param("wait_s", wait_s_, 0.5);
-  int track = 2000;
-  pnh.param("track_length", track, track);
-  track_length_ = static_cast<std::size_t>(std::max(2, track));
   pnh.param("every_frame", every_frame_, true);
   pnh.param("pixel_id", pixel_id_, pixel_id_);
   if (const auto kept = memory_.recall(kLastFrameKey); kept && kept->size() == 1) {
@@ -67,14 +60,10 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
 
   // Large queues: a replay at full speed must not drop what a live feed never would.
   results_pub_ = nh.advertise<TargetGeolocationArray>("geolocations", 100);
-  markers_pub_ = nh.advertise<visualization_msgs::MarkerArray>("markers", 10);
   detections_sub_ = nh.subscribe("detections", 1000, &LiveGeolocator::onDetections, this);
   pixel_pub_ = nh.advertise<TargetGeolocationArray>("pixel_geolocations", 10);
   pixel_sub_ = nh.subscribe("clicked_pixel", 10, &LiveGeolocator::onPixel, this);
   locate_srv_ = nh.advertiseService("locate_pixel", &LiveGeolocator::onLocatePixel, this);
-  point_srv_ = nh.advertiseService("point_pod", &LiveGeolocator::onPointPod, this);
-  pointing_pub_ = nh.advertise<PodState>("pod_pointing", 10);
-  point_sub_ = nh.subscribe("point_at", 10, &LiveGeolocator::onPointTopic, this);
   bool camera_info = false;
   pnh.param("camera_info", camera_info, camera_info);
   if (camera_info) camera_info_sub_ = nh.subscribe("camera_info", 10, &LiveGeolocator::onCameraInfo, this);
@@ -82,15 +71,16 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveGeolocator::onTimer, this);
-  if (markers_ && marker_rate_hz > 0) {
-    marker_timer_ = nh.createWallTimer(ros::WallDuration(1.0 / marker_rate_hz), &LiveGeolocator::onMarkerTimer, this);
-  }
 
   // The geoid grid loads on first use: here, not on the first detection (≈0.5 s).
   const ros::WallTime warm = ros::WallTime::now();
   locator_.surface().undulation(0.0, 0.0);
   ROS_DEBUG_NAMED(name_, "%s: surface model ready in %.3f s", name_.c_str(), (ros::WallTime::now() - warm).toSec());
 
+  // Last: its service may be called at once, and answers from the timeline.
+  pointing_.emplace(
+      nh, name, tf_, [this](double t, double lat, double lon, std::optional<double> h) { return pointFor(t, lat, lon, h); },
+      [this]() { return newest_ins_ ? std::optional<double>(newest_ins_->stamp) : std::nullopt; });
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " geolocator", this, &LiveGeolocator::diagnose);
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
@@ -107,7 +97,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp) {
   timeline_ = PoseTimeline(config_, use_filter_ ? PoseTimeline::LineOfSight::Received : PoseTimeline::LineOfSight::None);
   newest_ins_.reset();
   newest_pod_.reset();
-  track_ecef_.clear();
+  markers_.clearTrack();
   ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: histories reset", name_.c_str(), clock_.lastJumpSeconds());
 }
 
@@ -242,50 +232,6 @@ Pointing LiveGeolocator::pointFor(double t, double lat_deg, double lon_deg, std:
                  height_m);
 }
 
-bool LiveGeolocator::onPointPod(PointPod::Request& request, PointPod::Response& response) {
-  const std::optional<double> height = std::isfinite(request.height_m) ? std::optional<double>(request.height_m)
-                                                                         : std::nullopt;
-  const Pointing p = pointFor(seconds(request.stamp), request.lat_deg, request.lon_deg, height);
-  response.status = static_cast<std::uint8_t>(p.status);
-  response.detail = p.detail;
-  if (p.ok()) {
-    response.pan_deg = p.pod.pan_deg;
-    response.tilt_deg = p.pod.tilt_deg;
-    response.focal_mm = p.pod.focal_mm;
-  }
-  response.slant_range_m = p.slant_range_m;
-  response.depression_deg = p.depression_deg;
-  return true;
-}
-
-void LiveGeolocator::onPointTopic(const geometry_msgs::PointStamped::ConstPtr& msg) {
-  try {
-    const Eigen::Isometry3d earth_from_frame =
-        tf2::transformToEigen(tf_.lookupTransform(frames::kEarth, msg->header.frame_id, msg->header.stamp));
-    const GeodeticPoint target =
-        geodeticFromEcef(earth_from_frame * Eigen::Vector3d(msg->point.x, msg->point.y, msg->point.z));
-    // A point clicked on the scene is on the sea: its height is the surface's.
-    const Pointing p = pointFor(0.0, target.lat_deg, target.lon_deg, std::nullopt);
-    if (!p.ok()) {
-      ROS_WARN_NAMED(name_, "%s: cannot point at %.6f %.6f: %s: %s", name_.c_str(), target.lat_deg, target.lon_deg,
-                     statusName(p.status), p.detail);
-      return;
-    }
-    auto out = boost::make_shared<PodState>();
-    out->header.stamp = newest_ins_ ? rosTime(newest_ins_->stamp) : msg->header.stamp;
-    out->header.frame_id = frames::kPodBase;
-    out->pan_deg = p.pod.pan_deg;
-    out->tilt_deg = p.pod.tilt_deg;
-    out->focal_mm = p.pod.focal_mm;
-    pointing_pub_.publish(out);
-    ROS_INFO_NAMED(name_, "%s: to see %.6f %.6f (%.0f m away): pan %.3f°, tilt %.3f°", name_.c_str(), target.lat_deg,
-                   target.lon_deg, p.slant_range_m, p.pod.pan_deg, p.pod.tilt_deg);
-  } catch (const tf2::TransformException& e) {
-    ROS_WARN_NAMED(name_, "%s: point_at: no transform earth ← %s: %s", name_.c_str(), msg->header.frame_id.c_str(),
-                   e.what());
-  }
-}
-
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   last_detections_ = msg.get();
   detections_in_.tick();
@@ -356,44 +302,15 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
     ++pixels_located_;
     pixel_pub_.publish(out);
     // The clicked point in rviz, at once (not on the marker timer).
-    const auto map_from_earth = markers_ ? latestMapFromEarth(tf_, last_tf_error_) : std::nullopt;
-    if (map_from_earth && !out->targets.empty()) {
-      markers_pub_.publish(pixelMarkers(msg.header.stamp, *map_from_earth, out->targets.front(), marker_scale_));
-    }
+    if (!out->targets.empty()) markers_.pixel(msg.header.stamp, out->targets.front());
     return;
-  }
-  if (pose.ok()) {
-    track_ecef_.push_back(pose.ecef);
-    while (track_ecef_.size() > track_length_) track_ecef_.pop_front();
   }
   last_result_ = out.get();
   results_pub_.publish(out);
   results_out_.tick();
   // Markers are drawn by their own timer from the newest image, so that building
   // them (≈7 µs a target) never delays a result.
-  latest_ = Latest{out, pose, latest_.sequence + 1};
-}
-
-void LiveGeolocator::onMarkerTimer(const ros::WallTimerEvent&) {
-  if (!latest_.results || latest_.sequence == drawn_sequence_) return;
-  drawn_sequence_ = latest_.sequence;
-  if (markers_pub_.getNumSubscribers() > 0) publishMarkers(latest_.results->header.stamp, latest_.pose, *latest_.results);
-}
-
-void LiveGeolocator::publishMarkers(const ros::Time& stamp, const PoseGeometry& pose,
-                                    const TargetGeolocationArray& out) {
-  MarkerScene scene;
-  const auto map_from_earth = latestMapFromEarth(tf_, last_tf_error_);
-  if (!map_from_earth) return;  // no datum yet: nothing to draw in
-  scene.map_from_earth = *map_from_earth;
-  scene.stamp = stamp;
-  scene.track_ecef = &track_ecef_;
-  scene.footprint = cameraFootprint(locator_, pose);
-  scene.labels = labels_;
-  scene.platform_ecef = pose.ecef;
-  scene.results = &out;
-  scene.scale = marker_scale_;
-  markers_pub_.publish(sceneMarkers(scene));
+  markers_.image(out, pose);
 }
 
 void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
@@ -421,7 +338,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
     if (camera_info_refused_ > 0) raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "camera_info refused");
   }
   fixes_.report(status);
-  if (!last_tf_error_.empty()) status.add("last TF error", last_tf_error_);
+  if (!markers_.lastTfError().empty()) status.add("last TF error", markers_.lastTfError());
   // What went wrong since the last report (the totals are in the values).
   const std::uint64_t no_pose = status_counts_[statusIndex(Status::NoPose)];
   if (no_pose > no_pose_reported_) {

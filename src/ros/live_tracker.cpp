@@ -78,8 +78,7 @@ void LiveTracker::track(const TargetGeolocationArray& msg) {
     outliers_ += update == TrackUpdate::Outlier;
     restarts_ += update == TrackUpdate::Restarted;
     started_ += update == TrackUpdate::Started;
-    if (config_.tracking.output_interval_s > 0.0 || update == TrackUpdate::Outlier || update == TrackUpdate::Late) continue;
-    if (const auto s = tracker_.lastUpdated()) rows_.push_back(*s);
+    if (const auto s = tracker_.updateRow()) rows_.push_back(*s);  // (the rule of process's tracks.csv)
   }
   if (!rows_.empty()) publishRows(msg.header.stamp);
 }

@@ -127,8 +127,15 @@ class TargetTracker {
    * m.stamp, and once at the end with the last stamp.
    */
   void advanceTo(double stamp, const std::function<void(const TrackState&)>& row);
-  /// With output_interval_s 0: the row of the track a measurement just updated.
+  /// The row of the (confirmed) track the last add() updated, started or restarted
+  /// (nothing after an outlier or a late detection).
   std::optional<TrackState> lastUpdated() const;
+  /// The one rule of which rows an update writes, offline and live: with
+  /// output_interval_s 0 a row per update (lastUpdated()); otherwise none (advanceTo()
+  /// gives the rows at the interval).
+  std::optional<TrackState> updateRow() const {
+    return config_.output_interval_s > 0.0 ? std::nullopt : lastUpdated();
+  }
   /// Every live track predicted to @p stamp (not before its latest detection).
   std::vector<TrackState> tracksAt(double stamp) const;
   /// Each live confirmed track at its latest detection.

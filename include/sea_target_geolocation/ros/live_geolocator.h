@@ -40,11 +40,9 @@
  * pod's. Until the first one arrives the configured camera is used; a CameraInfo that
  * is no camera (K all zero, another distortion model) is refused and counted.
  *
- * Pointing (the reverse): the service `point_pod` (PointPod.srv: a lat/lon → the pan and
- * tilt that put it at the image centre, pointing.h) and the topic `point_at`
- * (geometry_msgs/PointStamped in any TF frame — rviz's "Publish Point" gives one in
- * map — for the newest INS pose), whose answer goes out on `pod_pointing` (PodState: the
- * pan/tilt a pod controller should take) and in the log.
+ * Its two other jobs have their own classes: the rviz markers (geolocator_markers.h) and
+ * the reverse question, where to point the pod (pod_pointing.h), for which it gives the
+ * INS pose and the focal length.
  */
 #pragma once
 
@@ -78,6 +76,8 @@
 #include <sensor_msgs/CameraInfo.h>
 
 #include "sea_target_geolocation/ros/fix_topics.h"
+#include "sea_target_geolocation/ros/geolocator_markers.h"
+#include "sea_target_geolocation/ros/pod_pointing.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/estimation/time_matching.h"
@@ -119,8 +119,6 @@ class LiveGeolocator {
   void onLineOfSight(const LineOfSight::ConstPtr& msg);
   void onPixel(const geometry_msgs::PointStamped::ConstPtr& msg);
   bool onLocatePixel(LocatePixel::Request& request, LocatePixel::Response& response);
-  bool onPointPod(PointPod::Request& request, PointPod::Response& response);
-  void onPointTopic(const geometry_msgs::PointStamped::ConstPtr& msg);
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& msg);
   /// @p image with the focal length of the CameraInfo, when one is used.
   ImagePose withCameraFocal(ImagePose image) const;
@@ -135,8 +133,6 @@ class LiveGeolocator {
   void locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel);
   /// The image's geometry from the timeline's pose.
   PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image) const;
-  void onMarkerTimer(const ros::WallTimerEvent&);
-  void publishMarkers(const ros::Time& stamp, const PoseGeometry& pose, const TargetGeolocationArray& out);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   void keepLastFrame();
 
@@ -145,17 +141,12 @@ class LiveGeolocator {
   Geolocator locator_;
   LiveClock clock_;  ///< the stamps of every input: a jump back resets the histories
   bool use_filter_ = false;
-  bool markers_ = true;
-  double marker_scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
-  bool labels_ = true;         ///< false when the Tracker labels the targets
   double wait_s_ = 0.5;
-  std::size_t track_length_ = 2000;
 
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
   PoseTimeline timeline_;
   std::deque<Pending> pending_;
-  std::deque<Eigen::Vector3d> track_ecef_;
 
   ros::NodeHandle nh_;
   GraphMemory memory_;
@@ -164,9 +155,9 @@ class LiveGeolocator {
   bool resumed_ = false;  ///< frames_ continues from the last frame of an earlier instance
   std::uint64_t skipped_at_resume_ = 0;
   std::optional<std::int64_t> kept_frame_;
-  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_, point_sub_;
-  ros::Publisher results_pub_, markers_pub_, pixel_pub_, pointing_pub_;
-  ros::ServiceServer locate_srv_, point_srv_;
+  ros::Subscriber detections_sub_, ins_sub_, pod_sub_, los_sub_, pixel_sub_;
+  ros::Publisher results_pub_, pixel_pub_;
+  ros::ServiceServer locate_srv_;
   ros::Subscriber camera_info_sub_;
   std::optional<Intrinsics> intrinsics_;  ///< the CameraInfo's, once one was used
   double camera_info_focal_mm_ = 0.0;
@@ -177,13 +168,9 @@ class LiveGeolocator {
   int pixel_id_ = -1;
   std::uint64_t pixels_located_ = 0;
   FixTopics fixes_;
-  ros::WallTimer timer_, marker_timer_;
-  struct Latest {
-    TargetGeolocationArray::ConstPtr results;
-    PoseGeometry pose;
-    std::uint64_t sequence = 0;
-  } latest_;  ///< the newest image, for the markers
-  std::uint64_t drawn_sequence_ = 0;
+  ros::WallTimer timer_;
+  GeolocatorMarkers markers_;
+  std::optional<PodPointing> pointing_;  ///< made last in the constructor
 
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;  ///< publishes the diagnostics (wall clock)
@@ -191,7 +178,6 @@ class LiveGeolocator {
   StatusCounts status_counts_{};
   std::uint64_t timed_out_ = 0;
   std::uint64_t no_pose_reported_ = 0, jumps_reported_ = 0, skipped_reported_ = 0, restarts_reported_ = 0;
-  std::string last_tf_error_;
   const void* last_detections_ = nullptr;
   const void* last_result_ = nullptr;
 };
