@@ -388,8 +388,11 @@ if(BUILD_TESTING)
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # Every libFuzzer target for a short time (a clang build of its own in build/fuzz-build;
   # fuzz/run_fuzzers.sh SECONDS runs them for longer).
+  # A smoke run: the fuzzers build, replay every regression input and run briefly, two
+  # at a time; campaigns (fuzz/campaigns.tsv, docs/reliability.md) are what find bugs.
   add_test(NAME fuzz_smoke
-    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 35 ${CMAKE_BINARY_DIR}/fuzz-build)
+    COMMAND ${CMAKE_COMMAND} -E env JOBS=2 /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 12
+            ${CMAKE_BINARY_DIR}/fuzz-build)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build

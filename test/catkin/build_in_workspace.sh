@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The package as an integrator builds it (docs/architecture.md, README "In a catkin workspace"): a
+# The package as an integrator builds it (docs/architecture.md, "Building on Debian 12"): a
 # copy of the source in a fresh workspace, catkin_make, catkin_make install; then the
 # source, build and devel spaces are removed and everything runs from the install space
 # alone: rosrun seageo (locate on the worked example; simulate; process with its plots,
@@ -20,7 +20,10 @@ fail() { echo "catkin workspace: $*"; for f in "$ws"/*.log; do [ -f "$f" ] && { 
 
 mkdir -p "$ws/src/sea_target_geolocation"
 (cd "$src" && tar --exclude=./build --exclude=./out --exclude=./.git -cf - .) | tar -xf - -C "$ws/src/sea_target_geolocation"
-(cd "$ws" && catkin_make -j2 -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=OFF >"$ws/build.log" 2>&1) ||
+# Unoptimised (-O0 compiles in half the time): this checks the workflow and the install
+# space, not the speed; everything below runs on short flights.
+(cd "$ws" && catkin_make -j2 -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS=-O0 -DCATKIN_ENABLE_TESTING=OFF \
+   >"$ws/build.log" 2>&1) ||
   fail "catkin_make failed"
 (cd "$ws" && catkin_make install -j2 >"$ws/install.log" 2>&1) || fail "catkin_make install failed"
 rm -rf "$ws/src" "$ws/build" "$ws/devel"

@@ -53,7 +53,13 @@ if [ -s failures.txt ]; then
   echo "golden: commands failed"
   exit 1
 fi
-find . -type f ! -name log.txt ! -name failures.txt ! -name digests.txt ! -name diff.txt -print0 | sort -z | xargs -0 sha256sum >digests.txt
+# The file formats, byte for byte (what outside tools read); the prose meant for people
+# (report.md, the analyze and calibrate text, the manifests' comments) is checked by the
+# CLI tests for what it says, so that rewording it does not move a digest. Its numbers
+# are in report.json, digested here.
+find . -type f \( -name '*.csv' -o -name '*.json' -o -name '*.geojson' -o -name '*.kml' -o -name '*.gpx' \
+  -o -name '*.nmea' -o -name '*.lcmlog' -o -name '*.bag' -o -name '*.klv' -o -name '*.ts' -o -name '*.yaml' \) \
+  -print0 | sort -z | xargs -0 sha256sum >digests.txt
 if [ "$write" = --write ]; then
   cp digests.txt "$src/test/golden/outputs.sha256"
   echo "golden: wrote $(wc -l <digests.txt) digests"
