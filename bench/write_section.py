@@ -27,9 +27,18 @@ def machine() -> str:
 def commit(root: Path) -> str:
     git = ["git", "-C", str(root)]
     head = subprocess.run(git + ["rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-    dirty = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                           text=True).stdout.strip()
+    # (docs/benchmarks.md itself changes with every section written: not a change of what was measured)
+    dirty = [line for line in subprocess.run(git + ["status", "--porcelain", "--untracked-files=no"],
+                                             capture_output=True, text=True).stdout.splitlines()
+             if not line.endswith("docs/benchmarks.md")]
     return head + (" with uncommitted changes" if dirty else "") if head else "unknown"
+
+
+def figures(output: Path) -> str:
+    """The script's output without ROS's log lines (INFO/WARN from the jobs under test)."""
+    lines = [line for line in output.read_text().splitlines()
+             if not re.search(r"\[ (INFO|WARN|DEBUG)\]", line)]
+    return "\n".join(lines).rstrip()
 
 
 def main() -> int:
@@ -37,7 +46,7 @@ def main() -> int:
     begin, end = f"<!-- bench:{name}:begin -->", f"<!-- bench:{name}:end -->"
     when = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     body = (f"{begin}\n## {title}\n\nMeasured {when} at commit {commit(docs.resolve().parent.parent)}, "
-            f"on {machine()}.\n\n```\n{output.read_text().rstrip()}\n```\n{end}")
+            f"on {machine()}.\n\n```\n{figures(output)}\n```\n{end}")
     text = docs.read_text() if docs.exists() else "# Benchmarks\n"
     if begin in text and end in text:
         text = text[:text.index(begin)] + body + text[text.index(end) + len(end):]
