@@ -391,13 +391,15 @@ if(BUILD_TESTING)
   # A smoke run: the fuzzers build, replay every regression input and run briefly, two
   # at a time; campaigns (fuzz/campaigns.tsv, docs/reliability.md) are what find bugs.
   add_test(NAME fuzz_smoke
-    COMMAND ${CMAKE_COMMAND} -E env JOBS=2 /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 12
+    COMMAND ${CMAKE_COMMAND} -E env JOBS=2 FUZZ_BUILD_TYPE=Debug /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh 12
             ${CMAKE_BINARY_DIR}/fuzz-build)
-  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 ENVIRONMENT "${SEAGEO_TEST_PATH}")
+  # COST: the two longest tests start first, beside the many short ones (ctest -j2
+  # otherwise leaves them for last, one core idle while they run alone).
+  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 COST 1000 ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # The command line, end to end: exit codes, accounting, formats.
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900)
+  set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900 COST 2000)
   foreach(script process calibrate analyze faults locate tracks point klv)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>

@@ -15,7 +15,9 @@ seconds=${1:-45}
 build=${2:-$here/build-fuzz}
 jobs=${JOBS:-1}
 mkdir -p "$build/fuzz"
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+# FUZZ_BUILD_TYPE (default RelWithDebInfo, for campaigns): the suite's smoke run builds
+# Debug, which compiles in about half the time and is fast enough for seconds of fuzzing.
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="${FUZZ_BUILD_TYPE:-RelWithDebInfo}" -DCMAKE_C_COMPILER=clang \
   -DCMAKE_CXX_COMPILER=clang++ -DSEAGEO_FUZZERS=ON -DBUILD_TESTING=OFF >"$build/fuzz/configure.log" 2>&1 ||
   { cat "$build/fuzz/configure.log"; exit 1; }
 cmake --build "$build" --target fuzzers -j2 >"$build/fuzz/build.log" 2>&1 || { tail -40 "$build/fuzz/build.log"; exit 1; }
