@@ -335,7 +335,9 @@ if(BUILD_TESTING)
   # (Not --text: with it rostest exits 0 even when the test fails.)
   add_test(NAME rostest_frame_chain
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
-  set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE
+  # The tests of a live graph run one at a time (RESOURCE_LOCK), beside the others: each
+  # replay passes with both cores busy (they wait for the streams, not for the clock).
+  set_tests_properties(rostest_frame_chain PROPERTIES TIMEOUT 120 RESOURCE_LOCK ros_graph
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # rostest: the live jobs in one process (zero copy, LCM bridge, faults).
   add_executable(test_live_node EXCLUDE_FROM_ALL test/rostest/test_live_node.cpp)
@@ -345,7 +347,7 @@ if(BUILD_TESTING)
   add_dependencies(tests test_live_node)
   add_test(NAME rostest_live
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/live.test)
-  set_tests_properties(rostest_live PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+  set_tests_properties(rostest_live PROPERTIES TIMEOUT 180 RESOURCE_LOCK ros_graph
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # rostest: a simulated bag replayed through launch/replay.launch equals seageo process.
   add_executable(test_replay_node EXCLUDE_FROM_ALL test/rostest/test_replay_node.cpp)
@@ -356,7 +358,7 @@ if(BUILD_TESTING)
     add_test(NAME rostest_replay_${variant}
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
               $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})
-    set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RUN_SERIAL TRUE
+    set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RESOURCE_LOCK ros_graph
       ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   endforeach()
   # catkin_lint, warnings as errors (the ignores above say why each is ignored), with a
@@ -378,7 +380,7 @@ if(BUILD_TESTING)
   # A missing configuration file stops the launch (required jobs), nodelets and nodes.
   add_test(NAME launch_stops_on_bad_config
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/bad_config_stops.sh ${CMAKE_CURRENT_SOURCE_DIR})
-  set_tests_properties(launch_stops_on_bad_config PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
+  set_tests_properties(launch_stops_on_bad_config PROPERTIES TIMEOUT 180 RESOURCE_LOCK ros_graph
     ENVIRONMENT "${SEAGEO_TEST_PATH}")
   # rviz under xvfb with the shipped config draws the replayed scene (screenshot kept).
   add_test(NAME rviz_screenshot
