@@ -10,17 +10,10 @@
 #     EGM96 surface, on every core (--jobs), next to `cat` of the inputs.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
-# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
-# (bench/write_section.py: with the machine, the date and the commit).
-if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
-  log=$(mktemp)
-  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
-  status=${PIPESTATUS[0]}
-  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
-    "$(dirname "$0")/../docs/benchmarks.md" core_and_end_to_end "Core, end to end and instructions (bench/run_benchmarks.sh)" "$log"
-  rm -f "$log"
-  exit "$status"
-fi
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
+# shellcheck source=record_section.sh
+source "$(dirname "$0")/record_section.sh"
+record_section core_and_end_to_end "Core, end to end and instructions (bench/run_benchmarks.sh)" "$@"
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}

@@ -3,17 +3,10 @@
 # a private ROS master on a local port, runs bench_live for 20 s per configuration.
 # Usage: bench/run_live_benchmark.sh [BUILD_DIR] [SECONDS]
 set -euo pipefail
-# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
-# (bench/write_section.py: with the machine, the date and the commit).
-if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
-  log=$(mktemp)
-  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
-  status=${PIPESTATUS[0]}
-  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
-    "$(dirname "$0")/../docs/benchmarks.md" live_latency "Live latency and CPU (bench/run_live_benchmark.sh)" "$log"
-  rm -f "$log"
-  exit "$status"
-fi
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
+# shellcheck source=record_section.sh
+source "$(dirname "$0")/record_section.sh"
+record_section live_latency "Live latency and CPU (bench/run_live_benchmark.sh)" "$@"
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}

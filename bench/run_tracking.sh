@@ -8,17 +8,10 @@
 # declared white (tracking.correlated_ins: false), to show what that does to coverage.
 # Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR]   (default 20 runs, build)
 set -euo pipefail
-# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md
-# (bench/write_section.py: with the machine, the date and the commit).
-if [ -z "${SEAGEO_BENCH_LOG:-}" ]; then
-  log=$(mktemp)
-  SEAGEO_BENCH_LOG=$log bash "$0" "$@" | tee "$log"
-  status=${PIPESTATUS[0]}
-  [ "$status" -eq 0 ] && /usr/bin/python3 "$(dirname "$0")/write_section.py" \
-    "$(dirname "$0")/../docs/benchmarks.md" tracking "Tracking accuracy (bench/run_tracking.sh)" "$log"
-  rm -f "$log"
-  exit "$status"
-fi
+# The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
+# shellcheck source=record_section.sh
+source "$(dirname "$0")/record_section.sh"
+record_section tracking "Tracking accuracy (bench/run_tracking.sh)" "$@"
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-20}
