@@ -31,6 +31,8 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 # libavformat's headers at build time, the library loaded at run time (klv.cpp).
 pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil)
 find_program(LCM_GEN lcm-gen REQUIRED)
+# dlib's optimal assignment (the Hungarian method, header only): the tracker's association.
+find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h REQUIRED)
 
 # --- ROS messages (msg/) -----------------------------------------------------------
 add_message_files(FILES
@@ -107,6 +109,7 @@ seageo_layer_properties(${PROJECT_NAME}_geometry)
 # time and state: time matching, the pose timeline, the filters, the tracker, calibration
 add_library(${PROJECT_NAME}_estimation ${SEAGEO_estimation_SOURCES})
 target_link_libraries(${PROJECT_NAME}_estimation PUBLIC ${PROJECT_NAME}_geometry)
+target_include_directories(${PROJECT_NAME}_estimation SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
 seageo_layer_properties(${PROJECT_NAME}_estimation)
 # files and messages: CSV, the YAML configuration, geoid grids, LCM, KLV, outputs
 add_library(${PROJECT_NAME}_io ${SEAGEO_io_SOURCES})

@@ -43,6 +43,7 @@
        holds the same keys for the test that lints against them); liblcm-dev brings
        lcm-gen, libproj-dev (key proj) brings PROJ's grids (proj-data). -->
   <depend>liblcm-dev</depend>
+  <depend>libdlib-dev</depend>
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -14,6 +14,8 @@ geographiclib:
   debian: [libgeographiclib-dev]
 gtest:
   debian: [libgtest-dev]
+libdlib-dev:
+  debian: [libdlib-dev]
 liblcm-dev:
   debian: [liblcm-dev]
 libopencv-dev:

@@ -12,6 +12,8 @@ PACKAGES=(
   # core libraries
   libeigen3-dev libgeographiclib-dev geographiclib-tools libopencv-dev
   libyaml-cpp-dev libproj-dev proj-data proj-bin libcli11-dev
+  # the tracker's optimal assignment (dlib's Hungarian method, header only)
+  libdlib-dev
   # MPEG-TS demultiplexing (KLV data streams of full-motion video)
   libavformat-dev libavcodec-dev libavutil-dev
   # LCM (its pkg-config file needs glib's)
