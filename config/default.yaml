@@ -57,11 +57,17 @@ sigmas:                             # 1σ input errors (seed Table 2.1)
   install_deg: 0.1                  # used until a calibration gives install.sigma_deg
 tracking:                           # one track per target id on the sea (tracks.csv)
   enabled: true
+  association: position             # or detector_id: the detector's ids are reliable
   velocity_walk_mps_per_sqrt_s: 0.01  # drift change: 0.1 m/s in 100 s (leeway, current)
   initial_speed_sigma_mps: 1.0      # drift 1σ per axis before the track has seen any
   gate_probability: 0.999           # innovations outside this χ²₂ gate are outliers
   restart_after_outliers: 10        # outliers in a row: the track starts again there
   delete_after_s: 120.0             # a track without detections this long is dropped
+  confirm_hits: 3                   # a track is confirmed by 3 detections ...
+  confirm_window: 5                 # ... within 5 images (else dropped, counted)
+  clutter_per_image: 0.5            # position: false alarms expected per image
+  max_detections_per_image: 100     # position: more in one image are located, not tracked
+  max_sigma_m: 500.0                # position: a coasting track this uncertain is dropped
   output_interval_s: 1.0            # tracks.csv row spacing; 0 = a row per detection
   reorder_s: 1.0                    # detections put back in time order within this window
   correlated_ins: true              # INS position/attitude errors do not average out

@@ -79,7 +79,9 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
   outcome.platform = cache.image.platform;
   outcome.result = locator_.locate(cache.pose, d.pixel, cache.surface_height_m, model_);
   if (truth) {
-    const auto truth_point = truth->ecefAt(d.target_id, d.stamp);
+    // The detection's truth target (truth_detections.csv names it; else its id's).
+    outcome.object = truth->objectOf(d.frame, d.target_id);
+    const auto truth_point = outcome.object ? truth->ecefAt(*outcome.object, d.stamp) : std::nullopt;
     if (truth_point) outcome.truth = GeodeticPoint{truth_point->lat_deg, truth_point->lon_deg, truth_point->height_m};
     if (truth_point && outcome.result.ok()) {
       // The platform as the locator placed it (ellipsoidal height, ECEF, normal).

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -99,13 +100,65 @@ class StagedOutputs {
   std::vector<std::string> names_;
 };
 
+/// The results rows of `position` association, held until the track each fed is known
+/// (results.csv's track_id: after reorder_s, and a tentative track's fate), then written
+/// in input order. Memory: the rows of reorder_s and confirm_window images.
+class HeldResults {
+ public:
+  struct Row {
+    std::array<std::string, 3> keys;
+    Pixel pixel;
+    Geolocation result;
+    std::optional<TruthError> error;
+    std::optional<std::int64_t> track_id;
+    bool ready = false;
+  };
+  explicit HeldResults(ResultWriter& writer) : writer_(writer) {}
+  /// Holds a row; returns its seq. A row not waiting for a track is ready at once.
+  std::uint64_t hold(Row row) {
+    rows_.push_back(std::move(row));
+    return first_ + rows_.size() - 1;
+  }
+  void told(std::uint64_t seq, std::optional<std::int64_t> track_id) {
+    Row& row = rows_[seq - first_];
+    row.track_id = track_id;
+    row.ready = true;
+  }
+  /// Writes the rows ready at the front.
+  void writeReady() {
+    char id[24];
+    while (!rows_.empty() && rows_.front().ready) {
+      const Row& r = rows_.front();
+      const std::string_view track =
+          r.track_id ? std::string_view(id, static_cast<std::size_t>(std::to_chars(id, id + 24, *r.track_id).ptr - id))
+                     : std::string_view();
+      writer_.write({r.keys[0], r.keys[1], r.keys[2], track}, r.pixel, r.result, r.error);
+      rows_.pop_front();
+      ++first_;
+    }
+  }
+  std::size_t size() const { return rows_.size(); }
+
+ private:
+  ResultWriter& writer_;
+  std::deque<Row> rows_;
+  std::uint64_t first_ = 0;  ///< the seq of rows_.front()
+};
+
+/// The key columns of results.csv: with `position` tracks, the track each detection fed.
+std::vector<std::string> resultKeys(const TrackingConfig& tracking) {
+  std::vector<std::string> keys{"stamp", "frame", "target_id"};
+  if (tracking.enabled && tracking.association == Association::Position) keys.push_back("track_id");
+  return keys;
+}
+
 /// Writes each detection's results row and feeds the report and the maps.
 class OutcomeSink {
  public:
   OutcomeSink(OutputFile& results, StagedOutputs& outputs, const TruthTable* truth, const RecordedStreams& streams,
               const TrackingConfig& tracking, bool quiet, bool plots)
-      : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, truth != nullptr),
-        results_(results), streams_(streams), quiet_(quiet), plots_(plots) {
+      : writer_(results.stream(), OutputFormat::Csv, resultKeys(tracking), truth != nullptr),
+        held_(writer_), results_(results), streams_(streams), quiet_(quiet), plots_(plots) {
     if (!tracking.enabled) return;
     OutputFile& csv = outputs.file("tracks.csv");
     OutputFile& nmea = outputs.file("tracks.nmea");
@@ -117,6 +170,10 @@ class OutcomeSink {
     });
     track_files_ = {&csv, &nmea};
     track_csv_ = tracks->csvHeader();
+    if (tracking.association == Association::Position) {
+      hold_ = true;
+      tracks->setTrackIdSink([this](std::uint64_t seq, std::optional<std::int64_t> id) { held_.told(seq, id); });
+    }
   }
   ProcessReport report;
   MapWriter map;
@@ -129,26 +186,37 @@ class OutcomeSink {
     if (r.parsed()) {
       stamp = {keys_[0], static_cast<std::size_t>(writeFixed(keys_[0], r.detection.stamp, precision::kStamp) - keys_[0])};
       frame = {keys_[1], static_cast<std::size_t>(std::to_chars(keys_[1], keys_[1] + 24, r.detection.frame).ptr - keys_[1])};
-      target = {keys_[2], static_cast<std::size_t>(std::to_chars(keys_[2], keys_[2] + 24, r.detection.target_id).ptr - keys_[2])};
+      target = r.detection.target_id == kNoDetectorId
+                   ? std::string_view()
+                   : std::string_view(keys_[2], static_cast<std::size_t>(
+                                                    std::to_chars(keys_[2], keys_[2] + 24, r.detection.target_id).ptr - keys_[2]));
     } else {
       if (!quiet_ && reported_++ < 20) std::cerr << streams_.where(r) << ": " << r.parseError() << " (INVALID_INPUT)\n";
       stamp = r.failure->raw_keys[0];
       frame = r.failure->raw_keys[1];
       target = r.failure->raw_keys[2];
     }
-    writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
+    if (hold_) {
+      HeldResults::Row row{{std::string(stamp), std::string(frame), std::string(target)},
+                           r.detection.pixel, outcome.result, outcome.error, std::nullopt, !outcome.result.ok()};
+      row.result.detail = "";  // (may point into the record, gone by the time the row is written; CSV has no reason)
+      const std::uint64_t seq = held_.hold(std::move(row));
+      tracks->add(outcome, seq);
+      held_.writeReady();
+    } else {
+      writer_.write({stamp, frame, target}, r.detection.pixel, outcome.result, outcome.error);
+      if (tracks) tracks->add(outcome);
+    }
     report.add(outcome);
     map.add(outcome);
     if (plots_) error_samples.add(outcome);  // (only the error-vs-range plot draws them)
-    if (tracks) tracks->add(outcome);
   }
   void finish() {
+    if (tracks) tracks->finish();
+    held_.writeReady();
     writer_.flush();
     if (!results_.stream()) results_.write("");  // surfaces a write error with the file's name
-    if (tracks) {
-      tracks->finish();
-      flushTracks(*track_files_[0], *track_files_[1]);
-    }
+    if (tracks) flushTracks(*track_files_[0], *track_files_[1]);
   }
 
  private:
@@ -161,6 +229,8 @@ class OutcomeSink {
   std::string track_csv_, track_nmea_;
   std::array<OutputFile*, 2> track_files_{};
   ResultWriter writer_;
+  HeldResults held_;
+  bool hold_ = false;
   OutputFile& results_;
   const RecordedStreams& streams_;
   bool quiet_;

@@ -24,6 +24,9 @@ std::array<double, 3> Config::installSigmaDeg() const {
 }
 
 const char* matchModeName(MatchMode mode) { return mode == MatchMode::Nearest ? "nearest" : "interpolate"; }
+const char* associationName(Association association) {
+  return association == Association::DetectorId ? "detector_id" : "position";
+}
 const char* filterModelName(FilterModel model) {
   return model == FilterModel::RandomWalk ? "random_walk" : "constant_rate";
 }

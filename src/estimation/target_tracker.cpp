@@ -17,6 +17,10 @@ constexpr double kLateTolerance_s = 1e-3;
 // The averaged part of a detection's covariance is floored at (1 cm)² per axis, so
 // that a configuration calling every error correlated still gives the filter a noise.
 constexpr double kMinIndependentVariance_m2 = 1e-4;
+// `position`: a tentative track is confirmed only once its detections are this much
+// likelier a target's than clutter's (log-likelihood ratio ln 10⁷): by Wald's bound, at
+// most one clutter track in 10⁷ tentative ones reaches it (docs/tracking.md).
+constexpr double kConfirmScore = 16.118095650958319;
 
 Eigen::Matrix4d transition(double dt) {
   Eigen::Matrix4d F = Eigen::Matrix4d::Identity();
@@ -70,6 +74,7 @@ void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vect
   t.outliers_in_row = 0;
   t.first_fix = m.stamp;
   t.detections = 1;
+  t.detector_id = m.target_id;
 }
 
 void TargetTracker::nextImage(double stamp) {
@@ -91,14 +96,18 @@ void TargetTracker::nextImage(double stamp) {
   }
 }
 
-void TargetTracker::hit(Track& t) {
+void TargetTracker::hit(Track& t, std::int64_t key) {
   if (t.confirmed) return;  // (the hits only serve to confirm)
   t.hits.push_back(image_);
   const auto needed = static_cast<std::size_t>(config_.confirm_hits);
   while (t.hits.size() > needed) t.hits.pop_front();
-  if (!t.confirmed && t.hits.size() == needed &&
+  if (!t.confirmed && t.hits.size() == needed && (!t.ours || t.score >= kConfirmScore) &&
       image_ - t.hits.front() < static_cast<std::uint64_t>(config_.confirm_window)) {
     t.confirmed = true;
+    if (t.ours) {
+      t.id = next_id_++;
+      if (on_confirmed) on_confirmed(key, t.id);
+    }
   }
 }
 
@@ -130,17 +139,19 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
   }
   if (found == tracks_.end()) {
     Track& t = tracks_[m.target_id];
+    t.id = t.detector_id = m.target_id;
     t.origin = m.position;
     t.plane = TangentPlane(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
     t.first_image = image_;
-    hit(t);
+    hit(t, m.target_id);
     last_updated_ = m.target_id;
     last_confirmed_ = t.confirmed;
     return TrackUpdate::Started;
   }
   Track& t = found->second;
   const TrackUpdate update = updateTrack(t, m);
+  if (update == TrackUpdate::Updated || update == TrackUpdate::Restarted) hit(t, m.target_id);
   last_confirmed_ = t.confirmed;
   if (update != TrackUpdate::Late && update != TrackUpdate::Outlier) last_updated_ = m.target_id;
   return update;
@@ -172,21 +183,27 @@ TrackUpdate TargetTracker::updateTrack(Track& t, const TrackMeasurement& m) {
     t.detections += used;
     t.rejected = rejected;
     ++t.restarts;
-    hit(t);
     return TrackUpdate::Restarted;
   }
+  applyUpdate(t, x, P, innovation, R, m, u);
+  return TrackUpdate::Updated;
+}
+
+void TargetTracker::applyUpdate(Track& t, const Eigen::Vector4d& x, const Eigen::Matrix4d& P,
+                                const Eigen::Vector2d& innovation, const Eigen::Matrix2d& R, const TrackMeasurement& m,
+                                double up) {
+  const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + R;
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
   t.x = x + K * innovation;
   // P − K S Kᵀ with the optimal gain, kept exactly symmetric.
   t.P = P - K * S * K.transpose();
   t.P = 0.5 * (t.P + t.P.transpose()).eval();
   t.stamp = m.stamp;
-  t.up_m = u;
+  t.up_m = up;
   t.correlated = m.correlated_covariance;
+  t.detector_id = m.target_id;
   t.outliers_in_row = 0;
   ++t.detections;
-  hit(t);
-  return TrackUpdate::Updated;
 }
 
 std::pair<Eigen::Vector4d, Eigen::Matrix4d> TargetTracker::predicted(const Track& t, double stamp) const {
@@ -210,6 +227,8 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
   s.restarts = t.restarts;
   s.first_fix = t.first_fix;
   s.last_fix = t.stamp;
+  s.target_id = t.id;
+  s.detector_id = t.detector_id;
   return s;
 }
 
@@ -222,11 +241,7 @@ std::map<std::int64_t, TargetTracker::Track>::iterator TargetTracker::drop(std::
     if (on_unconfirmed) on_unconfirmed(id);
     return it;
   }
-  if (on_dropped) {
-    TrackState s = stateOf(it->second, it->second.stamp);
-    s.target_id = id;
-    on_dropped(s);
-  }
+  if (on_dropped) on_dropped(stateOf(it->second, it->second.stamp));
   return tracks_.erase(it);
 }
 
@@ -252,11 +267,10 @@ void TargetTracker::advanceTo(double stamp, const std::function<void(const Track
       if (*next_output_ > stamp) break;
       continue;
     }
-    for (const auto& [id, track] : tracks_) {
+    for (const auto& entry : tracks_) {
+      const Track& track = entry.second;
       if (!track.confirmed) continue;
-      TrackState s = stateOf(track, tick);
-      s.target_id = id;
-      row(s);
+      row(stateOf(track, tick));
     }
     next_output_ = tick + step;
   }
@@ -266,9 +280,7 @@ std::optional<TrackState> TargetTracker::lastUpdated() const {
   if (!last_updated_) return std::nullopt;
   const auto found = tracks_.find(*last_updated_);
   if (found == tracks_.end() || !found->second.confirmed) return std::nullopt;
-  TrackState s = stateOf(found->second, found->second.stamp);
-  s.target_id = found->first;
-  return s;
+  return stateOf(found->second, found->second.stamp);
 }
 
 std::vector<TrackState> TargetTracker::tracksAt(double stamp) const { return states(stamp); }
@@ -277,10 +289,10 @@ std::vector<TrackState> TargetTracker::latest() const { return states(std::nullo
 
 std::vector<TrackState> TargetTracker::states(std::optional<double> stamp) const {
   std::vector<TrackState> out;
-  for (const auto& [id, track] : tracks_) {
+  for (const auto& entry : tracks_) {
+    const Track& track = entry.second;
     if (!track.confirmed) continue;
     out.push_back(stateOf(track, stamp.value_or(track.stamp)));
-    out.back().target_id = id;
   }
   return out;
 }

@@ -458,6 +458,7 @@ void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const E
   const double product = out.sigma_east_m * out.sigma_north_m;
   out.corr_east_north = product > 0.0 ? covariance(0, 1) / product : 0.0;
   out.cep95_m = cep95FromCovariance(covariance(0, 0), covariance(1, 1), covariance(0, 1));
+  out.image_area_m2 = std::abs(jacobian.block<2, 2>(0, kPixelU).determinant()) * camera_.pixelCount();
 }
 
 

@@ -147,6 +147,8 @@ void addSigmaKeys(std::vector<Key>& k) {
 /// tracking: (target_tracker.h).
 void addTrackingKeys(std::vector<Key>& k) {
   k.push_back(field("tracking", "enabled", SEAGEO_AT(tracking.enabled), boolean));
+  k.push_back(named<Association>("tracking", "association", SEAGEO_AT(tracking.association),
+                                 {{"position", Association::Position}, {"detector_id", Association::DetectorId}}));
   k.push_back(field("tracking", "velocity_walk_mps_per_sqrt_s", SEAGEO_AT(tracking.velocity_walk_mps_per_sqrt_s), nonNegative));
   k.push_back(field("tracking", "initial_speed_sigma_mps", SEAGEO_AT(tracking.initial_speed_sigma_mps), positive));
   k.push_back(field("tracking", "gate_probability", SEAGEO_AT(tracking.gate_probability),
@@ -159,6 +161,10 @@ void addTrackingKeys(std::vector<Key>& k) {
   k.push_back(field("tracking", "delete_after_s", SEAGEO_AT(tracking.delete_after_s), positive));
   k.push_back(field("tracking", "confirm_hits", SEAGEO_AT(tracking.confirm_hits), wholeIn(1, 1000)));
   k.push_back(field("tracking", "confirm_window", SEAGEO_AT(tracking.confirm_window), wholeIn(1, 100000)));
+  k.push_back(field("tracking", "clutter_per_image", SEAGEO_AT(tracking.clutter_per_image), nonNegative));
+  k.push_back(field("tracking", "max_detections_per_image", SEAGEO_AT(tracking.max_detections_per_image),
+                    wholeIn(1, 100000)));
+  k.push_back(field("tracking", "max_sigma_m", SEAGEO_AT(tracking.max_sigma_m), positive));
   k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
   k.push_back(field("tracking", "reorder_s", SEAGEO_AT(tracking.reorder_s), nonNegative));
   k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));

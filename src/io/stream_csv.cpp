@@ -96,14 +96,19 @@ const DetectionRecord* DetectionCsvReader::next() {
   const auto& c = columns_;
   p.stamp(*c[kDetStamp], record_.detection.stamp);
   p.integer(*c[kDetFrame], record_.detection.frame);
-  p.integer(*c[kDetTarget], record_.detection.target_id);
+  // No id (an empty field, no column): the detector does not keep ids (docs/formats.md).
+  if (c[kDetTarget] && !row_.fields[*c[kDetTarget]].empty()) {
+    p.integer(*c[kDetTarget], record_.detection.target_id);
+  } else {
+    record_.detection.target_id = kNoDetectorId;
+  }
   p.number(*c[kDetU], record_.detection.pixel.u);
   p.number(*c[kDetV], record_.detection.pixel.v);
   if (!p.ok()) {
     std::array<std::string, 3> raw;
-    const std::size_t columns[] = {*c[kDetStamp], *c[kDetFrame], *c[kDetTarget]};
+    const std::optional<std::size_t> columns[] = {c[kDetStamp], c[kDetFrame], c[kDetTarget]};
     for (int k = 0; k < 3; ++k) {
-      if (columns[k] < row_.fields.size()) raw[k] = std::string(row_.fields[columns[k]]);
+      if (columns[k] && *columns[k] < row_.fields.size()) raw[k] = std::string(row_.fields[*columns[k]]);
     }
     record_ = failedDetection(row_.line, p.error(), p.category(), std::move(raw));
   }
@@ -146,7 +151,7 @@ void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& d
   std::string text = csvHeader(kDetections);
   for (const auto& d : detections) {
     appendStamp(text, d.stamp);
-    text += ',' + std::to_string(d.frame) + ',' + std::to_string(d.target_id) + ',';
+    text += ',' + std::to_string(d.frame) + ',' + (d.target_id == kNoDetectorId ? std::string() : std::to_string(d.target_id)) + ',';
     appendFixed(text, d.pixel.u, kDetections[kDetU].decimals);
     text += ',';
     appendFixed(text, d.pixel.v, kDetections[kDetV].decimals);

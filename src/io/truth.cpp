@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "row_parser.h"
 #include "sea_target_geolocation/core/timeline.h"
@@ -124,6 +125,48 @@ TruthTable readTruthCsv(const std::string& path) {
   }
   truth.finish();
   return truth;
+}
+
+std::optional<std::int64_t> TruthTable::objectOf(std::int64_t frame, std::int64_t detector_id) const {
+  if (!names_detections_) return detector_id;
+  const auto found = detections_.find({frame, detector_id});
+  return found == detections_.end() ? std::nullopt : found->second;
+}
+
+void TruthTable::addDetection(std::int64_t frame, std::int64_t detector_id, std::optional<std::int64_t> object) {
+  names_detections_ = true;
+  detections_[{frame, detector_id}] = object;
+}
+
+void readTruthDetectionsCsv(const std::string& path, TruthTable& truth) {
+  CsvReader reader = CsvReader::open(path);
+  using namespace csv_schema;
+  const auto c = findColumns(reader, kTruthDetections);
+  std::set<std::pair<std::int64_t, std::int64_t>> seen;
+  CsvRow row;
+  while (reader.next(row)) {
+    RowParser p(reader, row);
+    std::int64_t frame = 0, id = 0, object = 0;
+    p.integer(*c[kTdFrame], frame);
+    p.integer(*c[kTdTarget], id);
+    const bool clutter = row.fields[*c[kTdObject]].empty();
+    if (!clutter) p.integer(*c[kTdObject], object);
+    if (!p.error().empty()) throw CsvError(reader.where(row) + ": " + p.error());
+    if (!seen.insert({frame, id}).second) {
+      throw CsvError(reader.where(row) + ": frame " + std::to_string(frame) + " names detection " + std::to_string(id) +
+                     " twice (a detector's ids are unique within an image)");
+    }
+    truth.addDetection(frame, id, clutter ? std::nullopt : std::optional<std::int64_t>(object));
+  }
+}
+
+void writeTruthDetectionsCsv(const std::string& path, const std::vector<DetectionObject>& rows) {
+  std::string text = csvHeader(csv_schema::kTruthDetections);
+  for (const DetectionObject& r : rows) {
+    text += std::to_string(r.frame) + ',' + std::to_string(r.detector_id) + ',' +
+            (r.object ? std::to_string(*r.object) : std::string()) + '\n';
+  }
+  writeFile(path, text);
 }
 
 void writeTruthCsv(const std::string& path, const TruthTable& truth) {

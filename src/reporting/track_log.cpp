@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sea_target_geolocation/geometry/map_shapes.h"
 #include "sea_target_geolocation/core/numbers.h"
@@ -51,11 +52,64 @@ TrackLog::TrackLog(const TrackingConfig& config, const TruthTable* truth, RowSin
   // What a track that never became one held: gone with it (memory stays bounded however
   // many ids the detector makes up).
   tracker_.on_unconfirmed = [this](std::int64_t id) {
+    resolve(id, std::nullopt);
     if (detailed_.count(id)) return;
     sums_.erase(id);
     target_truth_.erase(id);
     platform_.erase(id);
+    objects_.erase(id);
   };
+  tracker_.on_confirmed = [this](std::int64_t key, std::int64_t id) { onConfirmed(key, id); };
+  tracker_.on_merged = [this](std::int64_t from, std::int64_t into) { onMerged(from, into); };
+}
+
+namespace {
+
+/// Moves the entry of @p from to @p into (`position`: a tentative track's detail to its id).
+template <typename Map>
+void rename(Map& map, std::int64_t from, std::int64_t into) {
+  auto node = map.extract(from);
+  if (node.empty()) return;
+  node.key() = into;
+  map.insert(std::move(node));
+}
+
+/// A tentative `position` track's key (far below any id: target_tracker.h).
+bool isKey(std::int64_t track) { return track < std::numeric_limits<std::int64_t>::min() / 4; }
+
+}  // namespace
+
+void TrackLog::onConfirmed(std::int64_t key, std::int64_t id) {
+  resolve(key, id);
+  rename(sums_, key, id);
+  rename(target_truth_, key, id);
+  rename(platform_, key, id);
+  rename(objects_, key, id);
+  if (detailed_.erase(key)) detailed_.insert(id);
+}
+
+void TrackLog::onMerged(std::int64_t from, std::int64_t into) {
+  // The detections that fed the merged track fed the one it joined.
+  if (isKey(into)) {
+    auto found = waiting_ids_.find(from);
+    if (found != waiting_ids_.end()) {
+      auto& to = waiting_ids_[into];
+      to.insert(to.end(), found->second.begin(), found->second.end());
+      waiting_ids_.erase(from);
+    }
+  } else {
+    resolve(from, into);
+  }
+  if (isKey(from)) tracker_.on_unconfirmed(from);  // (its detail goes; its seqs are told already)
+}
+
+void TrackLog::resolve(std::int64_t track, std::optional<std::int64_t> id) {
+  const auto found = waiting_ids_.find(track);
+  if (found == waiting_ids_.end()) return;
+  if (id_sink_) {
+    for (std::uint64_t seq : found->second) id_sink_(seq, id);
+  }
+  waiting_ids_.erase(found);
 }
 
 bool TrackLog::detailed(std::int64_t id) {
@@ -65,19 +119,22 @@ bool TrackLog::detailed(std::int64_t id) {
   return true;
 }
 
-void TrackLog::add(const DetectionOutcome& outcome) {
+void TrackLog::add(const DetectionOutcome& outcome, std::uint64_t seq) {
   const Geolocation& g = outcome.result;
   if (!g.ok()) return;
   Located l;
+  l.seq = seq;
+  l.object = outcome.object;
   l.m.stamp = outcome.record->detection.stamp;
   l.m.target_id = outcome.record->detection.target_id;
   l.m.position = {g.lat_deg, g.lon_deg, g.height_m};
   l.m.covariance = g.covariance();
   l.m.correlated_covariance = g.correlated_covariance;
+  l.m.image_area_m2 = g.image_area_m2;
   l.ecef = g.ecef;
   if (outcome.error) l.error_m = outcome.error->error_m;
   if (outcome.platform) l.platform = {outcome.platform->lat_deg, outcome.platform->lon_deg, outcome.platform->height_m};
-  window_.add(l.m.stamp, std::move(l), [this](const Located& ready) { track(ready); });
+  window_.add(l.m.stamp, std::move(l), [this](Located ready) { take(std::move(ready)); });
 }
 
 void TrackLog::emit(const TrackState& s) {
@@ -91,40 +148,67 @@ void TrackLog::emit(const TrackState& s) {
   if (sink_) sink_(row);
 }
 
-void TrackLog::track(const Located& l) {
-  const std::int64_t id = l.m.target_id;
-  const auto emit = [this](const TrackState& s) { this->emit(s); };
-  tracker_.advanceTo(l.m.stamp, emit);
-  last_stamp_ = std::max(last_stamp_.value_or(l.m.stamp), l.m.stamp);
-  const TrackUpdate update = tracker_.add(l.m);
-  if (update == TrackUpdate::Late) return;
+void TrackLog::take(Located l) {
+  if (!image_.empty() && !(l.m.stamp == image_.front().m.stamp)) trackImage();
+  image_.push_back(std::move(l));
+}
+
+void TrackLog::trackImage() {
+  const double stamp = image_.front().m.stamp;
+  tracker_.advanceTo(stamp, [this](const TrackState& s) { emit(s); });
+  last_stamp_ = std::max(last_stamp_.value_or(stamp), stamp);
+  std::vector<TrackMeasurement> measurements;
+  measurements.reserve(image_.size());
+  for (const Located& l : image_) measurements.push_back(l.m);
+  const std::vector<FedTrack> fed = tracker_.addImage(measurements);
+  for (std::size_t i = 0; i < image_.size(); ++i) bookkeep(image_[i], fed[i]);
+  image_.clear();
+}
+
+void TrackLog::bookkeep(const Located& l, const FedTrack& fed) {
+  const bool by_position = config_.association == Association::Position;
+  if (by_position && id_sink_) {
+    // The track id results.csv gives the detection: now, later (tentative) or none.
+    if (fed.update != TrackUpdate::Started && fed.update != TrackUpdate::Updated) {
+      id_sink_(l.seq, std::nullopt);
+    } else if (fed.confirmed) {
+      id_sink_(l.seq, fed.track);
+    } else {
+      waiting_ids_[fed.track].push_back(l.seq);
+    }
+  }
+  if (fed.update == TrackUpdate::Late || fed.update == TrackUpdate::Capped || fed.update == TrackUpdate::NoId) return;
+  const std::int64_t id = by_position && fed.update == TrackUpdate::Outlier ? 0 : fed.track;
   last_platform_ = l.platform;
   // A target gets its detail when its track is confirmed, while there is room.
-  const bool was_confirmed = tracker_.lastWasConfirmed(), confirmed = tracker_.lastConfirmed();
-  if (confirmed && !was_confirmed && !detailed(id)) {
+  if (fed.confirmed && !fed.was_confirmed && !detailed(id)) {
     ++beyond_limit_;
     tracker_.on_unconfirmed(id);  // (its tentative detail goes)
   }
-  if (confirmed && !detailed_.count(id)) {
-    if (const auto s = tracker_.updateRow()) emit(*s);
+  if (fed.confirmed && !detailed_.count(id)) {
+    if (fed.row) emit(*fed.row);
     return;
   }
-  if (truth_) {
+  if (truth_ && id != 0) {
     // The plain average of the target's detections, for the comparison.
     auto& [sum, count] = sums_[id];
-    if (update == TrackUpdate::Started) sum.setZero(), count = 0;
+    if (fed.update == TrackUpdate::Started) sum.setZero(), count = 0;
     sum += l.ecef;
     ++count;
   }
   // (accuracy_.single_frame_m, their union, is formed in finish().)
-  if (l.error_m) target_truth_[id].single_frame_m.add(*l.error_m);
-  if (update == TrackUpdate::Outlier) return;
+  if (l.error_m && id != 0) target_truth_[id].single_frame_m.add(*l.error_m);
+  if (fed.update == TrackUpdate::Outlier) return;
   platform_[id] = l.platform;
-  if (const auto s = tracker_.updateRow()) emit(*s);
+  if (l.object) objects_[id] = *l.object;
+  if (fed.row) emit(*fed.row);
 }
 
 void TrackLog::finish() {
-  window_.flush([this](const Located& ready) { track(ready); });
+  window_.flush([this](Located ready) { take(std::move(ready)); });
+  if (!image_.empty()) trackImage();
+  // The tracks still tentative at the end were never confirmed: their detections fed none.
+  while (!waiting_ids_.empty()) resolve(waiting_ids_.begin()->first, std::nullopt);
   if (!last_stamp_) return;
   tracker_.advanceTo(*last_stamp_, [this](const TrackState& s) { emit(s); });
   // Each target's latest state: of its live track, else of the last one dropped.
@@ -141,8 +225,11 @@ void TrackLog::finish() {
 }
 
 std::optional<TrackTruthError> TrackLog::evaluate(const TrackState& s, const TruthTable& truth) const {
-  const auto at = truth.at(s.target_id, s.stamp);
-  const auto velocity = truthVelocity(truth, s.target_id, s.stamp);
+  // The truth target of the track's latest detection.
+  const auto object = objects_.find(s.target_id);
+  if (object == objects_.end()) return std::nullopt;
+  const auto at = truth.at(object->second, s.stamp);
+  const auto velocity = truthVelocity(truth, object->second, s.stamp);
   if (!at || !velocity) return std::nullopt;
   TrackTruthError e;
   e.age_s = s.stamp - s.first_fix;
@@ -173,8 +260,9 @@ void TrackLog::account(const TrackTruthError& e) {
 }
 
 std::string TrackLog::csvHeader() const {
-  std::string out =
-      "stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
+  std::string out = config_.association == Association::Position ? "stamp,target_id,detector_id," : "stamp,target_id,";
+  out +=
+      "lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
       "corr_east_north,cep95_m,detections,rejected";
   out += truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
   return out;
@@ -184,6 +272,10 @@ void TrackLog::appendCsv(std::string& out, const Row& row) const {
   const TrackState& s = row.state;
   appendStamp(out, s.stamp);
   out += ',' + std::to_string(s.target_id) + ',';
+  if (config_.association == Association::Position) {
+    if (s.detector_id != kNoDetectorId) out += std::to_string(s.detector_id);
+    out += ',';
+  }
   appendFixed(out, s.position.lat_deg, 9);
   out += ',';
   appendFixed(out, s.position.lon_deg, 9);

@@ -13,28 +13,32 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1  # relative paths: the reports name their inputs
 run() { "$seageo" "$@" >>log.txt 2>&1 || echo "exit $? from: seageo $*" >>failures.txt; }
+# The digests from before association by position: tracks by the detector's ids.
+printf 'tracking: {association: detector_id}\n' >by_id.yaml
 
 for scenario in "$src"/config/scenarios/*.yaml "$src"/test/data/short_flight.yaml; do
   n=$(basename "$scenario" .yaml)
   run simulate --scenario "$scenario" --out "$n"
   c=$n/config.yaml
   csv=(--ins "$n/ins.csv" --pod "$n/pod.csv" --detections "$n/detections.csv")
-  run process --config "$c" "${csv[@]}" --truth "$n/truth.csv" --out "$n.csv" --no-plots --quiet
-  run process --config "$c" --lcm-log "$n/flight.lcmlog" --truth "$n/truth.csv" --out "$n.lcm" --no-plots --quiet
-  run process --config "$c" --bag "$n/flight.bag" --truth "$n/truth.csv" --out "$n.bag" --no-plots --quiet
+  run process --config "$c" --config by_id.yaml "${csv[@]}" --truth "$n/truth.csv" --out "$n.csv" --no-plots --quiet
+  run process --config "$c" --config by_id.yaml --lcm-log "$n/flight.lcmlog" --truth "$n/truth.csv" --out "$n.lcm" \
+    --no-plots --quiet
+  run process --config "$c" --config by_id.yaml --bag "$n/flight.bag" --truth "$n/truth.csv" --out "$n.bag" \
+    --no-plots --quiet
   run convert --lcm-log "$n/flight.lcmlog" --to-csv "$n.from_lcm"
   run convert --bag "$n/flight.bag" --to-lcm-log "$n.from_bag.lcmlog"
   run convert "${csv[@]}" --to-bag "$n.from_csv.bag"
 done
 # The filter, the seed's nearest rule and the flat-earth model: the other compositions.
 printf 'filter: {enabled: true}\n' >filter.yaml
-run process --config mems_helicopter/config.yaml --config filter.yaml --ins mems_helicopter/ins.csv \
+run process --config mems_helicopter/config.yaml --config filter.yaml --config by_id.yaml --ins mems_helicopter/ins.csv \
   --pod mems_helicopter/pod.csv --detections mems_helicopter/detections.csv --truth mems_helicopter/truth.csv \
   --out mems_filtered --no-plots --quiet
 printf 'time_matching: {mode: nearest}\n' >nearest.yaml
-run process --config ship_mast_hover/config.yaml --config nearest.yaml --lcm-log ship_mast_hover/flight.lcmlog \
+run process --config ship_mast_hover/config.yaml --config nearest.yaml --config by_id.yaml --lcm-log ship_mast_hover/flight.lcmlog \
   --truth ship_mast_hover/truth.csv --out ship_nearest --no-plots --quiet
-run process --config short_flight/config.yaml --model aop --bag short_flight/flight.bag --truth short_flight/truth.csv \
+run process --config short_flight/config.yaml --config by_id.yaml --model aop --bag short_flight/flight.bag --truth short_flight/truth.csv \
   --out short_aop --no-plots --quiet
 run locate --input "$src/data/demo_observations.csv" --out locate.csv --quiet
 run locate --config "$src/config/ellipsoid.yaml" --input "$src/data/demo_observations.csv" --json --out locate.json --quiet

@@ -101,8 +101,14 @@ struct FilterConfig {
 
 /// Per-target tracks on the sea (target_tracker.h): a constant-velocity filter on the
 /// local tangent plane of each target, fed with every located detection.
+/// How detections find their tracks (docs/tracking.md): by where they are on the sea
+/// (the detector's ids play no part), or by the detector's ids (reliable ids only).
+enum class Association { Position, DetectorId };
+const char* associationName(Association association);
+
 struct TrackingConfig {
   bool enabled = true;
+  Association association = Association::Position;
   /// Process noise: the drift velocity's random walk, m/s per √s (leeway and current
   /// change; 0.01 lets the drift change by 0.1 m/s in 100 s).
   double velocity_walk_mps_per_sqrt_s = 0.01;
@@ -120,6 +126,15 @@ struct TrackingConfig {
   /// are written or published (a detector that gives every detection a new id, clutter).
   int confirm_hits = 3;
   int confirm_window = 5;
+  /// `position`: the false alarms the detector is expected to make per image (whitecaps,
+  /// glint), uniform over the image: what a detection left without a track costs.
+  double clutter_per_image = 0.5;
+  /// `position`: at most this many detections of one image are associated (the first in
+  /// input order); the rest are located but not tracked, and counted.
+  int max_detections_per_image = 100;
+  /// `position`: a track whose position 1σ (its larger axis, the averaged part) grows past
+  /// this while it coasts without detections is dropped, and counted.
+  double max_sigma_m = 500.0;
   double output_interval_s = 1.0;        ///< tracks.csv rows; 0 = one per detection
   /// Detections are tracked in time order: each waits until one this much newer (image
   /// time) has come (TimeOrderWindow). Older than what was tracked already: late, unused.

@@ -40,11 +40,14 @@ struct StreamRepairs {
   std::size_t invalid = 0;       ///< samples refused by sampleProblem() here (readers refuse them first)
 };
 
+/// The detector gave a detection no id: empty in CSV, −1 in messages (docs/formats.md).
+constexpr std::int64_t kNoDetectorId = -1;
+
 /// One detection: a target's pixel in one image.
 struct Detection {
   double stamp = 0.0;          ///< image time, seconds since the epoch
   std::int64_t frame = 0;
-  std::int64_t target_id = 0;
+  std::int64_t target_id = 0;  ///< the detector's id, kNoDetectorId for none
   Pixel pixel;
 };
 

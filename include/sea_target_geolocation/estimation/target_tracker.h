@@ -1,9 +1,12 @@
 /**
  * @file target_tracker.h
- * @brief Where each target is now and where it drifts (docs/formats.md tracks): one
- * constant-velocity Kalman filter per target id on the target's local tangent plane,
- * fed with every located detection and its own covariance, for `process` and the
- * live Tracker alike.
+ * @brief Where each target is now and where it drifts (docs/formats.md tracks,
+ * docs/tracking.md): one constant-velocity Kalman filter per target on the target's
+ * local tangent plane, fed with every located detection and its own covariance, for
+ * `process` and the live Tracker alike. Detections find their tracks by where they are
+ * (tracking.association `position`: all the detections of an image against all tracks
+ * at once, the optimal assignment; our own track ids) or by the detector's ids
+ * (`detector_id`).
  *
  * The errors of a detection are of two kinds. The pixel's (and, unless configured
  * otherwise, the pod's) change from frame to frame and average out; the INS's, the
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/streams.h"
 #include "sea_target_geolocation/geometry/geodesy.h"
 
 namespace sea_target_geolocation {
@@ -34,15 +38,20 @@ namespace sea_target_geolocation {
 /// One located detection, as the tracker takes it.
 struct TrackMeasurement {
   double stamp = 0.0;
-  std::int64_t target_id = 0;
+  std::int64_t target_id = 0;             ///< the detector's id (kNoDetectorId: none)
   GeodeticPoint position;                 ///< geodetic height
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();             ///< east/north, m²
   Eigen::Matrix2d correlated_covariance = Eigen::Matrix2d::Zero();  ///< its part that does not average out
+  /// The sea area the whole image covers at this detection's scale (its pixel's ground
+  /// area × the image's pixels, Geolocation::image_area_m2); 0 when unknown. With
+  /// tracking.clutter_per_image it gives the clutter density here.
+  double image_area_m2 = 0.0;
 };
 
 /// A track at one time: where the target is, how it drifts, how well that is known.
 struct TrackState {
-  std::int64_t target_id = 0;
+  std::int64_t target_id = 0;     ///< the track's id (`position`: ours; `detector_id`: the detector's)
+  std::int64_t detector_id = kNoDetectorId;  ///< the detector's id of its latest detection
   double stamp = 0.0;
   GeodeticPoint position;
   double vel_east_mps = 0.0, vel_north_mps = 0.0;
@@ -106,8 +115,36 @@ class TimeOrderWindow {
   std::deque<std::pair<double, T>> waiting_;
 };
 
-/// What the tracker did with one measurement.
-enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late };
+/// What the tracker did with one measurement. Capped: beyond
+/// tracking.max_detections_per_image in its image; NoId: `detector_id` association and
+/// the detection has no id (both located, not tracked).
+enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late, Capped, NoId };
+
+/// What one detection of an image did (TargetTracker::addImage).
+struct FedTrack {
+  TrackUpdate update = TrackUpdate::Late;
+  /// The track it fed: its id when the track is confirmed (after this detection), else
+  /// its key until then (`position`: negative, never an id); 0 when it fed none.
+  std::int64_t track = 0;
+  bool confirmed = false;           ///< the track is confirmed after this detection
+  bool was_confirmed = false;       ///< ... and was before it
+  std::optional<TrackState> row;    ///< updateRow() after this detection
+};
+
+/// Counts of what association did (`position`), for the report and diagnostics.
+struct AssociationCounts {
+  std::uint64_t images = 0;
+  std::uint64_t assigned = 0;        ///< detections that fed a track that existed before their image
+  std::uint64_t seeded = 0;          ///< detections that began a tentative track
+  std::uint64_t outliers = 0;        ///< unassigned detections just outside a confirmed track's gate
+  std::uint64_t capped = 0;          ///< detections beyond max_detections_per_image (not tracked)
+  std::uint64_t capped_images = 0;
+  std::uint64_t no_id = 0;           ///< `detector_id`: detections without an id (not tracked)
+  std::uint64_t vague_dropped = 0;   ///< confirmed tracks dropped when their σ passed max_sigma_m
+  std::uint64_t ambiguous_images = 0;  ///< images with a detection in the gates of several tracks
+  std::uint64_t merged = 0;          ///< tracks merged into another of the same target
+  std::uint64_t merged_confirmed = 0;  ///< ... of them confirmed (the crew saw two ids for one target)
+};
 
 class TargetTracker {
  public:
@@ -119,6 +156,19 @@ class TargetTracker {
    * new one.
    */
   TrackUpdate add(const TrackMeasurement& m);
+  /**
+   * @brief Takes all the detections of one image (one stamp) at once, by the configured
+   * association (docs/tracking.md): `detector_id` is add() for each in turn; `position`
+   * assigns them to the tracks together. Returns, per detection in order, what it did.
+   * Call advanceTo(stamp) first.
+   */
+  std::vector<FedTrack> addImage(const std::vector<TrackMeasurement>& image);
+  /// Called with (key, id) when a `position` track is confirmed and gets its id.
+  std::function<void(std::int64_t, std::int64_t)> on_confirmed;
+  /// Called with (from, into) when a `position` track is found to be another's target and
+  /// merged into it (each as FedTrack::track names it: its id, or its key if tentative).
+  std::function<void(std::int64_t, std::int64_t)> on_merged;
+  const AssociationCounts& associationCounts() const { return counts_; }
   /**
    * @brief Calls @p row for every output time up to and including @p stamp that has
    * not been given yet, with each live track predicted to it (output_interval_s
@@ -142,7 +192,7 @@ class TargetTracker {
   std::vector<TrackState> latest() const;
   /// Called with the last state of each confirmed track dropped after its silence.
   std::function<void(const TrackState&)> on_dropped;
-  /// Called with the target id of each track dropped before it was confirmed.
+  /// Called with the target id (`position`: the key) of each track dropped before it was confirmed.
   std::function<void(std::int64_t)> on_unconfirmed;
   std::uint64_t late() const { return late_; }
   std::size_t size() const { return tracks_.size(); }  ///< live tracks, tentative ones included
@@ -161,6 +211,12 @@ class TargetTracker {
   /// One target's filter: state (east, north, v_east, v_north) on the tangent plane at
   /// its first detection.
   struct Track {
+    std::int64_t id = 0;           ///< its id once confirmed (`detector_id`: from the start)
+    bool ours = false;             ///< `position`: its id is ours, given at confirmation
+    /// `position`: the log-likelihood ratio, target against clutter, of its detections
+    /// after the first (and its misses) while tentative (docs/tracking.md, "Track life").
+    double score = 0.0;
+    std::int64_t detector_id = kNoDetectorId;
     GeodeticPoint origin;
     TangentPlane plane;  ///< the tangent plane at origin
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
@@ -174,7 +230,11 @@ class TargetTracker {
     bool confirmed = false;
     std::uint64_t first_image = 0;
     std::deque<std::uint64_t> hits;  ///< images of its latest confirm_hits detections
+    Eigen::Vector3d origin_ecef = Eigen::Vector3d::Zero();        ///< `position`: the plane in ECEF
+    Eigen::Matrix3d enu_from_ecef = Eigen::Matrix3d::Identity();
   };
+  /// The detections of one image against the tracks, in `position` association.
+  struct ImagePairs;
   /// The track's state and covariance predicted to @p stamp (not before its own time).
   std::pair<Eigen::Vector4d, Eigen::Matrix4d> predicted(const Track& track, double stamp) const;
   TrackState stateOf(const Track& track, double stamp) const;
@@ -186,9 +246,32 @@ class TargetTracker {
   /// Counts @p stamp's image; on a new one, drops the tentative tracks it ends.
   void nextImage(double stamp);
   /// A detection used by @p track: confirms it once confirm_hits fall in confirm_window images.
-  void hit(Track& track);
+  void hit(Track& track, std::int64_t key);
   /// add() for an existing track: late, an outlier, a restart or an update.
   TrackUpdate updateTrack(Track& t, const TrackMeasurement& m);
+  /// The Kalman update of @p t from its prediction (x, P) with @p innovation of noise @p R.
+  void applyUpdate(Track& t, const Eigen::Vector4d& x, const Eigen::Matrix4d& P, const Eigen::Vector2d& innovation,
+                   const Eigen::Matrix2d& R, const TrackMeasurement& m, double up);
+  /// addImage() in `position` association (target_tracker_association.cpp).
+  void associate(const std::vector<TrackMeasurement>& image, std::vector<FedTrack>& fed);
+  /// The first @p n detections of @p image against every track: innovations, the gate
+  /// and the first costs, the cost of leaving each unassigned (docs/tracking.md, "Cost").
+  ImagePairs pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp);
+  /// The costs again with the displacement common to the image taken out.
+  void secondCosts(ImagePairs& pairs, const std::vector<int>& first) const;
+  /// The confirmed track whose gate, widened kNoSeedGates times, holds unassigned detection @p i.
+  std::optional<std::size_t> nearConfirmed(const ImagePairs& pairs, std::size_t i) const;
+  /// Updates the assigned tracks and seeds a track at each unassigned detection.
+  void applyAssignment(ImagePairs& pairs, const std::vector<int>& to, std::vector<FedTrack>& fed);
+  /// A new tentative track at @p m (`position`); returns its key.
+  std::int64_t seed(const TrackMeasurement& m);
+  /// After an image: a track that took no detection and one that did, inside each other's
+  /// gate, are one target; the older keeps its id and takes the newer's state.
+  void mergeDuplicates(double stamp);
+  /// Drops the `position` tracks whose averaged 1σ at @p stamp passed max_sigma_m.
+  void dropVague(double stamp);
+  /// What the caller gets back for a detection that fed @p track (key @p key).
+  FedTrack fedOf(TrackUpdate update, std::int64_t key, const Track& track, bool was_confirmed) const;
 
   TrackingConfig config_;
   double gate_;  ///< χ²₂ quantile of gate_probability
@@ -200,6 +283,11 @@ class TargetTracker {
   std::optional<std::int64_t> last_updated_;  ///< the track the last add() used
   bool last_was_confirmed_ = false, last_confirmed_ = false;
   std::uint64_t late_ = 0;
+  /// `position`: the keys of new tracks, increasing from far below any detector's id, so
+  /// that the tracks stay in the order they began.
+  std::int64_t next_key_ = std::numeric_limits<std::int64_t>::min() / 2;
+  std::int64_t next_id_ = 1;    ///< `position`: ids in order of confirmation
+  AssociationCounts counts_;
 };
 
 }  // namespace sea_target_geolocation

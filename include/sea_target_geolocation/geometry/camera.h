@@ -46,6 +46,8 @@ class CameraModel {
   double minimumFocalMm() const { return min_focal_mm_; }
 
   const CameraConfig& config() const { return config_; }
+  /// Pixels on the sensor, width × height.
+  double pixelCount() const { return static_cast<double>(config_.width_px) * config_.height_px; }
 
  private:
   CameraConfig config_;

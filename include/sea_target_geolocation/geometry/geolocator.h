@@ -60,6 +60,10 @@ struct Geolocation {
   /// The part of the east/north covariance that is the same from frame to frame
   /// (correlatedAcrossFrames: tracking.correlated_*): what averaging cannot shrink.
   Eigen::Matrix2d correlated_covariance = Eigen::Matrix2d::Zero();
+  /// The sea the whole image would cover at this detection's scale: the ground area of
+  /// its pixel (|det| of d(east, north)/d(u, v)) times the image's pixels, m². With the
+  /// clutter expected per image it is the clutter's density here (docs/tracking.md).
+  double image_area_m2 = 0.0;
   /// The whole east/north covariance, m².
   Eigen::Matrix2d covariance() const;
   /// Unit pixel ray in the platform's ENU frame (set whenever the pose and pixel are valid).

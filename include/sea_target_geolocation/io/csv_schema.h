@@ -56,11 +56,12 @@ constexpr CsvSchema<5> kPod{{{"stamp", precision::kStamp, true},
                              {"focal_mm", precision::kFocal, true},
                              {"roll_deg", precision::kAngle, false}}};
 
-/// detections.csv: the detector's output, one row per target per image.
+/// detections.csv: the detector's output, one row per target per image. A detection
+/// without an id (empty, or no column) has target_id kNoDetectorId (docs/formats.md).
 enum Detections : std::size_t { kDetStamp, kDetFrame, kDetTarget, kDetU, kDetV };
 constexpr CsvSchema<5> kDetections{{{"stamp", precision::kStamp, true},
                                     {"frame", precision::kInteger, true},
-                                    {"target_id", precision::kInteger, true},
+                                    {"target_id", precision::kInteger, false},
                                     {"u_px", precision::kPixel, true},
                                     {"v_px", precision::kPixel, true}}};
 
@@ -71,6 +72,12 @@ constexpr CsvSchema<5> kTruth{{{"stamp", precision::kStamp, false},
                                {"lat_deg", precision::kLatLon, true},
                                {"lon_deg", precision::kLatLon, true},
                                {"height_m", precision::kHeight, true}}};
+
+/// truth_detections.csv: which truth target (or clutter: empty) each detection is.
+enum TruthDetections : std::size_t { kTdFrame, kTdTarget, kTdObject };
+constexpr CsvSchema<3> kTruthDetections{{{"frame", precision::kInteger, true},
+                                         {"target_id", precision::kInteger, true},
+                                         {"object_id", precision::kInteger, true}}};
 
 /// The observations CSV (`locate`, `calibrate --points`): one self-contained
 /// observation per row; truth columns for calibration and error analysis.

@@ -40,6 +40,14 @@ class TruthTable {
   const std::vector<Entry>& track(std::int64_t target_id) const { return targets_.at(target_id).track; }
   bool isStatic(std::int64_t target_id) const;
 
+  /// Which truth target a detection (its frame and the detector's id) is — from
+  /// truth_detections.csv (docs/formats.md); nothing for clutter or a detection the file
+  /// does not name. Without that file, the detector's id is the target's.
+  std::optional<std::int64_t> objectOf(std::int64_t frame, std::int64_t detector_id) const;
+  /// Names the truth target (nothing: clutter) of the detection (@p frame, @p detector_id).
+  void addDetection(std::int64_t frame, std::int64_t detector_id, std::optional<std::int64_t> object);
+  bool namesDetections() const { return names_detections_; }
+
  private:
   struct Target {
     std::vector<Entry> track;
@@ -48,6 +56,8 @@ class TruthTable {
     std::vector<GeodeticEcefPoint> points;
   };
   std::map<std::int64_t, Target> targets_;
+  bool names_detections_ = false;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::optional<std::int64_t>> detections_;
   /// Where a stamp falls on a target's track: entries upper − 1 and upper, weight w of
   /// upper; or, when single, the entry upper alone (a static target, the track's end).
   struct Bracket {
@@ -61,6 +71,15 @@ class TruthTable {
 };
 
 TruthTable readTruthCsv(const std::string& path);
+/// Adds truth_detections.csv (`frame,target_id,object_id`; an empty object_id is clutter)
+/// to @p truth. A frame and id given twice is an error (the ids of one image are unique).
+void readTruthDetectionsCsv(const std::string& path, TruthTable& truth);
+/// One row per detection: its frame, the detector's id, the object (nothing: clutter).
+struct DetectionObject {
+  std::int64_t frame, detector_id;
+  std::optional<std::int64_t> object;
+};
+void writeTruthDetectionsCsv(const std::string& path, const std::vector<DetectionObject>& rows);
 
 void writeTruthCsv(const std::string& path, const TruthTable& truth);
 

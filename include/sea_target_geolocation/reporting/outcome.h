@@ -23,6 +23,7 @@ struct DetectionOutcome {
   std::optional<InsPose> platform;       ///< the matched INS pose, when there was one
   std::optional<GeodeticPoint> truth;    ///< the target's truth at the image time
   std::optional<TruthError> error;       ///< when located and truth is known
+  std::optional<std::int64_t> object;    ///< with truth: the truth target it is (nothing: clutter)
 };
 
 /// What a run of the pipeline did besides its outcomes.

@@ -1,10 +1,11 @@
 /**
  * @file track_log.h
  * @brief The tracks of a `process` run: every located detection, put in time order
- * (TimeOrderWindow, tracking.reorder_s, as live) and run through one TargetTracker as
- * it comes; the rows of tracks.csv, each target's latest state, and with truth the
- * tracks' errors beside those of single detections and of a plain average of them.
- * Memory: the rows (one per target per output interval), not the detections.
+ * (TimeOrderWindow, tracking.reorder_s, as live) and run through one TargetTracker an
+ * image at a time; the rows of tracks.csv, each target's latest state, the track each
+ * detection fed (results.csv's track_id), and with truth the tracks' errors beside those
+ * of single detections and of a plain average of them. Memory: the rows (one per target
+ * per output interval) and the detections of reorder_s, not all the detections.
  */
 #pragma once
 
@@ -60,8 +61,16 @@ class TrackLog {
   using RowSink = std::function<void(const Row&)>;
   /// With @p truth (kept by the caller, may be null) the rows get their errors.
   TrackLog(const TrackingConfig& config, const TruthTable* truth, RowSink sink = nullptr);
-  /// Takes a detection's outcome (the located ones are tracked).
-  void add(const DetectionOutcome& outcome);
+  /// Takes a detection's outcome (the located ones are tracked); @p seq numbers it for
+  /// the track id sink.
+  void add(const DetectionOutcome& outcome, std::uint64_t seq = 0);
+  /// `position` association: told, for each located detection add() took, once it is
+  /// known, the id of the (confirmed) track it fed, or nothing (none, or one never
+  /// confirmed). Every seq is told exactly once by the end of finish().
+  using TrackIdSink = std::function<void(std::uint64_t seq, std::optional<std::int64_t> track_id)>;
+  void setTrackIdSink(TrackIdSink sink) { id_sink_ = std::move(sink); }
+  const AssociationCounts& associationCounts() const { return tracker_.associationCounts(); }
+  const TrackingConfig& config() const { return config_; }
   /// After the last add(): the detections still waiting, the last rows.
   void finish();
 
@@ -104,6 +113,8 @@ class TrackLog {
 
  private:
   struct Located {
+    std::uint64_t seq = 0;
+    std::optional<std::int64_t> object;  ///< with truth: the truth target it is
     TrackMeasurement m;
     Eigen::Vector3d ecef;  ///< the located point (the locator's, as compareWithTruth uses it)
     std::optional<double> error_m;
@@ -111,8 +122,17 @@ class TrackLog {
   };
   std::optional<TrackTruthError> evaluate(const TrackState& state, const TruthTable& truth) const;
   void account(const TrackTruthError& error);
-  void track(const Located& l);
+  /// A located detection in time order: gathered into its image.
+  void take(Located l);
+  /// The gathered image through the tracker, then each detection's bookkeeping.
+  void trackImage();
+  void bookkeep(const Located& l, const FedTrack& fed);
   void emit(const TrackState& s);
+  /// What the tracker says of its tracks' keys and ids, for the per-target detail.
+  void onConfirmed(std::int64_t key, std::int64_t id);
+  void onMerged(std::int64_t from, std::int64_t into);
+  /// The seqs waiting for @p track's fate get @p id.
+  void resolve(std::int64_t track, std::optional<std::int64_t> id);
   /// Whether the target has (or may be given) per-target detail.
   bool detailed(std::int64_t id);
 
@@ -121,7 +141,12 @@ class TrackLog {
   TargetTracker tracker_;
   TimeOrderWindow<Located> window_;
   std::optional<double> last_stamp_;
+  std::vector<Located> image_;  ///< the detections of the image being gathered
   RowSink sink_;
+  TrackIdSink id_sink_;
+  /// `position`: the seqs of detections that fed a track not yet confirmed, by its key.
+  std::map<std::int64_t, std::vector<std::uint64_t>> waiting_ids_;
+  std::map<std::int64_t, std::int64_t> objects_;  ///< the truth target of each target's latest detection
   std::uint64_t row_count_ = 0, beyond_limit_ = 0;
   std::set<std::int64_t> detailed_;  ///< the targets with detail, at most kMaxTargets
   std::map<std::int64_t, std::vector<std::array<double, 3>>> points_;

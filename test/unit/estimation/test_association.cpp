@@ -1,0 +1,220 @@
+// Association by position (docs/tracking.md): detections with ids that mean nothing from
+// one image to the next find their targets' tracks; close targets do not swap, not even
+// when a large error common to each image moves them together; clutter is not confirmed;
+// a target that leaves and comes back keeps its track only inside its coasting ellipse;
+// a detector gone wild is capped; a track that grew useless is dropped.
+#include <GeographicLib/Geocentric.hpp>
+#include <GeographicLib/LocalCartesian.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "sea_target_geolocation/estimation/target_tracker.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+const GeographicLib::LocalCartesian kPlane(38.86, 121.64, 0.0, GeographicLib::Geocentric::WGS84());
+constexpr double kT0 = 1.7e9;
+constexpr double kImageHz = 30.0;
+// A 640 × 512 image of ~0.5 m pixels: 0.08 km² of sea.
+constexpr double kImageArea_m2 = 640 * 512 * 0.25;
+
+TrackingConfig positionConfig() {
+  TrackingConfig c;
+  c.association = Association::Position;
+  c.output_interval_s = 1.0;
+  return c;
+}
+
+/// A detection at @p en (plane metres) with white noise σ @p white_m and a declared
+/// common part of σ @p common_m; @p id the detector's (meaningless) id.
+TrackMeasurement at(double t, const Eigen::Vector2d& en, double white_m, double common_m, std::int64_t id) {
+  TrackMeasurement m;
+  m.stamp = kT0 + t;
+  m.target_id = id;
+  kPlane.Reverse(en.x(), en.y(), 0.0, m.position.lat_deg, m.position.lon_deg, m.position.height_m);
+  m.correlated_covariance = Eigen::Matrix2d::Identity() * common_m * common_m;
+  m.covariance = Eigen::Matrix2d::Identity() * white_m * white_m + m.correlated_covariance;
+  m.image_area_m2 = kImageArea_m2;
+  return m;
+}
+
+Eigen::Vector2d planeOf(const GeodeticPoint& p) {
+  double e, n, u;
+  kPlane.Forward(p.lat_deg, p.lon_deg, p.height_m, e, n, u);
+  return {e, n};
+}
+
+/// Feeds the image in a random order with random ids; returns, per object index, the
+/// tracks its detections fed (confirmed ones).
+struct Scene {
+  TargetTracker tracker;
+  std::map<int, std::set<std::int64_t>> tracks_of_object;
+  std::mt19937_64 rng{5};
+  explicit Scene(const TrackingConfig& c) : tracker(c) {}
+  void image(double t, std::vector<std::pair<int, TrackMeasurement>> dets) {
+    std::shuffle(dets.begin(), dets.end(), rng);
+    std::vector<TrackMeasurement> image;
+    for (auto& [object, m] : dets) {
+      m.target_id = static_cast<std::int64_t>(image.size());  // a box number in this image
+      image.push_back(m);
+    }
+    tracker.advanceTo(kT0 + t, [](const TrackState&) {});
+    const std::vector<FedTrack> fed = tracker.addImage(image);
+    for (std::size_t k = 0; k < fed.size(); ++k) {
+      if (fed[k].confirmed && dets[k].first >= 0) tracks_of_object[dets[k].first].insert(fed[k].track);
+    }
+  }
+};
+
+TEST(Association, TwoTargetsCrossing20mApartKeepTheirTracks) {
+  // Two boats on opposite courses at 2 m/s, 20 m apart where they pass; each image also
+  // moves both detections by a common error of σ 3 m (declared correlated), and each by
+  // 0.5 m of its own.
+  Scene run(positionConfig());
+  std::normal_distribution<double> own(0.0, 0.5), common(0.0, 3.0);
+  for (int k = 0; k < 60 * 30; ++k) {
+    const double t = k / kImageHz;
+    const Eigen::Vector2d shift(common(run.rng), common(run.rng));
+    const Eigen::Vector2d a(-60.0 + 2.0 * t, 0.0), b(60.0 - 2.0 * t, 20.0);
+    run.image(t, {{0, at(t, a + shift + Eigen::Vector2d(own(run.rng), own(run.rng)), 0.5, 3.0, 0)},
+                  {1, at(t, b + shift + Eigen::Vector2d(own(run.rng), own(run.rng)), 0.5, 3.0, 0)}});
+  }
+  ASSERT_EQ(run.tracks_of_object.size(), 2u);
+  ASSERT_EQ(run.tracks_of_object[0].size(), 1u);
+  ASSERT_EQ(run.tracks_of_object[1].size(), 1u);
+  // Ours, 1 and 2 in order of confirmation (the shuffled first images decide which is which).
+  EXPECT_EQ(*run.tracks_of_object[0].begin() + *run.tracks_of_object[1].begin(), 3);
+  EXPECT_EQ(run.tracker.latest().size(), 2u);
+}
+
+TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
+  // drifting_search's picture: five targets 50–100 m apart, 10 % of detections missed,
+  // one false alarm every second image anywhere in the image.
+  Scene run(positionConfig());
+  std::normal_distribution<double> own(0.0, 0.7);
+  std::uniform_real_distribution<double> u(0.0, 1.0), across(-200.0, 200.0);
+  const std::vector<Eigen::Vector2d> targets{{0, 0}, {60, 0}, {0, 80}, {-70, 50}, {50, 100}};
+  for (int k = 0; k < 120 * 30; ++k) {
+    const double t = k / kImageHz;
+    std::vector<std::pair<int, TrackMeasurement>> dets;
+    for (int o = 0; o < 5; ++o) {
+      if (u(run.rng) < 0.1) continue;
+      const Eigen::Vector2d p = targets[o] + Eigen::Vector2d(0.1, -0.05) * t;
+      dets.push_back({o, at(t, p + Eigen::Vector2d(own(run.rng), own(run.rng)), 0.7, 0.0, 0)});
+    }
+    if (u(run.rng) < 0.5) dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 0.7, 0.0, 0)});
+    run.image(t, dets);
+  }
+  EXPECT_EQ(run.tracker.latest().size(), 5u);
+  for (int o = 0; o < 5; ++o) EXPECT_EQ(run.tracks_of_object[o].size(), 1u) << "object " << o;
+}
+
+TEST(Association, PureClutterIsNeverConfirmed) {
+  // 10,000 images of two false alarms each, uniform over a 0.08 km² image.
+  TrackingConfig c = positionConfig();
+  c.clutter_per_image = 2.0;
+  Scene run(c);
+  std::uniform_real_distribution<double> across(-140.0, 140.0);
+  std::uint64_t confirmed = 0;
+  for (int k = 0; k < 10000; ++k) {
+    const double t = k / kImageHz;
+    std::vector<std::pair<int, TrackMeasurement>> dets;
+    for (int j = 0; j < 2; ++j) dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 0.7, 0.0, 0)});
+    run.image(t, dets);
+    confirmed += run.tracker.latest().size();
+  }
+  EXPECT_EQ(confirmed, 0u);
+  EXPECT_GE(run.tracker.unconfirmedTracks(), 19000u);  // (almost) every false alarm began a tentative track
+}
+
+/// A target seen for 60 s, hidden for 60 s, then seen again at @p back (plane metres).
+std::set<std::int64_t> leaveAndComeBack(const Eigen::Vector2d& back) {
+  TrackingConfig c = positionConfig();
+  Scene run(c);
+  std::normal_distribution<double> own(0.0, 0.5);
+  const Eigen::Vector2d drift(0.2, 0.1);
+  for (int k = 0; k < 240 * 30; ++k) {
+    const double t = k / kImageHz;
+    if (t >= 60.0 && t < 120.0) continue;
+    const Eigen::Vector2d p = t < 60.0 ? Eigen::Vector2d(drift * t) : Eigen::Vector2d(back + drift * (t - 120.0));
+    run.image(t, {{0, at(t, p + Eigen::Vector2d(own(run.rng), own(run.rng)), 0.5, 0.0, 0)}});
+  }
+  return run.tracks_of_object[0];
+}
+
+TEST(Association, ATargetBackAfter60sKeepsItsTrackInsideItsCoastingEllipse) {
+  // Where its drift took it: the same track. 300 m away: another target, a new track.
+  EXPECT_EQ(leaveAndComeBack(Eigen::Vector2d(0.2, 0.1) * 120.0), (std::set<std::int64_t>{1}));
+  EXPECT_EQ(leaveAndComeBack(Eigen::Vector2d(300.0, 0.0)), (std::set<std::int64_t>{1, 2}));
+}
+
+TEST(Association, KeepsTheLatestDetectorIdBesideOurs) {
+  TargetTracker tracker(positionConfig());
+  for (int k = 0; k < 10; ++k) {
+    TrackMeasurement m = at(k / kImageHz, {10.0, 10.0}, 0.5, 0.0, k < 9 ? 40 + k : kNoDetectorId);
+    tracker.advanceTo(m.stamp, [](const TrackState&) {});
+    tracker.addImage({m});
+  }
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  EXPECT_EQ(tracker.latest()[0].target_id, 1);
+  EXPECT_EQ(tracker.latest()[0].detector_id, kNoDetectorId);  // the last came without one
+  EXPECT_NEAR((planeOf(tracker.latest()[0].position) - Eigen::Vector2d(10.0, 10.0)).norm(), 0.0, 1.0);
+}
+
+TEST(Association, CapsADetectorGoneWildAndCountsIt) {
+  TargetTracker tracker(positionConfig());
+  std::vector<TrackMeasurement> image;
+  for (int k = 0; k < 10000; ++k) image.push_back(at(0.0, {k * 5.0, 0.0}, 0.5, 0.0, k));
+  const std::vector<FedTrack> fed = tracker.addImage(image);
+  ASSERT_EQ(fed.size(), image.size());
+  std::size_t capped = 0;
+  for (const FedTrack& f : fed) capped += f.update == TrackUpdate::Capped;
+  EXPECT_EQ(capped, 10000u - 100u);
+  EXPECT_EQ(tracker.associationCounts().capped, capped);
+  EXPECT_EQ(tracker.size(), 100u);
+}
+
+TEST(Association, DropsATrackWhoseSigmaGrewPastUseAndSaysSo) {
+  TrackingConfig c = positionConfig();
+  c.max_sigma_m = 20.0;  // the drift's 1 m/s prior: past 20 m about 20 s after the last detection
+  TargetTracker tracker(c);
+  for (int k = 0; k < 5; ++k) {
+    const double t = k / kImageHz;
+    tracker.advanceTo(kT0 + t, [](const TrackState&) {});
+    tracker.addImage({at(t, {0.0, 0.0}, 0.5, 0.0, 3)});
+  }
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  tracker.addImage({at(15.0, {500.0, 500.0}, 0.5, 0.0, 3)});  // far away: a new tentative track
+  EXPECT_EQ(tracker.associationCounts().vague_dropped, 0u);
+  tracker.addImage({at(30.0, {500.0, 500.0}, 0.5, 0.0, 3)});
+  EXPECT_EQ(tracker.associationCounts().vague_dropped, 1u);
+  EXPECT_TRUE(tracker.latest().empty());
+}
+
+TEST(Association, DetectorIdModeIsTheTrackerByIds) {
+  TrackingConfig c = positionConfig();
+  c.association = Association::DetectorId;
+  TargetTracker tracker(c);
+  for (int k = 0; k < 5; ++k) {
+    const double t = k / kImageHz;
+    // Two detections with one id, 300 m apart: by ids one track, the far one an outlier.
+    const std::vector<FedTrack> fed = tracker.addImage({at(t, {0, 0}, 0.5, 0.0, 9), at(t, {300, 0}, 0.5, 0.0, 9)});
+    EXPECT_EQ(fed[0].track, 9);
+    if (k > 0) {
+      EXPECT_EQ(fed[1].update, TrackUpdate::Outlier);
+    }
+  }
+  const std::vector<FedTrack> fed = tracker.addImage({at(1.0, {0, 0}, 0.5, 0.0, kNoDetectorId)});
+  EXPECT_EQ(fed[0].update, TrackUpdate::NoId);
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  EXPECT_EQ(tracker.latest()[0].target_id, 9);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
