@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <numeric>
+#include <optional>
+#include <set>
 #include <random>
 
 #include "sea_target_geolocation/geometry/geolocator.h"
@@ -84,6 +88,73 @@ namespace {
  * and seeded in a fixed order, so that changing one rate does not reshuffle the noise
  * of another stream.
  */
+/// The ids a simulated detector gives its detections (Scenario::Detector::ids).
+class DetectorIds {
+ public:
+  explicit DetectorIds(std::string mode) : mode_(std::move(mode)) {}
+  struct Labelled {
+    Pixel pixel;
+    std::int64_t id;
+    std::optional<std::int64_t> object;  ///< the truth target; nothing for clutter
+  };
+  /// One image's detections (pixel, truth target) with their ids, in the detector's order.
+  std::vector<Labelled> label(const std::vector<std::pair<Pixel, std::optional<std::int64_t>>>& image,
+                              std::mt19937_64& rng) {
+    std::vector<Labelled> out;
+    ++image_;
+    if (mode_ == "per_image") {
+      // Box numbers of this image only, listed in their order: nothing says which is which.
+      std::vector<std::int64_t> ids(image.size());
+      std::iota(ids.begin(), ids.end(), std::int64_t{0});
+      std::shuffle(ids.begin(), ids.end(), rng);
+      for (std::size_t k = 0; k < image.size(); ++k) out.push_back({image[k].first, ids[k], image[k].second});
+      std::sort(out.begin(), out.end(), [](const Labelled& a, const Labelled& b) { return a.id < b.id; });
+      return out;
+    }
+    for (const auto& [pixel, object] : image) {
+      if (mode_ == "recycled") {
+        out.push_back({pixel, object ? held(*object) : freeId(), object});
+      } else {
+        out.push_back({pixel, object ? *object : kFirstClutterId + clutter_++, object});
+      }
+    }
+    return out;
+  }
+
+ private:
+  // persistent: each false alarm an id of its own, far from the targets'.
+  static constexpr std::int64_t kFirstClutterId = 1000000000;
+  // recycled: a target unseen this many images loses its id (an image tracker's coasting).
+  static constexpr std::uint64_t kForgetAfterImages = 15;
+  /// The id a target keeps while in view; a new (the smallest free) one after it was gone.
+  std::int64_t held(std::int64_t object) {
+    auto found = ids_.find(object);
+    if (found == ids_.end() || image_ - found->second.second > kForgetAfterImages) {
+      const std::int64_t id = freeId();
+      found = ids_.insert_or_assign(object, std::make_pair(id, image_)).first;
+    }
+    found->second.second = image_;
+    return found->second.first;
+  }
+  /// The smallest id no target in view holds (nor one already given in this image).
+  std::int64_t freeId() {
+    std::set<std::int64_t> used;
+    for (const auto& [object, held] : ids_) {
+      if (image_ - held.second <= kForgetAfterImages) used.insert(held.first);
+    }
+    std::int64_t id = 1;
+    while (used.count(id) || given_.count({image_, id})) ++id;
+    given_.insert({image_, id});
+    while (!given_.empty() && given_.begin()->first < image_) given_.erase(given_.begin());
+    return id;
+  }
+  std::string mode_;
+  std::uint64_t image_ = 0;
+  std::int64_t clutter_ = 0;
+  std::map<std::int64_t, std::pair<std::int64_t, std::uint64_t>> ids_;  ///< target → (id, last image seen)
+  std::set<std::pair<std::uint64_t, std::int64_t>> given_;               ///< ids given in the current image
+};
+
 class FlightSimulator {
  public:
   explicit FlightSimulator(const Scenario& s)
@@ -101,7 +172,8 @@ class FlightSimulator {
         e_pitch_(s.pitch, seeder_()),
         e_roll_(s.roll, seeder_()),
         e_pan_(s.pan, seeder_()),
-        e_tilt_(s.tilt, seeder_()) {
+        e_tilt_(s.tilt, seeder_()),
+        detector_rng_(seeder_()) {
     tracked_ = &s.targets.front();
     for (const auto& t : s.targets) {
       if (t.id == s.track_target) tracked_ = &t;
@@ -112,10 +184,12 @@ class FlightSimulator {
 
   void ins(std::vector<InsSample>& out);
   void pod(std::vector<PodSample>& out);
-  void detections(std::vector<Detection>& out);
+  void detections(std::vector<Detection>& out, std::vector<DetectionObject>& objects);
   void truth(TruthTable& out) const;
 
  private:
+  /// False alarms: Poisson in number, uniform over the image (located like any pixel).
+  void addClutter(std::vector<std::pair<Pixel, std::optional<std::int64_t>>>& image);
   /// The installation as built: the nominal one off by the misalignment (the
   /// processing is told only the nominal one).
   static Config asBuilt(const Scenario& s) {
@@ -161,6 +235,7 @@ class FlightSimulator {
   std::mt19937_64 seeder_;
   std::mt19937_64 time_rng_, drop_rng_, position_rng_, pixel_rng_;
   AngleError e_heading_, e_pitch_, e_roll_, e_pan_, e_tilt_;
+  std::mt19937_64 detector_rng_;  ///< (seeded last: the streams above are those of flights before the detector block)
   std::uniform_real_distribution<double> u01_{0, 1};
   std::normal_distribution<double> normal_;  ///< one for positions and pixels (it keeps a spare draw)
   const SimTarget* tracked_ = nullptr;
@@ -194,15 +269,18 @@ void FlightSimulator::pod(std::vector<PodSample>& out) {
   }
 }
 
-void FlightSimulator::detections(std::vector<Detection>& out) {
+void FlightSimulator::detections(std::vector<Detection>& out, std::vector<DetectionObject>& objects) {
   std::int64_t frame = 0;
   LocateOptions position_only;
   position_only.uncertainty = false;
   position_only.ground_range = false;
+  DetectorIds ids(s_.detector.ids);
+  std::vector<std::pair<Pixel, std::optional<std::int64_t>>> image;  // pixel, target (nothing: clutter)
   for (double t : sampleTimes(s_.image_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
     const InsPose platform = platformAt(s_, origin_, t);
     const PoseGeometry pose = truth_locator_.prepare(platform, podAt(platform, t));
     ++frame;
+    image.clear();
     for (const auto& target : s_.targets) {
       const GeodeticPoint where = targetAt(target, t);
       Eigen::Vector3d ecef;
@@ -216,8 +294,25 @@ void FlightSimulator::detections(std::vector<Detection>& out) {
       if (!seen.ok() || (seen.ecef - ecef).norm() > 1.0) continue;
       const Pixel noisy{pixel->u + du, pixel->v + dv};
       if (dropped || !truth_locator_.camera().contains(noisy)) continue;
-      out.push_back({s_.start_stamp + t, frame, target.id, noisy});
+      if (s_.detector.p_detect < 1.0 && u01_(detector_rng_) >= s_.detector.p_detect) continue;
+      image.push_back({noisy, target.id});
     }
+    addClutter(image);
+    for (const DetectorIds::Labelled& d : ids.label(image, detector_rng_)) {
+      out.push_back({s_.start_stamp + t, frame, d.id, d.pixel});
+      objects.push_back({frame, d.id, d.object});
+    }
+  }
+}
+
+void FlightSimulator::addClutter(std::vector<std::pair<Pixel, std::optional<std::int64_t>>>& image) {
+  if (!(s_.detector.clutter_per_image > 0.0)) return;
+  std::poisson_distribution<int> count(s_.detector.clutter_per_image);
+  const CameraConfig& camera = truth_locator_.camera().config();
+  std::uniform_real_distribution<double> u(0.0, camera.width_px), v(0.0, camera.height_px);
+  for (int k = count(detector_rng_); k > 0; --k) {
+    const double pu = u(detector_rng_), pv = v(detector_rng_);
+    image.push_back({Pixel{pu, pv}, std::nullopt});
   }
 }
 
@@ -269,7 +364,7 @@ Simulation simulate(const Scenario& s) {
   FlightSimulator flight(s);
   flight.ins(out.ins);
   flight.pod(out.pod);
-  flight.detections(out.detections);
+  flight.detections(out.detections, out.objects);
   flight.truth(out.truth);
   quantizeToFiles(out);
   out.config = s.config;
@@ -305,7 +400,8 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
 
 const std::vector<std::string>& simulationFileNames() {
   static const std::vector<std::string> names{"ins.csv",     "pod.csv",    "detections.csv", "truth.csv",  "flight.lcmlog",
-                                              "flight.klv",  "flight.ts",  "config.yaml",    "flight.bag"};
+                                              "flight.klv",  "flight.ts",  "config.yaml",    "flight.bag",
+                                              "truth_detections.csv"};
   return names;
 }
 
@@ -314,6 +410,7 @@ void writeSimulationFiles(const Simulation& sim, const std::string& dir) {
   writePodCsv(dir + "/pod.csv", sim.pod);
   writeDetectionsCsv(dir + "/detections.csv", sim.detections);
   writeTruthCsv(dir + "/truth.csv", sim.truth);
+  writeTruthDetectionsCsv(dir + "/truth_detections.csv", sim.objects);
   writeLcmLog(dir + "/flight.lcmlog", sim.ins, sim.pod, sim.detections);
   writeKlvFiles(sim, dir);
   writeFileAtomically(dir + "/config.yaml",

@@ -41,7 +41,7 @@ namespace {
 struct ProcessOptions {
   std::vector<std::string> configs;
   StreamInputs inputs;
-  std::string truth, out;
+  std::string truth, truth_detections, out;
   std::string model = "iesi";
   std::string on_error = "skip";
   bool no_plots = false;
@@ -451,7 +451,7 @@ int runProcess(const ProcessOptions& o) {
   const Config run_config = o.inputs.klvConfig(*config);
   RunPaths paths;
   o.inputs.addTo(paths);
-  paths.input("--truth", o.truth);
+  paths.input("--truth", o.truth).input("--truth-detections", o.truth_detections);
   for (const std::string& c : o.configs) paths.input("--config", c);
   auto folder = openOutputFolder(o.out, kOutputs, outputsOf(o, run_config), paths, "process");
   if (!folder) return kExitUsage;
@@ -460,6 +460,7 @@ int runProcess(const ProcessOptions& o) {
   try {
     input = o.inputs.open(run_config);
     if (!o.truth.empty()) truth = readTruthCsv(o.truth);
+    if (!o.truth_detections.empty()) readTruthDetectionsCsv(o.truth_detections, truth);
   } catch (const std::exception& e) {
     std::cerr << "seageo process: " << e.what() << "\n";
     return kExitFailure;
@@ -489,6 +490,10 @@ Runner addProcessCommand(CLI::App& app) {
   addConfigOption(cmd, o->configs);
   o->inputs.addOptions(cmd);
   cmd->add_option("--truth", o->truth, "truth.csv: " + csvColumnsHelp(csv_schema::kTruth) + " (stamp for moving targets)");
+  cmd->add_option("--truth-detections", o->truth_detections,
+                  "truth_detections.csv (" + csvColumnsHelp(csv_schema::kTruthDetections) +
+                      "): which truth target each detection is, for detectors whose ids are not the targets'")
+      ->needs("--truth");
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));

@@ -40,7 +40,7 @@ int runSimulate(const SimulateOptions& options) {
     sayRemovedAndKept(*folder, "simulate");
     std::cerr << "simulate: " << sim.ins.size() << " INS, " << sim.pod.size() << " pod samples, "
               << sim.detections.size() << " detections of " << scenario.targets.size() << " targets over "
-              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth}.csv, flight.{lcmlog,bag,klv,ts}, config.yaml\n";
+              << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth,truth_detections}.csv, flight.{lcmlog,bag,klv,ts}, config.yaml\n";
   } catch (const std::exception& e) {
     std::cerr << "seageo simulate: " << e.what() << "\n";
     return kExitFailure;

@@ -170,6 +170,14 @@ Handlers scenarioKeys(Scenario& s, const std::string& path) {
       {"latency_s", section({{"ins", num(s.ins_latency_s)}, {"pod", num(s.pod_latency_s)}})},
       {"dropouts", section({{"ins", probability(s.ins_dropout)}, {"pod", probability(s.pod_dropout)},
                             {"detection", probability(s.detection_dropout)}})},
+      {"detector", section({{"ids", oneOf(s.detector.ids, {"persistent", "per_image", "recycled"})},
+                            {"clutter_per_image", [&s](const YAML::Node& n, const Where& w) {
+                               s.detector.clutter_per_image = number(n, w);
+                               if (!(s.detector.clutter_per_image >= 0 && s.detector.clutter_per_image <= 1000)) {
+                                 fail(w, "must be in [0, 1000] false alarms per image");
+                               }
+                             }},
+                            {"p_detect", probability(s.detector.p_detect)}})},
       {"config", [&s, path](const YAML::Node& n, const Where& w) {
          if (!n.IsMap()) fail(w, "expected a mapping");
          applyConfigNode(s.config, n, path);

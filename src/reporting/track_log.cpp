@@ -61,6 +61,9 @@ TrackLog::TrackLog(const TrackingConfig& config, const TruthTable* truth, RowSin
   };
   tracker_.on_confirmed = [this](std::int64_t key, std::int64_t id) { onConfirmed(key, id); };
   tracker_.on_merged = [this](std::int64_t from, std::int64_t into) { onMerged(from, into); };
+  if (truth_ && config.association == Association::Position && config.output_interval_s > 0.0) {
+    score_.emplace(*truth_, config.output_interval_s);
+  }
 }
 
 namespace {
@@ -145,6 +148,7 @@ void TrackLog::emit(const TrackState& s) {
   if (row.truth) account(*row.truth);
   if (detail) points_[s.target_id].push_back({s.stamp, s.position.lat_deg, s.position.lon_deg});
   ++row_count_;
+  if (score_) score_->row(s);
   if (sink_) sink_(row);
 }
 
@@ -156,12 +160,16 @@ void TrackLog::take(Located l) {
 void TrackLog::trackImage() {
   const double stamp = image_.front().m.stamp;
   tracker_.advanceTo(stamp, [this](const TrackState& s) { emit(s); });
+  if (score_) score_->advance(stamp);
   last_stamp_ = std::max(last_stamp_.value_or(stamp), stamp);
   std::vector<TrackMeasurement> measurements;
   measurements.reserve(image_.size());
   for (const Located& l : image_) measurements.push_back(l.m);
   const std::vector<FedTrack> fed = tracker_.addImage(measurements);
-  for (std::size_t i = 0; i < image_.size(); ++i) bookkeep(image_[i], fed[i]);
+  for (std::size_t i = 0; i < image_.size(); ++i) {
+    if (score_) score_->seen(image_[i].object, stamp);
+    bookkeep(image_[i], fed[i]);
+  }
   image_.clear();
 }
 
@@ -211,6 +219,7 @@ void TrackLog::finish() {
   while (!waiting_ids_.empty()) resolve(waiting_ids_.begin()->first, std::nullopt);
   if (!last_stamp_) return;
   tracker_.advanceTo(*last_stamp_, [this](const TrackState& s) { emit(s); });
+  if (score_) score_->advance(*last_stamp_);
   // Each target's latest state: of its live track, else of the last one dropped.
   for (const TrackState& s : tracker_.latest()) {
     if (!detailed(s.target_id)) continue;

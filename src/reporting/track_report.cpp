@@ -17,9 +17,35 @@ std::string orDash(const std::optional<double>& value, int decimals) {
 
 namespace {
 
+/// `position` association: what it did with the detections, in words.
+std::string associationWords(const TrackLog& tracks) {
+  const AssociationCounts& a = tracks.associationCounts();
+  std::ostringstream md;
+  md << "Association by position (`tracking.association: position`; the detector's ids play no part): over "
+     << a.images << " images, " << a.assigned << " detections fed a track, " << a.seeded
+     << " began a tentative track and " << a.outliers
+     << " fell just outside a confirmed track's gate (its outliers). " << tracks.unconfirmedTracks()
+     << " tentative tracks (" << tracks.unconfirmedDetections()
+     << " detections: clutter, or targets seen too briefly) were never confirmed; their detections have no "
+        "`track_id` in results.csv.";
+  if (a.merged > 0) md << " " << a.merged << " tracks were found to be another's target and merged into it (" << a.merged_confirmed << " of them confirmed).";
+  if (a.vague_dropped > 0) md << " " << a.vague_dropped << " confirmed tracks coasted until their 1σ passed `tracking.max_sigma_m` and were dropped.";
+  if (a.capped > 0) {
+    md << " **" << a.capped << " detections in " << a.capped_images
+       << " images were beyond `tracking.max_detections_per_image`**: located (results.csv), not tracked.";
+  }
+  md << "\n\n";
+  return md.str();
+}
+
 /// What the track life and the limits left out, in words (empty: nothing).
 std::string leftOut(const TrackLog& tracks) {
+  if (tracks.config().association == Association::Position) return associationWords(tracks);
   std::ostringstream md;
+  if (tracks.associationCounts().no_id > 0) {
+    md << tracks.associationCounts().no_id << " located detections had no detector id and were not tracked "
+       << "(`tracking.association: detector_id`; `position` needs none).\n\n";
+  }
   if (tracks.unconfirmedTracks() > 0) {
     md << tracks.unconfirmedTracks() << " tracks (" << tracks.unconfirmedDetections()
        << " located detections) ended before they were confirmed (`tracking.confirm_hits` detections within "
@@ -44,8 +70,8 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
   md << "## Targets\n\n";
   if (!enabled) return md.str() + "Tracking is off (`tracking.enabled: false`).\n\n";
   if (!tracks || tracks->latest().empty()) {
-    return md.str() + (tracks && tracks->unconfirmedTracks() ? "No track was confirmed.\n\n" + leftOut(*tracks)
-                                                            : std::string("No target was located.\n\n"));
+    const bool any = tracks && (tracks->unconfirmedTracks() || tracks->associationCounts().assigned);
+    return md.str() + (any ? "No track was confirmed.\n\n" + leftOut(*tracks) : std::string("No target was located.\n\n"));
   }
   const bool truth = !tracks->targetTruth().empty();
   md << "Where each target was at its latest detection (its track: drift filtered over every detection).\n\n"
@@ -76,9 +102,35 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
   return md.str();
 }
 
+namespace {
+
+/// "Tracking score": GOSPA and the rest against the targets in view (track_score.h).
+std::string scoreMarkdown(const TrackScore& score) {
+  if (score.times == 0) return "";
+  std::ostringstream md;
+  const double t = static_cast<double>(score.times);
+  md << "\n### Tracking score\n\nAgainst the targets in view (located within `tracking.output_interval_s` before each "
+        "row time), at "
+     << score.times << " row times: GOSPA (c = " << fixed(kGospaCutoff_m, 0) << " m, p = 2, α = 2) mean "
+     << fixed(score.meanDistance(), 2) << " m, median " << fixed(score.distance_m.percentile(50), 2) << " m, p95 "
+     << fixed(score.distance_m.percentile(95), 2) << " m; per row time its localisation, missed and false parts "
+     << fixed(score.localisation_m2 / t, 1) << ", " << fixed(score.missed_m2 / t, 1) << " and "
+     << fixed(score.false_m2 / t, 1) << " m² (GOSPA² is their sum). " << score.targets() << " targets seen, "
+     << score.targetsNeverTracked() << " never tracked; " << score.id_switches << " id switches; "
+     << fixed(score.false_track_s, 0) << " s of confirmed tracks on no target in view";
+  if (!score.time_to_track_s.empty()) {
+    md << "; from first detection to a track: median " << fixed(score.time_to_track_s.percentile(50), 2) << " s, max "
+       << fixed(score.time_to_track_s.percentile(100), 2) << " s";
+  }
+  md << ".\n";
+  return md.str();
+}
+
+}  // namespace
+
 std::string trackAccuracyMarkdown(const TrackLog& tracks) {
   const TrackAccuracy& a = tracks.accuracy();
-  if (a.rows == 0) return "";
+  if (a.rows == 0) return tracks.score() ? scoreMarkdown(*tracks.score()) : "";
   std::ostringstream md;
   md << "## Tracks against truth\n\n"
      << "Over the rows of tracks.csv from each track age on; the plain average is the mean of the target's "
@@ -94,6 +146,7 @@ std::string trackAccuracyMarkdown(const TrackLog& tracks) {
      << " of tracks 60 s or older. Consistency: " << fixed(100.0 * a.coverage95(), 1)
      << " % of " << a.rows << " rows have the truth inside their 95 % ellipse (ideally 95 %), mean NEES "
      << fixed(a.meanNees(), 2) << " (ideally 2).\n";
+  if (tracks.score()) md << scoreMarkdown(*tracks.score());
   return md.str();
 }
 
@@ -127,6 +180,33 @@ void appendLatestJson(std::string& j, const TrackLog& tracks) {
 
 }  // namespace
 
+namespace {
+
+/// `position` association's counts and, with truth, the tracking score.
+void appendAssociationJson(std::string& j, const TrackLog& tracks) {
+  const AssociationCounts& a = tracks.associationCounts();
+  j += ", \"association\": {\"mode\": \"position\", \"images\": " + std::to_string(a.images) +
+       ", \"assigned\": " + std::to_string(a.assigned) + ", \"seeded\": " + std::to_string(a.seeded) +
+       ", \"outliers\": " + std::to_string(a.outliers) + ", \"capped\": " + std::to_string(a.capped) +
+       ", \"capped_images\": " + std::to_string(a.capped_images) + ", \"merged\": " + std::to_string(a.merged) +
+       ", \"merged_confirmed\": " + std::to_string(a.merged_confirmed) +
+       ", \"vague_dropped\": " + std::to_string(a.vague_dropped) +
+       ", \"ambiguous_images\": " + std::to_string(a.ambiguous_images) + "}";
+  const TrackScore* score = tracks.score();
+  if (!score || score->times == 0) return;
+  const double t = static_cast<double>(score->times);
+  j += ", \"score\": {\"times\": " + std::to_string(score->times) + ", \"gospa_mean_m\": " +
+       fixed(score->meanDistance(), 4) + ", \"gospa_p95_m\": " + fixed(score->distance_m.percentile(95), 4) +
+       ", \"localisation_m2\": " + fixed(score->localisation_m2 / t, 4) + ", \"missed_m2\": " +
+       fixed(score->missed_m2 / t, 4) + ", \"false_m2\": " + fixed(score->false_m2 / t, 4) +
+       ", \"targets\": " + std::to_string(score->targets()) + ", \"targets_never_tracked\": " +
+       std::to_string(score->targetsNeverTracked()) + ", \"id_switches\": " + std::to_string(score->id_switches) +
+       ", \"false_track_s\": " + fixed(score->false_track_s, 3) + ", \"time_to_track_max_s\": " +
+       (score->time_to_track_s.empty() ? std::string("null") : fixed(score->time_to_track_s.percentile(100), 4)) + "}";
+}
+
+}  // namespace
+
 void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
   j += "{\"enabled\": ";
   j += enabled ? "true" : "false";
@@ -139,6 +219,7 @@ void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
          ", \"unconfirmed_detections\": " + std::to_string(tracks->unconfirmedDetections()) +
          ", \"tracks_beyond_limit\": " + std::to_string(tracks->tracksBeyondLimit());
   }
+  if (tracks && tracks->config().association == Association::Position) appendAssociationJson(j, *tracks);
   if (tracks && tracks->accuracy().rows > 0) {
     const TrackAccuracy& a = tracks->accuracy();
     j += ", \"accuracy\": {\"rows\": " + std::to_string(a.rows) + ", \"coverage95\": " + fixed(a.coverage95(), 4) +

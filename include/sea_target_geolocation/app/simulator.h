@@ -21,6 +21,9 @@ struct Simulation {
   std::vector<InsSample> ins;
   std::vector<PodSample> pod;
   std::vector<Detection> detections;
+  /// Which truth target (nothing: clutter) each detection is, in the same order:
+  /// truth_detections.csv, never a column of detections.csv.
+  std::vector<DetectionObject> objects;
   TruthTable truth;
   Config config;  ///< what `seageo process` should use: nominal install, latency offsets
 };
@@ -28,7 +31,7 @@ struct Simulation {
 /// Runs a scenario. The same scenario (and seed) gives the same output, bit for bit.
 Simulation simulate(const Scenario& scenario);
 
-/// Writes ins.csv, pod.csv, detections.csv, truth.csv, flight.lcmlog and config.yaml
+/// Writes ins.csv, pod.csv, detections.csv, truth.csv, truth_detections.csv, flight.lcmlog and config.yaml
 /// into @p dir (the rosbag is written by the ROS layer: see bag_io.h).
 void writeSimulationFiles(const Simulation& simulation, const std::string& dir);
 /// The names writeSimulationFiles() and `simulate` (its bag) write in their folder.

@@ -73,6 +73,17 @@ struct Scenario {
   double pod_dropout = 0.0;
   double detection_dropout = 0.0;
 
+  /// The detector (docs/cli.md, "Scenarios"): which ids it gives, how often it sees a
+  /// target in view, how many false alarms per image.
+  struct Detector {
+    /// persistent: each target's own id; per_image: 0 … n−1 in each image, in no order
+    /// (most IR detectors); recycled: an id per stay in view, the smallest free one, so
+    /// that an id comes back for another target (an image tracker).
+    std::string ids = "persistent";
+    double clutter_per_image = 0.0;  ///< false alarms per image (Poisson), uniform over the image
+    double p_detect = 1.0;           ///< a target in view is detected (and not dropped) with this probability
+  } detector;
+
   Config config;                   ///< camera, pod signs, nominal install, surface
 };
 

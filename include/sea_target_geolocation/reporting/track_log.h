@@ -23,6 +23,7 @@
 #include "sea_target_geolocation/reporting/outcome.h"
 #include "sea_target_geolocation/estimation/target_tracker.h"
 #include "sea_target_geolocation/io/truth.h"
+#include "sea_target_geolocation/reporting/track_score.h"
 
 namespace sea_target_geolocation {
 
@@ -70,6 +71,8 @@ class TrackLog {
   using TrackIdSink = std::function<void(std::uint64_t seq, std::optional<std::int64_t> track_id)>;
   void setTrackIdSink(TrackIdSink sink) { id_sink_ = std::move(sink); }
   const AssociationCounts& associationCounts() const { return tracker_.associationCounts(); }
+  /// With truth, `position` association and rows at an interval: the tracking score.
+  const TrackScore* score() const { return score_ ? &*score_ : nullptr; }
   const TrackingConfig& config() const { return config_; }
   /// After the last add(): the detections still waiting, the last rows.
   void finish();
@@ -158,6 +161,7 @@ class TrackLog {
   /// Per target: Σ ECEF of its detections so far and their count (the plain average).
   std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;
   TrackAccuracy accuracy_;
+  std::optional<TrackScore> score_;
 };
 
 /// The report's "Targets" section: where each target is at its latest detection
