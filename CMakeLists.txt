@@ -33,6 +33,9 @@ pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil)
 find_program(LCM_GEN lcm-gen REQUIRED)
 # dlib's optimal assignment (the Hungarian method, header only): the tracker's association.
 find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h REQUIRED)
+# (the library too: dlib's headers refer to its build-configuration check symbols, which an
+# unoptimised build keeps)
+find_library(DLIB_LIBRARY dlib REQUIRED)
 
 # --- ROS messages (msg/) -----------------------------------------------------------
 add_message_files(FILES
@@ -110,6 +113,7 @@ seageo_layer_properties(${PROJECT_NAME}_geometry)
 add_library(${PROJECT_NAME}_estimation ${SEAGEO_estimation_SOURCES})
 target_link_libraries(${PROJECT_NAME}_estimation PUBLIC ${PROJECT_NAME}_geometry)
 target_include_directories(${PROJECT_NAME}_estimation SYSTEM PRIVATE ${DLIB_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_estimation PRIVATE ${DLIB_LIBRARY})
 seageo_layer_properties(${PROJECT_NAME}_estimation)
 # files and messages: CSV, the YAML configuration, geoid grids, LCM, KLV, outputs
 add_library(${PROJECT_NAME}_io ${SEAGEO_io_SOURCES})
@@ -218,6 +222,10 @@ add_executable(bench_core EXCLUDE_FROM_ALL bench/bench_core.cpp)
 target_link_libraries(bench_core PRIVATE ${PROJECT_NAME}_app)
 target_compile_options(bench_core PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_core PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(bench_tracker EXCLUDE_FROM_ALL bench/bench_tracker.cpp)
+target_link_libraries(bench_tracker PRIVATE ${PROJECT_NAME}_estimation)
+target_compile_options(bench_tracker PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(bench_tracker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_executable(bench_live EXCLUDE_FROM_ALL bench/bench_live.cpp)
 target_link_libraries(bench_live PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(bench_live PRIVATE ${SEAGEO_WARNINGS})
@@ -357,7 +365,8 @@ if(BUILD_TESTING)
   target_link_libraries(test_replay_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
   target_compile_options(test_replay_node PRIVATE ${SEAGEO_WARNINGS})
   add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES} nodelet_loader config_guard)
-  foreach(variant nodelet node filter outages outages_filter loop restart_frame_chain kill_geolocator kill_manager)
+  foreach(variant nodelet node filter outages outages_filter loop restart_frame_chain kill_geolocator kill_manager
+                  per_image)
     add_test(NAME rostest_replay_${variant}
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
               $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})
@@ -405,7 +414,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900 COST 2000)
-  foreach(script process calibrate analyze faults locate tracks point klv)
+  foreach(script process calibrate analyze faults locate tracks association point klv)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Runs the benchmarks behind the figures of docs/benchmarks.md:
 #  1. bench_core: ns per target for frames of 100, as ratios to Geocentric Forward+Reverse;
+#     bench_tracker: ns per detection of association and track update at 10 targets with
+#     clutter, by position and by the detector's ids, against the same floor;
 #  2. seageo locate --input on 1,000,000 rows end to end (parse, locate, write),
 #     next to `cat` of the same file as the I/O baseline, with peak memory;
 #  3. seageo process on a simulated one-hour flight (30 Hz × 10 targets ≈ 1.08 M
@@ -17,7 +19,7 @@ record_section core_and_end_to_end "Core, end to end and instructions (bench/run
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build}
-cmake --build "$build" --target bench_core seageo -j2 >/dev/null
+cmake --build "$build" --target bench_core bench_tracker seageo -j2 >/dev/null
 echo "== machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
 echo "== core (one thread)"
 core=$("$build/bin/bench_core")
@@ -25,6 +27,8 @@ echo "$core"
 # The end-to-end figures below are also given as a ratio to this: the core's cost of
 # the same number of full results (position, uncertainty, geodesic ground range).
 core_ns=$(echo "$core" | awk '/^full result: \+ geodesic/ {print $(NF-1)}')
+echo "== tracker (one thread; association and track update, no output)"
+"$build/bin/bench_tracker"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -116,11 +120,18 @@ instructions() {  # instructions ARGS... → the count
     --quiet --no-plots "$@" 2>&1 >/dev/null | awk '/refs:/ {gsub(",", "", $NF); print $NF}'
 }
 plain5=$(instructions "${csv5[@]}" --out "$work/i1")
+printf 'tracking: {association: detector_id}\n' >"$work/by_id.yaml"
+by_id5=$(instructions --config "$work/by_id.yaml" "${csv5[@]}" --out "$work/i4")
+off5=$(instructions --config "$work/no_tracks.yaml" "${csv5[@]}" --out "$work/i5")
 truth5=$(instructions "${csv5[@]}" --truth "$f5/truth.csv" --out "$work/i2")
 egm5=$(instructions --config "$here/bench/egm96.yaml" "${csv5[@]}" --out "$work/i3")
 detections5=$(($(wc -l <"$f5/detections.csv") - 1))
 printf '%-34s %6.0f instructions per detection\n' "process CSV" "$(echo "$plain5 / $detections5" | bc -l)" \
   "process CSV + truth" "$(echo "$truth5 / $detections5" | bc -l)" \
   "process CSV, EGM96 surface" "$(echo "$egm5 / $detections5" | bc -l)"
+printf '%-34s %6.0f instructions per detection\n' "process CSV, tracks by detector id" \
+  "$(echo "$by_id5 / $detections5" | bc -l)" "process CSV, tracking off" "$(echo "$off5 / $detections5" | bc -l)"
+printf '   tracks by position (the default) cost %.0f instructions per detection more than tracking off, by id %.0f\n' \
+  "$(echo "($plain5 - $off5) / $detections5" | bc -l)" "$(echo "($by_id5 - $off5) / $detections5" | bc -l)"
 printf '   instructions with truth / without: %.3f; on EGM96 / on the ellipsoid: %.3f\n' \
   "$(echo "$truth5 / $plain5" | bc -l)" "$(echo "$egm5 / $plain5" | bc -l)"

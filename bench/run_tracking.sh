@@ -6,16 +6,22 @@
 # geoid (0.5 m) — as the configuration's sigmas describe them; the tracks pooled
 # against truth (bench/tracking_accuracy.py). Then the same runs with the INS errors
 # declared white (tracking.correlated_ins: false), to show what that does to coverage.
-# Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR]   (default 20 runs, build)
+# Then association by position: the same flight with a detector whose ids are the
+# targets' or new in every image, 0, 0.5 or 2 false alarms per image and 10 % of
+# detections missed, ASSOCIATION_RUNS flights each, scored against the truth of each
+# detection (bench/association_score.py); and flights of pure clutter (no target
+# detected, 2 false alarms per image).
+# Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR] [ASSOCIATION_RUNS]   (20, build, 50)
 set -euo pipefail
 # The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
 # shellcheck source=record_section.sh
 source "$(dirname "$0")/record_section.sh"
-record_section tracking "Tracking accuracy (bench/run_tracking.sh)" "$@"
+record_section tracking "Tracking accuracy and association (bench/run_tracking.sh)" "$@"
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")/.." && pwd)
 runs=${1:-20}
 build=${2:-$here/build}
+association_runs=${3:-50}
 cmake --build "$build" --target seageo -j2 >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -48,3 +54,46 @@ echo "== $runs drifting searches, correlated errors in the track covariance (the
 /usr/bin/python3 "$here/bench/tracking_accuracy.py" "${honest[@]}"
 echo "== the same, INS errors declared white (tracking.correlated_ins: false)"
 /usr/bin/python3 "$here/bench/tracking_accuracy.py" "${white[@]}"
+
+echo "== association by position: drifting_search, 10 % of detections missed, $association_runs flights per row"
+echo "(GOSPA c = 50 m, p = 2, alpha = 2 per row time, then averaged; parts in m^2; switches per target per 5 min)"
+echo "| detector ids, false alarms per image | flights | GOSPA mean m | localisation / missed / false m² | id switches per target | confirmed clutter tracks | false-track s | targets never tracked | time to a track, max s | track p95 ≥ 10 s m | images with a detection in two gates % |"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"
+for ids in persistent per_image; do
+  for clutter in 0 0.5 2; do
+    pairs=()
+    printf 'tracking: {clutter_per_image: %s}\n' "$clutter" >"$work/clutter.yaml"
+    for run in $(seq 1 "$association_runs"); do
+      n=a_${ids}_${clutter}_$run
+      sed -e "s/^seed: 14/seed: $((2000 + run))/" -e "s/detection: 0.05}/detection: 0.0}/" \
+        "$here/config/scenarios/drifting_search.yaml" >"$work/$n.yaml"
+      printf 'detector: {ids: %s, clutter_per_image: %s, p_detect: 0.9}\n' "$ids" "$clutter" >>"$work/$n.yaml"
+      "$build/bin/seageo" simulate --scenario "$work/$n.yaml" --out "$work/$n.f" 2>/dev/null
+      f=$work/$n.f
+      "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/clutter.yaml" --ins "$f/ins.csv" \
+        --pod "$f/pod.csv" --detections "$f/detections.csv" --truth "$f/truth.csv" \
+        --truth-detections "$f/truth_detections.csv" --out "$work/$n.p" --no-plots --quiet
+      pairs+=("$f:$work/$n.p")
+    done
+    /usr/bin/python3 "$here/bench/association_score.py" "$ids, $clutter" "${pairs[@]}"
+    rm -rf "$work"/a_"${ids}"_"${clutter}"_*
+  done
+done
+echo "== pure clutter: no target detected, 2 false alarms per image, 5 flights of 10,000 images"
+printf 'tracking: {clutter_per_image: 2}\n' >"$work/clutter.yaml"
+confirmed=0 tentative=0
+for run in 1 2 3 4 5; do
+  sed -e "s/^seed: 14/seed: $((3000 + run))/" -e "s/^duration_s: 300/duration_s: 333.4/" \
+    "$here/config/scenarios/drifting_search.yaml" >"$work/c$run.yaml"
+  printf 'detector: {ids: per_image, clutter_per_image: 2, p_detect: 0}\n' >>"$work/c$run.yaml"
+  "$build/bin/seageo" simulate --scenario "$work/c$run.yaml" --out "$work/c$run" 2>/dev/null
+  f=$work/c$run
+  "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/clutter.yaml" --ins "$f/ins.csv" \
+    --pod "$f/pod.csv" --detections "$f/detections.csv" --out "$work/c$run.p" --no-plots --quiet
+  read -r c t < <(/usr/bin/python3 -c "
+import json; t = json.load(open('$work/c$run.p/report.json'))['tracks']
+print(len(t['latest']), t.get('unconfirmed_tracks', 0))")
+  confirmed=$((confirmed + c)) tentative=$((tentative + t))
+  rm -rf "$work/c$run" "$work/c$run.p"
+done
+echo "   confirmed tracks: $confirmed; tentative tracks never confirmed: $tentative"

@@ -22,3 +22,6 @@ float64 cep95_m
 float64 correlated_var_east_m2
 float64 correlated_cov_east_north_m2
 float64 correlated_var_north_m2
+# The sea the whole image would cover at this detection's scale (its pixel's ground area
+# times the image's pixels), m²: with tracking.clutter_per_image, the clutter density here.
+float64 image_area_m2

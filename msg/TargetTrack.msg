@@ -1,6 +1,7 @@
 # One target's track (docs/formats.md, tracks.csv): where the target is at the array's
 # stamp, its drift, and how well both are known.
-int64 target_id
+int64 target_id              # the track's id (association position: ours; detector_id: the detector's)
+int64 detector_id            # the detector's id of its latest detection, -1 for none
 float64 lat_deg
 float64 lon_deg
 float64 height_m             # ellipsoidal

@@ -141,6 +141,7 @@ TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel,
     m.correlated_var_east_m2 = g.correlated_covariance(0, 0);
     m.correlated_cov_east_north_m2 = g.correlated_covariance(0, 1);
     m.correlated_var_north_m2 = g.correlated_covariance(1, 1);
+    m.image_area_m2 = g.image_area_m2;
   }
   return m;
 }
@@ -157,12 +158,14 @@ TrackMeasurement trackMeasurement(double stamp, const TargetGeolocation& t) {
   m.covariance = g.covariance();
   m.correlated_covariance << t.correlated_var_east_m2, t.correlated_cov_east_north_m2, t.correlated_cov_east_north_m2,
       t.correlated_var_north_m2;
+  m.image_area_m2 = t.image_area_m2;
   return m;
 }
 
 TargetTrack trackMessage(const TrackState& s) {
   TargetTrack m;
   m.target_id = s.target_id;
+  m.detector_id = s.detector_id;
   m.lat_deg = s.position.lat_deg;
   m.lon_deg = s.position.lon_deg;
   m.height_m = s.position.height_m;

@@ -132,7 +132,7 @@ class HeldResults {
       const std::string_view track =
           r.track_id ? std::string_view(id, static_cast<std::size_t>(std::to_chars(id, id + 24, *r.track_id).ptr - id))
                      : std::string_view();
-      writer_.write({r.keys[0], r.keys[1], r.keys[2], track}, r.pixel, r.result, r.error);
+      writer_.write({r.keys[0], r.keys[1], r.keys[2]}, r.pixel, r.result, r.error, {track});
       rows_.pop_front();
       ++first_;
     }
@@ -145,11 +145,10 @@ class HeldResults {
   std::uint64_t first_ = 0;  ///< the seq of rows_.front()
 };
 
-/// The key columns of results.csv: with `position` tracks, the track each detection fed.
-std::vector<std::string> resultKeys(const TrackingConfig& tracking) {
-  std::vector<std::string> keys{"stamp", "frame", "target_id"};
-  if (tracking.enabled && tracking.association == Association::Position) keys.push_back("track_id");
-  return keys;
+/// The last column of results.csv with `position` tracks: the track each detection fed.
+std::vector<std::string> trailingColumns(const TrackingConfig& tracking) {
+  if (tracking.enabled && tracking.association == Association::Position) return {"track_id"};
+  return {};
 }
 
 /// Writes each detection's results row and feeds the report and the maps.
@@ -157,7 +156,8 @@ class OutcomeSink {
  public:
   OutcomeSink(OutputFile& results, StagedOutputs& outputs, const TruthTable* truth, const RecordedStreams& streams,
               const TrackingConfig& tracking, bool quiet, bool plots)
-      : writer_(results.stream(), OutputFormat::Csv, resultKeys(tracking), truth != nullptr),
+      : writer_(results.stream(), OutputFormat::Csv, {"stamp", "frame", "target_id"}, truth != nullptr,
+                trailingColumns(tracking)),
         held_(writer_), results_(results), streams_(streams), quiet_(quiet), plots_(plots) {
     if (!tracking.enabled) return;
     OutputFile& csv = outputs.file("tracks.csv");

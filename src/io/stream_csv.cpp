@@ -97,8 +97,10 @@ const DetectionRecord* DetectionCsvReader::next() {
   p.stamp(*c[kDetStamp], record_.detection.stamp);
   p.integer(*c[kDetFrame], record_.detection.frame);
   // No id (an empty field, no column): the detector does not keep ids (docs/formats.md).
-  if (c[kDetTarget] && !row_.fields[*c[kDetTarget]].empty()) {
-    p.integer(*c[kDetTarget], record_.detection.target_id);
+  // (a short row is the parser's error: the field is read only when the row has it)
+  const auto target = c[kDetTarget];
+  if (target && (!p.ok() || *target >= row_.fields.size() || !row_.fields[*target].empty())) {
+    p.integer(*target, record_.detection.target_id);
   } else {
     record_.detection.target_id = kNoDetectorId;
   }

@@ -35,12 +35,13 @@ void appendJsonString(std::string& out, std::string_view text) {
 }
 
 ResultWriter::ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns,
-                           bool with_truth)
+                           bool with_truth, std::vector<std::string> trailing_columns)
     : out_(out), format_(format), key_columns_(std::move(key_columns)), with_truth_(with_truth) {
   if (format_ == OutputFormat::Csv) {
     for (const auto& key : key_columns_) buffer_ += key + ",";
     buffer_ += "u_px,v_px,status,lat_deg,lon_deg,height_m,slant_range_m,ground_range_m,sigma_east_m,sigma_north_m,cep95_m";
     if (with_truth_) buffer_ += ",error_m,rel_error";
+    for (const auto& column : trailing_columns) buffer_ += "," + column;
     buffer_ += "\n";
   }
 }
@@ -67,7 +68,7 @@ using Fields = std::array<Field, 8>;
 /// each field at its widest, the status and the separators).
 void appendCsvRow(std::string& buffer, std::initializer_list<std::string_view> keys, const Pixel& pixel,
                   const Geolocation& r, const std::optional<TruthError>& truth_error, bool with_truth,
-                  const Fields& fields) {
+                  const Fields& fields, std::initializer_list<std::string_view> trailing) {
   const bool ok = r.ok();
   const bool with_error = ok && truth_error.has_value();
   for (const auto& key : keys) {
@@ -92,8 +93,12 @@ void appendCsvRow(std::string& buffer, std::initializer_list<std::string_view> k
     *p++ = ',';
     if (with_error) p = writeFixed(p, truth_error->rel_error, 8);
   }
-  *p++ = '\n';
   buffer.append(row, static_cast<std::size_t>(p - row));
+  for (const auto& value : trailing) {
+    buffer.push_back(',');
+    buffer.append(value);
+  }
+  buffer.push_back('\n');
 }
 
 /// One JSON object: the key columns named, the numbers that have a value, the reason
@@ -142,7 +147,7 @@ void appendJsonRow(std::string& buffer, std::initializer_list<std::string_view> 
 }  // namespace
 
 void ResultWriter::write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& r,
-                         const std::optional<TruthError>& truth_error) {
+                         const std::optional<TruthError>& truth_error, std::initializer_list<std::string_view> trailing) {
   // Decimals: 1e-9° ≈ 0.1 mm; metres to 0.1 mm; relative error to 1e-8.
   const Fields fields = {{
       {"lat_deg", r.lat_deg, 9},        {"lon_deg", r.lon_deg, 9},
@@ -151,7 +156,7 @@ void ResultWriter::write(std::initializer_list<std::string_view> keys, const Pix
       {"sigma_north_m", r.sigma_north_m, 4},   {"cep95_m", r.cep95_m, 4},
   }};
   if (format_ == OutputFormat::Csv) {
-    appendCsvRow(buffer_, keys, pixel, r, truth_error, with_truth_, fields);
+    appendCsvRow(buffer_, keys, pixel, r, truth_error, with_truth_, fields, trailing);
   } else {
     appendJsonRow(buffer_, keys, key_columns_, pixel, r, truth_error, fields);
   }

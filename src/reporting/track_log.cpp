@@ -186,6 +186,7 @@ void TrackLog::bookkeep(const Located& l, const FedTrack& fed) {
     }
   }
   if (fed.update == TrackUpdate::Late || fed.update == TrackUpdate::Capped || fed.update == TrackUpdate::NoId) return;
+  if (score_ && fed.confirmed && fed.update != TrackUpdate::Outlier) score_->tracked(l.object, l.m.stamp);
   const std::int64_t id = by_position && fed.update == TrackUpdate::Outlier ? 0 : fed.track;
   last_platform_ = l.platform;
   // A target gets its detail when its track is confirmed, while there is room.
@@ -269,11 +270,13 @@ void TrackLog::account(const TrackTruthError& e) {
 }
 
 std::string TrackLog::csvHeader() const {
-  std::string out = config_.association == Association::Position ? "stamp,target_id,detector_id," : "stamp,target_id,";
-  out +=
-      "lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
+  std::string out =
+      "stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,speed_mps,course_deg,sigma_east_m,sigma_north_m,"
       "corr_east_north,cep95_m,detections,rejected";
-  out += truth_ ? ",error_m,vel_error_mps,nees,average_error_m\n" : "\n";
+  if (truth_) out += ",error_m,vel_error_mps,nees,average_error_m";
+  // (the column added with association by position comes last: tools reading by
+  // position keep working)
+  out += config_.association == Association::Position ? ",detector_id\n" : "\n";
   return out;
 }
 
@@ -281,10 +284,6 @@ void TrackLog::appendCsv(std::string& out, const Row& row) const {
   const TrackState& s = row.state;
   appendStamp(out, s.stamp);
   out += ',' + std::to_string(s.target_id) + ',';
-  if (config_.association == Association::Position) {
-    if (s.detector_id != kNoDetectorId) out += std::to_string(s.detector_id);
-    out += ',';
-  }
   appendFixed(out, s.position.lat_deg, 9);
   out += ',';
   appendFixed(out, s.position.lon_deg, 9);
@@ -305,6 +304,10 @@ void TrackLog::appendCsv(std::string& out, const Row& row) const {
     } else {
       out += ",,,,";
     }
+  }
+  if (config_.association == Association::Position) {
+    out += ',';
+    if (s.detector_id != kNoDetectorId) out += std::to_string(s.detector_id);
   }
   out += '\n';
 }

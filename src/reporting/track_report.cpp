@@ -70,7 +70,8 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
   md << "## Targets\n\n";
   if (!enabled) return md.str() + "Tracking is off (`tracking.enabled: false`).\n\n";
   if (!tracks || tracks->latest().empty()) {
-    const bool any = tracks && (tracks->unconfirmedTracks() || tracks->associationCounts().assigned);
+    const AssociationCounts* a = tracks ? &tracks->associationCounts() : nullptr;
+    const bool any = tracks && (tracks->unconfirmedTracks() || a->assigned || a->seeded || a->no_id || a->capped);
     return md.str() + (any ? "No track was confirmed.\n\n" + leftOut(*tracks) : std::string("No target was located.\n\n"));
   }
   const bool truth = !tracks->targetTruth().empty();

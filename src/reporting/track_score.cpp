@@ -42,6 +42,12 @@ void TrackScore::seen(std::optional<std::int64_t> object, double stamp) {
   last_seen_[*object] = stamp;
 }
 
+void TrackScore::tracked(std::optional<std::int64_t> object, double stamp) {
+  if (!object || !first_tracked_.emplace(*object, stamp).second) return;
+  const auto seen = first_seen_.find(*object);
+  time_to_track_s.add(stamp - (seen != first_seen_.end() ? seen->second : stamp));
+}
+
 void TrackScore::row(const TrackState& state) { rows_.push_back(state); }
 
 void TrackScore::advance(double now) {
@@ -97,7 +103,6 @@ void TrackScore::score(double stamp) {
     const auto previous = track_of_.find(object);
     if (previous != track_of_.end() && previous->second != track) ++id_switches;
     track_of_[object] = track;
-    if (first_tracked_.emplace(object, stamp).second) time_to_track_s.add(stamp - first_seen_.at(object));
   }
 }
 

@@ -72,13 +72,16 @@ void LiveTracker::track(const TargetGeolocationArray& msg) {
     rows_.push_back(s);
   });
   if (!rows_.empty()) publishRows(rosTime(rows_.front().stamp));
+  // The image's located detections at once, as `process` gives them (TargetTracker::addImage).
+  std::vector<TrackMeasurement> image;
   for (const TargetGeolocation& t : msg.targets) {
-    if (t.status != TargetGeolocation::OK) continue;
-    const TrackUpdate update = tracker_.add(trackMeasurement(stamp, t));
-    outliers_ += update == TrackUpdate::Outlier;
-    restarts_ += update == TrackUpdate::Restarted;
-    started_ += update == TrackUpdate::Started;
-    if (const auto s = tracker_.updateRow()) rows_.push_back(*s);  // (the rule of process's tracks.csv)
+    if (t.status == TargetGeolocation::OK) image.push_back(trackMeasurement(stamp, t));
+  }
+  for (const FedTrack& fed : tracker_.addImage(image)) {
+    outliers_ += fed.update == TrackUpdate::Outlier;
+    restarts_ += fed.update == TrackUpdate::Restarted;
+    started_ += fed.update == TrackUpdate::Started;
+    if (fed.row) rows_.push_back(*fed.row);  // (the rule of process's tracks.csv)
   }
   if (!rows_.empty()) publishRows(msg.header.stamp);
 }
@@ -133,6 +136,22 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
   status.add("restarts after outliers in a row", restarts_);
   status.add("detections too late to use", tracker_.late());
   status.add("tracks never confirmed", tracker_.unconfirmedTracks());
+  status.add("association", associationName(config_.tracking.association));
+  const AssociationCounts& a = tracker_.associationCounts();
+  if (config_.tracking.association == Association::Position) {
+    status.add("detections that fed a track", a.assigned);
+    status.add("detections that began a tentative track", a.seeded);
+    status.add("tracks merged into another of the same target", a.merged);
+    status.add("tracks dropped when their sigma passed max_sigma_m", a.vague_dropped);
+    status.add("detections beyond max_detections_per_image (not tracked)", a.capped);
+    if (a.capped > capped_reported_) {
+      raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
+            std::to_string(a.capped) + " detections beyond tracking.max_detections_per_image: not tracked");
+    }
+    capped_reported_ = a.capped;
+  } else {
+    status.add("detections without a detector id (not tracked)", a.no_id);
+  }
   status.add("ROS time jumps back (tracks reset)", clock_.jumps());
   if (clock_.jumps() > jumps_reported_) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN,

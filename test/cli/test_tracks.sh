@@ -2,7 +2,9 @@
 # Tracks end to end: tracks.csv to its contract, the same tracks from CSV,
 # LCM log and bag, the report beginning with where each target is now (with and
 # without truth), the tracks better than single detections on drifting targets, the
-# maps' tracks with their times, GPX and NMEA a SAR desk can load, tracking off.
+# maps' tracks with their times, GPX and NMEA a SAR desk can load, tracking off. The
+# tracks are by the simulated detector's ids (the targets' own), so that each check can
+# name its target; test_association.sh has association by position.
 # Usage: test_tracks.sh SEAGEO SOURCE_DIR
 set -u
 seageo=$1
@@ -14,7 +16,8 @@ py() { /usr/bin/python3 -c "$@"; }
 sed 's/^duration_s: 300/duration_s: 150/' "$src/config/scenarios/drifting_search.yaml" >"$w/drift.yaml"
 "$seageo" simulate --scenario "$w/drift.yaml" --out "$w/sim" 2>/dev/null
 csv_in=(--ins "$w/sim/ins.csv" --pod "$w/sim/pod.csv" --detections "$w/sim/detections.csv")
-run() { "$seageo" process --config "$w/sim/config.yaml" --no-plots --quiet "$@"; }
+printf 'tracking: {association: detector_id}\n' >"$w/by_id.yaml"
+run() { "$seageo" process --config "$w/sim/config.yaml" --config "$w/by_id.yaml" --no-plots --quiet "$@"; }
 
 run "${csv_in[@]}" --truth "$w/sim/truth.csv" --out "$w/t"; rc=$?
 check "process with tracks exits 0" test $rc -eq 0

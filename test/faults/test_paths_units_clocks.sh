@@ -187,8 +187,12 @@ check "a transport stream with lost packets: the gaps counted as damage" bash -c
   "test $rc -eq 0 && grep -q 'damaged input' '$w/lost/report.md' && grep -q 'gaps in the KLV stream.s continuity counters' '$w/lost/report.md'"
 awk -F, -v OFS=, 'NR > 1 {$3 = 5000 + NR} {print}' "$f/detections.csv" >"$w/det_newids.csv"
 rc=$( (ulimit -v 1500000; loud "$w/newids" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_newids.csv")) )
-check "a new id for every detection: no track confirmed, said, outputs small, every detection located" bash -c \
-  "test $rc -eq 0 && grep -q 'do not last from image to image' '$w/newids/report.md' && test \$(du -k '$w/newids/tracks.csv' | cut -f1) -lt 8 && test $(field "$w/newids/results.csv" OK) -eq $rows"
+check "a new id for every detection (association by position): the clean run's tracks, every detection located" bash -c \
+  "test $rc -eq 0 && cmp -s <(cut -d, -f1-14 '$w/newids/tracks.csv') <(cut -d, -f1-14 '$w/clean/tracks.csv') && test $(field "$w/newids/results.csv" OK) -eq $rows"
+printf 'tracking: {association: detector_id}\n' >"$w/by_id.yaml"
+rc=$( (ulimit -v 1500000; loud "$w/newids_by_id" --config "$w/by_id.yaml" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_newids.csv")) )
+check "... by the detector's ids: no track confirmed, said, outputs small, every detection located" bash -c \
+  "test $rc -eq 0 && grep -q 'do not last from image to image' '$w/newids_by_id/report.md' && test \$(du -k '$w/newids_by_id/tracks.csv' | cut -f1) -lt 8 && test $(field "$w/newids_by_id/results.csv" OK) -eq $rows"
 
 echo "test_paths_units_clocks: $failures failed"
 exit $((failures > 0))

@@ -30,6 +30,18 @@ for scenario in "$src"/config/scenarios/*.yaml "$src"/test/data/short_flight.yam
   run convert --bag "$n/flight.bag" --to-lcm-log "$n.from_bag.lcmlog"
   run convert "${csv[@]}" --to-bag "$n.from_csv.bag"
 done
+# Association by position (the default): the seed's flight as it is, and a detector with
+# per-image ids, false alarms and missed detections, from CSV and from the LCM log.
+run process --config seed_helicopter/config.yaml --ins seed_helicopter/ins.csv --pod seed_helicopter/pod.csv \
+  --detections seed_helicopter/detections.csv --truth seed_helicopter/truth.csv --out seed_by_position --no-plots --quiet
+sed 's/^duration_s: 300/duration_s: 60/' "$src/config/scenarios/drifting_search.yaml" >per_image.yaml
+printf 'detector: {ids: per_image, clutter_per_image: 0.5, p_detect: 0.9}\n' >>per_image.yaml
+run simulate --scenario per_image.yaml --out per_image
+pt=(--truth per_image/truth.csv --truth-detections per_image/truth_detections.csv)
+run process --config per_image/config.yaml --ins per_image/ins.csv --pod per_image/pod.csv \
+  --detections per_image/detections.csv "${pt[@]}" --out per_image.csv --no-plots --quiet
+run process --config per_image/config.yaml --lcm-log per_image/flight.lcmlog "${pt[@]}" --out per_image.lcm \
+  --no-plots --quiet
 # The filter, the seed's nearest rule and the flat-earth model: the other compositions.
 printf 'filter: {enabled: true}\n' >filter.yaml
 run process --config mems_helicopter/config.yaml --config filter.yaml --config by_id.yaml --ins mems_helicopter/ins.csv \

@@ -49,38 +49,56 @@ std::vector<std::string> fields(const std::string& line) {
   return f;
 }
 
+/// Column indices by name, from a CSV header line.
+std::map<std::string, std::size_t> columnsOf(const std::string& header) {
+  std::map<std::string, std::size_t> columns;
+  const std::vector<std::string> names = fields(header);
+  for (std::size_t i = 0; i < names.size(); ++i) columns[names[i]] = i;
+  return columns;
+}
+
+/// The detector's id as results.csv and tracks.csv write it (empty: none, −1 in messages).
+std::int64_t detectorId(const std::string& field) { return field.empty() ? -1 : std::stoll(field); }
+
 std::map<Key, Row> readResults(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);  // header: stamp,frame,target_id,u_px,v_px,status,lat_deg,lon_deg,height_m,...,cep95_m
+  std::getline(in, line);  // stamp,frame,target_id[,track_id],u_px,v_px,status,lat_deg,...,cep95_m
+  auto c = columnsOf(line);
   std::map<Key, Row> rows;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = fields(line);
-    if (f.size() < 14) continue;
+    if (f.size() <= c["cep95_m"]) continue;
     Row r;
-    r.status = f[5];
+    r.status = f[c["status"]];
     if (r.status == "OK") {
-      r.lat = std::stod(f[6]);
-      r.lon = std::stod(f[7]);
-      r.h = std::stod(f[8]);
-      r.cep95 = std::stod(f[13]);
+      r.lat = std::stod(f[c["lat_deg"]]);
+      r.lon = std::stod(f[c["lon_deg"]]);
+      r.h = std::stod(f[c["height_m"]]);
+      r.cep95 = std::stod(f[c["cep95_m"]]);
     }
-    rows[{f[0], std::stoll(f[2])}] = r;
+    rows[{f[c["stamp"]], detectorId(f[c["target_id"]])}] = r;
   }
   return rows;
 }
 
-/// tracks.csv: by (stamp as written, target id), its fields as numbers.
+/// tracks.csv: by (stamp as written, target id), lat, lon, vel east, vel north, speed,
+/// course, σ east, σ north, correlation, CEP95, detections, rejected, and the detector's
+/// id (−1: none or no such column).
 std::map<Key, std::vector<double>> readTracks(const std::string& path) {
   std::ifstream in(path);
   std::string line;
-  std::getline(in, line);  // stamp,target_id,lat_deg,lon_deg,vel_east_mps,vel_north_mps,...,cep95_m,detections,rejected
+  std::getline(in, line);  // stamp,target_id[,detector_id],lat_deg,lon_deg,...,cep95_m,detections,rejected
+  auto c = columnsOf(line);
+  const bool with_detector = c.count("detector_id") != 0;
   std::map<Key, std::vector<double>> rows;
   while (std::getline(in, line)) {
     const std::vector<std::string> f = fields(line);
     std::vector<double> values;
-    for (std::size_t i = 2; i < 14 && i < f.size(); ++i) values.push_back(std::stod(f[i]));
-    rows[{f[0], std::stoll(f[1])}] = values;
+    const std::size_t first = c["lat_deg"];
+    for (std::size_t i = first; i < first + 12 && i < f.size(); ++i) values.push_back(std::stod(f[i]));
+    values.push_back(with_detector ? static_cast<double>(detectorId(f[c["detector_id"]])) : -2.0);
+    rows[{f[c["stamp"]], std::stoll(f[c["target_id"]])}] = values;
   }
   return rows;
 }
@@ -205,7 +223,7 @@ void compareOne(const Key& key, const Row& row, const TargetGeolocation& t, Comp
 double compareTracks(const std::map<Key, std::vector<double>>& expected, const std::map<Key, std::vector<TargetTrack>>& got,
                      std::size_t copies = 1) {
   EXPECT_EQ(got.size(), expected.size()) << "track rows published vs rows of tracks.csv";
-  std::size_t missing = 0, twice = 0, counts = 0;
+  std::size_t missing = 0, twice = 0, counts = 0, detector_ids = 0;
   double worst_m = 0, worst_vel = 0, worst_cep = 0;
   for (const auto& [key, row] : expected) {
     const auto it = got.find(key);
@@ -221,7 +239,10 @@ double compareTracks(const std::map<Key, std::vector<double>>& expected, const s
     worst_vel = std::max({worst_vel, std::abs(t.vel_east_mps - row[2]), std::abs(t.vel_north_mps - row[3])});
     worst_cep = std::max(worst_cep, std::abs(t.cep95_m - row[9]));
     counts += t.detections != static_cast<std::uint64_t>(row[10]) || t.rejected != static_cast<std::uint64_t>(row[11]);
+    // (−2: tracks.csv has no detector_id column, association by the detector's ids)
+    detector_ids += row[12] != -2.0 && t.detector_id != static_cast<std::int64_t>(row[12]);
   }
+  EXPECT_EQ(detector_ids, 0u) << "rows whose detector_id differs";
   EXPECT_EQ(missing, 0u);
   EXPECT_EQ(twice, 0u);
   EXPECT_EQ(counts, 0u) << "rows whose detections or rejected counts differ";

@@ -28,14 +28,18 @@ enum class OutputFormat { Csv, Json };
  */
 class ResultWriter {
  public:
-  ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns, bool with_truth);
+  /// @p trailing_columns (CSV) come last, after the truth's: a column added to the
+  /// contract goes there, so that tools reading by position keep working.
+  ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns, bool with_truth,
+               std::vector<std::string> trailing_columns = {});
   ~ResultWriter();
   ResultWriter(const ResultWriter&) = delete;
   ResultWriter& operator=(const ResultWriter&) = delete;
 
-  /// @p keys are written verbatim (CSV) or as strings (JSON).
+  /// @p keys (and @p trailing, one per trailing column) are written verbatim (CSV) or
+  /// as strings (JSON, keys only).
   void write(std::initializer_list<std::string_view> keys, const Pixel& pixel, const Geolocation& result,
-             const std::optional<TruthError>& truth_error);
+             const std::optional<TruthError>& truth_error, std::initializer_list<std::string_view> trailing = {});
   void flush();
   std::uint64_t rowsWritten() const { return rows_; }
 

@@ -4,7 +4,7 @@
  * truth (docs/tracking.md, "Scoring"): GOSPA per output time (Rahmathullah, García-Fernández
  * and Svensson 2017, with c = 50 m, p = 2, α = 2) and its localisation, missed and false
  * parts, id switches per target, false-track seconds and the time from a target's first
- * detection to its first track. The truth set at a time is the targets in view: those
+ * detection to its first detection that fed a confirmed track. The truth set at a time is the targets in view: those
  * detected (and located) within the output interval before it.
  */
 #pragma once
@@ -44,6 +44,8 @@ class TrackScore {
   TrackScore(const TruthTable& truth, double interval_s) : truth_(truth), interval_s_(interval_s) {}
   /// A located detection of truth target @p object (nothing: clutter) at @p stamp.
   void seen(std::optional<std::int64_t> object, double stamp);
+  /// A located detection of truth target @p object fed a confirmed track at @p stamp.
+  void tracked(std::optional<std::int64_t> object, double stamp);
   /// A track row at an output time (rows come in time order).
   void row(const TrackState& state);
   /// Scores every output time up to @p now: call once the rows up to @p now are given and
@@ -55,7 +57,7 @@ class TrackScore {
   std::uint64_t times = 0;
   std::uint64_t id_switches = 0;     ///< a target's assigned track changed
   double false_track_s = 0.0;        ///< confirmed tracks assigned to no target in view, × interval
-  Distribution time_to_track_s;      ///< per target, first detection → first assigned track
+  Distribution time_to_track_s;      ///< per target, first detection → first that fed a confirmed track
   std::size_t targets() const { return first_seen_.size(); }
   std::uint64_t targetsNeverTracked() const;
   double meanDistance() const { return times ? distance_sum_ / static_cast<double>(times) : 0.0; }

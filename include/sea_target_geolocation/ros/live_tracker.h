@@ -60,7 +60,7 @@ class LiveTracker {
   double history_s_ = 120.0;
   TimeOrderWindow<TargetGeolocationArray::ConstPtr> window_;
   LiveClock clock_;  ///< a stamp going back resets the tracks
-  std::uint64_t jumps_reported_ = 0;
+  std::uint64_t jumps_reported_ = 0, capped_reported_ = 0;
   ros::WallTimer flush_;
   double marker_scale_ = 1.0;
   bool markers_ = true;
