@@ -17,7 +17,7 @@ constexpr long long kForbidden = 1'000'000'000'000'000LL;
 
 /// Detections (0..n-1) and tracks (n..n+m-1) joined by the finite pairs: the clusters,
 /// each solvable alone.
-std::vector<int> clusters(const Eigen::MatrixXd& cost) {
+std::vector<int> clusters(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
   const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
   std::vector<int> parent(static_cast<std::size_t>(n + m));
   std::iota(parent.begin(), parent.end(), 0);
@@ -34,8 +34,26 @@ std::vector<int> clusters(const Eigen::MatrixXd& cost) {
   return parent;
 }
 
+/// When no detection is in reach of two tracks and no track of two detections (the usual
+/// image), each pair is its own cluster: decided directly into @p to. False otherwise.
+bool decidedPairwise(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, std::vector<int>& to) {
+  const Eigen::Index n = cost.rows(), m = cost.cols();
+  std::vector<int> reach_of_track(static_cast<std::size_t>(m), -1);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    int reach = -1;
+    for (Eigen::Index j = 0; j < m; ++j) {
+      if (!std::isfinite(cost(i, j))) continue;
+      if (reach >= 0 || reach_of_track[j] >= 0) return false;
+      reach = static_cast<int>(j);
+      reach_of_track[j] = static_cast<int>(i);
+    }
+    to[i] = reach >= 0 && cost(i, reach) < unassigned(i) ? reach : kUnassigned;
+  }
+  return true;
+}
+
 /// The exact solution of one cluster: detections @p dets, tracks @p tracks.
-void solveCluster(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned, const std::vector<int>& dets,
+void solveCluster(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, const std::vector<int>& dets,
                   const std::vector<int>& tracks, std::vector<int>& to) {
   const int n = static_cast<int>(dets.size()), m = static_cast<int>(tracks.size());
   double largest = 0.0;
@@ -67,10 +85,12 @@ void solveCluster(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned
 
 }  // namespace
 
-std::vector<int> assignMinCost(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned) {
+std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned) {
   const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
   std::vector<int> to(static_cast<std::size_t>(n), kUnassigned);
   if (n == 0 || m == 0) return to;
+  if (decidedPairwise(cost, unassigned, to)) return to;
+  to.assign(to.size(), kUnassigned);
   const std::vector<int> cluster = clusters(cost);
   std::vector<char> done(static_cast<std::size_t>(n + m), 0);
   std::vector<int> dets, tracks;
@@ -97,7 +117,7 @@ std::vector<int> assignMinCost(const Eigen::MatrixXd& cost, const Eigen::VectorX
   return to;
 }
 
-double assignmentCost(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned, const std::vector<int>& to) {
+double assignmentCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, const std::vector<int>& to) {
   double total = 0.0;
   for (int i = 0; i < static_cast<int>(to.size()); ++i) total += to[i] == kUnassigned ? unassigned(i) : cost(i, to[i]);
   return total;

@@ -29,14 +29,45 @@ const double kTentativeCost = 2.0 * std::log(2.0);
 // most this many times the gate's: 5.3σ at the default gate) is the track's outlier, not a
 // new target: two targets closer than that cannot be told apart by their detections.
 constexpr double kNoSeedGates = 2.0;
+// How much wider than the gate a pair may look on the image's common plane and still be
+// looked at on its track's own (ImagePairs::det_at).
+constexpr double kFarMargin = 1.05;
 // The image's area on the sea when the caller does not know it (1 km²).
 constexpr double kUnknownImageArea_m2 = 1e6;
+
+/// A constant-velocity state and covariance @p dt later, written out (F P Fᵀ with F = [I dt·I;
+/// 0 I] in place, plus the white-acceleration noise of spectral density @p q per axis): the
+/// prediction of target_tracker.cpp without its 4 × 4 products, for the many pairs of an image.
+std::pair<Eigen::Vector4d, Eigen::Matrix4d> predictConstantVelocity(const Eigen::Vector4d& x, const Eigen::Matrix4d& P,
+                                                                     double dt, double q) {
+  std::pair<Eigen::Vector4d, Eigen::Matrix4d> out{x, P};
+  if (!(dt > 0.0)) return out;
+  Eigen::Vector4d& y = out.first;
+  Eigen::Matrix4d& Q = out.second;
+  y.head<2>() += dt * x.tail<2>();
+  Q.topRows<2>() += dt * Q.bottomRows<2>();
+  Q.leftCols<2>() += dt * Q.rightCols<2>();
+  const double dt2 = dt * dt;
+  for (int a = 0; a < 2; ++a) {
+    Q(a, a) += q * dt2 * dt / 3.0;
+    Q(a, a + 2) += q * dt2 / 2.0;
+    Q(a + 2, a) += q * dt2 / 2.0;
+    Q(a + 2, a + 2) += q * dt;
+  }
+  return out;
+}
 
 /// What a track that takes a detection gains against one that misses, −2 ln(P_D / (1 − P_D)).
 double missGain() { return 2.0 * std::log(kDetectionProbability / (1.0 - kDetectionProbability)); }
 
-/// ln det(2π S) of a 2 × 2 covariance.
-double logNormaliser(const Eigen::Matrix2d& S) { return std::log(kTwoPi * kTwoPi * S.determinant()); }
+/// ln det(2π S) of a 2 × 2 covariance, from its determinant.
+double logNormaliser(double det) { return std::log(kTwoPi * kTwoPi * det); }
+
+/// νᵀ S⁻¹ ν of a 2 × 2 covariance S (symmetric, positive definite) with its determinant.
+double mahalanobis2(const Eigen::Matrix2d& S, const Eigen::Vector2d& nu, double& det) {
+  det = S(0, 0) * S(1, 1) - S(0, 1) * S(0, 1);
+  return (S(1, 1) * nu.x() * nu.x() - 2.0 * S(0, 1) * nu.x() * nu.y() + S(0, 0) * nu.y() * nu.y()) / det;
+}
 
 }  // namespace
 
@@ -53,11 +84,31 @@ struct TargetTracker::ImagePairs {
   std::vector<std::int64_t> keys;
   std::vector<std::pair<Eigen::Vector4d, Eigen::Matrix4d>> predicted;  ///< each track at the image
   std::vector<Eigen::Vector3d> enu;  ///< detection i on track j's plane, at i · tracks + j
+  // (cost, d2 and unassigned hold at least detections × tracks: kept from image to image,
+  // the blocks of this image's size are the problem's)
   Eigen::MatrixXd cost;              ///< detections × tracks; +∞ outside the gate
   Eigen::MatrixXd d2;                ///< the pairs' Mahalanobis distances², common errors included
   Eigen::VectorXd unassigned;
+  std::vector<std::size_t> order;    ///< the detections in our order (their input indices)
+  /// East/north on one plane for the whole image (the first track's) and the trace of the
+  /// covariance each brings to a pair's gate: far pairs are known far without their plane.
+  std::vector<Eigen::Vector2d> det_at, track_at;
+  std::vector<double> det_trace, track_trace;
   bool ambiguous = false;            ///< a detection in the gate of several tracks
+  std::vector<char> fed;             ///< per track: it took a detection of this image
 
+  void reserve(std::size_t n, std::size_t m) {
+    const auto rows = static_cast<Eigen::Index>(n), cols = static_cast<Eigen::Index>(m);
+    if (cost.rows() < rows || cost.cols() < cols) {
+      cost.resize(std::max(rows, cost.rows()), std::max(cols, cost.cols()));
+      d2.resize(cost.rows(), cost.cols());
+    }
+    if (unassigned.size() < rows) unassigned.resize(rows);
+  }
+  Eigen::Ref<const Eigen::MatrixXd> costs() const {
+    return cost.topLeftCorner(static_cast<Eigen::Index>(dets.size()), static_cast<Eigen::Index>(tracks.size()));
+  }
+  Eigen::Ref<const Eigen::VectorXd> leaving() const { return unassigned.head(static_cast<Eigen::Index>(dets.size())); }
   const Eigen::Vector3d& at(std::size_t i, std::size_t j) const { return enu[i * tracks.size() + j]; }
   Eigen::Vector2d innovation(std::size_t i, std::size_t j) const { return at(i, j).head<2>() - predicted[j].first.head<2>(); }
   /// The averaged part of the pair's innovation covariance.
@@ -113,27 +164,22 @@ std::int64_t TargetTracker::seed(const TrackMeasurement& m) {
   return key;
 }
 
-void TargetTracker::dropVague(double stamp) {
-  const double limit = config_.max_sigma_m * config_.max_sigma_m;
-  for (auto it = tracks_.begin(); it != tracks_.end();) {
-    const Eigen::Matrix2d P = predicted(it->second, stamp).second.topLeftCorner<2, 2>();
-    const double half = 0.5 * P.trace();
-    const double largest = half + std::sqrt(std::max(0.0, half * half - P.determinant()));
-    if (largest > limit) {
-      counts_.vague_dropped += it->second.confirmed;
-      it = drop(it);
-    } else {
-      ++it;
-    }
-  }
+bool TargetTracker::vague(const Eigen::Matrix4d& P) const {
+  const Eigen::Matrix2d position = P.topLeftCorner<2, 2>();
+  const double half = 0.5 * position.trace();
+  const double largest = half + std::sqrt(std::max(0.0, half * half - position.determinant()));
+  return largest > config_.max_sigma_m * config_.max_sigma_m;
 }
 
-TargetTracker::ImagePairs TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n,
-                                                 double stamp) {
-  ImagePairs p;
+void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
+  p.tracks.clear();
+  p.keys.clear();
+  p.predicted.clear();
+  p.ambiguous = false;
   // In an order of their own (west to east, south to north), not the detector's: the
   // tracks and their ids do not depend on the order an image lists its detections in.
-  std::vector<std::size_t> order(n);
+  std::vector<std::size_t>& order = p.order;
+  order.resize(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&image](std::size_t a, std::size_t b) {
     const GeodeticPoint &pa = image[a].position, &pb = image[b].position;
@@ -144,20 +190,29 @@ TargetTracker::ImagePairs TargetTracker::pairsOf(const std::vector<TrackMeasurem
     const TrackMeasurement& m = image[order[i]];
     p.dets[i].m = &m;
     p.dets[i].input = order[i];
-    ecefFromGeodetic(m.position.lat_deg, m.position.lon_deg, m.position.height_m, p.dets[i].ecef);
+    p.dets[i].ecef = ecefFromGeodeticQuick(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
     p.dets[i].R = m.covariance - m.correlated_covariance;
     p.dets[i].R.diagonal() = p.dets[i].R.diagonal().cwiseMax(kMinIndependentVariance_m2);
   }
-  for (auto& [key, t] : tracks_) {
-    p.tracks.push_back(&t);
-    p.keys.push_back(key);
-    p.predicted.push_back(predicted(t, stamp));
+  // Each track predicted to the image once; one whose σ grew past max_sigma_m goes.
+  const double q = config_.velocity_walk_mps_per_sqrt_s * config_.velocity_walk_mps_per_sqrt_s;
+  for (auto it = tracks_.begin(); it != tracks_.end();) {
+    const Track& t = it->second;
+    auto prediction = predictConstantVelocity(t.x, t.P, std::max(0.0, stamp - t.stamp), q);
+    if (vague(prediction.second)) {
+      counts_.vague_dropped += it->second.confirmed;
+      it = drop(it);
+      continue;
+    }
+    p.tracks.push_back(&it->second);
+    p.keys.push_back(it->first);
+    p.predicted.push_back(std::move(prediction));
+    ++it;
   }
   const std::size_t m = p.tracks.size();
   p.enu.resize(n * m);
-  p.cost.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
-  p.d2.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(m));
-  p.unassigned.resize(static_cast<Eigen::Index>(n));
+  p.reserve(n, m);
+  commonPlane(p);
   const double miss_gain = missGain();
   for (std::size_t i = 0; i < n; ++i) {
     const TrackMeasurement& d = *p.dets[i].m;
@@ -165,17 +220,49 @@ TargetTracker::ImagePairs TargetTracker::pairsOf(const std::vector<TrackMeasurem
     p.unassigned(i) = -2.0 * std::log((config_.clutter_per_image + kNewTargetsPerImage) / area);
     for (std::size_t j = 0; j < m; ++j) {
       const Track& t = *p.tracks[j];
+      // Far apart on the common plane (its rotation from the track's is below a milliradian
+      // within 6 km: 5 % and 1 m² of margin): outside the widest use of the gate.
+      if ((p.det_at[i] - p.track_at[j]).squaredNorm() >
+          kFarMargin * kNoSeedGates * gate_ * (p.det_trace[i] + p.track_trace[j]) + 1.0) {
+        p.d2(i, j) = p.cost(i, j) = std::numeric_limits<double>::infinity();
+        continue;
+      }
       p.enu[i * m + j] = t.enu_from_ecef * (p.dets[i].ecef - t.origin_ecef);
       const Eigen::Vector2d nu = p.innovation(i, j);
       // The gate and the first assignment allow for the errors common to the image.
       const Eigen::Matrix2d G = p.independent(i, j) + d.correlated_covariance + t.correlated;
-      const double d2 = p.d2(i, j) = nu.dot(G.ldlt().solve(nu));
+      // Far outside (d² ≥ |ν|² / λmax ≥ |ν|² / trace): not worth the solve.
+      if (nu.squaredNorm() > kNoSeedGates * gate_ * G.trace()) {
+        p.d2(i, j) = p.cost(i, j) = std::numeric_limits<double>::infinity();
+        continue;
+      }
+      double det;
+      const double d2 = p.d2(i, j) = mahalanobis2(G, nu, det);
       p.cost(i, j) = d2 <= gate_ && t.stamp <= stamp + kLateTolerance_s
-                         ? d2 + logNormaliser(G) - miss_gain + (t.confirmed ? 0.0 : kTentativeCost)
+                         ? d2 + logNormaliser(det) - miss_gain + (t.confirmed ? 0.0 : kTentativeCost)
                          : std::numeric_limits<double>::infinity();
     }
   }
-  return p;
+}
+
+void TargetTracker::commonPlane(ImagePairs& p) const {
+  const std::size_t n = p.dets.size(), m = p.tracks.size();
+  p.det_at.resize(n);
+  p.det_trace.resize(n);
+  p.track_at.resize(m);
+  p.track_trace.resize(m);
+  if (m == 0) return;
+  const Eigen::Matrix<double, 2, 3> plane = p.tracks.front()->enu_from_ecef.topRows<2>();
+  for (std::size_t i = 0; i < n; ++i) {
+    p.det_at[i] = plane * p.dets[i].ecef;
+    p.det_trace[i] = p.dets[i].R.trace() + p.dets[i].m->correlated_covariance.trace();
+  }
+  for (std::size_t j = 0; j < m; ++j) {
+    const Track& t = *p.tracks[j];
+    const Eigen::Vector4d& x = p.predicted[j].first;
+    p.track_at[j] = plane * (t.origin_ecef + t.enu_from_ecef.transpose() * Eigen::Vector3d(x(0), x(1), t.up_m));
+    p.track_trace[j] = p.predicted[j].second.topLeftCorner<2, 2>().trace() + t.correlated.trace();
+  }
 }
 
 void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) const {
@@ -209,7 +296,8 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
       ++in_gate;
       const Eigen::Vector2d nu = p.innovation(i, j) - shift;
       const Eigen::Matrix2d S = p.independent(i, j) + shift_cov;
-      p.cost(i, j) = nu.dot(S.ldlt().solve(nu)) + logNormaliser(S) - miss_gain +
+      double det;
+      p.cost(i, j) = mahalanobis2(S, nu, det) + logNormaliser(det) - miss_gain +
                      (p.tracks[j]->confirmed ? 0.0 : kTentativeCost);
     }
     p.ambiguous = p.ambiguous || in_gate > 1;
@@ -226,7 +314,8 @@ std::optional<std::size_t> TargetTracker::nearConfirmed(const ImagePairs& p, std
 }
 
 void TargetTracker::applyAssignment(ImagePairs& p, const std::vector<int>& to, std::vector<FedTrack>& fed) {
-  std::vector<char> fed_tracks(p.tracks.size(), 0);
+  std::vector<char>& fed_tracks = p.fed;
+  fed_tracks.assign(p.tracks.size(), 0);
   for (std::size_t i = 0; i < p.dets.size(); ++i) {
     const TrackMeasurement& d = *p.dets[i].m;
     if (to[i] == kUnassigned) {
@@ -274,70 +363,80 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   ++counts_.images;
   nextImage(stamp);
   dropSilent(stamp);
-  dropVague(stamp);
   const std::size_t n = std::min(image.size(), static_cast<std::size_t>(config_.max_detections_per_image));
   if (image.size() > n) {
     ++counts_.capped_images;
     counts_.capped += image.size() - n;
     for (std::size_t i = n; i < image.size(); ++i) fed[i].update = TrackUpdate::Capped;
   }
-  ImagePairs pairs = pairsOf(image, n, stamp);
-  const std::vector<int> first = assignMinCost(pairs.cost, pairs.unassigned);
+  // (one set of buffers per thread, kept from image to image: no allocation per image)
+  static thread_local ImagePairs scratch;
+  ImagePairs& pairs = scratch;
+  pairsOf(image, n, stamp, pairs);
+  const std::vector<int> first = assignMinCost(pairs.costs(), pairs.leaving());
   secondCosts(pairs, first);
   counts_.ambiguous_images += pairs.ambiguous;
-  applyAssignment(pairs, assignMinCost(pairs.cost, pairs.unassigned), fed);
-  mergeDuplicates(stamp);
+  applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving()), fed);
+  mergeDuplicates(pairs);
 }
 
-void TargetTracker::mergeDuplicates(double stamp) {
-  struct Where {
-    std::int64_t key;
-    Track* track;
-    Eigen::Vector3d ecef;
-    Eigen::Matrix2d P;
-    bool updated;
+void TargetTracker::mergeDuplicates(ImagePairs& p) {
+  // Each track where it is now: as fed in this image, or as predicted (silent).
+  bool any_silent = false, any_fed = false;
+  for (std::size_t j = 0; j < p.tracks.size(); ++j) (p.fed[j] ? any_fed : any_silent) = true;
+  if (!any_silent || !any_fed) return;
+  // Each track where it is now (ECEF), as fed in this image or as predicted (silent), and
+  // on the common plane: the silent ones are where commonPlane() put them.
+  const auto whereIs = [&p](std::size_t j) {
+    const Track& t = *p.tracks[j];
+    const Eigen::Vector4d& x = p.fed[j] ? t.x : p.predicted[j].first;
+    return Eigen::Vector3d(t.origin_ecef + t.enu_from_ecef.transpose() * Eigen::Vector3d(x(0), x(1), t.up_m));
   };
-  std::vector<Where> all;
-  bool any_silent = false;
-  for (auto& [key, t] : tracks_) {
-    const auto [x, P] = predicted(t, stamp);
-    const Eigen::Vector3d enu(x(0), x(1), t.up_m);
-    all.push_back({key, &t, t.origin_ecef + t.enu_from_ecef.transpose() * enu, P.topLeftCorner<2, 2>(),
-                   std::abs(t.stamp - stamp) <= kLateTolerance_s});
-    any_silent = any_silent || !all.back().updated;
+  const Eigen::Matrix<double, 2, 3> plane = p.tracks.front()->enu_from_ecef.topRows<2>();
+  p.track_trace.resize(p.tracks.size());
+  for (std::size_t j = 0; j < p.tracks.size(); ++j) {
+    if (p.fed[j]) p.track_at[j] = plane * whereIs(j);
+    p.track_trace[j] = (p.fed[j] ? p.tracks[j]->P : p.predicted[j].second).topLeftCorner<2, 2>().trace();
   }
-  if (!any_silent) return;
   std::vector<std::int64_t> gone;
-  for (std::size_t a = 0; a < all.size(); ++a) {
-    for (std::size_t b = a + 1; b < all.size(); ++b) {
-      Where &older = all[a], &newer = all[b];  // (keys increase with age)
-      if (older.updated == newer.updated || !older.track || !newer.track) continue;
-      const Eigen::Vector2d d = (older.track->enu_from_ecef * (newer.ecef - older.ecef)).head<2>();
-      if (d.dot((older.P + newer.P).ldlt().solve(d)) > gate_) continue;
-      // One target: the confirmed (else the older) keeps its id.
-      Where& keep = newer.track->confirmed && !older.track->confirmed ? newer : older;
-      Where& lose = &keep == &older ? newer : older;
-      Track& k = *keep.track;
-      const Track& l = *lose.track;
-      const std::int64_t from = l.confirmed ? l.id : lose.key;
-      if (lose.updated) {
-        // The survivor takes the latest state (on its own plane) of the one that was fed.
-        const auto [x, P] = predicted(l, stamp);
-        Eigen::Vector3d here = k.enu_from_ecef * (lose.ecef - k.origin_ecef);
-        k.x << here.head<2>(), x.tail<2>();
-        k.P = P;
+  for (std::size_t a = 0; a < p.tracks.size(); ++a) {
+    for (std::size_t b = a + 1; b < p.tracks.size(); ++b) {
+      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b]) continue;
+      // (a quick look on the common plane first, as in pairsOf)
+      if ((p.track_at[a] - p.track_at[b]).squaredNorm() > kFarMargin * gate_ * (p.track_trace[a] + p.track_trace[b]) + 1.0) {
+        continue;
+      }
+      // (keys increase with age: a is the older)
+      const Eigen::Matrix2d Pa = (p.fed[a] ? p.tracks[a]->P : p.predicted[a].second).topLeftCorner<2, 2>();
+      const Eigen::Matrix2d Pb = (p.fed[b] ? p.tracks[b]->P : p.predicted[b].second).topLeftCorner<2, 2>();
+      const Eigen::Matrix2d S = Pa + Pb;
+      const Eigen::Vector3d where_a = whereIs(a), where_b = whereIs(b);
+      const Eigen::Vector2d d = (p.tracks[a]->enu_from_ecef * (where_b - where_a)).head<2>();
+      double det;
+      if (d.squaredNorm() > gate_ * S.trace() || mahalanobis2(S, d, det) > gate_) continue;
+      // One target: the confirmed (else the older) keeps its id, with the fed one's state.
+      const bool keep_b = p.tracks[b]->confirmed && !p.tracks[a]->confirmed;
+      const std::size_t keep = keep_b ? b : a, lose = keep_b ? a : b;
+      Track& k = *p.tracks[keep];
+      const Track& l = *p.tracks[lose];
+      const std::int64_t from = l.confirmed ? l.id : p.keys[lose];
+      if (p.fed[lose]) {
+        const Eigen::Vector3d here = k.enu_from_ecef * ((keep_b ? where_a : where_b) - k.origin_ecef);
+        k.x << here.head<2>(), l.x.tail<2>();
+        k.P = l.P;
         k.stamp = l.stamp;
         k.up_m = here.z();
         k.correlated = l.correlated;
         k.detector_id = l.detector_id;
-        keep.updated = true;
+        p.fed[keep] = 1;
+        p.track_at[keep] = p.track_at[lose];
       }
       k.detections += l.detections;
       ++counts_.merged;
       counts_.merged_confirmed += l.confirmed;
-      gone.push_back(lose.key);
-      lose.track = nullptr;
-      if (on_merged) on_merged(from, k.confirmed ? k.id : keep.key);
+      gone.push_back(p.keys[lose]);
+      p.tracks[lose] = nullptr;
+      if (on_merged) on_merged(from, k.confirmed ? k.id : p.keys[keep]);
     }
   }
   for (std::int64_t key : gone) tracks_.erase(key);

@@ -16,6 +16,16 @@ const GeographicLib::Geocentric& earth() { return GeographicLib::Geocentric::WGS
 
 }  // namespace
 
+Eigen::Vector3d ecefFromGeodeticQuick(double lat_deg, double lon_deg, double height_m) {
+  static const double a = wgs84EquatorialRadius(), f = wgs84Flattening(), e2 = f * (2.0 - f);
+  constexpr double kRad = 3.14159265358979323846 / 180.0;
+  const double phi = lat_deg * kRad, lambda = lon_deg * kRad;
+  const double sphi = std::sin(phi), cphi = std::cos(phi);
+  const double n = a / std::sqrt(1.0 - e2 * sphi * sphi);
+  const double r = (n + height_m) * cphi;
+  return {r * std::cos(lambda), r * std::sin(lambda), (n * (1.0 - e2) + height_m) * sphi};
+}
+
 Eigen::Matrix3d ecefFromEnu(double lat_deg, double lon_deg, double height_m, Eigen::Vector3d& ecef) {
   thread_local std::vector<double> rotation(9);
   earth().Forward(lat_deg, lon_deg, height_m, ecef.x(), ecef.y(), ecef.z(), rotation);

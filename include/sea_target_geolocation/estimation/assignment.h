@@ -23,9 +23,9 @@ constexpr int kUnassigned = -1;
  * Exact (dlib's Hungarian method on the augmented square matrix, the costs rounded to
  * 1e-9 of the largest finite one); 1 × 1 and pairs without rivals are decided directly.
  */
-std::vector<int> assignMinCost(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned);
+std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned);
 
 /// The total cost of an assignment as assignMinCost() counts it (for tests and benches).
-double assignmentCost(const Eigen::MatrixXd& cost, const Eigen::VectorXd& unassigned, const std::vector<int>& to);
+double assignmentCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, const std::vector<int>& to);
 
 }  // namespace sea_target_geolocation

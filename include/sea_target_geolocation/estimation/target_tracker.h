@@ -256,7 +256,9 @@ class TargetTracker {
   void associate(const std::vector<TrackMeasurement>& image, std::vector<FedTrack>& fed);
   /// The first @p n detections of @p image against every track: innovations, the gate
   /// and the first costs, the cost of leaving each unassigned (docs/tracking.md, "Cost").
-  ImagePairs pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp);
+  void pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& pairs);
+  /// Every detection and track of the image on one plane, for the quick look at far pairs.
+  void commonPlane(ImagePairs& pairs) const;
   /// The costs again with the displacement common to the image taken out.
   void secondCosts(ImagePairs& pairs, const std::vector<int>& first) const;
   /// The confirmed track whose gate, widened kNoSeedGates times, holds unassigned detection @p i.
@@ -267,9 +269,9 @@ class TargetTracker {
   std::int64_t seed(const TrackMeasurement& m);
   /// After an image: a track that took no detection and one that did, inside each other's
   /// gate, are one target; the older keeps its id and takes the newer's state.
-  void mergeDuplicates(double stamp);
-  /// Drops the `position` tracks whose averaged 1σ at @p stamp passed max_sigma_m.
-  void dropVague(double stamp);
+  void mergeDuplicates(ImagePairs& pairs);
+  /// Whether a predicted covariance's averaged position 1σ passed max_sigma_m.
+  bool vague(const Eigen::Matrix4d& P) const;
   /// What the caller gets back for a detection that fed @p track (key @p key).
   FedTrack fedOf(TrackUpdate update, std::int64_t key, const Track& track, bool was_confirmed) const;
 

@@ -58,6 +58,11 @@ inline void ecefFromGeodetic(double lat_deg, double lon_deg, double height_m, Ei
   GeographicLib::Geocentric::WGS84().Forward(lat_deg, lon_deg, height_m, ecef.x(), ecef.y(), ecef.z());
 }
 
+/// The same from radian trigonometry (a fifth of the cost of GeographicLib's exact
+/// degree reduction), within 10 nm of it (tested): for comparisons in which nanometres do
+/// not matter, such as the tracker's association.
+Eigen::Vector3d ecefFromGeodeticQuick(double lat_deg, double lon_deg, double height_m);
+
 /// East, north, up metres on the tangent plane at a geodetic point, and back
 /// (GeographicLib LocalCartesian: exact, not a flat-earth approximation).
 class TangentPlane {

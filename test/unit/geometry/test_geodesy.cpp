@@ -100,5 +100,20 @@ TEST(Geodesy, FastGeodeticFrameEqualsGeographicLib) {
   }
 }
 
+TEST(Geodesy, QuickEcefIsGeographicLibsWithinTenNanometres) {
+  // Every latitude and longitude (the poles, the antimeridian, whole degrees included)
+  // and heights from below the sea to an aircraft's.
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> lat(-90.0, 90.0), lon(-180.0, 180.0), h(-100.0, 12000.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200000; ++k) {
+    const double la = k < 180 ? k - 90.0 : lat(rng), lo = k < 360 ? k - 180.0 : lon(rng), he = h(rng);
+    Eigen::Vector3d exact;
+    ecefFromGeodetic(la, lo, he, exact);
+    worst = std::max(worst, (ecefFromGeodeticQuick(la, lo, he) - exact).norm());
+  }
+  EXPECT_LT(worst, 1e-8);
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation
