@@ -171,11 +171,7 @@ bool TargetTracker::vague(const Eigen::Matrix4d& P) const {
   return largest > config_.max_sigma_m * config_.max_sigma_m;
 }
 
-void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
-  p.tracks.clear();
-  p.keys.clear();
-  p.predicted.clear();
-  p.ambiguous = false;
+void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, std::size_t n, ImagePairs& p) const {
   // In an order of their own (west to east, south to north), not the detector's: the
   // tracks and their ids do not depend on the order an image lists its detections in.
   std::vector<std::size_t>& order = p.order;
@@ -194,6 +190,12 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
     p.dets[i].R = m.covariance - m.correlated_covariance;
     p.dets[i].R.diagonal() = p.dets[i].R.diagonal().cwiseMax(kMinIndependentVariance_m2);
   }
+}
+
+void TargetTracker::predictTracks(double stamp, ImagePairs& p) {
+  p.tracks.clear();
+  p.keys.clear();
+  p.predicted.clear();
   // Each track predicted to the image once; one whose σ grew past max_sigma_m goes.
   const double q = config_.velocity_walk_mps_per_sqrt_s * config_.velocity_walk_mps_per_sqrt_s;
   for (auto it = tracks_.begin(); it != tracks_.end();) {
@@ -209,6 +211,12 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
     p.predicted.push_back(std::move(prediction));
     ++it;
   }
+}
+
+void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
+  p.ambiguous = false;
+  takeDetections(image, n, p);
+  predictTracks(stamp, p);
   const std::size_t m = p.tracks.size();
   p.enu.resize(n * m);
   p.reserve(n, m);
@@ -290,17 +298,17 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
   }
   const double miss_gain = missGain();
   for (std::size_t i = 0; i < p.dets.size(); ++i) {
-    int in_gate = 0;
+    int plausible = 0;  // tracks this detection could be, once the common displacement is out
     for (std::size_t j = 0; j < p.tracks.size(); ++j) {
       if (!std::isfinite(p.cost(i, j))) continue;
-      ++in_gate;
       const Eigen::Vector2d nu = p.innovation(i, j) - shift;
       const Eigen::Matrix2d S = p.independent(i, j) + shift_cov;
       double det;
-      p.cost(i, j) = mahalanobis2(S, nu, det) + logNormaliser(det) - miss_gain +
-                     (p.tracks[j]->confirmed ? 0.0 : kTentativeCost);
+      const double d2 = mahalanobis2(S, nu, det);
+      plausible += d2 <= gate_;
+      p.cost(i, j) = d2 + logNormaliser(det) - miss_gain + (p.tracks[j]->confirmed ? 0.0 : kTentativeCost);
     }
-    p.ambiguous = p.ambiguous || in_gate > 1;
+    p.ambiguous = p.ambiguous || plausible > 1;
   }
 }
 
@@ -380,6 +388,16 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   mergeDuplicates(pairs);
 }
 
+void TargetTracker::takeState(Track& keep, const Track& fed, const Eigen::Vector3d& fed_ecef) const {
+  const Eigen::Vector3d here = keep.enu_from_ecef * (fed_ecef - keep.origin_ecef);
+  keep.x << here.head<2>(), fed.x.tail<2>();
+  keep.P = fed.P;
+  keep.stamp = fed.stamp;
+  keep.up_m = here.z();
+  keep.correlated = fed.correlated;
+  keep.detector_id = fed.detector_id;
+}
+
 void TargetTracker::mergeDuplicates(ImagePairs& p) {
   // Each track where it is now: as fed in this image, or as predicted (silent).
   bool any_silent = false, any_fed = false;
@@ -421,13 +439,7 @@ void TargetTracker::mergeDuplicates(ImagePairs& p) {
       const Track& l = *p.tracks[lose];
       const std::int64_t from = l.confirmed ? l.id : p.keys[lose];
       if (p.fed[lose]) {
-        const Eigen::Vector3d here = k.enu_from_ecef * ((keep_b ? where_a : where_b) - k.origin_ecef);
-        k.x << here.head<2>(), l.x.tail<2>();
-        k.P = l.P;
-        k.stamp = l.stamp;
-        k.up_m = here.z();
-        k.correlated = l.correlated;
-        k.detector_id = l.detector_id;
+        takeState(k, l, keep_b ? where_a : where_b);
         p.fed[keep] = 1;
         p.track_at[keep] = p.track_at[lose];
       }

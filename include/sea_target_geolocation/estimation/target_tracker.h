@@ -141,7 +141,9 @@ struct AssociationCounts {
   std::uint64_t capped_images = 0;
   std::uint64_t no_id = 0;           ///< `detector_id`: detections without an id (not tracked)
   std::uint64_t vague_dropped = 0;   ///< confirmed tracks dropped when their σ passed max_sigma_m
-  std::uint64_t ambiguous_images = 0;  ///< images with a detection in the gates of several tracks
+  /// Images with a detection inside the gates of several tracks once the displacement
+  /// common to the image is taken out (where a soft assignment, JPDA, would differ).
+  std::uint64_t ambiguous_images = 0;
   std::uint64_t merged = 0;          ///< tracks merged into another of the same target
   std::uint64_t merged_confirmed = 0;  ///< ... of them confirmed (the crew saw two ids for one target)
 };
@@ -257,6 +259,12 @@ class TargetTracker {
   /// The first @p n detections of @p image against every track: innovations, the gate
   /// and the first costs, the cost of leaving each unassigned (docs/tracking.md, "Cost").
   void pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& pairs);
+  /// The image's detections in our order, with their ECEF and the noise not common to the image.
+  void takeDetections(const std::vector<TrackMeasurement>& image, std::size_t n, ImagePairs& pairs) const;
+  /// Every track predicted to @p stamp (and those grown vague dropped).
+  void predictTracks(double stamp, ImagePairs& pairs);
+  /// Merging: @p keep takes the state of @p fed (at @p fed_ecef), on its own plane.
+  void takeState(Track& keep, const Track& fed, const Eigen::Vector3d& fed_ecef) const;
   /// Every detection and track of the image on one plane, for the quick look at far pairs.
   void commonPlane(ImagePairs& pairs) const;
   /// The costs again with the displacement common to the image taken out.
