@@ -4,8 +4,9 @@ folder (results.csv, tracks.csv, report.json, and the flight's truth_detections.
 the confirmed tracks against the truth — GOSPA and its parts from the report, id
 switches, confirmed clutter tracks (most of whose detections were false alarms), the
 time from a target's first detection to its first detection with a track id, the
-track p95 from 10 s of track age, and the share of images where a detection fell in the
-gates of two tracks. Prints one markdown row for the runs given.
+track p95 from 10 s of track age, the share of images where a detection was plausible for
+two tracks (its common displacement taken out), and the share of detections whose second
+likeliest hypothesis would weigh 1 % or more in a soft assignment (JPDA). Prints one markdown row for the runs given.
 
 Usage: association_score.py LABEL FLIGHT_DIR:RUN_DIR..."""
 import collections
@@ -55,6 +56,7 @@ def score(flight, run):
 def main(label, pairs):
     gospa, loc, missed, false, switches, targets = [], [], [], [], 0, 0
     clutter, never, to_track, errors, ambiguous, images, false_s = 0, 0, [], [], 0, 0, 0.0
+    close, assigned = 0, 0
     for pair in pairs:
         flight, run = pair.split(":")
         s, a, c, t, n, e, seen = score(flight, run)
@@ -72,11 +74,13 @@ def main(label, pairs):
         errors += e
         ambiguous += a.get("ambiguous_images", 0)
         images += a.get("images", 0)
+        close += a.get("close_calls", 0)
+        assigned += a.get("assigned", 0) + a.get("seeded", 0)
     mean = lambda v: sum(v) / len(v) if v else float("nan")
     print(f"| {label} | {len(pairs)} | {mean(gospa):.2f} | {mean(loc):.1f} / {mean(missed):.1f} / {mean(false):.1f} | "
           f"{switches / max(1, targets):.3f} | {clutter} | {false_s:.0f} | {never} | "
           f"{max(to_track) if to_track else float('nan'):.2f} | {p95(errors):.2f} | "
-          f"{100.0 * ambiguous / max(1, images):.3f} |")
+          f"{100.0 * ambiguous / max(1, images):.2f} | {100.0 * close / max(1, assigned):.3f} |")
 
 
 if __name__ == "__main__":

@@ -57,8 +57,8 @@ echo "== the same, INS errors declared white (tracking.correlated_ins: false)"
 
 echo "== association by position: drifting_search, 10 % of detections missed, $association_runs flights per row"
 echo "(GOSPA c = 50 m, p = 2, alpha = 2 per row time, then averaged; parts in m^2; switches per target per 5 min)"
-echo "| detector ids, false alarms per image | flights | GOSPA mean m | localisation / missed / false m² | id switches per target | confirmed clutter tracks | false-track s | targets never tracked | time to a track, max s | track p95 ≥ 10 s m | images with a detection in two gates % |"
-echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|"
+echo "| detector ids, false alarms per image | flights | GOSPA mean m | localisation / missed / false m² | id switches per target | confirmed clutter tracks | false-track s | targets never tracked | time to a track, max s | track p95 ≥ 10 s m | images with a detection plausible for two tracks % | detections a soft assignment would weigh ≥ 1 % elsewhere % |"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 for ids in persistent per_image; do
   for clutter in 0 0.5 2; do
     pairs=()

@@ -32,6 +32,9 @@ constexpr double kNoSeedGates = 2.0;
 // How much wider than the gate a pair may look on the image's common plane and still be
 // looked at on its track's own (ImagePairs::det_at).
 constexpr double kFarMargin = 1.05;
+// A second hypothesis within this much cost (−2 ln of a likelihood ratio) of the first
+// would weigh 1 % or more in a soft assignment: 2 ln 100.
+const double kSoftWeight = 2.0 * std::log(100.0);
 // The image's area on the sea when the caller does not know it (1 km²).
 constexpr double kUnknownImageArea_m2 = 1e6;
 
@@ -96,6 +99,7 @@ struct TargetTracker::ImagePairs {
   std::vector<double> det_trace, track_trace;
   bool ambiguous = false;            ///< a detection in the gate of several tracks
   std::vector<char> fed;             ///< per track: it took a detection of this image
+  std::uint64_t close_calls = 0;     ///< detections whose second hypothesis weighs ≥ 1 % of the first
 
   void reserve(std::size_t n, std::size_t m) {
     const auto rows = static_cast<Eigen::Index>(n), cols = static_cast<Eigen::Index>(m);
@@ -215,6 +219,7 @@ void TargetTracker::predictTracks(double stamp, ImagePairs& p) {
 
 void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
   p.ambiguous = false;
+  p.close_calls = 0;
   takeDetections(image, n, p);
   predictTracks(stamp, p);
   const std::size_t m = p.tracks.size();
@@ -299,6 +304,9 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
   const double miss_gain = missGain();
   for (std::size_t i = 0; i < p.dets.size(); ++i) {
     int plausible = 0;  // tracks this detection could be, once the common displacement is out
+    // The two likeliest of its hypotheses (each track in reach, or none): a soft
+    // assignment (JPDA) would give the second a weight exp(−Δ/2) of the first.
+    double best = p.unassigned(i), second = std::numeric_limits<double>::infinity();
     for (std::size_t j = 0; j < p.tracks.size(); ++j) {
       if (!std::isfinite(p.cost(i, j))) continue;
       const Eigen::Vector2d nu = p.innovation(i, j) - shift;
@@ -307,8 +315,11 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
       const double d2 = mahalanobis2(S, nu, det);
       plausible += d2 <= gate_;
       p.cost(i, j) = d2 + logNormaliser(det) - miss_gain + (p.tracks[j]->confirmed ? 0.0 : kTentativeCost);
+      second = std::min(second, std::max(best, p.cost(i, j)));
+      best = std::min(best, p.cost(i, j));
     }
     p.ambiguous = p.ambiguous || plausible > 1;
+    p.close_calls += second - best < kSoftWeight;
   }
 }
 
@@ -384,6 +395,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   const std::vector<int> first = assignMinCost(pairs.costs(), pairs.leaving());
   secondCosts(pairs, first);
   counts_.ambiguous_images += pairs.ambiguous;
+  counts_.close_calls += pairs.close_calls;
   applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving()), fed);
   mergeDuplicates(pairs);
 }

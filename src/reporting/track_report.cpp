@@ -192,7 +192,8 @@ void appendAssociationJson(std::string& j, const TrackLog& tracks) {
        ", \"capped_images\": " + std::to_string(a.capped_images) + ", \"merged\": " + std::to_string(a.merged) +
        ", \"merged_confirmed\": " + std::to_string(a.merged_confirmed) +
        ", \"vague_dropped\": " + std::to_string(a.vague_dropped) +
-       ", \"ambiguous_images\": " + std::to_string(a.ambiguous_images) + "}";
+       ", \"ambiguous_images\": " + std::to_string(a.ambiguous_images) +
+       ", \"close_calls\": " + std::to_string(a.close_calls) + "}";
   const TrackScore* score = tracks.score();
   if (!score || score->times == 0) return;
   const double t = static_cast<double>(score->times);

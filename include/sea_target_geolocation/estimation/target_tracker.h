@@ -144,6 +144,9 @@ struct AssociationCounts {
   /// Images with a detection inside the gates of several tracks once the displacement
   /// common to the image is taken out (where a soft assignment, JPDA, would differ).
   std::uint64_t ambiguous_images = 0;
+  /// Detections whose second likeliest hypothesis (another track, or none) would weigh
+  /// 1 % or more of the first in a soft assignment: how much JPDA could differ from GNN.
+  std::uint64_t close_calls = 0;
   std::uint64_t merged = 0;          ///< tracks merged into another of the same target
   std::uint64_t merged_confirmed = 0;  ///< ... of them confirmed (the crew saw two ids for one target)
 };
