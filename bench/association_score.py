@@ -42,7 +42,6 @@ def score(flight, run):
             if obj is not None:
                 first_tracked.setdefault(obj, t)
     clutter_tracks = sum(1 for c in by_track.values() if c[None] * 2 > sum(c.values()))
-    to_track = [first_tracked[o] - first_seen[o] for o in first_seen if o in first_tracked]
     never = sum(1 for o in first_seen if o not in first_tracked)
     errors, first = [], {}
     for r in csv.DictReader(open(f"{run}/tracks.csv")):
@@ -50,7 +49,11 @@ def score(flight, run):
         if t - first.setdefault(r["target_id"], t) >= 10 and r.get("error_m"):
             errors.append(float(r["error_m"]))
     tracks = json.load(open(f"{run}/report.json"))["tracks"]
-    return tracks.get("score", {}), tracks.get("association", {}), clutter_tracks, to_track, never, errors, len(first_seen)
+    # (results.csv gives a tentative track's detections its id once it is confirmed: the
+    # time to the first detection that fed a confirmed track is the report's)
+    score = tracks.get("score", {})
+    to_track = [score["time_to_track_max_s"]] if score.get("time_to_track_max_s") is not None else []
+    return score, tracks.get("association", {}), clutter_tracks, to_track, never, errors, len(first_seen)
 
 
 def main(label, pairs):

@@ -100,6 +100,7 @@ struct TargetTracker::ImagePairs {
   bool ambiguous = false;            ///< a detection in the gate of several tracks
   std::vector<char> fed;             ///< per track: it took a detection of this image
   std::uint64_t close_calls = 0;     ///< detections whose second hypothesis weighs ≥ 1 % of the first
+  std::vector<std::pair<std::size_t, std::size_t>> finite;  ///< the pairs in the gate, detection-major
 
   void reserve(std::size_t n, std::size_t m) {
     const auto rows = static_cast<Eigen::Index>(n), cols = static_cast<Eigen::Index>(m);
@@ -220,6 +221,7 @@ void TargetTracker::predictTracks(double stamp, ImagePairs& p) {
 void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
   p.ambiguous = false;
   p.close_calls = 0;
+  p.finite.clear();
   takeDetections(image, n, p);
   predictTracks(stamp, p);
   const std::size_t m = p.tracks.size();
@@ -251,9 +253,10 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
       }
       double det;
       const double d2 = p.d2(i, j) = mahalanobis2(G, nu, det);
-      p.cost(i, j) = d2 <= gate_ && t.stamp <= stamp + kLateTolerance_s
-                         ? d2 + logNormaliser(det) - miss_gain + (t.confirmed ? 0.0 : kTentativeCost)
-                         : std::numeric_limits<double>::infinity();
+      const bool in_gate = d2 <= gate_ && t.stamp <= stamp + kLateTolerance_s;
+      p.cost(i, j) = in_gate ? d2 + logNormaliser(det) - miss_gain + (t.confirmed ? 0.0 : kTentativeCost)
+                             : std::numeric_limits<double>::infinity();
+      if (in_gate) p.finite.emplace_back(i, j);
     }
   }
 }
@@ -302,13 +305,14 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
     shift = shift_cov * weighted;
   }
   const double miss_gain = missGain();
-  for (std::size_t i = 0; i < p.dets.size(); ++i) {
+  for (std::size_t k = 0; k < p.finite.size();) {
+    const std::size_t i = p.finite[k].first;
     int plausible = 0;  // tracks this detection could be, once the common displacement is out
     // The two likeliest of its hypotheses (each track in reach, or none): a soft
     // assignment (JPDA) would give the second a weight exp(−Δ/2) of the first.
     double best = p.unassigned(i), second = std::numeric_limits<double>::infinity();
-    for (std::size_t j = 0; j < p.tracks.size(); ++j) {
-      if (!std::isfinite(p.cost(i, j))) continue;
+    for (; k < p.finite.size() && p.finite[k].first == i; ++k) {
+      const std::size_t j = p.finite[k].second;
       const Eigen::Vector2d nu = p.innovation(i, j) - shift;
       const Eigen::Matrix2d S = p.independent(i, j) + shift_cov;
       double det;
@@ -411,9 +415,14 @@ void TargetTracker::takeState(Track& keep, const Track& fed, const Eigen::Vector
 }
 
 void TargetTracker::mergeDuplicates(ImagePairs& p) {
-  // Each track where it is now: as fed in this image, or as predicted (silent).
+  // A silent track worth a look: confirmed, or tentative with more than one detection (a
+  // false alarm's track of one detection ends by itself).
+  const auto worth = [&p](std::size_t j) { return p.tracks[j]->confirmed || p.tracks[j]->detections > 1; };
   bool any_silent = false, any_fed = false;
-  for (std::size_t j = 0; j < p.tracks.size(); ++j) (p.fed[j] ? any_fed : any_silent) = true;
+  for (std::size_t j = 0; j < p.tracks.size(); ++j) {
+    any_fed = any_fed || p.fed[j];
+    any_silent = any_silent || (!p.fed[j] && worth(j));
+  }
   if (!any_silent || !any_fed) return;
   // Each track where it is now (ECEF), as fed in this image or as predicted (silent), and
   // on the common plane: the silent ones are where commonPlane() put them.
@@ -431,7 +440,7 @@ void TargetTracker::mergeDuplicates(ImagePairs& p) {
   std::vector<std::int64_t> gone;
   for (std::size_t a = 0; a < p.tracks.size(); ++a) {
     for (std::size_t b = a + 1; b < p.tracks.size(); ++b) {
-      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b]) continue;
+      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b] || !worth(p.fed[a] ? b : a)) continue;
       // (a quick look on the common plane first, as in pairsOf)
       if ((p.track_at[a] - p.track_at[b]).squaredNorm() > kFarMargin * gate_ * (p.track_trace[a] + p.track_trace[b]) + 1.0) {
         continue;
