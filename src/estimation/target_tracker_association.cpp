@@ -261,6 +261,23 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
   }
 }
 
+std::vector<int> TargetTracker::mutualNearest(const ImagePairs& p) const {
+  // The pairs each the other's cheapest (of the whole-covariance costs, inside the gate):
+  // enough to estimate the image's common displacement, without solving for it.
+  const std::size_t n = p.dets.size(), m = p.tracks.size();
+  std::vector<int> to(n, kUnassigned), best_det(m, kUnassigned);
+  for (const auto& [i, j] : p.finite) {
+    if (to[i] == kUnassigned || p.cost(i, j) < p.cost(i, static_cast<std::size_t>(to[i]))) to[i] = static_cast<int>(j);
+    if (best_det[j] == kUnassigned || p.cost(i, j) < p.cost(static_cast<std::size_t>(best_det[j]), j)) {
+      best_det[j] = static_cast<int>(i);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (to[i] != kUnassigned && best_det[static_cast<std::size_t>(to[i])] != static_cast<int>(i)) to[i] = kUnassigned;
+  }
+  return to;
+}
+
 void TargetTracker::commonPlane(ImagePairs& p) const {
   const std::size_t n = p.dets.size(), m = p.tracks.size();
   p.det_at.resize(n);
@@ -318,7 +335,11 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
       double det;
       const double d2 = mahalanobis2(S, nu, det);
       plausible += d2 <= gate_;
-      p.cost(i, j) = d2 + logNormaliser(det) - miss_gain + (p.tracks[j]->confirmed ? 0.0 : kTentativeCost);
+      // Beyond twice the gate once the common displacement is out: not this track's.
+      p.cost(i, j) = d2 <= kNoSeedGates * gate_
+                         ? d2 + logNormaliser(det) - miss_gain + (p.tracks[j]->confirmed ? 0.0 : kTentativeCost)
+                         : std::numeric_limits<double>::infinity();
+      if (!std::isfinite(p.cost(i, j))) continue;
       second = std::min(second, std::max(best, p.cost(i, j)));
       best = std::min(best, p.cost(i, j));
     }
@@ -396,7 +417,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   static thread_local ImagePairs scratch;
   ImagePairs& pairs = scratch;
   pairsOf(image, n, stamp, pairs);
-  const std::vector<int> first = assignMinCost(pairs.costs(), pairs.leaving());
+  const std::vector<int> first = mutualNearest(pairs);
   secondCosts(pairs, first);
   counts_.ambiguous_images += pairs.ambiguous;
   counts_.close_calls += pairs.close_calls;

@@ -268,6 +268,8 @@ class TargetTracker {
   void predictTracks(double stamp, ImagePairs& pairs);
   /// Merging: @p keep takes the state of @p fed (at @p fed_ecef), on its own plane.
   void takeState(Track& keep, const Track& fed, const Eigen::Vector3d& fed_ecef) const;
+  /// The detection–track pairs that are each other's cheapest (for the common displacement).
+  std::vector<int> mutualNearest(const ImagePairs& pairs) const;
   /// Every detection and track of the image on one plane, for the quick look at far pairs.
   void commonPlane(ImagePairs& pairs) const;
   /// The costs again with the displacement common to the image taken out.
