@@ -12,16 +12,11 @@ Usage: association_score.py LABEL FLIGHT_DIR:RUN_DIR..."""
 import collections
 import csv
 import json
+import os
 import sys
 
-
-def p95(values):
-    v = sorted(values)
-    if not v:
-        return float("nan")
-    x = 0.95 * (len(v) - 1)
-    i = int(x)
-    return v[i] + (x - i) * (v[min(i + 1, len(v) - 1)] - v[i])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from tracking_accuracy import p95  # noqa: E402  (the bench's one percentile)
 
 
 def score(flight, run):

@@ -12,11 +12,7 @@ namespace sea_target_geolocation {
 
 namespace {
 
-// A measurement older than its track's state by more than this is late.
-constexpr double kLateTolerance_s = 1e-3;
-// The averaged part of a detection's covariance is floored at (1 cm)² per axis, so
-// that a configuration calling every error correlated still gives the filter a noise.
-constexpr double kMinIndependentVariance_m2 = 1e-4;
+constexpr double kMinIndependentVariance_m2 = 1e-4;  // (independentCovariance)
 // `position`: a tentative track is confirmed only once its detections are this much
 // likelier a target's than clutter's (log-likelihood ratio ln 10⁷): by Wald's bound, at
 // most one clutter track in 10⁷ tentative ones reaches it (docs/tracking.md).
@@ -60,12 +56,16 @@ double TrackState::correlationEastNorth() const {
 TargetTracker::TargetTracker(const TrackingConfig& config)
     : config_(config), gate_(-2.0 * std::log(1.0 - config.gate_probability)) {}
 
+Eigen::Matrix2d TargetTracker::independentCovariance(const TrackMeasurement& m) {
+  Eigen::Matrix2d independent = m.covariance - m.correlated_covariance;
+  independent.diagonal() = independent.diagonal().cwiseMax(kMinIndependentVariance_m2);
+  return independent;
+}
+
 void TargetTracker::start(Track& t, const TrackMeasurement& m, const Eigen::Vector2d& en, double up) {
   t.x << en, 0.0, 0.0;
   t.P.setZero();
-  Eigen::Matrix2d independent = m.covariance - m.correlated_covariance;
-  independent.diagonal() = independent.diagonal().cwiseMax(kMinIndependentVariance_m2);
-  t.P.topLeftCorner<2, 2>() = independent;
+  t.P.topLeftCorner<2, 2>() = independentCovariance(m);
   const double v0 = config_.initial_speed_sigma_mps;
   t.P(2, 2) = t.P(3, 3) = v0 * v0;
   t.stamp = m.stamp;
@@ -165,8 +165,7 @@ TrackUpdate TargetTracker::updateTrack(Track& t, const TrackMeasurement& m) {
   double e, n, u;
   t.plane.forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
   const auto [x, P] = predicted(t, m.stamp);
-  Eigen::Matrix2d R = m.covariance - m.correlated_covariance;
-  R.diagonal() = R.diagonal().cwiseMax(kMinIndependentVariance_m2);
+  const Eigen::Matrix2d R = independentCovariance(m);
   const Eigen::Vector2d innovation = Eigen::Vector2d(e, n) - x.head<2>();
   const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + R;
   // The gate also allows for the correlated errors, which differ from frame to frame

@@ -13,8 +13,8 @@ namespace sea_target_geolocation {
 
 namespace {
 
-constexpr double kLateTolerance_s = 1e-3;       // as target_tracker.cpp
-constexpr double kMinIndependentVariance_m2 = 1e-4;
+// The floor of the common displacement's prior covariance, per axis: (1 cm)².
+constexpr double kMinCommonVariance_m2 = 1e-4;
 constexpr double kTwoPi = 6.283185307179586;
 // The probability that a target in view is detected in an image, for the cost of a track
 // that misses (docs/tracking.md, "Cost").
@@ -192,8 +192,7 @@ void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, s
     p.dets[i].m = &m;
     p.dets[i].input = order[i];
     p.dets[i].ecef = ecefFromGeodeticQuick(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
-    p.dets[i].R = m.covariance - m.correlated_covariance;
-    p.dets[i].R.diagonal() = p.dets[i].R.diagonal().cwiseMax(kMinIndependentVariance_m2);
+    p.dets[i].R = independentCovariance(m);
   }
 }
 
@@ -317,7 +316,7 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
   Eigen::Matrix2d shift_cov = Eigen::Matrix2d::Zero();
   if (pairs > 0) {
     common /= pairs;
-    common.diagonal() = common.diagonal().cwiseMax(kMinIndependentVariance_m2);
+    common.diagonal() = common.diagonal().cwiseMax(kMinCommonVariance_m2);
     shift_cov = (common.inverse() + info).inverse();
     shift = shift_cov * weighted;
   }

@@ -212,6 +212,13 @@ class TargetTracker {
   bool lastConfirmed() const { return last_confirmed_; }
   const TrackingConfig& config() const { return config_; }
 
+  /// A measurement older than its track's state by more than this is late.
+  static constexpr double kLateTolerance_s = 1e-3;
+  /// The part of a detection's covariance the filter averages: the whole less its
+  /// correlated part, floored at (1 cm)² per axis so that a configuration calling every
+  /// error correlated still gives the filter a noise.
+  static Eigen::Matrix2d independentCovariance(const TrackMeasurement& m);
+
  private:
   /// One target's filter: state (east, north, v_east, v_north) on the tangent plane at
   /// its first detection.
