@@ -18,6 +18,8 @@ install:                            # pod base → INS body (seageo calibrate wr
 surface:
   model: egm96                      # egm96 | ellipsoid | a GeographicLib geoid name
   offset_m: 0.0                     # tide / local datum above the geoid
+atmosphere:
+  refraction_k: 0.13                # line of sight bends by k x the Earth's curvature (0: straight)
 ins:
   height_reference: ellipsoid       # ellipsoid | msl
   geoid: egm96                      # converts msl heights, whatever surface.model
@@ -55,6 +57,7 @@ sigmas:                             # 1σ input errors (seed Table 2.1)
   focal_mm: 0.0
   surface_m: 0.5                    # geoid model + tide
   install_deg: 0.1                  # used until a calibration gives install.sigma_deg
+  refraction_k: 0.05                # of atmosphere.refraction_k (air-sea temperature, ducts)
 tracking:                           # one track per target id on the sea (tracks.csv)
   enabled: true
   association: position             # or detector_id: the detector's ids are reliable

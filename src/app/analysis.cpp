@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "sea_target_geolocation/geometry/gimbal.h"
+#include "sea_target_geolocation/geometry/refraction.h"
 #include "sea_target_geolocation/app/pipeline.h"
 #include "sea_target_geolocation/reporting/report.h"
 #include "sea_target_geolocation/io/geoid_files.h"
@@ -82,7 +83,8 @@ Observation aimedObservation(const Config& config, const MonteCarloOptions& opti
   }
   double x, y, z;
   local.forward(target.lat_deg, target.lon_deg, 0.0, x, y, z);
-  const Eigen::Vector3d aim = Eigen::Vector3d(x, y, z).normalized();
+  // Along the refracted line of sight that reaches the target (the chord without refraction).
+  const Eigen::Vector3d aim = departureToward(Eigen::Vector3d(x, y, z), Eigen::Vector3d::UnitZ(), config.atmosphere.refraction_k);
   o.pod = podAnglesToward(config, o.ins, aim, options.focal_mm);
   o.pixel = {config.camera.principalU(), config.camera.principalV()};
   o.surface_height_m = 0.0;
@@ -113,6 +115,8 @@ Observation drawnObservation(const Config& config, const Observation& o, const s
   p.pixel.v += sigma[kPixelV] * normal(rng);
   p.pod.focal_mm += sigma[kFocal] * normal(rng);
   p.surface_height_m = sigma[kSurfaceHeight] * normal(rng);
+  // Drawn only when refraction is uncertain, so that the draws without it stay the same.
+  if (sigma[kRefractionK] > 0.0) drawn.atmosphere.refraction_k += sigma[kRefractionK] * normal(rng);
   return p;
 }
 

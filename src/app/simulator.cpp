@@ -197,6 +197,7 @@ class FlightSimulator {
     c.install.heading_deg += s.install_misalignment_deg[0];
     c.install.pitch_deg += s.install_misalignment_deg[1];
     c.install.roll_deg += s.install_misalignment_deg[2];
+    c.atmosphere.refraction_k = s.refraction_k;
     return c;
   }
   GeodeticPoint targetAt(const SimTarget& target, double t) const {
@@ -207,11 +208,12 @@ class FlightSimulator {
     p.height_m = surface_.height(p.lat_deg, p.lon_deg);
     return p;
   }
-  static Eigen::Vector3d directionTo(const InsPose& from, const GeodeticPoint& to) {
+  /// Where the line of sight leaves @p from to reach @p to (bent by the scenario's air).
+  Eigen::Vector3d directionTo(const InsPose& from, const GeodeticPoint& to) const {
     const TangentPlane local(from.lat_deg, from.lon_deg, from.height_m);
     Eigen::Vector3d enu;
     local.forward(to.lat_deg, to.lon_deg, to.height_m, enu.x(), enu.y(), enu.z());
-    return enu.normalized();
+    return truth_locator_.departureEnu(enu);
   }
   /// The pod's true angles at time t: toward the tracked target, or a scan (a triangle
   /// wave in pan at the scan rate, tilt toward the tracked target).

@@ -137,10 +137,16 @@ struct MonteCarloCliOptions {
   bool no_plots = false;
 };
 
-void writeMonteCarloCsv(std::ostream& csv, const std::vector<MonteCarloCell>& cells) {
+/// The inputs with a budget column: all, but refraction only when its σ is set (a
+/// configuration without refraction keeps the columns it had before refraction existed).
+int budgetColumns(const Config& config) {
+  return config.sigmas.refraction_k > 0.0 ? kUncertaintyInputCount : kRefractionK;
+}
+
+void writeMonteCarloCsv(std::ostream& csv, const std::vector<MonteCarloCell>& cells, int columns) {
   csv << "slant_range_m,height_m,impossible,ground_range_m,samples,missed,median_error_m,p95_error_m,median_rel_error,"
          "p95_rel_error";
-  for (int k = 0; k < kUncertaintyInputCount; ++k) {
+  for (int k = 0; k < columns; ++k) {
     std::string name = uncertaintyInputName(k);
     std::replace(name.begin(), name.end(), ' ', '_');
     csv << ",budget_" << name << "_m";
@@ -149,13 +155,13 @@ void writeMonteCarloCsv(std::ostream& csv, const std::vector<MonteCarloCell>& ce
   for (const auto& c : cells) {
     csv << c.slant_range_m << "," << c.height_m << "," << (c.impossible ? c.impossible : "");
     if (c.impossible) {  // no figures for a geometry that does not exist
-      for (int k = 0; k < 7 + kUncertaintyInputCount; ++k) csv << ",";
+      for (int k = 0; k < 7 + columns; ++k) csv << ",";
       csv << "\n";
       continue;
     }
     csv << "," << fixed(c.ground_range_m, 2) << "," << c.samples << "," << c.missed << "," << fixed(c.median_error_m, 4)
         << "," << fixed(c.p95_error_m, 4) << "," << fixed(c.median_rel_error, 8) << "," << fixed(c.p95_rel_error, 8);
-    for (double b : c.budget_m) csv << "," << fixed(b, 4);
+    for (int k = 0; k < columns; ++k) csv << "," << fixed(c.budget_m[k], 4);
     csv << "\n";
   }
 }
@@ -250,7 +256,7 @@ int runMonteCarlo(const MonteCarloCliOptions& o) {
   try {
     folder->begin();
     OutputFile csv_file(o.out + "/montecarlo.csv");
-    writeMonteCarloCsv(csv_file.stream(), cells);
+    writeMonteCarloCsv(csv_file.stream(), cells, budgetColumns(*loaded));
     std::ostringstream md;
     writeMonteCarloTable(md, options, cells);
     writeErrorBudget(md, cells);

@@ -14,6 +14,7 @@
 
 #include "sea_target_geolocation/geometry/camera.h"
 #include "sea_target_geolocation/geometry/chain.h"
+#include "sea_target_geolocation/geometry/refraction.h"
 #include "sea_target_geolocation/geometry/surface.h"
 #include "sea_target_geolocation/estimation/time_matching.h"
 
@@ -30,7 +31,9 @@ CalibrationVectors calibrationVectors(const Config& config, const CalibrationPoi
   v.range_m = enu.norm();
   const Chain chain = rayChain(config, o.ins, o.pod);
   const Eigen::Matrix3d enu_from_body = stageRotation(chain, kInsStage);
-  v.body = (enu_from_body.transpose() * enu).normalized();
+  // The direction the line of sight leaves in to reach the point (bent by refraction).
+  const double k = config.atmosphere.refraction_k;
+  v.body = (enu_from_body.transpose() * (k == 0.0 ? enu : departureToward(enu, Eigen::Vector3d::UnitZ(), k))).normalized();
   v.up = enu_from_body.transpose() * Eigen::Vector3d::UnitZ();
   const CameraModel camera(config.camera);
   v.pod = (stageRotation(chain, kGimbalStage) * camera.rayFromPixel(o.pixel, o.pod.focal_mm)).normalized();

@@ -9,6 +9,7 @@
 
 #include "sea_target_geolocation/core/validation.h"
 #include "sea_target_geolocation/geometry/chain.h"
+#include "sea_target_geolocation/geometry/refraction.h"
 
 namespace sea_target_geolocation {
 
@@ -56,7 +57,8 @@ Geolocator::Geolocator(const Config& config, const GeoidGrids& grids)
       grids_(grids),
       camera_(config.camera),
       surface_(surfaceGrid(config, grids), config.surface.offset_m),
-      ins_heights_(config, grids.ins) {
+      ins_heights_(config, grids.ins),
+      refraction_k_(config.atmosphere.refraction_k) {
   const SigmaConfig& s = config.sigmas;
   const auto install = config.installSigmaDeg();
   sigmas_[kInsEast] = s.insHorizontal();
@@ -75,6 +77,7 @@ Geolocator::Geolocator(const Config& config, const GeoidGrids& grids)
   sigmas_[kPixelV] = s.pixel_px;
   sigmas_[kFocal] = s.focal_mm;
   sigmas_[kSurfaceHeight] = s.surface_m;
+  sigmas_[kRefractionK] = s.refraction_k;
   for (int k = 0; k < kUncertaintyInputCount; ++k) {
     correlated_[k] = correlatedAcrossFrames(k, config.tracking.correlated_ins, config.tracking.correlated_pod);
   }
@@ -138,10 +141,15 @@ Eigen::Vector3d Geolocator::lineOfSightEnu(const PoseGeometry& pose, const Pixel
   return (pose.enu_from_camera * camera_.rayFromPixel(pixel, pose.focal_mm)).normalized();
 }
 
+Eigen::Vector3d Geolocator::departureEnu(const Eigen::Vector3d& enu) const {
+  return departureToward(enu, Eigen::Vector3d::UnitZ(), refraction_k_);
+}
+
 std::optional<Pixel> Geolocator::project(const PoseGeometry& pose, const Eigen::Vector3d& point_ecef) const {
   if (!pose.ok()) return std::nullopt;
   const Eigen::Vector3d enu = pose.ecef_from_enu.transpose() * (point_ecef - pose.ecef);
-  return camera_.pixelFromRay(pose.enu_from_camera.transpose() * enu, pose.focal_mm);
+  if (refraction_k_ == 0.0) return camera_.pixelFromRay(pose.enu_from_camera.transpose() * enu, pose.focal_mm);
+  return camera_.pixelFromRay(pose.enu_from_camera.transpose() * departureEnu(enu), pose.focal_mm);
 }
 
 Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
@@ -150,15 +158,17 @@ Intersection Geolocator::intersect(const Eigen::Vector3d& q, const Eigen::Vector
   Eigen::Matrix3d ecef_from_enu;
   geodeticFromEcef(q, lat, lon, h, ecef_from_enu);
   const double surface = fixed_height_m ? *fixed_height_m : surface_.height(lat, lon);
-  return intersectFrom(q, d, fixed_height_m, {h - surface, ecef_from_enu.col(2).dot(d), surface, {lat, lon, h, ecef_from_enu}});
+  const RayStart start{h - surface, ecef_from_enu.col(2).dot(d), surface, {lat, lon, h, ecef_from_enu}};
+  return refraction_k_ == 0.0 ? intersectFrom(q, d, fixed_height_m, start) : intersectArc(q, d, fixed_height_m, start);
 }
 
 Intersection Geolocator::intersect(const PoseGeometry& pose, const Eigen::Vector3d& d,
                                    std::optional<double> fixed_height_m) const {
   const double surface = fixed_height_m ? *fixed_height_m : pose.surface_height_nadir_m;
-  return intersectFrom(pose.ecef, d, fixed_height_m,
-                       {pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface,
-                        {pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef_from_enu}});
+  const RayStart start{pose.height_m - surface, pose.ecef_from_enu.col(2).dot(d), surface,
+                       {pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef_from_enu}};
+  return refraction_k_ == 0.0 ? intersectFrom(pose.ecef, d, fixed_height_m, start)
+                              : intersectArc(pose.ecef, d, fixed_height_m, start);
 }
 
 namespace {
@@ -170,24 +180,25 @@ struct RaySample {
   GeodeticFrame g;
 };
 
-/// One ray and Newton's method along it on f(t) = h(Q + t·d) − h_s.
+/// One ray and Newton's method along it on f(t) = h(Q + t·d) − h_s; with @p arc, the
+/// refracted line of sight (t its arc length).
 class Ray {
  public:
   Ray(const Eigen::Vector3d& q, const Eigen::Vector3d& d, std::optional<double> fixed_height_m,
-      const SurfaceModel& surface)
-      : q_(q), d_(d), fixed_height_m_(fixed_height_m), surface_(surface) {}
+      const SurfaceModel& surface, const SightArc* arc = nullptr)
+      : q_(q), d_(d), fixed_height_m_(fixed_height_m), surface_(surface), arc_(arc) {}
 
   /// The sample at @p t; @p near, the frame of an earlier sample of this ray or of its
   /// start, saves two atan2 (when within a few kilometres).
   RaySample at(double t, const GeodeticFrame* near) const {
     RaySample s;
     s.t = t;
-    s.p = q_ + t * d_;
+    s.p = arc_ ? arc_->at(t) : Eigen::Vector3d(q_ + t * d_);
     s.g = geodeticFrameFromEcef(s.p, near);
     s.surface = fixed_height_m_ ? *fixed_height_m_ : surface_.height(s.g.lat_deg, s.g.lon_deg);
     s.f = s.g.height_m - s.surface;
     // The gradient of geodetic height is the unit ellipsoid normal (ENU up).
-    s.slope = s.g.ecef_from_enu.col(2).dot(d_);
+    s.slope = s.g.ecef_from_enu.col(2).dot(arc_ ? arc_->tangent(t) : d_);
     return s;
   }
 
@@ -267,11 +278,13 @@ class Ray {
   const Eigen::Vector3d& d_;
   std::optional<double> fixed_height_m_;
   const SurfaceModel& surface_;
+  const SightArc* arc_;
 };
 
-Intersection hitAt(const RaySample& s) {
+Intersection hitAt(const RaySample& s, const Eigen::Vector3d& tangent) {
   Intersection out;
   out.hit = true;
+  out.tangent = tangent;
   out.range_m = s.t;
   out.ecef = s.p;
   out.lat_deg = s.g.lat_deg;
@@ -308,17 +321,79 @@ Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Ve
     if (ellipsoid_itself) {
       // The surface is the ellipsoid itself (h_s = 0 everywhere): the near root is the answer.
       const auto s = ray.onEllipsoid(*t0);
-      if (s && rightWay(*s)) return hitAt(*s);
+      if (s && rightWay(*s)) return hitAt(*s, d);
     }
     const auto solved = ray.newton(ray.at(*t0, &start.frame), 12, false, start.surface_height_m);
-    if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved);
+    if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved, d);
   }
   if (!above) return missed("no forward crossing of the surface from below");
   // Grazing ray, or a guess that landed on the far crossing: walk from the platform,
   // which never skips the first crossing.
   const auto solved = ray.newton(ray.at(0.0, &start.frame), 200, true);
-  if (solved && solved->t > 0.0) return hitAt(*solved);
+  if (solved && solved->t > 0.0) return hitAt(*solved, d);
   return missed("line of sight does not reach the surface");
+}
+
+namespace {
+
+/// The first positive root of f0 + b·s + c·s²/2 (stable forms), or nothing.
+std::optional<double> firstQuadraticRoot(double f0, double b, double c) {
+  if (c == 0.0) {
+    const double s = -f0 / b;
+    return std::isfinite(s) && s > 0.0 ? std::optional<double>(s) : std::nullopt;
+  }
+  const double disc = b * b - 2.0 * c * f0;
+  if (!(disc >= 0.0)) return std::nullopt;
+  const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
+  double best = std::numeric_limits<double>::infinity();
+  for (double s : {q / (0.5 * c), f0 / q}) {
+    if (std::isfinite(s) && s > 0.0) best = std::min(best, s);
+  }
+  return std::isfinite(best) ? std::optional<double>(best) : std::nullopt;
+}
+
+/// 1/(radius of curvature) of the ellipsoid's normal section along the horizontal part
+/// of @p d at @p frame (Euler's formula).
+double sectionCurvature(const GeodeticFrame& frame, const Eigen::Vector3d& d) {
+  const double f = wgs84Flattening(), e2 = f * (2.0 - f), a = wgs84EquatorialRadius();
+  const double east = frame.ecef_from_enu.col(0).dot(d), north = frame.ecef_from_enu.col(1).dot(d);
+  const double horizontal2 = east * east + north * north;
+  const double cos2_azimuth = horizontal2 > 0.0 ? north * north / horizontal2 : 1.0;
+  const double sin_lat = std::sin(deg2rad(frame.lat_deg));
+  const double w2 = 1.0 - e2 * sin_lat * sin_lat;
+  return std::sqrt(w2) / a * (cos2_azimuth * w2 / (1.0 - e2) + 1.0 - cos2_azimuth);
+}
+
+}  // namespace
+
+Intersection Geolocator::intersectArc(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
+                                      std::optional<double> fixed_height_m, const RayStart& start) const {
+  const double f0 = start.height_above_surface_m;
+  if (!std::isfinite(f0)) return missed("surface height undefined at the platform");
+  if (std::abs(f0) < 1e-3) return missed("platform is on the surface");
+  const bool above = f0 > 0.0;
+  // The arc bends down: a ray that starts level or rising meets the sea only in a duct,
+  // hundreds of kilometres out, past anything a pod resolves.
+  if (above && start.slope >= 0.0) return missed("line of sight does not descend to the surface");
+  if (!above && start.slope <= 0.0) return missed("line of sight does not rise to the surface above the platform");
+  const SightArc arc = sightArc(q, d, start.frame.ecef_from_enu.col(2), refraction_k_);
+  const Ray ray(q, d, fixed_height_m, surface_, &arc);
+  auto rightWay = [above](const RaySample& s) { return above ? s.slope < 0.0 : s.slope > 0.0; };
+  // Height along the arc to second order: f0 + s·sin ε + s²·cos²ε·(1/ρ − k/R)/2, with ρ
+  // the surface's radius of curvature along the ray: the first guess.
+  const double c = arc.sin_zenith * arc.sin_zenith * sectionCurvature(start.frame, d) -
+                   arc.curvature * arc.sin_zenith;
+  if (const auto s0 = firstQuadraticRoot(f0, start.slope, c)) {
+    const auto solved = ray.newton(ray.at(*s0, &start.frame), 12, false, start.surface_height_m);
+    if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved, arc.tangent(solved->t));
+  }
+  if (!above) return missed("no forward crossing of the surface from below");
+  // Near the refracted horizon: walk from the platform (height along the arc is convex
+  // unless k exceeds the surface's curvature, a duct, where it is concave and Newton
+  // from the platform converges from beyond the crossing).
+  const auto solved = ray.newton(ray.at(0.0, &start.frame), 200, true);
+  if (solved && solved->t > 0.0) return hitAt(*solved, arc.tangent(solved->t));
+  return missed("line of sight does not reach the surface (beyond the refracted horizon)");
 }
 
 Intersection Geolocator::intersectFlat(const PoseGeometry& pose, const Eigen::Vector3d& ray_enu,
@@ -339,6 +414,7 @@ Intersection Geolocator::intersectFlat(const PoseGeometry& pose, const Eigen::Ve
   local.reverse(p.x(), p.y(), p.z(), hit.lat_deg, hit.lon_deg, hit.height_m);
   hit.hit = true;
   hit.range_m = t;
+  hit.tangent = direction;
   hit.ecef = pose.ecef + t * direction;
   double lat, lon, h;
   geodeticFromEcef(hit.ecef, lat, lon, h, hit.ecef_from_enu);
@@ -390,12 +466,12 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
   out.height_m = hit.height_m;
   out.ecef = hit.ecef;
   out.up = hit.ecef_from_enu.col(2);
-  out.slant_range_m = hit.range_m;
+  out.slant_range_m = refraction_k_ == 0.0 || options.model == Model::Aop ? hit.range_m : (hit.ecef - pose.ecef).norm();
   if (options.ground_range) {
     out.ground_range_m = geodesicDistance({pose.lat_deg, pose.lon_deg, pose.height_m, pose.ecef, pose.ecef_from_enu.col(2)},
                                           {hit.lat_deg, hit.lon_deg, hit.height_m, hit.ecef, hit.ecef_from_enu.col(2)});
   }
-  if (options.uncertainty) propagate(pose, pixel, ray_camera, hit, out);
+  if (options.uncertainty) propagate(pose, pixel, ray_camera, hit, options.model == Model::Iesi && refraction_k_ != 0.0, out);
   return out;
 }
 
@@ -424,6 +500,49 @@ PositionJacobian Geolocator::jacobianAt(const PoseGeometry& pose, const Pixel& p
     jacobian.col(kPixelU + k) = to_en * (s * (pose.ecef_from_camera * ray_jacobian.col(k)));
   }
   jacobian.col(kSurfaceHeight) = target_ecef_from_enu.leftCols<2>().transpose() * big_d / nd;
+  // A straight ray that k would bend: δp = b'(κ)·dκ/dk·down with b' = s²/2 at κ = 0.
+  const SightArc arc = sightArc(pose.ecef, big_d / big_d.norm(), pose.ecef_from_enu.col(2), 0.0);
+  jacobian.col(kRefractionK) = to_en * (0.5 * hit.range_m * hit.range_m * arc.per_k * arc.down);
+  return jacobian;
+}
+
+PositionJacobian Geolocator::jacobianOnArc(const PoseGeometry& pose, const Pixel& pixel,
+                                           const Eigen::Vector3d& ray_camera, const Intersection& hit) const {
+  // p = Q + a(s)·d + b(s)·n(d) with h(p) = h_s. At fixed s an input moves p by δp₀; the
+  // arc length then moves so that n_p·δp = δh_s: δp = P·δp₀ + t·δh_s/(n_p·t),
+  // P = I − t·n_pᵀ/(n_p·t), t the arc's tangent at p (the straight case with D → t).
+  const Eigen::Vector3d big_d = pose.ecef_from_camera * ray_camera;
+  const double length = big_d.norm();
+  const Eigen::Vector3d d = big_d / length, up = pose.ecef_from_enu.col(2);
+  const SightArc arc = sightArc(pose.ecef, d, up, refraction_k_);
+  double a, b, da, db;
+  arc.coefficients(hit.range_m, a, b);
+  arc.coefficientsPerCurvature(hit.range_m, da, db);
+  const Eigen::Vector3d normal = hit.ecef_from_enu.col(2);
+  const double nt = normal.dot(hit.tangent);
+  const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - hit.tangent * normal.transpose() / nt;
+  const Eigen::Matrix<double, 2, 3> to_en = hit.ecef_from_enu.leftCols<2>().transpose() * projector;
+  const Eigen::Vector3d per_curvature = da * d + db * arc.down;
+  // A turn δd (⊥ d) of the direction: a·δd, the plane's down vector n = −v/|v| with
+  // v = u − (u·d)·d turning by (I − n·nᵀ)·((u·δd)·d + (u·d)·δd)/|v|, and κ ∝ |v|
+  // changing by k/R·(u·d)·(n·δd).
+  const double ud = up.dot(d);
+  auto turned = [&](const Eigen::Vector3d& dd) -> Eigen::Vector3d {
+    if (!(arc.sin_zenith > 1e-12)) return a * dd;
+    const Eigen::Vector3d dv = up.dot(dd) * d + ud * dd;
+    const Eigen::Vector3d dn = (dv - arc.down.dot(dv) * arc.down) / arc.sin_zenith;
+    return a * dd + b * dn + per_curvature * (refraction_k_ / kRefractionEarthRadius_m * ud * arc.down.dot(dd));
+  };
+  PositionJacobian jacobian;
+  for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
+  for (int k = 0; k < kChainAngles; ++k) jacobian.col(kInsHeading + k) = to_en * turned(pose.rotation_axis_ecef[k].cross(d));
+  const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d dd = pose.ecef_from_camera * ray_jacobian.col(k) / length;
+    jacobian.col(kPixelU + k) = to_en * turned(dd - d.dot(dd) * d);
+  }
+  jacobian.col(kSurfaceHeight) = hit.ecef_from_enu.leftCols<2>().transpose() * hit.tangent / nt;
+  jacobian.col(kRefractionK) = to_en * (per_curvature * arc.per_k);
   return jacobian;
 }
 
@@ -435,6 +554,10 @@ std::optional<PositionJacobian> Geolocator::positionJacobian(const Observation& 
   const Geolocation located = locate(pose, obs.pixel, obs.surface_height_m, options);
   if (!located.ok()) return std::nullopt;
   const Eigen::Vector3d ray_camera = camera_.rayFromPixel(obs.pixel, pose.focal_mm);
+  if (refraction_k_ != 0.0) {
+    return jacobianOnArc(pose, obs.pixel, ray_camera,
+                         intersect(pose, pose.ecef_from_enu * located.ray_enu, obs.surface_height_m));
+  }
   Intersection hit;
   hit.range_m = located.slant_range_m;
   hit.ecef = located.ecef;
@@ -444,8 +567,9 @@ std::optional<PositionJacobian> Geolocator::positionJacobian(const Observation& 
 }
 
 void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
-                           const Intersection& hit, Geolocation& out) const {
-  const PositionJacobian jacobian = jacobianAt(pose, pixel, ray_camera, hit);
+                           const Intersection& hit, bool on_arc, Geolocation& out) const {
+  const PositionJacobian jacobian =
+      on_arc ? jacobianOnArc(pose, pixel, ray_camera, hit) : jacobianAt(pose, pixel, ray_camera, hit);
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   out.correlated_covariance.setZero();
   for (int k = 0; k < kUncertaintyInputCount; ++k) {

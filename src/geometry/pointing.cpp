@@ -31,9 +31,11 @@ Pointing pointAt(const Geolocator& locator, const InsPose& ins, double focal_mm,
     out.detail = "the target is at the platform";
     return out;
   }
-  out.depression_deg = rad2deg(std::asin(-line_enu.z() / out.slant_range_m));
+  // The line of sight leaves along the arc that refraction bends onto the target.
+  const Eigen::Vector3d departure = locator.departureEnu(line_enu);
+  out.depression_deg = rad2deg(std::asin(-departure.z()));
   InsPose pod_ins = ins;  // podAnglesToward wants the attitude only
-  out.pod = podAnglesToward(locator.config(), pod_ins, line_enu / out.slant_range_m, focal_mm);
+  out.pod = podAnglesToward(locator.config(), pod_ins, departure, focal_mm);
   // The check: the image centre with these angles.
   const Pixel centre{locator.config().camera.principalU(), locator.config().camera.principalV()};
   out.centre = locator.locate(locator.prepare(ins, out.pod), centre, height_m);

@@ -11,7 +11,8 @@ namespace sea_target_geolocation {
 const char* uncertaintyInputName(int input) {
   static const char* names[kUncertaintyInputCount] = {
       "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
-      "install pitch", "install roll", "pod pan", "pod tilt", "pod roll", "pixel u", "pixel v", "focal length", "surface height"};
+      "install pitch", "install roll", "pod pan", "pod tilt", "pod roll", "pixel u", "pixel v", "focal length", "surface height",
+      "refraction k"};
   return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
 }
 
@@ -91,7 +92,7 @@ bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod)
     case kPixelU: case kPixelV:
       return false;
     default:
-      return true;  // installation, focal length, surface height
+      return true;  // installation, focal length, surface height, refraction
   }
 }
 

@@ -142,6 +142,11 @@ void addSigmaKeys(std::vector<Key>& k) {
   k.push_back(field("sigmas", "focal_mm", SEAGEO_AT(sigmas.focal_mm), nonNegative));
   k.push_back(field("sigmas", "surface_m", SEAGEO_AT(sigmas.surface_m), nonNegative));
   k.push_back(field("sigmas", "install_deg", SEAGEO_AT(sigmas.install_deg), nonNegative));
+  k.push_back(field("sigmas", "refraction_k", SEAGEO_AT(sigmas.refraction_k), [](const YAML::Node& n, const Where& w) {
+    const double s = anyNumber(n, w);
+    if (!(s >= 0.0 && s <= 2.0)) strict_yaml::fail(w, "must be in [0, 2] (k itself is in [-2, 2])");
+    return s;
+  }));
 }
 
 /// tracking: (target_tracker.h).
@@ -198,6 +203,14 @@ const std::vector<Key>& keys() {
                         [](double x) { return x >= 0 ? nullptr : "sigmas must be >= 0"; }));
     k.push_back(field("surface", "model", SEAGEO_AT(surface.model), modelName));
     k.push_back(field("surface", "offset_m", SEAGEO_AT(surface.offset_m), anyNumber));
+    // Measured k over the sea spans about -1 (strong sub-refraction) to beyond 1 (ducts):
+    // a value outside [-2, 2] is a typing error, not an atmosphere.
+    k.push_back(field("atmosphere", "refraction_k", SEAGEO_AT(atmosphere.refraction_k),
+                      [](const YAML::Node& n, const Where& w) {
+                        const double k = anyNumber(n, w);
+                        if (!(k >= -2.0 && k <= 2.0)) strict_yaml::fail(w, "must be in [-2, 2] (standard air: 0.13)");
+                        return k;
+                      }));
     k.push_back(named<HeightReference>(
         "ins", "height_reference", SEAGEO_AT(ins_height_reference),
         {{"ellipsoid", HeightReference::Ellipsoid}, {"msl", HeightReference::Msl}}));

@@ -178,6 +178,10 @@ Handlers scenarioKeys(Scenario& s, const std::string& path) {
                                }
                              }},
                             {"p_detect", probability(s.detector.p_detect)}})},
+      {"atmosphere", section({{"refraction_k", [&s](const YAML::Node& n, const Where& w) {
+                                s.refraction_k = number(n, w);
+                                if (!(s.refraction_k >= -2.0 && s.refraction_k <= 2.0)) fail(w, "must be in [-2, 2] (standard air: 0.13)");
+                              }}})},
       {"config", [&s, path](const YAML::Node& n, const Where& w) {
          if (!n.IsMap()) fail(w, "expected a mapping");
          applyConfigNode(s.config, n, path);

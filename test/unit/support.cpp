@@ -12,6 +12,9 @@ namespace sea_target_geolocation::test {
 Config ellipsoidConfig() {
   Config config;
   config.surface.model = "ellipsoid";
+  // The worked example's straight line of sight (config/ellipsoid.yaml).
+  config.atmosphere.refraction_k = 0.0;
+  config.sigmas.refraction_k = 0.0;
   return config;
 }
 

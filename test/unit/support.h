@@ -21,7 +21,8 @@ struct Sweep {
 Observation workedExample();
 
 /// The reference hardware with the sea on the bare WGS-84 ellipsoid (surface.model
-/// ellipsoid, offset 0): the geometry of the worked example.
+/// ellipsoid, offset 0) and a straight line of sight (no refraction): the geometry of
+/// the worked example, config/ellipsoid.yaml.
 Config ellipsoidConfig();
 
 /// The reference hardware over EGM96 (the default surface, named).

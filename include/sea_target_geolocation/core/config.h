@@ -60,6 +60,14 @@ struct SurfaceConfig {
   double offset_m = 0.0;
 };
 
+/// The air the line of sight crosses (docs/frames.md "Refraction").
+struct AtmosphereConfig {
+  /// Coefficient of refraction k: the line of sight is an arc of curvature k / 6 371 km
+  /// (k times the Earth's), bending towards the Earth. 0.13 is the standard atmosphere;
+  /// 0 is the straight ray. k >= 1 is a duct (the ray curves as fast as the sea or more).
+  double refraction_k = 0.13;
+};
+
 enum class HeightReference { Ellipsoid, Msl };
 
 /// `interpolate` (docs/cli.md) or `nearest` (the seed's rule).
@@ -165,6 +173,9 @@ struct SigmaConfig {
   double pixel_px = 1.0;
   double focal_mm = 0.0;
   double surface_m = 0.5;            ///< geoid model + tide
+  /// Of atmosphere.refraction_k: over the sea k moves with the air-sea temperature
+  /// difference (common to a pass, like the installation).
+  double refraction_k = 0.05;
   double install_deg = 0.1;          ///< used when install.sigma_deg is not given
 
   double insHorizontal() const { return ins_horizontal_m + 1e-6 * ins_horizontal_ppm * rtk_baseline_m; }
@@ -178,6 +189,7 @@ struct Config {
   GimbalSigns pod;
   InstallConfig install;
   SurfaceConfig surface;
+  AtmosphereConfig atmosphere;
   HeightReference ins_height_reference = HeightReference::Ellipsoid;
   /// The geoid that converts `msl` INS heights, whatever the surface model (docs/frames.md).
   std::string ins_geoid = "egm96";

@@ -51,7 +51,7 @@ struct Geolocation {
   double lat_deg = 0.0;
   double lon_deg = 0.0;
   double height_m = 0.0;          ///< geodetic (ellipsoidal) height of the target
-  double slant_range_m = 0.0;     ///< straight-line distance platform → target
+  double slant_range_m = 0.0;     ///< straight-line distance platform → target (the chord of a refracted ray)
   double ground_range_m = 0.0;    ///< geodesic distance platform → target
   double sigma_east_m = 0.0;
   double sigma_north_m = 0.0;
@@ -103,7 +103,10 @@ struct PoseGeometry {
 /// Ray/surface intersection, exposed for tests and the calibration.
 struct Intersection {
   bool hit = false;
-  double range_m = 0.0;           ///< along the unit direction
+  double range_m = 0.0;           ///< along the unit direction (arc length of a refracted ray)
+  /// Unit direction of the ray where it meets the surface (ECEF): the direction it
+  /// left along, unless refraction bent it.
+  Eigen::Vector3d tangent = Eigen::Vector3d::Zero();
   Eigen::Vector3d ecef = Eigen::Vector3d::Zero();
   Eigen::Matrix3d ecef_from_enu = Eigen::Matrix3d::Identity();  ///< ENU basis at the point
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
@@ -133,9 +136,11 @@ class Geolocator {
   Geolocation locate(const Observation& observation, const LocateOptions& options = LocateOptions()) const;
 
   /**
-   * @brief First point in front of the platform at @p ecef on the unit direction
-   * @p direction_ecef whose geodetic height equals the surface height (the surface
-   * model at that point, or @p fixed_height_m). Exact to 10 µm in height.
+   * @brief First point in front of the platform at @p ecef on the line of sight leaving
+   * along the unit direction @p direction_ecef (straight, or the arc of
+   * atmosphere.refraction_k: refraction.h) whose geodetic height equals the surface
+   * height (the surface model at that point, or @p fixed_height_m). Exact to 10 µm in
+   * height.
    */
   Intersection intersect(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                          std::optional<double> fixed_height_m) const;
@@ -149,10 +154,13 @@ class Geolocator {
 
   /**
    * @brief The inverse of locate(): the pixel at which a point (ECEF) appears for this
-   * pose, or nothing when it is behind the camera. Used by the simulator, the
-   * calibration and the round-trip tests.
+   * pose (along the refracted line of sight that reaches it), or nothing when it is
+   * behind the camera. Used by the simulator, the calibration and the round-trip tests.
    */
   std::optional<Pixel> project(const PoseGeometry& pose, const Eigen::Vector3d& point_ecef) const;
+  /// The unit direction (platform ENU) in which the line of sight leaves the platform to
+  /// reach @p enu (the point in the platform's ENU): the chord when there is no refraction.
+  Eigen::Vector3d departureEnu(const Eigen::Vector3d& enu) const;
 
   /// Unit line of sight of a pixel in the platform's ENU frame.
   Eigen::Vector3d lineOfSightEnu(const PoseGeometry& pose, const Pixel& pixel) const;
@@ -180,16 +188,23 @@ class Geolocator {
   };
   Intersection intersectFrom(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                              std::optional<double> fixed_height_m, const RayStart& start) const;
+  /// The same along a refracted line of sight (atmosphere.refraction_k ≠ 0).
+  Intersection intersectArc(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
+                            std::optional<double> fixed_height_m, const RayStart& start) const;
   PositionJacobian jacobianAt(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                               const Intersection& hit) const;
+  PositionJacobian jacobianOnArc(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                                 const Intersection& hit) const;
+  /// @p on_arc: @p hit is on the refracted line of sight (not the straight or flat one).
   void propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
-                 const Intersection& hit, Geolocation& out) const;
+                 const Intersection& hit, bool on_arc, Geolocation& out) const;
 
   Config config_;
   GeoidGrids grids_;
   CameraModel camera_;
   SurfaceModel surface_;
   InsHeightModel ins_heights_;
+  double refraction_k_;  ///< atmosphere.refraction_k: 0 is the straight ray
   std::array<double, kUncertaintyInputCount> sigmas_{};
   std::array<bool, kUncertaintyInputCount> correlated_{};  ///< correlatedAcrossFrames, from the config
 };

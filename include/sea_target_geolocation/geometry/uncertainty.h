@@ -13,13 +13,13 @@ namespace sea_target_geolocation {
 enum UncertaintyInput : int {
   kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
   kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt, kPodRoll,
-  kPixelU, kPixelV, kFocal, kSurfaceHeight, kUncertaintyInputCount
+  kPixelU, kPixelV, kFocal, kSurfaceHeight, kRefractionK, kUncertaintyInputCount
 };
 
 /// The angles of the rotation chain, heading (kInsHeading) to gimbal roll (kPodRoll).
 constexpr int kChainAngles = 9;
 
-/// d(east, north of the target)/d(input): metres per metre, radian, pixel or mm.
+/// d(east, north of the target)/d(input): metres per metre, radian, pixel, mm or unit of k.
 using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
 
 /// Names of the uncertainty inputs, in index order (for budgets and reports).
@@ -29,7 +29,8 @@ const char* uncertaintyInputName(int input);
  * @brief Whether an input's error stays the same from frame to frame and for every
  * target of a frame, so that averaging detections does not shrink it: installation,
  * focal length and surface height always; INS position and attitude when
- * @p correlated_ins, pod pan/tilt when @p correlated_pod; the pixel never.
+ * @p correlated_ins, pod pan/tilt when @p correlated_pod; the pixel never. The
+ * coefficient of refraction always (the air of one pass).
  */
 bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod);
 

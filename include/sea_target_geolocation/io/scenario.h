@@ -84,6 +84,11 @@ struct Scenario {
     double p_detect = 1.0;           ///< a target in view is detected (and not dropped) with this probability
   } detector;
 
+  /// The air the simulated rays cross: the truth's coefficient of refraction (docs/cli.md
+  /// "Scenarios"), 0.13 like the configuration's default; it may differ from the
+  /// configuration's atmosphere.refraction_k, to test that key's uncertainty.
+  double refraction_k = 0.13;
+
   Config config;                   ///< camera, pod signs, nominal install, surface
 };
 

@@ -271,14 +271,16 @@ TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {
 }
 
 TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {
-  // With every INS and pod error white (correlated_* false) and no installation or
-  // surface error, nothing stays: the correlated part is zero and the tracks may
-  // average everything; with the INS correlated it is part of the whole, never more.
+  // With every INS and pod error white (correlated_* false) and no installation,
+  // surface or refraction error, nothing stays: the correlated part is zero and the
+  // tracks may average everything; with the INS correlated it is part of the whole,
+  // never more.
   Scenario s = test::longRangePass();
   setTable21Noise(s);
   s.duration_s = 2.0;
   s.config.sigmas.install_deg = 0.0;
   s.config.sigmas.surface_m = 0.0;
+  s.config.sigmas.refraction_k = 0.0;
   s.config.tracking.correlated_ins = false;
   Simulation sim = simulate(s);
   const RecordedStreams streams = test::streamsOf(sim);

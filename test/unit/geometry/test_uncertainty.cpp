@@ -156,7 +156,7 @@ TEST(Propagation, GimbalRollSigmaMattersOffCentreOnly) {
                         &rolling.sigmas.ins_height_ppm, &rolling.sigmas.heading_deg, &rolling.sigmas.pitch_deg,
                         &rolling.sigmas.roll_deg, &rolling.sigmas.pan_deg, &rolling.sigmas.tilt_deg,
                         &rolling.sigmas.pixel_px, &rolling.sigmas.focal_mm, &rolling.sigmas.surface_m,
-                        &rolling.sigmas.install_deg}) {
+                        &rolling.sigmas.install_deg, &rolling.sigmas.refraction_k}) {
     *sigma = 0.0;
   }
   rolling.sigmas.gimbal_roll_deg = 0.5;
