@@ -60,7 +60,7 @@ set(SEAGEO_WARNINGS -Wall -Wextra -Werror)
 add_compile_options(-fvisibility-inlines-hidden)
 
 # --- LCM types (lcm/*.lcm → C++ headers at build time) --------------------------
-set(SEAGEO_LCM_TYPES ins_t pod_t gimbal3_t detections_t)
+set(SEAGEO_LCM_TYPES ins_t pod_t gimbal3_t detections_t ranged_detections_t)
 set(SEAGEO_LCM_DIR ${CMAKE_CURRENT_BINARY_DIR}/lcmtypes)
 set(SEAGEO_LCM_HEADERS)
 foreach(type ${SEAGEO_LCM_TYPES})
@@ -226,6 +226,12 @@ add_executable(bench_tracker EXCLUDE_FROM_ALL bench/bench_tracker.cpp)
 target_link_libraries(bench_tracker PRIVATE ${PROJECT_NAME}_estimation)
 target_compile_options(bench_tracker PRIVATE ${SEAGEO_WARNINGS})
 set_target_properties(bench_tracker PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(bench_refraction EXCLUDE_FROM_ALL bench/bench_refraction.cpp)
+target_link_libraries(bench_refraction PRIVATE ${PROJECT_NAME}_io)
+# (the independent ray trace is the tests': test/unit/ray_trace.h)
+target_include_directories(bench_refraction PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
+target_compile_options(bench_refraction PRIVATE ${SEAGEO_WARNINGS})
+set_target_properties(bench_refraction PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_executable(bench_live EXCLUDE_FROM_ALL bench/bench_live.cpp)
 target_link_libraries(bench_live PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(bench_live PRIVATE ${SEAGEO_WARNINGS})
@@ -299,7 +305,7 @@ if(BUILD_TESTING)
     PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
   add_dependencies(tests seageo)
   # The benchmarks are built with the tests (not run): one that no longer compiles fails the suite.
-  add_dependencies(tests bench_core bench_live bench_soak)
+  add_dependencies(tests bench_core bench_live bench_soak bench_refraction)
   # Every language's messages (Python too: rostopic echo, rostest scripts).
   add_dependencies(tests ${PROJECT_NAME}_generate_messages)
   # The fuzz targets are built (with clang and libFuzzer) only by fuzz_smoke; here they are
@@ -414,7 +420,7 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900 COST 2000)
-  foreach(script process calibrate analyze faults locate tracks association point klv)
+  foreach(script process calibrate analyze faults locate tracks association point klv refraction)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

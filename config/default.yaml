@@ -58,6 +58,7 @@ sigmas:                             # 1σ input errors (seed Table 2.1)
   surface_m: 0.5                    # geoid model + tide
   install_deg: 0.1                  # used until a calibration gives install.sigma_deg
   refraction_k: 0.05                # of atmosphere.refraction_k (air-sea temperature, ducts)
+  range_m: 1.0                      # of a detection's laser range (range_m), when it has one
 tracking:                           # one track per target id on the sea (tracks.csv)
   enabled: true
   association: position             # or detector_id: the detector's ids are reliable

@@ -77,7 +77,7 @@ DetectionOutcome Pipeline::outcomeOf(const DetectionRecord& record, const PoseTi
     cache.surface_height_m = surface_at_ ? surface_at_(d.stamp) : std::nullopt;
   }
   outcome.platform = cache.image.platform;
-  outcome.result = locator_.locate(cache.pose, d.pixel, cache.surface_height_m, model_);
+  outcome.result = locator_.locate(cache.pose, d.pixel, cache.surface_height_m, model_, d.range_m);
   if (truth) {
     // The detection's truth target (truth_detections.csv names it; else its id's).
     outcome.object = truth->objectOf(d.frame, d.target_id);

@@ -173,7 +173,8 @@ class FlightSimulator {
         e_roll_(s.roll, seeder_()),
         e_pan_(s.pan, seeder_()),
         e_tilt_(s.tilt, seeder_()),
-        detector_rng_(seeder_()) {
+        detector_rng_(seeder_()),
+        range_rng_(seeder_()) {
     tracked_ = &s.targets.front();
     for (const auto& t : s.targets) {
       if (t.id == s.track_target) tracked_ = &t;
@@ -237,7 +238,9 @@ class FlightSimulator {
   std::mt19937_64 seeder_;
   std::mt19937_64 time_rng_, drop_rng_, position_rng_, pixel_rng_;
   AngleError e_heading_, e_pitch_, e_roll_, e_pan_, e_tilt_;
-  std::mt19937_64 detector_rng_;  ///< (seeded last: the streams above are those of flights before the detector block)
+  std::mt19937_64 detector_rng_;  ///< (seeded after the others: the streams above are those of flights before the detector block)
+  std::mt19937_64 range_rng_;     ///< the rangefinder's noise (seeded last, for the same reason)
+  std::normal_distribution<double> range_normal_;  ///< its own: normal_ keeps a spare draw of the pixel stream
   std::uniform_real_distribution<double> u01_{0, 1};
   std::normal_distribution<double> normal_;  ///< one for positions and pixels (it keeps a spare draw)
   const SimTarget* tracked_ = nullptr;
@@ -278,11 +281,13 @@ void FlightSimulator::detections(std::vector<Detection>& out, std::vector<Detect
   position_only.ground_range = false;
   DetectorIds ids(s_.detector.ids);
   std::vector<std::pair<Pixel, std::optional<std::int64_t>>> image;  // pixel, target (nothing: clutter)
+  std::map<std::int64_t, double> ranges;                               // target → its laser range in this image
   for (double t : sampleTimes(s_.image_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
     const InsPose platform = platformAt(s_, origin_, t);
     const PoseGeometry pose = truth_locator_.prepare(platform, podAt(platform, t));
     ++frame;
     image.clear();
+    ranges.clear();
     for (const auto& target : s_.targets) {
       const GeodeticPoint where = targetAt(target, t);
       Eigen::Vector3d ecef;
@@ -298,10 +303,17 @@ void FlightSimulator::detections(std::vector<Detection>& out, std::vector<Detect
       if (dropped || !truth_locator_.camera().contains(noisy)) continue;
       if (s_.detector.p_detect < 1.0 && u01_(detector_rng_) >= s_.detector.p_detect) continue;
       image.push_back({noisy, target.id});
+      if (s_.rangefinder.enabled && (s_.rangefinder.targets == "all" || &target == tracked_)) {
+        // Along the line of sight: the arc's length, longer than the chord by s³κ²/24
+        // (0.1 mm at 20 km), as a pod's rangefinder measures it.
+        ranges[target.id] = (ecef - pose.ecef).norm() + s_.rangefinder.sigma_m * range_normal_(range_rng_);
+      }
     }
     addClutter(image);
     for (const DetectorIds::Labelled& d : ids.label(image, detector_rng_)) {
-      out.push_back({s_.start_stamp + t, frame, d.id, d.pixel});
+      const auto range = d.object ? ranges.find(*d.object) : ranges.end();
+      out.push_back({s_.start_stamp + t, frame, d.id, d.pixel,
+                     range != ranges.end() ? std::optional<double>(range->second) : std::nullopt});
       objects.push_back({frame, d.id, d.object});
     }
   }
@@ -356,6 +368,7 @@ void quantizeToFiles(Simulation& sim) {
     d.stamp = quantize(d.stamp, q::kStamp);
     d.pixel.u = quantize(d.pixel.u, q::kPixel);
     d.pixel.v = quantize(d.pixel.v, q::kPixel);
+    if (d.range_m) d.range_m = quantize(*d.range_m, q::kHeight);
   }
 }
 

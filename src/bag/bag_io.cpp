@@ -78,7 +78,28 @@ const char* deserializeTwoAxis(const std::vector<std::uint8_t>& bytes, PodState&
   return nullptr;
 }
 template <>
-const char* layoutOf<DetectionArray>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 8, 24); }
+const char* layoutOf<DetectionArray>(const std::vector<std::uint8_t>& bytes) { return layoutProblem(bytes, 8, 32); }
+
+/// DetectionArray before the laser range: header, frame, detections of (target_id, u,
+/// v). Its bags are still read, as not ranged.
+constexpr const char* kUnrangedDetectionArrayMd5 = "3cf58f0dc2a6431b56097c8f79b8e38c";
+
+const char* deserializeUnranged(const std::vector<std::uint8_t>& bytes, DetectionArray& out) {
+  if (const char* why = layoutProblem(bytes, 8, 24)) return why;
+  ros::serialization::IStream in(const_cast<std::uint8_t*>(bytes.data()), static_cast<std::uint32_t>(bytes.size()));
+  ros::serialization::deserialize(in, out.header);
+  ros::serialization::deserialize(in, out.frame);
+  std::uint32_t count = 0;
+  ros::serialization::deserialize(in, count);
+  out.detections.resize(count);
+  for (TargetDetection& d : out.detections) {
+    ros::serialization::deserialize(in, d.target_id);
+    ros::serialization::deserialize(in, d.u_px);
+    ros::serialization::deserialize(in, d.v_px);
+    d.range_m = 0.0;
+  }
+  return nullptr;
+}
 
 /// One message as the bag holds it: its connection's type and definition, its bytes.
 struct RawMessage {
@@ -95,6 +116,9 @@ const char* deserialize(const RawMessage& m, Message& out) {
   }
   if constexpr (std::is_same_v<Message, PodState>) {
     if (m.md5sum == kTwoAxisPodStateMd5) return deserializeTwoAxis(m.bytes, out);
+  }
+  if constexpr (std::is_same_v<Message, DetectionArray>) {
+    if (m.md5sum == kUnrangedDetectionArrayMd5) return deserializeUnranged(m.bytes, out);
   }
   if (m.md5sum != MD5Sum<Message>::value()) {
     return internText("a " + m.datatype + " of another definition (md5 " + m.md5sum + ")");
@@ -136,6 +160,7 @@ struct BagStreams {
         DetectionRecord r;
         r.position = m.position;
         r.detection = {seconds(msg.header.stamp), msg.frame, d.target_id, {d.u_px, d.v_px}};
+        if (d.range_m != 0.0) r.detection.range_m = d.range_m;  // 0: not ranged
         s.detections.push_back(std::move(r));
       }
     }

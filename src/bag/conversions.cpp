@@ -73,6 +73,7 @@ DetectionArray::Ptr detectionArrayMessage(double stamp, std::int64_t frame, cons
     m->detections[k].target_id = detections[k].target_id;
     m->detections[k].u_px = detections[k].pixel.u;
     m->detections[k].v_px = detections[k].pixel.v;
+    m->detections[k].range_m = detections[k].range_m.value_or(0.0);
   }
   return m;
 }
@@ -142,6 +143,8 @@ TargetGeolocation geolocationMessage(std::int64_t target_id, const Pixel& pixel,
     m.correlated_cov_east_north_m2 = g.correlated_covariance(0, 1);
     m.correlated_var_north_m2 = g.correlated_covariance(1, 1);
     m.image_area_m2 = g.image_area_m2;
+    m.range_sea_height_m = g.range_sea_height_m.value_or(0.0);
+    m.range_sea_height_sigma_m = g.range_sea_height_m ? g.range_sea_height_sigma_m : 0.0;
   }
   return m;
 }

@@ -140,7 +140,7 @@ struct MonteCarloCliOptions {
 /// The inputs with a budget column: all, but refraction only when its σ is set (a
 /// configuration without refraction keeps the columns it had before refraction existed).
 int budgetColumns(const Config& config) {
-  return config.sigmas.refraction_k > 0.0 ? kUncertaintyInputCount : kRefractionK;
+  return config.sigmas.refraction_k > 0.0 ? kRefractionK + 1 : kRefractionK;  // never a laser range
 }
 
 void writeMonteCarloCsv(std::ostream& csv, const std::vector<MonteCarloCell>& cells, int columns) {

@@ -73,8 +73,10 @@ void writePoints(const std::string& path, const std::vector<CalibrationPoint>& p
   const bool roll = std::any_of(points.begin(), points.end(),
                                 [](const CalibrationPoint& p) { return p.observation.pod.roll_deg != 0.0; });
   using namespace csv_schema;
-  static_assert(kObsId == 0 && kObsPodRoll == kObservations.size() - 1, "the id first, the optional roll last");
-  csv << (roll ? csvHeader(kObservations) : csvHeader(kObservations, {kObsPodRoll}));
+  // (no laser range: a calibration point is a direction)
+  static_assert(kObsId == 0 && kObsPodRoll + 1 == kObsRange && kObsRange == kObservations.size() - 1,
+                "the id first, the optional roll and range last");
+  csv << (roll ? csvHeader(kObservations, {kObsRange}) : csvHeader(kObservations, {kObsPodRoll, kObsRange}));
   for (const auto& p : points) {
     const Observation& ob = p.observation;
     std::string line = p.id;
@@ -83,8 +85,8 @@ void writePoints(const std::string& path, const std::vector<CalibrationPoint>& p
         ob.ins.lat_deg, ob.ins.lon_deg, ob.ins.height_m, ob.ins.heading_deg, ob.ins.pitch_deg, ob.ins.roll_deg,
         ob.pod.pan_deg, ob.pod.tilt_deg, ob.pod.focal_mm, ob.pixel.u, ob.pixel.v,
         ob.surface_height_m.value_or(p.truth.height_m), p.truth.lat_deg, p.truth.lon_deg, p.truth.height_m,
-        ob.pod.roll_deg};
-    for (std::size_t k = kObsId + 1; k < (roll ? kObservations.size() : kObsPodRoll); ++k) {
+        ob.pod.roll_deg, 0.0};
+    for (std::size_t k = kObsId + 1; k < (roll ? kObsRange : kObsPodRoll); ++k) {
       line += ',';
       appendFixed(line, fields[k], kObservations[k].decimals);
     }

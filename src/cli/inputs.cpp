@@ -17,6 +17,9 @@ void StreamInputs::addOptions(CLI::App* cmd) {
   cmd->add_option("--bag", bag, "rosbag instead of the CSVs (our message types found on any topic)");
   cmd->add_option("--klv", klv,
                   "MISB ST 0601 KLV (raw, or MPEG-TS) for the INS and pod, with --detections on its time stamps");
+  cmd->add_flag("--klv-range", klv_range,
+               "--klv: the slant range (tag 21) is the pod's laser rangefinder's: it ranges the detections within "
+               "1 mrad of the image centre");
   cmd->add_option("--ins-topic", topics.ins, "--bag: topic of the InsSolution messages (default: found by type)");
   cmd->add_option("--pod-topic", topics.pod, "--bag: topic of the PodState messages (default: found by type)");
   cmd->add_option("--detections-topic", topics.detections,
@@ -28,6 +31,7 @@ void StreamInputs::addOptions(CLI::App* cmd) {
 }
 
 std::string StreamInputs::usageError() const {
+  if (klv_range && klv.empty()) return "--klv-range goes with --klv";
   if (!klv.empty()) {
     if (detections.empty() || !ins.empty() || !pod.empty() || !lcm_log.empty() || !bag.empty()) {
       return "--klv FILE takes the pose from the KLV: give it with --detections only";
@@ -55,7 +59,7 @@ std::unique_ptr<RecordedInput> StreamInputs::open() const {
 }
 
 std::unique_ptr<RecordedInput> StreamInputs::open(const Config& config) const {
-  if (!klv.empty()) return openKlvInput(klv, detections, config);
+  if (!klv.empty()) return openKlvInput(klv, detections, config, klv_range);
   return open();
 }
 

@@ -14,6 +14,7 @@ namespace sea_target_geolocation::cli {
 
 struct StreamInputs {
   std::string ins, pod, detections, lcm_log, bag, klv;
+  bool klv_range = false;  ///< --klv-range: tag 21 is a measured laser range
   StreamNames topics, channels;  ///< for --bag, --lcm-log; empty names: found by type
 
   /// Registers --ins --pod --detections --lcm-log --bag and the topic and channel

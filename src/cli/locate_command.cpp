@@ -112,6 +112,7 @@ int locateOne(const LocateOptions& options, LocateRun& run) {
   if (options.values.count("pod_roll_deg")) obs.pod.roll_deg = value("pod_roll_deg");
   obs.pixel = {value("u_px"), value("v_px")};
   if (options.values.count("surface_height_m")) obs.surface_height_m = value("surface_height_m");
+  if (options.values.count("range_m")) obs.range_m = value("range_m");
   const int truth_fields = static_cast<int>(options.values.count("truth_lat_deg") +
                                             options.values.count("truth_lon_deg") +
                                             options.values.count("truth_height_m"));

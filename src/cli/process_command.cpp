@@ -363,6 +363,10 @@ void addTracksAndPlatform(OutcomeSink& sink, StagedOutputs& outputs, const Confi
 std::vector<std::string> unitWarnings(const ProcessOptions& o, const Config& config, const RecordedStreams& streams,
                                       const RunSummary& summary) {
   std::vector<std::string> warnings = poseUnitWarnings(streams);
+  if (config.atmosphere.refraction_k >= 1.0 && o.model != "aop") {
+    warnings.push_back("atmosphere.refraction_k " + fixed(config.atmosphere.refraction_k, 2) +
+                       " >= 1 is a duct: the line of sight curves as fast as the sea or faster, and far positions hang on k");
+  }
   const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
   if (!pixels.empty()) warnings.push_back(pixels);
   if (!o.quiet) {
@@ -406,6 +410,8 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   sink.finish();
   sink.report.setStreams(streams, summary);
   sink.report.setWarnings(unitWarnings(o, config, streams, summary));
+  // The flat-earth baseline casts a straight ray whatever the configuration says.
+  if (model == Model::Iesi) sink.report.setAtmosphere(config.atmosphere.refraction_k, config.sigmas.refraction_k);
   if (summary.filtered) {
     // Side by side: the same run without the filter, for the report only.
     ProcessReport unfiltered;

@@ -205,7 +205,7 @@ class Viewer {
     const auto detections = timeline::nearestWithin(detections_, stamp, tolerance_s_, nullptr);
     if (detections != detections_.end()) {
       for (const Detection& d : detections->second) {
-        const Geolocation g = locator_.locate(geometry, d.pixel);
+        const Geolocation g = locator_.locate(geometry, d.pixel, std::nullopt, LocateOptions(), d.range_m);
         drawImageMark(view_, {d.pixel.u, d.pixel.v, std::to_string(d.target_id),
                               g.ok() ? positionLine(g.lat_deg, g.lon_deg, g.cep95_m) : statusName(g.status), g.ok()});
       }

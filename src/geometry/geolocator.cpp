@@ -78,6 +78,7 @@ Geolocator::Geolocator(const Config& config, const GeoidGrids& grids)
   sigmas_[kFocal] = s.focal_mm;
   sigmas_[kSurfaceHeight] = s.surface_m;
   sigmas_[kRefractionK] = s.refraction_k;
+  sigmas_[kLaserRange] = s.range_m;
   for (int k = 0; k < kUncertaintyInputCount; ++k) {
     correlated_[k] = correlatedAcrossFrames(k, config.tracking.correlated_ins, config.tracking.correlated_pod);
   }
@@ -256,8 +257,10 @@ class Ray {
   std::optional<RaySample> onEllipsoid(double t) const {
     RaySample s;
     s.t = t;
-    s.p = q_ + t * d_;
-    const double rho = std::hypot(s.p.x(), s.p.y());
+    s.p = arc_ ? arc_->at(t) : Eigen::Vector3d(q_ + t * d_);
+    // (hypot is exact to the last bit and slow; at the Earth's radius the square root
+    // of the sum has no overflow to guard against: the arc's, the straight ray's as it was)
+    const double rho = arc_ ? std::sqrt(s.p.x() * s.p.x() + s.p.y() * s.p.y()) : std::hypot(s.p.x(), s.p.y());
     if (!(rho > 1.0)) return std::nullopt;
     const double f = wgs84Flattening();
     const double one_minus_e2 = (1.0 - f) * (1.0 - f);
@@ -269,8 +272,29 @@ class Ray {
     const Eigen::Vector3d up = Eigen::Vector3d(s.p.x(), s.p.y(), s.p.z() / one_minus_e2).normalized();
     const Eigen::Vector3d east(-s.p.y() / rho, s.p.x() / rho, 0.0);
     s.g.ecef_from_enu << east, up.cross(east), up;
-    s.slope = up.dot(d_);
+    s.slope = up.dot(arc_ ? arc_->tangent(t) : d_);
     return s;
+  }
+
+  /// The arc's crossing of the ellipsoid inflated by @p c metres (its quadric
+  /// (x² + y²)/a² + z²/b² = 1, 20 operations a step, no geodetic conversion) by Newton
+  /// from @p s: the arc's counterpart of inflatedEllipsoidCrossing. Nothing unless it
+  /// converges on a descending crossing.
+  std::optional<double> arcEllipsoidCrossing(double c, double s) const {
+    const double a = wgs84EquatorialRadius() + c;
+    const double b = wgs84EquatorialRadius() * (1.0 - wgs84Flattening()) + c;
+    const double ia2 = 1.0 / (a * a), ib2 = 1.0 / (b * b);
+    for (int i = 0; i < 8; ++i) {
+      const Eigen::Vector3d p = arc_->at(s), t = arc_->tangent(s);
+      const double g = (p.x() * p.x() + p.y() * p.y()) * ia2 + p.z() * p.z() * ib2 - 1.0;
+      const double slope = 2.0 * ((p.x() * t.x() + p.y() * t.y()) * ia2 + p.z() * t.z() * ib2);
+      if (!(slope < 0.0)) return std::nullopt;
+      const double step = -g / slope;
+      s += step;
+      if (!(s > 0.0)) return std::nullopt;
+      if (std::abs(step) < 1e-7) return s;
+    }
+    return std::nullopt;
   }
 
  private:
@@ -359,7 +383,7 @@ double sectionCurvature(const GeodeticFrame& frame, const Eigen::Vector3d& d) {
   const double east = frame.ecef_from_enu.col(0).dot(d), north = frame.ecef_from_enu.col(1).dot(d);
   const double horizontal2 = east * east + north * north;
   const double cos2_azimuth = horizontal2 > 0.0 ? north * north / horizontal2 : 1.0;
-  const double sin_lat = std::sin(deg2rad(frame.lat_deg));
+  const double sin_lat = frame.ecef_from_enu(2, 2);  // the up vector's z
   const double w2 = 1.0 - e2 * sin_lat * sin_lat;
   return std::sqrt(w2) / a * (cos2_azimuth * w2 / (1.0 - e2) + 1.0 - cos2_azimuth);
 }
@@ -383,7 +407,17 @@ Intersection Geolocator::intersectArc(const Eigen::Vector3d& q, const Eigen::Vec
   // the surface's radius of curvature along the ray: the first guess.
   const double c = arc.sin_zenith * arc.sin_zenith * sectionCurvature(start.frame, d) -
                    arc.curvature * arc.sin_zenith;
-  if (const auto s0 = firstQuadraticRoot(f0, start.slope, c)) {
+  if (auto s0 = firstQuadraticRoot(f0, start.slope, c)) {
+    // Refined on the ellipsoid inflated by the surface under the platform, as the
+    // straight ray's guess is: exact for the bare ellipsoid, one Newton step or two
+    // from the answer on a geoid.
+    const auto on_quadric = above ? ray.arcEllipsoidCrossing(start.surface_height_m, *s0) : std::nullopt;
+    if (on_quadric) s0 = on_quadric;
+    const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
+    if (on_quadric && ellipsoid_itself) {
+      const auto s = ray.onEllipsoid(*s0);
+      if (s && rightWay(*s)) return hitAt(*s, arc.tangent(s->t));
+    }
     const auto solved = ray.newton(ray.at(*s0, &start.frame), 12, false, start.surface_height_m);
     if (solved && solved->t > 0.0 && rightWay(*solved)) return hitAt(*solved, arc.tangent(solved->t));
   }
@@ -422,11 +456,11 @@ Intersection Geolocator::intersectFlat(const PoseGeometry& pose, const Eigen::Ve
 }
 
 Geolocation Geolocator::locate(const Observation& obs, const LocateOptions& options) const {
-  return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, options);
+  return locate(prepare(obs.ins, obs.pod), obs.pixel, obs.surface_height_m, options, obs.range_m);
 }
 
 Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std::optional<double> surface_height_m,
-                               const LocateOptions& options) const {
+                               const LocateOptions& options, std::optional<double> range_m) const {
   Geolocation out;
   if (!pose.ok()) {
     out.status = pose.status;
@@ -443,6 +477,11 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
     out.detail = "surface height not a number in [-1000, 10000] m";
     return out;
   }
+  if (range_m && !(*range_m > 0.0 && *range_m <= kMaxLaserRange_m)) {
+    out.status = Status::InvalidInput;
+    out.detail = "laser range not a number in (0, 100000] m";
+    return out;
+  }
   const Eigen::Vector3d ray_camera = camera_.rayFromPixel(pixel, pose.focal_mm);
   if (!ray_camera.allFinite()) {
     out.status = Status::InvalidInput;
@@ -455,6 +494,10 @@ Geolocation Geolocator::locate(const PoseGeometry& pose, const Pixel& pixel, std
 
   const Intersection hit = options.model == Model::Aop ? intersectFlat(pose, ray_enu, direction, surface_height_m)
                                                        : intersect(pose, direction, surface_height_m);
+  if (range_m && options.model == Model::Iesi) {
+    locateWithRange(pose, pixel, ray_camera, hit, *range_m, surface_height_m, options, out);
+    return out;
+  }
   if (!hit.hit) {
     out.status = Status::NoIntersection;
     out.detail = hit.detail;
@@ -503,46 +546,43 @@ PositionJacobian Geolocator::jacobianAt(const PoseGeometry& pose, const Pixel& p
   // A straight ray that k would bend: δp = b'(κ)·dκ/dk·down with b' = s²/2 at κ = 0.
   const SightArc arc = sightArc(pose.ecef, big_d / big_d.norm(), pose.ecef_from_enu.col(2), 0.0);
   jacobian.col(kRefractionK) = to_en * (0.5 * hit.range_m * hit.range_m * arc.per_k * arc.down);
+  jacobian.col(kLaserRange).setZero();
   return jacobian;
+}
+
+ArcMotion Geolocator::arcMotion(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                                double s) const {
+  // p = Q + a(s)·d + b(s)·n(d) (refraction.h): how each input moves it at fixed s.
+  const Eigen::Vector3d big_d = pose.ecef_from_camera * ray_camera;
+  const double length = big_d.norm();
+  const Eigen::Vector3d d = big_d / length;
+  const SightArc arc = sightArc(pose.ecef, d, pose.ecef_from_enu.col(2), refraction_k_);
+  const SightArc::Motion m = arc.motionAt(s);
+  ArcMotion motion = ArcMotion::Zero();
+  for (int k = 0; k < 3; ++k) motion.col(kInsEast + k) = pose.ecef_from_enu.col(k);
+  for (int k = 0; k < kChainAngles; ++k) motion.col(kInsHeading + k) = arc.turned(m, pose.rotation_axis_ecef[k].cross(d));
+  const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d dd = pose.ecef_from_camera * ray_jacobian.col(k) / length;
+    motion.col(kPixelU + k) = arc.turned(m, dd - d.dot(dd) * d);
+  }
+  motion.col(kRefractionK) = m.per_curvature * arc.per_k;
+  motion.col(kLaserRange) = arc.tangent(s);
+  return motion;
 }
 
 PositionJacobian Geolocator::jacobianOnArc(const PoseGeometry& pose, const Pixel& pixel,
                                            const Eigen::Vector3d& ray_camera, const Intersection& hit) const {
-  // p = Q + a(s)·d + b(s)·n(d) with h(p) = h_s. At fixed s an input moves p by δp₀; the
-  // arc length then moves so that n_p·δp = δh_s: δp = P·δp₀ + t·δh_s/(n_p·t),
-  // P = I − t·n_pᵀ/(n_p·t), t the arc's tangent at p (the straight case with D → t).
-  const Eigen::Vector3d big_d = pose.ecef_from_camera * ray_camera;
-  const double length = big_d.norm();
-  const Eigen::Vector3d d = big_d / length, up = pose.ecef_from_enu.col(2);
-  const SightArc arc = sightArc(pose.ecef, d, up, refraction_k_);
-  double a, b, da, db;
-  arc.coefficients(hit.range_m, a, b);
-  arc.coefficientsPerCurvature(hit.range_m, da, db);
+  // At fixed s an input moves p by δp₀; the arc length then moves so that
+  // n_p·δp = δh_s: δp = P·δp₀ + t·δh_s/(n_p·t), P = I − t·n_pᵀ/(n_p·t), t the arc's
+  // tangent at p (the straight case with D → t). The range plays no part.
   const Eigen::Vector3d normal = hit.ecef_from_enu.col(2);
   const double nt = normal.dot(hit.tangent);
   const Eigen::Matrix3d projector = Eigen::Matrix3d::Identity() - hit.tangent * normal.transpose() / nt;
-  const Eigen::Matrix<double, 2, 3> to_en = hit.ecef_from_enu.leftCols<2>().transpose() * projector;
-  const Eigen::Vector3d per_curvature = da * d + db * arc.down;
-  // A turn δd (⊥ d) of the direction: a·δd, the plane's down vector n = −v/|v| with
-  // v = u − (u·d)·d turning by (I − n·nᵀ)·((u·δd)·d + (u·d)·δd)/|v|, and κ ∝ |v|
-  // changing by k/R·(u·d)·(n·δd).
-  const double ud = up.dot(d);
-  auto turned = [&](const Eigen::Vector3d& dd) -> Eigen::Vector3d {
-    if (!(arc.sin_zenith > 1e-12)) return a * dd;
-    const Eigen::Vector3d dv = up.dot(dd) * d + ud * dd;
-    const Eigen::Vector3d dn = (dv - arc.down.dot(dv) * arc.down) / arc.sin_zenith;
-    return a * dd + b * dn + per_curvature * (refraction_k_ / kRefractionEarthRadius_m * ud * arc.down.dot(dd));
-  };
-  PositionJacobian jacobian;
-  for (int k = 0; k < 3; ++k) jacobian.col(kInsEast + k) = to_en * pose.ecef_from_enu.col(k);
-  for (int k = 0; k < kChainAngles; ++k) jacobian.col(kInsHeading + k) = to_en * turned(pose.rotation_axis_ecef[k].cross(d));
-  const Eigen::Matrix3d ray_jacobian = camera_.rayJacobian(pixel, pose.focal_mm);
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d dd = pose.ecef_from_camera * ray_jacobian.col(k) / length;
-    jacobian.col(kPixelU + k) = to_en * turned(dd - d.dot(dd) * d);
-  }
+  PositionJacobian jacobian = hit.ecef_from_enu.leftCols<2>().transpose() * projector *
+                              arcMotion(pose, pixel, ray_camera, hit.range_m);
   jacobian.col(kSurfaceHeight) = hit.ecef_from_enu.leftCols<2>().transpose() * hit.tangent / nt;
-  jacobian.col(kRefractionK) = to_en * (per_curvature * arc.per_k);
+  jacobian.col(kLaserRange).setZero();
   return jacobian;
 }
 
@@ -568,8 +608,10 @@ std::optional<PositionJacobian> Geolocator::positionJacobian(const Observation& 
 
 void Geolocator::propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                            const Intersection& hit, bool on_arc, Geolocation& out) const {
-  const PositionJacobian jacobian =
-      on_arc ? jacobianOnArc(pose, pixel, ray_camera, hit) : jacobianAt(pose, pixel, ray_camera, hit);
+  setUncertainty(on_arc ? jacobianOnArc(pose, pixel, ray_camera, hit) : jacobianAt(pose, pixel, ray_camera, hit), out);
+}
+
+void Geolocator::setUncertainty(const PositionJacobian& jacobian, Geolocation& out) const {
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
   out.correlated_covariance.setZero();
   for (int k = 0; k < kUncertaintyInputCount; ++k) {

@@ -12,7 +12,7 @@ const char* uncertaintyInputName(int input) {
   static const char* names[kUncertaintyInputCount] = {
       "INS east", "INS north", "INS height", "INS heading", "INS pitch", "INS roll", "install heading",
       "install pitch", "install roll", "pod pan", "pod tilt", "pod roll", "pixel u", "pixel v", "focal length", "surface height",
-      "refraction k"};
+      "refraction k", "laser range"};
   return input >= 0 && input < kUncertaintyInputCount ? names[input] : "?";
 }
 
@@ -89,7 +89,7 @@ bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod)
       return correlated_ins;
     case kPodPan: case kPodTilt: case kPodRoll:
       return correlated_pod;
-    case kPixelU: case kPixelV:
+    case kPixelU: case kPixelV: case kLaserRange:
       return false;
     default:
       return true;  // installation, focal length, surface height, refraction

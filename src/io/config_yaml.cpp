@@ -147,6 +147,7 @@ void addSigmaKeys(std::vector<Key>& k) {
     if (!(s >= 0.0 && s <= 2.0)) strict_yaml::fail(w, "must be in [0, 2] (k itself is in [-2, 2])");
     return s;
   }));
+  k.push_back(field("sigmas", "range_m", SEAGEO_AT(sigmas.range_m), nonNegative));
 }
 
 /// tracking: (target_tracker.h).

@@ -32,16 +32,47 @@ void applyKlvConventions(Config& config) {
 namespace {
 
 /// The detections of the CSV beside the KLV's samples.
+/// The detections CSV with, under --klv-range, each packet's slant range (tag 21) given
+/// to the detections its laser beam holds (within kLaserBeam_rad of the image centre).
+class KlvRangedDetections : public DetectionSource {
+ public:
+  KlvRangedDetections(const std::string& path, const KlvInput& input, const CameraConfig& camera)
+      : csv_(path), input_(input), camera_(camera) {}
+  const DetectionRecord* next() override {
+    const DetectionRecord* r = csv_.next();
+    if (!r || !r->parsed() || r->detection.range_m) return r;
+    const KlvProducerView* view = timeline::lastAtOrBefore(input_.producer, r->detection.stamp);
+    if (!view || !view->slant_range_m || !view->pod) return r;
+    const double du = (r->detection.pixel.u - camera_.principalU()) * camera_.pixel_pitch_mm[0];
+    const double dv = (r->detection.pixel.v - camera_.principalV()) * camera_.pixel_pitch_mm[1];
+    if (!(std::hypot(du, dv) <= kLaserBeam_rad * view->pod->focal_mm)) return r;
+    record_ = *r;
+    record_.detection.range_m = *view->slant_range_m;
+    return &record_;
+  }
+  double progress() const override { return csv_.progress(); }
+
+ private:
+  DetectionCsvReader csv_;
+  const KlvInput& input_;
+  CameraConfig camera_;
+  DetectionRecord record_;
+};
+
 class KlvCsvInput : public KlvInput {
  public:
-  explicit KlvCsvInput(std::string detections) : path_(std::move(detections)) {}
+  KlvCsvInput(std::string detections, bool ranges, const CameraConfig& camera)
+      : path_(std::move(detections)), ranges_(ranges), camera_(camera) {}
   std::unique_ptr<DetectionSource> detections() const override {
     if (path_.empty()) return std::make_unique<DetectionList>(none_);
+    if (ranges_) return std::make_unique<KlvRangedDetections>(path_, *this, camera_);
     return std::make_unique<DetectionCsvReader>(path_);
   }
 
  private:
   std::string path_;
+  bool ranges_;
+  CameraConfig camera_;
   std::vector<DetectionRecord> none_;
 };
 
@@ -155,9 +186,9 @@ std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const Config
 }
 
 std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const std::string& detections_path,
-                                       const Config& config) {
+                                       const Config& config, bool slant_range_measured) {
   if (!detections_path.empty()) DetectionCsvReader check(detections_path);  // a missing column fails now
-  auto input = std::make_unique<KlvCsvInput>(detections_path);
+  auto input = std::make_unique<KlvCsvInput>(detections_path, slant_range_measured, config.camera);
   const auto packets = klv::readFile(klv_path, input->stats);
   if (packets.empty()) {
     throw InputError(klv_path + ": no MISB ST 0601 packet in it (" + std::to_string(input->stats.bad_checksum) +

@@ -7,6 +7,7 @@
 #include "seageo_lcm/ins_t.hpp"
 #include "seageo_lcm/gimbal3_t.hpp"
 #include "seageo_lcm/pod_t.hpp"
+#include "seageo_lcm/ranged_detections_t.hpp"
 
 namespace sea_target_geolocation {
 
@@ -25,13 +26,14 @@ bool decode(const void* data, std::size_t size, Message& message) {
   return message.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
 }
 
-/// detections_t is fingerprint(8) utime(8) frame(8) count(4) then three arrays of
-/// count × 8 bytes. The generated decoder sizes its arrays from count before it checks
-/// the buffer, so a corrupt count is rejected here first.
-bool plausibleDetections(const void* data, std::size_t size) {
+/// detections_t is fingerprint(8) utime(8) frame(8) count(4) then @p arrays arrays of
+/// count × 8 bytes (three; ranged_detections_t four). The generated decoder sizes its
+/// arrays from count before it checks the buffer, so a corrupt count is rejected here
+/// first.
+bool plausibleDetections(const void* data, std::size_t size, int arrays) {
   if (size < 28) return false;
   const auto count = static_cast<std::int32_t>(be32(static_cast<const char*>(data) + 24));
-  return count >= 0 && static_cast<std::int64_t>(count) * 24 <= static_cast<std::int64_t>(size) - 28;
+  return count >= 0 && static_cast<std::int64_t>(count) * 8 * arrays <= static_cast<std::int64_t>(size) - 28;
 }
 
 }  // namespace
@@ -41,12 +43,13 @@ std::int64_t insFingerprint() { return seageo_lcm::ins_t::getHash(); }
 std::int64_t podFingerprint() { return seageo_lcm::pod_t::getHash(); }
 std::int64_t gimbal3Fingerprint() { return seageo_lcm::gimbal3_t::getHash(); }
 std::int64_t detectionsFingerprint() { return seageo_lcm::detections_t::getHash(); }
+std::int64_t rangedDetectionsFingerprint() { return seageo_lcm::ranged_detections_t::getHash(); }
 std::string typeOf(std::string_view data) {
   if (data.size() < 8) return "unknown type";
   const std::int64_t hash = be64(data.data());
   if (hash == insFingerprint()) return kIns;
   if (hash == podFingerprint() || hash == gimbal3Fingerprint()) return kPod;
-  if (hash == detectionsFingerprint()) return kDetections;
+  if (hash == detectionsFingerprint() || hash == rangedDetectionsFingerprint()) return kDetections;
   return "unknown type";
 }
 }  // namespace lcm_types
@@ -90,20 +93,41 @@ Maybe<PodSample> decodePod(const void* data, std::size_t size) {
   return podSampleOf(m);
 }
 
-Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size) {
-  seageo_lcm::detections_t m{};
-  if (!plausibleDetections(data, size) || !decode(data, size, m) ||
-      m.target_id.size() != static_cast<std::size_t>(m.count)) {
-    return Maybe<DetectionImage>::failed("does not decode as seageo_lcm.detections_t");
-  }
+namespace {
+
+/// The fields detections_t and ranged_detections_t share.
+template <typename Message>
+DetectionImage imageOf(const Message& m) {
   DetectionImage out;
   out.stamp = secondsFromUtime(m.utime);
   out.frame = m.frame;
   out.detections.reserve(static_cast<std::size_t>(m.count));
-  for (int i = 0; i < m.count; ++i) {
-    out.detections.push_back({out.stamp, m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
-  }
+  for (int i = 0; i < m.count; ++i) out.detections.push_back({out.stamp, m.frame, m.target_id[i], {m.u_px[i], m.v_px[i]}});
   return out;
+}
+
+}  // namespace
+
+Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size) {
+  if (size >= 8 && be64(static_cast<const char*>(data)) == lcm_types::rangedDetectionsFingerprint()) {
+    seageo_lcm::ranged_detections_t m{};
+    if (!plausibleDetections(data, size, 4) || !decode(data, size, m) ||
+        m.target_id.size() != static_cast<std::size_t>(m.count)) {
+      return Maybe<DetectionImage>::failed("does not decode as seageo_lcm.ranged_detections_t");
+    }
+    DetectionImage out = imageOf(m);
+    // 0: not ranged; anything else is a range, checked by the locator (≤ 0 refused).
+    for (int i = 0; i < m.count; ++i) {
+      if (m.range_m[i] != 0.0) out.detections[i].range_m = m.range_m[i];
+    }
+    return out;
+  }
+  seageo_lcm::detections_t m{};
+  if (!plausibleDetections(data, size, 3) || !decode(data, size, m) ||
+      m.target_id.size() != static_cast<std::size_t>(m.count)) {
+    return Maybe<DetectionImage>::failed("does not decode as seageo_lcm.detections_t");
+  }
+  return imageOf(m);
 }
 
 namespace {
@@ -136,9 +160,11 @@ std::vector<std::uint8_t> encodePod(const PodSample& s) {
   return bytesOf(podMessageOf<seageo_lcm::pod_t>(s));
 }
 
-std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
-                                           std::size_t count) {
-  seageo_lcm::detections_t m{};
+namespace {
+
+template <typename Message>
+Message detectionsMessageOf(double stamp, std::int64_t frame, const Detection* detections, std::size_t count) {
+  Message m{};
   m.utime = utimeFromSeconds(stamp);
   m.frame = frame;
   for (std::size_t k = 0; k < count; ++k) {
@@ -147,6 +173,16 @@ std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, con
     m.v_px.push_back(detections[k].pixel.v);
   }
   m.count = static_cast<std::int32_t>(count);
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
+                                           std::size_t count, bool ranged) {
+  if (!ranged) return bytesOf(detectionsMessageOf<seageo_lcm::detections_t>(stamp, frame, detections, count));
+  auto m = detectionsMessageOf<seageo_lcm::ranged_detections_t>(stamp, frame, detections, count);
+  for (std::size_t k = 0; k < count; ++k) m.range_m.push_back(detections[k].range_m.value_or(0.0));
   return bytesOf(m);
 }
 

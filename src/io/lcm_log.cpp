@@ -453,11 +453,13 @@ void writeLcmLog(const std::string& path, const std::vector<InsSample>& ins, con
   std::vector<Pending> pending;
   for (const auto& s : ins) pending.push_back({utimeFromSeconds(s.stamp), 0, &channels.ins, encodeIns(s)});
   for (const auto& s : pod) pending.push_back({utimeFromSeconds(s.stamp), 1, &channels.pod, encodePod(s)});
-  // Detections of one image (same stamp and frame) travel as one message.
+  // Detections of one image (same stamp and frame) travel as one message; a flight
+  // whose pod ranges uses the ranged type throughout.
+  const bool ranged = std::any_of(detections.begin(), detections.end(), [](const Detection& d) { return d.range_m.has_value(); });
   forEachImage(detections, [&](std::size_t first, std::size_t last) {
     const Detection& d = detections[first];
-    pending.push_back(
-        {utimeFromSeconds(d.stamp), 2, &channels.detections, encodeDetections(d.stamp, d.frame, &d, last - first)});
+    pending.push_back({utimeFromSeconds(d.stamp), 2, &channels.detections,
+                       encodeDetections(d.stamp, d.frame, &d, last - first, ranged)});
   });
   std::stable_sort(pending.begin(), pending.end(), [](const Pending& a, const Pending& b) {
     return a.utime != b.utime ? a.utime < b.utime : a.order < b.order;

@@ -28,6 +28,7 @@ ObservationColumns observationColumns(const CsvReader& table, bool require_truth
   c.v = *at[kObsV];
   c.surface = at[kObsSurface];
   c.pod_roll = at[kObsPodRoll];
+  c.range = at[kObsRange];
   if (require_truth) {
     c.truth_lat = table.requireColumn(kObservations[kObsTruthLat].name);
     c.truth_lon = table.requireColumn(kObservations[kObsTruthLon].name);
@@ -100,6 +101,12 @@ ObservationRecord parseObservation(const CsvReader& table, const ObservationColu
     double surface = 0.0;
     number(*c.surface, surface);
     o.surface_height_m = surface;
+  }
+  // An empty range_m: the pod did not range this observation.
+  if (c.range && !row.fields[*c.range].empty()) {
+    double range = 0.0;
+    number(*c.range, range);
+    o.range_m = range;
   }
   const bool truth_blank = c.hasTruth() && row.fields[*c.truth_lat].empty() && row.fields[*c.truth_lon].empty() &&
                            row.fields[*c.truth_height].empty();

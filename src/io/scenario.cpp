@@ -178,6 +178,14 @@ Handlers scenarioKeys(Scenario& s, const std::string& path) {
                                }
                              }},
                             {"p_detect", probability(s.detector.p_detect)}})},
+      {"rangefinder", [&s](const YAML::Node& n, const Where& w) {
+         s.rangefinder.enabled = true;
+         walk(n, w, {{"sigma_m", [&s](const YAML::Node& v, const Where& wv) {
+                        s.rangefinder.sigma_m = number(v, wv);
+                        if (!(s.rangefinder.sigma_m >= 0 && s.rangefinder.sigma_m <= 1000)) fail(wv, "must be in [0, 1000] m");
+                      }},
+                      {"targets", oneOf(s.rangefinder.targets, {"tracked", "all"})}});
+       }},
       {"atmosphere", section({{"refraction_k", [&s](const YAML::Node& n, const Where& w) {
                                 s.refraction_k = number(n, w);
                                 if (!(s.refraction_k >= -2.0 && s.refraction_k <= 2.0)) fail(w, "must be in [-2, 2] (standard air: 0.13)");

@@ -106,6 +106,13 @@ const DetectionRecord* DetectionCsvReader::next() {
   }
   p.number(*c[kDetU], record_.detection.pixel.u);
   p.number(*c[kDetV], record_.detection.pixel.v);
+  // A laser range where the pod ranged this target; empty where it did not.
+  const auto range = c[kDetRange];
+  if (range && p.ok() && *range < row_.fields.size() && !row_.fields[*range].empty()) {
+    double metres = 0.0;
+    p.number(*range, metres);
+    record_.detection.range_m = metres;
+  }
   if (!p.ok()) {
     std::array<std::string, 3> raw;
     const std::optional<std::size_t> columns[] = {c[kDetStamp], c[kDetFrame], c[kDetTarget]};
@@ -150,13 +157,20 @@ void writePodCsv(const std::string& path, const std::vector<PodSample>& samples)
 }
 
 void writeDetectionsCsv(const std::string& path, const std::vector<Detection>& detections) {
-  std::string text = csvHeader(kDetections);
+  // range_m only for a pod that ranged: a file without ranges keeps its five columns.
+  const bool ranged = std::any_of(detections.begin(), detections.end(), [](const Detection& d) { return d.range_m.has_value(); });
+  static_assert(kDetRange == kDetections.size() - 1, "the optional range is the last column");
+  std::string text = ranged ? csvHeader(kDetections) : csvHeader(kDetections, {kDetRange});
   for (const auto& d : detections) {
     appendStamp(text, d.stamp);
     text += ',' + std::to_string(d.frame) + ',' + (d.target_id == kNoDetectorId ? std::string() : std::to_string(d.target_id)) + ',';
     appendFixed(text, d.pixel.u, kDetections[kDetU].decimals);
     text += ',';
     appendFixed(text, d.pixel.v, kDetections[kDetV].decimals);
+    if (ranged) {
+      text += ',';
+      if (d.range_m) appendFixed(text, *d.range_m, kDetections[kDetRange].decimals);
+    }
     text += '\n';
   }
   writeFile(path, text);

@@ -38,6 +38,16 @@ void ProcessReport::add(const DetectionOutcome& o) {
       }
     }
   }
+  if (o.result.ok() && o.result.range_sea_height_m) {
+    const double h = *o.result.range_sea_height_m, sigma = o.result.range_sea_height_sigma_m;
+    ++ranges_.ranged;
+    ranges_.above += o.result.range_disagrees && h > 0.0;
+    ranges_.below += o.result.range_disagrees && h < 0.0;
+    ranges_.without_sea += o.result.range_alone && !o.result.range_disagrees;
+    ranges_.sum_height_m += h;
+    if (sigma > 0.0) ranges_.sum_normalised_squares += (h / sigma) * (h / sigma);
+    ranges_.abs_height_m.add(std::abs(h));
+  }
   if (!o.result.ok()) {
     // Unparsed records count by their category: the message itself holds the bad value.
     const char* why = o.record->parsed() ? o.result.detail : o.record->failure->category;
@@ -142,12 +152,50 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
   appendPerTargetMarkdown(md);
   if (const std::string a = tracks_ ? trackAccuracyMarkdown(*tracks_) : ""; !a.empty()) md << "\n" << a;
   if (filtered_) appendFilterMarkdown(md);
+  appendRangeMarkdown(md);
   appendStreamsMarkdown(md);
   if (!reasons_.empty()) {
     md << "\n## Why detections were not located\n\n| status: reason | count |\n|---|---:|\n";
     for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
   }
   return md.str();
+}
+
+void ProcessReport::appendRangeMarkdown(std::ostream& md) const {
+  md << "\n## Atmosphere and laser range\n\nLine of sight refracted with k = " << fixed(refraction_k_, 3) << " ± "
+     << fixed(sigma_k_, 3) << (refraction_k_ == 0.0 ? " (a straight ray)" : "") << ".";
+  if (refraction_k_ >= 1.0) {
+    md << " **k ≥ 1 is a duct: the ray curves as fast as the sea or faster, so rays that start level come down "
+          "tens of kilometres out; positions there hang on k.**";
+  }
+  const LaserRanges& r = ranges_;
+  if (r.ranged == 0) {
+    md << " No detection had a laser range.\n";
+    return;
+  }
+  md << "\n\n| detections with a range | sea height implied: mean m | median abs m | p95 abs m | mean (h/σ)² (1 expected) "
+        "| beyond 3σ above the sea | beyond 3σ below | no sea on the line of sight |\n|---:|---:|---:|---:|---:|---:|---:|---:|\n| "
+     << r.ranged << " | " << fixed(r.sum_height_m / r.ranged, 2) << " | " << fixed(r.abs_height_m.percentile(50), 2)
+     << " | " << fixed(r.abs_height_m.percentile(95), 2) << " | " << fixed(r.sum_normalised_squares / r.ranged, 2)
+     << " | " << r.above << " | " << r.below << " | " << r.without_sea << " |\n\n"
+     << "A mean far from 0 says the surface (tide, geoid) or k is off; beyond 3σ above the sea is a target above it "
+        "(located by its range alone).\n";
+}
+
+void ProcessReport::appendRangeJson(std::string& j) const {
+  const LaserRanges& r = ranges_;
+  j += "\n  \"atmosphere\": {\"refraction_k\": " + fixed(refraction_k_, 4) + ", \"sigma_k\": " + fixed(sigma_k_, 4) +
+       ", \"duct\": " + (refraction_k_ >= 1.0 ? "true" : "false") + "},\n  \"laser_range\": {\"ranged\": " +
+       std::to_string(r.ranged);
+  if (r.ranged > 0) {
+    j += ", \"mean_sea_height_m\": " + fixed(r.sum_height_m / r.ranged, 4) +
+         ", \"median_abs_sea_height_m\": " + fixed(r.abs_height_m.percentile(50), 4) +
+         ", \"p95_abs_sea_height_m\": " + fixed(r.abs_height_m.percentile(95), 4) +
+         ", \"mean_normalised_square\": " + fixed(r.sum_normalised_squares / r.ranged, 4) +
+         ", \"above_sea\": " + std::to_string(r.above) + ", \"below_sea\": " + std::to_string(r.below) +
+         ", \"without_sea\": " + std::to_string(r.without_sea);
+  }
+  j += "},";
 }
 
 void ProcessReport::appendPerTargetMarkdown(std::ostream& md) {
@@ -340,6 +388,7 @@ std::string ProcessReport::json(const std::string& inputs) {
     }
     j += "},";
   }
+  appendRangeJson(j);
   j += "\n  \"streams\": ";
   appendJsonStreams(j);
   j += ",\n  \"not_located\": ";

@@ -42,7 +42,7 @@ ResultWriter::ResultWriter(std::ostream& out, OutputFormat format, std::vector<s
     buffer_ += "u_px,v_px,status,lat_deg,lon_deg,height_m,slant_range_m,ground_range_m,sigma_east_m,sigma_north_m,cep95_m";
     if (with_truth_) buffer_ += ",error_m,rel_error";
     for (const auto& column : trailing_columns) buffer_ += "," + column;
-    buffer_ += "\n";
+    buffer_ += ",range_sea_height_m\n";
   }
 }
 
@@ -98,6 +98,8 @@ void appendCsvRow(std::string& buffer, std::initializer_list<std::string_view> k
     buffer.push_back(',');
     buffer.append(value);
   }
+  buffer.push_back(',');
+  if (ok && r.range_sea_height_m) appendFixed(buffer, *r.range_sea_height_m, 4);
   buffer.push_back('\n');
 }
 
@@ -125,7 +127,7 @@ void appendJsonRow(std::string& buffer, std::initializer_list<std::string_view> 
   };
   buffer += "\"status\":";
   appendJsonString(buffer, statusName(r.status));
-  if (!ok) {
+  if (!ok || *r.detail) {  // an OK row's detail is a note (a laser range's, docs/formats.md)
     buffer += ",\"detail\":";
     appendJsonString(buffer, r.detail);
   }
@@ -136,6 +138,10 @@ void appendJsonRow(std::string& buffer, std::initializer_list<std::string_view> 
     number("corr_east_north", r.corr_east_north, 6);
     number("ray_heading_deg", r.rayHeadingDeg(), 6);
     number("ray_elevation_deg", r.rayElevationDeg(), 6);
+  }
+  if (ok && r.range_sea_height_m) {
+    number("range_sea_height_m", *r.range_sea_height_m, 4);
+    number("range_sea_height_sigma_m", r.range_sea_height_sigma_m, 4);
   }
   if (ok && truth_error) {
     number("error_m", truth_error->error_m, 4);

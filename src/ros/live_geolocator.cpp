@@ -292,7 +292,9 @@ void LiveGeolocator::locateImage(const DetectionArray& msg, const ImagePose& ima
   out->targets.reserve(msg.detections.size());
   for (const TargetDetection& d : msg.detections) {
     const Pixel p{d.u_px, d.v_px};
-    const Geolocation g = locator_.locate(pose, p);
+    // range_m 0: not ranged (a negative or NaN one is the locator's INVALID_INPUT).
+    const Geolocation g = locator_.locate(pose, p, std::nullopt, LocateOptions(),
+                                          d.range_m != 0.0 ? std::optional<double>(d.range_m) : std::nullopt);
     out->targets.push_back(geolocationMessage(d.target_id, p, g));
     if (pixel) continue;  // an operator's pixel is counted, tracked and drawn as no detection
     ++status_counts_[statusIndex(g.status)];

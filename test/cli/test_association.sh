@@ -33,8 +33,8 @@ sys.exit(0 if len(d) == len(t) and list(d[0]) == ['stamp','frame','target_id','u
 
 run "${csv_in[@]}" "${truth[@]}" --out "$w/p"; rc=$?
 check "process exits 0" test $rc -eq 0
-check "results.csv ends with track_id, tracks.csv with detector_id (the earlier columns where they were)" bash -c "
-head -1 '$w/p/results.csv' | grep -q '^stamp,frame,target_id,u_px,v_px,status,.*,error_m,rel_error,track_id$' &&
+check "results.csv has track_id (then the laser range's column), tracks.csv ends with detector_id (the earlier columns where they were)" bash -c "
+head -1 '$w/p/results.csv' | grep -q '^stamp,frame,target_id,u_px,v_px,status,.*,error_m,rel_error,track_id,range_sea_height_m$' &&
 head -1 '$w/p/tracks.csv' | grep -q '^stamp,target_id,lat_deg,lon_deg,.*,average_error_m,detector_id$'"
 check "every detection once, in input order" py "
 import csv, sys

@@ -71,7 +71,7 @@ check "truncated row reported INVALID_INPUT" grep -q '^cut,,,INVALID_INPUT' "$wo
 } >"$work/truth.csv"
 "$seageo" locate --config "$src/config/ellipsoid.yaml" --input "$work/truth.csv" --quiet >"$work/tr.csv"; rc=$?
 check "truth exits 0" test $rc -eq 0
-check "truth adds error columns" bash -c "head -1 '$work/tr.csv' | grep -q ',cep95_m,error_m,rel_error$'"
+check "truth adds error columns (before the laser range's)" bash -c "head -1 '$work/tr.csv' | grep -q ',cep95_m,error_m,rel_error,range_sea_height_m$'"
 check "error vs the seed's printed answer is 11.7 m" bash -c "grep '^seed_printed,' '$work/tr.csv' | cut -d, -f13 | grep -qE '^11\.[67]'"
 check "row without truth has empty error" grep -qE '^no_truth,.*,,$' "$work/tr.csv"
 

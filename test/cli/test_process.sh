@@ -44,7 +44,7 @@ PY
 process "$w/two_axis" --bag "$w/two_axis.bag"
 check "a bag of the two-axis PodState gives identical results.csv" cmp -s "$w/csv/results.csv" "$w/two_axis/results.csv"
 check "every detection exactly once" test "$(rows "$w/csv/results.csv")" -eq "$(rows "$w/sim/detections.csv")"
-check "results have truth columns (then the track each detection fed)" bash -c "head -1 '$w/csv/results.csv' | grep -q '^stamp,frame,target_id,u_px,v_px,status,.*,error_m,rel_error,track_id$'"
+check "results have truth columns (then the track each detection fed)" bash -c "head -1 '$w/csv/results.csv' | grep -q '^stamp,frame,target_id,u_px,v_px,status,.*,error_m,rel_error,track_id,range_sea_height_m$'"
 check "all located" test "$(status_count "$w/csv/results.csv" OK)" -eq "$(rows "$w/sim/detections.csv")"
 check "no NaN in results" bash -c "! grep -qiE 'nan|inf' '$w/csv/results.csv'"
 check "geojson parses" python3 -c "import json,sys; d=json.load(open('$w/csv/results.geojson')); sys.exit(0 if d['type']=='FeatureCollection' and len(d['features'])>5 else 1)"

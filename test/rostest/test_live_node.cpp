@@ -562,7 +562,7 @@ void expectServicesAgree(const Flight& flight, const std::string& ns, const std:
   const Observation centre{ins.pose,
                            {point.response.pan_deg, point.response.tilt_deg, point.response.focal_mm},
                            {flight.sim.config.camera.principalU(), flight.sim.config.camera.principalV()},
-                           std::nullopt};
+                           std::nullopt, std::nullopt};
   const Geolocation back = core.locate(centre);
   ASSERT_TRUE(back.ok()) << back.detail;
   EXPECT_NEAR(back.lat_deg, expected[1].lat_deg, 1e-8);  // 1e-8° ≈ 1 mm

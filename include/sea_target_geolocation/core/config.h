@@ -176,6 +176,8 @@ struct SigmaConfig {
   /// Of atmosphere.refraction_k: over the sea k moves with the air-sea temperature
   /// difference (common to a pass, like the installation).
   double refraction_k = 0.05;
+  /// Of a detection's laser range (an eye-safe pod rangefinder's 1 m class).
+  double range_m = 1.0;
   double install_deg = 0.1;          ///< used when install.sigma_deg is not given
 
   double insHorizontal() const { return ins_horizontal_m + 1e-6 * ins_horizontal_ppm * rtk_baseline_m; }

@@ -49,6 +49,8 @@ struct Detection {
   std::int64_t frame = 0;
   std::int64_t target_id = 0;  ///< the detector's id, kNoDetectorId for none
   Pixel pixel;
+  /// The pod's laser range to this target, m (none: the detection has no range).
+  std::optional<double> range_m = std::nullopt;
 };
 
 /// Why a detection record could not be read, and its key fields as written (so that

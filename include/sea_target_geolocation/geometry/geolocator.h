@@ -27,6 +27,10 @@ namespace sea_target_geolocation {
 /// comparison method (intersection with a horizontal plane of the platform's ENU).
 enum class Model { Iesi, Aop };
 
+/// The longest laser range taken as one (pod rangefinders reach 20-40 km): a longer
+/// one is a unit mistake (millimetres, decimetres), INVALID_INPUT.
+constexpr double kMaxLaserRange_m = 100e3;
+
 /// What locate() computes besides the position.
 struct LocateOptions {
   LocateOptions(Model m = Model::Iesi) : model(m) {}  // NOLINT: a Model is a full set of options
@@ -42,6 +46,8 @@ struct Observation {
   Pixel pixel;
   /// Overrides the surface model (targets on land, surveyed points).
   std::optional<double> surface_height_m;
+  /// A laser rangefinder's distance to the target along the line of sight, m.
+  std::optional<double> range_m = std::nullopt;
 };
 
 struct Geolocation {
@@ -64,6 +70,13 @@ struct Geolocation {
   /// its pixel (|det| of d(east, north)/d(u, v)) times the image's pixels, m². With the
   /// clutter expected per image it is the clutter's density here (docs/tracking.md).
   double image_area_m2 = 0.0;
+  /// With a laser range: the geodetic height of the range's point above the surface
+  /// there (the sea height the range implies against the configured surface: 0 when
+  /// they agree), its 1σ, and whether they disagree beyond 3σ (said in detail).
+  std::optional<double> range_sea_height_m;
+  double range_sea_height_sigma_m = 0.0;
+  bool range_disagrees = false;
+  bool range_alone = false;  ///< located by the range alone (disagreeing, or no sea on the line of sight)
   /// The whole east/north covariance, m².
   Eigen::Matrix2d covariance() const;
   /// Unit pixel ray in the platform's ENU frame (set whenever the pose and pixel are valid).
@@ -127,10 +140,13 @@ class Geolocator {
   /// the raw chain's sensitivities.
   PoseGeometry prepare(const InsPose& ins, const PodAngles& pod, const Eigen::Matrix3d& enu_from_camera) const;
 
-  /// Locates one pixel of a prepared pose.
+  /// Locates one pixel of a prepared pose; with @p range_m (a laser rangefinder's, m) the
+  /// point of the line of sight at that range, fused with the surface's (docs/frames.md
+  /// "Laser range"; the flat-earth model ignores it).
   Geolocation locate(const PoseGeometry& pose, const Pixel& pixel,
                      std::optional<double> surface_height_m = std::nullopt,
-                     const LocateOptions& options = LocateOptions()) const;
+                     const LocateOptions& options = LocateOptions(),
+                     std::optional<double> range_m = std::nullopt) const;
 
   /// prepare() + locate() for one observation.
   Geolocation locate(const Observation& observation, const LocateOptions& options = LocateOptions()) const;
@@ -195,9 +211,19 @@ class Geolocator {
                               const Intersection& hit) const;
   PositionJacobian jacobianOnArc(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                                  const Intersection& hit) const;
+  /// How every input moves the point at arc length @p s of the pixel's line of sight
+  /// (ECEF, metres per unit of input; the surface height's column zero).
+  ArcMotion arcMotion(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera, double s) const;
   /// @p on_arc: @p hit is on the refracted line of sight (not the straight or flat one).
   void propagate(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
                  const Intersection& hit, bool on_arc, Geolocation& out) const;
+  /// Sigmas, correlation, CEP95, the correlated part and the image's area from @p jacobian.
+  void setUncertainty(const PositionJacobian& jacobian, Geolocation& out) const;
+  /// The located point of a detection with a laser range (ranging.cpp): @p hit is the
+  /// surface's (hit or not), @p out its result so far (the pixel checked).
+  void locateWithRange(const PoseGeometry& pose, const Pixel& pixel, const Eigen::Vector3d& ray_camera,
+                       const Intersection& hit, double range_m, std::optional<double> surface_height_m,
+                       const LocateOptions& options, Geolocation& out) const;
 
   Config config_;
   GeoidGrids grids_;

@@ -26,9 +26,29 @@ struct SightArc {
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< unit, at the start
   Eigen::Vector3d down = Eigen::Vector3d::Zero();         ///< unit (zero when κ = 0)
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ();           ///< unit vertical at the start
+  double k = 0.0;               ///< the coefficient of refraction
   double curvature = 0.0;       ///< κ, 1/m: k·sin(zenith)/R
   double per_k = 0.0;           ///< dκ/dk = sin(zenith)/R
   double sin_zenith = 0.0;      ///< of the direction at the start (|direction × up|)
+
+  /// What moves the point at one arc length: p = start + a·direction + b·down, and
+  /// ∂p/∂κ at that arc length.
+  struct Motion {
+    double a = 0.0, b = 0.0;
+    Eigen::Vector3d per_curvature = Eigen::Vector3d::Zero();
+    /// turned() as δp = turn_along·δd + turn_up·(up·δd)·direction + (down·δd)·turn_down.
+    double turn_along = 0.0, turn_up = 0.0;
+    Eigen::Vector3d turn_down = Eigen::Vector3d::Zero();
+  };
+  Motion motionAt(double s) const;
+  /**
+   * @brief δp of the point of @p m when the start direction turns by @p dd (⊥
+   * direction) at fixed arc length and k: a·δd, plus the vertical plane's down vector
+   * n = −v/|v| (v = up − (up·d)·d) turning by (I − n·nᵀ)·((up·δd)·d + (up·d)·δd)/|v|,
+   * plus κ ∝ |v| changing by k/R·(up·d)·(n·δd).
+   */
+  Eigen::Vector3d turned(const Motion& m, const Eigen::Vector3d& dd) const;
 
   /// The two coefficients a(s), b(s), stable for small κs.
   void coefficients(double s, double& a, double& b) const;

@@ -13,7 +13,7 @@ namespace sea_target_geolocation {
 enum UncertaintyInput : int {
   kInsEast, kInsNorth, kInsUp, kInsHeading, kInsPitch, kInsRoll,
   kInstallHeading, kInstallPitch, kInstallRoll, kPodPan, kPodTilt, kPodRoll,
-  kPixelU, kPixelV, kFocal, kSurfaceHeight, kRefractionK, kUncertaintyInputCount
+  kPixelU, kPixelV, kFocal, kSurfaceHeight, kRefractionK, kLaserRange, kUncertaintyInputCount
 };
 
 /// The angles of the rotation chain, heading (kInsHeading) to gimbal roll (kPodRoll).
@@ -21,6 +21,8 @@ constexpr int kChainAngles = 9;
 
 /// d(east, north of the target)/d(input): metres per metre, radian, pixel, mm or unit of k.
 using PositionJacobian = Eigen::Matrix<double, 2, kUncertaintyInputCount>;
+/// The same for a point in space (ECEF x, y, z), before any surface holds it.
+using ArcMotion = Eigen::Matrix<double, 3, kUncertaintyInputCount>;
 
 /// Names of the uncertainty inputs, in index order (for budgets and reports).
 const char* uncertaintyInputName(int input);
@@ -30,7 +32,8 @@ const char* uncertaintyInputName(int input);
  * target of a frame, so that averaging detections does not shrink it: installation,
  * focal length and surface height always; INS position and attitude when
  * @p correlated_ins, pod pan/tilt when @p correlated_pod; the pixel never. The
- * coefficient of refraction always (the air of one pass).
+ * coefficient of refraction always (the air of one pass); a laser range never (each
+ * shot's own).
  */
 bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod);
 

@@ -57,13 +57,15 @@ constexpr CsvSchema<5> kPod{{{"stamp", precision::kStamp, true},
                              {"roll_deg", precision::kAngle, false}}};
 
 /// detections.csv: the detector's output, one row per target per image. A detection
-/// without an id (empty, or no column) has target_id kNoDetectorId (docs/formats.md).
-enum Detections : std::size_t { kDetStamp, kDetFrame, kDetTarget, kDetU, kDetV };
-constexpr CsvSchema<5> kDetections{{{"stamp", precision::kStamp, true},
+/// without an id (empty, or no column) has target_id kNoDetectorId (docs/formats.md);
+/// range_m, a laser range, only when the pod ranged (empty: this one was not).
+enum Detections : std::size_t { kDetStamp, kDetFrame, kDetTarget, kDetU, kDetV, kDetRange };
+constexpr CsvSchema<6> kDetections{{{"stamp", precision::kStamp, true},
                                     {"frame", precision::kInteger, true},
                                     {"target_id", precision::kInteger, false},
                                     {"u_px", precision::kPixel, true},
-                                    {"v_px", precision::kPixel, true}}};
+                                    {"v_px", precision::kPixel, true},
+                                    {"range_m", precision::kHeight, false}}};
 
 /// truth.csv: one row per static target, or a track (with stamps) per moving one.
 enum Truth : std::size_t { kTruthStamp, kTruthTarget, kTruthLat, kTruthLon, kTruthHeight };
@@ -83,9 +85,9 @@ constexpr CsvSchema<3> kTruthDetections{{{"frame", precision::kInteger, true},
 /// observation per row; truth columns for calibration and error analysis.
 enum Observations : std::size_t {
   kObsId, kObsLat, kObsLon, kObsHeight, kObsHeading, kObsPitch, kObsRoll, kObsPan, kObsTilt, kObsFocal,
-  kObsU, kObsV, kObsSurface, kObsTruthLat, kObsTruthLon, kObsTruthHeight, kObsPodRoll
+  kObsU, kObsV, kObsSurface, kObsTruthLat, kObsTruthLon, kObsTruthHeight, kObsPodRoll, kObsRange
 };
-constexpr CsvSchema<17> kObservations{{{"id", precision::kInteger, true},
+constexpr CsvSchema<18> kObservations{{{"id", precision::kInteger, true},
                                        {"ins_lat_deg", precision::kLatLon, true},
                                        {"ins_lon_deg", precision::kLatLon, true},
                                        {"ins_height_m", precision::kHeight, true},
@@ -101,7 +103,8 @@ constexpr CsvSchema<17> kObservations{{{"id", precision::kInteger, true},
                                        {"truth_lat_deg", precision::kLatLon, false},
                                        {"truth_lon_deg", precision::kLatLon, false},
                                        {"truth_height_m", precision::kHeight, false},
-                                       {"pod_roll_deg", precision::kAngle, false}}};
+                                       {"pod_roll_deg", precision::kAngle, false},
+                                       {"range_m", precision::kHeight, false}}};
 
 }  // namespace csv_schema
 

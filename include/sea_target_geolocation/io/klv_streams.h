@@ -58,7 +58,12 @@ class KlvInput : public RecordedInput {
  * or CsvError when a file cannot be used.
  */
 std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const std::string& detections_path,
-                                       const Config& config);
+                                       const Config& config, bool slant_range_measured = false);
+/// With @p slant_range_measured (`--klv-range`: the producer's tag 21 is a laser
+/// rangefinder's, not a terrain model's), a packet's slant range is the laser range of
+/// the detections within this angle of its image centre (a pod rangefinder's beam is
+/// 0.5-1 mrad wide) that have none of their own.
+constexpr double kLaserBeam_rad = 1e-3;
 /// The packets alone (`locate --klv`): no detections.
 std::unique_ptr<KlvInput> openKlvInput(const std::string& klv_path, const Config& config);
 

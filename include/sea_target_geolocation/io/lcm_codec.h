@@ -43,6 +43,8 @@ std::int64_t podFingerprint();
 /// seageo_lcm.gimbal3_t: a three-axis pod on the pod channel (pod_t + roll_deg).
 std::int64_t gimbal3Fingerprint();
 std::int64_t detectionsFingerprint();
+/// seageo_lcm.ranged_detections_t: detections with laser ranges (detections_t + range_m).
+std::int64_t rangedDetectionsFingerprint();
 /// The type name for the fingerprint a message starts with, or "unknown type".
 std::string typeOf(std::string_view data);
 }  // namespace lcm_types
@@ -67,8 +69,9 @@ Maybe<DetectionImage> decodeDetections(const void* data, std::size_t size);
 std::vector<std::uint8_t> encodeIns(const InsSample& sample);
 std::vector<std::uint8_t> encodePod(const PodSample& sample);
 /// One image: @p detections all share its stamp and frame (they must not be empty
-/// unless @p stamp and @p frame say which image saw nothing).
+/// unless @p stamp and @p frame say which image saw nothing). @p ranged: as
+/// ranged_detections_t (a flight whose pod ranges; 0 for a detection without a range).
 std::vector<std::uint8_t> encodeDetections(double stamp, std::int64_t frame, const Detection* detections,
-                                           std::size_t count);
+                                           std::size_t count, bool ranged = false);
 
 }  // namespace sea_target_geolocation

@@ -35,8 +35,9 @@ struct ObservationRecord {
 struct ObservationColumns {
   std::size_t id = 0, lat = 0, lon = 0, height = 0, heading = 0, pitch = 0, roll = 0;
   std::size_t pan = 0, tilt = 0, focal = 0, u = 0, v = 0;
-  /// pod_roll_deg: a three-axis gimbal's roll (roll_deg is the INS's here).
-  std::optional<std::size_t> surface, pod_roll, truth_lat, truth_lon, truth_height;
+  /// pod_roll_deg: a three-axis gimbal's roll (roll_deg is the INS's here); range_m: a
+  /// laser range.
+  std::optional<std::size_t> surface, pod_roll, range, truth_lat, truth_lon, truth_height;
   bool hasTruth() const { return truth_lat.has_value(); }
 };
 

@@ -89,6 +89,14 @@ struct Scenario {
   /// configuration's atmosphere.refraction_k, to test that key's uncertainty.
   double refraction_k = 0.13;
 
+  /// A laser rangefinder on the pod (docs/cli.md "Scenarios"): each ranged detection
+  /// carries the true distance along the line of sight plus Gaussian noise of sigma_m.
+  struct Rangefinder {
+    bool enabled = false;
+    double sigma_m = 1.0;
+    std::string targets = "tracked";  ///< tracked: the target the pod follows; all: every target
+  } rangefinder;
+
   Config config;                   ///< camera, pod signs, nominal install, surface
 };
 

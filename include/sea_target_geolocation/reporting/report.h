@@ -67,6 +67,23 @@ class ProcessReport {
   static constexpr std::int64_t kOtherTargets = std::numeric_limits<std::int64_t>::min();
   /// The run's tracks (kept by the caller; null when tracking is off).
   void setTracks(const TrackLog* tracks) { tracks_ = tracks; }
+  /// The atmosphere the rays were cast through (atmosphere.refraction_k and its σ).
+  void setAtmosphere(double refraction_k, double sigma_k) {
+    refraction_k_ = refraction_k;
+    sigma_k_ = sigma_k;
+  }
+
+  /// The detections with a laser range: the sea height each implies against the
+  /// configured surface (docs/frames.md "Laser range"), a check of the surface and of k.
+  struct LaserRanges {
+    std::uint64_t ranged = 0;
+    std::uint64_t above = 0, below = 0;  ///< disagreeing beyond 3σ, ending above / below the sea
+    std::uint64_t without_sea = 0;       ///< the line of sight met no sea: the range alone
+    double sum_height_m = 0.0;           ///< of the implied sea heights (their mean: a bias of the surface or k)
+    double sum_normalised_squares = 0.0; ///< of (height / σ)²: mean 1 when the surface and k hold
+    Distribution abs_height_m;
+  };
+  const LaserRanges& laserRanges() const { return ranges_; }
 
  private:
   void appendJsonRangeBins(std::string& j) const;
@@ -74,6 +91,8 @@ class ProcessReport {
   void appendStreamsMarkdown(std::ostream& md) const;
   void appendPerTargetMarkdown(std::ostream& md);  ///< per target, and error vs range
   void appendFilterMarkdown(std::ostream& md);     ///< the filter's consistency and effect
+  void appendRangeMarkdown(std::ostream& md) const;  ///< the atmosphere and the laser ranges
+  void appendRangeJson(std::string& j) const;
 
   mutable Group overall_;
   mutable bool overall_errors_stale_ = false;  ///< errors added since overall_'s were formed
@@ -84,6 +103,8 @@ class ProcessReport {
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
   const TrackLog* tracks_ = nullptr;
+  double refraction_k_ = 0.0, sigma_k_ = 0.0;
+  LaserRanges ranges_;
   bool filtered_ = false;
   FilterConfig filter_;
   NisStatistics nis_;

@@ -28,8 +28,9 @@ enum class OutputFormat { Csv, Json };
  */
 class ResultWriter {
  public:
-  /// @p trailing_columns (CSV) come last, after the truth's: a column added to the
-  /// contract goes there, so that tools reading by position keep working.
+  /// @p trailing_columns (CSV) come after the truth's, and range_sea_height_m (a laser
+  /// range's, empty without one) last: a column added to the contract goes at the end,
+  /// so that tools reading by position keep working.
   ResultWriter(std::ostream& out, OutputFormat format, std::vector<std::string> key_columns, bool with_truth,
                std::vector<std::string> trailing_columns = {});
   ~ResultWriter();

@@ -33,7 +33,7 @@ TEST(Pointing, PointingAtAPositionThenLocatingTheImageCentreGivesItBack) {
     const Pointing p = pointAt(locator, ins, 50.0, lat, lon);
     ASSERT_TRUE(p.ok()) << p.detail;
     // Independently: the observation with those angles at the principal point.
-    const Observation centre{ins, p.pod, {config.camera.principalU(), config.camera.principalV()}, std::nullopt};
+    const Observation centre{ins, p.pod, {config.camera.principalU(), config.camera.principalV()}, std::nullopt, std::nullopt};
     const Geolocation g = locator.locate(centre);
     ASSERT_TRUE(g.ok()) << g.detail;
     double distance = 0;

@@ -49,6 +49,9 @@ struct Geometry {
   double focal_mm;
   double sigma_focal_mm;
   double gimbal_roll_deg = 0.0, sigma_gimbal_roll_deg = 0.0;  ///< a three-axis gimbal's
+  double pixel_u = 400.0, pixel_v = 200.0;
+  double sigma_range_m = 0.0;  ///< > 0: the detection has a laser range of this σ
+  double sigma_install_deg = 0.1;
 };
 
 class MonteCarlo : public ::testing::TestWithParam<Geometry> {};
@@ -70,29 +73,48 @@ Observation perturbedObservation(const Observation& o, const SigmaConfig& s, dou
   p.pixel.u += s.pixel_px * normal(rng);
   p.pixel.v += s.pixel_px * normal(rng);
   p.surface_height_m = s.surface_m * normal(rng);
+  if (p.range_m) *p.range_m += s.range_m * normal(rng);
   return p;
+}
+
+Config configOf(const Geometry& g) {
+  Config config;
+  config.sigmas.focal_mm = g.sigma_focal_mm;
+  config.sigmas.gimbal_roll_deg = g.sigma_gimbal_roll_deg;
+  if (g.sigma_range_m > 0.0) config.sigmas.range_m = g.sigma_range_m;
+  config.sigmas.install_deg = g.sigma_install_deg;
+  return config;
+}
+
+/// The geometry's observation: the pod pointed near the target, the pixel off-centre,
+/// and with a laser range, the true one.
+Observation observationOf(const Geometry& g, const Config& config, const Geolocator& locator) {
+  Observation o;
+  o.ins = {38.86, 121.64, g.height_m, g.heading_deg, g.pitch_deg, g.roll_deg};
+  // The sea drops below the platform's horizontal by g²·(1 − k)/(2R) at ground range g.
+  const double drop = g.ground_range_m * g.ground_range_m * (1.0 - config.atmosphere.refraction_k) / (2.0 * 6.371e6);
+  const double depression = std::atan2(g.height_m + drop, g.ground_range_m);
+  const Eigen::Vector3d aim(std::sin(deg2rad(g.azimuth_deg)) * std::cos(depression),
+                            std::cos(deg2rad(g.azimuth_deg)) * std::cos(depression), -std::sin(depression));
+  o.pod = test::pointAt(config, o.ins, aim, g.focal_mm);
+  o.pod.roll_deg = g.gimbal_roll_deg;
+  o.pixel = {g.pixel_u, g.pixel_v};
+  o.surface_height_m = 0.0;
+  // The true range: that of the surface's point (the arc is longer than the chord by
+  // s³κ²/24, 0.1 mm at 20 km).
+  if (g.sigma_range_m > 0.0) o.range_m = locator.locate(o).slant_range_m;
+  return o;
 }
 
 TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
   const Geometry g = GetParam();
-  Config config;
-  config.sigmas.focal_mm = g.sigma_focal_mm;
-  config.sigmas.gimbal_roll_deg = g.sigma_gimbal_roll_deg;
+  const Config config = configOf(g);
   const Geolocator nominal_locator{config, loadGeoidGrids(config)};
   const SigmaConfig& s = config.sigmas;
-
-  Observation o;
-  o.ins = {38.86, 121.64, g.height_m, g.heading_deg, g.pitch_deg, g.roll_deg};
-  const double depression = std::atan2(g.height_m, g.ground_range_m);
-  const Eigen::Vector3d aim(std::sin(deg2rad(g.azimuth_deg)) * std::cos(depression),
-                            std::cos(deg2rad(g.azimuth_deg)) * std::cos(depression), -std::sin(depression));
-  // Point the pod a little off the target so the pixel is off-centre.
-  o.pod = test::pointAt(config, o.ins, aim, g.focal_mm);
-  o.pod.roll_deg = g.gimbal_roll_deg;
-  o.pixel = {400.0, 200.0};
-  o.surface_height_m = 0.0;
+  const Observation o = observationOf(g, config, nominal_locator);
   const Geolocation nominal = nominal_locator.locate(o);
   ASSERT_TRUE(nominal.ok()) << nominal.detail;
+  EXPECT_FALSE(nominal.range_disagrees);
 
   double lat, lon, h;
   GeographicLib::Geocentric::WGS84().Reverse(nominal.ecef.x(), nominal.ecef.y(), nominal.ecef.z(), lat, lon, h);
@@ -111,6 +133,7 @@ TEST_P(MonteCarlo, NinetyFivePercentCircleHoldsNinetyFivePercent) {
     perturbed.install.heading_deg += s.install_deg * normal(rng);
     perturbed.install.pitch_deg += s.install_deg * normal(rng);
     perturbed.install.roll_deg += s.install_deg * normal(rng);
+    perturbed.atmosphere.refraction_k += s.refraction_k * normal(rng);
     const Geolocator locator{perturbed, loadGeoidGrids(perturbed)};
     const Observation p = perturbedObservation(o, s, g.sigma_gimbal_roll_deg, at_platform, rng, normal);
     const Geolocation r = locator.locate(p, positionOnly);
@@ -139,7 +162,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Geometry{"ship_40m_500m", 40, 500, 0.01, 2, -6, 10, 25, 0.0},
                       // A three-axis gimbal rolled 35° whose roll is known to 0.3°: the
                       // off-centre pixel swings about the image centre (the 16th input).
-                      Geometry{"uav_800m_4km_gimbal_roll", 800, 4000, 120, 2, -5, 200, 35, 0.0, 35.0, 0.3}),
+                      Geometry{"uav_800m_4km_gimbal_roll", 800, 4000, 120, 2, -5, 200, 35, 0.0, 35.0, 0.3},
+                      // From a ship's mast at grazing angles, refraction drawn from its σ:
+                      // the surface alone at 3 km (a calibrated installation: with 0.1° the
+                      // error is a fifth of the 0.57° depression and no longer linear: 92 %),
+                      // and with a 1 m laser range out to 18 km.
+                      Geometry{"ship_30m_3km", 30, 3000, 45, 1, -2, 80, 300, 0.0, 0.0, 0.0, 330, 270, 0.0, 0.01},
+                      Geometry{"ship_30m_10km_range", 30, 10000, 45, 1, -2, 80, 300, 0.0, 0.0, 0.0, 330, 270, 1.0},
+                      Geometry{"ship_30m_18km_range", 30, 18000, 45, 1, -2, 80, 300, 0.0, 0.0, 0.0, 330, 262, 1.0}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // The gimbal roll turns the image about its centre: with every other sigma zero, its

@@ -91,6 +91,30 @@ TEST(Lcm, CorruptCountIsRejectedBeforeDecoding) {
   EXPECT_FALSE(decodeDetections(bytes.data(), bytes.size()));
 }
 
+// Laser ranges travel as ranged_detections_t (detections_t keeps its fingerprint): a
+// detection without one is 0 on the wire and none again after; a corrupt count is
+// refused before decoding, as for detections_t.
+TEST(Lcm, RangedDetectionsTravelAsTheirOwnTypeAndComeBack) {
+  std::vector<Detection> image{{1682906400.25, 7, 3, {100.5, 200.25}, 5012.25}, {1682906400.25, 7, 4, {10, 20}}};
+  const auto ranged = encodeDetections(image[0].stamp, image[0].frame, image.data(), image.size(), true);
+  const auto plain = encodeDetections(image[0].stamp, image[0].frame, image.data(), image.size());
+  EXPECT_EQ(ranged.size(), plain.size() + 2 * 8);
+  EXPECT_EQ(lcm_types::typeOf({reinterpret_cast<const char*>(ranged.data()), ranged.size()}), lcm_types::kDetections);
+  const auto back = decodeDetections(ranged.data(), ranged.size());
+  ASSERT_TRUE(back);
+  ASSERT_EQ(back->detections.size(), 2u);
+  EXPECT_EQ(back->detections[0].range_m, std::optional<double>(5012.25));
+  EXPECT_FALSE(back->detections[1].range_m);
+  EXPECT_EQ(back->detections[1].pixel.v, 20.0);
+  const auto unranged = decodeDetections(plain.data(), plain.size());
+  ASSERT_TRUE(unranged);
+  EXPECT_FALSE(unranged->detections[0].range_m);
+  std::vector<std::uint8_t> corrupt = ranged;
+  corrupt[24] = 0x7f;
+  EXPECT_STREQ(decodeDetections(corrupt.data(), corrupt.size()).why(), "does not decode as seageo_lcm.ranged_detections_t");
+  EXPECT_FALSE(decodeDetections(ranged.data(), ranged.size() - 8));  // cut: refused
+}
+
 // A rolling gimbal goes out as gimbal3_t (pod_t keeps its fingerprint, so logs
 // recorded with it still read); both come back as pod samples, the roll included.
 TEST(Lcm, ARollingGimbalTravelsAsGimbal3AndPodTStillDecodes) {

@@ -24,9 +24,31 @@ TEST(ResultWriter, NoNaNEverAndEmptyFieldsForFailedRows) {
   }
   const std::string s = out.str();
   EXPECT_EQ(s.find("nan"), std::string::npos) << s;
-  EXPECT_NE(s.find("x,,3.000,INVALID_INPUT,,,,,,,,,,\n"), std::string::npos) << s;
+  // (the last column, range_sea_height_m, empty without a laser range)
+  EXPECT_NE(s.find("x,,3.000,INVALID_INPUT,,,,,,,,,,,\n"), std::string::npos) << s;
   EXPECT_NE(s.find("y,1.000,2.000,OK,38.500000000,"), std::string::npos) << s;
-  EXPECT_NE(s.find(",1.5000,0.00100000\n"), std::string::npos) << s;
+  EXPECT_NE(s.find(",1.5000,0.00100000,\n"), std::string::npos) << s;
+}
+
+// A laser range's sea height goes last in CSV; in JSON with its σ, and an OK row's note.
+TEST(ResultWriter, TheLaserRangesSeaHeightAndItsNote) {
+  Geolocation ranged;
+  ranged.status = Status::Ok;
+  ranged.range_sea_height_m = -0.25;
+  ranged.range_sea_height_sigma_m = 1.5;
+  ranged.detail = "laser range note";
+  std::ostringstream csv, json;
+  {
+    ResultWriter writer(csv, OutputFormat::Csv, {"id"}, false, {"track_id"});
+    writer.write({"r"}, {1.0, 2.0}, ranged, std::nullopt, {"7"});
+    ResultWriter writer_json(json, OutputFormat::Json, {"id"}, false);
+    writer_json.write({"r"}, {1.0, 2.0}, ranged, std::nullopt);
+  }
+  EXPECT_NE(csv.str().find(",track_id,range_sea_height_m\n"), std::string::npos) << csv.str();
+  EXPECT_NE(csv.str().find(",7,-0.2500\n"), std::string::npos) << csv.str();
+  EXPECT_NE(json.str().find("\"range_sea_height_m\":-0.2500,\"range_sea_height_sigma_m\":1.5000"), std::string::npos)
+      << json.str();
+  EXPECT_NE(json.str().find("\"detail\":\"laser range note\""), std::string::npos) << json.str();
 }
 
 TEST(ResultWriter, JsonEscapesAndCarriesTheReason) {
