@@ -3,8 +3,9 @@
 # seageo, then replays the bag through the ROS graph under rostest and compares.
 # Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter | outages |
 #        outages_filter | loop | restart_frame_chain | kill_geolocator | kill_manager |
-#        per_image): per_image is a detector whose ids mean nothing from image to image,
-#        with false alarms and missed detections (association by position); the
+#        per_image | ranged): per_image is a detector whose ids mean nothing from image to
+#        image, with false alarms and missed detections (association by position); ranged
+#        a pod whose rangefinder ranges every target (TargetDetection.range_m); the
 #        outage variants replay a bag with INS and pod outages and a detector ahead of and
 #        behind the streams (make_outages.py); loop plays the bag twice (rosbag play
 #        --loop: ROS time goes back); the others kill a job a third of the way through
@@ -18,6 +19,9 @@ sed -e 's/duration_s: 120/duration_s: 20/' \
     "$src/config/scenarios/seed_helicopter.yaml" >"$work/scenario.yaml"
 if [ "$variant" = per_image ]; then
   printf 'detector: {ids: per_image, clutter_per_image: 0.5, p_detect: 0.9}\n' >>"$work/scenario.yaml"
+fi
+if [ "$variant" = ranged ]; then
+  printf 'rangefinder: {sigma_m: 1.0, targets: all}\n' >>"$work/scenario.yaml"
 fi
 "$seageo" simulate --scenario "$work/scenario.yaml" --out "$work/sim" >/dev/null
 configs="$work/sim/config.yaml"
@@ -39,7 +43,7 @@ case "$variant" in
   restart_frame_chain) args+=(standalone:=true kill_node:=/seageo/frame_chain kill_loses:=false) ;;
   kill_geolocator) args+=(standalone:=true kill_node:=/seageo/geolocator) ;;
   kill_manager) args+=(kill_node:=/seageo/seageo_manager) ;;
-  per_image) ;;
+  per_image|ranged) ;;
   *) echo "unknown variant $variant" >&2; exit 2 ;;
 esac
 config_args=()

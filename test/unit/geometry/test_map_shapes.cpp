@@ -151,5 +151,23 @@ TEST(MapShapes, FootprintAboveTheHorizonIsClosedByTheHorizon) {
   EXPECT_TRUE(cameraFootprint(locator, locator.prepare(ins, podAnglesToward(config, ins, up, 50.0))).ring.empty());
 }
 
+// Through the standard atmosphere the footprint reaches the refracted horizon,
+// √(2 R h / (1 − k)) ≈ 46.9 km from 150 m, past the straight ray's 43.7 km.
+TEST(MapShapes, TheRefractedFootprintReachesTheRefractedHorizon) {
+  Config config = test::ellipsoidConfig();
+  config.atmosphere.refraction_k = 0.13;
+  const Geolocator locator(config, loadGeoidGrids(config));
+  const InsPose ins{38.9, 121.6, 150.0, 0.0, 0.0, 0.0};
+  const Eigen::Vector3d axis(0.0, std::cos(deg2rad(1.0)), -std::sin(deg2rad(1.0)));
+  const Footprint footprint = cameraFootprint(locator, locator.prepare(ins, podAnglesToward(config, ins, axis, 50.0)), 8);
+  ASSERT_GE(footprint.horizon.size(), 9u);
+  const double straight_m = std::sqrt(2.0 * 6.371e6 * 150.0), refracted_m = straight_m / std::sqrt(1.0 - 0.13);
+  for (const GeodeticPoint& p : footprint.horizon) {
+    const double d = geodesicDistance(ins.lat_deg, ins.lon_deg, p.lat_deg, p.lon_deg);
+    EXPECT_GT(d, 1.02 * straight_m);
+    EXPECT_LT(d, 1.01 * refracted_m);
+  }
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation

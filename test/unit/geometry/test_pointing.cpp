@@ -22,14 +22,18 @@ TEST(Pointing, PointingAtAPositionThenLocatingTheImageCentreGivesItBack) {
     config.pod.tilt = s.uniform(0, 1) < 0.5 ? 1.0 : -1.0;
     config.install = {s.uniform(-180, 180), s.uniform(-10, 10), s.uniform(-10, 10), std::nullopt};
     config.surface.offset_m = s.uniform(-3, 3);
+    // Every other trial through the standard atmosphere: the pan and tilt that look at a
+    // point along the refracted line of sight, out past the straight ray's horizon.
+    if (trial % 2) config.atmosphere.refraction_k = 0.13;
     const Geolocator locator{config, loadGeoidGrids(config)};
     InsPose ins{s.uniform(-70, 70), s.uniform(-180, 180), std::exp(s.uniform(std::log(20.0), std::log(3000.0))),
                 s.uniform(0, 360), s.uniform(-10, 10), s.uniform(-20, 20)};
-    // A position on the sea up to 80 % of the horizon, any bearing.
-    const double horizon = std::sqrt(2 * 6.371e6 * (ins.height_m - config.surface.offset_m));
+    // A position on the sea up to 80 % of the horizon (95 % of the refracted one), any bearing.
+    const double k = config.atmosphere.refraction_k;
+    const double horizon = (k > 0 ? 0.95 : 0.8) * std::sqrt(2 * 6.371e6 * (ins.height_m - config.surface.offset_m) / (1 - k));
     double lat = 0, lon = 0, azi2 = 0;
-    GeographicLib::Geodesic::WGS84().Direct(ins.lat_deg, ins.lon_deg, s.uniform(0, 360),
-                                            s.uniform(10.0, 0.8 * horizon), lat, lon, azi2);
+    GeographicLib::Geodesic::WGS84().Direct(ins.lat_deg, ins.lon_deg, s.uniform(0, 360), s.uniform(10.0, horizon), lat,
+                                            lon, azi2);
     const Pointing p = pointAt(locator, ins, 50.0, lat, lon);
     ASSERT_TRUE(p.ok()) << p.detail;
     // Independently: the observation with those angles at the principal point.
