@@ -401,11 +401,22 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
   std::vector<std::vector<std::uint8_t>> packets;
   std::vector<double> stamps;
   std::string raw;
-  for (const auto& d : sim.detections) {
+  const CameraConfig& camera = sim.config.camera;
+  for (std::size_t i = 0; i < sim.detections.size(); ++i) {
+    const Detection& d = sim.detections[i];
     if (!stamps.empty() && d.stamp == stamps.back()) continue;
     const ImagePose pose = timeline.at(d.stamp, true);
     if (!pose.ok() || !pose.platform) continue;
-    packets.push_back(klv::encode(klvPacketOf(sim.config, locator, d.stamp, *pose.platform, pose.pod)));
+    klv::UasPacket packet = klvPacketOf(sim.config, locator, d.stamp, *pose.platform, pose.pod);
+    // A pod with a rangefinder reports what its beam hit as the slant range (tag 21):
+    // the range of this image's detection at the image centre, if one was ranged.
+    for (std::size_t j = i; j < sim.detections.size() && sim.detections[j].stamp == d.stamp; ++j) {
+      const Detection& c = sim.detections[j];
+      const double off_mm = std::hypot((c.pixel.u - camera.principalU()) * camera.pixel_pitch_mm[0],
+                                       (c.pixel.v - camera.principalV()) * camera.pixel_pitch_mm[1]);
+      if (c.range_m && off_mm <= kLaserBeam_rad * pose.pod.focal_mm) packet.slant_range_m = *c.range_m;
+    }
+    packets.push_back(klv::encode(packet));
     stamps.push_back(d.stamp);
     raw.append(reinterpret_cast<const char*>(packets.back().data()), packets.back().size());
   }

@@ -154,12 +154,17 @@ sys.exit(0 if d['status'] == 'OK' and abs(d['slant_range_m'] - 6000) < 60 and d[
 # the laser range of the detections in the beam (the tracked boat, at the centre).
 "$seageo" process --klv "$f/flight.ts" --detections "$w/unranged.csv" --out "$w/klv" --no-plots --quiet
 "$seageo" process --klv "$f/flight.ts" --klv-range --detections "$w/unranged.csv" --out "$w/klv_range" --no-plots --quiet
-check "--klv-range ranges the detections at the image centre only (the tracked boat)" py "
+check "--klv-range: tag 21 (the simulated rangefinder's, at the image centre) ranges the tracked boat only, as the CSV's ranges do" py "
 import csv, json, sys
 a = json.load(open('$w/klv/report.json'))['laser_range']['ranged']
 rows = [r for r in csv.DictReader(open('$w/klv_range/results.csv')) if r['range_sea_height_m'] != '']
 n = sum(1 for line in open('$w/unranged.csv') if line.split(',')[2] == '2')
-sys.exit(0 if a == 0 and len(rows) > 0.4 * n and all(r['target_id'] == '2' for r in rows) else 1)"
+csv_rows = {(r['stamp'], r['target_id']): r for r in csv.DictReader(open('$w/csv/results.csv'))}
+# Against the CSV run with every range: the same sea heights within the KLV's quantisation
+# of the pose and the range (measured: 4 mm median, 8 mm at most).
+diffs = sorted(abs(float(r['range_sea_height_m']) - float(csv_rows[(r['stamp'], '2')]['range_sea_height_m'])) for r in rows)
+sys.exit(0 if a == 0 and len(rows) > 0.95 * n and all(r['target_id'] == '2' for r in rows)
+         and diffs[len(diffs) // 2] < 0.05 else 1)"
 
 echo "$failures failures"
 exit $((failures > 0))
