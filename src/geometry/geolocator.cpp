@@ -324,25 +324,33 @@ Intersection missed(const char* why) {
   return out;
 }
 
+/// Why a ray from @p start cannot reach the surface at all, or null. From above the
+/// first crossing descends; from below (a surveyed point above the platform) height is
+/// convex along the ray too (and the arc bends down): a ray that starts downwards goes
+/// through the ground before it rises again.
+const char* startProblem(double f0, double slope) {
+  if (!std::isfinite(f0)) return "surface height undefined at the platform";
+  if (std::abs(f0) < 1e-3) return "platform is on the surface";
+  if (f0 > 0.0 && slope >= 0.0) return "line of sight does not descend to the surface";
+  if (f0 < 0.0 && slope <= 0.0) return "line of sight does not rise to the surface above the platform";
+  return nullptr;
+}
+
 }  // namespace
+
+bool Geolocator::bareEllipsoid(std::optional<double> fixed_height_m) const {
+  return fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
+}
 
 Intersection Geolocator::intersectFrom(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
                                        std::optional<double> fixed_height_m, const RayStart& start) const {
-  const double f0 = start.height_above_surface_m;
-  if (!std::isfinite(f0)) return missed("surface height undefined at the platform");
-  if (std::abs(f0) < 1e-3) return missed("platform is on the surface");
-  const bool above = f0 > 0.0;
-  if (above && start.slope >= 0.0) return missed("line of sight does not descend to the surface");
-  // From below (a surveyed point above the platform) height is convex along the ray
-  // too: a ray that starts downwards goes through the ground before it rises again.
-  if (!above && start.slope <= 0.0) return missed("line of sight does not rise to the surface above the platform");
-
+  if (const char* why = startProblem(start.height_above_surface_m, start.slope)) return missed(why);
+  const bool above = start.height_above_surface_m > 0.0;
   const Ray ray(q, d, fixed_height_m, surface_);
   // From above the first crossing descends, from below it ascends.
   auto rightWay = [above](const RaySample& s) { return above ? s.slope < 0.0 : s.slope > 0.0; };
   if (const auto t0 = ray.inflatedEllipsoidCrossing(start.surface_height_m)) {
-    const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
-    if (ellipsoid_itself) {
+    if (bareEllipsoid(fixed_height_m)) {
       // The surface is the ellipsoid itself (h_s = 0 everywhere): the near root is the answer.
       const auto s = ray.onEllipsoid(*t0);
       if (s && rightWay(*s)) return hitAt(*s, d);
@@ -392,14 +400,11 @@ double sectionCurvature(const GeodeticFrame& frame, const Eigen::Vector3d& d) {
 
 Intersection Geolocator::intersectArc(const Eigen::Vector3d& q, const Eigen::Vector3d& d,
                                       std::optional<double> fixed_height_m, const RayStart& start) const {
+  // (The arc bends down: a ray that starts level or rising meets the sea only in a duct,
+  // hundreds of kilometres out, past anything a pod resolves.)
   const double f0 = start.height_above_surface_m;
-  if (!std::isfinite(f0)) return missed("surface height undefined at the platform");
-  if (std::abs(f0) < 1e-3) return missed("platform is on the surface");
+  if (const char* why = startProblem(f0, start.slope)) return missed(why);
   const bool above = f0 > 0.0;
-  // The arc bends down: a ray that starts level or rising meets the sea only in a duct,
-  // hundreds of kilometres out, past anything a pod resolves.
-  if (above && start.slope >= 0.0) return missed("line of sight does not descend to the surface");
-  if (!above && start.slope <= 0.0) return missed("line of sight does not rise to the surface above the platform");
   const SightArc arc = sightArc(q, d, start.frame.ecef_from_enu.col(2), refraction_k_);
   const Ray ray(q, d, fixed_height_m, surface_, &arc);
   auto rightWay = [above](const RaySample& s) { return above ? s.slope < 0.0 : s.slope > 0.0; };
@@ -413,8 +418,7 @@ Intersection Geolocator::intersectArc(const Eigen::Vector3d& q, const Eigen::Vec
     // from the answer on a geoid.
     const auto on_quadric = above ? ray.arcEllipsoidCrossing(start.surface_height_m, *s0) : std::nullopt;
     if (on_quadric) s0 = on_quadric;
-    const bool ellipsoid_itself = fixed_height_m ? *fixed_height_m == 0.0 : surface_.isEllipsoid() && surface_.offset() == 0.0;
-    if (on_quadric && ellipsoid_itself) {
+    if (on_quadric && bareEllipsoid(fixed_height_m)) {
       const auto s = ray.onEllipsoid(*s0);
       if (s && rightWay(*s)) return hitAt(*s, arc.tangent(s->t));
     }

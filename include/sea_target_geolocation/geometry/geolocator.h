@@ -204,6 +204,8 @@ class Geolocator {
   };
   Intersection intersectFrom(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                              std::optional<double> fixed_height_m, const RayStart& start) const;
+  /// The surface is the bare ellipsoid (h_s = 0 everywhere): crossings in closed form.
+  bool bareEllipsoid(std::optional<double> fixed_height_m) const;
   /// The same along a refracted line of sight (atmosphere.refraction_k ≠ 0).
   Intersection intersectArc(const Eigen::Vector3d& ecef, const Eigen::Vector3d& direction_ecef,
                             std::optional<double> fixed_height_m, const RayStart& start) const;
