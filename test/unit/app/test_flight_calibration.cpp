@@ -1,0 +1,112 @@
+// Calibration from the flight itself: latencies and installation from an orbit over
+// drifting targets, a staring hover refused term by term, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "sea_target_geolocation/estimation/flight_calibration.h"
+#include "sea_target_geolocation/io/geoid_files.h"
+#include "sea_target_geolocation/io/scenario.h"
+#include "support.h"
+
+namespace sea_target_geolocation {
+namespace {
+
+/// drifting_search's orbit (its wobble, the pod tracking one target while the others
+/// pass through the image) with 30 ms INS and 10 ms pod latency, a (0.3°, 0.1°, −0.1°)
+/// installation error and no INS attitude bias; @p hover: a staring hover instead.
+Simulation flight(double duration_s, bool hover) {
+  Scenario s = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/drifting_search.yaml");
+  s.duration_s = duration_s;
+  s.heading.bias_deg = s.pitch.bias_deg = s.roll.bias_deg = 0.0;
+  s.ins_latency_s = 0.030;
+  s.pod_latency_s = 0.010;
+  s.install_misalignment_deg = {0.3, 0.1, -0.1};
+  if (hover) {
+    s.path = "hover";
+    s.wobble_heading_deg = s.wobble_pitch_deg = s.wobble_roll_deg = 0.0;
+  }
+  return simulate(s);
+}
+
+/// What the processing is told: the nominal installation, no latency compensation.
+Config uncompensated(const Simulation& sim) {
+  Config c = sim.config;
+  c.time_matching.ins_offset_s = 0.0;
+  c.time_matching.pod_offset_s = 0.0;
+  return c;
+}
+
+// The goals: each latency to 2 ms (a tenth of the 50 Hz sample period), each angle to
+// 0.01°, with σ that cover the error (3σ here, one flight).
+TEST(FlightCalibration, LatenciesAndInstallationFromAnOrbit) {
+  const Simulation sim = flight(180.0, false);
+  const Config config = uncompensated(sim);
+  const FlightCalibration c = calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
+  const double truth[kFlightTerms] = {-0.030, -0.010, 180.3, 0.1, -0.1};
+  const double goal[kFlightTerms] = {0.002, 0.002, 0.01, 0.01, 0.01};
+  for (int k = 0; k < kFlightTerms; ++k) {
+    EXPECT_TRUE(c.determined[k]) << flightTermName(k) << ": " << c.why_not[k];
+    EXPECT_NEAR(c.value[k], truth[k], goal[k]) << flightTermName(k) << " σ " << c.sigma[k];
+    EXPECT_LT(std::abs(c.value[k] - truth[k]), 3.0 * c.sigma[k] + 1e-9) << flightTermName(k) << " σ " << c.sigma[k];
+  }
+  ASSERT_FALSE(c.targets.empty());
+  for (const FlightTargetFit& t : c.targets) EXPECT_LT(t.rms_after_m, t.rms_before_m) << "target " << t.id;
+}
+
+// A hover with the pod staring at still targets: nothing turns, so a latency cannot be
+// told from anything; refused with the reason and the manoeuvre.
+TEST(FlightCalibration, AStaringHoverDoesNotDetermineTheLatencies) {
+  const Simulation sim = flight(60.0, true);
+  const Config config = uncompensated(sim);
+  const FlightCalibration c = calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
+  EXPECT_FALSE(c.determined[kTermInsOffset]);
+  EXPECT_FALSE(c.determined[kTermPodOffset]);
+  EXPECT_FALSE(c.allDetermined());
+  EXPECT_NE(c.why_not[kTermPodOffset].find("slew"), std::string::npos) << c.why_not[kTermPodOffset];
+  // What is not determined is not applied.
+  const Config applied = withFlightCalibration(config, c);
+  EXPECT_EQ(applied.time_matching.pod_offset_s, config.time_matching.pod_offset_s);
+}
+
+TEST(FlightCalibration, BadInputIsARefusalNamingWhatIsMissing) {
+  const Simulation sim = flight(20.0, false);
+  const Config config = uncompensated(sim);
+  const RecordedStreams streams = test::streamsOf(sim);
+  const GeoidGrids grids = loadGeoidGrids(config);
+  EXPECT_THROW(calibrateFromFlight(config, grids, streams, {sim.detections.front()}), std::invalid_argument);
+  std::vector<Detection> anonymous = sim.detections;
+  for (Detection& d : anonymous) d.target_id = kNoDetectorId;
+  try {
+    calibrateFromFlight(config, grids, streams, anonymous);
+    ADD_FAILURE() << "detections without ids were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("no ids"), std::string::npos) << e.what();
+  }
+  // Every target seen in a few images only.
+  std::vector<Detection> few(sim.detections.begin(), sim.detections.begin() + 20);
+  EXPECT_THROW(calibrateFromFlight(config, grids, streams, few), std::invalid_argument);
+  // No pose for any detection: streams that end before the detections begin.
+  RecordedStreams early = streams;
+  early.ins.resize(10);
+  early.pod.resize(10);
+  EXPECT_THROW(calibrateFromFlight(config, grids, early, sim.detections), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
+namespace sea_target_geolocation { namespace {
+TEST(FlightCalibrationDebug, Print) {
+  for (bool hover : {false, true}) {
+    Scenario s = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/drifting_search.yaml");
+    s.duration_s = 300; s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{}; s.position_sigma_m = s.height_sigma_m = 0; s.pixel_sigma_px = hover ? 1.0 : 0.0;
+    s.ins_latency_s = 0.030; s.pod_latency_s = 0.010; s.install_misalignment_deg = {0.3, 0.1, -0.1};
+    const Simulation sim = simulate(s);
+    const Config config = uncompensated(sim);
+    const FlightCalibration c = calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
+    for (int k = 0; k < kFlightTerms; ++k) printf("%s %s %.5f σ %.5f det %d\n", hover ? "hover" : "orbit", flightTermName(k), c.value[k], c.sigma[k], (int)c.determined[k]);
+    std::cout << c.correlation << "\n" << "nrms " << c.normalised_rms << " used " << c.detections_used << " outliers " << c.outliers << "\n";
+  }
+}
+}}
