@@ -13,12 +13,17 @@
 namespace sea_target_geolocation {
 namespace {
 
-/// drifting_search's orbit (its wobble, the pod tracking one target while the others
-/// pass through the image) with 30 ms INS and 10 ms pod latency, a (0.3°, 0.1°, −0.1°)
-/// installation error and no INS attitude bias; @p hover: a staring hover instead.
-Simulation flight(double duration_s, bool hover) {
+/// drifting_search's orbit (its wobble; the pod slewing ±15° at 10°/s across the
+/// targets) with 30 ms INS and 10 ms pod latency, a (0.3°, 0.1°, −0.1°) installation
+/// error and no INS attitude bias; @p hover: a hover with the pod staring instead.
+Simulation flight(double duration_s, bool hover, bool slews = true) {
   Scenario s = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/drifting_search.yaml");
   s.duration_s = duration_s;
+  if (slews && !hover) {
+    s.pod_mode = "scan";
+    s.scan_rate_dps = 10.0;
+    s.scan_half_width_deg = 15.0;
+  }
   s.heading.bias_deg = s.pitch.bias_deg = s.roll.bias_deg = 0.0;
   s.ins_latency_s = 0.030;
   s.pod_latency_s = 0.010;
@@ -70,6 +75,28 @@ TEST(FlightCalibration, AStaringHoverDoesNotDetermineTheLatencies) {
   EXPECT_EQ(applied.time_matching.pod_offset_s, config.time_matching.pod_offset_s);
 }
 
+// drifting_search as it is: the pod holds target 1 at the image centre, so the whole
+// geometry at t − d is nearly as consistent as at t and a latency common to both
+// streams is seen only through the image's turn about its axis. Their difference is
+// determined (the wobble: the INS turns, the pod turns back); their sum is refused,
+// not guessed, and what was estimated stays within its σ.
+TEST(FlightCalibration, APodHoldingItsTargetDoesNotDetermineACommonLatency) {
+  const Simulation sim = flight(180.0, false, false);
+  const Config config = uncompensated(sim);
+  const FlightCalibration c = calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
+  EXPECT_FALSE(c.determined[kTermInsOffset]);
+  EXPECT_FALSE(c.determined[kTermPodOffset]);
+  EXPECT_GT(std::abs(c.correlation(kTermInsOffset, kTermPodOffset)), 0.98);
+  EXPECT_NE(c.why_not[kTermInsOffset].find("correlated"), std::string::npos) << c.why_not[kTermInsOffset];
+  EXPECT_LT(std::abs(c.value[kTermInsOffset] + 0.030), 3.0 * c.sigma[kTermInsOffset]);
+  // The difference of the two, from the same fit: 20 ms to 2 ms.
+  const double sd = std::sqrt(c.sigma[0] * c.sigma[0] + c.sigma[1] * c.sigma[1] -
+                              2.0 * c.correlation(0, 1) * c.sigma[0] * c.sigma[1]);
+  EXPECT_NEAR(c.value[kTermInsOffset] - c.value[kTermPodOffset], -0.020, 0.002) << "σ " << sd;
+  EXPECT_LT(sd, 0.002);
+  for (int k = kTermInstallHeading; k < kFlightTerms; ++k) EXPECT_TRUE(c.determined[k]) << c.why_not[k];
+}
+
 TEST(FlightCalibration, BadInputIsARefusalNamingWhatIsMissing) {
   const Simulation sim = flight(20.0, false);
   const Config config = uncompensated(sim);
@@ -96,17 +123,3 @@ TEST(FlightCalibration, BadInputIsARefusalNamingWhatIsMissing) {
 
 }  // namespace
 }  // namespace sea_target_geolocation
-namespace sea_target_geolocation { namespace {
-TEST(FlightCalibrationDebug, Print) {
-  for (bool hover : {false, true}) {
-    Scenario s = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/drifting_search.yaml");
-    s.duration_s = 300; s.heading = s.pitch = s.roll = s.pan = s.tilt = AngleNoise{}; s.position_sigma_m = s.height_sigma_m = 0; s.pixel_sigma_px = hover ? 1.0 : 0.0;
-    s.ins_latency_s = 0.030; s.pod_latency_s = 0.010; s.install_misalignment_deg = {0.3, 0.1, -0.1};
-    const Simulation sim = simulate(s);
-    const Config config = uncompensated(sim);
-    const FlightCalibration c = calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
-    for (int k = 0; k < kFlightTerms; ++k) printf("%s %s %.5f σ %.5f det %d\n", hover ? "hover" : "orbit", flightTermName(k), c.value[k], c.sigma[k], (int)c.determined[k]);
-    std::cout << c.correlation << "\n" << "nrms " << c.normalised_rms << " used " << c.detections_used << " outliers " << c.outliers << "\n";
-  }
-}
-}}
