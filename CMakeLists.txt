@@ -197,6 +197,7 @@ add_executable(seageo
   src/cli/seageo.cpp
   src/cli/analyze_command.cpp
   src/cli/calibrate_command.cpp
+  src/cli/calibrate_flight.cpp
   src/cli/convert_command.cpp
   src/cli/locate_command.cpp
   src/cli/point_command.cpp
@@ -230,6 +231,8 @@ seageo_bench(bench_tracker ${PROJECT_NAME}_estimation)
 seageo_bench(bench_refraction ${PROJECT_NAME}_io)
 # (the independent ray trace is the tests': test/unit/ray_trace.h)
 target_include_directories(bench_refraction PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
+seageo_bench(bench_flight_calibration ${PROJECT_NAME}_app)
+target_compile_definitions(bench_flight_calibration PRIVATE SEAGEO_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 seageo_bench(bench_live ${PROJECT_NAME}_ros)
 seageo_bench(bench_soak ${PROJECT_NAME}_ros)
 

@@ -29,6 +29,12 @@ time_matching:
   nearest_window_s: 0.017           # mode nearest: the seed's half image period
   ins_offset_s: 0.0                 # added to INS stamps to put them on the image clock
   pod_offset_s: 0.0
+klv:                                # what --klv applies on top of MISB ST 0601's conventions:
+  heading_deg: 0.0                  # a producer's boresight error (calibrate --from-flight --klv)
+  pitch_deg: 0.0
+  roll_deg: 0.0
+  ins_offset_s: 0.0                 # and its latencies
+  pod_offset_s: 0.0
 filter:                             # adaptive Kalman filter on the line of sight
   enabled: false
   model: constant_rate              # constant_rate | random_walk (the seed's)

@@ -1,6 +1,8 @@
 #include "sea_target_geolocation/app/calibration_points.h"
 
 #include "sea_target_geolocation/estimation/pose_timeline.h"
+#include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 
 namespace sea_target_geolocation {
 
@@ -32,6 +34,36 @@ std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const Reco
     points.push_back(std::move(p));
   }
   return points;
+}
+
+std::vector<Detection> flightDetections(const Config& config, const RecordedStreams& streams, bool by_track,
+                                        std::size_t& unparsed) {
+  std::vector<Detection> out;
+  unparsed = 0;
+  std::vector<std::size_t> index_of(streams.detections.size(), 0);  // record → detection
+  for (std::size_t i = 0; i < streams.detections.size(); ++i) {
+    const DetectionRecord& r = streams.detections[i];
+    if (!r.parsed()) {
+      ++unparsed;
+      continue;
+    }
+    index_of[i] = out.size();
+    out.push_back(r.detection);
+  }
+  if (!by_track) return out;
+  for (Detection& d : out) d.target_id = kNoDetectorId;  // (fed no confirmed track)
+  TrackLog tracks(config.tracking, nullptr);
+  tracks.setTrackIdSink([&out](std::uint64_t seq, std::optional<std::int64_t> id) {
+    if (id) out[seq].target_id = *id;
+  });
+  Config raw = config;
+  raw.filter.enabled = false;  // (as the calibration locates)
+  const DetectionRecord* first = streams.detections.empty() ? nullptr : &streams.detections.front();
+  Pipeline(raw, Model::Iesi).run(streams, nullptr, [&](const DetectionOutcome& o) {
+    if (o.record && o.record->parsed()) tracks.add(o, index_of[static_cast<std::size_t>(o.record - first)]);
+  });
+  tracks.finish();
+  return out;
 }
 
 }  // namespace sea_target_geolocation

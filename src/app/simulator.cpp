@@ -383,9 +383,12 @@ Simulation simulate(const Scenario& s) {
   flight.truth(out.truth);
   quantizeToFiles(out);
   out.config = s.config;
-  // Latency is known to whoever processes the flight: compensate it.
-  out.config.time_matching.ins_offset_s = 0.0 - s.ins_latency_s + 0.0;
-  out.config.time_matching.pod_offset_s = 0.0 - s.pod_latency_s + 0.0;
+  // Latency is known to whoever processes the flight (unless the scenario says it is
+  // not: a flight to calibrate from): compensate it.
+  if (s.latency_known) {
+    out.config.time_matching.ins_offset_s = 0.0 - s.ins_latency_s + 0.0;
+    out.config.time_matching.pod_offset_s = 0.0 - s.pod_latency_s + 0.0;
+  }
   return out;
 }
 

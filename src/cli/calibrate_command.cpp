@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 
+#include "calibrate_flight.h"
 #include "commands.h"
 #include "inputs.h"
 #include "sea_target_geolocation/app/calibration_points.h"
@@ -34,6 +35,8 @@ struct CalibrateOptions {
   std::string on_error = "skip";
   double outlier_threshold = 3.0;
   bool curve = false;
+  bool from_flight = false;
+  FlightOptions flight;  ///< --from-flight's own: --landmarks, --ids, --report
 };
 
 std::vector<CalibrationPoint> readPoints(const CalibrateOptions& o, const Config& config, std::size_t& skipped) {
@@ -226,14 +229,41 @@ Runner addCalibrateCommand(CLI::App& app) {
   cmd->add_option("--points", o->points, "Observations CSV with truth_lat_deg,truth_lon_deg,truth_height_m");
   o->inputs.addOptions(cmd);
   cmd->add_option("--truth", o->truth, "truth.csv of the surveyed targets, with logs: every detection is a point");
-  cmd->add_option("--out", o->out, "install.yaml to write (install: + calibration: blocks)")->required();
+  cmd->add_option("--out", o->out,
+                  "install.yaml to write (install: + calibration: blocks; --from-flight: install:, time_matching: or klv:, "
+                  "and flight_calibration:)")
+      ->required();
   cmd->add_option("--outlier-threshold", o->outlier_threshold, "Reject residuals above this many robust sigmas")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--write-points", o->write_points,
                   "Also write the points used as an observations CSV (inspect, edit, re-run with --points)");
   cmd->add_flag("--curve", o->curve, "Also show the prediction error vs the number of points");
   cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
-  return [o] { return runCalibrate(*o); };
+  CLI::Option* flight =
+      cmd->add_flag("--from-flight", o->from_flight,
+                    "Estimate the stream latencies and the installation from the flight's own detections of still or "
+                    "slowly drifting targets (no surveyed points needed; --truth and --landmarks add known positions)");
+  cmd->add_option("--landmarks", o->flight.landmarks,
+                  "--from-flight: landmarks.csv (" + csvColumnsHelp(csv_schema::kLandmarks) + "): known positions in view")
+      ->needs(flight);
+  cmd->add_option("--ids", o->flight.ids,
+                  "--from-flight: each target's detections by the detector's ids (detector) or by the tracks they fed (track)")
+      ->check(CLI::IsMember({"detector", "track"}))
+      ->needs(flight);
+  cmd->add_option("--report", o->flight.report, "--from-flight: also write the report (markdown) here")->needs(flight);
+  return [o] {
+    if (!o->from_flight) return runCalibrate(*o);
+    if (!o->points.empty() || !o->write_points.empty() || o->curve) {
+      std::cerr << "seageo calibrate: --from-flight takes logs, not --points, --write-points or --curve\n";
+      return kExitUsage;
+    }
+    FlightOptions f = o->flight;
+    f.configs = o->configs;
+    f.inputs = o->inputs;
+    f.truth = o->truth;
+    f.out = o->out;
+    return runCalibrateFromFlight(f);
+  };
 }
 
 }  // namespace sea_target_geolocation::cli

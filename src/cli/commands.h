@@ -17,6 +17,8 @@ namespace sea_target_geolocation::cli {
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;
 constexpr int kExitUsage = 2;
+/// `calibrate --from-flight`: some terms not determined by the flight (the rest written).
+constexpr int kExitUndetermined = 3;
 
 using Runner = std::function<int()>;
 

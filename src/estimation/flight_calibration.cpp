@@ -242,6 +242,7 @@ struct Sample {
   int target = -1;                 ///< its target's index among the free ones; −1: a landmark's
   std::size_t group = 0;           ///< index into the targets reported
   double dt = 0.0;                 ///< from its target's mean time
+  double stamp = 0.0;              ///< its image's
   Eigen::Vector2d known = Eigen::Vector2d::Zero();  ///< a landmark's position at its time
   Eigen::Matrix2d weight = Eigen::Matrix2d::Zero();
   double angular_rate_dps = 0.0, azimuth_deg = 0.0;
@@ -285,6 +286,29 @@ struct Group {
 
 namespace {
 
+/// The target a landmark is: the one of its target_id, else the nearest within
+/// options.landmark_gate_m when no other is within twice its distance; −1: none.
+int landmarkTarget(const Problem& p, const std::vector<Group>& groups, const FlightLandmark& landmark,
+                   const FlightCalibrationOptions& options) {
+  int best = -1;
+  double nearest = INFINITY, second = INFINITY;
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    const Group& g = groups[k];
+    if (g.landmark >= 0) continue;
+    if (landmark.target_id) {
+      if (g.id == *landmark.target_id) return static_cast<int>(k);
+      continue;
+    }
+    const double d = (g.mean - landmarkAt(landmark, p.plane, g.mean_t)).norm();
+    if (d < nearest) {
+      second = nearest, nearest = d, best = static_cast<int>(k);
+    } else {
+      second = std::min(second, d);
+    }
+  }
+  return nearest <= options.landmark_gate_m && second > 2.0 * nearest ? best : -1;
+}
+
 /// The targets (one per detector id) located in enough images, each with its line;
 /// landmarks attached to theirs. Counts what is left out in @p out.
 std::vector<Group> groupsOf(const Problem& p, const std::vector<Eigen::Vector2d>& y, const std::vector<Geolocation>& located,
@@ -315,21 +339,9 @@ std::vector<Group> groupsOf(const Problem& p, const std::vector<Eigen::Vector2d>
     groups.push_back(g);
   }
   for (std::size_t l = 0; l < landmarks.size(); ++l) {
-    int best = -1;
-    double best_d2 = INFINITY;
-    for (std::size_t k = 0; k < groups.size(); ++k) {
-      const Group& g = groups[k];
-      if (g.landmark >= 0) continue;
-      if (landmarks[l].target_id) {
-        if (g.id == *landmarks[l].target_id) best = static_cast<int>(k);
-        continue;
-      }
-      const Eigen::Vector2d d = g.mean - landmarkAt(landmarks[l], p.plane, g.mean_t);
-      const double d2 = d.dot(g.covariance.ldlt().solve(d));
-      if (d2 <= options.landmark_gate && d2 < best_d2) best = static_cast<int>(k), best_d2 = d2;
-    }
-    if (best >= 0) {
-      groups[static_cast<std::size_t>(best)].landmark = static_cast<int>(l);
+    const int at = landmarkTarget(p, groups, landmarks[l], options);
+    if (at >= 0) {
+      groups[static_cast<std::size_t>(at)].landmark = static_cast<int>(l);
     } else {
       out.landmarks_unseen.push_back(landmarks[l].id);
     }
@@ -370,6 +382,7 @@ std::vector<Sample> samplesOf(const Problem& p, const std::vector<Group>& groups
       s.target = target;
       s.group = group;
       s.dt = p.detections[i].stamp - g.mean_t;
+      s.stamp = p.detections[i].stamp;
       if (g.landmark >= 0) s.known = landmarkAt(landmarks[static_cast<std::size_t>(g.landmark)], p.plane, p.detections[i].stamp);
       const Eigen::Matrix2d white = located[i].covariance() - located[i].correlated_covariance;
       s.weight = (white + kSizeFloor_m * kSizeFloor_m * Eigen::Matrix2d::Identity()).inverse();
@@ -432,13 +445,22 @@ Jacobian jacobianAt(const Problem& p, const Theta& t) {
 }
 
 /// The normal equations of one Gauss-Newton step over the terms and the targets'
-/// positions and drifts: H·δ = −g, and the weighted sum of squares.
+/// positions and drifts: H·δ = −g, and the weighted sum of squares. And the gradient's
+/// scatter over stretches of kClusterLength_s, Σ g_c g_cᵀ, for the σ (robustCovariance).
 struct Normal {
   Eigen::MatrixXd h;
   Eigen::VectorXd g;
+  Eigen::MatrixXd scatter;
   double sum = 0.0;
   std::size_t count = 0;
 };
+
+// The detections of one image share its pose's white noise, and neighbouring images
+// share samples (the interpolation, the rates' ±0.5 s fits): their residuals are
+// correlated over about a second. The σ come from the gradient's scatter over 2 s
+// stretches (the cluster-robust "sandwich" covariance), which counts what they share
+// once, whatever its model.
+constexpr double kClusterLength_s = 2.0;
 
 Normal normalEquations(const std::vector<Sample>& samples, const std::vector<Eigen::Vector2d>& y, const Jacobian& dy,
                        const Eigen::VectorXd& x) {
@@ -446,6 +468,9 @@ Normal normalEquations(const std::vector<Sample>& samples, const std::vector<Eig
   const Eigen::Index size = x.size();
   n.h = Eigen::MatrixXd::Zero(size, size);
   n.g = Eigen::VectorXd::Zero(size);
+  n.scatter = Eigen::MatrixXd::Zero(size, size);
+  Eigen::VectorXd cluster = Eigen::VectorXd::Zero(size);
+  double cluster_of = NAN;
   Eigen::MatrixXd j(2, size);
   for (const Sample& s : samples) {
     if (!s.inlier || !y[s.detection].allFinite()) continue;
@@ -461,10 +486,19 @@ Normal normalEquations(const std::vector<Sample>& samples, const std::vector<Eig
     }
     const Eigen::Vector2d r = residualOf(s, y, x);
     n.h.noalias() += j.transpose() * s.weight * j;
-    n.g.noalias() += j.transpose() * s.weight * r;
+    const Eigen::VectorXd g = j.transpose() * s.weight * r;
+    n.g += g;
     n.sum += r.dot(s.weight * r);
     ++n.count;
+    const double stretch = std::floor(s.stamp / kClusterLength_s);
+    if (!(stretch == cluster_of)) {
+      n.scatter.noalias() += cluster * cluster.transpose();
+      cluster.setZero();
+      cluster_of = stretch;
+    }
+    cluster += g;
   }
+  n.scatter.noalias() += cluster * cluster.transpose();
   return n;
 }
 
@@ -560,6 +594,24 @@ std::string undetermined(int term, double sigma, const TermMatrix& corr, double 
     default:
       return why + ": the targets were seen from too few directions; fly an orbit around them, or give a landmark";
   }
+}
+
+/// The covariance of the terms and targets: the cluster-robust sandwich H⁻¹(S + P)H⁻¹
+/// (S the gradient's scatter over stretches, P the prior's information, counted as
+/// the pseudo-observation it is), each σ at least the model's (H⁻¹, scaled by the
+/// residuals' scatter when that is above 1), the sandwich's correlations kept.
+Eigen::MatrixXd termCovariance(const Normal& n, double scatter) {
+  const Eigen::MatrixXd h_inverse = n.h.inverse();
+  Eigen::MatrixXd meat = n.scatter;
+  for (int k = 0; k < kFlightTerms; ++k) meat(k, k) += 1.0 / (kPriorSigma[k] * kPriorSigma[k]);
+  Eigen::MatrixXd c = h_inverse * meat * h_inverse;
+  const Eigen::VectorXd model = (h_inverse.diagonal() * std::max(1.0, scatter)).cwiseMax(0.0).cwiseSqrt();
+  const Eigen::VectorXd robust = c.diagonal().cwiseMax(0.0).cwiseSqrt();
+  Eigen::VectorXd scale = Eigen::VectorXd::Ones(c.rows());
+  for (Eigen::Index k = 0; k < c.rows(); ++k) {
+    if (robust[k] > 0.0 && model[k] > robust[k]) scale[k] = model[k] / robust[k];
+  }
+  return scale.asDiagonal() * c * scale.asDiagonal();
 }
 
 /// σ, correlations, the information's spread and which terms are determined.
@@ -693,6 +745,8 @@ FlightCalibration calibrateFromFlight(const Config& config, const GeoidGrids& gr
   const std::vector<Group> groups = groupsOf(p, y0, located, landmarks, options, out);
   int free_targets = 0;
   std::vector<Sample> samples = samplesOf(p, groups, located, landmarks, options, out, free_targets);
+  // (in time order: the σ's stretches are runs of it)
+  std::stable_sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.stamp < b.stamp; });
   refuseUnusable(out, out.targets.size(), options);
   addAngularRates(p, start, samples);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(kFlightTerms + 4 * free_targets);
@@ -709,7 +763,7 @@ FlightCalibration calibrateFromFlight(const Config& config, const GeoidGrids& gr
   const double scatter = fit.normal.sum / dof;  // 1 when the weights are right
   out.normalised_rms = std::sqrt(scatter);
   for (int k = 0; k < kFlightTerms; ++k) out.value[k] = fit.x[k];
-  judge(fit.normal.h.inverse() * std::max(1.0, scatter), options, out);
+  judge(termCovariance(fit.normal, scatter), options, out);
   describeTargets(samples, y0, x_before, y1, fit.x, out);
   out.by_angular_rate_dps = residualBins(samples, y0, x_before, y1, fit.x, {0, 0.5, 1, 2, 5, 10, 20, 1e9},
                                          &Sample::angular_rate_dps);

@@ -227,6 +227,11 @@ const std::vector<Key>& keys() {
     k.push_back(field("time_matching", "nearest_window_s", SEAGEO_AT(time_matching.nearest_window_s), positive));
     k.push_back(field("time_matching", "ins_offset_s", SEAGEO_AT(time_matching.ins_offset_s), anyNumber));
     k.push_back(field("time_matching", "pod_offset_s", SEAGEO_AT(time_matching.pod_offset_s), anyNumber));
+    k.push_back(field("klv", "heading_deg", SEAGEO_AT(klv.heading_deg), anyNumber));
+    k.push_back(field("klv", "pitch_deg", SEAGEO_AT(klv.pitch_deg), anyNumber));
+    k.push_back(field("klv", "roll_deg", SEAGEO_AT(klv.roll_deg), anyNumber));
+    k.push_back(field("klv", "ins_offset_s", SEAGEO_AT(klv.ins_offset_s), anyNumber));
+    k.push_back(field("klv", "pod_offset_s", SEAGEO_AT(klv.pod_offset_s), anyNumber));
     addFilterKeys(k);
     addSigmaKeys(k);
     addTrackingKeys(k);
@@ -253,8 +258,13 @@ void applyConfigNode(Config& c, const YAML::Node& root, const std::string& origi
   for (const auto& [name, handlers] : sections) {
     top[name] = [handlers = handlers](const YAML::Node& n, const Where& w) { walk(n, w, handlers); };
   }
-  // Written by `seageo calibrate`; information for people, not read by the locator.
-  top["calibration"] = [](const YAML::Node&, const Where&) {};
+  // Written by `seageo calibrate` (and `--from-flight`): information for people (σ,
+  // correlations, residuals), not read by the locator; a mapping when given.
+  auto information = [](const YAML::Node& n, const Where& w) {
+    if (!n.IsMap()) strict_yaml::fail(w, "must be a mapping (written by seageo calibrate)");
+  };
+  top["calibration"] = information;
+  top["flight_calibration"] = information;
   if (!root.IsMap()) throw ConfigError(origin + ": expected a mapping at the top level");
   walk(root, Where{origin, "", root.Mark().line}, top);
 }
@@ -351,6 +361,86 @@ std::string calibrationYaml(const CalibrationResult& r, std::size_t points_given
   }
   y << YAML::EndSeq;
   y << YAML::EndMap;
+  y << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+namespace {
+
+/// `key: value` of the terms in [from, to) that @p c determined.
+void determinedTerms(YAML::Emitter& y, const FlightCalibration& c, int from, int to, const char* const* keys) {
+  for (int k = from; k < to; ++k) {
+    if (c.determined[k]) y << YAML::Key << keys[k - from] << YAML::Value << c.value[k];
+  }
+}
+
+bool anyOf(const FlightCalibration& c, int from, int to) {
+  for (int k = from; k < to; ++k) {
+    if (c.determined[k]) return true;
+  }
+  return false;
+}
+
+/// The block for people: each term's estimate, σ, whether written, why not; the
+/// correlations; the counts.
+void flightInformation(YAML::Emitter& y, const FlightCalibration& c) {
+  y << YAML::Key << "flight_calibration" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "terms" << YAML::Value << YAML::BeginMap;
+  for (int k = 0; k < kFlightTerms; ++k) {
+    y << YAML::Key << flightTermName(k) << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "value" << YAML::Value << c.value[k] << YAML::Key << "configured" << YAML::Value << c.start[k];
+    y << YAML::Key << "sigma" << YAML::Value << c.sigma[k] << YAML::Key << "determined" << YAML::Value << c.determined[k];
+    if (!c.determined[k]) y << YAML::Key << "why_not" << YAML::Value << c.why_not[k];
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+  y << YAML::Key << "correlation" << YAML::Value << YAML::BeginSeq;
+  for (int k = 0; k < kFlightTerms; ++k) {
+    y << YAML::Flow << YAML::BeginSeq;
+    for (int l = 0; l < kFlightTerms; ++l) y << c.correlation(k, l);
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndSeq;
+  y << YAML::Key << "information_condition" << YAML::Value << c.information_max / std::max(c.information_min, 1e-300);
+  y << YAML::Key << "detections" << YAML::Value << c.detections << YAML::Key << "used" << YAML::Value << c.detections_used;
+  y << YAML::Key << "outliers" << YAML::Value << c.outliers << YAML::Key << "during_abrupt_motion" << YAML::Value
+    << c.during_abrupt_motion;
+  y << YAML::Key << "targets" << YAML::Value << c.targets.size() << YAML::Key << "normalised_rms" << YAML::Value
+    << c.normalised_rms;
+  y << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string flightCalibrationYaml(const FlightCalibration& c, bool klv) {
+  static const char* const kInstall[] = {"heading_deg", "pitch_deg", "roll_deg"};
+  static const char* const kOffsets[] = {"ins_offset_s", "pod_offset_s"};
+  YAML::Emitter y;
+  y.SetDoublePrecision(15);
+  y << YAML::Comment("Written by seageo calibrate --from-flight. Apply with --config base.yaml --config this.yaml.");
+  y << YAML::BeginMap;
+  const bool all_angles = c.determined[kTermInstallHeading] && c.determined[kTermInstallPitch] && c.determined[kTermInstallRoll];
+  if (klv && (anyOf(c, 0, kFlightTerms))) {
+    y << YAML::Key << "klv" << YAML::Value << YAML::BeginMap;
+    determinedTerms(y, c, kTermInstallHeading, kFlightTerms, kInstall);
+    determinedTerms(y, c, kTermInsOffset, kTermInstallHeading, kOffsets);
+    y << YAML::EndMap;
+  }
+  if ((!klv && anyOf(c, kTermInstallHeading, kFlightTerms)) || all_angles) {
+    y << YAML::Key << "install" << YAML::Value << YAML::BeginMap;
+    if (!klv) determinedTerms(y, c, kTermInstallHeading, kFlightTerms, kInstall);
+    if (all_angles) {
+      y << YAML::Key << "sigma_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq << c.sigma[kTermInstallHeading]
+        << c.sigma[kTermInstallPitch] << c.sigma[kTermInstallRoll] << YAML::EndSeq;
+    }
+    y << YAML::EndMap;
+  }
+  if (!klv && anyOf(c, kTermInsOffset, kTermInstallHeading)) {
+    y << YAML::Key << "time_matching" << YAML::Value << YAML::BeginMap;
+    determinedTerms(y, c, kTermInsOffset, kTermInstallHeading, kOffsets);
+    y << YAML::EndMap;
+  }
+  flightInformation(y, c);
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

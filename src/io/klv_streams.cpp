@@ -16,17 +16,20 @@
 namespace sea_target_geolocation {
 
 void applyKlvConventions(Config& config) {
-  config.install.heading_deg = 0.0;
-  config.install.pitch_deg = 0.0;
-  config.install.roll_deg = 0.0;
+  // The standard's installation is the identity; a producer's boresight error (klv.*,
+  // from a flight calibration) goes on top.
+  config.install.heading_deg = config.klv.heading_deg;
+  config.install.pitch_deg = config.klv.pitch_deg;
+  config.install.roll_deg = config.klv.roll_deg;
   config.pod.pan = -1.0;  // relative azimuth: clockwise
   config.pod.tilt = +1.0;
   config.pod.roll = +1.0;
   config.ins_height_reference = HeightReference::Ellipsoid;
   // A packet's pose belongs to its own time stamp, the video's clock: no stream
   // offsets (those of a configuration describe separate INS and pod logs).
-  config.time_matching.ins_offset_s = 0.0;
-  config.time_matching.pod_offset_s = 0.0;
+  // (klv.*: a producer's latencies, from a flight calibration; 0 by default)
+  config.time_matching.ins_offset_s = config.klv.ins_offset_s;
+  config.time_matching.pod_offset_s = config.klv.pod_offset_s;
 }
 
 namespace {

@@ -23,4 +23,13 @@ namespace sea_target_geolocation {
 std::vector<CalibrationPoint> pointsFromStreams(const Config& config, const RecordedStreams& streams,
                                                 const TruthTable& truth, std::size_t& skipped);
 
+/**
+ * @brief The parsed detections of @p streams for a flight calibration, each with its
+ * target: the detector's id (@p by_track false), or the confirmed track it fed as
+ * `process` tracks them with @p config (kNoDetectorId: none) — for detectors whose ids
+ * do not last. Counts the unparsed rows in @p unparsed.
+ */
+std::vector<Detection> flightDetections(const Config& config, const RecordedStreams& streams, bool by_track,
+                                        std::size_t& unparsed);
+
 }  // namespace sea_target_geolocation

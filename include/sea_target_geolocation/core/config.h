@@ -68,6 +68,14 @@ struct AtmosphereConfig {
   double refraction_k = 0.13;
 };
 
+/// What `--klv` applies on top of MISB ST 0601's conventions (installation identity, no
+/// stream offsets): a producer's boresight error and latencies, as `seageo calibrate
+/// --from-flight --klv` finds them.
+struct KlvConfig {
+  double heading_deg = 0.0, pitch_deg = 0.0, roll_deg = 0.0;  ///< the installation under --klv
+  double ins_offset_s = 0.0, pod_offset_s = 0.0;              ///< the stream offsets under --klv
+};
+
 enum class HeightReference { Ellipsoid, Msl };
 
 /// `interpolate` (docs/cli.md) or `nearest` (the seed's rule).
@@ -196,6 +204,7 @@ struct Config {
   /// The geoid that converts `msl` INS heights, whatever the surface model (docs/frames.md).
   std::string ins_geoid = "egm96";
   TimeMatchingConfig time_matching;
+  KlvConfig klv;
   FilterConfig filter;
   SigmaConfig sigmas;
   TrackingConfig tracking;

@@ -54,8 +54,10 @@ struct FlightCalibrationOptions {
   /// A target drifting faster than this (m/s, its detections' fitted drift) is left out:
   /// a boat under way turns and speeds up, and its course would be taken for a latency.
   double max_drift_mps = 3.0;
-  /// χ²₂ gate for a landmark without target_id against a target's mean position (99.9 %).
-  double landmark_gate = 13.8;
+  /// A landmark without target_id is the target nearest to it within this (m), when no
+  /// other is within twice that target's distance. In metres, not σ: the configured σ
+  /// are what is being checked (a 0.3° installation error is 8 m at 1.5 km).
+  double landmark_gate_m = 50.0;
 };
 
 /// How a target's detections scatter about its fitted drift, before and after.

@@ -11,6 +11,7 @@
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/estimation/calibration.h"
+#include "sea_target_geolocation/estimation/flight_calibration.h"
 
 namespace sea_target_geolocation {
 
@@ -35,5 +36,12 @@ Config loadConfig(const std::vector<std::string>& paths);
 /// The file `seageo calibrate` writes: `install:` (angles and sigma_deg) and a
 /// `calibration:` block of information that the locator does not read.
 std::string calibrationYaml(const CalibrationResult& result, std::size_t points_given);
+
+/// The overlay `seageo calibrate --from-flight` writes (docs/cli.md): the determined
+/// terms as `install:` and `time_matching:` keys — or, for a KLV flight (@p klv), as
+/// `klv:` keys, which `--klv` applies on top of ST 0601's conventions — and the block
+/// `flight_calibration:` (every term's value, σ, whether determined and why not, the
+/// correlations, the counts), information for people.
+std::string flightCalibrationYaml(const FlightCalibration& c, bool klv);
 
 }  // namespace sea_target_geolocation

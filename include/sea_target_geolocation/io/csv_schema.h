@@ -75,6 +75,17 @@ constexpr CsvSchema<5> kTruth{{{"stamp", precision::kStamp, false},
                                {"lon_deg", precision::kLatLon, true},
                                {"height_m", precision::kHeight, true}}};
 
+/// landmarks.csv (`calibrate --from-flight --landmarks`): known positions, one row per
+/// still landmark or rows with stamps for a moving one (an AIS-reported vessel); the
+/// detector id (or track id) that sees it, else the nearest target in its gate.
+enum Landmarks : std::size_t { kLmId, kLmLat, kLmLon, kLmHeight, kLmStamp, kLmTarget };
+constexpr CsvSchema<6> kLandmarks{{{"id", precision::kInteger, true},
+                                   {"lat_deg", precision::kLatLon, true},
+                                   {"lon_deg", precision::kLatLon, true},
+                                   {"height_m", precision::kHeight, true},
+                                   {"stamp", precision::kStamp, false},
+                                   {"target_id", precision::kInteger, false}}};
+
 /// truth_detections.csv: which truth target (or clutter: empty) each detection is.
 enum TruthDetections : std::size_t { kTdFrame, kTdTarget, kTdObject };
 constexpr CsvSchema<3> kTruthDetections{{{"frame", precision::kInteger, true},

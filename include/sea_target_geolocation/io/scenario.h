@@ -69,6 +69,9 @@ struct Scenario {
   std::array<double, 3> install_misalignment_deg{0, 0, 0};
   double ins_latency_s = 0.0;      ///< INS stamps are late by this much
   double pod_latency_s = 0.0;
+  /// Whether config.yaml compensates the latencies (time_matching offsets = −latency);
+  /// false: it keeps the configuration's offsets, for flights to calibrate from.
+  bool latency_known = true;
   double ins_dropout = 0.0;        ///< probability a sample is lost
   double pod_dropout = 0.0;
   double detection_dropout = 0.0;

@@ -97,6 +97,72 @@ TEST(FlightCalibration, APodHoldingItsTargetDoesNotDetermineACommonLatency) {
   for (int k = kTermInstallHeading; k < kFlightTerms; ++k) EXPECT_TRUE(c.determined[k]) << c.why_not[k];
 }
 
+/// Target @p id of @p sim as a landmark: its truth at each second (a moving one reports
+/// where it is, as AIS does), bound to its detector id when @p bound.
+FlightLandmark landmarkOf(const Simulation& sim, std::int64_t id, bool bound, bool still) {
+  FlightLandmark l;
+  l.id = "buoy " + std::to_string(id);
+  if (bound) l.target_id = id;
+  const double t0 = sim.detections.front().stamp, t1 = sim.detections.back().stamp;
+  for (double t = t0; t <= t1 + 1.0; t += 1.0) {
+    const auto p = sim.truth.at(id, std::min(t, t1));
+    if (!p) continue;
+    FlightLandmark::Fix f;
+    if (!still) f.stamp = t;
+    f.lat_deg = p->lat_deg, f.lon_deg = p->lon_deg, f.height_m = p->height_m;
+    l.fixes.push_back(f);
+    if (still) break;
+  }
+  return l;
+}
+
+// A hover with the pod staring: every target is seen from one direction, so the
+// installation only moves the targets, which are free. One landmark pins two angles
+// (its position is two numbers); two landmarks in different parts of the image pin all
+// three: a buoy whose position is known (found by its gate, no id given) and a vessel
+// that reports its track (bound to its id, as an AIS target would be).
+TEST(FlightCalibration, LandmarksDetermineWhatAHoverCannot) {
+  const Simulation sim = flight(60.0, true);
+  const Config config = uncompensated(sim);
+  const GeoidGrids grids = loadGeoidGrids(config);
+  const RecordedStreams streams = test::streamsOf(sim);
+  const FlightCalibration alone = calibrateFromFlight(config, grids, streams, sim.detections);
+  EXPECT_FALSE(alone.determined[kTermInstallHeading]);
+  EXPECT_NE(alone.why_not[kTermInstallHeading].find("landmark"), std::string::npos) << alone.why_not[kTermInstallHeading];
+  // target 1 is still at the image centre; target 5 drifts at 1 m/s off it
+  const FlightCalibration c = calibrateFromFlight(config, grids, streams, sim.detections,
+                                                  {landmarkOf(sim, 1, false, true), landmarkOf(sim, 5, true, false)});
+  ASSERT_TRUE(c.landmarks_unseen.empty());
+  const double truth[kFlightTerms] = {0, 0, 180.3, 0.1, -0.1};
+  for (int k = kTermInstallHeading; k < kFlightTerms; ++k) {
+    EXPECT_TRUE(c.determined[k]) << c.why_not[k];
+    // 0.01°: the goal; 3σ: the σ covers the error
+    EXPECT_NEAR(c.value[k], truth[k], 0.01) << flightTermName(k) << " σ " << c.sigma[k];
+    EXPECT_LT(std::abs(c.value[k] - truth[k]), 3.0 * c.sigma[k]) << flightTermName(k) << " σ " << c.sigma[k];
+  }
+  // A landmark nowhere near any target is not used, and said.
+  FlightLandmark far = landmarkOf(sim, 1, false, true);
+  far.fixes.front().lat_deg += 0.05;  // 5.5 km north
+  const FlightCalibration unseen = calibrateFromFlight(config, grids, streams, sim.detections, {far});
+  ASSERT_EQ(unseen.landmarks_unseen.size(), 1u);
+  EXPECT_FALSE(unseen.determined[kTermInstallHeading]);
+}
+
+// Boats under way: their course would be taken for a latency; refused, saying so.
+TEST(FlightCalibration, TargetsMovingFastAreRefused) {
+  Scenario s = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/calibration_orbit.yaml");
+  s.duration_s = 30.0;
+  for (SimTarget& t : s.targets) t.velocity_east_mps = 8.0;
+  const Simulation sim = simulate(s);
+  const Config config = uncompensated(sim);
+  try {
+    calibrateFromFlight(config, loadGeoidGrids(config), test::streamsOf(sim), sim.detections);
+    ADD_FAILURE() << "fast targets were accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("moving faster"), std::string::npos) << e.what();
+  }
+}
+
 TEST(FlightCalibration, BadInputIsARefusalNamingWhatIsMissing) {
   const Simulation sim = flight(20.0, false);
   const Config config = uncompensated(sim);

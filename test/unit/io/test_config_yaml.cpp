@@ -5,6 +5,7 @@
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/io/klv_streams.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -189,6 +190,39 @@ TEST(Config, ValuesNoCameraCanHaveAreRefusedNamingTheKey) {
     EXPECT_NE(what.find(full + ":2: key 'camera.principal_point_px': (1279.5, 1023.5) px is outside the 640x512 image"),
               std::string::npos) << what;
   }
+}
+
+// The overlay of calibrate --from-flight: only the determined terms are keys; the
+// information block is accepted and read as nothing; on a KLV flight the terms are
+// klv.* keys, which --klv applies on top of the standard's conventions.
+TEST(Config, AFlightCalibrationOverlayAppliesItsDeterminedTermsOnly) {
+  FlightCalibration c;
+  c.value = {-0.031, -0.009, 180.3, 0.1, -0.1};
+  c.start = {0, 0, 180, 0, 0};
+  c.sigma = {0.0005, 0.00004, 0.001, 0.003, 0.0005};
+  c.determined = {false, true, true, true, true};
+  c.why_not[kTermInsOffset] = "time_matching.ins_offset_s: 1σ 13 ms";
+  Config base;
+  base.time_matching.ins_offset_s = 0.002;
+  Config applied = base;
+  applyConfigText(applied, flightCalibrationYaml(c, false), "overlay.yaml");
+  EXPECT_EQ(applied.time_matching.ins_offset_s, 0.002);  // not determined: as it was
+  EXPECT_DOUBLE_EQ(applied.time_matching.pod_offset_s, -0.009);
+  EXPECT_DOUBLE_EQ(applied.install.heading_deg, 180.3);
+  ASSERT_TRUE(applied.install.sigma_deg.has_value());
+  EXPECT_DOUBLE_EQ((*applied.install.sigma_deg)[1], 0.003);
+  EXPECT_EQ(applied.klv.heading_deg, 0.0);
+  // KLV: the terms go under klv:, and --klv's conventions take them.
+  Config klv = base;
+  applyConfigText(klv, flightCalibrationYaml(c, true), "overlay.yaml");
+  EXPECT_EQ(klv.install.heading_deg, base.install.heading_deg);
+  EXPECT_DOUBLE_EQ(klv.klv.heading_deg, 180.3);
+  applyKlvConventions(klv);
+  EXPECT_DOUBLE_EQ(klv.install.heading_deg, 180.3);
+  EXPECT_DOUBLE_EQ(klv.time_matching.pod_offset_s, -0.009);
+  EXPECT_EQ(klv.time_matching.ins_offset_s, 0.0);
+  // The information block must be a mapping.
+  EXPECT_NE(errorOf("flight_calibration: 3\n").find("flight_calibration"), std::string::npos);
 }
 
 }  // namespace
