@@ -415,7 +415,8 @@ if(BUILD_TESTING)
   add_test(NAME catkin_workspace_build
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900 COST 2000)
-  foreach(script process calibrate analyze faults locate tracks association point klv refraction)
+  foreach(script process calibrate analyze faults locate tracks association point klv refraction
+                 flight_calibration)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

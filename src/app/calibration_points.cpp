@@ -58,9 +58,11 @@ std::vector<Detection> flightDetections(const Config& config, const RecordedStre
   });
   Config raw = config;
   raw.filter.enabled = false;  // (as the calibration locates)
-  const DetectionRecord* first = streams.detections.empty() ? nullptr : &streams.detections.front();
+  // (one outcome per record, in input order)
+  std::size_t record = 0;
   Pipeline(raw, Model::Iesi).run(streams, nullptr, [&](const DetectionOutcome& o) {
-    if (o.record && o.record->parsed()) tracks.add(o, index_of[static_cast<std::size_t>(o.record - first)]);
+    const std::size_t i = record++;
+    if (i < index_of.size() && o.record && o.record->parsed()) tracks.add(o, index_of[i]);
   });
   tracks.finish();
   return out;

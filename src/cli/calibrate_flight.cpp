@@ -2,6 +2,7 @@
 // flight's own detections (the estimator is estimation/flight_calibration.h).
 #include "calibrate_flight.h"
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 
@@ -16,6 +17,10 @@
 namespace sea_target_geolocation::cli {
 
 namespace {
+
+/// `--ids track`: how many times the flight is tracked again with what the previous
+/// round determined.
+constexpr int kTrackRounds = 3;
 
 /// A term's value in its unit for people: latencies in ms, angles in °.
 std::string shown(int term, double v, bool sigma = false) {
@@ -51,11 +56,11 @@ void reportTerms(std::ostream& r, const FlightCalibration& c) {
 
 void reportTargets(std::ostream& r, const FlightCalibration& c) {
   r << "\n## Targets: scatter about each target's drift, before and after\n\n"
-    << "| target | landmark | detections | RMS before m | RMS after m | drift east m/s | drift north m/s |\n"
-    << "|---:|---|---:|---:|---:|---:|---:|\n";
+    << "| target | landmark | detections | RMS before m | RMS after m | normalised RMS | drift east m/s | drift north m/s |\n"
+    << "|---:|---|---:|---:|---:|---:|---:|---:|\n";
   for (const FlightTargetFit& t : c.targets) {
     r << "| " << t.id << " | " << t.landmark << " | " << t.detections << " | " << fixed(t.rms_before_m, 2) << " | "
-      << fixed(t.rms_after_m, 2) << " | " << (t.landmark.empty() ? fixed(t.drift_east_mps, 3) : "") << " | "
+      << fixed(t.rms_after_m, 2) << " | " << fixed(t.normalised_rms, 2) << " | " << (t.landmark.empty() ? fixed(t.drift_east_mps, 3) : "") << " | "
       << (t.landmark.empty() ? fixed(t.drift_north_mps, 3) : "") << " |\n";
   }
   auto bins = [&r](const char* title, const char* unit, const std::vector<FlightResidualBin>& bins) {
@@ -78,8 +83,9 @@ std::string reportOf(const FlightOptions& o, const FlightCalibration& c, std::si
     << c.detections << " detections (" << unparsed << " rows that did not parse), " << c.detections_used
     << " used; " << c.outliers << " outliers, " << c.during_abrupt_motion
     << " during an abrupt change of motion (a slew's start or stop), " << c.without_pose << " without a pose, "
-    << c.without_id << " without an id; " << c.targets.size() << " targets used, " << c.targets_too_short
-    << " seen in too few images, " << c.targets_too_fast << " moving too fast. Normalised residual RMS "
+    << c.without_id << " without an id; " << c.targets.size() - c.targets_mixed << " targets used, " << c.targets_too_short
+    << " seen in too few images, " << c.targets_too_fast << " moving too fast, " << c.targets_mixed
+    << " not one target (their scatter: two targets in one track, or a boat that turned). Normalised residual RMS "
     << fixed(c.normalised_rms, 2) << " (1 when the configured sigmas hold).\n";
   if (!c.landmarks_unseen.empty()) {
     r << "\nLandmarks no target matched:";
@@ -113,8 +119,22 @@ int calibrateAndWrite(const FlightOptions& o, const Config& config) {
       const auto source = input->detections();
       while (const DetectionRecord* d = source->next()) streams.detections.push_back(*d);
     }
-    const std::vector<Detection> detections = flightDetections(config, streams, o.ids == "track", unparsed);
-    c = calibrateFromFlight(config, loadGeoidGrids(config), streams, detections, landmarksOf(o));
+    const GeoidGrids grids = loadGeoidGrids(config);
+    const std::vector<FlightLandmark> landmarks = landmarksOf(o);
+    c = calibrateFromFlight(config, grids, streams, flightDetections(config, streams, o.ids == "track", unparsed),
+                            landmarks);
+    // Tracks made with the terms as configured break and mix where those are far off (a
+    // 30 ms latency in a 10°/s slew is 0.3°, and an installation error moves a target
+    // as the pod turns): tracked again with what was determined, while that grows.
+    for (int round = 0; o.ids == "track" && round < kTrackRounds; ++round) {
+      const auto determined = std::count(c.determined.begin(), c.determined.end(), true);
+      if (determined == 0 || c.allDetermined()) break;
+      const Config better = withFlightCalibration(config, c);
+      FlightCalibration next = calibrateFromFlight(config, grids, streams, flightDetections(better, streams, true, unparsed),
+                                                   landmarks);
+      if (std::count(next.determined.begin(), next.determined.end(), true) < determined) break;
+      c = std::move(next);
+    }
   } catch (const std::exception& e) {
     std::cerr << "seageo calibrate: " << e.what() << "\n";
     return kExitFailure;

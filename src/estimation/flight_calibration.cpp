@@ -60,6 +60,10 @@ constexpr double kRoughFactor = 4.0;
 // directions the flight does not see (their σ then stays near it: not determined).
 // Latencies beyond 0.2 s are a clock's fault, installations beyond 5° a mounting's.
 const Theta kPriorSigma = (Theta() << 0.2, 0.2, 5.0, 5.0, 5.0).finished();
+// The information added to each target's position and drift (1/m², s²/m²): σ 10 km,
+// nothing beside a target's detections, but it keeps a target whose detections were
+// all left out (excludeMixedTargets) from making the normal equations singular.
+constexpr double kTargetDamping = 1e-8;
 // The largest step of one iteration (the linearisation holds over less).
 const Theta kMaxStep = (Theta() << 0.05, 0.05, 1.0, 1.0, 1.0).finished();
 // A detection is not known better than its target's size: a floor on its white σ (m).
@@ -247,6 +251,7 @@ struct Sample {
   Eigen::Matrix2d weight = Eigen::Matrix2d::Zero();
   double angular_rate_dps = 0.0, azimuth_deg = 0.0;
   bool inlier = true;
+  bool mixed = false;  ///< its target is not one target (excludeMixedTargets)
 };
 
 }  // namespace
@@ -473,7 +478,7 @@ Normal normalEquations(const std::vector<Sample>& samples, const std::vector<Eig
   double cluster_of = NAN;
   Eigen::MatrixXd j(2, size);
   for (const Sample& s : samples) {
-    if (!s.inlier || !y[s.detection].allFinite()) continue;
+    if (!s.inlier || s.mixed || !y[s.detection].allFinite()) continue;
     bool finite = true;
     for (int k = 0; k < kFlightTerms; ++k) finite = finite && dy[k][s.detection].allFinite();
     if (!finite) continue;
@@ -519,6 +524,7 @@ Fit gaussNewton(const Problem& p, const std::vector<Sample>& samples, Eigen::Vec
       fit.normal.h(k, k) += w;
       fit.normal.g[k] += w * (x[k] - prior[k]);
     }
+    for (Eigen::Index k = kFlightTerms; k < x.size(); ++k) fit.normal.h(k, k) += kTargetDamping;
     Eigen::VectorXd delta = fit.normal.h.ldlt().solve(-fit.normal.g);
     if (!delta.allFinite()) break;
     const double over = (delta.head<kFlightTerms>().cwiseAbs().array() / kMaxStep.array()).maxCoeff();
@@ -538,7 +544,8 @@ Eigen::VectorXd targetsOnly(const std::vector<Sample>& samples, const std::vecto
   const Normal n = normalEquations(samples, y, zero, x);
   const Eigen::Index m = x.size() - kFlightTerms;
   if (m == 0) return x;
-  const Eigen::VectorXd delta = n.h.bottomRightCorner(m, m).ldlt().solve(-n.g.tail(m));
+  const Eigen::MatrixXd h = n.h.bottomRightCorner(m, m) + kTargetDamping * Eigen::MatrixXd::Identity(m, m);
+  const Eigen::VectorXd delta = h.ldlt().solve(-n.g.tail(m));
   if (delta.allFinite()) x.tail(m) += delta;
   return x;
 }
@@ -549,7 +556,7 @@ std::size_t markOutliers(std::vector<Sample>& samples, const std::vector<Eigen::
                          double bound_sigmas) {
   std::vector<double> chi;
   for (const Sample& s : samples) {
-    if (!y[s.detection].allFinite()) continue;
+    if (s.mixed || !y[s.detection].allFinite()) continue;
     const Eigen::Vector2d r = residualOf(s, y, x);
     chi.push_back(std::sqrt(r.dot(s.weight * r) / 2.0));
   }
@@ -560,11 +567,37 @@ std::size_t markOutliers(std::vector<Sample>& samples, const std::vector<Eigen::
   const double scale = std::max(sorted[sorted.size() / 2] / std::sqrt(std::log(2.0)), 1e-9);
   std::size_t outliers = 0, k = 0;
   for (Sample& s : samples) {
-    if (!y[s.detection].allFinite()) continue;
+    if (s.mixed || !y[s.detection].allFinite()) continue;
     s.inlier = chi[k++] <= bound_sigmas * scale;
     outliers += !s.inlier;
   }
   return outliers;
+}
+
+// A target whose detections scatter about its drift this many times more than their σ
+// say (and than the flight's median target) is not one target: a track that took two,
+// or a boat that turned. Where the σ hold, a real target's value is 1 ± 0.03.
+constexpr double kMixedTarget = 1.5;
+
+/// Excludes the samples of free targets that are not one target (kMixedTarget); returns
+/// how many targets.
+std::size_t excludeMixedTargets(std::vector<Sample>& samples, const std::vector<Eigen::Vector2d>& y,
+                                const Eigen::VectorXd& x, std::size_t groups) {
+  std::vector<double> sum(groups, 0.0), n(groups, 0.0);
+  for (const Sample& s : samples) {
+    if (s.target < 0 || !s.inlier || s.mixed || !y[s.detection].allFinite()) continue;
+    const Eigen::Vector2d r = residualOf(s, y, x);
+    sum[s.group] += r.dot(s.weight * r), n[s.group] += 2.0;
+  }
+  std::vector<double> rms;
+  for (std::size_t g = 0; g < groups; ++g) rms.push_back(n[g] > 0.0 ? std::sqrt(sum[g] / n[g]) : 0.0);
+  std::vector<double> sorted = rms;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double bound = kMixedTarget * std::max(1.0, sorted.empty() ? 1.0 : sorted[sorted.size() / 2]);
+  std::size_t mixed = 0;
+  for (std::size_t g = 0; g < groups; ++g) mixed += rms[g] > bound;
+  for (Sample& s : samples) s.mixed = s.mixed || (s.target >= 0 && rms[s.group] > bound);
+  return mixed;
 }
 
 }  // namespace
@@ -604,6 +637,7 @@ Eigen::MatrixXd termCovariance(const Normal& n, double scatter) {
   const Eigen::MatrixXd h_inverse = n.h.inverse();
   Eigen::MatrixXd meat = n.scatter;
   for (int k = 0; k < kFlightTerms; ++k) meat(k, k) += 1.0 / (kPriorSigma[k] * kPriorSigma[k]);
+  for (Eigen::Index k = kFlightTerms; k < meat.rows(); ++k) meat(k, k) += kTargetDamping;
   Eigen::MatrixXd c = h_inverse * meat * h_inverse;
   const Eigen::VectorXd model = (h_inverse.diagonal() * std::max(1.0, scatter)).cwiseMax(0.0).cwiseSqrt();
   const Eigen::VectorXd robust = c.diagonal().cwiseMax(0.0).cwiseSqrt();
@@ -646,7 +680,7 @@ std::vector<FlightResidualBin> residualBins(const std::vector<Sample>& samples, 
   std::vector<FlightResidualBin> bins;
   for (std::size_t b = 0; b + 1 < edges.size(); ++b) bins.push_back({edges[b], edges[b + 1], 0, 0.0, 0.0});
   for (const Sample& s : samples) {
-    if (!s.inlier || !before[s.detection].allFinite() || !after[s.detection].allFinite()) continue;
+    if (!s.inlier || s.mixed || !before[s.detection].allFinite() || !after[s.detection].allFinite()) continue;
     for (FlightResidualBin& bin : bins) {
       if (!(s.*value >= bin.from && s.*value < bin.to)) continue;
       ++bin.count;
@@ -671,15 +705,18 @@ void describeTargets(const std::vector<Sample>& samples, const std::vector<Eigen
       const Eigen::Index at = kFlightTerms + 4 * static_cast<Eigen::Index>(s.target) + 2;
       f.drift_east_mps = x1[at], f.drift_north_mps = x1[at + 1];
     }
-    if (!s.inlier || !y0[s.detection].allFinite() || !y1[s.detection].allFinite()) continue;
+    if (!s.inlier || s.mixed || !y0[s.detection].allFinite() || !y1[s.detection].allFinite()) continue;
     ++f.detections;
     f.rms_before_m += residualOf(s, y0, x0).squaredNorm();
-    f.rms_after_m += residualOf(s, y1, x1).squaredNorm();
+    const Eigen::Vector2d r = residualOf(s, y1, x1);
+    f.rms_after_m += r.squaredNorm();
+    f.normalised_rms += r.dot(s.weight * r);
   }
   for (FlightTargetFit& f : out.targets) {
     if (f.detections == 0) continue;
     f.rms_before_m = std::sqrt(f.rms_before_m / f.detections);
     f.rms_after_m = std::sqrt(f.rms_after_m / f.detections);
+    f.normalised_rms = std::sqrt(f.normalised_rms / (2.0 * f.detections));
   }
 }
 
@@ -753,8 +790,13 @@ FlightCalibration calibrateFromFlight(const Config& config, const GeoidGrids& gr
   x.head<kFlightTerms>() = start;
   const Eigen::VectorXd x_before = targetsOnly(samples, y0, x);
   Fit fit = gaussNewton(p, samples, x_before);
-  for (int round = 0; round < 2; ++round) {
-    out.outliers = markOutliers(samples, positions(p, fit.x.head<kFlightTerms>()), fit.x, options.outlier_sigmas);
+  for (int round = 0; round < 3; ++round) {
+    const auto y = positions(p, fit.x.head<kFlightTerms>());
+    if (round == 2) {
+      out.targets_mixed = excludeMixedTargets(samples, y, fit.x, out.targets.size());
+      if (out.targets_mixed == 0) break;
+    }
+    out.outliers = markOutliers(samples, y, fit.x, options.outlier_sigmas);
     fit = gaussNewton(p, samples, fit.x);
   }
   const auto y1 = positions(p, fit.x.head<kFlightTerms>());

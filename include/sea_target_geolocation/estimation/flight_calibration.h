@@ -67,6 +67,8 @@ struct FlightTargetFit {
   std::size_t detections = 0;
   double rms_before_m = 0.0, rms_after_m = 0.0;
   double drift_east_mps = 0.0, drift_north_mps = 0.0;
+  /// √(rᵀWr / 2n) after: 1 when the detections scatter as their σ say about one drift.
+  double normalised_rms = 0.0;
 };
 
 /// Residual RMS (m) in bins of a quantity, before and after.
@@ -88,6 +90,10 @@ struct FlightCalibration {
   double information_min = 0.0, information_max = 0.0;
   std::size_t detections = 0, detections_used = 0, outliers = 0, without_pose = 0, without_id = 0;
   std::size_t targets_too_short = 0, targets_too_fast = 0;  ///< targets left out, and why
+  /// Targets left out because their detections do not scatter about one drift as their
+  /// σ say (1.5 times more, and than the median target): two targets in one track, or
+  /// a boat that turned.
+  std::size_t targets_mixed = 0;
   /// Detections left out because a stream's motion changed abruptly at their time (a
   /// slew's start or stop: its smoothed rate is not its motion there).
   std::size_t during_abrupt_motion = 0;
