@@ -4,16 +4,20 @@
 // (0.3°, 0.1°, −0.1°) installation error. Per term: the error's mean, RMS and largest,
 // the mean σ, the share within 2σ; the NEES of the five terms together (mean 5 when
 // the σ and correlations hold); how often each term was written. Then flights that must
-// be refused: a staring hover, and drifting_search's pod holding its target.
+// be refused: a staring hover, and drifting_search's pod holding its target. Then the
+// health check: an hour of a right configuration, and remounts and a latency change.
 // Usage: bench_flight_calibration [FLIGHTS]   (50)
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "sea_target_geolocation/app/pipeline.h"
 #include "sea_target_geolocation/app/simulator.h"
+#include "sea_target_geolocation/reporting/track_log.h"
 #include "sea_target_geolocation/estimation/flight_calibration.h"
 #include "sea_target_geolocation/io/geoid_files.h"
 #include "sea_target_geolocation/io/scenario.h"
@@ -22,10 +26,12 @@ using namespace sea_target_geolocation;
 
 namespace {
 
-RecordedStreams streamsOf(const Simulation& sim) {
+/// The pose streams of @p sim, and with @p detections its detections as records.
+RecordedStreams streamsOf(const Simulation& sim, bool detections = false) {
   RecordedStreams s;
   s.ins = sim.ins;
   s.pod = sim.pod;
+  for (std::size_t i = 0; detections && i < sim.detections.size(); ++i) s.detections.push_back({sim.detections[i], i, nullptr});
   return s;
 }
 
@@ -106,6 +112,61 @@ void refusedFlights(int flights) {
               flights, hover_refused, holding_refused, holding_covered);
 }
 
+/// The health check over @p s with its configuration right (latencies compensated, the
+/// installation as built before any change).
+TrackLog::HealthLog health(Scenario s) {
+  s.latency_known = true;
+  s.config.install.heading_deg += s.install_misalignment_deg[0];
+  s.config.install.pitch_deg += s.install_misalignment_deg[1];
+  s.config.install.roll_deg += s.install_misalignment_deg[2];
+  const Simulation sim = simulate(s);
+  TrackLog tracks(sim.config.tracking, nullptr);
+  Pipeline(sim.config, Model::Iesi).run(streamsOf(sim, true), nullptr, [&](const DetectionOutcome& o) { tracks.add(o); });
+  tracks.finish();
+  return tracks.health();
+}
+
+void healthFlights(int flights) {
+  std::printf("\nHealth check (`tracking.health_nis_limit` %.1f over %.0f s), the orbit with the pod holding its "
+              "target, the configuration right until the change:\n\n| flight | flights | warned | largest mean NIS | "
+              "time to the first warning after the change (median, largest) |\n|---|---:|---:|---:|---:|\n",
+              Config().tracking.health_nis_limit, Config().tracking.health_window_s);
+  struct Case {
+    const char* name;
+    double duration_s;
+    int axis;           ///< installation axis remounted 0.2° at 240 s; −1: none
+    double pod_latency;  ///< the pod's latency from 240 s (NaN: unchanged)
+  };
+  const Case cases[] = {{"an hour, nothing changes", 3600.0, -1, NAN},
+                        {"0.2° remount in heading at 240 s", 420.0, 0, NAN},
+                        {"0.2° remount in pitch at 240 s", 420.0, 1, NAN},
+                        {"0.2° remount in roll at 240 s", 420.0, 2, NAN},
+                        {"pod latency 10 → 30 ms at 240 s", 420.0, -1, 0.030}};
+  for (const Case& c : cases) {
+    const int n = c.duration_s > 1000.0 ? std::max(1, flights / 10) : flights;
+    int warned = 0;
+    double worst = 0.0;
+    std::vector<double> delays;
+    for (int f = 0; f < n; ++f) {
+      Scenario s = scenario("calibration_orbit.yaml", 4000 + f);
+      s.pod_mode = "track";
+      s.duration_s = c.duration_s;
+      if (c.axis >= 0 || std::isfinite(c.pod_latency)) s.change.at_s = 240.0;
+      if (c.axis >= 0) s.change.install_deg[c.axis] = 0.2;
+      if (std::isfinite(c.pod_latency)) s.change.pod_latency_s = c.pod_latency;
+      const TrackLog::HealthLog h = health(s);
+      warned += h.first_warning.has_value();
+      worst = std::max(worst, h.worst.mean_nis);
+      if (h.first_warning) delays.push_back(*h.first_warning - s.start_stamp - s.change.at_s);
+    }
+    std::sort(delays.begin(), delays.end());
+    const std::string delay = delays.empty() ? std::string("–")
+                                             : std::to_string(static_cast<int>(std::lround(delays[delays.size() / 2]))) +
+                                                   " s, " + std::to_string(static_cast<int>(std::lround(delays.back()))) + " s";
+    std::printf("| %s | %d | %d | %.2f | %s |\n", c.name, n, warned, worst, std::isfinite(c.duration_s) && c.axis < 0 && !std::isfinite(c.pod_latency) ? "–" : delay.c_str());
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -116,5 +177,6 @@ int main(int argc, char** argv) {
   }
   orbitFlights(flights);
   refusedFlights(std::max(1, flights / 5));
+  healthFlights(std::max(1, flights / 5));
   return 0;
 }

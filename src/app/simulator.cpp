@@ -163,6 +163,7 @@ class FlightSimulator {
         surface_(makeGeoidModel(s.config.surface.model), s.config.surface.offset_m),
         truth_config_(asBuilt(s)),
         truth_locator_(truth_config_, loadGeoidGrids(truth_config_)),
+        remounted_config_(asBuilt(s, true)),
         seeder_(s.seed),
         time_rng_(seeder_()),
         drop_rng_(seeder_()),
@@ -175,6 +176,7 @@ class FlightSimulator {
         e_tilt_(s.tilt, seeder_()),
         detector_rng_(seeder_()),
         range_rng_(seeder_()) {
+    if (std::isfinite(s.change.at_s)) remounted_.emplace(remounted_config_, loadGeoidGrids(remounted_config_));
     tracked_ = &s.targets.front();
     for (const auto& t : s.targets) {
       if (t.id == s.track_target) tracked_ = &t;
@@ -192,14 +194,25 @@ class FlightSimulator {
   /// False alarms: Poisson in number, uniform over the image (located like any pixel).
   void addClutter(std::vector<std::pair<Pixel, std::optional<std::int64_t>>>& image);
   /// The installation as built: the nominal one off by the misalignment (the
-  /// processing is told only the nominal one).
-  static Config asBuilt(const Scenario& s) {
+  /// processing is told only the nominal one); @p remounted: after the change.
+  static Config asBuilt(const Scenario& s, bool remounted = false) {
     Config c = s.config;
-    c.install.heading_deg += s.install_misalignment_deg[0];
-    c.install.pitch_deg += s.install_misalignment_deg[1];
-    c.install.roll_deg += s.install_misalignment_deg[2];
+    for (int k = 0; k < 3; ++k) {
+      const double off = s.install_misalignment_deg[k] + (remounted ? s.change.install_deg[k] : 0.0);
+      (k == 0 ? c.install.heading_deg : k == 1 ? c.install.pitch_deg : c.install.roll_deg) += off;
+    }
     c.atmosphere.refraction_k = s.refraction_k;
     return c;
+  }
+  bool changed(double t) const { return t >= s_.change.at_s; }
+  /// The true geometry at time t: before or after the change.
+  const Geolocator& truthAt(double t) const { return changed(t) && remounted_ ? *remounted_ : truth_locator_; }
+  const Config& asBuiltAt(double t) const { return changed(t) ? remounted_config_ : truth_config_; }
+  double insLatency(double t) const {
+    return changed(t) ? s_.change.ins_latency_s.value_or(s_.ins_latency_s) : s_.ins_latency_s;
+  }
+  double podLatency(double t) const {
+    return changed(t) ? s_.change.pod_latency_s.value_or(s_.pod_latency_s) : s_.pod_latency_s;
   }
   GeodeticPoint targetAt(const SimTarget& target, double t) const {
     GeodeticPoint p;
@@ -219,7 +232,8 @@ class FlightSimulator {
   /// The pod's true angles at time t: toward the tracked target, or a scan (a triangle
   /// wave in pan at the scan rate, tilt toward the tracked target).
   PodAngles podAt(const InsPose& platform, double t) const {
-    PodAngles pod = podAnglesToward(truth_config_, platform, directionTo(platform, targetAt(*tracked_, t)), s_.focal_mm);
+    // (a remounted pod still holds its target: its tracker looks at the image)
+    PodAngles pod = podAnglesToward(asBuiltAt(t), platform, directionTo(platform, targetAt(*tracked_, t)), s_.focal_mm);
     // The roll turns the image about the optical axis: the pointing is unchanged.
     pod.roll_deg = s_.gimbal_roll_deg * std::sin(2 * kPi * t / s_.gimbal_roll_period_s);
     if (s_.pod_mode == "track") return pod;
@@ -235,6 +249,8 @@ class FlightSimulator {
   const SurfaceModel surface_;
   const Config truth_config_;
   const Geolocator truth_locator_;
+  const Config remounted_config_;            ///< after the scenario's change
+  std::optional<Geolocator> remounted_;      ///< (only when there is one)
   std::mt19937_64 seeder_;
   std::mt19937_64 time_rng_, drop_rng_, position_rng_, pixel_rng_;
   AngleError e_heading_, e_pitch_, e_roll_, e_pan_, e_tilt_;
@@ -259,7 +275,7 @@ void FlightSimulator::ins(std::vector<InsSample>& out) {
     p.heading_deg = wrapDeg360(p.heading_deg + noise_heading);
     p.pitch_deg += noise_pitch;
     p.roll_deg += noise_roll;
-    out.push_back({s_.start_stamp + t + s_.ins_latency_s, p});
+    out.push_back({s_.start_stamp + t + insLatency(t), p});
   }
 }
 
@@ -270,7 +286,7 @@ void FlightSimulator::pod(std::vector<PodSample>& out) {
     if (u01_(drop_rng_) < s_.pod_dropout) continue;
     pod.pan_deg = wrapDeg180(pod.pan_deg + noise_pan);
     pod.tilt_deg += noise_tilt;
-    out.push_back({s_.start_stamp + t + s_.pod_latency_s, pod});
+    out.push_back({s_.start_stamp + t + podLatency(t), pod});
   }
 }
 
@@ -284,7 +300,8 @@ void FlightSimulator::detections(std::vector<Detection>& out, std::vector<Detect
   std::map<std::int64_t, double> ranges;                               // target → its laser range in this image
   for (double t : sampleTimes(s_.image_hz, s_.duration_s, s_.jitter_s, time_rng_)) {
     const InsPose platform = platformAt(s_, origin_, t);
-    const PoseGeometry pose = truth_locator_.prepare(platform, podAt(platform, t));
+    const Geolocator& truth = truthAt(t);
+    const PoseGeometry pose = truth.prepare(platform, podAt(platform, t));
     ++frame;
     image.clear();
     ranges.clear();
@@ -292,15 +309,15 @@ void FlightSimulator::detections(std::vector<Detection>& out, std::vector<Detect
       const GeodeticPoint where = targetAt(target, t);
       Eigen::Vector3d ecef;
       ecefFromGeodetic(where.lat_deg, where.lon_deg, where.height_m, ecef);
-      const auto pixel = truth_locator_.project(pose, ecef);
+      const auto pixel = truth.project(pose, ecef);
       const double du = s_.pixel_sigma_px * normal_(pixel_rng_), dv = s_.pixel_sigma_px * normal_(pixel_rng_);
       const bool dropped = u01_(drop_rng_) < s_.detection_dropout;
-      if (!pixel || !truth_locator_.camera().contains(*pixel)) continue;
+      if (!pixel || !truth.camera().contains(*pixel)) continue;
       // Seen only if the line of sight reaches this target first (not beyond the horizon).
-      const Geolocation seen = truth_locator_.locate(pose, *pixel, where.height_m, position_only);
+      const Geolocation seen = truth.locate(pose, *pixel, where.height_m, position_only);
       if (!seen.ok() || (seen.ecef - ecef).norm() > 1.0) continue;
       const Pixel noisy{pixel->u + du, pixel->v + dv};
-      if (dropped || !truth_locator_.camera().contains(noisy)) continue;
+      if (dropped || !truth.camera().contains(noisy)) continue;
       if (s_.detector.p_detect < 1.0 && u01_(detector_rng_) >= s_.detector.p_detect) continue;
       image.push_back({noisy, target.id});
       if (s_.rangefinder.enabled && (s_.rangefinder.targets == "all" || &target == tracked_)) {

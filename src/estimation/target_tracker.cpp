@@ -193,6 +193,7 @@ void TargetTracker::applyUpdate(Track& t, const Eigen::Vector4d& x, const Eigen:
                                 double up) {
   const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + R;
   const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
+  t.whitened = S.llt().matrixL().solve(innovation);
   t.x = x + K * innovation;
   // P − K S Kᵀ with the optimal gain, kept exactly symmetric.
   t.P = P - K * S * K.transpose();

@@ -141,6 +141,7 @@ std::vector<FedTrack> TargetTracker::addImage(const std::vector<TrackMeasurement
     fed[i].was_confirmed = last_was_confirmed_;
     fed[i].confirmed = last_confirmed_;
     fed[i].row = updateRow();
+    if (fed[i].update == TrackUpdate::Updated) fed[i].whitened_innovation = tracks_.at(m.target_id).whitened;
   }
   return fed;
 }
@@ -389,6 +390,7 @@ void TargetTracker::applyAssignment(ImagePairs& p, const std::vector<int>& to, s
     applyUpdate(t, p.predicted[j].first, p.predicted[j].second, p.innovation(i, j), p.dets[i].R, d, p.at(i, j).z());
     hit(t, p.keys[j]);
     fed[p.dets[i].input] = fedOf(TrackUpdate::Updated, p.keys[j], t, was_confirmed);
+    fed[p.dets[i].input].whitened_innovation = t.whitened;
     ++counts_.assigned;
   }
   for (std::size_t j = 0; j < p.tracks.size(); ++j) {

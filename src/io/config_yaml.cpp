@@ -173,8 +173,24 @@ void addTrackingKeys(std::vector<Key>& k) {
   k.push_back(field("tracking", "max_sigma_m", SEAGEO_AT(tracking.max_sigma_m), positive));
   k.push_back(field("tracking", "output_interval_s", SEAGEO_AT(tracking.output_interval_s), nonNegative));
   k.push_back(field("tracking", "reorder_s", SEAGEO_AT(tracking.reorder_s), nonNegative));
+  k.push_back(field("tracking", "health_window_s", SEAGEO_AT(tracking.health_window_s), positive));
+  k.push_back(field("tracking", "health_nis_limit", SEAGEO_AT(tracking.health_nis_limit),
+                    [](const YAML::Node& n, const Where& w) {
+                      const double limit = anyNumber(n, w);
+                      if (!(limit > 2.0 && limit < 1e6)) strict_yaml::fail(w, "must be above 2 (the mean NIS expected)");
+                      return limit;
+                    }));
   k.push_back(field("tracking", "correlated_ins", SEAGEO_AT(tracking.correlated_ins), boolean));
   k.push_back(field("tracking", "correlated_pod", SEAGEO_AT(tracking.correlated_pod), boolean));
+}
+
+/// What --klv applies on top of ST 0601's conventions (a producer's boresight, latencies).
+void addKlvKeys(std::vector<Key>& k) {
+  k.push_back(field("klv", "heading_deg", SEAGEO_AT(klv.heading_deg), anyNumber));
+  k.push_back(field("klv", "pitch_deg", SEAGEO_AT(klv.pitch_deg), anyNumber));
+  k.push_back(field("klv", "roll_deg", SEAGEO_AT(klv.roll_deg), anyNumber));
+  k.push_back(field("klv", "ins_offset_s", SEAGEO_AT(klv.ins_offset_s), anyNumber));
+  k.push_back(field("klv", "pod_offset_s", SEAGEO_AT(klv.pod_offset_s), anyNumber));
 }
 
 const std::vector<Key>& keys() {
@@ -227,11 +243,7 @@ const std::vector<Key>& keys() {
     k.push_back(field("time_matching", "nearest_window_s", SEAGEO_AT(time_matching.nearest_window_s), positive));
     k.push_back(field("time_matching", "ins_offset_s", SEAGEO_AT(time_matching.ins_offset_s), anyNumber));
     k.push_back(field("time_matching", "pod_offset_s", SEAGEO_AT(time_matching.pod_offset_s), anyNumber));
-    k.push_back(field("klv", "heading_deg", SEAGEO_AT(klv.heading_deg), anyNumber));
-    k.push_back(field("klv", "pitch_deg", SEAGEO_AT(klv.pitch_deg), anyNumber));
-    k.push_back(field("klv", "roll_deg", SEAGEO_AT(klv.roll_deg), anyNumber));
-    k.push_back(field("klv", "ins_offset_s", SEAGEO_AT(klv.ins_offset_s), anyNumber));
-    k.push_back(field("klv", "pod_offset_s", SEAGEO_AT(klv.pod_offset_s), anyNumber));
+    addKlvKeys(k);
     addFilterKeys(k);
     addSigmaKeys(k);
     addTrackingKeys(k);

@@ -166,11 +166,24 @@ void TrackLog::trackImage() {
   measurements.reserve(image_.size());
   for (const Located& l : image_) measurements.push_back(l.m);
   const std::vector<FedTrack> fed = tracker_.addImage(measurements);
+  checkHealth(stamp, fed);
   for (std::size_t i = 0; i < image_.size(); ++i) {
     if (score_) score_->seen(image_[i].object, stamp);
     bookkeep(image_[i], fed[i]);
   }
   image_.clear();
+}
+
+void TrackLog::checkHealth(double stamp, const std::vector<FedTrack>& fed) {
+  monitor_.add(stamp, fed);
+  if (!health_.seconds.empty() && stamp < health_.seconds.back().first + 1.0) return;
+  const CalibrationHealth h = monitor_.health();
+  health_.seconds.emplace_back(stamp, h);
+  if (!h.enough) return;
+  if (!health_.worst.enough || h.mean_nis > health_.worst.mean_nis) health_.worst = h;
+  if (!h.warn) return;
+  ++health_.warnings;
+  if (!health_.first_warning) health_.first_warning = stamp;
 }
 
 void TrackLog::bookkeep(const Located& l, const FedTrack& fed) {

@@ -38,6 +38,20 @@ std::string associationWords(const TrackLog& tracks) {
   return md.str();
 }
 
+/// The calibration's health check over the run, in words (calibration_health.h).
+std::string healthWords(const TrackLog& tracks) {
+  const TrackLog::HealthLog& h = tracks.health();
+  std::ostringstream md;
+  md << "Calibration health (`tracking.health_*`): the confirmed tracks' mean NIS over each "
+     << fixed(tracks.config().health_window_s, 0) << " s of image time";
+  if (!h.worst.enough) return md.str() + ": too few track updates to judge.\n\n";
+  if (h.warnings == 0) return md.str() + " stayed within its limit — at most " + h.worst.describe() + ".\n\n";
+  md << ": **the installation or a latency has changed** (or the configured σ are too small): beyond its limit in "
+     << h.warnings << " s, first at " << isoTime(*h.first_warning, 1) << "; at most " << h.worst.describe()
+     << ". Check with `seageo calibrate --from-flight` before trusting the positions.\n\n";
+  return md.str();
+}
+
 /// What the track life and the limits left out, in words (empty: nothing).
 std::string leftOut(const TrackLog& tracks) {
   if (tracks.config().association == Association::Position) return associationWords(tracks);
@@ -95,7 +109,7 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled) {
     }
     md << "\n";
   }
-  md << "\n" << leftOut(*tracks);
+  md << "\n" << leftOut(*tracks) << healthWords(*tracks);
   if (tracks->late() > 0) {
     md << tracks->late() << " located detections came more than `tracking.reorder_s` out of time order and were "
        << "not used by the tracks (they are in results.csv).\n\n";
@@ -222,6 +236,15 @@ void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
          ", \"tracks_beyond_limit\": " + std::to_string(tracks->tracksBeyondLimit());
   }
   if (tracks && tracks->config().association == Association::Position) appendAssociationJson(j, *tracks);
+  if (tracks) {
+    const TrackLog::HealthLog& h = tracks->health();
+    j += ", \"calibration_health\": {\"window_s\": " + fixed(tracks->config().health_window_s, 3) +
+         ", \"nis_limit\": " + fixed(tracks->config().health_nis_limit, 3) + ", \"judged\": " +
+         (h.worst.enough ? "true" : "false") + ", \"worst_mean_nis\": " +
+         (h.worst.enough ? fixed(h.worst.mean_nis, 4) : std::string("null")) + ", \"warning_s\": " +
+         std::to_string(h.warnings) + ", \"first_warning\": " +
+         (h.first_warning ? fixed(*h.first_warning, 6) : std::string("null")) + "}";
+  }
   if (tracks && tracks->accuracy().rows > 0) {
     const TrackAccuracy& a = tracks->accuracy();
     j += ", \"accuracy\": {\"rows\": " + std::to_string(a.rows) + ", \"coverage95\": " + fixed(a.coverage95(), 4) +

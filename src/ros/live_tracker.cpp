@@ -15,6 +15,7 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     : name_(name),
       config_(loadNodeConfig(pnh, name)),
       tracker_(config_.tracking),
+      health_(config_.tracking.health_window_s, config_.tracking.health_nis_limit),
       window_(config_.tracking.reorder_s),
       clock_(clock_tolerance::detections(config_.tracking.reorder_s)),
       listener_(tf_),
@@ -40,6 +41,7 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
                               true, false);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " tracker", this, &LiveTracker::diagnose);
+  updater_.add(name_ + " calibration", this, &LiveTracker::diagnoseCalibration);
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
   ROS_INFO_NAMED(name_, "%s: tracks%s, a row every %.2f s, dropped after %.0f s of silence", name_.c_str(),
                  config_.tracking.enabled ? "" : " OFF (tracking.enabled: false)", config_.tracking.output_interval_s,
@@ -53,6 +55,7 @@ void LiveTracker::onGeolocations(const TargetGeolocationArray::ConstPtr& msg) {
     // A looped bag, a restarted simulator: the tracks of the old time end here.
     window_.flush([this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
     tracker_ = TargetTracker(config_.tracking);
+    health_ = CalibrationMonitor(config_.tracking.health_window_s, config_.tracking.health_nis_limit);
     window_ = TimeOrderWindow<TargetGeolocationArray::ConstPtr>(config_.tracking.reorder_s);
     history_.clear();
     ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: tracks reset", name_.c_str(), clock_.lastJumpSeconds());
@@ -77,7 +80,9 @@ void LiveTracker::track(const TargetGeolocationArray& msg) {
   for (const TargetGeolocation& t : msg.targets) {
     if (t.status == TargetGeolocation::OK) image.push_back(trackMeasurement(stamp, t));
   }
-  for (const FedTrack& fed : tracker_.addImage(image)) {
+  const std::vector<FedTrack> fed_tracks = tracker_.addImage(image);
+  health_.add(stamp, fed_tracks);
+  for (const FedTrack& fed : fed_tracks) {
     outliers_ += fed.update == TrackUpdate::Outlier;
     restarts_ += fed.update == TrackUpdate::Restarted;
     started_ += fed.update == TrackUpdate::Started;
@@ -124,6 +129,23 @@ void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
   scene.scale = marker_scale_;
   scene.drift_horizon_s = MapWriter::kDriftArrow_s;
   markers_pub_.publish(trackSceneMarkers(scene));
+}
+
+void LiveTracker::diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const CalibrationHealth h = health_.health();
+  if (!config_.tracking.enabled) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "not judged: tracking off");
+  } else if (!h.enough) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "not judged yet: " + h.describe());
+  } else if (h.warn) {
+    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "installation or latency has changed: " + h.describe());
+  } else {
+    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "consistent: " + h.describe());
+  }
+  status.add("mean NIS", h.mean_nis);
+  status.add("NIS limit (tracking.health_nis_limit)", h.limit);
+  status.add("track updates in the window", h.updates);
+  status.add("window s", h.window_s);
 }
 
 void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

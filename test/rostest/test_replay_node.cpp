@@ -19,6 +19,8 @@
 
 #include <diagnostic_msgs/DiagnosticArray.h>
 
+#include <algorithm>
+
 #include "sea_target_geolocation/TargetGeolocationArray.h"
 #include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/geometry/geolocator.h"
@@ -130,6 +132,10 @@ class LiveResults {
         "/diagnostics", 100, [this](const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
           std::lock_guard<std::mutex> lock(mutex);
           for (const auto& st : msg->status) {
+            if (st.name.find("calibration") != std::string::npos) {
+              calibration_level = std::max(calibration_level, static_cast<int>(st.level));
+              calibration_messages.push_back(st.message);
+            }
             if (st.name.find("geolocator") == std::string::npos) continue;
             for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
           }
@@ -169,6 +175,8 @@ class LiveResults {
   std::map<Key, std::vector<TargetGeolocation>> got;
   std::size_t received = 0;
   std::map<std::string, std::string> diagnostics;
+  int calibration_level = -1;  ///< the highest level of the Tracker's `calibration` diagnostic (−1: none)
+  std::vector<std::string> calibration_messages;
   std::map<Key, std::vector<TargetTrack>> tracks;
 
  private:
@@ -386,6 +394,27 @@ void checkDiagnostics(LiveResults& live, const Comparison& c, std::size_t loops)
   }
 }
 
+/// The Tracker's `calibration` diagnostic is published, and where process's report
+/// never warned (report.json `calibration_health.warning_s` 0) it never warns live.
+void checkCalibrationHealth(const std::string& report_json, const LiveResults& live) {
+  std::ifstream in(report_json);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string j = text.str();
+  const std::size_t at = j.find("\"calibration_health\": {");
+  if (at == std::string::npos) return;  // (tracking off)
+  ASSERT_GE(live.calibration_level, 0) << "no calibration diagnostic";
+  const std::size_t w = j.find("\"warning_s\": ", at);
+  ASSERT_NE(w, std::string::npos);
+  const long warnings = std::stol(j.substr(w + 13));
+  if (warnings == 0) {
+    EXPECT_EQ(live.calibration_level, diagnostic_msgs::DiagnosticStatus::OK)
+        << "offline never warned; live said: " << live.calibration_messages.back();
+  }
+  std::printf("replay: calibration health offline warned %ld s; live, last: %s\n", warnings,
+              live.calibration_messages.back().c_str());
+}
+
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
   std::string path;
@@ -427,6 +456,7 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   std::string report_json;
   if (loops == 1 && pnh.getParam("report_json", report_json) && !report_json.empty()) {
     checkReasons(report_json, live.got);
+    checkCalibrationHealth(report_json, live);
   }
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(c.worst_m, tolerance_m);

@@ -155,6 +155,10 @@ struct TrackingConfig {
   /// Detections are tracked in time order: each waits until one this much newer (image
   /// time) has come (TimeOrderWindow). Older than what was tracked already: late, unused.
   double reorder_s = 1.0;
+  /// The calibration's health check (calibration_health.h): the confirmed tracks' mean
+  /// NIS over this window (image time) warns beyond health_nis_limit (2 expected).
+  double health_window_s = 60.0;
+  double health_nis_limit = 2.3;
   /// Error sources whose errors stay the same from frame to frame and across the
   /// targets of a frame, so averaging detections does not shrink them: INS position
   /// and attitude, pod pan/tilt. Installation, focal length and surface height always

@@ -129,6 +129,10 @@ struct FedTrack {
   bool confirmed = false;           ///< the track is confirmed after this detection
   bool was_confirmed = false;       ///< ... and was before it
   std::optional<TrackState> row;    ///< updateRow() after this detection
+  /// When it updated a track: its innovation whitened by the innovation covariance
+  /// (L⁻¹ν, S = LLᵀ; its squared norm is the NIS, χ²₂ when the σ hold), for the
+  /// calibration's health check (calibration_health.h).
+  std::optional<Eigen::Vector2d> whitened_innovation;
 };
 
 /// Counts of what association did (`position`), for the report and diagnostics.
@@ -236,6 +240,7 @@ class TargetTracker {
     double stamp = 0.0;        ///< time of x
     double up_m = 0.0;         ///< the latest detection's height on the plane
     Eigen::Matrix2d correlated = Eigen::Matrix2d::Zero();  ///< of the latest detection
+    Eigen::Vector2d whitened = Eigen::Vector2d::Zero();    ///< the latest update's innovation, whitened
     std::uint64_t detections = 0, rejected = 0, restarts = 0;
     int outliers_in_row = 0;
     double first_fix = 0.0;

@@ -7,6 +7,8 @@
 #pragma once
 
 #include <array>
+#include <cmath>
+#include <optional>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -72,6 +74,13 @@ struct Scenario {
   /// Whether config.yaml compensates the latencies (time_matching offsets = −latency);
   /// false: it keeps the configuration's offsets, for flights to calibrate from.
   bool latency_known = true;
+  /// What changes mid-flight (docs/cli.md, "Scenarios"): from at_s on, the pod sits
+  /// install_deg further off (a remount), and the latencies are these when given.
+  struct Change {
+    double at_s = INFINITY;
+    std::array<double, 3> install_deg{0, 0, 0};
+    std::optional<double> ins_latency_s, pod_latency_s;
+  } change;
   double ins_dropout = 0.0;        ///< probability a sample is lost
   double pod_dropout = 0.0;
   double detection_dropout = 0.0;

@@ -21,6 +21,7 @@
 
 #include "sea_target_geolocation/core/distribution.h"
 #include "sea_target_geolocation/reporting/outcome.h"
+#include "sea_target_geolocation/estimation/calibration_health.h"
 #include "sea_target_geolocation/estimation/target_tracker.h"
 #include "sea_target_geolocation/io/truth.h"
 #include "sea_target_geolocation/reporting/track_score.h"
@@ -73,6 +74,16 @@ class TrackLog {
   const AssociationCounts& associationCounts() const { return tracker_.associationCounts(); }
   /// With truth, `position` association and rows at an interval: the tracking score.
   const TrackScore* score() const { return score_ ? &*score_ : nullptr; }
+  /// The calibration's health check over the run (calibration_health.h), once a second
+  /// of image time: the window's figures, the first warning, the worst window.
+  struct HealthLog {
+    std::vector<std::pair<double, CalibrationHealth>> seconds;  ///< (image time, the window ending there)
+    std::optional<double> first_warning;
+    std::size_t warnings = 0;  ///< seconds whose window warned
+    CalibrationHealth worst;   ///< the window furthest beyond its limits (or the last)
+  };
+  const HealthLog& health() const { return health_; }
+  const CalibrationMonitor& monitor() const { return monitor_; }
   const TrackingConfig& config() const { return config_; }
   /// After the last add(): the detections still waiting, the last rows.
   void finish();
@@ -162,6 +173,10 @@ class TrackLog {
   std::map<std::int64_t, std::pair<Eigen::Vector3d, std::uint64_t>> sums_;
   TrackAccuracy accuracy_;
   std::optional<TrackScore> score_;
+  CalibrationMonitor monitor_{config_.health_window_s, config_.health_nis_limit};
+  HealthLog health_;
+  /// Feeds the monitor with the updates of confirmed tracks in @p fed; checks once a second.
+  void checkHealth(double stamp, const std::vector<FedTrack>& fed);
 };
 
 /// The report's "Targets" section: where each target is at its latest detection

@@ -17,6 +17,8 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+
+#include "sea_target_geolocation/estimation/calibration_health.h"
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -53,10 +55,13 @@ class LiveTracker {
   void publishRows(const ros::Time& stamp);
   void publishMarkers(const TargetTrackArray& tracks);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// The `calibration` diagnostic: the health check (calibration_health.h).
+  void diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
   Config config_;
   TargetTracker tracker_;
+  CalibrationMonitor health_;
   double history_s_ = 120.0;
   TimeOrderWindow<TargetGeolocationArray::ConstPtr> window_;
   LiveClock clock_;  ///< a stamp going back resets the tracks
