@@ -162,6 +162,25 @@ sys.exit(0 if written >= 1 else 1)
 EOF
 test $rc -eq 0 || test $rc -eq 3 || { echo "FAIL --ids track exit $rc"; failures=$((failures + 1)); }
 
+# The health check: the orbit with the pod holding its target and its configuration
+# right says nothing; the same flight remounted 0.2° in roll at 150 s is flagged in the
+# report and report.json within a minute.
+sed -e 's/^duration_s: 180/duration_s: 300/' -e 's/mode: scan/mode: track/' -e 's/, known: false}.*/}/' \
+  -e 's/install_misalignment_deg: \[0.3, 0.1, -0.1\]/install_misalignment_deg: [0, 0, 0]/' "$w/orbit.yaml" >"$w/right.yaml"
+{ cat "$w/right.yaml"; echo 'change: {at_s: 150, install_deg: [0, 0, 0.2]}'; } >"$w/remounted.yaml"
+for flight in right remounted; do
+  "$seageo" simulate --scenario "$w/$flight.yaml" --out "$w/$flight" 2>/dev/null
+  d=$w/$flight
+  "$seageo" process --config "$d/config.yaml" --ins "$d/ins.csv" --pod "$d/pod.csv" --detections "$d/detections.csv" \
+    --out "$w/${flight}_p" --no-plots --quiet
+done
+check "health: a right configuration is not warned of (report and report.json)" bash -c "
+  grep -q 'Calibration health.*stayed within its limit' '$w/right_p/report.md' &&
+  python3 -c \"import json, sys; h = json.load(open('$w/right_p/report.json'))['tracks']['calibration_health']; sys.exit(0 if h['judged'] and h['warning_s'] == 0 and h['worst_mean_nis'] < 2.3 else 1)\""
+check "health: a 0.2° remount is warned of within 60 s" bash -c "
+  grep -q 'the installation or a latency has changed' '$w/remounted_p/report.md' &&
+  python3 -c \"import json, sys; h = json.load(open('$w/remounted_p/report.json'))['tracks']['calibration_health']; t0 = float(open('$w/remounted/detections.csv').readlines()[1].split(',')[0]); print('flagged', h['first_warning'] - t0 - 150, 's after the remount'); sys.exit(0 if 0 <= h['first_warning'] - t0 - 150 <= 60 else 1)\""
+
 # Bad input and paths: each a refusal naming what is missing.
 head -20 "$f/detections.csv" >"$w/few.csv"
 "$seageo" calibrate --from-flight --config "$f/config.yaml" --ins "$f/ins.csv" --pod "$f/pod.csv" \
