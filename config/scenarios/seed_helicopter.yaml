@@ -31,6 +31,9 @@ noise:                                   # seed Table 2.1 (1σ, white)
   height_m: 0.10
   pixel_px: 1.0
 install_misalignment_deg: [0, 0, 0]
+# The errors its configuration budgets as common to the flight (installation 0.02°,
+# surface 0.5 m, k 0.05), drawn once: its ellipses are then tested, not just wide.
+draw_budgeted_errors: true
 latency_s: {ins: 0.0, pod: 0.0}
 dropouts: {ins: 0.0, pod: 0.0, detection: 0.0}
 config:

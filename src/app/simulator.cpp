@@ -159,11 +159,12 @@ class FlightSimulator {
  public:
   explicit FlightSimulator(const Scenario& s)
       : s_(s),
+        drawn_(budgetedErrors(s)),
         origin_(s.origin_lat_deg, s.origin_lon_deg, 0.0),
-        surface_(makeGeoidModel(s.config.surface.model), s.config.surface.offset_m),
-        truth_config_(asBuilt(s)),
+        surface_(makeGeoidModel(s.config.surface.model), s.config.surface.offset_m + drawn_.surface_m),
+        truth_config_(asBuilt(s, drawn_)),
         truth_locator_(truth_config_, loadGeoidGrids(truth_config_)),
-        remounted_config_(asBuilt(s, true)),
+        remounted_config_(asBuilt(s, drawn_, true)),
         seeder_(s.seed),
         time_rng_(seeder_()),
         drop_rng_(seeder_()),
@@ -195,13 +196,13 @@ class FlightSimulator {
   void addClutter(std::vector<std::pair<Pixel, std::optional<std::int64_t>>>& image);
   /// The installation as built: the nominal one off by the misalignment (the
   /// processing is told only the nominal one); @p remounted: after the change.
-  static Config asBuilt(const Scenario& s, bool remounted = false) {
+  static Config asBuilt(const Scenario& s, const BudgetedErrors& drawn, bool remounted = false) {
     Config c = s.config;
     for (int k = 0; k < 3; ++k) {
-      const double off = s.install_misalignment_deg[k] + (remounted ? s.change.install_deg[k] : 0.0);
+      const double off = s.install_misalignment_deg[k] + drawn.install_deg[k] + (remounted ? s.change.install_deg[k] : 0.0);
       (k == 0 ? c.install.heading_deg : k == 1 ? c.install.pitch_deg : c.install.roll_deg) += off;
     }
-    c.atmosphere.refraction_k = s.refraction_k;
+    c.atmosphere.refraction_k = s.refraction_k + drawn.refraction_k;
     return c;
   }
   bool changed(double t) const { return t >= s_.change.at_s; }
@@ -245,6 +246,7 @@ class FlightSimulator {
   }
 
   const Scenario& s_;
+  const BudgetedErrors drawn_;
   const TangentPlane origin_;
   const SurfaceModel surface_;
   const Config truth_config_;
@@ -391,8 +393,23 @@ void quantizeToFiles(Simulation& sim) {
 
 }  // namespace
 
+BudgetedErrors budgetedErrors(const Scenario& s) {
+  BudgetedErrors e;
+  if (!s.draw_budgeted_errors) return e;
+  std::mt19937_64 rng(s.seed ^ 0x6275646765747321ULL);
+  std::normal_distribution<double> n01;
+  const SigmaConfig& sigmas = s.config.sigmas;
+  for (int k = 0; k < 3; ++k) {
+    e.install_deg[k] = (s.config.install.sigma_deg ? (*s.config.install.sigma_deg)[k] : sigmas.install_deg) * n01(rng);
+  }
+  e.surface_m = sigmas.surface_m * n01(rng);
+  e.refraction_k = sigmas.refraction_k * n01(rng);
+  return e;
+}
+
 Simulation simulate(const Scenario& s) {
   Simulation out;
+  if (s.draw_budgeted_errors) out.drawn = budgetedErrors(s);
   FlightSimulator flight(s);
   flight.ins(out.ins);
   flight.pod(out.pod);

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "sea_target_geolocation/core/numbers.h"
 #include "sea_target_geolocation/bag/bag_io.h"
 #include "sea_target_geolocation/app/simulator.h"
 
@@ -41,6 +42,12 @@ int runSimulate(const SimulateOptions& options) {
     std::cerr << "simulate: " << sim.ins.size() << " INS, " << sim.pod.size() << " pod samples, "
               << sim.detections.size() << " detections of " << scenario.targets.size() << " targets over "
               << scenario.duration_s << " s → " << options.out << "/{ins,pod,detections,truth,truth_detections}.csv, flight.{lcmlog,bag,klv,ts}, config.yaml\n";
+    if (sim.drawn) {
+      std::cerr << "simulate: drawn from the configuration's budget (draw_budgeted_errors): installation off by "
+                << fixed(sim.drawn->install_deg[0], 4) << "°, " << fixed(sim.drawn->install_deg[1], 4) << "°, "
+                << fixed(sim.drawn->install_deg[2], 4) << "°, the sea " << fixed(sim.drawn->surface_m, 2)
+                << " m above the configured surface, k " << fixed(sim.drawn->refraction_k, 3) << " from the scenario's\n";
+    }
   } catch (const std::exception& e) {
     std::cerr << "seageo simulate: " << e.what() << "\n";
     return kExitFailure;

@@ -8,6 +8,8 @@
 
 #include <cstdint>
 #include <string>
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "sea_target_geolocation/core/config.h"
@@ -16,6 +18,18 @@
 #include "sea_target_geolocation/io/truth.h"
 
 namespace sea_target_geolocation {
+
+/// The errors common to a pass that a configuration budgets, drawn once per flight when
+/// the scenario says `draw_budgeted_errors: true`: the installation per axis
+/// (install.sigma_deg, else sigmas.install_deg), the surface height (sigmas.surface_m)
+/// and the coefficient of refraction (sigmas.refraction_k). Its own random stream: the
+/// flight's other draws stay as they are.
+struct BudgetedErrors {
+  std::array<double, 3> install_deg{0, 0, 0};
+  double surface_m = 0.0;
+  double refraction_k = 0.0;
+};
+BudgetedErrors budgetedErrors(const Scenario& scenario);
 
 struct Simulation {
   std::vector<InsSample> ins;
@@ -26,6 +40,7 @@ struct Simulation {
   std::vector<DetectionObject> objects;
   TruthTable truth;
   Config config;  ///< what `seageo process` should use: nominal install, latency offsets
+  std::optional<BudgetedErrors> drawn;  ///< with draw_budgeted_errors: what was drawn
 };
 
 /// Runs a scenario. The same scenario (and seed) gives the same output, bit for bit.

@@ -69,6 +69,9 @@ struct Scenario {
   double height_sigma_m = 0.10;
   double pixel_sigma_px = 1.0;
   std::array<double, 3> install_misalignment_deg{0, 0, 0};
+  /// Draw once the errors the configuration budgets as common to a pass (installation,
+  /// surface height, refraction: simulator.h BudgetedErrors), on top of the above.
+  bool draw_budgeted_errors = false;
   double ins_latency_s = 0.0;      ///< INS stamps are late by this much
   double pod_latency_s = 0.0;
   /// Whether config.yaml compensates the latencies (time_matching offsets = −latency);
