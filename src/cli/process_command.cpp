@@ -15,6 +15,7 @@
 
 #include "child_process.h"
 #include "commands.h"
+#include "sea_target_geolocation/io/landmarks.h"
 #include "inputs.h"
 #include "sea_target_geolocation/io/klv_streams.h"
 #include "sea_target_geolocation/io/observations.h"
@@ -42,6 +43,7 @@ struct ProcessOptions {
   std::vector<std::string> configs;
   StreamInputs inputs;
   std::string truth, truth_detections, out;
+  std::string landmarks;  ///< landmarks.csv for the health check
   std::string model = "iesi";
   std::string on_error = "skip";
   bool no_plots = false;
@@ -383,6 +385,14 @@ std::string describeRun(const ProcessOptions& o, const Config& config, const Klv
          matchModeName(config.time_matching.mode) + ".";
 }
 
+/// --landmarks for the health check (a bad row: an error before anything is written).
+void giveLandmarks(const ProcessOptions& o, OutcomeSink& sink) {
+  if (o.landmarks.empty()) return;
+  const auto landmarks = readLandmarksCsv(o.landmarks);
+  if (sink.tracks) sink.tracks->setLandmarks(landmarks);
+  if (!sink.tracks && !o.quiet) std::cerr << "process: --landmarks: tracking is off, so no health check uses them\n";
+}
+
 /// Locates every detection into staged outputs and commits them.
 /// Returns the plot data of the run (plotDataJson).
 std::string locateAndWrite(const ProcessOptions& o, const Config& config, const RecordedInput& input,
@@ -392,6 +402,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   const TruthTable* with_truth = o.truth.empty() ? nullptr : &truth;
   StagedOutputs outputs(folder);
   OutcomeSink sink(outputs.file("results.csv"), outputs, with_truth, streams, config.tracking, o.quiet, !o.no_plots);
+  giveLandmarks(o, sink);
   if (with_truth) sink.report.addTargets(truth.targets());
   const bool progress_bar = isatty(STDERR_FILENO) && !o.quiet;
   const auto* klv_input = dynamic_cast<const KlvInput*>(&input);
@@ -406,7 +417,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
       [&](double fraction) {
         if (progress_bar) std::fprintf(stderr, "\rprocess: %3.0f %%", 100 * fraction);
       });
-  if (progress_bar) std::fprintf(stderr, "\n");
+  if (progress_bar) std::fputc('\n', stderr);
   sink.finish();
   sink.report.setStreams(streams, summary);
   sink.report.setWarnings(unitWarnings(o, config, streams, summary));
@@ -417,8 +428,7 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
     ProcessReport unfiltered;
     Config raw = config;
     raw.filter.enabled = false;
-    const auto again = input.detections();
-    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface.at).run(streams, *again, with_truth,
+    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface.at).run(streams, *input.detections(), with_truth,
                                           [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
     sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
     outputs.text("filter.csv", filterCsv(summary));
@@ -457,7 +467,7 @@ int runProcess(const ProcessOptions& o) {
   const Config run_config = o.inputs.klvConfig(*config);
   RunPaths paths;
   o.inputs.addTo(paths);
-  paths.input("--truth", o.truth).input("--truth-detections", o.truth_detections);
+  paths.input("--truth", o.truth).input("--truth-detections", o.truth_detections).input("--landmarks", o.landmarks);
   for (const std::string& c : o.configs) paths.input("--config", c);
   auto folder = openOutputFolder(o.out, kOutputs, outputsOf(o, run_config), paths, "process");
   if (!folder) return kExitUsage;
@@ -500,6 +510,9 @@ Runner addProcessCommand(CLI::App& app) {
                   "truth_detections.csv (" + csvColumnsHelp(csv_schema::kTruthDetections) +
                       "): which truth target each detection is, for detectors whose ids are not the targets'")
       ->needs("--truth");
+  cmd->add_option("--landmarks", o->landmarks,
+                  "landmarks.csv (" + csvColumnsHelp(csv_schema::kLandmarks) +
+                      "): known positions in view, for the calibration's health check");
   cmd->add_option("--out", o->out, "Output directory (created)")->required();
   cmd->add_option("--model", o->model, "iesi (default) or aop")->check(CLI::IsMember({"iesi", "aop"}));
   cmd->add_option("--on-error", o->on_error, "Malformed rows: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));

@@ -1,16 +1,62 @@
 #include "sea_target_geolocation/estimation/calibration_health.h"
 
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
 #include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
 
 namespace sea_target_geolocation {
 
 std::string CalibrationHealth::describe() const {
-  // (warn: what the crew reads in the diagnostic)
-  if (!enough) {
-    return std::to_string(updates) + " track updates over " + fixed(window_s, 0) + " s: too few to judge";
+  // (what the crew reads in the diagnostic and the report)
+  std::string text = enough ? "NIS " + fixed(mean_nis, 2) + " over " + fixed(window_s, 0) + " s, expected 2 (limit " +
+                                  fixed(limit, 2) + "; " + std::to_string(updates) + " track updates)"
+                            : std::to_string(updates) + " track updates over " + fixed(window_s, 0) +
+                                  " s: too few to judge";
+  if (landmarks_enough) {
+    text += "; on landmarks NIS " + fixed(landmark_mean_nis, 2) + " (" + std::to_string(landmark_rows) + " track rows)";
   }
-  return "NIS " + fixed(mean_nis, 2) + " over " + fixed(window_s, 0) + " s, expected 2 (limit " + fixed(limit, 2) +
-         "; " + std::to_string(updates) + " track updates)";
+  return text;
+}
+
+namespace {
+
+/// The row's offset from @p l at its time (east, north, m).
+Eigen::Vector2d offsetFrom(const FlightLandmark& l, const TrackState& row) {
+  const GeodeticPoint at = landmarkPosition(l, row.stamp);
+  const TangentPlane plane(at);
+  double e, n, u;
+  plane.forward(row.position.lat_deg, row.position.lon_deg, row.position.height_m, e, n, u);
+  return {e, n};
+}
+
+}  // namespace
+
+void CalibrationMonitor::addRows(const std::vector<TrackState>& rows) {
+  for (const FlightLandmark& l : landmarks_) {
+    const TrackState* on = nullptr;
+    Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+    int within = 0;
+    for (const TrackState& row : rows) {
+      const Eigen::Vector2d d = offsetFrom(l, row);
+      if (l.target_id && (*l.target_id == row.detector_id || *l.target_id == row.target_id)) {
+        on = &row, offset = d, within = 1;
+        break;
+      }
+      if (!l.target_id && d.norm() <= kLandmarkReach_m) on = &row, offset = d, ++within;
+    }
+    if (!on || within != 1) continue;
+    const double nis = offset.dot(on->position_covariance.ldlt().solve(offset));
+    if (!std::isfinite(nis)) continue;
+    landmark_window_.push_back({on->stamp, nis});
+    landmark_sum_ += nis;
+    while (landmark_window_.front().stamp < on->stamp - window_s_) {
+      landmark_sum_ -= landmark_window_.front().nis;
+      landmark_window_.pop_front();
+    }
+  }
 }
 
 void CalibrationMonitor::add(double stamp, const Eigen::Vector2d& whitened) {
@@ -33,11 +79,15 @@ CalibrationHealth CalibrationMonitor::health() const {
   CalibrationHealth h;
   h.limit = limit_;
   h.updates = window_.size();
-  if (window_.empty()) return h;
-  h.window_s = window_.back().stamp - window_.front().stamp;
-  h.mean_nis = nis_sum_ / static_cast<double>(h.updates);
-  h.enough = h.updates >= kMinUpdates;
-  h.warn = h.enough && h.mean_nis > limit_;
+  if (!window_.empty()) {
+    h.window_s = window_.back().stamp - window_.front().stamp;
+    h.mean_nis = nis_sum_ / static_cast<double>(h.updates);
+    h.enough = h.updates >= kMinUpdates;
+  }
+  h.landmark_rows = landmark_window_.size();
+  if (h.landmark_rows > 0) h.landmark_mean_nis = landmark_sum_ / static_cast<double>(h.landmark_rows);
+  h.landmarks_enough = h.landmark_rows >= kMinLandmarkRows;
+  h.warn = (h.enough && h.mean_nis > limit_) || (h.landmarks_enough && h.landmark_mean_nis > limit_);
   return h;
 }
 

@@ -24,6 +24,20 @@ const char* flightTermName(int term) {
 
 const char* flightTermUnit(int term) { return term <= kTermPodOffset ? "s" : "°"; }
 
+GeodeticPoint landmarkPosition(const FlightLandmark& l, double stamp) {
+  auto point = [](const FlightLandmark::Fix& f) { return GeodeticPoint{f.lat_deg, f.lon_deg, f.height_m}; };
+  if (l.fixes.empty()) return {};
+  if (l.fixes.size() == 1 || !l.fixes.front().stamp || !(stamp > *l.fixes.front().stamp)) return point(l.fixes.front());
+  for (std::size_t k = 1; k < l.fixes.size(); ++k) {
+    const FlightLandmark::Fix &a = l.fixes[k - 1], &b = l.fixes[k];
+    if (stamp > *b.stamp) continue;
+    const double w = *b.stamp > *a.stamp ? (stamp - *a.stamp) / (*b.stamp - *a.stamp) : 1.0;
+    return {a.lat_deg + w * (b.lat_deg - a.lat_deg), a.lon_deg + w * wrapDeg180(b.lon_deg - a.lon_deg),
+            a.height_m + w * (b.height_m - a.height_m)};
+  }
+  return point(l.fixes.back());
+}
+
 bool FlightCalibration::allDetermined() const {
   return std::all_of(determined.begin(), determined.end(), [](bool d) { return d; });
 }
@@ -154,8 +168,9 @@ struct StreamMotion {
 };
 
 StreamMotion motionOf(const RecordedStreams& s) {
-  // (the angles are checked for smoothness; positions and the zoom are not)
-  return {localMotion<6>(s.ins, insValues, {false, false, false, true, false, false}, {false, false, false, true, true, true}),
+  // (longitude and the headings unwrapped; the angles checked for smoothness, positions
+  // and the zoom not)
+  return {localMotion<6>(s.ins, insValues, {false, true, false, true, false, false}, {false, false, false, true, true, true}),
           localMotion<4>(s.pod, podValues, {true, false, true, false}, {true, true, false, false})};
 }
 
@@ -170,7 +185,7 @@ RecordedStreams movedStreams(const RecordedStreams& s, const StreamMotion& m, do
   for (std::size_t j = 0; j < out.ins.size() && ins_dt != 0.0; ++j) {
     InsPose& p = out.ins[j].pose;
     const auto& r = m.ins.rates[j];
-    p.lat_deg += ins_dt * r[0], p.lon_deg += ins_dt * r[1], p.height_m += ins_dt * r[2];
+    p.lat_deg += ins_dt * r[0], p.lon_deg = wrapDeg180(p.lon_deg + ins_dt * r[1]), p.height_m += ins_dt * r[2];
     p.heading_deg = wrapDeg360(p.heading_deg + ins_dt * r[3]), p.pitch_deg += ins_dt * r[4], p.roll_deg += ins_dt * r[5];
   }
   for (std::size_t j = 0; j < out.pod.size() && pod_dt != 0.0; ++j) {
@@ -258,23 +273,12 @@ struct Sample {
 
 namespace {
 
-/// A landmark's position on the plane at @p stamp (linear between its fixes; held
-/// before the first and after the last).
+/// A landmark's position on the plane at @p stamp (landmarkPosition).
 Eigen::Vector2d landmarkAt(const FlightLandmark& l, const TangentPlane& plane, double stamp) {
-  auto on = [&plane](const FlightLandmark::Fix& f) {
-    double e, n, u;
-    plane.forward(f.lat_deg, f.lon_deg, f.height_m, e, n, u);
-    return Eigen::Vector2d(e, n);
-  };
-  if (l.fixes.size() == 1 || !l.fixes.front().stamp || stamp <= *l.fixes.front().stamp) return on(l.fixes.front());
-  for (std::size_t k = 1; k < l.fixes.size(); ++k) {
-    const double t0 = *l.fixes[k - 1].stamp, t1 = *l.fixes[k].stamp;
-    if (stamp <= t1) {
-      const double w = t1 > t0 ? (stamp - t0) / (t1 - t0) : 1.0;
-      return (1.0 - w) * on(l.fixes[k - 1]) + w * on(l.fixes[k]);
-    }
-  }
-  return on(l.fixes.back());
+  const GeodeticPoint g = landmarkPosition(l, stamp);
+  double e, n, u;
+  plane.forward(g.lat_deg, g.lon_deg, g.height_m, e, n, u);
+  return {e, n};
 }
 
 /// A target's detections: which, and their mean position and time before the fit.

@@ -148,6 +148,11 @@ void TrackLog::emit(const TrackState& s) {
   if (row.truth) account(*row.truth);
   if (detail) points_[s.target_id].push_back({s.stamp, s.position.lat_deg, s.position.lon_deg});
   ++row_count_;
+  if (!rows_now_.empty() && !(rows_now_.front().stamp == s.stamp)) {
+    monitor_.addRows(rows_now_);
+    rows_now_.clear();
+  }
+  rows_now_.push_back(s);
   if (score_) score_->row(s);
   if (sink_) sink_(row);
 }
@@ -179,8 +184,11 @@ void TrackLog::checkHealth(double stamp, const std::vector<FedTrack>& fed) {
   if (!health_.seconds.empty() && stamp < health_.seconds.back().first + 1.0) return;
   const CalibrationHealth h = monitor_.health();
   health_.seconds.emplace_back(stamp, h);
-  if (!h.enough) return;
-  if (!health_.worst.enough || h.mean_nis > health_.worst.mean_nis) health_.worst = h;
+  if (!h.enough && !h.landmarks_enough) return;
+  auto beyond = [](const CalibrationHealth& x) {
+    return std::max(x.enough ? x.mean_nis : 0.0, x.landmarks_enough ? x.landmark_mean_nis : 0.0);
+  };
+  if ((!health_.worst.enough && !health_.worst.landmarks_enough) || beyond(h) > beyond(health_.worst)) health_.worst = h;
   if (!h.warn) return;
   ++health_.warnings;
   if (!health_.first_warning) health_.first_warning = stamp;

@@ -44,7 +44,7 @@ std::string healthWords(const TrackLog& tracks) {
   std::ostringstream md;
   md << "Calibration health (`tracking.health_*`): the confirmed tracks' mean NIS over each "
      << fixed(tracks.config().health_window_s, 0) << " s of image time";
-  if (!h.worst.enough) return md.str() + ": too few track updates to judge.\n\n";
+  if (!h.worst.enough && !h.worst.landmarks_enough) return md.str() + ": too few track updates to judge.\n\n";
   if (h.warnings == 0) return md.str() + " stayed within its limit — at most " + h.worst.describe() + ".\n\n";
   md << ": **the installation or a latency has changed** (or the configured σ are too small): beyond its limit in "
      << h.warnings << " s, first at " << isoTime(*h.first_warning, 1) << "; at most " << h.worst.describe()
@@ -240,10 +240,12 @@ void appendTracksJson(std::string& j, const TrackLog* tracks, bool enabled) {
     const TrackLog::HealthLog& h = tracks->health();
     j += ", \"calibration_health\": {\"window_s\": " + fixed(tracks->config().health_window_s, 3) +
          ", \"nis_limit\": " + fixed(tracks->config().health_nis_limit, 3) + ", \"judged\": " +
-         (h.worst.enough ? "true" : "false") + ", \"worst_mean_nis\": " +
+         (h.worst.enough || h.worst.landmarks_enough ? "true" : "false") + ", \"worst_mean_nis\": " +
          (h.worst.enough ? fixed(h.worst.mean_nis, 4) : std::string("null")) + ", \"warning_s\": " +
          std::to_string(h.warnings) + ", \"first_warning\": " +
-         (h.first_warning ? fixed(*h.first_warning, 6) : std::string("null")) + "}";
+         (h.first_warning ? fixed(*h.first_warning, 6) : std::string("null")) + ", \"landmark_rows\": " +
+         std::to_string(h.worst.landmark_rows) + ", \"landmark_mean_nis\": " +
+         (h.worst.landmarks_enough ? fixed(h.worst.landmark_mean_nis, 4) : std::string("null")) + "}";
   }
   if (tracks && tracks->accuracy().rows > 0) {
     const TrackAccuracy& a = tracks->accuracy();

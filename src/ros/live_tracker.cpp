@@ -1,5 +1,7 @@
 #include "sea_target_geolocation/ros/live_tracker.h"
 
+#include "sea_target_geolocation/io/landmarks.h"
+
 #include <tf2_eigen/tf2_eigen.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -25,6 +27,10 @@ LiveTracker::LiveTracker(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
       in_("geolocations", 1.0),
       out_("tracks", 1.0) {
   pnh.param("history_s", history_s_, history_s_);
+  // Landmarks in view for the calibration's health check (landmarks.csv; docs/ros.md).
+  std::string landmarks;
+  pnh.param("landmarks", landmarks, std::string());
+  if (!landmarks.empty()) health_.setLandmarks(readLandmarksCsv(landmarks));
   pnh.param("markers", markers_, true);
   pnh.param("marker_scale", marker_scale_, 1.0);
   double stale_s = 1.0;
@@ -55,7 +61,7 @@ void LiveTracker::onGeolocations(const TargetGeolocationArray::ConstPtr& msg) {
     // A looped bag, a restarted simulator: the tracks of the old time end here.
     window_.flush([this](const TargetGeolocationArray::ConstPtr& m) { track(*m); });
     tracker_ = TargetTracker(config_.tracking);
-    health_ = CalibrationMonitor(config_.tracking.health_window_s, config_.tracking.health_nis_limit);
+    health_.restart();
     window_ = TimeOrderWindow<TargetGeolocationArray::ConstPtr>(config_.tracking.reorder_s);
     history_.clear();
     ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: tracks reset", name_.c_str(), clock_.lastJumpSeconds());
@@ -108,6 +114,7 @@ void LiveTracker::publishRows(const ros::Time& stamp) {
     while (!it->second.empty() && it->second.front().first < oldest) it->second.pop_front();
     it = it->second.empty() ? history_.erase(it) : std::next(it);
   }
+  health_.addRows(rows_);
   rows_.clear();
   tracks_pub_.publish(out);
   out_.tick();
@@ -135,7 +142,7 @@ void LiveTracker::diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrappe
   const CalibrationHealth h = health_.health();
   if (!config_.tracking.enabled) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "not judged: tracking off");
-  } else if (!h.enough) {
+  } else if (!h.enough && !h.landmarks_enough) {
     status.summary(diagnostic_msgs::DiagnosticStatus::OK, "not judged yet: " + h.describe());
   } else if (h.warn) {
     status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "installation or latency has changed: " + h.describe());
@@ -146,6 +153,8 @@ void LiveTracker::diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrappe
   status.add("NIS limit (tracking.health_nis_limit)", h.limit);
   status.add("track updates in the window", h.updates);
   status.add("window s", h.window_s);
+  status.add("track rows on landmarks", h.landmark_rows);
+  status.add("mean NIS on landmarks", h.landmark_mean_nis);
 }
 
 void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {

@@ -181,6 +181,35 @@ check "health: a 0.2° remount is warned of within 60 s" bash -c "
   grep -q 'the installation or a latency has changed' '$w/remounted_p/report.md' &&
   python3 -c \"import json, sys; h = json.load(open('$w/remounted_p/report.json'))['tracks']['calibration_health']; t0 = float(open('$w/remounted/detections.csv').readlines()[1].split(',')[0]); print('flagged', h['first_warning'] - t0 - 150, 's after the remount'); sys.exit(0 if 0 <= h['first_warning'] - t0 - 150 <= 60 else 1)\""
 
+printf 'id,lat_deg,lon_deg,height_m\n1,95,121.6,0\n' >"$w/bad_landmarks.csv"
+# Landmarks in the health check: the raft (still, found by its reach) agrees with the
+# right flight; on the flight whose installation is off from the start, unknown to a
+# configuration sure of it, the raft flags what the tracks absorbed.
+python3 - "$w/right/truth.csv" "$w/raft.csv" <<'EOF'
+import csv, sys
+raft = next(r for r in csv.DictReader(open(sys.argv[1])) if r['target_id'] == '1')
+open(sys.argv[2], 'w').write(f"id,lat_deg,lon_deg,height_m\n1,{raft['lat_deg']},{raft['lon_deg']},{raft['height_m']}\n")
+EOF
+d=$w/right
+"$seageo" process --config "$d/config.yaml" --ins "$d/ins.csv" --pod "$d/pod.csv" --detections "$d/detections.csv" \
+  --landmarks "$w/raft.csv" --out "$w/raft_right" --no-plots --quiet
+sed -e 's/install_misalignment_deg: \[0, 0, 0\]/install_misalignment_deg: [0.3, 0.1, -0.1]/' \
+  -e 's/install_deg: 0.3}/install_deg: 0.02}/' "$w/right.yaml" >"$w/off.yaml"
+"$seageo" simulate --scenario "$w/off.yaml" --out "$w/off" 2>/dev/null
+d=$w/off
+"$seageo" process --config "$d/config.yaml" --ins "$d/ins.csv" --pod "$d/pod.csv" --detections "$d/detections.csv" \
+  --landmarks "$w/raft.csv" --out "$w/raft_off" --no-plots --quiet
+check "health: a landmark agrees with the right flight and flags an installation off from the start" python3 -c "
+import json, sys
+right = json.load(open('$w/raft_right/report.json'))['tracks']['calibration_health']
+off = json.load(open('$w/raft_off/report.json'))['tracks']['calibration_health']
+print('right', right['landmark_rows'], right['landmark_mean_nis'], right['warning_s'], '| off', off['landmark_rows'], off['landmark_mean_nis'], off['warning_s'])
+sys.exit(0 if right['warning_s'] == 0 and right['landmark_mean_nis'] is not None and off['landmark_mean_nis'] > 10 and off['warning_s'] > 0 else 1)"
+"$seageo" process --config "$d/config.yaml" --ins "$d/ins.csv" --pod "$d/pod.csv" --detections "$d/detections.csv" \
+  --landmarks "$w/bad_landmarks.csv" --out "$w/raft_bad" --no-plots --quiet 2>"$w/err"; rc=$?
+check "process --landmarks with a bad row: exit 1 naming it, nothing written" bash -c \
+  "test $rc -eq 1 && grep -q 'bad_landmarks.csv:2' '$w/err' && test ! -e '$w/raft_bad/results.csv'"
+
 # Bad input and paths: each a refusal naming what is missing.
 head -20 "$f/detections.csv" >"$w/few.csv"
 "$seageo" calibrate --from-flight --config "$f/config.yaml" --ins "$f/ins.csv" --pod "$f/pod.csv" \
@@ -196,7 +225,6 @@ check "--from-flight with --points: exit 2" test $rc -eq 2
 "$seageo" calibrate --config "$f/config.yaml" "${csv[@]}" --landmarks "$w/landmarks.csv" --out "$w/x.yaml" \
   >/dev/null 2>"$w/err"; rc=$?
 check "--landmarks without --from-flight: exit 2" test $rc -eq 2
-printf 'id,lat_deg,lon_deg,height_m\n1,95,121.6,0\n' >"$w/bad_landmarks.csv"
 "$seageo" calibrate --from-flight --config "$f/config.yaml" "${csv[@]}" --landmarks "$w/bad_landmarks.csv" \
   --out "$w/x.yaml" >/dev/null 2>"$w/err"; rc=$?
 check "a landmark off the Earth: exit 1 naming its line" bash -c \

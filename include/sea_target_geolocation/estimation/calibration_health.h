@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "sea_target_geolocation/estimation/flight_calibration.h"
 #include "sea_target_geolocation/estimation/target_tracker.h"
 
 namespace sea_target_geolocation {
@@ -25,7 +26,13 @@ struct CalibrationHealth {
   double mean_nis = 0.0;    ///< 2 expected
   double limit = 0.0;       ///< the mean NIS beyond which it warns
   bool enough = false;      ///< updates ≥ the minimum: the mean means something
-  bool warn = false;        ///< enough, and the mean beyond the limit
+  /// Landmarks in view: the confirmed tracks' rows on a landmark against its known
+  /// position, by the row's whole covariance (the correlated part included): their mean
+  /// NIS, 2 expected; it sees what the innovations cannot (a bias the tracks absorbed).
+  std::size_t landmark_rows = 0;
+  double landmark_mean_nis = 0.0;
+  bool landmarks_enough = false;  ///< landmark_rows ≥ kMinLandmarkRows
+  bool warn = false;        ///< either mean beyond the limit, with enough behind it
   /// "NIS 7.3 over 60 s, expected 2 (limit 2.5; 4210 track updates)", for people.
   std::string describe() const;
 };
@@ -41,8 +48,22 @@ class CalibrationMonitor {
   /// were confirmed before it (a new track's first innovations say nothing of the
   /// calibration). Offline (TrackLog) and live (the Tracker job) alike.
   void add(double stamp, const std::vector<FedTrack>& fed);
+  /// The landmarks in view (landmarks.csv, as `calibrate --from-flight` reads them).
+  void setLandmarks(std::vector<FlightLandmark> landmarks) { landmarks_ = std::move(landmarks); }
+  /// The confirmed tracks' rows of one output time (tracks.csv's): a landmark is
+  /// compared with the row bound to it (its target_id the row's detector or track id),
+  /// else with the only row within kLandmarkReach_m of it (none, or two — a boat passing
+  /// the buoy: not compared). Offline and live alike.
+  void addRows(const std::vector<TrackState>& rows);
   /// The window ending at the newest update.
   CalibrationHealth health() const;
+  /// Forgets the windows (a clock that went back), keeps the landmarks.
+  void restart() {
+    window_.clear(), landmark_window_.clear();
+    nis_sum_ = landmark_sum_ = 0.0;
+  }
+  static constexpr double kLandmarkReach_m = 50.0;
+  static constexpr std::size_t kMinLandmarkRows = 20;
   /// Fewer updates than this in a window say nothing (a target seen now and then).
   static constexpr std::size_t kMinUpdates = 300;
 
@@ -54,6 +75,9 @@ class CalibrationMonitor {
   double window_s_, limit_;
   std::deque<Update> window_;
   double nis_sum_ = 0.0;
+  std::vector<FlightLandmark> landmarks_;
+  std::deque<Update> landmark_window_;
+  double landmark_sum_ = 0.0;
 };
 
 }  // namespace sea_target_geolocation

@@ -17,6 +17,7 @@
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/geometry/geodesy.h"
 #include "sea_target_geolocation/geometry/surface.h"
 
 namespace sea_target_geolocation {
@@ -42,6 +43,9 @@ struct FlightLandmark {
   /// The detector id (or track id) that sees it; none: the nearest target in its gate.
   std::optional<std::int64_t> target_id;
 };
+
+/// Where @p landmark is at @p stamp: linear between its fixes, held beyond its ends.
+GeodeticPoint landmarkPosition(const FlightLandmark& landmark, double stamp);
 
 struct FlightCalibrationOptions {
   std::size_t min_detections_per_target = 30;  ///< a target seen fewer times is not used

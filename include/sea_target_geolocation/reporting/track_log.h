@@ -83,6 +83,8 @@ class TrackLog {
     CalibrationHealth worst;   ///< the window furthest beyond its limits (or the last)
   };
   const HealthLog& health() const { return health_; }
+  /// Landmarks in view for the health check (CalibrationMonitor::setLandmarks).
+  void setLandmarks(std::vector<FlightLandmark> landmarks) { monitor_.setLandmarks(std::move(landmarks)); }
   const CalibrationMonitor& monitor() const { return monitor_; }
   const TrackingConfig& config() const { return config_; }
   /// After the last add(): the detections still waiting, the last rows.
@@ -174,6 +176,7 @@ class TrackLog {
   TrackAccuracy accuracy_;
   std::optional<TrackScore> score_;
   CalibrationMonitor monitor_{config_.health_window_s, config_.health_nis_limit};
+  std::vector<TrackState> rows_now_;  ///< the rows of the latest output time, for the landmarks
   HealthLog health_;
   /// Feeds the monitor with the updates of confirmed tracks in @p fed; checks once a second.
   void checkHealth(double stamp, const std::vector<FedTrack>& fed);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "sea_target_geolocation/app/pipeline.h"
 #include "sea_target_geolocation/app/simulator.h"
@@ -27,9 +28,19 @@ Scenario orbit(double duration_s, unsigned seed) {
   return s;
 }
 
-TrackLog::HealthLog healthOf(const Scenario& s) {
+TrackLog::HealthLog healthOf(const Scenario& s, const std::vector<std::int64_t>& landmark_targets = {}) {
   const Simulation sim = simulate(s);
   TrackLog tracks(sim.config.tracking, nullptr);
+  // Targets as landmarks: still ones at their place, found by their reach (no id).
+  std::vector<FlightLandmark> landmarks;
+  for (const std::int64_t id : landmark_targets) {
+    const auto p = sim.truth.at(id, s.start_stamp);
+    FlightLandmark l;
+    l.id = std::to_string(id);
+    l.fixes.push_back({std::nullopt, p->lat_deg, p->lon_deg, p->height_m});
+    landmarks.push_back(l);
+  }
+  tracks.setLandmarks(landmarks);
   Pipeline(sim.config, Model::Iesi).run(test::streamsOf(sim), nullptr, [&](const DetectionOutcome& o) { tracks.add(o); });
   tracks.finish();
   return tracks.health();
@@ -70,6 +81,32 @@ TEST(CalibrationHealth, ARemountIsFlaggedWithinAMinute) {
     EXPECT_LE(first, 300.0) << "axis " << axis << ": " << h.worst.describe();
     EXPECT_NE(h.worst.describe().find("expected 2"), std::string::npos);
   }
+}
+
+// An installation off by (0.3°, 0.1°, −0.1°) from the start, the configuration sure of
+// it (0.02°): the tracks absorb an error that never changes, and their innovations stay
+// quiet; the raft, a landmark, does not move with them and is flagged at once.
+TEST(CalibrationHealth, ALandmarkSeesWhatTheTracksAbsorbed) {
+  Scenario s = orbit(300.0, 5);
+  s.pod_mode = "track";
+  s.config.install.heading_deg -= s.install_misalignment_deg[0];  // (the configuration nominal again)
+  s.config.install.pitch_deg -= s.install_misalignment_deg[1];
+  s.config.install.roll_deg -= s.install_misalignment_deg[2];
+  s.config.sigmas.install_deg = 0.02;
+  const TrackLog::HealthLog alone = healthOf(s);
+  const TrackLog::HealthLog with = healthOf(s, {1});
+  std::printf("alone: %s\nwith the raft: %s\n", alone.worst.describe().c_str(), with.worst.describe().c_str());
+  EXPECT_FALSE(alone.worst.landmarks_enough);
+  ASSERT_TRUE(with.worst.landmarks_enough) << with.worst.describe();
+  EXPECT_GT(with.worst.landmark_mean_nis, 10.0);
+  ASSERT_TRUE(with.first_warning.has_value());
+  EXPECT_LT(*with.first_warning - s.start_stamp, 60.0);
+  // With the installation right, the raft agrees.
+  Scenario right = orbit(300.0, 5);
+  right.pod_mode = "track";
+  const TrackLog::HealthLog agrees = healthOf(right, {1});
+  ASSERT_TRUE(agrees.worst.landmarks_enough);
+  EXPECT_EQ(agrees.warnings, 0u) << agrees.worst.describe();
 }
 
 }  // namespace

@@ -59,5 +59,38 @@ TEST(CalibrationMonitor, TakesTheUpdatesOfTracksConfirmedBefore) {
   EXPECT_DOUBLE_EQ(monitor.health().mean_nis, 2.0);
 }
 
+/// A confirmed track's row at @p north_m, @p east_m of the landmark's place, σ 2 m.
+TrackState rowAt(std::int64_t id, double stamp, double north_m, double east_m) {
+  TrackState row;
+  row.target_id = id;
+  row.stamp = stamp;
+  row.position = {38.86 + north_m / 111040.0, 121.64 + east_m / 86620.0, 0.0};
+  row.position_covariance = 4.0 * Eigen::Matrix2d::Identity();
+  return row;
+}
+
+// A row on a landmark is compared with it by the row's covariance; a landmark with two
+// rows in reach (a boat passing the buoy) is compared with neither; one bound to an id
+// takes that track's row wherever it is.
+TEST(CalibrationMonitor, LandmarksAreComparedWithTheirOneRow) {
+  CalibrationMonitor monitor(60.0, 2.3);
+  FlightLandmark buoy{"buoy", {{std::nullopt, 38.86, 121.64, 0.0}}, std::nullopt};
+  FlightLandmark vessel{"vessel", {{std::nullopt, 38.87, 121.64, 0.0}}, 7};
+  monitor.setLandmarks({buoy, vessel});
+  for (int k = 0; k < 30; ++k) monitor.addRows({rowAt(1, k, 2.0, 2.0)});  // 2.8 m off at σ 2 m: NIS 2
+  CalibrationHealth h = monitor.health();
+  ASSERT_EQ(h.landmark_rows, 30u);
+  EXPECT_NEAR(h.landmark_mean_nis, 2.0, 0.02);
+  EXPECT_FALSE(h.warn);
+  monitor.addRows({rowAt(1, 30, 2.0, 2.0), rowAt(2, 30, -20.0, 10.0)});  // two in reach: neither
+  EXPECT_EQ(monitor.health().landmark_rows, 30u);
+  // Track 7 is the vessel's, 1.1 km north of the buoy: 12 m off it.
+  for (int k = 31; k < 40; ++k) monitor.addRows({rowAt(7, k, 1110.4 + 12.0, 0.0)});
+  h = monitor.health();
+  EXPECT_EQ(h.landmark_rows, 39u);
+  EXPECT_TRUE(h.warn) << h.describe();
+  EXPECT_NE(h.describe().find("on landmarks NIS"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation
