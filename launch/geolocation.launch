@@ -24,6 +24,7 @@
   <arg name="track_length" default="2000" doc="platform track points the Geolocator draws"/>
   <arg name="max_fix_topics" default="256" doc="most targets/ID/fix and tracks/ID/fix topics (ids beyond: in the diagnostics)"/>
   <arg name="history_s" default="120" doc="track history the Tracker draws (s)"/>
+  <arg name="landmarks" default="" doc="landmarks.csv: known positions in view for the Tracker's calibration diagnostic (empty: none)"/>
   <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
@@ -144,6 +145,7 @@
       <param name="markers" value="$(arg markers)"/>
       <param name="marker_scale" value="$(arg marker_scale)"/>
       <param name="history_s" value="$(arg history_s)"/>
+      <param name="landmarks" value="$(arg landmarks)"/>
       <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
