@@ -1,7 +1,7 @@
 /**
  * @file calibration_health.h
- * @brief The health check of the calibration at sea (docs/calibration.md): the mean
- * NIS of the confirmed tracks' updates over a sliding window. While the installation
+ * @brief The health check of the calibration at sea (docs/cli.md, "Health check at
+ * sea"): the mean NIS of the confirmed tracks' updates over a sliding window. While the installation
  * and the latencies are what the configuration says, each update's NIS is χ²₂ (mean
  * 2); after a remount or a latency change the detections of a still target move as
  * the geometry turns, which the tracks cannot follow, and the mean grows.

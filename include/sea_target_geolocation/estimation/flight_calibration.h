@@ -1,7 +1,7 @@
 /**
  * @file flight_calibration.h
- * @brief Calibration from the flight itself (docs/calibration.md): the INS and pod
- * stream latencies and the installation angles, estimated jointly from detections of
+ * @brief Calibration from the flight itself (docs/cli.md, "calibrate --from-flight"):
+ * the INS and pod stream latencies and the installation angles, estimated jointly from detections of
  * targets that are still or drift slowly — each target's position and drift a nuisance
  * parameter, or known when it is a landmark — with each term's σ and correlations, and
  * which terms the flight does not determine (and the manoeuvre that would).
