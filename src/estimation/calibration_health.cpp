@@ -34,6 +34,15 @@ Eigen::Vector2d offsetFrom(const FlightLandmark& l, const TrackState& row) {
 
 }  // namespace
 
+void CalibrationMonitor::NisWindow::add(double stamp, double nis, double window_s) {
+  values.emplace_back(stamp, nis);
+  sum += nis;
+  while (values.front().first < stamp - window_s) {
+    sum -= values.front().second;
+    values.pop_front();
+  }
+}
+
 void CalibrationMonitor::addRows(const std::vector<TrackState>& rows) {
   for (const FlightLandmark& l : landmarks_) {
     const TrackState* on = nullptr;
@@ -50,23 +59,13 @@ void CalibrationMonitor::addRows(const std::vector<TrackState>& rows) {
     if (!on || within != 1) continue;
     const double nis = offset.dot(on->position_covariance.ldlt().solve(offset));
     if (!std::isfinite(nis)) continue;
-    landmark_window_.push_back({on->stamp, nis});
-    landmark_sum_ += nis;
-    while (landmark_window_.front().stamp < on->stamp - window_s_) {
-      landmark_sum_ -= landmark_window_.front().nis;
-      landmark_window_.pop_front();
-    }
+    landmark_window_.add(on->stamp, nis, window_s_);
   }
 }
 
 void CalibrationMonitor::add(double stamp, const Eigen::Vector2d& whitened) {
   if (!whitened.allFinite()) return;
-  window_.push_back({stamp, whitened.squaredNorm()});
-  nis_sum_ += window_.back().nis;
-  while (window_.front().stamp < stamp - window_s_) {
-    nis_sum_ -= window_.front().nis;
-    window_.pop_front();
-  }
+  window_.add(stamp, whitened.squaredNorm(), window_s_);
 }
 
 void CalibrationMonitor::add(double stamp, const std::vector<FedTrack>& fed) {
@@ -78,14 +77,14 @@ void CalibrationMonitor::add(double stamp, const std::vector<FedTrack>& fed) {
 CalibrationHealth CalibrationMonitor::health() const {
   CalibrationHealth h;
   h.limit = limit_;
-  h.updates = window_.size();
-  if (!window_.empty()) {
-    h.window_s = window_.back().stamp - window_.front().stamp;
-    h.mean_nis = nis_sum_ / static_cast<double>(h.updates);
+  h.updates = window_.values.size();
+  if (h.updates > 0) {
+    h.window_s = window_.values.back().first - window_.values.front().first;
+    h.mean_nis = window_.mean();
     h.enough = h.updates >= kMinUpdates;
   }
-  h.landmark_rows = landmark_window_.size();
-  if (h.landmark_rows > 0) h.landmark_mean_nis = landmark_sum_ / static_cast<double>(h.landmark_rows);
+  h.landmark_rows = landmark_window_.values.size();
+  h.landmark_mean_nis = landmark_window_.mean();
   h.landmarks_enough = h.landmark_rows >= kMinLandmarkRows;
   h.warn = (h.enough && h.mean_nis > limit_) || (h.landmarks_enough && h.landmark_mean_nis > limit_);
   return h;

@@ -58,26 +58,24 @@ class CalibrationMonitor {
   /// The window ending at the newest update.
   CalibrationHealth health() const;
   /// Forgets the windows (a clock that went back), keeps the landmarks.
-  void restart() {
-    window_.clear(), landmark_window_.clear();
-    nis_sum_ = landmark_sum_ = 0.0;
-  }
+  void restart() { window_ = landmark_window_ = NisWindow(); }
   static constexpr double kLandmarkReach_m = 50.0;
   static constexpr std::size_t kMinLandmarkRows = 20;
   /// Fewer updates than this in a window say nothing (a target seen now and then).
   static constexpr std::size_t kMinUpdates = 300;
 
  private:
-  struct Update {
-    double stamp;
-    double nis;
+  /// NIS values of the last window_s: their sum kept as they come and go.
+  struct NisWindow {
+    std::deque<std::pair<double, double>> values;  ///< (stamp, NIS)
+    double sum = 0.0;
+    void add(double stamp, double nis, double window_s);
+    double mean() const { return values.empty() ? 0.0 : sum / static_cast<double>(values.size()); }
   };
   double window_s_, limit_;
-  std::deque<Update> window_;
-  double nis_sum_ = 0.0;
+  NisWindow window_;           ///< the confirmed tracks' innovations
   std::vector<FlightLandmark> landmarks_;
-  std::deque<Update> landmark_window_;
-  double landmark_sum_ = 0.0;
+  NisWindow landmark_window_;  ///< track rows against landmarks
 };
 
 }  // namespace sea_target_geolocation
