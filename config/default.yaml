@@ -84,3 +84,9 @@ tracking:                           # one track per target id on the sea (tracks
   health_nis_limit: 2.3             # warns beyond this (2 expected)
   correlated_ins: true              # INS position/attitude errors do not average out
   correlated_pod: false             # ... nor pan/tilt errors (true for a biased pod)
+cot:                                # Cursor-on-Target out (tracks.cot.xml, convert --cot, the CotSender)
+  platform_uid: seageo              # unique among the platforms a TAK Server federates; tracks: <uid>.T<id>
+  callsign: SEAGEO                  # shown on the TAK map (tracks: SEAGEO T<id>)
+  target_type: a-u-S                # unknown, sea surface
+  platform_type: a-f-A              # friendly air (a ship: a-f-S)
+  min_interval_s: 1.0               # at most one event per track (and for the platform) this often

@@ -29,6 +29,7 @@
 #include "sea_target_geolocation/io/stream_csv.h"
 #include "sea_target_geolocation/geometry/surface.h"
 #include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/reporting/cot.h"
 #include "sea_target_geolocation/reporting/track_exports.h"
 #include "sea_target_geolocation/reporting/track_log.h"
 #include "sea_target_geolocation/io/truth.h"
@@ -56,14 +57,16 @@ struct ProcessOptions {
 const std::vector<std::string> kOutputs{"results.csv",  "results.geojson",  "results.kml", "report.md",
                                         "report.json",  "filter.csv",       "map.png",     "error_histogram.png",
                                         "error_vs_range.png", "filter_angles.png", "tracks.csv", "tracks.gpx",
-                                        "tracks.nmea", "klv_consistency.csv", "klv_consistency.png"};
+                                        "tracks.nmea", "tracks.cot.xml", "tracks.opendrift.geojson",
+                                        "klv_consistency.csv", "klv_consistency.png"};
 
 /// The files a run with these options and this configuration writes, plots included.
 std::vector<std::string> outputsOf(const ProcessOptions& o, const Config& config) {
   std::vector<std::string> names{"results.csv", "results.geojson", "results.kml", "report.md", "report.json"};
   const bool klv = !o.inputs.klv.empty();
   if (config.filter.enabled) names.push_back("filter.csv");
-  if (config.tracking.enabled) names.insert(names.end(), {"tracks.csv", "tracks.gpx", "tracks.nmea"});
+  if (config.tracking.enabled) names.insert(names.end(), {"tracks.csv", "tracks.gpx", "tracks.nmea", "tracks.cot.xml",
+                                                                     "tracks.opendrift.geojson"});
   if (klv) names.push_back("klv_consistency.csv");
   if (!o.no_plots) {
     names.push_back("map.png");
@@ -314,7 +317,7 @@ void printSummary(ProcessReport& report, const std::string& out) {
     std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
               << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
   }
-  std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea},results.geojson,results.kml,report.md,report.json}\n";
+  std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea,cot.xml,opendrift.geojson},results.geojson,results.kml,report.md,report.json}\n";
 }
 
 /// --klv-surface frame-centre: each image's surface is the height of the frame centre
@@ -355,6 +358,8 @@ void addTracksAndPlatform(OutcomeSink& sink, StagedOutputs& outputs, const Confi
   if (sink.tracks) {
     sink.report.setTracks(&*sink.tracks);
     outputs.text("tracks.gpx", tracksGpx(*sink.tracks));
+    outputs.text("tracks.cot.xml", cotEventsDocument(*sink.tracks, config.cot, config.sigmas.surface_m));
+    outputs.text("tracks.opendrift.geojson", tracksOpenDriftGeojson(*sink.tracks));
     sink.map.addTracks(*sink.tracks);
   }
   sink.map.addPlatformTrack(streams.ins, InsHeightModel(config, loadGeoidGrids(config).ins), *makeGeoidModel("egm96"));

@@ -3,6 +3,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <stdexcept>
 
 #include "sea_target_geolocation/geometry/geolocator.h"
 
@@ -41,16 +42,13 @@ double probabilityInside(double r, double k) {
   return 2.0 * sum * h / 3.0;
 }
 
-/// The 95 % radius for sd ratio k = i/(kTableSize−1) and major sd 1.
-double unitRadius(int i) {
-  if (i == 0) return 1.959963984540054;  // one-dimensional: the 97.5 % normal quantile
-  const double k = static_cast<double>(i) / (kTableSize - 1);
-  // Secant iteration from a guess between the 1-D (k → 0) and circular (k = 1)
-  // radii; P(r) is smooth and monotone, so a few steps reach 1e-12.
-  double r0 = 1.96 + 0.4877 * k * k, r1 = r0 + 0.01;
-  double p0 = probabilityInside(r0, k) - kProbability;
+/// The radius holding @p probability for sd ratio k (0 < k ≤ 1) and major sd 1, by
+/// secant iteration from @p guess; P(r) is smooth and monotone, so a few steps reach 1e-12.
+double unitRadiusFrom(double k, double probability, double guess) {
+  double r0 = guess, r1 = r0 + 0.01;
+  double p0 = probabilityInside(r0, k) - probability;
   for (int it = 0; it < 20; ++it) {
-    const double p1 = probabilityInside(r1, k) - kProbability;
+    const double p1 = probabilityInside(r1, k) - probability;
     if (std::abs(p1) < 1e-13 || p1 == p0) break;
     const double next = r1 - p1 * (r1 - r0) / (p1 - p0);
     r0 = r1;
@@ -58,6 +56,25 @@ double unitRadius(int i) {
     r1 = next;
   }
   return r1;
+}
+
+/// r with P(|X| ≤ r) = @p probability for a 1-D standard normal X: Newton on erf(r/√2).
+double normalHalfWidth(double probability) {
+  double r = 1.0;
+  for (int it = 0; it < 50; ++it) {
+    const double step = (std::erf(r / std::sqrt(2.0)) - probability) / (std::sqrt(2.0 / kPi) * std::exp(-0.5 * r * r));
+    r = std::max(0.5 * r, r - step);
+    if (std::abs(step) < 1e-14) break;
+  }
+  return r;
+}
+
+/// The 95 % radius for sd ratio k = i/(kTableSize−1) and major sd 1.
+double unitRadius(int i) {
+  if (i == 0) return 1.959963984540054;  // one-dimensional: the 97.5 % normal quantile
+  const double k = static_cast<double>(i) / (kTableSize - 1);
+  // The guess lies between the 1-D (k → 0) and circular (k = 1) radii.
+  return unitRadiusFrom(k, kProbability, 1.96 + 0.4877 * k * k);
 }
 
 /// unitRadius(i), each entry computed on first use (~0.1 ms each; a flight touches a
@@ -112,6 +129,22 @@ double cep95FromCovariance(double var_east, double var_north, double cov_en) {
   const double below = table[index], above = table[index + 1];
   const double unit_radius = below + fraction * (above - below);
   return std::sqrt(major) * unit_radius;
+}
+
+double circularErrorRadius(double var_east, double var_north, double cov_en, double probability) {
+  if (!(probability > 0.0 && probability < 1.0)) throw std::invalid_argument("circularErrorRadius: probability in (0, 1)");
+  const double mean = 0.5 * (var_east + var_north);
+  const double half_diff = 0.5 * (var_east - var_north);
+  const double spread = std::sqrt(half_diff * half_diff + cov_en * cov_en);
+  const double major = mean + spread;
+  const double minor = std::max(0.0, mean - spread);
+  if (!(major > 0.0)) return 0.0;
+  const double k = std::sqrt(minor / major);
+  // The one-dimensional quantile (k → 0) and the Rayleigh radius (k = 1) bound it.
+  const double one_d = normalHalfWidth(probability);
+  const double circular = std::sqrt(-2.0 * std::log(1.0 - probability));
+  if (k < 1e-6) return std::sqrt(major) * one_d;
+  return std::sqrt(major) * unitRadiusFrom(k, probability, one_d + (circular - one_d) * k * k);
 }
 
 }  // namespace sea_target_geolocation

@@ -2,10 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
+#include <regex>
 #include <utility>
 #include <vector>
 
@@ -193,6 +195,30 @@ void addKlvKeys(std::vector<Key>& k) {
   k.push_back(field("klv", "pod_offset_s", SEAGEO_AT(klv.pod_offset_s), anyNumber));
 }
 
+/// cot: who we are on a TAK map. Ids and types go into XML attributes and CoT's own
+/// patterns, so they are checked here, not escaped later.
+void addCotKeys(std::vector<Key>& k) {
+  auto identifier = [](const YAML::Node& n, const Where& w) {
+    std::string id = strict_yaml::text(n, w);
+    const bool ok = !id.empty() && id.size() <= 64 && std::all_of(id.begin(), id.end(), [](unsigned char c) {
+      return std::isalnum(c) || c == '-' || c == '_' || c == '.';
+    });
+    if (!ok) strict_yaml::fail(w, "must be 1-64 letters, digits, '-', '_' or '.'");
+    return id;
+  };
+  auto cotType = [](const YAML::Node& n, const Where& w) {
+    std::string type = strict_yaml::text(n, w);
+    static const std::regex pattern("[A-Za-z0-9_]+(-[A-Za-z0-9_]+)*");
+    if (type.size() > 64 || !std::regex_match(type, pattern)) strict_yaml::fail(w, "must be a CoT type such as a-u-S");
+    return type;
+  };
+  k.push_back(field("cot", "platform_uid", SEAGEO_AT(cot.platform_uid), identifier));
+  k.push_back(field("cot", "callsign", SEAGEO_AT(cot.callsign), identifier));
+  k.push_back(field("cot", "target_type", SEAGEO_AT(cot.target_type), cotType));
+  k.push_back(field("cot", "platform_type", SEAGEO_AT(cot.platform_type), cotType));
+  k.push_back(field("cot", "min_interval_s", SEAGEO_AT(cot.min_interval_s), positive));
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = [] {
     std::vector<Key> k;
@@ -247,6 +273,7 @@ const std::vector<Key>& keys() {
     addFilterKeys(k);
     addSigmaKeys(k);
     addTrackingKeys(k);
+    addCotKeys(k);
     return k;
   }();
   return table;

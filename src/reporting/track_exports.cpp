@@ -1,5 +1,6 @@
 #include "sea_target_geolocation/reporting/track_exports.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -85,6 +86,27 @@ std::string tracksGpx(const TrackLog& tracks) {
     g += "</trkseg></trk>\n";
   }
   return g + "</gpx>\n";
+}
+
+std::string tracksOpenDriftGeojson(const TrackLog& tracks) {
+  std::string g = "{\"type\":\"FeatureCollection\",\"features\":[";
+  bool first = true;
+  for (const auto& [id, s] : tracks.latest()) {
+    const double radius = std::sqrt(0.5 * s.position_covariance.trace());
+    const double sigma_ve = std::sqrt(std::max(0.0, s.velocity_covariance(0, 0)));
+    const double sigma_vn = std::sqrt(std::max(0.0, s.velocity_covariance(1, 1)));
+    g += std::string(first ? "" : ",") + "\n{\"type\":\"Feature\",\"id\":" + std::to_string(id) +
+         ",\"geometry\":{\"type\":\"Point\",\"coordinates\":[" + fixed(s.position.lon_deg, 8) + "," +
+         fixed(s.position.lat_deg, 8) + "]},\"properties\":{\"time\":\"" + isoTime(s.last_fix, 0) +
+         "\",\"number\":1000,\"radius\":" + fixed(radius, 1) + ",\"radius_type\":\"gaussian\"},\"seageo\":{" +
+         "\"target_id\":" + std::to_string(id) + ",\"latest_detection\":\"" + isoTime(s.last_fix, 3) +
+         "\",\"detections\":" + std::to_string(s.detections) + ",\"cep95_m\":" + fixed(s.cep95_m, 1) +
+         ",\"drift_east_mps\":" + fixed(s.vel_east_mps, 3) + ",\"drift_north_mps\":" + fixed(s.vel_north_mps, 3) +
+         ",\"drift_sigma_east_mps\":" + fixed(sigma_ve, 3) + ",\"drift_sigma_north_mps\":" + fixed(sigma_vn, 3) +
+         ",\"lost\":" + (tracks.lost(id) ? "true" : "false") + "}}";
+    first = false;
+  }
+  return g + "\n]}\n";
 }
 
 void appendNmea(std::string& out, const TrackLog::Row& row) {

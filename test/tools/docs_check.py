@@ -27,7 +27,7 @@ PREFIXES = ("", "include/sea_target_geolocation/", "src/", "test/", "test/unit/"
 # Names the docs use for files that a run creates, not files of the repository.
 GENERATED = {"results.csv", "tracks.csv", "report.md", "report.json", "seageo-manifest.txt", "install.yaml",
              "filter.csv", "plot_data.json", "ctest.log", "build.log", "outputs.sha256", "config.yaml",
-             "montecarlo.md"}
+             "montecarlo.md", "tracks.cot.xml"}
 # Words that speak of who worked on the code when, not of the product.
 FORBIDDEN = [
     (re.compile(r"\bSPEC\b"), "cites the design brief outside the repository (cite docs/ instead)"),

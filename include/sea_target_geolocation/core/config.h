@@ -167,6 +167,18 @@ struct TrackingConfig {
   bool correlated_pod = false;
 };
 
+/// Cursor-on-Target out (docs/formats.md "tracks.cot.xml"): who we are on a TAK map.
+struct CotConfig {
+  /// This platform's id, unique among the platforms a TAK Server federates: the
+  /// platform's event uid, and the prefix of its tracks' uids (`<platform_uid>.T<id>`).
+  std::string platform_uid = "seageo";
+  std::string callsign = "SEAGEO";       ///< shown beside the platform (its tracks: callsign T<id>)
+  std::string target_type = "a-u-S";     ///< CoT type of a target: unknown, sea surface
+  std::string platform_type = "a-f-A";   ///< of the platform: friendly air (a ship: a-f-S)
+  /// At most one event per track (and for the platform) this often, s.
+  double min_interval_s = 1.0;
+};
+
 /// Input standard deviations for the first-order propagation (docs/frames.md); the
 /// defaults are the seed's Table 2.1.
 struct SigmaConfig {
@@ -212,6 +224,7 @@ struct Config {
   FilterConfig filter;
   SigmaConfig sigmas;
   TrackingConfig tracking;
+  CotConfig cot;
 
   /// Where each key given in a file was set last ("camera.width" → "pod.yaml:3"), for
   /// messages about values that only fail together (checkPhysical).

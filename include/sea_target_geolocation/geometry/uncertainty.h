@@ -43,4 +43,11 @@ bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod)
  */
 double cep95FromCovariance(double var_east, double var_north, double cov_east_north);
 
+/**
+ * @brief The same circle for any @p probability in (0, 1), computed on each call
+ * (~0.1 ms: for exports, not per detection). With probability erf(1/√2) ≈ 0.6827 (what
+ * ±1σ holds in one dimension) it is Cursor-on-Target's `ce` (docs/formats.md).
+ */
+double circularErrorRadius(double var_east, double var_north, double cov_east_north, double probability);
+
 }  // namespace sea_target_geolocation

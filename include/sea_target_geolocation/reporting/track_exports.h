@@ -27,6 +27,17 @@ std::string tracksGpx(const TrackLog& tracks);
  */
 void appendNmea(std::string& out, const TrackLog::Row& row);
 
+/**
+ * @brief tracks.opendrift.geojson: a FeatureCollection, one Feature per confirmed target
+ * at its latest detection, each in the form OpenDrift's `seed_from_geojson` reads (one
+ * Feature; every property but `time` goes to `seed_elements`): a Point, properties
+ * `time` (ISO UTC), `number` 1000, `radius` the per-axis 1σ of the isotropic Gaussian with
+ * the position's total variance (m) and `radius_type` "gaussian" (OpenDrift's default:
+ * radius is then the 1σ of each axis). The measured drift and the rest go beside the
+ * seed, in the Feature's foreign member `seageo` (RFC 7946 §6.1), never in its properties.
+ */
+std::string tracksOpenDriftGeojson(const TrackLog& tracks);
+
 /// The NMEA 0183 checksum of a sentence between `$` and `*` (XOR of its bytes).
 unsigned nmeaChecksum(const std::string& body);
 

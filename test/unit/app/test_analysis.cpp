@@ -57,19 +57,20 @@ TEST(Sensitivity, SmallStepsMatchTheAnalyticJacobian) {
 }
 
 TEST(Sensitivity, SeedStepsGrowAndRelativeErrorIsOverGroundRange) {
-  const auto rows = sensitivity(Config{}, geometry(), defaultSensitivitySteps());
+  const Config config;  // (one named default: GCC 12 warns, wrongly, of temporaries here)
+  const auto rows = sensitivity(config, geometry(), defaultSensitivitySteps());
   ASSERT_EQ(rows.size(), 27u);
   for (std::size_t i = 0; i + 1 < rows.size(); ++i) {
     if (rows[i].input == rows[i + 1].input && rows[i + 1].located) {
       EXPECT_GT(rows[i + 1].error_m, rows[i].error_m) << rows[i].input;
     }
   }
-  const Geolocation nominal = Geolocator(Config{}, loadGeoidGrids(Config{})).locate(geometry());
+  const Geolocation nominal = Geolocator(config, loadGeoidGrids(config)).locate(geometry());
   EXPECT_NEAR(rows[0].rel_error, rows[0].error_m / nominal.ground_range_m, 1e-12);
-  EXPECT_THROW(sensitivity(Config{}, geometry(), {{"yaw", {1.0}}}), std::invalid_argument);
+  EXPECT_THROW(sensitivity(config, geometry(), {{"yaw", {1.0}}}), std::invalid_argument);
   Observation sky = geometry();
   sky.pod.tilt_deg += 30.0;
-  EXPECT_THROW(sensitivity(Config{}, sky, defaultSensitivitySteps()), std::invalid_argument);
+  EXPECT_THROW(sensitivity(config, sky, defaultSensitivitySteps()), std::invalid_argument);
 }
 
 TEST(MonteCarlo, DeterministicForASeedAndStableAcrossSeeds) {
