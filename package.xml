@@ -53,6 +53,8 @@
   <test_depend>rostest</test_depend>
   <test_depend>xvfb</test_depend>
   <test_depend>python3-pil</test_depend>
+  <test_depend>libxml2-utils</test_depend>
+  <test_depend>gdal-bin</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

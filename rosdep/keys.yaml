@@ -12,12 +12,16 @@ eigen:
   debian: [libeigen3-dev]
 geographiclib:
   debian: [libgeographiclib-dev]
+gdal-bin:
+  debian: [gdal-bin]
 gtest:
   debian: [libgtest-dev]
 libdlib-dev:
   debian: [libdlib-dev]
 liblcm-dev:
   debian: [liblcm-dev]
+libxml2-utils:
+  debian: [libxml2-utils]
 libopencv-dev:
   debian: [libopencv-dev]
 proj:

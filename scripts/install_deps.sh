@@ -35,6 +35,9 @@ PACKAGES=(
   python3-diagnostic-msgs python3-tf2-msgs python3-rosgraph-msgs
   # tests, plots, headless rendering
   xvfb xauth python3-matplotlib python3-numpy python3-pil iproute2 time bc bsdextrautils
+  # the crew's files checked as their readers read them: CoT events against their schema
+  # (xmllint), GeoJSON through OGR (QGIS's reader, ogrinfo)
+  libxml2-utils gdal-bin
   # bench/: instruction counts (callgrind), steady where this VM's times are not
   valgrind
 )

@@ -1,4 +1,4 @@
-// seageo convert: recorded streams between CSV, LCM log and rosbag.
+// seageo convert: recorded streams between CSV, LCM log and rosbag; a flight as CoT events.
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,6 +11,7 @@
 #include "sea_target_geolocation/io/stream_csv.h"
 #include "sea_target_geolocation/core/streams.h"
 #include "sea_target_geolocation/io/config_yaml.h"
+#include "sea_target_geolocation/app/cot_replay.h"
 
 namespace sea_target_geolocation::cli {
 
@@ -19,7 +20,7 @@ namespace {
 struct ConvertOptions {
   std::vector<std::string> configs;
   StreamInputs inputs;
-  std::string to_csv, to_lcm_log, to_bag;
+  std::string to_csv, to_lcm_log, to_bag, cot;
   std::string on_error = "skip";
 };
 
@@ -56,13 +57,31 @@ void writeCsvFolder(const ConvertOptions& o, const Config& config, const Recorde
   folder.finish({csv_names.begin(), csv_names.end() - (o.inputs.klv.empty() ? 1 : 0)});
 }
 
+/// --cot: the flight located and tracked, its events one per line in time order.
+int writeCot(const ConvertOptions& o, const Config& config, const RecordedInput& input) {
+  reportInputProblems(input.streams, false, "convert");
+  if (!config.tracking.enabled) {
+    std::cerr << "seageo convert: --cot sends tracks, and tracking.enabled is false\n";
+    return kExitUsage;
+  }
+  std::string lines;
+  const auto detections = input.detections();
+  const CotReplayCounts counts =
+      cotReplay(config, input.streams, *detections, [&lines](double, const std::string& xml) { lines += xml + "\n"; });
+  writeFileAtomically(o.cot, lines);
+  std::cerr << "convert: " << counts.track_events << " track events, " << counts.platform_events
+            << " platform events (" << counts.rate_limited << " track rows within cot.min_interval_s of their last) to "
+            << o.cot << "\n";
+  return kExitOk;
+}
+
 int runConvert(const ConvertOptions& o) {
   if (const std::string usage = o.inputs.usageError(); !usage.empty()) {
     std::cerr << "seageo convert: " << usage << "\n";
     return kExitUsage;
   }
-  if (o.to_csv.empty() + o.to_lcm_log.empty() + o.to_bag.empty() != 2) {
-    std::cerr << "seageo convert: give exactly one of --to-csv DIR, --to-lcm-log FILE, --to-bag FILE\n";
+  if (o.to_csv.empty() + o.to_lcm_log.empty() + o.to_bag.empty() + o.cot.empty() != 3) {
+    std::cerr << "seageo convert: give exactly one of --to-csv DIR, --to-lcm-log FILE, --to-bag FILE, --cot FILE\n";
     return kExitUsage;
   }
   const auto loaded = loadCommandConfig(o.configs, "convert");
@@ -71,7 +90,7 @@ int runConvert(const ConvertOptions& o) {
   RunPaths paths;
   o.inputs.addTo(paths);
   for (const std::string& c : o.configs) paths.input("--config", c);
-  paths.output("--to-lcm-log", o.to_lcm_log).output("--to-bag", o.to_bag);
+  paths.output("--to-lcm-log", o.to_lcm_log).output("--to-bag", o.to_bag).output("--cot", o.cot);
   std::optional<OutputFolder> folder;
   const std::vector<std::string> csv_names{"ins.csv", "pod.csv", "detections.csv", "config.yaml"};
   if (!o.to_csv.empty()) {
@@ -83,6 +102,7 @@ int runConvert(const ConvertOptions& o) {
   }
   try {
     const auto input = o.inputs.open(config);
+    if (!o.cot.empty()) return writeCot(o, config, *input);
     const RecordedStreams& streams = input->streams;
     // What cannot be converted is said, never dropped without a word.
     std::uint64_t skipped = reportInputProblems(streams, false, "convert");
@@ -121,6 +141,8 @@ Runner addConvertCommand(CLI::App& app) {
   cmd->add_option("--to-csv", o->to_csv, "Write DIR/ins.csv, DIR/pod.csv, DIR/detections.csv");
   cmd->add_option("--to-lcm-log", o->to_lcm_log, "Write an LCM log (channels INS, POD, DETECTIONS)");
   cmd->add_option("--to-bag", o->to_bag, "Write a rosbag (topics /ins, /pod, /detections)");
+  cmd->add_option("--cot", o->cot,
+                  "Locate and track the flight; write its Cursor-on-Target events, one per line in time order");
   cmd->add_option("--on-error", o->on_error, "Unreadable records: skip (reported) or fail")->check(CLI::IsMember({"skip", "fail"}));
   return [o] { return runConvert(*o); };
 }
