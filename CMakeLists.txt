@@ -167,7 +167,7 @@ add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
 set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node tracker_node
-  standard_inputs_node)
+  standard_inputs_node cot_sender_node)
 foreach(node ${SEAGEO_NODES})
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)
@@ -367,7 +367,7 @@ if(BUILD_TESTING)
   target_compile_options(test_replay_node PRIVATE ${SEAGEO_WARNINGS})
   add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES} nodelet_loader config_guard)
   foreach(variant nodelet node filter outages outages_filter loop restart_frame_chain kill_geolocator kill_manager
-                  per_image ranged)
+                  per_image ranged cot)
     add_test(NAME rostest_replay_${variant}
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
               $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})
@@ -416,7 +416,7 @@ if(BUILD_TESTING)
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/catkin/build_in_workspace.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(catkin_workspace_build PROPERTIES TIMEOUT 900 COST 2000)
   foreach(script process calibrate analyze faults locate tracks association point klv refraction
-                 flight_calibration)
+                 flight_calibration crew_tools)
     add_test(NAME cli_${script}
       COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/test_${script}.sh $<TARGET_FILE:seageo>
               ${CMAKE_CURRENT_SOURCE_DIR})

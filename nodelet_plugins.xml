@@ -33,4 +33,9 @@
     <description>Standard messages as the graph's inputs: fix (NavSatFix) + imu (Imu, REP-103 orientation
       in ENU) → ins (InsSolution); joint_states (JointState) → pod (PodState).</description>
   </class>
+  <class name="sea_target_geolocation/CotSender" type="sea_target_geolocation::CotSenderNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>Confirmed tracks and the platform with its sensor as Cursor-on-Target events to TAK:
+      UDP multicast or unicast, or TCP to TAK Server (destination), rate limited, retried.</description>
+  </class>
 </library>

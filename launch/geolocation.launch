@@ -1,6 +1,6 @@
 <launch>
   <!-- The geolocation graph (docs/ros.md): FrameChain, AttitudeFilter (unless use_filter is
-       false), Geolocator, Tracker (when tracking), ImageOverlay (when image_topic), as
+       false), Geolocator, Tracker (when tracking), CotSender (when cot), ImageOverlay (when image_topic), as
        nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
        detections in the namespace ns, or the standard messages (standard_inputs:=true).
        Included by live_lcm.launch, live_ros.launch and replay.launch (which pass all
@@ -28,6 +28,10 @@
   <arg name="datum" default="first_fix" doc="'lat lon height' of the map frame, or first_fix (the first INS fix of this launch, kept on the parameter server so that a restarted FrameChain keeps map where it was)"/>
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
+  <arg name="cot" default="false" doc="run the CotSender: confirmed tracks and the platform as Cursor-on-Target events to TAK"/>
+  <arg name="cot_destination" default="udp://239.2.3.1:6969" doc="with cot: udp://GROUP_OR_HOST:PORT[?ttl=N] (TAK's SA multicast by default) or tcp://HOST:8087 (TAK Server's plain-text input)"/>
+  <arg name="cot_platform" default="true" doc="with cot: also send the platform with its sensor's field of view (from ins and pod)"/>
+  <arg name="cot_retry_s" default="5" doc="with cot: wait before a refused TCP connection is tried again (s)"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
   <arg name="overlay_wait_s" default="0.3" doc="longest wait (wall s) of an image for its results in the overlay"/>
   <arg name="box_px" default="24" doc="size of the overlay's boxes (px)"/>
@@ -147,6 +151,17 @@
       <param name="history_s" value="$(arg history_s)"/>
       <param name="landmarks" value="$(arg landmarks)"/>
       <param name="max_fix_topics" value="$(arg max_fix_topics)"/>
+      <param name="stale_s" value="$(arg stale_s)"/>
+    </node>
+
+    <node if="$(eval arg('cot') and arg('tracking'))" pkg="sea_target_geolocation"
+          type="$(eval 'nodelet_loader' if arg('_nodelet') else 'cot_sender_node')" name="cot_sender"
+          args="$(eval 'sea_target_geolocation/CotSender ' + arg('manager') if arg('_nodelet') else '')" output="screen"
+          respawn="$(arg respawn)" required="$(arg _required)">
+      <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param name="destination" value="$(arg cot_destination)"/>
+      <param name="platform" value="$(arg cot_platform)"/>
+      <param name="retry_s" value="$(arg cot_retry_s)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 

@@ -190,6 +190,27 @@ TargetTrack trackMessage(const TrackState& s) {
   return m;
 }
 
+TrackState trackState(const TargetTrack& m, double stamp) {
+  TrackState s;
+  s.target_id = m.target_id;
+  s.detector_id = m.detector_id;
+  s.stamp = stamp;
+  s.position = {m.lat_deg, m.lon_deg, m.height_m};
+  s.vel_east_mps = m.vel_east_mps;
+  s.vel_north_mps = m.vel_north_mps;
+  const double cov = m.corr_east_north * m.sigma_east_m * m.sigma_north_m;
+  s.position_covariance << m.sigma_east_m * m.sigma_east_m, cov, cov, m.sigma_north_m * m.sigma_north_m;
+  s.velocity_covariance << m.sigma_vel_east_mps * m.sigma_vel_east_mps, 0.0, 0.0,
+      m.sigma_vel_north_mps * m.sigma_vel_north_mps;
+  s.cep95_m = m.cep95_m;
+  s.detections = m.detections;
+  s.rejected = m.rejected;
+  s.restarts = m.restarts;
+  s.first_fix = seconds(m.first_fix);
+  s.last_fix = seconds(m.last_fix);
+  return s;
+}
+
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const TrackState& s, double surface_sigma_m) {
   auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
   fix->header.stamp = stamp;

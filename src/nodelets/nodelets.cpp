@@ -7,6 +7,7 @@
 #include <exception>
 #include <memory>
 
+#include "sea_target_geolocation/ros/cot_sender.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
@@ -41,6 +42,7 @@ class GeolocatorNodelet : public JobNodelet<LiveGeolocator> {};
 class ImageOverlayNodelet : public JobNodelet<ImageOverlay> {};
 class TrackerNodelet : public JobNodelet<LiveTracker> {};
 class StandardInputsNodelet : public JobNodelet<StandardInputs> {};
+class CotSenderNodelet : public JobNodelet<CotSender> {};
 
 }  // namespace sea_target_geolocation
 
@@ -51,3 +53,4 @@ PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::GeolocatorNodelet, nodelet::Nodel
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::ImageOverlayNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::TrackerNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::StandardInputsNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::CotSenderNodelet, nodelet::Nodelet)

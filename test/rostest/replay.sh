@@ -3,12 +3,13 @@
 # seageo, then replays the bag through the ROS graph under rostest and compares.
 # Usage: replay.sh SEAGEO SOURCE_DIR WORK_DIR VARIANT (nodelet | node | filter | outages |
 #        outages_filter | loop | restart_frame_chain | kill_geolocator | kill_manager |
-#        per_image | ranged): per_image is a detector whose ids mean nothing from image to
+#        per_image | ranged | cot): per_image is a detector whose ids mean nothing from image to
 #        image, with false alarms and missed detections (association by position); ranged
 #        a pod whose rangefinder ranges every target (TargetDetection.range_m); the
 #        outage variants replay a bag with INS and pod outages and a detector ahead of and
-#        behind the streams (make_outages.py); loop plays the bag twice (rosbag play
-#        --loop: ROS time goes back); the others kill a job a third of the way through
+#        behind the streams (make_outages.py); cot adds the CotSender, sending to
+#        127.0.0.1 only, its events compared with seageo convert --cot's; loop plays
+#        the bag twice (rosbag play --loop: ROS time goes back); the others kill a job a third of the way through
 #        (it respawns) and compare what was published.
 set -euo pipefail
 seageo=$1 src=$2 work=$3 variant=$4
@@ -44,6 +45,10 @@ case "$variant" in
   kill_geolocator) args+=(standalone:=true kill_node:=/seageo/geolocator) ;;
   kill_manager) args+=(kill_node:=/seageo/seageo_manager) ;;
   per_image|ranged) ;;
+  cot)
+    "$seageo" convert --bag "$bag" --config "$work/sim/config.yaml" --cot "$work/offline.cot" 2>/dev/null
+    args+=(cot:=true cot_destination:=udp://127.0.0.1:46969 cot_port:=46969 cot_offline:="$work/offline.cot"
+           work_dir:="$work") ;;
   *) echo "unknown variant $variant" >&2; exit 2 ;;
 esac
 config_args=()

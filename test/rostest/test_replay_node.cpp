@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
@@ -28,6 +29,7 @@
 #include "sea_target_geolocation/io/stream_csv.h"
 #include "sea_target_geolocation/core/status.h"
 #include "sea_target_geolocation/core/streams.h"
+#include "cot_check.h"
 
 namespace sea_target_geolocation {
 namespace {
@@ -136,6 +138,12 @@ class LiveResults {
               calibration_level = std::max(calibration_level, static_cast<int>(st.level));
               calibration_messages.push_back(st.message);
             }
+            if (st.name.find(" cot") != std::string::npos) {
+              cot_delay.clear();
+              for (const auto& kv : st.values) {
+                if (kv.key.find("detection to event") == 0) cot_delay += kv.key + " " + kv.value + "; ";
+              }
+            }
             if (st.name.find("geolocator") == std::string::npos) continue;
             for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
           }
@@ -178,6 +186,7 @@ class LiveResults {
   int calibration_level = -1;  ///< the highest level of the Tracker's `calibration` diagnostic (−1: none)
   std::vector<std::string> calibration_messages;
   std::map<Key, std::vector<TargetTrack>> tracks;
+  std::string cot_delay;  ///< the CotSender's delay figures, from its latest diagnostics
 
  private:
   ros::Subscriber results_, tracks_, diagnostics_;
@@ -424,6 +433,12 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ASSERT_GT(expected.size(), 100u) << path;
 
   LiveResults live(nh);
+  const int cot_port = pnh.param("cot_port", 0);
+  std::unique_ptr<CotListener> cot;
+  if (cot_port > 0) {
+    cot = std::make_unique<CotListener>(cot_port);
+    ASSERT_TRUE(cot->bound()) << "127.0.0.1:" << cot_port;
+  }
   const auto loops = static_cast<std::size_t>(pnh.param("loops", 1));
   const std::string kill = pnh.param("kill_node", std::string());
   if (!kill.empty()) {
@@ -469,6 +484,11 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
     const auto tracks = readTracks(tracks_csv);
     ASSERT_GT(tracks.size(), 10u) << tracks_csv;
     EXPECT_LT(compareTracks(tracks, live.tracks, loops), tolerance_m);
+  }
+  if (cot) {
+    checkCot(cot->events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
+             pnh.param("work_dir", std::string("/tmp")), 1.0);
+    std::printf("replay: CotSender %s\n", live.cot_delay.c_str());
   }
 }
 

@@ -63,6 +63,9 @@ sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const Geolo
 TrackMeasurement trackMeasurement(double stamp, const TargetGeolocation& t);
 /// A track as a message.
 TargetTrack trackMessage(const TrackState& s);
+/// A track from its message at the array's @p stamp (the drift's correlation, which the
+/// message does not carry, 0).
+TrackState trackState(const TargetTrack& m, double stamp);
 /// A track's position as sensor_msgs/NavSatFix in the frame `track_<id>` (the east/north
 /// covariance, @p surface_sigma_m up).
 sensor_msgs::NavSatFix::Ptr navSatFixMessage(const ros::Time& stamp, const TrackState& s, double surface_sigma_m);

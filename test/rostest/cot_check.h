@@ -1,0 +1,147 @@
+// The CotSender's datagrams during a replay (to 127.0.0.1 only), checked against the
+// events `seageo convert --cot` writes for the same bag: each valid by the schema of
+// test/data/cot/event.xsd, the same positions and ce for the same uid and time, the rate
+// limit kept, the platform and its sensor sent.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace sea_target_geolocation {
+
+/// Receives datagrams on 127.0.0.1:port in a thread of its own.
+class CotListener {
+ public:
+  explicit CotListener(int port) {
+    fd_ = ::socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = htons(static_cast<std::uint16_t>(port));
+    bound_ = ::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
+    thread_ = std::thread([this] {
+      char buffer[65536];
+      while (!stop_) {
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, 100) <= 0) continue;
+        const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+        if (n <= 0) continue;
+        std::lock_guard<std::mutex> lock(mutex_);
+        events_.emplace_back(buffer, static_cast<std::size_t>(n));
+      }
+    });
+  }
+  ~CotListener() {
+    stop_ = true;
+    thread_.join();
+    ::close(fd_);
+  }
+  bool bound() const { return bound_; }
+  std::vector<std::string> events() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return events_;
+  }
+
+ private:
+  int fd_ = -1;
+  bool bound_ = false;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+  std::mutex mutex_;
+  std::vector<std::string> events_;
+};
+
+struct CotFacts {
+  std::string uid, time;
+  double lat = 0, lon = 0, ce = 0;
+  bool sensor = false;
+};
+
+inline CotFacts cotFacts(const std::string& xml) {
+  auto attr = [&xml](const char* element, const char* name) {
+    std::smatch m;
+    const std::regex pattern(std::string("<") + element + "\\b[^>]*\\s" + name + "=\"([^\"]*)\"");
+    return std::regex_search(xml, m, pattern) ? m[1].str() : std::string();
+  };
+  CotFacts f;
+  f.uid = attr("event", "uid");
+  f.time = attr("event", "time");
+  f.lat = std::atof(attr("point", "lat").c_str());
+  f.lon = std::atof(attr("point", "lon").c_str());
+  f.ce = std::atof(attr("point", "ce").c_str());
+  f.sensor = xml.find("<sensor ") != std::string::npos;
+  return f;
+}
+
+/// The live events against the offline ones (one event per line of @p offline_path).
+inline void checkCot(const std::vector<std::string>& live, const std::string& offline_path, const std::string& schema,
+                     const std::string& work_dir, double min_interval_s) {
+  ASSERT_FALSE(live.empty()) << "no CoT datagram arrived";
+  // Every datagram a whole event, valid by the schema.
+  const std::string all = work_dir + "/live_cot.xml";
+  {
+    std::ofstream out(all);
+    out << "<events>\n";
+    for (const std::string& e : live) out << e;
+    out << "</events>\n";
+  }
+  EXPECT_EQ(std::system(("xmllint --noout --schema '" + schema + "' '" + all + "' 2>" + work_dir + "/xmllint.txt").c_str()), 0)
+      << "see " << work_dir << "/xmllint.txt";
+  std::map<std::pair<std::string, std::string>, CotFacts> offline;
+  std::ifstream in(offline_path);
+  std::size_t offline_tracks = 0;
+  for (std::string line; std::getline(in, line);) {
+    const CotFacts f = cotFacts(line);
+    if (f.uid.find(".T") == std::string::npos) continue;
+    offline[{f.uid, f.time}] = f;
+    ++offline_tracks;
+  }
+  ASSERT_GT(offline_tracks, 10u) << offline_path;
+  std::size_t matched = 0, platform = 0, with_sensor = 0;
+  double worst_deg = 0, worst_ce = 0;
+  std::map<std::string, double> last_time;
+  for (const std::string& e : live) {
+    const CotFacts f = cotFacts(e);
+    if (f.uid.find(".T") == std::string::npos) {
+      ++platform;
+      with_sensor += f.sensor;
+      continue;
+    }
+    // The rate limit: event times of one uid at least min_interval_s apart.
+    const double t = std::stod(f.time.substr(17, 6)) + 60.0 * std::stod(f.time.substr(14, 2));
+    if (last_time.count(f.uid)) {
+      EXPECT_GE(t - last_time[f.uid], min_interval_s - 1e-3) << f.uid << " " << f.time;
+    }
+    last_time[f.uid] = t;
+    const auto it = offline.find({f.uid, f.time});
+    if (it == offline.end()) continue;
+    ++matched;
+    worst_deg = std::max({worst_deg, std::abs(f.lat - it->second.lat), std::abs(f.lon - it->second.lon)});
+    worst_ce = std::max(worst_ce, std::abs(f.ce - it->second.ce));
+  }
+  // The live tracks equal tracks.csv (checked above); their events the offline ones.
+  EXPECT_GE(matched, offline_tracks * 9 / 10) << "live track events found offline, of " << offline_tracks;
+  EXPECT_LT(worst_deg, 1e-7);  // 1 cm: both print 1e-8°
+  EXPECT_LE(worst_ce, 0.11);   // both print 0.1 m
+  EXPECT_GE(platform, 5u);
+  EXPECT_EQ(with_sensor, platform);
+  std::printf("replay: %zu CoT datagrams, %zu track events matched offline (of %zu), %zu platform events; largest "
+              "difference %.2g deg, ce %.2g m\n", live.size(), matched, offline_tracks, platform, worst_deg, worst_ce);
+}
+
+}  // namespace sea_target_geolocation
