@@ -286,7 +286,7 @@ if(BUILD_TESTING)
   set_target_properties(seageo_test_support PROPERTIES EXCLUDE_FROM_ALL TRUE)
   foreach(layer core geometry estimation io reporting app)
     file(GLOB SEAGEO_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/${layer}/test_*.cpp)
-    list(FILTER SEAGEO_UNIT_SOURCES EXCLUDE REGEX "test_lcm_udpm\\.cpp$")
+    list(FILTER SEAGEO_UNIT_SOURCES EXCLUDE REGEX "test_(lcm_udpm|cot_multicast)\\.cpp$")
     add_executable(unit_${layer} EXCLUDE_FROM_ALL ${SEAGEO_UNIT_SOURCES})
     target_link_libraries(unit_${layer} PRIVATE ${PROJECT_NAME}_${layer} seageo_test_support GTest::gtest_main)
     target_include_directories(unit_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test/unit)
@@ -330,6 +330,14 @@ if(BUILD_TESTING)
   add_test(NAME lcm_udpm_in_netns
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm.sh $<TARGET_FILE:test_lcm_udpm>)
   set_tests_properties(lcm_udpm_in_netns PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
+  # CoT to TAK's multicast group, the same way (inside a namespace the test creates).
+  add_executable(test_cot_multicast EXCLUDE_FROM_ALL test/unit/io/test_cot_multicast.cpp)
+  target_link_libraries(test_cot_multicast PRIVATE ${PROJECT_NAME}_io GTest::gtest GTest::gtest_main)
+  target_compile_options(test_cot_multicast PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests test_cot_multicast)
+  add_test(NAME cot_multicast_in_netns
+    COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm.sh $<TARGET_FILE:test_cot_multicast>)
+  set_tests_properties(cot_multicast_in_netns PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77)
   add_test(NAME lcm_udpm_skips_without_namespaces
     COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm_skip.sh ${CMAKE_CURRENT_SOURCE_DIR}/test/unit/io/test_lcm_udpm.sh)
   # ROS layer tests (no roscore needed).

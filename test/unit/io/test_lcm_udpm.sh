@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs test_lcm_udpm inside a new network namespace (user namespace too, so no root
-# is needed) whose only interface is loopback, with a multicast route on it. Where
+# Runs a test binary (test_lcm_udpm, test_cot_multicast) inside a new network
+# namespace (user namespace too, so no root is needed) whose only interface is
+# loopback, with a multicast route on it. Where
 # namespaces may not be created (many containers and chroots: "unshare: Operation not
 # permitted") the test cannot run without touching the host network: it exits 77,
 # which ctest reports as skipped (SKIP_RETURN_CODE), with the reason.
