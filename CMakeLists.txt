@@ -31,6 +31,8 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 # libavformat's headers at build time, the library loaded at run time (klv.cpp).
 pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil)
 find_program(LCM_GEN lcm-gen REQUIRED)
+# GEOS: polygon unions and differences of the area searched.
+find_package(GEOS CONFIG REQUIRED)
 # dlib's optimal assignment (the Hungarian method, header only): the tracker's association.
 find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h REQUIRED)
 # (the library too: dlib's headers refer to its build-configuration check symbols, which an
@@ -130,6 +132,8 @@ set_source_files_properties(src/io/lcm_codec.cpp PROPERTIES COMPILE_OPTIONS "${S
 # what a run writes: the report, results, maps, track exports, plot data
 add_library(${PROJECT_NAME}_reporting ${SEAGEO_reporting_SOURCES})
 target_link_libraries(${PROJECT_NAME}_reporting PUBLIC ${PROJECT_NAME}_io opencv_imgproc)
+# GEOS (its C API, the stable one) for the area searched's unions: reporting/coverage.h only.
+target_link_libraries(${PROJECT_NAME}_reporting PRIVATE GEOS::geos_c)
 seageo_layer_properties(${PROJECT_NAME}_reporting)
 # what a command does: the pipeline, the simulator, the analyses
 add_library(${PROJECT_NAME}_app ${SEAGEO_app_SOURCES})

@@ -90,3 +90,8 @@ cot:                                # Cursor-on-Target out (tracks.cot.xml, conv
   target_type: a-u-S                # unknown, sea surface
   platform_type: a-f-A              # friendly air (a ship: a-f-S)
   min_interval_s: 1.0               # at most one event per track (and for the platform) this often
+coverage:                           # the area searched (coverage.geojson, .kml; the report; live: coverage topics)
+  enabled: true
+  detect_range_m: [0.0, 3000.0]     # ground ranges where a target can be seen (the footprint to the horizon is not searched)
+  sample_s: 0.5                     # a footprint this often (lower it for a fast-scanning narrow lens)
+  interval_s: 60.0                  # the area newly seen per interval

@@ -14,6 +14,8 @@ PACKAGES=(
   libyaml-cpp-dev libproj-dev proj-data proj-bin libcli11-dev
   # the tracker's optimal assignment (dlib's Hungarian method, header only)
   libdlib-dev
+  # polygon unions of the area searched (GEOS's C API)
+  libgeos-dev
   # MPEG-TS demultiplexing (KLV data streams of full-motion video)
   libavformat-dev libavcodec-dev libavutil-dev
   # LCM (its pkg-config file needs glib's)

@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
-from matplotlib.patches import Rectangle  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
 
 from plot_common import arguments, run, save  # noqa: E402
 
@@ -131,6 +131,14 @@ def map_plot(data, out_dir):
     px, py = frame.xy(platform[:, 0], platform[:, 1]) if len(platform) else (np.array([]), np.array([]))
     extent = max(np.ptp(px) if len(px) else 0, np.ptp(py) if len(py) else 0, (box[1] - box[0]) if box else 1)
     div, unit = scaled(extent)
+    # The area searched (coverage.geojson's union): filled, holes outlined.
+    for polygon in data.get("coverage", []):
+        for k, ring in enumerate(polygon):
+            r = np.array(ring, dtype=float).reshape(-1, 2)
+            rx, ry = frame.xy(r[:, 0], r[:, 1])
+            if k == 0:
+                overview.fill(rx / div, ry / div, color="C0", alpha=0.15, lw=0)
+            overview.plot(rx / div, ry / div, color="C0", lw=0.5, alpha=0.6)
     overview.plot(px / div, py / div, color="0.55", lw=1, label="platform track")
     if len(px):
         overview.plot(px[0] / div, py[0] / div, "o", color="0.55", ms=5, label="platform start")
@@ -143,11 +151,12 @@ def map_plot(data, out_dir):
     overview.set_aspect("equal", adjustable="datalim")
     overview.set_xlabel(f"east ({unit}), {frame.label()}")
     overview.set_ylabel(f"north ({unit})")
-    overview.set_title("Overview: platform and targets (red square: right panel)")
+    overview.set_title("Overview: platform, area searched and targets (red square: right panel)")
     overview.grid(True, alpha=0.3)
     overview.legend(handles=[Line2D([], [], color="0.55", lw=1, label="platform track"),
                              Line2D([], [], color="0.55", marker="o", ls="", ms=5, label="platform start"),
-                             Line2D([], [], color="C3", marker="o", ls="", ms=4, label="target (mean estimate)")],
+                             Line2D([], [], color="C3", marker="o", ls="", ms=4, label="target (mean estimate)"),
+                             Patch(facecolor="C0", alpha=0.15, edgecolor="C0", label="area searched")],
                     loc="upper right", fontsize=8, framealpha=0.9)
 
     # Zoom: truth under the estimates (coloured by time), means, CEP95 circles, tracks.

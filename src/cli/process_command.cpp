@@ -29,6 +29,7 @@
 #include "sea_target_geolocation/io/stream_csv.h"
 #include "sea_target_geolocation/geometry/surface.h"
 #include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/app/flight_coverage.h"
 #include "sea_target_geolocation/reporting/cot.h"
 #include "sea_target_geolocation/reporting/track_exports.h"
 #include "sea_target_geolocation/reporting/track_log.h"
@@ -58,13 +59,14 @@ const std::vector<std::string> kOutputs{"results.csv",  "results.geojson",  "res
                                         "report.json",  "filter.csv",       "map.png",     "error_histogram.png",
                                         "error_vs_range.png", "filter_angles.png", "tracks.csv", "tracks.gpx",
                                         "tracks.nmea", "tracks.cot.xml", "tracks.opendrift.geojson",
-                                        "klv_consistency.csv", "klv_consistency.png"};
+                                        "coverage.geojson", "coverage.kml", "klv_consistency.csv", "klv_consistency.png"};
 
 /// The files a run with these options and this configuration writes, plots included.
 std::vector<std::string> outputsOf(const ProcessOptions& o, const Config& config) {
   std::vector<std::string> names{"results.csv", "results.geojson", "results.kml", "report.md", "report.json"};
   const bool klv = !o.inputs.klv.empty();
   if (config.filter.enabled) names.push_back("filter.csv");
+  if (config.coverage.enabled) names.insert(names.end(), {"coverage.geojson", "coverage.kml"});
   if (config.tracking.enabled) names.insert(names.end(), {"tracks.csv", "tracks.gpx", "tracks.nmea", "tracks.cot.xml",
                                                                      "tracks.opendrift.geojson"});
   if (klv) names.push_back("klv_consistency.csv");
@@ -317,7 +319,7 @@ void printSummary(ProcessReport& report, const std::string& out) {
     std::cerr << "process: error vs truth median " << g.errors_m.percentile(50) << " m, p95 "
               << g.errors_m.percentile(95) << " m; relative p95 " << 100 * g.rel_errors.percentile(95) << " %\n";
   }
-  std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea,cot.xml,opendrift.geojson},results.geojson,results.kml,report.md,report.json}\n";
+  std::cerr << "process: wrote " << out << "/{results.csv,tracks.{csv,gpx,nmea,cot.xml,opendrift.geojson},coverage.{geojson,kml},results.geojson,results.kml,report.md,report.json}\n";
 }
 
 /// --klv-surface frame-centre: each image's surface is the height of the frame centre
@@ -390,12 +392,42 @@ std::string describeRun(const ProcessOptions& o, const Config& config, const Klv
          matchModeName(config.time_matching.mode) + ".";
 }
 
+/// The area searched over the flight: coverage.geojson and .kml, the report's section,
+/// the map's overview; null when coverage is off.
+std::unique_ptr<CoverageAccumulator> addCoverage(const Config& config, const RecordedStreams& streams,
+                                                 StagedOutputs& outputs, OutcomeSink& sink) {
+  if (!config.coverage.enabled) return nullptr;
+  auto coverage = std::make_unique<CoverageAccumulator>(config.coverage);
+  sweepFlightCoverage(config, streams, Geolocator(config, loadGeoidGrids(config)), *coverage);
+  outputs.text("coverage.geojson", coverageGeojson(*coverage));
+  outputs.text("coverage.kml", coverageKml(*coverage));
+  sink.report.setCoverage(coverage.get());
+  sink.map.addCoverage(coverage->total());
+  return coverage;
+}
+
 /// --landmarks for the health check (a bad row: an error before anything is written).
 void giveLandmarks(const ProcessOptions& o, OutcomeSink& sink) {
   if (o.landmarks.empty()) return;
   const auto landmarks = readLandmarksCsv(o.landmarks);
   if (sink.tracks) sink.tracks->setLandmarks(landmarks);
   if (!sink.tracks && !o.quiet) std::cerr << "process: --landmarks: tracking is off, so no health check uses them\n";
+}
+
+/// Side by side with a filtered run: the same run without the filter, for the report
+/// only; and filter.csv.
+void addUnfiltered(const ProcessOptions& o, const Config& config, const RecordedInput& input, const TruthTable* with_truth,
+                   const KlvSurface& surface, const RunSummary& summary, OutcomeSink& sink, StagedOutputs& outputs) {
+  ProcessReport unfiltered;
+  Config raw = config;
+  raw.filter.enabled = false;
+  Pipeline(raw, o.model == "aop" ? Model::Aop : Model::Iesi)
+      .jobs(o.jobs)
+      .surfaceHeights(surface.at)
+      .run(input.streams, *input.detections(), with_truth,
+           [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
+  sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
+  outputs.text("filter.csv", filterCsv(summary));
 }
 
 /// Locates every detection into staged outputs and commits them.
@@ -428,17 +460,9 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   sink.report.setWarnings(unitWarnings(o, config, streams, summary));
   // The flat-earth baseline casts a straight ray whatever the configuration says.
   if (model == Model::Iesi) sink.report.setAtmosphere(config.atmosphere.refraction_k, config.sigmas.refraction_k);
-  if (summary.filtered) {
-    // Side by side: the same run without the filter, for the report only.
-    ProcessReport unfiltered;
-    Config raw = config;
-    raw.filter.enabled = false;
-    Pipeline(raw, model).jobs(o.jobs).surfaceHeights(surface.at).run(streams, *input.detections(), with_truth,
-                                          [&](const DetectionOutcome& outcome) { unfiltered.add(outcome); });
-    sink.report.setFilter(config.filter, summary.nis, &unfiltered.overall());
-    outputs.text("filter.csv", filterCsv(summary));
-  }
+  if (summary.filtered) addUnfiltered(o, config, input, with_truth, surface, summary, sink, outputs);
   addTracksAndPlatform(sink, outputs, config, streams, with_truth);
+  const auto coverage = addCoverage(config, streams, outputs, sink);
   const std::string described = describeRun(o, config, surface);
   std::string markdown = sink.report.markdown("seageo process report", described);
   std::vector<KlvConsistency> consistency;

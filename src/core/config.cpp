@@ -41,6 +41,10 @@ void checkPhysical(const Config& c) {
                       " detections cannot fall within " + std::to_string(c.tracking.confirm_window) + " images (" +
                       where("tracking.confirm_window") + ")");
   }
+  if (!(c.coverage.detect_range_m[0] < c.coverage.detect_range_m[1])) {
+    throw ConfigError(where("coverage.detect_range_m") + ": [" + std::to_string(c.coverage.detect_range_m[0]) + ", " +
+                      std::to_string(c.coverage.detect_range_m[1]) + "] m is no band: the nearer range must be below the farther");
+  }
   const double u = c.camera.principalU(), v = c.camera.principalV();
   if (!(u >= 0 && u <= c.camera.width_px && v >= 0 && v <= c.camera.height_px)) {
     std::ostringstream what;

@@ -2,6 +2,7 @@
 
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
+#include <GeographicLib/PolygonArea.hpp>
 
 #include <Eigen/Geometry>
 
@@ -149,6 +150,28 @@ double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b) 
       std::sqrt(w2) / earth().EquatorialRadius() * (cos2_azimuth * w2 / (1.0 - e2) + 1.0 - cos2_azimuth);
   const double k2c2 = curvature * curvature * c2;
   return std::sqrt(c2) * (1.0 + k2c2 / 24.0 + 3.0 * k2c2 * k2c2 / 640.0);
+}
+
+Eigen::Vector2d EquidistantPlane::forward(const GeodeticPoint& p) const {
+  double x, y, azimuth, scale;
+  projection_.Forward(origin_.lat_deg, origin_.lon_deg, p.lat_deg, p.lon_deg, x, y, azimuth, scale);
+  return {x, y};
+}
+
+GeodeticPoint EquidistantPlane::reverse(double x_m, double y_m) const {
+  double lat, lon, azimuth, scale;
+  projection_.Reverse(origin_.lat_deg, origin_.lon_deg, x_m, y_m, lat, lon, azimuth, scale);
+  return {lat, lon, 0.0};
+}
+
+double geodesicRingArea(const std::vector<GeodeticPoint>& ring) {
+  GeographicLib::PolygonArea polygon(GeographicLib::Geodesic::WGS84());
+  std::size_t n = ring.size();
+  if (n > 1 && ring.front().lat_deg == ring.back().lat_deg && ring.front().lon_deg == ring.back().lon_deg) --n;
+  for (std::size_t i = 0; i < n; ++i) polygon.AddPoint(ring[i].lat_deg, ring[i].lon_deg);
+  double perimeter = 0.0, area = 0.0;
+  polygon.Compute(false, true, perimeter, area);
+  return area;
 }
 
 }  // namespace sea_target_geolocation

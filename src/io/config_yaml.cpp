@@ -219,6 +219,16 @@ void addCotKeys(std::vector<Key>& k) {
   k.push_back(field("cot", "min_interval_s", SEAGEO_AT(cot.min_interval_s), positive));
 }
 
+/// coverage: the area searched.
+void addCoverageKeys(std::vector<Key>& k) {
+  k.push_back(field("coverage", "enabled", SEAGEO_AT(coverage.enabled), boolean));
+  // A band of ground range: 0 <= near < far, and no farther than a horizon could be (1000 km).
+  k.push_back(list<2>("coverage", "detect_range_m", SEAGEO_AT(coverage.detect_range_m),
+                      [](double x) { return x >= 0 && x <= 1e6 ? nullptr : "ranges must be in [0, 1e6] m"; }));
+  k.push_back(field("coverage", "sample_s", SEAGEO_AT(coverage.sample_s), positive));
+  k.push_back(field("coverage", "interval_s", SEAGEO_AT(coverage.interval_s), positive));
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = [] {
     std::vector<Key> k;
@@ -274,6 +284,7 @@ const std::vector<Key>& keys() {
     addSigmaKeys(k);
     addTrackingKeys(k);
     addCotKeys(k);
+    addCoverageKeys(k);
     return k;
   }();
   return table;

@@ -181,6 +181,13 @@ std::string plotDataJson(const ProcessReport& report, const MapWriter& map, cons
   list(j, samples.points(), [&](const std::array<double, 2>& p) { tuple(j, {{p[0], 1}, {p[1], 3}}); });
   j += "},\n\"platform\":";
   list(j, map.platformTrack(), [&](const std::array<double, 5>& p) { latLon(j, p[1], p[2]); });
+  // The area searched: each polygon's rings (the outer first), as lat/lon.
+  j += ",\n\"coverage\":";
+  list(j, map.coverage(), [&](const CoveragePolygon& polygon) {
+    list(j, polygon.rings, [&](const CoverageRing& ring) {
+      list(j, ring, [&](const GeodeticPoint& p) { latLon(j, p.lat_deg, p.lon_deg); });
+    });
+  });
   double t0 = INFINITY;
   for (const auto& [id, target] : map.targets()) {
     if (!target.thinned.empty()) t0 = std::min(t0, target.thinned.front()[2]);

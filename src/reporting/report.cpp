@@ -137,6 +137,7 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     md << "\n";
   }
   md << targetsMarkdown(tracks_, tracks_ != nullptr);
+  appendCoverageMarkdown(md);
   md << "## Overall\n\n";
   md << "| detections | located" << statusColumns() << " |\n|---:|---:|" << alignedRight(kStatusCount) << "\n";
   md << "| " << total() << " | " << fixed(total() ? 100.0 * count(Status::Ok) / total() : 0.0, 1) << " %";
@@ -159,6 +160,36 @@ std::string ProcessReport::markdown(const std::string& title, const std::string&
     for (const auto& [reason, n] : reasons_) md << "| " << reason << " | " << n << " |\n";
   }
   return md.str();
+}
+
+void ProcessReport::appendCoverageMarkdown(std::ostream& md) const {
+  if (!coverage_) return;
+  const CoverageAccumulator& c = *coverage_;
+  md << "## Area searched\n\n" << fixed(c.totalKm2(), 3) << " km² of sea seen within "
+     << fixed(c.config().detect_range_m[0], 0) << "–" << fixed(c.config().detect_range_m[1], 0)
+     << " m ground range of the platform (coverage.detect_range_m), from " << c.footprints() << " footprints, one every "
+     << fixed(c.config().sample_s, 2) << " s";
+  if (c.empty() > 0) md << " (" << c.empty() << " with no sea inside that band)";
+  md << "; coverage.geojson and coverage.kml have it per " << fixed(c.config().interval_s, 0) << " s.\n\n";
+  if (c.intervals().empty()) return;
+  double most = 0.0;
+  for (const CoverageInterval& i : c.intervals()) most = std::max(most, i.area_km2);
+  md << "New sea per interval: " << c.intervals().size() << " intervals, largest " << fixed(most, 3) << " km², last "
+     << fixed(c.intervals().back().area_km2, 3) << " km².\n\n";
+}
+
+void ProcessReport::appendCoverageJson(std::string& j) const {
+  j += ",\n  \"coverage\": ";
+  if (!coverage_) {
+    j += "null";
+    return;
+  }
+  const CoverageAccumulator& c = *coverage_;
+  j += "{\"area_km2\": " + fixed(c.totalKm2(), 4) + ", \"detect_range_m\": [" + fixed(c.config().detect_range_m[0], 1) +
+       ", " + fixed(c.config().detect_range_m[1], 1) + "], \"footprints\": " + std::to_string(c.footprints()) +
+       ", \"footprints_without_sea\": " + std::to_string(c.empty()) + ", \"intervals\": [";
+  for (std::size_t i = 0; i < c.intervals().size(); ++i) j += (i ? ", " : "") + fixed(c.intervals()[i].area_km2, 4);
+  j += "]}";
 }
 
 void ProcessReport::appendRangeMarkdown(std::ostream& md) const {
@@ -363,6 +394,7 @@ std::string ProcessReport::json(const std::string& inputs) {
   }
   j += ",\n  \"tracks\": ";
   appendTracksJson(j, tracks_, tracks_ != nullptr);
+  appendCoverageJson(j);
   j += ",\n  \"overall\": ";
   appendJsonGroup(j, overall());
   j += ",\n  \"targets\": {";

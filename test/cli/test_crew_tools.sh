@@ -3,7 +3,9 @@
 # test/data/cot/event.xsd on its own and in the document, one per confirmed target),
 # convert --cot (timed events, one per line, in time order, rate limited, the platform
 # with its sensor), tracks.opendrift.geojson (loads in OGR, each Feature in the form
-# OpenDrift's seed_from_geojson reads, the drift beside the seed), the cot: keys checked.
+# OpenDrift's seed_from_geojson reads, the drift beside the seed), coverage.geojson and
+# .kml (the area searched: OGR, RFC 7946 rings, areas that add up, the band), the cot: and
+# coverage: keys checked.
 # Usage: test_crew_tools.sh SEAGEO SOURCE_DIR
 set -u
 seageo=$1
@@ -112,6 +114,44 @@ import json, sys
 doc = json.load(open('$w/p/tracks.opendrift.geojson'))
 fast = [f['seageo'] for f in doc['features'] if f['seageo']['drift_north_mps'] > 0.8]
 sys.exit(0 if len(fast) == 1 and abs(fast[0]['drift_east_mps']) < 0.15 else 1)"
+
+# --- the area searched --------------------------------------------------------------
+check "coverage.geojson loads in OGR as multipolygons, an interval a minute and the flight" bash -c "
+  ogrinfo -ro -al -so '$w/p/coverage.geojson' >'$w/ogr_cov.txt' 2>&1 &&
+  grep -q 'Geometry: Multi Polygon' '$w/ogr_cov.txt' && grep -q 'Feature Count: 3' '$w/ogr_cov.txt'"
+check "coverage rings follow RFC 7946; the intervals' new areas add up to the flight's, which the report gives" py "
+import json, sys
+doc = json.load(open('$w/p/coverage.geojson'))
+rep = json.load(open('$w/p/report.json'))['coverage']
+def twice(r): return sum(a[0] * b[1] - b[0] * a[1] for a, b in zip(r, r[1:]))
+ok = True
+for f in doc['features']:
+    for polygon in f['geometry']['coordinates']:
+        for k, ring in enumerate(polygon):
+            ok &= len(ring) >= 4 and ring[0] == ring[-1] and (twice(ring) > 0) == (k == 0)
+flight = [f for f in doc['features'] if f['properties']['kind'] == 'flight'][0]['properties']
+parts = sum(f['properties']['area_km2'] for f in doc['features'] if f['properties']['kind'] == 'interval')
+ok &= abs(parts - flight['area_km2']) < 0.005 * flight['area_km2'] and flight['area_km2'] > 1.0
+ok &= abs(rep['area_km2'] - flight['area_km2']) < 1e-9 and rep['detect_range_m'] == [0.0, 3000.0]
+sys.exit(0 if ok else 1)"
+check "coverage.kml is XML with a TimeSpan per interval" bash -c "xmllint --noout '$w/p/coverage.kml' &&
+  test \$(grep -o '<TimeSpan>' '$w/p/coverage.kml' | wc -l) -eq 2"
+check "the report says the area searched" grep -qE '^[0-9.]+ km² of sea seen within 0–3000 m ground range' "$w/p/report.md"
+printf 'coverage: {detect_range_m: [0, 1500]}\n' >"$w/near.yaml"
+"$seageo" process --config "$w/sim/config.yaml" --config "$w/near.yaml" "${csv_in[@]}" --out "$w/near" --no-plots --quiet
+check "a shorter detection range searches less sea" py "
+import json, sys
+a = json.load(open('$w/p/report.json'))['coverage']['area_km2']
+b = json.load(open('$w/near/report.json'))['coverage']['area_km2']
+sys.exit(0 if 0 < b < a else 1)"
+printf 'coverage: {enabled: false}\n' >"$w/nocov.yaml"
+"$seageo" process --config "$w/sim/config.yaml" --config "$w/nocov.yaml" "${csv_in[@]}" --out "$w/nocov" --no-plots --quiet
+check "coverage off: no coverage files, report.json says null" bash -c "test ! -e '$w/nocov/coverage.geojson' &&
+  grep -q '\"coverage\": null' '$w/nocov/report.json'"
+printf 'coverage: {detect_range_m: [3000, 100]}\n' >"$w/badband.yaml"
+"$seageo" process --config "$w/badband.yaml" "${csv_in[@]}" --out "$w/badband" --no-plots --quiet 2>"$w/badband.err"; rc=$?
+check "a band whose near range is beyond its far one is refused, naming the key" bash -c "test $rc -eq 2 &&
+  grep -q 'coverage.detect_range_m' '$w/badband.err'"
 
 echo "test_crew_tools: $failures failure(s)"
 exit $((failures > 0))

@@ -424,6 +424,13 @@ void checkCalibrationHealth(const std::string& report_json, const LiveResults& l
               live.calibration_messages.back().c_str());
 }
 
+/// The CotSender's datagrams against `convert --cot` (cot_check.h), and its delay figures.
+void checkCotSender(ros::NodeHandle& pnh, CotListener& cot, const LiveResults& live) {
+  checkCot(cot.events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
+           pnh.param("work_dir", std::string("/tmp")), 1.0);
+  std::printf("replay: CotSender %s\n", live.cot_delay.c_str());
+}
+
 TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ros::NodeHandle nh, pnh("~");
   std::string path;
@@ -433,12 +440,9 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   ASSERT_GT(expected.size(), 100u) << path;
 
   LiveResults live(nh);
+  // The CotSender's datagrams on 127.0.0.1 (unbound: none arrive, and checkCot fails).
   const int cot_port = pnh.param("cot_port", 0);
-  std::unique_ptr<CotListener> cot;
-  if (cot_port > 0) {
-    cot = std::make_unique<CotListener>(cot_port);
-    ASSERT_TRUE(cot->bound()) << "127.0.0.1:" << cot_port;
-  }
+  const auto cot = cot_port > 0 ? std::make_unique<CotListener>(cot_port) : nullptr;
   const auto loops = static_cast<std::size_t>(pnh.param("loops", 1));
   const std::string kill = pnh.param("kill_node", std::string());
   if (!kill.empty()) {
@@ -485,11 +489,7 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
     ASSERT_GT(tracks.size(), 10u) << tracks_csv;
     EXPECT_LT(compareTracks(tracks, live.tracks, loops), tolerance_m);
   }
-  if (cot) {
-    checkCot(cot->events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
-             pnh.param("work_dir", std::string("/tmp")), 1.0);
-    std::printf("replay: CotSender %s\n", live.cot_delay.c_str());
-  }
+  if (cot) checkCotSender(pnh, *cot, live);
 }
 
 }  // namespace

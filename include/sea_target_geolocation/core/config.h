@@ -179,6 +179,18 @@ struct CotConfig {
   double min_interval_s = 1.0;
 };
 
+/// The area searched (docs/formats.md "coverage.geojson"): the camera's footprint over
+/// the flight, limited to the ground ranges at which a target can be detected.
+struct CoverageConfig {
+  bool enabled = true;
+  /// Ground range from the platform's nadir within which the sea counts as searched, m:
+  /// nearer is hidden below the platform, farther a target is too small to be seen
+  /// (a person in the water in the reference IR camera: ~3 km).
+  std::array<double, 2> detect_range_m{0.0, 3000.0};
+  double sample_s = 0.5;     ///< a footprint this often (s of image time)
+  double interval_s = 60.0;  ///< the area newly seen is given per interval (s)
+};
+
 /// Input standard deviations for the first-order propagation (docs/frames.md); the
 /// defaults are the seed's Table 2.1.
 struct SigmaConfig {
@@ -225,6 +237,7 @@ struct Config {
   SigmaConfig sigmas;
   TrackingConfig tracking;
   CotConfig cot;
+  CoverageConfig coverage;
 
   /// Where each key given in a file was set last ("camera.width" → "pod.yaml:3"), for
   /// messages about values that only fail together (checkPhysical).

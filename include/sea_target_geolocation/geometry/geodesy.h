@@ -8,10 +8,13 @@
 
 // The one place GeographicLib is included (besides the geoid grids of surface.h):
 // every geodetic computation of the package goes through these.
+#include <GeographicLib/AzimuthalEquidistant.hpp>
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/Geodesic.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <Eigen/Core>
+
+#include <vector>
 
 namespace sea_target_geolocation {
 
@@ -118,5 +121,27 @@ double geodesicDistance(const GeodeticEcefPoint& a, const GeodeticEcefPoint& b);
 constexpr double kShortGeodesicChord_m = 100e3;
 /// A geodetic point with its ECEF position and normal (GeographicLib Geocentric).
 GeodeticEcefPoint geodeticEcefPoint(double lat_deg, double lon_deg, double height_m);
+
+/**
+ * @brief A plane for polygon work on the sea: the azimuthal equidistant projection about
+ * @p origin (GeographicLib), x east and y north in metres; distances and azimuths from the
+ * origin are exact, and the scale elsewhere is within 1e-5 of 1 up to 50 km from it.
+ */
+class EquidistantPlane {
+ public:
+  explicit EquidistantPlane(const GeodeticPoint& origin) : origin_(origin) {}
+  Eigen::Vector2d forward(const GeodeticPoint& p) const;
+  /// The point at (x, y), at height 0.
+  GeodeticPoint reverse(double x_m, double y_m) const;
+
+ private:
+  GeodeticPoint origin_;
+  GeographicLib::AzimuthalEquidistant projection_{GeographicLib::Geodesic::WGS84()};
+};
+
+/// The signed geodesic area (m²) of the polygon through @p ring's points on WGS-84
+/// (GeographicLib's PolygonArea; the ring's last point, when it repeats the first, is
+/// not taken twice): positive when the ring runs counter-clockwise seen from above.
+double geodesicRingArea(const std::vector<GeodeticPoint>& ring);
 
 }  // namespace sea_target_geolocation

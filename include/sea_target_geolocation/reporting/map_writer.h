@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "sea_target_geolocation/reporting/coverage.h"
 #include "sea_target_geolocation/reporting/outcome.h"
 #include "sea_target_geolocation/geometry/surface.h"
 #include "sea_target_geolocation/reporting/track_log.h"
@@ -49,6 +50,9 @@ class MapWriter {
   void addPlatformTrack(const std::vector<InsSample>& ins, const InsHeightModel& heights, const GeoidModel& egm96);
   void addTruth(const TruthTable& truth);
   void addTracks(const TrackLog& tracks);
+  /// The area searched over the flight (map.png's overview draws it; coverage.geojson has it).
+  void addCoverage(CoverageArea area) { coverage_ = std::move(area); }
+  const CoverageArea& coverage() const { return coverage_; }
   static constexpr double kDriftArrow_s = 600.0;
   std::string geojson() const;
   std::string kml() const;
@@ -91,6 +95,7 @@ class MapWriter {
   Target* last_target_ = nullptr;  ///< targets_[last_id_]
   std::int64_t last_id_ = 0;
   std::vector<std::array<double, 5>> track_;  // stamp, lat, lon, ellipsoidal height, MSL height
+  CoverageArea coverage_;
   std::map<std::int64_t, std::vector<GeodeticPoint>> truth_;
   std::map<std::int64_t, TrackLine> tracks_;
   void appendPlatformGeojson(const std::function<void(const char*)>& begin_feature,

@@ -48,7 +48,8 @@ constexpr int kHistogramBins = 60;
  *    `above` the last edge) and its `p50`/`p95` — the very numbers report.md prints;
  *  - `range_bins`: median and p95 error per ground-range bin of the report, and
  *    `error_vs_range`: thinned (range, error) points;
- *  - `platform`: the 1 s platform track; `targets`: per target its mean, mean CEP95
+ *  - `platform`: the 1 s platform track; `coverage`: the area searched, per polygon its
+ *    rings (outer first) of [lat, lon]; `targets`: per target its mean, mean CEP95
  *    and at most kPlotPointsPerTarget of its estimates as [seconds from the first
  *    estimate, lat, lon]; `truth`; `tracks` (tracks.csv rows, latest state);
  *  - `filter`: measured and filtered line of sight, thinned to at most 5000 instants.

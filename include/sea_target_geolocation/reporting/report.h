@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/core/distribution.h"
+#include "sea_target_geolocation/reporting/coverage.h"
 #include "sea_target_geolocation/reporting/outcome.h"
 #include "sea_target_geolocation/reporting/track_log.h"
 
@@ -67,6 +68,9 @@ class ProcessReport {
   static constexpr std::int64_t kOtherTargets = std::numeric_limits<std::int64_t>::min();
   /// The run's tracks (kept by the caller; null when tracking is off).
   void setTracks(const TrackLog* tracks) { tracks_ = tracks; }
+  /// The area searched (kept by the caller; null when coverage is off): a section of
+  /// report.md after the Targets, and report.json's `coverage`.
+  void setCoverage(const CoverageAccumulator* coverage) { coverage_ = coverage; }
   /// The atmosphere the rays were cast through (atmosphere.refraction_k and its σ).
   void setAtmosphere(double refraction_k, double sigma_k) {
     refraction_k_ = refraction_k;
@@ -93,6 +97,8 @@ class ProcessReport {
   void appendFilterMarkdown(std::ostream& md);     ///< the filter's consistency and effect
   void appendRangeMarkdown(std::ostream& md) const;  ///< the atmosphere and the laser ranges
   void appendRangeJson(std::string& j) const;
+  void appendCoverageMarkdown(std::ostream& md) const;
+  void appendCoverageJson(std::string& j) const;
 
   mutable Group overall_;
   mutable bool overall_errors_stale_ = false;  ///< errors added since overall_'s were formed
@@ -103,6 +109,7 @@ class ProcessReport {
                               {2000, 3000, "2–3 km", {}, {}},   {3000, 5000, "3–5 km", {}, {}},
                               {5000, 10000, "5–10 km", {}, {}}, {10000, 1e12, "> 10 km", {}, {}}};
   const TrackLog* tracks_ = nullptr;
+  const CoverageAccumulator* coverage_ = nullptr;
   double refraction_k_ = 0.0, sigma_k_ = 0.0;
   LaserRanges ranges_;
   bool filtered_ = false;

@@ -1,0 +1,21 @@
+/**
+ * @file flight_coverage.h
+ * @brief The area searched over a recorded flight (reporting/coverage.h): the pose every
+ * coverage.sample_s from the first to the last time both the INS and the pod streams
+ * cover, its camera footprint (cameraFootprint), gathered by a CoverageAccumulator.
+ * Images that held no detection count too: the sea was looked at.
+ */
+#pragma once
+
+#include "sea_target_geolocation/core/config.h"
+#include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/geometry/geolocator.h"
+#include "sea_target_geolocation/reporting/coverage.h"
+
+namespace sea_target_geolocation {
+
+/// Sweeps the flight into @p coverage (finished when it returns).
+void sweepFlightCoverage(const Config& config, const RecordedStreams& streams, const Geolocator& locator,
+                         CoverageAccumulator& coverage);
+
+}  // namespace sea_target_geolocation
