@@ -44,6 +44,7 @@
        lcm-gen, libproj-dev (key proj) brings PROJ's grids (proj-data). -->
   <depend>liblcm-dev</depend>
   <depend>libdlib-dev</depend>
+  <depend>libgeos-dev</depend>
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

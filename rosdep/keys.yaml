@@ -18,6 +18,8 @@ gtest:
   debian: [libgtest-dev]
 libdlib-dev:
   debian: [libdlib-dev]
+libgeos-dev:
+  debian: [libgeos-dev]
 liblcm-dev:
   debian: [liblcm-dev]
 libxml2-utils:

@@ -13,14 +13,16 @@ void sweepFlightCoverage(const Config& config, const RecordedStreams& streams, c
     return;
   }
   const PoseTimeline timeline = PoseTimeline::recorded(config, streams, false);
-  // On the image clock: each stream's stamps shifted by its offset.
-  const double first = std::max(streams.ins.front().stamp + config.time_matching.ins_offset_s,
-                                streams.pod.front().stamp + config.time_matching.pod_offset_s);
-  const double last = std::min(streams.ins.back().stamp + config.time_matching.ins_offset_s,
-                               streams.pod.back().stamp + config.time_matching.pod_offset_s);
-  const double step = config.coverage.sample_s;
-  for (long k = 0; first + k * step <= last; ++k) {
-    const double t = first + k * step;
+  // On the image clock (each stream's stamps shifted by its offset), every sample time
+  // the timeline might answer — it says which have a pose (extrapolation within
+  // max_gap_s at the ends), as it does live.
+  const double gap = config.time_matching.max_gap_s;
+  const double first = std::min(streams.ins.front().stamp + config.time_matching.ins_offset_s,
+                                streams.pod.front().stamp + config.time_matching.pod_offset_s) - gap;
+  const double last = std::max(streams.ins.back().stamp + config.time_matching.ins_offset_s,
+                               streams.pod.back().stamp + config.time_matching.pod_offset_s) + gap;
+  for (long k = firstCoverageSample(first, config.coverage); coverageSampleTime(k, config.coverage) <= last; ++k) {
+    const double t = coverageSampleTime(k, config.coverage);
     const ImagePose pose = timeline.at(t);
     if (!pose.ok()) continue;
     const PoseGeometry geometry = poseGeometry(locator, pose);

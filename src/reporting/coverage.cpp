@@ -72,7 +72,8 @@ bool CoverageAccumulator::due(double stamp) const {
 }
 
 void CoverageAccumulator::add(double stamp, const Footprint& footprint, const GeodeticPoint& platform) {
-  if (!interval_start_) interval_start_ = stamp;
+  // Intervals on the grid of whole interval_s of image time: offline and live alike.
+  if (!interval_start_) interval_start_ = std::floor(stamp / config_.interval_s) * config_.interval_s;
   while (stamp >= *interval_start_ + config_.interval_s) closeInterval();
   last_sample_ = stamp;
   last_stamp_ = std::max(last_stamp_, stamp);

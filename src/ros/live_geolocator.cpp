@@ -71,6 +71,9 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pod_sub_ = nh.subscribe("pod", 1000, &LiveGeolocator::onPod, this);
   if (use_filter_) los_sub_ = nh.subscribe("line_of_sight", 1000, &LiveGeolocator::onLineOfSight, this);
   timer_ = nh.createWallTimer(ros::WallDuration(0.02), &LiveGeolocator::onTimer, this);
+  double marker_scale = 1.0;
+  pnh.param("marker_scale", marker_scale, marker_scale);
+  coverage_ = std::make_unique<LiveCoverage>(nh, locator_, tf_, marker_scale);
 
   // The geoid grid loads on first use: here, not on the first detection (≈0.5 s).
   const ros::WallTime warm = ros::WallTime::now();
@@ -98,6 +101,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp) {
   newest_ins_.reset();
   newest_pod_.reset();
   markers_.clearTrack();
+  coverage_->reset();
   ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: histories reset", name_.c_str(), clock_.lastJumpSeconds());
 }
 
@@ -107,6 +111,7 @@ void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   newest_ins_ = insSample(*msg);
   timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
+  coverage_->update(timeline_, newest_ins_->stamp + config_.time_matching.ins_offset_s);
 }
 
 void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
@@ -324,6 +329,8 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   results_out_.report(status);
   for (Status s : kStatuses) status.add(std::string("results ") + statusName(s), status_counts_[statusIndex(s)]);
   status.add("waiting images", pending_.size());
+  status.add("area searched (km2)", fixed(coverage_->areaKm2(), 3));
+  status.add("footprints of the area searched", coverage_->footprints());
   status.add("images located after waiting wait_s", timed_out_);
   status.add("INS messages refused", timeline_.ins().refused());
   status.add("pod messages refused", timeline_.pod().refused());

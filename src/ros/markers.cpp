@@ -274,6 +274,33 @@ visualization_msgs::MarkerArray pixelMarkers(const ros::Time& stamp, const Eigen
   return array;
 }
 
+visualization_msgs::MarkerArray coverageMarkers(const ros::Time& stamp, const Eigen::Isometry3d& map_from_earth,
+                                                const CoverageArea& total, const CoverageArea* latest, double height_m,
+                                                double scale) {
+  const Drawer d(stamp, map_from_earth, scale);
+  visualization_msgs::MarkerArray array;
+  auto outline = [&](const char* ns, const CoverageArea& area, std_msgs::ColorRGBA c, double width) {
+    auto m = d.marker(ns, 0, visualization_msgs::Marker::LINE_LIST);
+    m.scale.x = width * scale;
+    m.color = c;
+    m.lifetime = ros::Duration(0);  // kept until the next interval replaces it
+    for (const CoveragePolygon& polygon : area) {
+      for (const CoverageRing& ring : polygon.rings) {
+        for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+          m.points.push_back(point(d.inMap(GeodeticPoint{ring[i].lat_deg, ring[i].lon_deg, height_m})));
+          m.points.push_back(point(d.inMap(GeodeticPoint{ring[i + 1].lat_deg, ring[i + 1].lon_deg, height_m})));
+        }
+      }
+    }
+    // An empty LINE_LIST is an error in rviz: DELETE the namespace's marker instead.
+    if (m.points.empty()) m.action = visualization_msgs::Marker::DELETE;
+    array.markers.push_back(m);
+  };
+  outline("coverage", total, color(0.2f, 0.5f, 1.0f, 0.9f), 6.0);
+  if (latest) outline("coverage_latest", *latest, color(1.0f, 0.65f, 0.0f, 0.9f), 4.0);
+  return array;
+}
+
 visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene) {
   const SceneBuilder b(scene);
   visualization_msgs::MarkerArray array;

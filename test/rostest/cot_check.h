@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <regex>
@@ -142,6 +143,38 @@ inline void checkCot(const std::vector<std::string>& live, const std::string& of
   EXPECT_EQ(with_sensor, platform);
   std::printf("replay: %zu CoT datagrams, %zu track events matched offline (of %zu), %zu platform events; largest "
               "difference %.2g deg, ce %.2g m\n", live.size(), matched, offline_tracks, platform, worst_deg, worst_ce);
+}
+
+/// The intervals (start, area_km2) of a coverage.geojson document, in order.
+inline std::vector<std::pair<std::string, double>> coverageIntervals(const std::string& geojson) {
+  std::vector<std::pair<std::string, double>> out;
+  static const std::regex pattern(R"re("kind":"interval","start":"([^"]+)","end":"[^"]+","area_km2":([0-9.]+))re");
+  for (auto it = std::sregex_iterator(geojson.begin(), geojson.end(), pattern); it != std::sregex_iterator(); ++it) {
+    out.emplace_back((*it)[1].str(), std::stod((*it)[2].str()));
+  }
+  return out;
+}
+
+/// The live `coverage` document against process's coverage.geojson: every interval the
+/// live side has closed the same, to the 1e-4 km² both print. Offline the end of the
+/// recording closes the last one or two (a sample past the end's final answer never
+/// comes live).
+inline void checkCoverage(const std::string& live_document, const std::string& offline_path) {
+  std::ifstream in(offline_path);
+  const std::string offline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto expected = coverageIntervals(offline), got = coverageIntervals(live_document);
+  ASSERT_GE(expected.size(), 3u) << offline_path;
+  ASSERT_GE(got.size() + 2, expected.size()) << "live intervals closed, of " << expected.size();
+  ASSERT_LE(got.size(), expected.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].first, expected[i].first);
+    EXPECT_NEAR(got[i].second, expected[i].second, 1.1e-4) << "interval from " << expected[i].first;
+    worst = std::max(worst, std::abs(got[i].second - expected[i].second));
+  }
+  EXPECT_LE(worst, 1.1e-4);
+  std::printf("replay: area searched live %zu intervals closed, offline %zu; largest difference %.2g km2\n", got.size(),
+              expected.size(), worst);
 }
 
 }  // namespace sea_target_geolocation

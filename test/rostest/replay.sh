@@ -8,7 +8,8 @@
 #        a pod whose rangefinder ranges every target (TargetDetection.range_m); the
 #        outage variants replay a bag with INS and pod outages and a detector ahead of and
 #        behind the streams (make_outages.py); cot adds the CotSender, sending to
-#        127.0.0.1 only, its events compared with seageo convert --cot's; loop plays
+#        127.0.0.1 only, its events compared with seageo convert --cot's, and the
+#        Geolocator's area searched with process's coverage.geojson; loop plays
 #        the bag twice (rosbag play --loop: ROS time goes back); the others kill a job a third of the way through
 #        (it respawns) and compare what was published.
 set -euo pipefail
@@ -46,9 +47,13 @@ case "$variant" in
   kill_manager) args+=(kill_node:=/seageo/seageo_manager) ;;
   per_image|ranged) ;;
   cot)
-    "$seageo" convert --bag "$bag" --config "$work/sim/config.yaml" --cot "$work/offline.cot" 2>/dev/null
+    # (and the area searched, live against offline: intervals of 5 s in the 20 s flight)
+    printf 'coverage: {interval_s: 5}\n' >"$work/coverage.yaml"
+    configs="$configs,$work/coverage.yaml"
+    "$seageo" convert --bag "$bag" --config "$work/sim/config.yaml" --config "$work/coverage.yaml" \
+      --cot "$work/offline.cot" 2>/dev/null
     args+=(cot:=true cot_destination:=udp://127.0.0.1:46969 cot_port:=46969 cot_offline:="$work/offline.cot"
-           work_dir:="$work") ;;
+           coverage_offline:="$work/process/coverage.geojson" work_dir:="$work") ;;
   *) echo "unknown variant $variant" >&2; exit 2 ;;
 esac
 config_args=()

@@ -19,6 +19,7 @@
 #include <xmlrpcpp/XmlRpcClient.h>
 
 #include <diagnostic_msgs/DiagnosticArray.h>
+#include <std_msgs/String.h>
 
 #include <algorithm>
 
@@ -124,6 +125,10 @@ class LiveResults {
                                                         ++received;
                                                       }
                                                     });
+    coverage_ = nh.subscribe<std_msgs::String>("/seageo/coverage", 10, [this](const std_msgs::String::ConstPtr& msg) {
+      std::lock_guard<std::mutex> lock(mutex);
+      coverage = msg->data;
+    });
     tracks_ = nh.subscribe<TargetTrackArray>("/seageo/tracks", 1000, [this](const TargetTrackArray::ConstPtr& msg) {
       std::string stamp;
       appendStamp(stamp, seconds(msg->header.stamp));
@@ -187,9 +192,10 @@ class LiveResults {
   std::vector<std::string> calibration_messages;
   std::map<Key, std::vector<TargetTrack>> tracks;
   std::string cot_delay;  ///< the CotSender's delay figures, from its latest diagnostics
+  std::string coverage;   ///< the latest `coverage` document
 
  private:
-  ros::Subscriber results_, tracks_, diagnostics_;
+  ros::Subscriber results_, tracks_, diagnostics_, coverage_;
 };
 
 /// How the live results differ from process's.
@@ -428,6 +434,7 @@ void checkCalibrationHealth(const std::string& report_json, const LiveResults& l
 void checkCotSender(ros::NodeHandle& pnh, CotListener& cot, const LiveResults& live) {
   checkCot(cot.events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
            pnh.param("work_dir", std::string("/tmp")), 1.0);
+  checkCoverage(live.coverage, pnh.param("coverage_offline", std::string()));
   std::printf("replay: CotSender %s\n", live.cot_delay.c_str());
 }
 

@@ -1,8 +1,9 @@
 /**
  * @file flight_coverage.h
- * @brief The area searched over a recorded flight (reporting/coverage.h): the pose every
- * coverage.sample_s from the first to the last time both the INS and the pod streams
- * cover, its camera footprint (cameraFootprint), gathered by a CoverageAccumulator.
+ * @brief The area searched over a recorded flight (reporting/coverage.h): the pose at
+ * every coverage sample time (coverageSampleTime) from the streams' first sample to their
+ * last (max_gap_s beyond either end: the timeline decides which have a pose, as live),
+ * its camera footprint (cameraFootprint), gathered by a CoverageAccumulator.
  * Images that held no detection count too: the sea was looked at.
  */
 #pragma once

@@ -3,7 +3,10 @@
  * @brief The area searched (docs/formats.md, "coverage.geojson"): the camera's
  * footprint, limited to the band of ground range from the platform's nadir within which
  * a target can be detected (coverage.detect_range_m), swept over the flight; the area
- * newly seen in each interval (coverage.interval_s) and the union for the whole flight.
+ * newly seen in each interval (coverage.interval_s, on the grid of its whole multiples of
+ * image time) and the union for the whole flight. Footprints are taken at the whole
+ * multiples of coverage.sample_s (coverageSampleTime), so that a recording and its live
+ * replay sweep the same footprints.
  * Polygon unions and differences by GEOS, in an azimuthal equidistant plane about the
  * first footprint's platform (GeographicLib; its scale error is below 1e-5 within 50 km);
  * areas are geodesic (GeographicLib's PolygonArea on the WGS-84 ellipsoid). The one rule
@@ -11,6 +14,7 @@
  */
 #pragma once
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +43,11 @@ struct CoverageInterval {
   CoverageArea area;              ///< seen in this interval and never before
   double area_km2 = 0.0;
 };
+
+/// The k-th footprint time, k × coverage.sample_s of image time.
+inline double coverageSampleTime(long k, const CoverageConfig& c) { return static_cast<double>(k) * c.sample_s; }
+/// The first k whose time is at or after @p t.
+inline long firstCoverageSample(double t, const CoverageConfig& c) { return static_cast<long>(std::ceil(t / c.sample_s)); }
 
 class CoverageAccumulator {
  public:

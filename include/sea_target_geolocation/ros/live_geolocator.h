@@ -77,6 +77,7 @@
 
 #include "sea_target_geolocation/ros/fix_topics.h"
 #include "sea_target_geolocation/ros/geolocator_markers.h"
+#include "sea_target_geolocation/ros/live_coverage.h"
 #include "sea_target_geolocation/ros/pod_pointing.h"
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
@@ -147,6 +148,7 @@ class LiveGeolocator {
   tf2_ros::TransformListener listener_;
   PoseTimeline timeline_;
   std::deque<Pending> pending_;
+  std::unique_ptr<LiveCoverage> coverage_;  ///< the area searched (live_coverage.h)
 
   ros::NodeHandle nh_;
   GraphMemory memory_;

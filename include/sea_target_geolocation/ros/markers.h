@@ -22,6 +22,7 @@
 #include "sea_target_geolocation/TargetTrackArray.h"
 #include "sea_target_geolocation/geometry/geodesy.h"
 #include "sea_target_geolocation/geometry/map_shapes.h"
+#include "sea_target_geolocation/reporting/coverage.h"
 
 namespace sea_target_geolocation {
 
@@ -62,6 +63,15 @@ struct TrackScene {
  * (where the drift takes it in drift_horizon_s), `track_history`.
  */
 visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene);
+
+/**
+ * @brief The area searched (namespace `coverage`: the flight's area outlined, blue, and
+ * `coverage_latest`: the latest interval's new sea, orange; kept until replaced), each
+ * ring as a line at @p height_m (the sea under the platform: the outlines lie on it).
+ */
+visualization_msgs::MarkerArray coverageMarkers(const ros::Time& stamp, const Eigen::Isometry3d& map_from_earth,
+                                                const CoverageArea& total, const CoverageArea* latest, double height_m,
+                                                double scale = 1.0);
 
 /// The newest clicked pixel's result (namespace `clicked_pixel`, kept until the next
 /// click): a white sphere where it was located and a label with its position.
