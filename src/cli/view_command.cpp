@@ -203,17 +203,20 @@ class Viewer {
     if (!pose.ok()) banner.push_back(std::string("NO_POSE: ") + pose.why);
     const PoseGeometry geometry = poseGeometry(locator_, pose);
     const auto detections = timeline::nearestWithin(detections_, stamp, tolerance_s_, nullptr);
+    std::vector<ImageMark> marks;
     if (detections != detections_.end()) {
       for (const Detection& d : detections->second) {
         const Geolocation g = locator_.locate(geometry, d.pixel, std::nullopt, LocateOptions(), d.range_m);
-        drawImageMark(view_, {d.pixel.u, d.pixel.v, std::to_string(d.target_id),
-                              g.ok() ? positionLine(g.lat_deg, g.lon_deg, g.cep95_m) : statusName(g.status), g.ok()});
+        marks.push_back({d.pixel.u, d.pixel.v, std::to_string(d.target_id),
+                         g.ok() ? positionLine(g.lat_deg, g.lon_deg, g.cep95_m) : statusName(g.status), g.ok()});
       }
       banner.push_back(std::to_string(detections->second.size()) + " detections");
     }
     banner.push_back("click: locate   n/p: next/previous   s: save   q: quit");
     drawBanner(view_, banner);
-    for (const ImageMark& m : clicks_[index_]) drawImageMark(view_, m);
+    // The detections' and the clicks' labels placed together: none hides another.
+    marks.insert(marks.end(), clicks_[index_].begin(), clicks_[index_].end());
+    drawImageMarks(view_, marks);
   }
 
   Geolocator locator_;

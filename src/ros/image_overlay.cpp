@@ -125,6 +125,7 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
   } else {
     ++drawn_;
     largest_offset_s_ = std::max(largest_offset_s_, std::abs((results->header.stamp - image->header.stamp).toSec()));
+    std::vector<ImageMark> marks;
     for (const TargetGeolocation& t : results->targets) {
       ImageMark mark;
       mark.u_px = t.u_px;
@@ -132,8 +133,9 @@ void ImageOverlay::publish(const sensor_msgs::ImageConstPtr& image, const Target
       mark.ok = t.status == TargetGeolocation::OK;
       mark.title = std::to_string(t.target_id);
       mark.detail = mark.ok ? positionLine(t.lat_deg, t.lon_deg, t.cep95_m) : statusText(t.status);
-      drawImageMark(m, mark, box_px_);
+      marks.push_back(mark);
     }
+    drawImageMarks(m, marks, box_px_);
   }
   overlay_pub_.publish(cv->toImageMsg());
   overlay_out_.tick();

@@ -59,7 +59,7 @@ cv::Mat PixelViewer::frame() const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (image_.empty()) return cv::Mat();
   cv::Mat out = image_.clone();
-  for (const ImageMark& m : marks_) drawImageMark(out, m);
+  drawImageMarks(out, {marks_.begin(), marks_.end()});
   drawBanner(out, {"click a pixel to locate it (the answer is drawn where you clicked); q: quit"});
   return out;
 }

@@ -22,8 +22,15 @@ struct ImageMark {
   bool cross = false;  ///< a cross instead of a box (an operator's click)
 };
 
-/// Draws @p mark on @p bgr (8-bit, 3 channels) with boxes of @p box_px.
-void drawImageMark(cv::Mat& bgr, const ImageMark& mark, int box_px = 24);
+/**
+ * @brief Draws @p marks on @p bgr (8-bit, 3 channels) with boxes of @p box_px: every box
+ * first, then each mark's two-line label on a dark band where it hides no other label and
+ * no box — to the right of its box if that is free, else left, above, below, then further
+ * out in steps of a label's height — with a leader line when it sits away from its box.
+ * Where no free place is left (a crowd of marks), the label goes to its right all the same.
+ * The label rectangles used are returned (tests check that they are apart).
+ */
+std::vector<cv::Rect> drawImageMarks(cv::Mat& bgr, const std::vector<ImageMark>& marks, int box_px = 24);
 
 /// Draws @p lines in the top-left corner of @p bgr on a dark band, so that they read on
 /// any image.
