@@ -20,7 +20,7 @@
   <arg name="stale_s" default="1.0" doc="silence (wall s) after which diagnostics call a stream stale"/>
   <arg name="markers" default="true" doc="publish rviz markers (Geolocator and Tracker)"/>
   <arg name="marker_rate_hz" default="10" doc="how often the Geolocator's markers are redrawn (from the newest image)"/>
-  <arg name="marker_scale" default="1.0" doc="size of the rviz markers (1: 30 m spheres, for scenes of kilometres)"/>
+  <arg name="marker_scale" default="1.0" doc="size of the rviz markers (1: sized for the shipped operator's view, 2 px a metre)"/>
   <arg name="track_length" default="2000" doc="platform track points the Geolocator draws"/>
   <arg name="max_fix_topics" default="256" doc="most targets/ID/fix and tracks/ID/fix topics (ids beyond: in the diagnostics)"/>
   <arg name="history_s" default="120" doc="track history the Tracker draws (s)"/>

@@ -118,7 +118,29 @@ void LiveTracker::publishRows(const ros::Time& stamp) {
   rows_.clear();
   tracks_pub_.publish(out);
   out_.tick();
+  publishCentre(*out);
   if (markers_ && markers_pub_.getNumSubscribers() > 0) publishMarkers(*out);
+}
+
+void LiveTracker::publishCentre(const TargetTrackArray& tracks) {
+  if (tracks.tracks.empty()) return;  // (the view stays where the last tracks were)
+  const auto map_from_earth = latestMapFromEarth(tf_, last_tf_error_);
+  if (!map_from_earth) return;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const TargetTrack& t : tracks.tracks) {
+    Eigen::Vector3d ecef;
+    ecefFromEnu(t.lat_deg, t.lon_deg, t.height_m, ecef);
+    centre += *map_from_earth * ecef / static_cast<double>(tracks.tracks.size());
+  }
+  geometry_msgs::TransformStamped tf;
+  tf.header.stamp = tracks.header.stamp;
+  tf.header.frame_id = frames::kMap;
+  tf.child_frame_id = frames::kTracksCentre;
+  tf.transform.translation.x = centre.x();
+  tf.transform.translation.y = centre.y();
+  tf.transform.translation.z = centre.z();
+  tf.transform.rotation.w = 1.0;
+  broadcaster_.sendTransform(tf);
 }
 
 void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
@@ -135,7 +157,10 @@ void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
   scene.history = &history;
   scene.scale = marker_scale_;
   scene.drift_horizon_s = MapWriter::kDriftArrow_s;
-  markers_pub_.publish(trackSceneMarkers(scene));
+  visualization_msgs::MarkerArray array = trackSceneMarkers(scene);
+  const visualization_msgs::MarkerArray aids = viewAidMarkers(tracks.header.stamp, 320.0, 205.0, marker_scale_);
+  array.markers.insert(array.markers.end(), aids.markers.begin(), aids.markers.end());
+  markers_pub_.publish(array);
 }
 
 void LiveTracker::diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& status) {

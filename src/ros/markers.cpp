@@ -28,6 +28,18 @@ std_msgs::ColorRGBA color(float r, float g, float b, float a = 1.0f) {
   return c;
 }
 
+/// Marker sizes (m) at marker_scale 1, chosen for rviz/seageo.rviz's operator view:
+/// from above, 2 px a metre, following the targets (docs/ros.md, "The operator's view"):
+/// a track's 8 m sphere is 16 px, a 12 m label 24 px high (its glyphs ≥ 12 px) — distinct from a
+/// 95 % ellipse of a few tens of metres.
+namespace sized {
+constexpr double kTargetSphere = 4.0, kTrackSphere = 8.0, kClickSphere = 6.0;
+constexpr double kLabel = 12.0;
+constexpr double kEllipseLine = 1.5, kDriftLine = 1.5, kHistoryLine = 1.0, kLeader = 0.8;
+constexpr double kPlatformTrack = 3.0, kFootprint = 2.5, kHorizon = 5.0, kLineOfSight = 1.2;
+constexpr double kCoverage = 3.0, kCoverageLatest = 2.0;
+}  // namespace sized
+
 /// Markers in `map` at one stamp, sized by one scale.
 class Drawer {
  public:
@@ -74,7 +86,7 @@ class SceneBuilder : public Drawer {
   void track(visualization_msgs::MarkerArray& array) const {
     if (!scene_.track_ecef || scene_.track_ecef->size() < 2) return;
     auto m = marker("platform_track", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 8.0 * scene_.scale;
+    m.scale.x = sized::kPlatformTrack * scene_.scale;
     m.color = color(0.2f, 0.6f, 1.0f);
     m.lifetime = ros::Duration(0);
     for (const auto& p : *scene_.track_ecef) m.points.push_back(point(inMap(p)));
@@ -85,13 +97,13 @@ class SceneBuilder : public Drawer {
     const std::vector<GeodeticPoint>& ring = scene_.footprint.ring;
     if (ring.size() < 4) return;  // (closed: at least a triangle)
     auto m = marker("camera_footprint", 0, visualization_msgs::Marker::LINE_STRIP);
-    m.scale.x = 5.0 * scene_.scale;
+    m.scale.x = sized::kFootprint * scene_.scale;
     m.color = color(1.0f, 1.0f, 0.2f);
     line(array, m, ring);
     // The area: a fan from the centroid (the footprint is convex), translucent.
     auto area = marker("camera_footprint_area", 0, visualization_msgs::Marker::TRIANGLE_LIST);
     area.scale.x = area.scale.y = area.scale.z = 1.0;
-    area.color = color(1.0f, 1.0f, 0.2f, 0.3f);
+    area.color = color(1.0f, 1.0f, 0.2f, 0.15f);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     std::vector<Eigen::Vector3d> corners;
     for (std::size_t k = 0; k + 1 < ring.size(); ++k) corners.push_back(inMap(ring[k]));
@@ -107,7 +119,7 @@ class SceneBuilder : public Drawer {
     }
     array.markers.push_back(area);
     auto horizon = marker("horizon", 0, visualization_msgs::Marker::LINE_STRIP);
-    horizon.scale.x = 12.0 * scene_.scale;
+    horizon.scale.x = sized::kHorizon * scene_.scale;
     horizon.color = color(1.0f, 0.6f, 0.1f);
     line(array, horizon, scene_.footprint.horizon);
   }
@@ -126,14 +138,14 @@ class SceneBuilder : public Drawer {
 
     // The ellipse above the sphere's top, so that a view from above shows it over it.
     auto ellipse = marker("uncertainty", id, visualization_msgs::Marker::LINE_STRIP);
-    ellipse.scale.x = 4.0 * scene_.scale;
+    ellipse.scale.x = sized::kEllipseLine * scene_.scale;
     ellipse.color = color(1.0f, 0.5f, 0.0f);
     GeodeticPoint lifted = where;
     lifted.height_m += 0.5 * kSphere_m * scene_.scale + 1.0;
     line(array, ellipse, errorEllipse95(lifted, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
   }
 
-  static constexpr double kSphere_m = 30.0;
+  static constexpr double kSphere_m = sized::kTargetSphere;
 
  private:
   const MarkerScene& scene_;
@@ -147,25 +159,26 @@ void trackMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const
   const Eigen::Vector3d at = d.inMap(where);
   auto sphere = d.marker("track_latest", id, visualization_msgs::Marker::SPHERE);
   sphere.pose.position = point(at);
-  sphere.scale.x = sphere.scale.y = sphere.scale.z = 20.0 * d.scale();
+  sphere.scale.x = sphere.scale.y = sphere.scale.z = sized::kTrackSphere * d.scale();
   sphere.color = color(0.1f, 1.0f, 0.3f);
   array.markers.push_back(sphere);
 
+  // Another colour than the sphere's: at a glance, where it is and how well it is known.
   auto ellipse = d.marker("track_ellipse", id, visualization_msgs::Marker::LINE_STRIP);
-  ellipse.scale.x = 3.0 * d.scale();
-  ellipse.color = color(0.1f, 1.0f, 0.3f);
+  ellipse.scale.x = sized::kEllipseLine * d.scale();
+  ellipse.color = color(1.0f, 0.85f, 0.2f);
   GeodeticPoint lifted = where;
-  lifted.height_m += 10.0 * d.scale() + 1.0;  // above the sphere
+  lifted.height_m += 0.5 * sized::kTrackSphere * d.scale() + 1.0;  // above the sphere
   d.line(array, ellipse, errorEllipse95(lifted, t.sigma_east_m, t.sigma_north_m, t.corr_east_north));
 
   auto arrow = d.marker("drift_arrow", id, visualization_msgs::Marker::LINE_STRIP);
-  arrow.scale.x = 3.0 * d.scale();
+  arrow.scale.x = sized::kDriftLine * d.scale();
   arrow.color = color(1.0f, 1.0f, 1.0f);
   d.line(array, arrow, driftArrow(where, t.vel_east_mps, t.vel_north_mps, horizon_s));
 
   if (history) {
     auto trail = d.marker("track_history", id, visualization_msgs::Marker::LINE_STRIP);
-    trail.scale.x = 2.0 * d.scale();
+    trail.scale.x = sized::kHistoryLine * d.scale();
     trail.color = color(0.1f, 0.8f, 0.3f, 0.7f);
     d.line(array, trail, *history);
   }
@@ -177,14 +190,10 @@ void labelMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const
                   double height, const std_msgs::ColorRGBA& colour) {
   if (anchors.empty()) return;
   std::vector<Eigen::Vector3d> at;
-  std::vector<std::size_t> lengths;
-  for (std::size_t i = 0; i < anchors.size(); ++i) {
-    at.push_back(anchors[i].second);
-    lengths.push_back(texts[i].size());
-  }
-  const std::vector<Eigen::Vector3d> placed = placeLabels(at, lengths, height);
+  for (const auto& anchor : anchors) at.push_back(anchor.second);
+  const std::vector<Eigen::Vector3d> placed = placeLabels(at, texts, height);
   auto leaders = d.marker((std::string(ns) + "_leaders").c_str(), 0, visualization_msgs::Marker::LINE_LIST);
-  leaders.scale.x = 1.5 * d.scale();
+  leaders.scale.x = sized::kLeader * d.scale();
   leaders.color = colour;
   leaders.color.a = 0.6f;
   for (std::size_t i = 0; i < anchors.size(); ++i) {
@@ -194,32 +203,70 @@ void labelMarkers(const Drawer& d, visualization_msgs::MarkerArray& array, const
     label.color = colour;
     label.text = texts[i];
     array.markers.push_back(label);
-    leaders.points.push_back(point(anchors[i].second));
-    leaders.points.push_back(point(placed[i] - Eigen::Vector3d(0, 0, 0.6 * height)));
+    // From the target to the nearest point of its label's block.
+    const LabelBlock block = labelBlock(texts[i], height);
+    const Eigen::Vector3d& a = anchors[i].second;
+    const Eigen::Vector3d edge(std::clamp(a.x(), placed[i].x() - block.half_width, placed[i].x() + block.half_width),
+                               std::clamp(a.y(), placed[i].y() - block.half_height, placed[i].y() + block.half_height),
+                               placed[i].z());
+    if ((edge - a).head<2>().norm() > 0.5 * height) {
+      leaders.points.push_back(point(a));
+      leaders.points.push_back(point(edge));
+    }
   }
-  array.markers.push_back(leaders);
+  if (!leaders.points.empty()) array.markers.push_back(leaders);
 }
 
 }  // namespace
 
+LabelBlock labelBlock(const std::string& text, double height) {
+  std::size_t lines = 1, longest = 0, run = 0;
+  for (char c : text) {
+    if (c == '\n') {
+      ++lines;
+      run = 0;
+    } else if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) {  // a character (UTF-8 lead byte)
+      longest = std::max(longest, ++run);
+    }
+  }
+  return {0.5 * 0.6 * height * static_cast<double>(longest), 0.5 * 1.3 * height * static_cast<double>(lines)};
+}
+
 std::vector<Eigen::Vector3d> placeLabels(const std::vector<Eigen::Vector3d>& anchors,
-                                         const std::vector<std::size_t>& lengths, double height) {
-  std::size_t longest = 1;
-  for (std::size_t n : lengths) longest = std::max(longest, n);
-  const double width = 0.6 * height * static_cast<double>(longest);
-  std::vector<Eigen::Vector3d> placed(anchors.size());
-  std::vector<std::size_t> leader(anchors.size());  // the first anchor of each one's group
-  std::map<std::size_t, int> stacked;                // labels placed above each group's first
+                                         const std::vector<std::string>& texts, double height) {
+  // Rectangles in the sea plane (x east, y north): centre and half sizes.
+  struct Box {
+    Eigen::Vector2d c;
+    double hw, hh;
+    bool overlaps(const Box& o) const { return std::abs(c.x() - o.c.x()) < hw + o.hw && std::abs(c.y() - o.c.y()) < hh + o.hh; }
+  };
+  const double keep = 0.5 * height;  // around each target: its sphere and a margin
+  std::vector<Box> taken;
+  for (const Eigen::Vector3d& a : anchors) taken.push_back({a.head<2>(), keep, keep});
+  std::vector<Eigen::Vector3d> placed;
   for (std::size_t i = 0; i < anchors.size(); ++i) {
-    leader[i] = i;
-    for (std::size_t j = 0; j < i; ++j) {
-      if (leader[j] == j && (anchors[i] - anchors[j]).head<2>().norm() < width) {
-        leader[i] = j;
+    const LabelBlock b = labelBlock(texts[i], height);
+    const Eigen::Vector2d a = anchors[i].head<2>();
+    const double gap = keep + 0.3 * height;
+    // Nearest first: north, east, south, west of the target, then further north and south.
+    std::vector<Eigen::Vector2d> offsets{{0, gap + b.half_height}, {gap + b.half_width, 0}, {0, -gap - b.half_height},
+                                         {-gap - b.half_width, 0}};
+    for (int k = 1; k <= 12; ++k) {
+      const double step = k * (2 * b.half_height + 0.3 * height);
+      offsets.push_back({0, gap + b.half_height + step});
+      offsets.push_back({0, -gap - b.half_height - step});
+    }
+    Box chosen{a + offsets.front(), b.half_width, b.half_height};
+    for (const Eigen::Vector2d& o : offsets) {
+      const Box candidate{a + o, b.half_width, b.half_height};
+      if (std::none_of(taken.begin(), taken.end(), [&](const Box& t) { return candidate.overlaps(t); })) {
+        chosen = candidate;
         break;
       }
     }
-    const int level = stacked[leader[i]]++;
-    placed[i] = anchors[leader[i]] + Eigen::Vector3d(0, 0, 2.0 * height + 1.6 * height * level);
+    taken.push_back(chosen);
+    // Above the spheres and the ellipses (drawn a few metres up), so that nothing covers it.
+    placed.emplace_back(chosen.c.x(), chosen.c.y(), anchors[i].z() + 2.0 * height);
   }
   return placed;
 }
@@ -241,12 +288,12 @@ visualization_msgs::MarkerArray trackSceneMarkers(const TrackScene& scene) {
   std::vector<std::string> texts;
   for (const TargetTrack& t : scene.tracks->tracks) {
     char text[128];
-    std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  drift %.2f m/s %03.0f°  CEP95 %.0f m",
-                  static_cast<long long>(t.target_id), t.lat_deg, t.lon_deg, t.speed_mps, t.course_deg, t.cep95_m);
+    std::snprintf(text, sizeof text, "T%lld  drift %.2f m/s %03.0f°\n%.5f, %.5f  CEP95 %.0f m",
+                  static_cast<long long>(t.target_id), t.speed_mps, t.course_deg, t.lat_deg, t.lon_deg, t.cep95_m);
     anchors.emplace_back(static_cast<int>(t.target_id), d.inMap(GeodeticPoint{t.lat_deg, t.lon_deg, t.height_m}));
     texts.push_back(text);
   }
-  labelMarkers(d, array, "track_labels", anchors, texts, 35.0 * scene.scale, color(0.6f, 1.0f, 0.6f));
+  labelMarkers(d, array, "track_labels", anchors, texts, sized::kLabel * scene.scale, color(0.6f, 1.0f, 0.6f));
   return array;
 }
 
@@ -258,13 +305,13 @@ visualization_msgs::MarkerArray pixelMarkers(const ros::Time& stamp, const Eigen
   const Eigen::Vector3d at = d.inMap(GeodeticPoint{result.lat_deg, result.lon_deg, result.height_m});
   auto sphere = d.marker("clicked_pixel", 0, visualization_msgs::Marker::SPHERE);
   sphere.pose.position = point(at);
-  sphere.scale.x = sphere.scale.y = sphere.scale.z = 25.0 * scale;
+  sphere.scale.x = sphere.scale.y = sphere.scale.z = sized::kClickSphere * scale;
   sphere.color = color(1.0f, 1.0f, 1.0f);
   sphere.lifetime = ros::Duration(0);
   array.markers.push_back(sphere);
   auto label = d.marker("clicked_pixel", 1, visualization_msgs::Marker::TEXT_VIEW_FACING);
-  label.pose.position = point(at + Eigen::Vector3d(0, 0, 80.0 * scale));
-  label.scale.z = 35.0 * scale;
+  label.pose.position = point(at + Eigen::Vector3d(0, -1.5 * sized::kLabel * scale, 2.0));
+  label.scale.z = sized::kLabel * scale;
   label.color = color(1.0f, 1.0f, 1.0f);
   label.lifetime = ros::Duration(0);
   char text[96];
@@ -296,8 +343,43 @@ visualization_msgs::MarkerArray coverageMarkers(const ros::Time& stamp, const Ei
     if (m.points.empty()) m.action = visualization_msgs::Marker::DELETE;
     array.markers.push_back(m);
   };
-  outline("coverage", total, color(0.2f, 0.5f, 1.0f, 0.9f), 6.0);
-  if (latest) outline("coverage_latest", *latest, color(1.0f, 0.65f, 0.0f, 0.9f), 4.0);
+  outline("coverage", total, color(0.2f, 0.5f, 1.0f, 0.9f), sized::kCoverage);
+  if (latest) outline("coverage_latest", *latest, color(1.0f, 0.65f, 0.0f, 0.9f), sized::kCoverageLatest);
+  return array;
+}
+
+visualization_msgs::MarkerArray viewAidMarkers(const ros::Time& stamp, double half_width_m, double half_height_m,
+                                               double scale) {
+  const Drawer d(stamp, Eigen::Isometry3d::Identity(), scale);
+  visualization_msgs::MarkerArray array;
+  auto inCentre = [&](visualization_msgs::Marker m) {
+    m.header.frame_id = frames::kTracksCentre;
+    m.lifetime = ros::Duration(0);
+    m.color = color(1.0f, 1.0f, 1.0f);
+    return m;
+  };
+  const double x = -half_width_m + 40.0;
+  const double north_y = half_height_m - 80.0, bar_y = -half_height_m + 40.0;
+  auto arrow = inCentre(d.marker("view_aids", 0, visualization_msgs::Marker::LINE_LIST));
+  arrow.scale.x = 2.0 * scale;
+  const std::vector<Eigen::Vector3d> north{{x, north_y, 5}, {x, north_y + 60, 5}, {x, north_y + 60, 5},
+                                           {x - 10, north_y + 42, 5}, {x, north_y + 60, 5}, {x + 10, north_y + 42, 5}};
+  for (const Eigen::Vector3d& p : north) arrow.points.push_back(point(p));
+  // The scale bar with end ticks: 100 m.
+  const std::vector<Eigen::Vector3d> bar{{x, bar_y, 5},       {x + 100, bar_y, 5},      {x, bar_y - 6, 5},
+                                         {x, bar_y + 6, 5},   {x + 100, bar_y - 6, 5},  {x + 100, bar_y + 6, 5}};
+  for (const Eigen::Vector3d& p : bar) arrow.points.push_back(point(p));
+  array.markers.push_back(arrow);
+  auto n = inCentre(d.marker("view_aids", 1, visualization_msgs::Marker::TEXT_VIEW_FACING));
+  n.pose.position = point(Eigen::Vector3d(x, north_y + 75, 5));
+  n.scale.z = 1.4 * sized::kLabel * scale;
+  n.text = "N";
+  array.markers.push_back(n);
+  auto metres = inCentre(d.marker("view_aids", 2, visualization_msgs::Marker::TEXT_VIEW_FACING));
+  metres.pose.position = point(Eigen::Vector3d(x + 50, bar_y - 16, 5));
+  metres.scale.z = sized::kLabel * scale;
+  metres.text = "100 m";
+  array.markers.push_back(metres);
   return array;
 }
 
@@ -307,8 +389,8 @@ visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene) {
   b.track(array);
   b.footprint(array);
   auto los = b.marker("line_of_sight", 0, visualization_msgs::Marker::LINE_LIST);
-  los.scale.x = 3.0 * scene.scale;
-  los.color = color(0.0f, 1.0f, 0.4f, 0.8f);
+  los.scale.x = sized::kLineOfSight * scene.scale;
+  los.color = color(0.45f, 0.7f, 1.0f, 0.5f);  // faint, and no colour of a track's
   const Eigen::Vector3d platform = b.inMap(scene.platform_ecef);
   std::vector<std::pair<int, Eigen::Vector3d>> anchors;
   std::vector<std::string> texts;
@@ -320,13 +402,13 @@ visualization_msgs::MarkerArray sceneMarkers(const MarkerScene& scene) {
       los.points.push_back(point(at));
       b.target(array, t);
       char text[96];
-      std::snprintf(text, sizeof text, "%lld  %.5f, %.5f  CEP95 %.0f m", static_cast<long long>(t.target_id),
-                    t.lat_deg, t.lon_deg, t.cep95_m);
+      std::snprintf(text, sizeof text, "%lld  CEP95 %.0f m\n%.5f, %.5f", static_cast<long long>(t.target_id),
+                    t.cep95_m, t.lat_deg, t.lon_deg);
       anchors.emplace_back(static_cast<int>(t.target_id), at);
       texts.push_back(text);
     }
   }
-  if (scene.labels) labelMarkers(b, array, "labels", anchors, texts, 40.0 * scene.scale, color(1.0f, 1.0f, 1.0f));
+  if (scene.labels) labelMarkers(b, array, "labels", anchors, texts, sized::kLabel * scene.scale, color(1.0f, 1.0f, 1.0f));
   if (!los.points.empty()) array.markers.push_back(los);
   return array;
 }

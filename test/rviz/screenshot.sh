@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# rviz under xvfb-run with the shipped config, fed by launch/replay.launch playing a
-# simulated bag: the screenshot (saved as a test artifact) must show the scene, not
-# an empty window, and what a person reads in it: the camera footprint as an area on the
-# sea (its translucent fill), the targets, the platform track. (That the labels of close
-# targets do not overlap in this view is test_markers' LabelsOfCloseTargets…: text
-# cannot be told apart in pixels.) Usage: screenshot.sh SEAGEO SOURCE_DIR WORK_DIR
+# rviz under xvfb-run with the shipped config on a 1600 × 900 screen, fed by
+# launch/replay.launch playing the seed-like flight: the screenshot (kept as
+# rviz_replay.png) must show the operator's view, measured in pixels: the track labels'
+# glyphs at least 12 px high, each track's 95 % ellipse distinct from its sphere (at
+# least twice as wide), the north arrow and scale bar, the targets, the camera
+# footprint's fill. (That labels do not overlap is test_markers' LabelsOfCloseTargets….)
+# Usage: screenshot.sh SEAGEO SOURCE_DIR WORK_DIR
 set -euo pipefail
 seageo=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -12,7 +13,7 @@ sed -e 's/duration_s: 120/duration_s: 40/' "$src/config/scenarios/seed_helicopte
 "$seageo" simulate --scenario "$work/scenario.yaml" --out "$work/sim" >/dev/null
 export LIBGL_ALWAYS_SOFTWARE=1
 export ROS_MASTER_URI=http://localhost:11421
-xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
+xvfb-run -a -s "-screen 0 1600x900x24" bash -c '
   set -u
   roslaunch -p 11421 "'"$src"'/launch/replay.launch" bag:="'"$work"'/sim/flight.bag" \
     config_files:="'"$work"'/sim/config.yaml" delay:=6 >"'"$work"'/roslaunch.log" 2>&1 &
@@ -23,18 +24,53 @@ xvfb-run -a -s "-screen 0 1280x800x24" bash -c '
 '
 /usr/bin/python3 - "$work/rviz_replay.png" <<'PY'
 import sys
+import numpy as np
 from PIL import Image
-img = Image.open(sys.argv[1]).convert("RGB")
-w, h = img.size
-# The 3D view is right of the displays panel; count the pixels of each marker colour.
-px = img.crop((w // 3, 0, w, h)).getdata()
-targets = sum(1 for r, g, b in px if r > 170 and g < 90 and b < 90)     # red target spheres
-track = sum(1 for r, g, b in px if b > 170 and r < 120 and g > 90)      # blue platform track
-# The footprint's fill: yellow at 30 % over the dark sea (the outline alone is a line).
-area = sum(1 for r, g, b in px if 60 < r < 160 and 60 < g < 170 and b < 90 and abs(r - g) < 35)
-colours = len(set(px))
-print(f"screenshot {w}x{h}: {colours} colours, {targets} target pixels, {track} track pixels, "
-      f"{area} footprint-area pixels")
-ok = colours > 50 and targets > 20 and track > 20 and area > 3000
+img = np.asarray(Image.open(sys.argv[1]).convert("RGB")).astype(int)
+h, w, _ = img.shape
+view = img[:, w // 5:]  # the 3D view, right of the displays panel
+r, g, b = view[..., 0], view[..., 1], view[..., 2]
+
+def blobs(mask):
+    """Bounding boxes (width, height) of the 8-connected regions of a mask."""
+    seen = np.zeros(mask.shape, bool)
+    out = []
+    for y0, x0 in zip(*np.nonzero(mask)):
+        if seen[y0, x0]:
+            continue
+        stack, xs, ys = [(y0, x0)], [], []
+        seen[y0, x0] = True
+        while stack:
+            y, x = stack.pop()
+            xs.append(x)
+            ys.append(y)
+            for dy in (-1, 0, 1):
+                for dx in (-1, 0, 1):
+                    v, u = y + dy, x + dx
+                    if 0 <= v < mask.shape[0] and 0 <= u < mask.shape[1] and mask[v, u] and not seen[v, u]:
+                        seen[v, u] = True
+                        stack.append((v, u))
+        out.append((max(xs) - min(xs) + 1, max(ys) - min(ys) + 1))
+    return out
+
+# Track labels (0.6, 1, 0.6): the glyphs of their text.
+glyphs = [bb for bb in blobs((g > 200) & (r > 100) & (r < 210) & (b > 100) & (b < 210)) if 4 <= bb[1] <= 60 and bb[0] <= 40]
+heights = sorted(bb[1] for bb in glyphs)
+glyph_px = heights[int(0.9 * (len(heights) - 1))] if heights else 0
+# Track spheres (0.1, 1, 0.3) and their ellipses (1, 0.85, 0.2).
+spheres = [max(bb) for bb in blobs((g > 200) & (r < 90) & (b < 130)) if max(bb) >= 4]
+ellipses = [max(bb) for bb in blobs((r > 200) & (g > 170) & (g < 235) & (b < 110)) if max(bb) >= 8]
+sphere_px = sorted(spheres)[len(spheres) // 2] if spheres else 0
+ellipse_px = sorted(ellipses)[len(ellipses) // 2] if ellipses else 0
+# The north arrow and the scale bar: white, in the view's left third.
+aids = int(((r > 230) & (g > 230) & (b > 230))[:, : view.shape[1] // 3].sum())
+targets = int(((r > 170) & (g < 90) & (b < 90)).sum())  # red: the detections' spheres
+area = int(((r > 60) & (r < 160) & (g > 60) & (g < 170) & (b < 90) & (abs(r - g) < 35)).sum())  # the footprint's fill
+colours = len(np.unique(view.reshape(-1, 3), axis=0))
+print(f"screenshot {w}x{h}: {colours} colours; track label glyphs {len(glyphs)}, 90th percentile height {glyph_px} px; "
+      f"{len(spheres)} track spheres {sphere_px} px across, {len(ellipses)} ellipses {ellipse_px} px across; "
+      f"{aids} north-arrow/scale pixels, {targets} target pixels, {area} footprint-area pixels")
+ok = (colours > 50 and glyph_px >= 12 and len(spheres) >= 3 and len(ellipses) >= 3 and ellipse_px >= 2 * sphere_px
+      and aids > 100 and targets > 20 and area > 1000)
 sys.exit(0 if ok else 1)
 PY

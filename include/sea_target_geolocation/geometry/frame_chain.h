@@ -28,6 +28,9 @@ constexpr const char* kPodBase = "pod_base";
 constexpr const char* kPodPan = "pod_pan";
 constexpr const char* kPodCamera = "pod_camera";
 constexpr const char* kPodCameraOptical = "pod_camera_optical";
+/// map → tracks_centre: the centroid of the confirmed tracks (the Tracker), which the
+/// operator's view follows.
+constexpr const char* kTracksCentre = "tracks_centre";
 }  // namespace frames
 
 /// parent ← child rotation taking a forward-left-up frame to the seed's

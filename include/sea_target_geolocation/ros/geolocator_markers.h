@@ -42,7 +42,7 @@ class GeolocatorMarkers {
   const Geolocator& locator_;
   const tf2_ros::Buffer& tf_;
   bool enabled_ = true;
-  double scale_ = 1.0;  ///< sizes are for scenes of kilometres (30 m spheres)
+  double scale_ = 1.0;  ///< sizes are for the operator's view (markers.cpp, 2 px a metre)
   bool labels_ = true;  ///< false when the Tracker labels the targets
   std::size_t track_length_ = 2000;
   std::deque<Eigen::Vector3d> track_ecef_;

@@ -5,7 +5,9 @@
  * as a TargetTrackArray on `tracks` (every tracking.output_interval_s of image time, or
  * per detection used when it is 0), a sensor_msgs/NavSatFix per track
  * (`tracks/<id>/fix`) and rviz markers in `map` (`track_markers`: latest position,
- * 95 % ellipse, drift arrow, the last `history_s` of the track). Diagnostics count the
+ * 95 % ellipse, drift arrow, the last `history_s` of the track; a north arrow and a
+ * scale bar), and TF `map → tracks_centre`, the tracks' centroid, which the shipped rviz
+ * view follows. Diagnostics count the
  * tracks, the outliers of the gate and the detections that came too late to use.
  *
  * Both `process` and this job put the detections back in time order with the core's
@@ -21,6 +23,7 @@
 #include "sea_target_geolocation/estimation/calibration_health.h"
 #include <ros/ros.h>
 #include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_broadcaster.h>
 #include <tf2_ros/transform_listener.h>
 
 #include <deque>
@@ -54,6 +57,8 @@ class LiveTracker {
   void track(const TargetGeolocationArray& msg);
   void publishRows(const ros::Time& stamp);
   void publishMarkers(const TargetTrackArray& tracks);
+  /// map → tracks_centre at the confirmed tracks' centroid (the operator's view follows it).
+  void publishCentre(const TargetTrackArray& tracks);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   /// The `calibration` diagnostic: the health check (calibration_health.h).
   void diagnoseCalibration(diagnostic_updater::DiagnosticStatusWrapper& status);
@@ -74,6 +79,7 @@ class LiveTracker {
 
   tf2_ros::Buffer tf_;
   tf2_ros::TransformListener listener_;
+  tf2_ros::TransformBroadcaster broadcaster_;
   ros::NodeHandle nh_;
   ros::Subscriber sub_;
   ros::Publisher tracks_pub_, markers_pub_;

@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "sea_target_geolocation/TargetGeolocationArray.h"
@@ -73,20 +74,37 @@ visualization_msgs::MarkerArray coverageMarkers(const ros::Time& stamp, const Ei
                                                 const CoverageArea& total, const CoverageArea* latest, double height_m,
                                                 double scale = 1.0);
 
+/**
+ * @brief A north arrow and a scale bar for the operator's view (namespace `view_aids`,
+ * frame tracks_centre, which the view follows, so they stay in its corner): an arrow of
+ * 60 m with "N" at (−@p half_width_m + 40, @p half_height_m − 80) m, and a bar of 100 m
+ * with "100 m" below it at (−@p half_width_m + 40, −@p half_height_m + 40) m. The
+ * defaults fit rviz/seageo.rviz at 1600 × 900 (its 3-D view ≈ 1300 × 850 px at 2 px/m).
+ */
+visualization_msgs::MarkerArray viewAidMarkers(const ros::Time& stamp, double half_width_m = 320.0,
+                                               double half_height_m = 205.0, double scale = 1.0);
+
 /// The newest clicked pixel's result (namespace `clicked_pixel`, kept until the next
 /// click): a white sphere where it was located and a label with its position.
 visualization_msgs::MarkerArray pixelMarkers(const ros::Time& stamp, const Eigen::Isometry3d& map_from_earth,
                                              const TargetGeolocation& result, double scale = 1.0);
 
+/// Half the width and height (m) of a label's text of @p height: 0.6·height a character
+/// of its longest line, 1.3·height a line.
+struct LabelBlock {
+  double half_width, half_height;
+};
+LabelBlock labelBlock(const std::string& text, double height);
+
 /**
- * @brief Where labels go (map): one above each anchor, except that the labels of anchors
- * closer to each other than a label is wide (0.6·@p height per character, the longest
- * of @p lengths) share the position above the first of them and are stacked 1.6·@p height
- * apart in height, in their order, so that none hides another in a view from above the
- * horizontal by up to 50° (rviz/seageo.rviz looks down 43°; a label leads back to its
- * target by a line).
+ * @brief Where labels go (map), for a view from above (rviz/seageo.rviz): each label's
+ * block beside its target — north, east, south or west of it, then further north or
+ * south — at the first place where it overlaps no label placed before and no target
+ * (a square of one label height around each), so that none hides another or a target;
+ * drawn 2·@p height up, above the spheres and ellipses. A crowd beyond 12 steps keeps
+ * the first place (north).
  */
 std::vector<Eigen::Vector3d> placeLabels(const std::vector<Eigen::Vector3d>& anchors,
-                                         const std::vector<std::size_t>& lengths, double height);
+                                         const std::vector<std::string>& texts, double height);
 
 }  // namespace sea_target_geolocation

@@ -78,13 +78,13 @@ TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
   const auto& sphere = ns.at("targets")[0]->pose.position;
   EXPECT_NEAR((Eigen::Vector3d(sphere.x, sphere.y, sphere.z) - at).norm(), 0.0, 1e-3);
   // The ellipse of σ = 10 m is k95·10 m from it all round (the sea curves 0.5 mm in 25 m),
-  // 16 m up: above the 30 m sphere's top, so that a view from above shows it.
+  // 3 m up: above the 4 m sphere's top, so that a view from above shows it.
   const auto& ellipse = ns.at("uncertainty")[0]->points;
   ASSERT_EQ(ellipse.size(), 37u);
   for (std::size_t i = 0; i < ellipse.size(); ++i) {
     const auto& p = ellipse[i];
-    EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 10.0, 16.0), 2e-3) << i;
-    EXPECT_NEAR(p.z - at.z(), 16.0, 0.05) << i;
+    EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 10.0, 3.0), 2e-3) << i;
+    EXPECT_NEAR(p.z - at.z(), 3.0, 0.05) << i;
   }
   EXPECT_NE(ns.at("labels")[0]->text.find("CEP95 20 m"), std::string::npos) << ns.at("labels")[0]->text;
   ASSERT_EQ(ns.count("line_of_sight"), 1u);
@@ -99,10 +99,10 @@ TEST(Markers, LocatedTargetsGetASphereALabelAnEllipseAndALineOfSight) {
   EXPECT_EQ(ns.count("horizon"), 0u) << "no horizon edge given, none drawn";
 }
 
-// The labels of close targets, seen as rviz/seageo.rviz sees them (looking down 43°,
-// any heading, text facing the view): no two overlap. An orthographic view; the labels
-// are billboards of the marker's height and 0.6 × height a character wide.
-TEST(Markers, LabelsOfCloseTargetsDoNotOverlapFromAnyHeading) {
+// The labels of close targets, seen as rviz/seageo.rviz sees them (from above, north
+// up): no label over another, none over a target (a label height square around each),
+// each near its own target. The blocks are labelBlock's (0.6 × height a character).
+TEST(Markers, LabelsOfCloseTargetsDoNotOverlapFromAbove) {
   const GeodeticPoint datum{38.9, 121.6, 0.0};
   TargetGeolocationArray results;
   // Four targets within 120 m, and one 3 km away.
@@ -115,26 +115,33 @@ TEST(Markers, LabelsOfCloseTargetsDoNotOverlapFromAnyHeading) {
   const visualization_msgs::MarkerArray array = sceneMarkers(scene);
   const auto ns = byNamespace(array);
   ASSERT_EQ(ns.at("labels").size(), 5u) << "one label a target";
-  ASSERT_EQ(ns.count("labels_leaders"), 1u);
-  EXPECT_EQ(ns.at("labels_leaders")[0]->points.size(), 10u) << "a leader line from each label to its target";
-  const double pitch = 0.75;  // rviz/seageo.rviz's Orbit view
-  for (double yaw = 0.0; yaw < 2 * M_PI; yaw += M_PI / 12) {
-    const Eigen::Vector3d right(-std::sin(yaw), std::cos(yaw), 0.0);
-    const Eigen::Vector3d to_camera(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
-    const Eigen::Vector3d up = to_camera.cross(right).normalized() * -1.0;
-    const auto& labels = ns.at("labels");
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-      for (std::size_t j = i + 1; j < labels.size(); ++j) {
-        const auto& a = *labels[i];
-        const auto& b = *labels[j];
-        const Eigen::Vector3d d(a.pose.position.x - b.pose.position.x, a.pose.position.y - b.pose.position.y,
-                                a.pose.position.z - b.pose.position.z);
-        const double width = 0.6 * a.scale.z * 0.5 * (a.text.size() + b.text.size());
-        const bool overlap = std::abs(d.dot(right)) < width && std::abs(d.dot(up)) < a.scale.z;
-        EXPECT_FALSE(overlap) << "labels " << a.text << " / " << b.text << " at yaw " << yaw;
-      }
+  const auto& labels = ns.at("labels");
+  std::vector<Eigen::Vector2d> targets;
+  for (const auto* m : ns.at("targets")) targets.emplace_back(m->pose.position.x, m->pose.position.y);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const auto& a = *labels[i];
+    const LabelBlock ba = labelBlock(a.text, a.scale.z);
+    EXPECT_NE(a.text.find('\n'), std::string::npos) << "two lines: id and CEP95, then the position";
+    for (std::size_t j = i + 1; j < labels.size(); ++j) {
+      const auto& b = *labels[j];
+      const LabelBlock bb = labelBlock(b.text, b.scale.z);
+      const bool overlap = std::abs(a.pose.position.x - b.pose.position.x) < ba.half_width + bb.half_width &&
+                           std::abs(a.pose.position.y - b.pose.position.y) < ba.half_height + bb.half_height;
+      EXPECT_FALSE(overlap) << "labels " << a.text << " / " << b.text;
     }
+    for (const Eigen::Vector2d& t : targets) {
+      const bool covers = std::abs(a.pose.position.x - t.x()) < ba.half_width + 0.5 * a.scale.z &&
+                          std::abs(a.pose.position.y - t.y()) < ba.half_height + 0.5 * a.scale.z;
+      EXPECT_FALSE(covers) << "label " << a.text << " covers a target";
+    }
+    // Near its own target: within a few label heights of it.
+    const Eigen::Vector2d own = targets[i];
+    EXPECT_LT((Eigen::Vector2d(a.pose.position.x, a.pose.position.y) - own).norm(), 12.0 * a.scale.z) << a.text;
   }
+  // A lone target's label sits just north of it (no leader needed).
+  const auto& lone = *labels[4];
+  EXPECT_NEAR(lone.pose.position.x, targets[4].x(), 1e-6);
+  EXPECT_GT(lone.pose.position.y, targets[4].y());
   // Labels off (the Tracker labels the targets): none, and no leaders.
   scene.labels = false;
   const visualization_msgs::MarkerArray quiet = sceneMarkers(scene);
@@ -189,8 +196,10 @@ TEST(Markers, TracksGetTheirLatestPositionEllipseDriftArrowAndHistory) {
   EXPECT_GT(tip.y() - at.y(), 299.9);
   const auto& ellipse = ns.at("track_ellipse")[0]->points;
   ASSERT_EQ(ellipse.size(), 37u);
-  // 11 m up: above the 20 m sphere.
-  for (const auto& p : ellipse) EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 5.0, 11.0), 2e-3);
+  // 5 m up: above the 8 m sphere.
+  for (const auto& p : ellipse) EXPECT_NEAR((Eigen::Vector3d(p.x, p.y, p.z) - at).norm(), std::hypot(kEllipse95Scale * 5.0, 5.0), 2e-3);
+  // Yellow, not the sphere's green: at a glance, the target and how well it is known.
+  EXPECT_NE(ns.at("track_ellipse")[0]->color.g, ns.at("track_latest")[0]->color.g);
   EXPECT_EQ(ns.at("track_history")[0]->points.size(), 3u);
   EXPECT_NE(ns.at("track_labels")[0]->text.find("drift 0.50 m/s 000"), std::string::npos) << ns.at("track_labels")[0]->text;
 }
@@ -208,6 +217,28 @@ TEST(Markers, AClickedPixelIsASphereAndALabelWhereItWasLocated) {
   TargetGeolocation lost = located(-1, 38.91, 121.61, 5.0);
   lost.status = TargetGeolocation::NO_POSE;
   EXPECT_TRUE(pixelMarkers(ros::Time(1), map_from_earth, lost).markers.empty()) << "nothing drawn where nothing was located";
+}
+
+}  // namespace
+}  // namespace sea_target_geolocation
+
+namespace sea_target_geolocation {
+namespace {
+
+TEST(Markers, TheViewHasANorthArrowAndAHundredMetreBar) {
+  const visualization_msgs::MarkerArray aids = viewAidMarkers(ros::Time(100.0), 320.0, 205.0);
+  ASSERT_EQ(aids.markers.size(), 3u);
+  for (const auto& m : aids.markers) {
+    EXPECT_EQ(m.header.frame_id, "tracks_centre");  // the frame the view follows: they stay in its corner
+    EXPECT_EQ(m.ns, "view_aids");
+  }
+  const auto& lines = aids.markers[0].points;
+  ASSERT_EQ(lines.size(), 12u);
+  EXPECT_NEAR(lines[1].y - lines[0].y, 60.0, 1e-9);  // the arrow points north (+y of map)
+  EXPECT_NEAR(lines[0].x, lines[1].x, 1e-9);
+  EXPECT_NEAR(lines[7].x - lines[6].x, 100.0, 1e-9);  // the bar is 100 m
+  EXPECT_EQ(aids.markers[1].text, "N");
+  EXPECT_EQ(aids.markers[2].text, "100 m");
 }
 
 }  // namespace
