@@ -171,7 +171,7 @@ add_library(${PROJECT_NAME}_nodelets src/nodelets/nodelets.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelets PRIVATE ${PROJECT_NAME}_ros)
 target_compile_options(${PROJECT_NAME}_nodelets PRIVATE ${SEAGEO_WARNINGS})
 set(SEAGEO_NODES lcm_bridge_node frame_chain_node attitude_filter_node geolocator_node image_overlay_node tracker_node
-  standard_inputs_node cot_sender_node)
+  standard_inputs_node cot_sender_node klv_bridge_node)
 foreach(node ${SEAGEO_NODES})
   add_executable(${node} src/nodes/${node}.cpp)
   target_link_libraries(${node} PRIVATE ${PROJECT_NAME}_ros)
@@ -386,6 +386,12 @@ if(BUILD_TESTING)
     set_tests_properties(rostest_replay_${variant} PROPERTIES TIMEOUT 240 RESOURCE_LOCK ros_graph
       ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   endforeach()
+  # rostest: the KlvBridge on UDP 127.0.0.1 equals convert --klv (lost datagrams, a restart).
+  add_test(NAME rostest_klv_bridge
+    COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/klv_bridge.sh
+            $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/klv_bridge)
+  set_tests_properties(rostest_klv_bridge PROPERTIES TIMEOUT 180 RESOURCE_LOCK ros_graph
+    ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # catkin_lint, warnings as errors (the ignores above say why each is ignored), with a
   # rosdep database built offline from rosdep/keys.yaml: a key rosdep cannot resolve fails.
   add_test(NAME catkin_lint COMMAND /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/tools/rosdep_lint.sh ${CMAKE_CURRENT_SOURCE_DIR})

@@ -38,4 +38,9 @@
     <description>Confirmed tracks and the platform with its sensor as Cursor-on-Target events to TAK:
       UDP multicast or unicast, or TCP to TAK Server (destination), rate limited, retried.</description>
   </class>
+  <class name="sea_target_geolocation/KlvBridge" type="sea_target_geolocation::KlvBridgeNodelet"
+         base_class_type="nodelet::Nodelet">
+    <description>A pod's MISB ST 0601 KLV live (MPEG-TS over UDP, libavformat) to ins and pod, at each
+      packet's own time, by the mapping of seageo process --klv; reopened when the stream restarts.</description>
+  </class>
 </library>

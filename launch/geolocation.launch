@@ -1,7 +1,7 @@
 <launch>
   <!-- The geolocation graph (docs/ros.md): FrameChain, AttitudeFilter (unless use_filter is
-       false), Geolocator, Tracker (when tracking), CotSender (when cot), ImageOverlay (when image_topic), as
-       nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
+       false), Geolocator, Tracker (when tracking), CotSender (when cot), KlvBridge (when
+       klv_url), ImageOverlay (when image_topic), as nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
        detections in the namespace ns, or the standard messages (standard_inputs:=true).
        Included by live_lcm.launch, live_ros.launch and replay.launch (which pass all
        their args); usable on its own. With respawn (the default) a job that dies is
@@ -32,6 +32,9 @@
   <arg name="cot_destination" default="udp://239.2.3.1:6969" doc="with cot: udp://GROUP_OR_HOST:PORT[?ttl=N] (TAK's SA multicast by default) or tcp://HOST:8087 (TAK Server's plain-text input)"/>
   <arg name="cot_platform" default="true" doc="with cot: also send the platform with its sensor's field of view (from ins and pod)"/>
   <arg name="cot_retry_s" default="5" doc="with cot: wait before a refused TCP connection is tried again (s)"/>
+  <arg name="klv_url" default="" doc="a pod's MISB ST 0601 KLV live: udp://HOST:PORT (MPEG-TS) or a .ts file; the KlvBridge publishes ins and pod from it, and every job takes ST 0601's conventions (empty: no KlvBridge)"/>
+  <arg name="klv_timeout_s" default="2" doc="with klv_url: a stream silent this long is opened again (s)"/>
+  <arg name="klv_retry_s" default="1" doc="with klv_url: wait before the stream is opened again (s)"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
   <arg name="overlay_wait_s" default="0.3" doc="longest wait (wall s) of an image for its results in the overlay"/>
   <arg name="box_px" default="24" doc="size of the overlay's boxes (px)"/>
@@ -79,9 +82,22 @@
       <param name="standard_inputs" value="$(arg standard_inputs)"/>
     </node>
 
+    <!-- Every job reads it (up the namespace): set always, so that an earlier launch's stays no longer. -->
+    <param name="klv_conventions" value="$(eval arg('klv_url') != '')"/>
+
     <node if="$(eval arg('_nodelet') and arg('start_manager'))" pkg="nodelet" type="nodelet" name="$(arg manager)"
           args="manager" output="screen" respawn="$(arg respawn)" required="$(arg _required)">
       <param name="num_worker_threads" value="4"/>
+    </node>
+
+    <node if="$(eval arg('klv_url') != '')" pkg="sea_target_geolocation"
+          type="$(eval 'nodelet_loader' if arg('_nodelet') else 'klv_bridge_node')" name="klv_bridge"
+          args="$(eval 'sea_target_geolocation/KlvBridge ' + arg('manager') if arg('_nodelet') else '')"
+          output="screen" respawn="$(arg respawn)" required="$(arg _required)">
+      <rosparam param="config_files" subst_value="true">[$(arg config_files)]</rosparam>
+      <param name="url" value="$(arg klv_url)"/>
+      <param name="timeout_s" value="$(arg klv_timeout_s)"/>
+      <param name="retry_s" value="$(arg klv_retry_s)"/>
     </node>
 
     <node if="$(arg standard_inputs)" pkg="sea_target_geolocation"

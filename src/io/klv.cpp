@@ -605,6 +605,66 @@ void writeTransportStream(const std::string& path, const std::vector<std::vector
   if (av.write_trailer(format) < 0) throw std::runtime_error(path + ": MPEG-TS trailer not written");
 }
 
+struct TransportStreamReader::State {
+  const LibAv& av = LibAv::get();
+  AVFormatContext* format = nullptr;
+  AVPacket* packet = nullptr;
+  std::vector<bool> klv;
+  ~State() {
+    if (packet) av.packet_free(&packet);
+    if (format) av.close_input(&format);
+  }
+};
+
+TransportStreamReader::TransportStreamReader(const std::string& url) : state_(std::make_unique<State>()) {
+  State& s = *state_;
+  if (s.av.open_input(&s.format, url.c_str(), nullptr, nullptr) < 0) {
+    s.format = nullptr;
+    throw InputError(url + ": libavformat cannot open it");
+  }
+  if (s.av.find_stream_info(s.format, nullptr) < 0) throw InputError(url + ": no streams found in it");
+  bool any = false;
+  for (unsigned i = 0; i < s.format->nb_streams; ++i) {
+    s.klv.push_back(s.format->streams[i]->codecpar->codec_id == AV_CODEC_ID_SMPTE_KLV);
+    any = any || s.klv.back();
+  }
+  if (!any) throw InputError(url + ": the transport stream has no KLV data stream (SMPTE 336M)");
+  s.packet = s.av.packet_alloc();
+}
+
+TransportStreamReader::~TransportStreamReader() = default;
+
+bool TransportStreamReader::next(std::vector<ReadPacket>& out) {
+  out.clear();
+  State& s = *state_;
+  if (s.av.read_frame(s.format, s.packet) < 0) return false;
+  const int index = s.packet->stream_index;
+  if (index >= 0 && static_cast<std::size_t>(index) < s.klv.size() && s.klv[static_cast<std::size_t>(index)]) {
+    if (s.packet->flags & AV_PKT_FLAG_CORRUPT) {
+      ++corrupt_;
+    } else {
+      out = readPackets(s.packet->data, static_cast<std::size_t>(s.packet->size), stats_);
+      countMissing(out);
+    }
+  }
+  s.av.packet_unref(s.packet);
+  return true;
+}
+
+void TransportStreamReader::countMissing(const std::vector<ReadPacket>& packets) {
+  for (const ReadPacket& r : packets) {
+    if (!r.packet.time_us) continue;
+    const std::uint64_t t = *r.packet.time_us;
+    if (last_us_ && t > *last_us_) {
+      const std::uint64_t dt = t - *last_us_;
+      if (!spacing_us_ || dt < *spacing_us_) spacing_us_ = dt;
+      const double steps = static_cast<double>(dt) / static_cast<double>(*spacing_us_);
+      if (steps > 1.5) missing_ += static_cast<std::uint64_t>(std::llround(steps)) - 1;
+    }
+    last_us_ = t;  // (a stream going back in time starts its count again from there)
+  }
+}
+
 std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot be opened");

@@ -91,58 +91,33 @@ double signedAngle(double deg) { return wrapDeg180(deg); }
 namespace {
 
 /// The packet's platform pose as an INS sample, or refused naming the missing tag.
-void addInsSample(const klv::UasPacket& k, const std::string& where, double stamp, const GeoidModel& geoid,
-                  RecordedStreams& streams, KlvProducerView& view) {
-  const char* ins_missing = !k.sensor_lat_deg || !k.sensor_lon_deg ? "no sensor latitude/longitude (tags 13, 14)"
-                            : !k.sensor_hae_m && !k.sensor_msl_m  ? "no sensor height (tag 104, 75 or 15)"
-                            : !k.platform_heading_deg             ? "no platform heading (tag 5)"
-                            : !k.platform_pitch_deg               ? "no platform pitch (tag 90 or 6)"
-                            : !k.platform_roll_deg                ? "no platform roll (tag 91 or 7)"
-                                                                  : nullptr;
-  if (ins_missing) {
-    streams.rejected_ins.add(where, ins_missing, ins_missing, stamp);
-    view.problem = ins_missing;
-  } else {
-    InsSample s;
-    s.stamp = stamp;
-    s.pose.lat_deg = *k.sensor_lat_deg;
-    s.pose.lon_deg = *k.sensor_lon_deg;
-    s.pose.height_m = k.sensor_hae_m ? *k.sensor_hae_m
-                                     : *k.sensor_msl_m + geoid.undulation(*k.sensor_lat_deg, *k.sensor_lon_deg);
-    s.pose.heading_deg = *k.platform_heading_deg;
-    s.pose.pitch_deg = *k.platform_pitch_deg;
-    s.pose.roll_deg = *k.platform_roll_deg;
-    const std::size_t before = streams.ins.size();
-    streams.addIns(s, [&] { return where; });
-    if (streams.ins.size() > before) view.ins = s.pose;
-    if (const char* problem = view.ins ? nullptr : sampleProblem(s)) view.problem = problem;
+void addInsSample(const KlvSamples& k, const std::string& where, double stamp, RecordedStreams& streams,
+                  KlvProducerView& view) {
+  if (!k.ins) {
+    streams.rejected_ins.add(where, k.ins_missing, k.ins_missing, stamp);
+    view.problem = k.ins_missing;
+    return;
   }
+  const std::size_t before = streams.ins.size();
+  streams.addIns(*k.ins, [&] { return where; });
+  if (streams.ins.size() > before) view.ins = k.ins->pose;
+  if (const char* problem = view.ins ? nullptr : sampleProblem(*k.ins)) view.problem = problem;
 }
 
 /// The packet's sensor angles and field of view as a pod sample, or refused naming the
 /// missing tag.
-void addPodSample(const klv::UasPacket& k, const std::string& where, double stamp, const CameraConfig& camera,
-                  RecordedStreams& streams, KlvProducerView& view) {
-  const char* pod_missing = !k.relative_azimuth_deg     ? "no sensor relative azimuth (tag 18)"
-                            : !k.relative_elevation_deg ? "no sensor relative elevation (tag 19)"
-                            : !k.hfov_deg || !(*k.hfov_deg > 0.0) ? "no horizontal field of view (tag 16)"
-                                                                  : nullptr;
-  if (pod_missing) {
-    streams.rejected_pod.add(where, pod_missing, pod_missing, stamp);
-    if (view.problem.empty()) view.problem = pod_missing;
-  } else {
-    PodSample s;
-    s.stamp = stamp;
-    s.pod.pan_deg = signedAngle(*k.relative_azimuth_deg);
-    s.pod.tilt_deg = *k.relative_elevation_deg;
-    s.pod.roll_deg = k.relative_roll_deg ? signedAngle(*k.relative_roll_deg) : 0.0;
-    s.pod.focal_mm = focalFromFieldOfView(camera, *k.hfov_deg);
-    const std::size_t before = streams.pod.size();
-    streams.addPod(s, [&] { return where; });
-    if (streams.pod.size() > before) view.pod = s.pod;
-    if (const char* problem = view.pod ? nullptr : sampleProblem(s); problem && view.problem.empty()) {
-      view.problem = problem;
-    }
+void addPodSample(const KlvSamples& k, const std::string& where, double stamp, RecordedStreams& streams,
+                  KlvProducerView& view) {
+  if (!k.pod) {
+    streams.rejected_pod.add(where, k.pod_missing, k.pod_missing, stamp);
+    if (view.problem.empty()) view.problem = k.pod_missing;
+    return;
+  }
+  const std::size_t before = streams.pod.size();
+  streams.addPod(*k.pod, [&] { return where; });
+  if (streams.pod.size() > before) view.pod = k.pod->pod;
+  if (const char* problem = view.pod ? nullptr : sampleProblem(*k.pod); problem && view.problem.empty()) {
+    view.problem = problem;
   }
 }
 
@@ -170,12 +145,49 @@ KlvProducerView samplesOf(const klv::ReadPacket& read, const std::string& klv_pa
     view.frame_centre = GeodeticPoint{*k.frame_lat_deg, *k.frame_lon_deg, height};
   }
 
-  addInsSample(k, where, stamp, geoid, streams, view);
-  addPodSample(k, where, stamp, camera, streams, view);
+  const KlvSamples samples = klvSamples(k, stamp, camera, geoid);
+  addInsSample(samples, where, stamp, streams, view);
+  addPodSample(samples, where, stamp, streams, view);
   return view;
 }
 
 }  // namespace
+
+KlvSamples klvSamples(const klv::UasPacket& k, double stamp, const CameraConfig& camera, const GeoidModel& geoid) {
+  KlvSamples out;
+  out.ins_missing = !k.sensor_lat_deg || !k.sensor_lon_deg ? "no sensor latitude/longitude (tags 13, 14)"
+                    : !k.sensor_hae_m && !k.sensor_msl_m  ? "no sensor height (tag 104, 75 or 15)"
+                    : !k.platform_heading_deg             ? "no platform heading (tag 5)"
+                    : !k.platform_pitch_deg               ? "no platform pitch (tag 90 or 6)"
+                    : !k.platform_roll_deg                ? "no platform roll (tag 91 or 7)"
+                                                          : nullptr;
+  if (!out.ins_missing) {
+    InsSample s;
+    s.stamp = stamp;
+    s.pose.lat_deg = *k.sensor_lat_deg;
+    s.pose.lon_deg = *k.sensor_lon_deg;
+    s.pose.height_m = k.sensor_hae_m ? *k.sensor_hae_m
+                                     : *k.sensor_msl_m + geoid.undulation(*k.sensor_lat_deg, *k.sensor_lon_deg);
+    s.pose.heading_deg = *k.platform_heading_deg;
+    s.pose.pitch_deg = *k.platform_pitch_deg;
+    s.pose.roll_deg = *k.platform_roll_deg;
+    out.ins = s;
+  }
+  out.pod_missing = !k.relative_azimuth_deg                   ? "no sensor relative azimuth (tag 18)"
+                    : !k.relative_elevation_deg               ? "no sensor relative elevation (tag 19)"
+                    : !k.hfov_deg || !(*k.hfov_deg > 0.0)     ? "no horizontal field of view (tag 16)"
+                                                              : nullptr;
+  if (!out.pod_missing) {
+    PodSample s;
+    s.stamp = stamp;
+    s.pod.pan_deg = signedAngle(*k.relative_azimuth_deg);
+    s.pod.tilt_deg = *k.relative_elevation_deg;
+    s.pod.roll_deg = k.relative_roll_deg ? signedAngle(*k.relative_roll_deg) : 0.0;
+    s.pod.focal_mm = focalFromFieldOfView(camera, *k.hfov_deg);
+    out.pod = s;
+  }
+  return out;
+}
 
 std::optional<double> KlvInput::frameCentreHeightAt(double stamp) const {
   // Packets come in time order (a recording): the last one at or before the stamp.

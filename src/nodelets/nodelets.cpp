@@ -10,6 +10,7 @@
 #include "sea_target_geolocation/ros/cot_sender.h"
 #include "sea_target_geolocation/ros/frame_chain_publisher.h"
 #include "sea_target_geolocation/ros/image_overlay.h"
+#include "sea_target_geolocation/ros/klv_bridge.h"
 #include "sea_target_geolocation/ros/lcm_bridge.h"
 #include "sea_target_geolocation/ros/live_attitude_filter.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
@@ -43,6 +44,7 @@ class ImageOverlayNodelet : public JobNodelet<ImageOverlay> {};
 class TrackerNodelet : public JobNodelet<LiveTracker> {};
 class StandardInputsNodelet : public JobNodelet<StandardInputs> {};
 class CotSenderNodelet : public JobNodelet<CotSender> {};
+class KlvBridgeNodelet : public JobNodelet<KlvBridge> {};
 
 }  // namespace sea_target_geolocation
 
@@ -54,3 +56,4 @@ PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::ImageOverlayNodelet, nodelet::Nod
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::TrackerNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::StandardInputsNodelet, nodelet::Nodelet)
 PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::CotSenderNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(sea_target_geolocation::KlvBridgeNodelet, nodelet::Nodelet)

@@ -1,5 +1,7 @@
 #include "sea_target_geolocation/ros/live_geolocator.h"
 
+#include "sea_target_geolocation/io/klv_streams.h"
+
 #include <sensor_msgs/NavSatFix.h>
 #include <tf2_eigen/tf2_eigen.h>
 
@@ -21,8 +23,14 @@ Config loadNodeConfig(const ros::NodeHandle& pnh, const std::string& name) {
   std::vector<std::string> files;
   pnh.getParam("config_files", files);
   Config config = loadConfig(files);
-  ROS_INFO_NAMED(name, "%s: configuration from %zu file(s)%s", name.c_str(), files.size(),
-                 files.empty() ? " (the reference hardware's defaults)" : "");
+  // Fed by a KlvBridge (geolocation.launch's klv_url): MISB ST 0601's conventions, for
+  // every job of the graph alike — found up the namespace (the launch sets it once).
+  std::string key;
+  bool klv = false;
+  if (pnh.searchParam("klv_conventions", key)) pnh.getParam(key, klv);
+  if (klv) applyKlvConventions(config);
+  ROS_INFO_NAMED(name, "%s: configuration from %zu file(s)%s%s", name.c_str(), files.size(),
+                 files.empty() ? " (the reference hardware's defaults)" : "", klv ? ", MISB ST 0601's conventions" : "");
   return config;
 }
 

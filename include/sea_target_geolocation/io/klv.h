@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,40 @@ std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, 
 /// data streams are demultiplexed with libavformat. Throws InputError when the file
 /// cannot be read or a transport stream holds no KLV data stream.
 std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats);
+
+/**
+ * @brief A transport stream read as it comes (the KlvBridge): libavformat opens @p url —
+ * `udp://HOST:PORT` (its UDP protocol; add `?timeout=US` to give up after that silence) or
+ * a file — and each PES packet of its KLV data streams is read into its ST 0601 packets.
+ * A PES packet that libavformat flags corrupt (transport packets lost) or whose sets fail
+ * their checksum is counted, never returned. Throws InputError when @p url cannot be opened
+ * or holds no KLV data stream; after that, never on content.
+ */
+class TransportStreamReader {
+ public:
+  explicit TransportStreamReader(const std::string& url);
+  ~TransportStreamReader();
+  TransportStreamReader(const TransportStreamReader&) = delete;
+  TransportStreamReader& operator=(const TransportStreamReader&) = delete;
+  /// The packets of the next KLV PES packet into @p out (cleared first; empty for a packet
+  /// of another stream); false at the end: end of file, the timeout, or a read error.
+  bool next(std::vector<ReadPacket>& out);
+  const ReadStats& stats() const { return stats_; }
+  /// KLV PES packets flagged corrupt by the demultiplexer (their datagrams were lost).
+  std::uint64_t corrupt() const { return corrupt_; }
+  /// Packets missing between those read, by their precision time stamps (tag 2): a gap of
+  /// n times the shortest spacing seen is n − 1 packets lost (a pod sends at a fixed rate;
+  /// a datagram lost whole takes its packets with it, and the demultiplexer never sees them).
+  std::uint64_t missing() const { return missing_; }
+
+ private:
+  void countMissing(const std::vector<ReadPacket>& packets);
+  struct State;
+  std::unique_ptr<State> state_;
+  ReadStats stats_;
+  std::uint64_t corrupt_ = 0, missing_ = 0;
+  std::optional<std::uint64_t> last_us_, spacing_us_;
+};
 
 /// An MPEG-TS file (libavformat's muxer) with one KLV data stream holding @p packets,
 /// presented at @p stamps (seconds, one per packet). Throws std::runtime_error.

@@ -29,6 +29,17 @@ namespace sea_target_geolocation {
 void applyKlvConventions(Config& config);
 
 /// The producer's own answer in one packet, for the consistency report.
+/// One ST 0601 packet as the INS and pod samples `process --klv` makes of it (stamp:
+/// tag 2's, s), each absent with the reason (the tag missing): the one mapping, offline
+/// and in the live KlvBridge. The samples are not yet validated (sampleProblem).
+struct KlvSamples {
+  std::optional<InsSample> ins;
+  std::optional<PodSample> pod;
+  const char* ins_missing = nullptr;
+  const char* pod_missing = nullptr;
+};
+KlvSamples klvSamples(const klv::UasPacket& packet, double stamp, const CameraConfig& camera, const GeoidModel& geoid);
+
 struct KlvProducerView {
   double stamp = 0.0;
   std::uint64_t offset = 0;                ///< where the packet began
