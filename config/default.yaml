@@ -79,7 +79,7 @@ tracking:                           # one track per target id on the sea (tracks
   max_detections_per_image: 100     # position: more in one image are located, not tracked
   max_sigma_m: 500.0                # position: a coasting track this uncertain is dropped
   output_interval_s: 1.0            # tracks.csv row spacing; 0 = a row per detection
-  reorder_s: 1.0                    # detections put back in time order within this window
+  reorder_s: 0.5                    # detections put back in time order within this window (the live delay)
   health_window_s: 60.0             # the calibration's health check: the tracks' mean NIS over this
   health_nis_limit: 2.3             # warns beyond this (2 expected)
   correlated_ins: true              # INS position/attitude errors do not average out

@@ -154,7 +154,7 @@ struct TrackingConfig {
   double output_interval_s = 1.0;        ///< tracks.csv rows; 0 = one per detection
   /// Detections are tracked in time order: each waits until one this much newer (image
   /// time) has come (TimeOrderWindow). Older than what was tracked already: late, unused.
-  double reorder_s = 1.0;
+  double reorder_s = 0.5;
   /// The calibration's health check (calibration_health.h): the confirmed tracks' mean
   /// NIS over this window (image time) warns beyond health_nis_limit (2 expected).
   double health_window_s = 60.0;
