@@ -245,9 +245,9 @@ std::string tracksCsvOf(const Simulation& sim, const RecordedStreams& streams) {
 }
 
 TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {
-  // A detector's log need not be in time order: shuffled within 0.9 s (under
-  // tracking.reorder_s), the detections are tracked in time order all the same, and
-  // the tracks are those of the ordered log. Shuffled over 3 s, some come too late.
+  // A detector's log need not be in time order: shuffled within 90 % of
+  // tracking.reorder_s, the detections are tracked in time order all the same, and
+  // the tracks are those of the ordered log. Shuffled over 6 windows, some come too late.
   Scenario s = test::longRangePass();
   setTable21Noise(s);
   const Simulation sim = simulate(s);
@@ -266,8 +266,10 @@ TEST(Tracks, TheSameWhateverTheOrderOfTheDetectionsWithinTheReorderWindow) {
     copy.detections = reordered;
     return copy;
   };
-  EXPECT_EQ(tracksCsvOf(sim, shuffled(0.9)), in_order);
-  EXPECT_NE(tracksCsvOf(sim, shuffled(3.0)), in_order);
+  const double window = sim.config.tracking.reorder_s;
+  ASSERT_GT(window, 0.0);
+  EXPECT_EQ(tracksCsvOf(sim, shuffled(0.9 * window)), in_order);
+  EXPECT_NE(tracksCsvOf(sim, shuffled(6.0 * window)), in_order);
 }
 
 TEST(Tracks, TheCorrelatedCovarianceIsThePartOfTheInputsThatStay) {
