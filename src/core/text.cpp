@@ -68,4 +68,18 @@ std::string quotedForMessage(std::string_view text, std::size_t max_length) {
   return out + "'";
 }
 
+std::string xmlEscaped(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 }  // namespace sea_target_geolocation

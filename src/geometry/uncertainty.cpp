@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "sea_target_geolocation/geometry/geolocator.h"
 
@@ -56,6 +57,17 @@ double unitRadiusFrom(double k, double probability, double guess) {
     r1 = next;
   }
   return r1;
+}
+
+/// The larger eigenvalue of the 2×2 covariance and the ratio of the sds, √(minor/major)
+/// (0 when major is 0).
+std::pair<double, double> majorAndRatio(double var_east, double var_north, double cov_en) {
+  const double mean = 0.5 * (var_east + var_north);
+  const double half_diff = 0.5 * (var_east - var_north);
+  const double spread = std::sqrt(half_diff * half_diff + cov_en * cov_en);
+  const double major = mean + spread;
+  const double minor = std::max(0.0, mean - spread);
+  return {major, major > 0.0 ? std::sqrt(minor / major) : 0.0};
 }
 
 /// r with P(|X| ≤ r) = @p probability for a 1-D standard normal X: Newton on erf(r/√2).
@@ -114,15 +126,9 @@ bool correlatedAcrossFrames(int input, bool correlated_ins, bool correlated_pod)
 }
 
 double cep95FromCovariance(double var_east, double var_north, double cov_en) {
-  // Eigenvalues of the 2×2 covariance.
-  const double mean = 0.5 * (var_east + var_north);
-  const double half_diff = 0.5 * (var_east - var_north);
-  const double spread = std::sqrt(half_diff * half_diff + cov_en * cov_en);
-  const double major = mean + spread;
-  const double minor = std::max(0.0, mean - spread);
+  const auto [major, k] = majorAndRatio(var_east, var_north, cov_en);
   if (!(major > 0.0)) return 0.0;
   static RadiusTable table;
-  const double k = std::sqrt(minor / major);
   const double position = k * (kTableSize - 1);
   const int index = std::min(static_cast<int>(position), kTableSize - 2);
   const double fraction = position - index;
@@ -133,13 +139,8 @@ double cep95FromCovariance(double var_east, double var_north, double cov_en) {
 
 double circularErrorRadius(double var_east, double var_north, double cov_en, double probability) {
   if (!(probability > 0.0 && probability < 1.0)) throw std::invalid_argument("circularErrorRadius: probability in (0, 1)");
-  const double mean = 0.5 * (var_east + var_north);
-  const double half_diff = 0.5 * (var_east - var_north);
-  const double spread = std::sqrt(half_diff * half_diff + cov_en * cov_en);
-  const double major = mean + spread;
-  const double minor = std::max(0.0, mean - spread);
+  const auto [major, k] = majorAndRatio(var_east, var_north, cov_en);
   if (!(major > 0.0)) return 0.0;
-  const double k = std::sqrt(minor / major);
   // The one-dimensional quantile (k → 0) and the Rayleigh radius (k = 1) bound it.
   const double one_d = normalHalfWidth(probability);
   const double circular = std::sqrt(-2.0 * std::log(1.0 - probability));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/text.h"
 #include "sea_target_geolocation/geometry/geodesy.h"
 #include "sea_target_geolocation/geometry/rotations.h"
 #include "sea_target_geolocation/reporting/track_log.h"
@@ -59,20 +60,6 @@ std::string trackDetail(const TrackState& s) {
   return out + "/>";
 }
 
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 std::string cotTrackUid(const CotConfig& cot, std::int64_t target_id) {
@@ -95,7 +82,7 @@ std::string cotTrackEvent(const TrackState& s, const CotConfig& cot, double dele
          trackDetail(s) +
          "<link" + attribute("uid", cot.platform_uid) + attribute("type", cot.platform_type) +
          attribute("relation", "p-p") + "/>" +
-         "<remarks>" + escaped(remarks) + "</remarks></detail></event>";
+         "<remarks>" + xmlEscaped(remarks) + "</remarks></detail></event>";
 }
 
 std::optional<PlatformView> platformView(const Geolocator& locator, const PoseGeometry& pose, double stamp) {

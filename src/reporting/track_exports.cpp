@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/core/numbers.h"
+#include "sea_target_geolocation/core/text.h"
 
 namespace sea_target_geolocation {
 
@@ -16,20 +17,6 @@ constexpr double kMetresPerNauticalMile = 1852.0;
 constexpr double kKnotsPerMps = 3600.0 / 1852.0;
 // A row this long after the track's latest detection says the target is lost.
 constexpr double kLostAfter_s = 10.0;
-
-std::string xmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string driftText(const TrackState& s) {
   return "drift " + fixed(s.speed(), 2) + " m/s toward " + fixed(s.courseDeg(), 0) + "°, CEP95 " + fixed(s.cep95_m, 1) +

@@ -8,12 +8,14 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <fcntl.h>
 #include <poll.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -67,6 +69,23 @@ class CotListener {
   std::vector<std::string> events_;
 };
 
+/// Runs @p argv (no shell), its stderr to @p stderr_path; its exit code, or −1.
+inline int runQuietly(const std::vector<std::string>& argv, const std::string& stderr_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 struct CotFacts {
   std::string uid, time;
   double lat = 0, lon = 0, ce = 0;
@@ -101,7 +120,7 @@ inline void checkCot(const std::vector<std::string>& live, const std::string& of
     for (const std::string& e : live) out << e;
     out << "</events>\n";
   }
-  EXPECT_EQ(std::system(("xmllint --noout --schema '" + schema + "' '" + all + "' 2>" + work_dir + "/xmllint.txt").c_str()), 0)
+  EXPECT_EQ(runQuietly({"xmllint", "--noout", "--schema", schema, all}, work_dir + "/xmllint.txt"), 0)
       << "see " << work_dir << "/xmllint.txt";
   std::map<std::pair<std::string, std::string>, CotFacts> offline;
   std::ifstream in(offline_path);

@@ -29,4 +29,7 @@ std::string_view printableField(std::string_view field, std::size_t max_length =
 /// @p max_length bytes with "…".
 std::string quotedForMessage(std::string_view text, std::size_t max_length = 40);
 
+/// @p text for XML character data or a quoted attribute: & < > " as entities.
+std::string xmlEscaped(std::string_view text);
+
 }  // namespace sea_target_geolocation
