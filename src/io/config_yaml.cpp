@@ -225,8 +225,18 @@ void addCoverageKeys(std::vector<Key>& k) {
   // A band of ground range: 0 <= near < far, and no farther than a horizon could be (1000 km).
   k.push_back(list<2>("coverage", "detect_range_m", SEAGEO_AT(coverage.detect_range_m),
                       [](double x) { return x >= 0 && x <= 1e6 ? nullptr : "ranges must be in [0, 1e6] m"; }));
-  k.push_back(field("coverage", "sample_s", SEAGEO_AT(coverage.sample_s), positive));
-  k.push_back(field("coverage", "interval_s", SEAGEO_AT(coverage.interval_s), positive));
+  // A footprint more often than 100 a second is no finer (images come at 30 Hz) and an
+  // hour would sweep without end; an interval under a second or over a day says nothing.
+  auto within = [](double lo, double hi, const char* why) {
+    return [lo, hi, why](const YAML::Node& n, const Where& w) {
+      const double x = anyNumber(n, w);
+      if (!(x >= lo && x <= hi)) strict_yaml::fail(w, why);
+      return x;
+    };
+  };
+  k.push_back(field("coverage", "sample_s", SEAGEO_AT(coverage.sample_s), within(0.01, 3600.0, "must be in [0.01, 3600] s")));
+  k.push_back(field("coverage", "interval_s", SEAGEO_AT(coverage.interval_s),
+                    within(1.0, 86400.0, "must be in [1, 86400] s")));
 }
 
 const std::vector<Key>& keys() {

@@ -148,6 +148,10 @@ printf 'coverage: {enabled: false}\n' >"$w/nocov.yaml"
 "$seageo" process --config "$w/sim/config.yaml" --config "$w/nocov.yaml" "${csv_in[@]}" --out "$w/nocov" --no-plots --quiet
 check "coverage off: no coverage files, report.json says null" bash -c "test ! -e '$w/nocov/coverage.geojson' &&
   grep -q '\"coverage\": null' '$w/nocov/report.json'"
+printf 'coverage: {sample_s: 1e-9}\n' >"$w/tiny.yaml"
+"$seageo" process --config "$w/tiny.yaml" "${csv_in[@]}" --out "$w/tiny" --no-plots --quiet 2>"$w/tiny.err"; rc=$?
+check "a footprint every nanosecond is refused (an hour would never end), naming the key" bash -c "test $rc -eq 2 &&
+  grep -q 'coverage.sample_s' '$w/tiny.err'"
 printf 'coverage: {detect_range_m: [3000, 100]}\n' >"$w/badband.yaml"
 "$seageo" process --config "$w/badband.yaml" "${csv_in[@]}" --out "$w/badband" --no-plots --quiet 2>"$w/badband.err"; rc=$?
 check "a band whose near range is beyond its far one is refused, naming the key" bash -c "test $rc -eq 2 &&
