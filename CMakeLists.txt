@@ -27,9 +27,9 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PROJ REQUIRED IMPORTED_TARGET proj)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
-# MPEG-TS demultiplexing of KLV data streams (MISB ST 0601 in full-motion video):
-# libavformat's headers at build time, the library loaded at run time (klv.cpp).
-pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil)
+# MPEG-TS demultiplexing of KLV data streams (MISB ST 0601 in full-motion video) and its video:
+# the headers at build time, the libraries loaded at run time (io/libav.cpp).
+pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil libswscale)
 find_program(LCM_GEN lcm-gen REQUIRED)
 # GEOS: polygon unions and differences of the area searched.
 find_package(GEOS CONFIG REQUIRED)

@@ -45,6 +45,10 @@
   <depend>liblcm-dev</depend>
   <depend>libdlib-dev</depend>
   <depend>libgeos-dev</depend>
+  <depend>libavformat-dev</depend>
+  <depend>libavcodec-dev</depend>
+  <depend>libavutil-dev</depend>
+  <depend>libswscale-dev</depend>
   <build_depend>cli11</build_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -1,7 +1,7 @@
 <launch>
   <!-- The geolocation graph (docs/ros.md): FrameChain, AttitudeFilter (unless use_filter is
        false), Geolocator, Tracker (when tracking), CotSender (when cot), KlvBridge (when
-       klv_url), ImageOverlay (when image_topic), as nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
+       klv_url), ImageOverlay (when image_topic, or klv_video), as nodelets in one manager or (standalone:=true) as plain nodes. Inputs: ins, pod,
        detections in the namespace ns, or the standard messages (standard_inputs:=true).
        Included by live_lcm.launch, live_ros.launch and replay.launch (which pass all
        their args); usable on its own. With respawn (the default) a job that dies is
@@ -35,6 +35,7 @@
   <arg name="klv_url" default="" doc="a pod's MISB ST 0601 KLV live: udp://HOST:PORT (MPEG-TS) or a .ts file; the KlvBridge publishes ins and pod from it, and every job takes ST 0601's conventions (empty: no KlvBridge)"/>
   <arg name="klv_timeout_s" default="2" doc="with klv_url: a stream silent this long is opened again (s)"/>
   <arg name="klv_retry_s" default="1" doc="with klv_url: wait before the stream is opened again (s)"/>
+  <arg name="klv_video" default="false" doc="with klv_url: decode the stream's video and publish it on image (sensor_msgs/Image, stamped on the KLV clock); the overlay draws on it unless image_topic names another camera"/>
   <arg name="image_topic" default="none" doc="camera images (sensor_msgs/Image) the overlay draws the results on, or none"/>
   <arg name="overlay_wait_s" default="0.3" doc="longest wait (wall s) of an image for its results in the overlay"/>
   <arg name="box_px" default="24" doc="size of the overlay's boxes (px)"/>
@@ -98,6 +99,7 @@
       <param name="url" value="$(arg klv_url)"/>
       <param name="timeout_s" value="$(arg klv_timeout_s)"/>
       <param name="retry_s" value="$(arg klv_retry_s)"/>
+      <param name="video" value="$(arg klv_video)"/>
     </node>
 
     <node if="$(arg standard_inputs)" pkg="sea_target_geolocation"
@@ -181,11 +183,11 @@
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 
-    <node if="$(eval arg('image_topic') != 'none')" pkg="sea_target_geolocation"
+    <node if="$(eval arg('image_topic') != 'none' or (arg('klv_video') and arg('klv_url') != ''))" pkg="sea_target_geolocation"
           type="$(eval 'nodelet_loader' if arg('_nodelet') else 'image_overlay_node')" name="image_overlay"
           args="$(eval 'sea_target_geolocation/ImageOverlay ' + arg('manager') if arg('_nodelet') else '')" output="screen"
           respawn="$(arg respawn)" required="$(arg _required)">
-      <remap from="image" to="$(arg image_topic)"/>
+      <remap from="image" to="$(eval arg('image_topic') if arg('image_topic') != 'none' else 'image')"/>
       <param name="wait_s" value="$(arg overlay_wait_s)"/>
       <param name="box_px" value="$(arg box_px)"/>
       <param name="match_tolerance_s" value="$(arg match_tolerance_s)"/>

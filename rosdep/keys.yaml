@@ -16,12 +16,20 @@ gdal-bin:
   debian: [gdal-bin]
 gtest:
   debian: [libgtest-dev]
+libavcodec-dev:
+  debian: [libavcodec-dev]
+libavformat-dev:
+  debian: [libavformat-dev]
+libavutil-dev:
+  debian: [libavutil-dev]
 libdlib-dev:
   debian: [libdlib-dev]
 libgeos-dev:
   debian: [libgeos-dev]
 liblcm-dev:
   debian: [liblcm-dev]
+libswscale-dev:
+  debian: [libswscale-dev]
 libxml2-utils:
   debian: [libxml2-utils]
 libopencv-dev:

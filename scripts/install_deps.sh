@@ -16,8 +16,8 @@ PACKAGES=(
   libdlib-dev
   # polygon unions of the area searched (GEOS's C API)
   libgeos-dev
-  # MPEG-TS demultiplexing (KLV data streams of full-motion video)
-  libavformat-dev libavcodec-dev libavutil-dev
+  # MPEG-TS (KLV data streams of full-motion video, and its video decoded and converted)
+  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
   # LCM (its pkg-config file needs glib's)
   liblcm-dev liblcm-bin libglib2.0-dev
   # ROS 1 from Debian (not /opt/ros)

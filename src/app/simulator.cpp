@@ -417,6 +417,7 @@ Simulation simulate(const Scenario& s) {
   flight.truth(out.truth);
   quantizeToFiles(out);
   out.config = s.config;
+  out.video = s.video;
   // Latency is known to whoever processes the flight (unless the scenario says it is
   // not: a flight to calibrate from): compensate it.
   if (s.latency_known) {
@@ -437,6 +438,7 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
   const Geolocator locator(sim.config, loadGeoidGrids(sim.config));
   std::vector<std::vector<std::uint8_t>> packets;
   std::vector<double> stamps;
+  std::vector<std::size_t> first_detection;  ///< per packet: its image's first detection
   std::string raw;
   const CameraConfig& camera = sim.config.camera;
   for (std::size_t i = 0; i < sim.detections.size(); ++i) {
@@ -455,10 +457,46 @@ void writeKlvFiles(const Simulation& sim, const std::string& dir) {
     }
     packets.push_back(klv::encode(packet));
     stamps.push_back(d.stamp);
+    first_detection.push_back(i);
     raw.append(reinterpret_cast<const char*>(packets.back().data()), packets.back().size());
   }
   writeFileAtomically(dir + "/flight.klv", raw);
-  klv::writeTransportStream(dir + "/flight.ts", packets, stamps);
+  if (!sim.video) {
+    klv::writeTransportStream(dir + "/flight.ts", packets, stamps);
+    return;
+  }
+  klv::VideoTrack video;
+  video.width = camera.width_px;
+  video.height = camera.height_px;
+  video.nominal_hz = stamps.size() > 1 ? (stamps.size() - 1) / (stamps.back() - stamps.front()) : 30.0;
+  std::vector<Detection> seen;
+  video.draw = [&](std::size_t k, std::vector<std::uint8_t>& luma) {
+    seen.clear();
+    for (std::size_t j = first_detection[k]; j < sim.detections.size() && sim.detections[j].stamp == stamps[k]; ++j) {
+      seen.push_back(sim.detections[j]);
+    }
+    syntheticPicture(camera, seen, luma);
+  };
+  klv::writeTransportStream(dir + "/flight.ts", packets, stamps, &video);
+}
+
+void syntheticPicture(const CameraConfig& camera, const std::vector<Detection>& detections, std::vector<std::uint8_t>& luma) {
+  const int w = camera.width_px, h = camera.height_px;
+  luma.assign(static_cast<std::size_t>(w) * h, kSeaLuma);
+  for (const Detection& d : detections) {
+    // A spot of Gaussian profile (σ = radius/2) centred on (u, v); picture column x spans
+    // u ∈ [x, x + 1), so that the principal point W/2 is the picture's centre.
+    const double cu = d.pixel.u, cv = d.pixel.v, sigma = kSpotRadius_px / 2.0;
+    for (int y = static_cast<int>(std::floor(cv)) - kSpotRadius_px; y <= static_cast<int>(std::floor(cv)) + kSpotRadius_px; ++y) {
+      for (int x = static_cast<int>(std::floor(cu)) - kSpotRadius_px; x <= static_cast<int>(std::floor(cu)) + kSpotRadius_px; ++x) {
+        if (x < 0 || y < 0 || x >= w || y >= h) continue;
+        const double r2 = (x + 0.5 - cu) * (x + 0.5 - cu) + (y + 0.5 - cv) * (y + 0.5 - cv);
+        const double level = kSeaLuma + (kSpotLuma - kSeaLuma) * std::exp(-r2 / (2 * sigma * sigma));
+        std::uint8_t& at = luma[static_cast<std::size_t>(y) * w + x];
+        at = std::max(at, static_cast<std::uint8_t>(std::lround(level)));
+      }
+    }
+  }
 }
 
 const std::vector<std::string>& simulationFileNames() {

@@ -9,11 +9,7 @@
 
 #include "sea_target_geolocation/core/streams.h"
 
-#include <dlfcn.h>
-
-extern "C" {
-#include <libavformat/avformat.h>
-}
+#include "libav.h"
 
 namespace sea_target_geolocation {
 namespace klv {
@@ -424,73 +420,6 @@ std::vector<std::uint8_t> encode(const UasPacket& k) {
 
 namespace {
 
-/**
- * libavformat, loaded when a transport stream is first read or written: linked into
- * every program of the package it would load its ~130 codec libraries at each start
- * (60–90 ms and 27 MB measured here), for the few runs that meet MPEG-TS. The
- * functions are those of the headers this file is compiled with (the sonames follow
- * their major versions).
- */
-class LibAv {
- public:
-  static const LibAv& get() {
-    static const LibAv lib;
-    if (!lib.error_.empty()) throw InputError(lib.error_);
-    return lib;
-  }
-  decltype(&avformat_open_input) open_input;
-  decltype(&avformat_find_stream_info) find_stream_info;
-  decltype(&avformat_close_input) close_input;
-  decltype(&av_read_frame) read_frame;
-  decltype(&avformat_alloc_output_context2) alloc_output_context2;
-  decltype(&avformat_new_stream) new_stream;
-  decltype(&avio_open) io_open;
-  decltype(&avio_closep) io_closep;
-  decltype(&avformat_write_header) write_header;
-  decltype(&av_interleaved_write_frame) interleaved_write_frame;
-  decltype(&av_write_trailer) write_trailer;
-  decltype(&avformat_free_context) free_context;
-  decltype(&av_packet_alloc) packet_alloc;
-  decltype(&av_packet_free) packet_free;
-  decltype(&av_packet_unref) packet_unref;
-  decltype(&av_new_packet) new_packet;
-
- private:
-  LibAv() {
-    const std::string format_name = "libavformat.so." + std::to_string(LIBAVFORMAT_VERSION_MAJOR);
-    const std::string codec_name = "libavcodec.so." + std::to_string(LIBAVCODEC_VERSION_MAJOR);
-    void* format = ::dlopen(format_name.c_str(), RTLD_NOW | RTLD_LOCAL);
-    void* codec = ::dlopen(codec_name.c_str(), RTLD_NOW | RTLD_LOCAL);
-    if (!format || !codec) {
-      const char* why = ::dlerror();
-      error_ = "MPEG-TS needs " + format_name + " and " + codec_name + " (Debian's libavformat" +
-               std::to_string(LIBAVFORMAT_VERSION_MAJOR) + "): " + (why ? why : "not found");
-      return;
-    }
-    auto bind = [this](void* lib, auto& function, const char* name) {
-      function = reinterpret_cast<std::remove_reference_t<decltype(function)>>(::dlsym(lib, name));
-      if (!function && error_.empty()) error_ = std::string("libavformat lacks ") + name;
-    };
-    bind(format, open_input, "avformat_open_input");
-    bind(format, find_stream_info, "avformat_find_stream_info");
-    bind(format, close_input, "avformat_close_input");
-    bind(format, read_frame, "av_read_frame");
-    bind(format, alloc_output_context2, "avformat_alloc_output_context2");
-    bind(format, new_stream, "avformat_new_stream");
-    bind(format, io_open, "avio_open");
-    bind(format, io_closep, "avio_closep");
-    bind(format, write_header, "avformat_write_header");
-    bind(format, interleaved_write_frame, "av_interleaved_write_frame");
-    bind(format, write_trailer, "av_write_trailer");
-    bind(format, free_context, "avformat_free_context");
-    bind(codec, packet_alloc, "av_packet_alloc");
-    bind(codec, packet_free, "av_packet_free");
-    bind(codec, packet_unref, "av_packet_unref");
-    bind(codec, new_packet, "av_new_packet");
-  }
-  std::string error_;
-};
-
 bool looksLikeTransportStream(const std::vector<std::uint8_t>& bytes) {
   if (bytes.size() < 2 * 188) return false;
   for (std::size_t k = 0; k < 4 && k * 188 < bytes.size(); ++k) {
@@ -563,9 +492,27 @@ std::vector<std::uint8_t> demuxKlv(const std::string& path, const std::vector<st
 
 }  // namespace
 
+namespace {
+
+/// Adds the KLV data stream to @p format.
+AVStream* addKlvStream(const LibAv& av, AVFormatContext* format, const std::string& path) {
+  AVStream* stream = av.new_stream(format, nullptr);
+  if (!stream) throw std::runtime_error(path + ": cannot add a KLV stream");
+  stream->codecpar->codec_type = AVMEDIA_TYPE_DATA;
+  stream->codecpar->codec_id = AV_CODEC_ID_SMPTE_KLV;
+  stream->time_base = AVRational{1, 90000};
+  return stream;
+}
+
+/// Presentation times on the 90 kHz clock from the first packet (the KLV's own tag 2
+/// carries the absolute time).
+std::int64_t pts90k(double stamp, double first) { return std::llround((stamp - first) * 90000.0); }
+
+}  // namespace
+
 void writeTransportStream(const std::string& path, const std::vector<std::vector<std::uint8_t>>& packets,
-                          const std::vector<double>& stamps) {
-  const LibAv& av = LibAv::get();
+                          const std::vector<double>& stamps, const VideoTrack* video) {
+  const LibAv& av = video ? LibAv::withVideo() : LibAv::get();
   AVFormatContext* format = nullptr;
   if (av.alloc_output_context2(&format, nullptr, "mpegts", path.c_str()) < 0 || !format) {
     throw std::runtime_error(path + ": libavformat has no MPEG-TS muxer");
@@ -578,45 +525,70 @@ void writeTransportStream(const std::string& path, const std::vector<std::vector
       av.free_context(f);
     }
   } free_format{av, format};
-  AVStream* stream = av.new_stream(format, nullptr);
-  if (!stream) throw std::runtime_error(path + ": cannot add a KLV stream");
-  stream->codecpar->codec_type = AVMEDIA_TYPE_DATA;
-  stream->codecpar->codec_id = AV_CODEC_ID_SMPTE_KLV;
-  stream->time_base = AVRational{1, 90000};
+  std::unique_ptr<VideoEncoder> encoder;
+  AVStream* picture_stream = nullptr;
+  if (video) {  // (the video first: players take the first stream's clock)
+    encoder = std::make_unique<VideoEncoder>(av, video->width, video->height, video->nominal_hz);
+    picture_stream = av.new_stream(format, nullptr);
+    if (!picture_stream) throw std::runtime_error(path + ": cannot add a video stream");
+    encoder->describe(picture_stream);
+    picture_stream->time_base = AVRational{1, 90000};
+  }
+  AVStream* stream = addKlvStream(av, format, path);
   if (av.io_open(&format->pb, path.c_str(), AVIO_FLAG_WRITE) < 0) throw std::runtime_error(path + ": cannot be written");
   if (av.write_header(format, nullptr) < 0) throw std::runtime_error(path + ": MPEG-TS header not written");
-  AVPacket* packet = av.packet_alloc();
   const double first = stamps.empty() ? 0.0 : stamps.front();
+  auto write = [&](AVPacket* p, AVStream* to, std::int64_t pts) {
+    p->pts = p->dts = pts;
+    p->stream_index = to->index;
+    if (av.interleaved_write_frame(format, p) < 0) throw std::runtime_error(path + ": a packet was not written");
+  };
+  auto writePicture = [&](AVPacket* p) {  // (no B pictures: pts = dts = the picture's index)
+    write(p, picture_stream, pts90k(stamps[static_cast<std::size_t>(p->pts)], first));
+  };
+  struct Packet {
+    const LibAv& av;
+    AVPacket* p;
+    ~Packet() { av.packet_free(&p); }
+    AVPacket* get() const { return p; }
+    AVPacket* operator->() const { return p; }
+  } packet{av, av.packet_alloc()};
+  std::vector<std::uint8_t> luma;
   for (std::size_t i = 0; i < packets.size(); ++i) {
-    if (av.new_packet(packet, static_cast<int>(packets[i].size())) < 0) break;
-    std::memcpy(packet->data, packets[i].data(), packets[i].size());
-    // Presentation times on the 90 kHz clock from the first packet (the KLV's own
-    // tag 2 carries the absolute time).
-    packet->pts = packet->dts = std::llround((stamps[i] - first) * 90000.0);
-    packet->stream_index = stream->index;
-    const int written = av.interleaved_write_frame(format, packet);
-    av.packet_unref(packet);
-    if (written < 0) {
-      av.packet_free(&packet);
-      throw std::runtime_error(path + ": a KLV packet was not written");
+    if (encoder) {
+      luma.assign(static_cast<std::size_t>(video->width) * video->height, 0);
+      video->draw(i, luma);
+      encoder->encode(luma.data(), static_cast<std::int64_t>(i), writePicture);
     }
+    if (av.new_packet(packet.get(), static_cast<int>(packets[i].size())) < 0) throw std::runtime_error(path + ": out of memory");
+    std::memcpy(packet->data, packets[i].data(), packets[i].size());
+    write(packet.get(), stream, pts90k(stamps[i], first));
+    av.packet_unref(packet.get());
   }
-  av.packet_free(&packet);
+  if (encoder) encoder->encode(nullptr, 0, writePicture);
   if (av.write_trailer(format) < 0) throw std::runtime_error(path + ": MPEG-TS trailer not written");
 }
 
 struct TransportStreamReader::State {
-  const LibAv& av = LibAv::get();
+  const LibAv& av;
   AVFormatContext* format = nullptr;
   AVPacket* packet = nullptr;
   std::vector<bool> klv;
+  int video_index = -1;
+  std::unique_ptr<VideoDecoder> decoder;
+  /// Tag 2 − presentation time of the latest KLV packet (s), once one has come.
+  std::optional<double> klv_clock_s;
+  std::vector<VideoFrame> waiting;  ///< pictures before the first KLV time
+  explicit State(bool video) : av(video ? LibAv::withVideo() : LibAv::get()) {}
   ~State() {
+    decoder.reset();
     if (packet) av.packet_free(&packet);
     if (format) av.close_input(&format);
   }
 };
 
-TransportStreamReader::TransportStreamReader(const std::string& url) : state_(std::make_unique<State>()) {
+TransportStreamReader::TransportStreamReader(const std::string& url, bool video)
+    : state_(std::make_unique<State>(video)) {
   State& s = *state_;
   if (s.av.open_input(&s.format, url.c_str(), nullptr, nullptr) < 0) {
     s.format = nullptr;
@@ -625,10 +597,20 @@ TransportStreamReader::TransportStreamReader(const std::string& url) : state_(st
   if (s.av.find_stream_info(s.format, nullptr) < 0) throw InputError(url + ": no streams found in it");
   bool any = false;
   for (unsigned i = 0; i < s.format->nb_streams; ++i) {
-    s.klv.push_back(s.format->streams[i]->codecpar->codec_id == AV_CODEC_ID_SMPTE_KLV);
+    const AVCodecParameters* par = s.format->streams[i]->codecpar;
+    s.klv.push_back(par->codec_id == AV_CODEC_ID_SMPTE_KLV);
     any = any || s.klv.back();
+    if (video && s.video_index < 0 && par->codec_type == AVMEDIA_TYPE_VIDEO) s.video_index = static_cast<int>(i);
   }
   if (!any) throw InputError(url + ": the transport stream has no KLV data stream (SMPTE 336M)");
+  if (video && s.video_index < 0) video_stats_.problem = "the stream has no video";
+  if (s.video_index >= 0) {
+    try {
+      s.decoder = std::make_unique<VideoDecoder>(s.av, s.format->streams[s.video_index]);
+    } catch (const InputError& e) {
+      video_stats_.problem = e.what();
+    }
+  }
   s.packet = s.av.packet_alloc();
 }
 
@@ -637,18 +619,66 @@ TransportStreamReader::~TransportStreamReader() = default;
 bool TransportStreamReader::next(std::vector<ReadPacket>& out) {
   out.clear();
   State& s = *state_;
-  if (s.av.read_frame(s.format, s.packet) < 0) return false;
+  if (s.av.read_frame(s.format, s.packet) < 0) {
+    if (s.decoder) {
+      readVideo(true);  // (the decoder's last pictures)
+      s.decoder.reset();
+    }
+    return false;
+  }
   const int index = s.packet->stream_index;
   if (index >= 0 && static_cast<std::size_t>(index) < s.klv.size() && s.klv[static_cast<std::size_t>(index)]) {
-    if (s.packet->flags & AV_PKT_FLAG_CORRUPT) {
-      ++corrupt_;
-    } else {
-      out = readPackets(s.packet->data, static_cast<std::size_t>(s.packet->size), stats_);
-      countMissing(out);
-    }
+    const AVRational base = s.format->streams[index]->time_base;
+    const double pts_s = s.packet->pts == AV_NOPTS_VALUE ? NAN : static_cast<double>(s.packet->pts) * base.num / base.den;
+    readKlv(pts_s, out);
+  } else if (index == s.video_index && s.decoder) {
+    readVideo(false);
   }
   s.av.packet_unref(s.packet);
   return true;
+}
+
+void TransportStreamReader::readKlv(double pts_s, std::vector<ReadPacket>& out) {
+  State& s = *state_;
+  if (s.packet->flags & AV_PKT_FLAG_CORRUPT) {
+    ++corrupt_;
+    return;
+  }
+  out = readPackets(s.packet->data, static_cast<std::size_t>(s.packet->size), stats_);
+  countMissing(out);
+  if (!s.decoder || !std::isfinite(pts_s)) return;
+  for (const ReadPacket& r : out) {
+    if (!r.packet.time_us) continue;
+    s.klv_clock_s = static_cast<double>(*r.packet.time_us) * 1e-6 - pts_s;
+    break;
+  }
+  if (!s.klv_clock_s) return;
+  for (VideoFrame& p : s.waiting) stamp(p);
+  s.waiting.clear();
+}
+
+void TransportStreamReader::stamp(VideoFrame& picture) {
+  ++video_stats_.frames;
+  if (picture.damaged) ++video_stats_.damaged;
+  picture.stamp += *state_->klv_clock_s;
+  frames_.push_back(std::move(picture));
+}
+
+void TransportStreamReader::readVideo(bool end) {
+  State& s = *state_;
+  // Pictures wait for the first KLV time (a picture and its metadata may come in either
+  // order), at most a second's worth at 30 Hz.
+  constexpr std::size_t kMaxWaiting = 30;
+  for (VideoFrame& p : s.decoder->decode(end ? nullptr : s.packet)) {
+    if (s.klv_clock_s) {
+      stamp(p);
+    } else if (s.waiting.size() < kMaxWaiting) {
+      s.waiting.push_back(std::move(p));
+    } else {
+      ++video_stats_.unstamped;
+    }
+  }
+  video_stats_.refused = s.decoder->refused();
 }
 
 void TransportStreamReader::countMissing(const std::vector<ReadPacket>& packets) {

@@ -168,6 +168,7 @@ Handlers scenarioKeys(Scenario& s, const std::string& path) {
       {"noise", noiseSection(s)},
       {"install_misalignment_deg", [&s](const YAML::Node& n, const Where& w) { s.install_misalignment_deg = numbers<3>(n, w); }},
       {"draw_budgeted_errors", [&s](const YAML::Node& n, const Where& w) { s.draw_budgeted_errors = boolean(n, w); }},
+      {"video", [&s](const YAML::Node& n, const Where& w) { s.video = boolean(n, w); }},
       {"latency_s", section({{"ins", num(s.ins_latency_s)},
                              {"pod", num(s.pod_latency_s)},
                              {"known", [&s](const YAML::Node& v, const Where& w) { s.latency_known = boolean(v, w); }}})},

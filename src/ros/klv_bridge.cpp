@@ -2,8 +2,12 @@
 
 #include <cmath>
 
+#include <boost/make_shared.hpp>
+#include <sensor_msgs/image_encodings.h>
+
 #include "sea_target_geolocation/bag/conversions.h"
 #include "sea_target_geolocation/core/validation.h"
+#include "sea_target_geolocation/geometry/frame_chain.h"
 #include "sea_target_geolocation/io/geoid_files.h"
 #include "sea_target_geolocation/io/klv_streams.h"
 #include "sea_target_geolocation/ros/live_geolocator.h"
@@ -23,12 +27,14 @@ KlvBridge::KlvBridge(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   if (!pnh.getParam("url", url_) || url_.empty()) throw ConfigError(name + ": the parameter url is required");
   pnh.param("timeout_s", timeout_s_, timeout_s_);
   pnh.param("retry_s", retry_s_, retry_s_);
+  pnh.param("video", video_, video_);
   ins_pub_ = nh.advertise<InsSolution>("ins", 1000);
   pod_pub_ = nh.advertise<PodState>("pod", 1000);
+  if (video_) image_pub_ = image_transport::ImageTransport(nh).advertise("image", 30);
   updater_.setHardwareID("sea_target_geolocation");
   updater_.add(name_ + " klv", this, &KlvBridge::diagnose);
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
-  ROS_INFO_NAMED(name_, "%s: MISB ST 0601 from %s → ins, pod", name_.c_str(), url_.c_str());
+  ROS_INFO_NAMED(name_, "%s: MISB ST 0601 from %s → ins, pod%s", name_.c_str(), url_.c_str(), video_ ? ", image" : "");
   thread_ = std::thread([this] { run(); });
 }
 
@@ -53,11 +59,15 @@ void KlvBridge::run() {
 }
 
 void KlvBridge::readOnce(const std::string& url) {
-  klv::TransportStreamReader reader(url);
+  klv::TransportStreamReader reader(url, video_);
   std::vector<klv::ReadPacket> packets;
   std::uint64_t missing = 0, corrupt = 0, bad = 0;
+  klv::VideoStats video;  // (this opening's counts so far)
   while (!stop_ && reader.next(packets)) {
     for (const klv::ReadPacket& p : packets) publish(p);
+    for (klv::VideoFrame& f : reader.frames()) publish(f);
+    reader.frames().clear();
+    countVideo(reader.videoStats(), video);
     // (this opening's counts, added as they grow)
     missing_ += reader.missing() - missing;
     corrupt_ += reader.corrupt() - corrupt;
@@ -66,6 +76,32 @@ void KlvBridge::readOnce(const std::string& url) {
     corrupt = reader.corrupt();
     bad = reader.stats().bad_checksum + reader.stats().malformed;
   }
+  for (klv::VideoFrame& f : reader.frames()) publish(f);  // (the decoder's last)
+}
+
+void KlvBridge::countVideo(const klv::VideoStats& now, klv::VideoStats& before) {
+  frames_damaged_ += now.damaged - before.damaged;
+  frames_unstamped_ += now.unstamped - before.unstamped;
+  video_refused_ += now.refused - before.refused;
+  if (now.problem != before.problem) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    video_problem_ = now.problem;
+  }
+  before = now;
+}
+
+void KlvBridge::publish(klv::VideoFrame& frame) {
+  // (built in place and handed over whole: nodelets in the same manager take the pointer)
+  boost::shared_ptr<sensor_msgs::Image> image = boost::make_shared<sensor_msgs::Image>();
+  image->header.stamp = ros::Time(frame.stamp);
+  image->header.frame_id = frames::kPodCameraOptical;
+  image->width = static_cast<std::uint32_t>(frame.width);
+  image->height = static_cast<std::uint32_t>(frame.height);
+  image->encoding = sensor_msgs::image_encodings::BGR8;
+  image->step = 3 * image->width;
+  image->data = std::move(frame.bgr);
+  image_pub_.publish(image);
+  ++frames_;
 }
 
 void KlvBridge::publish(const klv::ReadPacket& read) {
@@ -121,6 +157,17 @@ void KlvBridge::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.add("PES packets corrupt", corrupt_.load());
   status.add("sets failing their checksum", bad_checksum_.load());
   status.add("openings (the stream ended or fell silent: opened again)", openings_.load());
+  if (!video_) return;
+  status.add("video frames published", frames_.load());
+  status.add("video frames damaged (data lost, concealed)", frames_damaged_.load());
+  status.add("video frames before any KLV time (dropped)", frames_unstamped_.load());
+  status.add("video packets refused by the decoder", video_refused_.load());
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!video_problem_.empty()) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "no video: " + video_problem_);
+  } else if (frames_.load() == 0 && packets_.load() > 0) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "no video frame yet");
+  }
 }
 
 }  // namespace sea_target_geolocation

@@ -12,11 +12,14 @@ import roslaunch.rlutil
 launch_dir = sys.argv[1]
 crossed = {"standalone": ["false", "true"], "use_filter": ["config", "true", "false"]}
 others = {"rviz": ["true", "false"], "image_topic": ["none", "/camera/image"], "datum": ["first_fix", "38.86 121.64 0"],
-          "tracking": ["true", "false"], "standard_inputs": ["false", "true"], "standard_gimbal": ["true", "false"]}
+          "tracking": ["true", "false"], "standard_inputs": ["false", "true"], "standard_gimbal": ["true", "false"],
+          "klv_video": ["false", "true"]}
+# (switches that mean something only with another set)
+needs = {"standard_gimbal": {"standard_inputs": "true"}, "klv_video": {"klv_url": "udp://127.0.0.1:5600"}}
 configurations = [dict(zip(crossed, values)) for values in itertools.product(*crossed.values())]
 for key, values in others.items():
     for value in values:
-        configurations.append({**configurations[0], key: value, **({"standard_inputs": "true"} if key == "standard_gimbal" else {})})
+        configurations.append({**configurations[0], key: value, **needs.get(key, {})})
 failures = 0
 checked = 0
 for name in sorted(os.listdir(launch_dir)):

@@ -38,7 +38,7 @@ class KlvBridgeMatchesProcess(unittest.TestCase):
 
     def on_diagnostics(self, msg):
         for status in msg.status:
-            if status.name.endswith(" klv"):
+            if status.name.endswith(" klv") and not status.name.startswith("seageo_video/"):
                 with self.lock:
                     self.diag = {kv.key: kv.value for kv in status.values}
 

@@ -15,7 +15,7 @@ ALLOWED = [
     (re.compile(r"^GeographicLib/"), {"geometry/geodesy", "geometry/surface", "io/geoid_files"}),
     (re.compile(r"^yaml-cpp/"), {"io/*"}),
     (re.compile(r"^(lcm/|seageo_lcm/)"), {"io/lcm_codec", "io/lcm_log", "io/lcm_receiver", "ros/lcm_bridge"}),
-    (re.compile(r"^libav"), {"io/klv"}),
+    (re.compile(r"^(libav|libsw)"), {"io/klv", "io/libav"}),
     (re.compile(r"^dlib/"), {"estimation/assignment"}),
     (re.compile(r"^opencv2/"), {"geometry/camera", "reporting/image_annotation", "cli/*", "ros/*", "bag/*", "nodes/*"}),
     (re.compile(r"^(ros/|tf2|rosbag|nodelet/|pluginlib/|diagnostic_|sensor_msgs/|geometry_msgs/|visualization_msgs/|"

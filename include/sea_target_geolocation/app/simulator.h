@@ -41,6 +41,7 @@ struct Simulation {
   TruthTable truth;
   Config config;  ///< what `seageo process` should use: nominal install, latency offsets
   std::optional<BudgetedErrors> drawn;  ///< with draw_budgeted_errors: what was drawn
+  bool video = false;  ///< the scenario's `video`: flight.ts carries the detector's view as video
 };
 
 /// Runs a scenario. The same scenario (and seed) gives the same output, bit for bit.
@@ -52,7 +53,16 @@ void writeSimulationFiles(const Simulation& simulation, const std::string& dir);
 /// The names writeSimulationFiles() and `simulate` (its bag) write in their folder.
 const std::vector<std::string>& simulationFileNames();
 /// DIR/flight.klv (raw MISB ST 0601) and DIR/flight.ts (the same packets in MPEG-TS):
-/// a packet per image, with the pose the CSV run matches to it.
+/// a packet per image, with the pose the CSV run matches to it; with `video`, flight.ts
+/// also holds a grey MPEG-2 picture per packet, presented with it, the image's
+/// detections drawn as warm spots where the detector saw them (syntheticPicture).
 void writeKlvFiles(const Simulation& simulation, const std::string& dir);
+
+/// The simulated IR picture of one image (width × height luma, rows from the top): a
+/// dark sea (level kSeaLuma) with a warm spot (peak kSpotLuma, kSpotRadius_px) at each of
+/// @p detections' pixels.
+constexpr std::uint8_t kSeaLuma = 40, kSpotLuma = 230;
+constexpr int kSpotRadius_px = 3;
+void syntheticPicture(const CameraConfig& camera, const std::vector<Detection>& detections, std::vector<std::uint8_t>& luma);
 
 }  // namespace sea_target_geolocation

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <memory>
 #include <string>
@@ -72,17 +73,37 @@ std::vector<ReadPacket> readPackets(const std::uint8_t* data, std::size_t size, 
 /// cannot be read or a transport stream holds no KLV data stream.
 std::vector<ReadPacket> readFile(const std::string& path, ReadStats& stats);
 
+/// A picture of a transport stream's video, decoded (TransportStreamReader with video).
+struct VideoFrame {
+  double stamp = 0.0;  ///< s since 1970 on the KLV clock (TransportStreamReader::frames)
+  int width = 0, height = 0;
+  bool damaged = false;  ///< the decoder concealed lost data in it
+  std::vector<std::uint8_t> bgr;  ///< width × height × 3 bytes, blue first, rows from the top
+};
+
+/// What reading a transport stream's video found.
+struct VideoStats {
+  std::uint64_t frames = 0;     ///< pictures decoded and stamped (damaged ones included)
+  std::uint64_t damaged = 0;    ///< of them, pictures the decoder concealed lost data in
+  std::uint64_t unstamped = 0;  ///< pictures dropped: no KLV time stamp had come yet to place them
+  std::uint64_t refused = 0;    ///< packets the decoder refused, pictures it could not convert
+  std::string problem;          ///< why there is no video: no video stream, no decoder for it
+};
+
 /**
  * @brief A transport stream read as it comes (the KlvBridge): libavformat opens @p url —
  * `udp://HOST:PORT` (its UDP protocol; add `?timeout=US` to give up after that silence) or
- * a file — and each PES packet of its KLV data streams is read into its ST 0601 packets.
+ * a file — and each PES packet of its KLV data streams is read into its ST 0601 packets;
+ * with video, its first video stream is decoded (libavcodec, any codec it has) into BGR
+ * pictures (libswscale).
  * A PES packet that libavformat flags corrupt (transport packets lost) or whose sets fail
  * their checksum is counted, never returned. Throws InputError when @p url cannot be opened
  * or holds no KLV data stream; after that, never on content.
  */
 class TransportStreamReader {
  public:
-  explicit TransportStreamReader(const std::string& url);
+  /// With @p video, the stream's first video stream is decoded too (frames()).
+  explicit TransportStreamReader(const std::string& url, bool video = false);
   ~TransportStreamReader();
   TransportStreamReader(const TransportStreamReader&) = delete;
   TransportStreamReader& operator=(const TransportStreamReader&) = delete;
@@ -97,19 +118,41 @@ class TransportStreamReader {
   /// a datagram lost whole takes its packets with it, and the demultiplexer never sees them).
   std::uint64_t missing() const { return missing_; }
 
+  /// With video: the pictures the last next() completed, stamped on the KLV clock — a
+  /// picture's presentation time plus (tag 2 − presentation time) of the latest KLV
+  /// packet (MISB ST 0604: synchronous metadata shares its picture's presentation time).
+  /// Taken by the caller (moved from); after next() returned false, the decoder's last.
+  std::vector<VideoFrame>& frames() { return frames_; }
+  const VideoStats& videoStats() const { return video_stats_; }
+
  private:
   void countMissing(const std::vector<ReadPacket>& packets);
+  void readKlv(double pts_s, std::vector<ReadPacket>& out);
+  void readVideo(bool end);
+  void stamp(VideoFrame& picture);
   struct State;
   std::unique_ptr<State> state_;
   ReadStats stats_;
   std::uint64_t corrupt_ = 0, missing_ = 0;
   std::optional<std::uint64_t> last_us_, spacing_us_;
+  std::vector<VideoFrame> frames_;
+  VideoStats video_stats_;
+};
+
+/// A grey video to mux beside the KLV: one picture per KLV packet, presented with it.
+struct VideoTrack {
+  int width = 0, height = 0;
+  double nominal_hz = 30.0;  ///< the rate the MPEG-2 sequence header states (the nearest it knows)
+  /// Draws picture @p index (of the packet of that index) into @p luma: width × height
+  /// bytes of Y' (BT.601's limited range: 16 black, 235 white), rows from the top.
+  std::function<void(std::size_t index, std::vector<std::uint8_t>& luma)> draw;
 };
 
 /// An MPEG-TS file (libavformat's muxer) with one KLV data stream holding @p packets,
-/// presented at @p stamps (seconds, one per packet). Throws std::runtime_error.
+/// presented at @p stamps (seconds, one per packet), and with @p video an MPEG-2 video
+/// stream of its pictures at the same presentation times. Throws std::runtime_error.
 void writeTransportStream(const std::string& path, const std::vector<std::vector<std::uint8_t>>& packets,
-                          const std::vector<double>& stamps);
+                          const std::vector<double>& stamps, const VideoTrack* video = nullptr);
 
 /// The checksum of tag 1 over @p size bytes (universal label to the checksum's
 /// length byte): the 16-bit sum of the bytes, even-indexed ones shifted left by 8.

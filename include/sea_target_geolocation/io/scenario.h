@@ -72,6 +72,8 @@ struct Scenario {
   /// Draw once the errors the configuration budgets as common to a pass (installation,
   /// surface height, refraction: simulator.h BudgetedErrors), on top of the above.
   bool draw_budgeted_errors = false;
+  /// flight.ts carries a synthetic IR video beside its KLV (simulator.h writeKlvFiles).
+  bool video = false;
   double ins_latency_s = 0.0;      ///< INS stamps are late by this much
   double pod_latency_s = 0.0;
   /// Whether config.yaml compensates the latencies (time_matching offsets = −latency);

@@ -5,7 +5,10 @@
  * `ins` and PodState on `pod` at each packet's own time (tag 2), by the mapping of
  * `process --klv` (io/klv_streams.h klvSamples, the ST 0601 conventions and `klv.*` of
  * the configuration applied), so that a modern pod plugs into the graph with no LCM or
- * ROS driver. Reading runs in a thread of its own; a stream that falls silent for
+ * ROS driver. With `video`, the stream's first video stream is decoded and published as
+ * sensor_msgs/Image (bgr8) on `image`, each picture stamped on the KLV clock (its
+ * presentation time placed by the latest KLV packet's: klv::TransportStreamReader), in
+ * the frame pod_camera_optical. Reading runs in a thread of its own; a stream that falls silent for
  * `timeout_s` or ends is opened again after `retry_s` (an encoder that restarts), and
  * nothing the stream holds stops the job: packets missing (by their time stamps), PES
  * packets corrupt, sets failing their checksum and samples refused (a tag missing, a value
@@ -15,6 +18,7 @@
 #pragma once
 
 #include <diagnostic_updater/diagnostic_updater.h>
+#include <image_transport/image_transport.h>
 #include <ros/ros.h>
 
 #include <atomic>
@@ -32,7 +36,8 @@ namespace sea_target_geolocation {
 
 class KlvBridge {
  public:
-  /// Parameters `url` (required), `timeout_s` (2), `retry_s` (1), `config_files`.
+  /// Parameters `url` (required), `timeout_s` (2), `retry_s` (1), `video` (false),
+  /// `config_files`.
   KlvBridge(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
   ~KlvBridge();
   KlvBridge(const KlvBridge&) = delete;
@@ -43,6 +48,9 @@ class KlvBridge {
   /// Reads one opening of the stream to its end.
   void readOnce(const std::string& url);
   void publish(const klv::ReadPacket& packet);
+  void publish(klv::VideoFrame& frame);
+  /// Adds what the reader's video counts grew by since @p before (then set to @p now).
+  void countVideo(const klv::VideoStats& now, klv::VideoStats& before);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::string name_;
@@ -50,12 +58,16 @@ class KlvBridge {
   std::shared_ptr<const GeoidModel> geoid_;
   std::string url_;
   double timeout_s_ = 2.0, retry_s_ = 1.0;
+  bool video_ = false;
   ros::Publisher ins_pub_, pod_pub_;
+  image_transport::Publisher image_pub_;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> packets_{0}, ins_{0}, pod_{0}, ins_refused_{0}, pod_refused_{0}, openings_{0};
   std::atomic<std::uint64_t> missing_{0}, corrupt_{0}, bad_checksum_{0};
+  std::atomic<std::uint64_t> frames_{0}, frames_damaged_{0}, frames_unstamped_{0}, video_refused_{0};
   std::mutex mutex_;
-  std::string last_problem_;  ///< guarded by mutex_
+  std::string last_problem_;   ///< guarded by mutex_
+  std::string video_problem_;  ///< guarded by mutex_: why there is no video
   std::atomic<double> last_packet_wall_s_{0.0};  ///< wall time of the latest packet (0: none yet)
   diagnostic_updater::Updater updater_;
   ros::WallTimer diagnostics_timer_;
