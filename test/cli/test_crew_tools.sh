@@ -30,6 +30,28 @@ for i, l in enumerate(lines):
     open('$w/events/%03d.xml' % i, 'w').write('<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n' + l)
 "
 check "each event of tracks.cot.xml is valid on its own" bash -c "xmllint --noout --schema '$xsd' '$w'/events/*.xml 2>/dev/null"
+# The schema must refuse at least what MITRE's base event schema (Event-PUBLIC.xsd, CoT 2.0)
+# refuses: one of its rules broken in each copy of an event.
+mutate() {  # NAME SED-EXPRESSION: the first event with the expression applied must be refused
+  sed -e "$2" "$w/events/000.xml" >"$w/events/bad.xml"
+  check "the schema refuses an event with $1" bash -c "! cmp -s '$w/events/000.xml' '$w/events/bad.xml' &&
+    ! xmllint --noout --schema '$xsd' '$w/events/bad.xml' 2>/dev/null"
+}
+mutate "version 1.9" 's/version="2.0"/version="1.9"/'
+mutate "a type that is not dash-separated words" 's/ type="a-u-S"/ type="a--u-S"/'
+mutate "a type with two options" 's/ type="a-u-S"/ type="a-u-S;x;y"/'
+mutate "a how of a dangling dash" 's/ how="m-[ip]"/ how="m-"/'
+mutate "no uid" 's/ uid="[^"]*"//'
+mutate "a time that is no xs:dateTime" 's/ time="\([0-9-]*\)T/ time="\1 /'
+mutate "no stale" 's/ stale="[^"]*"//'
+mutate "latitude 91" 's/ lat="[^"]*"/ lat="91"/'
+mutate "longitude -180.5" 's/ lon="[^"]*"/ lon="-180.5"/'
+mutate "a height that is no number" 's/ hae="[^"]*"/ hae="sea"/'
+mutate "no ce" 's/ ce="[^"]*"//'
+mutate "no le" 's/ le="[^"]*"//'
+mutate "no point" 's/<point [^>]*\/>//'
+mutate "an attribute the schema does not know" 's/<event /<event colour="red" /'
+rm -f "$w/events/bad.xml"
 check "one event per confirmed target, uids unique, the same targets as tracks.csv" py "
 import csv, re, sys
 uids = re.findall(r'<event [^>]*uid=\"([^\"]+)\"', open('$w/p/tracks.cot.xml').read())
