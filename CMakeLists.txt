@@ -356,6 +356,11 @@ if(BUILD_TESTING)
   target_link_libraries(test_frame_chain_node PRIVATE ${PROJECT_NAME}_ros GTest::gtest)
   target_compile_options(test_frame_chain_node PRIVATE ${SEAGEO_WARNINGS})
   add_dependencies(tests test_frame_chain_node ${PROJECT_NAME}_nodelets)
+  # A camera for replayed flights: the simulator's picture of each image (rviz screenshot).
+  add_executable(test_camera_node EXCLUDE_FROM_ALL test/rostest/test_camera_node.cpp)
+  target_link_libraries(test_camera_node PRIVATE ${PROJECT_NAME}_ros)
+  target_compile_options(test_camera_node PRIVATE ${SEAGEO_WARNINGS})
+  add_dependencies(tests test_camera_node)
   # (Not --text: with it rostest exits 0 even when the test fails.)
   add_test(NAME rostest_frame_chain
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh rostest ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/frame_chain.test)
@@ -413,10 +418,14 @@ if(BUILD_TESTING)
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/launch/bad_config_stops.sh ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(launch_stops_on_bad_config PROPERTIES TIMEOUT 180 RESOURCE_LOCK ros_graph
     ENVIRONMENT "${SEAGEO_TEST_PATH}")
+  # The shipped rviz window layout is the one rviz/window_state.py describes.
+  add_test(NAME rviz_window_state
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/rviz/window_state.py --check ${CMAKE_CURRENT_SOURCE_DIR}/rviz/seageo.rviz)
   # rviz under xvfb with the shipped config draws the replayed scene (screenshot kept).
   add_test(NAME rviz_screenshot
     COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rviz/screenshot.sh
-            $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/rviz_screenshot)
+            $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/rviz_screenshot
+            $<TARGET_FILE:test_camera_node>)
   set_tests_properties(rviz_screenshot PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE
     ENVIRONMENT "ROS_HOME=${CMAKE_BINARY_DIR}/ros_home;${SEAGEO_TEST_PATH}")
   # Every libFuzzer target for a short time (a clang build of its own in build/fuzz-build;

@@ -49,7 +49,9 @@ std::vector<cv::Point> candidates(const cv::Point& centre, const cv::Size& size,
 }  // namespace
 
 std::vector<cv::Rect> drawImageMarks(cv::Mat& bgr, const std::vector<ImageMark>& marks, int box_px) {
-  const double font = std::max(0.35, bgr.cols / 1600.0);
+  // (a title 12 px high at 1:1 on a 640 px IR image, where a crew reads it: Hershey simplex
+  // digits are 22 px high at scale 1)
+  const double font = std::max(0.55, bgr.cols / 1600.0);
   const cv::Rect image(0, 0, bgr.cols, bgr.rows);
   std::vector<cv::Rect> taken;  // the boxes, then each label placed
   for (const ImageMark& m : marks) {

@@ -158,7 +158,7 @@ void LiveTracker::publishMarkers(const TargetTrackArray& tracks) {
   scene.scale = marker_scale_;
   scene.drift_horizon_s = MapWriter::kDriftArrow_s;
   visualization_msgs::MarkerArray array = trackSceneMarkers(scene);
-  const visualization_msgs::MarkerArray aids = viewAidMarkers(tracks.header.stamp, 320.0, 205.0, marker_scale_);
+  const visualization_msgs::MarkerArray aids = viewAidMarkers(tracks.header.stamp, kOperatorViewHalfWidth_m, kOperatorViewHalfHeight_m, marker_scale_);
   array.markers.insert(array.markers.end(), aids.markers.begin(), aids.markers.end());
   markers_pub_.publish(array);
 }

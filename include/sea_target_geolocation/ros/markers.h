@@ -78,11 +78,13 @@ visualization_msgs::MarkerArray coverageMarkers(const ros::Time& stamp, const Ei
  * @brief A north arrow and a scale bar for the operator's view (namespace `view_aids`,
  * frame tracks_centre, which the view follows, so they stay in its corner): an arrow of
  * 60 m with "N" at (−@p half_width_m + 40, @p half_height_m − 80) m, and a bar of 100 m
- * with "100 m" below it at (−@p half_width_m + 40, −@p half_height_m + 40) m. The
- * defaults fit rviz/seageo.rviz at 1600 × 900 (its 3-D view ≈ 1300 × 850 px at 2 px/m).
+ * with "100 m" below it at (−@p half_width_m + 40, −@p half_height_m + 40) m.
  */
-visualization_msgs::MarkerArray viewAidMarkers(const ros::Time& stamp, double half_width_m = 320.0,
-                                               double half_height_m = 205.0, double scale = 1.0);
+visualization_msgs::MarkerArray viewAidMarkers(const ros::Time& stamp, double half_width_m, double half_height_m,
+                                               double scale = 1.0);
+/// Half the 3-D view of rviz/seageo.rviz at 1600 × 900, in metres at its 2 px/m: the view
+/// is ≈ 915 × 810 px beside the camera overlay docked at 640 px (rviz/window_state.py).
+constexpr double kOperatorViewHalfWidth_m = 225.0, kOperatorViewHalfHeight_m = 200.0;
 
 /// The newest clicked pixel's result (namespace `clicked_pixel`, kept until the next
 /// click): a white sphere where it was located and a label with its position.

@@ -226,7 +226,8 @@ namespace sea_target_geolocation {
 namespace {
 
 TEST(Markers, TheViewHasANorthArrowAndAHundredMetreBar) {
-  const visualization_msgs::MarkerArray aids = viewAidMarkers(ros::Time(100.0), 320.0, 205.0);
+  const visualization_msgs::MarkerArray aids =
+      viewAidMarkers(ros::Time(100.0), kOperatorViewHalfWidth_m, kOperatorViewHalfHeight_m);
   ASSERT_EQ(aids.markers.size(), 3u);
   for (const auto& m : aids.markers) {
     EXPECT_EQ(m.header.frame_id, "tracks_centre");  // the frame the view follows: they stay in its corner
