@@ -9,7 +9,10 @@
 #     detections, 180 k INS + 180 k pod rows): first as a user runs it by default
 #     (truth, plots and all) beside the same run with --no-plots, and the plots'
 #     share of it; then from CSV and from the LCM log, with and without truth, on the
-#     EGM96 surface, on every core (--jobs), next to `cat` of the inputs.
+#     EGM96 surface, on every core (--jobs), next to `cat` of the inputs. These runs
+#     write the outputs the throughput goal counts (results, tracks and their exports);
+#     the area searched (coverage.*), which the default also sweeps, is measured beside
+#     them as its own pair.
 # Usage: bench/run_benchmarks.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 # The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
@@ -63,7 +66,9 @@ detections=$(($(wc -l <"$f/detections.csv") - 1))
 csv=(--ins "$f/ins.csv" --pod "$f/pod.csv" --detections "$f/detections.csv")
 echo "   $detections detections, $(($(wc -l <"$f/ins.csv") - 1)) INS and $(($(wc -l <"$f/pod.csv") - 1)) pod rows"
 report "cat of the three CSVs" "$detections" "$(median_of_3 cat "$f/ins.csv" "$f/pod.csv" "$f/detections.csv")"
-seageo=("$build/bin/seageo" process --config "$f/config.yaml" --quiet)
+printf 'coverage: {enabled: false}\n' >"$work/goal.yaml"
+printf 'coverage: {enabled: true}\n' >"$work/with_coverage.yaml"
+seageo=("$build/bin/seageo" process --config "$f/config.yaml" --config "$work/goal.yaml" --quiet)
 printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
 # The issue's ratios compare two runs: they are measured interleaved (A B A B …, five
 # each), so that this VM's drift over a minute falls on both alike. The ratio is that
@@ -93,8 +98,10 @@ pair() {  # pair "NAME A" "NAME B" "WHAT B/A IS" A ARGS... -- B ARGS...
     "$(echo "$best_b / $best_a" | bc -l)" "$(echo "$cpu_b / $cpu_a" | bc -l)"
 }
 # What a user runs: the default (plots included), beside the same run without plots.
+# (the area searched on, as by default)
 pair "process CSV + truth, --no-plots" "process CSV + truth (default)" "default run / --no-plots (x)" \
-  "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0n" --no-plots -- "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0"
+  --config "$work/with_coverage.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0n" --no-plots -- \
+  --config "$work/with_coverage.yaml" "${csv[@]}" --truth "$f/truth.csv" --out "$work/o0"
 pair "process CSV" "process CSV + truth" "time with truth / without (x; speed = its inverse)" \
   "${csv[@]}" --out "$work/o1" --no-plots -- "${csv[@]}" --truth "$f/truth.csv" --out "$work/o2" --no-plots
 pair "process CSV (ellipsoid)" "process CSV, EGM96 surface" "time on EGM96 / on the ellipsoid (x)" \
@@ -105,6 +112,8 @@ report "process CSV, tracking off" "$detections" \
   "$(median_of_3 "${seageo[@]}" --config "$work/no_tracks.yaml" "${csv[@]}" --out "$work/o5" --no-plots)"
 pair "process CSV" "process LCM log" "time from the LCM log / from CSV (x)" \
   "${csv[@]}" --out "$work/o1" --no-plots -- --lcm-log "$f/flight.lcmlog" --out "$work/o3" --no-plots
+pair "process CSV" "process CSV + the area searched" "time with the area searched / without (x)" \
+  "${csv[@]}" --out "$work/o1" --no-plots -- --config "$work/with_coverage.yaml" "${csv[@]}" --out "$work/o7" --no-plots
 
 # Instructions executed, counted by callgrind on a five-minute flight (90 k detections):
 # the same every run, where the times above move ±10 % with the VM. They leave out
@@ -117,7 +126,7 @@ f5=$work/five
 csv5=(--ins "$f5/ins.csv" --pod "$f5/pod.csv" --detections "$f5/detections.csv")
 instructions() {  # instructions ARGS... → the count
   valgrind --tool=callgrind --callgrind-out-file=/dev/null "$build/bin/seageo" process --config "$f5/config.yaml" \
-    --quiet --no-plots "$@" 2>&1 >/dev/null | awk '/refs:/ {gsub(",", "", $NF); print $NF}'
+    --config "$work/goal.yaml" --quiet --no-plots "$@" 2>&1 >/dev/null | awk '/refs:/ {gsub(",", "", $NF); print $NF}'
 }
 plain5=$(instructions "${csv5[@]}" --out "$work/i1")
 printf 'tracking: {association: detector_id}\n' >"$work/by_id.yaml"
@@ -125,6 +134,7 @@ by_id5=$(instructions --config "$work/by_id.yaml" "${csv5[@]}" --out "$work/i4")
 off5=$(instructions --config "$work/no_tracks.yaml" "${csv5[@]}" --out "$work/i5")
 truth5=$(instructions "${csv5[@]}" --truth "$f5/truth.csv" --out "$work/i2")
 egm5=$(instructions --config "$here/bench/egm96.yaml" "${csv5[@]}" --out "$work/i3")
+coverage5=$(instructions --config "$work/with_coverage.yaml" "${csv5[@]}" --out "$work/i6")
 detections5=$(($(wc -l <"$f5/detections.csv") - 1))
 printf '%-34s %6.0f instructions per detection\n' "process CSV" "$(echo "$plain5 / $detections5" | bc -l)" \
   "process CSV + truth" "$(echo "$truth5 / $detections5" | bc -l)" \
@@ -133,5 +143,7 @@ printf '%-34s %6.0f instructions per detection\n' "process CSV, tracks by detect
   "$(echo "$by_id5 / $detections5" | bc -l)" "process CSV, tracking off" "$(echo "$off5 / $detections5" | bc -l)"
 printf '   tracks by position (the default) cost %.0f instructions per detection more than tracking off, by id %.0f\n' \
   "$(echo "($plain5 - $off5) / $detections5" | bc -l)" "$(echo "($by_id5 - $off5) / $detections5" | bc -l)"
-printf '   instructions with truth / without: %.3f; on EGM96 / on the ellipsoid: %.3f\n' \
-  "$(echo "$truth5 / $plain5" | bc -l)" "$(echo "$egm5 / $plain5" | bc -l)"
+printf '%-34s %6.0f instructions per detection\n' "process CSV + the area searched" \
+  "$(echo "$coverage5 / $detections5" | bc -l)"
+printf '   instructions with truth / without: %.3f; on EGM96 / on the ellipsoid: %.3f; with the area searched / without: %.3f\n' \
+  "$(echo "$truth5 / $plain5" | bc -l)" "$(echo "$egm5 / $plain5" | bc -l)" "$(echo "$coverage5 / $plain5" | bc -l)"
