@@ -33,6 +33,8 @@ pkg_check_modules(LIBAV REQUIRED libavformat libavcodec libavutil libswscale)
 find_program(LCM_GEN lcm-gen REQUIRED)
 # GEOS: polygon unions and differences of the area searched.
 find_package(GEOS CONFIG REQUIRED)
+# OpenSSL: Cursor-on-Target over TLS to TAK Server (io/cot_transport.cpp).
+find_package(OpenSSL REQUIRED)
 # dlib's optimal assignment (the Hungarian method, header only): the tracker's association.
 find_path(DLIB_INCLUDE_DIR dlib/optimization/max_cost_assignment.h REQUIRED)
 # (the library too: dlib's headers refer to its build-configuration check symbols, which an
@@ -120,7 +122,7 @@ seageo_layer_properties(${PROJECT_NAME}_estimation)
 # files and messages: CSV, the YAML configuration, geoid grids, LCM, KLV, outputs
 add_library(${PROJECT_NAME}_io ${SEAGEO_io_SOURCES})
 target_link_libraries(${PROJECT_NAME}_io PUBLIC ${PROJECT_NAME}_estimation
-  PRIVATE yaml-cpp PkgConfig::LCM ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp PkgConfig::LCM ${CMAKE_DL_LIBS} OpenSSL::SSL)
 seageo_layer_properties(${PROJECT_NAME}_io)
 # libavformat's headers only: klv.cpp loads the library when a transport stream is met.
 target_include_directories(${PROJECT_NAME}_io PRIVATE ${LIBAV_INCLUDE_DIRS})
@@ -299,7 +301,7 @@ if(BUILD_TESTING)
     gtest_discover_tests(unit_${layer} DISCOVERY_MODE PRE_TEST)
   endforeach()
   # PROJ's interpolation, to compare ours with; LCM's own providers and log writer.
-  target_link_libraries(unit_io PRIVATE PkgConfig::PROJ PkgConfig::LCM)
+  target_link_libraries(unit_io PRIVATE PkgConfig::PROJ PkgConfig::LCM OpenSSL::SSL)
   set_source_files_properties(test/unit/io/test_lcm_codec.cpp test/unit/io/test_lcm_log.cpp
     PROPERTIES COMPILE_OPTIONS "${SEAGEO_LCM_COMPILE_OPTIONS}")
   add_dependencies(tests seageo)

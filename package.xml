@@ -45,6 +45,7 @@
   <depend>liblcm-dev</depend>
   <depend>libdlib-dev</depend>
   <depend>libgeos-dev</depend>
+  <depend>libssl-dev</depend>
   <depend>libavformat-dev</depend>
   <depend>libavcodec-dev</depend>
   <depend>libavutil-dev</depend>

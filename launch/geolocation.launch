@@ -29,9 +29,12 @@
   <arg name="every_frame" default="true" doc="the detector sends every image, also those without targets: skipped frame numbers are images lost (warned)"/>
   <arg name="tracking" default="true" doc="run the Tracker (tracks of each target: tracks, tracks/ID/fix, track_markers)"/>
   <arg name="cot" default="false" doc="run the CotSender: confirmed tracks and the platform as Cursor-on-Target events to TAK"/>
-  <arg name="cot_destination" default="udp://239.2.3.1:6969" doc="with cot: udp://GROUP_OR_HOST:PORT[?ttl=N] (TAK's SA multicast by default) or tcp://HOST:8087 (TAK Server's plain-text input)"/>
+  <arg name="cot_destination" default="udp://239.2.3.1:6969" doc="with cot: udp://GROUP_OR_HOST:PORT[?ttl=N] (TAK's SA multicast by default), tcp://HOST:8087 (TAK Server's plain-text input) or tls://HOST:8089 (its TLS input: cot_tls_*)"/>
   <arg name="cot_platform" default="true" doc="with cot: also send the platform with its sensor's field of view (from ins and pod)"/>
-  <arg name="cot_retry_s" default="5" doc="with cot: wait before a refused TCP connection is tried again (s)"/>
+  <arg name="cot_retry_s" default="5" doc="with cot: wait before a refused or failed TCP or TLS connection is tried again (s)"/>
+  <arg name="cot_tls_ca" default="" doc="with cot_destination tls://: the CA that signed TAK Server's certificate (PEM)"/>
+  <arg name="cot_tls_cert" default="" doc="with cot_destination tls://: our client certificate (PEM; a TAK .p12 converts with openssl pkcs12)"/>
+  <arg name="cot_tls_key" default="" doc="with cot_destination tls://: the client certificate's private key (PEM, unencrypted)"/>
   <arg name="klv_url" default="" doc="a pod's MISB ST 0601 KLV live: udp://HOST:PORT (MPEG-TS) or a .ts file; the KlvBridge publishes ins and pod from it, and every job takes ST 0601's conventions (empty: no KlvBridge)"/>
   <arg name="klv_timeout_s" default="2" doc="with klv_url: a stream silent this long is opened again (s)"/>
   <arg name="klv_retry_s" default="1" doc="with klv_url: wait before the stream is opened again (s)"/>
@@ -180,6 +183,9 @@
       <param name="destination" value="$(arg cot_destination)"/>
       <param name="platform" value="$(arg cot_platform)"/>
       <param name="retry_s" value="$(arg cot_retry_s)"/>
+      <param name="tls_ca" value="$(arg cot_tls_ca)"/>
+      <param name="tls_cert" value="$(arg cot_tls_cert)"/>
+      <param name="tls_key" value="$(arg cot_tls_key)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 

@@ -28,6 +28,8 @@ libgeos-dev:
   debian: [libgeos-dev]
 liblcm-dev:
   debian: [liblcm-dev]
+libssl-dev:
+  debian: [libssl-dev]
 libswscale-dev:
   debian: [libswscale-dev]
 libxml2-utils:

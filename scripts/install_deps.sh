@@ -16,6 +16,8 @@ PACKAGES=(
   libdlib-dev
   # polygon unions of the area searched (GEOS's C API)
   libgeos-dev
+  # Cursor-on-Target over TLS to TAK Server
+  libssl-dev
   # MPEG-TS (KLV data streams of full-motion video, and its video decoded and converted)
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev
   # LCM (its pkg-config file needs glib's)

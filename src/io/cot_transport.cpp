@@ -5,8 +5,14 @@
 #include <netdb.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <pthread.h>
+#include <signal.h>
 #include <sys/socket.h>
 #include <unistd.h>
+
+#include <openssl/err.h>
+#include <openssl/ssl.h>
+#include <openssl/x509v3.h>
 
 #include <cerrno>
 #include <cstring>
@@ -16,18 +22,19 @@
 namespace sea_target_geolocation {
 
 CotDestination CotDestination::parse(const std::string& url) {
-  static const std::regex pattern(R"(^(udp|tcp)://([A-Za-z0-9.\-]+):([0-9]{1,5})(\?ttl=([0-9]{1,3}))?$)");
+  static const std::regex pattern(R"(^(udp|tcp|tls)://([A-Za-z0-9.\-]+):([0-9]{1,5})(\?ttl=([0-9]{1,3}))?$)");
   std::smatch m;
   if (!std::regex_match(url, m, pattern)) {
-    throw std::invalid_argument("CoT destination '" + url + "': expected udp://HOST:PORT[?ttl=N] or tcp://HOST:PORT");
+    throw std::invalid_argument("CoT destination '" + url +
+                                "': expected udp://HOST:PORT[?ttl=N], tcp://HOST:PORT or tls://HOST:PORT");
   }
   CotDestination d;
-  d.protocol = m[1] == "udp" ? Protocol::Udp : Protocol::Tcp;
+  d.protocol = m[1] == "udp" ? Protocol::Udp : m[1] == "tcp" ? Protocol::Tcp : Protocol::Tls;
   d.host = m[2];
   d.port = std::stoi(m[3]);
   if (d.port < 1 || d.port > 65535) throw std::invalid_argument("CoT destination '" + url + "': port in 1-65535");
   if (m[5].matched) {
-    if (d.protocol == Protocol::Tcp) throw std::invalid_argument("CoT destination '" + url + "': ttl is for UDP");
+    if (d.protocol != Protocol::Udp) throw std::invalid_argument("CoT destination '" + url + "': ttl is for UDP");
     d.ttl = std::stoi(m[5]);
     if (d.ttl < 1 || d.ttl > 255) throw std::invalid_argument("CoT destination '" + url + "': ttl in 1-255");
   }
@@ -35,10 +42,83 @@ CotDestination CotDestination::parse(const std::string& url) {
 }
 
 std::string CotDestination::describe() const {
-  return std::string(protocol == Protocol::Udp ? "udp://" : "tcp://") + host + ":" + std::to_string(port);
+  const char* scheme = protocol == Protocol::Udp ? "udp://" : protocol == Protocol::Tcp ? "tcp://" : "tls://";
+  return scheme + host + ":" + std::to_string(port);
 }
 
-CotTransport::CotTransport(CotDestination destination, double retry_s)
+namespace {
+
+/// SIGPIPE held back in this thread while OpenSSL writes to a socket the server may have
+/// closed (it writes without MSG_NOSIGNAL, and the signal would end the process); one
+/// raised meanwhile is taken, the write's own error saying what happened.
+class NoSigpipe {
+ public:
+  NoSigpipe() {
+    sigemptyset(&pipe_);
+    sigaddset(&pipe_, SIGPIPE);
+    sigset_t pending;
+    sigpending(&pending);
+    was_pending_ = sigismember(&pending, SIGPIPE) == 1;
+    pthread_sigmask(SIG_BLOCK, &pipe_, &old_);
+  }
+  ~NoSigpipe() {
+    sigset_t pending;
+    sigpending(&pending);
+    if (!was_pending_ && sigismember(&pending, SIGPIPE) == 1) {
+      const timespec now{0, 0};
+      sigtimedwait(&pipe_, nullptr, &now);
+    }
+    pthread_sigmask(SIG_SETMASK, &old_, nullptr);
+  }
+  NoSigpipe(const NoSigpipe&) = delete;
+  NoSigpipe& operator=(const NoSigpipe&) = delete;
+
+ private:
+  sigset_t pipe_, old_;
+  bool was_pending_ = false;
+};
+
+/// OpenSSL's queued errors as one line (and the queue cleared).
+std::string opensslErrors() {
+  std::string text;
+  while (const unsigned long e = ERR_get_error()) {
+    char line[256];
+    ERR_error_string_n(e, line, sizeof line);
+    text += (text.empty() ? "" : "; ") + std::string(line);
+  }
+  return text.empty() ? "no detail from OpenSSL" : text;
+}
+
+/// A client context: TLS 1.2, the server verified against @p files.ca, our certificate and
+/// key shown to it. (TLS 1.3 would end our handshake before the server has judged our
+/// certificate: a server refusing it would throw away the first events we count sent. TAK
+/// Server takes 1.2.)
+ssl_ctx_st* clientContext(const CotTlsFiles& files, const std::string& where) {
+  for (const auto& [name, path] : {std::pair{"CA", &files.ca}, {"certificate", &files.cert}, {"key", &files.key}}) {
+    if (path->empty()) throw std::invalid_argument(where + ": TLS needs the " + std::string(name) + " file");
+  }
+  SSL_CTX* context = SSL_CTX_new(TLS_client_method());
+  if (!context) throw std::invalid_argument(where + ": " + opensslErrors());
+  auto refuse = [&](const std::string& what) {
+    const std::string why = opensslErrors();
+    SSL_CTX_free(context);
+    throw std::invalid_argument(where + ": " + what + ": " + why);
+  };
+  SSL_CTX_set_min_proto_version(context, TLS1_2_VERSION);
+  SSL_CTX_set_max_proto_version(context, TLS1_2_VERSION);
+  if (SSL_CTX_load_verify_locations(context, files.ca.c_str(), nullptr) != 1) refuse("CA " + files.ca);
+  if (SSL_CTX_use_certificate_chain_file(context, files.cert.c_str()) != 1) refuse("certificate " + files.cert);
+  if (SSL_CTX_use_PrivateKey_file(context, files.key.c_str(), SSL_FILETYPE_PEM) != 1) refuse("key " + files.key);
+  if (SSL_CTX_check_private_key(context) != 1) refuse("key " + files.key + " is not the certificate's");
+  SSL_CTX_set_verify(context, SSL_VERIFY_PEER, nullptr);
+  // (an event is written in pieces when the socket is full; the queue keeps it in place)
+  SSL_CTX_set_mode(context, SSL_MODE_ENABLE_PARTIAL_WRITE | SSL_MODE_ACCEPT_MOVING_WRITE_BUFFER);
+  return context;
+}
+
+}  // namespace
+
+CotTransport::CotTransport(CotDestination destination, double retry_s, const CotTlsFiles& tls)
     : destination_(std::move(destination)), retry_s_(retry_s) {
   addrinfo hints{};
   hints.ai_family = AF_INET;
@@ -52,14 +132,88 @@ CotTransport::CotTransport(CotDestination destination, double retry_s)
   std::memcpy(address_, found->ai_addr, address_length_);
   freeaddrinfo(found);
   if (destination_.protocol == CotDestination::Protocol::Udp) openUdp();
+  if (destination_.protocol == CotDestination::Protocol::Tls) {
+    tls_context_ = clientContext(tls, "CoT destination " + destination_.describe());
+  }
 }
 
-CotTransport::~CotTransport() { closeSocket(); }
+CotTransport::~CotTransport() {
+  closeSocket();
+  if (tls_context_) SSL_CTX_free(tls_context_);
+}
 
 void CotTransport::closeSocket() {
+  if (tls_) SSL_free(tls_);
+  tls_ = nullptr;
   if (fd_ >= 0) ::close(fd_);
   fd_ = -1;
-  connected_ = connecting_ = false;
+  connected_ = connecting_ = handshaking_ = false;
+}
+
+void CotTransport::failTls(const std::string& what) {
+  const long verified = tls_ ? SSL_get_verify_result(tls_) : X509_V_OK;
+  last_error_ = what + ": " +
+                (verified != X509_V_OK ? std::string("server certificate not accepted: ") + X509_verify_cert_error_string(verified)
+                                       : opensslErrors());
+  ERR_clear_error();
+}
+
+void CotTransport::onConnected() {
+  if (destination_.protocol != CotDestination::Protocol::Tls) {
+    connected_ = true;
+    return;
+  }
+  tls_ = SSL_new(tls_context_);
+  if (!tls_ || SSL_set_fd(tls_, fd_) != 1) {
+    failTls("TLS to " + destination_.describe());
+    closeSocket();
+    return;
+  }
+  // The server's certificate must name the host we asked for (an address or a name).
+  X509_VERIFY_PARAM* param = SSL_get0_param(tls_);
+  if (X509_VERIFY_PARAM_set1_ip_asc(param, destination_.host.c_str()) != 1) {
+    X509_VERIFY_PARAM_set1_host(param, destination_.host.c_str(), 0);
+    SSL_set_tlsext_host_name(tls_, destination_.host.c_str());
+  }
+  handshaking_ = true;
+  handshake();
+}
+
+void CotTransport::handshake() {
+  const int r = SSL_connect(tls_);
+  if (r == 1) {
+    handshaking_ = false;
+    connected_ = true;
+    return;
+  }
+  const int why = SSL_get_error(tls_, r);
+  if (why == SSL_ERROR_WANT_READ || why == SSL_ERROR_WANT_WRITE) return;  // (the next poll goes on)
+  failTls("TLS handshake with " + destination_.describe());
+  closeSocket();
+}
+
+void CotTransport::drain() {
+  // What the server sends (TAK Server's pings, TLS's own records after the handshake) is
+  // read and let go, so that its buffers never fill; an end of stream means it closed the
+  // connection.
+  char buffer[4096];
+  for (;;) {
+    const int n = tls_ ? SSL_read(tls_, buffer, sizeof buffer)
+                       : static_cast<int>(::recv(fd_, buffer, sizeof buffer, MSG_DONTWAIT));
+    if (n > 0) continue;
+    if (tls_) {
+      const int why = SSL_get_error(tls_, n);
+      if (why == SSL_ERROR_WANT_READ || why == SSL_ERROR_WANT_WRITE) return;
+      failTls("TLS from " + destination_.describe() + (why == SSL_ERROR_ZERO_RETURN ? ": closed by the server" : ""));
+    } else {
+      if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
+      if (n == 0) last_error_ = "connection to " + destination_.describe() + " closed by the server";
+      if (n < 0) fail("receive from " + destination_.describe(), errno);
+    }
+    closeSocket();  // retried after retry_s; the unsent events stay queued
+    written_of_front_ = 0;
+    return;
+  }
 }
 
 void CotTransport::fail(const std::string& what, int error) {
@@ -87,7 +241,7 @@ void CotTransport::startTcp(double now_s) {
   }
   ++reconnects_;
   if (::connect(fd_, reinterpret_cast<const sockaddr*>(address_), address_length_) == 0) {
-    connected_ = true;
+    onConnected();
   } else if (errno == EINPROGRESS) {
     connecting_ = true;
   } else {
@@ -97,7 +251,8 @@ void CotTransport::startTcp(double now_s) {
 }
 
 void CotTransport::poll(double now_s) {
-  if (destination_.protocol != CotDestination::Protocol::Tcp) return;
+  if (destination_.protocol == CotDestination::Protocol::Udp) return;
+  const NoSigpipe guard;
   if (fd_ < 0 && now_s >= next_attempt_s_) startTcp(now_s);
   if (connecting_) {
     pollfd p{fd_, POLLOUT, 0};
@@ -107,24 +262,34 @@ void CotTransport::poll(double now_s) {
       getsockopt(fd_, SOL_SOCKET, SO_ERROR, &error, &length);
       connecting_ = false;
       if (error == 0) {
-        connected_ = true;
+        onConnected();
       } else {
         fail("connect to " + destination_.describe(), error);
         closeSocket();
       }
     }
   }
+  if (handshaking_) handshake();
+  if (connected_) drain();
   if (connected_) flushQueue();
 }
 
 void CotTransport::flushQueue() {
   while (!queue_.empty()) {
     const std::string& front = queue_.front();
-    const ssize_t n = ::send(fd_, front.data() + written_of_front_, front.size() - written_of_front_,
-                             MSG_NOSIGNAL | MSG_DONTWAIT);
-    if (n < 0) {
-      if (errno == EAGAIN || errno == EWOULDBLOCK) return;
-      fail("send to " + destination_.describe(), errno);
+    const char* from = front.data() + written_of_front_;
+    const std::size_t left = front.size() - written_of_front_;
+    const ssize_t n = tls_ ? SSL_write(tls_, from, static_cast<int>(left)) : ::send(fd_, from, left, MSG_NOSIGNAL | MSG_DONTWAIT);
+    if (n == 0 && !tls_) return;
+    if (n <= 0) {
+      if (tls_) {
+        const int why = SSL_get_error(tls_, static_cast<int>(n));
+        if (why == SSL_ERROR_WANT_READ || why == SSL_ERROR_WANT_WRITE) return;
+        failTls("TLS to " + destination_.describe());
+      } else {
+        if (errno == EAGAIN || errno == EWOULDBLOCK) return;
+        fail("send to " + destination_.describe(), errno);
+      }
       closeSocket();  // retried after retry_s; the unsent events stay queued
       written_of_front_ = 0;
       return;

@@ -44,8 +44,12 @@ CotSender::CotSender(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   pnh.param("platform", platform_, platform_);
   pnh.param("retry_s", retry_s, retry_s);
   pnh.param("stale_s", stale_s, stale_s);
+  CotTlsFiles tls;
+  pnh.param<std::string>("tls_ca", tls.ca, "");
+  pnh.param<std::string>("tls_cert", tls.cert, "");
+  pnh.param<std::string>("tls_key", tls.key, "");
   in_.setStaleAfter(std::max(stale_s, 2.0 * config_.tracking.output_interval_s));
-  transport_ = std::make_unique<CotTransport>(CotDestination::parse(destination), retry_s);
+  transport_ = std::make_unique<CotTransport>(CotDestination::parse(destination), retry_s, tls);
   tracks_sub_ = nh.subscribe("tracks", 100, &CotSender::onTracks, this);
   if (platform_) {
     ins_sub_ = nh.subscribe("ins", 1000, &CotSender::onIns, this);
@@ -117,7 +121,7 @@ void CotSender::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   status.summary(diagnostic_msgs::DiagnosticStatus::OK, "sending to " + transport_->destination().describe());
   if (!transport_->lastError().empty()) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, transport_->lastError() + " (retrying)");
-  } else if (transport_->destination().protocol == CotDestination::Protocol::Tcp && !transport_->connected()) {
+  } else if (transport_->destination().protocol != CotDestination::Protocol::Udp && !transport_->connected()) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "connecting");
   }
   const std::vector<double> delays(delays_s_.begin(), delays_s_.end());

@@ -17,6 +17,7 @@ ALLOWED = [
     (re.compile(r"^(lcm/|seageo_lcm/)"), {"io/lcm_codec", "io/lcm_log", "io/lcm_receiver", "ros/lcm_bridge"}),
     (re.compile(r"^(libav|libsw)"), {"io/klv", "io/libav"}),
     (re.compile(r"^dlib/"), {"estimation/assignment"}),
+    (re.compile(r"^openssl/"), {"io/cot_transport"}),
     (re.compile(r"^opencv2/"), {"geometry/camera", "reporting/image_annotation", "cli/*", "ros/*", "bag/*", "nodes/*"}),
     (re.compile(r"^(ros/|tf2|rosbag|nodelet/|pluginlib/|diagnostic_|sensor_msgs/|geometry_msgs/|visualization_msgs/|"
                 r"image_transport/|cv_bridge/|xmlrpcpp/|std_msgs/)"), {"bag/*", "ros/*", "nodelets/*", "nodes/*", "cli/*"}),

@@ -1,11 +1,13 @@
 /**
  * @file cot_transport.h
  * @brief Where Cursor-on-Target events go (docs/ros.md "CotSender"): UDP to a
- * multicast group (TAK's situational-awareness default 239.2.3.1:6969) or one host, or
- * TCP to TAK Server's plain-text input (port 8087). Never blocks the caller: a TCP
- * connection is made without waiting, events queue (bounded) while it is being made,
- * and a refused or lost connection is retried every retry_s; every failure is counted
- * and the last one said, never thrown after construction.
+ * multicast group (TAK's situational-awareness default 239.2.3.1:6969) or one host, TCP
+ * to TAK Server's plain-text input (port 8087), or TLS to its streaming input (port
+ * 8089: OpenSSL, the server verified against the CA given, our client certificate shown
+ * to it). Never blocks the caller: a connection (and its TLS handshake) is made without
+ * waiting, events queue (bounded) while it is being made, and a refused, failed or lost
+ * connection is retried every retry_s; every failure is counted and the last one said,
+ * never thrown after construction.
  */
 #pragma once
 
@@ -13,23 +15,35 @@
 #include <deque>
 #include <string>
 
+struct ssl_st;
+struct ssl_ctx_st;
+
 namespace sea_target_geolocation {
 
+/// TLS to TAK Server: PEM files (a TAK Server's .p12 converts with `openssl pkcs12`).
+struct CotTlsFiles {
+  std::string ca;    ///< the CA that signed the server's certificate
+  std::string cert;  ///< our client certificate (chain), shown to the server
+  std::string key;   ///< its private key (unencrypted)
+};
+
 struct CotDestination {
-  enum class Protocol { Udp, Tcp };
+  enum class Protocol { Udp, Tcp, Tls };
   Protocol protocol = Protocol::Udp;
   std::string host;
   int port = 0;
   int ttl = 1;  ///< multicast hops (`?ttl=N`); 1 stays on the local network
-  /// `udp://HOST:PORT[?ttl=N]` or `tcp://HOST:PORT`; std::invalid_argument naming what is wrong.
+  /// `udp://HOST:PORT[?ttl=N]`, `tcp://HOST:PORT` or `tls://HOST:PORT`; std::invalid_argument
+  /// naming what is wrong.
   static CotDestination parse(const std::string& url);
   std::string describe() const;
 };
 
 class CotTransport {
  public:
-  /// Resolves the host (std::invalid_argument when it cannot be) and opens the socket.
-  explicit CotTransport(CotDestination destination, double retry_s = 5.0);
+  /// Resolves the host and, for TLS, loads @p tls's files (std::invalid_argument when one
+  /// cannot be: what and why), and opens the socket.
+  explicit CotTransport(CotDestination destination, double retry_s = 5.0, const CotTlsFiles& tls = {});
   ~CotTransport();
   CotTransport(const CotTransport&) = delete;
   CotTransport& operator=(const CotTransport&) = delete;
@@ -37,7 +51,8 @@ class CotTransport {
   /// Sends one event (a newline is added) at monotonic time @p now_s; false when it did
   /// not go out now (UDP: the send failed; TCP: queued or dropped while not connected).
   bool send(const std::string& event, double now_s);
-  /// TCP: moves queued bytes and finishes or retries the connection (send() calls it).
+  /// TCP and TLS: moves queued bytes, finishes or retries the connection and the
+  /// handshake, and reads (and discards) what the server sends (send() calls it).
   void poll(double now_s);
 
   bool connected() const { return connected_; }
@@ -56,12 +71,19 @@ class CotTransport {
   void startTcp(double now_s);
   void closeSocket();
   void fail(const std::string& what, int error);
+  void failTls(const std::string& what);
   void flushQueue();
+  /// TCP connected: TLS starts its handshake, plain TCP is ready.
+  void onConnected();
+  void handshake();
+  void drain();
 
   CotDestination destination_;
   double retry_s_;
   int fd_ = -1;
-  bool connected_ = false, connecting_ = false;
+  bool connected_ = false, connecting_ = false, handshaking_ = false;
+  ssl_ctx_st* tls_context_ = nullptr;
+  ssl_st* tls_ = nullptr;
   double next_attempt_s_ = 0.0;
   std::deque<std::string> queue_;  ///< TCP: whole events not yet (fully) written
   std::size_t queued_bytes_ = 0, written_of_front_ = 0;

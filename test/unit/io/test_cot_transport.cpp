@@ -77,8 +77,12 @@ TEST(CotDestination, ParsesWhatTakUsesAndRefusesTheRest) {
   const auto server = CotDestination::parse("tcp://tak.example:8087");
   EXPECT_EQ(server.protocol, CotDestination::Protocol::Tcp);
   EXPECT_EQ(server.describe(), "tcp://tak.example:8087");
+  const auto tls = CotDestination::parse("tls://tak.example:8089");
+  EXPECT_EQ(tls.protocol, CotDestination::Protocol::Tls);
+  EXPECT_EQ(tls.describe(), "tls://tak.example:8089");
   for (const char* bad : {"239.2.3.1:6969", "udp://239.2.3.1", "udp://239.2.3.1:0", "udp://239.2.3.1:70000",
-                          "tls://tak:8089", "udp://a b:1", "tcp://host:8087?ttl=2", "udp://h:1?ttl=0", ""}) {
+                          "ssl://tak:8089", "tls://tak:8089?ttl=2", "udp://a b:1", "tcp://host:8087?ttl=2",
+                          "udp://h:1?ttl=0", ""}) {
     EXPECT_THROW(CotDestination::parse(bad), std::invalid_argument) << bad;
   }
 }
