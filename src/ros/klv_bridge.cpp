@@ -77,6 +77,7 @@ void KlvBridge::readOnce(const std::string& url) {
     bad = reader.stats().bad_checksum + reader.stats().malformed;
   }
   for (klv::VideoFrame& f : reader.frames()) publish(f);  // (the decoder's last)
+  countVideo(reader.videoStats(), video);
 }
 
 void KlvBridge::countVideo(const klv::VideoStats& now, klv::VideoStats& before) {
@@ -91,6 +92,12 @@ void KlvBridge::countVideo(const klv::VideoStats& now, klv::VideoStats& before) 
 }
 
 void KlvBridge::publish(klv::VideoFrame& frame) {
+  // A KLV clock that places the picture outside ROS time (tag 2 absent or out of range in
+  // the packets around it): the picture has no time to be matched by.
+  if (!(frame.stamp > 0.0 && frame.stamp < 4294967295.0)) {
+    ++frames_unstamped_;
+    return;
+  }
   // (built in place and handed over whole: nodelets in the same manager take the pointer)
   boost::shared_ptr<sensor_msgs::Image> image = boost::make_shared<sensor_msgs::Image>();
   image->header.stamp = ros::Time(frame.stamp);
@@ -160,7 +167,7 @@ void KlvBridge::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) {
   if (!video_) return;
   status.add("video frames published", frames_.load());
   status.add("video frames damaged (data lost, concealed)", frames_damaged_.load());
-  status.add("video frames before any KLV time (dropped)", frames_unstamped_.load());
+  status.add("video frames without a KLV time (dropped)", frames_unstamped_.load());
   status.add("video packets refused by the decoder", video_refused_.load());
   std::lock_guard<std::mutex> lock(mutex_);
   if (!video_problem_.empty()) {
