@@ -32,9 +32,10 @@
   <arg name="cot_destination" default="udp://239.2.3.1:6969" doc="with cot: udp://GROUP_OR_HOST:PORT[?ttl=N] (TAK's SA multicast by default), tcp://HOST:8087 (TAK Server's plain-text input) or tls://HOST:8089 (its TLS input: cot_tls_*)"/>
   <arg name="cot_platform" default="true" doc="with cot: also send the platform with its sensor's field of view (from ins and pod)"/>
   <arg name="cot_retry_s" default="5" doc="with cot: wait before a refused or failed TCP or TLS connection is tried again (s)"/>
-  <arg name="cot_tls_ca" default="" doc="with cot_destination tls://: the CA that signed TAK Server's certificate (PEM)"/>
-  <arg name="cot_tls_cert" default="" doc="with cot_destination tls://: our client certificate (PEM; a TAK .p12 converts with openssl pkcs12)"/>
-  <arg name="cot_tls_key" default="" doc="with cot_destination tls://: the client certificate's private key (PEM, unencrypted)"/>
+  <arg name="cot_tls_ca" default="" doc="with cot_destination tls://: the CA that signed TAK Server's certificate (PEM, or its truststore .p12)"/>
+  <arg name="cot_tls_cert" default="" doc="with cot_destination tls://: our client certificate (PEM, or the .p12 TAK Server made for us, key included)"/>
+  <arg name="cot_tls_key" default="" doc="with cot_destination tls:// and a PEM certificate: its private key (PEM)"/>
+  <arg name="cot_tls_password" default="" doc="with cot_destination tls://: the password of the .p12 files or of an encrypted key (TAK's default is atakatak)"/>
   <arg name="klv_url" default="" doc="a pod's MISB ST 0601 KLV live: udp://HOST:PORT (MPEG-TS) or a .ts file; the KlvBridge publishes ins and pod from it, and every job takes ST 0601's conventions (empty: no KlvBridge)"/>
   <arg name="klv_timeout_s" default="2" doc="with klv_url: a stream silent this long is opened again (s)"/>
   <arg name="klv_retry_s" default="1" doc="with klv_url: wait before the stream is opened again (s)"/>
@@ -186,6 +187,7 @@
       <param name="tls_ca" value="$(arg cot_tls_ca)"/>
       <param name="tls_cert" value="$(arg cot_tls_cert)"/>
       <param name="tls_key" value="$(arg cot_tls_key)"/>
+      <param name="tls_password" value="$(arg cot_tls_password)"/>
       <param name="stale_s" value="$(arg stale_s)"/>
     </node>
 

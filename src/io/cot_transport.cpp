@@ -11,10 +11,13 @@
 #include <unistd.h>
 
 #include <openssl/err.h>
+#include <openssl/pkcs12.h>
 #include <openssl/ssl.h>
 #include <openssl/x509v3.h>
 
+#include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <regex>
 #include <stdexcept>
@@ -89,12 +92,84 @@ std::string opensslErrors() {
   return text.empty() ? "no detail from OpenSSL" : text;
 }
 
+bool isPkcs12(const std::string& path) {
+  const auto dot = path.rfind('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = path.substr(dot + 1);
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == "p12" || ext == "pfx";
+}
+
+/// The certificate, key and further certificates of a PKCS#12 file (TAK Server's user
+/// .p12 and truststore .p12), opened with @p password; false when it cannot be.
+struct Pkcs12Contents {
+  EVP_PKEY* key = nullptr;
+  X509* cert = nullptr;
+  STACK_OF(X509)* others = nullptr;
+  ~Pkcs12Contents() {
+    EVP_PKEY_free(key);
+    X509_free(cert);
+    sk_X509_pop_free(others, X509_free);
+  }
+  bool read(const std::string& path, const std::string& password) {
+    FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    PKCS12* p12 = d2i_PKCS12_fp(f, nullptr);
+    std::fclose(f);
+    const bool ok = p12 && PKCS12_parse(p12, password.c_str(), &key, &cert, &others) == 1;
+    PKCS12_free(p12);
+    return ok;
+  }
+};
+
+/// The server's CA: a PEM file, or the certificates of a PKCS#12 truststore.
+bool loadCa(SSL_CTX* context, const CotTlsFiles& files) {
+  if (!isPkcs12(files.ca)) return SSL_CTX_load_verify_locations(context, files.ca.c_str(), nullptr) == 1;
+  Pkcs12Contents store;
+  if (!store.read(files.ca, files.password)) return false;
+  X509_STORE* trusted = SSL_CTX_get_cert_store(context);
+  int added = 0;
+  if (store.cert) added += X509_STORE_add_cert(trusted, store.cert);
+  for (int i = 0; store.others && i < sk_X509_num(store.others); ++i) {
+    added += X509_STORE_add_cert(trusted, sk_X509_value(store.others, i));
+  }
+  return added > 0;
+}
+
+/// Our certificate and key: PEM files (the key unencrypted, or encrypted with the
+/// password), or one PKCS#12 file holding both; the reason when they cannot be loaded.
+std::string loadIdentity(SSL_CTX* context, const CotTlsFiles& files) {
+  if (isPkcs12(files.cert)) {
+    if (!files.key.empty()) return "a .p12 holds its own key: give no key file with it";
+    Pkcs12Contents id;
+    if (!id.read(files.cert, files.password)) return "certificate " + files.cert + " (wrong password?)";
+    if (!id.cert || !id.key || SSL_CTX_use_certificate(context, id.cert) != 1 ||
+        SSL_CTX_use_PrivateKey(context, id.key) != 1) {
+      return "certificate " + files.cert + ": no certificate and key in it";
+    }
+    for (int i = 0; id.others && i < sk_X509_num(id.others); ++i) {
+      SSL_CTX_add1_chain_cert(context, sk_X509_value(id.others, i));
+    }
+  } else {
+    if (files.key.empty()) return "TLS needs the key file";
+    if (SSL_CTX_use_certificate_chain_file(context, files.cert.c_str()) != 1) return "certificate " + files.cert;
+    if (SSL_CTX_use_PrivateKey_file(context, files.key.c_str(), SSL_FILETYPE_PEM) != 1) {
+      if (ERR_GET_REASON(ERR_peek_last_error()) == X509_R_KEY_VALUES_MISMATCH) {
+        return "key " + files.key + " is not the certificate's";
+      }
+      return "key " + files.key + (files.password.empty() ? " (encrypted? give its password)" : " (wrong password?)");
+    }
+  }
+  if (SSL_CTX_check_private_key(context) != 1) return "the key is not the certificate's";
+  return "";
+}
+
 /// A client context: TLS 1.2, the server verified against @p files.ca, our certificate and
 /// key shown to it. (TLS 1.3 would end our handshake before the server has judged our
 /// certificate: a server refusing it would throw away the first events we count sent. TAK
 /// Server takes 1.2.)
 ssl_ctx_st* clientContext(const CotTlsFiles& files, const std::string& where) {
-  for (const auto& [name, path] : {std::pair{"CA", &files.ca}, {"certificate", &files.cert}, {"key", &files.key}}) {
+  for (const auto& [name, path] : {std::pair{"CA", &files.ca}, {"certificate", &files.cert}}) {
     if (path->empty()) throw std::invalid_argument(where + ": TLS needs the " + std::string(name) + " file");
   }
   SSL_CTX* context = SSL_CTX_new(TLS_client_method());
@@ -106,10 +181,12 @@ ssl_ctx_st* clientContext(const CotTlsFiles& files, const std::string& where) {
   };
   SSL_CTX_set_min_proto_version(context, TLS1_2_VERSION);
   SSL_CTX_set_max_proto_version(context, TLS1_2_VERSION);
-  if (SSL_CTX_load_verify_locations(context, files.ca.c_str(), nullptr) != 1) refuse("CA " + files.ca);
-  if (SSL_CTX_use_certificate_chain_file(context, files.cert.c_str()) != 1) refuse("certificate " + files.cert);
-  if (SSL_CTX_use_PrivateKey_file(context, files.key.c_str(), SSL_FILETYPE_PEM) != 1) refuse("key " + files.key);
-  if (SSL_CTX_check_private_key(context) != 1) refuse("key " + files.key + " is not the certificate's");
+  // (OpenSSL's default callback reads an encrypted PEM key's password from here)
+  SSL_CTX_set_default_passwd_cb_userdata(context, const_cast<char*>(files.password.c_str()));
+  if (!loadCa(context, files)) refuse("CA " + files.ca + (isPkcs12(files.ca) ? " (wrong password?)" : ""));
+  const std::string identity = loadIdentity(context, files);
+  SSL_CTX_set_default_passwd_cb_userdata(context, nullptr);
+  if (!identity.empty()) refuse(identity);
   SSL_CTX_set_verify(context, SSL_VERIFY_PEER, nullptr);
   // (an event is written in pieces when the socket is full; the queue keeps it in place)
   SSL_CTX_set_mode(context, SSL_MODE_ENABLE_PARTIAL_WRITE | SSL_MODE_ACCEPT_MOVING_WRITE_BUFFER);

@@ -48,6 +48,7 @@ CotSender::CotSender(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string&
   pnh.param<std::string>("tls_ca", tls.ca, "");
   pnh.param<std::string>("tls_cert", tls.cert, "");
   pnh.param<std::string>("tls_key", tls.key, "");
+  pnh.param<std::string>("tls_password", tls.password, "");
   in_.setStaleAfter(std::max(stale_s, 2.0 * config_.tracking.output_interval_s));
   transport_ = std::make_unique<CotTransport>(CotDestination::parse(destination), retry_s, tls);
   tracks_sub_ = nh.subscribe("tracks", 100, &CotSender::onTracks, this);

@@ -20,11 +20,13 @@ struct ssl_ctx_st;
 
 namespace sea_target_geolocation {
 
-/// TLS to TAK Server: PEM files (a TAK Server's .p12 converts with `openssl pkcs12`).
+/// TLS to TAK Server: the files its certificate tools give (PEM, or PKCS#12 by the
+/// extension .p12/.pfx).
 struct CotTlsFiles {
-  std::string ca;    ///< the CA that signed the server's certificate
-  std::string cert;  ///< our client certificate (chain), shown to the server
-  std::string key;   ///< its private key (unencrypted)
+  std::string ca;        ///< the CA that signed the server's certificate: PEM, or a truststore .p12
+  std::string cert;      ///< our client certificate (chain), shown to the server: PEM, or a .p12 with its key
+  std::string key;       ///< with a PEM certificate: its private key (PEM); none with a .p12
+  std::string password;  ///< of the .p12 files, or of an encrypted PEM key (TAK's default: atakatak)
 };
 
 struct CotDestination {

@@ -9,6 +9,7 @@
 #include <netinet/in.h>
 #include <openssl/err.h>
 #include <openssl/pem.h>
+#include <openssl/pkcs12.h>
 #include <openssl/ssl.h>
 #include <openssl/x509v3.h>
 #include <poll.h>
@@ -67,6 +68,30 @@ void writePem(const std::string& path, X509* cert, EVP_PKEY* key) {
   std::fclose(f);
 }
 
+/// @p key encrypted with @p password (AES-256), as TAK Server's certificate tools write it.
+void writeEncryptedKey(const std::string& path, EVP_PKEY* key, const char* password) {
+  FILE* f = std::fopen(path.c_str(), "w");
+  PEM_write_PrivateKey(f, key, EVP_aes_256_cbc(), nullptr, 0, nullptr, const_cast<char*>(password));
+  std::fclose(f);
+}
+
+/// A PKCS#12 file of @p cert (and @p key when given) with @p password, as TAK Server hands
+/// out a user's certificate (key included) and its truststore (the CA alone).
+void writePkcs12(const std::string& path, X509* cert, EVP_PKEY* key, const char* password) {
+  PKCS12* p12 = PKCS12_create(password, "seageo", key, key ? cert : nullptr, nullptr, 0, 0, 0, 0, 0);
+  if (!key) {  // (a truststore: the certificate alone)
+    STACK_OF(X509)* certs = sk_X509_new_null();
+    sk_X509_push(certs, cert);
+    PKCS12_free(p12);
+    p12 = PKCS12_create(password, "ca", nullptr, nullptr, certs, 0, 0, 0, 0, 0);
+    sk_X509_free(certs);
+  }
+  FILE* f = std::fopen(path.c_str(), "wb");
+  i2d_PKCS12_fp(f, p12);
+  std::fclose(f);
+  PKCS12_free(p12);
+}
+
 /// A CA, a server certificate for 127.0.0.1 and a client certificate, both signed by it,
 /// as PEM files in a temporary folder; and a second CA that signed nothing of ours.
 struct Pki {
@@ -90,7 +115,7 @@ struct Pki {
   ~Pki() { std::filesystem::remove_all(dir); }
   std::string path(const char* name) const { return (dir / name).string(); }
   CotTlsFiles clientFiles(const char* ca_file = "ca.pem") const {
-    return {path(ca_file), path("client.pem"), path("client.key")};
+    return {path(ca_file), path("client.pem"), path("client.key"), ""};
   }
 };
 
@@ -221,7 +246,7 @@ TEST(CotTls, AServerThatDoesNotKnowOurCertificateRefusesUs) {
   const Cert self = makeCert("impostor", pki.client_key.get(), pki.other.get(), pki.other_key.get(), {});
   writePem(pki.path("impostor.pem"), self.get(), nullptr);
   CotTransport t(CotDestination::parse("tls://127.0.0.1:" + std::to_string(server.port)), 0.1,
-                 {pki.path("ca.pem"), pki.path("impostor.pem"), pki.path("client.key")});
+                 {pki.path("ca.pem"), pki.path("impostor.pem"), pki.path("client.key"), ""});
   t.send("<event/>", now());
   EXPECT_TRUE(pollUntil(t, [&] { return !t.lastError().empty() && server.handshakes_refused() > 0; })) << t.lastError();
   EXPECT_TRUE(server.received().empty());
@@ -242,16 +267,53 @@ TEST(CotTls, AServerThatGoesAwayIsSaidAndTheEventsWaitForItsReturn) {
   EXPECT_EQ(t.sent(), 1u);
 }
 
+TEST(CotTls, TakServersOwnFilesServeAsTheyAre) {
+  // TAK Server's certificate tools give a user's .p12 (certificate and key), a truststore
+  // .p12 (the CA) and PEM files whose key is encrypted, all with one password.
+  const Pki pki;
+  writePkcs12(pki.path("user.p12"), pki.client.get(), pki.client_key.get(), "atakatak");
+  writePkcs12(pki.path("truststore-root.p12"), pki.ca.get(), nullptr, "atakatak");
+  writeEncryptedKey(pki.path("user.key"), pki.client_key.get(), "atakatak");
+  TlsServer server(pki, pki.server.get(), pki.server_key.get());
+  const auto to = CotDestination::parse("tls://127.0.0.1:" + std::to_string(server.port));
+  auto t = std::make_unique<CotTransport>(
+      to, 0.2, CotTlsFiles{pki.path("truststore-root.p12"), pki.path("user.p12"), "", "atakatak"});
+  t->send("<event uid=\"p12\"/>", now());
+  ASSERT_TRUE(pollUntil(*t, [&] { return t->sent() == 1; })) << t->lastError();
+  ASSERT_TRUE(pollUntil(*t, [&] { return server.received() == "<event uid=\"p12\"/>\n"; })) << server.received();
+  // (one client at a time: the server moves on when this one has gone)
+  t = std::make_unique<CotTransport>(
+      to, 0.2, CotTlsFiles{pki.path("ca.pem"), pki.path("client.pem"), pki.path("user.key"), "atakatak"});
+  t->send("<event uid=\"pem\"/>", now());
+  ASSERT_TRUE(pollUntil(*t, [&] { return t->sent() == 1; })) << t->lastError();
+  // Without the password, or with a wrong one, the files are refused at start, saying which.
+  for (const char* password : {"", "wrong"}) {
+    for (const CotTlsFiles& files : {CotTlsFiles{pki.path("ca.pem"), pki.path("user.p12"), "", password},
+                                     CotTlsFiles{pki.path("truststore-root.p12"), pki.path("client.pem"),
+                                                 pki.path("client.key"), password},
+                                     CotTlsFiles{pki.path("ca.pem"), pki.path("client.pem"), pki.path("user.key"), password}}) {
+      try {
+        CotTransport refused(to, 1.0, files);
+        ADD_FAILURE() << "taken with password '" << password << "': " << files.ca << " " << files.cert;
+      } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("password"), std::string::npos) << e.what();
+      }
+    }
+  }
+  EXPECT_THROW(CotTransport(to, 1.0, {pki.path("ca.pem"), pki.path("user.p12"), pki.path("client.key"), "atakatak"}),
+               std::invalid_argument) << "a .p12 holds its own key";
+}
+
 TEST(CotTls, MissingOrWrongFilesAreRefusedAtConstruction) {
   const Pki pki;
   const auto to = CotDestination::parse("tls://127.0.0.1:8089");
   EXPECT_THROW(CotTransport(to, 1.0, {}), std::invalid_argument);  // no files
-  EXPECT_THROW(CotTransport(to, 1.0, {pki.path("none.pem"), pki.path("client.pem"), pki.path("client.key")}),
+  EXPECT_THROW(CotTransport(to, 1.0, {pki.path("none.pem"), pki.path("client.pem"), pki.path("client.key"), ""}),
                std::invalid_argument);
   // A key that is not the certificate's.
   writePem(pki.path("other.key"), nullptr, pki.other_key.get());
   try {
-    CotTransport(to, 1.0, {pki.path("ca.pem"), pki.path("client.pem"), pki.path("other.key")});
+    CotTransport(to, 1.0, {pki.path("ca.pem"), pki.path("client.pem"), pki.path("other.key"), ""});
     ADD_FAILURE() << "a key that is not the certificate's was taken";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("key " + pki.path("other.key")), std::string::npos) << e.what();
