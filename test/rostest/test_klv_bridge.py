@@ -16,6 +16,7 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
+from klv_bridge_wait import wait_for_the_bridge
 from sea_target_geolocation.msg import InsSolution, PodState
 
 
@@ -42,21 +43,6 @@ class KlvBridgeMatchesProcess(unittest.TestCase):
                 with self.lock:
                     self.diag = {kv.key: kv.value for kv in status.values}
 
-    def wait_for_the_bridge(self, openings=1):
-        """Until the bridge says it has opened the stream @p openings times (its diagnostics),
-        then a second for libavformat to bind the port: a fixed wait is too short on a
-        loaded machine, and datagrams sent before the bind are lost."""
-        key = "openings (the stream ended or fell silent: opened again)"
-        deadline = time.time() + 60.0
-        while time.time() < deadline:
-            with self.lock:
-                if int(self.diag.get(key, "0")) >= openings:
-                    break
-            time.sleep(0.1)
-        with self.lock:
-            self.assertGreaterEqual(int(self.diag.get(key, "0")), openings, f"the bridge's diagnostics: {self.diag}")
-        time.sleep(1.0)
-
     def send(self, ts, drop_every):
         port = rospy.get_param("~port")
         out = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -70,10 +56,10 @@ class KlvBridgeMatchesProcess(unittest.TestCase):
     def test_published_samples_are_process_klvs(self):
         ins_rows, pod_rows = rows(rospy.get_param("~ins_csv")), rows(rospy.get_param("~pod_csv"))
         ts = open(rospy.get_param("~ts"), "rb").read()
-        self.wait_for_the_bridge()
+        wait_for_the_bridge(self)
         self.send(ts, 25)
         time.sleep(3.0)  # the bridge's read times out (1 s) and it opens the stream again
-        self.wait_for_the_bridge(openings=2)
+        wait_for_the_bridge(self, openings=2)
         with self.lock:
             first_ins, first_pod = len(self.ins), len(self.pod)
             missing = int(self.diag.get("packets missing (time stamps)", "-1"))

@@ -17,6 +17,7 @@ from collections import defaultdict
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
+from klv_bridge_wait import wait_for_the_bridge
 from sea_target_geolocation.msg import InsSolution
 from sensor_msgs.msg import Image
 
@@ -45,21 +46,6 @@ class KlvVideo(unittest.TestCase):
                     self.diag = {kv.key: kv.value for kv in status.values}
                     self.diag["message"] = status.message
 
-    def wait_for_the_bridge(self, openings=1):
-        """Until the bridge says it has opened the stream @p openings times (its diagnostics),
-        then a second for libavformat to bind the port: a fixed wait is too short on a
-        loaded machine, and datagrams sent before the bind are lost."""
-        key = "openings (the stream ended or fell silent: opened again)"
-        deadline = time.time() + 60.0
-        while time.time() < deadline:
-            with self.lock:
-                if int(self.diag.get(key, "0")) >= openings:
-                    break
-            time.sleep(0.1)
-        with self.lock:
-            self.assertGreaterEqual(int(self.diag.get(key, "0")), openings, f"the bridge's diagnostics: {self.diag}")
-        time.sleep(1.0)
-
     def send(self, ts, drop_every, seconds, part=1.0):
         """The first @p part of the stream, paced as the pod sends it (its @p seconds over
         its datagrams): a picture a megabyte wide every 33 ms, which the subscriber keeps up
@@ -80,10 +66,10 @@ class KlvVideo(unittest.TestCase):
             detections[round(float(r["stamp"]) * 1e6)].append((float(r["u_px"]), float(r["v_px"])))
         ts = open(rospy.get_param("~ts"), "rb").read()
         seconds = (max(detections) - min(detections)) * 1e-6
-        self.wait_for_the_bridge()
+        wait_for_the_bridge(self)
         self.send(ts, 0, seconds)
         time.sleep(3.0)  # the bridge's read times out (1 s) and it opens the stream again
-        self.wait_for_the_bridge(openings=2)
+        wait_for_the_bridge(self, openings=2)
         with self.lock:
             images, ins = list(self.images), self.ins
         self.assertEqual(ins, len(detections), "a KLV packet per image")

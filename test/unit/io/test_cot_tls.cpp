@@ -26,12 +26,13 @@
 #include <string>
 #include <thread>
 
+#include "cot_polling.h"
 #include "sea_target_geolocation/io/cot_transport.h"
 
 namespace sea_target_geolocation {
 namespace {
 
-double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+using test::now;
 
 using Key = std::unique_ptr<EVP_PKEY, decltype(&EVP_PKEY_free)>;
 using Cert = std::unique_ptr<X509, decltype(&X509_free)>;
@@ -195,14 +196,8 @@ class TlsServer {
 };
 
 template <typename Done>
-bool pollUntil(CotTransport& t, Done done, double seconds = 3.0) {
-  const double until = now() + seconds;
-  while (now() < until) {
-    t.poll(now());
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return done();
+bool pollUntil(CotTransport& t, Done done) {
+  return test::pollUntil(t, done, 3.0);
 }
 
 TEST(CotTls, EventsReachTakServersTlsInputWithOurCertificate) {

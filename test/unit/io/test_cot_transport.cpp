@@ -12,6 +12,7 @@
 #include <string>
 #include <thread>
 
+#include "cot_polling.h"
 #include "sea_target_geolocation/io/cot_transport.h"
 
 namespace sea_target_geolocation {
@@ -51,20 +52,12 @@ struct LoopbackSocket {
   bool bound = false;
 };
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+using test::now;
 
 /// Polls the transport until @p done or 2 s.
 template <typename Done>
 bool pollUntil(CotTransport& t, Done done) {
-  const double until = now() + 2.0;
-  while (now() < until) {
-    t.poll(now());
-    if (done()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return done();
+  return test::pollUntil(t, done, 2.0);
 }
 
 TEST(CotDestination, ParsesWhatTakUsesAndRefusesTheRest) {
