@@ -112,8 +112,36 @@ class StagedOutputs {
 /// in input order. Memory: the rows of reorder_s and confirm_window images.
 class HeldResults {
  public:
+  /// A row's stamp, frame and target_id texts, kept in the row: a parsed detection's fit
+  /// in it (no allocation per row); only an unreadable row's raw text goes to the heap.
+  class Keys {
+   public:
+    Keys(std::string_view stamp, std::string_view frame, std::string_view target) {
+      const std::size_t total = stamp.size() + frame.size() + target.size();
+      if (total > sizeof inline_) spill_.resize(total);
+      char* to = base();
+      std::size_t k = 0;
+      for (std::string_view key : {stamp, frame, target}) {
+        if (!key.empty()) std::memcpy(to, key.data(), key.size());
+        to += key.size();
+        lengths_[k++] = key.size();
+      }
+    }
+    std::string_view operator[](std::size_t k) const {
+      const char* from = base();
+      for (std::size_t i = 0; i < k; ++i) from += lengths_[i];
+      return {from, lengths_[k]};
+    }
+
+   private:
+    char* base() { return spill_.empty() ? inline_ : spill_.data(); }
+    const char* base() const { return spill_.empty() ? inline_ : spill_.data(); }
+    char inline_[64];
+    std::string spill_;
+    std::array<std::size_t, 3> lengths_{};
+  };
   struct Row {
-    std::array<std::string, 3> keys;
+    Keys keys;
     Pixel pixel;
     Geolocation result;
     std::optional<TruthError> error;
@@ -204,7 +232,7 @@ class OutcomeSink {
       target = r.failure->raw_keys[2];
     }
     if (hold_) {
-      HeldResults::Row row{{std::string(stamp), std::string(frame), std::string(target)},
+      HeldResults::Row row{{stamp, frame, target},
                            r.detection.pixel, outcome.result, outcome.error, std::nullopt, !outcome.result.ok()};
       row.result.detail = "";  // (may point into the record, gone by the time the row is written; CSV has no reason)
       const std::uint64_t seq = held_.hold(std::move(row));

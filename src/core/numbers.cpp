@@ -27,17 +27,16 @@ std::optional<double> parseNumber(std::string_view text) {
     const bool negative = *p == '-';
     if (negative) ++p;
     std::uint64_t m = 0;
-    int digits = 0, decimals = -1;  // decimals: digits after '.', -1 before one
-    for (; p != end; ++p) {
-      if (*p >= '0' && *p <= '9') {
-        m = m * 10 + static_cast<std::uint64_t>(*p - '0');
-        ++digits;
-        if (decimals >= 0) ++decimals;
-      } else if (*p == '.' && decimals < 0) {
-        decimals = 0;
-      } else {
-        break;
-      }
+    const auto digitsFrom = [&p, end, &m] {  // the digits at p, into m; their count
+      const char* const first = p;
+      for (; p != end && static_cast<unsigned>(*p - '0') < 10u; ++p) m = m * 10 + static_cast<std::uint64_t>(*p - '0');
+      return static_cast<int>(p - first);
+    };
+    int digits = digitsFrom(), decimals = -1;  // decimals: digits after '.', -1 without one
+    if (p != end && *p == '.') {
+      ++p;
+      decimals = digitsFrom();
+      digits += decimals;
     }
     if (p == end && digits > 0 && digits <= 19 && decimals != 0 && decimals <= 22 && m <= (std::uint64_t{1} << 53)) {
       const double value = static_cast<double>(m) / kPowers[decimals < 0 ? 0 : decimals];
@@ -212,12 +211,31 @@ std::string isoTime(double stamp, int decimals) {
   std::tm tm{};
   gmtime_r(&t, &tm);
   char text[48];
-  std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
-  if (decimals > 0) {
+  std::size_t n = 0;
+  const int year = tm.tm_year + 1900;
+  if (year >= 1000 && year <= 9999) {  // YYYY-MM-DDTHH:MM:SS, digit by digit
+    char* const p = text;
+    writeDigits(p + 4, static_cast<std::uint64_t>(year), 4);
+    const int fields[] = {tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec};
+    const char separators[] = {'-', '-', 'T', ':', ':'};
+    for (int k = 0; k < 5; ++k) {
+      p[4 + 3 * k] = separators[k];
+      writeDigits(p + 7 + 3 * k, static_cast<std::uint64_t>(fields[k]), 2);
+    }
+    n = 19;
+  } else {
+    n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+  }
+  if (decimals > 0 && fraction >= 0 && static_cast<double>(fraction) < scale) {
+    text[n++] = '.';
+    writeDigits(text + n + decimals, static_cast<std::uint64_t>(fraction), decimals);
+    n += static_cast<std::size_t>(decimals);
+  } else if (decimals > 0) {
     n += static_cast<std::size_t>(std::snprintf(text + n, sizeof text - n, ".%0*lld", decimals,
                                                 static_cast<long long>(fraction)));
   }
-  return std::string(text, n) + "Z";
+  text[n++] = 'Z';
+  return std::string(text, n);
 }
 
 DegreesMinutes degreesMinutes(double deg, bool latitude, int decimals) {

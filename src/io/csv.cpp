@@ -35,12 +35,9 @@ constexpr const char* kQuoted = "quoted fields are not supported";
 constexpr const char* kBinary = "control or NUL bytes in the line (binary data)";
 constexpr const char* kTooLong = "line longer than 4096 bytes";
 
-/// Splits at commas in one pass over the line; the reason when the line is not of the
-/// dialect (quoted fields, control bytes; a tab, or a carriage return ending the line,
-/// are blanks).
-const char* splitFields(std::string_view line, std::vector<std::string_view>& fields) {
-  fields.clear();
-  if (line.size() > kMaxCsvLineBytes) return kTooLong;
+/// Splits at commas; the reason when the line is not of the dialect (quoted fields,
+/// control bytes; a tab, or a carriage return ending the line, are blanks).
+const char* splitFieldsExactly(std::string_view line, std::vector<std::string_view>& fields) {
   const char* start = line.data();
   const char* const end = start + line.size();
   for (const char* p = start; p != end; ++p) {
@@ -52,6 +49,30 @@ const char* splitFields(std::string_view line, std::vector<std::string_view>& fi
       if (c == '"') return kQuoted;
       if (c != '\t' && !(c == '\r' && p + 1 == end)) return kBinary;
     }
+  }
+  fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(end - start))));
+  return nullptr;
+}
+
+/// splitFieldsExactly's result. Most lines hold no byte below 0x20, '"' or DEL at all:
+/// one pass without branches finds that (the compiler vectorises it), then memchr
+/// finds the commas. A line with any such byte (a tab, a CR, a quote…) takes the exact
+/// pass, which decides.
+const char* splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+  fields.clear();
+  if (line.size() > kMaxCsvLineBytes) return kTooLong;
+  unsigned special = 0;
+  for (const char byte : line) {
+    const auto c = static_cast<unsigned char>(byte);
+    special |= static_cast<unsigned>(c < 0x20) | static_cast<unsigned>(c == '"') | static_cast<unsigned>(c == 0x7F);
+  }
+  if (special) return splitFieldsExactly(line, fields);
+  const char* start = line.data();
+  const char* const end = start + line.size();
+  while (const void* comma = std::memchr(start, ',', static_cast<std::size_t>(end - start))) {
+    const char* const at = static_cast<const char*>(comma);
+    fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(at - start))));
+    start = at + 1;
   }
   fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(end - start))));
   return nullptr;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string_view>
 #include <vector>
 
 #include "sea_target_geolocation/core/numbers.h"
@@ -23,29 +24,44 @@ std::string driftText(const TrackState& s) {
          " m, " + std::to_string(s.detections) + " detections";
 }
 
-/// ddmm.mmmm,N or dddmm.mmmm,E.
-std::string nmeaAngle(double deg, bool latitude) {
+/// Appends ddmm.mmmm,N or dddmm.mmmm,E.
+void appendNmeaAngle(std::string& out, double deg, bool latitude) {
   const DegreesMinutes dm = degreesMinutes(deg, latitude, 4);
-  char text[32];
-  std::snprintf(text, sizeof text, latitude ? "%02d%07.4f,%c" : "%03d%07.4f,%c", dm.degrees, dm.minutes, dm.hemisphere);
-  return text;
+  char text[40];
+  char* p = text;
+  // (|latitude| ≤ 90 and |longitude| ≤ 180: two and three digits hold them)
+  const int degrees = dm.degrees;
+  if (!latitude) *p++ = static_cast<char>('0' + degrees / 100 % 10);
+  *p++ = static_cast<char>('0' + degrees / 10 % 10);
+  *p++ = static_cast<char>('0' + degrees % 10);
+  if (dm.minutes < 10.0) *p++ = '0';  // mm.mmmm: two digits of minutes
+  p = writeFixed(p, dm.minutes, 4);
+  *p++ = ',';
+  *p++ = dm.hemisphere;
+  out.append(text, static_cast<std::size_t>(p - text));
 }
 
-/// hhmmss.ss (UTC): the time of day of the ISO form, without its colons.
-std::string nmeaTime(double stamp) {
+/// Appends hhmmss.ss (UTC): the time of day of the ISO form, without its colons.
+void appendNmeaTime(std::string& out, double stamp) {
   const std::string iso = isoTime(stamp, 2);  // YYYY-MM-DDTHH:MM:SS.ssZ
-  return iso.substr(11, 2) + iso.substr(14, 2) + iso.substr(17, 5);
+  out.append(iso, 11, 2).append(iso, 14, 2).append(iso, 17, 5);
 }
 
-std::string sentence(const std::string& body) {
-  char checksum[8];
-  std::snprintf(checksum, sizeof checksum, "*%02X\r\n", nmeaChecksum(body));
-  return "$" + body + checksum;
+/// Appends "$" + the body that @p body_of appends + "*" + its checksum + CR LF.
+template <typename Body>
+void appendSentence(std::string& out, Body&& body_of) {
+  out += '$';
+  const std::size_t start = out.size();
+  body_of();
+  const unsigned sum = nmeaChecksum(std::string_view(out).substr(start));
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  const char tail[] = {'*', kHex[(sum >> 4) & 0xF], kHex[sum & 0xF], '\r', '\n'};
+  out.append(tail, sizeof tail);
 }
 
 }  // namespace
 
-unsigned nmeaChecksum(const std::string& body) {
+unsigned nmeaChecksum(std::string_view body) {
   unsigned sum = 0;
   for (unsigned char c : body) sum ^= c;
   return sum;
@@ -97,25 +113,42 @@ std::string tracksOpenDriftGeojson(const TrackLog& tracks) {
 }
 
 void appendNmea(std::string& out, const TrackLog::Row& row) {
-  {
-    const TrackState& s = row.state;
-    char number[4];
-    std::snprintf(number, sizeof number, "%02d", static_cast<int>(((s.target_id % 100) + 100) % 100));
-    const std::string name = "T" + std::to_string(s.target_id);
-    const std::string time = nmeaTime(s.stamp);
-    const char status = s.stamp - s.last_fix > kLostAfter_s ? 'L' : 'T';
-    out += sentence(std::string("IITLL,") + number + "," + nmeaAngle(s.position.lat_deg, true) +
-                    "," + nmeaAngle(s.position.lon_deg, false) + "," + name + "," + time + "," + status + ",");
-    double distance_m, azimuth_deg, back_azimuth_deg;
-    geodesicInverse(row.platform.lat_deg, row.platform.lon_deg, s.position.lat_deg, s.position.lon_deg, distance_m,
+  const TrackState& s = row.state;
+  const int number = static_cast<int>(((s.target_id % 100) + 100) % 100);
+  const char digits[] = {static_cast<char>('0' + number / 10), static_cast<char>('0' + number % 10)};
+  const char status = s.stamp - s.last_fix > kLostAfter_s ? 'L' : 'T';
+  const auto appendName = [&out, &s] { (out += 'T') += std::to_string(s.target_id); };
+  std::string time;
+  appendNmeaTime(time, s.stamp);
+  appendSentence(out, [&] {
+    out.append("IITLL,").append(digits, 2) += ',';
+    appendNmeaAngle(out, s.position.lat_deg, true);
+    out += ',';
+    appendNmeaAngle(out, s.position.lon_deg, false);
+    out += ',';
+    appendName();
+    ((out += ',') += time) += ',';
+    (out += status) += ',';
+  });
+  double distance_m, azimuth_deg, back_azimuth_deg;
+  geodesicInverse(row.platform.lat_deg, row.platform.lon_deg, s.position.lat_deg, s.position.lon_deg, distance_m,
                   azimuth_deg, back_azimuth_deg);
-    double bearing = std::fmod(azimuth_deg + 360.0, 360.0);
-    if (bearing >= 359.95) bearing = 0.0;  // would print as 360.0
-    out += sentence(std::string("IITTM,") + number + "," +
-                    fixed(distance_m / kMetresPerNauticalMile, 3) + "," + fixed(bearing, 1) + ",T," +
-                    fixed(s.speed() * kKnotsPerMps, 2) + "," + fixed(s.courseDeg(), 1) + ",T,,,N," + name + "," +
-                    status + ",," + time + ",A");
-  }
+  double bearing = std::fmod(azimuth_deg + 360.0, 360.0);
+  if (bearing >= 359.95) bearing = 0.0;  // would print as 360.0
+  appendSentence(out, [&] {
+    out.append("IITTM,").append(digits, 2) += ',';
+    appendFixed(out, distance_m / kMetresPerNauticalMile, 3);
+    out += ',';
+    appendFixed(out, bearing, 1);
+    out += ",T,";
+    appendFixed(out, s.speed() * kKnotsPerMps, 2);
+    out += ',';
+    appendFixed(out, s.courseDeg(), 1);
+    out += ",T,,,N,";
+    appendName();
+    ((out += ',') += status) += ",,";
+    (out += time) += ",A";
+  });
 }
 
 }  // namespace sea_target_geolocation

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "sea_target_geolocation/reporting/track_log.h"
 
@@ -39,6 +40,6 @@ void appendNmea(std::string& out, const TrackLog::Row& row);
 std::string tracksOpenDriftGeojson(const TrackLog& tracks);
 
 /// The NMEA 0183 checksum of a sentence between `$` and `*` (XOR of its bytes).
-unsigned nmeaChecksum(const std::string& body);
+unsigned nmeaChecksum(std::string_view body);
 
 }  // namespace sea_target_geolocation

@@ -4,7 +4,9 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 
@@ -114,6 +116,35 @@ TEST(Format, FastPathAgreesWithCorrectlyRoundedToChars) {
     if (fast != exact) {
       ++mismatches;
       ADD_FAILURE() << v << " with " << decimals << " decimals: " << fast << " vs " << exact;
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+}
+
+// isoTime writes its digits itself: the same text as strftime and printf would, for
+// stamps from 1970 to 2200 and every number of decimals.
+TEST(Numbers, IsoTimeEqualsStrftime) {
+  std::mt19937_64 random(29);
+  std::uniform_real_distribution<double> stamps(0.0, 7.3e9);
+  int mismatches = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const double stamp = k < 10 ? 86400.0 * k - 0.0004 * k : stamps(random);
+    const int decimals = k % 7;
+    const double scale = std::pow(10.0, decimals), units = std::round(stamp * scale);
+    const double whole = std::floor(units / scale);
+    const std::time_t t = static_cast<std::time_t>(whole);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char text[64];
+    std::size_t n = std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S", &tm);
+    if (decimals > 0) {
+      n += static_cast<std::size_t>(std::snprintf(text + n, sizeof text - n, ".%0*lld", decimals,
+                                                  static_cast<long long>(units - whole * scale)));
+    }
+    const std::string expected = std::string(text, n) + "Z";
+    if (isoTime(stamp, decimals) != expected) {
+      ++mismatches;
+      ADD_FAILURE() << stamp << " with " << decimals << " decimals: " << isoTime(stamp, decimals) << " vs " << expected;
     }
   }
   EXPECT_EQ(mismatches, 0);
