@@ -98,9 +98,10 @@ void TargetTracker::nextImage(double stamp) {
 
 void TargetTracker::hit(Track& t, std::int64_t key) {
   if (t.confirmed) return;  // (the hits only serve to confirm)
-  t.hits.push_back(image_);
   const auto needed = static_cast<std::size_t>(config_.confirm_hits);
-  while (t.hits.size() > needed) t.hits.pop_front();
+  if (t.hits.empty()) t.hits.reserve(needed);  // (one allocation per track)
+  if (t.hits.size() == needed) t.hits.erase(t.hits.begin());
+  t.hits.push_back(image_);
   if (!t.confirmed && t.hits.size() == needed && (!t.ours || t.score >= kConfirmScore) &&
       image_ - t.hits.front() < static_cast<std::uint64_t>(config_.confirm_window)) {
     t.confirmed = true;
@@ -138,10 +139,8 @@ TrackUpdate TargetTracker::add(const TrackMeasurement& m) {
     found = tracks_.end();
   }
   if (found == tracks_.end()) {
-    Track& t = tracks_[m.target_id];
+    Track& t = tracks_.try_emplace(m.target_id, m.position).first->second;
     t.id = t.detector_id = m.target_id;
-    t.origin = m.position;
-    t.plane = TangentPlane(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
     start(t, m, Eigen::Vector2d::Zero(), 0.0);
     t.first_image = image_;
     hit(t, m.target_id);

@@ -158,10 +158,8 @@ FedTrack TargetTracker::fedOf(TrackUpdate update, std::int64_t key, const Track&
 
 std::int64_t TargetTracker::seed(const TrackMeasurement& m) {
   const std::int64_t key = next_key_++;
-  Track& t = tracks_[key];
+  Track& t = tracks_.try_emplace(key, m.position).first->second;
   t.ours = true;
-  t.origin = m.position;
-  t.plane = TangentPlane(m.position);
   const Eigen::Matrix3d ecef_from_enu = ecefFromEnu(m.position.lat_deg, m.position.lon_deg, m.position.height_m, t.origin_ecef);
   t.enu_from_ecef = ecef_from_enu.transpose();
   start(t, m, Eigen::Vector2d::Zero(), 0.0);

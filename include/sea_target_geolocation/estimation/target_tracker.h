@@ -227,6 +227,8 @@ class TargetTracker {
   /// One target's filter: state (east, north, v_east, v_north) on the tangent plane at
   /// its first detection.
   struct Track {
+    /// A track whose plane is at @p at (the plane made once: GeographicLib's is not cheap).
+    explicit Track(const GeodeticPoint& at) : origin(at), plane(at) {}
     std::int64_t id = 0;           ///< its id once confirmed (`detector_id`: from the start)
     bool ours = false;             ///< `position`: its id is ours, given at confirmation
     /// `position`: the log-likelihood ratio, target against clutter, of its detections
@@ -246,7 +248,7 @@ class TargetTracker {
     double first_fix = 0.0;
     bool confirmed = false;
     std::uint64_t first_image = 0;
-    std::deque<std::uint64_t> hits;  ///< images of its latest confirm_hits detections
+    std::vector<std::uint64_t> hits;  ///< images of its latest confirm_hits detections, oldest first
     Eigen::Vector3d origin_ecef = Eigen::Vector3d::Zero();        ///< `position`: the plane in ECEF
     Eigen::Matrix3d enu_from_ecef = Eigen::Matrix3d::Identity();
   };
