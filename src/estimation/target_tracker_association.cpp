@@ -25,9 +25,10 @@ constexpr double kNewTargetsPerImage = 0.01;
 // taking a detection costs it more, so that a false alarm's track does not steal a
 // target's detections.
 const double kTentativeCost = 2.0 * std::log(2.0);
-// An unassigned detection this close to a confirmed track (its Mahalanobis distance² at
-// most this many times the gate's: 5.3σ at the default gate) is the track's outlier, not a
-// new target: two targets closer than that cannot be told apart by their detections.
+// An unassigned detection this close to a confirmed track (its Mahalanobis distance², the
+// image's common displacement out, at most this many times the gate's: 5.3σ at the
+// default gate) is the track's outlier, not a new target: two targets closer than that
+// cannot be told apart by their detections.
 constexpr double kNoSeedGates = 2.0;
 // How much wider than the gate a pair may look on the image's common plane and still be
 // looked at on its track's own (ImagePairs::det_at).
@@ -101,6 +102,12 @@ struct TargetTracker::ImagePairs {
   std::vector<char> fed;             ///< per track: it took a detection of this image
   std::uint64_t close_calls = 0;     ///< detections whose second hypothesis weighs ≥ 1 % of the first
   std::vector<std::pair<std::size_t, std::size_t>> finite;  ///< the pairs in the gate, detection-major
+  /// The image's common displacement as the first assignment's pairs measure it, and its
+  /// covariance (secondCosts()); `lone`: the detection of the only such pair, if one.
+  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d shift_cov = Eigen::Matrix2d::Zero();
+  int measured_by = 0;  ///< pairs that measured it
+  std::size_t lone = 0;
 
   void reserve(std::size_t n, std::size_t m) {
     const auto rows = static_cast<Eigen::Index>(n), cols = static_cast<Eigen::Index>(m);
@@ -119,6 +126,17 @@ struct TargetTracker::ImagePairs {
   /// The averaged part of the pair's innovation covariance.
   Eigen::Matrix2d independent(std::size_t i, std::size_t j) const {
     return predicted[j].second.topLeftCorner<2, 2>() + dets[i].R;
+  }
+  /// The image's common displacement for the pair (i, j) and its covariance. A lone pair
+  /// would explain itself away (a false alarm beside a tentative track would fit it
+  /// exactly, and count as evidence of a target): it is judged on its whole covariance,
+  /// the displacement at its prior. With no pair to measure it, as the gate has it (the
+  /// whole covariance, measured_by 0).
+  std::pair<Eigen::Vector2d, Eigen::Matrix2d> commonShift(std::size_t i, std::size_t j) const {
+    if (measured_by != 1 || lone != i) return {shift, shift_cov};
+    Eigen::Matrix2d prior = dets[i].m->correlated_covariance + tracks[j]->correlated;
+    prior.diagonal() = prior.diagonal().cwiseMax(kMinCommonVariance_m2);
+    return {Eigen::Vector2d::Zero(), prior};
   }
 };
 
@@ -168,8 +186,7 @@ std::int64_t TargetTracker::seed(const TrackMeasurement& m) {
   return key;
 }
 
-bool TargetTracker::vague(const Eigen::Matrix4d& P) const {
-  const Eigen::Matrix2d position = P.topLeftCorner<2, 2>();
+bool TargetTracker::vague(const Eigen::Matrix2d& position) const {
   const double half = 0.5 * position.trace();
   const double largest = half + std::sqrt(std::max(0.0, half * half - position.determinant()));
   return largest > config_.max_sigma_m * config_.max_sigma_m;
@@ -179,14 +196,16 @@ void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, s
   // In an order of their own (west to east, south to north), not the detector's: the
   // tracks and their ids do not depend on the order an image lists its detections in.
   std::vector<std::size_t>& order = p.order;
-  order.resize(n);
-  std::iota(order.begin(), order.end(), std::size_t{0});
+  order.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!vague(image[i].covariance)) order.push_back(i);  // (a vague one is not tracked: associate())
+  }
   std::sort(order.begin(), order.end(), [&image](std::size_t a, std::size_t b) {
     const GeodeticPoint &pa = image[a].position, &pb = image[b].position;
     return std::tie(pa.lon_deg, pa.lat_deg, a) < std::tie(pb.lon_deg, pb.lat_deg, b);
   });
-  p.dets.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
+  p.dets.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
     const TrackMeasurement& m = image[order[i]];
     p.dets[i].m = &m;
     p.dets[i].input = order[i];
@@ -216,12 +235,14 @@ void TargetTracker::predictTracks(double stamp, ImagePairs& p) {
   }
 }
 
-void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& p) {
+void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::size_t image_count, double stamp,
+                            ImagePairs& p) {
   p.ambiguous = false;
   p.close_calls = 0;
   p.finite.clear();
-  takeDetections(image, n, p);
+  takeDetections(image, image_count, p);
   predictTracks(stamp, p);
+  const std::size_t n = p.dets.size();
   const std::size_t m = p.tracks.size();
   p.enu.resize(n * m);
   p.reserve(n, m);
@@ -309,15 +330,17 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
     info += W;
     weighted += W * p.innovation(i, j);
     common += p.dets[i].m->correlated_covariance + p.tracks[j]->correlated;
+    p.lone = i;
     ++pairs;
   }
-  Eigen::Vector2d shift = Eigen::Vector2d::Zero();
-  Eigen::Matrix2d shift_cov = Eigen::Matrix2d::Zero();
+  p.shift.setZero();
+  p.shift_cov.setZero();
+  p.measured_by = pairs;
   if (pairs > 0) {
     common /= pairs;
     common.diagonal() = common.diagonal().cwiseMax(kMinCommonVariance_m2);
-    shift_cov = (common.inverse() + info).inverse();
-    shift = shift_cov * weighted;
+    p.shift_cov = (common.inverse() + info).inverse();
+    p.shift = p.shift_cov * weighted;
   }
   const double miss_gain = missGain();
   for (std::size_t k = 0; k < p.finite.size();) {
@@ -328,10 +351,9 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
     double best = p.unassigned(i), second = std::numeric_limits<double>::infinity();
     for (; k < p.finite.size() && p.finite[k].first == i; ++k) {
       const std::size_t j = p.finite[k].second;
-      const Eigen::Vector2d nu = p.innovation(i, j) - shift;
-      const Eigen::Matrix2d S = p.independent(i, j) + shift_cov;
+      const auto [shift, shift_cov] = p.commonShift(i, j);
       double det;
-      const double d2 = mahalanobis2(S, nu, det);
+      const double d2 = mahalanobis2(p.independent(i, j) + shift_cov, p.innovation(i, j) - shift, det);
       plausible += d2 <= gate_;
       // Beyond twice the gate once the common displacement is out: not this track's.
       p.cost(i, j) = d2 <= kNoSeedGates * gate_
@@ -347,10 +369,19 @@ void TargetTracker::secondCosts(ImagePairs& p, const std::vector<int>& first) co
 }
 
 std::optional<std::size_t> TargetTracker::nearConfirmed(const ImagePairs& p, std::size_t i) const {
+  // Judged as the assignment is, once the image's common displacement is out: an error
+  // common to the image moves a target and its neighbour alike, so it cannot make them
+  // one. (With no other pair to measure it, on the whole covariance, as the gate is.)
   std::optional<std::size_t> nearest;
+  double nearest_d2 = std::numeric_limits<double>::infinity();
   for (std::size_t j = 0; j < p.tracks.size(); ++j) {
     if (!p.tracks[j]->confirmed || !(p.d2(i, j) <= kNoSeedGates * gate_)) continue;
-    if (!nearest || p.d2(i, j) < p.d2(i, *nearest)) nearest = j;
+    double det, d2 = p.d2(i, j);
+    if (p.measured_by > 0) d2 = mahalanobis2(p.independent(i, j) + p.shift_cov, p.innovation(i, j) - p.shift, det);
+    if (d2 <= kNoSeedGates * gate_ && d2 < nearest_d2) {
+      nearest = j;
+      nearest_d2 = d2;
+    }
   }
   return nearest;
 }
@@ -411,6 +442,11 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
     ++counts_.capped_images;
     counts_.capped += image.size() - n;
     for (std::size_t i = n; i < image.size(); ++i) fed[i].update = TrackUpdate::Capped;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!vague(image[i].covariance)) continue;
+    fed[i].update = TrackUpdate::Vague;
+    ++counts_.vague_detections;
   }
   // (one set of buffers per thread, kept from image to image: no allocation per image)
   static thread_local ImagePairs scratch;

@@ -206,7 +206,10 @@ void TrackLog::bookkeep(const Located& l, const FedTrack& fed) {
       waiting_ids_[fed.track].push_back(l.seq);
     }
   }
-  if (fed.update == TrackUpdate::Late || fed.update == TrackUpdate::Capped || fed.update == TrackUpdate::NoId) return;
+  if (fed.update == TrackUpdate::Late || fed.update == TrackUpdate::Capped || fed.update == TrackUpdate::NoId ||
+      fed.update == TrackUpdate::Vague) {
+    return;
+  }
   if (score_ && fed.confirmed && fed.update != TrackUpdate::Outlier) score_->tracked(l.object, l.m.stamp);
   const std::int64_t id = by_position && fed.update == TrackUpdate::Outlier ? 0 : fed.track;
   last_platform_ = l.platform;

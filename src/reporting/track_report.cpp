@@ -30,6 +30,10 @@ std::string associationWords(const TrackLog& tracks) {
         "`track_id` in results.csv.";
   if (a.merged > 0) md << " " << a.merged << " tracks were found to be another's target and merged into it (" << a.merged_confirmed << " of them confirmed).";
   if (a.vague_dropped > 0) md << " " << a.vague_dropped << " confirmed tracks coasted until their 1σ passed `tracking.max_sigma_m` and were dropped.";
+  if (a.vague_detections > 0) {
+    md << " " << a.vague_detections << " detections were too vague to track (their 1σ past `tracking.max_sigma_m`: "
+       << "near the horizon a pixel spans kilometres): located (results.csv), not tracked.";
+  }
   if (a.capped > 0) {
     md << " **" << a.capped << " detections in " << a.capped_images
        << " images were beyond `tracking.max_detections_per_image`**: located (results.csv), not tracked.";
@@ -206,6 +210,7 @@ void appendAssociationJson(std::string& j, const TrackLog& tracks) {
        ", \"capped_images\": " + std::to_string(a.capped_images) + ", \"merged\": " + std::to_string(a.merged) +
        ", \"merged_confirmed\": " + std::to_string(a.merged_confirmed) +
        ", \"vague_dropped\": " + std::to_string(a.vague_dropped) +
+       ", \"vague_detections\": " + std::to_string(a.vague_detections) +
        ", \"ambiguous_images\": " + std::to_string(a.ambiguous_images) +
        ", \"close_calls\": " + std::to_string(a.close_calls) + "}";
   const TrackScore* score = tracks.score();

@@ -199,6 +199,7 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
     status.add("detections that began a tentative track", a.seeded);
     status.add("tracks merged into another of the same target", a.merged);
     status.add("tracks dropped when their sigma passed max_sigma_m", a.vague_dropped);
+    status.add("detections too vague to track (sigma past max_sigma_m)", a.vague_detections);
     status.add("detections beyond max_detections_per_image (not tracked)", a.capped);
     if (a.capped > capped_reported_) {
       raise(status, diagnostic_msgs::DiagnosticStatus::WARN,

@@ -118,7 +118,7 @@ class TimeOrderWindow {
 /// What the tracker did with one measurement. Capped: beyond
 /// tracking.max_detections_per_image in its image; NoId: `detector_id` association and
 /// the detection has no id (both located, not tracked).
-enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late, Capped, NoId };
+enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late, Capped, NoId, Vague };
 
 /// What one detection of an image did (TargetTracker::addImage).
 struct FedTrack {
@@ -145,6 +145,9 @@ struct AssociationCounts {
   std::uint64_t capped_images = 0;
   std::uint64_t no_id = 0;           ///< `detector_id`: detections without an id (not tracked)
   std::uint64_t vague_dropped = 0;   ///< confirmed tracks dropped when their σ passed max_sigma_m
+  /// Detections whose own σ passed max_sigma_m (not tracked): near the horizon, where a
+  /// pixel spans kilometres, a Gaussian no longer describes where the detection is.
+  std::uint64_t vague_detections = 0;
   /// Images with a detection inside the gates of several tracks once the displacement
   /// common to the image is taken out (where a soft assignment, JPDA, would differ).
   std::uint64_t ambiguous_images = 0;
@@ -273,10 +276,12 @@ class TargetTracker {
                    const Eigen::Matrix2d& R, const TrackMeasurement& m, double up);
   /// addImage() in `position` association (target_tracker_association.cpp).
   void associate(const std::vector<TrackMeasurement>& image, std::vector<FedTrack>& fed);
-  /// The first @p n detections of @p image against every track: innovations, the gate
-  /// and the first costs, the cost of leaving each unassigned (docs/tracking.md, "Cost").
-  void pairsOf(const std::vector<TrackMeasurement>& image, std::size_t n, double stamp, ImagePairs& pairs);
-  /// The image's detections in our order, with their ECEF and the noise not common to the image.
+  /// The first @p image_count detections of @p image (less the vague ones) against every
+  /// track: innovations, the gate and the first costs, the cost of leaving each unassigned
+  /// (docs/tracking.md, "Cost").
+  void pairsOf(const std::vector<TrackMeasurement>& image, std::size_t image_count, double stamp, ImagePairs& pairs);
+  /// The image's first @p n detections, less the vague ones, in our order, with their ECEF
+  /// and the noise not common to the image.
   void takeDetections(const std::vector<TrackMeasurement>& image, std::size_t n, ImagePairs& pairs) const;
   /// Every track predicted to @p stamp (and those grown vague dropped).
   void predictTracks(double stamp, ImagePairs& pairs);
@@ -297,8 +302,9 @@ class TargetTracker {
   /// After an image: a track that took no detection and one that did, inside each other's
   /// gate, are one target; the older keeps its id and takes the newer's state.
   void mergeDuplicates(ImagePairs& pairs);
-  /// Whether a predicted covariance's averaged position 1σ passed max_sigma_m.
-  bool vague(const Eigen::Matrix4d& P) const;
+  /// Whether a position covariance's largest 1σ passed max_sigma_m.
+  bool vague(const Eigen::Matrix2d& position) const;
+  bool vague(const Eigen::Matrix4d& P) const { return vague(Eigen::Matrix2d(P.topLeftCorner<2, 2>())); }
   /// What the caller gets back for a detection that fed @p track (key @p key).
   FedTrack fedOf(TrackUpdate update, std::int64_t key, const Track& track, bool was_confirmed) const;
 

@@ -93,6 +93,34 @@ TEST(Association, TwoTargetsCrossing20mApartKeepTheirTracks) {
   EXPECT_EQ(run.tracker.latest().size(), 2u);
 }
 
+TEST(Association, ATargetComingIntoViewBesideTrackedOnesGetsItsOwnTrack) {
+  // A scanning pod before calibration: the installation's σ (declared correlated, 50 m on
+  // the sea) dwarfs the targets' spacing, while the real error is a steady offset and
+  // 1 m of each detection's own. Two targets are tracked when a third comes into view
+  // 64 m from each: inside the whole covariance's gate of both, yet no common error can
+  // make it either of them. It must be a target of its own, not their outliers.
+  Scene run(positionConfig());
+  std::normal_distribution<double> own(0.0, 1.0), jitter(0.0, 2.0);
+  const Eigen::Vector2d offset(30.0, -20.0);
+  const std::vector<Eigen::Vector2d> targets{{0, 0}, {100, 0}, {50, 40}};
+  for (int k = 0; k < 30 * 30; ++k) {
+    const double t = k / kImageHz;
+    const Eigen::Vector2d shift = offset + Eigen::Vector2d(jitter(run.rng), jitter(run.rng));
+    std::vector<std::pair<int, TrackMeasurement>> dets;
+    for (int o = 0; o < (t < 10.0 ? 2 : 3); ++o) {
+      const Eigen::Vector2d p = targets[o] + shift + Eigen::Vector2d(own(run.rng), own(run.rng));
+      dets.push_back({o, at(t, p, 1.0, 50.0, 0)});
+    }
+    run.image(t, dets);
+    if (t < 10.5) continue;
+    ASSERT_EQ(run.tracker.latest().size(), 3u) << "at " << t << " s";  // confirmed within 0.5 s of coming into view
+  }
+  for (int o = 0; o < 3; ++o) EXPECT_EQ(run.tracks_of_object[o].size(), 1u) << "object " << o;
+  EXPECT_EQ(run.tracks_of_object[2].count(*run.tracks_of_object[0].begin()), 0u);
+  EXPECT_EQ(run.tracks_of_object[2].count(*run.tracks_of_object[1].begin()), 0u);
+  EXPECT_LE(run.tracker.associationCounts().outliers, 5u);
+}
+
 TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
   // drifting_search's picture: five targets 50–100 m apart, 10 % of detections missed,
   // one false alarm every second image anywhere in the image.
@@ -131,6 +159,40 @@ TEST(Association, PureClutterIsNeverConfirmed) {
   }
   EXPECT_EQ(confirmed, 0u);
   EXPECT_GE(run.tracker.unconfirmedTracks(), 19000u);  // (almost) every false alarm began a tentative track
+}
+
+TEST(Association, ALoneFalseAlarmBesideATentativeTrackIsNoEvidence) {
+  // The pod looking away from its targets before calibration: one false alarm an image,
+  // each declared with a common error of σ 40 m (its whole-covariance gate spans the
+  // image). Alone in its image, a false alarm paired with a tentative track measures the
+  // image's displacement only by itself: fitted to itself it would look like a target.
+  TrackingConfig c = positionConfig();
+  c.clutter_per_image = 1.0;
+  Scene run(c);
+  std::uniform_real_distribution<double> across(-140.0, 140.0);
+  std::uint64_t confirmed = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = k / kImageHz;
+    run.image(t, {{-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 3.0, 40.0, 0)}});
+    confirmed += run.tracker.latest().size();
+  }
+  EXPECT_EQ(confirmed, 0u);
+}
+
+TEST(Association, ADetectionTooVagueToPlaceIsNotTracked) {
+  // A target tracked 1 km from the platform; then, near the horizon, a detection 50 km
+  // out with a σ of 20 km: inside the track's gate on paper, nowhere near it in fact.
+  TargetTracker tracker(positionConfig());
+  for (int k = 0; k < 30; ++k) tracker.addImage({at(k / kImageHz, {0.0, 1000.0}, 1.0, 0.0, 0)});
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  const TrackState before = tracker.latest().front();
+  TrackMeasurement far = at(1.0, {0.0, 50000.0}, 20000.0, 0.0, 0);
+  const std::vector<FedTrack> fed = tracker.addImage({far});
+  EXPECT_EQ(fed[0].update, TrackUpdate::Vague);
+  EXPECT_EQ(tracker.associationCounts().vague_detections, 1u);
+  EXPECT_EQ(tracker.associationCounts().seeded, 1u);  // (only the first detection began a track)
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  EXPECT_EQ(tracker.latest().front().detections, before.detections);
 }
 
 /// A target seen for 60 s, hidden for 60 s, then seen again at @p back (plane metres).
