@@ -9,8 +9,9 @@
 # Then association by position: the same flight with a detector whose ids are the
 # targets' or new in every image, 0, 0.5 or 2 false alarms per image and 10 % of
 # detections missed, ASSOCIATION_RUNS flights each, scored against the truth of each
-# detection (bench/association_score.py); and flights of pure clutter (no target
-# detected, 2 false alarms per image).
+# detection (bench/association_score.py); the calibration flight before calibration
+# (a scanning pod, the installation's σ tens of metres on the sea), a fifth as many
+# flights; and flights of pure clutter (no target detected, 2 false alarms per image).
 # Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR] [ASSOCIATION_RUNS]   (20, build, 50)
 set -euo pipefail
 # The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
@@ -55,30 +56,47 @@ echo "== $runs drifting searches, correlated errors in the track covariance (the
 echo "== the same, INS errors declared white (tracking.correlated_ins: false)"
 /usr/bin/python3 "$here/bench/tracking_accuracy.py" "${white[@]}"
 
+# One row of the association table: FLIGHTS flights of SCENARIO (seeds 2001 …, no
+# detection dropped by the scenario itself) with the detector IDS and CLUTTER false alarms
+# per image, p_detect 0.9, each sed expression after them applied to the scenario too.
+association_row() {  # association_row LABEL SCENARIO IDS CLUTTER FLIGHTS [-e SED]...
+  local label=$1 scenario=$2 ids=$3 clutter=$4 flights=$5 pairs=() run n f
+  shift 5
+  printf 'tracking: {clutter_per_image: %s}\n' "$clutter" >"$work/clutter.yaml"
+  for run in $(seq 1 "$flights"); do
+    n=a_$run
+    sed -e "s/^seed: [0-9]*/seed: $((2000 + run))/" -e "s/detection: 0.05}/detection: 0.0}/" "$@" "$scenario" >"$work/$n.yaml"
+    printf 'detector: {ids: %s, clutter_per_image: %s, p_detect: 0.9}\n' "$ids" "$clutter" >>"$work/$n.yaml"
+    "$build/bin/seageo" simulate --scenario "$work/$n.yaml" --out "$work/$n.f" 2>/dev/null
+    f=$work/$n.f
+    "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/clutter.yaml" --ins "$f/ins.csv" \
+      --pod "$f/pod.csv" --detections "$f/detections.csv" --truth "$f/truth.csv" \
+      --truth-detections "$f/truth_detections.csv" --out "$work/$n.p" --no-plots --quiet
+    pairs+=("$f:$work/$n.p")
+  done
+  /usr/bin/python3 "$here/bench/association_score.py" "$label" "${pairs[@]}"
+  rm -rf "$work"/a_*
+}
 echo "== association by position: drifting_search, 10 % of detections missed, $association_runs flights per row"
 echo "(GOSPA c = 50 m, p = 2, alpha = 2 per row time, then averaged; parts in m^2; switches per target per 5 min)"
-echo "| detector ids, false alarms per image | flights | GOSPA mean m | localisation / missed / false m² | id switches per target | confirmed clutter tracks | false-track s | targets never tracked | time to a track, max s | track p95 ≥ 10 s m | images with a detection plausible for two tracks % | detections a soft assignment would weigh ≥ 1 % elsewhere % |"
+header="| detector ids, false alarms per image | flights | GOSPA mean m | localisation / missed / false m² | id switches per target | confirmed clutter tracks | false-track s | targets never tracked | time to a track, max s | track p95 ≥ 10 s m | images with a detection plausible for two tracks % | detections a soft assignment would weigh ≥ 1 % elsewhere % |"
+echo "$header"
 echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
 for ids in persistent per_image; do
   for clutter in 0 0.5 2; do
-    pairs=()
-    printf 'tracking: {clutter_per_image: %s}\n' "$clutter" >"$work/clutter.yaml"
-    for run in $(seq 1 "$association_runs"); do
-      n=a_${ids}_${clutter}_$run
-      sed -e "s/^seed: 14/seed: $((2000 + run))/" -e "s/detection: 0.05}/detection: 0.0}/" \
-        "$here/config/scenarios/drifting_search.yaml" >"$work/$n.yaml"
-      printf 'detector: {ids: %s, clutter_per_image: %s, p_detect: 0.9}\n' "$ids" "$clutter" >>"$work/$n.yaml"
-      "$build/bin/seageo" simulate --scenario "$work/$n.yaml" --out "$work/$n.f" 2>/dev/null
-      f=$work/$n.f
-      "$build/bin/seageo" process --config "$f/config.yaml" --config "$work/clutter.yaml" --ins "$f/ins.csv" \
-        --pod "$f/pod.csv" --detections "$f/detections.csv" --truth "$f/truth.csv" \
-        --truth-detections "$f/truth_detections.csv" --out "$work/$n.p" --no-plots --quiet
-      pairs+=("$f:$work/$n.p")
-    done
-    /usr/bin/python3 "$here/bench/association_score.py" "$ids, $clutter" "${pairs[@]}"
-    rm -rf "$work"/a_"${ids}"_"${clutter}"_*
+    association_row "$ids, $clutter" "$here/config/scenarios/drifting_search.yaml" "$ids" "$clutter" "$association_runs"
   done
 done
+# Before calibration: calibration_orbit's pod scanning ±15° across targets that cross,
+# its installation right but its σ 0.3° (tens of metres on the sea, correlated), its
+# latencies unknown. The truth set is the targets in view: a confirmed track coasting on
+# a target the scan has left counts as false there.
+calibration_runs=$(((association_runs + 4) / 5))
+echo "== association by position before calibration: calibration_orbit with its installation right, $calibration_runs flights"
+echo "$header"
+echo "|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|"
+association_row "per_image, 0.5" "$here/config/scenarios/calibration_orbit.yaml" per_image 0.5 "$calibration_runs" \
+  -e 's/^install_misalignment_deg: .*/install_misalignment_deg: [0, 0, 0]/'
 echo "== pure clutter: no target detected, 2 false alarms per image, 5 flights of 10,000 images"
 printf 'tracking: {clutter_per_image: 2}\n' >"$work/clutter.yaml"
 confirmed=0 tentative=0
