@@ -198,7 +198,7 @@ void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, s
   std::vector<std::size_t>& order = p.order;
   order.clear();
   for (std::size_t i = 0; i < n; ++i) {
-    if (!vague(image[i].covariance)) order.push_back(i);  // (a vague one is not tracked: associate())
+    if (!vague(independentCovariance(image[i]))) order.push_back(i);  // (a vague one is not tracked: associate())
   }
   std::sort(order.begin(), order.end(), [&image](std::size_t a, std::size_t b) {
     const GeodeticPoint &pa = image[a].position, &pb = image[b].position;
@@ -444,7 +444,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
     for (std::size_t i = n; i < image.size(); ++i) fed[i].update = TrackUpdate::Capped;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!vague(image[i].covariance)) continue;
+    if (!vague(independentCovariance(image[i]))) continue;
     fed[i].update = TrackUpdate::Vague;
     ++counts_.vague_detections;
   }

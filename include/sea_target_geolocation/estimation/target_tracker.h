@@ -145,8 +145,9 @@ struct AssociationCounts {
   std::uint64_t capped_images = 0;
   std::uint64_t no_id = 0;           ///< `detector_id`: detections without an id (not tracked)
   std::uint64_t vague_dropped = 0;   ///< confirmed tracks dropped when their σ passed max_sigma_m
-  /// Detections whose own σ passed max_sigma_m (not tracked): near the horizon, where a
-  /// pixel spans kilometres, a Gaussian no longer describes where the detection is.
+  /// Detections whose own σ (not common to their image) passed max_sigma_m, not tracked:
+  /// near the horizon, where a pixel spans kilometres, a Gaussian no longer describes
+  /// where the detection is.
   std::uint64_t vague_detections = 0;
   /// Images with a detection inside the gates of several tracks once the displacement
   /// common to the image is taken out (where a soft assignment, JPDA, would differ).
