@@ -94,6 +94,8 @@ struct TargetTracker::ImagePairs {
   Eigen::MatrixXd d2;                ///< the pairs' Mahalanobis distances², common errors included
   Eigen::VectorXd unassigned;
   std::vector<std::size_t> order;    ///< the detections in our order (their input indices)
+  std::vector<std::size_t> vague;    ///< the input indices of those too vague to track
+  std::vector<Eigen::Matrix2d> own;  ///< by input index: the noise not common to the image
   /// East/north on one plane for the whole image (the first track's) and the trace of the
   /// covariance each brings to a pair's gate: far pairs are known far without their plane.
   std::vector<Eigen::Vector2d> det_at, track_at;
@@ -197,8 +199,11 @@ void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, s
   // tracks and their ids do not depend on the order an image lists its detections in.
   std::vector<std::size_t>& order = p.order;
   order.clear();
+  p.vague.clear();
+  p.own.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
-    if (!vague(independentCovariance(image[i]))) order.push_back(i);  // (a vague one is not tracked: associate())
+    p.own[i] = independentCovariance(image[i]);
+    (vague(p.own[i]) ? p.vague : order).push_back(i);  // (a vague one is not tracked: associate())
   }
   std::sort(order.begin(), order.end(), [&image](std::size_t a, std::size_t b) {
     const GeodeticPoint &pa = image[a].position, &pb = image[b].position;
@@ -210,7 +215,7 @@ void TargetTracker::takeDetections(const std::vector<TrackMeasurement>& image, s
     p.dets[i].m = &m;
     p.dets[i].input = order[i];
     p.dets[i].ecef = ecefFromGeodeticQuick(m.position.lat_deg, m.position.lon_deg, m.position.height_m);
-    p.dets[i].R = independentCovariance(m);
+    p.dets[i].R = p.own[order[i]];
   }
 }
 
@@ -443,15 +448,12 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
     counts_.capped += image.size() - n;
     for (std::size_t i = n; i < image.size(); ++i) fed[i].update = TrackUpdate::Capped;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!vague(independentCovariance(image[i]))) continue;
-    fed[i].update = TrackUpdate::Vague;
-    ++counts_.vague_detections;
-  }
   // (one set of buffers per thread, kept from image to image: no allocation per image)
   static thread_local ImagePairs scratch;
   ImagePairs& pairs = scratch;
   pairsOf(image, n, stamp, pairs);
+  for (std::size_t i : pairs.vague) fed[i].update = TrackUpdate::Vague;
+  counts_.vague_detections += pairs.vague.size();
   const std::vector<int> first = mutualNearest(pairs);
   secondCosts(pairs, first);
   counts_.ambiguous_images += pairs.ambiguous;
