@@ -2,7 +2,6 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <tuple>
 
 #include "sea_target_geolocation/estimation/assignment.h"
@@ -131,9 +130,9 @@ struct TargetTracker::ImagePairs {
   }
   /// The image's common displacement for the pair (i, j) and its covariance. A lone pair
   /// would explain itself away (a false alarm beside a tentative track would fit it
-  /// exactly, and count as evidence of a target): it is judged on its whole covariance,
-  /// the displacement at its prior. With no pair to measure it, as the gate has it (the
-  /// whole covariance, measured_by 0).
+  /// exactly, and count as evidence of a target): its detection is judged on its whole
+  /// covariance, the displacement at its prior. (With no pair at all no pair is in the
+  /// gate, and nearConfirmed() judges on the whole covariance.)
   std::pair<Eigen::Vector2d, Eigen::Matrix2d> commonShift(std::size_t i, std::size_t j) const {
     if (measured_by != 1 || lone != i) return {shift, shift_cov};
     Eigen::Matrix2d prior = dets[i].m->correlated_covariance + tracks[j]->correlated;

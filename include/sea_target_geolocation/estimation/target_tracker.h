@@ -117,7 +117,8 @@ class TimeOrderWindow {
 
 /// What the tracker did with one measurement. Capped: beyond
 /// tracking.max_detections_per_image in its image; NoId: `detector_id` association and
-/// the detection has no id (both located, not tracked).
+/// the detection has no id; Vague: `position`, its own σ past tracking.max_sigma_m (all
+/// three located, not tracked).
 enum class TrackUpdate { Started, Updated, Outlier, Restarted, Late, Capped, NoId, Vague };
 
 /// What one detection of an image did (TargetTracker::addImage).
