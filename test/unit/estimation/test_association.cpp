@@ -143,21 +143,30 @@ TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
   for (int o = 0; o < 5; ++o) EXPECT_EQ(run.tracks_of_object[o].size(), 1u) << "object " << o;
 }
 
-TEST(Association, PureClutterIsNeverConfirmed) {
-  // 10,000 images of two false alarms each, uniform over a 0.08 km² image.
-  TrackingConfig c = positionConfig();
-  c.clutter_per_image = 2.0;
-  Scene run(c);
+/// @p images images of @p per_image false alarms each, uniform over a 0.08 km² image, each
+/// with white noise σ @p white_m and a declared common part σ @p common_m; returns the
+/// confirmed tracks summed over the images.
+std::uint64_t confirmedInClutter(Scene& run, int images, int per_image, double white_m, double common_m) {
   std::uniform_real_distribution<double> across(-140.0, 140.0);
   std::uint64_t confirmed = 0;
-  for (int k = 0; k < 10000; ++k) {
+  for (int k = 0; k < images; ++k) {
     const double t = k / kImageHz;
     std::vector<std::pair<int, TrackMeasurement>> dets;
-    for (int j = 0; j < 2; ++j) dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 0.7, 0.0, 0)});
+    for (int j = 0; j < per_image; ++j) {
+      dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), white_m, common_m, 0)});
+    }
     run.image(t, dets);
     confirmed += run.tracker.latest().size();
   }
-  EXPECT_EQ(confirmed, 0u);
+  return confirmed;
+}
+
+TEST(Association, PureClutterIsNeverConfirmed) {
+  // 10,000 images of two false alarms each.
+  TrackingConfig c = positionConfig();
+  c.clutter_per_image = 2.0;
+  Scene run(c);
+  EXPECT_EQ(confirmedInClutter(run, 10000, 2, 0.7, 0.0), 0u);
   EXPECT_GE(run.tracker.unconfirmedTracks(), 19000u);  // (almost) every false alarm began a tentative track
 }
 
@@ -169,14 +178,7 @@ TEST(Association, ALoneFalseAlarmBesideATentativeTrackIsNoEvidence) {
   TrackingConfig c = positionConfig();
   c.clutter_per_image = 1.0;
   Scene run(c);
-  std::uniform_real_distribution<double> across(-140.0, 140.0);
-  std::uint64_t confirmed = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const double t = k / kImageHz;
-    run.image(t, {{-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 3.0, 40.0, 0)}});
-    confirmed += run.tracker.latest().size();
-  }
-  EXPECT_EQ(confirmed, 0u);
+  EXPECT_EQ(confirmedInClutter(run, 3000, 1, 3.0, 40.0), 0u);
 }
 
 TEST(Association, ADetectionTooVagueToPlaceIsNotTracked) {
