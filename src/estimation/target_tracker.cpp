@@ -162,7 +162,7 @@ TrackUpdate TargetTracker::updateTrack(Track& t, const TrackMeasurement& m) {
     return TrackUpdate::Late;
   }
   double e, n, u;
-  t.plane.forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
+  t.plane().forward(m.position.lat_deg, m.position.lon_deg, m.position.height_m, e, n, u);
   const auto [x, P] = predicted(t, m.stamp);
   const Eigen::Matrix2d R = independentCovariance(m);
   const Eigen::Vector2d innovation = Eigen::Vector2d(e, n) - x.head<2>();
@@ -215,7 +215,7 @@ TrackState TargetTracker::stateOf(const Track& t, double stamp) const {
   const auto [x, P] = predicted(t, stamp);
   TrackState s;
   s.stamp = std::max(stamp, t.stamp);
-  t.plane.reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
+  t.plane().reverse(x(0), x(1), t.up_m, s.position.lat_deg, s.position.lon_deg, s.position.height_m);
   s.vel_east_mps = x(2);
   s.vel_north_mps = x(3);
   s.position_covariance = P.topLeftCorner<2, 2>() + t.correlated;

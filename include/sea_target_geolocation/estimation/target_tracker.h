@@ -232,8 +232,7 @@ class TargetTracker {
   /// One target's filter: state (east, north, v_east, v_north) on the tangent plane at
   /// its first detection.
   struct Track {
-    /// A track whose plane is at @p at (the plane made once: GeographicLib's is not cheap).
-    explicit Track(const GeodeticPoint& at) : origin(at), plane(at) {}
+    explicit Track(const GeodeticPoint& at) : origin(at) {}
     std::int64_t id = 0;           ///< its id once confirmed (`detector_id`: from the start)
     bool ours = false;             ///< `position`: its id is ours, given at confirmation
     /// `position`: the log-likelihood ratio, target against clutter, of its detections
@@ -241,7 +240,12 @@ class TargetTracker {
     double score = 0.0;
     std::int64_t detector_id = kNoDetectorId;
     GeodeticPoint origin;
-    TangentPlane plane;  ///< the tangent plane at origin
+    /// The tangent plane at origin, made when first used and kept (GeographicLib's is not
+    /// cheap to make, and most tentative tracks of a cluttered image never need it).
+    const TangentPlane& plane() const {
+      if (!plane_) plane_.emplace(origin);
+      return *plane_;
+    }
     Eigen::Vector4d x = Eigen::Vector4d::Zero();
     Eigen::Matrix4d P = Eigen::Matrix4d::Zero();
     double stamp = 0.0;        ///< time of x
@@ -256,6 +260,9 @@ class TargetTracker {
     std::vector<std::uint64_t> hits;  ///< images of its latest confirm_hits detections, oldest first
     Eigen::Vector3d origin_ecef = Eigen::Vector3d::Zero();        ///< `position`: the plane in ECEF
     Eigen::Matrix3d enu_from_ecef = Eigen::Matrix3d::Identity();
+
+   private:
+    mutable std::optional<TangentPlane> plane_;
   };
   /// The detections of one image against the tracks, in `position` association.
   struct ImagePairs;
