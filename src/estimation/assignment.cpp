@@ -17,7 +17,7 @@ constexpr long long kForbidden = 1'000'000'000'000'000LL;
 
 /// Detections (0..n-1) and tracks (n..n+m-1) joined by the finite pairs: the clusters,
 /// each solvable alone.
-std::vector<int> clusters(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
+std::vector<int> clusters(const Eigen::Ref<const Eigen::MatrixXd>& cost, const CandidatePairs& pairs) {
   const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
   std::vector<int> parent(static_cast<std::size_t>(n + m));
   std::iota(parent.begin(), parent.end(), 0);
@@ -25,10 +25,8 @@ std::vector<int> clusters(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
     while (parent[a] != a) a = parent[a] = parent[parent[a]];
     return a;
   };
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < m; ++j) {
-      if (std::isfinite(cost(i, j))) parent[root(i)] = root(n + j);
-    }
+  for (const auto& [i, j] : pairs) {
+    if (std::isfinite(cost(i, j))) parent[root(static_cast<int>(i))] = root(n + static_cast<int>(j));
   }
   for (int a = 0; a < n + m; ++a) parent[a] = root(a);
   return parent;
@@ -36,18 +34,18 @@ std::vector<int> clusters(const Eigen::Ref<const Eigen::MatrixXd>& cost) {
 
 /// When no detection is in reach of two tracks and no track of two detections (the usual
 /// image), each pair is its own cluster: decided directly into @p to. False otherwise.
-bool decidedPairwise(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, std::vector<int>& to) {
-  const Eigen::Index n = cost.rows(), m = cost.cols();
-  std::vector<int> reach_of_track(static_cast<std::size_t>(m), -1);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    int reach = -1;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      if (!std::isfinite(cost(i, j))) continue;
-      if (reach >= 0 || reach_of_track[j] >= 0) return false;
-      reach = static_cast<int>(j);
-      reach_of_track[j] = static_cast<int>(i);
-    }
-    to[i] = reach >= 0 && cost(i, reach) < unassigned(i) ? reach : kUnassigned;
+bool decidedPairwise(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned,
+                     const CandidatePairs& pairs, std::vector<int>& to) {
+  std::vector<int> reach(static_cast<std::size_t>(cost.rows()), -1), reach_of_track(static_cast<std::size_t>(cost.cols()), -1);
+  for (const auto& [i, j] : pairs) {
+    if (!std::isfinite(cost(i, j))) continue;
+    if (reach[i] >= 0 || reach_of_track[j] >= 0) return false;
+    reach[i] = static_cast<int>(j);
+    reach_of_track[j] = static_cast<int>(i);
+  }
+  for (std::size_t i = 0; i < reach.size(); ++i) {
+    const int j = reach[i];
+    to[i] = j >= 0 && cost(static_cast<Eigen::Index>(i), j) < unassigned(static_cast<Eigen::Index>(i)) ? j : kUnassigned;
   }
   return true;
 }
@@ -86,12 +84,23 @@ void solveCluster(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Re
 }  // namespace
 
 std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned) {
+  CandidatePairs pairs;
+  for (Eigen::Index i = 0; i < cost.rows(); ++i) {
+    for (Eigen::Index j = 0; j < cost.cols(); ++j) {
+      if (std::isfinite(cost(i, j))) pairs.emplace_back(i, j);
+    }
+  }
+  return assignMinCost(cost, unassigned, pairs);
+}
+
+std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned,
+                               const CandidatePairs& pairs) {
   const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
   std::vector<int> to(static_cast<std::size_t>(n), kUnassigned);
   if (n == 0 || m == 0) return to;
-  if (decidedPairwise(cost, unassigned, to)) return to;
+  if (decidedPairwise(cost, unassigned, pairs, to)) return to;
   to.assign(to.size(), kUnassigned);
-  const std::vector<int> cluster = clusters(cost);
+  const std::vector<int> cluster = clusters(cost, pairs);
   std::vector<char> done(static_cast<std::size_t>(n + m), 0);
   std::vector<int> dets, tracks;
   for (int start = 0; start < n; ++start) {

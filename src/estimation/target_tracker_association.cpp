@@ -101,8 +101,9 @@ struct TargetTracker::ImagePairs {
   std::vector<double> det_trace, track_trace;
   bool ambiguous = false;            ///< a detection in the gate of several tracks
   std::vector<char> fed;             ///< per track: it took a detection of this image
+  std::vector<std::size_t> fed_ones, silent_ones;  ///< mergeDuplicates(): the tracks fed, and silent ones worth a look
   std::uint64_t close_calls = 0;     ///< detections whose second hypothesis weighs ≥ 1 % of the first
-  std::vector<std::pair<std::size_t, std::size_t>> finite;  ///< the pairs in the gate, detection-major
+  CandidatePairs finite;  ///< the pairs in the gate, detection-major (the rest stay +∞)
   /// The image's common displacement as the first assignment's pairs measure it, and its
   /// covariance (secondCosts()); `lone`: the detection of the only such pair, if one.
   Eigen::Vector2d shift = Eigen::Vector2d::Zero();
@@ -457,7 +458,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   secondCosts(pairs, first);
   counts_.ambiguous_images += pairs.ambiguous;
   counts_.close_calls += pairs.close_calls;
-  applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving()), fed);
+  applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving(), pairs.finite), fed);
   mergeDuplicates(pairs);
 }
 
@@ -494,14 +495,28 @@ void TargetTracker::mergeDuplicates(ImagePairs& p) {
     if (p.fed[j]) p.track_at[j] = plane * whereIs(j);
     p.track_trace[j] = (p.fed[j] ? p.tracks[j]->P : p.predicted[j].second).topLeftCorner<2, 2>().trace();
   }
+  // (the quick look on the common plane first, as in pairsOf)
+  const auto mayBeOne = [&](std::size_t a, std::size_t b) {
+    return !((p.track_at[a] - p.track_at[b]).squaredNorm() > kFarMargin * gate_ * (p.track_trace[a] + p.track_trace[b]) + 1.0);
+  };
+  // The first merge is of a fed and a silent track close as the image left them: with no
+  // such pair there is none at all (the usual image), known from fed × silent pairs alone.
+  std::vector<std::size_t>& fed_ones = p.fed_ones;
+  std::vector<std::size_t>& silent_ones = p.silent_ones;
+  fed_ones.clear();
+  silent_ones.clear();
+  for (std::size_t j = 0; j < p.tracks.size(); ++j) {
+    if (p.fed[j]) fed_ones.push_back(j);
+    else if (worth(j)) silent_ones.push_back(j);
+  }
+  const bool any_close = std::any_of(fed_ones.begin(), fed_ones.end(), [&](std::size_t a) {
+    return std::any_of(silent_ones.begin(), silent_ones.end(), [&](std::size_t b) { return mayBeOne(a, b); });
+  });
+  if (!any_close) return;
   std::vector<std::int64_t> gone;
   for (std::size_t a = 0; a < p.tracks.size(); ++a) {
     for (std::size_t b = a + 1; b < p.tracks.size(); ++b) {
-      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b] || !worth(p.fed[a] ? b : a)) continue;
-      // (a quick look on the common plane first, as in pairsOf)
-      if ((p.track_at[a] - p.track_at[b]).squaredNorm() > kFarMargin * gate_ * (p.track_trace[a] + p.track_trace[b]) + 1.0) {
-        continue;
-      }
+      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b] || !worth(p.fed[a] ? b : a) || !mayBeOne(a, b)) continue;
       // (keys increase with age: a is the older)
       const Eigen::Matrix2d Pa = (p.fed[a] ? p.tracks[a]->P : p.predicted[a].second).topLeftCorner<2, 2>();
       const Eigen::Matrix2d Pb = (p.fed[b] ? p.tracks[b]->P : p.predicted[b].second).topLeftCorner<2, 2>();

@@ -8,6 +8,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace sea_target_geolocation {
@@ -24,6 +26,17 @@ constexpr int kUnassigned = -1;
  * 1e-9 of the largest finite one); 1 × 1 and pairs without rivals are decided directly.
  */
 std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned);
+
+/// (detection, track) index pairs.
+using CandidatePairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
+/**
+ * @brief assignMinCost() when the caller knows where the finite costs can be: every pair
+ * of @p cost not in @p pairs must be +infinity (pairs listed may be +infinity too, each
+ * listed once, all inside @p cost). The same answer, without a look at every pair.
+ */
+std::vector<int> assignMinCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned,
+                               const CandidatePairs& pairs);
 
 /// The total cost of an assignment as assignMinCost() counts it (for tests and benches).
 double assignmentCost(const Eigen::Ref<const Eigen::MatrixXd>& cost, const Eigen::Ref<const Eigen::VectorXd>& unassigned, const std::vector<int>& to);

@@ -1,6 +1,7 @@
 // The optimal assignment against brute force, and the cases it must decide directly.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -58,6 +59,34 @@ TEST(Assignment, IsOptimalOnRandomSmallProblems) {
     // The costs are rounded to 1e-12 of the largest before solving: 1e-9 covers that.
     EXPECT_NEAR(assignmentCost(cost, unassigned, to), bruteForce(cost, unassigned, 0, taken), 1e-9)
         << "trial " << trial << " (" << n << " x " << m << ")";
+  }
+}
+
+TEST(Assignment, GivenTheCandidatePairsGivesTheSameAnswer) {
+  // The tracker lists the pairs in its gate (some of them made +∞ later): every finite pair
+  // listed, with infinite ones among them, in any order, must give the answer of the
+  // whole matrix, which is the optimum.
+  std::mt19937_64 rng(12);
+  std::uniform_int_distribution<int> size(0, 6);
+  std::uniform_real_distribution<double> value(-5.0, 20.0), u(0.0, 1.0);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const int n = size(rng), m = size(rng);
+    Eigen::MatrixXd cost(n, m);
+    Eigen::VectorXd unassigned(n);
+    const double sparse = u(rng);
+    CandidatePairs pairs;
+    for (int i = 0; i < n; ++i) {
+      unassigned(i) = value(rng);
+      for (int j = 0; j < m; ++j) {
+        cost(i, j) = u(rng) < sparse ? kInf : value(rng);
+        if (std::isfinite(cost(i, j)) || u(rng) < 0.3) pairs.emplace_back(i, j);
+      }
+    }
+    std::shuffle(pairs.begin(), pairs.end(), rng);
+    const std::vector<int> to = assignMinCost(cost, unassigned, pairs);
+    EXPECT_EQ(to, assignMinCost(cost, unassigned)) << "trial " << trial;
+    std::vector<bool> taken(static_cast<std::size_t>(m), false);
+    EXPECT_NEAR(assignmentCost(cost, unassigned, to), bruteForce(cost, unassigned, 0, taken), 1e-9) << "trial " << trial;
   }
 }
 
