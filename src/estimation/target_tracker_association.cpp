@@ -166,14 +166,14 @@ std::vector<FedTrack> TargetTracker::addImage(const std::vector<TrackMeasurement
   return fed;
 }
 
-FedTrack TargetTracker::fedOf(TrackUpdate update, std::int64_t key, const Track& t, bool was_confirmed) const {
-  FedTrack f;
+void TargetTracker::setFed(FedTrack& f, TrackUpdate update, std::int64_t key, const Track& t, bool was_confirmed) const {
   f.update = update;
   f.track = t.confirmed ? t.id : key;
   f.confirmed = t.confirmed;
   f.was_confirmed = was_confirmed;
+  f.row.reset();
   if (t.confirmed && config_.output_interval_s <= 0.0) f.row = stateOf(t, t.stamp);
-  return f;
+  f.whitened_innovation.reset();
 }
 
 std::int64_t TargetTracker::seed(const TrackMeasurement& m) {
@@ -227,15 +227,15 @@ void TargetTracker::predictTracks(double stamp, ImagePairs& p) {
   const double q = config_.velocity_walk_mps_per_sqrt_s * config_.velocity_walk_mps_per_sqrt_s;
   for (auto it = tracks_.begin(); it != tracks_.end();) {
     const Track& t = it->second;
-    auto prediction = predictConstantVelocity(t.x, t.P, std::max(0.0, stamp - t.stamp), q);
-    if (vague(prediction.second)) {
+    p.predicted.push_back(predictConstantVelocity(t.x, t.P, std::max(0.0, stamp - t.stamp), q));
+    if (vague(p.predicted.back().second)) {
+      p.predicted.pop_back();
       counts_.vague_dropped += it->second.confirmed;
       it = drop(it);
       continue;
     }
     p.tracks.push_back(&it->second);
     p.keys.push_back(it->first);
-    p.predicted.push_back(std::move(prediction));
     ++it;
   }
 }
@@ -253,10 +253,16 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
   p.reserve(n, m);
   commonPlane(p);
   const double miss_gain = missGain();
+  double previous_area = 0.0, leave_cost = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const TrackMeasurement& d = *p.dets[i].m;
     const double area = d.image_area_m2 > 0.0 ? d.image_area_m2 : kUnknownImageArea_m2;
-    p.unassigned(i) = -2.0 * std::log((config_.clutter_per_image + kNewTargetsPerImage) / area);
+    // (the detections of an image share their area: one logarithm, not one each)
+    if (i == 0 || !(area == previous_area)) {
+      previous_area = area;
+      leave_cost = -2.0 * std::log((config_.clutter_per_image + kNewTargetsPerImage) / area);
+    }
+    p.unassigned(i) = leave_cost;
     for (std::size_t j = 0; j < m; ++j) {
       const Track& t = *p.tracks[j];
       // Far apart on the common plane (its rotation from the track's is below a milliradian
@@ -408,7 +414,7 @@ void TargetTracker::applyAssignment(ImagePairs& p, const std::vector<int>& to, s
         continue;
       }
       const std::int64_t key = seed(d);
-      fed[p.dets[i].input] = fedOf(TrackUpdate::Started, key, tracks_.at(key), false);
+      setFed(fed[p.dets[i].input], TrackUpdate::Started, key, tracks_.at(key), false);
       ++counts_.seeded;
       continue;
     }
@@ -423,7 +429,7 @@ void TargetTracker::applyAssignment(ImagePairs& p, const std::vector<int>& to, s
     }
     applyUpdate(t, p.predicted[j].first, p.predicted[j].second, p.innovation(i, j), p.dets[i].R, d, p.at(i, j).z());
     hit(t, p.keys[j]);
-    fed[p.dets[i].input] = fedOf(TrackUpdate::Updated, p.keys[j], t, was_confirmed);
+    setFed(fed[p.dets[i].input], TrackUpdate::Updated, p.keys[j], t, was_confirmed);
     fed[p.dets[i].input].whitened_innovation = t.whitened;
     ++counts_.assigned;
   }

@@ -314,8 +314,8 @@ class TargetTracker {
   /// Whether a position covariance's largest 1σ passed max_sigma_m.
   bool vague(const Eigen::Matrix2d& position) const;
   bool vague(const Eigen::Matrix4d& P) const { return vague(Eigen::Matrix2d(P.topLeftCorner<2, 2>())); }
-  /// What the caller gets back for a detection that fed @p track (key @p key).
-  FedTrack fedOf(TrackUpdate update, std::int64_t key, const Track& track, bool was_confirmed) const;
+  /// What the caller gets back for a detection that fed @p track (key @p key), into @p f.
+  void setFed(FedTrack& f, TrackUpdate update, std::int64_t key, const Track& track, bool was_confirmed) const;
 
   TrackingConfig config_;
   double gate_;  ///< χ²₂ quantile of gate_probability
