@@ -134,6 +134,19 @@ struct TargetTracker::ImagePairs {
   /// exactly, and count as evidence of a target): its detection is judged on its whole
   /// covariance, the displacement at its prior. (With no pair at all no pair is in the
   /// gate, and nearConfirmed() judges on the whole covariance.)
+  /// A silent track worth a look for a merge: confirmed, or tentative with more than one
+  /// detection (a false alarm's track of one detection ends by itself).
+  bool worthALook(std::size_t j) const { return tracks[j]->confirmed || tracks[j]->detections > 1; }
+  /// Track j where it is now (ECEF): as fed in this image, or as predicted (silent).
+  Eigen::Vector3d whereIs(std::size_t j) const {
+    const Track& t = *tracks[j];
+    const Eigen::Vector4d& x = fed[j] ? t.x : predicted[j].first;
+    return t.origin_ecef + t.enu_from_ecef.transpose() * Eigen::Vector3d(x(0), x(1), t.up_m);
+  }
+  /// Tracks a and b not known apart by the quick look on the common plane (as in pairsOf).
+  bool closeOnPlane(std::size_t a, std::size_t b, double gate) const {
+    return !((track_at[a] - track_at[b]).squaredNorm() > kFarMargin * gate * (track_trace[a] + track_trace[b]) + 1.0);
+  }
   std::pair<Eigen::Vector2d, Eigen::Matrix2d> commonShift(std::size_t i, std::size_t j) const {
     if (measured_by != 1 || lone != i) return {shift, shift_cov};
     Eigen::Matrix2d prior = dets[i].m->correlated_covariance + tracks[j]->correlated;
@@ -478,56 +491,42 @@ void TargetTracker::takeState(Track& keep, const Track& fed, const Eigen::Vector
   keep.detector_id = fed.detector_id;
 }
 
-void TargetTracker::mergeDuplicates(ImagePairs& p) {
-  // A silent track worth a look: confirmed, or tentative with more than one detection (a
-  // false alarm's track of one detection ends by itself).
-  const auto worth = [&p](std::size_t j) { return p.tracks[j]->confirmed || p.tracks[j]->detections > 1; };
-  bool any_silent = false, any_fed = false;
+bool TargetTracker::mayMerge(ImagePairs& p) const {
+  p.fed_ones.clear();
+  p.silent_ones.clear();
   for (std::size_t j = 0; j < p.tracks.size(); ++j) {
-    any_fed = any_fed || p.fed[j];
-    any_silent = any_silent || (!p.fed[j] && worth(j));
+    if (p.fed[j]) p.fed_ones.push_back(j);
+    else if (p.worthALook(j)) p.silent_ones.push_back(j);
   }
-  if (!any_silent || !any_fed) return;
-  // Each track where it is now (ECEF), as fed in this image or as predicted (silent), and
-  // on the common plane: the silent ones are where commonPlane() put them.
-  const auto whereIs = [&p](std::size_t j) {
-    const Track& t = *p.tracks[j];
-    const Eigen::Vector4d& x = p.fed[j] ? t.x : p.predicted[j].first;
-    return Eigen::Vector3d(t.origin_ecef + t.enu_from_ecef.transpose() * Eigen::Vector3d(x(0), x(1), t.up_m));
-  };
+  if (p.fed_ones.empty() || p.silent_ones.empty()) return false;
+  // Each track on the common plane: the silent ones are where commonPlane() put them.
   const Eigen::Matrix<double, 2, 3> plane = p.tracks.front()->enu_from_ecef.topRows<2>();
   p.track_trace.resize(p.tracks.size());
   for (std::size_t j = 0; j < p.tracks.size(); ++j) {
-    if (p.fed[j]) p.track_at[j] = plane * whereIs(j);
+    if (p.fed[j]) p.track_at[j] = plane * p.whereIs(j);
     p.track_trace[j] = (p.fed[j] ? p.tracks[j]->P : p.predicted[j].second).topLeftCorner<2, 2>().trace();
   }
-  // (the quick look on the common plane first, as in pairsOf)
-  const auto mayBeOne = [&](std::size_t a, std::size_t b) {
-    return !((p.track_at[a] - p.track_at[b]).squaredNorm() > kFarMargin * gate_ * (p.track_trace[a] + p.track_trace[b]) + 1.0);
-  };
   // The first merge is of a fed and a silent track close as the image left them: with no
   // such pair there is none at all (the usual image), known from fed × silent pairs alone.
-  std::vector<std::size_t>& fed_ones = p.fed_ones;
-  std::vector<std::size_t>& silent_ones = p.silent_ones;
-  fed_ones.clear();
-  silent_ones.clear();
-  for (std::size_t j = 0; j < p.tracks.size(); ++j) {
-    if (p.fed[j]) fed_ones.push_back(j);
-    else if (worth(j)) silent_ones.push_back(j);
-  }
-  const bool any_close = std::any_of(fed_ones.begin(), fed_ones.end(), [&](std::size_t a) {
-    return std::any_of(silent_ones.begin(), silent_ones.end(), [&](std::size_t b) { return mayBeOne(a, b); });
+  return std::any_of(p.fed_ones.begin(), p.fed_ones.end(), [&](std::size_t a) {
+    return std::any_of(p.silent_ones.begin(), p.silent_ones.end(), [&](std::size_t b) { return p.closeOnPlane(a, b, gate_); });
   });
-  if (!any_close) return;
+}
+
+void TargetTracker::mergeDuplicates(ImagePairs& p) {
+  if (!mayMerge(p)) return;
   std::vector<std::int64_t> gone;
   for (std::size_t a = 0; a < p.tracks.size(); ++a) {
     for (std::size_t b = a + 1; b < p.tracks.size(); ++b) {
-      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b] || !worth(p.fed[a] ? b : a) || !mayBeOne(a, b)) continue;
+      if (p.fed[a] == p.fed[b] || !p.tracks[a] || !p.tracks[b] || !p.worthALook(p.fed[a] ? b : a) ||
+          !p.closeOnPlane(a, b, gate_)) {
+        continue;
+      }
       // (keys increase with age: a is the older)
       const Eigen::Matrix2d Pa = (p.fed[a] ? p.tracks[a]->P : p.predicted[a].second).topLeftCorner<2, 2>();
       const Eigen::Matrix2d Pb = (p.fed[b] ? p.tracks[b]->P : p.predicted[b].second).topLeftCorner<2, 2>();
       const Eigen::Matrix2d S = Pa + Pb;
-      const Eigen::Vector3d where_a = whereIs(a), where_b = whereIs(b);
+      const Eigen::Vector3d where_a = p.whereIs(a), where_b = p.whereIs(b);
       const Eigen::Vector2d d = (p.tracks[a]->enu_from_ecef * (where_b - where_a)).head<2>();
       double det;
       if (d.squaredNorm() > gate_ * S.trace() || mahalanobis2(S, d, det) > gate_) continue;

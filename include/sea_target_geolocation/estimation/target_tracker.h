@@ -311,6 +311,9 @@ class TargetTracker {
   /// After an image: a track that took no detection and one that did, inside each other's
   /// gate, are one target; the older keeps its id and takes the newer's state.
   void mergeDuplicates(ImagePairs& pairs);
+  /// Whether any fed and silent track of the image are close enough to be looked at for a
+  /// merge (and, if so, every track on the common plane).
+  bool mayMerge(ImagePairs& pairs) const;
   /// Whether a position covariance's largest 1σ passed max_sigma_m.
   bool vague(const Eigen::Matrix2d& position) const;
   bool vague(const Eigen::Matrix4d& P) const { return vague(Eigen::Matrix2d(P.topLeftCorner<2, 2>())); }
