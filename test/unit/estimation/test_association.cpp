@@ -2,7 +2,8 @@
 // one image to the next find their targets' tracks; close targets do not swap, not even
 // when a large error common to each image moves them together; clutter is not confirmed;
 // a target that leaves and comes back keeps its track only inside its coasting ellipse;
-// a detector gone wild is capped; a track that grew useless is dropped.
+// two tracks of one target are merged; a detector gone wild is capped; a track that grew
+// useless is dropped.
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 #include <gtest/gtest.h>
@@ -216,6 +217,32 @@ TEST(Association, ATargetBackAfter60sKeepsItsTrackInsideItsCoastingEllipse) {
   // Where its drift took it: the same track. 300 m away: another target, a new track.
   EXPECT_EQ(leaveAndComeBack(Eigen::Vector2d(0.2, 0.1) * 120.0), (std::set<std::int64_t>{1}));
   EXPECT_EQ(leaveAndComeBack(Eigen::Vector2d(300.0, 0.0)), (std::set<std::int64_t>{1, 2}));
+}
+
+TEST(Association, TwoTracksOfOneTargetAreMergedIntoTheOlder) {
+  // A target tracked for a second, unseen for two, then seen 45 m from where its track
+  // went (beyond twice the gate: a new track begins). As the old one coasts, its ellipse
+  // grows until the new one is inside it: one target, and the older id is kept.
+  TargetTracker tracker(positionConfig());
+  auto feed = [&tracker](double t, const Eigen::Vector2d& en) {
+    tracker.advanceTo(kT0 + t, [](const TrackState&) {});
+    tracker.addImage({at(t, en, 0.5, 0.0, 7)});
+  };
+  for (int k = 0; k < 30; ++k) feed(k / kImageHz, {0.0, 0.0});
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  double two_tracks_until = 0.0;
+  for (double t = 3.0; t < 100.0 && tracker.associationCounts().merged == 0; t += 1.0 / kImageHz) {
+    feed(t, {45.0, 0.0});
+    if (tracker.size() == 2) two_tracks_until = t;
+  }
+  EXPECT_EQ(tracker.associationCounts().merged, 1u);
+  EXPECT_GT(two_tracks_until, 3.5);  // (the new track lived beside the old for a while)
+  ASSERT_EQ(tracker.size(), 1u);
+  ASSERT_EQ(tracker.latest().size(), 1u);
+  EXPECT_EQ(tracker.latest()[0].target_id, 1);
+  // It took the fed one's state: where the target is now (the detections' 0.5 m σ).
+  EXPECT_NEAR((planeOf(tracker.latest()[0].position) - Eigen::Vector2d(45.0, 0.0)).norm(), 0.0, 1.0);
+  EXPECT_EQ(tracker.associationCounts().merged_confirmed, 1u);  // (the newer had been confirmed too)
 }
 
 TEST(Association, KeepsTheLatestDetectorIdBesideOurs) {
