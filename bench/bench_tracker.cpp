@@ -3,14 +3,20 @@
 // second for ten minutes, prepared in memory; association by position and by the
 // detector's ids, each in rounds interleaved with the floor of bench_core (a GeographicLib
 // Geocentric Forward + Reverse per detection), medians compared.
+//
+// `bench_tracker --once position|detector_id|setup` makes the images and runs one pass of
+// one case (or none), no timing: for counting instructions (run_benchmarks.sh), where a
+// case's count less the setup's is what the tracker executed.
 #include <GeographicLib/Geocentric.hpp>
 #include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "sea_target_geolocation/estimation/target_tracker.h"
@@ -84,8 +90,18 @@ double median(std::vector<double> v) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   const auto images = makeImages();
+  if (argc == 3 && std::strcmp(argv[1], "--once") == 0) {
+    const std::string which = argv[2];
+    if (which == "position") tracking(images, Association::Position)();
+    else if (which == "detector_id") tracking(images, Association::DetectorId)();
+    else if (which != "setup") return 2;
+    std::size_t n = 0;
+    for (const auto& image : images) n += image.size();
+    std::printf("%zu detections\n", n);
+    return 0;
+  }
   std::size_t detections = 0;
   for (const auto& image : images) detections += image.size();
   const auto floor = [&images] {

@@ -2,7 +2,8 @@
 # Runs the benchmarks behind the figures of docs/benchmarks.md:
 #  1. bench_core: ns per target for frames of 100, as ratios to Geocentric Forward+Reverse;
 #     bench_tracker: ns per detection of association and track update at 10 targets with
-#     clutter, by position and by the detector's ids, against the same floor;
+#     clutter, by position and by the detector's ids, against the same floor, and the
+#     instructions it executes per detection (callgrind: the same every run);
 #  2. seageo locate --input on 1,000,000 rows end to end (parse, locate, write),
 #     next to `cat` of the same file as the I/O baseline, with peak memory;
 #  3. seageo process on a simulated one-hour flight (30 Hz × 10 targets ≈ 1.08 M
@@ -32,6 +33,18 @@ echo "$core"
 core_ns=$(echo "$core" | awk '/^full result: \+ geodesic/ {print $(NF-1)}')
 echo "== tracker (one thread; association and track update, no output)"
 "$build/bin/bench_tracker"
+# The same cases' instructions (callgrind, one pass each, less the making of the images):
+# the same every run, where the times move with the VM.
+tracker_instructions() {  # tracker_instructions CASE → the count
+  valgrind --tool=callgrind --callgrind-out-file=/dev/null "$build/bin/bench_tracker" --once "$1" 2>&1 >/dev/null |
+    awk '/refs:/ {gsub(",", "", $NF); print $NF}'
+}
+tracker_setup=$(tracker_instructions setup)
+tracker_detections=$("$build/bin/bench_tracker" --once setup | awk '{print $1}')
+for case in position detector_id; do
+  printf 'instructions per detection, association by %-11s %6.0f\n' "$case" \
+    "$(echo "($(tracker_instructions "$case") - $tracker_setup) / $tracker_detections" | bc -l)"
+done
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
