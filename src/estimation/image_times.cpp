@@ -115,6 +115,7 @@ const DetectionRecord* CheckedDetections::next() {
       continue;
     }
     summary_.pixels.add(r->detection.pixel);
+    summary_.stamps.add(r->detection.stamp);
     if (!have_image_ || !(r->detection.stamp == stamp_)) {
       decideWaiting();  // the image before: decided, no other frame on its stamp
       startImage(*r);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <utility>
 
 #include "sea_target_geolocation/core/numbers.h"
 #include "sea_target_geolocation/geometry/rotations.h"
@@ -66,6 +68,54 @@ std::string pixelUnitWarning(const PixelExtent& p, const CameraConfig& camera, c
            " image: a detector working on a binned (half-size) image? (camera.width/height must be its size)";
   }
   return "";
+}
+
+namespace {
+
+// The GPS epoch (1980-01-06) in Unix seconds, and GPS time's lead on UTC since 2017-01-01.
+constexpr double kGpsEpochUnix_s = 315964800.0;
+constexpr double kGpsLeadOnUtc_s = 18.0;
+
+/// What the detections' span, set against the INS's, most likely is (empty: no guess).
+/// A scale is judged on the spans' middles (within 1 %); an offset v when the detections'
+/// span moved back by v lies within the INS's (to a second: a detector starts after the
+/// INS and stops before it).
+std::string clockGuess(const StampExtent& d, double ins_first, double ins_last) {
+  const double d_mid = 0.5 * (d.first + d.last), i_mid = 0.5 * (ins_first + ins_last);
+  if (d_mid > 0.0 && i_mid > 0.0) {
+    const double ratio = d_mid / i_mid;
+    const std::pair<double, const char*> scales[] = {
+        {1e3, "the detections' stamps in milliseconds?"}, {1e6, "the detections' stamps in microseconds?"},
+        {1e9, "the detections' stamps in nanoseconds?"},  {1e-3, "the INS's stamps in milliseconds?"},
+        {1e-6, "the INS's stamps in microseconds?"},      {1e-9, "the INS's stamps in nanoseconds?"}};
+    for (const auto& [scale, guess] : scales) {
+      if (std::abs(ratio / scale - 1.0) < 0.01) return std::string(guess) + " (seconds are expected)";
+    }
+  }
+  const auto shiftedBy = [&](double v) { return d.last - ins_last - 1.0 <= v && v <= d.first - ins_first + 1.0; };
+  const double gps = kGpsEpochUnix_s - kGpsLeadOnUtc_s;
+  if (shiftedBy(-gps)) return "the detections' stamps in GPS seconds since 1980-01-06? (Unix seconds are expected)";
+  if (shiftedBy(gps)) return "the INS's stamps in GPS seconds since 1980-01-06? (Unix seconds are expected)";
+  for (int hours = -14; hours <= 14; ++hours) {
+    if (hours != 0 && shiftedBy(3600.0 * hours)) {
+      return "the detections' stamps " + std::to_string(std::abs(hours)) + " h " + (hours > 0 ? "ahead" : "behind") +
+             ": one stream on local time? (UTC is expected)";
+    }
+  }
+  if (shiftedBy(kGpsLeadOnUtc_s) || shiftedBy(-kGpsLeadOnUtc_s)) return "18 s apart: one stream on GPS time? (UTC is expected)";
+  return "";
+}
+
+}  // namespace
+
+std::string stampUnitWarning(const StampExtent& d, const RecordedStreams& s) {
+  if (d.count < kMinSamples || s.ins.size() < kMinSamples) return "";
+  const double ins_first = s.ins.front().stamp, ins_last = s.ins.back().stamp;
+  if (!std::isfinite(d.first) || !std::isfinite(d.last) || (d.last >= ins_first && d.first <= ins_last)) return "";
+  const std::string guess = clockGuess(d, ins_first, ins_last);
+  return s.detections_source + ": no detection's stamp (" + fixed(d.first, 3) + " .. " + fixed(d.last, 3) +
+         ") falls within " + s.ins_source + "'s (" + fixed(ins_first, 3) + " .. " + fixed(ins_last, 3) +
+         "), so none can be located: " + (guess.empty() ? "the streams are on different clocks" : guess);
 }
 
 }  // namespace sea_target_geolocation

@@ -34,6 +34,7 @@ struct ImageTimesSummary {
   std::uint64_t glitches = 0;          ///< images alone behind the stream's time
   std::uint64_t after_jump = 0;        ///< detections refused after a jump (or in a glitch)
   PixelExtent pixels;                  ///< of every detection that parsed (unit_checks.h)
+  StampExtent stamps;                  ///< of the same
   std::vector<std::string> notes;      ///< the detection source's (DetectionSource::notes)
   bool any() const { return shared_images > 0 || jump || glitches > 0 || !notes.empty(); }
   /// A sentence for the report (empty when nothing was found).

@@ -2,7 +2,8 @@
  * @file unit_checks.h
  * @brief Values that are legal one by one but whose whole-stream pattern fits only a
  * wrong unit (docs/reliability.md, "Units"): pod or INS angles in radians, a position
- * in radians, pixels normalised to [0, 1] or from a binned image. Each is a warning
+ * in radians, pixels normalised to [0, 1] or from a binned image, detection stamps on
+ * another clock or scale than the INS's. Each is a warning
  * naming the stream and the unit suspected, not a refusal: a pod staring within ±π
  * degrees is legal. Values that cannot be physical at all are refused where they are
  * read (config.h's checkPhysical, CameraModel::focalProblem, validation.h).
@@ -38,5 +39,25 @@ struct PixelExtent {
 
 /// The warning a detection stream's pixels deserve for this camera (empty: none).
 std::string pixelUnitWarning(const PixelExtent& pixels, const CameraConfig& camera, const std::string& source);
+
+/// The first and last stamp of a detection stream, for stampUnitWarning().
+struct StampExtent {
+  std::uint64_t count = 0;
+  double first = std::numeric_limits<double>::infinity(), last = -std::numeric_limits<double>::infinity();
+  void add(double stamp) {
+    ++count;
+    first = stamp < first ? stamp : first;
+    last = stamp > last ? stamp : last;
+  }
+};
+
+/**
+ * @brief The warning a detection stream deserves when none of its stamps falls within the
+ * INS's (empty: none, or they overlap): every detection is then NO_POSE, and the
+ * streams' two spans usually say why — stamps in milliseconds, microseconds or
+ * nanoseconds (or the INS's), a whole number of hours apart (local time for UTC), 18 s
+ * (GPS time for UTC), or GPS seconds since 1980-01-06 for Unix time.
+ */
+std::string stampUnitWarning(const StampExtent& detections, const RecordedStreams& streams);
 
 }  // namespace sea_target_geolocation

@@ -70,5 +70,35 @@ TEST(UnitChecks, NormalisedAndBinnedPixelsAreNamed) {
   EXPECT_EQ(pixelUnitWarning(few, camera, "detections.csv"), "") << "too few detections to tell";
 }
 
+/// An INS of two minutes from @p t0 and detections over its middle minute, their stamps
+/// made by @p clock from the true time.
+std::string stampWarning(double t0, double (*clock)(double)) {
+  RecordedStreams s;
+  s.ins_source = "ins.csv";
+  s.detections_source = "detections.csv";
+  for (int i = 0; i <= 6000; ++i) s.ins.push_back({t0 + i * 0.02, {38.86, 121.64, 300.0, 10.0, 2.0, -3.0}});
+  StampExtent d;
+  for (int i = 0; i <= 1800; ++i) d.add(clock(t0 + 30.0 + i / 30.0));
+  return stampUnitWarning(d, s);
+}
+
+bool says(const std::string& warning, const std::string& what) { return warning.find(what) != std::string::npos; }
+
+TEST(UnitChecks, NamesTheClockOfDetectionsThatNeverMeetTheIns) {
+  const double unix_time = 1.6829064e9;
+  EXPECT_EQ(stampWarning(unix_time, [](double t) { return t; }), "") << "the same clock: nothing to say";
+  EXPECT_EQ(stampWarning(unix_time, [](double t) { return t + 0.3; }), "") << "a latency is not a clock";
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t * 1e3; }), "detections' stamps in milliseconds"));
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t * 1e6; }), "detections' stamps in microseconds"));
+  EXPECT_TRUE(says(stampWarning(unix_time * 1e3, [](double t) { return t / 1e3; }), "INS's stamps in milliseconds"));
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t + 8 * 3600.0; }), "8 h ahead: one stream on local time"));
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t - 5 * 3600.0; }), "5 h behind"));
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t - 315964800.0 + 18.0; }), "GPS seconds since 1980"));
+  // Apart by nothing a clock mistake explains: said, with no guess.
+  const std::string odd = stampWarning(unix_time, [](double t) { return t + 1000.0; });
+  EXPECT_TRUE(says(odd, "none can be located: the streams are on different clocks")) << odd;
+  EXPECT_TRUE(says(odd, "detections.csv") && says(odd, "ins.csv")) << "names both streams";
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation
