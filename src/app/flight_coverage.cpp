@@ -21,8 +21,23 @@ void sweepFlightCoverage(const Config& config, const RecordedStreams& streams, c
                                 streams.pod.front().stamp + config.time_matching.pod_offset_s) - gap;
   const double last = std::max(streams.ins.back().stamp + config.time_matching.ins_offset_s,
                                streams.pod.back().stamp + config.time_matching.pod_offset_s) + gap;
+  // A pose needs a sample of each stream within max_gap_s: a time without one is skipped
+  // to where the later of the two next samples comes within reach, so that streams far
+  // apart (one on a wrong clock) or a recording that pauses for hours cost nothing for it.
+  const double ins_offset = config.time_matching.ins_offset_s, pod_offset = config.time_matching.pod_offset_s;
+  std::size_t i = 0, j = 0;
   for (long k = firstCoverageSample(first, config.coverage); coverageSampleTime(k, config.coverage) <= last; ++k) {
     const double t = coverageSampleTime(k, config.coverage);
+    while (i < streams.ins.size() && streams.ins[i].stamp + ins_offset < t - gap) ++i;
+    while (j < streams.pod.size() && streams.pod[j].stamp + pod_offset < t - gap) ++j;
+    if (i == streams.ins.size() || j == streams.pod.size()) break;
+    // (from a gap before that reach, the timeline decides as before)
+    const double reach = std::max(streams.ins[i].stamp + ins_offset, streams.pod[j].stamp + pod_offset) - gap;
+    const long resume = firstCoverageSample(reach - gap, config.coverage);
+    if (resume > k + 1) {
+      k = resume - 1;
+      continue;
+    }
     const ImagePose pose = timeline.at(t);
     if (!pose.ok()) continue;
     const PoseGeometry geometry = poseGeometry(locator, pose);

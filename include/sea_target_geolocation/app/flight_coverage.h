@@ -3,7 +3,9 @@
  * @brief The area searched over a recorded flight (reporting/coverage.h): the pose at
  * every coverage sample time (coverageSampleTime) from the streams' first sample to their
  * last (max_gap_s beyond either end: the timeline decides which have a pose, as live),
- * its camera footprint (cameraFootprint), gathered by a CoverageAccumulator.
+ * its camera footprint (cameraFootprint), gathered by a CoverageAccumulator. Times with
+ * no sample of the INS or of the pod within max_gap_s have none and are skipped at once
+ * (streams on different clocks are years apart).
  * Images that held no detection count too: the sea was looked at.
  */
 #pragma once
