@@ -406,8 +406,7 @@ std::vector<std::string> unitWarnings(const ProcessOptions& o, const Config& con
   }
   const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
   if (!pixels.empty()) warnings.push_back(pixels);
-  const std::string stamps = stampUnitWarning(summary.image_times.stamps, streams);
-  if (!stamps.empty()) warnings.push_back(stamps);
+  for (std::string& w : stampUnitWarnings(summary.image_times.stamps, streams)) warnings.push_back(std::move(w));
   if (!o.quiet) {
     for (const std::string& w : warnings) std::cerr << "process: warning: " << w << "\n";
     if (summary.image_times.any()) std::cerr << "process: " << summary.image_times.describe(streams.detections_source) << "\n";

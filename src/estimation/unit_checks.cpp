@@ -80,25 +80,23 @@ constexpr double kGpsLeadOnUtc_s = 18.0;
 /// A scale is judged on the spans' middles (within 1 %); an offset v when the detections'
 /// span moved back by v lies within the INS's (to a second: a detector starts after the
 /// INS and stops before it).
-std::string clockGuess(const StampExtent& d, double ins_first, double ins_last) {
+std::string clockGuess(const StampExtent& d, double ins_first, double ins_last, const std::string& whose) {
   const double d_mid = 0.5 * (d.first + d.last), i_mid = 0.5 * (ins_first + ins_last);
   if (d_mid > 0.0 && i_mid > 0.0) {
     const double ratio = d_mid / i_mid;
-    const std::pair<double, const char*> scales[] = {
-        {1e3, "the detections' stamps in milliseconds?"}, {1e6, "the detections' stamps in microseconds?"},
-        {1e9, "the detections' stamps in nanoseconds?"},  {1e-3, "the INS's stamps in milliseconds?"},
-        {1e-6, "the INS's stamps in microseconds?"},      {1e-9, "the INS's stamps in nanoseconds?"}};
-    for (const auto& [scale, guess] : scales) {
-      if (std::abs(ratio / scale - 1.0) < 0.01) return std::string(guess) + " (seconds are expected)";
+    const std::pair<double, const char*> scales[] = {{1e3, "milliseconds"}, {1e6, "microseconds"}, {1e9, "nanoseconds"}};
+    for (const auto& [scale, unit] : scales) {
+      if (std::abs(ratio / scale - 1.0) < 0.01) return whose + " stamps in " + unit + "? (seconds are expected)";
+      if (std::abs(ratio * scale - 1.0) < 0.01) return std::string("the INS's stamps in ") + unit + "? (seconds are expected)";
     }
   }
   const auto shiftedBy = [&](double v) { return d.last - ins_last - 1.0 <= v && v <= d.first - ins_first + 1.0; };
   const double gps = kGpsEpochUnix_s - kGpsLeadOnUtc_s;
-  if (shiftedBy(-gps)) return "the detections' stamps in GPS seconds since 1980-01-06? (Unix seconds are expected)";
+  if (shiftedBy(-gps)) return whose + " stamps in GPS seconds since 1980-01-06? (Unix seconds are expected)";
   if (shiftedBy(gps)) return "the INS's stamps in GPS seconds since 1980-01-06? (Unix seconds are expected)";
   for (int hours = -14; hours <= 14; ++hours) {
     if (hours != 0 && shiftedBy(3600.0 * hours)) {
-      return "the detections' stamps " + std::to_string(std::abs(hours)) + " h " + (hours > 0 ? "ahead" : "behind") +
+      return whose + " stamps " + std::to_string(std::abs(hours)) + " h " + (hours > 0 ? "ahead" : "behind") +
              ": one stream on local time? (UTC is expected)";
     }
   }
@@ -108,14 +106,23 @@ std::string clockGuess(const StampExtent& d, double ins_first, double ins_last) 
 
 }  // namespace
 
-std::string stampUnitWarning(const StampExtent& d, const RecordedStreams& s) {
-  if (d.count < kMinSamples || s.ins.size() < kMinSamples) return "";
+std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const RecordedStreams& s) {
+  std::vector<std::string> out;
+  if (s.ins.size() < kMinSamples) return out;
   const double ins_first = s.ins.front().stamp, ins_last = s.ins.back().stamp;
-  if (!std::isfinite(d.first) || !std::isfinite(d.last) || (d.last >= ins_first && d.first <= ins_last)) return "";
-  const std::string guess = clockGuess(d, ins_first, ins_last);
-  return s.detections_source + ": no detection's stamp (" + fixed(d.first, 3) + " .. " + fixed(d.last, 3) +
-         ") falls within " + s.ins_source + "'s (" + fixed(ins_first, 3) + " .. " + fixed(ins_last, 3) +
-         "), so none can be located: " + (guess.empty() ? "the streams are on different clocks" : guess);
+  const auto check = [&](const StampExtent& d, const std::string& source, const char* what, const std::string& whose) {
+    if (d.count < kMinSamples || !std::isfinite(d.first) || !std::isfinite(d.last)) return;
+    if (d.last >= ins_first && d.first <= ins_last) return;
+    const std::string guess = clockGuess(d, ins_first, ins_last, whose);
+    out.push_back(source + ": no " + what + " stamp (" + fixed(d.first, 3) + " .. " + fixed(d.last, 3) + ") falls within " +
+                  s.ins_source + "'s (" + fixed(ins_first, 3) + " .. " + fixed(ins_last, 3) +
+                  "), so no detection can be located: " + (guess.empty() ? "the streams are on different clocks" : guess));
+  };
+  StampExtent pod;
+  for (const PodSample& p : s.pod) pod.add(p.stamp);
+  check(pod, s.pod_source, "pod sample's", "the pod's");
+  check(detections, s.detections_source, "detection's", "the detections'");
+  return out;
 }
 
 }  // namespace sea_target_geolocation

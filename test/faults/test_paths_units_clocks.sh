@@ -155,6 +155,18 @@ awk -F, -v OFS=, 'NR > 1 {$1 = "1682906401.000000"} {print}' "$f/detections.csv"
 rc=$(loud "$w/frozen" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_frozen.csv"))
 check "one frozen stamp for every frame: every detection INVALID_INPUT" bash -c \
   "test $rc -eq 0 && test $(field "$w/frozen/results.csv" INVALID_INPUT) -eq $rows"
+awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.3f", $1 * 1000)} {print}' "$f/detections.csv" >"$w/det_ms.csv"
+rc=$(loud "$w/det_ms" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_ms.csv"))
+check "detection stamps in milliseconds: every detection NO_POSE, the warning names milliseconds" bash -c \
+  "test $rc -eq 0 && test $(field "$w/det_ms/results.csv" NO_POSE) -eq $rows && grep -q \"det_ms.csv: no detection's stamp .*: the detections' stamps in milliseconds\" '$w/det_ms.err' && grep -q 'in milliseconds' '$w/det_ms/report.md'"
+awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.3f", $1 * 1000)} {print}' "$f/pod.csv" >"$w/pod_ms.csv"
+rc=$(loud "$w/pod_ms" $(csv "$f/ins.csv" "$w/pod_ms.csv"))
+check "pod stamps in milliseconds: done (the area searched not swept over the years between), named" bash -c \
+  "test $rc -eq 0 && test $(field "$w/pod_ms/results.csv" NO_POSE) -eq $rows && grep -q \"pod_ms.csv: no pod sample's stamp .*: the pod's stamps in milliseconds\" '$w/pod_ms.err'"
+awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.6f", $1 + 8 * 3600)} {print}' "$f/detections.csv" >"$w/det_local.csv"
+rc=$(loud "$w/det_local" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_local.csv"))
+check "detections on local time (UTC+8): every detection NO_POSE, 8 h named" bash -c \
+  "test $rc -eq 0 && test $(field "$w/det_local/results.csv" NO_POSE) -eq $rows && grep -q '8 h ahead: one stream on local time' '$w/det_local.err'"
 
 # --- files joined, streams damaged, ids that do not last ---------------------------------
 python3 - "$f/ins.csv" "$w/ins_joined.csv" "$w/ins_joined_short.csv" <<'PY'

@@ -40,7 +40,7 @@ struct PixelExtent {
 /// The warning a detection stream's pixels deserve for this camera (empty: none).
 std::string pixelUnitWarning(const PixelExtent& pixels, const CameraConfig& camera, const std::string& source);
 
-/// The first and last stamp of a detection stream, for stampUnitWarning().
+/// The first and last stamp of a stream, for stampUnitWarnings().
 struct StampExtent {
   std::uint64_t count = 0;
   double first = std::numeric_limits<double>::infinity(), last = -std::numeric_limits<double>::infinity();
@@ -52,12 +52,12 @@ struct StampExtent {
 };
 
 /**
- * @brief The warning a detection stream deserves when none of its stamps falls within the
- * INS's (empty: none, or they overlap): every detection is then NO_POSE, and the
- * streams' two spans usually say why — stamps in milliseconds, microseconds or
- * nanoseconds (or the INS's), a whole number of hours apart (local time for UTC), 18 s
- * (GPS time for UTC), or GPS seconds since 1980-01-06 for Unix time.
+ * @brief The warnings the pod stream and the detections deserve when none of their stamps
+ * falls within the INS's (empty: none, or they overlap): every detection is then
+ * NO_POSE, and the spans usually say why — stamps in milliseconds, microseconds or
+ * nanoseconds (either side), a whole number of hours apart (local time for UTC), GPS
+ * seconds since 1980-01-06 for Unix time, or 18 s (GPS time for UTC).
  */
-std::string stampUnitWarning(const StampExtent& detections, const RecordedStreams& streams);
+std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const RecordedStreams& streams);
 
 }  // namespace sea_target_geolocation

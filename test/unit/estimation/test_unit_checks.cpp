@@ -79,7 +79,9 @@ std::string stampWarning(double t0, double (*clock)(double)) {
   for (int i = 0; i <= 6000; ++i) s.ins.push_back({t0 + i * 0.02, {38.86, 121.64, 300.0, 10.0, 2.0, -3.0}});
   StampExtent d;
   for (int i = 0; i <= 1800; ++i) d.add(clock(t0 + 30.0 + i / 30.0));
-  return stampUnitWarning(d, s);
+  const std::vector<std::string> w = stampUnitWarnings(d, s);
+  EXPECT_LE(w.size(), 1u);
+  return w.empty() ? "" : w.front();
 }
 
 bool says(const std::string& warning, const std::string& what) { return warning.find(what) != std::string::npos; }
@@ -96,8 +98,19 @@ TEST(UnitChecks, NamesTheClockOfDetectionsThatNeverMeetTheIns) {
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t - 315964800.0 + 18.0; }), "GPS seconds since 1980"));
   // Apart by nothing a clock mistake explains: said, with no guess.
   const std::string odd = stampWarning(unix_time, [](double t) { return t + 1000.0; });
-  EXPECT_TRUE(says(odd, "none can be located: the streams are on different clocks")) << odd;
+  EXPECT_TRUE(says(odd, "no detection can be located: the streams are on different clocks")) << odd;
   EXPECT_TRUE(says(odd, "detections.csv") && says(odd, "ins.csv")) << "names both streams";
+}
+
+TEST(UnitChecks, NamesThePodOnAnotherClockThanTheIns) {
+  RecordedStreams s = flight(1.0, 1.0);
+  for (InsSample& x : s.ins) x.stamp += 1.6829064e9;
+  for (PodSample& p : s.pod) p.stamp = (p.stamp + 1.6829064e9) * 1e3;
+  StampExtent d;
+  for (const InsSample& x : s.ins) d.add(x.stamp);
+  const std::vector<std::string> w = stampUnitWarnings(d, s);
+  ASSERT_EQ(w.size(), 1u) << "the detections meet the INS";
+  EXPECT_TRUE(says(w[0], "pod.csv: no pod sample's stamp") && says(w[0], "the pod's stamps in milliseconds")) << w[0];
 }
 
 }  // namespace
