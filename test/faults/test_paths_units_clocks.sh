@@ -167,6 +167,11 @@ awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.6f", $1 + 8 * 3600)} {print}' "$f/dete
 rc=$(loud "$w/det_local" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_local.csv"))
 check "detections on local time (UTC+8): every detection NO_POSE, 8 h named" bash -c \
   "test $rc -eq 0 && test $(field "$w/det_local/results.csv" NO_POSE) -eq $rows && grep -q '8 h ahead: one stream on local time' '$w/det_local.err'"
+awk -F, -v OFS=, -v t="$(echo "$t0 + 8" | bc)" 'NR > 1 && $1 >= t {$1 = sprintf("%.6f", $1 + 619315200)} {print}' "$f/ins.csv" >"$w/ins_rollover.csv"
+timeout 10 "$seageo" convert --config "$config" $(csv "$w/ins_rollover.csv") --cot "$w/rollover.cot" >/dev/null 2>"$w/rollover.err"
+rc=$?
+check "an INS 1024 weeks ahead from 8 s on (GPS week rollover): convert --cot done at once, the first 8 s's platform" bash -c \
+  "test $rc -eq 0 && grep -q ' [1-9][0-9]* platform events' '$w/rollover.err' && test -s '$w/rollover.cot'"
 
 # --- files joined, streams damaged, ids that do not last ---------------------------------
 python3 - "$f/ins.csv" "$w/ins_joined.csv" "$w/ins_joined_short.csv" <<'PY'
