@@ -129,11 +129,6 @@ struct TargetTracker::ImagePairs {
   Eigen::Matrix2d independent(std::size_t i, std::size_t j) const {
     return predicted[j].second.topLeftCorner<2, 2>() + dets[i].R;
   }
-  /// The image's common displacement for the pair (i, j) and its covariance. A lone pair
-  /// would explain itself away (a false alarm beside a tentative track would fit it
-  /// exactly, and count as evidence of a target): its detection is judged on its whole
-  /// covariance, the displacement at its prior. (With no pair at all no pair is in the
-  /// gate, and nearConfirmed() judges on the whole covariance.)
   /// A silent track worth a look for a merge: confirmed, or tentative with more than one
   /// detection (a false alarm's track of one detection ends by itself).
   bool worthALook(std::size_t j) const { return tracks[j]->confirmed || tracks[j]->detections > 1; }
@@ -147,6 +142,11 @@ struct TargetTracker::ImagePairs {
   bool closeOnPlane(std::size_t a, std::size_t b, double gate) const {
     return !((track_at[a] - track_at[b]).squaredNorm() > kFarMargin * gate * (track_trace[a] + track_trace[b]) + 1.0);
   }
+  /// The image's common displacement for the pair (i, j) and its covariance. A lone pair
+  /// would explain itself away (a false alarm beside a tentative track would fit it
+  /// exactly, and count as evidence of a target): its detection is judged on its whole
+  /// covariance, the displacement at its prior. (With no pair at all no pair is in the
+  /// gate, and nearConfirmed() judges on the whole covariance.)
   std::pair<Eigen::Vector2d, Eigen::Matrix2d> commonShift(std::size_t i, std::size_t j) const {
     if (measured_by != 1 || lone != i) return {shift, shift_cov};
     Eigen::Matrix2d prior = dets[i].m->correlated_covariance + tracks[j]->correlated;
