@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sea_target_geolocation/app/pipeline.h"
+#include "sea_target_geolocation/estimation/pose_timeline.h"
 #include "sea_target_geolocation/reporting/cot.h"
 #include "sea_target_geolocation/reporting/track_log.h"
 
@@ -21,16 +22,12 @@ void platformEvents(const Config& config, const RecordedStreams& streams, const 
   const double first = streams.ins.front().stamp, last = streams.ins.back().stamp;
   const double step = config.cot.min_interval_s;
   const double stale_after = 10.0 * step;  // a platform silent for ten of its intervals is stale
-  const double gap = config.time_matching.max_gap_s;
-  std::size_t next = 1;  // the first INS sample after t
+  // Between INS samples farther apart than max_gap_s there is no pose: on to a step
+  // before the next one comes within reach (stamps in nanoseconds, a GPS week rollover).
+  StreamReach<InsSample> ins(streams.ins, config.time_matching.ins_offset_s, config.time_matching.max_gap_s);
   for (double t = first; t <= last; t += step) {
-    // Between INS samples farther apart than max_gap_s there is no pose: on to a step
-    // before the next one (stamps in nanoseconds, a GPS week rollover: years apart).
-    while (next < streams.ins.size() && streams.ins[next].stamp <= t) ++next;
-    if (next < streams.ins.size() && t > streams.ins[next - 1].stamp + gap) {
-      const double skip = std::floor((streams.ins[next].stamp - gap - t) / step) - 1.0;
-      if (skip > 0.0) t += skip * step;
-    }
+    const double skip = std::floor((ins.from(t) - t) / step) - 1.0;
+    if (skip > 0.0) t += skip * step;
     if (const auto view = platformViewAt(locator, timeline, t)) {
       events.emplace_back(t, cotPlatformEvent(*view, config.cot, stale_after));
       ++counts.platform_events;

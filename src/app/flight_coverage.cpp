@@ -1,6 +1,7 @@
 #include "sea_target_geolocation/app/flight_coverage.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sea_target_geolocation/estimation/pose_timeline.h"
 
@@ -22,17 +23,13 @@ void sweepFlightCoverage(const Config& config, const RecordedStreams& streams, c
   const double last = std::max(streams.ins.back().stamp + config.time_matching.ins_offset_s,
                                streams.pod.back().stamp + config.time_matching.pod_offset_s) + gap;
   // A pose needs a sample of each stream within max_gap_s: a time without one is skipped
-  // to where the later of the two next samples comes within reach, so that streams far
-  // apart (one on a wrong clock) or a recording that pauses for hours cost nothing for it.
-  const double ins_offset = config.time_matching.ins_offset_s, pod_offset = config.time_matching.pod_offset_s;
-  std::size_t i = 0, j = 0;
+  // to where both come within reach (from a gap before, the timeline decides as before).
+  StreamReach<InsSample> ins(streams.ins, config.time_matching.ins_offset_s, gap);
+  StreamReach<PodSample> pod(streams.pod, config.time_matching.pod_offset_s, gap);
   for (long k = firstCoverageSample(first, config.coverage); coverageSampleTime(k, config.coverage) <= last; ++k) {
     const double t = coverageSampleTime(k, config.coverage);
-    while (i < streams.ins.size() && streams.ins[i].stamp + ins_offset < t - gap) ++i;
-    while (j < streams.pod.size() && streams.pod[j].stamp + pod_offset < t - gap) ++j;
-    if (i == streams.ins.size() || j == streams.pod.size()) break;
-    // (from a gap before that reach, the timeline decides as before)
-    const double reach = std::max(streams.ins[i].stamp + ins_offset, streams.pod[j].stamp + pod_offset) - gap;
+    const double reach = std::max(ins.from(t), pod.from(t));
+    if (!std::isfinite(reach)) break;
     const long resume = firstCoverageSample(reach - gap, config.coverage);
     if (resume > k + 1) {
       k = resume - 1;

@@ -13,8 +13,11 @@
  */
 #pragma once
 
+#include <algorithm>
 #include <functional>
+#include <limits>
 #include <optional>
+#include <vector>
 
 #include "sea_target_geolocation/estimation/attitude_filter.h"
 #include "sea_target_geolocation/core/config.h"
@@ -101,6 +104,32 @@ class PoseTimeline {
   double last_filtered_ = -INFINITY;
   std::size_t late_for_filter_ = 0;
   bool ended_ = false;
+};
+
+/**
+ * @brief A time-ordered stream's reach, walked forward: no pose is matched at a time
+ * without one of its samples within max_gap_s (time_matching.h), so a sweep over a
+ * recording can step past the times between samples farther apart than that — years,
+ * when one stream is on a wrong clock — without asking the timeline about each.
+ */
+template <typename Sample>
+class StreamReach {
+ public:
+  /// @p samples sorted by stamp, on the image clock after adding @p offset_s.
+  StreamReach(const std::vector<Sample>& samples, double offset_s, double max_gap_s)
+      : samples_(samples), offset_(offset_s), gap_(max_gap_s) {}
+  /// The earliest time at or after @p t within max_gap_s of a sample (t itself when it
+  /// is), or +infinity past the last. Calls come with @p t not decreasing.
+  double from(double t) {
+    while (next_ < samples_.size() && samples_[next_].stamp + offset_ < t - gap_) ++next_;
+    if (next_ == samples_.size()) return std::numeric_limits<double>::infinity();
+    return std::max(t, samples_[next_].stamp + offset_ - gap_);
+  }
+
+ private:
+  const std::vector<Sample>& samples_;
+  double offset_, gap_;
+  std::size_t next_ = 0;  ///< the first sample not more than max_gap_s before the last t
 };
 
 }  // namespace sea_target_geolocation

@@ -39,26 +39,39 @@ void expectValid(const Eigen::MatrixXd& cost, const std::vector<int>& to) {
   }
 }
 
-TEST(Assignment, IsOptimalOnRandomSmallProblems) {
-  std::mt19937_64 rng(11);
+/// A random problem of up to 6 × 6, from nearly every pair in reach to nearly none.
+struct Problem {
+  Eigen::MatrixXd cost;
+  Eigen::VectorXd unassigned;
+};
+Problem randomProblem(std::mt19937_64& rng) {
   std::uniform_int_distribution<int> size(0, 6);
   std::uniform_real_distribution<double> value(-5.0, 20.0), reach(0.0, 1.0);
+  const int n = size(rng), m = size(rng);
+  Problem p{Eigen::MatrixXd(n, m), Eigen::VectorXd(n)};
+  const double sparse = reach(rng);
+  for (int i = 0; i < n; ++i) {
+    p.unassigned(i) = value(rng);
+    for (int j = 0; j < m; ++j) p.cost(i, j) = reach(rng) < sparse ? kInf : value(rng);
+  }
+  return p;
+}
+
+double bruteForce(const Problem& p) {
+  std::vector<bool> taken(static_cast<std::size_t>(p.cost.cols()), false);
+  return bruteForce(p.cost, p.unassigned, 0, taken);
+}
+
+TEST(Assignment, IsOptimalOnRandomSmallProblems) {
+  std::mt19937_64 rng(11);
   for (int trial = 0; trial < 3000; ++trial) {
-    const int n = size(rng), m = size(rng);
-    Eigen::MatrixXd cost(n, m);
-    Eigen::VectorXd unassigned(n);
-    const double sparse = reach(rng);  // from nearly every pair in reach to nearly none
-    for (int i = 0; i < n; ++i) {
-      unassigned(i) = value(rng);
-      for (int j = 0; j < m; ++j) cost(i, j) = reach(rng) < sparse ? kInf : value(rng);
-    }
-    const std::vector<int> to = assignMinCost(cost, unassigned);
-    ASSERT_EQ(to.size(), static_cast<std::size_t>(n));
-    expectValid(cost, to);
-    std::vector<bool> taken(static_cast<std::size_t>(m), false);
+    const Problem p = randomProblem(rng);
+    const std::vector<int> to = assignMinCost(p.cost, p.unassigned);
+    ASSERT_EQ(to.size(), static_cast<std::size_t>(p.cost.rows()));
+    expectValid(p.cost, to);
     // The costs are rounded to 1e-12 of the largest before solving: 1e-9 covers that.
-    EXPECT_NEAR(assignmentCost(cost, unassigned, to), bruteForce(cost, unassigned, 0, taken), 1e-9)
-        << "trial " << trial << " (" << n << " x " << m << ")";
+    EXPECT_NEAR(assignmentCost(p.cost, p.unassigned, to), bruteForce(p), 1e-9)
+        << "trial " << trial << " (" << p.cost.rows() << " x " << p.cost.cols() << ")";
   }
 }
 
@@ -67,26 +80,19 @@ TEST(Assignment, GivenTheCandidatePairsGivesTheSameAnswer) {
   // listed, with infinite ones among them, in any order, must give the answer of the
   // whole matrix, which is the optimum.
   std::mt19937_64 rng(12);
-  std::uniform_int_distribution<int> size(0, 6);
-  std::uniform_real_distribution<double> value(-5.0, 20.0), u(0.0, 1.0);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
   for (int trial = 0; trial < 3000; ++trial) {
-    const int n = size(rng), m = size(rng);
-    Eigen::MatrixXd cost(n, m);
-    Eigen::VectorXd unassigned(n);
-    const double sparse = u(rng);
+    const Problem p = randomProblem(rng);
     CandidatePairs pairs;
-    for (int i = 0; i < n; ++i) {
-      unassigned(i) = value(rng);
-      for (int j = 0; j < m; ++j) {
-        cost(i, j) = u(rng) < sparse ? kInf : value(rng);
-        if (std::isfinite(cost(i, j)) || u(rng) < 0.3) pairs.emplace_back(i, j);
+    for (Eigen::Index i = 0; i < p.cost.rows(); ++i) {
+      for (Eigen::Index j = 0; j < p.cost.cols(); ++j) {
+        if (std::isfinite(p.cost(i, j)) || u(rng) < 0.3) pairs.emplace_back(i, j);
       }
     }
     std::shuffle(pairs.begin(), pairs.end(), rng);
-    const std::vector<int> to = assignMinCost(cost, unassigned, pairs);
-    EXPECT_EQ(to, assignMinCost(cost, unassigned)) << "trial " << trial;
-    std::vector<bool> taken(static_cast<std::size_t>(m), false);
-    EXPECT_NEAR(assignmentCost(cost, unassigned, to), bruteForce(cost, unassigned, 0, taken), 1e-9) << "trial " << trial;
+    const std::vector<int> to = assignMinCost(p.cost, p.unassigned, pairs);
+    EXPECT_EQ(to, assignMinCost(p.cost, p.unassigned)) << "trial " << trial;
+    EXPECT_NEAR(assignmentCost(p.cost, p.unassigned, to), bruteForce(p), 1e-9) << "trial " << trial;
   }
 }
 
