@@ -121,10 +121,12 @@ struct Pki {
 };
 
 /// TAK Server's TLS input, small: on 127.0.0.1, one client at a time, a client
-/// certificate signed by the CA required; what arrives is kept.
+/// certificate signed by the CA required; what arrives is kept. A server made @p held
+/// answers no one until release(): the kernel takes the connection, the handshake waits.
 class TlsServer {
  public:
-  explicit TlsServer(const Pki& pki, X509* cert, EVP_PKEY* key) : context_(SSL_CTX_new(TLS_server_method())) {
+  explicit TlsServer(const Pki& pki, X509* cert, EVP_PKEY* key, bool held = false)
+      : context_(SSL_CTX_new(TLS_server_method())), held_(held) {
     SSL_CTX_use_certificate(context_, cert);
     SSL_CTX_use_PrivateKey(context_, key);
     X509_STORE_add_cert(SSL_CTX_get_cert_store(context_), pki.ca.get());
@@ -153,6 +155,7 @@ class TlsServer {
     return received_;
   }
   int handshakes_refused() const { return refused_; }
+  void release() { held_ = false; }
   int port = 0;
 
  private:
@@ -164,6 +167,10 @@ class TlsServer {
     sigaddset(&pipe, SIGPIPE);
     pthread_sigmask(SIG_BLOCK, &pipe, nullptr);
     while (!stop_) {
+      if (held_) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        continue;
+      }
       pollfd p{fd_, POLLIN, 0};
       if (::poll(&p, 1, 50) <= 0) continue;
       const int client = ::accept(fd_, nullptr, nullptr);
@@ -189,6 +196,7 @@ class TlsServer {
   SSL_CTX* context_;
   int fd_ = -1;
   std::atomic<bool> stop_{false};
+  std::atomic<bool> held_;
   std::atomic<int> refused_{0};
   mutable std::mutex mutex_;
   std::string received_;
@@ -202,10 +210,13 @@ bool pollUntil(CotTransport& t, Done done) {
 
 TEST(CotTls, EventsReachTakServersTlsInputWithOurCertificate) {
   const Pki pki;
-  TlsServer server(pki, pki.server.get(), pki.server_key.get());
+  // (held until both events are queued: were the server let answer at once, a busy
+  // machine could see the handshake end within the first send)
+  TlsServer server(pki, pki.server.get(), pki.server_key.get(), true);
   CotTransport t(CotDestination::parse("tls://127.0.0.1:" + std::to_string(server.port)), 0.2, pki.clientFiles());
   EXPECT_FALSE(t.send("<event uid=\"a\"/>", now()));  // (queued: the handshake is under way)
-  t.send("<event uid=\"b\"/>", now());
+  EXPECT_FALSE(t.send("<event uid=\"b\"/>", now()));
+  server.release();
   ASSERT_TRUE(pollUntil(t, [&] { return server.received().size() >= 34; })) << t.lastError();
   EXPECT_EQ(server.received(), "<event uid=\"a\"/>\n<event uid=\"b\"/>\n");
   EXPECT_TRUE(t.connected());
