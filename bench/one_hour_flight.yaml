@@ -1,4 +1,4 @@
-# Benchmark flight (issue: one hour at 30 Hz × 10 targets ≈ 1.1 M detections,
+# Benchmark flight (one hour at 30 Hz × 10 targets ≈ 1.1 M detections,
 # ≈ 180 k INS + 180 k pod rows): an orbit around a cluster of ten targets that a
 # 25 mm lens keeps in view the whole time.
 seed: 3600

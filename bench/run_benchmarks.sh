@@ -83,7 +83,7 @@ printf 'coverage: {enabled: false}\n' >"$work/goal.yaml"
 printf 'coverage: {enabled: true}\n' >"$work/with_coverage.yaml"
 seageo=("$build/bin/seageo" process --config "$f/config.yaml" --config "$work/goal.yaml" --quiet)
 printf 'tracking: {enabled: false}\n' >"$work/no_tracks.yaml"
-# The ratios compare two runs: they are measured interleaved (A B A B …, five
+# The ratios compare two runs: they are measured interleaved (A B A B …, five
 # each), so that this VM's drift over a minute falls on both alike. The ratio is that
 # of the medians of elapsed time; beside it the ratio of the best runs (noise on a
 # shared VM only ever adds time) and of the median CPU time (user + system).

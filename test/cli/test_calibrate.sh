@@ -16,7 +16,7 @@ yaml_install() {  # yaml_install FILE → "h p r"
   --out "$w/install.yaml" --write-points "$w/points.csv" --curve >"$w/report.md" 2>/dev/null; rc=$?
 check "calibrate from a log exits 0" test $rc -eq 0
 read -r h p r <<<"$(yaml_install "$w/install.yaml")"
-# 0.01°: the issue's noise-free bound; with Table 2.1 noise over 7000 detections the
+# 0.01°: the bound asked of calibration without noise; with Table 2.1 noise over 7000 detections the
 # estimate is within a few thousandths (1σ ≈ 0.001°).
 check "installation recovered to 0.01 deg" python3 -c "import sys; sys.exit(0 if abs($h-180.5)<0.01 and abs($p+0.3)<0.01 and abs($r-0.2)<0.01 else 1)"
 check "report has before/after and the points curve" bash -c "grep -q '| before |' '$w/report.md' && grep -q '| after |' '$w/report.md' && grep -q 'held-out RMS' '$w/report.md'"

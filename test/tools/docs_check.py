@@ -32,6 +32,7 @@ GENERATED = {"results.csv", "tracks.csv", "report.md", "report.json", "seageo-ma
 FORBIDDEN = [
     (re.compile(r"\bSPEC\b"), "cites the design brief outside the repository (cite docs/ instead)"),
     (re.compile(r"\b[Ii]ssues? #?[0-9]+"), "cites an issue number"),
+    (re.compile(r"\b[Tt]he issue'?s?\b|\(issue:"), "speaks of the work's issue, not of the product"),
     (re.compile(r"\b[Ss]essions?\b"), "speaks of a working session"),
 ]
 # Text files of the tree; generated and third-party files are not ours to word.

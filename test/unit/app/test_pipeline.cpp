@@ -52,7 +52,7 @@ TEST(EndToEnd, NoiseFreeFlightWithinFiveCentimetresToFiveKilometres) {
     farthest = std::max(farthest, o.result.ground_range_m);
   }
   // Interpolating 50 Hz samples of a smooth flight is exact to well under a
-  // centimetre here; 5 cm is the bound.
+  // centimetre here; 5 cm is the bound asked of time matching.
   EXPECT_LT(worst, 0.05);
   EXPECT_GT(farthest, 4900.0);
 }

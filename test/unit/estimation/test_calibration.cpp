@@ -130,7 +130,7 @@ TEST(Calibration, TableTwoOneNoiseTwentyPointsWithinFiveHundredthsAndHonestSigma
     }
     within += all;
   }
-  // The bound, per angle, in (nearly) every trial.
+  // The bound asked of calibration, per angle, in (nearly) every trial.
   EXPECT_GE(within, trials * 98 / 100);
   for (int a = 0; a < 3; ++a) {
     // Honest 1σ: the spread of the errors matches the reported sigma (a 200-trial
