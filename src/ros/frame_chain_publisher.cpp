@@ -50,7 +50,7 @@ FrameChainPublisher::FrameChainPublisher(ros::NodeHandle nh, ros::NodeHandle pnh
 
 void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  clock_.jumpedBack(seconds(msg->header.stamp));  // (TF's listeners clear their buffers on a jump: counted here)
+  clock_.jumpedBack(seconds(msg->header.stamp), static_cast<std::size_t>(Input::Pod));  // (TF's listeners clear their buffers on a jump: counted here)
   const PodAngles pod{msg->pan_deg, msg->tilt_deg, msg->focal_mm, msg->roll_deg};
   if (const char* why = invalidPod(pod)) return reject("pod state", why);
   const auto on_image_clock = rosTimeFromSeconds(seconds(msg->header.stamp) + config_.time_matching.pod_offset_s);
@@ -67,7 +67,7 @@ void FrameChainPublisher::onPod(const PodState::ConstPtr& msg) {
 
 void FrameChainPublisher::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
-  clock_.jumpedBack(seconds(msg->header.stamp));
+  clock_.jumpedBack(seconds(msg->header.stamp), static_cast<std::size_t>(Input::Ins));
   InsPose ins{msg->lat_deg, msg->lon_deg, msg->height_m, msg->heading_deg, msg->pitch_deg, msg->roll_deg};
   if (const char* why = invalidIns(ins)) return reject("INS solution", why);
   ins.height_m = ins_heights_->ellipsoidal(ins.lat_deg, ins.lon_deg, ins.height_m);

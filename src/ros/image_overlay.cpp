@@ -41,8 +41,8 @@ ImageOverlay::ImageOverlay(ros::NodeHandle nh, ros::NodeHandle pnh, const std::s
   diagnostics_timer_ = diagnosticsTimer(nh, updater_);
 }
 
-void ImageOverlay::restartIfTimeWentBack(double t) {
-  if (!clock_.jumpedBack(t)) return;
+void ImageOverlay::restartIfTimeWentBack(double t, Input input) {
+  if (!clock_.jumpedBack(t, static_cast<std::size_t>(input))) return;
   // A looped bag: results of the old time would meet the new images of the same stamps.
   for (const Waiting& w : waiting_) publish(w.image, match(*w.image, nullptr));
   waiting_.clear();
@@ -52,7 +52,7 @@ void ImageOverlay::restartIfTimeWentBack(double t) {
 void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
   results_in_.tick();
   const double t = results->header.stamp.toSec();
-  restartIfTimeWentBack(t);
+  restartIfTimeWentBack(t, Input::Results);
   results_[t] = results;
   while (!results_.empty() && results_.begin()->first + kResultsKept_s < t) results_.erase(results_.begin());
   release(false);
@@ -60,7 +60,7 @@ void ImageOverlay::onResults(const TargetGeolocationArray::ConstPtr& results) {
 
 void ImageOverlay::onImage(const sensor_msgs::ImageConstPtr& image) {
   images_in_.tick();
-  restartIfTimeWentBack(image->header.stamp.toSec());
+  restartIfTimeWentBack(image->header.stamp.toSec(), Input::Images);
   waiting_.push_back({image, ros::WallTime::now()});
   while (waiting_.size() > kMaxWaiting) {
     bool final = false;

@@ -43,8 +43,8 @@ LiveAttitudeFilter::LiveAttitudeFilter(ros::NodeHandle nh, ros::NodeHandle pnh, 
   };
 }
 
-void LiveAttitudeFilter::restartIfTimeWentBack(const ros::Time& stamp) {
-  if (!clock_.jumpedBack(seconds(stamp))) return;
+void LiveAttitudeFilter::restartIfTimeWentBack(const ros::Time& stamp, Input input) {
+  if (!clock_.jumpedBack(seconds(stamp), static_cast<std::size_t>(input))) return;
   // A looped bag: the filter of the old time ends; it starts again on the new one.
   timeline_ = PoseTimeline(config_, PoseTimeline::LineOfSight::Filter);
   timeline_.on_filtered = [this](double t, const LosAttitude& measured, const LosAttitude& filtered) {
@@ -56,14 +56,14 @@ void LiveAttitudeFilter::restartIfTimeWentBack(const ros::Time& stamp) {
 
 void LiveAttitudeFilter::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::Ins);
   timeline_.addIns(insSample(*msg));
   drain();
 }
 
 void LiveAttitudeFilter::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::Pod);
   const PodSample s = podSample(*msg);
   timeline_.addPod(s);
   arrivals_.push_back({s.stamp + config_.time_matching.pod_offset_s, ros::WallTime::now()});

@@ -80,8 +80,8 @@ StandardInputs::StandardInputs(ros::NodeHandle nh, ros::NodeHandle pnh, const st
                  gimbal_ ? (", JointState (" + pan_joint_ + ", " + tilt_joint_ + ") → pod").c_str() : "");
 }
 
-void StandardInputs::restartIfTimeWentBack(double t) {
-  if (!clock_.jumpedBack(t)) return;
+void StandardInputs::restartIfTimeWentBack(double t, Input input) {
+  if (!clock_.jumpedBack(t, static_cast<std::size_t>(input))) return;
   // A looped bag: orientations of the old time would be slerped into fixes of the new.
   no_attitude_ += waiting_.size();
   waiting_.clear();
@@ -91,7 +91,7 @@ void StandardInputs::restartIfTimeWentBack(double t) {
 
 void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
   imu_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp.toSec());
+  restartIfTimeWentBack(msg->header.stamp.toSec(), Input::Imu);
   const auto& o = msg->orientation;
   const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
   // covariance[0] = -1 says "no orientation" (sensor_msgs/Imu).
@@ -108,7 +108,7 @@ void StandardInputs::onImu(const sensor_msgs::Imu::ConstPtr& msg) {
 
 void StandardInputs::onFix(const sensor_msgs::NavSatFix::ConstPtr& msg) {
   fix_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp.toSec());
+  restartIfTimeWentBack(msg->header.stamp.toSec(), Input::Fix);
   if (msg->status.status < sensor_msgs::NavSatStatus::STATUS_FIX) {
     ++no_fix_;
     last_problem_ = "NavSatFix without a fix (status NO_FIX)";
@@ -162,7 +162,7 @@ void StandardInputs::release(bool timed_out) {
 
 void StandardInputs::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
   joints_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp.toSec());
+  restartIfTimeWentBack(msg->header.stamp.toSec(), Input::Joints);
   double pan = NAN, tilt = NAN, roll = roll_joint_.empty() ? 0.0 : NAN;
   for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
     if (msg->name[i] == pan_joint_) pan = msg->position[i];

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sea_target_geolocation {
 
@@ -100,34 +101,53 @@ class StreamClock {
 };
 
 /**
- * @brief The same rule live: the newest stamp a job has seen, and whether a new one
- * went back beyond the tolerance (`rosbag play --loop`, a simulator restarted, a clock
- * step). The job then resets every history it keeps and goes on from the new time; the
- * jumps are counted for its diagnostics.
+ * @brief The same rule live, per input: the newest stamp a job has seen on each of its
+ * inputs (INS, pod, detections, …), and whether a new one went back on its own input
+ * beyond the tolerance (`rosbag play --loop`, a simulator restarted, a clock step). The
+ * job then resets every history it keeps and goes on from the new time; the jumps are
+ * counted for its diagnostics. The other inputs come back by about as much soon after:
+ * each joins the new time without another reset. An input that is only behind or ahead
+ * of the others (on another clock: local time, GPS time, milliseconds) never goes back
+ * on itself, so it is no jump; stampUnitWarnings() names it.
  */
 class LiveClock {
  public:
   /// @p tolerance_s: clock_tolerance::detections(tracking.reorder_s), in every job.
   explicit LiveClock(double tolerance_s) : tolerance_s_(tolerance_s) {}
-  /// True when @p stamp went back: the clock starts again from it.
-  bool jumpedBack(double stamp) {
+  /// True when @p stamp of input @p input went back: the clock starts again from it.
+  bool jumpedBack(double stamp, std::size_t input = 0) {
     if (!std::isfinite(stamp)) return false;
-    if (clockWentBack(stamp, newest_, tolerance_s_)) {
-      ++jumps_;
-      last_jump_s_ = newest_ - stamp;
-      newest_ = stamp;
-      return true;
+    if (input >= inputs_.size()) inputs_.resize(input + 1);
+    Input& in = inputs_[input];
+    if (!clockWentBack(stamp, in.newest, tolerance_s_)) {
+      in.newest = std::max(in.newest, stamp);
+      return false;
     }
-    newest_ = std::max(newest_, stamp);
-    return false;
+    const double back = in.newest - stamp;
+    in.newest = stamp;
+    // (how far two inputs go back at one restart differs by their last and first
+    // stamps' spacing: well within the tolerance)
+    if (!in.joined && std::abs(back - last_jump_s_) <= tolerance_s_) {
+      in.joined = true;
+      return false;
+    }
+    ++jumps_;
+    last_jump_s_ = back;
+    for (Input& other : inputs_) other.joined = false;
+    in.joined = true;
+    return true;
   }
   std::uint64_t jumps() const { return jumps_; }
   double lastJumpSeconds() const { return last_jump_s_; }
   double tolerance() const { return tolerance_s_; }
 
  private:
+  struct Input {
+    double newest = -INFINITY;
+    bool joined = true;  ///< on the time of the last restart (or none yet)
+  };
   double tolerance_s_;
-  double newest_ = -INFINITY;
+  std::vector<Input> inputs_;
   std::uint64_t jumps_ = 0;
   double last_jump_s_ = 0.0;
 };

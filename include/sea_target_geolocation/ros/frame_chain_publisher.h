@@ -41,6 +41,7 @@ class FrameChainPublisher {
   static constexpr const char* kDatumKey = "first_fix_datum";
 
  private:
+  enum class Input : std::size_t { Ins, Pod };  ///< LiveClock's inputs
   void onIns(const InsSolution::ConstPtr& msg);
   void onPod(const PodState::ConstPtr& msg);
   void reject(const char* what, const char* why);

@@ -46,7 +46,8 @@ class ImageOverlay {
   void onImage(const sensor_msgs::ImageConstPtr& image);
   void onResults(const TargetGeolocationArray::ConstPtr& results);
   void onTimer(const ros::WallTimerEvent&);
-  void restartIfTimeWentBack(double t);
+  enum class Input : std::size_t { Images, Results };  ///< LiveClock's inputs
+  void restartIfTimeWentBack(double t, Input input);
   /// Publishes the waiting images whose match is decided (or, with @p timed_out, the
   /// oldest ones that waited wait_s), in arrival order.
   void release(bool timed_out);

@@ -45,7 +45,8 @@ class LiveAttitudeFilter {
   void onPod(const PodState::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
   void drain();
-  void restartIfTimeWentBack(const ros::Time& stamp);
+  enum class Input : std::size_t { Ins, Pod };  ///< LiveClock's inputs
+  void restartIfTimeWentBack(const ros::Time& stamp, Input input);
   void publish(double t, const LosAttitude& measured, const LosAttitude& filtered);
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
 

@@ -68,7 +68,8 @@ class StandardInputs {
   void onImu(const sensor_msgs::Imu::ConstPtr& msg);
   void onJoints(const sensor_msgs::JointState::ConstPtr& msg);
   void onTimer(const ros::WallTimerEvent&);
-  void restartIfTimeWentBack(double t);
+  enum class Input : std::size_t { Imu, Fix, Joints };  ///< LiveClock's inputs
+  void restartIfTimeWentBack(double t, Input input);
   /// Publishes the waiting fixes whose attitude is known; with @p timed_out, drops
   /// (and counts) those that waited wait_s without one.
   void release(bool timed_out);

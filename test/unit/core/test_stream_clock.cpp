@@ -79,5 +79,57 @@ TEST(LiveClock, AJumpBackBeyondTheToleranceRestartsFromTheNewTime) {
   EXPECT_DOUBLE_EQ(clock_tolerance::detections(3.0), 3.0) << "a wider reorder window widens it";
 }
 
+TEST(LiveClock, InputsLoopedTogetherAreOneJump) {
+  // `rosbag play --loop`: the INS comes back first, the pod and the detections a few
+  // hundredths later by about as much. One reset, not three.
+  LiveClock clock(1.0);
+  const std::size_t ins = 0, pod = 1, detections = 2;
+  for (double t = 100.0; t <= 160.0; t += 0.02) {
+    EXPECT_FALSE(clock.jumpedBack(t, ins));
+    EXPECT_FALSE(clock.jumpedBack(t + 0.01, pod));
+    EXPECT_FALSE(clock.jumpedBack(t + 0.005, detections));
+  }
+  EXPECT_TRUE(clock.jumpedBack(100.0, ins));
+  EXPECT_NEAR(clock.lastJumpSeconds(), 60.0, 0.03);
+  EXPECT_FALSE(clock.jumpedBack(100.03, pod)) << "back by as much: the new time";
+  EXPECT_FALSE(clock.jumpedBack(100.04, detections));
+  EXPECT_EQ(clock.jumps(), 1u);
+  // The next loop is a jump again, whichever input comes back first.
+  for (double t = 100.02; t <= 160.0; t += 0.02) {
+    for (const std::size_t input : {ins, pod, detections}) clock.jumpedBack(t, input);
+  }
+  EXPECT_TRUE(clock.jumpedBack(100.0, detections));
+  EXPECT_FALSE(clock.jumpedBack(100.0, ins));
+  EXPECT_EQ(clock.jumps(), 2u);
+}
+
+TEST(LiveClock, AnInputOnAnotherClockIsNoJump) {
+  // Detections on local time 8 h behind the INS, a pod on GPS time 18 s ahead, a
+  // detector stamping in milliseconds: each input keeps its own time, none goes back.
+  for (const double detections_offset : {-8 * 3600.0, 0.0}) {
+    LiveClock clock(1.0);
+    for (double t = 1.7e9; t <= 1.7e9 + 10.0; t += 0.02) {
+      EXPECT_FALSE(clock.jumpedBack(t, 0));
+      EXPECT_FALSE(clock.jumpedBack(t + 18.0, 1));
+      EXPECT_FALSE(clock.jumpedBack(detections_offset == 0.0 ? t * 1e3 : t + detections_offset, 2));
+    }
+    EXPECT_EQ(clock.jumps(), 0u);
+  }
+}
+
+TEST(LiveClock, OneInputGoingBackAloneIsAJump) {
+  // An INS that reboots while the pod goes on: its samples are on a new time.
+  LiveClock clock(1.0);
+  for (double t = 100.0; t <= 110.0; t += 0.02) {
+    clock.jumpedBack(t, 0);
+    clock.jumpedBack(t, 1);
+  }
+  EXPECT_TRUE(clock.jumpedBack(106.0, 0));
+  EXPECT_FALSE(clock.jumpedBack(110.02, 1));
+  // Later the pod goes back by another amount: a jump of its own, not the INS's.
+  EXPECT_TRUE(clock.jumpedBack(50.0, 1));
+  EXPECT_EQ(clock.jumps(), 2u);
+}
+
 }  // namespace
 }  // namespace sea_target_geolocation
