@@ -107,9 +107,16 @@ std::string clockGuess(const StampExtent& d, double ins_first, double ins_last, 
 }  // namespace
 
 std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const RecordedStreams& s) {
+  StreamStamps stamps{{}, {}, detections, s.ins_source, s.pod_source, s.detections_source};
+  if (!s.ins.empty()) stamps.ins = {s.ins.size(), s.ins.front().stamp, s.ins.back().stamp};
+  for (const PodSample& p : s.pod) stamps.pod.add(p.stamp);
+  return stampUnitWarnings(stamps);
+}
+
+std::vector<std::string> stampUnitWarnings(const StreamStamps& s) {
   std::vector<std::string> out;
-  if (s.ins.size() < kMinSamples) return out;
-  const double ins_first = s.ins.front().stamp, ins_last = s.ins.back().stamp;
+  if (s.ins.count < kMinSamples) return out;
+  const double ins_first = s.ins.first, ins_last = s.ins.last;
   const auto check = [&](const StampExtent& d, const std::string& source, const char* what, const std::string& whose) {
     if (d.count < kMinSamples || !std::isfinite(d.first) || !std::isfinite(d.last)) return;
     if (d.last >= ins_first && d.first <= ins_last) return;
@@ -118,10 +125,8 @@ std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const 
                   s.ins_source + "'s (" + fixed(ins_first, 3) + " .. " + fixed(ins_last, 3) +
                   "), so no detection can be located: " + (guess.empty() ? "the streams are on different clocks" : guess));
   };
-  StampExtent pod;
-  for (const PodSample& p : s.pod) pod.add(p.stamp);
-  check(pod, s.pod_source, "pod sample's", "the pod's");
-  check(detections, s.detections_source, "detection's", "the detections'");
+  check(s.pod, s.pod_source, "pod sample's", "the pod's");
+  check(s.detections, s.detections_source, "detection's", "the detections'");
   return out;
 }
 

@@ -100,8 +100,8 @@ LiveGeolocator::LiveGeolocator(ros::NodeHandle nh, ros::NodeHandle pnh, const st
                  wait_s_);
 }
 
-void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp) {
-  if (!clock_.jumpedBack(seconds(stamp))) return;
+void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp, Input input) {
+  if (!clock_.jumpedBack(seconds(stamp), static_cast<std::size_t>(input))) return;
   // A looped bag, a restarted simulator: what was waiting is answered with what there
   // was, then every history starts again from the new time.
   drain(true);
@@ -115,7 +115,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp) {
 
 void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::Ins);
   newest_ins_ = insSample(*msg);
   timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
@@ -124,7 +124,8 @@ void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
 
 void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
   pod_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::Pod);
+  stamps_.pod.add(seconds(msg->header.stamp));
   newest_pod_ = podSample(*msg);
   timeline_.addPod(*newest_pod_);
   drain();
@@ -132,7 +133,7 @@ void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
 
 void LiveGeolocator::onLineOfSight(const LineOfSight::ConstPtr& msg) {
   los_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::LineOfSight);
   timeline_.addLineOfSight({seconds(msg->header.stamp), {msg->heading_deg, msg->pitch_deg, msg->roll_deg}});
   drain();
 }
@@ -248,7 +249,8 @@ Pointing LiveGeolocator::pointFor(double t, double lat_deg, double lon_deg, std:
 void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   last_detections_ = msg.get();
   detections_in_.tick();
-  restartIfTimeWentBack(msg->header.stamp);
+  restartIfTimeWentBack(msg->header.stamp, Input::Detections);
+  stamps_.detections.add(seconds(msg->header.stamp));
   frames_.add(msg->frame);
   if (resumed_ && frames_.images() == 1) {
     skipped_at_resume_ = frames_.skipped();
@@ -373,11 +375,31 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
   if (frames_.restarts() > restarts_reported_) {
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "the detector's frame numbering started again");
   }
+  sayClockFaults(status);
   no_pose_reported_ = no_pose;
   jumps_reported_ = clock_.jumps();
   skipped_reported_ = frames_.skipped();
   restarts_reported_ = frames_.restarts();
   keepLastFrame();  // (once a report: a restart counts at most a report's images too many)
+}
+
+void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  // A stream on another clock than the INS (milliseconds, local time, GPS time): named by
+  // the rule of `seageo process`, this period's stamps against the INS history kept.
+  const InsMatcher& ins = timeline_.ins();
+  stamps_.ins = ins.size() > 0 ? StampExtent{ins.size(), ins.firstStamp(), ins.newest()} : StampExtent{};
+  stamps_.ins_source = ins_sub_.getTopic();
+  stamps_.pod_source = pod_sub_.getTopic();
+  stamps_.detections_source = detections_sub_.getTopic();
+  std::string said;
+  for (const std::string& warning : stampUnitWarnings(stamps_)) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
+    said += (said.empty() ? "" : "; ") + warning;
+  }
+  status.add("streams on another clock than the INS", said.empty() ? "none seen" : said);
+  if (!said.empty() && said != clock_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
+  clock_warning_ = said;
+  stamps_.pod = stamps_.detections = StampExtent{};
 }
 
 }  // namespace sea_target_geolocation

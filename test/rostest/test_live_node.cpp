@@ -246,9 +246,12 @@ TEST(LcmBridge, ALogPlayedByLcmsFileProviderArrivesWhole) {
 }
 
 /// Feeds a flight over ROS at wall speed, withholding INS in [ins_gap) and pod in
-/// [pod_gap) (flight seconds from the start); returns the detections published.
+/// [pod_gap) (flight seconds from the start); returns the detections published. The
+/// detections are stamped detections_shift_s later than they were seen (a detector on
+/// another clock).
 struct Feeder {
   ros::Publisher ins, pod, detections;
+  double detections_shift_s = 0.0;
   explicit Feeder(ros::NodeHandle& nh)
       : ins(nh.advertise<InsSolution>("ins", 1000)),
         pod(nh.advertise<PodState>("pod", 1000)),
@@ -272,8 +275,9 @@ struct Feeder {
              pace(s.stamp);
              if (!in(s.stamp - t0, pod_gap)) pod.publish(boost::make_shared<PodState>(podMessage(s)));
            },
-           [&](const std::vector<Detection>& image) {
+           [&](std::vector<Detection> image) {
              pace(image.front().stamp);
+             for (Detection& d : image) d.stamp += detections_shift_s;
              detections.publish(rosImage(image));
              n += image.size();
            });
@@ -387,6 +391,39 @@ TEST(Faults, InsThenPodStopAndResume) {
   for (const auto& m : messages) said_no_pose |= m.find("NO_POSE") != std::string::npos;
   EXPECT_TRUE(chain_said) << "the FrameChain's diagnostics never said the INS stopped";
   EXPECT_TRUE(said_no_pose) << "the geolocator's diagnostics never reported detections without a pose";
+}
+
+TEST(Faults, ADetectorOnLocalTimeIsNamedNotTakenForTimeGoingBack) {
+  // Detections stamped on local time, 8 h behind the INS's UTC: every image older than
+  // the INS history. None may be located, the histories must not be reset by each image
+  // (the stream goes on in its own time, it never goes back), and the diagnostics say
+  // what the stamps look like.
+  const Flight flight(4.0);
+  ros::NodeHandle nh("local_time");
+  configure("/local_time/geolocator", flight, {{"wait_s", 0.15}});
+  Outputs out(nh);
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/local_time/geolocator"), "local_time_geolocator");
+  Feeder feed(nh);
+  feed.detections_shift_s = -8 * 3600.0;
+  ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
+  DiagnosticsWatcher watcher(out, "local_time_geolocator", "no_frame_chain");
+  const std::size_t published = feed.run(flight.sim, {-1.0, -1.0}, {-1.0, -1.0});
+  ASSERT_TRUE(waitFor([&] { return out.located() == published; }, 10.0)) << out.located() << " of " << published;
+  ASSERT_TRUE(waitFor([&] { return out.diagnostic("local_time_geolocator").has_value(); }, 3.0));
+  watcher.stop();
+  {
+    std::lock_guard<std::mutex> lock(out.mutex);
+    std::size_t no_pose = 0;
+    for (const auto& r : out.results) {
+      for (const auto& g : r->targets) no_pose += g.status == TargetGeolocation::NO_POSE;
+    }
+    EXPECT_EQ(no_pose, published) << "a detection 8 h from any pose was located";
+  }
+  const auto d = out.diagnostic("local_time_geolocator");
+  EXPECT_EQ(value(*d, "ROS time jumps back (histories reset)"), "0") << "each image taken for time going back";
+  bool named = false;
+  for (const auto& m : watcher.messages) named |= m.find("8 h behind: one stream on local time?") != std::string::npos;
+  EXPECT_TRUE(named) << "the diagnostics never named the detections' clock";
 }
 
 /// The part of a flight in [from_s, to_s) of its first INS stamp.

@@ -60,4 +60,14 @@ struct StampExtent {
  */
 std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const RecordedStreams& streams);
 
+/// The stamps of the three streams and the names they are said by (files, topics).
+struct StreamStamps {
+  StampExtent ins, pod, detections;
+  std::string ins_source, pod_source, detections_source;
+};
+
+/// stampUnitWarnings() on the streams' extents alone: the live Geolocator's, over the
+/// stamps of one diagnostics period.
+std::vector<std::string> stampUnitWarnings(const StreamStamps& stamps);
+
 }  // namespace sea_target_geolocation

@@ -82,6 +82,7 @@
 #include "sea_target_geolocation/ros/graph_memory.h"
 #include "sea_target_geolocation/ros/stream_monitor.h"
 #include "sea_target_geolocation/estimation/time_matching.h"
+#include "sea_target_geolocation/estimation/unit_checks.h"
 
 namespace sea_target_geolocation {
 
@@ -130,17 +131,24 @@ class LiveGeolocator {
   /// every one), in order.
   void drain(bool all = false);
   /// On a stamp older than the newest by more than the clock's tolerance: resets.
-  void restartIfTimeWentBack(const ros::Time& stamp);
+  enum class Input : std::size_t { Ins, Pod, LineOfSight, Detections };  ///< LiveClock's inputs
+  void restartIfTimeWentBack(const ros::Time& stamp, Input input);
   void locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel);
   /// The image's geometry from the timeline's pose.
   PoseGeometry poseGeometryAt(const ros::Time& stamp, const ImagePose& image) const;
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// Names a stream on another clock than the INS (diagnostics, and the log when new).
+  void sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper& status);
   void keepLastFrame();
 
   std::string name_;
   Config config_;
   Geolocator locator_;
   LiveClock clock_;  ///< the stamps of every input: a jump back resets the histories
+  /// The pod's and the detections' stamps since the last diagnostics, for a stream on
+  /// another clock (stampUnitWarnings); the INS's are the timeline's.
+  StreamStamps stamps_;
+  std::string clock_warning_;  ///< the last one said on the log
   bool use_filter_ = false;
   double wait_s_ = 0.5;
 
