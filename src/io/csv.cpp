@@ -31,34 +31,94 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-constexpr const char* kQuoted = "quoted fields are not supported";
+constexpr const char* kOpenQuote = "a quoted field not closed on its line (line breaks inside quotes are not read)";
+constexpr const char* kAfterQuote = "text after the closing quote of a field";
 constexpr const char* kBinary = "control or NUL bytes in the line (binary data)";
 constexpr const char* kTooLong = "line longer than 4096 bytes";
 
-/// Splits at commas; the reason when the line is not of the dialect (quoted fields,
-/// control bytes; a tab, or a carriage return ending the line, are blanks).
-const char* splitFieldsExactly(std::string_view line, std::vector<std::string_view>& fields) {
-  const char* start = line.data();
-  const char* const end = start + line.size();
-  for (const char* p = start; p != end; ++p) {
-    const auto c = static_cast<unsigned char>(*p);
-    if (c == ',') {
+/// A byte no line of text holds: control bytes but a tab, a carriage return but one
+/// ending the line at @p end, DEL.
+bool binaryAt(const char* p, const char* end) {
+  const auto c = static_cast<unsigned char>(*p);
+  return (c < 0x20 && c != '\t' && !(c == '\r' && p + 1 == end)) || c == 0x7F;
+}
+
+/// The quoted field whose opening quote is at @p p (RFC 4180: "" is one quote), its
+/// text into @p text (unescaped into @p unescaped when it holds a ""); @p p ends past
+/// the blanks after its closing quote. Null, or why the line is not of the dialect.
+const char* quotedField(const char*& p, const char* end, std::string_view& text, std::deque<std::string>& unescaped) {
+  const char* const open = ++p;
+  bool escapes = false;
+  for (;; ++p) {
+    if (p == end) return kOpenQuote;
+    if (binaryAt(p, end)) return kBinary;
+    if (*p != '"') continue;
+    if (p + 1 == end || p[1] != '"') break;
+    escapes = true;
+    ++p;
+  }
+  text = std::string_view(open, static_cast<std::size_t>(p - open));
+  for (++p; p != end && (*p == ' ' || *p == '\t' || (*p == '\r' && p + 1 == end)); ++p) {
+  }
+  if (p != end && *p != ',') return kAfterQuote;
+  if (escapes) {
+    std::string& plain = unescaped.emplace_back();
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      plain += text[i];
+      if (text[i] == '"') ++i;  // (the second of a pair)
+    }
+    text = plain;
+  }
+  return nullptr;
+}
+
+/// Splits at commas; the reason when the line is not of the dialect (control bytes, a
+/// quoted field left open or followed by text; a tab, or a carriage return ending the
+/// line, are blanks). A field that begins with a quote is quoted (its text as written,
+/// blanks included); a quote inside an unquoted field is a character of it.
+const char* splitFieldsExactly(std::string_view line, std::vector<std::string_view>& fields,
+                               std::deque<std::string>& unescaped) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (;;) {
+    const char* const start = p;
+    while (p != end && (*p == ' ' || *p == '\t')) ++p;
+    if (p != end && *p == '"') {
+      std::string_view text;
+      if (const char* why = quotedField(p, end, text, unescaped)) return why;
+      fields.push_back(text);
+    } else {
+      for (; p != end && *p != ','; ++p) {
+        if (binaryAt(p, end)) return kBinary;
+      }
       fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(p - start))));
-      start = p + 1;
-    } else if (c < 0x20 || c == '"' || c == 0x7F) {
-      if (c == '"') return kQuoted;
-      if (c != '\t' && !(c == '\r' && p + 1 == end)) return kBinary;
+    }
+    if (p == end) return nullptr;
+    ++p;  // (the comma)
+  }
+}
+
+/// Whether a line that continues a quoted field (inside its quotes at the start) ends
+/// outside quotes: the state of RFC 4180's quotes along it.
+bool closesQuotes(std::string_view line) {
+  bool inside = true;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    if (line[i] != '"') continue;
+    if (inside && i + 1 < line.size() && line[i + 1] == '"') {
+      ++i;
+    } else {
+      inside = !inside;
     }
   }
-  fields.push_back(trim(std::string_view(start, static_cast<std::size_t>(end - start))));
-  return nullptr;
+  return !inside;
 }
 
 /// splitFieldsExactly's result. Most lines hold no byte below 0x20, '"' or DEL at all:
 /// one pass without branches finds that (the compiler vectorises it), then memchr
 /// finds the commas. A line with any such byte (a tab, a CR, a quote…) takes the exact
 /// pass, which decides.
-const char* splitFields(std::string_view line, std::vector<std::string_view>& fields) {
+const char* splitFields(std::string_view line, std::vector<std::string_view>& fields,
+                        std::deque<std::string>& unescaped) {
   fields.clear();
   if (line.size() > kMaxCsvLineBytes) return kTooLong;
   unsigned special = 0;
@@ -66,7 +126,7 @@ const char* splitFields(std::string_view line, std::vector<std::string_view>& fi
     const auto c = static_cast<unsigned char>(byte);
     special |= static_cast<unsigned>(c < 0x20) | static_cast<unsigned>(c == '"') | static_cast<unsigned>(c == 0x7F);
   }
-  if (special) return splitFieldsExactly(line, fields);
+  if (special) return splitFieldsExactly(line, fields, unescaped);
   const char* start = line.data();
   const char* const end = start + line.size();
   while (const void* comma = std::memchr(start, ',', static_cast<std::size_t>(end - start))) {
@@ -123,6 +183,25 @@ CsvReader CsvReader::open(const std::string& path) {
   return fromText(std::move(text), path);
 }
 
+void CsvReader::skipQuotedLineBreaks() {
+  // RFC 4180 lets a quoted field hold line breaks; this dialect does not. The lines up
+  // to where the quotes close are the same record, one row error, never rows of their
+  // own. Looked for within a row's length: a quote that never closes is an error of its
+  // line alone, and reading goes on at the next.
+  std::size_t at = position_, lines = 0;
+  while (at < buffer_.size() && at - position_ <= kMaxCsvLineBytes) {
+    std::size_t end = buffer_.find('\n', at);
+    if (end == std::string_view::npos) end = buffer_.size();
+    ++lines;
+    if (closesQuotes(buffer_.substr(at, end - at))) {
+      position_ = end + 1;
+      line_number_ += lines;
+      return;
+    }
+    at = end + 1;
+  }
+}
+
 bool CsvReader::nextLine(std::string_view& line) {
   while (position_ < buffer_.size()) {
     std::size_t end = buffer_.find('\n', position_);
@@ -158,7 +237,7 @@ CsvReader CsvReader::fromStorage(std::shared_ptr<const void> storage, std::strin
   std::vector<std::string_view> fields;
   reader.header_line_ = reader.line_number_;
   const std::string here = origin + ":" + std::to_string(reader.header_line_);
-  if (const char* why = splitFields(line, fields)) throw CsvError(here + ": header: " + why);
+  if (const char* why = splitFields(line, fields, reader.unescaped_)) throw CsvError(here + ": header: " + why);
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (fields[i].empty()) throw CsvError(here + ": header column " + std::to_string(i + 1) + " has no name");
     for (const auto& previous : reader.header_) {
@@ -216,7 +295,8 @@ bool CsvReader::next(CsvRow& row) {
   for (;;) {
     if (!nextLine(line)) return false;
     row.line = line_number_;
-    row.error = splitFields(line, row.fields);
+    row.error = splitFields(line, row.fields, unescaped_);
+    if (row.error == kOpenQuote) skipQuotedLineBreaks();
     if (row.error) {
       row.fields.clear();
       return true;

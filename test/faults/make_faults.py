@@ -107,12 +107,22 @@ def main(clean, out):
                           ("ins_upper_case", lambda t: t.split("\n", 1)[0].upper() + "\n" + t.split("\n", 1)[1])):
         d = case(out, name, clean)
         write(os.path.join(d, "ins.csv"), convert(read(os.path.join(d, "ins.csv")).decode()))
-    d = case(out, "detections_quoted", clean)
+    d = case(out, "detections_quoted", clean)  # a quote opened and never closed
     rows = lines(os.path.join(d, "detections.csv"))
     fields = rows[len(rows) // 3].rstrip("\n").split(",")
-    fields[3] = '"' + fields[3] + '"'
+    fields[3] = '"' + fields[3]
     rows[len(rows) // 3] = ",".join(fields) + "\n"
     write(os.path.join(d, "detections.csv"), "".join(rows))
+    # A detector's export as pandas or a spreadsheet writes it: every field quoted, and a
+    # label column with commas and quotes in it (the reader ignores the column).
+    d = case(out, "detections_label_quoted", clean)
+    rows = lines(os.path.join(d, "detections.csv"))
+    labels = ['boat, small', 'say "raft"', '', 'debris']
+    quoted = ['"' + '","'.join(rows[0].rstrip("\n").split(",") + ["label"]) + '"\n']
+    for i, r in enumerate(rows[1:]):
+        label = labels[i % len(labels)].replace('"', '""')
+        quoted.append('"' + '","'.join(r.rstrip("\n").split(",")) + '","' + label + '"\n')
+    write(os.path.join(d, "detections.csv"), "".join(quoted))
     d = case(out, "detections_binary_tail", clean)  # a power cut: the last block is garbage
     data = read(os.path.join(d, "detections.csv"))
     cut = data[: int(len(data) * 0.9)]

@@ -74,7 +74,10 @@ for c in "ins_semicolons:separated by ';'" "ins_tabs:separated by tabs" "ins_upp
   check "$name: exit 1 naming the columns found and why" bash -c "test $rc -eq 1 && grep -q \"missing column 'stamp' (the header has\" '$w/out/$name.err' && grep -q \"$hint\" '$w/out/$name.err'"
 done
 rc=$(run quoted $(csv "$w/c/detections_quoted"))
-check "a quoted field: exit 0, that row INVALID_INPUT, every other row written" bash -c "$(declare -f accounted); test $rc -eq 0 && accounted '$(results quoted)' $detections && test \$(grep -c ',INVALID_INPUT,' '$(results quoted)') -eq 1"
+check "a quote never closed: exit 0, that row INVALID_INPUT, every other row written" bash -c "$(declare -f accounted); test $rc -eq 0 && accounted '$(results quoted)' $detections && test \$(grep -c ',INVALID_INPUT,' '$(results quoted)') -eq 1"
+run clean_no_truth $(csv "$w/clean") >/dev/null
+rc=$(run label_quoted $(csv "$w/c/detections_label_quoted"))
+check "every field quoted, a label with commas and quotes: the same results as the plain file" bash -c "test $rc -eq 0 && cmp -s '$(results label_quoted)' '$(results clean_no_truth)'"
 rc=$(run quoted_fail $(csv "$w/c/detections_quoted") --on-error fail)
 check "--on-error fail: exit 1 and no results at all" bash -c "test $rc -eq 1 && ! ls '$w/out/quoted_fail'/*.csv >/dev/null 2>&1"
 "$seageo" locate --input "$src/data/demo_observations.csv" --on-error fail --out "$w/out/locate_fail.csv" 2>/dev/null

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -26,7 +27,9 @@ struct CsvRow {
   std::size_t line = 0;                 ///< 1-based line number in the file
   std::vector<std::string_view> fields; ///< trimmed of surrounding blanks
   /// Why the line is not a row of the dialect (static text; fields then empty): a
-  /// quote, control or NUL bytes (binary data, a power-loss tail), a line too long.
+  /// quoted field left open (with the lines its line breaks took: one record, one
+  /// error) or followed by text, control or NUL bytes (binary data, a power-loss
+  /// tail), a line too long.
   const char* error = nullptr;
 };
 
@@ -75,6 +78,8 @@ class CsvReader {
 
  private:
   bool nextLine(std::string_view& line);
+  /// After a line whose quoted field stays open: past the lines that close it.
+  void skipQuotedLineBreaks();
   /// A data line that is a header (files joined with `cat`): re-maps the columns by name,
   /// or throws CsvError when it lacks one of the first header's.
   bool takeHeaderRow(const CsvRow& row);
@@ -93,6 +98,9 @@ class CsvReader {
   std::size_t width_ = 0;  ///< fields in a row under the header in force
   std::size_t remap_line_ = 0;
   std::vector<std::string_view> raw_;
+  /// Quoted fields that held a "", unescaped: the rows' views point here (kept as long
+  /// as the reader, as the file's own text is).
+  std::deque<std::string> unescaped_;
   std::vector<std::string> notes_;
 };
 

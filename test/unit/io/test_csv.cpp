@@ -36,17 +36,71 @@ TEST(Csv, ErrorsNameFileAndLine) {
   EXPECT_THROW(CsvReader::fromText("# only comments\n\n", "c.csv"), CsvError);
   EXPECT_THROW(CsvReader::fromText("a,,b\n", "h.csv"), CsvError);
   EXPECT_THROW(CsvReader::fromText("a,a\n", "d.csv"), CsvError);
-  // A quoted field is an error of its row, not of the file.
-  CsvReader q = CsvReader::fromText("a\n\"x\"\n1\n", "q.csv");
+  // A quote left open is an error of its row, not of the file.
+  CsvReader q = CsvReader::fromText("a\n\"x\n1\n", "q.csv");
   CsvRow row;
   ASSERT_TRUE(q.next(row));
   EXPECT_EQ(row.line, 2u);
-  EXPECT_STREQ(row.error, "quoted fields are not supported");
+  EXPECT_NE(std::string(row.error).find("quoted field not closed"), std::string::npos) << row.error;
   EXPECT_TRUE(row.fields.empty());
   ASSERT_TRUE(q.next(row));
   EXPECT_EQ(row.error, nullptr);
   EXPECT_EQ(row.fields[0], "1");
   EXPECT_THROW(CsvReader::open("/nonexistent/x.csv"), CsvError);
+}
+
+TEST(Csv, QuotedFieldsAreReadAsRfc4180HasThem) {
+  // As pandas and spreadsheets write them: every field quoted, commas and quotes inside.
+  CsvReader r = CsvReader::fromText(
+      "\"stamp\",\"u_px\",\"label\"\n\"1.5\", 320 ,\"boat, small\"\n2.5,\"\",\"say \"\"raft\"\"\"\n3.5,5\",\" x \"  \r\n",
+      "q.csv");
+  EXPECT_EQ(*r.column("stamp"), 0u);
+  EXPECT_EQ(*r.column("label"), 2u);
+  CsvRow a, b, c;
+  ASSERT_TRUE(r.next(a));
+  ASSERT_EQ(a.error, nullptr) << a.error;
+  ASSERT_EQ(a.fields.size(), 3u);
+  EXPECT_EQ(a.fields[0], "1.5");
+  EXPECT_EQ(a.fields[1], "320");
+  EXPECT_EQ(a.fields[2], "boat, small");
+  ASSERT_TRUE(r.next(b));
+  ASSERT_EQ(b.error, nullptr) << b.error;
+  EXPECT_EQ(b.fields[1], "") << "a quoted empty field is empty";
+  ASSERT_TRUE(r.next(c));
+  ASSERT_EQ(c.error, nullptr) << c.error;
+  EXPECT_EQ(c.fields[1], "5\"") << "a quote inside an unquoted field is a character of it";
+  EXPECT_EQ(c.fields[2], " x ") << "a quoted field keeps its blanks";
+  EXPECT_EQ(b.fields[2], "say \"raft\"") << "unescaped, and still there after later rows";
+  EXPECT_FALSE(r.next(c));
+}
+
+TEST(Csv, ALineBreakInsideQuotesIsOneRowErrorForTheWholeRecord) {
+  // RFC 4180 allows it; this dialect does not read it, but its lines are one record:
+  // never rows of their own, misread by column.
+  CsvReader r = CsvReader::fromText("a,b\n1,\"two\nlines, 7\nand three\",9\n4,5\n\"x\"y,6\n", "q.csv");
+  CsvRow row;
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(row.line, 2u);
+  ASSERT_NE(row.error, nullptr);
+  EXPECT_NE(std::string(row.error).find("line breaks inside quotes"), std::string::npos) << row.error;
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(row.line, 5u);
+  ASSERT_EQ(row.error, nullptr) << row.error;
+  EXPECT_EQ(row.fields[0], "4");
+  ASSERT_TRUE(r.next(row));
+  EXPECT_EQ(row.line, 6u);
+  ASSERT_NE(row.error, nullptr);
+  EXPECT_NE(std::string(row.error).find("after the closing quote"), std::string::npos) << row.error;
+  EXPECT_FALSE(r.next(row));
+  // A quote that never closes is an error of its line alone: the rows after it are read.
+  std::string text = "a,b\n\"open,1\n";
+  for (int i = 0; i < 300; ++i) text += std::to_string(i) + ",1\n";
+  CsvReader open = CsvReader::fromText(text, "open.csv");
+  ASSERT_TRUE(open.next(row));
+  EXPECT_NE(row.error, nullptr);
+  int rows = 0;
+  while (open.next(row)) rows += row.error == nullptr;
+  EXPECT_EQ(rows, 300);
 }
 
 TEST(Csv, TruncatedLastLineIsAnIncompleteRow) {
