@@ -6,6 +6,7 @@
 # input that caused it is kept in BUILD_DIR/fuzz/. JOBS (default 1) targets run at once.
 # With RECORD=1 each target's run is added to fuzz/campaigns.tsv (date, commit, target,
 # seconds, runs, result), from which docs/reliability.md gives the time each has run.
+# TARGETS (default all) names the targets to run, e.g. TARGETS="ins_csv pod_csv".
 # For a campaign: JOBS=2 RECORD=1 fuzz/run_fuzzers.sh 600
 # Usage: fuzz/run_fuzzers.sh [SECONDS] [BUILD_DIR]
 set -euo pipefail
@@ -46,7 +47,7 @@ run_one() {  # run_one TARGET: prints one line, exit status of the fuzzer
 }
 failed=0
 pids=()
-for target in ins_csv pod_csv detections_csv truth_csv observations stamp config lcm lcm_log klv; do
+for target in ${TARGETS:-ins_csv pod_csv detections_csv truth_csv observations stamp config lcm lcm_log klv}; do
   run_one "$target" &
   pids+=($!)
   if [ "${#pids[@]}" -ge "$jobs" ]; then
