@@ -22,7 +22,8 @@ class CsvError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// One data row. Fields are views into the reader's buffer, valid while it lives.
+/// One data row. Fields are views into the reader's buffer, valid while it lives; a
+/// quoted field that held a "" (unescaped) is valid until the reader's next row.
 struct CsvRow {
   std::size_t line = 0;                 ///< 1-based line number in the file
   std::vector<std::string_view> fields; ///< trimmed of surrounding blanks
@@ -98,8 +99,7 @@ class CsvReader {
   std::size_t width_ = 0;  ///< fields in a row under the header in force
   std::size_t remap_line_ = 0;
   std::vector<std::string_view> raw_;
-  /// Quoted fields that held a "", unescaped: the rows' views point here (kept as long
-  /// as the reader, as the file's own text is).
+  /// The current row's quoted fields that held a "", unescaped: its views point here.
   std::deque<std::string> unescaped_;
   std::vector<std::string> notes_;
 };
