@@ -75,6 +75,11 @@ namespace {
 // The GPS epoch (1980-01-06) in Unix seconds, and GPS time's lead on UTC since 2017-01-01.
 constexpr double kGpsEpochUnix_s = 315964800.0;
 constexpr double kGpsLeadOnUtc_s = 18.0;
+// Unix seconds of 2100-01-01: a recording's stamps in Unix seconds lie between the GPS
+// epoch and this.
+constexpr double kYear2100Unix_s = 4102444800.0;
+
+bool plausibleUnixSeconds(double stamp) { return stamp >= kGpsEpochUnix_s && stamp < kYear2100Unix_s; }
 
 /// What the detections' span, set against the INS's, most likely is (empty: no guess).
 /// A scale is judged on the spans' middles (within 1 %); an offset v when the detections'
@@ -87,7 +92,14 @@ std::string clockGuess(const StampExtent& d, double ins_first, double ins_last, 
     const std::pair<double, const char*> scales[] = {{1e3, "milliseconds"}, {1e6, "microseconds"}, {1e9, "nanoseconds"}};
     for (const auto& [scale, unit] : scales) {
       if (std::abs(ratio / scale - 1.0) < 0.01) return whose + " stamps in " + unit + "? (seconds are expected)";
-      if (std::abs(ratio * scale - 1.0) < 0.01) return std::string("the INS's stamps in ") + unit + "? (seconds are expected)";
+      if (!(std::abs(ratio * scale - 1.0) < 0.01)) continue;
+      // Smaller by the scale: the INS in a finer unit, or these in a coarser one than
+      // their field's (milliseconds in an LCM utime, which is microseconds).
+      if (plausibleUnixSeconds(i_mid) && !plausibleUnixSeconds(d_mid)) {
+        return whose + " stamps " + (scale == 1e3 ? "1000" : scale == 1e6 ? "a million" : "a thousand million") +
+               " times too small: written in a coarser unit than their field's? (an LCM utime is in microseconds)";
+      }
+      return std::string("the INS's stamps in ") + unit + "? (seconds are expected)";
     }
   }
   const auto shiftedBy = [&](double v) { return d.last - ins_last - 1.0 <= v && v <= d.first - ins_first + 1.0; };

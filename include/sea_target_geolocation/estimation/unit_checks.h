@@ -55,7 +55,8 @@ struct StampExtent {
  * @brief The warnings the pod stream and the detections deserve when none of their stamps
  * falls within the INS's (empty: none, or they overlap): every detection is then
  * NO_POSE, and the spans usually say why — stamps in milliseconds, microseconds or
- * nanoseconds (either side), a whole number of hours apart (local time for UTC), GPS
+ * nanoseconds (either side; beside an INS on Unix seconds, stamps 1000 or a million
+ * times smaller are the wrong ones), a whole number of hours apart (local time for UTC), GPS
  * seconds since 1980-01-06 for Unix time, or 18 s (GPS time for UTC).
  */
 std::vector<std::string> stampUnitWarnings(const StampExtent& detections, const RecordedStreams& streams);

@@ -93,6 +93,10 @@ TEST(UnitChecks, NamesTheClockOfDetectionsThatNeverMeetTheIns) {
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t * 1e3; }), "detections' stamps in milliseconds"));
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t * 1e6; }), "detections' stamps in microseconds"));
   EXPECT_TRUE(says(stampWarning(unix_time * 1e3, [](double t) { return t / 1e3; }), "INS's stamps in milliseconds"));
+  // Smaller than the INS's Unix seconds: these are the wrong ones (milliseconds, or
+  // seconds, in an LCM utime).
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t / 1e3; }), "detections' stamps 1000 times too small"));
+  EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t / 1e6; }), "detections' stamps a million times too small"));
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t + 8 * 3600.0; }), "8 h ahead: one stream on local time"));
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t - 5 * 3600.0; }), "5 h behind"));
   EXPECT_TRUE(says(stampWarning(unix_time, [](double t) { return t - 315964800.0 + 18.0; }), "GPS seconds since 1980"));
