@@ -116,6 +116,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp, Input input) 
 void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   ins_in_.tick();
   restartIfTimeWentBack(msg->header.stamp, Input::Ins);
+  ++ins_in_period_;
   newest_ins_ = insSample(*msg);
   timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
@@ -387,7 +388,8 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
   // A stream on another clock than the INS (milliseconds, local time, GPS time): named by
   // the rule of `seageo process`, this period's stamps against the INS history kept.
   const InsMatcher& ins = timeline_.ins();
-  stamps_.ins = ins.size() > 0 ? StampExtent{ins.size(), ins.firstStamp(), ins.newest()} : StampExtent{};
+  const bool ins_speaks = ins_in_period_ >= 10;
+  stamps_.ins = ins_speaks && ins.size() > 0 ? StampExtent{ins.size(), ins.firstStamp(), ins.newest()} : StampExtent{};
   stamps_.ins_source = ins_sub_.getTopic();
   stamps_.pod_source = pod_sub_.getTopic();
   stamps_.detections_source = detections_sub_.getTopic();
@@ -396,10 +398,12 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
     raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
     said += (said.empty() ? "" : "; ") + warning;
   }
-  status.add("streams on another clock than the INS", said.empty() ? "none seen" : said);
+  status.add("streams on another clock than the INS",
+             !ins_speaks ? "not judged (the INS is silent)" : said.empty() ? "none seen" : said);
   if (!said.empty() && said != clock_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
   clock_warning_ = said;
   stamps_.pod = stamps_.detections = StampExtent{};
+  ins_in_period_ = 0;
 }
 
 }  // namespace sea_target_geolocation

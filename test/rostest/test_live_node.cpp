@@ -391,6 +391,9 @@ TEST(Faults, InsThenPodStopAndResume) {
   for (const auto& m : messages) said_no_pose |= m.find("NO_POSE") != std::string::npos;
   EXPECT_TRUE(chain_said) << "the FrameChain's diagnostics never said the INS stopped";
   EXPECT_TRUE(said_no_pose) << "the geolocator's diagnostics never reported detections without a pose";
+  for (const auto& m : messages) {
+    EXPECT_EQ(m.find("falls within"), std::string::npos) << "an outage taken for another clock: " << m;
+  }
 }
 
 TEST(Faults, ADetectorOnLocalTimeIsNamedNotTakenForTimeGoingBack) {

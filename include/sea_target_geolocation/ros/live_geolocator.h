@@ -130,7 +130,8 @@ class LiveGeolocator {
   /// Locates the waiting images whose pose is final (or waited long enough; with @p all
   /// every one), in order.
   void drain(bool all = false);
-  /// On a stamp older than the newest by more than the clock's tolerance: resets.
+  /// On a stamp of @p input older than that input's newest by more than the clock's
+  /// tolerance (and not the input joining a restart the others made): resets.
   enum class Input : std::size_t { Ins, Pod, LineOfSight, Detections };  ///< LiveClock's inputs
   void restartIfTimeWentBack(const ros::Time& stamp, Input input);
   void locateImage(const DetectionArray& msg, const ImagePose& image, bool pixel);
@@ -144,10 +145,12 @@ class LiveGeolocator {
   std::string name_;
   Config config_;
   Geolocator locator_;
-  LiveClock clock_;  ///< the stamps of every input: a jump back resets the histories
+  LiveClock clock_;  ///< each input's stamps: a jump back resets the histories
   /// The pod's and the detections' stamps since the last diagnostics, for a stream on
-  /// another clock (stampUnitWarnings); the INS's are the timeline's.
+  /// another clock (stampUnitWarnings); the INS's are the timeline's, judged against
+  /// only while the INS speaks (an INS outage is not a clock: its stream goes stale).
   StreamStamps stamps_;
+  std::uint64_t ins_in_period_ = 0;
   std::string clock_warning_;  ///< the last one said on the log
   bool use_filter_ = false;
   double wait_s_ = 0.5;
