@@ -291,7 +291,7 @@ bool CsvReader::takeHeaderRow(const CsvRow& row) {
 }
 
 bool CsvReader::next(CsvRow& row) {
-  unescaped_.clear();  // (the last row's: memory stays that of the file)
+  if (!unescaped_.empty()) unescaped_.clear();  // (the last row's: memory stays that of the file)
   std::string_view line;
   for (;;) {
     if (!nextLine(line)) return false;
