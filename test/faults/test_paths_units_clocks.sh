@@ -25,6 +25,9 @@ loud() {  # as run, with the messages on stderr
 field() {  # field CSV STATUS...: how many rows have one of the statuses
   python3 -c "import csv,sys; print(sum(r['status'] in sys.argv[2:] for r in csv.DictReader(open(sys.argv[1]))))" "$@"
 }
+restamp() {  # restamp CSV OUT EXPR: CSV with every row's stamp (column 1) replaced by the awk EXPR
+  awk -F, -v OFS=, "NR > 1 {\$1 = $3} {print}" "$1" >"$2"
+}
 near() {  # near RESULTS METRES: no OK row farther than METRES from its truth
   python3 -c "import csv,sys; e=[float(r['error_m']) for r in csv.DictReader(open(sys.argv[1])) if r['status']=='OK']; sys.exit(0 if not e or max(e) < float(sys.argv[2]) else 1)" "$@"
 }
@@ -147,23 +150,23 @@ awk -F, -v OFS=, -v t="$(echo "$t0 + 8" | bc)" 'NR > 1 && !done && $1 >= t {$1 =
 rc=$(loud "$w/ahead" $(csv "$w/ins_ahead.csv") --truth "$f/truth.csv")
 check "one INS stamp an hour ahead: a glitch, the rest of the flight located as before" bash -c \
   "test $rc -eq 0 && test $(field "$w/ahead/results.csv" OK) -ge $((rows - 10))"
-awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.6f", int($1))} {print}' "$f/detections.csv" >"$w/det_seconds.csv"
+restamp "$f/detections.csv" "$w/det_seconds.csv" 'sprintf("%.6f", int($1))'
 rc=$(loud "$w/seconds" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_seconds.csv"))
 check "detection stamps in whole seconds: INVALID_INPUT, the quantum named" bash -c \
   "test $rc -eq 0 && test $(field "$w/seconds/results.csv" OK) -lt 10 && grep -q 'stamps step by 1.000 s' '$w/seconds/report.md'"
-awk -F, -v OFS=, 'NR > 1 {$1 = "1682906401.000000"} {print}' "$f/detections.csv" >"$w/det_frozen.csv"
+restamp "$f/detections.csv" "$w/det_frozen.csv" '"1682906401.000000"'
 rc=$(loud "$w/frozen" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_frozen.csv"))
 check "one frozen stamp for every frame: every detection INVALID_INPUT" bash -c \
   "test $rc -eq 0 && test $(field "$w/frozen/results.csv" INVALID_INPUT) -eq $rows"
-awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.3f", $1 * 1000)} {print}' "$f/detections.csv" >"$w/det_ms.csv"
+restamp "$f/detections.csv" "$w/det_ms.csv" 'sprintf("%.3f", $1 * 1000)'
 rc=$(loud "$w/det_ms" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_ms.csv"))
 check "detection stamps in milliseconds: every detection NO_POSE, the warning names milliseconds" bash -c \
   "test $rc -eq 0 && test $(field "$w/det_ms/results.csv" NO_POSE) -eq $rows && grep -q \"det_ms.csv: no detection's stamp .*: the detections' stamps in milliseconds\" '$w/det_ms.err' && grep -q 'in milliseconds' '$w/det_ms/report.md'"
-awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.3f", $1 * 1000)} {print}' "$f/pod.csv" >"$w/pod_ms.csv"
+restamp "$f/pod.csv" "$w/pod_ms.csv" 'sprintf("%.3f", $1 * 1000)'
 rc=$(loud "$w/pod_ms" $(csv "$f/ins.csv" "$w/pod_ms.csv"))
 check "pod stamps in milliseconds: done (the area searched not swept over the years between), named" bash -c \
   "test $rc -eq 0 && test $(field "$w/pod_ms/results.csv" NO_POSE) -eq $rows && grep -q \"pod_ms.csv: no pod sample's stamp .*: the pod's stamps in milliseconds\" '$w/pod_ms.err'"
-awk -F, -v OFS=, 'NR > 1 {$1 = sprintf("%.6f", $1 + 8 * 3600)} {print}' "$f/detections.csv" >"$w/det_local.csv"
+restamp "$f/detections.csv" "$w/det_local.csv" 'sprintf("%.6f", $1 + 8 * 3600)'
 rc=$(loud "$w/det_local" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_local.csv"))
 check "detections on local time (UTC+8): every detection NO_POSE, 8 h named" bash -c \
   "test $rc -eq 0 && test $(field "$w/det_local/results.csv" NO_POSE) -eq $rows && grep -q '8 h ahead: one stream on local time' '$w/det_local.err'"
