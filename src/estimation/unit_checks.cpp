@@ -17,42 +17,110 @@ namespace {
 constexpr std::size_t kMinSamples = 10;
 constexpr double kMinMotion = 0.2;
 
-struct Range {
-  double lo = std::numeric_limits<double>::infinity(), hi = -std::numeric_limits<double>::infinity();
-  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
-  double span() const { return hi - lo; }
-  bool within(double a, double b) const { return lo >= a && hi <= b; }
-};
+// A stretch of ground for the course: at least this long, covered within this time (a
+// platform slower than 2 m/s, hovering or drifting, gives no course).
+constexpr double kStretch_m = 20.0;
+constexpr double kStretchTime_s = 10.0;
+// The mean resultant length above which a set of angles counts as one angle (within
+// ≈ ±25°: a crab angle in wind), and below which it counts as spread (a turn of ≈ 80°
+// or more seen through 2 × the turn).
+constexpr double kAgree = 0.9;
+constexpr double kSpread = 0.7;
+constexpr double kMetresPerDegree = 6371000.0 * kPi / 180.0;
+
+/// An angle in degrees brought into (−180, 180].
+double wrap180(double deg) {
+  deg = std::fmod(deg, 360.0);
+  if (deg > 180.0) deg -= 360.0;
+  if (deg <= -180.0) deg += 360.0;
+  return deg;
+}
 
 }  // namespace
 
-std::vector<std::string> poseUnitWarnings(const RecordedStreams& s) {
+void PoseUnitCheck::Resultant::add(double deg) {
+  c += std::cos(deg * kPi / 180.0);
+  s += std::sin(deg * kPi / 180.0);
+  ++n;
+}
+
+double PoseUnitCheck::Resultant::length() const { return n ? std::hypot(c, s) / static_cast<double>(n) : 0.0; }
+
+double PoseUnitCheck::Resultant::meanDeg() const { return std::atan2(s, c) * 180.0 / kPi; }
+
+void PoseUnitCheck::addIns(const InsSample& x) {
+  const InsPose& p = x.pose;
+  if (!std::isfinite(x.stamp) || !std::isfinite(p.lat_deg) || !std::isfinite(p.lon_deg) || !std::isfinite(p.heading_deg) ||
+      !std::isfinite(p.pitch_deg) || !std::isfinite(p.roll_deg)) {
+    return;
+  }
+  ++ins_count_;
+  lat_.add(p.lat_deg), lon_.add(p.lon_deg), heading_.add(p.heading_deg), pitch_.add(p.pitch_deg), roll_.add(p.roll_deg);
+  const double dt = anchor_ ? x.stamp - anchor_->stamp : 0.0;
+  if (!anchor_ || !(dt >= 0.0) || dt > kStretchTime_s) {
+    anchor_ = x;
+    anchor_cos_lat_ = std::cos(p.lat_deg * kPi / 180.0);
+    return;
+  }
+  const double north = (p.lat_deg - anchor_->pose.lat_deg) * kMetresPerDegree;
+  double lon_step = p.lon_deg - anchor_->pose.lon_deg;
+  if (std::abs(lon_step) > 180.0) lon_step = wrap180(lon_step);  // (over the antimeridian)
+  const double east = lon_step * kMetresPerDegree * anchor_cos_lat_;
+  if (north * north + east * east < kStretch_m * kStretch_m) return;
+  const double course = std::atan2(east, north) * 180.0 / kPi;
+  // The heading over the stretch: the mean of its ends, on the circle.
+  const double heading = anchor_->pose.heading_deg + 0.5 * wrap180(p.heading_deg - anchor_->pose.heading_deg);
+  crab_.add(course - heading);
+  against_.add(course + heading);
+  anchor_ = x;
+  anchor_cos_lat_ = std::cos(p.lat_deg * kPi / 180.0);
+}
+
+void PoseUnitCheck::addPod(const PodSample& x) {
+  if (!std::isfinite(x.pod.pan_deg) || !std::isfinite(x.pod.tilt_deg)) return;
+  ++pod_count_;
+  pan_.add(x.pod.pan_deg), tilt_.add(x.pod.tilt_deg);
+}
+
+std::string PoseUnitCheck::headingSense(const std::string& source) const {
+  if (crab_.n < kMinSamples || !(against_.length() >= kAgree) || !(crab_.length() <= kSpread)) return "";
+  const double sum = wrap180(against_.meanDeg());
+  const std::string what = std::abs(sum - 90.0) < 20.0 ? "an ENU yaw (counter-clockwise from east, ROS REP 103: 90 - heading)?"
+                           : std::abs(sum) < 20.0      ? "a heading negated (counter-clockwise from north)?"
+                                                       : "a heading counter-clockwise?";
+  return source + ": the heading turns against the course over ground (course - heading spreads, resultant " +
+         fixed(crab_.length(), 2) + "; course + heading stays at " + fixed(sum, 0) + " deg, resultant " +
+         fixed(against_.length(), 2) + ", over " + std::to_string(crab_.n) + " stretches of at least 20 m): " + what +
+         " (heading_deg is clockwise from true north)";
+}
+
+std::vector<std::string> PoseUnitCheck::warnings(const std::string& ins_source, const std::string& pod_source) const {
   std::vector<std::string> out;
-  if (s.ins.size() >= kMinSamples) {
-    Range lat, lon, heading, pitch, roll;
-    for (const InsSample& x : s.ins) {
-      lat.add(x.pose.lat_deg), lon.add(x.pose.lon_deg), heading.add(x.pose.heading_deg);
-      pitch.add(x.pose.pitch_deg), roll.add(x.pose.roll_deg);
-    }
-    if (lat.within(-kPi / 2, kPi / 2) && lon.within(-kPi, 2 * kPi)) {
-      out.push_back(s.ins_source + ": latitude and longitude never leave [-1.571, 1.571] x [-3.142, 6.283]: radians? "
+  if (ins_count_ >= kMinSamples) {
+    if (lat_.within(-kPi / 2, kPi / 2) && lon_.within(-kPi, 2 * kPi)) {
+      out.push_back(ins_source + ": latitude and longitude never leave [-1.571, 1.571] x [-3.142, 6.283]: radians? "
                     "(degrees are expected; degrees so near 0 N 0 E are legal)");
     }
-    if (heading.within(-kPi, 2 * kPi) && pitch.within(-kPi, kPi) && roll.within(-kPi, kPi) &&
-        heading.span() > kMinMotion) {
-      out.push_back(s.ins_source + ": heading, pitch and roll never leave +-pi (+-3.142) while the heading turns by " +
-                    fixed(heading.span(), 3) + ": radians? (degrees are expected)");
+    if (heading_.within(-kPi, 2 * kPi) && pitch_.within(-kPi, kPi) && roll_.within(-kPi, kPi) &&
+        heading_.span() > kMinMotion) {
+      out.push_back(ins_source + ": heading, pitch and roll never leave +-pi (+-3.142) while the heading turns by " +
+                    fixed(heading_.span(), 3) + ": radians? (degrees are expected)");
     }
+    const std::string sense = headingSense(ins_source);
+    if (!sense.empty()) out.push_back(sense);
   }
-  if (s.pod.size() >= kMinSamples) {
-    Range pan, tilt;
-    for (const PodSample& x : s.pod) pan.add(x.pod.pan_deg), tilt.add(x.pod.tilt_deg);
-    if (pan.within(-2 * kPi, 2 * kPi) && tilt.within(-kPi, kPi) && pan.span() > kMinMotion) {
-      out.push_back(s.pod_source + ": pan and tilt never leave +-pi (+-3.142) while the pan moves by " +
-                    fixed(pan.span(), 3) + ": radians? (degrees are expected; a pod staring within +-3 degrees is legal)");
-    }
+  if (pod_count_ >= kMinSamples && pan_.within(-2 * kPi, 2 * kPi) && tilt_.within(-kPi, kPi) && pan_.span() > kMinMotion) {
+    out.push_back(pod_source + ": pan and tilt never leave +-pi (+-3.142) while the pan moves by " + fixed(pan_.span(), 3) +
+                  ": radians? (degrees are expected; a pod staring within +-3 degrees is legal)");
   }
   return out;
+}
+
+std::vector<std::string> poseUnitWarnings(const RecordedStreams& s) {
+  PoseUnitCheck check;
+  for (const InsSample& x : s.ins) check.addIns(x);
+  for (const PodSample& x : s.pod) check.addPod(x);
+  return check.warnings(s.ins_source, s.pod_source);
 }
 
 std::string pixelUnitWarning(const PixelExtent& p, const CameraConfig& camera, const std::string& source) {

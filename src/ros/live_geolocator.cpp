@@ -110,6 +110,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp, Input input) 
   newest_pod_.reset();
   markers_.clearTrack();
   coverage_->reset();
+  pose_units_ = PoseUnitCheck();
   ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: histories reset", name_.c_str(), clock_.lastJumpSeconds());
 }
 
@@ -118,6 +119,7 @@ void LiveGeolocator::onIns(const InsSolution::ConstPtr& msg) {
   restartIfTimeWentBack(msg->header.stamp, Input::Ins);
   ++ins_in_period_;
   newest_ins_ = insSample(*msg);
+  pose_units_.addIns(*newest_ins_);
   timeline_.addIns(*newest_ins_);  // (a refused sample closes its brackets, as offline)
   drain();
   coverage_->update(timeline_, newest_ins_->stamp + config_.time_matching.ins_offset_s);
@@ -128,6 +130,7 @@ void LiveGeolocator::onPod(const PodState::ConstPtr& msg) {
   restartIfTimeWentBack(msg->header.stamp, Input::Pod);
   stamps_.pod.add(seconds(msg->header.stamp));
   newest_pod_ = podSample(*msg);
+  pose_units_.addPod(*newest_pod_);
   timeline_.addPod(*newest_pod_);
   drain();
 }
@@ -377,6 +380,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "the detector's frame numbering started again");
   }
   sayClockFaults(status);
+  sayPoseUnits(status);
   no_pose_reported_ = no_pose;
   jumps_reported_ = clock_.jumps();
   skipped_reported_ = frames_.skipped();
@@ -404,6 +408,18 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
   clock_warning_ = said;
   stamps_.pod = stamps_.detections = StampExtent{};
   ins_in_period_ = 0;
+}
+
+void LiveGeolocator::sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  // Located, but wrong by as much as the range: an ERROR, like no pose at all.
+  std::string said;
+  for (const std::string& warning : pose_units_.warnings(ins_sub_.getTopic(), pod_sub_.getTopic())) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
+    said += (said.empty() ? "" : "; ") + warning;
+  }
+  status.add("INS or pod in a wrong unit or convention", said.empty() ? "none seen" : said);
+  if (!said.empty() && said != units_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
+  units_warning_ = said;
 }
 
 }  // namespace sea_target_geolocation

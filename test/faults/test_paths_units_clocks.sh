@@ -126,6 +126,21 @@ awk -F, -v OFS=, 'NR > 1 {$4 = sprintf("%.6f", $4 / 2); $5 = sprintf("%.6f", $5 
 rc=$(loud "$w/binned" $(csv "$f/ins.csv" "$f/pod.csv" "$w/det_binned.csv"))
 check "pixels of a half-size (binned) image: a warning" bash -c "test $rc -eq 0 && grep -q 'top-left quarter' '$w/binned.err'"
 
+# A heading written counter-clockwise (an ENU yaw, 90 - heading) on a flight that turns 95°:
+sed 's/radius_m: 1500/radius_m: 300/' "$src/test/data/short_flight.yaml" >"$w/turn.yaml"
+"$seageo" simulate --scenario "$w/turn.yaml" --out "$w/turn" >/dev/null 2>&1
+awk -F, -v OFS=, 'NR > 1 {$5 = sprintf("%.8f", (450 - $5) % 360)} {print}' "$w/turn/ins.csv" >"$w/ins_yaw.csv"
+for c in yaw clean; do
+  ins=$w/ins_yaw.csv; [ $c = clean ] && ins=$w/turn/ins.csv
+  timeout 120 "$seageo" process --config "$w/turn/config.yaml" --ins "$ins" --pod "$w/turn/pod.csv" \
+    --detections "$w/turn/detections.csv" --out "$w/turn_$c" --no-plots 2>"$w/turn_$c.err" >/dev/null
+  echo $? >"$w/turn_$c.rc"
+done
+check "an INS heading as an ENU yaw (90 - heading): a warning naming ins_yaw.csv, on stderr and first in the report" bash -c \
+  "test \$(cat '$w/turn_yaw.rc') -eq 0 && grep -q 'ins_yaw.csv: the heading turns against the course over ground.*an ENU yaw' '$w/turn_yaw.err' && grep -A3 '^## Warnings' '$w/turn_yaw/report.md' | grep -q 'ENU yaw'"
+check "... the same flight's true heading: no word of it" bash -c \
+  "test \$(cat '$w/turn_clean.rc') -eq 0 && ! grep -q 'turns against' '$w/turn_clean.err' '$w/turn_clean/report.md'"
+
 # --- clocks -------------------------------------------------------------------------------
 t0=$(sed -n 2p "$f/ins.csv" | cut -d, -f1)
 awk -F, -v OFS=, -v t="$(echo "$t0 + 10" | bc)" 'NR > 1 && $1 >= t {$1 = sprintf("%.6f", $1 - 4)} {print}' "$f/ins.csv" >"$w/ins_reboot.csv"

@@ -140,6 +140,8 @@ class LiveGeolocator {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   /// Names a stream on another clock than the INS (diagnostics, and the log when new).
   void sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// Names an INS or pod stream in a wrong unit or convention, by the rule of `process`.
+  void sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status);
   void keepLastFrame();
 
   std::string name_;
@@ -152,6 +154,9 @@ class LiveGeolocator {
   StreamStamps stamps_;
   std::uint64_t ins_in_period_ = 0;
   std::string clock_warning_;  ///< the last one said on the log
+  /// The INS and pod since the histories last started, for a wrong unit or convention.
+  PoseUnitCheck pose_units_;
+  std::string units_warning_;  ///< the last one said on the log
   bool use_filter_ = false;
   double wait_s_ = 0.5;
 

@@ -33,6 +33,8 @@ bool mentions(const std::vector<std::string>& warnings, const std::string& sourc
   return false;
 }
 
+bool says(const std::string& warning, const std::string& what) { return warning.find(what) != std::string::npos; }
+
 TEST(UnitChecks, DegreesAreQuiet) { EXPECT_TRUE(poseUnitWarnings(flight(1.0, 1.0)).empty()); }
 
 TEST(UnitChecks, AnglesInRadiansAreNamedForEachStream) {
@@ -52,6 +54,49 @@ TEST(UnitChecks, AStaringPodIsNotTakenForRadians) {
   RecordedStreams s = flight(1.0, 1.0);
   for (PodSample& p : s.pod) p.pod = {1.0, -2.0, 50.0};
   EXPECT_TRUE(poseUnitWarnings(s).empty());
+}
+
+/// An INS flying @p turn_deg of a clockwise orbit of 1.5 km at 30 m/s, 50 samples a
+/// second, its heading the course plus a crab of up to 15° that wind would give, written
+/// by @p written (the true heading → the field's value).
+std::vector<std::string> orbitWarnings(double turn_deg, double (*written)(double)) {
+  constexpr double kRadius_m = 1500.0, kSpeed_mps = 30.0, kMetresPerDegree = 6371000.0 * M_PI / 180.0;
+  PoseUnitCheck check;
+  const double seconds = turn_deg * M_PI / 180.0 * kRadius_m / kSpeed_mps;
+  for (int i = 0; i * 0.02 <= seconds; ++i) {
+    const double t = i * 0.02, bearing = kSpeed_mps * t / kRadius_m;  // from the centre, clockwise from north
+    const double lat = 38.86 + kRadius_m * std::cos(bearing) / kMetresPerDegree;
+    const double lon = 121.64 + kRadius_m * std::sin(bearing) / (kMetresPerDegree * std::cos(38.86 * M_PI / 180.0));
+    const double heading = bearing * 180.0 / M_PI + 90.0 + 15.0 * std::sin(bearing);
+    check.addIns({1.6829064e9 + t, {lat, lon, 300.0, written(std::fmod(heading, 360.0)), 2.0, -3.0}});
+  }
+  return check.warnings("ins.csv", "pod.csv");
+}
+
+double asWritten(double heading) { return heading; }
+double enuYaw(double heading) { return std::fmod(450.0 - heading, 360.0); }
+double negated(double heading) { return -heading; }
+
+// A heading turning against the course is a counter-clockwise heading: named once the
+// platform has turned enough (≈80°) to tell it from a crab angle.
+TEST(UnitChecks, AHeadingThatTurnsAgainstTheCourseIsNamed) {
+  EXPECT_TRUE(orbitWarnings(360.0, asWritten).empty()) << "a clockwise heading, 15 degrees of crab";
+  const auto yaw = orbitWarnings(360.0, enuYaw);
+  ASSERT_EQ(yaw.size(), 1u);
+  EXPECT_TRUE(mentions(yaw, "ins.csv", "turns against the course") && says(yaw[0], "an ENU yaw")) << yaw[0];
+  EXPECT_TRUE(mentions(orbitWarnings(360.0, negated), "ins.csv", "a heading negated"));
+  EXPECT_EQ(orbitWarnings(100.0, enuYaw).size(), 1u) << "a turn of 100 degrees tells them apart";
+  EXPECT_TRUE(orbitWarnings(40.0, enuYaw).empty()) << "40 degrees do not: both senses fit a crab";
+}
+
+// No course, nothing said: a hovering platform whose heading swings.
+TEST(UnitChecks, AHoveringPlatformSaysNothingOfItsHeading) {
+  PoseUnitCheck check;
+  for (int i = 0; i < 30000; ++i) {
+    const double t = i * 0.02;
+    check.addIns({t, {38.86 + 2e-6 * std::sin(t), 121.64, 300.0, std::fmod(400.0 - 3.0 * t, 360.0), 2.0, -3.0}});
+  }
+  EXPECT_TRUE(check.warnings("ins.csv", "pod.csv").empty());
 }
 
 TEST(UnitChecks, NormalisedAndBinnedPixelsAreNamed) {
@@ -83,8 +128,6 @@ std::string stampWarning(double t0, double (*clock)(double)) {
   EXPECT_LE(w.size(), 1u);
   return w.empty() ? "" : w.front();
 }
-
-bool says(const std::string& warning, const std::string& what) { return warning.find(what) != std::string::npos; }
 
 TEST(UnitChecks, NamesTheClockOfDetectionsThatNeverMeetTheIns) {
   const double unix_time = 1.6829064e9;
