@@ -111,6 +111,7 @@ void LiveGeolocator::restartIfTimeWentBack(const ros::Time& stamp, Input input) 
   markers_.clearTrack();
   coverage_->reset();
   pose_units_ = PoseUnitCheck();
+  pixels_ = PixelExtent();
   ROS_WARN_NAMED(name_, "%s: ROS time went back %.3f s: histories reset", name_.c_str(), clock_.lastJumpSeconds());
 }
 
@@ -255,6 +256,9 @@ void LiveGeolocator::onDetections(const DetectionArray::ConstPtr& msg) {
   detections_in_.tick();
   restartIfTimeWentBack(msg->header.stamp, Input::Detections);
   stamps_.detections.add(seconds(msg->header.stamp));
+  for (const TargetDetection& d : msg->detections) {
+    if (std::isfinite(d.u_px) && std::isfinite(d.v_px)) pixels_.add({d.u_px, d.v_px});
+  }
   frames_.add(msg->frame);
   if (resumed_ && frames_.images() == 1) {
     skipped_at_resume_ = frames_.skipped();
@@ -412,12 +416,17 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
 
 void LiveGeolocator::sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status) {
   // Located, but wrong by as much as the range: an ERROR, like no pose at all.
+  std::vector<std::string> warnings = pose_units_.warnings(ins_sub_.getTopic(), pod_sub_.getTopic());
+  CameraConfig camera = config_.camera;  // (its size, as camera_info gave it if it did)
+  if (intrinsics_) camera.width_px = intrinsics_->width_px, camera.height_px = intrinsics_->height_px;
+  std::string pixels = pixelUnitWarning(pixels_, camera, detections_sub_.getTopic());
+  if (!pixels.empty()) warnings.push_back(std::move(pixels));
   std::string said;
-  for (const std::string& warning : pose_units_.warnings(ins_sub_.getTopic(), pod_sub_.getTopic())) {
+  for (const std::string& warning : warnings) {
     raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
     said += (said.empty() ? "" : "; ") + warning;
   }
-  status.add("INS or pod in a wrong unit or convention", said.empty() ? "none seen" : said);
+  status.add("inputs in a wrong unit or convention", said.empty() ? "none seen" : said);
   if (!said.empty() && said != units_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
   units_warning_ = said;
 }

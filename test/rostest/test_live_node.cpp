@@ -455,7 +455,7 @@ std::pair<std::string, std::vector<std::string>> saidOfUnits(const std::string& 
   std::optional<diagnostic_msgs::DiagnosticStatus> d;
   EXPECT_TRUE(waitFor([&] { return (d = out.diagnostic(ns + "_geolocator")) && value(*d, "ins count") == fed; }, 6.0));
   watcher.stop();
-  return {d ? value(*d, "INS or pod in a wrong unit or convention") : "no diagnostics", watcher.messages};
+  return {d ? value(*d, "inputs in a wrong unit or convention") : "no diagnostics", watcher.messages};
 }
 
 TEST(Faults, AnInsHeadingWrittenAsAnEnuYawIsNamed) {
@@ -471,6 +471,27 @@ TEST(Faults, AnInsHeadingWrittenAsAnEnuYawIsNamed) {
   EXPECT_TRUE(error) << "named in a value, not raised";
   const auto [heading, _] = saidOfUnits("true_heading", [](double h) { return h; });
   EXPECT_EQ(heading, "none seen");
+}
+
+TEST(Faults, PixelsNormalisedToTheImageAreNamed) {
+  // A detector writing coordinates in [0, 1]: the diagnostics say so, by process's rule.
+  const Flight flight(1.0);
+  ros::NodeHandle nh("normalised");
+  configure("/normalised/geolocator", flight, {{"wait_s", 0.05}});
+  Outputs out(nh);
+  LiveGeolocator geolocator(nh, ros::NodeHandle("/normalised/geolocator"), "normalised_geolocator");
+  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 100);
+  ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() >= 1; }, 5.0));
+  for (std::int64_t frame = 1; frame <= 20; ++frame) {
+    const Detection d{1682906400.0, frame, 7, {0.3 + 0.01 * static_cast<double>(frame), 0.6}};
+    detections.publish(detectionArrayMessage(1682906400.0 + 0.04 * static_cast<double>(frame), frame, &d, 1));
+  }
+  std::string said;
+  EXPECT_TRUE(waitFor([&] {
+    const auto d = out.diagnostic("normalised_geolocator");
+    return d && (said = value(*d, "inputs in a wrong unit or convention")).find("normalised") != std::string::npos;
+  }, 5.0)) << said;
+  EXPECT_EQ(said.rfind("/normalised/detections: every pixel", 0), 0u) << "named by its topic: " << said;
 }
 
 /// The part of a flight in [from_s, to_s) of its first INS stamp.

@@ -140,7 +140,8 @@ class LiveGeolocator {
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& status);
   /// Names a stream on another clock than the INS (diagnostics, and the log when new).
   void sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper& status);
-  /// Names an INS or pod stream in a wrong unit or convention, by the rule of `process`.
+  /// Names an INS or pod stream, or pixels, in a wrong unit or convention, by the rule of
+  /// `process`.
   void sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status);
   void keepLastFrame();
 
@@ -154,8 +155,10 @@ class LiveGeolocator {
   StreamStamps stamps_;
   std::uint64_t ins_in_period_ = 0;
   std::string clock_warning_;  ///< the last one said on the log
-  /// The INS and pod since the histories last started, for a wrong unit or convention.
+  /// The INS and pod, and the detections' pixels, since the histories last started: for
+  /// a wrong unit or convention (unit_checks.h).
   PoseUnitCheck pose_units_;
+  PixelExtent pixels_;
   std::string units_warning_;  ///< the last one said on the log
   bool use_filter_ = false;
   double wait_s_ = 0.5;
