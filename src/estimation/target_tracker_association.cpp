@@ -478,7 +478,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   counts_.ambiguous_images += pairs.ambiguous;
   counts_.close_calls += pairs.close_calls;
   applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving(), pairs.finite), fed);
-  mergeDuplicates(pairs);
+  mergeDuplicates(pairs, fed);
 }
 
 void TargetTracker::takeState(Track& keep, const Track& fed, const Eigen::Vector3d& fed_ecef) const {
@@ -513,7 +513,22 @@ bool TargetTracker::mayMerge(ImagePairs& p) const {
   });
 }
 
-void TargetTracker::mergeDuplicates(ImagePairs& p) {
+void TargetTracker::refeed(std::vector<FedTrack>& fed, std::int64_t from, std::int64_t key, const Track& keeper) const {
+  for (FedTrack& f : fed) {
+    if (f.track != from || (f.update != TrackUpdate::Updated && f.update != TrackUpdate::Outlier)) continue;
+    if (f.update == TrackUpdate::Outlier) {  // (only a confirmed track has outliers, and keeps its place)
+      f.track = keeper.id;
+      continue;
+    }
+    // (a keeper already confirmed was so before this detection: its own entry, or an
+    // earlier image, told of its confirmation)
+    const std::optional<Eigen::Vector2d> whitened = f.whitened_innovation;
+    setFed(f, f.update, key, keeper, f.was_confirmed || keeper.confirmed);
+    f.whitened_innovation = whitened;
+  }
+}
+
+void TargetTracker::mergeDuplicates(ImagePairs& p, std::vector<FedTrack>& fed) {
   if (!mayMerge(p)) return;
   std::vector<std::int64_t> gone;
   for (std::size_t a = 0; a < p.tracks.size(); ++a) {
@@ -547,6 +562,7 @@ void TargetTracker::mergeDuplicates(ImagePairs& p) {
       gone.push_back(p.keys[lose]);
       p.tracks[lose] = nullptr;
       if (on_merged) on_merged(from, k.confirmed ? k.id : p.keys[keep]);
+      refeed(fed, from, p.keys[keep], k);
     }
   }
   for (std::int64_t key : gone) tracks_.erase(key);

@@ -105,6 +105,29 @@ det = sum(1 for _ in open('$w/wild.csv')) - 1
 sys.exit(0 if $rc == 0 and rows == det and a['capped'] >= 9000 and a['capped_images'] == 1 else 1)"
 check "the report names the cap" bash -c "grep -q 'beyond .tracking.max_detections_per_image.' '$w/w/report.md'"
 
+# A detector gone wild for the whole flight: 1000 false alarms in every image, uniform over
+# it. Tentative tracks merge; results.csv rows wait for their track's fate in memory, so a
+# detection left naming a track merged away would hold every row after it to the end.
+py "
+import csv, random
+random.seed(1)
+images = sorted({(r['stamp'], r['frame']) for r in csv.DictReader(open('$f/detections.csv'))}, key=lambda x: int(x[1]))
+with open('$w/clutter.csv', 'w') as out:
+    out.write('stamp,frame,target_id,u_px,v_px\n')
+    for stamp, frame in images[:600]:
+        for k in range(1000): out.write(f'{stamp},{frame},,{random.uniform(0, 640):.3f},{random.uniform(0, 512):.3f}\n')"
+for c in on off; do
+  extra=(); [ $c = off ] && { printf 'tracking: {enabled: false}\n' >"$w/off.yaml"; extra=(--config "$w/off.yaml"); }
+  /usr/bin/time -f %M -o "$w/clutter_$c.kb" "$seageo" process --config "$f/config.yaml" "${extra[@]}" --no-plots --quiet \
+    --ins "$f/ins.csv" --pod "$f/pod.csv" --detections "$w/clutter.csv" --out "$w/clutter_$c"
+done
+check "600 images of 1000 false alarms: every row written, memory within twice tracking off's (rows are not held to the end)" py "
+import csv, sys
+on, off = (int(open('$w/clutter_%s.kb' % c).read().split()[-1]) for c in ('on', 'off'))
+rows = sum(1 for _ in open('$w/clutter_on/results.csv')) - 1
+print('peak RSS with tracking %d MB, without %d MB' % (on / 1024, off / 1024))
+sys.exit(0 if rows == 600000 and on < 2 * off else 1)"
+
 # A scanning pod: targets come into view and leave it; an image tracker's ids come back
 # for other targets (recycled).
 cat "$src/config/scenarios/uav_line_scan.yaml" - <<<'detector: {ids: recycled, clutter_per_image: 0.2, p_detect: 0.95}' >"$w/r.yaml"

@@ -309,8 +309,13 @@ class TargetTracker {
   /// A new tentative track at @p m (`position`); returns its key.
   std::int64_t seed(const TrackMeasurement& m);
   /// After an image: a track that took no detection and one that did, inside each other's
-  /// gate, are one target; the older keeps its id and takes the newer's state.
-  void mergeDuplicates(ImagePairs& pairs);
+  /// gate, are one target; the confirmed (else the older) keeps its id and takes the fed
+  /// one's state. The detections of the image that fed (or were the outliers of) the track
+  /// merged away are then the keeper's, in @p fed.
+  void mergeDuplicates(ImagePairs& pairs, std::vector<FedTrack>& fed);
+  /// The entries of @p fed that name track @p from (as FedTrack::track does) now name
+  /// @p keeper (key @p key).
+  void refeed(std::vector<FedTrack>& fed, std::int64_t from, std::int64_t key, const Track& keeper) const;
   /// Whether any fed and silent track of the image are close enough to be looked at for a
   /// merge (and, if so, every track on the common plane).
   bool mayMerge(ImagePairs& pairs) const;

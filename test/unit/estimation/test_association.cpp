@@ -226,16 +226,24 @@ TEST(Association, TwoTracksOfOneTargetAreMergedIntoTheOlder) {
   TargetTracker tracker(positionConfig());
   auto feed = [&tracker](double t, const Eigen::Vector2d& en) {
     tracker.advanceTo(kT0 + t, [](const TrackState&) {});
-    tracker.addImage({at(t, en, 0.5, 0.0, 7)});
+    return tracker.addImage({at(t, en, 0.5, 0.0, 7)});
   };
   for (int k = 0; k < 30; ++k) feed(k / kImageHz, {0.0, 0.0});
   ASSERT_EQ(tracker.latest().size(), 1u);
   double two_tracks_until = 0.0;
+  std::vector<FedTrack> fed;
   for (double t = 3.0; t < 100.0 && tracker.associationCounts().merged == 0; t += 1.0 / kImageHz) {
-    feed(t, {45.0, 0.0});
+    fed = feed(t, {45.0, 0.0});
     if (tracker.size() == 2) two_tracks_until = t;
   }
   EXPECT_EQ(tracker.associationCounts().merged, 1u);
+  // The detection of the merging image fed the track merged away: it is the keeper's (a
+  // caller holding it for a track id would otherwise wait for a track that is gone).
+  ASSERT_EQ(fed.size(), 1u);
+  EXPECT_EQ(fed[0].update, TrackUpdate::Updated);
+  EXPECT_EQ(fed[0].track, 1);
+  EXPECT_TRUE(fed[0].confirmed && fed[0].was_confirmed);
+  ASSERT_TRUE(fed[0].whitened_innovation.has_value()) << "its innovation still counts for the health check";
   EXPECT_GT(two_tracks_until, 3.5);  // (the new track lived beside the old for a while)
   ASSERT_EQ(tracker.size(), 1u);
   ASSERT_EQ(tracker.latest().size(), 1u);
