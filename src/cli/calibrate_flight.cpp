@@ -9,6 +9,7 @@
 #include "sea_target_geolocation/app/calibration_points.h"
 #include "sea_target_geolocation/core/numbers.h"
 #include "sea_target_geolocation/estimation/flight_calibration.h"
+#include "sea_target_geolocation/estimation/unit_checks.h"
 #include "sea_target_geolocation/io/config_yaml.h"
 #include "sea_target_geolocation/io/geoid_files.h"
 #include "sea_target_geolocation/io/landmarks.h"
@@ -76,10 +77,32 @@ void reportTargets(std::ostream& r, const FlightCalibration& c) {
   bins("the viewing azimuth (an installation error turns with it)", "azimuth °", c.by_azimuth_deg);
 }
 
-std::string reportOf(const FlightOptions& o, const FlightCalibration& c, std::size_t unparsed) {
+/// The inputs' unit warnings (unit_checks.h), as `process` gives them; on stderr.
+std::vector<std::string> unitWarnings(const RecordedStreams& streams, const Config& config) {
+  PixelExtent pixels;
+  StampExtent stamps;
+  for (const DetectionRecord& d : streams.detections) {
+    if (!d.parsed()) continue;
+    pixels.add(d.detection.pixel);
+    stamps.add(d.detection.stamp);
+  }
+  std::vector<std::string> warnings = recordingUnitWarnings(streams, pixels, stamps, config.camera);
+  for (const std::string& w : warnings) std::cerr << "calibrate: warning: " << w << "\n";
+  return warnings;
+}
+
+std::string reportOf(const FlightOptions& o, const FlightCalibration& c, std::size_t unparsed,
+                     const std::vector<std::string>& warnings) {
   std::ostringstream r;
   r << "# Calibration from the flight\n\nInput: " << o.inputs.describe() << "; ids from "
-    << (o.ids == "track" ? "the tracker's confirmed tracks" : "the detector") << ".\n\n"
+    << (o.ids == "track" ? "the tracker's confirmed tracks" : "the detector") << ".\n\n";
+  if (!warnings.empty()) {
+    // (first: a stream in a wrong unit or convention makes every term below wrong)
+    r << "## Warnings\n\n";
+    for (const std::string& w : warnings) r << "- **" << w << "**\n";
+    r << "\nWhat follows was estimated from these inputs as they are.\n\n";
+  }
+  r
     << c.detections << " detections (" << unparsed << " rows that did not parse), " << c.detections_used
     << " used; " << c.outliers << " outliers, " << c.during_abrupt_motion
     << " during an abrupt change of motion (a slew's start or stop), " << c.without_pose << " without a pose, "
@@ -111,6 +134,7 @@ std::vector<FlightLandmark> landmarksOf(const FlightOptions& o) {
 int calibrateAndWrite(const FlightOptions& o, const Config& config) {
   FlightCalibration c;
   std::size_t unparsed = 0;
+  std::vector<std::string> warnings;
   try {
     const auto input = o.inputs.open(config);
     reportInputProblems(input->streams, false, "calibrate");
@@ -119,6 +143,7 @@ int calibrateAndWrite(const FlightOptions& o, const Config& config) {
       const auto source = input->detections();
       while (const DetectionRecord* d = source->next()) streams.detections.push_back(*d);
     }
+    warnings = unitWarnings(streams, config);
     const GeoidGrids grids = loadGeoidGrids(config);
     const std::vector<FlightLandmark> landmarks = landmarksOf(o);
     c = calibrateFromFlight(config, grids, streams, flightDetections(config, streams, o.ids == "track", unparsed),
@@ -139,7 +164,7 @@ int calibrateAndWrite(const FlightOptions& o, const Config& config) {
     std::cerr << "seageo calibrate: " << e.what() << "\n";
     return kExitFailure;
   }
-  const std::string report = reportOf(o, c, unparsed);
+  const std::string report = reportOf(o, c, unparsed, warnings);
   std::cout << report;
   try {
     writeFileAtomically(o.out, flightCalibrationYaml(c, !o.inputs.klv.empty()));

@@ -399,14 +399,12 @@ void addTracksAndPlatform(OutcomeSink& sink, StagedOutputs& outputs, const Confi
 /// The streams' unit warnings (stderr unless --quiet), for the report.
 std::vector<std::string> unitWarnings(const ProcessOptions& o, const Config& config, const RecordedStreams& streams,
                                       const RunSummary& summary) {
-  std::vector<std::string> warnings = poseUnitWarnings(streams);
+  std::vector<std::string> warnings =
+      recordingUnitWarnings(streams, summary.image_times.pixels, summary.image_times.stamps, config.camera);
   if (config.atmosphere.refraction_k >= 1.0 && o.model != "aop") {
     warnings.push_back("atmosphere.refraction_k " + fixed(config.atmosphere.refraction_k, 2) +
                        " >= 1 is a duct: the line of sight curves as fast as the sea or faster, and far positions hang on k");
   }
-  const std::string pixels = pixelUnitWarning(summary.image_times.pixels, config.camera, streams.detections_source);
-  if (!pixels.empty()) warnings.push_back(pixels);
-  for (std::string& w : stampUnitWarnings(summary.image_times.stamps, streams)) warnings.push_back(std::move(w));
   if (!o.quiet) {
     for (const std::string& w : warnings) std::cerr << "process: warning: " << w << "\n";
     if (summary.image_times.any()) std::cerr << "process: " << summary.image_times.describe(streams.detections_source) << "\n";

@@ -85,7 +85,9 @@ void PoseUnitCheck::addPod(const PodSample& x) {
 std::string PoseUnitCheck::headingSense(const std::string& source) const {
   if (crab_.n < kMinSamples || !(against_.length() >= kAgree) || !(crab_.length() <= kSpread)) return "";
   const double sum = wrap180(against_.meanDeg());
-  const std::string what = std::abs(sum - 90.0) < 20.0 ? "an ENU yaw (counter-clockwise from east, ROS REP 103: 90 - heading)?"
+  // (Latitude and longitude swapped mirror the course as an ENU yaw mirrors the heading.)
+  const std::string what = std::abs(sum - 90.0) < 20.0 ? "an ENU yaw (counter-clockwise from east, ROS REP 103: 90 - heading)? "
+                                                         "or latitude and longitude swapped?"
                            : std::abs(sum) < 20.0      ? "a heading negated (counter-clockwise from north)?"
                                                        : "a heading counter-clockwise?";
   return source + ": the heading turns against the course over ground (course - heading spreads, resultant " +
@@ -207,6 +209,15 @@ std::vector<std::string> stampUnitWarnings(const StreamStamps& s) {
   };
   check(s.pod, s.pod_source, "pod sample's", "the pod's");
   check(s.detections, s.detections_source, "detection's", "the detections'");
+  return out;
+}
+
+std::vector<std::string> recordingUnitWarnings(const RecordedStreams& streams, const PixelExtent& pixels,
+                                               const StampExtent& detection_stamps, const CameraConfig& camera) {
+  std::vector<std::string> out = poseUnitWarnings(streams);
+  std::string pixel = pixelUnitWarning(pixels, camera, streams.detections_source);
+  if (!pixel.empty()) out.push_back(std::move(pixel));
+  for (std::string& w : stampUnitWarnings(detection_stamps, streams)) out.push_back(std::move(w));
   return out;
 }
 

@@ -51,6 +51,22 @@ check "the report: terms, targets before/after, residuals by rate and azimuth" b
   grep -q '^| .time_matching.ins_offset_s. | 0.0 ms | -' '$w/report.md' &&
   grep -q '^## Targets: scatter' '$w/report.md' && grep -q 'angular rate' '$w/report.md' &&
   grep -q 'viewing azimuth' '$w/report.md' && cmp -s '$w/report.md' '$w/out.txt'"
+check "clean inputs: no warnings in the report" bash -c "! grep -q '^## Warnings' '$w/report.md' && ! grep -q 'warning' '$w/err'"
+# The same flight with its heading written as an ENU yaw (90 - heading): every term would
+# be fitted to a turned ray. Said first, as process says it.
+awk -F, -v OFS=, 'NR > 1 {$5 = sprintf("%.8f", (450 - $5) % 360)} {print}' "$f/ins.csv" >"$w/ins_yaw.csv"
+"$seageo" calibrate --from-flight --config "$f/config.yaml" --ins "$w/ins_yaw.csv" --pod "$f/pod.csv" \
+  --detections "$f/detections.csv" --out "$w/yaw.yaml" --report "$w/yaw.md" >/dev/null 2>"$w/yaw.err"
+# (Its targets then seem to race across the sea, and calibrate stops: the warning says why.)
+check "a heading written as an ENU yaw: the warning on stderr, before the calibration's own verdict" bash -c \
+  "head -1 '$w/yaw.err' | grep -q 'calibrate: warning: .*ins_yaw.csv: the heading turns against the course over ground.*an ENU yaw'"
+# A report with a warning: the detections in the image's top-left quarter only (legal,
+# but what a binned image gives); the flight still calibrates, and the report says it.
+awk -F, 'NR == 1 || ($4 < 320 && $5 < 256)' "$f/detections.csv" >"$w/det_quarter.csv"
+"$seageo" calibrate --from-flight --config "$f/config.yaml" --ins "$f/ins.csv" --pod "$f/pod.csv" \
+  --detections "$w/det_quarter.csv" --out "$w/quarter.yaml" --report "$w/quarter.md" >/dev/null 2>"$w/quarter.err"
+check "detections in the top-left quarter only: the warning first in the report, before the terms" bash -c \
+  "sed -n '/^## Warnings/,/^## Terms/p' '$w/quarter.md' | grep -q 'det_quarter.csv: every pixel .* top-left quarter'"
 for input in lcm bag; do
   if [ $input = lcm ]; then from=(--lcm-log "$f/flight.lcmlog"); else from=(--bag "$f/flight.bag"); fi
   "$seageo" calibrate --from-flight --config "$f/config.yaml" "${from[@]}" --out "$w/$input.yaml" >/dev/null 2>&1

@@ -118,4 +118,10 @@ struct StreamStamps {
 /// stamps of one diagnostics period.
 std::vector<std::string> stampUnitWarnings(const StreamStamps& stamps);
 
+/// Every warning above that a recording deserves, in this order: its pose streams', its
+/// detections' pixels' (for @p camera) and stamps' — what `process` and `calibrate
+/// --from-flight` say of their inputs alike.
+std::vector<std::string> recordingUnitWarnings(const RecordedStreams& streams, const PixelExtent& pixels,
+                                               const StampExtent& detection_stamps, const CameraConfig& camera);
+
 }  // namespace sea_target_geolocation

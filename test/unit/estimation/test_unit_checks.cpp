@@ -59,16 +59,16 @@ TEST(UnitChecks, AStaringPodIsNotTakenForRadians) {
 /// An INS flying @p turn_deg of a clockwise orbit of 1.5 km at 30 m/s, 50 samples a
 /// second, its heading the course plus a crab of up to 15° that wind would give, written
 /// by @p written (the true heading → the field's value).
-std::vector<std::string> orbitWarnings(double turn_deg, double (*written)(double)) {
+std::vector<std::string> orbitWarnings(double turn_deg, double (*written)(double), bool swapped = false) {
   constexpr double kRadius_m = 1500.0, kSpeed_mps = 30.0, kMetresPerDegree = 6371000.0 * M_PI / 180.0;
   PoseUnitCheck check;
   const double seconds = turn_deg * M_PI / 180.0 * kRadius_m / kSpeed_mps;
   for (int i = 0; i * 0.02 <= seconds; ++i) {
     const double t = i * 0.02, bearing = kSpeed_mps * t / kRadius_m;  // from the centre, clockwise from north
-    const double lat = 38.86 + kRadius_m * std::cos(bearing) / kMetresPerDegree;
-    const double lon = 121.64 + kRadius_m * std::sin(bearing) / (kMetresPerDegree * std::cos(38.86 * M_PI / 180.0));
+    const double lat = 20.0 + kRadius_m * std::cos(bearing) / kMetresPerDegree;
+    const double lon = 50.0 + kRadius_m * std::sin(bearing) / (kMetresPerDegree * std::cos(20.0 * M_PI / 180.0));
     const double heading = bearing * 180.0 / M_PI + 90.0 + 15.0 * std::sin(bearing);
-    check.addIns({1.6829064e9 + t, {lat, lon, 300.0, written(std::fmod(heading, 360.0)), 2.0, -3.0}});
+    check.addIns({1.6829064e9 + t, {swapped ? lon : lat, swapped ? lat : lon, 300.0, written(std::fmod(heading, 360.0)), 2.0, -3.0}});
   }
   return check.warnings("ins.csv", "pod.csv");
 }
@@ -87,6 +87,11 @@ TEST(UnitChecks, AHeadingThatTurnsAgainstTheCourseIsNamed) {
   EXPECT_TRUE(mentions(orbitWarnings(360.0, negated), "ins.csv", "a heading negated"));
   EXPECT_EQ(orbitWarnings(100.0, enuYaw).size(), 1u) << "a turn of 100 degrees tells them apart";
   EXPECT_TRUE(orbitWarnings(40.0, enuYaw).empty()) << "40 degrees do not: both senses fit a crab";
+  // Latitude and longitude swapped mirror the course as the ENU yaw mirrors the heading:
+  // the warning names both.
+  const auto swapped = orbitWarnings(360.0, asWritten, true);
+  ASSERT_EQ(swapped.size(), 1u);
+  EXPECT_TRUE(says(swapped[0], "latitude and longitude swapped")) << swapped[0];
 }
 
 // No course, nothing said: a hovering platform whose heading swings.
