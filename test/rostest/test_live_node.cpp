@@ -315,6 +315,18 @@ class DiagnosticsWatcher {
   std::thread thread_;
 };
 
+/// A Geolocator of its own in namespace @p ns, configured for @p flight and @p extra, with
+/// what it publishes collected; its diagnostics are named NS_geolocator.
+struct GeolocatorJob {
+  ros::NodeHandle nh;
+  Outputs out;
+  LiveGeolocator geolocator;
+  std::string name;
+  GeolocatorJob(const std::string& ns, const Flight& flight, const std::map<std::string, double>& extra = {})
+      : nh(ns), out((configure("/" + ns + "/geolocator", flight, extra), nh)),
+        geolocator(nh, ros::NodeHandle("/" + ns + "/geolocator"), ns + "_geolocator"), name(ns + "_geolocator") {}
+};
+
 /// The results around an INS gap (2–3.5 s) and a pod gap (4.5–5.5 s), per image time.
 struct GapCounts {
   std::size_t ok_before = 0, ok_after = 0, no_pose_ins = 0, no_pose_pod = 0, other = 0, gap_images = 0;
@@ -402,11 +414,9 @@ TEST(Faults, ADetectorOnLocalTimeIsNamedNotTakenForTimeGoingBack) {
   // (the stream goes on in its own time, it never goes back), and the diagnostics say
   // what the stamps look like.
   const Flight flight(4.0);
-  ros::NodeHandle nh("local_time");
-  configure("/local_time/geolocator", flight, {{"wait_s", 0.15}});
-  Outputs out(nh);
-  LiveGeolocator geolocator(nh, ros::NodeHandle("/local_time/geolocator"), "local_time_geolocator");
-  Feeder feed(nh);
+  GeolocatorJob job("local_time", flight, {{"wait_s", 0.15}});
+  Outputs& out = job.out;
+  Feeder feed(job.nh);
   feed.detections_shift_s = -8 * 3600.0;
   ASSERT_TRUE(waitFor([&] { return feed.detections.getNumSubscribers() >= 1 && feed.ins.getNumSubscribers() >= 1; }, 5.0));
   DiagnosticsWatcher watcher(out, "local_time_geolocator", "no_frame_chain");
@@ -438,11 +448,9 @@ std::pair<std::string, std::vector<std::string>> saidOfUnits(const std::string& 
   scenario.radius_m = 100.0;
   const Simulation sim = simulate(scenario);
   const Flight flight(1.0);
-  ros::NodeHandle nh(ns);
-  configure("/" + ns + "/geolocator", flight);
-  Outputs out(nh);
-  LiveGeolocator geolocator(nh, ros::NodeHandle("/" + ns + "/geolocator"), ns + "_geolocator");
-  Feeder feed(nh);
+  GeolocatorJob job(ns, flight);
+  Outputs& out = job.out;
+  Feeder feed(job.nh);
   EXPECT_TRUE(waitFor([&] { return feed.ins.getNumSubscribers() >= 1; }, 5.0));
   DiagnosticsWatcher watcher(out, ns + "_geolocator", "no_frame_chain");
   for (InsSample s : sim.ins) {
@@ -476,11 +484,9 @@ TEST(Faults, AnInsHeadingWrittenAsAnEnuYawIsNamed) {
 TEST(Faults, PixelsNormalisedToTheImageAreNamed) {
   // A detector writing coordinates in [0, 1]: the diagnostics say so, by process's rule.
   const Flight flight(1.0);
-  ros::NodeHandle nh("normalised");
-  configure("/normalised/geolocator", flight, {{"wait_s", 0.05}});
-  Outputs out(nh);
-  LiveGeolocator geolocator(nh, ros::NodeHandle("/normalised/geolocator"), "normalised_geolocator");
-  ros::Publisher detections = nh.advertise<DetectionArray>("detections", 100);
+  GeolocatorJob job("normalised", flight, {{"wait_s", 0.05}});
+  Outputs& out = job.out;
+  ros::Publisher detections = job.nh.advertise<DetectionArray>("detections", 100);
   ASSERT_TRUE(waitFor([&] { return detections.getNumSubscribers() >= 1; }, 5.0));
   for (std::int64_t frame = 1; frame <= 20; ++frame) {
     const Detection d{1682906400.0, frame, 7, {0.3 + 0.01 * static_cast<double>(frame), 0.6}};
