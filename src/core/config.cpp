@@ -45,6 +45,10 @@ void checkPhysical(const Config& c) {
     throw ConfigError(where("coverage.detect_range_m") + ": [" + std::to_string(c.coverage.detect_range_m[0]) + ", " +
                       std::to_string(c.coverage.detect_range_m[1]) + "] m is no band: the nearer range must be below the farther");
   }
+  if (c.camera.focal_range_mm && !((*c.camera.focal_range_mm)[0] <= (*c.camera.focal_range_mm)[1])) {
+    throw ConfigError(where("camera.focal_range_mm") + ": [" + std::to_string((*c.camera.focal_range_mm)[0]) + ", " +
+                      std::to_string((*c.camera.focal_range_mm)[1]) + "] mm: the shortest focal length comes first");
+  }
   const double u = c.camera.principalU(), v = c.camera.principalV();
   if (!(u >= 0 && u <= c.camera.width_px && v >= 0 && v <= c.camera.height_px)) {
     std::ostringstream what;

@@ -18,8 +18,15 @@ CameraModel::CameraModel(const CameraConfig& config)
                     std::tan(kMaxFieldOfViewDeg / 2.0 * M_PI / 180.0)) {}
 
 const char* CameraModel::focalProblem(double focal_mm) const {
-  if (focal_mm >= min_focal_mm_) return nullptr;
-  return "focal length too short for this camera: a field of view over 170 degrees (a focal length in metres?)";
+  if (!(focal_mm >= min_focal_mm_)) {
+    return "focal length too short for this camera: a field of view over 170 degrees (a focal length in metres?)";
+  }
+  const auto& range = config_.focal_range_mm;
+  if (range && !(focal_mm >= 0.99 * (*range)[0] && focal_mm <= 1.01 * (*range)[1])) {
+    return "focal length outside the lens's range (camera.focal_range_mm): centimetres, a zoom factor or a field of "
+           "view for millimetres?";
+  }
+  return nullptr;
 }
 
 bool CameraModel::contains(const Pixel& p) const {

@@ -239,23 +239,30 @@ void addCoverageKeys(std::vector<Key>& k) {
                     within(1.0, 86400.0, "must be in [1, 86400] s")));
 }
 
+/// The camera: image size, pixels, principal point, distortion, the lens's zoom range.
+void addCameraKeys(std::vector<Key>& k) {
+  k.push_back(field("camera", "width", SEAGEO_AT(camera.width_px), wholeIn(1, 100000)));
+  k.push_back(field("camera", "height", SEAGEO_AT(camera.height_px), wholeIn(1, 100000)));
+  // Imaging sensors have pixels of 1–30 µm: a pitch over 0.1 mm is micrometres written as mm.
+  k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm), [](double x) {
+    return x > 0 && x <= 0.1 ? nullptr : "pixel pitch must be in (0, 0.1] mm (a sensor's pixels are 1-30 um: micrometres given?)";
+  }));
+  // Written as the principal point in use: (W/2, H/2) unless configured.
+  k.push_back({"camera", "principal_point_px",
+               [](Config& c, const YAML::Node& n, const Where& w) { c.camera.principal_point_px = strict_yaml::numbers<2>(n, w); },
+               [](const Config& c, YAML::Emitter& e) {
+                 const double v[] = {c.camera.principalU(), c.camera.principalV()};
+                 writeList(e, "principal_point_px", v, 2);
+               }});
+  k.push_back(list<5>("camera", "distortion", SEAGEO_AT(camera.distortion), noCheck));
+  k.push_back(list<2>("camera", "focal_range_mm", SEAGEO_AT(camera.focal_range_mm),
+                      [](double x) { return x > 0 ? nullptr : "focal lengths must be > 0 mm"; }));
+}
+
 const std::vector<Key>& keys() {
   static const std::vector<Key> table = [] {
     std::vector<Key> k;
-    k.push_back(field("camera", "width", SEAGEO_AT(camera.width_px), wholeIn(1, 100000)));
-    k.push_back(field("camera", "height", SEAGEO_AT(camera.height_px), wholeIn(1, 100000)));
-    // Imaging sensors have pixels of 1–30 µm: a pitch over 0.1 mm is micrometres written as mm.
-    k.push_back(list<2>("camera", "pixel_pitch_mm", SEAGEO_AT(camera.pixel_pitch_mm), [](double x) {
-      return x > 0 && x <= 0.1 ? nullptr : "pixel pitch must be in (0, 0.1] mm (a sensor's pixels are 1-30 um: micrometres given?)";
-    }));
-    // Written as the principal point in use: (W/2, H/2) unless configured.
-    k.push_back({"camera", "principal_point_px",
-                 [](Config& c, const YAML::Node& n, const Where& w) { c.camera.principal_point_px = strict_yaml::numbers<2>(n, w); },
-                 [](const Config& c, YAML::Emitter& e) {
-                   const double v[] = {c.camera.principalU(), c.camera.principalV()};
-                   writeList(e, "principal_point_px", v, 2);
-                 }});
-    k.push_back(list<5>("camera", "distortion", SEAGEO_AT(camera.distortion), noCheck));
+    addCameraKeys(k);
     k.push_back(named<double>("pod", "pan_positive", SEAGEO_AT(pod.pan), {{"ccw", 1.0}, {"cw", -1.0}}));
     k.push_back(named<double>("pod", "tilt_positive", SEAGEO_AT(pod.tilt), {{"up", 1.0}, {"down", -1.0}}));
     k.push_back(named<double>("pod", "roll_positive", SEAGEO_AT(pod.roll), {{"cw", 1.0}, {"ccw", -1.0}}));

@@ -106,6 +106,17 @@ awk -F, -v OFS=, 'NR > 1 {$4 = sprintf("%.4f", $4 / 1000)} {print}' "$f/pod.csv"
 rc=$(loud "$w/metres" $(csv "$f/ins.csv" "$w/pod_metres.csv"))
 check "focal lengths in metres: every detection INVALID_INPUT with the reason, none located" bash -c \
   "test $rc -eq 0 && test $(field "$w/metres/results.csv" INVALID_INPUT) -eq $rows && grep -q 'focal length too short' '$w/metres/report.md'"
+# Centimetres pass the field of view (a 5 mm lens is legal), not the lens's zoom range:
+awk -F, -v OFS=, 'NR > 1 {$4 = sprintf("%.4f", $4 / 10)} {print}' "$f/pod.csv" >"$w/pod_cm.csv"
+printf 'camera:\n  focal_range_mm: [25, 150]\n' >"$w/zoom.yaml"
+rc=$(loud "$w/cm" --config "$w/zoom.yaml" $(csv "$f/ins.csv" "$w/pod_cm.csv"))
+check "focal lengths in centimetres, the lens's range configured: every detection INVALID_INPUT naming the range" bash -c \
+  "test $rc -eq 0 && test $(field "$w/cm/results.csv" INVALID_INPUT) -eq $rows && grep -q 'outside the lens.s range (camera.focal_range_mm)' '$w/cm/report.md'"
+rc=$(loud "$w/zoom" --config "$w/zoom.yaml" $(csv) --truth "$f/truth.csv")
+check "... millimetres within it: the clean run's results" bash -c "test $rc -eq 0 && cmp -s '$w/zoom/results.csv' '$w/clean/results.csv'"
+printf 'camera:\n  focal_range_mm: [150, 25]\n' >"$w/zoom_bad.yaml"
+"$seageo" process --config "$config" --config "$w/zoom_bad.yaml" $(csv) --out "$w/e" --no-plots --quiet 2>"$w/zoom_bad.err"; rc=$?
+check "a lens range longest first: exit 2 naming the key" bash -c "test $rc -eq 2 && grep -q \"zoom_bad.yaml:2: key 'camera.focal_range_mm'\" '$w/zoom_bad.err'"
 python3 - "$f/pod.csv" "$w/pod_rad.csv" <<'PY'
 import math, sys
 rows = open(sys.argv[1]).read().splitlines()

@@ -39,6 +39,10 @@ struct CameraConfig {
   std::optional<std::array<double, 2>> principal_point_px;
   /// OpenCV plumb-bob coefficients k1, k2, p1, p2, k3 (normalised image coordinates).
   std::array<double, 5> distortion{0, 0, 0, 0, 0};
+  /// The lens's shortest and longest focal length, mm (its datasheet's zoom range): a pod
+  /// focal length outside it is no focal length of this lens. Unset: any the image's
+  /// field of view allows.
+  std::optional<std::array<double, 2>> focal_range_mm;
 
   double principalU() const { return principal_point_px ? (*principal_point_px)[0] : width_px / 2.0; }
   double principalV() const { return principal_point_px ? (*principal_point_px)[1] : height_px / 2.0; }

@@ -40,7 +40,9 @@ class CameraModel {
   /// point to the farther edge, both sides): wider is no lens but a unit mistake.
   static constexpr double kMaxFieldOfViewDeg = 170.0;
   /// Why @p focal_mm cannot be this camera's focal length (static text), or null: its
-  /// horizontal field of view would exceed kMaxFieldOfViewDeg (a focal length in metres).
+  /// horizontal field of view would exceed kMaxFieldOfViewDeg (a focal length in metres),
+  /// or it lies outside the configured lens's range (CameraConfig::focal_range_mm; by
+  /// more than 1 %, a zoom encoder's rounding).
   const char* focalProblem(double focal_mm) const;
   /// The shortest focal length focalProblem() accepts, mm.
   double minimumFocalMm() const { return min_focal_mm_; }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <opencv2/calib3d.hpp>
@@ -107,6 +108,23 @@ TEST(Camera, IntrinsicsGiveOpenCvsRays) {
       EXPECT_NEAR(ray.x() / ray.y(), out[0].x, 1e-7) << p.u << "," << p.v;  // 1e-7 rad ≈ 0.3 mpx here
       EXPECT_NEAR(-ray.z() / ray.y(), out[0].y, 1e-7) << p.u << "," << p.v;
     }
+  }
+}
+
+// A focal length the camera cannot have: a field of view over 170° (metres), or outside
+// the lens's configured zoom range (centimetres, a zoom factor); 1 % of rounding allowed.
+TEST(Camera, AFocalLengthThisCameraCannotHaveIsNamed) {
+  CameraConfig config;  // 640 × 15 µm: 9.6 mm wide, 0.42 mm is 170°
+  EXPECT_EQ(CameraModel(config).focalProblem(2.5), nullptr) << "a wide lens is legal without a range";
+  EXPECT_NE(CameraModel(config).focalProblem(0.025), nullptr);
+  EXPECT_NE(CameraModel(config).focalProblem(std::nan("")), nullptr);
+  config.focal_range_mm = std::array<double, 2>{25.0, 150.0};
+  const CameraModel zoom(config);
+  for (double f : {25.0, 24.8, 80.0, 150.0, 151.4}) EXPECT_EQ(zoom.focalProblem(f), nullptr) << f;
+  for (double f : {2.5, 15.0, 24.7, 151.6, 250.0}) {
+    const char* why = zoom.focalProblem(f);
+    ASSERT_NE(why, nullptr) << f;
+    EXPECT_NE(std::string(why).find("camera.focal_range_mm"), std::string::npos) << why;
   }
 }
 
