@@ -102,8 +102,7 @@ std::string reportOf(const FlightOptions& o, const FlightCalibration& c, std::si
     for (const std::string& w : warnings) r << "- **" << w << "**\n";
     r << "\nWhat follows was estimated from these inputs as they are.\n\n";
   }
-  r
-    << c.detections << " detections (" << unparsed << " rows that did not parse), " << c.detections_used
+  r << c.detections << " detections (" << unparsed << " rows that did not parse), " << c.detections_used
     << " used; " << c.outliers << " outliers, " << c.during_abrupt_motion
     << " during an abrupt change of motion (a slew's start or stop), " << c.without_pose << " without a pose, "
     << c.without_id << " without an id; " << c.targets.size() - c.targets_mixed << " targets used, " << c.targets_too_short

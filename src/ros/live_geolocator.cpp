@@ -384,7 +384,7 @@ void LiveGeolocator::diagnose(diagnostic_updater::DiagnosticStatusWrapper& statu
     raise(status, diagnostic_msgs::DiagnosticStatus::WARN, "the detector's frame numbering started again");
   }
   sayClockFaults(status);
-  sayPoseUnits(status);
+  sayWrongUnits(status);
   no_pose_reported_ = no_pose;
   jumps_reported_ = clock_.jumps();
   skipped_reported_ = frames_.skipped();
@@ -414,7 +414,7 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
   ins_in_period_ = 0;
 }
 
-void LiveGeolocator::sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status) {
+void LiveGeolocator::sayWrongUnits(diagnostic_updater::DiagnosticStatusWrapper& status) {
   // Located, but wrong by as much as the range: an ERROR, like no pose at all.
   std::vector<std::string> warnings = pose_units_.warnings(ins_sub_.getTopic(), pod_sub_.getTopic());
   CameraConfig camera = config_.camera;  // (its size, as camera_info gave it if it did)

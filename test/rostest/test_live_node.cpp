@@ -439,46 +439,44 @@ TEST(Faults, ADetectorOnLocalTimeIsNamedNotTakenForTimeGoingBack) {
   EXPECT_TRUE(named) << "the diagnostics never named the detections' clock";
 }
 
-/// What a Geolocator's diagnostics say of the pose streams' units after the INS of a
-/// tight orbit (100 m at 25 m/s: 172° and 15 stretches of 20 m in 12 s) with its headings
-/// written by @p written.
-std::pair<std::string, std::vector<std::string>> saidOfUnits(const std::string& ns, double (*written)(double)) {
+/// The diagnostics a Geolocator publishes once it has counted every INS message of a
+/// tight orbit (100 m at 25 m/s: 172° and 15 stretches of 20 m in 12 s) with its
+/// headings written by @p written: the first to have judged the whole flight.
+diagnostic_msgs::DiagnosticStatus diagnosticsAfterOrbit(const std::string& ns, double (*written)(double)) {
   Scenario scenario = loadScenario(std::string(SEAGEO_CONFIG_DIR) + "/scenarios/seed_helicopter.yaml");
   scenario.duration_s = 12.0;
   scenario.radius_m = 100.0;
   const Simulation sim = simulate(scenario);
   const Flight flight(1.0);
   GeolocatorJob job(ns, flight);
-  Outputs& out = job.out;
   Feeder feed(job.nh);
   EXPECT_TRUE(waitFor([&] { return feed.ins.getNumSubscribers() >= 1; }, 5.0));
-  DiagnosticsWatcher watcher(out, ns + "_geolocator", "no_frame_chain");
   for (InsSample s : sim.ins) {
     s.pose.heading_deg = written(s.pose.heading_deg);
     feed.ins.publish(boost::make_shared<InsSolution>(insMessage(s)));
     ros::WallDuration(0.001).sleep();  // (within the subscriber's queue)
   }
-  // The first diagnostics to have counted every INS message judged the whole flight.
   const std::string fed = std::to_string(sim.ins.size());
   std::optional<diagnostic_msgs::DiagnosticStatus> d;
-  EXPECT_TRUE(waitFor([&] { return (d = out.diagnostic(ns + "_geolocator")) && value(*d, "ins count") == fed; }, 6.0));
-  watcher.stop();
-  return {d ? value(*d, "inputs in a wrong unit or convention") : "no diagnostics", watcher.messages};
+  EXPECT_TRUE(waitFor([&] { return (d = job.out.diagnostic(job.name)) && value(*d, "ins count") == fed; }, 6.0));
+  return d.value_or(diagnostic_msgs::DiagnosticStatus());
 }
 
 TEST(Faults, AnInsHeadingWrittenAsAnEnuYawIsNamed) {
   // An INS driver that fills heading_deg with an ENU yaw (counter-clockwise from east,
-  // as ROS REP 103 has it): every detection would be located, wrong by up to its range.
-  // Once the platform has turned enough, the diagnostics name the convention (an ERROR),
-  // by the rule of `seageo process`; the true heading of the same flight is not named.
-  const auto [yaw, raised] = saidOfUnits("enu_yaw", [](double h) { return std::fmod(450.0 - h, 360.0); });
-  EXPECT_NE(yaw.find("turns against the course over ground"), std::string::npos) << yaw;
-  EXPECT_NE(yaw.find("an ENU yaw"), std::string::npos) << yaw;
-  bool error = false;
-  for (const auto& m : raised) error |= m.find("turns against the course") != std::string::npos;
-  EXPECT_TRUE(error) << "named in a value, not raised";
-  const auto [heading, _] = saidOfUnits("true_heading", [](double h) { return h; });
-  EXPECT_EQ(heading, "none seen");
+  // as ROS REP 103 has it): every detection would be located, wrong by up to twice its
+  // ground range. Once the platform has turned enough, the diagnostics name the
+  // convention (an ERROR), by the rule of `seageo process`; the true heading of the same
+  // flight is not named.
+  const auto key = "inputs in a wrong unit or convention";
+  const auto yaw = diagnosticsAfterOrbit("enu_yaw", [](double h) { return std::fmod(450.0 - h, 360.0); });
+  EXPECT_NE(value(yaw, key).find("turns against the course over ground"), std::string::npos) << value(yaw, key);
+  EXPECT_NE(value(yaw, key).find("an ENU yaw"), std::string::npos) << value(yaw, key);
+  EXPECT_EQ(yaw.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_NE(yaw.message.find("turns against the course"), std::string::npos) << "named in a value, not raised: " << yaw.message;
+  const auto heading = diagnosticsAfterOrbit("true_heading", [](double h) { return h; });
+  EXPECT_EQ(value(heading, key), "none seen");
+  EXPECT_EQ(heading.message.find("turns against"), std::string::npos) << heading.message;
 }
 
 TEST(Faults, PixelsNormalisedToTheImageAreNamed) {

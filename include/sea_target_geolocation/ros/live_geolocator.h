@@ -142,7 +142,7 @@ class LiveGeolocator {
   void sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper& status);
   /// Names an INS or pod stream, or pixels, in a wrong unit or convention, by the rule of
   /// `process`.
-  void sayPoseUnits(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void sayWrongUnits(diagnostic_updater::DiagnosticStatusWrapper& status);
   void keepLastFrame();
 
   std::string name_;
