@@ -28,25 +28,17 @@ constexpr double kAgree = 0.9;
 constexpr double kSpread = 0.7;
 constexpr double kMetresPerDegree = 6371000.0 * kPi / 180.0;
 
-/// An angle in degrees brought into (−180, 180].
-double wrap180(double deg) {
-  deg = std::fmod(deg, 360.0);
-  if (deg > 180.0) deg -= 360.0;
-  if (deg <= -180.0) deg += 360.0;
-  return deg;
-}
-
 }  // namespace
 
 void PoseUnitCheck::Resultant::add(double deg) {
-  c += std::cos(deg * kPi / 180.0);
-  s += std::sin(deg * kPi / 180.0);
+  c += std::cos(deg2rad(deg));
+  s += std::sin(deg2rad(deg));
   ++n;
 }
 
 double PoseUnitCheck::Resultant::length() const { return n ? std::hypot(c, s) / static_cast<double>(n) : 0.0; }
 
-double PoseUnitCheck::Resultant::meanDeg() const { return std::atan2(s, c) * 180.0 / kPi; }
+double PoseUnitCheck::Resultant::meanDeg() const { return rad2deg(std::atan2(s, c)); }
 
 void PoseUnitCheck::addIns(const InsSample& x) {
   const InsPose& p = x.pose;
@@ -59,21 +51,21 @@ void PoseUnitCheck::addIns(const InsSample& x) {
   const double dt = anchor_ ? x.stamp - anchor_->stamp : 0.0;
   if (!anchor_ || !(dt >= 0.0) || dt > kStretchTime_s) {
     anchor_ = x;
-    anchor_cos_lat_ = std::cos(p.lat_deg * kPi / 180.0);
+    anchor_cos_lat_ = std::cos(deg2rad(p.lat_deg));
     return;
   }
   const double north = (p.lat_deg - anchor_->pose.lat_deg) * kMetresPerDegree;
   double lon_step = p.lon_deg - anchor_->pose.lon_deg;
-  if (std::abs(lon_step) > 180.0) lon_step = wrap180(lon_step);  // (over the antimeridian)
+  if (std::abs(lon_step) > 180.0) lon_step = wrapDeg180(lon_step);  // (over the antimeridian)
   const double east = lon_step * kMetresPerDegree * anchor_cos_lat_;
   if (north * north + east * east < kStretch_m * kStretch_m) return;
-  const double course = std::atan2(east, north) * 180.0 / kPi;
+  const double course = rad2deg(std::atan2(east, north));
   // The heading over the stretch: the mean of its ends, on the circle.
-  const double heading = anchor_->pose.heading_deg + 0.5 * wrap180(p.heading_deg - anchor_->pose.heading_deg);
+  const double heading = anchor_->pose.heading_deg + 0.5 * wrapDeg180(p.heading_deg - anchor_->pose.heading_deg);
   crab_.add(course - heading);
   against_.add(course + heading);
   anchor_ = x;
-  anchor_cos_lat_ = std::cos(p.lat_deg * kPi / 180.0);
+  anchor_cos_lat_ = std::cos(deg2rad(p.lat_deg));
 }
 
 void PoseUnitCheck::addPod(const PodSample& x) {
@@ -84,7 +76,7 @@ void PoseUnitCheck::addPod(const PodSample& x) {
 
 std::string PoseUnitCheck::headingSense(const std::string& source) const {
   if (crab_.n < kMinSamples || !(against_.length() >= kAgree) || !(crab_.length() <= kSpread)) return "";
-  const double sum = wrap180(against_.meanDeg());
+  const double sum = wrapDeg180(against_.meanDeg());
   // (Latitude and longitude swapped mirror the course as an ENU yaw mirrors the heading.)
   const std::string what = std::abs(sum - 90.0) < 20.0 ? "an ENU yaw (counter-clockwise from east, ROS REP 103: 90 - heading)? "
                                                          "or latitude and longitude swapped?"

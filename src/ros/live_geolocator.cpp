@@ -401,15 +401,9 @@ void LiveGeolocator::sayClockFaults(diagnostic_updater::DiagnosticStatusWrapper&
   stamps_.ins_source = ins_sub_.getTopic();
   stamps_.pod_source = pod_sub_.getTopic();
   stamps_.detections_source = detections_sub_.getTopic();
-  std::string said;
-  for (const std::string& warning : stampUnitWarnings(stamps_)) {
-    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
-    said += (said.empty() ? "" : "; ") + warning;
-  }
+  const std::string said = sayErrors(status, stampUnitWarnings(stamps_), clock_warning_);
   status.add("streams on another clock than the INS",
              !ins_speaks ? "not judged (the INS is silent)" : said.empty() ? "none seen" : said);
-  if (!said.empty() && said != clock_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
-  clock_warning_ = said;
   stamps_.pod = stamps_.detections = StampExtent{};
   ins_in_period_ = 0;
 }
@@ -421,14 +415,20 @@ void LiveGeolocator::sayWrongUnits(diagnostic_updater::DiagnosticStatusWrapper& 
   if (intrinsics_) camera.width_px = intrinsics_->width_px, camera.height_px = intrinsics_->height_px;
   std::string pixels = pixelUnitWarning(pixels_, camera, detections_sub_.getTopic());
   if (!pixels.empty()) warnings.push_back(std::move(pixels));
-  std::string said;
-  for (const std::string& warning : warnings) {
-    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, warning);
-    said += (said.empty() ? "" : "; ") + warning;
-  }
+  const std::string said = sayErrors(status, warnings, units_warning_);
   status.add("inputs in a wrong unit or convention", said.empty() ? "none seen" : said);
-  if (!said.empty() && said != units_warning_) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
-  units_warning_ = said;
+}
+
+std::string LiveGeolocator::sayErrors(diagnostic_updater::DiagnosticStatusWrapper& status,
+                                      const std::vector<std::string>& errors, std::string& last_logged) const {
+  std::string said;
+  for (const std::string& error : errors) {
+    raise(status, diagnostic_msgs::DiagnosticStatus::ERROR, error);
+    said += (said.empty() ? "" : "; ") + error;
+  }
+  if (!said.empty() && said != last_logged) ROS_ERROR_NAMED(name_, "%s: %s", name_.c_str(), said.c_str());
+  last_logged = said;
+  return said;
 }
 
 }  // namespace sea_target_geolocation

@@ -143,6 +143,10 @@ class LiveGeolocator {
   /// Names an INS or pod stream, or pixels, in a wrong unit or convention, by the rule of
   /// `process`.
   void sayWrongUnits(diagnostic_updater::DiagnosticStatusWrapper& status);
+  /// Raises each of @p errors as an ERROR and logs them when they differ from
+  /// @p last_logged (then updated); returns them joined by "; " (empty: none).
+  std::string sayErrors(diagnostic_updater::DiagnosticStatusWrapper& status, const std::vector<std::string>& errors,
+                        std::string& last_logged) const;
   void keepLastFrame();
 
   std::string name_;
