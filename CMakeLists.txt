@@ -386,7 +386,7 @@ if(BUILD_TESTING)
   target_compile_options(test_replay_node PRIVATE ${SEAGEO_WARNINGS})
   add_dependencies(tests test_replay_node ${PROJECT_NAME}_nodelets ${SEAGEO_NODES} nodelet_loader config_guard)
   foreach(variant nodelet node filter outages outages_filter loop restart_frame_chain kill_geolocator kill_manager
-                  per_image ranged cot)
+                  per_image rough_sea ranged cot)
     add_test(NAME rostest_replay_${variant}
       COMMAND ${CATKIN_DEVEL_PREFIX}/env.sh /bin/bash ${CMAKE_CURRENT_SOURCE_DIR}/test/rostest/replay.sh
               $<TARGET_FILE:seageo> ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/replay_${variant} ${variant})

@@ -54,7 +54,7 @@ double TrackState::correlationEastNorth() const {
 }
 
 TargetTracker::TargetTracker(const TrackingConfig& config)
-    : config_(config), gate_(-2.0 * std::log(1.0 - config.gate_probability)) {}
+    : config_(config), gate_(-2.0 * std::log(1.0 - config.gate_probability)), clutter_(config.clutter_per_image) {}
 
 Eigen::Matrix2d TargetTracker::independentCovariance(const TrackMeasurement& m) {
   Eigen::Matrix2d independent = m.covariance - m.correlated_covariance;

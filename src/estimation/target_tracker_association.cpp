@@ -273,7 +273,7 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
     // (the detections of an image share their area: one logarithm, not one each)
     if (i == 0 || !(area == previous_area)) {
       previous_area = area;
-      leave_cost = -2.0 * std::log((config_.clutter_per_image + kNewTargetsPerImage) / area);
+      leave_cost = -2.0 * std::log((assumed_clutter_ + kNewTargetsPerImage) / area);
     }
     p.unassigned(i) = leave_cost;
     for (std::size_t j = 0; j < m; ++j) {
@@ -467,6 +467,15 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
     counts_.capped += image.size() - n;
     for (std::size_t i = n; i < image.size(); ++i) fed[i].update = TrackUpdate::Capped;
   }
+  // The clutter seen: the detections beyond the cap now, those that begin tracks below.
+  clutter_.nextImage();
+  clutter_.count(image.size() - n);
+  assumed_clutter_ = clutter_.perImage();
+  if (assumed_clutter_ > clutter_.configured()) {
+    ++counts_.clutter_raised_images;
+    counts_.clutter_assumed_max = std::max(counts_.clutter_assumed_max, assumed_clutter_);
+  }
+  const std::uint64_t seeded_before = counts_.seeded;
   // (one set of buffers per thread, kept from image to image: no allocation per image)
   static thread_local ImagePairs scratch;
   ImagePairs& pairs = scratch;
@@ -478,6 +487,7 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   counts_.ambiguous_images += pairs.ambiguous;
   counts_.close_calls += pairs.close_calls;
   applyAssignment(pairs, assignMinCost(pairs.costs(), pairs.leaving(), pairs.finite), fed);
+  clutter_.count(counts_.seeded - seeded_before);
   mergeDuplicates(pairs, fed);
 }
 

@@ -38,6 +38,13 @@ std::string associationWords(const TrackLog& tracks) {
     md << " **" << a.capped << " detections in " << a.capped_images
        << " images were beyond `tracking.max_detections_per_image`**: located (results.csv), not tracked.";
   }
+  if (a.clutter_raised_images > 0) {
+    md << " **The detections showed more false alarms than `tracking.clutter_per_image` says** ("
+       << fixed(tracks.config().clutter_per_image, 2) << " an image): in " << a.clutter_raised_images << " of "
+       << a.images << " images those no track explained showed beyond doubt up to " << fixed(a.clutter_assumed_max, 1)
+       << " an image, and association assumed what they showed, so that clutter does not confirm tracks (set "
+          "`clutter_per_image` to what this sea gives).";
+  }
   md << "\n\n";
   return md.str();
 }
@@ -212,7 +219,10 @@ void appendAssociationJson(std::string& j, const TrackLog& tracks) {
        ", \"vague_dropped\": " + std::to_string(a.vague_dropped) +
        ", \"vague_detections\": " + std::to_string(a.vague_detections) +
        ", \"ambiguous_images\": " + std::to_string(a.ambiguous_images) +
-       ", \"close_calls\": " + std::to_string(a.close_calls) + "}";
+       ", \"close_calls\": " + std::to_string(a.close_calls) +
+       ", \"clutter_per_image\": " + fixed(tracks.config().clutter_per_image, 4) +
+       ", \"clutter_raised_images\": " + std::to_string(a.clutter_raised_images) +
+       ", \"clutter_assumed_max\": " + fixed(a.clutter_assumed_max, 4) + "}";
   const TrackScore* score = tracks.score();
   if (!score || score->times == 0) return;
   const double t = static_cast<double>(score->times);

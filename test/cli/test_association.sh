@@ -127,6 +127,32 @@ on, off = (int(open('$w/clutter_%s.kb' % c).read().split()[-1]) for c in ('on', 
 rows = sum(1 for _ in open('$w/clutter_on/results.csv')) - 1
 print('peak RSS with tracking %d MB, without %d MB' % (on / 1024, off / 1024))
 sys.exit(0 if rows == 600000 and on < 2 * off else 1)"
+check "1000 false alarms an image where 0.5 are configured: no track confirmed, the report says what was seen" py "
+import json, sys
+t = json.load(open('$w/clutter_on/report.json'))['tracks']
+a = t['association']
+rows = sum(1 for _ in open('$w/clutter_on/tracks.csv')) - 1
+words = 'showed more false alarms than' in open('$w/clutter_on/report.md').read()
+print('confirmed %d, tracks.csv rows %d, images raised %d of %d, up to %.1f an image' % (len(t['latest']), rows, a['clutter_raised_images'], a['images'], a['clutter_assumed_max']))
+sys.exit(0 if len(t['latest']) == 0 and rows == 0 and a['clutter_raised_images'] >= 570 and a['clutter_assumed_max'] > 500 and words else 1)"
+
+# A rough sea: 20 whitecaps an image, the configuration left at its 0.5. Taken at its
+# word, clutter falling together three times in five images looks like a target.
+sed -e 's/^duration_s: 300/duration_s: 60/' "$src/config/scenarios/drifting_search.yaml" >"$w/rough.yaml"
+printf 'detector: {ids: per_image, clutter_per_image: 20, p_detect: 0.9}\n' >>"$w/rough.yaml"
+"$seageo" simulate --scenario "$w/rough.yaml" --out "$w/rough" 2>/dev/null
+"$seageo" process --config "$w/rough/config.yaml" --no-plots --quiet --ins "$w/rough/ins.csv" --pod "$w/rough/pod.csv" \
+  --detections "$w/rough/detections.csv" --truth "$w/rough/truth.csv" --truth-detections "$w/rough/truth_detections.csv" --out "$w/rp20"
+check "20 false alarms an image where 0.5 are configured: every track a target's, every target tracked" py "
+import csv, json, sys, collections
+obj = {(r['frame'], r['target_id']): r['object_id'] for r in csv.DictReader(open('$w/rough/truth_detections.csv'))}
+fed = collections.defaultdict(collections.Counter)
+for r in csv.DictReader(open('$w/rp20/results.csv')):
+    if r['track_id']: fed[r['track_id']][obj[(r['frame'], r['target_id'])]] += 1
+clutter_tracks = sum(1 for c in fed.values() if c.most_common(1)[0][0] == '')
+s = json.load(open('$w/rp20/report.json'))['tracks']['score']
+print('tracks %d, of clutter %d, targets never tracked %d' % (len(fed), clutter_tracks, s['targets_never_tracked']))
+sys.exit(0 if len(fed) == 5 and clutter_tracks == 0 and s['targets_never_tracked'] == 0 else 1)"
 
 # A scanning pod: targets come into view and leave it; an image tracker's ids come back
 # for other targets (recycled).

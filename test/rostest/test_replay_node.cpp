@@ -149,6 +149,10 @@ class LiveResults {
                 if (kv.key.find("detection to event") == 0) cot_delay += kv.key + " " + kv.value + "; ";
               }
             }
+            if (st.name.size() > 8 && st.name.compare(st.name.size() - 8, 8, " tracker") == 0) {
+              for (const auto& kv : st.values) tracker_diagnostics[kv.key] = kv.value;
+              if (st.message.find("more false alarms than") != std::string::npos) clutter_warned = true;
+            }
             if (st.name.find("geolocator") == std::string::npos) continue;
             for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
           }
@@ -188,6 +192,8 @@ class LiveResults {
   std::map<Key, std::vector<TargetGeolocation>> got;
   std::size_t received = 0;
   std::map<std::string, std::string> diagnostics;
+  std::map<std::string, std::string> tracker_diagnostics;  ///< the Tracker's, latest of each key
+  bool clutter_warned = false;  ///< the Tracker warned that the detections showed more clutter than configured
   int calibration_level = -1;  ///< the highest level of the Tracker's `calibration` diagnostic (−1: none)
   std::vector<std::string> calibration_messages;
   std::map<Key, std::vector<TargetTrack>> tracks;
@@ -430,6 +436,24 @@ void checkCalibrationHealth(const std::string& report_json, const LiveResults& l
               live.calibration_messages.back().c_str());
 }
 
+/// The Tracker assumed more false alarms than configured (and warned) where process did,
+/// and only there (docs/tracking.md, "Clutter seen").
+void checkClutterSeen(const std::string& report_json, const LiveResults& live) {
+  std::ifstream in(report_json);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string j = text.str(), key = "\"clutter_raised_images\": ";
+  const std::size_t at = j.find(key);
+  if (at == std::string::npos) return;  // (tracking off, or by the detector's ids)
+  const long offline = std::stol(j.substr(at + key.size()));
+  const auto found = live.tracker_diagnostics.find("images that assumed more false alarms than tracking.clutter_per_image");
+  ASSERT_NE(found, live.tracker_diagnostics.end()) << "no Tracker diagnostics of the clutter seen";
+  const long published = std::stol(found->second);
+  EXPECT_EQ(published > 0, offline > 0) << "images with the clutter raised: live " << published << ", offline " << offline;
+  EXPECT_EQ(live.clutter_warned, offline > 0);
+  std::printf("replay: images with the clutter seen raised, offline %ld, live %ld\n", offline, published);
+}
+
 /// The CotSender's datagrams against `convert --cot` (cot_check.h), and its delay figures.
 void checkCotSender(ros::NodeHandle& pnh, CotListener& cot, const LiveResults& live) {
   checkCot(cot.events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
@@ -483,6 +507,7 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   if (loops == 1 && pnh.getParam("report_json", report_json) && !report_json.empty()) {
     checkReasons(report_json, live.got);
     checkCalibrationHealth(report_json, live);
+    checkClutterSeen(report_json, live);
   }
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(c.worst_m, tolerance_m);

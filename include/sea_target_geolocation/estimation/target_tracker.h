@@ -31,6 +31,7 @@
 
 #include "sea_target_geolocation/core/config.h"
 #include "sea_target_geolocation/core/streams.h"
+#include "sea_target_geolocation/estimation/clutter_estimate.h"
 #include "sea_target_geolocation/geometry/geodesy.h"
 
 namespace sea_target_geolocation {
@@ -158,6 +159,10 @@ struct AssociationCounts {
   std::uint64_t close_calls = 0;
   std::uint64_t merged = 0;          ///< tracks merged into another of the same target
   std::uint64_t merged_confirmed = 0;  ///< ... of them confirmed (the crew saw two ids for one target)
+  /// Images associated assuming more false alarms than tracking.clutter_per_image says,
+  /// because the detections showed more (clutter_estimate.h), and the most assumed.
+  std::uint64_t clutter_raised_images = 0;
+  double clutter_assumed_max = 0.0;
 };
 
 class TargetTracker {
@@ -183,6 +188,8 @@ class TargetTracker {
   /// merged into it (each as FedTrack::track names it: its id, or its key if tentative).
   std::function<void(std::int64_t, std::int64_t)> on_merged;
   const AssociationCounts& associationCounts() const { return counts_; }
+  /// `position`: the false alarms per image association assumes now (clutter_estimate.h).
+  double clutterPerImage() const { return clutter_.perImage(); }
   /**
    * @brief Calls @p row for every output time up to and including @p stamp that has
    * not been given yet, with each live track predicted to it (output_interval_s
@@ -340,6 +347,8 @@ class TargetTracker {
   std::int64_t next_key_ = std::numeric_limits<std::int64_t>::min() / 2;
   std::int64_t next_id_ = 1;    ///< `position`: ids in order of confirmation
   AssociationCounts counts_;
+  ClutterEstimate clutter_;
+  double assumed_clutter_ = 0.0;  ///< clutter_.perImage() for the image being associated
 };
 
 }  // namespace sea_target_geolocation

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <random>
 #include <set>
@@ -122,14 +123,13 @@ TEST(Association, ATargetComingIntoViewBesideTrackedOnesGetsItsOwnTrack) {
   EXPECT_LE(run.tracker.associationCounts().outliers, 5u);
 }
 
-TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
-  // drifting_search's picture: five targets 50–100 m apart, 10 % of detections missed,
-  // one false alarm every second image anywhere in the image.
-  Scene run(positionConfig());
+/// drifting_search's picture: five targets 50–100 m apart drifting at 0.1 m/s, 10 % of
+/// detections missed, @p false_alarms() false alarms an image anywhere in a 400 m square.
+void fiveTargetsIn(Scene& run, int images, const std::function<int()>& false_alarms) {
   std::normal_distribution<double> own(0.0, 0.7);
   std::uniform_real_distribution<double> u(0.0, 1.0), across(-200.0, 200.0);
   const std::vector<Eigen::Vector2d> targets{{0, 0}, {60, 0}, {0, 80}, {-70, 50}, {50, 100}};
-  for (int k = 0; k < 120 * 30; ++k) {
+  for (int k = 0; k < images; ++k) {
     const double t = k / kImageHz;
     std::vector<std::pair<int, TrackMeasurement>> dets;
     for (int o = 0; o < 5; ++o) {
@@ -137,11 +137,37 @@ TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
       const Eigen::Vector2d p = targets[o] + Eigen::Vector2d(0.1, -0.05) * t;
       dets.push_back({o, at(t, p + Eigen::Vector2d(own(run.rng), own(run.rng)), 0.7, 0.0, 0)});
     }
-    if (u(run.rng) < 0.5) dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 0.7, 0.0, 0)});
+    for (int n = false_alarms(); n > 0; --n) {
+      dets.push_back({-1, at(t, Eigen::Vector2d(across(run.rng), across(run.rng)), 0.7, 0.0, 0)});
+    }
     run.image(t, dets);
   }
+}
+
+TEST(Association, FiveTargetsInClutterGiveFiveTracksAndNoClutterTrack) {
+  // One false alarm every second image.
+  Scene run(positionConfig());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  fiveTargetsIn(run, 120 * 30, [&] { return u(run.rng) < 0.5 ? 1 : 0; });
   EXPECT_EQ(run.tracker.latest().size(), 5u);
   for (int o = 0; o < 5; ++o) EXPECT_EQ(run.tracks_of_object[o].size(), 1u) << "object " << o;
+  EXPECT_EQ(run.tracker.associationCounts().clutter_raised_images, 0u);  // the sea gave what was configured
+}
+
+TEST(Association, ClutterDenserThanConfiguredIsSeenAndConfirmsNoTrack) {
+  // A rough sea: 20 whitecaps an image where the configuration says 0.5. Taken at its
+  // word, the configured density makes clutter that falls together three times in five
+  // images look like a target; the density the detections show does not.
+  Scene run(positionConfig());
+  std::poisson_distribution<int> whitecaps(20.0);
+  fiveTargetsIn(run, 120 * 30, [&] { return whitecaps(run.rng); });
+  EXPECT_EQ(run.tracker.latest().size(), 5u);
+  for (int o = 0; o < 5; ++o) EXPECT_EQ(run.tracks_of_object[o].size(), 1u) << "object " << o;
+  const AssociationCounts& a = run.tracker.associationCounts();
+  EXPECT_GE(a.clutter_raised_images, a.images - ClutterEstimate::kWindow);  // all but the first second
+  // A lower bound of what was seen: below the 20 an image, above half of it.
+  EXPECT_GT(a.clutter_assumed_max, 10.0);
+  EXPECT_LT(a.clutter_assumed_max, 20.0);
 }
 
 /// @p images images of @p per_image false alarms each, uniform over a 0.08 km² image, each
@@ -264,6 +290,12 @@ TEST(Association, KeepsTheLatestDetectorIdBesideOurs) {
   EXPECT_EQ(tracker.latest()[0].target_id, 1);
   EXPECT_EQ(tracker.latest()[0].detector_id, kNoDetectorId);  // the last came without one
   EXPECT_NEAR((planeOf(tracker.latest()[0].position) - Eigen::Vector2d(10.0, 10.0)).norm(), 0.0, 1.0);
+}
+
+TEST(Association, PureClutterDenserThanConfiguredIsNeverConfirmed) {
+  // 3,000 images of 50 false alarms each, configured at 0.5.
+  Scene run(positionConfig());
+  EXPECT_EQ(confirmedInClutter(run, 3000, 50, 0.7, 0.0), 0u);
 }
 
 TEST(Association, CapsADetectorGoneWildAndCountsIt) {
