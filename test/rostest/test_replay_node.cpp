@@ -454,6 +454,13 @@ void checkClutterSeen(const std::string& report_json, const LiveResults& live) {
   std::printf("replay: images with the clutter seen raised, offline %ld, live %ld\n", offline, published);
 }
 
+/// What process's report says of the flight, said live too.
+void checkAgainstReport(const std::string& report_json, const LiveResults& live) {
+  checkReasons(report_json, live.got);
+  checkCalibrationHealth(report_json, live);
+  checkClutterSeen(report_json, live);
+}
+
 /// The CotSender's datagrams against `convert --cot` (cot_check.h), and its delay figures.
 void checkCotSender(ros::NodeHandle& pnh, CotListener& cot, const LiveResults& live) {
   checkCot(cot.events(), pnh.param("cot_offline", std::string()), pnh.param("cot_schema", std::string()),
@@ -505,9 +512,7 @@ TEST(Replay, LiveResultsEqualTheOfflinePipeline) {
   // Each detection not located, for the same reason live as in process's report.
   std::string report_json;
   if (loops == 1 && pnh.getParam("report_json", report_json) && !report_json.empty()) {
-    checkReasons(report_json, live.got);
-    checkCalibrationHealth(report_json, live);
-    checkClutterSeen(report_json, live);
+    checkAgainstReport(report_json, live);
   }
   // results.csv keeps 1e-9° (0.1 mm) and 0.1 mm heights: 1 mm is above its rounding.
   EXPECT_LT(c.worst_m, tolerance_m);
