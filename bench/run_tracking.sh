@@ -11,7 +11,9 @@
 # detections missed, ASSOCIATION_RUNS flights each, scored against the truth of each
 # detection (bench/association_score.py); the calibration flight before calibration
 # (a scanning pod, the installation's σ tens of metres on the sea), a fifth as many
-# flights; and flights of pure clutter (no target detected, 2 false alarms per image).
+# flights; flights of a sea rougher than configured (20 and 50 false alarms per image
+# where 0.5 are configured, half as many flights); and flights of pure clutter (no target
+# detected, 2 false alarms per image).
 # Usage: bench/run_tracking.sh [RUNS] [BUILD_DIR] [ASSOCIATION_RUNS]   (20, build, 50)
 set -euo pipefail
 # The output goes to the terminal and, when the run succeeds, into docs/benchmarks.md.
@@ -58,11 +60,12 @@ echo "== the same, INS errors declared white (tracking.correlated_ins: false)"
 
 # One row of the association table: FLIGHTS flights of SCENARIO (seeds 2001 …, no
 # detection dropped by the scenario itself) with the detector IDS and CLUTTER false alarms
-# per image, p_detect 0.9, each sed expression after them applied to the scenario too.
-association_row() {  # association_row LABEL SCENARIO IDS CLUTTER FLIGHTS [-e SED]...
-  local label=$1 scenario=$2 ids=$3 clutter=$4 flights=$5 pairs=() run n f
+# per image (CLUTTER@CONFIGURED: tracking.clutter_per_image set to CONFIGURED, not to
+# CLUTTER), p_detect 0.9, each sed expression after them applied to the scenario too.
+association_row() {  # association_row LABEL SCENARIO IDS CLUTTER[@CONFIGURED] FLIGHTS [-e SED]...
+  local label=$1 scenario=$2 ids=$3 clutter=${4%@*} configured=${4#*@} flights=$5 pairs=() run n f
   shift 5
-  printf 'tracking: {clutter_per_image: %s}\n' "$clutter" >"$work/clutter.yaml"
+  printf 'tracking: {clutter_per_image: %s}\n' "$configured" >"$work/clutter.yaml"
   for run in $(seq 1 "$flights"); do
     n=a_$run
     sed -e "s/^seed: [0-9]*/seed: $((2000 + run))/" -e "s/detection: 0.05}/detection: 0.0}/" "$@" "$scenario" >"$work/$n.yaml"
@@ -86,6 +89,11 @@ for ids in persistent per_image; do
   for clutter in 0 0.5 2; do
     association_row "$ids, $clutter" "$here/config/scenarios/drifting_search.yaml" "$ids" "$clutter" "$association_runs"
   done
+done
+# A sea rougher than configured: clutter_per_image left at 0.5 (docs/tracking.md, "Clutter seen").
+for clutter in 20 50; do
+  association_row "per_image, $clutter (configured 0.5)" "$here/config/scenarios/drifting_search.yaml" per_image \
+    "$clutter@0.5" "$(((association_runs + 1) / 2))"
 done
 # Before calibration: calibration_orbit's pod scanning ±15° across targets that cross,
 # its installation right but its σ 0.3° (tens of metres on the sea, correlated), its
