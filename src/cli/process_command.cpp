@@ -484,7 +484,12 @@ std::string locateAndWrite(const ProcessOptions& o, const Config& config, const 
   if (progress_bar) std::fputc('\n', stderr);
   sink.finish();
   sink.report.setStreams(streams, summary);
-  sink.report.setWarnings(unitWarnings(o, config, streams, summary));
+  std::vector<std::string> warnings = unitWarnings(o, config, streams, summary);
+  if (const auto seen = sink.tracks ? clutterSeenWarning(*sink.tracks) : std::nullopt) {
+    if (!o.quiet) std::cerr << "process: warning: the detections showed " << *seen << "\n";
+    warnings.push_back("the detections showed " + *seen);
+  }
+  sink.report.setWarnings(warnings);
   // The flat-earth baseline casts a straight ray whatever the configuration says.
   if (model == Model::Iesi) sink.report.setAtmosphere(config.atmosphere.refraction_k, config.sigmas.refraction_k);
   if (summary.filtered) addUnfiltered(o, config, input, with_truth, surface, summary, sink, outputs);

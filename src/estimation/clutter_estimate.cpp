@@ -4,7 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sea_target_geolocation/core/numbers.h"
+
 namespace sea_target_geolocation {
+
+std::string clutterSeenWords(double configured_per_image, double assumed_per_image) {
+  return "more false alarms than tracking.clutter_per_image (" + fixed(configured_per_image, 2) +
+         "): " + fixed(assumed_per_image, 1) + " an image seen";
+}
 
 void ClutterEstimate::nextImage() {
   current_ = (current_ + 1) % kWindow;

@@ -17,6 +17,19 @@ std::string orDash(const std::optional<double>& value, int decimals) {
 
 namespace {
 
+}  // namespace
+
+std::optional<std::string> clutterSeenWarning(const TrackLog& tracks) {
+  const AssociationCounts& a = tracks.associationCounts();
+  if (a.clutter_raised_images == 0) return std::nullopt;
+  return clutterSeenWords(tracks.config().clutter_per_image, a.clutter_assumed_max) + " at most, in " +
+         std::to_string(a.clutter_raised_images) + " of " + std::to_string(a.images) +
+         " images: association assumed what they showed, so that clutter does not confirm tracks (set "
+         "tracking.clutter_per_image to what this sea gives)";
+}
+
+namespace {
+
 /// `position` association: what it did with the detections, in words.
 std::string associationWords(const TrackLog& tracks) {
   const AssociationCounts& a = tracks.associationCounts();
@@ -38,13 +51,7 @@ std::string associationWords(const TrackLog& tracks) {
     md << " **" << a.capped << " detections in " << a.capped_images
        << " images were beyond `tracking.max_detections_per_image`**: located (results.csv), not tracked.";
   }
-  if (a.clutter_raised_images > 0) {
-    md << " **The detections showed more false alarms than `tracking.clutter_per_image` says** ("
-       << fixed(tracks.config().clutter_per_image, 2) << " an image): in " << a.clutter_raised_images << " of "
-       << a.images << " images those no track explained showed beyond doubt up to " << fixed(a.clutter_assumed_max, 1)
-       << " an image, and association assumed what they showed, so that clutter does not confirm tracks (set "
-          "`clutter_per_image` to what this sea gives).";
-  }
+  if (const auto seen = clutterSeenWarning(tracks)) md << " **The detections showed " << *seen << ".**";
   md << "\n\n";
   return md.str();
 }

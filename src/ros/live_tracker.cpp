@@ -1,6 +1,5 @@
 #include "sea_target_geolocation/ros/live_tracker.h"
 
-#include "sea_target_geolocation/core/numbers.h"
 #include "sea_target_geolocation/io/landmarks.h"
 
 #include <tf2_eigen/tf2_eigen.h>
@@ -211,9 +210,7 @@ void LiveTracker::diagnose(diagnostic_updater::DiagnosticStatusWrapper& status) 
     status.add("false alarms per image assumed (tracking.clutter_per_image, or more when seen)", assumed);
     status.add("images that assumed more false alarms than tracking.clutter_per_image", a.clutter_raised_images);
     if (assumed > configured) {
-      raise(status, diagnostic_msgs::DiagnosticStatus::WARN,
-            "more false alarms than tracking.clutter_per_image (" + fixed(configured, 2) + "): " + fixed(assumed, 1) +
-                " per image seen, assumed instead");
+      raise(status, diagnostic_msgs::DiagnosticStatus::WARN, clutterSeenWords(configured, assumed) + ", assumed instead");
     }
   } else {
     status.add("detections without a detector id (not tracked)", a.no_id);

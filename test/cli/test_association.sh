@@ -127,12 +127,12 @@ on, off = (int(open('$w/clutter_%s.kb' % c).read().split()[-1]) for c in ('on', 
 rows = sum(1 for _ in open('$w/clutter_on/results.csv')) - 1
 print('peak RSS with tracking %d MB, without %d MB' % (on / 1024, off / 1024))
 sys.exit(0 if rows == 600000 and on < 2 * off else 1)"
-check "1000 false alarms an image where 0.5 are configured: no track confirmed, the report says what was seen" py "
+check "1000 false alarms an image where 0.5 are configured: no track confirmed, the report warns of what was seen" py "
 import json, sys
 t = json.load(open('$w/clutter_on/report.json'))['tracks']
 a = t['association']
 rows = sum(1 for _ in open('$w/clutter_on/tracks.csv')) - 1
-words = 'showed more false alarms than' in open('$w/clutter_on/report.md').read()
+words = '- **the detections showed more false alarms than tracking.clutter_per_image (0.50)' in open('$w/clutter_on/report.md').read().split('## Targets')[0]
 print('confirmed %d, tracks.csv rows %d, images raised %d of %d, up to %.1f an image' % (len(t['latest']), rows, a['clutter_raised_images'], a['images'], a['clutter_assumed_max']))
 sys.exit(0 if len(t['latest']) == 0 and rows == 0 and a['clutter_raised_images'] >= 570 and a['clutter_assumed_max'] > 500 and words else 1)"
 

@@ -20,8 +20,13 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace sea_target_geolocation {
+
+/// The one way of saying it: "more false alarms than tracking.clutter_per_image (0.50):
+/// 19.8 an image seen".
+std::string clutterSeenWords(double configured_per_image, double assumed_per_image);
 
 class ClutterEstimate {
  public:

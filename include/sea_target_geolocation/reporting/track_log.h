@@ -191,5 +191,8 @@ std::string targetsMarkdown(const TrackLog* tracks, bool enabled);
 std::string trackAccuracyMarkdown(const TrackLog& tracks);
 /// The same two as the report's JSON "tracks" object.
 void appendTracksJson(std::string& out, const TrackLog* tracks, bool enabled);
+/// When association assumed more false alarms than tracking.clutter_per_image because
+/// the detections showed more (clutter_estimate.h): how many, and what to do.
+std::optional<std::string> clutterSeenWarning(const TrackLog& tracks);
 
 }  // namespace sea_target_geolocation
