@@ -87,6 +87,8 @@ void TargetTracker::nextImage(double stamp) {
     if (!t.confirmed && image_ - t.first_image >= window) {
       ++unconfirmed_tracks_;
       unconfirmed_detections_ += t.detections;
+      // Its detections after the first were clutter too (the first was counted as it began the track).
+      if (t.ours && t.detections > 1) clutter_.count(t.detections - 1);
       const std::int64_t id = it->first;
       it = tracks_.erase(it);
       if (on_unconfirmed) on_unconfirmed(id);

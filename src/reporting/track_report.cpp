@@ -15,10 +15,6 @@ std::string orDash(const std::optional<double>& value, int decimals) {
 
 }  // namespace
 
-namespace {
-
-}  // namespace
-
 std::optional<std::string> clutterSeenWarning(const TrackLog& tracks) {
   const AssociationCounts& a = tracks.associationCounts();
   if (a.clutter_raised_images == 0) return std::nullopt;

@@ -8,7 +8,8 @@
  * a tentative track's score is judged against: set too low, clutter looks like targets.
  * A rough sea gives tens of whitecaps an image where a calm one gave none, and a
  * detector gone wild thousands, so the figure is checked against the data: the
- * detections no track explained (those that began a tentative track, and those beyond
+ * detections no track explained (those that began a tentative track, the later ones of a
+ * tentative track when it ends unconfirmed, and those beyond
  * `tracking.max_detections_per_image`) over the last kWindow images. Their count S is
  * Poisson; when its lower bound (S − kSigmas·√S) / kWindow per image is above the
  * configured figure, it is assumed instead. A sea that gives about what the
