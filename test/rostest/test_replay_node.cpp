@@ -153,6 +153,9 @@ class LiveResults {
               for (const auto& kv : st.values) tracker_diagnostics[kv.key] = kv.value;
               if (st.message.find("more false alarms than") != std::string::npos) clutter_warned = true;
             }
+            if (st.name.find("line-of-sight filter") != std::string::npos) {
+              for (const auto& kv : st.values) filter_diagnostics[kv.key] = kv.value;
+            }
             if (st.name.find("geolocator") == std::string::npos) continue;
             for (const auto& kv : st.values) diagnostics[kv.key] = kv.value;
           }
@@ -193,6 +196,7 @@ class LiveResults {
   std::size_t received = 0;
   std::map<std::string, std::string> diagnostics;
   std::map<std::string, std::string> tracker_diagnostics;  ///< the Tracker's, latest of each key
+  std::map<std::string, std::string> filter_diagnostics;   ///< the line-of-sight filter's, latest of each key
   bool clutter_warned = false;  ///< the Tracker warned that the detections showed more clutter than configured
   int calibration_level = -1;  ///< the highest level of the Tracker's `calibration` diagnostic (−1: none)
   std::vector<std::string> calibration_messages;
@@ -399,9 +403,16 @@ void checkReasons(const std::string& report_json, const std::map<Key, std::vecto
   for (const auto& [reason, n] : published) std::printf("replay: %zu x %s\n", n, reason.c_str());
 }
 
-/// The Geolocator's diagnostics: its OK count, and one ROS-time jump per loop of the bag.
+/// The Geolocator's diagnostics: its OK count, and one ROS-time jump per loop of the bag;
+/// when a status differs from process's, every figure of the Geolocator and the filter.
 void checkDiagnostics(LiveResults& live, const Comparison& c, std::size_t loops) {
   auto& diagnostics = live.diagnostics;
+  if (c.status_mismatch > 0) {  // (what the jobs said, to tell why a status differs)
+    for (const auto& [key, value] : diagnostics) std::printf("replay: geolocator: %s = %s\n", key.c_str(), value.c_str());
+    for (const auto& [key, value] : live.filter_diagnostics) {
+      std::printf("replay: line-of-sight filter: %s = %s\n", key.c_str(), value.c_str());
+    }
+  }
   ASSERT_TRUE(diagnostics.count("results OK")) << "no geolocator diagnostics";
   if (loops == 1) {
     EXPECT_EQ(diagnostics["results OK"], std::to_string(c.ok));
