@@ -266,6 +266,7 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
   p.reserve(n, m);
   commonPlane(p);
   const double miss_gain = missGain();
+  const double clutter = clutter_.perImage();  // (before this image's own seeds count)
   double previous_area = 0.0, leave_cost = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const TrackMeasurement& d = *p.dets[i].m;
@@ -273,7 +274,7 @@ void TargetTracker::pairsOf(const std::vector<TrackMeasurement>& image, std::siz
     // (the detections of an image share their area: one logarithm, not one each)
     if (i == 0 || !(area == previous_area)) {
       previous_area = area;
-      leave_cost = -2.0 * std::log((assumed_clutter_ + kNewTargetsPerImage) / area);
+      leave_cost = -2.0 * std::log((clutter + kNewTargetsPerImage) / area);
     }
     p.unassigned(i) = leave_cost;
     for (std::size_t j = 0; j < m; ++j) {
@@ -470,10 +471,9 @@ void TargetTracker::associate(const std::vector<TrackMeasurement>& image, std::v
   // The clutter seen: the detections beyond the cap now, those that begin tracks below.
   clutter_.nextImage();
   clutter_.count(image.size() - n);
-  assumed_clutter_ = clutter_.perImage();
-  if (assumed_clutter_ > clutter_.configured()) {
+  if (clutter_.raised()) {
     ++counts_.clutter_raised_images;
-    counts_.clutter_assumed_max = std::max(counts_.clutter_assumed_max, assumed_clutter_);
+    counts_.clutter_assumed_max = std::max(counts_.clutter_assumed_max, clutter_.perImage());
   }
   const std::uint64_t seeded_before = counts_.seeded;
   // (one set of buffers per thread, kept from image to image: no allocation per image)

@@ -287,12 +287,16 @@ double compareTracks(const std::map<Key, std::vector<double>>& expected, const s
   return worst_m;
 }
 
-/// report.json's "not_located" counts ("STATUS: reason" → detections).
-std::map<std::string, std::size_t> notLocated(const std::string& report_json) {
-  std::ifstream in(report_json);
+/// The whole of a text file (empty when it cannot be read).
+std::string readText(const std::string& path) {
+  std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  const std::string j = text.str();
+  return text.str();
+}
+
+/// The "not_located" counts ("STATUS: reason" → detections) of report.json's text @p j.
+std::map<std::string, std::size_t> notLocated(const std::string& j) {
   std::map<std::string, std::size_t> counts;
   const std::size_t at = j.find("\"not_located\": {");
   if (at == std::string::npos) return counts;
@@ -396,9 +400,11 @@ std::size_t countNoPose(const std::map<Key, std::vector<TargetGeolocation>>& got
   return no_pose;
 }
 
-/// Each detection not located has the same reason live as in process's report.
-void checkReasons(const std::string& report_json, const std::map<Key, std::vector<TargetGeolocation>>& got) {
-  const auto offline = notLocated(report_json), published = notLocated(got);
+/// Each detection not located has the same reason live as in process's report
+/// (@p report_json, its text @p j).
+void checkReasons(const std::string& report_json, const std::string& j,
+                  const std::map<Key, std::vector<TargetGeolocation>>& got) {
+  const auto offline = notLocated(j), published = notLocated(got);
   EXPECT_EQ(published, offline) << "reasons for the detections not located, live vs " << report_json;
   for (const auto& [reason, n] : published) std::printf("replay: %zu x %s\n", n, reason.c_str());
 }
@@ -427,12 +433,8 @@ void checkDiagnostics(LiveResults& live, const Comparison& c, std::size_t loops)
 }
 
 /// The Tracker's `calibration` diagnostic is published, and where process's report
-/// never warned (report.json `calibration_health.warning_s` 0) it never warns live.
-void checkCalibrationHealth(const std::string& report_json, const LiveResults& live) {
-  std::ifstream in(report_json);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string j = text.str();
+/// never warned (report.json's text @p j: `calibration_health.warning_s` 0) it never warns live.
+void checkCalibrationHealth(const std::string& j, const LiveResults& live) {
   const std::size_t at = j.find("\"calibration_health\": {");
   if (at == std::string::npos) return;  // (tracking off)
   ASSERT_GE(live.calibration_level, 0) << "no calibration diagnostic";
@@ -449,11 +451,8 @@ void checkCalibrationHealth(const std::string& report_json, const LiveResults& l
 
 /// The Tracker assumed more false alarms than configured (and warned) where process did,
 /// and only there (docs/tracking.md, "Clutter seen").
-void checkClutterSeen(const std::string& report_json, const LiveResults& live) {
-  std::ifstream in(report_json);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string j = text.str(), key = "\"clutter_raised_images\": ";
+void checkClutterSeen(const std::string& j, const LiveResults& live) {
+  const std::string key = "\"clutter_raised_images\": ";
   const std::size_t at = j.find(key);
   if (at == std::string::npos) return;  // (tracking off, or by the detector's ids)
   const long offline = std::stol(j.substr(at + key.size()));
@@ -467,9 +466,10 @@ void checkClutterSeen(const std::string& report_json, const LiveResults& live) {
 
 /// What process's report says of the flight, said live too.
 void checkAgainstReport(const std::string& report_json, const LiveResults& live) {
-  checkReasons(report_json, live.got);
-  checkCalibrationHealth(report_json, live);
-  checkClutterSeen(report_json, live);
+  const std::string j = readText(report_json);
+  checkReasons(report_json, j, live.got);
+  checkCalibrationHealth(j, live);
+  checkClutterSeen(j, live);
 }
 
 /// The CotSender's datagrams against `convert --cot` (cot_check.h), and its delay figures.

@@ -347,8 +347,7 @@ class TargetTracker {
   std::int64_t next_key_ = std::numeric_limits<std::int64_t>::min() / 2;
   std::int64_t next_id_ = 1;    ///< `position`: ids in order of confirmation
   AssociationCounts counts_;
-  ClutterEstimate clutter_;
-  double assumed_clutter_ = 0.0;  ///< clutter_.perImage() for the image being associated
+  ClutterEstimate clutter_;  ///< `position`: the false alarms per image to assume
 };
 
 }  // namespace sea_target_geolocation
